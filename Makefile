@@ -1,0 +1,43 @@
+# nhm-sym developer entry points (GNU make).
+VENV ?= .venv
+PY = $(VENV)/bin/python
+
+.PHONY: setup demo test generate update-generated derive lint figures bench clean
+
+# Create the venv if missing and install the package (editable) with dev tools;
+# redone whenever the packaging files change.
+$(VENV)/.installed: pyproject.toml setup.py
+	test -x $(PY) || python3 -m venv $(VENV)
+	$(PY) -m pip install -e '.[dev]'
+	touch $@
+
+setup: $(VENV)/.installed
+
+demo: setup
+	$(PY) -m nhm_sym.cli demo
+
+test: setup
+	$(PY) -m pytest -q
+
+generate: setup
+	$(PY) -m nhm_sym.cli generate --out generated
+
+update-generated: generate
+
+derive: setup
+	$(PY) -m nhm_sym.cli derive --design paper
+
+lint: setup
+	$(PY) -m ruff check nhm_sym tests && $(PY) -m ruff format --check nhm_sym tests && $(PY) -m mypy nhm_sym
+
+figures: setup
+	$(PY) -m nhm_sym.cli figures --out figures
+
+bench: setup
+	$(PY) bench/run.py
+
+# Build artefacts and caches only: generated/, figures/ and the venv are kept.
+clean:
+	rm -rf build dist *.egg-info bench/_build .pytest_cache .mypy_cache .ruff_cache
+	find . -path ./$(VENV) -prune -o -name __pycache__ -type d -prune -exec rm -rf {} +
+	find . -path ./$(VENV) -prune -o \( -name '*.pyc' -o -name '*.o' -o -name '*.so' \) -type f -exec rm -f {} +

@@ -1,0 +1,1 @@
+"""nhm-sym: symbolic adaptive backstepping for electrohydraulic machines."""

@@ -1,0 +1,360 @@
+"""A general recursive (adaptive, robust) backstepping engine.
+
+A chain ``x_1 -> x_2 -> ... -> x_n -> u`` is declared by a :class:`ChainSpec`: its
+states, the vector field to differentiate along (the known model, with the terms
+treated as uncertain removed and recorded), gains, Lyapunov weights, and which
+steps carry a robust term ``Dhat * sgn(e)`` with an adaptation law. The engine
+knows nothing of hydraulics.
+
+With ``V = sum_k w_k e_k^2 / 2 + sum_j q_j (Dhat_j - Dbar_j)^2 / 2``, step ``k``
+chooses the virtual control ``x_{k+1}^d`` so that
+
+    e_k' = -L_k e_k - (w_{k-1}/w_k) b_{k-1} e_{k-1} + b_k e_{k+1} - Dhat_k s(e_k)
+
+where ``b_k = d x_k' / d x_{k+1}`` along the field and ``s`` is ``sgn`` (exact) or
+``tanh(./eps)`` (smooth). The cross terms cancel in ``V'``. The last step collects
+``e_n' = A + B u`` symbolically over every chain declared together and solves the
+linear system for the inputs, so an input reaching an earlier virtual control's
+derivative (``u1`` in ``z9d'`` through ``z7'``) is accounted for.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Literal
+
+import sympy as sp
+
+from .errors import DesignError
+
+Form = Literal["exact", "smooth"]
+AdaptationLaw = Literal["paper", "smooth"]
+
+
+def sgn(e: sp.Expr, form: Form, eps: sp.Expr) -> sp.Expr:
+    """``sgn(e)`` exactly, or ``tanh(e/eps)`` smoothly (infinitely differentiable)."""
+    return sp.sign(e) if form == "exact" else sp.tanh(e / eps)
+
+
+def absval(e: sp.Expr, form: Form, eps: sp.Expr) -> sp.Expr:
+    """``|e|`` exactly, or ``e*tanh(e/eps)`` smoothly (``0 <= |e| - e tanh(e/eps) < 0.279 eps``)."""
+    return sp.Abs(e) if form == "exact" else e * sp.tanh(e / eps)
+
+
+ABS_SMOOTHING_BOUND = 0.2785
+"""``max_e (|e| - e*tanh(e/eps)) / eps`` (about 0.27846 at ``e = 1.1997 eps``): the bound the
+paper's adaptation law leaves on ``V'`` per unit of ``w * Dhat * eps``."""
+
+
+def smooth_signs(expr: sp.Expr, eps: Mapping[sp.Symbol, sp.Expr]) -> sp.Expr:
+    """Replace ``sign(v)`` by ``tanh(v/eps[v])`` for each variable ``v`` named in ``eps``."""
+    return expr.xreplace({sp.sign(v): sp.tanh(v / e) for v, e in eps.items()})
+
+
+@dataclass(frozen=True)
+class Robust:
+    """A robust term ``Dhat * s(e)`` and the adaptation of its estimate at one step.
+
+    Attributes
+    ----------
+    estimate : Symbol
+        ``Dhat_j``, the adaptive estimate of the bound of the uncertainty.
+    adaptation_gain : Expr
+        ``q_j``: ``Dhat_j' = w_k a(e_k) / q_j``.
+    eps : Expr
+        Smoothing width of ``tanh(e/eps)``, in the units of the step's error.
+    bound : Symbol
+        ``Dbar_j``, the unknown bound, appears only in the Lyapunov function.
+    label : str
+        The uncertainty the term covers, e.g. ``"Delta1"``.
+    """
+
+    estimate: sp.Symbol
+    adaptation_gain: sp.Expr
+    eps: sp.Expr
+    bound: sp.Symbol
+    label: str
+
+
+@dataclass(frozen=True)
+class Step:
+    """One backstepping step: a state, its error's gain and Lyapunov weight, a robust term.
+
+    ``error`` and ``virtual`` name the error ``e_k = x_k - x_k^d`` and the virtual
+    control ``x_k^d`` (the paper's ``e3``, ``z3d``).
+    """
+
+    state: sp.Symbol
+    gain: sp.Expr
+    error: str
+    virtual: str
+    weight: sp.Expr = sp.S.One
+    robust: Robust | None = None
+
+
+@dataclass(frozen=True)
+class ChainSpec:
+    """A strict-feedback chain to design.
+
+    Attributes
+    ----------
+    name : str
+    steps : tuple of Step
+        ``steps[0].state`` is the tracked output, ``steps[-1]`` the state the inputs drive.
+    field : Mapping
+        The known model ``{state: x'}``, inputs included where they enter.
+    uncertain : Mapping
+        ``{state: term}``, the terms of the true model that the design treats as
+        unknown and bounded; the engine differentiates along ``field - uncertain``.
+    reference : tuple of Symbol
+        ``r, r', ..., r^(n)`` with ``n = len(steps)``.
+    form : {"smooth", "exact"}
+        Robust terms (and the adaptation law's ``|e|``) as ``tanh`` or as ``sgn``/``abs``.
+    adaptation : {"smooth", "paper"}
+        ``Dhat' = w e tanh(e/eps)/q`` or the paper's ``w |e| / q``.
+    """
+
+    name: str
+    steps: tuple[Step, ...]
+    field: Mapping[sp.Symbol, sp.Expr]
+    reference: tuple[sp.Symbol, ...]
+    uncertain: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    form: Form = "smooth"
+    adaptation: AdaptationLaw = "smooth"
+
+    def __post_init__(self) -> None:
+        if len(self.steps) < 2:
+            raise DesignError(f"chain {self.name!r}: needs at least two steps")
+        if len(self.reference) < len(self.steps) + 1:
+            raise DesignError(
+                f"chain {self.name!r}: {len(self.steps)} steps need r .. r^({len(self.steps)}), "
+                f"got {len(self.reference)} reference signals"
+            )
+        for s in self.steps:
+            if s.state not in self.field:
+                raise DesignError(f"chain {self.name!r}: no field entry for state {s.state}")
+
+    def known_field(self) -> dict[sp.Symbol, sp.Expr]:
+        """The field the chain is differentiated along: ``field`` less the uncertain terms."""
+        return {s: sp.expand(f - self.uncertain.get(s, 0)) for s, f in self.field.items()}
+
+
+@dataclass(frozen=True)
+class ChainResult:
+    """What the engine derived for one chain; every expression is explicit in the states.
+
+    ``errors[k]``, ``virtual[k]`` (``virtual[0]`` is the reference) and
+    ``virtual_dot[k]`` are indexed like ``spec.steps``; ``couplings[k] = b_k``.
+    """
+
+    spec: ChainSpec
+    errors: tuple[sp.Expr, ...]
+    virtual: tuple[sp.Expr, ...]
+    virtual_dot: tuple[sp.Expr, ...]
+    couplings: tuple[sp.Expr, ...]
+    adaptation: Mapping[sp.Symbol, sp.Expr]
+    lyapunov: sp.Expr
+    last_target: sp.Expr
+
+    def named(self) -> dict[str, sp.Expr]:
+        """Errors, virtual controls and their derivatives by name (``"e3"``, ``"z3d"``, ``"z3d_dot"``)."""
+        out: dict[str, sp.Expr] = {}
+        for step, e, xd, dxd in zip(
+            self.spec.steps, self.errors, self.virtual, self.virtual_dot, strict=True
+        ):
+            out[step.error] = e
+            out[step.virtual] = xd
+            out[step.virtual + "_dot"] = dxd
+        return out
+
+    def error_matrix(self) -> sp.Matrix:
+        """``M`` of the closed-loop error system ``e' = M e - Dhat s(e)`` ((31) and (46))."""
+        n = len(self.spec.steps)
+        M = sp.zeros(n, n)
+        for k, step in enumerate(self.spec.steps):
+            M[k, k] = -step.gain
+            if k + 1 < n:
+                M[k, k + 1] = self.couplings[k]
+                M[k + 1, k] = -self.couplings[k] * step.weight / self.spec.steps[k + 1].weight
+        return M
+
+
+@dataclass(frozen=True)
+class Design:
+    """A backstepping design: the chains, and the control law solved jointly for the inputs.
+
+    Attributes
+    ----------
+    name : str
+    chains : tuple of ChainResult
+    inputs : tuple of Symbol
+    law : tuple of Expr
+        ``u``, in the order of ``inputs``.
+    input_gain : Matrix
+        ``B`` of ``e_last' = A + B u`` (rows: chains, columns: inputs).
+    """
+
+    name: str
+    chains: tuple[ChainResult, ...]
+    inputs: tuple[sp.Symbol, ...]
+    law: tuple[sp.Expr, ...]
+    input_gain: sp.Matrix
+    input_free: sp.Matrix
+
+    @property
+    def estimates(self) -> tuple[sp.Symbol, ...]:
+        """Every adaptive estimate, in chain and step order."""
+        return tuple(e for c in self.chains for e in c.adaptation)
+
+    @property
+    def adaptation(self) -> dict[sp.Symbol, sp.Expr]:
+        """``{Dhat_j: Dhat_j'}`` over every chain."""
+        return {k: v for c in self.chains for k, v in c.adaptation.items()}
+
+    @property
+    def errors(self) -> tuple[tuple[str, sp.Expr], ...]:
+        """``(name, e_k)`` over every chain, each error once (chains may share first steps)."""
+        seen: dict[str, sp.Expr] = {}
+        for c in self.chains:
+            for step, e in zip(c.spec.steps, c.errors, strict=True):
+                seen.setdefault(step.error, e)
+        return tuple(seen.items())
+
+    def named(self) -> dict[str, sp.Expr]:
+        """Every named result: errors, virtual controls, their derivatives, inputs, ``V``."""
+        out: dict[str, sp.Expr] = {}
+        for c in self.chains:
+            for k, v in c.named().items():
+                out.setdefault(k, v)
+            out[f"V_{c.spec.name}"] = c.lyapunov
+        for u, law in zip(self.inputs, self.law, strict=True):
+            out[str(u)] = law
+        return out
+
+
+def total_derivative(
+    expr: sp.Expr,
+    field: Mapping[sp.Symbol, sp.Expr],
+    reference: Sequence[sp.Symbol],
+    adaptation: Mapping[sp.Symbol, sp.Expr],
+) -> sp.Expr:
+    """``d/dt expr`` along ``field``, the reference chain ``r^(i)' = r^(i+1)`` and the estimates.
+
+    ``sgn`` is treated as piecewise constant: its derivative, a Dirac delta at zero,
+    is dropped (the exact form has no derivative at ``e = 0``; the smooth form has
+    no ``sgn``).
+    """
+    free = expr.free_symbols
+    terms = []
+    for s in free:
+        if s in field:
+            rate = field[s]
+        elif s in adaptation:
+            rate = adaptation[s]
+        elif s in reference:
+            i = list(reference).index(s)
+            if i + 1 >= len(reference):
+                raise DesignError(f"d/dt needs r^({i + 1}): declare more reference derivatives")
+            rate = reference[i + 1]
+        else:
+            continue  # a constant: a parameter or a gain
+        terms.append(sp.diff(expr, s) * rate)
+    out = sp.Add(*terms)
+    return out.replace(lambda a: isinstance(a, sp.DiracDelta), lambda a: sp.S.Zero)
+
+
+def _affine(expr: sp.Expr, var: sp.Symbol, where: str) -> tuple[sp.Expr, sp.Expr]:
+    """Split ``expr = a + b*var``; a :class:`DesignError` when ``expr`` is not affine in ``var``."""
+    b = sp.diff(expr, var)
+    if var in b.free_symbols:
+        raise DesignError(f"{where}: the field is not affine in {var}")
+    if b == 0:
+        raise DesignError(f"{where}: {var} does not enter; the chain is broken here")
+    return sp.expand(expr - b * var), b
+
+
+def derive_chain(spec: ChainSpec) -> tuple[ChainResult, sp.Expr]:
+    """Steps ``1 .. n`` of one chain; returns the result and ``e_n'`` (still containing inputs)."""
+    f = spec.known_field()
+    steps = spec.steps
+    errors: list[sp.Expr] = []
+    virtual: list[sp.Expr] = [spec.reference[0]]
+    virtual_dot: list[sp.Expr] = []
+    couplings: list[sp.Expr] = []
+    adaptation: dict[sp.Symbol, sp.Expr] = {}
+    for k, step in enumerate(steps):
+        e = step.state - virtual[k]
+        errors.append(e)
+        virtual_dot.append(total_derivative(virtual[k], f, spec.reference, adaptation))
+        target = -step.gain * e
+        if k > 0:
+            target -= steps[k - 1].weight / step.weight * couplings[k - 1] * errors[k - 1]
+        if step.robust is not None:
+            r = step.robust
+            target -= r.estimate * sgn(e, spec.form, r.eps)
+            form: Form = "exact" if spec.adaptation == "paper" else "smooth"
+            adaptation[r.estimate] = step.weight * absval(e, form, r.eps) / r.adaptation_gain
+        if k + 1 == len(steps):
+            last_target = target
+            break
+        nxt = steps[k + 1].state
+        alpha, b = _affine(f[step.state], nxt, f"chain {spec.name!r}, step {k + 1}")
+        couplings.append(b)
+        virtual.append((target - alpha + virtual_dot[k]) / b)
+    e_last_dot = f[steps[-1].state] - virtual_dot[-1]
+    V = sum(
+        (s.weight * e**2 / 2 for s, e in zip(steps, errors, strict=True)), start=sp.S.Zero
+    ) + sum(
+        (s.robust.adaptation_gain * (s.robust.estimate - s.robust.bound) ** 2 / 2
+         for s in steps if s.robust is not None),
+        start=sp.S.Zero,
+    )  # fmt: skip
+    result = ChainResult(
+        spec=spec,
+        errors=tuple(errors),
+        virtual=tuple(virtual),
+        virtual_dot=tuple(virtual_dot),
+        couplings=tuple(couplings),
+        adaptation=adaptation,
+        lyapunov=V,
+        last_target=last_target,
+    )
+    return result, e_last_dot
+
+
+def derive(name: str, chains: Sequence[ChainSpec], inputs: Sequence[sp.Symbol]) -> Design:
+    """Design every chain, then solve ``A + B u = targets`` jointly for ``inputs``.
+
+    Raises
+    ------
+    DesignError
+        If an ``e_last'`` is not affine in the inputs or ``B`` is singular.
+    """
+    results, rows = [], []
+    for spec in chains:
+        res, e_dot = derive_chain(spec)
+        results.append(res)
+        rows.append(e_dot)
+    u = list(inputs)
+    if len(rows) != len(u):
+        raise DesignError(f"design {name!r}: {len(rows)} chains for {len(u)} inputs")
+    B = sp.Matrix([[sp.diff(r, ui) for ui in u] for r in rows])
+    for (i, j), b in zip(((i, j) for i in range(B.rows) for j in range(B.cols)), B, strict=True):
+        if any(ui in b.free_symbols for ui in u):
+            raise DesignError(f"design {name!r}: e_last' of chain {i} is not affine in {u[j]}")
+    zero_u = {ui: sp.S.Zero for ui in u}
+    A = sp.Matrix([r.xreplace(zero_u) for r in rows])
+    rhs = sp.Matrix([res.last_target for res in results]) - A
+    if B.is_diagonal():
+        if any(B[i, i] == 0 for i in range(B.rows)):
+            raise DesignError(f"design {name!r}: an input does not reach its chain")
+        law = [rhs[i] / B[i, i] for i in range(B.rows)]
+    else:
+        if B.det() == 0:
+            raise DesignError(f"design {name!r}: the input gain B is singular")
+        law = list(B.LUsolve(rhs))
+    return Design(
+        name=name, chains=tuple(results), inputs=tuple(u), law=tuple(law), input_gain=B,
+        input_free=A,
+    )  # fmt: skip

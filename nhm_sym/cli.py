@@ -1,0 +1,316 @@
+"""Command-line interface: ``nhm-sym derive | generate | simulate | figures | sweep | demo``.
+
+This module only parses arguments and dispatches. Each subcommand's implementation
+lives in another module of the package and is imported lazily, when that subcommand
+runs, so that ``nhm-sym --help`` is fast and a subcommand whose module is not written
+yet fails with a clear message instead of a traceback.
+
+The implementation contracts (see ``IMPLEMENTATIONS``) are:
+
+``derive``
+    ``nhm_sym.report.derive_table(design: str) -> str``; the table is printed.
+``generate``
+    ``nhm_sym.emit.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
+    the written paths are printed, one a line.
+``simulate``
+    ``nhm_sym.simulate.simulate_report() -> str``; the report is printed.
+``figures``
+    ``nhm_sym.figures.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
+    the written paths are printed, one a line.
+``sweep``
+    ``nhm_sym.sweep.sweep_report() -> str``; the report is printed.
+``demo``
+    For now, ``derive`` for the ``paper`` design.
+
+Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
+``nhm-sym: error: <message>``), 2 on a usage error or a subcommand that is not
+available yet.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pathlib
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+PROG = "nhm-sym"
+
+#: Designs that ``derive`` knows about.
+DESIGNS: tuple[str, ...] = ("paper",)
+
+#: Subcommand name -> (module, function) that implements it.
+IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
+    "derive": ("nhm_sym.report", "derive_table"),
+    "generate": ("nhm_sym.emit", "generate_all"),
+    "simulate": ("nhm_sym.simulate", "simulate_report"),
+    "figures": ("nhm_sym.figures", "write_figures"),
+    "sweep": ("nhm_sym.sweep", "sweep_report"),
+}
+
+#: Exit status for a subcommand whose implementation is not written yet.
+EXIT_NOT_AVAILABLE = 2
+
+
+class NotAvailableError(Exception):
+    """The implementation of a subcommand does not exist yet.
+
+    Parameters
+    ----------
+    command : str
+        The subcommand that cannot run.
+    """
+
+    def __init__(self, command: str) -> None:
+        super().__init__(f"{PROG} {command}: not available yet")
+        self.command = command
+
+
+def _load(command: str) -> Callable[..., Any]:
+    """Import and return the function that implements ``command``.
+
+    Parameters
+    ----------
+    command : str
+        A key of ``IMPLEMENTATIONS``.
+
+    Returns
+    -------
+    Callable[..., Any]
+        The implementing function.
+
+    Raises
+    ------
+    NotAvailableError
+        If the implementing module (or the function in it) does not exist. An
+        ImportError raised *inside* an existing module is not masked.
+    """
+    module_name, func_name = IMPLEMENTATIONS[command]
+    try:
+        module = importlib.import_module(module_name)
+    except ModuleNotFoundError as exc:
+        if exc.name is not None and (
+            exc.name == module_name or module_name.startswith(exc.name + ".")
+        ):
+            raise NotAvailableError(command) from None
+        raise
+    func: object = getattr(module, func_name, None)
+    if not callable(func):
+        raise NotAvailableError(command)
+    return func
+
+
+def _print_paths(paths: Sequence[pathlib.Path]) -> None:
+    """Print one path a line.
+
+    Parameters
+    ----------
+    paths : Sequence[pathlib.Path]
+        Paths written by a subcommand.
+    """
+    for path in paths:
+        print(path)
+
+
+def _cmd_derive(args: argparse.Namespace) -> int:
+    """Run ``derive``: print the derivation table of ``args.design``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments, with ``design``.
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    print(_load("derive")(str(args.design)))
+    return 0
+
+
+def _cmd_generate(args: argparse.Namespace) -> int:
+    """Run ``generate``: emit all code into ``args.out`` and list the files.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments, with ``out``.
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    _print_paths(_load("generate")(pathlib.Path(args.out)))
+    return 0
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    """Run ``simulate``: print the closed-loop simulation report.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (none used yet).
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    print(_load("simulate")())
+    return 0
+
+
+def _cmd_figures(args: argparse.Namespace) -> int:
+    """Run ``figures``: write the figures' data into ``args.out`` and list the files.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments, with ``out``.
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    _print_paths(_load("figures")(pathlib.Path(args.out)))
+    return 0
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    """Run ``sweep``: print the parameter-sweep report.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (none used yet).
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    print(_load("sweep")())
+    return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    """Run ``demo``: for now, derive the paper's design and print its table.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        Parsed arguments (none used).
+
+    Returns
+    -------
+    int
+        Exit status.
+    """
+    return _cmd_derive(argparse.Namespace(design="paper"))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Build the argument parser with all subcommands.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The parser; each subcommand sets ``handler`` to its ``_cmd_*`` function.
+    """
+    parser = argparse.ArgumentParser(
+        prog=PROG,
+        description=(
+            "Symbolic adaptive backstepping for electrohydraulic machines: derive, "
+            "generate CasADi and C99 code, simulate."
+        ),
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    p = sub.add_parser("derive", help="derive a design and print its table")
+    p.add_argument("--design", choices=DESIGNS, default="paper", help="design (default: paper)")
+    p.set_defaults(handler=_cmd_derive)
+
+    p = sub.add_parser("generate", help="generate CasADi and C code into DIR")
+    p.add_argument("--out", metavar="DIR", default="generated", help="output directory")
+    p.set_defaults(handler=_cmd_generate)
+
+    p = sub.add_parser("simulate", help="run the closed-loop simulation")
+    p.set_defaults(handler=_cmd_simulate)
+
+    p = sub.add_parser("figures", help="write the figures' data into DIR")
+    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.set_defaults(handler=_cmd_figures)
+
+    p = sub.add_parser("sweep", help="run the parameter sweep")
+    p.set_defaults(handler=_cmd_sweep)
+
+    p = sub.add_parser("demo", help="derive the paper's design (more steps to come)")
+    p.set_defaults(handler=_cmd_demo)
+
+    return parser
+
+
+def _nhm_error_message(exc: BaseException) -> str | None:
+    """Return the message of ``exc`` if it is an ``nhm_sym.errors.NhmError``.
+
+    ``nhm_sym.errors`` is not imported here: if an NhmError was raised, that module
+    is already in ``sys.modules``; if the module does not exist, nothing matches.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception to classify.
+
+    Returns
+    -------
+    str or None
+        The message, or None if ``exc`` is not an NhmError.
+    """
+    errors = sys.modules.get("nhm_sym.errors")
+    nhm_error = getattr(errors, "NhmError", None)
+    if isinstance(nhm_error, type) and isinstance(exc, nhm_error):
+        return str(exc)
+    return None
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments without the program name; ``sys.argv[1:]`` if None.
+
+    Returns
+    -------
+    int
+        Exit status: 0 success, 1 NhmError, 2 not available yet.
+
+    Raises
+    ------
+    SystemExit
+        From argparse, on ``--help`` (status 0) or a usage error (status 2).
+    """
+    args = build_parser().parse_args(argv)
+    handler: Callable[[argparse.Namespace], int] = args.handler
+    try:
+        return handler(args)
+    except NotAvailableError as exc:
+        print(exc, file=sys.stderr)
+        return EXIT_NOT_AVAILABLE
+    except Exception as exc:
+        message = _nhm_error_message(exc)
+        if message is None:
+            raise
+        print(f"{PROG}: error: {message}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,302 @@
+"""The NHM plant derived from the physical equations (1)-(6), and its state space (8)-(14).
+
+Nothing here is typed in from Table III: the right-hand side is assembled from the
+flow, friction and pressure laws, and :func:`state_space` extracts the
+coefficients ``a_ij``, ``f_i``, ``g_ij`` and the uncertainty terms from it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .symbols import NOMINAL, PARAM, STATE_NAMES, STATE_UNITS, U, Z, ssqrt, sym
+
+P = PARAM
+
+
+@dataclass(frozen=True)
+class Bound:
+    """Open (``strict``) or closed interval ``lower < s < upper`` a state must lie in."""
+
+    lower: sp.Expr
+    upper: sp.Expr
+    strict: bool
+    what: str
+
+
+@dataclass(frozen=True)
+class Plant:
+    """A plant ``xdot = f(x, u, p)`` with its physical domain.
+
+    Attributes
+    ----------
+    name : str
+        What it is, e.g. ``"nhm"`` or ``"reduced_lugre"``.
+    states, inputs : tuple of Symbol
+        In the order of the state and input vectors.
+    state_names, state_units, input_units : tuple of str
+    rhs : tuple of Expr
+        ``f``, both valve modes, Coulomb friction as ``sign`` or LuGre bristle states.
+    domain : dict
+        For states with a physical bound, the :class:`Bound` it must satisfy.
+    """
+
+    name: str
+    states: tuple[sp.Symbol, ...]
+    state_names: tuple[str, ...]
+    state_units: tuple[str, ...]
+    inputs: tuple[sp.Symbol, ...]
+    input_units: tuple[str, ...]
+    rhs: tuple[sp.Expr, ...]
+    domain: Mapping[sp.Symbol, Bound]
+
+    @property
+    def params(self) -> tuple[sp.Symbol, ...]:
+        """The parameter symbols the right-hand side reads, in :data:`PARAM` order."""
+        free = set().union(*(e.free_symbols for e in self.rhs))
+        return tuple(s for s in PARAM.values() if s in free)
+
+    def field(self) -> dict[sp.Symbol, sp.Expr]:
+        """``{state: rhs}``, the vector field a backstepping chain differentiates along."""
+        return dict(zip(self.states, self.rhs, strict=True))
+
+
+def valve_flows(u: sp.Expr, p_a: sp.Expr, p_b: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """Flows (into port A, out of port B) of a critically-centred 4/3 valve, eq. (2).
+
+    For ``u >= 0`` the pump feeds A and B drains to tank; for ``u < 0`` the ports
+    swap. ``max``/``min`` select the mode, and both are zero at ``u = 0``, so the
+    modes meet continuously.
+    """
+    k = P["Cd"] * P["w"] * sp.sqrt(2 / P["rho"])
+    q_a = k * (sp.Max(u, 0) * sp.sqrt(P["ps"] - p_a) + sp.Min(u, 0) * sp.sqrt(p_a))
+    q_b = k * (sp.Max(u, 0) * sp.sqrt(p_b) + sp.Min(u, 0) * sp.sqrt(P["ps"] - p_b))
+    return q_a, q_b
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """One cylinder's equations (1)-(4), (6): sign ``+1`` for cylinder 1, ``-1`` for 2.
+
+    Cylinder 2 is mounted the other way (eq. 4 and 6): its piston side pushes
+    towards negative ``y2``.
+    """
+
+    i: int
+
+    def sym(self, base: str) -> sp.Symbol:
+        return P[f"{base}{self.i}"]
+
+    def laws(
+        self, y: sp.Expr, v: sp.Expr, p_rod: sp.Expr, p_pis: sp.Expr, u: sp.Expr, fr: sp.Expr
+    ) -> dict[str, sp.Expr]:
+        """Flows, volumes, piston force and pressure derivatives of this cylinder."""
+        s = 1 if self.i == 1 else -1
+        A, phi, y0, c = self.sym("A"), self.sym("phi"), self.sym("y0"), self.sym("c")
+        Q_pis, Q_rod = valve_flows(u, p_pis, p_rod)  # eq. (2)
+        q_bypass = self.sym("Cd") * self.sym("Ad") * sp.sqrt(2 / P["rho"]) * ssqrt(p_pis - p_rod)
+        q_in = Q_pis - q_bypass  # eq. (1): q1 = Q1 - q5
+        q_out = Q_rod - q_bypass  # q3 = Q3 - q5
+        V_pis = A * (y0 + s * y)  # eq. (6)
+        V_rod = phi * A * (y0 - s * y)
+        dp_pis = P["beta"] / V_pis * (q_in - c * (p_pis - p_rod) - s * A * v)
+        dp_rod = P["beta"] / V_rod * (-q_out - c * (p_rod - p_pis) + s * phi * A * v)
+        force = s * (A * p_pis - phi * A * p_rod) - fr  # eq. (4), without the spring force
+        return {
+            "Q_pis": Q_pis, "Q_rod": Q_rod, "q_bypass": q_bypass, "q_in": q_in, "q_out": q_out,
+            "V_pis": V_pis, "V_rod": V_rod, "dp_pis": dp_pis, "dp_rod": dp_rod, "force": force,
+        }  # fmt: skip
+
+
+def coulomb_friction(i: int, v: sp.Expr) -> sp.Expr:
+    """``Fr_i = C_i sgn(v) + D_i v`` of eq. (4)."""
+    return P[f"C{i}"] * sp.sign(v) + P[f"D{i}"] * v
+
+
+def lugre_friction(i: int, v: sp.Expr, s: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """LuGre friction (Astrom and Canudas de Wit 2008): ``(Fr_i, s_i')``.
+
+    ``s' = v - sigma0 |v| s / g(v)``, ``g(v) = Fc + (Fs - Fc) exp(-(v/vs)^2)``,
+    ``Fr = sigma0 s + sigma1 s' + sigma2 v``, with ``Fc = C_i``, ``Fs = Fs_ratio C_i``
+    and ``sigma2 = D_i``. At steady sliding ``Fr = g(v) sgn(v) + D_i v``.
+    """
+    Fc = P[f"C{i}"]
+    g = Fc + (P["Fs_ratio"] - 1) * Fc * sp.exp(-((v / P["vs"]) ** 2))
+    ds = v - P["sigma0"] * sp.Abs(v) * s / g
+    return P["sigma0"] * s + P["sigma1"] * ds + P[f"D{i}"] * v, ds
+
+
+def _domain(states: dict[str, sp.Symbol]) -> dict[sp.Symbol, Bound]:
+    out: dict[sp.Symbol, Bound] = {}
+    for name, s in states.items():
+        if name in ("y1", "y2"):
+            y0 = P["y0" + name[1]]
+            out[s] = Bound(-y0, y0, True, f"piston {name[1]} inside its stroke (|{name}| < y0{name[1]})")
+        elif name.startswith("p"):
+            out[s] = Bound(sp.S.Zero, P["ps"], False, f"pressure {name} in [0, ps]")
+    return out
+
+
+def nhm_plant(friction: str = "coulomb") -> Plant:
+    """The full 10-state plant of eqs. (1)-(6) (``friction="lugre"`` adds 2 bristle states).
+
+    Parameters
+    ----------
+    friction : {"coulomb", "lugre"}
+        ``Fr_i = C_i sgn(y_i') + D_i y_i'`` or LuGre with bristle states ``s1, s2``.
+    """
+    x, v, y1, v1, y2, v2, p3, p4, p1, p2 = Z
+    states = list(Z)
+    if friction == "coulomb":
+        fr1, fr2 = coulomb_friction(1, v1), coulomb_friction(2, v2)
+        extra: list[sp.Expr] = []
+    elif friction == "lugre":
+        s1, s2 = sym("s1"), sym("s2")
+        (fr1, ds1), (fr2, ds2) = lugre_friction(1, v1, s1), lugre_friction(2, v2, s2)
+        states += [s1, s2]
+        extra = [ds1, ds2]
+    else:
+        raise ValueError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
+    c1 = Cylinder(1).laws(y1, v1, p3, p1, U[0], fr1)
+    c2 = Cylinder(2).laws(y2, v2, p4, p2, U[1], fr2)
+    F1 = P["k1"] * (y1 - x) + P["d1"] * (v1 - v)  # eq. (5)
+    F2 = P["k2"] * (x - y2) + P["d2"] * (v - v2)
+    rhs = [
+        v, (F1 - F2) / P["m"],
+        v1, (c1["force"] - F1) / P["m1"],
+        v2, (c2["force"] + F2) / P["m2"],
+        c1["dp_rod"], c2["dp_rod"], c1["dp_pis"], c2["dp_pis"],
+    ] + extra  # fmt: skip
+    names = STATE_NAMES + (("s1", "s2") if friction == "lugre" else ())
+    units = STATE_UNITS + (("m", "m") if friction == "lugre" else ())
+    return Plant(
+        name="nhm" if friction == "coulomb" else "nhm_lugre",
+        states=tuple(states),
+        state_names=names,
+        state_units=units,
+        inputs=U,
+        input_units=("m", "m"),
+        rhs=tuple(rhs),
+        domain=_domain(dict(zip(names, states, strict=True))),
+    )
+
+
+def reduced_plant(friction: str = "coulomb") -> Plant:
+    """The reduced-order plant of the paper's Fig. 3: mass fixed at ``x = 0``, cylinder 1 only.
+
+    States ``[y1, y1', p3, p1]`` (and the bristle state ``s1`` with LuGre), input ``u1``.
+    """
+    x, v, y1, v1, _, _, p3, _, p1, _ = Z
+    if friction == "coulomb":
+        fr1 = coulomb_friction(1, v1)
+        states, extra = [y1, v1, p3, p1], []
+    elif friction == "lugre":
+        s1 = sym("s1")
+        fr1, ds1 = lugre_friction(1, v1, s1)
+        states, extra = [y1, v1, p3, p1, s1], [ds1]
+    else:
+        raise ValueError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
+    c1 = Cylinder(1).laws(y1, v1, p3, p1, U[0], fr1)
+    F1 = P["k1"] * y1 + P["d1"] * v1  # eq. (5) with x = x' = 0
+    rhs = [v1, (c1["force"] - F1) / P["m1"], c1["dp_rod"], c1["dp_pis"]] + extra
+    names = ("y1", "v1", "p3", "p1") + (("s1",) if friction == "lugre" else ())
+    units = ("m", "m/s", "Pa", "Pa") + (("m",) if friction == "lugre" else ())
+    return Plant(
+        name="reduced" if friction == "coulomb" else "reduced_lugre",
+        states=tuple(states),
+        state_names=names,
+        state_units=units,
+        inputs=(U[0],),
+        input_units=("m",),
+        rhs=tuple(rhs),
+        domain=_domain(dict(zip(names, states, strict=True))),
+    )
+
+
+def positive_branch(expr: sp.Expr) -> sp.Expr:
+    """``expr`` on the branch of Table III: spools ``x_i > 0``, ``p1 > p3``, ``p2 > p4``."""
+    rep: dict[sp.Basic, sp.Basic] = {}
+    for u in U:
+        rep[sp.Max(u, 0)] = u
+        rep[sp.Min(u, 0)] = sp.S.Zero
+    _, _, _, _, _, _, p3, p4, p1, p2 = Z
+    rep[ssqrt(p1 - p3)] = sp.sqrt(p1 - p3)
+    rep[ssqrt(p2 - p4)] = sp.sqrt(p2 - p4)
+    return expr.xreplace(rep)
+
+
+@dataclass(frozen=True)
+class StateSpace:
+    """The coefficients of (8)-(14) extracted from a plant, on the Table III branch.
+
+    ``coeffs`` maps the paper's names (``"a11"``, ``"f1"``, ``"g72"``, ``"Delta3"``, ...)
+    to expressions in the states and in the nominal symbols ``C01, c01, ...``; the
+    uncertainty terms are in ``fC1, fc1, ...`` (the deviations of Assumption 1).
+    """
+
+    coeffs: Mapping[str, sp.Expr]
+
+    def __getitem__(self, name: str) -> sp.Expr:
+        return self.coeffs[name]
+
+
+def _tidy(expr: sp.Expr) -> sp.Expr:
+    # cancel + factor_terms, not simplify: simplify rewrites sign(v) into a Piecewise.
+    return sp.factor_terms(sp.cancel(sp.expand(expr)))
+
+
+FDEV = {n: sym(n) for n in ("fC1", "fC2", "fc1", "fc2")}
+"""Deviations ``C_i - C0i``, ``c_i - c0i`` of Assumption 1."""
+
+
+def state_space(plant: Plant | None = None) -> StateSpace:
+    """Extract (8)-(14) from the full Coulomb plant: linear coefficients, ``f_i``, ``g_ij``, ``Delta``.
+
+    The uncertain parameters are split as ``C_i = C0i + fC_i``, ``c_i = c0i + fc_i``;
+    each ``Delta`` is what depends on a deviation, the rest is nominal. ``g_i1`` is
+    the coefficient of the piston velocity, ``g_i3`` the coefficient of the spool,
+    ``g_i2`` the remainder.
+    """
+    plant = plant or nhm_plant()
+    split = {
+        P["C1"]: NOMINAL["C01"] + FDEV["fC1"],
+        P["C2"]: NOMINAL["C02"] + FDEV["fC2"],
+        P["c1"]: NOMINAL["c01"] + FDEV["fc1"],
+        P["c2"]: NOMINAL["c02"] + FDEV["fc2"],
+    }
+    zero_dev = {f: sp.S.Zero for f in FDEV.values()}
+    f = [sp.expand(positive_branch(e).xreplace(split)) for e in plant.rhs]
+    nominal = [e.xreplace(zero_dev) for e in f]
+    delta = [_tidy(e - n) for e, n in zip(f, nominal, strict=True)]
+    z = Z
+    c: dict[str, sp.Expr] = {}
+
+    def linear(row: int, prefix: str, cols: list[int], names: list[str]) -> sp.Expr:
+        rest = nominal[row]
+        for col, name in zip(cols, names, strict=True):
+            coeff = _tidy(sp.diff(nominal[row], z[col]))
+            c[f"{prefix}{name}"] = coeff
+            rest = rest - coeff * z[col]
+        return _tidy(rest)
+
+    # (8): z2' = sum a1i zi
+    rest = linear(1, "a1", [0, 1, 2, 3, 4, 5], ["1", "2", "3", "4", "5", "6"])
+    assert rest == 0, rest
+    # (9): z4' = a21 z1 + a22 z2 + a23 z3 + f1(z4) + a24 z7 + a25 z9 + Delta2(z4)
+    c["f1"] = linear(3, "a2", [0, 1, 2, 6, 8], ["1", "2", "3", "4", "5"])
+    c["Delta2"] = delta[3]
+    # (10): z6' = a31 z1 + a32 z2 + a33 z5 + f2(z6) + a34 z8 + a35 z10 + Delta5(z6)
+    c["f2"] = linear(5, "a3", [0, 1, 4, 7, 9], ["1", "2", "3", "4", "5"])
+    c["Delta5"] = delta[5]
+    # (11)-(14): pressure rows, g_i1 * velocity + g_i2 + g_i3 * spool + Delta
+    for row, name, vel, u in ((6, "7", 3, 0), (7, "8", 5, 1), (8, "9", 2 + 1, 0), (9, "10", 5, 1)):
+        g1 = _tidy(sp.diff(nominal[row], z[vel]))
+        g3 = _tidy(sp.diff(nominal[row], U[u]))
+        c[f"g{name}1"], c[f"g{name}3"] = g1, g3
+        c[f"g{name}2"] = _tidy(nominal[row] - g1 * z[vel] - g3 * U[u])
+    for row, name in ((6, "Delta7"), (7, "Delta8"), (8, "Delta3"), (9, "Delta6")):
+        c[name] = delta[row]
+    return StateSpace(coeffs=c)
