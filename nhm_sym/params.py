@@ -34,7 +34,9 @@ class Parameters:
     """
 
     # --- mechanics (eqs. 4-5)
-    m: float = field(default=10.0, metadata={"unit": "kg", "doc": "mass; not in Table II, MATH.md 6"})
+    m: float = field(
+        default=10.0, metadata={"unit": "kg", "doc": "mass; not in Table II, MATH.md 6"}
+    )
     k1: float = field(default=1000.0, metadata={"unit": "N/m", "doc": "spring 1, Table II"})
     k2: float = field(default=1000.0, metadata={"unit": "N/m", "doc": "spring 2 = spring 1"})
     d1: float = field(default=1000.0, metadata={"unit": "N s/m", "doc": "damper 1, Table II"})
@@ -42,7 +44,9 @@ class Parameters:
     m1: float = field(default=6.0, metadata={"unit": "kg", "doc": "piston+rod 1, Table II"})
     m2: float = field(default=6.0, metadata={"unit": "kg", "doc": "piston+rod 2 = 1"})
     # --- cylinders
-    A1: float = field(default=1450 * MM2, metadata={"unit": "m^2", "doc": "piston area 1, Table II"})
+    A1: float = field(
+        default=1450 * MM2, metadata={"unit": "m^2", "doc": "piston area 1, Table II"}
+    )
     A2: float = field(default=1450 * MM2, metadata={"unit": "m^2", "doc": "piston area 2 = 1"})
     phi1: float = field(default=0.5, metadata={"unit": "1", "doc": "area ratio 1, Table II"})
     phi2: float = field(default=0.5, metadata={"unit": "1", "doc": "area ratio 2 = 1"})
@@ -50,8 +54,12 @@ class Parameters:
     y02: float = field(default=0.1, metadata={"unit": "m", "doc": "half length 2 = 1"})
     # --- oil and valves (eqs. 2-3)
     rho: float = field(default=900.0, metadata={"unit": "kg/m^3", "doc": "oil density, Table II"})
-    beta: float = field(default=12665 * BAR, metadata={"unit": "Pa", "doc": "bulk modulus, Table II"})
-    Cd: float = field(default=0.65, metadata={"unit": "1", "doc": "spool discharge coeff., Table II"})
+    beta: float = field(
+        default=12665 * BAR, metadata={"unit": "Pa", "doc": "bulk modulus, Table II"}
+    )
+    Cd: float = field(
+        default=0.65, metadata={"unit": "1", "doc": "spool discharge coeff., Table II"}
+    )
     w: float = field(default=7 * MM, metadata={"unit": "m", "doc": "orifice width, Table II"})
     Cd1: float = field(default=0.65, metadata={"unit": "1", "doc": "v1 discharge coeff., Table II"})
     Ad1: float = field(default=0.5 * MM2, metadata={"unit": "m^2", "doc": "v1 area, Table II"})
@@ -95,8 +103,7 @@ class Parameters:
 
     def __post_init__(self) -> None:
         positive = (
-            "m k1 k2 m1 m2 A1 A2 y01 y02 rho beta Cd w Cd1 Ad1 Cd2 Ad2 ps "
-            "sigma0 sigma1 vs xv_max"
+            "m k1 k2 m1 m2 A1 A2 y01 y02 rho beta Cd w Cd1 Ad1 Cd2 Ad2 ps sigma0 sigma1 vs xv_max"
         ).split()
         nonnegative = "d1 d2 C1 C2 D1 D2 c1 c2 sigma1".split()
         for name in positive:
@@ -121,7 +128,9 @@ class Parameters:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise ParameterError(f"parameter {name!r} = {value!r} must be a real number")
         if not math.isfinite(value) or not ok(value):
-            raise ParameterError(f"parameter {name!r} = {value!r} {self._unit(name)} must be {what}")
+            raise ParameterError(
+                f"parameter {name!r} = {value!r} {self._unit(name)} must be {what}"
+            )
 
     def _pair(self, name: str) -> tuple[float, float]:
         value = getattr(self, name)

@@ -134,7 +134,9 @@ def _domain(states: dict[str, sp.Symbol]) -> dict[sp.Symbol, Bound]:
     for name, s in states.items():
         if name in ("y1", "y2"):
             y0 = P["y0" + name[1]]
-            out[s] = Bound(-y0, y0, True, f"piston {name[1]} inside its stroke (|{name}| < y0{name[1]})")
+            out[s] = Bound(
+                -y0, y0, True, f"piston {name[1]} inside its stroke (|{name}| < y0{name[1]})"
+            )
         elif name.startswith("p"):
             out[s] = Bound(sp.S.Zero, P["ps"], False, f"pressure {name} in [0, ps]")
     return out

@@ -33,7 +33,9 @@ GAINS: dict[str, Gain] = {
     "L8": Gain(20.0, "1/s", "not given; = L4"),
     "L9": Gain(20.0, "1/s", "not given; = L5"),
     **{f"q{j}": Gain(0.5, "see Dhat", "Table II gives one q for all") for j in range(1, 7)},
-    "eps_v": Gain(1e-3, "m/s", "tanh width replacing sgn(y') in f_i: 1 mm/s, below any tracked speed"),
+    "eps_v": Gain(
+        1e-3, "m/s", "tanh width replacing sgn(y') in f_i: 1 mm/s, below any tracked speed"
+    ),
     "eps_vel": Gain(1e-3, "m/s", "tanh width of the robust terms on velocity errors"),
     "eps_p": Gain(1e3, "Pa", "tanh width of the robust terms on pressure errors: 0.01 bar"),
 }

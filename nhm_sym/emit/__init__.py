@@ -1,0 +1,1 @@
+"""Emission: function specs from plants and designs, CasADi functions, C, the manifest."""
