@@ -20,6 +20,7 @@ derivative (``u1`` in ``z9d'`` through ``z7'``) is accounted for.
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Literal
@@ -156,6 +157,8 @@ class ChainResult:
     adaptation: Mapping[sp.Symbol, sp.Expr]
     lyapunov: sp.Expr
     last_target: sp.Expr
+    seconds: tuple[float, ...] = ()
+    """Wall time of each step's derivation (its virtual control's derivative), for reports."""
 
     def named(self) -> dict[str, sp.Expr]:
         """Errors, virtual controls and their derivatives by name (``"e3"``, ``"z3d"``, ``"z3d_dot"``)."""
@@ -201,6 +204,8 @@ class Design:
     law: tuple[sp.Expr, ...]
     input_gain: sp.Matrix
     input_free: sp.Matrix
+    solve_seconds: float = 0.0
+    """Wall time of collecting ``A + B u`` and solving for the inputs."""
 
     @property
     def estimates(self) -> tuple[sp.Symbol, ...]:
@@ -283,10 +288,13 @@ def derive_chain(spec: ChainSpec) -> tuple[ChainResult, sp.Expr]:
     virtual_dot: list[sp.Expr] = []
     couplings: list[sp.Expr] = []
     adaptation: dict[sp.Symbol, sp.Expr] = {}
+    seconds: list[float] = []
     for k, step in enumerate(steps):
+        t0 = time.perf_counter()
         e = step.state - virtual[k]
         errors.append(e)
         virtual_dot.append(total_derivative(virtual[k], f, spec.reference, adaptation))
+        seconds.append(time.perf_counter() - t0)
         target = -step.gain * e
         if k > 0:
             target -= steps[k - 1].weight / step.weight * couplings[k - 1] * errors[k - 1]
@@ -319,6 +327,7 @@ def derive_chain(spec: ChainSpec) -> tuple[ChainResult, sp.Expr]:
         adaptation=adaptation,
         lyapunov=V,
         last_target=last_target,
+        seconds=tuple(seconds),
     )
     return result, e_last_dot
 
@@ -336,6 +345,7 @@ def derive(name: str, chains: Sequence[ChainSpec], inputs: Sequence[sp.Symbol]) 
         res, e_dot = derive_chain(spec)
         results.append(res)
         rows.append(e_dot)
+    t0 = time.perf_counter()
     u = list(inputs)
     if len(rows) != len(u):
         raise DesignError(f"design {name!r}: {len(rows)} chains for {len(u)} inputs")
@@ -356,5 +366,5 @@ def derive(name: str, chains: Sequence[ChainSpec], inputs: Sequence[sp.Symbol]) 
         law = list(B.LUsolve(rhs))
     return Design(
         name=name, chains=tuple(results), inputs=tuple(u), law=tuple(law), input_gain=B,
-        input_free=A,
+        input_free=A, solve_seconds=time.perf_counter() - t0,
     )  # fmt: skip
