@@ -24,6 +24,23 @@ _UNARY: dict[type, Callable[[Any], Any]] = {
 }  # fmt: skip
 
 
+_RELATIONS: dict[type, Callable[[Any, Any], Any]] = {
+    sp.GreaterThan: lambda a, b: a >= b, sp.StrictGreaterThan: lambda a, b: a > b,
+    sp.LessThan: lambda a, b: a <= b, sp.StrictLessThan: lambda a, b: a < b,
+}  # fmt: skip
+
+
+def _piecewise(e: sp.Piecewise, env: Mapping[sp.Basic, Any]) -> Any:
+    """``Piecewise`` as nested ``if_else``; the last branch must be unconditional (total)."""
+    *branches, (last, cond) = e.args
+    if cond is not sp.true:
+        raise GenerationError(f"Piecewise without a default branch cannot be emitted: {e}")
+    out = _convert(last, env)
+    for value, c in reversed(branches):
+        out = ca.if_else(_convert(c, env), _convert(value, env), out)
+    return out
+
+
 def _convert(e: sp.Basic, env: Mapping[sp.Basic, Any]) -> Any:
     if e in env:
         return env[e]
@@ -55,6 +72,13 @@ def _convert(e: sp.Basic, env: Mapping[sp.Basic, Any]) -> Any:
         for a in e.args[1:]:
             out = op(out, _convert(a, env))
         return out
+    if isinstance(e, sp.Piecewise):
+        return _piecewise(e, env)
+    if isinstance(e, sp.core.relational.Relational):
+        lhs, rhs = _convert(e.lhs, env), _convert(e.rhs, env)
+        return _RELATIONS[type(e)](lhs, rhs)
+    if e is sp.true:
+        return 1.0
     fn = _UNARY.get(type(e))
     if fn is not None:
         return fn(_convert(e.args[0], env))
