@@ -7,4 +7,4 @@ mapping and package data are declared in pyproject.toml).
 
 from setuptools import find_packages, setup
 
-setup(packages=[*find_packages(include=["nhm_sym", "nhm_sym.*"]), "nhm_sym.templates"])
+setup(packages=[*find_packages(include=["nhm_sym", "nhm_sym.*"]), "nhm_sym.templates", "nhm_sym._generated"])

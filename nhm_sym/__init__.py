@@ -1,1 +1,59 @@
-"""nhm-sym: symbolic adaptive backstepping for electrohydraulic machines."""
+"""nhm-sym: symbolic adaptive backstepping for electrohydraulic machines.
+
+The stages, each a small frozen object the next one reads::
+
+    Parameters -> Plant -> ChainSpec -> Design -> FunctionSpec -> generated/ files
+
+Examples
+--------
+>>> import nhm_sym
+>>> d = nhm_sym.paper_reduced_design()
+>>> [str(u) for u in d.inputs]
+['u1']
+"""
+
+from .backstep import ChainSpec, Design, Robust, Step, derive
+from .catalog import FUNCTION_NAMES, function_spec, function_specs
+from .checked import evaluate
+from .designs.paper import paper_design, paper_reduced_design
+from .equilibrium import hold_equilibrium
+from .errors import (
+    DesignError,
+    DomainError,
+    GenerationError,
+    NhmError,
+    ParameterError,
+    ShapeError,
+    SimulationError,
+)
+from .generated import load
+from .params import Parameters
+from .plant import Plant, nhm_plant, reduced_plant, state_space
+
+__all__ = [
+    "FUNCTION_NAMES",
+    "ChainSpec",
+    "Design",
+    "DesignError",
+    "DomainError",
+    "GenerationError",
+    "NhmError",
+    "ParameterError",
+    "Parameters",
+    "Plant",
+    "Robust",
+    "ShapeError",
+    "SimulationError",
+    "Step",
+    "derive",
+    "evaluate",
+    "function_spec",
+    "function_specs",
+    "hold_equilibrium",
+    "load",
+    "nhm_plant",
+    "paper_design",
+    "paper_reduced_design",
+    "reduced_plant",
+    "state_space",
+]

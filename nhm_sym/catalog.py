@@ -44,10 +44,13 @@ def _virtual_spec(name: str, d: Design, plant: Plant) -> FunctionSpec:
     """The virtual controls and their analytic derivatives of a design, for inspection."""
     base = controller_spec(name, d, plant, *_paper_gains())
     named = {}
+    # The last virtual control's derivative reads the inputs (z9d' through z7'): evaluate it
+    # along the closed loop, at the law's u.
+    closed = dict(zip(d.inputs, d.law, strict=True))
     for c in d.chains:
         for step, xd, dxd in zip(c.spec.steps[1:], c.virtual[1:], c.virtual_dot[1:], strict=True):
             named.setdefault(step.virtual, xd)
-            named.setdefault(step.virtual + "_dot", dxd)
+            named.setdefault(step.virtual + "_dot", dxd.xreplace(closed))
     units: dict[str, str] = {}
     state_unit = dict(zip(plant.states, plant.state_units, strict=True))
     for c in d.chains:
@@ -60,7 +63,7 @@ def _virtual_spec(name: str, d: Design, plant: Plant) -> FunctionSpec:
         tuple(named.values()),
         tuple(named),
         tuple(units[k] for k in named),
-        "virtual controls x_k^d and their total time derivatives",
+        "virtual controls x_k^d and their total time derivatives along the closed loop",
     )
     p, defaults = base.params, base.param_defaults
     return FunctionSpec(

@@ -10,7 +10,7 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
 ``derive``
     ``nhm_sym.report.derive_table(design: str) -> str``; the table is printed.
 ``generate``
-    ``nhm_sym.emit.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
+    ``nhm_sym.emit.generate.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``simulate``
     ``nhm_sym.simulate.simulate_report() -> str``; the report is printed.
@@ -44,7 +44,7 @@ DESIGNS: tuple[str, ...] = ("paper",)
 #: Subcommand name -> (module, function) that implements it.
 IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
     "derive": ("nhm_sym.report", "derive_table"),
-    "generate": ("nhm_sym.emit", "generate_all"),
+    "generate": ("nhm_sym.emit.generate", "generate_all"),
     "simulate": ("nhm_sym.simulate", "simulate_report"),
     "figures": ("nhm_sym.figures", "write_figures"),
     "sweep": ("nhm_sym.sweep", "sweep_report"),
