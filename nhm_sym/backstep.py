@@ -22,7 +22,8 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from dataclasses import field as dc_field
 from typing import Literal
 
 import sympy as sp
@@ -120,7 +121,7 @@ class ChainSpec:
     steps: tuple[Step, ...]
     field: Mapping[sp.Symbol, sp.Expr]
     reference: tuple[sp.Symbol, ...]
-    uncertain: Mapping[sp.Symbol, sp.Expr] = field(default_factory=dict)
+    uncertain: Mapping[sp.Symbol, sp.Expr] = dc_field(default_factory=dict)
     form: Form = "smooth"
     adaptation: AdaptationLaw = "smooth"
 
@@ -161,7 +162,7 @@ class ChainResult:
     """Wall time of each step's derivation (its virtual control's derivative), for reports."""
 
     def named(self) -> dict[str, sp.Expr]:
-        """Errors, virtual controls and their derivatives by name (``"e3"``, ``"z3d"``, ``"z3d_dot"``)."""
+        """Errors, virtual controls and their derivatives by name (``e3``, ``z3d``, ``z3d_dot``)."""
         out: dict[str, sp.Expr] = {}
         for step, e, xd, dxd in zip(
             self.spec.steps, self.errors, self.virtual, self.virtual_dot, strict=True

@@ -43,7 +43,7 @@ def _paper_gains() -> tuple[dict[str, tuple[float, str]], list[sp.Symbol]]:
 def _virtual_spec(name: str, d: Design, plant: Plant) -> FunctionSpec:
     """The virtual controls and their analytic derivatives of a design, for inspection."""
     base = controller_spec(name, d, plant, *_paper_gains())
-    named = {}
+    named: dict[str, sp.Expr] = {}
     # The last virtual control's derivative reads the inputs (z9d' through z7'): evaluate it
     # along the closed loop, at the law's u.
     closed = dict(zip(d.inputs, d.law, strict=True))
@@ -88,7 +88,9 @@ def _specs(params: Parameters) -> dict[str, Callable[[], FunctionSpec]]:
             "nhm_paper_reduced_ctrl", design("paper_reduced"), reduced_plant(), *_paper_gains(),
             params, _ERROR_UNITS_REDUCED,
         ),
-        "nhm_paper_virtual": lambda: _virtual_spec("nhm_paper_virtual", design("paper"), nhm_plant()),
+        "nhm_paper_virtual": lambda: _virtual_spec(
+            "nhm_paper_virtual", design("paper"), nhm_plant()
+        ),
         "nhm_paper_reduced_virtual": lambda: _virtual_spec(
             "nhm_paper_reduced_virtual", design("paper_reduced"), reduced_plant()
         ),

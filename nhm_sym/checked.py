@@ -36,7 +36,8 @@ def _vector(value: Any, port: dict[str, Any], fn: str) -> np.ndarray:
         )
     for i, v in enumerate(arr):
         if not math.isfinite(v):
-            raise DomainError(f"{fn}: {port['name']}[{i}] ({port['elements'][i]}) = {v} is not finite")
+            element = f"{port['name']}[{i}] ({port['elements'][i]})"
+            raise DomainError(f"{fn}: {element} = {v} is not finite")
     return arr
 
 
@@ -50,7 +51,7 @@ def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
     given = dict(zip(names, (float(v) for v in values), strict=True))
     fields = {k: v for k, v in given.items() if k in SCALAR_NAMES}
     try:
-        Parameters(**fields)
+        Parameters(**fields)  # type: ignore[arg-type]  # only scalar fields are passed
     except ParameterError as err:
         raise ParameterError(f"{fn}: p: {err}") from None
     for k, v in given.items():

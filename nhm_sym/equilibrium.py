@@ -74,7 +74,7 @@ def hold_equilibrium(
         xx = x.copy()
         xx[pressure_idx] = w[: len(pressure_idx)] * ps
         u = w[len(pressure_idx) :] * params.xv_max
-        return np.asarray(f(xx, u, p)).ravel()[rows] / scale
+        return np.asarray(np.asarray(f(xx, u, p)).ravel()[rows] / scale)
 
     w0 = np.concatenate([x[pressure_idx] / ps, -0.1 * np.ones(n_u)])
     sol = scipy.optimize.least_squares(residual, w0, xtol=1e-15, ftol=1e-15, gtol=1e-15)

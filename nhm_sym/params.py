@@ -137,7 +137,9 @@ class Parameters:
         try:
             lo, hi = (float(v) for v in value)
         except (TypeError, ValueError):
-            raise ParameterError(f"parameter {name!r} = {value!r} must be a (lower, upper) pair")
+            raise ParameterError(
+                f"parameter {name!r} = {value!r} must be a (lower, upper) pair"
+            ) from None
         if not (math.isfinite(lo) and math.isfinite(hi)):
             raise ParameterError(f"parameter {name!r} = {value!r} must be finite")
         return lo, hi

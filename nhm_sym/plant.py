@@ -255,7 +255,7 @@ FDEV = {n: sym(n) for n in ("fC1", "fC2", "fc1", "fc2")}
 
 
 def state_space(plant: Plant | None = None) -> StateSpace:
-    """Extract (8)-(14) from the full Coulomb plant: linear coefficients, ``f_i``, ``g_ij``, ``Delta``.
+    """Extract (8)-(14) from the Coulomb plant: linear coefficients, ``f_i``, ``g_ij``, ``Delta``.
 
     The uncertain parameters are split as ``C_i = C0i + fC_i``, ``c_i = c0i + fc_i``;
     each ``Delta`` is what depends on a deviation, the rest is nominal. ``g_i1`` is

@@ -80,7 +80,8 @@ def derive_rows(design: str) -> dict[str, list[StageRow]]:
         _row("state space (8)-(14), Table III", list(ss.coeffs.values()), t_ss),
         _row("reduced plant (Fig. 3)", list(reduced_plant().rhs), 0.0),
     ]
-    for name, build in (("paper", paper.paper_design), ("paper_reduced", paper.paper_reduced_design)):
+    builds = (("paper", paper.paper_design), ("paper_reduced", paper.paper_reduced_design))
+    for name, build in builds:
         d, sec = _timed(build)
         rows = design_rows(d)
         rows.append(StageRow("total derivation", None, None, sec))

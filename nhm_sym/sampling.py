@@ -38,7 +38,7 @@ def _element(name: str, unit: str, rng: np.random.Generator, params: Parameters)
 def _reference(port: Port, rng: np.random.Generator) -> np.ndarray:
     # r within +-50 mm, its derivatives of the size a filtered 10 mm step reaches (a = 20 rad/s)
     scale = np.array([0.05] + [0.01 * 20.0**i for i in range(1, port.size)])
-    return rng.uniform(-1, 1, port.size) * scale
+    return np.asarray(rng.uniform(-1, 1, port.size) * scale)
 
 
 def _estimates(port: Port, rng: np.random.Generator) -> np.ndarray:

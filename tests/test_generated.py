@@ -85,7 +85,6 @@ def test_generation_ignores_hash_seed(rendered: dict[str, bytes]) -> None:
 
 def test_module_and_loader_expose_every_function() -> None:
     from generated import nhm_casadi  # the repo-root import the README documents
-
     from nhm_sym import generated
 
     manifest = json.loads((GENERATED / "manifest.json").read_text())

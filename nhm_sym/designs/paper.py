@@ -59,7 +59,7 @@ def _robust(j: int, eps: sp.Symbol, label: str) -> Robust:
 
 
 def paper_field(plant: Plant, form: Form) -> dict[sp.Symbol, sp.Expr]:
-    """The controller's model: nominal ``C0i, c0i``, positive valve mode, smoothed ``sgn`` if smooth.
+    """The controller's model: nominal ``C0i, c0i``, positive valve mode, ``sgn`` smoothed if asked.
 
     The signed root of the bypass flow is kept: it is eq. (3), and Table III's
     ``sqrt(p1 - p3)`` is its branch ``p1 > p3``, undefined at the hold point.

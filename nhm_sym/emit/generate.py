@@ -16,8 +16,6 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-import casadi as ca
-import jinja2
 import sympy as sp
 
 from ..catalog import FUNCTION_NAMES, function_spec
@@ -34,8 +32,8 @@ def versions() -> dict[str, str]:
     return {
         "generator": f"nhm-sym {metadata.version('nhm-sym')}",
         "sympy": sp.__version__,
-        "casadi": ca.__version__,
-        "jinja2": jinja2.__version__,
+        "casadi": metadata.version("casadi"),
+        "jinja2": metadata.version("jinja2"),
     }
 
 

@@ -65,7 +65,7 @@ def order_params(exprs: list[sp.Expr], extra: list[sp.Symbol]) -> list[sp.Symbol
 def param_port(
     symbols: list[sp.Symbol], params: Parameters, gains: dict[str, tuple[float, str]]
 ) -> tuple[Port, tuple[float, ...]]:
-    """The ``p`` port and its defaults: plant values from ``params``, design constants from ``gains``."""
+    """The ``p`` port and its defaults: plant values from ``params``, constants from ``gains``."""
     units = Parameters.units()
     values, unit_list = [], []
     for s in symbols:
@@ -149,7 +149,8 @@ def controller_spec(
     names = [n for n, _ in design.errors]
     eu = error_units or {}
     e = Port("e", tuple(ex for _, ex in design.errors), tuple(names),
-             tuple(eu.get(n, "") for n in names), "tracking and virtual-control errors")  # fmt: skip
+             tuple(eu.get(n, "") for n in names), "tracking and virtual-control errors",
+             )  # fmt: skip
     outs = (u, dd, e)
     exprs = [ex for port in outs for ex in port.entries]
     p, defaults = param_port(order_params(exprs, gain_order), params, gains)
