@@ -1,0 +1,155 @@
+"""``make bench``: how fast the generated code runs and how fast it is generated, in one run.
+
+A plain timing harness rather than pytest-benchmark: the numbers that matter are
+timed inside C (``bench/loop.c``, where no Python timer can reach), the rows must
+compare ways side by side as ratios measured in the same run, and the output is
+one JSON and one Markdown table of our own layout. Every timing is the median of
+repeated, calibrated blocks; the blocks themselves are kept in the JSON.
+
+Writes ``bench/results.json`` and ``BENCHMARKS.md`` (or, with ``--quick``, a short
+smoke run into ``bench/_build/quick/``). Timings are never asserted: the benchmark
+reports targets as met or missed, it does not fail on them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:  # run as a script: make `bench` and `tests` importable
+    sys.path.insert(0, str(ROOT))
+
+from bench import (  # noqa: E402
+    available,
+    cloop,
+    generation,
+    machine,
+    percall,
+    profile,
+    report,
+    simulation,
+)
+from nhm_sym.catalog import FUNCTION_NAMES, function_spec  # noqa: E402
+
+RESULTS = ROOT / "bench" / "results.json"
+MARKDOWN = ROOT / "BENCHMARKS.md"
+QUICK_DIR = cloop.BUILD_DIR / "quick"
+
+FULL = percall.Settings(c_block=0.05, c_repeats=15, py_block=0.05, py_repeats=9)
+"""The committed run: 15 C blocks of 50 ms and 9 Python blocks of 50 ms per way."""
+QUICK = percall.Settings(c_block=0.002, c_repeats=3, py_block=0.002, py_repeats=3, flags=("O2",))
+"""The smoke run: every code path, timings too short to mean anything."""
+
+QUICK_FUNCTIONS = ("nhm_paper_reduced_ctrl", "nhm_reduced_plant")
+"""The smoke run's functions: the cheapest controller and plant to derive."""
+
+
+def kind_of(name: str) -> str:
+    """``controller`` for the control laws, ``plant`` for right-hand sides."""
+    if name.endswith("_ctrl"):
+        return "controller"
+    if "_plant" in name:
+        return "plant"
+    raise KeyError(f"{name} is neither a control law nor a plant")
+
+
+def benchmarked_functions() -> list[str]:
+    """Every control law and plant of the catalogue (designs added later join by name)."""
+    return [n for n in FUNCTION_NAMES if n.endswith("_ctrl") or "_plant" in n]
+
+
+def build_our_c(specs: list[Any]) -> tuple[Path | None, Any, str | None]:
+    """Our C of ``specs`` rendered under ``bench/_build/our_c`` and loaded through ctypes:
+    ``(C directory, library, None)``, or ``(None, None, why not)``."""
+    missing = available.our_c_missing()
+    if missing is not None:
+        return None, None, missing
+    from nhm_sym.emit.c import render_c
+    from nhm_sym.emit.generate import versions
+    from tests import cbuild
+
+    c_dir = cloop.BUILD_DIR / "our_c"
+    files = render_c(specs, versions())  # what `make generate` writes to generated/c
+    # one library, -O2 -std=c99: the flags of the loop's reference column
+    lib = cbuild.build_library(specs, c_dir, flags=cloop.FLAGS["O2"], files=files)
+    return c_dir, lib, None
+
+
+def per_call(
+    specs: list[Any], settings: percall.Settings, c_dir: Path | None, lib: Any, missing: str | None
+) -> dict[str, Any]:
+    """Section 1 and 2: every law and plant, every way."""
+    rows = []
+    for spec in specs:
+        t0 = time.perf_counter()
+        r = percall.benchmark_function(spec, kind_of(spec.name), settings, c_dir, lib)
+        print(f"  {spec.name}: {time.perf_counter() - t0:.1f} s", file=sys.stderr)
+        rows.append(asdict(r))
+    return {"functions": rows, "our_c_missing": missing}
+
+
+def run(quick: bool) -> dict[str, Any]:
+    """Every section; ``quick`` for the smoke run."""
+    settings = QUICK if quick else FULL
+    names = list(QUICK_FUNCTIONS) if quick else benchmarked_functions()
+    out: dict[str, Any] = {
+        "machine": machine.describe(),
+        "settings": {**asdict(settings), "quick": quick},
+    }
+    specs = [function_spec(n) for n in names]
+    c_dir, lib, missing = build_our_c(specs)
+    print("per call", file=sys.stderr)
+    out["per_call"] = per_call(specs, settings, c_dir, lib, missing)
+    print("profile", file=sys.stderr)
+    out["profile"] = profile.profile_all(specs[:1] if quick else specs, c_dir)
+    print("simulation", file=sys.stderr)
+    out["simulation"] = simulation.closed_loop(quick)
+    print("batch", file=sys.stderr)
+    out["batch"] = simulation.batch(quick)
+    print("generation", file=sys.stderr)
+    with tempfile.TemporaryDirectory(dir=cloop.BUILD_DIR) as tmp:
+        gen_dir = Path(tmp) / "generated"
+        gen = generation.time_generate(gen_dir, names if quick else None)
+        gen["c_files"] = generation.c_files(gen_dir / "c")
+    gen["casadi_c_files"] = generation.casadi_c_files(names)
+    gen["derivation"] = None if quick else generation.derivation()
+    out["generation"] = gen
+    out["targets"] = report.targets(out)
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="smoke run: few, short repetitions")
+    ap.add_argument("--results", type=Path, help="JSON output (default bench/results.json)")
+    ap.add_argument("--markdown", type=Path, help="Markdown output (default BENCHMARKS.md)")
+    ap.add_argument(
+        "--render", action="store_true", help="only re-render the Markdown from the JSON"
+    )
+    args = ap.parse_args(argv)
+    default_dir = QUICK_DIR if args.quick else None
+    results = args.results or (default_dir / "results.json" if default_dir else RESULTS)
+    markdown = args.markdown or (default_dir / "BENCHMARKS.md" if default_dir else MARKDOWN)
+    if args.render:
+        data = json.loads(results.read_text())
+    else:
+        cloop.BUILD_DIR.mkdir(parents=True, exist_ok=True)
+        text = json.dumps(run(args.quick), indent=1) + "\n"
+        results.parent.mkdir(parents=True, exist_ok=True)
+        results.write_text(text)
+        data = json.loads(text)  # render what was written, so --render gives the same
+    markdown.parent.mkdir(parents=True, exist_ok=True)
+    markdown.write_text(report.markdown(data))
+    print(f"wrote {results} and {markdown}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

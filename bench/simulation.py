@@ -1,0 +1,254 @@
+"""Closed-loop simulation cost: the simulator's CasADi right-hand side, our compiled C
+through ctypes, and a pure-Python (lambdify) right-hand side, on the same problem.
+
+The simulator (:func:`nhm_sym.simulate.simulate`) runs first and fixes the problem:
+initial state, parameter vectors, tolerances, output grid and the simulated span
+(a run that stops at an end stop is compared over the span it reached). The other
+two right-hand sides integrate that same problem with the same ``solve_ivp`` method
+and tolerances here; they have no analytic Jacobian, so the solver differences it,
+as it would for any user's Python right-hand side. Their final states are compared
+with the simulator's, so each row is the same trajectory.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import scipy.integrate
+
+from nhm_sym.catalog import function_spec
+from nhm_sym.params import Parameters
+from nhm_sym.reference import lambdify_spec
+
+from . import available, cloop
+
+T_END = 3.0
+"""s of simulated time (issue 6, item 3)."""
+
+AGREEMENT = 1e-3
+"""Largest accepted deviation of a bench-side run's final state from the simulator's,
+relative to each state's range over the run (plus its absolute tolerance): the runs
+take different steps (differenced vs exact Jacobian), so they agree to a few rtol
+over a smooth run; a mismatch beyond this means a different system was integrated."""
+
+BATCH_PROCESSES = 2
+"""Worker processes of the batch measurement: the machine's cores."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """What the simulator integrated, for the bench-side right-hand sides to redo."""
+
+    plant: str
+    controller: str
+    measured: tuple[int, ...]
+    n_plant: int
+    n_ref: int
+    pp: np.ndarray
+    pc: np.ndarray
+    x0: np.ndarray
+    t_end: float
+    grid: np.ndarray
+    atol: np.ndarray
+
+
+def _atol(names: Sequence[str], units: Sequence[str], n_plant: int, x0: np.ndarray) -> np.ndarray:
+    """The simulator's absolute tolerances (its public constants, same rule)."""
+    from nhm_sym import simulate as sim
+
+    out = np.empty(len(names))
+    for i, (n, un) in enumerate(zip(names, units, strict=True)):
+        if i >= n_plant:
+            out[i] = sim.DEFAULT_RTOL * max(abs(x0[i]), sim.ESTIMATE_ATOL_FLOOR)
+        elif n in ("s1", "s2"):
+            out[i] = sim.BRISTLE_ATOL
+        else:
+            out[i] = sim.ATOL_BY_UNIT[un]
+    return out
+
+
+def _problem(result: Any, plant: str, controller: str) -> Problem:
+    from nhm_sym import simulate as sim
+
+    pinfo, cinfo = sim.function_info(plant), sim.function_info(controller)
+    nominal = Parameters()
+    x_names = pinfo.inputs[0].elements
+    measured = tuple(x_names.index(n) for n in cinfo.inputs[0].elements)
+    x0 = np.concatenate([result.states[0], result.estimates[0]])
+    names = result.names["states"] + result.names["estimates"]
+    units = result.units["states"] + result.units["estimates"]
+    return Problem(
+        plant=plant, controller=controller, measured=measured, n_plant=len(x_names),
+        n_ref=cinfo.input("r").size - 1,
+        pp=sim.param_vector(pinfo, nominal), pc=sim.param_vector(cinfo, nominal), x0=x0,
+        t_end=float(result.t[-1]), grid=np.asarray(result.t, dtype=float),
+        atol=_atol(names, units, len(result.names["states"]), x0),
+    )  # fmt: skip
+
+
+Evaluate = Callable[..., Sequence[np.ndarray]]
+
+
+def _rhs(problem: Problem, ctrl: Evaluate, plant: Evaluate) -> Callable[..., np.ndarray]:
+    """``X' = [f(x, u, pp), dhat']`` with ``(u, dhat', e) = law(x_measured, r(t), dhat, pc)``."""
+    from nhm_sym.simulate import PAPER_STEP
+
+    n = problem.n_plant
+    idx = np.array(problem.measured)
+    calls = [0]
+
+    def rhs(t: float, X: np.ndarray) -> np.ndarray:
+        calls[0] += 1
+        x = X[:n]
+        r = PAPER_STEP.derivatives(t, problem.n_ref)
+        u, dd, _ = ctrl(x[idx], r, X[n:], problem.pc)
+        (xdot,) = plant(x, u, problem.pp)
+        return np.concatenate([xdot, dd])
+
+    rhs.calls = calls  # type: ignore[attr-defined]
+    return rhs
+
+
+def _integrate(problem: Problem, rhs: Callable[..., np.ndarray], method: str) -> dict[str, Any]:
+    from nhm_sym.simulate import DEFAULT_RTOL
+
+    t0 = time.perf_counter()
+    sol = scipy.integrate.solve_ivp(
+        rhs, (0.0, problem.t_end), problem.x0, method=method, t_eval=problem.grid,
+        rtol=DEFAULT_RTOL, atol=problem.atol,
+    )  # fmt: skip
+    wall = time.perf_counter() - t0
+    if sol.status != 0:
+        raise RuntimeError(f"bench-side {method} run failed: {sol.message}")
+    return {
+        "wall_seconds": wall, "rhs_evaluations": int(rhs.calls[0]),  # type: ignore[attr-defined]
+        "jacobian_evaluations": int(sol.njev), "lu_decompositions": int(sol.nlu),
+        "final": sol.y[:, -1],
+    }  # fmt: skip
+
+
+def _deviation(final: np.ndarray, want: np.ndarray, traj: np.ndarray, atol: np.ndarray) -> float:
+    scale = np.ptp(traj, axis=0) + atol
+    return float(np.max(np.abs(final - want) / scale))
+
+
+def _ctypes_pair(problem: Problem, build_dir: Path) -> tuple[Evaluate, Evaluate]:
+    from tests import cbuild
+
+    specs = [function_spec(problem.controller), function_spec(problem.plant)]
+    lib = cbuild.build_library(specs, build_dir, flags=cloop.FLAGS["O2"])
+    cf, pf = lib[problem.controller], lib[problem.plant]
+
+    def ctrl(*a: Any) -> Sequence[np.ndarray]:
+        status, out = cf(*a)
+        if status != 0:
+            raise RuntimeError(f"{problem.controller} returned status {status}")
+        return out
+
+    def plant(*a: Any) -> Sequence[np.ndarray]:
+        status, out = pf(*a)
+        if status != 0:
+            raise RuntimeError(f"{problem.plant} returned status {status}")
+        return out
+
+    return ctrl, plant
+
+
+def cases() -> list[tuple[str, str, str]]:
+    """``(design, plant, controller)`` of every design the simulator knows: the reduced
+    designs on the reduced LuGre plant, the two-input designs on the full LuGre plant."""
+    from nhm_sym import simulate as sim
+
+    out = []
+    for design, fns in sim.DESIGNS.items():
+        two_inputs = sim.function_info(fns.controller).output("u").size == 2
+        plant = sim.PLANTS["full_lugre" if two_inputs else "reduced_lugre"]
+        out.append((design, plant, fns.controller))
+    return out
+
+
+def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
+    """Section 3: every design, 3 s (``quick``: 0.05 s, reduced only), three right-hand sides."""
+    missing = available.simulator_missing()
+    if missing is not None:
+        return {"missing": missing, "rows": []}
+    from nhm_sym.simulate import PAPER_STEP, simulate
+
+    c_missing = available.our_c_missing()
+    rows = []
+    t_end = 0.05 if quick else T_END
+    for design, plant, controller in cases():
+        if quick and function_spec(controller).outputs[0].size != 1:
+            continue
+        row: dict[str, Any] = {"design": design, "plant": plant, "t_requested": t_end}
+        t0 = time.perf_counter()
+        res = simulate(plant, design, PAPER_STEP, t_end, method=method, progress=False)
+        row["casadi"] = {
+            "call_seconds": time.perf_counter() - t0, "wall_seconds": res.stats.wall_time,
+            "rhs_evaluations": res.stats.rhs_evaluations,
+            "jacobian_evaluations": res.stats.jacobian_evaluations,
+            "lu_decompositions": res.stats.lu_decompositions,
+        }  # fmt: skip
+        row["t_reached"] = float(res.t[-1])
+        row["stop_reason"] = res.stop_reason
+        problem = _problem(res, plant, controller)
+        want = problem.x0 if len(res.t) < 2 else np.concatenate([res.states[-1], res.estimates[-1]])
+        traj = np.column_stack([res.states, res.estimates])
+        others: list[tuple[str, Evaluate, Evaluate]] = []
+        if c_missing is None:
+            c, p = _ctypes_pair(problem, cloop.BUILD_DIR / "sim_lib" / design)
+            others.append(("our_c_ctypes", c, p))
+        else:
+            row["our_c_ctypes"] = {"missing": c_missing}
+        lam_c, lam_p = lambdify_spec(function_spec(controller)), lambdify_spec(function_spec(plant))
+        others.append(("lambdify", lam_c, lam_p))
+        for label, c, p in others:
+            run = _integrate(problem, _rhs(problem, c, p), method)
+            run["deviation"] = _deviation(run.pop("final"), want, traj, problem.atol)
+            if run["deviation"] > AGREEMENT:
+                raise RuntimeError(
+                    f"{design}: the {label} run ends {run['deviation']:.3g} (relative) away "
+                    "from the simulator's: not the same closed loop"
+                )
+            row[label] = run
+        rows.append(row)
+    return {"missing": None, "method": method, "rows": rows}
+
+
+def _one_reduced_run(leakage: float) -> float:
+    from nhm_sym.simulate import PAPER_STEP, simulate
+
+    res = simulate("reduced_lugre", "paper_reduced", PAPER_STEP, T_END, leakage=leakage,
+                   progress=False)  # fmt: skip
+    return float(res.t[-1])
+
+
+def batch(quick: bool) -> dict[str, Any]:
+    """Section 5: reduced-case closed-loop simulations per second, on 2 processes."""
+    missing = available.simulator_missing()
+    if missing is not None:
+        return {"missing": missing}
+    n_runs = 4 if quick else 40
+    leakages = np.linspace(-0.2, 0.2, n_runs).tolist()
+    ctx = multiprocessing.get_context("spawn")  # a fresh interpreter per worker, as a user's
+    pool = ctx.Pool(BATCH_PROCESSES)
+    try:
+        pool.map(_one_reduced_run, [0.0] * BATCH_PROCESSES)  # warm: imports, loading
+        t0 = time.perf_counter()
+        reached = pool.map(_one_reduced_run, leakages, chunksize=1)
+        wall = time.perf_counter() - t0
+    finally:
+        pool.close()
+        pool.join()
+    return {
+        "missing": None, "via": "multiprocessing pool of nhm_sym.simulate.simulate",
+        "processes": BATCH_PROCESSES, "runs": n_runs, "wall_seconds": wall,
+        "per_second": n_runs / wall, "t_requested": T_END,
+        "t_reached_min": min(reached), "t_reached_max": max(reached),
+    }  # fmt: skip
