@@ -41,11 +41,12 @@ def sgn(e: sp.Expr, form: Form, eps: sp.Expr) -> sp.Expr:
 
 def absval(e: sp.Expr, form: Form, eps: sp.Expr) -> sp.Expr:
     """``|e|`` exactly, or ``e*tanh(e/eps)`` smoothly (``0 <= |e| - e tanh(e/eps) < 0.279 eps``)."""
-    return sp.Abs(e) if form == "exact" else e * sp.tanh(e / eps)
+    # unevaluated: Abs.eval expands its argument, 10 s on the paper's z9d-sized errors
+    return sp.Abs(e, evaluate=False) if form == "exact" else e * sp.tanh(e / eps)
 
 
 ABS_SMOOTHING_BOUND = 0.2785
-"""``max_e (|e| - e*tanh(e/eps)) / eps`` (about 0.27846 at ``e = 1.1997 eps``): the bound the
+"""``max_e (|e| - e*tanh(e/eps)) / eps`` (about 0.27846 at ``e = 0.6392 eps``): the bound the
 paper's adaptation law leaves on ``V'`` per unit of ``w * Dhat * eps``."""
 
 
@@ -249,8 +250,31 @@ def total_derivative(
 
     ``sgn`` is treated as piecewise constant: its derivative, a Dirac delta at zero,
     is dropped (the exact form has no derivative at ``e = 0``; the smooth form has
-    no ``sgn``).
+    no ``sgn``). Each ``sgn(a)`` is frozen to a constant and ``|a|`` written ``a sgn(a)``
+    while differentiating: sympy often cannot tell that an error is real (a division by
+    a real symbol might be by zero) and would leave ``Derivative(sign(e), z)`` unevaluated.
     """
+    frozen: dict[sp.Basic, sp.Dummy] = {}
+
+    def freeze(a: sp.Expr) -> sp.Expr:
+        d = frozen.setdefault(a.args[0], sp.Dummy("sgn", real=True))
+        return a.args[0] * d if isinstance(a, sp.Abs) else d
+
+    out = _rates(expr.replace(lambda a: isinstance(a, (sp.Abs, sp.sign)), freeze),
+                 field, reference, adaptation)  # fmt: skip
+    back = {d: sp.sign(arg) for arg, d in frozen.items()}
+    while out.free_symbols & back.keys():  # a frozen argument may hold a frozen sign itself
+        out = out.xreplace(back)
+    return out.replace(lambda a: isinstance(a, sp.DiracDelta), lambda a: sp.S.Zero)
+
+
+def _rates(
+    expr: sp.Expr,
+    field: Mapping[sp.Symbol, sp.Expr],
+    reference: Sequence[sp.Symbol],
+    adaptation: Mapping[sp.Symbol, sp.Expr],
+) -> sp.Expr:
+    """The chain rule of :func:`total_derivative`: ``sum_s d expr/ds * s'``."""
     free = expr.free_symbols
     terms = []
     for s in free:
@@ -266,8 +290,7 @@ def total_derivative(
         else:
             continue  # a constant: a parameter or a gain
         terms.append(sp.diff(expr, s) * rate)
-    out = sp.Add(*terms)
-    return out.replace(lambda a: isinstance(a, sp.DiracDelta), lambda a: sp.S.Zero)
+    return sp.Add(*terms)
 
 
 def _affine(expr: sp.Expr, var: sp.Symbol, where: str) -> tuple[sp.Expr, sp.Expr]:

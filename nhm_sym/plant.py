@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .errors import ParameterError
 from .symbols import NOMINAL, PARAM, STATE_NAMES, STATE_UNITS, U, Z, ssqrt, sym
 
 P = PARAM
@@ -161,7 +162,7 @@ def nhm_plant(friction: str = "coulomb") -> Plant:
         states += [s1, s2]
         extra = [ds1, ds2]
     else:
-        raise ValueError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
+        raise ParameterError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
     c1 = Cylinder(1).laws(y1, v1, p3, p1, U[0], fr1)
     c2 = Cylinder(2).laws(y2, v2, p4, p2, U[1], fr2)
     F1 = P["k1"] * (y1 - x) + P["d1"] * (v1 - v)  # eq. (5)
@@ -200,7 +201,7 @@ def reduced_plant(friction: str = "coulomb") -> Plant:
         fr1, ds1 = lugre_friction(1, v1, s1)
         states, extra = [y1, v1, p3, p1, s1], [ds1]
     else:
-        raise ValueError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
+        raise ParameterError(f"friction must be 'coulomb' or 'lugre', got {friction!r}")
     c1 = Cylinder(1).laws(y1, v1, p3, p1, U[0], fr1)
     F1 = P["k1"] * y1 + P["d1"] * v1  # eq. (5) with x = x' = 0
     rhs = [v1, (c1["force"] - F1) / P["m1"], c1["dp_rod"], c1["dp_pis"]] + extra
