@@ -281,7 +281,8 @@ def test_casadi_conversion_matches_sympy_evaluation(
     n = zd.shape[0]
     err_zd = rel_err(by_sympy[:n], zd, zd)
     err_dot = rel_err(by_sympy[n:], zd_dot, scale)
-    print(f"\n{c.spec.name} CasADi vs lambdify: z_k^d {err_zd.max():.2e}, z_k^d' {err_dot.max():.2e}")
+    print(f"\n{c.spec.name} CasADi vs lambdify: z_k^d {err_zd.max():.2e}, "
+          f"z_k^d' {err_dot.max():.2e}")  # fmt: skip
     assert err_zd.max() <= AD_REL_TOL and err_dot.max() <= AD_REL_TOL
 
 
