@@ -92,7 +92,7 @@ class Parameters:
     sigma0: float = field(default=1.0e5, metadata={"unit": "N/m", "doc": "bristle stiffness"})
     sigma1: float = field(
         default=math.sqrt(1.0e5 * 6.0),
-        metadata={"unit": "N s/m", "doc": "bristle damping sqrt(sigma0*m1): critically damped"},
+        metadata={"unit": "N s/m", "doc": "bristle damping sqrt(sigma0*m1): damping ratio 0.5"},
     )
     Fs_ratio: float = field(
         default=1.2, metadata={"unit": "1", "doc": "stiction over Coulomb level Fs/Fc"}
@@ -115,6 +115,8 @@ class Parameters:
         self._check("Fs_ratio", lambda v: v >= 1, ">= 1 (stiction is at least the Coulomb level)")
         for name in ("C1_range", "C2_range", "c1_range", "c2_range"):
             lo, hi = self._pair(name)
+            # stored as a tuple of floats so the frozen object stays hashable whatever was passed
+            object.__setattr__(self, name, (lo, hi))
             if not (0 <= lo <= hi):
                 raise ParameterError(
                     f"parameter {name!r} = ({lo!r}, {hi!r}) must satisfy 0 <= lower <= upper"
