@@ -20,6 +20,7 @@ derivative (``u1`` in ``z9d'`` through ``z7'``) is accounted for.
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -78,6 +79,56 @@ class Robust:
     eps: sp.Expr
     bound: sp.Symbol
     label: str
+    regressor: sp.Expr | None = None
+    """``phi``: if given, the term is ``Dhat * phi`` and the law the gradient ``w e phi / q``
+    (``Dhat`` estimates a parameter of either sign, ``Dbar`` its true value); if None, the
+    term is ``Dhat * s(e)`` and the law ``w |e| / q`` as above."""
+    sigma: sp.Expr = sp.S.Zero
+    """Sigma-modification rate: ``- sigma (Dhat - center)`` is added to the law (1/s), so
+    an estimate cannot drift on a persistent small error; zero keeps the pure law."""
+    center: sp.Expr = sp.S.Zero
+    """Where the sigma-modification pulls the estimate, e.g. its initial value."""
+    projection: Projection | None = None
+    """Bounds the estimate stays in; None leaves it unbounded."""
+
+
+@dataclass(frozen=True)
+class Projection:
+    """Lipschitz projection of an estimate's law onto ``[lower, upper]``.
+
+    Within ``layer`` of a bound, the part of the rate pointing outwards is scaled down
+    linearly, to zero at the bound; elsewhere the rate is unchanged. The result is
+    continuous in the estimate (an ODE solver can step it), keeps the estimate in
+    ``[lower, upper]``, and keeps the Lyapunov argument: for a true value inside
+    ``[lower + layer, upper - layer]`` it satisfies ``(Dhat - Dbar)(proj - rate) <= 0``.
+    """
+
+    lower: sp.Expr
+    upper: sp.Expr
+    layer: sp.Expr
+
+    def apply(self, rate: sp.Expr, estimate: sp.Symbol) -> sp.Expr:
+        """The projected rate ``Dhat'`` for the raw ``rate``."""
+        up = sp.Min(1, sp.Max(0, (self.upper - estimate) / self.layer))
+        down = sp.Min(1, sp.Max(0, (estimate - self.lower) / self.layer))
+        # evaluate=False: sympy would try to decide the sign of the whole law
+        return sp.Max(rate, 0, evaluate=False) * up + sp.Min(rate, 0, evaluate=False) * down
+
+
+def adaptation_law(robust: Robust, e: sp.Expr, weight: sp.Expr, form: Form) -> sp.Expr:
+    """``Dhat'`` of ``robust`` at a step with error ``e`` and Lyapunov weight ``weight``.
+
+    ``form`` is how ``|e|`` is written for a bound estimate (no regressor).
+    """
+    if robust.regressor is None:
+        rate = weight * absval(e, form, robust.eps) / robust.adaptation_gain
+    else:
+        rate = weight * e * robust.regressor / robust.adaptation_gain
+    if robust.sigma != 0:
+        rate = rate - robust.sigma * (robust.estimate - robust.center)
+    if robust.projection is not None:
+        rate = robust.projection.apply(rate, robust.estimate)
+    return rate
 
 
 @dataclass(frozen=True)
@@ -228,6 +279,38 @@ class Design:
                 seen.setdefault(step.error, e)
         return tuple(seen.items())
 
+    def substitute(self, rep: Mapping[sp.Basic, sp.Basic]) -> Design:
+        """The design with ``rep`` substituted (``xreplace``) in every derived expression.
+
+        For chains declared in auxiliary coordinates (symbols standing for functions of
+        the states, each with its rate in the field): substituting their definitions
+        gives the law in the states. The chain specs are kept as declared.
+        """
+
+        def sub(e: sp.Expr) -> sp.Expr:
+            return e.xreplace(rep)
+
+        chains = tuple(
+            dataclasses.replace(
+                c,
+                errors=tuple(map(sub, c.errors)),
+                virtual=tuple(map(sub, c.virtual)),
+                virtual_dot=tuple(map(sub, c.virtual_dot)),
+                couplings=tuple(map(sub, c.couplings)),
+                adaptation={k: sub(v) for k, v in c.adaptation.items()},
+                lyapunov=sub(c.lyapunov),
+                last_target=sub(c.last_target),
+            )
+            for c in self.chains
+        )
+        return dataclasses.replace(
+            self,
+            chains=chains,
+            law=tuple(map(sub, self.law)),
+            input_gain=self.input_gain.xreplace(rep),
+            input_free=self.input_free.xreplace(rep),
+        )
+
     def named(self) -> dict[str, sp.Expr]:
         """Every named result: errors, virtual controls, their derivatives, inputs, ``V``."""
         out: dict[str, sp.Expr] = {}
@@ -324,9 +407,10 @@ def derive_chain(spec: ChainSpec) -> tuple[ChainResult, sp.Expr]:
             target -= steps[k - 1].weight / step.weight * couplings[k - 1] * errors[k - 1]
         if step.robust is not None:
             r = step.robust
-            target -= r.estimate * sgn(e, spec.form, r.eps)
+            phi = sgn(e, spec.form, r.eps) if r.regressor is None else r.regressor
+            target -= r.estimate * phi
             form: Form = "exact" if spec.adaptation == "paper" else "smooth"
-            adaptation[r.estimate] = step.weight * absval(e, form, r.eps) / r.adaptation_gain
+            adaptation[r.estimate] = adaptation_law(r, e, step.weight, form)
         if k + 1 == len(steps):
             last_target = target
             break
@@ -356,16 +440,117 @@ def derive_chain(spec: ChainSpec) -> tuple[ChainResult, sp.Expr]:
     return result, e_last_dot
 
 
-def derive(name: str, chains: Sequence[ChainSpec], inputs: Sequence[sp.Symbol]) -> Design:
+@dataclass(frozen=True)
+class InputModes:
+    """An input the field is affine in on each side of zero, with a different gain on each.
+
+    ``positive`` and ``negative`` are substitutions (``xreplace``) that turn the field
+    into its affine form for ``input >= 0`` and for ``input < 0`` (for instance
+    ``Max(u, 0) -> u, Min(u, 0) -> 0`` and the reverse). Both forms must agree at
+    ``input = 0``, so the law that selects between them is continuous there.
+    """
+
+    input: sp.Symbol
+    positive: Mapping[sp.Basic, sp.Basic]
+    negative: Mapping[sp.Basic, sp.Basic]
+
+
+def _in_mode(spec: ChainSpec, rep: Mapping[sp.Basic, sp.Basic]) -> ChainSpec:
+    """``spec`` with the field and the uncertain terms in one input mode."""
+    return dataclasses.replace(
+        spec,
+        field={s: f.xreplace(rep) for s, f in spec.field.items()},
+        uncertain={s: f.xreplace(rep) for s, f in spec.uncertain.items()},
+    )
+
+
+def _mode_gains(
+    name: str,
+    specs: Sequence[ChainSpec],
+    results: Sequence[ChainResult],
+    modes: Sequence[InputModes],
+    inputs: Sequence[sp.Symbol],
+) -> list[sp.Expr]:
+    """For each input with modes, ``rho_j``: its column of ``B`` for ``u_j < 0`` over ``u_j >= 0``.
+
+    ``B(u_j < 0)[:, j] = rho_j B(u_j >= 0)[:, j]`` must hold for every row: the input
+    then acts in the same direction in both modes and only its gain changes, so the
+    mode follows from the sign of the solution for the positive-mode gain.
+    """
+    positive: dict[sp.Basic, sp.Basic] = {}
+    for m in modes:
+        positive.update(m.positive)
+    rhos = []
+    for m in modes:
+        j = list(inputs).index(m.input)
+        rep = {**positive, **m.negative}
+        pos_col, neg_col = [], []
+        for spec, res in zip(specs, results, strict=True):
+            f_pos = _in_mode(spec, positive).known_field()
+            f_neg = _in_mode(spec, rep).known_field()
+            e_last = res.errors[-1]
+            zero = {m.input: sp.S.Zero}
+            pos_terms, neg_terms = [], []
+            for s in f_pos:
+                if m.input not in f_pos[s].free_symbols | f_neg[s].free_symbols:
+                    continue
+                if sp.expand(f_pos[s].xreplace(zero) - f_neg[s].xreplace(zero)) != 0:
+                    raise DesignError(
+                        f"design {name!r}: the two modes of {m.input} differ at "
+                        f"{m.input} = 0 in the field of {s}"
+                    )
+                de = sp.diff(e_last, s)
+                if de != 0:
+                    pos_terms.append(de * sp.diff(f_pos[s], m.input))
+                    neg_terms.append(de * sp.diff(f_neg[s], m.input))
+            pos_col.append(sp.Add(*pos_terms))
+            neg_col.append(sp.Add(*neg_terms))
+        ref = next((i for i, b in enumerate(pos_col) if b != 0), None)
+        if ref is None:
+            raise DesignError(f"design {name!r}: {m.input} does not reach any chain")
+        for i, (bp, bn) in enumerate(zip(pos_col, neg_col, strict=True)):
+            if sp.expand(bn * pos_col[ref] - bp * neg_col[ref]) != 0:
+                raise DesignError(
+                    f"design {name!r}: the gain of {m.input} on chain {i} is not proportional "
+                    f"between its modes; the mode cannot be chosen by the sign of {m.input}"
+                )
+        rhos.append((j, neg_col[ref] / pos_col[ref]))
+    out = [sp.S.One] * len(inputs)
+    for j, rho in rhos:
+        out[j] = rho
+    return out
+
+
+def derive(
+    name: str,
+    chains: Sequence[ChainSpec],
+    inputs: Sequence[sp.Symbol],
+    modes: Sequence[InputModes] = (),
+) -> Design:
     """Design every chain, then solve ``A + B u = targets`` jointly for ``inputs``.
+
+    With ``modes``, each such input's field is affine on each side of zero: the chains
+    are derived in the positive modes, ``w = B(+)^-1 (targets - A)`` is solved, and
+    ``u_j = w_j`` if ``w_j >= 0``, else ``w_j / rho_j`` (the negative mode's gain), a
+    ``Piecewise`` continuous at zero. ``rho_j > 0`` (the input acts the same way in
+    both modes) is the designer's to ensure; the engine checks that the modes' columns
+    of ``B`` are proportional.
 
     Raises
     ------
     DesignError
         If an ``e_last'`` is not affine in the inputs or ``B`` is singular.
     """
+    specs = list(chains)
+    if modes:
+        positive: dict[sp.Basic, sp.Basic] = {}
+        for m in modes:
+            if m.input not in inputs:
+                raise DesignError(f"design {name!r}: mode of {m.input}, which is not an input")
+            positive.update(m.positive)
+        specs = [_in_mode(s, positive) for s in chains]
     results, rows = [], []
-    for spec in chains:
+    for spec in specs:
         res, e_dot = derive_chain(spec)
         results.append(res)
         rows.append(e_dot)
@@ -388,6 +573,12 @@ def derive(name: str, chains: Sequence[ChainSpec], inputs: Sequence[sp.Symbol]) 
         if B.det() == 0:
             raise DesignError(f"design {name!r}: the input gain B is singular")
         law = list(B.LUsolve(rhs))
+    if modes:
+        rho = _mode_gains(name, chains, results, modes, inputs)
+        law = [
+            w if r == 1 else sp.Piecewise((w, sp.GreaterThan(w, 0, evaluate=False)), (w / r, True))
+            for w, r in zip(law, rho, strict=True)
+        ]
     return Design(
         name=name, chains=tuple(results), inputs=tuple(u), law=tuple(law), input_gain=B,
         input_free=A, solve_seconds=time.perf_counter() - t0,
