@@ -1,0 +1,91 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/nhm_common.h.jinja
+ *   source     shared by every generated function
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+#ifndef NHM_COMMON_H
+#define NHM_COMMON_H
+
+/* Definitions shared by every generated function: the real type, the math macros
+ * the expression code calls, the status codes, and small pure helpers.
+ * Nothing here holds state: every function is reentrant. */
+
+#include <math.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* real: double by default; compile every file with -DNHM_REAL_FLOAT for float.
+ * The choice must be the same in every translation unit that shares these headers.
+ * NHM_R(x) makes a literal of type real, so a float build does no double arithmetic. */
+#ifdef NHM_REAL_FLOAT
+typedef float real;
+#define NHM_R(x) x##f
+#define NHM_SQRT sqrtf
+#define NHM_EXP expf
+#define NHM_LOG logf
+#define NHM_TANH tanhf
+#define NHM_COSH coshf
+#define NHM_SIN sinf
+#define NHM_COS cosf
+#define NHM_FABS fabsf
+#define NHM_FMAX fmaxf
+#define NHM_FMIN fminf
+#define NHM_POW powf
+#else
+typedef double real;
+#define NHM_R(x) x
+#define NHM_SQRT sqrt
+#define NHM_EXP exp
+#define NHM_LOG log
+#define NHM_TANH tanh
+#define NHM_COSH cosh
+#define NHM_SIN sin
+#define NHM_COS cos
+#define NHM_FABS fabs
+#define NHM_FMAX fmax
+#define NHM_FMIN fmin
+#define NHM_POW pow
+#endif
+
+/* Status codes returned by every generated function. On any nonzero code the
+ * function has written none of its outputs. */
+#define NHM_OK                    0 /* success: every output written */
+#define NHM_ERR_NONFINITE_INPUT   1 /* an input or parameter element is NaN or +-Inf */
+#define NHM_ERR_DOMAIN            2 /* a state is outside the physical domain: a piston at or past an end stop (|y_i| >= y0i) or a pressure outside [0, ps] */
+#define NHM_ERR_NONFINITE_OUTPUT  3 /* an output came out NaN or +-Inf although the inputs were finite and in the domain (a non-physical parameter, e.g. a zero mass, or an overflow) */
+
+/* sign(a): -1, 0 or 1, as sympy's sign. */
+static inline real nhm_sign(real a)
+{
+    return (real)((a > 0) - (a < 0));
+}
+
+/* Signed square root sign(d)*sqrt(|d|): orifice flow in either direction. */
+static inline real nhm_ssqrt(real d)
+{
+    return d < 0 ? -NHM_SQRT(-d) : NHM_SQRT(d);
+}
+
+/* 1 if all n entries of v are finite, else 0. */
+static inline int nhm_all_finite(const real *v, int n)
+{
+    int i;
+    for (i = 0; i < n; ++i) {
+        if (!isfinite(v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* NHM_COMMON_H */

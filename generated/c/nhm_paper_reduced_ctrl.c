@@ -1,0 +1,146 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design paper_reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 483 operations (sympy count_ops) before cse, 150 after. */
+
+#include "nhm_paper_reduced_ctrl.h"
+
+int nhm_paper_reduced_ctrl(
+    const real x[4], const real r[4], const real dhat[2], const real p[24],
+    real u[1], real dhat_dot[2], real e[3])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 4) ||
+        !nhm_all_finite(r, 4) ||
+        !nhm_all_finite(dhat, 2) ||
+        !nhm_all_finite(p, 24)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: measured state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+
+    /* dhat: adaptive estimates, units of the error rate they bound */
+    const real Dhat1 = dhat[0]; /* [] */
+    const real Dhat2 = dhat[1]; /* [] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real D1 = p[13]; /* [N s/m] */
+    const real C01 = p[14]; /* [N] */
+    const real c01 = p[15]; /* [m^3/(s Pa)] */
+    const real L1 = p[16]; /* [1/s] */
+    const real L2 = p[17]; /* [1/s] */
+    const real L3 = p[18]; /* [1/s] */
+    const real q1 = p[19]; /* [see Dhat] */
+    const real q2 = p[20]; /* [see Dhat] */
+    const real eps_v = p[21]; /* [m/s] */
+    const real eps_vel = p[22]; /* [m/s] */
+    const real eps_p = p[23]; /* [Pa] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = A1*y01;
+    const real t1 = A1*y1;
+    const real t2 = 1/(t0 + t1);
+    const real t3 = beta*t2;
+    const real t4 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t5 = t3*t4;
+    const real t6 = Cd*w;
+    const real t7 = 1/(phi1*t0 - phi1*t1);
+    const real t8 = beta*t7;
+    const real t9 = phi1*t8;
+    const real t10 = m1/A1;
+    const real t11 = A1*v1;
+    const real t12 = beta*c01;
+    const real t13 = t12*t2;
+    const real t14 = r_d0 - y1;
+    const real t15 = -t14;
+    const real t16 = L1*t15 - r_d1 + v1;
+    const real t17 = 1/m1;
+    const real t18 = A1*t17;
+    const real t19 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t20 = 1/eps_vel;
+    const real t21 = t16*t20;
+    const real t22 = Dhat1*t20/(NHM_COSH(t21)*NHM_COSH(t21));
+    const real t23 = L1*L2 + L1*t22 + 1;
+    const real t24 = NHM_TANH(t21);
+    const real t25 = t16/q1;
+    const real t26 = t12*t7;
+    const real t27 = 1/eps_v;
+    const real t28 = t27*v1;
+    const real t29 = C01*t17;
+    const real t30 = D1*t17;
+    const real t31 = d1*t17;
+    const real t32 = k1*t17*y1 + p3*phi1*t18 + t29*NHM_TANH(t28) + t30*v1 + t31*v1;
+    const real t33 = p1 - t10*(-Dhat1*t24 + L1*r_d1 - L1*v1 - L2*t16 + r_d2 + t14 + t32);
+    const real t34 = NHM_TANH(t33/eps_p);
+
+    /* u: spool positions */
+    const real u1 = (-Dhat2*t34 - L3*t33 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(L1 + L2 + t22) + r_d3*t10 - t10*(t24*t24)*t25 + t10*v1*(k1*t17 - t23) + t10*(A1*p1*t17 - t32)*(-L1 - L2 - t22 + t27*t29/(NHM_COSH(t28)*NHM_COSH(t28)) + t30 + t31) + t11*t3 - t16*t18 + t19*t5)/(NHM_SQRT(p3)*t4*t6*t9 + t5*t6*NHM_SQRT(-p1 + ps));
+
+    /* dhat_dot: adaptation laws dDhat/dt */
+    const real dDhat1 = t24*t25;
+    const real dDhat2 = t33*t34/q2;
+
+    /* e: tracking and virtual-control errors */
+    const real e1 = t15;
+    const real e2 = t16;
+    const real e3 = t33;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(u1) ||
+        !isfinite(dDhat1) ||
+        !isfinite(dDhat2) ||
+        !isfinite(e1) ||
+        !isfinite(e2) ||
+        !isfinite(e3)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    u[0] = u1;
+    dhat_dot[0] = dDhat1;
+    dhat_dot[1] = dDhat2;
+    e[0] = e1;
+    e[1] = e2;
+    e[2] = e3;
+    return NHM_OK;
+}

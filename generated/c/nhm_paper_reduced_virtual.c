@@ -1,0 +1,139 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design paper_reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_paper_reduced_virtual: Virtual controls and their analytic derivatives.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 574 operations (sympy count_ops) before cse, 153 after. */
+
+#include "nhm_paper_reduced_virtual.h"
+
+int nhm_paper_reduced_virtual(
+    const real x[4], const real r[4], const real dhat[2], const real p[24],
+    real xd[4])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 4) ||
+        !nhm_all_finite(r, 4) ||
+        !nhm_all_finite(dhat, 2) ||
+        !nhm_all_finite(p, 24)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: measured state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+
+    /* dhat: adaptive estimates, units of the error rate they bound */
+    const real Dhat1 = dhat[0]; /* [] */
+    const real Dhat2 = dhat[1]; /* [] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real D1 = p[13]; /* [N s/m] */
+    const real C01 = p[14]; /* [N] */
+    const real c01 = p[15]; /* [m^3/(s Pa)] */
+    const real L1 = p[16]; /* [1/s] */
+    const real L2 = p[17]; /* [1/s] */
+    const real L3 = p[18]; /* [1/s] */
+    const real q1 = p[19]; /* [see Dhat] */
+    const real eps_v = p[21]; /* [m/s] */
+    const real eps_vel = p[22]; /* [m/s] */
+    const real eps_p = p[23]; /* [Pa] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = r_d0 - y1;
+    const real t1 = -L1*t0 - r_d1;
+    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t3 = 1/eps_vel;
+    const real t4 = t1 + v1;
+    const real t5 = t3*t4;
+    const real t6 = NHM_TANH(t5);
+    const real t7 = 1/eps_v;
+    const real t8 = t7*v1;
+    const real t9 = 1/m1;
+    const real t10 = C01*t9;
+    const real t11 = D1*t9;
+    const real t12 = d1*t9;
+    const real t13 = A1*t9;
+    const real t14 = k1*t9*y1 + p3*phi1*t13 + t10*NHM_TANH(t8) + t11*v1 + t12*v1;
+    const real t15 = m1/A1;
+    const real t16 = t15*(-Dhat1*t6 - L2*t4 + t0 + t14 + t2);
+    const real t17 = A1*y01;
+    const real t18 = A1*y1;
+    const real t19 = 1/(t17 + t18);
+    const real t20 = beta*t19;
+    const real t21 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t22 = t20*t21;
+    const real t23 = Cd*w;
+    const real t24 = 1/(phi1*t17 - phi1*t18);
+    const real t25 = beta*t24;
+    const real t26 = phi1*t25;
+    const real t27 = NHM_SQRT(p3)*t23;
+    const real t28 = beta*c01;
+    const real t29 = t24*t28;
+    const real t30 = A1*v1;
+    const real t31 = t21*t25;
+    const real t32 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t33 = p1*t29 - p3*t29 + t26*t30 + t31*t32;
+    const real t34 = p1 - t16;
+    const real t35 = t19*t28;
+    const real t36 = Dhat1*t3/(NHM_COSH(t5)*NHM_COSH(t5));
+    const real t37 = L1*L2 + L1*t36 + 1;
+    const real t38 = r_d1*t15*t37 + r_d2*t15*(L1 + L2 + t36) + r_d3*t15 + t15*v1*(k1*t9 - t37) + t15*(A1*p1*t9 - t14)*(-L1 - L2 + t10*t7/(NHM_COSH(t8)*NHM_COSH(t8)) + t11 + t12 - t36) - t15*t4*(t6*t6)/q1;
+
+    /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
+    const real v1d = -t1;
+    const real v1d_dot = t2;
+    const real p1d = t16;
+    const real p1d_dot = phi1*(-t27*t31*(-Dhat2*NHM_TANH(t34/eps_p) - L3*t34 + p1*t35 - p3*t35 + phi1*t33 - t13*t4 + t20*t30 + t22*t32 + t38)/(t21*t26*t27 + t22*t23*NHM_SQRT(-p1 + ps)) + t33) + t38;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(v1d) ||
+        !isfinite(v1d_dot) ||
+        !isfinite(p1d) ||
+        !isfinite(p1d_dot)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xd[0] = v1d;
+    xd[1] = v1d_dot;
+    xd[2] = p1d;
+    xd[3] = p1d_dot;
+    return NHM_OK;
+}

@@ -1,0 +1,152 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     plant nhm
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_plant: Right-hand side of the nhm plant.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 208 operations (sympy count_ops) before cse, 141 after. */
+
+#include "nhm_plant.h"
+
+int nhm_plant(
+    const real z[10], const real u[2], const real p[28],
+    real zdot[10])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(z, 10) ||
+        !nhm_all_finite(u, 2) ||
+        !nhm_all_finite(p, 28)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* z: state */
+    const real x = z[0]; /* [m] */
+    const real v = z[1]; /* [m/s] */
+    const real y1 = z[2]; /* [m] */
+    const real v1 = z[3]; /* [m/s] */
+    const real y2 = z[4]; /* [m] */
+    const real v2 = z[5]; /* [m/s] */
+    const real p3 = z[6]; /* [Pa] */
+    const real p4 = z[7]; /* [Pa] */
+    const real p1 = z[8]; /* [Pa] */
+    const real p2 = z[9]; /* [Pa] */
+
+    /* u: spool positions (x_i >= 0 feeds the piston side) */
+    const real u1 = u[0]; /* [m] */
+    const real u2 = u[1]; /* [m] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real m = p[0]; /* [kg] */
+    const real k1 = p[1]; /* [N/m] */
+    const real k2 = p[2]; /* [N/m] */
+    const real d1 = p[3]; /* [N s/m] */
+    const real d2 = p[4]; /* [N s/m] */
+    const real m1 = p[5]; /* [kg] */
+    const real m2 = p[6]; /* [kg] */
+    const real A1 = p[7]; /* [m^2] */
+    const real A2 = p[8]; /* [m^2] */
+    const real phi1 = p[9]; /* [1] */
+    const real phi2 = p[10]; /* [1] */
+    const real y01 = p[11]; /* [m] */
+    const real y02 = p[12]; /* [m] */
+    const real rho = p[13]; /* [kg/m^3] */
+    const real beta = p[14]; /* [Pa] */
+    const real Cd = p[15]; /* [1] */
+    const real w = p[16]; /* [m] */
+    const real Cd1 = p[17]; /* [1] */
+    const real Ad1 = p[18]; /* [m^2] */
+    const real Cd2 = p[19]; /* [1] */
+    const real Ad2 = p[20]; /* [m^2] */
+    const real ps = p[21]; /* [Pa] */
+    const real C1 = p[22]; /* [N] */
+    const real C2 = p[23]; /* [N] */
+    const real D1 = p[24]; /* [N s/m] */
+    const real D2 = p[25]; /* [N s/m] */
+    const real c1 = p[26]; /* [m^3/(s Pa)] */
+    const real c2 = p[27]; /* [m^3/(s Pa)] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = -y1;
+    const real t1 = d1*(-v + v1) + k1*(-t0 - x);
+    const real t2 = -y2;
+    const real t3 = -d2*(v - v2) - k2*(t2 + x);
+    const real t4 = A1*v1;
+    const real t5 = p1 - p3;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = t6*t7;
+    const real t9 = Ad1*Cd1*t8*nhm_ssqrt(t5);
+    const real t10 = NHM_FMAX(0, u1);
+    const real t11 = NHM_FMIN(0, u1);
+    const real t12 = -ps;
+    const real t13 = Cd*t8*w;
+    const real t14 = beta/A1;
+    const real t15 = A2*v2;
+    const real t16 = p2 - p4;
+    const real t17 = -Ad2*Cd2*t8*nhm_ssqrt(t16);
+    const real t18 = NHM_FMAX(0, u2);
+    const real t19 = NHM_FMIN(0, u2);
+    const real t20 = beta/A2;
+
+    /* zdot: state derivative */
+    const real dx = v;
+    const real dv = (t1 + t3)/m;
+    const real dy1 = v1;
+    const real dv1 = (A1*p1 - A1*p3*phi1 - C1*nhm_sign(v1) - D1*v1 - t1)/m1;
+    const real dy2 = v2;
+    const real dv2 = (-A2*p2 + A2*p4*phi2 - C2*nhm_sign(v2) - D2*v2 - t3)/m2;
+    const real dp3 = t14*(c1*t5 + phi1*t4 - t13*(NHM_SQRT(p3)*t10 + t11*NHM_SQRT(-p3 - t12)) + t9)/(phi1*(t0 + y01));
+    const real dp4 = t20*(c2*t16 - phi2*t15 - t13*(NHM_SQRT(p4)*t18 + t19*NHM_SQRT(-p4 - t12)) - t17)/(phi2*(y02 + y2));
+    const real dp1 = t14*(Cd*t6*t7*w*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 - t12)) - c1*t5 - t4 - t9)/(y01 + y1);
+    const real dp2 = t20*(-c2*t16 + t13*(NHM_SQRT(p2)*t19 + t18*NHM_SQRT(-p2 - t12)) + t15 + t17)/(t2 + y02);
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(dx) ||
+        !isfinite(dv) ||
+        !isfinite(dy1) ||
+        !isfinite(dv1) ||
+        !isfinite(dy2) ||
+        !isfinite(dv2) ||
+        !isfinite(dp3) ||
+        !isfinite(dp4) ||
+        !isfinite(dp1) ||
+        !isfinite(dp2)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    zdot[0] = dx;
+    zdot[1] = dv;
+    zdot[2] = dy1;
+    zdot[3] = dv1;
+    zdot[4] = dy2;
+    zdot[5] = dv2;
+    zdot[6] = dp3;
+    zdot[7] = dp4;
+    zdot[8] = dp1;
+    zdot[9] = dp2;
+    return NHM_OK;
+}

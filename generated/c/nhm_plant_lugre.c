@@ -1,0 +1,172 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     plant nhm_lugre
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_plant_lugre: Right-hand side of the nhm_lugre plant.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 262 operations (sympy count_ops) before cse, 171 after. */
+
+#include "nhm_plant_lugre.h"
+
+int nhm_plant_lugre(
+    const real x[12], const real u[2], const real p[32],
+    real xdot[12])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 12) ||
+        !nhm_all_finite(u, 2) ||
+        !nhm_all_finite(p, 32)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: state */
+    const real x_ = x[0]; /* [m] */
+    const real v = x[1]; /* [m/s] */
+    const real y1 = x[2]; /* [m] */
+    const real v1 = x[3]; /* [m/s] */
+    const real y2 = x[4]; /* [m] */
+    const real v2 = x[5]; /* [m/s] */
+    const real p3 = x[6]; /* [Pa] */
+    const real p4 = x[7]; /* [Pa] */
+    const real p1 = x[8]; /* [Pa] */
+    const real p2 = x[9]; /* [Pa] */
+    const real s1 = x[10]; /* [m] */
+    const real s2 = x[11]; /* [m] */
+
+    /* u: spool positions (x_i >= 0 feeds the piston side) */
+    const real u1 = u[0]; /* [m] */
+    const real u2 = u[1]; /* [m] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real m = p[0]; /* [kg] */
+    const real k1 = p[1]; /* [N/m] */
+    const real k2 = p[2]; /* [N/m] */
+    const real d1 = p[3]; /* [N s/m] */
+    const real d2 = p[4]; /* [N s/m] */
+    const real m1 = p[5]; /* [kg] */
+    const real m2 = p[6]; /* [kg] */
+    const real A1 = p[7]; /* [m^2] */
+    const real A2 = p[8]; /* [m^2] */
+    const real phi1 = p[9]; /* [1] */
+    const real phi2 = p[10]; /* [1] */
+    const real y01 = p[11]; /* [m] */
+    const real y02 = p[12]; /* [m] */
+    const real rho = p[13]; /* [kg/m^3] */
+    const real beta = p[14]; /* [Pa] */
+    const real Cd = p[15]; /* [1] */
+    const real w = p[16]; /* [m] */
+    const real Cd1 = p[17]; /* [1] */
+    const real Ad1 = p[18]; /* [m^2] */
+    const real Cd2 = p[19]; /* [1] */
+    const real Ad2 = p[20]; /* [m^2] */
+    const real ps = p[21]; /* [Pa] */
+    const real C1 = p[22]; /* [N] */
+    const real C2 = p[23]; /* [N] */
+    const real D1 = p[24]; /* [N s/m] */
+    const real D2 = p[25]; /* [N s/m] */
+    const real c1 = p[26]; /* [m^3/(s Pa)] */
+    const real c2 = p[27]; /* [m^3/(s Pa)] */
+    const real sigma0 = p[28]; /* [N/m] */
+    const real sigma1 = p[29]; /* [N s/m] */
+    const real Fs_ratio = p[30]; /* [1] */
+    const real vs = p[31]; /* [m/s] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = -v1;
+    const real t1 = -y1;
+    const real t2 = d1*(-t0 - v) + k1*(-t1 - x_);
+    const real t3 = -v2;
+    const real t4 = -y2;
+    const real t5 = -d2*(t3 + v) - k2*(t4 + x_);
+    const real t6 = s1*sigma0;
+    const real t7 = Fs_ratio - 1;
+    const real t8 = 1/(vs*vs);
+    const real t9 = -t0 - t6*NHM_FABS(v1)/(C1*t7*NHM_EXP(-t8*(v1*v1)) + C1);
+    const real t10 = s2*sigma0;
+    const real t11 = -t10*NHM_FABS(v2)/(C2*t7*NHM_EXP(-t8*(v2*v2)) + C2) - t3;
+    const real t12 = A1*v1;
+    const real t13 = p1 - p3;
+    const real t14 = NHM_R(1.4142135623730951);
+    const real t15 = NHM_SQRT(1/rho);
+    const real t16 = t14*t15;
+    const real t17 = Ad1*Cd1*t16*nhm_ssqrt(t13);
+    const real t18 = NHM_FMAX(0, u1);
+    const real t19 = NHM_FMIN(0, u1);
+    const real t20 = -ps;
+    const real t21 = Cd*t16*w;
+    const real t22 = beta/A1;
+    const real t23 = A2*v2;
+    const real t24 = p2 - p4;
+    const real t25 = -Ad2*Cd2*t16*nhm_ssqrt(t24);
+    const real t26 = NHM_FMAX(0, u2);
+    const real t27 = NHM_FMIN(0, u2);
+    const real t28 = beta/A2;
+
+    /* xdot: state derivative */
+    const real dx = v;
+    const real dv = (t2 + t5)/m;
+    const real dy1 = v1;
+    const real dv1 = (A1*p1 - A1*p3*phi1 - D1*v1 - sigma1*t9 - t2 - t6)/m1;
+    const real dy2 = v2;
+    const real dv2 = (-A2*p2 + A2*p4*phi2 - D2*v2 - sigma1*t11 - t10 - t5)/m2;
+    const real dp3 = t22*(c1*t13 + phi1*t12 + t17 - t21*(NHM_SQRT(p3)*t18 + t19*NHM_SQRT(-p3 - t20)))/(phi1*(t1 + y01));
+    const real dp4 = t28*(c2*t24 - phi2*t23 - t21*(NHM_SQRT(p4)*t26 + t27*NHM_SQRT(-p4 - t20)) - t25)/(phi2*(y02 + y2));
+    const real dp1 = t22*(Cd*t14*t15*w*(NHM_SQRT(p1)*t19 + t18*NHM_SQRT(-p1 - t20)) - c1*t13 - t12 - t17)/(y01 + y1);
+    const real dp2 = t28*(-c2*t24 + t21*(NHM_SQRT(p2)*t27 + t26*NHM_SQRT(-p2 - t20)) + t23 + t25)/(t4 + y02);
+    const real ds1 = t9;
+    const real ds2 = t11;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(dx) ||
+        !isfinite(dv) ||
+        !isfinite(dy1) ||
+        !isfinite(dv1) ||
+        !isfinite(dy2) ||
+        !isfinite(dv2) ||
+        !isfinite(dp3) ||
+        !isfinite(dp4) ||
+        !isfinite(dp1) ||
+        !isfinite(dp2) ||
+        !isfinite(ds1) ||
+        !isfinite(ds2)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xdot[0] = dx;
+    xdot[1] = dv;
+    xdot[2] = dy1;
+    xdot[3] = dv1;
+    xdot[4] = dy2;
+    xdot[5] = dv2;
+    xdot[6] = dp3;
+    xdot[7] = dp4;
+    xdot[8] = dp1;
+    xdot[9] = dp2;
+    xdot[10] = ds1;
+    xdot[11] = ds2;
+    return NHM_OK;
+}

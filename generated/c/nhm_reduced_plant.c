@@ -1,0 +1,95 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     plant reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_reduced_plant: Right-hand side of the reduced plant.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 96 operations (sympy count_ops) before cse, 71 after. */
+
+#include "nhm_reduced_plant.h"
+
+int nhm_reduced_plant(
+    const real x[4], const real u[1], const real p[16],
+    real xdot[4])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 4) ||
+        !nhm_all_finite(u, 1) ||
+        !nhm_all_finite(p, 16)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* u: spool positions (x_i >= 0 feeds the piston side) */
+    const real u1 = u[0]; /* [m] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real C1 = p[13]; /* [N] */
+    const real D1 = p[14]; /* [N s/m] */
+    const real c1 = p[15]; /* [m^3/(s Pa)] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = A1*v1;
+    const real t1 = p1 - p3;
+    const real t2 = NHM_R(1.4142135623730951);
+    const real t3 = NHM_SQRT(1/rho);
+    const real t4 = t2*t3;
+    const real t5 = Ad1*Cd1*t4*nhm_ssqrt(t1);
+    const real t6 = NHM_FMAX(0, u1);
+    const real t7 = NHM_FMIN(0, u1);
+    const real t8 = -ps;
+    const real t9 = beta/A1;
+
+    /* xdot: state derivative */
+    const real dy1 = v1;
+    const real dv1 = (A1*p1 - A1*p3*phi1 - C1*nhm_sign(v1) - D1*v1 - d1*v1 - k1*y1)/m1;
+    const real dp3 = t9*(-Cd*t4*w*(NHM_SQRT(p3)*t6 + t7*NHM_SQRT(-p3 - t8)) + c1*t1 + phi1*t0 + t5)/(phi1*(y01 - y1));
+    const real dp1 = t9*(Cd*t2*t3*w*(NHM_SQRT(p1)*t7 + t6*NHM_SQRT(-p1 - t8)) - c1*t1 - t0 - t5)/(y01 + y1);
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(dy1) ||
+        !isfinite(dv1) ||
+        !isfinite(dp3) ||
+        !isfinite(dp1)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xdot[0] = dy1;
+    xdot[1] = dv1;
+    xdot[2] = dp3;
+    xdot[3] = dp1;
+    return NHM_OK;
+}

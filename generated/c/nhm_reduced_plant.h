@@ -1,0 +1,108 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.h.jinja
+ *   source     plant reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+#ifndef NHM_REDUCED_PLANT_H
+#define NHM_REDUCED_PLANT_H
+
+#include "nhm_common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Argument layouts: NHM_REDUCED_PLANT_<ARG>_<element> is the element's index in <arg>,
+ * the comment its unit (SI). */
+
+/* x[4]: state */
+#define NHM_REDUCED_PLANT_X_SIZE 4
+#define NHM_REDUCED_PLANT_X_y1          0 /* [m] */
+#define NHM_REDUCED_PLANT_X_v1          1 /* [m/s] */
+#define NHM_REDUCED_PLANT_X_p3          2 /* [Pa] */
+#define NHM_REDUCED_PLANT_X_p1          3 /* [Pa] */
+
+/* u[1]: spool positions (x_i >= 0 feeds the piston side) */
+#define NHM_REDUCED_PLANT_U_SIZE 1
+#define NHM_REDUCED_PLANT_U_u1          0 /* [m] */
+
+/* p[16]: parameters, SI; defaults in the header's initializer */
+#define NHM_REDUCED_PLANT_P_SIZE 16
+#define NHM_REDUCED_PLANT_P_k1          0 /* [N/m] */
+#define NHM_REDUCED_PLANT_P_d1          1 /* [N s/m] */
+#define NHM_REDUCED_PLANT_P_m1          2 /* [kg] */
+#define NHM_REDUCED_PLANT_P_A1          3 /* [m^2] */
+#define NHM_REDUCED_PLANT_P_phi1        4 /* [1] */
+#define NHM_REDUCED_PLANT_P_y01         5 /* [m] */
+#define NHM_REDUCED_PLANT_P_rho         6 /* [kg/m^3] */
+#define NHM_REDUCED_PLANT_P_beta        7 /* [Pa] */
+#define NHM_REDUCED_PLANT_P_Cd          8 /* [1] */
+#define NHM_REDUCED_PLANT_P_w           9 /* [m] */
+#define NHM_REDUCED_PLANT_P_Cd1        10 /* [1] */
+#define NHM_REDUCED_PLANT_P_Ad1        11 /* [m^2] */
+#define NHM_REDUCED_PLANT_P_ps         12 /* [Pa] */
+#define NHM_REDUCED_PLANT_P_C1         13 /* [N] */
+#define NHM_REDUCED_PLANT_P_D1         14 /* [N s/m] */
+#define NHM_REDUCED_PLANT_P_c1         15 /* [m^3/(s Pa)] */
+
+/* xdot[4]: state derivative */
+#define NHM_REDUCED_PLANT_XDOT_SIZE 4
+#define NHM_REDUCED_PLANT_XDOT_dy1      0 /* [m/s] */
+#define NHM_REDUCED_PLANT_XDOT_dv1      1 /* [m/s/s] */
+#define NHM_REDUCED_PLANT_XDOT_dp3      2 /* [Pa/s] */
+#define NHM_REDUCED_PLANT_XDOT_dp1      3 /* [Pa/s] */
+
+/* The default parameter vector (SI), for an initializer:
+ *     real p[NHM_REDUCED_PLANT_P_SIZE] = NHM_REDUCED_PLANT_P_DEFAULT;
+ * A macro rather than a static const array: the caller owns (and may tune) its copy,
+ * and a header array would be duplicated, and warned about as unused, in every file
+ * that includes this one. */
+#define NHM_REDUCED_PLANT_P_DEFAULT \
+    { \
+        1000.0, /* 0 k1 [N/m] */ \
+        1000.0, /* 1 d1 [N s/m] */ \
+        6.0, /* 2 m1 [kg] */ \
+        0.00145, /* 3 A1 [m^2] */ \
+        0.5, /* 4 phi1 [1] */ \
+        0.1, /* 5 y01 [m] */ \
+        900.0, /* 6 rho [kg/m^3] */ \
+        1266500000.0, /* 7 beta [Pa] */ \
+        0.65, /* 8 Cd [1] */ \
+        0.007, /* 9 w [m] */ \
+        0.65, /* 10 Cd1 [1] */ \
+        5e-07, /* 11 Ad1 [m^2] */ \
+        8000000.0, /* 12 ps [Pa] */ \
+        50.0, /* 13 C1 [N] */ \
+        100.0, /* 14 D1 [N s/m] */ \
+        1e-11, /* 15 c1 [m^3/(s Pa)] */ \
+    }
+
+/* nhm_reduced_plant: Right-hand side of the reduced plant.
+ *
+ * Source: plant reduced.
+ * x: in, state
+ * u: in, spool positions (x_i >= 0 feeds the piston side)
+ * p: in, parameters, SI; defaults in the header's initializer
+ * xdot: out, state derivative
+ *
+ * Returns NHM_OK (0) and writes every output, or, writing none:
+ * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
+ * NHM_ERR_DOMAIN if a state is outside the physical domain:
+ *     piston 1 inside its stroke (|y1| < y01);
+ *     pressure p3 in [0, ps];
+ *     pressure p1 in [0, ps];
+ * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (e.g. a non-physical parameter).
+ * Reentrant: no heap, no global or static state. */
+int nhm_reduced_plant(
+    const real x[4], const real u[1], const real p[16],
+    real xdot[4]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* NHM_REDUCED_PLANT_H */

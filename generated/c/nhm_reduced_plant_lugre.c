@@ -1,0 +1,105 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     plant reduced_lugre
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_reduced_plant_lugre: Right-hand side of the reduced_lugre plant.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 123 operations (sympy count_ops) before cse, 84 after. */
+
+#include "nhm_reduced_plant_lugre.h"
+
+int nhm_reduced_plant_lugre(
+    const real x[5], const real u[1], const real p[20],
+    real xdot[5])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 5) ||
+        !nhm_all_finite(u, 1) ||
+        !nhm_all_finite(p, 20)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+    const real s1 = x[4]; /* [m] */
+
+    /* u: spool positions (x_i >= 0 feeds the piston side) */
+    const real u1 = u[0]; /* [m] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real C1 = p[13]; /* [N] */
+    const real D1 = p[14]; /* [N s/m] */
+    const real c1 = p[15]; /* [m^3/(s Pa)] */
+    const real sigma0 = p[16]; /* [N/m] */
+    const real sigma1 = p[17]; /* [N s/m] */
+    const real Fs_ratio = p[18]; /* [1] */
+    const real vs = p[19]; /* [m/s] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = s1*sigma0;
+    const real t1 = -t0*NHM_FABS(v1)/(C1*(Fs_ratio - 1)*NHM_EXP(-(v1*v1)/(vs*vs)) + C1) + v1;
+    const real t2 = A1*v1;
+    const real t3 = p1 - p3;
+    const real t4 = NHM_R(1.4142135623730951);
+    const real t5 = NHM_SQRT(1/rho);
+    const real t6 = t4*t5;
+    const real t7 = Ad1*Cd1*t6*nhm_ssqrt(t3);
+    const real t8 = NHM_FMAX(0, u1);
+    const real t9 = NHM_FMIN(0, u1);
+    const real t10 = -ps;
+    const real t11 = beta/A1;
+
+    /* xdot: state derivative */
+    const real dy1 = v1;
+    const real dv1 = (A1*p1 - A1*p3*phi1 - D1*v1 - d1*v1 - k1*y1 - sigma1*t1 - t0)/m1;
+    const real dp3 = t11*(-Cd*t6*w*(NHM_SQRT(p3)*t8 + t9*NHM_SQRT(-p3 - t10)) + c1*t3 + phi1*t2 + t7)/(phi1*(y01 - y1));
+    const real dp1 = t11*(Cd*t4*t5*w*(NHM_SQRT(p1)*t9 + t8*NHM_SQRT(-p1 - t10)) - c1*t3 - t2 - t7)/(y01 + y1);
+    const real ds1 = t1;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(dy1) ||
+        !isfinite(dv1) ||
+        !isfinite(dp3) ||
+        !isfinite(dp1) ||
+        !isfinite(ds1)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xdot[0] = dy1;
+    xdot[1] = dv1;
+    xdot[2] = dp3;
+    xdot[3] = dp1;
+    xdot[4] = ds1;
+    return NHM_OK;
+}
