@@ -17,6 +17,17 @@ from typing import Any
 from .errors import ParameterError
 from .units import BAR, CM3_PER_S_BAR, MM, MM2
 
+POSITIVE: tuple[str, ...] = tuple(
+    "m k1 k2 m1 m2 A1 A2 y01 y02 rho beta Cd w Cd1 Ad1 Cd2 Ad2 ps sigma0 sigma1 vs xv_max".split()
+)
+"""Parameters that must be > 0 (masses, stiffnesses, areas, lengths, supply, ...)."""
+NONNEGATIVE: tuple[str, ...] = tuple("d1 d2 C1 C2 D1 D2 c1 c2".split())
+"""Parameters that may be zero: damping, friction and leakage coefficients."""
+UNIT_INTERVAL: tuple[str, ...] = ("phi1", "phi2")
+"""Area ratios, in (0, 1]."""
+MIN_RATIO: dict[str, float] = {"Fs_ratio": 1.0}
+"""Parameters with a lower bound of their own: stiction is at least the Coulomb level."""
+
 
 @dataclass(frozen=True)
 class Parameters:
@@ -102,15 +113,11 @@ class Parameters:
     xv_max: float = field(default=1.0 * MM, metadata={"unit": "m", "doc": "spool stroke limit"})
 
     def __post_init__(self) -> None:
-        positive = (
-            "m k1 k2 m1 m2 A1 A2 y01 y02 rho beta Cd w Cd1 Ad1 Cd2 Ad2 ps sigma0 sigma1 vs xv_max"
-        ).split()
-        nonnegative = "d1 d2 C1 C2 D1 D2 c1 c2 sigma1".split()
-        for name in positive:
+        for name in POSITIVE:
             self._check(name, lambda v: v > 0, "> 0")
-        for name in nonnegative:
+        for name in NONNEGATIVE:
             self._check(name, lambda v: v >= 0, ">= 0")
-        for name in ("phi1", "phi2"):
+        for name in UNIT_INTERVAL:
             self._check(name, lambda v: 0 < v <= 1, "in (0, 1]")
         self._check("Fs_ratio", lambda v: v >= 1, ">= 1 (stiction is at least the Coulomb level)")
         for name in ("C1_range", "C2_range", "c1_range", "c2_range"):
