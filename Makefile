@@ -17,7 +17,7 @@ demo: setup
 	$(PY) -m nhm_sym.cli demo
 
 test: setup
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -rs
 
 generate: setup
 	$(PY) -m nhm_sym.cli generate --out generated
