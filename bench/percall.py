@@ -16,7 +16,6 @@ before it is timed, so every row times the same function.
 
 from __future__ import annotations
 
-import ctypes
 import statistics
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -31,7 +30,7 @@ from nhm_sym.emit.spec import FunctionSpec
 from nhm_sym.reference import lambdify_spec
 from nhm_sym.sampling import random_inputs
 
-from . import cloop, pytime
+from . import binding, cloop, pytime
 
 CHECK_RTOL = 1e-8
 """Agreement required between each way and the CasADi Function, relative to the largest
@@ -173,18 +172,12 @@ def benchmark_function(
         ways["our_c_ctypes"] = _py_way(
             f"{spec.name} via ctypes", cf, tuple(inputs), outs, want, settings
         )
-        # The floor of any ctypes binding: a fresh symbol taking plain addresses, arrays
-        # allocated once (what a binding without per-call checks and copies would cost).
-        raw_fn = ctypes.CDLL(str(our_lib.path))[spec.name]
-        raw_fn.argtypes = [ctypes.c_void_p] * (len(spec.all_inputs) + len(spec.outputs))
-        raw_fn.restype = ctypes.c_int
-        raw_in = [np.ascontiguousarray(v, dtype=float) for v in inputs]
-        raw_out = [np.zeros(p.size) for p in spec.outputs]
-        addresses = tuple(a.ctypes.data for a in (*raw_in, *raw_out))
-        if raw_fn(*addresses) != 0:
-            raise RuntimeError(f"{spec.name} via raw ctypes returned a nonzero status")
+        lean = binding.LeanCall(our_lib.path, spec)
+        status, outs = lean(*inputs)
+        if status != 0:
+            raise RuntimeError(f"{spec.name} via raw ctypes returned status {status}")
         ways["our_c_raw"] = _py_way(
-            f"{spec.name} via raw ctypes", raw_fn, addresses, raw_out, want, settings
+            f"{spec.name} via raw ctypes", lean.raw, lean.addresses, outs, want, settings
         )
     ways["casadi_py"] = _py_way(
         f"{spec.name} via casadi.Function", f, tuple(inputs), want, want, settings

@@ -43,7 +43,10 @@ def available() -> str | None:
 def _classify(file: str, function: str, obj: str, own: Sequence[str]) -> str | None:
     if function in own:
         return "inlined nhm_common.h" if file.endswith("nhm_common.h") else "own code"
-    if "libm" in obj and not function.startswith("0x"):  # 0x...: PLT stubs, resolved once
+    # callgrind_annotate names the object only where it changes: glibc's math sources
+    # (./math/..., sysdeps/ieee754) identify libm as well
+    in_libm = "libm" in obj or file.startswith("./math/") or "sysdeps/ieee754" in file
+    if in_libm and not function.startswith("0x"):  # 0x...: PLT stubs, resolved once
         name = function.split("@")[0].removeprefix("__").removesuffix("_finite")
         return "libm " + name.removeprefix("ieee754_").removesuffix("_fma")
     if function.startswith("bench_block"):

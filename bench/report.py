@@ -154,7 +154,7 @@ def _targets_table(rows: list[dict[str, Any]]) -> list[str]:
 
 SIM_LABELS = {
     "casadi": "simulator (CasADi, exact Jacobian)",
-    "our_c_ctypes": "our C via ctypes",
+    "our_c_ctypes": "our C via lean ctypes",
     "lambdify": "lambdify",
 }
 
@@ -184,9 +184,22 @@ def _simulation(sim: dict[str, Any]) -> list[str]:
                 "reference" if dev is None else f"{dev:.1e}",
             ])  # fmt: skip
     lines = _table(header, rows, "lllrrrrrr")
-    stops = [f"- {r['design']}: {r['stop_reason']}" for r in sim["rows"] if r["stop_reason"]]
+    stops = [
+        f"- {r['design']}: {r['stop_reason']}; the other rows integrate to the last sample "
+        f"before it, t = {r['t_compared']:.3f} s"
+        for r in sim["rows"]
+        if r["stop_reason"]
+    ]
     if stops:
-        lines += ["Runs that stop before 3 s (all rows of a run cover the same span):", *stops, ""]
+        lines += ["Runs the simulator stops before 3 s:", *stops, ""]
+    lines += [
+        "Our C rows call the controller and the plant through a lean ctypes binding "
+        "(`bench/binding.py`: arrays made once, raw addresses); they and the lambdify rows "
+        "integrate the simulator's problem with the same method and tolerances, without an "
+        "analytic Jacobian (the solver differences it). The last column is the largest "
+        "deviation of their end state from the simulator's, relative to each state's range.",
+        "",
+    ]
     return lines
 
 
@@ -206,7 +219,29 @@ def _profile(prof: dict[str, Any]) -> list[str]:
             ])  # fmt: skip
     header = ["function", "implementation", "total", "own code", "inlined nhm_common.h "
               "(input checks, signed root)", "libm", "libm by routine", "loop"]  # fmt: skip
-    return _table(header, rows, "llrrrrlr")
+    return _table(header, rows, "llrrrrlr") + _profile_notes(prof)
+
+
+def _libm(cats: dict[str, float]) -> float:
+    return sum(v for k, v in cats.items() if k.startswith("libm "))
+
+
+def _profile_notes(prof: dict[str, Any]) -> list[str]:
+    """One line per function where our C executes more instructions than CasADi's."""
+    notes = []
+    for name, impls in prof["functions"].items():
+        ours, theirs = impls.get("our_c"), impls.get("casadi_c")
+        if ours is None or theirs is None or ours["total"] <= theirs["total"]:
+            continue
+        checks = ours.get("inlined nhm_common.h", 0.0) - theirs.get("inlined nhm_common.h", 0.0)
+        notes.append(
+            f"- `{name}`: our C executes {ours['total'] - theirs['total']:,.0f} more instructions "
+            f"a call than CasADi's ({ours['total']:,.0f} vs {theirs['total']:,.0f}): "
+            f"{ours.get('own code', 0) - theirs.get('own code', 0):+,.0f} in the function body, "
+            f"{checks:+,.0f} in the inlined helpers (input finiteness checks, signed root), "
+            f"{_libm(ours) - _libm(theirs):+,.0f} in libm."
+        )
+    return [*notes, ""] if notes else []
 
 
 def _derivation(deriv: dict[str, Any] | None) -> list[str]:

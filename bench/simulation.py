@@ -26,16 +26,18 @@ from nhm_sym.catalog import function_spec
 from nhm_sym.params import Parameters
 from nhm_sym.reference import lambdify_spec
 
-from . import available, cloop
+from . import available, binding, cloop
 
 T_END = 3.0
 """s of simulated time (issue 6, item 3)."""
 
-AGREEMENT = 1e-3
-"""Largest accepted deviation of a bench-side run's final state from the simulator's,
-relative to each state's range over the run (plus its absolute tolerance): the runs
-take different steps (differenced vs exact Jacobian), so they agree to a few rtol
-over a smooth run; a mismatch beyond this means a different system was integrated."""
+AGREEMENT = 1e-2
+"""Largest accepted deviation of a bench-side run's end state from the simulator's,
+relative to each state's range over the run (plus its absolute tolerance). The runs
+take different steps (differenced vs exact Jacobian): over a stable run they agree to
+~1e-4, over a diverging one (the paper's full design, unstable within 20 ms) the step
+differences grow to ~3e-3; a different closed loop (a wrong parameter vector, inputs
+wired to the wrong states) ends O(1) away."""
 
 BATCH_PROCESSES = 2
 """Worker processes of the batch measurement: the machine's cores."""
@@ -73,9 +75,17 @@ def _atol(names: Sequence[str], units: Sequence[str], n_plant: int, x0: np.ndarr
     return out
 
 
+def compared_index(result: Any) -> int:
+    """Index of the sample the bench-side runs end at: the last one, or for a run the
+    simulator stopped at an event, the last regular sample before the event (beyond it
+    the state leaves the domain and the right-hand sides turn NaN)."""
+    return len(result.t) - 1 if result.stop_reason is None else max(len(result.t) - 2, 0)
+
+
 def _problem(result: Any, plant: str, controller: str) -> Problem:
     from nhm_sym import simulate as sim
 
+    last = compared_index(result)
     pinfo, cinfo = sim.function_info(plant), sim.function_info(controller)
     nominal = Parameters()
     x_names = pinfo.inputs[0].elements
@@ -87,7 +97,7 @@ def _problem(result: Any, plant: str, controller: str) -> Problem:
         plant=plant, controller=controller, measured=measured, n_plant=len(x_names),
         n_ref=cinfo.input("r").size - 1,
         pp=sim.param_vector(pinfo, nominal), pc=sim.param_vector(cinfo, nominal), x0=x0,
-        t_end=float(result.t[-1]), grid=np.asarray(result.t, dtype=float),
+        t_end=float(result.t[last]), grid=np.asarray(result.t[: last + 1], dtype=float),
         atol=_atol(names, units, len(result.names["states"]), x0),
     )  # fmt: skip
 
@@ -125,7 +135,7 @@ def _integrate(problem: Problem, rhs: Callable[..., np.ndarray], method: str) ->
     )  # fmt: skip
     wall = time.perf_counter() - t0
     if sol.status != 0:
-        raise RuntimeError(f"bench-side {method} run failed: {sol.message}")
+        raise RuntimeError(f"bench-side {method} run failed at t = {sol.t[-1]}: {sol.message}")
     return {
         "wall_seconds": wall, "rhs_evaluations": int(rhs.calls[0]),  # type: ignore[attr-defined]
         "jacobian_evaluations": int(sol.njev), "lu_decompositions": int(sol.nlu),
@@ -139,23 +149,23 @@ def _deviation(final: np.ndarray, want: np.ndarray, traj: np.ndarray, atol: np.n
 
 
 def _ctypes_pair(problem: Problem, build_dir: Path) -> tuple[Evaluate, Evaluate]:
+    """Controller and plant of our C through :class:`bench.binding.LeanCall`.
+
+    Outside the domain our C refuses (a status, no outputs) where CasADi and lambdify
+    return NaN (square roots of negative pressures); the lean call gives NaN there too,
+    so the solver sees the same thing from every right-hand side and shortens the step.
+    """
     from tests import cbuild
 
     specs = [function_spec(problem.controller), function_spec(problem.plant)]
     lib = cbuild.build_library(specs, build_dir, flags=cloop.FLAGS["O2"])
-    cf, pf = lib[problem.controller], lib[problem.plant]
+    calls = [binding.LeanCall(lib.path, s) for s in specs]
 
     def ctrl(*a: Any) -> Sequence[np.ndarray]:
-        status, out = cf(*a)
-        if status != 0:
-            raise RuntimeError(f"{problem.controller} returned status {status}")
-        return out
+        return calls[0](*a)[1]
 
     def plant(*a: Any) -> Sequence[np.ndarray]:
-        status, out = pf(*a)
-        if status != 0:
-            raise RuntimeError(f"{problem.plant} returned status {status}")
-        return out
+        return calls[1](*a)[1]
 
     return ctrl, plant
 
@@ -198,8 +208,9 @@ def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
         row["t_reached"] = float(res.t[-1])
         row["stop_reason"] = res.stop_reason
         problem = _problem(res, plant, controller)
-        want = problem.x0 if len(res.t) < 2 else np.concatenate([res.states[-1], res.estimates[-1]])
-        traj = np.column_stack([res.states, res.estimates])
+        traj = np.column_stack([res.states, res.estimates])[: compared_index(res) + 1]
+        want = traj[-1]
+        row["t_compared"] = problem.t_end
         others: list[tuple[str, Evaluate, Evaluate]] = []
         if c_missing is None:
             c, p = _ctypes_pair(problem, cloop.BUILD_DIR / "sim_lib" / design)
@@ -211,7 +222,7 @@ def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
         for label, c, p in others:
             run = _integrate(problem, _rhs(problem, c, p), method)
             run["deviation"] = _deviation(run.pop("final"), want, traj, problem.atol)
-            if run["deviation"] > AGREEMENT:
+            if not run["deviation"] <= AGREEMENT:  # NaN fails too
                 raise RuntimeError(
                     f"{design}: the {label} run ends {run['deviation']:.3g} (relative) away "
                     "from the simulator's: not the same closed loop"

@@ -21,7 +21,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))  # bench/ is a folder of the repository, not an installed package
 
-from bench import available, cloop, percall, profile, report  # noqa: E402
+from bench import available, cloop, percall, profile, report, simulation  # noqa: E402
 from nhm_sym.catalog import function_spec  # noqa: E402
 from nhm_sym.errors import ShapeError  # noqa: E402
 
@@ -84,7 +84,7 @@ def test_simulation_rows_cover_the_same_run(quick: tuple[dict[str, Any], str]) -
     assert sim["rows"]
     for row in sim["rows"]:
         assert row["casadi"]["rhs_evaluations"] > 0
-        assert row["lambdify"]["deviation"] <= 1e-3  # the module's AGREEMENT bound
+        assert row["lambdify"]["deviation"] <= simulation.AGREEMENT
 
 
 def test_markdown_rerenders_from_json(quick: tuple[dict[str, Any], str]) -> None:
@@ -106,10 +106,12 @@ def test_profile_parser_attributes_instructions() -> None:
         "2,000,000 (100.0%)  PROGRAM TOTALS",
         "1,000,000 (50.00%)  ../our_c/f.c:f [/tmp/loop]",
         "  400,000 (20.00%)  ../our_c/nhm_common.h:f [/tmp/loop]",
-        "  300,000 (15.00%)  ./math/../sysdeps/ieee754/dbl-64/e_exp.c:__ieee754_exp_fma "
+        "  200,000 (10.00%)  ./math/../sysdeps/ieee754/dbl-64/e_exp.c:__ieee754_exp_fma "
         "[/usr/lib/x86_64-linux-gnu/libm.so.6]",
+        "  100,000 ( 5.00%)  ./math/../sysdeps/ieee754/dbl-64/math_config.h:__ieee754_exp_fma",
         "  200,000 (10.00%)  /work/bench/loop.c:bench_block_0 [/tmp/loop]",
         "  100,000 ( 5.00%)  ???:_dl_relocate_object [/usr/lib/ld-linux-x86-64.so.2]",
+        "      500 ( 0.00%)  ???:0x00000000000102b0 [/usr/lib/x86_64-linux-gnu/libm.so.6]",
     ])  # fmt: skip
     assert profile.parse(text, ["f"]) == {
         "own code": 1_000_000, "inlined nhm_common.h": 400_000, "libm exp": 300_000,
