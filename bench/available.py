@@ -44,3 +44,16 @@ def our_design_missing() -> str | None:
     if absent:
         return f"our design (issue 5) is not in the catalogue: no {', '.join(absent)}"
     return None
+
+
+def sweep_missing() -> str | None:
+    """Why the batch cannot go through the sweep, or None."""
+    if importlib.util.find_spec("nhm_sym.sweep") is None:
+        return "nhm_sym/sweep.py does not exist: the batch runs a process pool of simulate()"
+    return None
+
+
+def everything_missing() -> list[str]:
+    """Every piece the benchmark would measure and cannot yet, as sentences."""
+    checks = (our_c_missing, simulator_missing, our_design_missing, sweep_missing)
+    return [m for m in (c() for c in checks) if m is not None]

@@ -23,8 +23,8 @@ GENERATE_SECONDS = 30.0
 WAY_LABELS: dict[str, str] = {
     "our_c_loop": "our C, C loop",
     "casadi_c_loop": "CasADi C, C loop",
-    "our_c_ctypes": "our C via ctypes binding",
-    "our_c_raw": "our C via raw ctypes",
+    "our_c_ctypes": "our C via tests/cbuild binding",
+    "our_c_raw": "our C via lean ctypes",
     "casadi_py": "casadi.Function from Python",
     "lambdify": "sympy lambdify + numpy",
 }
@@ -62,8 +62,12 @@ def targets(data: dict[str, Any]) -> list[dict[str, Any]]:
         lam = _ns(f, "lambdify")
         speedup = None if ours is None or lam is None else lam / ours
         met = None if speedup is None else speedup >= LAMBDIFY_SPEEDUP
+        note = missing or ""
+        raw, binding = _ns(f, "our_c_raw"), _ns(f, "our_c_ctypes")
+        if lam is not None and raw is not None and binding is not None:
+            note = f"from Python: {lam / raw:.0f}x via lean ctypes, {lam / binding:.2g}x via cbuild"
         out.append(_target(f"{f['name']}: lambdify / our C (C loop)", speedup,
-                           f">= {LAMBDIFY_SPEEDUP:g}", met, missing or ""))  # fmt: skip
+                           f">= {LAMBDIFY_SPEEDUP:g}", met, note))  # fmt: skip
     sim = data["simulation"]
     for row in sim.get("rows", []):
         if not row["plant"].startswith("nhm_plant"):
@@ -124,8 +128,8 @@ def _per_call_table(funcs: list[dict[str, Any]], kind: str, flags: Sequence[str]
     header = ["function"]
     for fl in flags:
         header += [f"our C loop {fl}", f"CasADi C loop {fl}"]
-    header += ["our C ctypes", "our C raw ctypes", "casadi.Function", "lambdify",
-               "lambdify / our C"]  # fmt: skip
+    header += ["our C via cbuild binding", "our C via lean ctypes", "casadi.Function",
+               "lambdify", "lambdify / our C loop"]  # fmt: skip
     rows = []
     for f in funcs:
         if f["kind"] != kind:
@@ -308,6 +312,11 @@ def markdown(data: dict[str, Any]) -> str:
         "## Targets",
         "",
         *_targets_table(data["targets"]),
+        *(
+            ["Not measured yet:", *(f"- {m}" for m in data["missing"]), ""]
+            if data.get("missing")
+            else []
+        ),  # fmt: skip
         "## Controller law, ns per call (ratio to CasADi's C at the same flags; Python rows "
         "to CasADi's C at O2)",
         "",
@@ -315,6 +324,16 @@ def markdown(data: dict[str, Any]) -> str:
         "## Plant right-hand side, ns per call (ratios as above)",
         "",
         *_per_call_table(pc["functions"], "plant", flags),
+    ]
+    lines += [
+        "Ways: *C loop*: `bench/loop.c`, ratio = median over interleaved rounds of our block "
+        "time over CasADi's in the same round. *cbuild binding*: `tests/cbuild.py`'s "
+        "`CFunction` (copies every input into a fresh array, `ndpointer` checks, NaN-filled "
+        "fresh outputs). *lean ctypes*: `bench/binding.py`, the same symbol on arrays made "
+        "once, raw addresses: the floor of any ctypes binding. *casadi.Function*: called with "
+        "numpy arrays. *lambdify*: `nhm_sym.reference.lambdify_spec`. Every way's outputs "
+        "at the benchmark point are checked against the CasADi Function before timing.",
+        "",
     ]
     if pc["our_c_missing"]:
         lines += [f"Our C rows missing: {pc['our_c_missing']}.", ""]
@@ -333,7 +352,8 @@ def markdown(data: dict[str, Any]) -> str:
     else:
         lines += [
             f"{b['per_second']:.1f} reduced-case closed-loop simulations per second "
-            f"({b['runs']} runs of {b['t_requested']:g} s simulated, {b['processes']} processes, "
+            f"(design {b['design']}, {b['runs']} runs of {b['t_requested']:g} s requested, "
+            f"leakage -20..+20 %, {b['processes']} processes, "
             f"{b['wall_seconds']:.1f} s wall; via {b['via']}; runs reached "
             f"{b['t_reached_min']:.3f}..{b['t_reached_max']:.3f} s).",
             "",

@@ -122,6 +122,7 @@ def run(quick: bool) -> dict[str, Any]:
     gen["derivation"] = None if quick else generation.derivation()
     out["generation"] = gen
     out["targets"] = report.targets(out)
+    out["missing"] = available.everything_missing()
     return out
 
 

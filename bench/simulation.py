@@ -232,34 +232,48 @@ def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
     return {"missing": None, "method": method, "rows": rows}
 
 
-def _one_reduced_run(leakage: float) -> float:
+def batch_design() -> str:
+    """The reduced design the batch runs: ours once the simulator knows it (it tracks for
+    the whole 3 s), else the paper's (which stops at an end stop within 0.2 s)."""
+    from nhm_sym.simulate import DESIGNS
+
+    ours = [d for d, fns in DESIGNS.items() if fns.controller == available.OUR_DESIGN[0]]
+    return ours[0] if ours else "paper_reduced"
+
+
+def _one_reduced_run(args: tuple[str, float]) -> float:
     from nhm_sym.simulate import PAPER_STEP, simulate
 
-    res = simulate("reduced_lugre", "paper_reduced", PAPER_STEP, T_END, leakage=leakage,
-                   progress=False)  # fmt: skip
+    design, leakage = args
+    res = simulate("reduced_lugre", design, PAPER_STEP, T_END, leakage=leakage, progress=False)
     return float(res.t[-1])
 
 
 def batch(quick: bool) -> dict[str, Any]:
-    """Section 5: reduced-case closed-loop simulations per second, on 2 processes."""
+    """Section 5: reduced-case closed-loop simulations per second, on 2 processes.
+
+    There is no sweep module yet (``nhm_sym.sweep``); the runs go through a process pool
+    of :func:`nhm_sym.simulate.simulate`, each with its own leakage deviation.
+    """
     missing = available.simulator_missing()
     if missing is not None:
         return {"missing": missing}
+    design = batch_design()
     n_runs = 4 if quick else 40
-    leakages = np.linspace(-0.2, 0.2, n_runs).tolist()
+    jobs = [(design, float(v)) for v in np.linspace(-0.2, 0.2, n_runs)]
     ctx = multiprocessing.get_context("spawn")  # a fresh interpreter per worker, as a user's
     pool = ctx.Pool(BATCH_PROCESSES)
     try:
-        pool.map(_one_reduced_run, [0.0] * BATCH_PROCESSES)  # warm: imports, loading
+        pool.map(_one_reduced_run, [(design, 0.0)] * BATCH_PROCESSES)  # warm: imports, loading
         t0 = time.perf_counter()
-        reached = pool.map(_one_reduced_run, leakages, chunksize=1)
+        reached = pool.map(_one_reduced_run, jobs, chunksize=1)
         wall = time.perf_counter() - t0
     finally:
         pool.close()
         pool.join()
     return {
         "missing": None, "via": "multiprocessing pool of nhm_sym.simulate.simulate",
-        "processes": BATCH_PROCESSES, "runs": n_runs, "wall_seconds": wall,
+        "design": design, "processes": BATCH_PROCESSES, "runs": n_runs, "wall_seconds": wall,
         "per_second": n_runs / wall, "t_requested": T_END,
         "t_reached_min": min(reached), "t_reached_max": max(reached),
     }  # fmt: skip
