@@ -104,10 +104,14 @@ COMPILE_REPEATS = 3
 
 
 def casadi_c_files(names: Sequence[str], flags: str = "O2") -> list[dict[str, Any]]:
-    """The same numbers for CasADi's CodeGenerator C of ``names`` (written by the per-call
-    benchmark under ``bench/_build/casadi_c``)."""
+    """The same numbers for CasADi's CodeGenerator C of ``names``, written afresh under
+    ``bench/_build/casadi_c`` (a file left from an earlier run could be stale)."""
+    from nhm_sym.catalog import function_spec
+    from nhm_sym.emit.casadi import casadi_function
+
     rows = []
     for name in names:
         c_dir = cloop.BUILD_DIR / "casadi_c" / name
+        cloop.casadi_codegen(casadi_function(function_spec(name)), c_dir)
         rows += [r for r in c_files(c_dir, flags) if r["file"].endswith(".c")]
     return rows

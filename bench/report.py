@@ -278,6 +278,17 @@ def _c_files(gen: dict[str, Any]) -> list[str]:
             f"{t['bytes']:,}" if t else "", f"{t['compile_seconds']:.2f}" if t else "",
             f"{t['object_bytes']:,}" if t else "",
         ])  # fmt: skip
+    c_rows = [r for r in ours.values() if "compile_seconds" in r]
+    t_rows = list(theirs.values())
+    rows.append([
+        "**all .c**", f"{sum(r['bytes'] for r in c_rows):,}",
+        f"{sum(r['lines'] for r in c_rows):,}",
+        f"{sum(r['compile_seconds'] for r in c_rows):.2f}",
+        f"{sum(r['object_bytes'] for r in c_rows):,}",
+        f"{sum(r['bytes'] for r in t_rows):,} ({len(t_rows)} files)",
+        f"{sum(r['compile_seconds'] for r in t_rows):.2f}",
+        f"{sum(r['object_bytes'] for r in t_rows):,}",
+    ])  # fmt: skip
     header = ["file", "bytes", "lines", "compile s (-O2)", "object bytes",
               "CasADi C bytes", "CasADi compile s", "CasADi object bytes"]  # fmt: skip
     return _table(header, rows)

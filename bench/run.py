@@ -118,7 +118,8 @@ def run(quick: bool) -> dict[str, Any]:
         gen_dir = Path(tmp) / "generated"
         gen = generation.time_generate(gen_dir, names if quick else None)
         gen["c_files"] = generation.c_files(gen_dir / "c")
-    gen["casadi_c_files"] = generation.casadi_c_files(names)
+        emitted = sorted(p.stem for p in (gen_dir / "c").glob("*.c"))
+    gen["casadi_c_files"] = generation.casadi_c_files(emitted)
     gen["derivation"] = None if quick else generation.derivation()
     out["generation"] = gen
     out["targets"] = report.targets(out)
