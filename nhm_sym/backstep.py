@@ -531,8 +531,8 @@ def derive(
 
     With ``modes``, each such input's field is affine on each side of zero: the chains
     are derived in the positive modes, ``w = B(+)^-1 (targets - A)`` is solved, and
-    ``u_j = w_j`` if ``w_j >= 0``, else ``w_j / rho_j`` (the negative mode's gain), a
-    ``Piecewise`` continuous at zero. ``rho_j > 0`` (the input acts the same way in
+    ``u_j = w_j`` if ``w_j >= 0``, else ``w_j / rho_j`` (the negative mode's gain),
+    continuous at zero, written ``Max(w_j, 0) + Min(w_j, 0)/rho_j``. ``rho_j > 0`` (the input acts the same way in
     both modes) is the designer's to ensure; the engine checks that the modes' columns
     of ``B`` are proportional.
 
@@ -575,8 +575,10 @@ def derive(
         law = list(B.LUsolve(rhs))
     if modes:
         rho = _mode_gains(name, chains, results, modes, inputs)
+        # u = w if w >= 0 else w/rho, written Max(w, 0) + Min(w, 0)/rho: the same function,
+        # in nodes every emitter has (unevaluated: sympy would try to decide the sign of w)
         law = [
-            w if r == 1 else sp.Piecewise((w, sp.GreaterThan(w, 0, evaluate=False)), (w / r, True))
+            w if r == 1 else sp.Max(w, 0, evaluate=False) + sp.Min(w, 0, evaluate=False) / r
             for w, r in zip(law, rho, strict=True)
         ]
     return Design(

@@ -105,7 +105,6 @@ def test_modes_give_the_true_gain_on_each_side() -> None:
     chain = _moded_chain(c * (1 + x1**2))
     d = derive("d", [chain], (u,), modes=(VALVE_LIKE,))
     law = d.law[0]
-    assert isinstance(law, sp.Piecewise)
     target = d.chains[0].last_target
     e2_dot = chain.field[x2] - d.chains[0].virtual_dot[1]
     rng = np.random.default_rng(5)
@@ -123,7 +122,8 @@ def test_modes_give_the_true_gain_on_each_side() -> None:
 def test_modes_law_is_continuous_at_zero() -> None:
     d = derive("d", [_moded_chain(c * (1 + x1**2))], (u,), modes=(VALVE_LIKE,))
     law = d.law[0]
-    w = law.args[0][0]  # the positive-mode solution; zero where the modes meet
+    mx = next(a for a in law.args if isinstance(a, sp.Max))
+    w = next(a for a in mx.args if a != 0)  # the positive-mode solution
     env = {x1: 0.3, r[1]: 0.0, r[2]: 0.0, L1: 1.0, L2: 2.0, a: 1.0, b: 1.0, c: 2.0, r[0]: 0.0}
     # choose x2 so that w = 0, then step across it
     x2_zero = sp.solve(w.xreplace(env), x2)[0]
