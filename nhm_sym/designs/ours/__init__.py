@@ -1,0 +1,1 @@
+"""Our own designs: the reduced case and the complete 10-state system (issue 5)."""

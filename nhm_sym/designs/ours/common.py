@@ -1,0 +1,134 @@
+"""What the reduced and the full design of our own share: the design model, modes, limits.
+
+The design model (the field the engine differentiates along) is the plant of eqs.
+(1)-(6) at the nominal values of Assumption 1 (``C0i``, ``c0i``) with two changes,
+both visible here:
+
+- Coulomb friction ``C_i sgn(y_i')`` is modelled as ``C0i tanh(psi_i/eps_f)``, where
+  ``psi_i`` is the *desired* piston velocity, an explicit function of the states and
+  the reference. At standstill with a position error the actual velocity is zero but
+  the desired one is not, so the compensation pushes through stiction instead of
+  vanishing with ``tanh(0)`` (MATH.md section 5: 0.11 mm of steady error otherwise).
+- Both valve modes are kept (``Max(u, 0)``/``Min(u, 0)`` of the plant): the engine
+  derives the last step in the mode ``u >= 0`` and selects the mode by the sign of the
+  solution (:class:`~nhm_sym.backstep.InputModes`), so the law uses the true input gain
+  ``d e_last'/du`` of whichever mode the spool is in, never ``1/g93``.
+
+Everything the model leaves out (the deviations ``fC_i``, ``fc_i``, the LuGre bristle
+dynamics and Stribeck peak) is covered by adaptive terms at the steps it enters.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Mapping
+
+import sympy as sp
+
+from ...backstep import Design, InputModes, Projection, Robust
+from ...params import Parameters
+from ...plant import P, Plant
+from ...symbols import NOMINAL, U, sym
+from ..gains import Gain
+
+VALVE_MODES: tuple[InputModes, ...] = tuple(
+    InputModes(
+        u,
+        positive={sp.Max(u, 0): u, sp.Min(u, 0): sp.S.Zero},
+        negative={sp.Max(u, 0): sp.S.Zero, sp.Min(u, 0): u},
+    )
+    for u in U
+)
+"""The two modes of each 4/3 valve: ``u >= 0`` feeds the piston side, ``u < 0`` the rod side."""
+
+
+def hydraulic_frequency(params: Parameters, cylinder: int = 1, y: float = 0.0) -> float:
+    """Natural frequency of a piston on its two oil columns, rad/s.
+
+    ``omega_h = sqrt(beta A^2 (1/V_pis + phi^2/V_rod) / m_i)`` with ``V_pis = A (y0 + y)``
+    and ``V_rod = phi A (y0 - y)`` (eq. 6); the spring ``k_i`` adds ~1e-5 of it. At
+    Table II and mid-stroke: 2143 rad/s (341 Hz). This bounds the pressure loops'
+    gains: a loop at or above ``omega_h`` asks the valve to fight the oil spring.
+    """
+    A = params.value(f"A{cylinder}")
+    phi = params.value(f"phi{cylinder}")
+    y0 = params.value(f"y0{cylinder}")
+    m = params.value(f"m{cylinder}")
+    s = 1.0 if cylinder == 1 else -1.0
+    v_pis = A * (y0 + s * y)
+    v_rod = phi * A * (y0 - s * y)
+    k_h = params.beta * A**2 * (1 / v_pis + phi**2 / v_rod)
+    return math.sqrt(k_h / m)
+
+
+def design_field(
+    plant: Plant, desired_velocity: Mapping[sp.Symbol, sp.Expr], eps_f: sp.Expr
+) -> dict[sp.Symbol, sp.Expr]:
+    """The design model: nominal ``C0i, c0i``, Coulomb friction on the desired velocity.
+
+    ``desired_velocity`` maps each piston velocity ``y_i'`` to ``psi_i``; ``sgn(y_i')``
+    becomes ``tanh(psi_i/eps_f)``. Both valve modes stay (``Max``/``Min``).
+    """
+    nominal = {P["C1"]: NOMINAL["C01"], P["C2"]: NOMINAL["C02"]}
+    nominal |= {P["c1"]: NOMINAL["c01"], P["c2"]: NOMINAL["c02"]}
+    friction = {sp.sign(v): sp.tanh(psi / eps_f) for v, psi in desired_velocity.items()}
+    return {s: f.xreplace(nominal).xreplace(friction) for s, f in plant.field().items()}
+
+
+def bias(
+    name: str, gain: sp.Expr, regressor: sp.Expr, bound: sp.Expr, layer: sp.Expr, sigma: sp.Expr
+) -> Robust:
+    """A signed estimate ``theta`` entering as ``theta*regressor`` (integral action), projected.
+
+    Its law is the gradient ``w e regressor / q`` (``q`` = ``gain``), minus
+    ``sigma*theta``, projected onto ``[-bound, bound]``.
+    """
+    return Robust(
+        estimate=sym(name),
+        adaptation_gain=gain,
+        eps=sp.S.One,
+        bound=sym(name.replace("hat", "bar")),
+        label=name,
+        regressor=regressor,
+        sigma=sigma,
+        center=sp.S.Zero,
+        projection=Projection(-bound, bound, layer),
+    )
+
+
+def bound_estimate(
+    name: str, gain: sp.Expr, eps: sp.Expr, bound: sp.Expr, layer: sp.Expr, sigma: sp.Expr
+) -> Robust:
+    """An estimate ``Dhat >= 0`` of an uncertainty's bound: ``Dhat tanh(e/eps)``, projected.
+
+    The paper's robust term with the smooth law ``w e tanh(e/eps)/q``, minus
+    ``sigma*Dhat`` so it cannot drift, projected onto ``[0, bound]``.
+    """
+    return Robust(
+        estimate=sym(name),
+        adaptation_gain=gain,
+        eps=eps,
+        bound=sym(name.replace("hat", "bar")),
+        label=name,
+        sigma=sigma,
+        center=sp.S.Zero,
+        projection=Projection(sp.S.Zero, bound, layer),
+    )
+
+
+def saturate(design: Design, limit: sp.Expr) -> Design:
+    """The design with every input clipped to ``[-limit, limit]`` (the spool stroke).
+
+    ``evaluate=False``: sympy would otherwise try to order ``limit`` against the whole
+    law, which takes a minute on the full design and can only fail.
+    """
+    law = tuple(
+        sp.Max(-limit, sp.Min(limit, u, evaluate=False), evaluate=False) for u in design.law
+    )
+    return dataclasses.replace(design, law=law)
+
+
+def gain_table(gains: Mapping[str, Gain]) -> dict[str, tuple[float, str]]:
+    """``{name: (default, unit)}``, the form :func:`~nhm_sym.emit.spec.controller_spec` takes."""
+    return {k: (g.value, g.unit) for k, g in gains.items()}
