@@ -18,5 +18,9 @@ nhm_paper_ctrl = _ca.Function.load(str(_DIR / "nhm_paper_ctrl.casadi"))
 nhm_paper_reduced_ctrl = _ca.Function.load(str(_DIR / "nhm_paper_reduced_ctrl.casadi"))
 nhm_paper_virtual = _ca.Function.load(str(_DIR / "nhm_paper_virtual.casadi"))
 nhm_paper_reduced_virtual = _ca.Function.load(str(_DIR / "nhm_paper_reduced_virtual.casadi"))
+nhm_reduced_ctrl = _ca.Function.load(str(_DIR / "nhm_reduced_ctrl.casadi"))
+nhm_ctrl = _ca.Function.load(str(_DIR / "nhm_ctrl.casadi"))
+nhm_reduced_virtual = _ca.Function.load(str(_DIR / "nhm_reduced_virtual.casadi"))
+nhm_virtual = _ca.Function.load(str(_DIR / "nhm_virtual.casadi"))
 
-__all__ = ['nhm_plant', 'nhm_plant_lugre', 'nhm_reduced_plant', 'nhm_reduced_plant_lugre', 'nhm_paper_ctrl', 'nhm_paper_reduced_ctrl', 'nhm_paper_virtual', 'nhm_paper_reduced_virtual']
+__all__ = ['nhm_plant', 'nhm_plant_lugre', 'nhm_reduced_plant', 'nhm_reduced_plant_lugre', 'nhm_paper_ctrl', 'nhm_paper_reduced_ctrl', 'nhm_paper_virtual', 'nhm_paper_reduced_virtual', 'nhm_reduced_ctrl', 'nhm_ctrl', 'nhm_reduced_virtual', 'nhm_virtual']

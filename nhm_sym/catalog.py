@@ -13,6 +13,9 @@ import sympy as sp
 
 from .backstep import Design
 from .designs import paper
+from .designs.ours import full as ours_full
+from .designs.ours import reduced as ours_reduced
+from .designs.ours import specs as ours_specs
 from .emit.spec import FunctionSpec, Port, controller_spec, plant_spec
 from .params import Parameters
 from .plant import Plant, nhm_plant, reduced_plant
@@ -30,6 +33,8 @@ def design(name: str) -> Design:
     builders: dict[str, Callable[[], Design]] = {
         "paper": paper.paper_design,
         "paper_reduced": paper.paper_reduced_design,
+        "ours": ours_full.ours_design,
+        "ours_reduced": ours_reduced.ours_reduced_design,
     }
     if name not in builders:
         raise KeyError(f"unknown design {name!r}; known: {sorted(builders)}")
@@ -93,6 +98,16 @@ def _specs(params: Parameters) -> dict[str, Callable[[], FunctionSpec]]:
         ),
         "nhm_paper_reduced_virtual": lambda: _virtual_spec(
             "nhm_paper_reduced_virtual", design("paper_reduced"), reduced_plant()
+        ),
+        "nhm_reduced_ctrl": lambda: ours_specs.ctrl_spec(
+            "nhm_reduced_ctrl", "reduced", design("ours_reduced"), params
+        ),
+        "nhm_ctrl": lambda: ours_specs.ctrl_spec("nhm_ctrl", "full", design("ours"), params),
+        "nhm_reduced_virtual": lambda: ours_specs.virtual_spec(
+            "nhm_reduced_virtual", "reduced", design("ours_reduced"), params
+        ),
+        "nhm_virtual": lambda: ours_specs.virtual_spec(
+            "nhm_virtual", "full", design("ours"), params
         ),
     }  # fmt: skip
 

@@ -1,0 +1,159 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design ours_reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_reduced_ctrl: Control law of our reduced design: spool inputs (saturated), adaptation, errors.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 882 operations (sympy count_ops) before cse, 194 after. */
+
+#include "nhm_reduced_ctrl.h"
+
+int nhm_reduced_ctrl(
+    const real x[4], const real r[4], const real dhat[2], const real p[31],
+    real u[1], real dhat_dot[2], real e[3])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 4) ||
+        !nhm_all_finite(r, 4) ||
+        !nhm_all_finite(dhat, 2) ||
+        !nhm_all_finite(p, 31)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: measured state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+
+    /* dhat: adaptive estimates: friction forces (N) and error-rate biases, signed, projected */
+    const real Fhat1 = dhat[0]; /* [N] */
+    const real Dhat1 = dhat[1]; /* [Pa/s] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real D1 = p[13]; /* [N s/m] */
+    const real xv_max = p[14]; /* [m] */
+    const real C01 = p[15]; /* [N] */
+    const real c01 = p[16]; /* [m^3/(s Pa)] */
+    const real L1 = p[17]; /* [1/s] */
+    const real L2 = p[18]; /* [1/s] */
+    const real L3 = p[19]; /* [1/s] */
+    const real W2 = p[20]; /* [rad/s] */
+    const real W3 = p[21]; /* [rad/s] */
+    const real eps_f = p[22]; /* [m/s] */
+    const real gF1 = p[23]; /* [N/m] */
+    const real sF1 = p[24]; /* [1/s] */
+    const real Fmax1 = p[25]; /* [N] */
+    const real Flay1 = p[26]; /* [N] */
+    const real gD1 = p[27]; /* [1/s^2] */
+    const real sD1 = p[28]; /* [1/s] */
+    const real Dmax1 = p[29]; /* [Pa/s] */
+    const real Dlay1 = p[30]; /* [Pa/s] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = -ps;
+    const real t1 = A1*y01;
+    const real t2 = A1*y1;
+    const real t3 = 1/(t1 + t2);
+    const real t4 = beta*t3;
+    const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t6 = t4*t5;
+    const real t7 = Cd*w;
+    const real t8 = t6*t7;
+    const real t9 = 1/(phi1*t1 - phi1*t2);
+    const real t10 = beta*t9;
+    const real t11 = phi1*t10;
+    const real t12 = t11*t5*t7;
+    const real t13 = NHM_SQRT(p3)*t12 + t8*NHM_SQRT(-p1 - t0);
+    const real t14 = 1/A1;
+    const real t15 = m1*t14;
+    const real t16 = A1*v1;
+    const real t17 = beta*c01;
+    const real t18 = t17*t3;
+    const real t19 = -r_d0 + y1;
+    const real t20 = L1*t19 - r_d1 + v1;
+    const real t21 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t22 = 1/eps_f;
+    const real t23 = L1*t22;
+    const real t24 = r_d0*t23 + r_d1*t22 - t23*y1;
+    const real t25 = 1/m1;
+    const real t26 = C01*t25;
+    const real t27 = t26/(NHM_COSH(t24)*NHM_COSH(t24));
+    const real t28 = (W2*W2);
+    const real t29 = L1*L2 + t23*t27 + t28;
+    const real t30 = 1/Flay1;
+    const real t31 = -Fhat1*sF1 + gF1*t20;
+    const real t32 = NHM_FMAX(0, t31)*NHM_FMIN(1, NHM_FMAX(0, t30*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t31)*NHM_FMIN(1, NHM_FMAX(0, t30*(Fhat1 + Fmax1)));
+    const real t33 = t17*t9;
+    const real t34 = D1*t25;
+    const real t35 = d1*t25;
+    const real t36 = A1*p3*phi1*t25 + k1*t25*y1 + t26*NHM_TANH(t24) + t34*v1 + t35*v1;
+    const real t37 = p1 - t15*(-Fhat1*t25 + L1*r_d1 - L1*v1 - L2*t20 + r_d2 - t19*t28 + t36);
+    const real t38 = (-Dhat1 - L3*t37 - (W3*W3)*t15*t20 + p1*t18 - p3*t18 + phi1*(p1*t33 - p3*t33 + t10*t21*t5 + t11*t16) + r_d1*t15*t29 + r_d2*t15*(L1 + L2 + t22*t27) + r_d3*t15 - t14*t32 + t15*v1*(k1*t25 - t29) + t15*(A1*p1*t25 - t36)*(-L1 - L2 + t34 + t35) + t16*t4 + t21*t6)/t13;
+    const real t39 = 1/Dlay1;
+    const real t40 = -Dhat1*sD1 + gD1*t37;
+
+    /* u: spool positions */
+    const real u1 = NHM_FMAX(-xv_max, NHM_FMIN(xv_max, t13*NHM_FMIN(0, t38)/(NHM_SQRT(p1)*t8 + t12*NHM_SQRT(-p3 - t0)) + NHM_FMAX(0, t38)));
+
+    /* dhat_dot: adaptation laws dDhat/dt */
+    const real dFhat1 = t32;
+    const real dDhat1 = NHM_FMAX(0, t40)*NHM_FMIN(1, NHM_FMAX(0, t39*(-Dhat1 + Dmax1))) + NHM_FMIN(0, t40)*NHM_FMIN(1, NHM_FMAX(0, t39*(Dhat1 + Dmax1)));
+
+    /* e: tracking and virtual-control errors */
+    const real e1 = t19;
+    const real e2 = t20;
+    const real e3 = t37;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(u1) ||
+        !isfinite(dFhat1) ||
+        !isfinite(dDhat1) ||
+        !isfinite(e1) ||
+        !isfinite(e2) ||
+        !isfinite(e3)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    u[0] = u1;
+    dhat_dot[0] = dFhat1;
+    dhat_dot[1] = dDhat1;
+    e[0] = e1;
+    e[1] = e2;
+    e[2] = e3;
+    return NHM_OK;
+}

@@ -1,0 +1,148 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design ours_reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 950 operations (sympy count_ops) before cse, 184 after. */
+
+#include "nhm_reduced_virtual.h"
+
+int nhm_reduced_virtual(
+    const real x[4], const real r[4], const real dhat[2], const real p[31],
+    real xd[4])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(x, 4) ||
+        !nhm_all_finite(r, 4) ||
+        !nhm_all_finite(dhat, 2) ||
+        !nhm_all_finite(p, 31)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* x: measured state */
+    const real y1 = x[0]; /* [m] */
+    const real v1 = x[1]; /* [m/s] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+
+    /* dhat: adaptive estimates: friction forces (N) and error-rate biases, signed, projected */
+    const real Fhat1 = dhat[0]; /* [N] */
+    const real Dhat1 = dhat[1]; /* [Pa/s] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real k1 = p[0]; /* [N/m] */
+    const real d1 = p[1]; /* [N s/m] */
+    const real m1 = p[2]; /* [kg] */
+    const real A1 = p[3]; /* [m^2] */
+    const real phi1 = p[4]; /* [1] */
+    const real y01 = p[5]; /* [m] */
+    const real rho = p[6]; /* [kg/m^3] */
+    const real beta = p[7]; /* [Pa] */
+    const real Cd = p[8]; /* [1] */
+    const real w = p[9]; /* [m] */
+    const real Cd1 = p[10]; /* [1] */
+    const real Ad1 = p[11]; /* [m^2] */
+    const real ps = p[12]; /* [Pa] */
+    const real D1 = p[13]; /* [N s/m] */
+    const real xv_max = p[14]; /* [m] */
+    const real C01 = p[15]; /* [N] */
+    const real c01 = p[16]; /* [m^3/(s Pa)] */
+    const real L1 = p[17]; /* [1/s] */
+    const real L2 = p[18]; /* [1/s] */
+    const real L3 = p[19]; /* [1/s] */
+    const real W2 = p[20]; /* [rad/s] */
+    const real W3 = p[21]; /* [rad/s] */
+    const real eps_f = p[22]; /* [m/s] */
+    const real gF1 = p[23]; /* [N/m] */
+    const real sF1 = p[24]; /* [1/s] */
+    const real Fmax1 = p[25]; /* [N] */
+    const real Flay1 = p[26]; /* [N] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = -r_d0 + y1;
+    const real t1 = L1*t0 - r_d1;
+    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t3 = 1/m1;
+    const real t4 = t1 + v1;
+    const real t5 = (W2*W2);
+    const real t6 = 1/eps_f;
+    const real t7 = L1*t6;
+    const real t8 = r_d0*t7 + r_d1*t6 - t7*y1;
+    const real t9 = C01*t3;
+    const real t10 = D1*t3;
+    const real t11 = d1*t3;
+    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*NHM_TANH(t8);
+    const real t13 = 1/A1;
+    const real t14 = m1*t13;
+    const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
+    const real t16 = NHM_SQRT(p3);
+    const real t17 = -ps;
+    const real t18 = A1*y01;
+    const real t19 = A1*y1;
+    const real t20 = 1/(t18 + t19);
+    const real t21 = beta*t20;
+    const real t22 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t23 = t21*t22;
+    const real t24 = Cd*w;
+    const real t25 = t23*t24;
+    const real t26 = 1/(phi1*t18 - phi1*t19);
+    const real t27 = beta*t26;
+    const real t28 = phi1*t27;
+    const real t29 = t22*t24*t28;
+    const real t30 = t16*t29 + t25*NHM_SQRT(-p1 - t17);
+    const real t31 = beta*c01;
+    const real t32 = t26*t31;
+    const real t33 = A1*v1;
+    const real t34 = t22*t27;
+    const real t35 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t36 = p1*t32 - p3*t32 + t28*t33 + t34*t35;
+    const real t37 = t20*t31;
+    const real t38 = 1/Flay1;
+    const real t39 = -Fhat1*sF1 + gF1*t4;
+    const real t40 = t9/(NHM_COSH(t8)*NHM_COSH(t8));
+    const real t41 = L1*L2 + t40*t7 + t5;
+    const real t42 = r_d1*t14*t41 + r_d2*t14*(L1 + L2 + t40*t6) + r_d3*t14 - t13*(NHM_FMAX(0, t39)*NHM_FMIN(1, NHM_FMAX(0, t38*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t39)*NHM_FMIN(1, NHM_FMAX(0, t38*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t41) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
+    const real t43 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t37 - p3*t37 + phi1*t36 + t21*t33 + t23*t35 + t42)/t30;
+
+    /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
+    const real v1d = -t1;
+    const real v1d_dot = t2;
+    const real p1d = t15;
+    const real p1d_dot = phi1*(-t16*t24*t34*NHM_FMAX(-xv_max, NHM_FMIN(xv_max, t30*NHM_FMIN(0, t43)/(NHM_SQRT(p1)*t25 + t29*NHM_SQRT(-p3 - t17)) + NHM_FMAX(0, t43))) + t36) + t42;
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(v1d) ||
+        !isfinite(v1d_dot) ||
+        !isfinite(p1d) ||
+        !isfinite(p1d_dot)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xd[0] = v1d;
+    xd[1] = v1d_dot;
+    xd[2] = p1d;
+    xd[3] = p1d_dot;
+    return NHM_OK;
+}

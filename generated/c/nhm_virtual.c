@@ -1,0 +1,248 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design ours
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ */
+/* nhm_virtual: Virtual controls of our design and their analytic derivatives.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 1593 operations (sympy count_ops) before cse, 375 after. */
+
+#include "nhm_virtual.h"
+
+int nhm_virtual(
+    const real z[10], const real r[5], const real dhat[4], const real p[53],
+    real xd[10])
+{
+    /* NaN or Inf anywhere would propagate silently into the outputs */
+    if (!nhm_all_finite(z, 10) ||
+        !nhm_all_finite(r, 5) ||
+        !nhm_all_finite(dhat, 4) ||
+        !nhm_all_finite(p, 53)) {
+        return NHM_ERR_NONFINITE_INPUT;
+    }
+
+    /* z: measured state */
+    const real x = z[0]; /* [m] */
+    const real v = z[1]; /* [m/s] */
+    const real y1 = z[2]; /* [m] */
+    const real v1 = z[3]; /* [m/s] */
+    const real y2 = z[4]; /* [m] */
+    const real v2 = z[5]; /* [m/s] */
+    const real p3 = z[6]; /* [Pa] */
+    const real p4 = z[7]; /* [Pa] */
+    const real p1 = z[8]; /* [Pa] */
+    const real p2 = z[9]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+    const real r_d4 = r[4]; /* [m/s^4] */
+
+    /* dhat: adaptive estimates: friction forces (N) and error-rate biases, signed, projected */
+    const real FhatM = dhat[0]; /* [N] */
+    const real FhatS = dhat[2]; /* [N] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real m = p[0]; /* [kg] */
+    const real k1 = p[1]; /* [N/m] */
+    const real k2 = p[2]; /* [N/m] */
+    const real d1 = p[3]; /* [N s/m] */
+    const real d2 = p[4]; /* [N s/m] */
+    const real m1 = p[5]; /* [kg] */
+    const real m2 = p[6]; /* [kg] */
+    const real A1 = p[7]; /* [m^2] */
+    const real A2 = p[8]; /* [m^2] */
+    const real phi1 = p[9]; /* [1] */
+    const real phi2 = p[10]; /* [1] */
+    const real y01 = p[11]; /* [m] */
+    const real y02 = p[12]; /* [m] */
+    const real ps = p[21]; /* [Pa] */
+    const real D1 = p[22]; /* [N s/m] */
+    const real D2 = p[23]; /* [N s/m] */
+    const real C01 = p[25]; /* [N] */
+    const real C02 = p[26]; /* [N] */
+    const real L1 = p[29]; /* [1/s] */
+    const real L2 = p[30]; /* [1/s] */
+    const real L3 = p[31]; /* [1/s] */
+    const real W2 = p[33]; /* [rad/s] */
+    const real W3 = p[34]; /* [rad/s] */
+    const real L5 = p[36]; /* [1/s] */
+    const real L6 = p[37]; /* [1/s] */
+    const real W6 = p[39]; /* [rad/s] */
+    const real sigma_r = p[41]; /* [m] */
+    const real eps_f = p[42]; /* [m/s] */
+    const real gFM = p[43]; /* [N s/m] */
+    const real gFS = p[44]; /* [N/m] */
+    const real sF = p[45]; /* [1/s] */
+    const real Fmax = p[46]; /* [N] */
+    const real Flay = p[47]; /* [N] */
+
+    /* physical domain: outside it the model is not defined */
+    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+        return NHM_ERR_DOMAIN;
+    }
+
+    /* common subexpressions */
+    const real t0 = -r_d0 + x;
+    const real t1 = L1*t0 - r_d1;
+    const real t2 = L1*r_d1 - L1*v + r_d2;
+    const real t3 = 1/m;
+    const real t4 = d1*t3;
+    const real t5 = d2*t3;
+    const real t6 = k1*t3;
+    const real t7 = t6*x;
+    const real t8 = k2*t3;
+    const real t9 = t8*x;
+    const real t10 = t4*v + t5*v + t7 + t9;
+    const real t11 = t1 + v;
+    const real t12 = (W2*W2);
+    const real t13 = -L2*t11 - t0*t12 + t2;
+    const real t14 = L1 + L2;
+    const real t15 = L1*L2 + t12;
+    const real t16 = -t6;
+    const real t17 = -t8;
+    const real t18 = t15 + t16 + t17;
+    const real t19 = -t4 - t5;
+    const real t20 = t14 + t19;
+    const real t21 = -t20;
+    const real t22 = d1*v1;
+    const real t23 = d2*v2;
+    const real t24 = k1*y1;
+    const real t25 = k2*y2;
+    const real t26 = t10 - t3*(t22 + t23 + t24 + t25);
+    const real t27 = -t26;
+    const real t28 = r_d1*t15 + r_d2*t14 + r_d3 - t18*v + t21*t27;
+    const real t29 = -t13 - t26;
+    const real t30 = (W3*W3);
+    const real t31 = 1/m1;
+    const real t32 = d1*t31;
+    const real t33 = 1/m2;
+    const real t34 = d2*t33;
+    const real t35 = t32 + t34;
+    const real t36 = (NHM_R(0.5))*t3*t35;
+    const real t37 = (d1*d1)*t3*t31;
+    const real t38 = (d2*d2)*t3*t33;
+    const real t39 = 1/eps_f;
+    const real t40 = L5*t39;
+    const real t41 = (NHM_R(0.5))*t40;
+    const real t42 = sigma_r*t41;
+    const real t43 = t41*y2;
+    const real t44 = t41*y1;
+    const real t45 = L1*t39;
+    const real t46 = r_d0*t45 + r_d1*t39 - t45*x;
+    const real t47 = t42 + t43 - t44 + t46;
+    const real t48 = C01*t31;
+    const real t49 = t48*NHM_TANH(t47);
+    const real t50 = -t42 - t43 + t44 + t46;
+    const real t51 = C02*t33;
+    const real t52 = t51*NHM_TANH(t50);
+    const real t53 = D1*t31;
+    const real t54 = t53*v1;
+    const real t55 = D2*t33;
+    const real t56 = t55*v2;
+    const real t57 = t32*t6;
+    const real t58 = t34*t8;
+    const real t59 = -t32*t7 - t34*t9 - t37*v + t37*v1 - t38*v + t38*v2 + t4*t49 + t4*t54 + t5*t52 + t5*t56 + t57*y1 + t58*y2 - t6*v1 - t8*v2;
+    const real t60 = L3 + t14;
+    const real t61 = t16 + t37;
+    const real t62 = t22*t31;
+    const real t63 = t24*t31;
+    const real t64 = t32*v;
+    const real t65 = k1*t31;
+    const real t66 = t65*x;
+    const real t67 = p3*phi1;
+    const real t68 = A1*t31;
+    const real t69 = A1*p1*t31 - t49 - t54 - t62 - t63 + t64 + t66 - t67*t68;
+    const real t70 = t17 + t38;
+    const real t71 = A2*t33;
+    const real t72 = k2*t33;
+    const real t73 = t23*t33 + t25*t33 - t34*v + t52 + t56 - t72*x;
+    const real t74 = A2*p4*phi2*t33 - p2*t71 - t73;
+    const real t75 = 1/(NHM_COSH(t47)*NHM_COSH(t47));
+    const real t76 = (NHM_R(0.5))*t31;
+    const real t77 = C01*t40*t75*t76;
+    const real t78 = t4*t77;
+    const real t79 = 1/(NHM_COSH(t50)*NHM_COSH(t50));
+    const real t80 = (NHM_R(0.5))*t33;
+    const real t81 = C02*t40*t79*t80;
+    const real t82 = t5*t81;
+    const real t83 = t48*t75;
+    const real t84 = t51*t79;
+    const real t85 = t15 + t30;
+    const real t86 = t45*t83;
+    const real t87 = L1*t30 + t4*t86 + t45*t5*t84;
+    const real t88 = 1/Flay;
+    const real t89 = -FhatM*sF + (NHM_R(0.25))*gFM*t29*(t35*t35)/(m*m);
+    const real t90 = -Fmax;
+    const real t91 = p1 - t67;
+    const real t92 = p2 - p4*phi2;
+    const real t93 = -sigma_r + y1 - y2;
+    const real t94 = L5*t93;
+    const real t95 = v1 - v2;
+    const real t96 = L5*t95;
+    const real t97 = t76 + t80;
+    const real t98 = t94 + t95;
+    const real t99 = (W6*W6);
+    const real t100 = -t49 - t54 - t62 - t63 + t64 + t66 + t73;
+    const real t101 = -FhatS*sF + gFS*(t97*t97)*t98;
+    const real t102 = t77 + t81;
+    const real t103 = -t72;
+
+    /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
+    const real vd = -t1;
+    const real vd_dot = t2;
+    const real zetad = t10 + t13;
+    const real zetad_dot = t28;
+    const real F_Dd = -FhatM*t36 - L3*t29 - t11*t30 + t28 + t59;
+    const real F_Dd_dot = r_d1*(L3*t15 + t87) + r_d2*(L3*t14 + t39*t4*t83 + t39*t5*t84 + t85) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t85) - t36*(NHM_FMAX(0, t89)*NHM_FMIN(1, NHM_FMAX(0, t88*(-FhatM - t90))) + NHM_FMIN(0, t89)*NHM_FMIN(1, NHM_FMAX(0, t88*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t87) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t91 - A2*t34*t92) - t59);
+    const real sigma_dotd = -t94;
+    const real sigma_dotd_dot = -t96;
+    const real F_Sd = -FhatS*t97 - L6*t98 - t100 - t93*t99 - t96;
+    const real F_Sd_dot = t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t95*(-L5*L6 - t99) - t97*(NHM_FMAX(0, t101)*NHM_FMIN(1, NHM_FMAX(0, t88*(-FhatS - t90))) + NHM_FMIN(0, t101)*NHM_FMIN(1, NHM_FMAX(0, t88*(FhatS + Fmax)))) + v*(C02*L1*t33*t39*t79 - t103 - t65 - t86) + v1*(-t102 + t65) + v2*(t102 + t103) + (-L5 - L6)*(t100 + t68*t91 + t71*t92);
+
+    /* defensive: outputs are written all together or not at all */
+    if (!isfinite(vd) ||
+        !isfinite(vd_dot) ||
+        !isfinite(zetad) ||
+        !isfinite(zetad_dot) ||
+        !isfinite(F_Dd) ||
+        !isfinite(F_Dd_dot) ||
+        !isfinite(sigma_dotd) ||
+        !isfinite(sigma_dotd_dot) ||
+        !isfinite(F_Sd) ||
+        !isfinite(F_Sd_dot)) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    xd[0] = vd;
+    xd[1] = vd_dot;
+    xd[2] = zetad;
+    xd[3] = zetad_dot;
+    xd[4] = F_Dd;
+    xd[5] = F_Dd_dot;
+    xd[6] = sigma_dotd;
+    xd[7] = sigma_dotd_dot;
+    xd[8] = F_Sd;
+    xd[9] = F_Sd_dot;
+    return NHM_OK;
+}
