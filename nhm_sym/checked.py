@@ -3,12 +3,18 @@
 ``evaluate("nhm_plant", z, u, p)`` validates every argument against the manifest
 before calling the CasADi function, and raises an :mod:`nhm_sym.errors` exception
 naming the offending element and its value instead of returning NaN.
+
+The parameter rules (:func:`param_rule`) are the one source of truth for what a
+physical parameter vector is: the C generator prints the same rules into every
+function (status ``NHM_ERR_PARAM``), so a vector the Python refuses, the C refuses.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Sequence
+from dataclasses import dataclass
 from functools import cache
 from typing import Any
 
@@ -17,27 +23,103 @@ import sympy as sp
 
 from . import generated
 from .errors import DomainError, ParameterError, ShapeError
-from .params import SCALAR_NAMES, Parameters
-
-_POSITIVE_PREFIXES = ("L", "q", "eps", "w_", "k_")
-"""Design constants that must be > 0: gains, adaptation gains, smoothing widths, weights."""
+from .params import MIN_RATIO, NONNEGATIVE, POSITIVE, SCALAR_NAMES, UNIT_INTERVAL, Parameters
 
 
-def _vector(value: Any, port: dict[str, Any], fn: str) -> np.ndarray:
+@dataclass(frozen=True)
+class Rule:
+    """A physical bound on one parameter: ``lower < v`` (``strict``) or ``lower <= v``,
+    and ``v <= upper`` when ``upper`` is given."""
+
+    lower: float
+    strict: bool
+    upper: float | None = None
+
+    def holds(self, value: float) -> bool:
+        """Whether a finite ``value`` satisfies the rule."""
+        above = self.lower < value if self.strict else self.lower <= value
+        return above and (self.upper is None or value <= self.upper)
+
+    @property
+    def what(self) -> str:
+        """The rule as text, e.g. ``> 0`` or ``in (0, 1]``."""
+        if self.upper is None:
+            return f"{'>' if self.strict else '>='} {self.lower:g}"
+        return f"in {'(' if self.strict else '['}{self.lower:g}, {self.upper:g}]"
+
+
+_POSITIVE = Rule(0.0, strict=True)
+_NONNEGATIVE = Rule(0.0, strict=False)
+
+NOMINAL_NAMES: tuple[str, ...] = ("C01", "C02", "c01", "c02", "dC1", "dC2", "dc1", "dc2")
+"""Assumption 1's midpoints and half-widths: a friction or leakage level, >= 0."""
+
+DESIGN_RULES: tuple[tuple[str, Rule], ...] = (
+    (r"L\d+", _POSITIVE),  # error gains: L <= 0 removes the damping the proof relies on
+    (r"q\d+", _POSITIVE),  # adaptation gains q_j enter as 1/q_j
+    (r"eps\w*", _POSITIVE),  # smoothing widths divide: tanh(e/eps)
+    (r"W\d+|w_\w+|k_\w+", _POSITIVE),  # Lyapunov weights and coupling frequencies
+    (r"g[A-Z]\w*", _NONNEGATIVE),  # adaptation rates: 0 switches adaptation off
+    (r"s[A-Z]\w*", _NONNEGATIVE),  # sigma-modification leak rates
+    (r"[A-Z](max|lay)\w*", _POSITIVE),  # projection bounds and layers (layers divide)
+)
+"""Rules of the design constants, by full-match pattern of the name. A constant matching
+none (a set point such as ``sigma_r``) may take any finite value."""
+
+
+@cache
+def param_rule(name: str) -> Rule | None:
+    """The physical rule parameter ``name`` must satisfy, or ``None`` (any finite value).
+
+    Plant parameters follow :mod:`nhm_sym.params` (``POSITIVE``, ``NONNEGATIVE``,
+    ``UNIT_INTERVAL``, ``MIN_RATIO``), which is what :class:`Parameters` enforces;
+    the nominal values of Assumption 1 are >= 0; design constants follow
+    :data:`DESIGN_RULES`.
+
+    Examples
+    --------
+    >>> param_rule("phi1").what
+    'in (0, 1]'
+    >>> param_rule("L3").what
+    '> 0'
+    """
+    if name in POSITIVE:
+        return _POSITIVE
+    if name in NONNEGATIVE:
+        return _NONNEGATIVE
+    if name in UNIT_INTERVAL:
+        return Rule(0.0, strict=True, upper=1.0)
+    if name in MIN_RATIO:
+        return Rule(MIN_RATIO[name], strict=False)
+    if name in SCALAR_NAMES:
+        raise ParameterError(f"plant parameter {name!r} has no rule in nhm_sym.params")
+    if name in NOMINAL_NAMES:
+        return _NONNEGATIVE
+    for pattern, rule in DESIGN_RULES:
+        if re.fullmatch(pattern, name):
+            return rule
+    return None
+
+
+def _vector(value: Any, port: dict[str, Any], fn: str, params: bool) -> np.ndarray:
+    what = f"{fn}: argument {port['name']!r}"
     try:
-        arr = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
     except (TypeError, ValueError) as err:
-        raise ShapeError(f"{fn}: argument {port['name']!r} is not numeric: {err}") from None
+        raise ShapeError(f"{what} is not an array of numbers: {err}") from None
+    if raw.dtype.kind not in "iuf":
+        # bool, complex, strings, objects: numpy would convert them, silently or lossily
+        raise ShapeError(f"{what} must hold real numbers, got dtype {raw.dtype} ({value!r:.80})")
+    arr = raw.astype(float)
     if arr.ndim == 2 and 1 in arr.shape:
         arr = arr.reshape(-1)
     if arr.shape != (port["size"],):
-        raise ShapeError(
-            f"{fn}: argument {port['name']!r} must have shape ({port['size']},), got {arr.shape}"
-        )
+        raise ShapeError(f"{what} must have shape ({port['size']},), got {arr.shape}")
     for i, v in enumerate(arr):
         if not math.isfinite(v):
             element = f"{port['name']}[{i}] ({port['elements'][i]})"
-            raise DomainError(f"{fn}: {element} = {v} is not finite")
+            error = ParameterError if params else DomainError
+            raise error(f"{fn}: {element} = {v} is not finite")
     return arr
 
 
@@ -47,24 +129,30 @@ def _bound(text: str) -> sp.Expr:
 
 
 def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
-    """Physical plausibility of a parameter vector: the plant's fields via :class:`Parameters`."""
-    given = dict(zip(names, (float(v) for v in values), strict=True))
-    fields = {k: v for k, v in given.items() if k in SCALAR_NAMES}
-    try:
-        Parameters(**fields)  # type: ignore[arg-type]  # only scalar fields are passed
-    except ParameterError as err:
-        raise ParameterError(f"{fn}: p: {err}") from None
-    for k, v in given.items():
-        if k in SCALAR_NAMES:
-            continue
-        if k.startswith(_POSITIVE_PREFIXES) and not v > 0:
-            raise ParameterError(f"{fn}: p: design constant {k!r} = {v!r} must be > 0")
-        if k[:3] in ("C01", "C02", "c01", "c02", "dC1", "dC2", "dc1", "dc2") and v < 0:
-            raise ParameterError(f"{fn}: p: {k!r} = {v!r} must be >= 0")
+    """Physical plausibility of a parameter vector: every element against its :func:`param_rule`.
+
+    Raises
+    ------
+    ParameterError
+        Naming the first element that breaks its rule, its value and unit.
+    """
+    units = Parameters.units()
+    for i, (name, value) in enumerate(zip(names, values, strict=True)):
+        v = float(value)
+        rule = param_rule(name)
+        if not math.isfinite(v):
+            raise ParameterError(f"{fn}: p[{i}] ({name}) = {v!r} is not finite")
+        if rule is not None and not rule.holds(v):
+            unit = f" {units[name]}" if name in units else ""
+            raise ParameterError(f"{fn}: p[{i}] ({name}) = {v!r}{unit} must be {rule.what}")
 
 
 def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
-    """Validate the arguments of emitted function ``name``; returns them as float vectors."""
+    """Validate the arguments of emitted function ``name``; returns them as float vectors.
+
+    The order is the C's: non-finite elements, then parameters, then the domain, so
+    an argument list the C answers with status 1, 4 or 2 raises here for that reason.
+    """
     entry = generated.entry(name)
     ports = [*entry["inputs"], entry["params"]]
     if len(args) != len(ports):
@@ -72,7 +160,10 @@ def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
             f"{name}: takes {len(ports)} arguments ({', '.join(p['name'] for p in ports)}), "
             f"got {len(args)}"
         )
-    arrays = [_vector(a, p, name) for a, p in zip(args, ports, strict=True)]
+    arrays = [
+        _vector(a, p, name, params=k == len(ports) - 1)
+        for k, (a, p) in enumerate(zip(args, ports, strict=True))
+    ]
     p = arrays[-1]
     check_params(name, entry["params"]["elements"], p)
     env = {sp.Symbol(n, real=True): v for n, v in zip(entry["params"]["elements"], p, strict=True)}
@@ -94,6 +185,14 @@ def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
 def evaluate(name: str, *args: Any) -> dict[str, np.ndarray]:
     """Call emitted function ``name`` after :func:`check_inputs`; outputs by name.
 
+    Raises
+    ------
+    ShapeError, DomainError, ParameterError
+        From :func:`check_inputs`.
+    DomainError
+        If an output is NaN or +-Inf although the inputs passed (an overflow: the
+        state is too far out for the model to be evaluated), the C's status 3.
+
     Examples
     --------
     >>> import numpy as np
@@ -107,5 +206,15 @@ def evaluate(name: str, *args: Any) -> dict[str, np.ndarray]:
     f = generated.load(name)
     result = f(*arrays)
     outs = result if isinstance(result, (list, tuple)) else [result]
-    names = [o["name"] for o in generated.entry(name)["outputs"]]
-    return {n: np.asarray(v, dtype=float).reshape(-1) for n, v in zip(names, outs, strict=True)}
+    ports = generated.entry(name)["outputs"]
+    values = {}
+    for port, out in zip(ports, outs, strict=True):
+        arr = np.asarray(out, dtype=float).reshape(-1)
+        for i, v in enumerate(arr):
+            if not math.isfinite(v):
+                raise DomainError(
+                    f"{name}: output {port['name']}[{i}] ({port['elements'][i]}) = {v} is not "
+                    "finite although the inputs are: an overflow, the inputs are too far out"
+                )
+        values[port["name"]] = arr
+    return values

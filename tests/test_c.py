@@ -268,11 +268,25 @@ def test_closed_bounds_accepted(libs: dict[str, CLibrary], name: str) -> None:
 @pytest.mark.parametrize("precision", list(PRECISIONS))
 @pytest.mark.parametrize("name", catalog.FUNCTION_NAMES)
 def test_nonfinite_output_rejected(libs: dict[str, CLibrary], name: str, precision: str) -> None:
-    """A zero piston mass divides by zero: finite inputs, non-finite results, nothing written."""
+    """Velocities near the type's largest value overflow the pressure rates: finite inputs
+    in the domain, non-finite results, nothing written."""
+    spec = spec_of(name)
+    args = _fresh(name)
+    state = spec.inputs[0]
+    big = float(np.finfo(PRECISIONS[precision][0]).max) / 16
+    for i, unit in enumerate(state.units):
+        if unit == "m/s":
+            args[0][i] = big
+    _call_expect(libs[precision], name, args, "NHM_ERR_NONFINITE_OUTPUT")
+
+
+@pytest.mark.parametrize("name", catalog.FUNCTION_NAMES)
+def test_nonphysical_parameter_rejected(libs: dict[str, CLibrary], name: str) -> None:
+    """A zero piston mass would divide by zero: refused as a parameter, nothing written."""
     spec = spec_of(name)
     args = _fresh(name)
     args[-1][spec.params.elements.index("m1")] = 0.0
-    _call_expect(libs[precision], name, args, "NHM_ERR_NONFINITE_OUTPUT")
+    _call_expect(libs["double"], name, args, "NHM_ERR_PARAM")
 
 
 # --- the text of the C ----------------------------------------------------------------------

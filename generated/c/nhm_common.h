@@ -58,7 +58,8 @@ typedef double real;
 #define NHM_OK                    0 /* success: every output written */
 #define NHM_ERR_NONFINITE_INPUT   1 /* an input or parameter element is NaN or +-Inf */
 #define NHM_ERR_DOMAIN            2 /* a state is outside the physical domain: a piston at or past an end stop (|y_i| >= y0i) or a pressure outside [0, ps] */
-#define NHM_ERR_NONFINITE_OUTPUT  3 /* an output came out NaN or +-Inf although the inputs were finite and in the domain (a non-physical parameter, e.g. a zero mass, or an overflow) */
+#define NHM_ERR_NONFINITE_OUTPUT  3 /* an output came out NaN or +-Inf although the inputs were finite, in the domain and the parameters physical: an overflow, e.g. a velocity of 1e300 m/s */
+#define NHM_ERR_PARAM             4 /* a parameter is non-physical (a mass, area, length, supply pressure, gain, weight or smoothing width <= 0, a negative damping, friction or leakage coefficient, an area ratio outside (0, 1]); checked before anything is computed */
 
 /* sign(a): -1, 0 or 1, as sympy's sign. */
 static inline real nhm_sign(real a)

@@ -105,6 +105,63 @@ int nhm_ctrl(
     const real DmaxM = p[51]; /* [m/s^4] */
     const real DmaxS = p[52]; /* [m/s^3] */
 
+    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+     * plausible-looking numbers or a division by zero; refused before anything is computed */
+    if (!(0 < m) || /* m > 0 */
+        !(0 < k1) || /* k1 > 0 */
+        !(0 < k2) || /* k2 > 0 */
+        !(0 <= d1) || /* d1 >= 0 */
+        !(0 <= d2) || /* d2 >= 0 */
+        !(0 < m1) || /* m1 > 0 */
+        !(0 < m2) || /* m2 > 0 */
+        !(0 < A1) || /* A1 > 0 */
+        !(0 < A2) || /* A2 > 0 */
+        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+        !(0 < y01) || /* y01 > 0 */
+        !(0 < y02) || /* y02 > 0 */
+        !(0 < rho) || /* rho > 0 */
+        !(0 < beta) || /* beta > 0 */
+        !(0 < Cd) || /* Cd > 0 */
+        !(0 < w) || /* w > 0 */
+        !(0 < Cd1) || /* Cd1 > 0 */
+        !(0 < Ad1) || /* Ad1 > 0 */
+        !(0 < Cd2) || /* Cd2 > 0 */
+        !(0 < Ad2) || /* Ad2 > 0 */
+        !(0 < ps) || /* ps > 0 */
+        !(0 <= D1) || /* D1 >= 0 */
+        !(0 <= D2) || /* D2 >= 0 */
+        !(0 < xv_max) || /* xv_max > 0 */
+        !(0 <= C01) || /* C01 >= 0 */
+        !(0 <= C02) || /* C02 >= 0 */
+        !(0 <= c01) || /* c01 >= 0 */
+        !(0 <= c02) || /* c02 >= 0 */
+        !(0 < L1) || /* L1 > 0 */
+        !(0 < L2) || /* L2 > 0 */
+        !(0 < L3) || /* L3 > 0 */
+        !(0 < L4) || /* L4 > 0 */
+        !(0 < W2) || /* W2 > 0 */
+        !(0 < W3) || /* W3 > 0 */
+        !(0 < W4) || /* W4 > 0 */
+        !(0 < L5) || /* L5 > 0 */
+        !(0 < L6) || /* L6 > 0 */
+        !(0 < L7) || /* L7 > 0 */
+        !(0 < W6) || /* W6 > 0 */
+        !(0 < W7) || /* W7 > 0 */
+        !(0 < eps_f) || /* eps_f > 0 */
+        !(0 <= gFM) || /* gFM >= 0 */
+        !(0 <= gFS) || /* gFS >= 0 */
+        !(0 <= sF) || /* sF >= 0 */
+        !(0 < Fmax) || /* Fmax > 0 */
+        !(0 < Flay) || /* Flay > 0 */
+        !(0 <= gDM) || /* gDM >= 0 */
+        !(0 <= gDS) || /* gDS >= 0 */
+        !(0 <= sD) || /* sD >= 0 */
+        !(0 < DmaxM) || /* DmaxM > 0 */
+        !(0 < DmaxS)) { /* DmaxS > 0 */
+        return NHM_ERR_PARAM;
+    }
+
     /* physical domain: outside it the model is not defined */
     if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
         return NHM_ERR_DOMAIN;

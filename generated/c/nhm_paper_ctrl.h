@@ -192,6 +192,13 @@ extern "C" {
  *
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
+ * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
+ *     m > 0, k1 > 0, k2 > 0, d1 >= 0, d2 >= 0, m1 > 0, m2 > 0, A1 > 0, A2 > 0,
+ *     phi1 in (0, 1], phi2 in (0, 1], y01 > 0, y02 > 0, rho > 0, beta > 0, Cd > 0,
+ *     w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, D1 >= 0, D2 >= 0, C01 >= 0,
+ *     C02 >= 0, c01 >= 0, c02 >= 0, L1 > 0, L2 > 0, L3 > 0, L4 > 0, L5 > 0, L6 > 0,
+ *     L7 > 0, L8 > 0, L9 > 0, q1 > 0, q2 > 0, q3 > 0, q4 > 0, q5 > 0, q6 > 0,
+ *     eps_v > 0, eps_vel > 0, eps_p > 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     piston 2 inside its stroke (|y2| < y02);
@@ -199,7 +206,8 @@ extern "C" {
  *     pressure p4 in [0, ps];
  *     pressure p1 in [0, ps];
  *     pressure p2 in [0, ps];
- * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (e.g. a non-physical parameter).
+ * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (an overflow).
+ * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_paper_ctrl(
     const real z[10], const real r[6], const real dhat[6], const real p[46],

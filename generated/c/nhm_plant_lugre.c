@@ -76,6 +76,43 @@ int nhm_plant_lugre(
     const real Fs_ratio = p[30]; /* [1] */
     const real vs = p[31]; /* [m/s] */
 
+    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+     * plausible-looking numbers or a division by zero; refused before anything is computed */
+    if (!(0 < m) || /* m > 0 */
+        !(0 < k1) || /* k1 > 0 */
+        !(0 < k2) || /* k2 > 0 */
+        !(0 <= d1) || /* d1 >= 0 */
+        !(0 <= d2) || /* d2 >= 0 */
+        !(0 < m1) || /* m1 > 0 */
+        !(0 < m2) || /* m2 > 0 */
+        !(0 < A1) || /* A1 > 0 */
+        !(0 < A2) || /* A2 > 0 */
+        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+        !(0 < y01) || /* y01 > 0 */
+        !(0 < y02) || /* y02 > 0 */
+        !(0 < rho) || /* rho > 0 */
+        !(0 < beta) || /* beta > 0 */
+        !(0 < Cd) || /* Cd > 0 */
+        !(0 < w) || /* w > 0 */
+        !(0 < Cd1) || /* Cd1 > 0 */
+        !(0 < Ad1) || /* Ad1 > 0 */
+        !(0 < Cd2) || /* Cd2 > 0 */
+        !(0 < Ad2) || /* Ad2 > 0 */
+        !(0 < ps) || /* ps > 0 */
+        !(0 <= C1) || /* C1 >= 0 */
+        !(0 <= C2) || /* C2 >= 0 */
+        !(0 <= D1) || /* D1 >= 0 */
+        !(0 <= D2) || /* D2 >= 0 */
+        !(0 <= c1) || /* c1 >= 0 */
+        !(0 <= c2) || /* c2 >= 0 */
+        !(0 < sigma0) || /* sigma0 > 0 */
+        !(0 < sigma1) || /* sigma1 > 0 */
+        !(1 <= Fs_ratio) || /* Fs_ratio >= 1 */
+        !(0 < vs)) { /* vs > 0 */
+        return NHM_ERR_PARAM;
+    }
+
     /* physical domain: outside it the model is not defined */
     if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
         return NHM_ERR_DOMAIN;

@@ -74,6 +74,42 @@ int nhm_reduced_ctrl(
     const real Dmax1 = p[29]; /* [Pa/s] */
     const real Dlay1 = p[30]; /* [Pa/s] */
 
+    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+     * plausible-looking numbers or a division by zero; refused before anything is computed */
+    if (!(0 < k1) || /* k1 > 0 */
+        !(0 <= d1) || /* d1 >= 0 */
+        !(0 < m1) || /* m1 > 0 */
+        !(0 < A1) || /* A1 > 0 */
+        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+        !(0 < y01) || /* y01 > 0 */
+        !(0 < rho) || /* rho > 0 */
+        !(0 < beta) || /* beta > 0 */
+        !(0 < Cd) || /* Cd > 0 */
+        !(0 < w) || /* w > 0 */
+        !(0 < Cd1) || /* Cd1 > 0 */
+        !(0 < Ad1) || /* Ad1 > 0 */
+        !(0 < ps) || /* ps > 0 */
+        !(0 <= D1) || /* D1 >= 0 */
+        !(0 < xv_max) || /* xv_max > 0 */
+        !(0 <= C01) || /* C01 >= 0 */
+        !(0 <= c01) || /* c01 >= 0 */
+        !(0 < L1) || /* L1 > 0 */
+        !(0 < L2) || /* L2 > 0 */
+        !(0 < L3) || /* L3 > 0 */
+        !(0 < W2) || /* W2 > 0 */
+        !(0 < W3) || /* W3 > 0 */
+        !(0 < eps_f) || /* eps_f > 0 */
+        !(0 <= gF1) || /* gF1 >= 0 */
+        !(0 <= sF1) || /* sF1 >= 0 */
+        !(0 < Fmax1) || /* Fmax1 > 0 */
+        !(0 < Flay1) || /* Flay1 > 0 */
+        !(0 <= gD1) || /* gD1 >= 0 */
+        !(0 <= sD1) || /* sD1 >= 0 */
+        !(0 < Dmax1) || /* Dmax1 > 0 */
+        !(0 < Dlay1)) { /* Dlay1 > 0 */
+        return NHM_ERR_PARAM;
+    }
+
     /* physical domain: outside it the model is not defined */
     if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
         return NHM_ERR_DOMAIN;

@@ -130,11 +130,17 @@ extern "C" {
  *
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
+ * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
+ *     k1 > 0, d1 >= 0, m1 > 0, A1 > 0, phi1 in (0, 1], y01 > 0, rho > 0, beta > 0,
+ *     Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, ps > 0, D1 >= 0, xv_max > 0, C01 >= 0,
+ *     c01 >= 0, L1 > 0, L2 > 0, L3 > 0, W2 > 0, W3 > 0, eps_f > 0, gF1 >= 0, sF1 >= 0,
+ *     Fmax1 > 0, Flay1 > 0, gD1 >= 0, sD1 >= 0, Dmax1 > 0, Dlay1 > 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];
  *     pressure p1 in [0, ps];
- * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (e.g. a non-physical parameter).
+ * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (an overflow).
+ * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_reduced_virtual(
     const real x[4], const real r[4], const real dhat[2], const real p[31],

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import importlib.resources
 import re
+import textwrap
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -31,7 +32,8 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ..errors import GenerationError
+from ..checked import param_rule
+from ..errors import GenerationError, NhmError
 from ..symbols import SignedSqrt
 from .spec import FunctionSpec, Port
 
@@ -47,13 +49,22 @@ STATUS: tuple[tuple[str, int, str], ...] = (
     (
         "NHM_ERR_NONFINITE_OUTPUT",
         3,
-        "an output came out NaN or +-Inf although the inputs were finite and in the domain "
-        "(a non-physical parameter, e.g. a zero mass, or an overflow)",
+        "an output came out NaN or +-Inf although the inputs were finite, in the domain and "
+        "the parameters physical: an overflow, e.g. a velocity of 1e300 m/s",
+    ),
+    (
+        "NHM_ERR_PARAM",
+        4,
+        "a parameter is non-physical (a mass, area, length, supply pressure, gain, weight or "
+        "smoothing width <= 0, a negative damping, friction or leakage coefficient, an area "
+        "ratio outside (0, 1]); checked before anything is computed",
     ),
 )
 """The status codes every generated function returns: (macro, value, meaning).
 
-On any nonzero status the function has written none of its outputs."""
+On any nonzero status the function has written none of its outputs. The checks run
+in the order non-finite input (1), parameters (4), domain (2), non-finite output (3):
+the first that fails sets the status. :mod:`nhm_sym.checked` raises in the same order."""
 
 STATUS_CODES: Mapping[str, int] = {name: code for name, code, _ in STATUS}
 
@@ -297,6 +308,14 @@ class DomainCheck:
 
 
 @dataclass(frozen=True)
+class ParamCheck:
+    """One term of ``if (!(condition) || ...) return NHM_ERR_PARAM;`` with its rule as text."""
+
+    condition: str
+    what: str
+
+
+@dataclass(frozen=True)
 class Assignment:
     """``const real name = expression;``"""
 
@@ -320,6 +339,8 @@ class LoweredFunction:
     params: CPort
     outputs: tuple[CPort, ...]
     param_defaults: tuple[str, ...]
+    param_checks: tuple[ParamCheck, ...]
+    param_rules: tuple[str, ...]
     domain: tuple[DomainCheck, ...]
     temporaries: tuple[Assignment, ...]
     results: tuple[tuple[Assignment, ...], ...]
@@ -419,6 +440,33 @@ def _check_ports(spec: FunctionSpec) -> None:
             raise GenerationError(f"{spec.name}: element 'SIZE' of {port.name!r} clashes")
 
 
+def _bound_literal(value: float) -> str:
+    # integral bounds as int literals: they compare exactly with float and double alike
+    if value.is_integer() and abs(value) < 2**31:
+        return str(int(value))
+    return _literal(value)
+
+
+def _param_checks(params: CPort) -> tuple[ParamCheck, ...]:
+    """The rule of each parameter, from :func:`nhm_sym.checked.param_rule` (what the Python
+    side enforces), printed against its local (or its array element, if no output reads it)."""
+    out = []
+    for el in params.elements:
+        try:
+            rule = param_rule(el.name)
+        except NhmError as err:
+            raise GenerationError(f"parameter {el.name!r}: {err}") from None
+        if rule is None:
+            continue
+        v = el.local if el.used else f"{params.name}[{el.index}]"
+        op = "<" if rule.strict else "<="
+        cond = f"{_bound_literal(rule.lower)} {op} {v}"
+        if rule.upper is not None:
+            cond += f" && {v} <= {_bound_literal(rule.upper)}"
+        out.append(ParamCheck(cond, f"{el.name} {rule.what}"))
+    return tuple(out)
+
+
 def lower(spec: FunctionSpec) -> LoweredFunction:
     """Print one spec's expressions and declarations for the templates.
 
@@ -494,10 +542,15 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         _c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
+    checks = _param_checks(params)
+    # wrapped between rules, never inside one ("Cd" / "> 0")
+    words = ", ".join(c.what.replace(" ", "\0") for c in checks)
+    rules = [line.replace("\0", " ") for line in textwrap.wrap(words, 80)]
     return LoweredFunction(
         name=spec.name, macro=macro, source=_comment(spec.source), doc=_comment(spec.doc),
         inputs=inputs, params=params, outputs=outputs, param_defaults=defaults,
-        domain=tuple(domain), temporaries=temps, results=tuple(results),
+        param_checks=checks, param_rules=tuple(rules), domain=tuple(domain),
+        temporaries=temps, results=tuple(results),
         ops_before=int(sp.count_ops(exprs)),
         ops_after=int(sp.count_ops([sub for _, sub in replacements]) + sp.count_ops(list(reduced))),
     )  # fmt: skip
