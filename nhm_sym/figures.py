@@ -1,0 +1,184 @@
+"""The paper's Figs. 4-7 from simulation results, as PNG (matplotlib, Agg, no pyplot).
+
+- Fig. 4: piston position ``y1`` in the three cases (the paper's thick, thin and dashed
+  lines: +10 % leakage adaptive, leakage known, +1 % non-adaptive), with the reference.
+- Fig. 5: pressures ``p1`` (thick) and ``p3`` (thin), +10 % adaptive case.
+- Fig. 6: spool position ``x1``, +10 % adaptive case, with the 1 mm stroke the model does
+  not enforce.
+- Fig. 7: errors ``e1 = y1 - yref``, ``e2 = y1' - y1d'`` and the pressure error, which the
+  paper calls ``e4 = p1 - p1d`` (our reduced chain's ``e3``), one panel each: their units
+  (m, m/s, Pa) do not share an axis.
+
+Where a run stopped early, a vertical line marks where and the legend says why.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+
+from .params import Parameters
+from .simulate import PAPER_CASES, PAPER_STEP, SimulationResult, run_paper_cases
+
+__all__ = ["FIGURE_NAMES", "paper_figures", "write_figures"]
+
+FIGURE_NAMES: tuple[str, ...] = (
+    "fig4_position.png",
+    "fig5_pressures.png",
+    "fig6_spool.png",
+    "fig7_errors.png",
+)
+"""File names of Figs. 4-7, in order."""
+
+DPI = 120
+"""Resolution of the PNGs: 6.4 x 4 in at 120 dpi, readable in a README."""
+
+PAPER_T_END = 3.0
+"""s of simulated time asked for (the runs stop earlier if the piston reaches a stop)."""
+
+# The paper's line styles: thick = +10 % adaptive, thin = known, dashed = +1 % non-adaptive.
+# (line width, line style, colour)
+_STYLES: dict[str, tuple[float, str, str]] = {
+    PAPER_CASES[1].label: (2.4, "-", "C0"),
+    PAPER_CASES[0].label: (1.0, "-", "C1"),
+    PAPER_CASES[2].label: (1.4, "--", "C2"),
+}
+_MAIN = PAPER_CASES[1].label  # the case of Figs. 5-7
+
+
+def _label(r: SimulationResult) -> str:
+    return str(r.meta.get("label") or r.meta.get("design"))
+
+
+def _mark_stop(ax: Axes, r: SimulationResult, color: str) -> None:
+    if r.stop_time is not None:
+        ax.axvline(r.stop_time, color=color, lw=0.8, ls=":")
+
+
+def _stop_note(r: SimulationResult) -> str:
+    if r.stop_time is None:
+        return ""
+    return f" (stopped {r.stop_time:.3f} s)"
+
+
+def _figure(title: str, rows: int = 1) -> tuple[Figure, list[Axes]]:
+    fig = Figure(figsize=(6.4, 4.0 if rows == 1 else 6.0), dpi=DPI, layout="constrained")
+    axes = [fig.add_subplot(rows, 1, i + 1) for i in range(rows)]
+    fig.suptitle(title, fontsize=10)
+    for ax in axes:
+        ax.grid(True, lw=0.3)
+    axes[-1].set_xlabel("t [s]")
+    return fig, axes
+
+
+def fig_position(results: Sequence[SimulationResult]) -> Figure:
+    """Fig. 4: ``y1`` in each case, with the reference."""
+    fig, (ax,) = _figure("Fig. 4: piston position y1, paper's design, reduced LuGre plant")
+    longest = max(results, key=lambda r: r.t[-1])
+    ax.plot(longest.t, longest["r_d0"] * 1e3, color="k", lw=0.8, ls=":", label="reference")
+    for r in results:
+        lw, ls, color = _STYLES.get(_label(r), (1.0, "-", "C3"))
+        ax.plot(r.t, r["y1"] * 1e3, lw=lw, ls=ls, color=color, label=_label(r) + _stop_note(r))
+        _mark_stop(ax, r, color)
+    y0 = Parameters().y01 * 1e3
+    ax.axhline(y0, color="0.4", lw=0.8)
+    ax.text(longest.t[-1], y0, "end stop ", ha="right", va="bottom", fontsize=8, color="0.3")
+    ax.set_ylabel("y1 [mm]")
+    ax.legend(fontsize=8, loc="center right")
+    return fig
+
+
+def fig_pressures(r: SimulationResult) -> Figure:
+    """Fig. 5: ``p1`` (thick) and ``p3`` (thin)."""
+    fig, (ax,) = _figure(f"Fig. 5: pressures, {_label(r)}")
+    ax.plot(r.t, r["p1"] / 1e5, lw=2.4, color="C0", label="p1 (piston side)")
+    ax.plot(r.t, r["p3"] / 1e5, lw=1.0, color="C3", label="p3 (rod side)")
+    ax.axhline(Parameters().ps / 1e5, color="0.4", lw=0.8, ls="--", label="supply")
+    _mark_stop(ax, r, "k")
+    ax.set_ylabel("pressure [bar]")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig_spool(r: SimulationResult) -> Figure:
+    """Fig. 6: the spool position ``x1`` (the law's ``u1``)."""
+    fig, (ax,) = _figure(f"Fig. 6: spool position, {_label(r)}")
+    ax.plot(r.t, r["u1"] * 1e3, lw=1.4, color="C0", label="x1 = u1")
+    stroke = Parameters().xv_max * 1e3
+    for s in (stroke, -stroke):
+        ax.axhline(s, color="0.4", lw=0.8, ls="--")
+    ax.text(r.t[0], stroke, " +-1 mm stroke (not enforced by the model)", va="bottom", fontsize=8)
+    _mark_stop(ax, r, "k")
+    ax.set_ylabel("x1 [mm]")
+    ax.legend(fontsize=8)
+    return fig
+
+
+def fig_errors(r: SimulationResult) -> Figure:
+    """Fig. 7: ``e1``, ``e2`` and the pressure error (the paper's ``e4``, our ``e3``)."""
+    fig, axes = _figure(f"Fig. 7: errors, {_label(r)}", rows=3)
+    panels = [
+        ("e1", 1e3, "e1 = y1 - yref [mm]", 2.4),
+        ("e2", 1.0, "e2 = y1' - v1d [m/s]", 1.0),
+        ("e3", 1e-5, "e4 = p1 - p1d [bar]", 1.4),
+    ]
+    for ax, (name, scale, label, lw) in zip(axes, panels, strict=True):
+        ax.plot(r.t, r[name] * scale, lw=lw, color="C0")
+        ax.set_ylabel(label, fontsize=8)
+        _mark_stop(ax, r, "k")
+    axes[2].text(
+        0.99, 0.05, "the paper's e4 is the reduced chain's e3", transform=axes[2].transAxes,
+        ha="right", va="bottom", fontsize=7, color="0.3",
+    )  # fmt: skip
+    for ax in axes[:-1]:
+        ax.tick_params(labelbottom=False)
+    return fig
+
+
+def paper_figures(results: Sequence[SimulationResult]) -> dict[str, Figure]:
+    """Figs. 4-7 from the three cases (in :data:`PAPER_CASES` order), by file name."""
+    by_label = {_label(r): r for r in results}
+    main = by_label.get(_MAIN, results[0])
+    figs = (fig_position(results), fig_pressures(main), fig_spool(main), fig_errors(main))
+    return dict(zip(FIGURE_NAMES, figs, strict=True))
+
+
+def _csv_name(i: int, label: str) -> str:
+    slug = "".join(c if c.isalnum() else "_" for c in label.lower()).strip("_")
+    while "__" in slug:
+        slug = slug.replace("__", "_")
+    return f"case{i + 1}_{slug}.csv"
+
+
+def write_figures(out_dir: Path, results: Sequence[SimulationResult] | None = None) -> list[Path]:
+    """Run the paper's case (unless ``results`` are given) and write Figs. 4-7 and CSVs.
+
+    Parameters
+    ----------
+    out_dir : Path
+        Created if missing.
+    results : sequence of SimulationResult, optional
+        The three cases; default :func:`~nhm_sym.simulate.run_paper_cases` over 3 s.
+
+    Returns
+    -------
+    list of Path
+        The PNGs, then one CSV per case.
+    """
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    if results is None:
+        results = run_paper_cases(t_end=PAPER_T_END, reference=PAPER_STEP)
+    written = []
+    for name, fig in paper_figures(results).items():
+        path = out_dir / name
+        # no timestamp or version in the file: the PNG changes only when the figure does
+        fig.savefig(path, format="png", metadata={"Software": None})
+        written.append(path)
+    for i, r in enumerate(results):
+        written.append(r.to_csv(out_dir / _csv_name(i, _label(r))))
+    return written

@@ -1,0 +1,419 @@
+"""Closed-loop simulation: equilibria, an analytic sub-case, solver agreement, stopping
+events, the assembled right-hand side against the symbolic reference, the CSV round trip.
+
+Horizons are short (0.1-1 s of simulated time) so the file runs in seconds.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from nhm_sym import catalog, equilibrium
+from nhm_sym import simulate as sim
+from nhm_sym.errors import DesignError, DomainError, ParameterError, ShapeError
+from nhm_sym.params import Parameters
+from nhm_sym.reference import lambdify_spec
+from nhm_sym.reference_signals import RampHold, Sine, Step
+from nhm_sym.sampling import random_inputs
+
+REST_DRIFT = {"m": 1e-9, "m/s": 1e-8, "Pa": 10.0}
+"""How far a state may move from the hold equilibrium in 1 s: its absolute integration
+tolerance (the hold residual, 1e-9 relative, moves nothing measurably)."""
+
+AGREEMENT_FACTOR = 50.0
+"""LSODA and Radau at the same tolerances differ by at most this many local tolerances
+(``atol + rtol |x|``): global errors accumulate over the ~100 steps of the stiff loop.
+Measured over the paper's first 0.1 s (+10 % leakage): 9."""
+
+REFERENCE_FACTOR = 100.0
+"""Each solver against Radau at rtol 1e-10, in local tolerances at the default rtol 1e-6.
+Measured over the same 0.1 s: LSODA 6, Radau 7, BDF 81. CVODES reaches this only at rtol
+1e-8 (15); at 1e-6 its global error is 99-270 local tolerances, so it runs at 1e-8 here."""
+
+LINEAR_TOL = 20.0
+"""The frozen-pressure mass-spring-damper against its closed form, in local tolerances."""
+
+RHS_RTOL = 1e-9
+"""The assembled closed loop (composed CasADi functions) against the sympy lambdify
+reference of plant and controller: the same expressions, rounding only; the controller's
+cancellations of ~1e9 Pa/s terms leave ~1e-12 relative, 1e-9 is the margin."""
+
+JAC_RTOL = 1e-5
+"""The CasADi Jacobian against central differences with steps of 1e-4 of each state's scale:
+rates of ~1e9 Pa/s cancel in the law, so smaller steps drown in roundoff (measured 5e-7 at
+1e-4, 4e-5 at 1e-6); the tanh and LuGre kinks are far wider than these steps."""
+
+SHORT = 0.1
+"""s: the paper's case runs 0.12-0.26 s before it reaches the end stop; 0.1 s is all tracking."""
+
+
+def _tol(x: np.ndarray, units: tuple[str, ...], names: tuple[str, ...], rtol: float) -> np.ndarray:
+    atol = np.array(
+        [
+            sim.BRISTLE_ATOL if n.startswith("s") else sim.ATOL_BY_UNIT[u]
+            for n, u in zip(names, units, strict=True)
+        ]
+    )
+    return atol + rtol * np.abs(x)
+
+
+# --------------------------------------------------------------------------- equilibrium
+
+
+@pytest.mark.parametrize("plant", ["reduced", "reduced_lugre", "full", "full_lugre"])
+def test_hold_equilibrium_stays_at_rest(plant: str) -> None:
+    """Open loop with the spool held at the hold value: nothing moves for 1 s."""
+    r = sim.simulate(plant, None, Step(0.0), 1.0)
+    assert r.completed, r.stop_reason
+    drift = np.max(np.abs(r.states - r.states[0]), axis=0)
+    for n, u, d in zip(r.names["states"], r.units["states"], drift, strict=True):
+        limit = sim.BRISTLE_ATOL if n.startswith("s") else REST_DRIFT[u]
+        assert d <= limit, f"{plant}: {n} moved {d:.3g} {u}"
+    assert np.all(r.inputs == r.inputs[0])
+
+
+@pytest.mark.parametrize("position", [0.0, 0.03, -0.05])
+def test_hold_equilibrium_solves_the_rest_conditions(position: float) -> None:
+    """Velocities zero, force balance and pressure rates zero; x1 < 0; p1 = phi p3 + k1 y1/A1."""
+    P = Parameters()
+    eq = equilibrium.hold_equilibrium("nhm_reduced_plant_lugre", P, position)
+    y1, v1, p3, p1, s1 = eq.x
+    assert (y1, v1, s1) == (position, 0.0, 0.0)
+    assert eq.u[0] < 0, "holding needs the rod side fed (MATH.md 5)"
+    # force balance at rest, LuGre bristles relaxed: A1 p1 - phi A1 p3 = k1 y1
+    assert P.A1 * (p1 - P.phi1 * p3) == pytest.approx(P.k1 * position, abs=1e-6)
+    spec = catalog.function_spec("nhm_reduced_plant_lugre")
+    f = lambdify_spec(spec)
+    (xdot,) = f(eq.x, eq.u, sim.param_vector(sim.function_info(spec.name), P))
+    assert abs(xdot[1]) < 1e-9 and abs(xdot[2]) < 1e-9 * P.beta and abs(xdot[3]) < 1e-9 * P.beta
+    if position == 0.0:  # relaxed spring: valve drops equal, p3 = ps/(1 + phi)
+        assert p3 == pytest.approx(P.ps / (1 + P.phi1), rel=1e-9)
+
+
+# --------------------------------------------------------------------------- linear sub-case
+
+
+def test_frozen_pressures_give_the_mass_spring_damper_solution() -> None:
+    """Pressures held: m1 y'' + (d1 + D1) y' + k1 y = A1 (p1 - phi1 p3), no Coulomb friction."""
+    P = Parameters().replace(C1=0.0)
+    p3, p1 = 20e5, 10.1e5
+    y0, v0 = 0.002, 0.05
+    r = sim.simulate("reduced", None, Step(0.0), 3.0, params=P, x0=[y0, v0, p3, p1],
+                     spool=[0.0], frozen=("p3", "p1"), rtol=1e-9)  # fmt: skip
+    assert r.completed, r.stop_reason
+    c, k, m = P.d1 + P.D1, P.k1, P.m1
+    y_ss = P.A1 * (p1 - P.phi1 * p3) / k
+    disc = math.sqrt(c * c - 4 * m * k)  # overdamped at Table II: two real roots
+    s1, s2 = (-c + disc) / (2 * m), (-c - disc) / (2 * m)
+    # y = y_ss + A e^(s1 t) + B e^(s2 t), A + B = y0 - y_ss, s1 A + s2 B = v0
+    A = (v0 - s2 * (y0 - y_ss)) / (s1 - s2)
+    B = y0 - y_ss - A
+    t = r.t
+    y = y_ss + A * np.exp(s1 * t) + B * np.exp(s2 * t)
+    v = s1 * A * np.exp(s1 * t) + s2 * B * np.exp(s2 * t)
+    assert np.max(np.abs(r["y1"] - y)) <= LINEAR_TOL * (1e-9 + 1e-9 * abs(y_ss))
+    assert np.max(np.abs(r["v1"] - v)) <= LINEAR_TOL * (1e-8 + 1e-9 * np.max(np.abs(v)))
+    assert np.all(r["p3"] == p3) and np.all(r["p1"] == p1)
+
+
+# --------------------------------------------------------------------------- solvers
+
+
+@pytest.fixture(scope="module")
+def lsoda_short() -> sim.SimulationResult:
+    return sim.simulate(t_end=SHORT, leakage=0.1)
+
+
+@pytest.fixture(scope="module")
+def tight_short() -> sim.SimulationResult:
+    return sim.simulate(t_end=SHORT, leakage=0.1, method="Radau", rtol=1e-10)
+
+
+def _max_err(a: sim.SimulationResult, b: sim.SimulationResult, rtol: float) -> float:
+    tol = _tol(a.states, a.units["states"], a.names["states"], rtol)
+    err = float(np.max(np.abs(a.states - b.states) / tol))
+    est_tol = rtol * np.maximum(np.abs(a.estimates), sim.ESTIMATE_ATOL_FLOOR)
+    return max(err, float(np.max(np.abs(a.estimates - b.estimates) / est_tol)))
+
+
+def test_lsoda_and_radau_agree(lsoda_short: sim.SimulationResult) -> None:
+    b = sim.simulate(t_end=SHORT, leakage=0.1, method="Radau")
+    assert lsoda_short.completed and b.completed
+    assert np.array_equal(lsoda_short.t, b.t)
+    assert _max_err(lsoda_short, b, sim.DEFAULT_RTOL) <= AGREEMENT_FACTOR
+
+
+@pytest.mark.parametrize(
+    ("method", "rtol"), [("LSODA", 1e-6), ("Radau", 1e-6), ("BDF", 1e-6), ("cvodes", 1e-8)]
+)
+def test_each_integrator_against_a_tight_reference(
+    tight_short: sim.SimulationResult, method: str, rtol: float
+) -> None:
+    b = sim.simulate(t_end=SHORT, leakage=0.1, method=method, rtol=rtol)
+    assert b.completed and np.array_equal(tight_short.t, b.t)
+    assert _max_err(tight_short, b, sim.DEFAULT_RTOL) <= REFERENCE_FACTOR
+
+
+def test_finite_difference_jacobian_agrees(lsoda_short: sim.SimulationResult) -> None:
+    b = sim.simulate(t_end=SHORT, leakage=0.1, method="Radau", jacobian=False)
+    tol = _tol(lsoda_short.states, b.units["states"], b.names["states"], sim.DEFAULT_RTOL)
+    assert np.max(np.abs(lsoda_short.states - b.states) / tol) <= AGREEMENT_FACTOR
+
+
+# --------------------------------------------------------------------------- events
+
+
+def _assert_stopped(r: sim.SimulationResult, *words: str, located: bool = True) -> None:
+    """Stopped, the message names the cause and the time, the data run up to it."""
+    assert not r.completed
+    assert r.stop_reason is not None and r.stop_time is not None
+    for w in words:
+        assert w in r.stop_reason, r.stop_reason
+    assert f"t = {r.stop_time:.4f} s" in r.stop_reason
+    if located:  # a crossing: the last sample is the event itself
+        assert r.t[-1] == pytest.approx(r.stop_time, abs=1e-12)
+    else:  # a non-finite state: the last sample is the last finite one
+        assert r.t[-1] <= r.stop_time
+    assert np.all(np.diff(r.t) > 0)
+    assert all(len(getattr(r, g)) == len(r.t) for g in ("states", "inputs", "errors"))
+
+
+@pytest.mark.parametrize("method", ["LSODA", "Radau", "cvodes"])
+@pytest.mark.parametrize(("spool", "side"), [(1e-3, 1.0), (-1e-3, -1.0)])
+def test_end_stop_event(method: str, spool: float, side: float) -> None:
+    """The spool held fully open drives the piston into an end stop."""
+    r = sim.simulate("reduced_lugre", None, Step(0.0), 1.0, spool=[spool], method=method)
+    _assert_stopped(r, "end stop", "piston y1")
+    limit = Parameters().y01 - sim.END_STOP_CLEARANCE
+    assert side * r["y1"][-1] == pytest.approx(limit, abs=1e-6)
+    assert np.all(np.abs(r["y1"][:-1]) < limit)
+
+
+@pytest.mark.parametrize("method", ["LSODA", "Radau", "BDF", "cvodes"])
+@pytest.mark.parametrize(
+    ("x0", "words", "bound"),
+    [
+        # piston side expanding at 1 m/s with the valve closed: p1 falls through zero
+        ([0.0, 1.0, 30e5, 20e5], ("pressure p1", "below zero"), sim.PRESSURE_MARGIN),
+        # piston side compressed at 1 m/s: p1 rises past supply
+        ([0.0, -1.0, 40e5, 60e5], ("pressure p1", "above supply"), 80e5 - sim.PRESSURE_MARGIN),
+    ],
+)
+def test_pressure_events(
+    method: str, x0: list[float], words: tuple[str, ...], bound: float
+) -> None:
+    r = sim.simulate("reduced", None, Step(0.0), 0.01, x0=x0, spool=[0.0], method=method)
+    _assert_stopped(r, *words)
+    assert r["p1"][-1] == pytest.approx(bound, abs=1.0)
+
+
+def test_non_finite_event_mid_run() -> None:
+    """A reference of 1e300 m from t = 10 ms overflows the law: the run stops there."""
+    r = sim.simulate(reference=Step(1e300, delay=0.01), t_end=0.1)
+    _assert_stopped(r, "non-finite value", located=False)
+    assert 0.009 <= r.stop_time <= 0.0101  # type: ignore[operator]
+    assert np.all(np.isfinite(r.states[:-1]))
+
+
+@pytest.mark.parametrize("method", ["LSODA", "cvodes"])
+def test_non_finite_event_at_start(method: str) -> None:
+    """LuGre with zero Coulomb level divides 0 by 0 at rest: stop at t = 0 naming the rates."""
+    P = Parameters().replace(C1=0.0)
+    r = sim.simulate(params=P, x0=[0.0, 0.0, 53.3e5, 26.7e5, 0.0], t_end=0.1, method=method)
+    _assert_stopped(r, "non-finite value", "ds1")
+    assert r.stop_time == 0.0 and len(r.t) == 1
+
+
+# --------------------------------------------------------------------------- closed loop
+
+
+def test_assembled_rhs_matches_the_symbolic_reference() -> None:
+    """loop.rhs = [plant(x, ctrl(x_meas, r, dhat)), ctrl's dhat_dot] at random in-domain points."""
+    rng = np.random.default_rng(5)
+    ref = Step(0.01)
+    P = Parameters()
+    plant = catalog.function_spec("nhm_reduced_plant_lugre")
+    ctrl = catalog.function_spec("nhm_paper_reduced_ctrl")
+    pinfo, cinfo = sim.function_info(plant.name), sim.function_info(ctrl.name)
+    loop = sim._assemble(pinfo, cinfo, None, ref, np.zeros(0))
+    f_plant, f_ctrl = lambdify_spec(plant), lambdify_spec(ctrl)
+    pp = sim.param_vector(pinfo, P.perturbed(leakage=0.1))
+    pc = sim.param_vector(cinfo, P)
+    mask = np.ones(7)
+    rhs = sim._Evaluator(loop.rhs, [pp, pc, mask])
+    for _ in range(20):
+        x = random_inputs(plant, rng)[0]
+        _, _, dhat, _ = random_inputs(ctrl, rng)
+        t = float(rng.uniform(0, 1))
+        u, dd, _ = f_ctrl(x[:4], ref.derivatives(t, 3), dhat, pc)
+        (xdot,) = f_plant(x, u, pp)
+        want = np.concatenate([xdot, dd])
+        got = rhs(t, np.concatenate([x, dhat]))
+        assert np.allclose(got, want, rtol=RHS_RTOL, atol=0.0), (got, want)
+
+
+def test_assembled_jacobian_matches_finite_differences() -> None:
+    rng = np.random.default_rng(9)
+    P = Parameters()
+    pinfo = sim.function_info("nhm_reduced_plant_lugre")
+    cinfo = sim.function_info("nhm_paper_reduced_ctrl")
+    loop = sim._assemble(pinfo, cinfo, None, Step(0.01), np.zeros(0))
+    fixed = [sim.param_vector(pinfo, P), sim.param_vector(cinfo, P), np.ones(7)]
+    rhs = sim._Rhs(loop, fixed)
+    spec = catalog.function_spec("nhm_reduced_plant_lugre")
+    # the law is linear in the estimates: large steps there cost no truncation error
+    scale = np.array([0.01, 0.1, 1e5, 1e5, 1e-4, 1e2, 1e6])
+    for _ in range(5):
+        x = np.concatenate([random_inputs(spec, rng)[0], [0.1, 1e3]])
+        # keep |v1| well outside the tanh and LuGre kinks (1 mm/s, vs = 10 mm/s)
+        x[1] = 0.1 + 0.1 * rng.uniform()
+        J = rhs.jac(0.3, x)
+        for i in range(7):
+            h = 1e-6 * scale[i]
+            d = np.zeros(7)
+            d[i] = h
+            fd = (rhs(0.3, x + d) - rhs(0.3, x - d)) / (2 * h)
+            col = J[:, i]
+            assert np.allclose(col, fd, rtol=JAC_RTOL, atol=JAC_RTOL * np.max(np.abs(col)) + 1e-12)
+
+
+def test_errors_and_virtual_controls_are_consistent(lsoda_short: sim.SimulationResult) -> None:
+    """e1 = y1 - r, e2 = v1 - v1d, e3 = p1 - p1d at every sample (physical identities)."""
+    r = lsoda_short
+    assert np.allclose(r["e1"], r["y1"] - r["r_d0"], rtol=0, atol=1e-15)
+    assert np.allclose(r["e2"], r["v1"] - r["v1d"], rtol=0, atol=1e-12)
+    assert np.allclose(r["e3"], r["p1"] - r["p1d"], rtol=0, atol=1e-6)
+    assert np.allclose(r["r_d0"], Step(0.01).derivatives(r.t, 3)[0], rtol=0, atol=1e-15)
+
+
+def test_non_adaptive_freezes_the_estimates() -> None:
+    r = sim.simulate(t_end=SHORT, adaptive=False, dhat0=[0.2, 50.0])
+    assert np.all(r.estimates == [0.2, 50.0])
+    a = sim.simulate(t_end=SHORT, dhat0=[0.2, 50.0])
+    assert np.all(np.diff(a.estimates, axis=0) >= 0), "|e|/q only grows"
+    assert a.estimates[-1, 1] > 50.0
+
+
+def test_uncertainty_moves_only_the_plant() -> None:
+    """leakage=+10 %: the plant's c1 is 1.1 c1, the controller's c01 stays nominal."""
+    P = Parameters()
+    pinfo = sim.function_info("nhm_reduced_plant_lugre")
+    cinfo = sim.function_info("nhm_paper_reduced_ctrl")
+    pp = dict(
+        zip(pinfo.params.elements, sim.param_vector(pinfo, P.perturbed(0.2, 0.1)), strict=True)
+    )
+    pc = dict(zip(cinfo.params.elements, sim.param_vector(cinfo, P), strict=True))
+    assert pp["c1"] == pytest.approx(1.1 * P.c1) and pp["C1"] == pytest.approx(1.2 * P.C1)
+    assert pc["c01"] == P.c01 and pc["C01"] == P.C01
+    assert pc["L1"] == 10.0  # the paper's gains are the emitted defaults
+
+
+@pytest.mark.parametrize("reference", [RampHold(0.005, 0.3), Sine(0.002, 2.0, -math.pi / 2)])
+def test_other_references_run(reference: RampHold | Sine) -> None:
+    r = sim.simulate("reduced_lugre", "paper_reduced", reference, 0.02)
+    assert r.completed and r.reference.shape == (len(r.t), 4)
+    assert r["r_d0"][0] == pytest.approx(reference.start)
+
+
+def test_paper_case_runs_to_the_end_stop() -> None:
+    """The README's finding: the paper's design, taken literally, loses the piston."""
+    for r in sim.run_paper_cases(t_end=1.0):
+        _assert_stopped(r, "end stop", "piston y1")
+        assert r.stop_time < 0.5  # type: ignore[operator]
+
+
+# --------------------------------------------------------------------------- CSV
+
+
+def test_csv_round_trip(tmp_path: Path, lsoda_short: sim.SimulationResult) -> None:
+    stopped = sim.simulate(t_end=1.0, adaptive=False, leakage=0.01)
+    for r in (lsoda_short, stopped):
+        path = r.to_csv(tmp_path / "run.csv")
+        header = path.read_text().splitlines()[2].split(",")
+        assert header == ["t", "y1", "v1", "p3", "p1", "s1", "Dhat1", "Dhat2", "u1",
+                          "e1", "e2", "e3", "v1d", "v1d_dot", "p1d", "p1d_dot",
+                          "r_d0", "r_d1", "r_d2", "r_d3"]  # fmt: skip
+        back = sim.read_csv(path)
+        assert np.array_equal(back.t, r.t)
+        for g in ("states", "estimates", "inputs", "errors", "virtual", "reference"):
+            assert np.array_equal(getattr(back, g), getattr(r, g)), g
+            assert back.names[g] == r.names[g] and back.units[g] == r.units[g]
+        assert (back.stop_reason, back.stop_time, back.stats) == (
+            r.stop_reason,
+            r.stop_time,
+            r.stats,
+        )
+        assert dict(back.meta) == dict(r.meta)
+
+
+def test_read_csv_rejects_other_files(tmp_path: Path) -> None:
+    p = tmp_path / "x.csv"
+    p.write_text("a,b\n1,2\n")
+    with pytest.raises(ShapeError, match="not an nhm-sym simulation CSV"):
+        sim.read_csv(p)
+
+
+# --------------------------------------------------------------------------- figures
+
+
+def test_write_figures(tmp_path: Path) -> None:
+    """Figs. 4-7 as PNGs with content, and one CSV per case that reads back."""
+    from matplotlib.image import imread
+
+    from nhm_sym.figures import FIGURE_NAMES, write_figures
+
+    results = sim.run_paper_cases(t_end=0.05)
+    paths = write_figures(tmp_path / "figs", results)
+    assert [p.name for p in paths[:4]] == list(FIGURE_NAMES)
+    for p in paths[:4]:
+        img = imread(p)
+        assert img.shape[0] > 300 and img.shape[1] > 500
+        assert np.std(img[..., :3]) > 0.05, f"{p.name} is blank"
+    assert len(paths) == 7
+    for p, r in zip(paths[4:], results, strict=True):
+        assert p.suffix == ".csv"
+        assert np.array_equal(sim.read_csv(p).states, r.states)
+
+
+# --------------------------------------------------------------------------- validation
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error", "words"),
+    [
+        ({"plant": "nope"}, ParameterError, "unknown plant 'nope'"),
+        ({"design": "nope"}, DesignError, "unknown design 'nope'"),
+        ({"plant": "full"}, DesignError, "drives ['u1']"),
+        ({"method": "RK45"}, ParameterError, "unknown method 'RK45'"),
+        ({"backend": "fortran"}, ParameterError, "unknown backend 'fortran'"),
+        ({"t_end": -1.0}, ParameterError, "t_end"),
+        ({"t_end": math.inf}, ParameterError, "t_end"),
+        ({"leakage": -1.0}, ParameterError, "leakage"),
+        ({"x0": [0.0, 0.0]}, ShapeError, "x0 must have 5 entries (y1, v1, p3, p1, s1)"),
+        ({"x0": [0.0, math.nan, 5e6, 2e6, 0.0]}, DomainError, "x0[1] (v1) = nan"),
+        ({"x0": [0.0995, 0.0, 5e6, 2e6, 0.0]}, DomainError, "end stop"),
+        ({"x0": [0.0, 0.0, 5e6, -1.0, 0.0]}, DomainError, "pressure p1 below zero"),
+        ({"dhat0": [-1.0, 0.0]}, DomainError, "dhat0[0] (Dhat1)"),
+        ({"gains": {"L9": 1.0}}, ParameterError, "unknown design constant(s) ['L9']"),
+        ({"frozen": ("p9",)}, ParameterError, "frozen state 'p9'"),
+        ({"spool": [0.0]}, ParameterError, "open loop"),
+        ({"design": None, "spool": [2e-3]}, DomainError, "spool[0] (u1)"),
+        ({"design": None, "dhat0": [0.0]}, ParameterError, "no design"),
+        ({"sample_time": 10.0}, ParameterError, "sample_time"),
+    ],
+)
+def test_bad_input_raises_naming_it(kwargs: dict[str, object], error: type, words: str) -> None:
+    with pytest.raises(error) as exc:
+        sim.simulate(**{"t_end": 0.01, **kwargs})  # type: ignore[arg-type]
+    assert words in str(exc.value)
+
+
+def test_report_describes_each_case() -> None:
+    text = sim.simulate_report(t_end=0.3)
+    for c in sim.PAPER_CASES:
+        assert c.label in text
+    assert text.count("end stop") == 3
