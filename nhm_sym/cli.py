@@ -13,14 +13,17 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.emit.generate.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``simulate``
-    ``nhm_sym.simulate.simulate_report() -> str``; the report is printed.
+    ``nhm_sym.simulate.simulate_report(plant, design, t_end, amplitude, leakage, adaptive,
+    method, csv) -> str``; the report is printed (the paper's three cases by default).
 ``figures``
     ``nhm_sym.figures.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``sweep``
     ``nhm_sym.sweep.sweep_report() -> str``; the report is printed.
 ``demo``
-    For now, ``derive`` for the ``paper`` design.
+    ``generate`` into ``generated/`` (if the emitter is available), the paper's three cases
+    with ``nhm_sym.simulate.run_paper_cases``, their figures and CSVs with ``figures``
+    into ``figures/``; prints what each case did and where the files are.
 
 Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
 ``nhm-sym: error: <message>``), 2 on a usage error or a subcommand that is not
@@ -154,14 +157,25 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        Parsed arguments (none used yet).
+        Parsed arguments: ``plant``, ``design``, ``t_end``, ``amplitude``, ``leakage``,
+        ``no_adapt``, ``method``, ``csv``.
 
     Returns
     -------
     int
         Exit status.
     """
-    print(_load("simulate")())
+    report = _load("simulate")(
+        plant=args.plant,
+        design=None if args.design == "none" else args.design,
+        t_end=float(args.t_end),
+        amplitude=float(args.amplitude),
+        leakage=args.leakage,
+        adaptive=not args.no_adapt,
+        method=args.method,
+        csv=None if args.csv is None else pathlib.Path(args.csv),
+    )
+    print(report)
     return 0
 
 
@@ -200,7 +214,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    """Run ``demo``: for now, derive the paper's design and print its table.
+    """Run ``demo``: generate, simulate the paper's case, write its figures, say where.
 
     Parameters
     ----------
@@ -212,7 +226,22 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    return _cmd_derive(argparse.Namespace(design="paper"))
+    try:
+        generate = _load("generate")
+    except NotAvailableError:
+        print("demo: code generation is not available yet; using the functions as they are")
+    else:
+        written = generate(pathlib.Path("generated"))
+        print(f"demo: generated/ is up to date ({len(written)} files)")
+    simulate = importlib.import_module("nhm_sym.simulate")
+    results = simulate.run_paper_cases()
+    print("demo: the paper's design on the reduced LuGre plant, 10 mm step, three cases:")
+    for r in results:
+        print(simulate.describe(r))
+    paths = _load("figures")(pathlib.Path("figures"), results)
+    print("demo: figures and CSVs written:")
+    _print_paths(paths)
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -240,7 +269,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", default="generated", help="output directory")
     p.set_defaults(handler=_cmd_generate)
 
-    p = sub.add_parser("simulate", help="run the closed-loop simulation")
+    p = sub.add_parser("simulate", help="closed-loop simulation (default: the paper's three cases)")
+    p.add_argument(
+        "--plant",
+        default="reduced_lugre",
+        help="reduced, reduced_lugre, full, full_lugre (default: reduced_lugre)",
+    )
+    p.add_argument(
+        "--design",
+        default="paper_reduced",
+        help="paper, paper_reduced, ours, ours_reduced or none (open loop)",
+    )
+    p.add_argument("--t-end", type=float, default=3.0, help="simulated time, s (default: 3)")
+    p.add_argument("--amplitude", type=float, default=0.01, help="step height, m (default: 0.01)")
+    p.add_argument(
+        "--leakage",
+        type=float,
+        default=None,
+        help="one run with the plant's leakage off nominal by this fraction",
+    )
+    p.add_argument("--no-adapt", action="store_true", help="freeze the adaptive estimates")
+    p.add_argument("--method", default="LSODA", help="LSODA, Radau, BDF or cvodes")
+    p.add_argument("--csv", metavar="FILE", default=None, help="write every signal to FILE")
     p.set_defaults(handler=_cmd_simulate)
 
     p = sub.add_parser("figures", help="write the figures' data into DIR")
@@ -250,7 +300,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("sweep", help="run the parameter sweep")
     p.set_defaults(handler=_cmd_sweep)
 
-    p = sub.add_parser("demo", help="derive the paper's design (more steps to come)")
+    p = sub.add_parser("demo", help="generate, simulate the paper's case, write its figures")
     p.set_defaults(handler=_cmd_demo)
 
     return parser
