@@ -470,41 +470,49 @@ def _mode_gains(
     results: Sequence[ChainResult],
     modes: Sequence[InputModes],
     inputs: Sequence[sp.Symbol],
-) -> list[sp.Expr]:
+) -> tuple[list[sp.Expr], list[ChainResult]]:
     """For each input with modes, ``rho_j``: its column of ``B`` for ``u_j < 0`` over ``u_j >= 0``.
 
     ``B(u_j < 0)[:, j] = rho_j B(u_j >= 0)[:, j]`` must hold for every row: the input
     then acts in the same direction in both modes and only its gain changes, so the
     mode follows from the sign of the solution for the positive-mode gain.
+
+    Also returns the results with each chain's last ``x_n^d'`` (the one derivative that
+    reads the inputs) written for both modes, ``... + Max(u_j, 0) c_j(+) + Min(u_j, 0) c_j(-)``.
     """
     positive: dict[sp.Basic, sp.Basic] = {}
     for m in modes:
         positive.update(m.positive)
+    f_pos = [_in_mode(spec, positive).known_field() for spec in specs]
     rhos = []
+    last_dot: list[sp.Expr] = [res.virtual_dot[-1] for res in results]
+    moded_dot: list[list[sp.Expr]] = [[] for _ in results]
     for m in modes:
         j = list(inputs).index(m.input)
         rep = {**positive, **m.negative}
+        zero = {m.input: sp.S.Zero}
         pos_col, neg_col = [], []
-        for spec, res in zip(specs, results, strict=True):
-            f_pos = _in_mode(spec, positive).known_field()
+        for i, (spec, res) in enumerate(zip(specs, results, strict=True)):
             f_neg = _in_mode(spec, rep).known_field()
-            e_last = res.errors[-1]
-            zero = {m.input: sp.S.Zero}
-            pos_terms, neg_terms = [], []
-            for s in f_pos:
-                if m.input not in f_pos[s].free_symbols | f_neg[s].free_symbols:
+            x_last, xd_last = spec.steps[-1].state, res.virtual[-1]
+            neg_dot = []
+            for s in f_pos[i]:
+                if m.input not in f_pos[i][s].free_symbols | f_neg[s].free_symbols:
                     continue
-                if sp.expand(f_pos[s].xreplace(zero) - f_neg[s].xreplace(zero)) != 0:
+                if sp.expand(f_pos[i][s].xreplace(zero) - f_neg[s].xreplace(zero)) != 0:
                     raise DesignError(
                         f"design {name!r}: the two modes of {m.input} differ at "
                         f"{m.input} = 0 in the field of {s}"
                     )
-                de = sp.diff(e_last, s)
-                if de != 0:
-                    pos_terms.append(de * sp.diff(f_pos[s], m.input))
-                    neg_terms.append(de * sp.diff(f_neg[s], m.input))
-            pos_col.append(sp.Add(*pos_terms))
-            neg_col.append(sp.Add(*neg_terms))
+                dxd = sp.diff(xd_last, s)
+                if dxd != 0:
+                    neg_dot.append(dxd * sp.diff(f_neg[s], m.input))
+            c_pos = sp.diff(last_dot[i], m.input)
+            c_neg = sp.Add(*neg_dot)
+            last_dot[i] = last_dot[i].xreplace(zero)
+            moded_dot[i].append(sp.Max(m.input, 0) * c_pos + sp.Min(m.input, 0) * c_neg)
+            pos_col.append(sp.diff(f_pos[i][x_last], m.input) - c_pos)
+            neg_col.append(sp.diff(f_neg[x_last], m.input) - c_neg)
         ref = next((i for i, b in enumerate(pos_col) if b != 0), None)
         if ref is None:
             raise DesignError(f"design {name!r}: {m.input} does not reach any chain")
@@ -518,7 +526,11 @@ def _mode_gains(
     out = [sp.S.One] * len(inputs)
     for j, rho in rhos:
         out[j] = rho
-    return out
+    fixed = [
+        dataclasses.replace(res, virtual_dot=(*res.virtual_dot[:-1], dot + sp.Add(*extra)))
+        for res, dot, extra in zip(results, last_dot, moded_dot, strict=True)
+    ]
+    return out, fixed
 
 
 def derive(
@@ -532,9 +544,10 @@ def derive(
     With ``modes``, each such input's field is affine on each side of zero: the chains
     are derived in the positive modes, ``w = B(+)^-1 (targets - A)`` is solved, and
     ``u_j = w_j`` if ``w_j >= 0``, else ``w_j / rho_j`` (the negative mode's gain),
-    continuous at zero, written ``Max(w_j, 0) + Min(w_j, 0)/rho_j``. ``rho_j > 0`` (the input acts the same way in
-    both modes) is the designer's to ensure; the engine checks that the modes' columns
-    of ``B`` are proportional.
+    continuous at zero, written ``Max(w_j, 0) + Min(w_j, 0)/rho_j``. ``rho_j > 0`` (the
+    input acts the same way in both modes) is the designer's to ensure; the engine checks
+    that the modes' columns of ``B`` are proportional. The last ``x_n^d'`` of each chain,
+    the one derivative that reads the inputs, is recorded for both modes.
 
     Raises
     ------
@@ -574,7 +587,7 @@ def derive(
             raise DesignError(f"design {name!r}: the input gain B is singular")
         law = list(B.LUsolve(rhs))
     if modes:
-        rho = _mode_gains(name, chains, results, modes, inputs)
+        rho, results = _mode_gains(name, chains, results, modes, inputs)
         # u = w if w >= 0 else w/rho, written Max(w, 0) + Min(w, 0)/rho: the same function,
         # in nodes every emitter has (unevaluated: sympy would try to decide the sign of w)
         law = [

@@ -9,7 +9,7 @@
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 950 operations (sympy count_ops) before cse, 184 after. */
+ * 1677 operations (sympy count_ops) before cse, 184 after. */
 
 #include "nhm_reduced_virtual.h"
 
@@ -134,40 +134,40 @@ int nhm_reduced_virtual(
     const real t13 = 1/A1;
     const real t14 = m1*t13;
     const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
-    const real t16 = NHM_SQRT(p3);
+    const real t16 = -xv_max;
     const real t17 = -ps;
     const real t18 = A1*y01;
     const real t19 = A1*y1;
     const real t20 = 1/(t18 + t19);
     const real t21 = beta*t20;
     const real t22 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t23 = t21*t22;
-    const real t24 = Cd*w;
-    const real t25 = t23*t24;
-    const real t26 = 1/(phi1*t18 - phi1*t19);
-    const real t27 = beta*t26;
-    const real t28 = phi1*t27;
-    const real t29 = t22*t24*t28;
-    const real t30 = t16*t29 + t25*NHM_SQRT(-p1 - t17);
-    const real t31 = beta*c01;
-    const real t32 = t26*t31;
-    const real t33 = A1*v1;
-    const real t34 = t22*t27;
-    const real t35 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
-    const real t36 = p1*t32 - p3*t32 + t28*t33 + t34*t35;
-    const real t37 = t20*t31;
-    const real t38 = 1/Flay1;
-    const real t39 = -Fhat1*sF1 + gF1*t4;
-    const real t40 = t9/(NHM_COSH(t8)*NHM_COSH(t8));
-    const real t41 = L1*L2 + t40*t7 + t5;
-    const real t42 = r_d1*t14*t41 + r_d2*t14*(L1 + L2 + t40*t6) + r_d3*t14 - t13*(NHM_FMAX(0, t39)*NHM_FMIN(1, NHM_FMAX(0, t38*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t39)*NHM_FMIN(1, NHM_FMAX(0, t38*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t41) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
-    const real t43 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t37 - p3*t37 + phi1*t36 + t21*t33 + t23*t35 + t42)/t30;
+    const real t23 = Cd*t22*w;
+    const real t24 = t21*t23;
+    const real t25 = 1/(phi1*t18 - phi1*t19);
+    const real t26 = beta*t25;
+    const real t27 = phi1*t26;
+    const real t28 = t23*t27;
+    const real t29 = NHM_SQRT(p3)*t28;
+    const real t30 = t24*NHM_SQRT(-p1 - t17) + t29;
+    const real t31 = A1*v1;
+    const real t32 = beta*c01;
+    const real t33 = t20*t32;
+    const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
+    const real t35 = t25*t32;
+    const real t36 = 1/Flay1;
+    const real t37 = -Fhat1*sF1 + gF1*t4;
+    const real t38 = t9/(NHM_COSH(t8)*NHM_COSH(t8));
+    const real t39 = L1*L2 + t38*t7 + t5;
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(NHM_FMAX(0, t37)*NHM_FMIN(1, NHM_FMAX(0, t36*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t37)*NHM_FMIN(1, NHM_FMAX(0, t36*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t39) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
+    const real t41 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t40)/t30;
+    const real t42 = t28*NHM_SQRT(-p3 - t17);
+    const real t43 = NHM_FMIN(xv_max, t30*NHM_FMIN(0, t41)/(NHM_SQRT(p1)*t24 + t42) + NHM_FMAX(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = -t1;
     const real v1d_dot = t2;
     const real p1d = t15;
-    const real p1d_dot = phi1*(-t16*t24*t34*NHM_FMAX(-xv_max, NHM_FMIN(xv_max, t30*NHM_FMIN(0, t43)/(NHM_SQRT(p1)*t25 + t29*NHM_SQRT(-p3 - t17)) + NHM_FMAX(0, t43))) + t36) + t42;
+    const real p1d_dot = -t29*NHM_FMAX(0, NHM_FMAX(t16, t43)) + t40 - t42*NHM_FMIN(0, NHM_FMAX(t16, t43));
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(v1d) ||
