@@ -175,3 +175,221 @@ def test_auxiliary_coordinates_give_the_direct_law() -> None:
     assert sp.simplify(d.law[0] - hand) == 0
     assert zeta not in d.law[0].free_symbols
     assert all(zeta not in e.free_symbols for _, e in d.errors)
+
+
+# ================================================================ our designs
+
+# The rest of this file needs the designs and the simulator; imports are here so the
+# engine checks above stay independent of them.
+from dataclasses import dataclass  # noqa: E402
+from typing import Any  # noqa: E402
+
+import casadi as ca  # noqa: E402
+
+from nhm_sym import catalog  # noqa: E402
+from nhm_sym import sweep as sw  # noqa: E402
+from nhm_sym.backstep import Design  # noqa: E402
+from nhm_sym.designs.ours import full, reduced, specs  # noqa: E402
+from nhm_sym.designs.ours.common import hydraulic_frequency  # noqa: E402
+from nhm_sym.emit.casadi import to_casadi  # noqa: E402
+from nhm_sym.params import Parameters  # noqa: E402
+from nhm_sym.plant import state_space  # noqa: E402
+from nhm_sym.sampling import random_inputs  # noqa: E402
+from nhm_sym.symbols import NOMINAL, PARAM  # noqa: E402
+
+N_POINTS = 128
+"""Seeded in-domain points per identity check."""
+AD_REL_TOL = 1e-10
+"""Analytic virtual-control derivatives against CasADi AD: both exact up to rounding."""
+LOOP_REL_TOL = 1e-9
+"""Lyapunov identity and closed-loop error system (issue 5: 1e-9 relative)."""
+TEETH = 1e3
+"""A deliberately wrong check (an input or adaptation rate dropped) must miss by this much."""
+SEED = 5_2009
+SIGMAS = ("sF1", "sD1", "sF", "sD")
+"""Sigma-modification rates: zero for the identity, which holds for the pure gradient laws."""
+
+
+@dataclass(frozen=True)
+class Compiled:
+    """A design of ours with its design model compiled to CasADi, constants as numbers.
+
+    Functions take ``(z, r, rn, dhat)``: states, reference ``r0..rn``, the next reference
+    derivative, estimates; ``u`` is the law.
+    """
+
+    design: Design
+    which: str
+    loop: ca.Function
+    """-> (AD V', -sum w L e^2, V' scale, AD e', M e - theta phi, e' scale, u, V' at 0.99 u)"""
+    derivative: ca.Function
+    """-> (AD x_k^d', analytic x_k^d', scale, AD with u = 0, AD with no adaptation)"""
+
+
+def _values(which: str) -> dict[sp.Symbol, float]:
+    p = Parameters()
+    gains, G = (reduced.GAINS, reduced.G) if which == "reduced" else (full.GAINS, full.G)
+    out = {s: p.value(n) for n, s in PARAM.items()}
+    out |= {s: p.value(n) for n, s in NOMINAL.items()}
+    out |= {G[n]: (0.0 if n in SIGMAS else g.value) for n, g in gains.items()}
+    return out
+
+
+def _compile(design: Design, which: str) -> Compiled:
+    values = _values(which)
+    model = specs.design_model_spec(which)
+    states = model.inputs[0].entries
+    ref = model.inputs[2].entries
+    z, r, rn = ca.SX.sym("z", len(states)), ca.SX.sym("r", len(ref)), ca.SX.sym("rn")
+    est = design.estimates
+    dhat = ca.SX.sym("dhat", len(est))
+    env: dict[Any, Any] = dict(values)
+    for group, xs in ((states, z), (ref, r), (est, dhat)):
+        env |= {s: xs[i] for i, s in enumerate(group)}
+    for c in design.chains:  # Dbar = 0
+        env |= {s.robust.bound: 0.0 for s in c.spec.steps if s.robust is not None}
+    law = ca.vertcat(*to_casadi(list(design.law), env))
+    env_u = env | {ui: law[i] for i, ui in enumerate(design.inputs)}
+    field = ca.vertcat(*to_casadi(list(model.outputs[0].entries), env_u))
+    adapt = ca.vertcat(*to_casadi([design.adaptation[e] for e in est], env))
+    w = ca.vertcat(z, r, dhat)
+    wdot = ca.vertcat(field, r[1:], rn, adapt)
+
+    def scale_of(f: Any, rate: Any) -> Any:
+        return ca.mtimes(ca.fabs(ca.jacobian(f, w)), ca.fabs(rate))
+
+    V = to_casadi([sum((c.lyapunov for c in design.chains), sp.S.Zero)], env)[0]
+    wL, e_all, expected = ca.SX(0), [], []
+    for c in design.chains:
+        e = to_casadi(list(c.errors), env)
+        M = c.error_matrix()
+        for k, s in enumerate(c.spec.steps):
+            wL += to_casadi([s.weight * s.gain], env)[0] * e[k] ** 2
+            row = sum((to_casadi([M[k, j]], env)[0] * e[j] for j in range(M.cols)
+                       if M[k, j] != 0), ca.SX(0))  # fmt: skip
+            if s.robust is not None:
+                row -= env[s.robust.estimate] * to_casadi([s.robust.regressor], env)[0]
+            expected.append(row)
+        e_all += e
+    e_vec = ca.vertcat(*e_all)
+    # teeth: the same loop with a 1 % error on the input gain
+    env_bad = env | {ui: 0.99 * law[i] for i, ui in enumerate(design.inputs)}
+    field_bad = ca.vertcat(*to_casadi(list(model.outputs[0].entries), env_bad))
+    v_dot_bad = ca.jtimes(V, w, ca.vertcat(field_bad, r[1:], rn, adapt))
+    loop = ca.Function("loop", [z, r, rn, dhat], [
+        ca.jtimes(V, w, wdot), -wL, scale_of(V, wdot),
+        ca.jtimes(e_vec, w, wdot), ca.vertcat(*expected), scale_of(e_vec, wdot), law, v_dot_bad,
+    ])  # fmt: skip
+    closed = dict(zip(design.inputs, design.law, strict=True))
+    xd, xd_dot = [], []
+    for c in design.chains:
+        xd += list(c.virtual[1:])
+        xd_dot += [d.xreplace(closed) for d in c.virtual_dot[1:]]
+    xd_c = ca.vertcat(*to_casadi(xd, env))
+    xd_dot_c = ca.vertcat(*to_casadi(xd_dot, env))
+    env_u0 = env | {ui: 0.0 for ui in design.inputs}
+    field_u0 = ca.vertcat(*to_casadi(list(model.outputs[0].entries), env_u0))
+    derivative = ca.Function("derivative", [z, r, rn, dhat], [
+        ca.jtimes(xd_c, w, wdot), xd_dot_c, scale_of(xd_c, wdot),
+        ca.jtimes(xd_c, w, ca.vertcat(field_u0, r[1:], rn, adapt)),
+        ca.jtimes(xd_c, w, ca.vertcat(field, r[1:], rn, ca.DM.zeros(adapt.shape))),
+    ])  # fmt: skip
+    return Compiled(design, which, loop, derivative)
+
+
+def _points(c: Compiled, n: int, seed: int) -> list[np.ndarray]:
+    """In-domain states and references (nhm_sym.sampling); estimates inside the projection."""
+    rng = np.random.default_rng(seed)
+    ctrl = catalog.function_spec("nhm_reduced_ctrl" if c.which == "reduced" else "nhm_ctrl")
+    bounds = np.array(sw.estimate_bounds("ours_reduced" if c.which == "reduced" else "ours"))
+    cols: list[list[np.ndarray]] = [[], [], [], []]
+    for _ in range(n):
+        z, r, _, _ = random_inputs(ctrl, rng)
+        rn = rng.uniform(-1, 1, 1) * 0.01 * 20.0 ** len(r)
+        dhat = rng.uniform(-0.5, 0.5, len(bounds)) * bounds  # inside [-(max - layer), max - layer]
+        for col, val in zip(cols, (z, r, rn, dhat), strict=True):
+            col.append(val)
+    return [np.array(col).T for col in cols]
+
+
+def _rel(a: np.ndarray, b: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    floor = np.maximum.reduce([np.abs(a), np.abs(b), np.abs(scale),
+                               np.full_like(a, np.finfo(float).tiny)])  # fmt: skip
+    out: np.ndarray = np.abs(a - b) / floor
+    return out
+
+
+@pytest.fixture(scope="module", params=["reduced", "full"])
+def compiled(request: pytest.FixtureRequest) -> tuple[Compiled, list[np.ndarray]]:
+    which = request.param
+    design = (reduced.ours_reduced_design(saturated=False) if which == "reduced"
+              else full.ours_design(saturated=False))  # fmt: skip
+    c = _compile(design, which)
+    return c, _points(c, N_POINTS, SEED + (which == "full"))
+
+
+def _evaluate(f: ca.Function, pts: list[np.ndarray]) -> list[np.ndarray]:
+    return [np.asarray(o) for o in f.map(pts[0].shape[1])(*pts)]
+
+
+def test_lyapunov_identity_on_the_design_model(compiled: tuple[Compiled, list[np.ndarray]]) -> None:
+    """``V' = -sum w_k L_k e_k^2`` along the closed loop on the design model (Dbar = 0,
+    sigma = 0, estimates inside the projection), both valve modes exercised."""
+    c, pts = compiled
+    v_dot, expected, scale, *_, u, v_dot_bad = _evaluate(c.loop, pts)
+    err = _rel(v_dot, expected, scale)
+    print(f"\n{c.which}: Lyapunov identity, worst relative error {err.max():.2e}")
+    assert np.all(np.isfinite(v_dot)) and err.max() <= LOOP_REL_TOL
+    assert np.all(expected <= 0)
+    assert np.median(_rel(v_dot_bad, expected, scale)) > TEETH * LOOP_REL_TOL
+    for row in u:  # every input in both of its modes
+        assert (row > 0).any() and (row < 0).any()
+
+
+def test_closed_loop_error_system(compiled: tuple[Compiled, list[np.ndarray]]) -> None:
+    """Every error obeys its designed row ``e_k' = (M e)_k - theta_k phi_k``: the law uses
+    the true input gain in whichever mode each valve is."""
+    c, pts = compiled
+    _, _, _, e_dot, expected, scale, *_ = _evaluate(c.loop, pts)
+    err = _rel(e_dot, expected, scale)
+    print(f"\n{c.which}: error system, worst relative error per row {err.max(axis=1)}")
+    assert err.max() <= LOOP_REL_TOL
+
+
+def test_virtual_derivatives_match_casadi_ad(compiled: tuple[Compiled, list[np.ndarray]]) -> None:
+    """The engine's ``x_k^d'`` (derived in auxiliary coordinates for the full design) against
+    CasADi's AD of ``x_k^d`` along the design model in the plant's states."""
+    c, pts = compiled
+    ad, analytic, scale, no_u, no_adapt = _evaluate(c.derivative, pts)
+    err = _rel(ad, analytic, scale)
+    print(f"\n{c.which}: virtual derivatives vs AD, worst {err.max(axis=1)}")
+    assert err.max() <= AD_REL_TOL
+    # teeth: the last virtual controls read the friction estimates' laws; in the reduced
+    # design p1d' also reads u1 (through p3'), in the full one no x_n^d' reads a pressure
+    # rate (the force coordinates F_D, F_S take them), so none reads the inputs
+    last = [len(analytic) - 1] if c.which == "reduced" else [2, 4]
+    for i in last:
+        assert _rel(no_adapt[i], analytic[i], scale[i]).max() > TEETH * AD_REL_TOL
+        reads_u = _rel(no_u[i], analytic[i], scale[i])
+        if c.which == "reduced":
+            assert reads_u.min() > TEETH * AD_REL_TOL
+        else:
+            assert reads_u.max() <= AD_REL_TOL
+
+
+def test_reduced_input_gain_is_the_true_one_not_g93() -> None:
+    """In the positive mode the last step's gain is ``g93 - phi1 g73`` (MATH.md section 5)."""
+    d = catalog.design("ours_reduced")
+    ss = state_space()
+    nominal = {PARAM["c1"]: NOMINAL["c01"]}
+    hand = (ss["g93"] - PARAM["phi1"] * ss["g73"]).xreplace(nominal)
+    assert sp.simplify(d.input_gain[0, 0] - hand) == 0
+    assert sp.simplify(d.input_gain[0, 0] - ss["g93"]) != 0
+
+
+def test_hydraulic_frequency_by_hand() -> None:
+    p = Parameters()
+    k_h = p.beta * p.A1 * (1 / p.y01 + p.phi1 / p.y01)  # A^2/V summed at mid-stroke
+    assert hydraulic_frequency(p) == pytest.approx(np.sqrt(k_h / p.m1), rel=1e-12)
+    assert 2100 < hydraulic_frequency(p) < 2200  # 341 Hz, the README's number
+    assert reduced.GAINS["L3"].value < hydraulic_frequency(p)
