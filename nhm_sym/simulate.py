@@ -34,8 +34,8 @@ import scipy.integrate
 import scipy.optimize
 from tqdm import tqdm  # type: ignore[import-untyped]
 
-from . import equilibrium
-from .errors import DesignError, DomainError, GenerationError, ParameterError, ShapeError
+from . import equilibrium, generated
+from .errors import DesignError, DomainError, ParameterError, ShapeError
 from .params import Parameters
 from .reference_signals import RampHold, Reference, Sine, Step
 
@@ -179,61 +179,17 @@ class FunctionInfo:
         return next(p for p in self.outputs if p.name == name)
 
 
-def _generated_manifest() -> dict[str, Any] | None:
-    """The committed manifest, or None while ``generated/`` is not built or installed."""
-    try:
-        from . import generated
-
-        return generated.manifest()
-    except (GenerationError, ModuleNotFoundError):
-        return None
-
-
-@cache
 def _entry(name: str) -> dict[str, Any]:
-    """The manifest entry of ``name``: the committed one, or built from the catalogue."""
-    manifest = _generated_manifest()
-    if manifest is not None:
-        for entry in manifest["functions"]:
-            if entry["name"] == name:
-                return dict(entry)
-    from .catalog import function_spec  # derivation only while generated/ is missing
-
-    try:
-        spec = function_spec(name)
-    except KeyError as err:
-        raise DesignError(f"no emitted function {name!r}") from err
-
-    def port(p: Any) -> dict[str, Any]:
-        return {"name": p.name, "elements": list(p.elements), "units": list(p.units)}
-
-    return {
-        "name": spec.name,
-        "inputs": [port(p) for p in spec.inputs],
-        "params": {**port(spec.params), "defaults": list(spec.param_defaults)},
-        "outputs": [port(p) for p in spec.outputs],
-    }
+    """The manifest entry of ``name`` (ports, element names, units, parameter defaults)."""
+    return generated.entry(name)
 
 
-@cache
 def _function(name: str) -> ca.Function:
-    """The emitted CasADi function ``name``: ``generated.load`` if built, else built in memory.
+    """The emitted CasADi function ``name``, as committed under ``generated/``.
 
     This is the one place that decides where functions come from.
     """
-    if _generated_manifest() is not None:
-        from . import generated
-
-        return generated.load(name)
-    from .catalog import function_spec
-    from .emit.casadi import casadi_function
-
-    return casadi_function(function_spec(name))
-
-
-def function_source() -> str:
-    """``"generated"`` (the committed files) or ``"memory"`` (built from the catalogue)."""
-    return "generated" if _generated_manifest() is not None else "memory"
+    return generated.load(name)
 
 
 @cache
@@ -1123,7 +1079,7 @@ def simulate(
         "plant": plant_fn, "design": design, "reference": repr(reference), "t_end": t_end,
         "leakage": leakage, "friction": friction, "adaptive": adaptive, "method": method,
         "backend": backend, "rtol": rtol, "jacobian": jacobian, "frozen": list(frozen),
-        "functions": function_source(), "label": label,
+        "label": label,
     })  # fmt: skip
 
 
