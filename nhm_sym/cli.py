@@ -19,7 +19,8 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.figures.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``sweep``
-    ``nhm_sym.sweep.sweep_report() -> str``; the report is printed.
+    ``nhm_sym.sweep.sweep_report(out_dir: pathlib.Path, points: int, workers: int | None,
+    figures: bool) -> str``; the report (worst cases, targets, written files) is printed.
 ``demo``
     ``generate`` into ``generated/`` (if the emitter is available), the paper's three cases
     with ``nhm_sym.simulate.run_paper_cases``, their figures and CSVs with ``figures``
@@ -197,19 +198,25 @@ def _cmd_figures(args: argparse.Namespace) -> int:
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    """Run ``sweep``: print the parameter-sweep report.
+    """Run ``sweep``: the robustness grid of our designs, its CSV and figures, the targets.
 
     Parameters
     ----------
     args : argparse.Namespace
-        Parsed arguments (none used yet).
+        Parsed arguments, with ``out``, ``points``, ``workers`` and ``no_figures``.
 
     Returns
     -------
     int
         Exit status.
     """
-    print(_load("sweep")())
+    report = _load("sweep")(
+        out_dir=pathlib.Path(args.out),
+        points=int(args.points),
+        workers=args.workers,
+        figures=not args.no_figures,
+    )
+    print(report)
     return 0
 
 
@@ -297,7 +304,15 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
     p.set_defaults(handler=_cmd_figures)
 
-    p = sub.add_parser("sweep", help="run the parameter sweep")
+    p = sub.add_parser(
+        "sweep", help="robustness grid of our designs (friction x leakage), CSV and figures"
+    )
+    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.add_argument("--points", type=int, default=5, help="grid points per interval (>= 2)")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: the cores)")
+    p.add_argument(
+        "--no-figures", action="store_true", help="only the grid: no comparison figures, targets"
+    )
     p.set_defaults(handler=_cmd_sweep)
 
     p = sub.add_parser("demo", help="generate, simulate the paper's case, write its figures")
