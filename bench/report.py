@@ -362,11 +362,10 @@ def markdown(data: dict[str, Any]) -> str:
         lines += [f"Not measured: {b['missing']}.", ""]
     else:
         lines += [
-            f"{b['per_second']:.1f} reduced-case closed-loop simulations per second "
-            f"(design {b['design']}, {b['runs']} runs of {b['t_requested']:g} s requested, "
-            f"leakage -20..+20 %, {b['processes']} processes, "
-            f"{b['wall_seconds']:.1f} s wall; via {b['via']}; runs reached "
-            f"{b['t_reached_min']:.3f}..{b['t_reached_max']:.3f} s).",
+            f"**{b['per_second']:.1f} reduced-case closed-loop simulations per second** "
+            f"(design {b['design']}, {b['runs']} runs of {b['t_requested']:g} s, "
+            f"{b['completed']} reached the end; {b['processes']} processes, "
+            f"{b['wall_seconds']:.1f} s wall; via {b['via']}).",
             "",
         ]
     gen = data["generation"]

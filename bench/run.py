@@ -95,6 +95,18 @@ def per_call(
     return {"functions": rows, "our_c_missing": missing}
 
 
+class _Clock:
+    """Progress on stderr: each section's wall time."""
+
+    def __init__(self) -> None:
+        self._t = time.perf_counter()
+
+    def lap(self, what: str) -> None:
+        now = time.perf_counter()
+        print(f"{what}: {now - self._t:.1f} s", file=sys.stderr)
+        self._t = now
+
+
 def run(quick: bool) -> dict[str, Any]:
     """Every section; ``quick`` for the smoke run."""
     settings = QUICK if quick else FULL
@@ -103,17 +115,18 @@ def run(quick: bool) -> dict[str, Any]:
         "machine": machine.describe(),
         "settings": {**asdict(settings), "quick": quick},
     }
+    clock = _Clock()
     specs = [function_spec(n) for n in names]
     c_dir, lib, missing = build_our_c(specs)
-    print("per call", file=sys.stderr)
+    clock.lap("derive and build")
     out["per_call"] = per_call(specs, settings, c_dir, lib, missing)
-    print("profile", file=sys.stderr)
+    clock.lap("per call")
     out["profile"] = profile.profile_all(specs[:1] if quick else specs, c_dir)
-    print("simulation", file=sys.stderr)
+    clock.lap("profile")
     out["simulation"] = simulation.closed_loop(quick)
-    print("batch", file=sys.stderr)
+    clock.lap("simulation")
     out["batch"] = simulation.batch(quick)
-    print("generation", file=sys.stderr)
+    clock.lap("batch")
     with tempfile.TemporaryDirectory(dir=cloop.BUILD_DIR) as tmp:
         gen_dir = Path(tmp) / "generated"
         gen = generation.time_generate(gen_dir, names if quick else None)
@@ -122,6 +135,7 @@ def run(quick: bool) -> dict[str, Any]:
     gen["casadi_c_files"] = generation.casadi_c_files(emitted)
     gen["derivation"] = None if quick else generation.derivation()
     out["generation"] = gen
+    clock.lap("generation")
     out["targets"] = report.targets(out)
     out["missing"] = available.everything_missing()
     return out

@@ -184,7 +184,8 @@ def cases() -> list[tuple[str, str, str]]:
 
 
 def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
-    """Section 3: every design, 3 s (``quick``: 0.05 s, reduced only), three right-hand sides."""
+    """Section 3: every design, 3 s (``quick``: 0.05 s, the paper's reduced design only),
+    three right-hand sides."""
     missing = available.simulator_missing()
     if missing is not None:
         return {"missing": missing, "rows": []}
@@ -193,9 +194,9 @@ def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
     c_missing = available.our_c_missing()
     rows = []
     t_end = 0.05 if quick else T_END
-    for design, plant, controller in cases():
-        if quick and function_spec(controller).outputs[0].size != 1:
-            continue
+    # the smoke run: one case, the one cheapest to derive (the paper's reduced design)
+    chosen = [c for c in cases() if c[0] == "paper_reduced"] if quick else cases()
+    for design, plant, controller in chosen:
         row: dict[str, Any] = {"design": design, "plant": plant, "t_requested": t_end}
         t0 = time.perf_counter()
         res = simulate(plant, design, PAPER_STEP, t_end, method=method, progress=False)
@@ -252,12 +253,36 @@ def _one_reduced_run(args: tuple[str, float]) -> float:
 def batch(quick: bool) -> dict[str, Any]:
     """Section 5: reduced-case closed-loop simulations per second, on 2 processes.
 
-    There is no sweep module yet (``nhm_sym.sweep``); the runs go through a process pool
-    of :func:`nhm_sym.simulate.simulate`, each with its own leakage deviation.
+    Through :func:`nhm_sym.sweep.sweep` (our reduced design over its friction and leakage
+    grid, pool start included) when it exists; else a process pool of
+    :func:`nhm_sym.simulate.simulate` over leakage deviations.
     """
     missing = available.simulator_missing()
     if missing is not None:
         return {"missing": missing}
+    if available.sweep_missing() is None and available.our_design_missing() is None:
+        return _batch_sweep(quick)
+    return _batch_pool(quick)
+
+
+def _batch_sweep(quick: bool) -> dict[str, Any]:
+    from nhm_sym import sweep
+
+    design = "ours_reduced"
+    points = 2 if quick else sweep.DEFAULT_POINTS
+    t0 = time.perf_counter()
+    results = sweep.sweep((design,), points=points, workers=BATCH_PROCESSES, t_end=T_END)
+    wall = time.perf_counter() - t0
+    return {
+        "missing": None, "via": f"nhm_sym.sweep.sweep, {points} x {points} grid of friction "
+        "and leakage, process pool start included", "design": design,
+        "processes": BATCH_PROCESSES, "runs": len(results), "wall_seconds": wall,
+        "per_second": len(results) / wall, "t_requested": T_END,
+        "completed": sum(bool(r.completed) for r in results),
+    }  # fmt: skip
+
+
+def _batch_pool(quick: bool) -> dict[str, Any]:
     design = batch_design()
     n_runs = 4 if quick else 40
     jobs = [(design, float(v)) for v in np.linspace(-0.2, 0.2, n_runs)]
@@ -272,8 +297,8 @@ def batch(quick: bool) -> dict[str, Any]:
         pool.close()
         pool.join()
     return {
-        "missing": None, "via": "multiprocessing pool of nhm_sym.simulate.simulate",
-        "design": design, "processes": BATCH_PROCESSES, "runs": n_runs, "wall_seconds": wall,
-        "per_second": n_runs / wall, "t_requested": T_END,
-        "t_reached_min": min(reached), "t_reached_max": max(reached),
+        "missing": None, "via": "multiprocessing pool of nhm_sym.simulate.simulate, warmed, "
+        "leakage -20..+20 %", "design": design, "processes": BATCH_PROCESSES, "runs": n_runs,
+        "wall_seconds": wall, "per_second": n_runs / wall, "t_requested": T_END,
+        "completed": sum(t >= T_END * (1 - 1e-9) for t in reached),
     }  # fmt: skip
