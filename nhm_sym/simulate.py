@@ -5,7 +5,8 @@ The closed loop is assembled as one CasADi function of ``(t, X)``: the reference
 and the plant (``nhm_*plant*``), with the adaptive estimates as integrated states
 after the plant's. Sympy is not used at run time: the right-hand side is the emitted
 function, evaluated through CasADi's low-overhead buffer interface (about 1-2 us a
-call) so that ``scipy.integrate.solve_ivp`` spends its time integrating.
+call), so the solvers (``solve_ivp``'s LSODA, Radau and BDF, stepped here; or CasADi's
+CVODES) spend their time integrating.
 
 Uncertainty follows Assumption 1: the plant's ``C_i, c_i`` come from
 ``Parameters.perturbed(friction, leakage)``; the controller's ``p`` vector keeps the
@@ -107,8 +108,8 @@ BRISTLE_ATOL = 1e-10
 the bristle force sigma0*s to 1e-5 N, well under the 50 N friction."""
 
 ESTIMATE_ATOL_FLOOR = 1.0
-"""Adaptive estimates are integrated to the relative tolerance of ``max(|Dhat0|, 1)`` in
-their own unit (m/s^2 or Pa/s): they only grow, and their scale is not known up front."""
+"""Adaptive estimates get ``atol = rtol * max(|Dhat0|, 1)`` in their own unit (m/s^2,
+Pa/s, ...): their scale is not known up front, so the relative tolerance governs."""
 
 END_STOP_CLEARANCE = 1e-3
 """m. A piston within 1 mm of its end stop stops the run: the chamber there is 1 % of its
@@ -121,7 +122,7 @@ PRESSURE_MARGIN = 1e3
 step across the bound, they can only approach it; the margin lets the event fire."""
 
 DEFAULT_SAMPLE_TIME = 1e-3
-"""s. Output grid of the result (1 kHz, 20 points per 1/L_k of the paper's gains)."""
+"""s. Output grid of the result: 1 kHz, 50 samples per 1/L = 50 ms of the paper's gains."""
 
 PROGRESS_DELAY = 3.0
 """s of wall time before the progress bar appears: short runs stay quiet."""
@@ -136,7 +137,8 @@ CVODES_CHUNK = 50
 """Output samples per CVODES call; events are checked between calls on the samples."""
 
 CVODES_MAX_STEPS = 20000
-"""CVODES steps per call (one chunk of 50 ms): the paper's case takes about 10."""
+"""CVODES steps per call (one chunk of 50 ms): the paper's case needs at most a few hundred
+(about 800 RHS evaluations in its longest run); the cap only bounds a call that is stuck."""
 
 CVODES_PROBE_STEPS = 200
 """Steps allowed per bisection probe: a probe past a bound fails fast instead of creeping."""
@@ -624,7 +626,7 @@ def _progress(t_end: float, progress: bool | None) -> tqdm:
     # disable=None: tqdm shows the bar only on a TTY
     return tqdm(total=t_end, unit="s", unit_scale=False, delay=PROGRESS_DELAY,
                 disable=None if progress is None else not progress, leave=False,
-                bar_format="{l_bar}{bar}| {n:.3f}/{total:.3f} s simulated [{elapsed}]",
+                bar_format="{l_bar}{bar}| {n:.4g} of {total:.4g} s simulated [{elapsed}]",
                 file=sys.stderr)  # fmt: skip
 
 
