@@ -396,7 +396,8 @@ def comparison_figures(out_dir: Path) -> list[Path]:
             res = runs[name]
             out = output_of(name)
             t = res.t
-            ended = "" if res.completed else f", {res.stop_reason}"
+            why = (res.stop_reason or "").split(" (")[0]
+            ended = "" if res.completed else f": {why} at {res.stop_time:.3f} s"
             traces = [
                 (0, res[out] * 1e3, f"{name}{ended}"),
                 (1, (res[out] - res["r_d0"]) * 1e3, name),

@@ -15,7 +15,8 @@ both visible here:
   ``d e_last'/du`` of whichever mode the spool is in, never ``1/g93``.
 
 Everything the model leaves out (the deviations ``fC_i``, ``fc_i``, the LuGre bristle
-dynamics and Stribeck peak) is covered by adaptive terms at the steps it enters.
+dynamics and Stribeck peak) is covered by signed, projected, sigma-modified estimates
+(:func:`bias`) at the steps it enters.
 """
 
 from __future__ import annotations
@@ -94,26 +95,6 @@ def bias(
         sigma=sigma,
         center=sp.S.Zero,
         projection=Projection(-bound, bound, layer),
-    )
-
-
-def bound_estimate(
-    name: str, gain: sp.Expr, eps: sp.Expr, bound: sp.Expr, layer: sp.Expr, sigma: sp.Expr
-) -> Robust:
-    """An estimate ``Dhat >= 0`` of an uncertainty's bound: ``Dhat tanh(e/eps)``, projected.
-
-    The paper's robust term with the smooth law ``w e tanh(e/eps)/q``, minus
-    ``sigma*Dhat`` so it cannot drift, projected onto ``[0, bound]``.
-    """
-    return Robust(
-        estimate=sym(name),
-        adaptation_gain=gain,
-        eps=eps,
-        bound=sym(name.replace("hat", "bar")),
-        label=name,
-        sigma=sigma,
-        center=sp.S.Zero,
-        projection=Projection(sp.S.Zero, bound, layer),
     )
 
 
