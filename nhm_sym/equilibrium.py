@@ -10,11 +10,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import casadi as ca
 import numpy as np
 import scipy.optimize
 
+from . import generated
 from .catalog import function_spec
-from .emit.casadi import casadi_function
 from .errors import DomainError
 from .params import Parameters
 
@@ -33,7 +34,10 @@ class Equilibrium:
 
 
 def hold_equilibrium(
-    plant: str = "nhm_reduced_plant", params: Parameters | None = None, position: float = 0.0
+    plant: str = "nhm_reduced_plant",
+    params: Parameters | None = None,
+    position: float = 0.0,
+    function: ca.Function | None = None,
 ) -> Equilibrium:
     """Solve ``f(x, u) = 0`` with all velocities zero and the pistons at ``position``.
 
@@ -45,18 +49,24 @@ def hold_equilibrium(
     position : float
         m. In the full plant the mass and both pistons sit there with relaxed springs; in
         the reduced plant piston 1 does, its spring loaded against the fixed mass.
+    function : casadi.Function, optional
+        The plant function; by default the emitted one (``generated.load``). Generation
+        passes the one it is about to emit, before ``generated/`` exists.
     """
     params = params or Parameters()
-    spec = function_spec(plant)
-    f = casadi_function(spec)
-    names = spec.inputs[0].elements
-    n_u = spec.inputs[1].size
+    entry = generated.entry(plant) if function is None else None
+    f = generated.load(plant) if function is None else function
+    if entry is None:
+        spec = function_spec(plant)
+        names, n_u = spec.inputs[0].elements, spec.inputs[1].size
+        param_names = spec.params.elements
+    else:
+        names, n_u = tuple(entry["inputs"][0]["elements"]), entry["inputs"][1]["size"]
+        param_names = tuple(entry["params"]["elements"])
     for name in ("y1", "y2"):
         if name in names and not abs(position) < params.value("y0" + name[1]):
             raise DomainError(f"hold position {position!r} m is outside the stroke of {name}")
-    p = np.array(
-        [params.value(n) for n in spec.params.elements]
-    )  # the plant at these parameters, not at the defaults
+    p = np.array([params.value(n) for n in param_names])  # these parameters, not the defaults
     phi, ps = params.phi1, params.ps
     pressure_idx = [i for i, n in enumerate(names) if n.startswith("p")]
     x = np.zeros(len(names))
@@ -77,10 +87,12 @@ def hold_equilibrium(
         return np.asarray(np.asarray(f(xx, u, p)).ravel()[rows] / scale)
 
     w0 = np.concatenate([x[pressure_idx] / ps, -0.1 * np.ones(n_u)])
+    if not np.all(np.isfinite(residual(w0))):
+        raise DomainError(f"{plant}: the plant is not finite at rest with these parameters")
     sol = scipy.optimize.least_squares(residual, w0, xtol=1e-15, ftol=1e-15, gtol=1e-15)
     x[pressure_idx] = sol.x[: len(pressure_idx)] * ps
     u = sol.x[len(pressure_idx) :] * params.xv_max
     res = float(np.max(np.abs(residual(sol.x))))
-    if not res < EQUILIBRIUM_TOL:
+    if not res < EQUILIBRIUM_TOL:  # also catches a NaN residual
         raise DomainError(f"no hold equilibrium of {plant} at {position} m (residual {res:.3g})")
     return Equilibrium(tuple(float(v) for v in x), tuple(float(v) for v in u), res)

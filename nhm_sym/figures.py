@@ -180,5 +180,5 @@ def write_figures(out_dir: Path, results: Sequence[SimulationResult] | None = No
         fig.savefig(path, format="png", metadata={"Software": None})
         written.append(path)
     for i, r in enumerate(results):
-        written.append(r.to_csv(out_dir / _csv_name(i, _label(r))))
+        written.append(r.to_csv(out_dir / _csv_name(i, _label(r)), timings=False))
     return written

@@ -33,7 +33,7 @@ import casadi as ca
 import numpy as np
 import scipy.integrate
 import scipy.optimize
-from tqdm import tqdm  # type: ignore[import-untyped]
+from tqdm import tqdm
 
 from . import equilibrium, generated
 from .errors import DesignError, DomainError, ParameterError, ShapeError
@@ -334,16 +334,22 @@ class SimulationResult:
                 return block[:, self.names[g].index(name)]
         raise KeyError(f"no signal {name!r}; known: {list(self.columns())}")
 
-    def to_csv(self, path: str | Path) -> Path:
-        """Write every signal as CSV; header of element names, metadata as ``#`` lines."""
+    def to_csv(self, path: str | Path, timings: bool = True) -> Path:
+        """Write every signal as CSV; header of element names, metadata as ``#`` lines.
+
+        ``timings=False`` writes the wall and setup times as 0, so that a committed CSV
+        changes only when the simulation does.
+        """
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
+        stats = vars(self.stats) if timings else {**vars(self.stats), "wall_time": 0.0,
+                                                   "setup_time": 0.0}  # fmt: skip
         meta = {
             "names": {g: list(self.names[g]) for g in _GROUPS},
             "units": {g: list(self.units[g]) for g in _GROUPS},
             "stop_reason": self.stop_reason,
             "stop_time": self.stop_time,
-            "stats": vars(self.stats),
+            "stats": stats,
             "meta": dict(self.meta),
         }
         with path.open("w") as fh:

@@ -70,7 +70,7 @@ def manifest(specs: Sequence[FunctionSpec]) -> dict[str, Any]:
         }  # fmt: skip
         functions.append(entry)
         if s.source.startswith("plant"):
-            eq = hold_equilibrium(s.name)
+            eq = hold_equilibrium(s.name, function=casadi_function(s))
             plants[s.name] = {"hold_state": list(eq.x), "hold_input": list(eq.u)}
     return {
         "banner": BANNER.format(generator=versions()["generator"], source="nhm_sym.catalog"),
