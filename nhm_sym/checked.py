@@ -22,7 +22,7 @@ import numpy as np
 import sympy as sp
 
 from . import generated
-from .errors import DomainError, ParameterError, ShapeError
+from .errors import DomainError, GenerationError, ParameterError, ShapeError
 from .params import MIN_RATIO, NONNEGATIVE, POSITIVE, SCALAR_NAMES, UNIT_INTERVAL, Parameters
 
 
@@ -34,6 +34,7 @@ class Rule:
     lower: float
     strict: bool
     upper: float | None = None
+    why: str = ""
 
     def holds(self, value: float) -> bool:
         """Whether a finite ``value`` satisfies the rule."""
@@ -101,6 +102,23 @@ def param_rule(name: str) -> Rule | None:
     return None
 
 
+_LUGRE_COULOMB = Rule(
+    0.0, strict=True, why="LuGre's bristle rate divides by g(v), which vanishes with C_i"
+)
+
+
+def param_rules(names: Sequence[str]) -> tuple[Rule | None, ...]:
+    """The rule of each parameter of one function's vector, in order.
+
+    :func:`param_rule`, sharpened where the other parameters show which model reads
+    them: with LuGre friction (``sigma0`` in the vector) the Coulomb levels ``C1``,
+    ``C2`` must be > 0, not only >= 0, since ``s' = v - sigma0 |v| s / g(v)`` and
+    ``g(v) = C_i + (Fs_ratio - 1) C_i exp(-(v/vs)^2)`` vanishes with ``C_i``.
+    """
+    lugre = "sigma0" in names
+    return tuple(_LUGRE_COULOMB if lugre and n in ("C1", "C2") else param_rule(n) for n in names)
+
+
 def _vector(value: Any, port: dict[str, Any], fn: str, params: bool) -> np.ndarray:
     what = f"{fn}: argument {port['name']!r}"
     try:
@@ -125,11 +143,21 @@ def _vector(value: Any, port: dict[str, Any], fn: str, params: bool) -> np.ndarr
 
 @cache
 def _bound(text: str) -> sp.Expr:
+    # sympify makes plain symbols (no assumptions): the values are bound by these names
     return sp.sympify(text)
 
 
+def _bound_value(fn: str, text: str, env: dict[sp.Symbol, float]) -> float:
+    expr = sp.sympify(_bound(text).xreplace(env))  # a bare symbol comes back a float
+    if expr.free_symbols:
+        names = sorted(map(str, expr.free_symbols))
+        raise GenerationError(f"{fn}: domain bound {text!r} reads {names}, which are not in p")
+    return float(expr)
+
+
 def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
-    """Physical plausibility of a parameter vector: every element against its :func:`param_rule`.
+    """Physical plausibility of a parameter vector: every element against its rule
+    (:func:`param_rules`).
 
     Raises
     ------
@@ -137,14 +165,15 @@ def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
         Naming the first element that breaks its rule, its value and unit.
     """
     units = Parameters.units()
-    for i, (name, value) in enumerate(zip(names, values, strict=True)):
+    rules = param_rules(names)
+    for i, (name, value, rule) in enumerate(zip(names, values, rules, strict=True)):
         v = float(value)
-        rule = param_rule(name)
         if not math.isfinite(v):
             raise ParameterError(f"{fn}: p[{i}] ({name}) = {v!r} is not finite")
         if rule is not None and not rule.holds(v):
             unit = f" {units[name]}" if name in units else ""
-            raise ParameterError(f"{fn}: p[{i}] ({name}) = {v!r}{unit} must be {rule.what}")
+            why = f" ({rule.why})" if rule.why else ""
+            raise ParameterError(f"{fn}: p[{i}] ({name}) = {v!r}{unit} must be {rule.what}{why}")
 
 
 def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
@@ -166,12 +195,12 @@ def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
     ]
     p = arrays[-1]
     check_params(name, entry["params"]["elements"], p)
-    env = {sp.Symbol(n, real=True): v for n, v in zip(entry["params"]["elements"], p, strict=True)}
+    env = {sp.Symbol(n): float(v) for n, v in zip(entry["params"]["elements"], p, strict=True)}
     by_name = {port["name"]: arr for port, arr in zip(ports, arrays, strict=True)}
     for d in entry["domain"]:
-        value = by_name[d["input"]][d["index"]]
-        lo = float(_bound(d["lower"]).subs(env))  # tiny bound expressions, not the derivation
-        hi = float(_bound(d["upper"]).subs(env))
+        value = float(by_name[d["input"]][d["index"]])  # a float's repr, not np.float64(...)
+        lo = _bound_value(name, d["lower"], env)  # tiny bound expressions, not the derivation
+        hi = _bound_value(name, d["upper"], env)
         inside = lo < value < hi if d["strict"] else lo <= value <= hi
         if not inside:
             brackets = "()" if d["strict"] else "[]"

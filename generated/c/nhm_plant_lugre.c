@@ -100,8 +100,8 @@ int nhm_plant_lugre(
         !(0 < Cd2) || /* Cd2 > 0 */
         !(0 < Ad2) || /* Ad2 > 0 */
         !(0 < ps) || /* ps > 0 */
-        !(0 <= C1) || /* C1 >= 0 */
-        !(0 <= C2) || /* C2 >= 0 */
+        !(0 < C1) || /* C1 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
+        !(0 < C2) || /* C2 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
         !(0 <= D1) || /* D1 >= 0 */
         !(0 <= D2) || /* D2 >= 0 */
         !(0 <= c1) || /* c1 >= 0 */

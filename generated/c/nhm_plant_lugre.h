@@ -143,8 +143,9 @@ extern "C" {
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
  *     m > 0, k1 > 0, k2 > 0, d1 >= 0, d2 >= 0, m1 > 0, m2 > 0, A1 > 0, A2 > 0,
  *     phi1 in (0, 1], phi2 in (0, 1], y01 > 0, y02 > 0, rho > 0, beta > 0, Cd > 0,
- *     w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, C1 >= 0, C2 >= 0, D1 >= 0,
- *     D2 >= 0, c1 >= 0, c2 >= 0, sigma0 > 0, sigma1 > 0, Fs_ratio >= 1, vs > 0;
+ *     w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, C1 > 0, C2 > 0, D1 >= 0,
+ *     D2 >= 0, c1 >= 0, c2 >= 0, sigma0 > 0, sigma1 > 0, Fs_ratio >= 1, vs > 0
+ *     (C1 > 0, C2 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i);
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     piston 2 inside its stroke (|y2| < y02);

@@ -71,7 +71,7 @@ int nhm_reduced_plant_lugre(
         !(0 < Cd1) || /* Cd1 > 0 */
         !(0 < Ad1) || /* Ad1 > 0 */
         !(0 < ps) || /* ps > 0 */
-        !(0 <= C1) || /* C1 >= 0 */
+        !(0 < C1) || /* C1 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
         !(0 <= D1) || /* D1 >= 0 */
         !(0 <= c1) || /* c1 >= 0 */
         !(0 < sigma0) || /* sigma0 > 0 */

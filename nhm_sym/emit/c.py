@@ -32,7 +32,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.precedence import PRECEDENCE
 
-from ..checked import param_rule
+from ..checked import param_rules
 from ..errors import GenerationError, NhmError
 from ..symbols import SignedSqrt
 from .spec import FunctionSpec, Port
@@ -313,6 +313,7 @@ class ParamCheck:
 
     condition: str
     what: str
+    why: str
 
 
 @dataclass(frozen=True)
@@ -448,14 +449,14 @@ def _bound_literal(value: float) -> str:
 
 
 def _param_checks(params: CPort) -> tuple[ParamCheck, ...]:
-    """The rule of each parameter, from :func:`nhm_sym.checked.param_rule` (what the Python
+    """The rule of each parameter, from :func:`nhm_sym.checked.param_rules` (what the Python
     side enforces), printed against its local (or its array element, if no output reads it)."""
     out = []
-    for el in params.elements:
-        try:
-            rule = param_rule(el.name)
-        except NhmError as err:
-            raise GenerationError(f"parameter {el.name!r}: {err}") from None
+    try:
+        rules = param_rules([el.name for el in params.elements])
+    except NhmError as err:
+        raise GenerationError(f"parameters: {err}") from None
+    for el, rule in zip(params.elements, rules, strict=True):
         if rule is None:
             continue
         v = el.local if el.used else f"{params.name}[{el.index}]"
@@ -463,7 +464,7 @@ def _param_checks(params: CPort) -> tuple[ParamCheck, ...]:
         cond = f"{_bound_literal(rule.lower)} {op} {v}"
         if rule.upper is not None:
             cond += f" && {v} <= {_bound_literal(rule.upper)}"
-        out.append(ParamCheck(cond, f"{el.name} {rule.what}"))
+        out.append(ParamCheck(cond, f"{el.name} {rule.what}", rule.why))
     return tuple(out)
 
 
@@ -543,9 +544,12 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
     checks = _param_checks(params)
-    # wrapped between rules, never inside one ("Cd" / "> 0")
+    # wrapped between rules, never inside one ("Cd" / "> 0"); reasons after the list
     words = ", ".join(c.what.replace(" ", "\0") for c in checks)
     rules = [line.replace("\0", " ") for line in textwrap.wrap(words, 80)]
+    for why in dict.fromkeys(c.why for c in checks if c.why):
+        which = ", ".join(c.what for c in checks if c.why == why)
+        rules += textwrap.wrap(f"({which}: {why})", 80)
     return LoweredFunction(
         name=spec.name, macro=macro, source=_comment(spec.source), doc=_comment(spec.doc),
         inputs=inputs, params=params, outputs=outputs, param_defaults=defaults,
