@@ -27,6 +27,7 @@ import numpy as np
 
 from . import simulate as sim
 from .errors import ParameterError
+from .params import Parameters
 from .reference_signals import Step
 
 FRICTION_SPAN = 0.2
@@ -371,8 +372,6 @@ def measure_targets(design: str) -> Targets:
     drift = estimate_drift(hold, estimate_bounds(design), HOLD)
     squeeze = (float(np.max(np.abs(hold["y1"] - hold["y2"]))) if "y2" in hold.names["states"]
                else math.nan)  # fmt: skip
-    from .params import Parameters
-
     return Targets(design, m, off, drift, squeeze, Parameters().ps)
 
 

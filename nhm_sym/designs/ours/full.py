@@ -66,7 +66,7 @@ GAINS: dict[str, Gain] = {
     "W7": Gain(1000.0, "rad/s", "e6-e7 coupling frequency: = L7"),
     "sigma_r": Gain(0.0, "m", "squeeze set point y1 - y2: no internal force at rest"),
     "eps_f": Gain(2e-3, "m/s", "friction compensation full above 4 mm/s of desired speed"),
-    "gFM": Gain(1.7e3, "N s/m", "FhatM' = gFM e3; at rest e3 = (L1 L2 + W2^2) e1"),
+    "gFM": Gain(1.7e3, "N s/m", "FhatM' = gFM e3; at rest gFM (L1 L2 + W2^2) = 8e6 N/(m s)"),
     "gFS": Gain(5.5e5, "N/m", "FhatS' = gFS e6; at rest e6 = L5 e5; as the reduced gF1"),
     "sF": Gain(0.01, "1/s", "forgetting of the friction estimates: 100 s"),
     "Fmax": Gain(300.0, "N", "projection bound of the friction estimates: 5 C01"),
