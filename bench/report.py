@@ -72,17 +72,24 @@ def targets(data: dict[str, Any]) -> list[dict[str, Any]]:
     for row in sim.get("rows", []):
         if not row["plant"].startswith("nhm_plant"):
             continue
-        walls = {k: row[k]["wall_seconds"] for k in ("our_c_ctypes", "casadi")
-                 if "wall_seconds" in row.get(k, {})}  # fmt: skip
-        best = min(walls, key=walls.__getitem__) if walls else None
+        # what a user waits for: the whole simulate() call, warm, with the simulator's
+        # CasADi right-hand side (our C through Python is the other compiled one)
+        walls = {"casadi": row["casadi"]["call_seconds"]}
+        if "wall_seconds" in row.get("our_c_ctypes", {}):
+            walls["our_c_ctypes"] = row["our_c_ctypes"]["wall_seconds"]
+        best = min(walls, key=walls.__getitem__)
         reached = row["t_reached"] >= row["t_requested"] * (1 - 1e-9)
-        note = f"fastest: {best}" if best else "no compiled right-hand side"
+        note = (
+            f"simulate() call {walls['casadi']:.2f} s (integration "
+            f"{row['casadi']['wall_seconds']:.2f} s, {row['casadi']['rhs_evaluations']} RHS)"
+        )
+        if "our_c_ctypes" in walls:
+            note += f"; our C via lean ctypes {walls['our_c_ctypes']:.2f} s"
         if not reached:
             note += f"; the run stops at t = {row['t_reached']:.3f} s: {row['stop_reason']}"
-        met = walls[best] < FULL_SIM_SECONDS if best and reached else None
+        met = walls[best] < FULL_SIM_SECONDS if reached else None
         out.append(_target(f"{row['design']} on {row['plant']}: 3 s simulation, wall s",
-                           walls[best] if best else None, f"< {FULL_SIM_SECONDS:g}", met,
-                           note))  # fmt: skip
+                           walls[best], f"< {FULL_SIM_SECONDS:g}", met, note))  # fmt: skip
     if sim.get("missing"):
         out.append(_target("full 3 s simulation, wall s", None, f"< {FULL_SIM_SECONDS:g}",
                            None, sim["missing"]))  # fmt: skip
@@ -158,6 +165,7 @@ def _targets_table(rows: list[dict[str, Any]]) -> list[str]:
 
 SIM_LABELS = {
     "casadi": "simulator (CasADi, exact Jacobian)",
+    "casadi_nojac": "simulator (CasADi, differenced Jacobian)",
     "our_c_ctypes": "our C via lean ctypes",
     "lambdify": "lambdify",
 }
@@ -166,28 +174,27 @@ SIM_LABELS = {
 def _simulation(sim: dict[str, Any]) -> list[str]:
     if sim.get("missing"):
         return [f"Not measured: {sim['missing']}.", ""]
-    header = ["design", "plant", "simulated s", "RHS", "wall s", "evaluations", "Jacobians",
-              "wall / compiled", "end state vs simulator"]  # fmt: skip
+    header = ["design", "plant", "simulated s", "RHS", "integration wall s", "call wall s",
+              "evaluations", "Jacobians", "wall / simulator", "end state vs simulator"]  # fmt: skip
     rows = []
     for r in sim["rows"]:
-        compiled = [r[k]["wall_seconds"] for k in ("casadi", "our_c_ctypes")
-                    if "wall_seconds" in r.get(k, {})]  # fmt: skip
-        best = min(compiled) if compiled else None
+        ref = r["casadi"]["wall_seconds"]
         for key, label in SIM_LABELS.items():
             run = r.get(key, {})
             if "missing" in run:
-                rows.append([r["design"], f"`{r['plant']}`", "", label, "n/a", "", "", "",
+                rows.append([r["design"], f"`{r['plant']}`", "", label, "n/a", "", "", "", "",
                              run["missing"]])  # fmt: skip
                 continue
             dev = run.get("deviation")
+            call = run.get("call_seconds")
             rows.append([
                 r["design"], f"`{r['plant']}`", f"{r['t_reached']:.3f}", label,
-                f"{run['wall_seconds']:.3f}", str(run["rhs_evaluations"]),
-                str(run["jacobian_evaluations"]),
-                "" if best is None else f"{run['wall_seconds'] / best:.1f}",
-                "reference" if dev is None else f"{dev:.1e}",
+                f"{run['wall_seconds']:.3f}", "" if call is None else f"{call:.3f}",
+                str(run["rhs_evaluations"]), str(run["jacobian_evaluations"]),
+                f"{run['wall_seconds'] / ref:.1f}",
+                "reference" if key == "casadi" else "" if dev is None else f"{dev:.1e}",
             ])  # fmt: skip
-    lines = _table(header, rows, "lllrrrrrr")
+    lines = _table(header, rows, "lllrrrrrrr")
     stops = [
         f"- {r['design']}: {r['stop_reason']}; the other rows integrate to the last sample "
         f"before it, t = {r['t_compared']:.3f} s"
@@ -200,8 +207,10 @@ def _simulation(sim: dict[str, Any]) -> list[str]:
         "Our C rows call the controller and the plant through a lean ctypes binding "
         "(`bench/binding.py`: arrays made once, raw addresses); they and the lambdify rows "
         "integrate the simulator's problem with the same method and tolerances, without an "
-        "analytic Jacobian (the solver differences it). The last column is the largest "
-        "deviation of their end state from the simulator's, relative to each state's range.",
+        "analytic Jacobian (the solver differences it). *Call wall* is the whole "
+        "`simulate()` call, warm (assembly, hold equilibrium, integration, outputs). The last "
+        "column is the largest deviation of their end plant state from the simulator's, "
+        "relative to each state's range.",
         "",
     ]
     return lines

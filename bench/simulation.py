@@ -32,7 +32,7 @@ T_END = 3.0
 """s of simulated time (issue 6, item 3)."""
 
 AGREEMENT = 1e-2
-"""Largest accepted deviation of a bench-side run's end state from the simulator's,
+"""Largest accepted deviation of a bench-side run's end plant state from the simulator's,
 relative to each state's range over the run (plus its absolute tolerance). The runs
 take different steps (differenced vs exact Jacobian): over a stable run they agree to
 ~1e-4, over a diverging one (the paper's full design, unstable within 20 ms) the step
@@ -144,6 +144,12 @@ def _integrate(problem: Problem, rhs: Callable[..., np.ndarray], method: str) ->
 
 
 def _deviation(final: np.ndarray, want: np.ndarray, traj: np.ndarray, atol: np.ndarray) -> float:
+    """Largest deviation of the plant states at the end, relative to each one's range.
+
+    Only the plant states: an estimate that stays at ~1e-12 (a dead zone, a projection)
+    has no range to measure against, and its last bits follow the solver's steps."""
+    n = traj.shape[1]
+    final, want, atol = final[:n], want[:n], atol[:n]
     scale = np.ptp(traj, axis=0) + atol
     return float(np.max(np.abs(final - want) / scale))
 
@@ -198,19 +204,40 @@ def closed_loop(quick: bool, method: str = "LSODA") -> dict[str, Any]:
     chosen = [c for c in cases() if c[0] == "paper_reduced"] if quick else cases()
     for design, plant, controller in chosen:
         row: dict[str, Any] = {"design": design, "plant": plant, "t_requested": t_end}
-        t0 = time.perf_counter()
-        res = simulate(plant, design, PAPER_STEP, t_end, method=method, progress=False)
+        calls = []
+        for _ in range(2):  # cold (loads the emitted functions), then warm: what a user waits
+            t0 = time.perf_counter()
+            res = simulate(plant, design, PAPER_STEP, t_end, method=method, progress=False)
+            calls.append(time.perf_counter() - t0)
         row["casadi"] = {
-            "call_seconds": time.perf_counter() - t0, "wall_seconds": res.stats.wall_time,
+            "cold_call_seconds": calls[0], "call_seconds": calls[1],
+            "setup_seconds": float(getattr(res.stats, "setup_time", float("nan"))),
+            "wall_seconds": res.stats.wall_time,
             "rhs_evaluations": res.stats.rhs_evaluations,
             "jacobian_evaluations": res.stats.jacobian_evaluations,
             "lu_decompositions": res.stats.lu_decompositions,
         }  # fmt: skip
+        # the same right-hand side with the Jacobian differenced, as the other rows must
+        nojac = simulate(plant, design, PAPER_STEP, t_end, method=method, progress=False,
+                         jacobian=False)  # fmt: skip
+        row["casadi_nojac"] = {
+            "wall_seconds": nojac.stats.wall_time,
+            "rhs_evaluations": nojac.stats.rhs_evaluations,
+            "jacobian_evaluations": nojac.stats.jacobian_evaluations,
+            "lu_decompositions": nojac.stats.lu_decompositions,
+            "t_reached": float(nojac.t[-1]),
+            "_states": np.asarray(nojac.states)[: compared_index(nojac) + 1],
+        }
         row["t_reached"] = float(res.t[-1])
         row["stop_reason"] = res.stop_reason
         problem = _problem(res, plant, controller)
-        traj = np.column_stack([res.states, res.estimates])[: compared_index(res) + 1]
+        traj = np.asarray(res.states)[: compared_index(res) + 1]
         want = traj[-1]
+        nojac_states = row["casadi_nojac"].pop("_states")
+        if len(nojac_states) == len(traj):  # same span: both stopped at the same sample
+            row["casadi_nojac"]["deviation"] = _deviation(
+                nojac_states[-1], want, traj, problem.atol
+            )
         row["t_compared"] = problem.t_end
         others: list[tuple[str, Evaluate, Evaluate]] = []
         if c_missing is None:
