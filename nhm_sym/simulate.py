@@ -435,11 +435,13 @@ def _assemble(
     virtual: FunctionInfo | None,
     reference: Reference,
     pv: np.ndarray,
+    spool_limit: float | None = None,
 ) -> _Loop:
     """Compose plant and controller into one function of ``(t, X, pp, pc, mask)``.
 
     ``pc`` is the controller's ``p`` vector, or the held spool in open loop. MX
     composition then ``expand()`` gives a flat SX function whatever the loaded type.
+    ``spool_limit`` (m) saturates the spool the plant sees, as the valve's stroke does.
     """
     x_port = plant.inputs[0]
     n_plant = x_port.size
@@ -476,6 +478,8 @@ def _assemble(
             xd = _function(virtual.name)(xm, r, dhat, ca.DM(pv))
         else:
             xd = ca.MX(0, 1)
+    if spool_limit is not None:
+        u = ca.fmin(ca.fmax(u, -spool_limit), spool_limit)
     xdot = fp(x, u, pp)
     F = mask * ca.vertcat(xdot, dd)
     args = [t, X, pp, pc, mask]
@@ -967,6 +971,7 @@ def simulate(
     x0: Sequence[float] | None = None,
     dhat0: Sequence[float] | None = None,
     spool: Sequence[float] | None = None,
+    spool_limit: float | None = None,
     frozen: Sequence[str] = (),
     method: str = "LSODA",
     backend: str = "casadi",
@@ -1005,6 +1010,9 @@ def simulate(
         Initial estimates (the paper's ``s_j0``), >= 0; default zeros.
     spool : sequence, optional
         Open loop only: the spool positions held, m; default the hold spool.
+    spool_limit : float, optional
+        m, > 0: the plant's valve stroke, the spool it sees is saturated at +-spool_limit
+        (``Parameters.xv_max`` is 1 mm). None, the default, is the paper's model: no limit.
     frozen : sequence of str
         Plant states whose derivatives are set to zero (held at ``x0``).
     method : {"LSODA", "Radau", "BDF", "cvodes"}
@@ -1060,7 +1068,9 @@ def simulate(
     x_init, pc, d_init = _initial(
         pinfo, cinfo, actual, nominal, reference.start, x0, dhat0, spool, gains, bounds
     )
-    loop = _assemble(pinfo, cinfo, vinfo, reference, pv)
+    if spool_limit is not None:
+        spool_limit = _real("spool_limit", spool_limit, 0.0)
+    loop = _assemble(pinfo, cinfo, vinfo, reference, pv, spool_limit)
     X0 = np.concatenate([x_init, d_init])
     mask = _mask(pinfo, loop, frozen, adaptive)
     x_port = pinfo.inputs[0]

@@ -138,8 +138,10 @@ def run_step(
 ) -> sim.SimulationResult:
     """One run of a design (ours or the paper's) on its LuGre plant, the 10 mm step."""
     plant = OURS[design].plant if design in OURS else PAPER_OUTPUT[design][0]
+    # the valve's stroke limits the spool the plant sees, whatever the law commands
     return sim.simulate(plant, design, STEP, t_end, friction=friction, leakage=leakage,
-                        adaptive=adaptive, progress=False)  # fmt: skip
+                        adaptive=adaptive, spool_limit=Parameters().xv_max,
+                        progress=False)  # fmt: skip
 
 
 def output_of(design: str) -> str:

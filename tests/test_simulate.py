@@ -417,3 +417,16 @@ def test_report_describes_each_case() -> None:
     for c in sim.PAPER_CASES:
         assert c.label in text
     assert text.count("end stop") == 3
+
+
+def test_spool_limit_saturates_what_the_plant_sees() -> None:
+    """The paper's law commands up to 6 mm; through a 1 mm stroke the plant sees at most 1 mm."""
+    free = sim.simulate("reduced_lugre", "paper_reduced", Step(0.01), 0.05, progress=False)
+    limited = sim.simulate(
+        "reduced_lugre", "paper_reduced", Step(0.01), 0.05, spool_limit=1e-3, progress=False
+    )
+    assert np.max(np.abs(free["u1"])) > 1.5e-3
+    assert np.max(np.abs(limited["u1"])) == pytest.approx(1e-3, rel=1e-12)
+    assert not np.allclose(free["y1"], limited["y1"])
+    with pytest.raises(ParameterError, match="spool_limit"):
+        sim.simulate("reduced_lugre", None, Step(0.0), 0.02, spool_limit=-1.0)
