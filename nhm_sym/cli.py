@@ -43,7 +43,7 @@ from typing import Any
 PROG = "nhm-sym"
 
 #: Designs that ``derive`` knows about.
-DESIGNS: tuple[str, ...] = ("paper",)
+DESIGNS: tuple[str, ...] = ("paper", "ours")
 
 #: Subcommand name -> (module, function) that implements it.
 IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
