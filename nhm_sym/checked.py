@@ -107,16 +107,42 @@ _LUGRE_COULOMB = Rule(
 )
 
 
-def param_rules(names: Sequence[str]) -> tuple[Rule | None, ...]:
+_DAMPER_DRIVE = Rule(
+    0.0,
+    strict=True,
+    why="the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m",
+)
+
+SOURCE_RULES: dict[str, dict[str, Rule]] = {
+    "design ours": {"d1": _DAMPER_DRIVE, "d2": _DAMPER_DRIVE},
+}
+"""Rules a function's source adds to :func:`param_rule`'s: parameters its law divides by.
+With ``d1 = 0`` our full design's input gain vanishes and its law computes 0/0, which the
+spool saturation (a min/max) then turned into a full opening (found by the harness)."""
+
+
+def param_rules(names: Sequence[str], source: str = "") -> tuple[Rule | None, ...]:
     """The rule of each parameter of one function's vector, in order.
 
-    :func:`param_rule`, sharpened where the other parameters show which model reads
-    them: with LuGre friction (``sigma0`` in the vector) the Coulomb levels ``C1``,
-    ``C2`` must be > 0, not only >= 0, since ``s' = v - sigma0 |v| s / g(v)`` and
-    ``g(v) = C_i + (Fs_ratio - 1) C_i exp(-(v/vs)^2)`` vanishes with ``C_i``.
+    :func:`param_rule`, sharpened where the vector shows which model reads it, or where
+    the function's ``source`` (its manifest entry's, e.g. ``"design ours"``) divides by it:
+
+    - with LuGre friction (``sigma0`` in the vector) the Coulomb levels ``C1``, ``C2``
+      must be > 0, not only >= 0, since ``s' = v - sigma0 |v| s / g(v)`` and
+      ``g(v) = C_i + (Fs_ratio - 1) C_i exp(-(v/vs)^2)`` vanishes with ``C_i``;
+    - :data:`SOURCE_RULES`.
     """
     lugre = "sigma0" in names
-    return tuple(_LUGRE_COULOMB if lugre and n in ("C1", "C2") else param_rule(n) for n in names)
+    extra = SOURCE_RULES.get(source, {})
+    out: list[Rule | None] = []
+    for n in names:
+        if n in extra:
+            out.append(extra[n])
+        elif lugre and n in ("C1", "C2"):
+            out.append(_LUGRE_COULOMB)
+        else:
+            out.append(param_rule(n))
+    return tuple(out)
 
 
 def _vector(value: Any, port: dict[str, Any], fn: str, params: bool) -> np.ndarray:
@@ -155,7 +181,7 @@ def _bound_value(fn: str, text: str, env: dict[sp.Symbol, float]) -> float:
     return float(expr)
 
 
-def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
+def check_params(fn: str, names: Sequence[str], values: np.ndarray, source: str = "") -> None:
     """Physical plausibility of a parameter vector: every element against its rule
     (:func:`param_rules`).
 
@@ -165,7 +191,7 @@ def check_params(fn: str, names: Sequence[str], values: np.ndarray) -> None:
         Naming the first element that breaks its rule, its value and unit.
     """
     units = Parameters.units()
-    rules = param_rules(names)
+    rules = param_rules(names, source)
     for i, (name, value, rule) in enumerate(zip(names, values, rules, strict=True)):
         v = float(value)
         if not math.isfinite(v):
@@ -194,7 +220,7 @@ def check_inputs(name: str, args: Sequence[Any]) -> list[np.ndarray]:
         for k, (a, p) in enumerate(zip(args, ports, strict=True))
     ]
     p = arrays[-1]
-    check_params(name, entry["params"]["elements"], p)
+    check_params(name, entry["params"]["elements"], p, entry["source"])
     env = {sp.Symbol(n): float(v) for n, v in zip(entry["params"]["elements"], p, strict=True)}
     by_name = {port["name"]: arr for port, arr in zip(ports, arrays, strict=True)}
     for d in entry["domain"]:

@@ -46,12 +46,17 @@ _DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "
 _DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "sF", "sD")
 
 
-def expected_rule(name: str, lugre: bool) -> tuple[float, bool, float | None] | None:
+def expected_rule(
+    name: str, lugre: bool, source: str
+) -> tuple[float, bool, float | None] | None:
     """``(lower, strict, upper)`` the parameter must satisfy, or None (any finite value).
 
-    ``lugre``: the function has LuGre friction, whose Stribeck curve divides by ``C_i``.
+    ``lugre``: the function has LuGre friction, whose Stribeck curve divides by ``C_i``;
+    ``source`` ``"design ours"``: the full law drives the mass through the dampers ``d_i``.
     """
     if lugre and name in ("C1", "C2"):
+        return (0.0, True, None)
+    if source == "design ours" and name in ("d1", "d2"):
         return (0.0, True, None)
     if name in POSITIVE:
         return (0.0, True, None)
@@ -242,7 +247,7 @@ def adversarial_cases(spec: FunctionSpec, rng: np.random.Generator) -> Iterator[
     # parameters: each rule's violations, its edges, and huge values
     lugre = "sigma0" in spec.params.elements
     for i, el in enumerate(spec.params.elements):
-        rule = expected_rule(el, lugre)
+        rule = expected_rule(el, lugre, spec.source)
         good = float(base[-1][i])
         cases: list[tuple[float, str, frozenset[int]]] = []
         for v in HUGE[:2]:

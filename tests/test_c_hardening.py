@@ -62,6 +62,14 @@ The two evaluate the same expressions in different forms (cse, ``cosh(a)**-2`` f
 ZERO_FLOOR = 0.1
 """See CASADI_RTOL: near an element's zero, the error is relative to its scale."""
 SANITIZE = ("-fsanitize=address,undefined", "-fno-sanitize-recover=all", "-fno-omit-frame-pointer")
+ZERO_DIVISION = ("-fsanitize=float-divide-by-zero",)
+"""Also fatal in the sanitized run: a division by zero (IEEE 754 defines it, but where the
+parameters are physical and the state in the domain, none should happen: the rules of
+NHM_ERR_PARAM are complete when this stays silent)."""
+DIVIDES_BY_ZERO = frozenset({"parameter one ulp above its open bound"})
+"""Cases that may divide by zero, run without ZERO_DIVISION: a 5e-324 parameter passes its
+rule (> 0) and underflows a product to 0; the C then reports the overflow (status 3),
+returns the limit (tanh(e/0) = +-1) or, with y0 or ps that small, a domain error."""
 SANITIZER_ENV = {
     "ASAN_OPTIONS": "detect_leaks=1:halt_on_error=1:detect_stack_use_after_return=1",
     "UBSAN_OPTIONS": "print_stacktrace=1:halt_on_error=1",
@@ -155,28 +163,39 @@ def run_harness(
     return proc, res
 
 
-def case_blocks(n_random: int) -> list[tuple[FunctionSpec, list[Case]]]:
+Blocks = list[tuple[FunctionSpec, list[Case]]]
+
+
+def case_blocks(n_random: int, divides_by_zero: bool = False) -> Blocks:
+    """Every function's cases: random and adversarial; those of DIVIDES_BY_ZERO, or the rest."""
     blocks = []
     for k, name in enumerate(NAMES):
         spec = manifest_spec(name)
         rng = np.random.default_rng([SEED, k])
         cases = random_cases(spec, n_random, rng) + list(adversarial_cases(spec, rng))
+        cases = [c for c in cases if (c.category in DIVIDES_BY_ZERO) == divides_by_zero]
         blocks.append((spec, cases))
     return blocks
 
 
 @pytest.fixture(scope="module")
-def blocks() -> list[tuple[FunctionSpec, list[Case]]]:
+def blocks() -> Blocks:
     return case_blocks(N_RANDOM)
 
 
 @pytest.fixture(scope="module")
 def sanitized(
-    blocks: list[tuple[FunctionSpec, list[Case]]], tmp_path_factory: pytest.TempPathFactory
+    blocks: Blocks, tmp_path_factory: pytest.TempPathFactory
 ) -> tuple[subprocess.CompletedProcess[str], list[np.ndarray]]:
     directory = tmp_path_factory.mktemp("harness_asan")
-    exe = build_harness(directory, ("-O1", *SANITIZE))
+    exe = build_harness(directory, ("-O1", *SANITIZE, *ZERO_DIVISION))
     return run_harness(exe, directory, blocks)
+
+
+@pytest.fixture(scope="module")
+def plain_exe(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The driver without sanitizers (-O2), for valgrind and for DIVIDES_BY_ZERO."""
+    return build_harness(tmp_path_factory.mktemp("harness_plain"), ("-O2",))
 
 
 def test_sanitized_run_is_clean(
@@ -280,9 +299,11 @@ def test_checked_python_agrees_with_c(
 def test_case_rules_match_the_generators_rules() -> None:
     """The cases' idea of each parameter's rule (written out from the brief) is param_rule's."""
     for name in NAMES:
-        elements = generated.entry(name)["params"]["elements"]
-        for el, rule in zip(elements, checked.param_rules(elements), strict=True):
-            mine = expected_rule(el, "sigma0" in elements)
+        entry = generated.entry(name)
+        elements = entry["params"]["elements"]
+        rules = checked.param_rules(elements, entry["source"])
+        for el, rule in zip(elements, rules, strict=True):
+            mine = expected_rule(el, "sigma0" in elements, entry["source"])
             theirs = None if rule is None else (rule.lower, rule.strict, rule.upper)
             assert mine == theirs, f"{name}: parameter {el}: cases {mine}, param_rule {theirs}"
 
@@ -297,34 +318,37 @@ _FAULTY = """
 static int faulty(const real *const *in, real *const *out)
 {
     static int calls = 0;
-    (void)in;
     if (++calls % FAULT_EVERY == 0) {
-        out[0][FAULT_INDEX] = 1.0;
+        out[0][FAULT_INDEX] = FAULT_VALUE;
     }
+    (void)in;
     return FAULT_STATUS;
 }
 """
 
 
 @pytest.mark.parametrize(
-    ("index", "status", "every", "flags", "message"),
+    ("index", "status", "every", "value", "flags", "message"),
     [
-        (4, 0, 2, (), "write after an output array"),  # xdot has 4 elements: one past the end
-        (-1, 0, 2, (), "write before an output array"),
-        (0, 2, 1, (), "output written on error"),
-        (1, 0, 2, (), "two calls gave different outputs"),
-        (4, 0, 1, SANITIZE, "heap-buffer-overflow"),
+        (4, 0, 2, "1.0", (), "write after an output array"),  # xdot has 4 elements
+        (-1, 0, 2, "1.0", (), "write before an output array"),
+        (0, 2, 1, "1.0", (), "output written on error"),
+        (1, 0, 2, "1.0", (), "two calls gave different outputs"),
+        (0, 0, 1, "NAN", (), "NHM_OK but an output unwritten or not finite"),
+        (4, 0, 1, "1.0", SANITIZE, "heap-buffer-overflow"),
+        (0, 0, 1, "1.0 / (in[0][0] - in[0][0])", (*SANITIZE, *ZERO_DIVISION), "division by zero"),
     ],
 )
 def test_harness_detects_faults(
-    tmp_path: Path, index: int, status: int, every: int, flags: tuple[str, ...], message: str
-) -> None:
-    """A function that writes out of bounds, or writes and then fails, is caught."""
+    tmp_path: Path, index: int, status: int, every: int, value: str, flags: tuple[str, ...],
+    message: str,
+) -> None:  # fmt: skip
+    """A function that writes out of bounds, writes and fails, or divides by zero is caught."""
     name = "nhm_reduced_plant"
-    extra = (_FAULTY.replace("FAULT_INDEX", str(index)).replace("FAULT_STATUS", str(status))
-             .replace("FAULT_EVERY", str(every)))  # fmt: skip
+    extra = _FAULTY
+    for key, text in (("INDEX", index), ("STATUS", status), ("EVERY", every), ("VALUE", value)):
+        extra = extra.replace(f"FAULT_{key}", str(text))
     table = harness_table([name], extra).replace("call_0}", "faulty}")
-    tmp_path.mkdir(exist_ok=True)
     (tmp_path / "harness_table.h").write_text(table)
     exe = tmp_path / "harness"
     run_compiler([COMPILER, *HARNESS_FLAGS, "-Wno-unused-function", "-O0", *flags,
@@ -336,7 +360,27 @@ def test_harness_detects_faults(
     assert message in proc.stderr, proc.stderr[-2000:]
 
 
-# --- valgrind -------------------------------------------------------------------------------
+# --- valgrind, and the cases that may divide by zero --------------------------------------
+
+
+def _check_run(
+    proc: subprocess.CompletedProcess[str], blocks: Blocks, results: list[np.ndarray]
+) -> None:
+    assert proc.returncode == 0, f"exit {proc.returncode}:\n{proc.stderr[-4000:]}"
+    assert f"{len(blocks)} functions, 0 violations" in proc.stdout
+    for (spec, cases), res in zip(blocks, results, strict=True):
+        for case, row in zip(cases, res, strict=True):
+            c = int(row[0])
+            assert c in case.expected, (spec.name, case.category, case.where, c)
+            py, msg = python_status(spec.name, case.args)
+            assert py == c or (py is None and c in (OK, 3)), (spec.name, case.where, c, msg)
+
+
+def test_subnormal_parameters(plain_exe: Path, tmp_path: Path) -> None:
+    blocks = case_blocks(0, divides_by_zero=True)
+    assert sum(len(c) for _, c in blocks) > 100
+    proc, results = run_harness(plain_exe, tmp_path, blocks)
+    _check_run(proc, blocks, results)
 
 
 @pytest.mark.skipif(
@@ -344,16 +388,11 @@ def test_harness_detects_faults(
     reason="valgrind is not installed on this machine: the memcheck run of the C was skipped "
     "(the AddressSanitizer run above still ran)",
 )
-def test_valgrind_run_is_clean(tmp_path: Path) -> None:
-    blocks = case_blocks(N_RANDOM_VALGRIND)
-    exe = build_harness(tmp_path, ("-O2",))
+def test_valgrind_run_is_clean(plain_exe: Path, tmp_path: Path) -> None:
+    blocks = case_blocks(N_RANDOM_VALGRIND) + case_blocks(0, divides_by_zero=True)
     proc, results = run_harness(
-        exe, tmp_path, blocks,
+        plain_exe, tmp_path, blocks,
         prefix=("valgrind", "-q", "--error-exitcode=1", "--leak-check=full",
                 "--errors-for-leak-kinds=definite,indirect"),
     )  # fmt: skip
-    assert proc.returncode == 0, f"valgrind exit {proc.returncode}:\n{proc.stderr[-4000:]}"
-    assert f"{len(NAMES)} functions, 0 violations" in proc.stdout
-    for (spec, cases), res in zip(blocks, results, strict=True):
-        for case, row in zip(cases, res, strict=True):
-            assert int(row[0]) in case.expected, (spec.name, case.category, case.where, row[0])
+    _check_run(proc, blocks, results)

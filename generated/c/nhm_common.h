@@ -34,8 +34,6 @@ typedef float real;
 #define NHM_SIN sinf
 #define NHM_COS cosf
 #define NHM_FABS fabsf
-#define NHM_FMAX fmaxf
-#define NHM_FMIN fminf
 #define NHM_POW powf
 #else
 typedef double real;
@@ -48,8 +46,6 @@ typedef double real;
 #define NHM_SIN sin
 #define NHM_COS cos
 #define NHM_FABS fabs
-#define NHM_FMAX fmax
-#define NHM_FMIN fmin
 #define NHM_POW pow
 #endif
 
@@ -65,6 +61,19 @@ typedef double real;
 static inline real nhm_sign(real a)
 {
     return (real)((a > 0) - (a < 0));
+}
+
+/* max(a, b) and min(a, b) that propagate NaN. C's fmax and fmin return the other
+ * argument: a 0/0 inside a saturated law came out as a plausible full spool opening.
+ * With these the NaN reaches the output check (NHM_ERR_NONFINITE_OUTPUT). */
+static inline real nhm_fmax(real a, real b)
+{
+    return (isnan(a) || isnan(b)) ? a + b : (a > b ? a : b);
+}
+
+static inline real nhm_fmin(real a, real b)
+{
+    return (isnan(a) || isnan(b)) ? a + b : (a < b ? a : b);
 }
 
 /* Signed square root sign(d)*sqrt(|d|): orifice flow in either direction. */

@@ -110,8 +110,8 @@ int nhm_ctrl(
     if (!(0 < m) || /* m > 0 */
         !(0 < k1) || /* k1 > 0 */
         !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
+        !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+        !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
         !(0 < m1) || /* m1 > 0 */
         !(0 < m2) || /* m2 > 0 */
         !(0 < A1) || /* A1 > 0 */
@@ -281,7 +281,7 @@ int nhm_ctrl(
     const real t95 = 1/Flay;
     const real t96 = -FhatS*sF + gFS*t46*(t94*t94);
     const real t97 = -Fmax;
-    const real t98 = NHM_FMAX(0, t96)*NHM_FMIN(1, NHM_FMAX(0, t95*(-FhatS - t97))) + NHM_FMIN(0, t96)*NHM_FMIN(1, NHM_FMAX(0, t95*(FhatS + Fmax)));
+    const real t98 = nhm_fmax(0, t96)*nhm_fmin(1, nhm_fmax(0, t95*(-FhatS - t97))) + nhm_fmin(0, t96)*nhm_fmin(1, nhm_fmax(0, t95*(FhatS + Fmax)));
     const real t99 = k1*t50;
     const real t100 = 1/(NHM_COSH(t79)*NHM_COSH(t79));
     const real t101 = C01*t100*t72*t92;
@@ -330,7 +330,7 @@ int nhm_ctrl(
     const real t144 = t124 + t128 + t138;
     const real t145 = t51 + t53;
     const real t146 = -FhatM*sF + (NHM_R(0.25))*gFM*t123*(t145*t145)/(m*m);
-    const real t147 = NHM_FMAX(0, t146)*NHM_FMIN(1, NHM_FMAX(0, t95*(-FhatM - t97))) + NHM_FMIN(0, t146)*NHM_FMIN(1, NHM_FMAX(0, t95*(FhatM + Fmax)));
+    const real t147 = nhm_fmax(0, t146)*nhm_fmin(1, nhm_fmax(0, t95*(-FhatM - t97))) + nhm_fmin(0, t146)*nhm_fmin(1, nhm_fmax(0, t95*(FhatM + Fmax)));
     const real t148 = -d1*k1*t50*t54*x - d2*k2*t52*t54*x - k1*t54*v1 - k2*t54*v2 - t125*t50*t54*v + t126*v1 - t129*t52*t54*v + t130*v2 + t132*y1 + t135*y2 - t54*(A1*t108*t51 - A2*t109*t53) + t55*t66 + t55*t81 + t56*t87 + t56*t88;
     const real t149 = (NHM_R(0.5))*FhatM*t145*t54 + L3*t123 - r_d1*t138 - r_d2*t112 - r_d3 + t121*t137 - t143*t64 + t144*v - t148;
     const real t150 = -DhatM - L4*t149 - (W4*W4)*t123 + phi1*t114*t8 + phi2*t117*t23 + r_d1*(L3*t138 + t140) + r_d2*(L3*t112 + t106*t55*t71 + t136*t56*t71 + t139) + r_d3*t113 + r_d4 + t114*t13 + t115*t13 + t115*t8 + t116*t23 + t116*t26 + t117*t26 - t118*t13 - t118*t8 - t119*t23 - t119*t26 + t14*t48 - NHM_R(0.5)*t145*t147*t54 - t148*(-t113 - t141) - t24*t49 - t27*t49 + t48*t9 + t64*(-L3*t142 - t127 - t131 - t139 + t143*(-t55 - t56)) + t82*(t127 + t55*t65) + t91*(t131 + t56*t83) + v*(-L3*t144 - t132 - t135 - t140 + t143*(-t57 - t58)) + v1*(t132 - t133 + t134) + v2*(t133 - t134 + t135);
@@ -343,14 +343,14 @@ int nhm_ctrl(
     const real t157 = -DhatS*sD + gDS*t111;
 
     /* u: spool positions */
-    const real u1 = NHM_FMAX(t0, NHM_FMIN(xv_max, t15*NHM_FMIN(0, t152)/(NHM_SQRT(p1)*t13*t153 + t153*t8*NHM_SQRT(-p3 - t10)) + NHM_FMAX(0, t152)));
-    const real u2 = NHM_FMAX(t0, NHM_FMIN(xv_max, t28*NHM_FMIN(0, t151)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + NHM_FMAX(0, t151)));
+    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, t15*nhm_fmin(0, t152)/(NHM_SQRT(p1)*t13*t153 + t153*t8*NHM_SQRT(-p3 - t10)) + nhm_fmax(0, t152)));
+    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t28*nhm_fmin(0, t151)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + nhm_fmax(0, t151)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhatM = t147;
-    const real dDhatM = NHM_FMAX(0, t155)*NHM_FMIN(1, NHM_FMAX(0, t154*(-DhatM + DmaxM))) + NHM_FMIN(0, t155)*NHM_FMIN(1, NHM_FMAX(0, t154*(DhatM + DmaxM)));
+    const real dDhatM = nhm_fmax(0, t155)*nhm_fmin(1, nhm_fmax(0, t154*(-DhatM + DmaxM))) + nhm_fmin(0, t155)*nhm_fmin(1, nhm_fmax(0, t154*(DhatM + DmaxM)));
     const real dFhatS = t98;
-    const real dDhatS = NHM_FMAX(0, t157)*NHM_FMIN(1, NHM_FMAX(0, t156*(-DhatS + DmaxS))) + NHM_FMIN(0, t157)*NHM_FMIN(1, NHM_FMAX(0, t156*(DhatS + DmaxS)));
+    const real dDhatS = nhm_fmax(0, t157)*nhm_fmin(1, nhm_fmax(0, t156*(-DhatS + DmaxS))) + nhm_fmin(0, t157)*nhm_fmin(1, nhm_fmax(0, t156*(DhatS + DmaxS)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t120;

@@ -134,16 +134,16 @@ int nhm_plant(
     const real t7 = NHM_SQRT(1/rho);
     const real t8 = t6*t7;
     const real t9 = Ad1*Cd1*t8*nhm_ssqrt(t5);
-    const real t10 = NHM_FMAX(0, u1);
-    const real t11 = NHM_FMIN(0, u1);
+    const real t10 = nhm_fmax(0, u1);
+    const real t11 = nhm_fmin(0, u1);
     const real t12 = -ps;
     const real t13 = Cd*t8*w;
     const real t14 = beta/A1;
     const real t15 = A2*v2;
     const real t16 = p2 - p4;
     const real t17 = -Ad2*Cd2*t8*nhm_ssqrt(t16);
-    const real t18 = NHM_FMAX(0, u2);
-    const real t19 = NHM_FMIN(0, u2);
+    const real t18 = nhm_fmax(0, u2);
+    const real t19 = nhm_fmin(0, u2);
     const real t20 = beta/A2;
 
     /* zdot: state derivative */

@@ -152,16 +152,16 @@ int nhm_plant_lugre(
     const real t15 = NHM_SQRT(1/rho);
     const real t16 = t14*t15;
     const real t17 = Ad1*Cd1*t16*nhm_ssqrt(t13);
-    const real t18 = NHM_FMAX(0, u1);
-    const real t19 = NHM_FMIN(0, u1);
+    const real t18 = nhm_fmax(0, u1);
+    const real t19 = nhm_fmin(0, u1);
     const real t20 = -ps;
     const real t21 = Cd*t16*w;
     const real t22 = beta/A1;
     const real t23 = A2*v2;
     const real t24 = p2 - p4;
     const real t25 = -Ad2*Cd2*t16*nhm_ssqrt(t24);
-    const real t26 = NHM_FMAX(0, u2);
-    const real t27 = NHM_FMIN(0, u2);
+    const real t26 = nhm_fmax(0, u2);
+    const real t27 = nhm_fmin(0, u2);
     const real t28 = beta/A2;
 
     /* xdot: state derivative */

@@ -154,7 +154,7 @@ int nhm_reduced_ctrl(
     const real t29 = L1*L2 + t23*t27 + t28;
     const real t30 = 1/Flay1;
     const real t31 = -Fhat1*sF1 + gF1*t20;
-    const real t32 = NHM_FMAX(0, t31)*NHM_FMIN(1, NHM_FMAX(0, t30*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t31)*NHM_FMIN(1, NHM_FMAX(0, t30*(Fhat1 + Fmax1)));
+    const real t32 = nhm_fmax(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(-Fhat1 + Fmax1))) + nhm_fmin(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(Fhat1 + Fmax1)));
     const real t33 = t17*t9;
     const real t34 = D1*t25;
     const real t35 = d1*t25;
@@ -165,11 +165,11 @@ int nhm_reduced_ctrl(
     const real t40 = -Dhat1*sD1 + gD1*t37;
 
     /* u: spool positions */
-    const real u1 = NHM_FMAX(-xv_max, NHM_FMIN(xv_max, t13*NHM_FMIN(0, t38)/(NHM_SQRT(p1)*t8 + t12*NHM_SQRT(-p3 - t0)) + NHM_FMAX(0, t38)));
+    const real u1 = nhm_fmax(-xv_max, nhm_fmin(xv_max, t13*nhm_fmin(0, t38)/(NHM_SQRT(p1)*t8 + t12*NHM_SQRT(-p3 - t0)) + nhm_fmax(0, t38)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhat1 = t32;
-    const real dDhat1 = NHM_FMAX(0, t40)*NHM_FMIN(1, NHM_FMAX(0, t39*(-Dhat1 + Dmax1))) + NHM_FMIN(0, t40)*NHM_FMIN(1, NHM_FMAX(0, t39*(Dhat1 + Dmax1)));
+    const real dDhat1 = nhm_fmax(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(-Dhat1 + Dmax1))) + nhm_fmin(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(Dhat1 + Dmax1)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t19;

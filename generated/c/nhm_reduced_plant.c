@@ -90,8 +90,8 @@ int nhm_reduced_plant(
     const real t3 = NHM_SQRT(1/rho);
     const real t4 = t2*t3;
     const real t5 = Ad1*Cd1*t4*nhm_ssqrt(t1);
-    const real t6 = NHM_FMAX(0, u1);
-    const real t7 = NHM_FMIN(0, u1);
+    const real t6 = nhm_fmax(0, u1);
+    const real t7 = nhm_fmin(0, u1);
     const real t8 = -ps;
     const real t9 = beta/A1;
 

@@ -101,8 +101,8 @@ int nhm_reduced_plant_lugre(
     const real t5 = NHM_SQRT(1/rho);
     const real t6 = t4*t5;
     const real t7 = Ad1*Cd1*t6*nhm_ssqrt(t3);
-    const real t8 = NHM_FMAX(0, u1);
-    const real t9 = NHM_FMIN(0, u1);
+    const real t8 = nhm_fmax(0, u1);
+    const real t9 = nhm_fmin(0, u1);
     const real t10 = -ps;
     const real t11 = beta/A1;
 

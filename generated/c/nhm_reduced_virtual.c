@@ -158,16 +158,16 @@ int nhm_reduced_virtual(
     const real t37 = -Fhat1*sF1 + gF1*t4;
     const real t38 = t9/(NHM_COSH(t8)*NHM_COSH(t8));
     const real t39 = L1*L2 + t38*t7 + t5;
-    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(NHM_FMAX(0, t37)*NHM_FMIN(1, NHM_FMAX(0, t36*(-Fhat1 + Fmax1))) + NHM_FMIN(0, t37)*NHM_FMIN(1, NHM_FMAX(0, t36*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t39) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t39) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
     const real t41 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t40)/t30;
     const real t42 = t28*NHM_SQRT(-p3 - t17);
-    const real t43 = NHM_FMIN(xv_max, t30*NHM_FMIN(0, t41)/(NHM_SQRT(p1)*t24 + t42) + NHM_FMAX(0, t41));
+    const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = -t1;
     const real v1d_dot = t2;
     const real p1d = t15;
-    const real p1d_dot = -t29*NHM_FMAX(0, NHM_FMAX(t16, t43)) + t40 - t42*NHM_FMIN(0, NHM_FMAX(t16, t43));
+    const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(v1d) ||

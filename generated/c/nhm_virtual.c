@@ -88,8 +88,8 @@ int nhm_virtual(
     if (!(0 < m) || /* m > 0 */
         !(0 < k1) || /* k1 > 0 */
         !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
+        !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+        !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
         !(0 < m1) || /* m1 > 0 */
         !(0 < m2) || /* m2 > 0 */
         !(0 < A1) || /* A1 > 0 */
@@ -272,11 +272,11 @@ int nhm_virtual(
     const real zetad = t10 + t13;
     const real zetad_dot = t28;
     const real F_Dd = -FhatM*t36 - L3*t29 - t11*t30 + t28 + t59;
-    const real F_Dd_dot = r_d1*(L3*t15 + t87) + r_d2*(L3*t14 + t39*t4*t83 + t39*t5*t84 + t85) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t85) - t36*(NHM_FMAX(0, t89)*NHM_FMIN(1, NHM_FMAX(0, t88*(-FhatM - t90))) + NHM_FMIN(0, t89)*NHM_FMIN(1, NHM_FMAX(0, t88*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t87) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t91 - A2*t34*t92) - t59);
+    const real F_Dd_dot = r_d1*(L3*t15 + t87) + r_d2*(L3*t14 + t39*t4*t83 + t39*t5*t84 + t85) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t85) - t36*(nhm_fmax(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatM - t90))) + nhm_fmin(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t87) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t91 - A2*t34*t92) - t59);
     const real sigma_dotd = -t94;
     const real sigma_dotd_dot = -t96;
     const real F_Sd = -FhatS*t97 - L6*t98 - t100 - t93*t99 - t96;
-    const real F_Sd_dot = t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t95*(-L5*L6 - t99) - t97*(NHM_FMAX(0, t101)*NHM_FMIN(1, NHM_FMAX(0, t88*(-FhatS - t90))) + NHM_FMIN(0, t101)*NHM_FMIN(1, NHM_FMAX(0, t88*(FhatS + Fmax)))) + v*(C02*L1*t33*t39*t79 - t103 - t65 - t86) + v1*(-t102 + t65) + v2*(t102 + t103) + (-L5 - L6)*(t100 + t68*t91 + t71*t92);
+    const real F_Sd_dot = t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t95*(-L5*L6 - t99) - t97*(nhm_fmax(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatS - t90))) + nhm_fmin(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(FhatS + Fmax)))) + v*(C02*L1*t33*t39*t79 - t103 - t65 - t86) + v1*(-t102 + t65) + v2*(t102 + t103) + (-L5 - L6)*(t100 + t68*t91 + t71*t92);
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(vd) ||

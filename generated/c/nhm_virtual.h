@@ -190,13 +190,15 @@ extern "C" {
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
- *     m > 0, k1 > 0, k2 > 0, d1 >= 0, d2 >= 0, m1 > 0, m2 > 0, A1 > 0, A2 > 0,
+ *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, m1 > 0, m2 > 0, A1 > 0, A2 > 0,
  *     phi1 in (0, 1], phi2 in (0, 1], y01 > 0, y02 > 0, rho > 0, beta > 0, Cd > 0,
  *     w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, D1 >= 0, D2 >= 0, xv_max > 0,
  *     C01 >= 0, C02 >= 0, c01 >= 0, c02 >= 0, L1 > 0, L2 > 0, L3 > 0, L4 > 0, W2 > 0,
  *     W3 > 0, W4 > 0, L5 > 0, L6 > 0, L7 > 0, W6 > 0, W7 > 0, eps_f > 0, gFM >= 0,
  *     gFS >= 0, sF >= 0, Fmax > 0, Flay > 0, gDM >= 0, gDS >= 0, sD >= 0, DmaxM > 0,
- *     DmaxS > 0;
+ *     DmaxS > 0
+ *     (d1 > 0, d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 -
+ *     d2 f2/m2)/m);
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     piston 2 inside its stroke (|y2| < y02);

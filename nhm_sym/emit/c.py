@@ -14,8 +14,11 @@ The printer maps every function to a macro of ``nhm_common.h`` (``NHM_SQRT``,
 ``NHM_TANH``, ...) that selects the float or double libm call, prints numeric
 literals as ``NHM_R(...)`` (a ``f`` suffix in float mode, so no double arithmetic
 sneaks into a float build), writes small integer powers as multiplications, and
-refuses any node it does not know rather than guessing. Output is deterministic:
-everything iterated is in spec order or sorted.
+refuses any node it does not know rather than guessing. ``Max`` and ``Min`` print as
+``nhm_fmax``/``nhm_fmin``, which propagate NaN where C's ``fmax``/``fmin`` drop it (a 0/0
+under a saturation would otherwise come out as a plausible bound). Every function checks
+its parameters against :func:`nhm_sym.checked.param_rules` before anything else. Output
+is deterministic: everything iterated is in spec order or sorted.
 """
 
 from __future__ import annotations
@@ -208,10 +211,10 @@ class _Printer(C99CodePrinter):
         return out
 
     def _print_Max(self, expr: sp.Expr) -> str:
-        return self._lattice("NHM_FMAX", expr)
+        return self._lattice("nhm_fmax", expr)
 
     def _print_Min(self, expr: sp.Expr) -> str:
-        return self._lattice("NHM_FMIN", expr)
+        return self._lattice("nhm_fmin", expr)
 
     def _print_Function(self, expr: sp.Expr) -> str:
         raise GenerationError(f"no C counterpart for function {type(expr).__name__}: {expr}")
@@ -448,12 +451,12 @@ def _bound_literal(value: float) -> str:
     return _literal(value)
 
 
-def _param_checks(params: CPort) -> tuple[ParamCheck, ...]:
+def _param_checks(params: CPort, source: str) -> tuple[ParamCheck, ...]:
     """The rule of each parameter, from :func:`nhm_sym.checked.param_rules` (what the Python
     side enforces), printed against its local (or its array element, if no output reads it)."""
     out = []
     try:
-        rules = param_rules([el.name for el in params.elements])
+        rules = param_rules([el.name for el in params.elements], source)
     except NhmError as err:
         raise GenerationError(f"parameters: {err}") from None
     for el, rule in zip(params.elements, rules, strict=True):
@@ -543,7 +546,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         _c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
-    checks = _param_checks(params)
+    checks = _param_checks(params, spec.source)
     # wrapped between rules, never inside one ("Cd" / "> 0"); reasons after the list
     words = ", ".join(c.what.replace(" ", "\0") for c in checks)
     rules = [line.replace("\0", " ") for line in textwrap.wrap(words, 80)]
