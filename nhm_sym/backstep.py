@@ -178,6 +178,14 @@ class ChainSpec:
     adaptation: AdaptationLaw = "smooth"
 
     def __post_init__(self) -> None:
+        # Literal types are not checked at run time: any other string fell through to the
+        # smooth form or the smooth law without a word
+        if self.form not in ("smooth", "exact"):
+            raise DesignError(f"chain {self.name!r}: form {self.form!r} is not 'smooth' or 'exact'")
+        if self.adaptation not in ("smooth", "paper"):
+            raise DesignError(
+                f"chain {self.name!r}: adaptation {self.adaptation!r} is not 'smooth' or 'paper'"
+            )
         if len(self.steps) < 2:
             raise DesignError(f"chain {self.name!r}: needs at least two steps")
         if len(self.reference) < len(self.steps) + 1:

@@ -17,6 +17,7 @@ from .designs.ours import full as ours_full
 from .designs.ours import reduced as ours_reduced
 from .designs.ours import specs as ours_specs
 from .emit.spec import FunctionSpec, Port, controller_spec, plant_spec
+from .errors import DesignError, GenerationError
 from .params import Parameters
 from .plant import Plant, nhm_plant, reduced_plant
 
@@ -37,7 +38,7 @@ def design(name: str) -> Design:
         "ours_reduced": ours_reduced.ours_reduced_design,
     }
     if name not in builders:
-        raise KeyError(f"unknown design {name!r}; known: {sorted(builders)}")
+        raise DesignError(f"unknown design {name!r}; known: {sorted(builders)}")
     return builders[name]()
 
 
@@ -121,7 +122,7 @@ def function_spec(name: str) -> FunctionSpec:
     """The spec of one emitted function at the default parameters."""
     specs = _specs(Parameters())
     if name not in specs:
-        raise KeyError(f"unknown function {name!r}; known: {list(specs)}")
+        raise GenerationError(f"unknown function {name!r}; known: {list(specs)}")
     return specs[name]()
 
 

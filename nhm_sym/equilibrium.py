@@ -8,6 +8,7 @@ gives ``p3 = ps/(1 + phi1)``, ``p1 = phi1 p3`` (26.7 and 53.3 bar at Table II).
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass
 
 import casadi as ca
@@ -16,7 +17,7 @@ import scipy.optimize
 
 from . import generated
 from .catalog import function_spec
-from .errors import DomainError
+from .errors import DomainError, GenerationError, ParameterError
 from .params import Parameters
 
 EQUILIBRIUM_TOL = 1e-9
@@ -53,8 +54,14 @@ def hold_equilibrium(
         The plant function; by default the emitted one (``generated.load``). Generation
         passes the one it is about to emit, before ``generated/`` exists.
     """
-    params = params or Parameters()
+    params = Parameters() if params is None else params
+    if not isinstance(params, Parameters):
+        raise ParameterError(f"params must be a Parameters object, got {params!r}")
+    if isinstance(position, bool) or not isinstance(position, numbers.Real):
+        raise DomainError(f"hold position {position!r} must be a real number of metres")
     entry = generated.entry(plant) if function is None else None
+    if entry is not None and not entry["source"].startswith("plant"):
+        raise GenerationError(f"{plant!r} is not a plant (its source: {entry['source']})")
     f = generated.load(plant) if function is None else function
     if entry is None:
         spec = function_spec(plant)

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .errors import ParameterError
+from .errors import ParameterError, ShapeError
 from .symbols import NOMINAL, PARAM, STATE_NAMES, STATE_UNITS, U, Z, ssqrt, sym
 
 P = PARAM
@@ -264,6 +264,12 @@ def state_space(plant: Plant | None = None) -> StateSpace:
     ``g_i2`` the remainder.
     """
     plant = plant or nhm_plant()
+    if plant.states != Z:
+        # the rows below are indexed as (8)-(14): another plant would give wrong coefficients
+        raise ShapeError(
+            f"state_space needs the 10-state Coulomb plant (states {[str(s) for s in Z]}), "
+            f"got plant {plant.name!r} with states {[str(s) for s in plant.states]}"
+        )
     split = {
         P["C1"]: NOMINAL["C01"] + FDEV["fC1"],
         P["C2"]: NOMINAL["C02"] + FDEV["fC2"],
