@@ -23,7 +23,8 @@ _DERIVE = """
 import json, sys
 from dataclasses import asdict
 from nhm_sym.report import derive_rows
-json.dump({k: [asdict(r) for r in rows] for k, rows in derive_rows("paper").items()}, sys.stdout)
+rows = derive_rows(sys.argv[1])
+json.dump({k: [asdict(r) for r in section] for k, section in rows.items()}, sys.stdout)
 """
 
 _GENERATE_SUBSET = """
@@ -76,9 +77,15 @@ def time_generate(out_dir: Path, names: Sequence[str] | None = None) -> dict[str
 
 
 def derivation() -> dict[str, Any]:
-    """``nhm_sym.report.derive_rows("paper")`` in a fresh process, plus its wall time."""
-    seconds, out = _run([sys.executable, "-c", _DERIVE])
-    return {"wall_seconds": seconds, "sections": json.loads(out)}
+    """``nhm_sym.report.derive_rows(family)`` of every design family, each in a fresh
+    process, plus its wall time (imports included)."""
+    from nhm_sym.report import DESIGN_FAMILIES
+
+    out = {}
+    for family in DESIGN_FAMILIES:
+        seconds, text = _run([sys.executable, "-c", _DERIVE, family])
+        out[family] = {"wall_seconds": seconds, "sections": json.loads(text)}
+    return out
 
 
 def c_files(c_dir: Path, flags: str = "O2") -> list[dict[str, Any]]:

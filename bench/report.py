@@ -260,17 +260,22 @@ def _profile_notes(prof: dict[str, Any]) -> list[str]:
 def _derivation(deriv: dict[str, Any] | None) -> list[str]:
     if not deriv:
         return ["Not measured in this run.", ""]
-    wall = deriv["wall_seconds"]
-    lines = [f'`derive_rows("paper")` in a fresh process: {wall:.1f} s wall.', ""]
-    for section, rows in deriv["sections"].items():
-        lines.append(f"**{section}**")
-        lines.append("")
-        body = [
-            [r["stage"], "" if r["ops"] is None else f"{r['ops']:,}",
-             "" if r["ops_cse"] is None else f"{r['ops_cse']:,}", f"{r['seconds']:.3f}"]
-            for r in rows
-        ]  # fmt: skip
-        lines += _table(["stage", "count_ops", "after cse", "seconds"], body)
+    lines = []
+    shown: set[str] = set()
+    for family, d in deriv.items():
+        lines += [f'`derive_rows("{family}")` in a fresh process: {d["wall_seconds"]:.1f} s '
+                  "wall, imports included.", ""]  # fmt: skip
+        for section, rows in d["sections"].items():
+            if section in shown:  # the plant section is the same in every family
+                continue
+            shown.add(section)
+            lines += [f"**{section}**", ""]
+            body = [
+                [r["stage"], "" if r["ops"] is None else f"{r['ops']:,}",
+                 "" if r["ops_cse"] is None else f"{r['ops_cse']:,}", f"{r['seconds']:.3f}"]
+                for r in rows
+            ]  # fmt: skip
+            lines += _table(["stage", "count_ops", "after cse", "seconds"], body)
     return lines
 
 
