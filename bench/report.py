@@ -230,7 +230,7 @@ def _profile(prof: dict[str, Any]) -> list[str]:
                 ", ".join(f"{k} {v:,.0f}" for k, v in sorted(libm.items(), key=lambda kv: -kv[1])),
                 f"{cats.get('loop', 0):,.0f}",
             ])  # fmt: skip
-    header = ["function", "implementation", "total", "own code", "inlined nhm_common.h "
+    header = ["function", "implementation", "total", "function body", "inlined nhm_common.h "
               "(input checks, signed root)", "libm", "libm by routine", "loop"]  # fmt: skip
     return _table(header, rows, "llrrrrlr") + _profile_notes(prof)
 
@@ -247,12 +247,26 @@ def _profile_notes(prof: dict[str, Any]) -> list[str]:
         if ours is None or theirs is None or ours["total"] <= theirs["total"]:
             continue
         checks = ours.get("inlined nhm_common.h", 0.0) - theirs.get("inlined nhm_common.h", 0.0)
+        extra = [
+            f"{k[5:]} {v - theirs.get(k, 0.0):+,.0f}"
+            for k, v in sorted(ours.items(), key=lambda kv: -kv[1])
+            if k.startswith("libm ") and v - theirs.get(k, 0.0) >= 1
+        ]
         notes.append(
             f"- `{name}`: our C executes {ours['total'] - theirs['total']:,.0f} more instructions "
             f"a call than CasADi's ({ours['total']:,.0f} vs {theirs['total']:,.0f}): "
-            f"{ours.get('own code', 0) - theirs.get('own code', 0):+,.0f} in the function body, "
-            f"{checks:+,.0f} in the inlined helpers (input finiteness checks, signed root), "
-            f"{_libm(ours) - _libm(theirs):+,.0f} in libm."
+            f"{ours.get('own code', 0) - theirs.get('own code', 0):+,.0f} in the function body "
+            f"(expressions, parameter-rule, domain and output checks), {checks:+,.0f} in the "
+            f"inlined helpers (input finiteness loop, signed root), "
+            f"{_libm(ours) - _libm(theirs):+,.0f} in libm"
+            + (f" ({', '.join(extra)})" if extra else "")
+            + "."
+        )
+    if any("libm kernel_standard" in c for f in prof["functions"].values() for c in f.values()):
+        notes.append(
+            "- libm `kernel_standard` is glibc's errno path: `cosh` overflowing (|a| > 710) "
+            "in the `1/cosh(a)^2` form; CasADi's C writes the same derivative as "
+            "`1 - tanh(a)^2` from the `tanh` it already computed."
         )
     return [*notes, ""] if notes else []
 
