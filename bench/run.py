@@ -163,7 +163,8 @@ def main(argv: list[str] | None = None) -> int:
         data = json.loads(text)  # render what was written, so --render gives the same
     markdown.parent.mkdir(parents=True, exist_ok=True)
     markdown.write_text(report.markdown(data))
-    print(f"wrote {results} and {markdown}", file=sys.stderr)
+    print(f"wrote {markdown}" if args.render else f"wrote {results} and {markdown}",
+          file=sys.stderr)  # fmt: skip
     return 0
 
 
