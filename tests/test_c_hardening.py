@@ -16,12 +16,14 @@ the valgrind build (``-O2 -g``, no sanitizers) runs a reduced set.
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 import shutil
 import subprocess
 from collections import Counter
 from collections.abc import Sequence
+from importlib.metadata import version
 from pathlib import Path
 
 import numpy as np
@@ -396,3 +398,42 @@ def test_valgrind_run_is_clean(plain_exe: Path, tmp_path: Path) -> None:
                 "--errors-for-leak-kinds=definite,indirect"),
     )  # fmt: skip
     _check_run(proc, blocks, results)
+
+
+# --- reproducibility: each committed file says what made it ---------------------------------
+
+
+def _banner_rows(text: str) -> dict[str, str]:
+    head = text.split("*/")[0]
+    return dict(re.findall(r"^ \*   (\w+) +(.+)$", head, flags=re.M))
+
+
+def _sha(parts: Sequence[Path]) -> str:
+    h = hashlib.sha256()
+    for path in parts:
+        h.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+    return "sha256:" + h.hexdigest()[:16]
+
+
+def test_committed_headers_record_how_to_reproduce_them() -> None:
+    """Tool versions, template, source, digests of the templates and the emitter, command."""
+    templates = _sha(sorted((ROOT / "templates" / "c").glob("*.jinja")))
+    emitter = _sha([ROOT / "nhm_sym" / "emit" / "c.py"])
+    versions = generated.manifest()["versions"]
+    files = sorted(GENERATED_C.glob("*.[ch]"))
+    assert len(files) == 2 * len(NAMES) + 1
+    for path in files:
+        rows = _banner_rows(path.read_text())
+        where = path.name
+        assert rows["generator"] == versions["generator"] == f"nhm-sym {version('nhm-sym')}"
+        for tool in ("sympy", "casadi", "jinja2"):
+            assert rows[tool] == versions[tool] == version(tool), (where, tool)
+        suffix = path.suffix[1:]
+        stem = path.stem
+        template = "nhm_common.h.jinja" if stem == "nhm_common" else f"function.{suffix}.jinja"
+        assert rows["template"] == f"templates/c/{template}", where
+        if stem != "nhm_common":
+            assert rows["source"] == generated.entry(stem)["source"], where
+        assert rows["templates"] == templates, f"{where}: templates changed, `make generate`"
+        assert rows["emitter"] == f"nhm_sym/emit/c.py {emitter}", where
+        assert rows["command"].startswith("make generate"), where

@@ -6,10 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
+ *   templates  sha256:c0e5e03524bd7f39
+ *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1593 operations (sympy count_ops) before cse, 375 after. */
+ * 1883 operations (sympy count_ops) before cse, 390 after. */
 
 #include "nhm_virtual.h"
 
@@ -75,7 +78,7 @@ int nhm_virtual(
     const real L5 = p[36]; /* [1/s] */
     const real L6 = p[37]; /* [1/s] */
     const real W6 = p[39]; /* [rad/s] */
-    const real sigma_r = p[41]; /* [m] */
+    const real Fpre = p[41]; /* [N] */
     const real eps_f = p[42]; /* [m/s] */
     const real gFM = p[43]; /* [N s/m] */
     const real gFS = p[44]; /* [N/m] */
@@ -192,91 +195,110 @@ int nhm_virtual(
     const real t28 = r_d1*t15 + r_d2*t14 + r_d3 - t18*v + t21*t27;
     const real t29 = -t13 - t26;
     const real t30 = (W3*W3);
-    const real t31 = 1/m1;
-    const real t32 = d1*t31;
-    const real t33 = 1/m2;
-    const real t34 = d2*t33;
-    const real t35 = t32 + t34;
-    const real t36 = (NHM_R(0.5))*t3*t35;
-    const real t37 = (d1*d1)*t3*t31;
-    const real t38 = (d2*d2)*t3*t33;
-    const real t39 = 1/eps_f;
-    const real t40 = L5*t39;
-    const real t41 = (NHM_R(0.5))*t40;
-    const real t42 = sigma_r*t41;
-    const real t43 = t41*y2;
-    const real t44 = t41*y1;
-    const real t45 = L1*t39;
-    const real t46 = r_d0*t45 + r_d1*t39 - t45*x;
-    const real t47 = t42 + t43 - t44 + t46;
-    const real t48 = C01*t31;
-    const real t49 = t48*NHM_TANH(t47);
-    const real t50 = -t42 - t43 + t44 + t46;
-    const real t51 = C02*t33;
-    const real t52 = t51*NHM_TANH(t50);
-    const real t53 = D1*t31;
-    const real t54 = t53*v1;
-    const real t55 = D2*t33;
-    const real t56 = t55*v2;
-    const real t57 = t32*t6;
-    const real t58 = t34*t8;
-    const real t59 = -t32*t7 - t34*t9 - t37*v + t37*v1 - t38*v + t38*v2 + t4*t49 + t4*t54 + t5*t52 + t5*t56 + t57*y1 + t58*y2 - t6*v1 - t8*v2;
-    const real t60 = L3 + t14;
-    const real t61 = t16 + t37;
-    const real t62 = t22*t31;
-    const real t63 = t24*t31;
-    const real t64 = t32*v;
-    const real t65 = k1*t31;
-    const real t66 = t65*x;
-    const real t67 = p3*phi1;
-    const real t68 = A1*t31;
-    const real t69 = A1*p1*t31 - t49 - t54 - t62 - t63 + t64 + t66 - t67*t68;
-    const real t70 = t17 + t38;
-    const real t71 = A2*t33;
-    const real t72 = k2*t33;
-    const real t73 = t23*t33 + t25*t33 - t34*v + t52 + t56 - t72*x;
-    const real t74 = A2*p4*phi2*t33 - p2*t71 - t73;
-    const real t75 = 1/(NHM_COSH(t47)*NHM_COSH(t47));
-    const real t76 = (NHM_R(0.5))*t31;
-    const real t77 = C01*t40*t75*t76;
-    const real t78 = t4*t77;
-    const real t79 = 1/(NHM_COSH(t50)*NHM_COSH(t50));
-    const real t80 = (NHM_R(0.5))*t33;
-    const real t81 = C02*t40*t79*t80;
-    const real t82 = t5*t81;
-    const real t83 = t48*t75;
-    const real t84 = t51*t79;
-    const real t85 = t15 + t30;
-    const real t86 = t45*t83;
-    const real t87 = L1*t30 + t4*t86 + t45*t5*t84;
-    const real t88 = 1/Flay;
-    const real t89 = -FhatM*sF + (NHM_R(0.25))*gFM*t29*(t35*t35)/(m*m);
-    const real t90 = -Fmax;
-    const real t91 = p1 - t67;
-    const real t92 = p2 - p4*phi2;
-    const real t93 = -sigma_r + y1 - y2;
-    const real t94 = L5*t93;
-    const real t95 = v1 - v2;
-    const real t96 = L5*t95;
-    const real t97 = t76 + t80;
-    const real t98 = t94 + t95;
-    const real t99 = (W6*W6);
-    const real t100 = -t49 - t54 - t62 - t63 + t64 + t66 + t73;
-    const real t101 = -FhatS*sF + gFS*(t97*t97)*t98;
-    const real t102 = t77 + t81;
-    const real t103 = -t72;
+    const real t31 = t6*v1;
+    const real t32 = t8*v2;
+    const real t33 = 1/m1;
+    const real t34 = d1*t33;
+    const real t35 = 1/m2;
+    const real t36 = d2*t35;
+    const real t37 = (NHM_R(0.5))*t3*(t34 + t36);
+    const real t38 = (d1*d1)*t3*t33;
+    const real t39 = t38*v1;
+    const real t40 = (d2*d2)*t3*t35;
+    const real t41 = t40*v2;
+    const real t42 = t38*v;
+    const real t43 = t40*v;
+    const real t44 = 1/eps_f;
+    const real t45 = r_d1*t44;
+    const real t46 = L1*t44;
+    const real t47 = r_d0*t46;
+    const real t48 = t46*x;
+    const real t49 = L5*t44;
+    const real t50 = (NHM_R(0.5))*t49;
+    const real t51 = 1/k1;
+    const real t52 = Fpre*t50;
+    const real t53 = 1/k2;
+    const real t54 = -t50*y1 + t50*y2 + t51*t52 + t52*t53;
+    const real t55 = t45 + t47 - t48 + t54;
+    const real t56 = C01*t33;
+    const real t57 = t56*NHM_TANH(t55);
+    const real t58 = t4*t57;
+    const real t59 = D1*t33;
+    const real t60 = t59*v1;
+    const real t61 = t4*t60;
+    const real t62 = D2*t35;
+    const real t63 = t62*v2;
+    const real t64 = t5*t63;
+    const real t65 = t34*t6;
+    const real t66 = t65*y1;
+    const real t67 = t36*t8;
+    const real t68 = t67*y2;
+    const real t69 = -t45 - t47 + t48 + t54;
+    const real t70 = C02*t35;
+    const real t71 = t70*NHM_TANH(t69);
+    const real t72 = t5*t71;
+    const real t73 = t34*t7;
+    const real t74 = t36*t9;
+    const real t75 = L3 + t14;
+    const real t76 = t16 + t38;
+    const real t77 = t22*t33;
+    const real t78 = t24*t33;
+    const real t79 = t34*v;
+    const real t80 = k1*t33;
+    const real t81 = t80*x;
+    const real t82 = p3*phi1;
+    const real t83 = A1*t33;
+    const real t84 = A1*p1*t33 - t57 - t60 - t77 - t78 + t79 + t81 - t82*t83;
+    const real t85 = t17 + t40;
+    const real t86 = A2*t35;
+    const real t87 = k2*t35;
+    const real t88 = t23*t35 + t25*t35 - t36*v + t63 - t71 - t87*x;
+    const real t89 = A2*p4*phi2*t35 - p2*t86 - t88;
+    const real t90 = t15 + t30;
+    const real t91 = 1/(NHM_COSH(t55)*NHM_COSH(t55));
+    const real t92 = (NHM_R(0.5))*t33;
+    const real t93 = C01*t49*t91*t92;
+    const real t94 = t4*t93;
+    const real t95 = 1/(NHM_COSH(t69)*NHM_COSH(t69));
+    const real t96 = (NHM_R(0.5))*t35;
+    const real t97 = C02*t49*t95*t96;
+    const real t98 = t5*t97;
+    const real t99 = t56*t91;
+    const real t100 = t44*t99;
+    const real t101 = t70*t95;
+    const real t102 = t101*t44;
+    const real t103 = t46*t99;
+    const real t104 = t101*t46;
+    const real t105 = L1*t30 + t103*t4 + t104*t5;
+    const real t106 = 1/Flay;
+    const real t107 = -FhatM*sF + gFM*t29;
+    const real t108 = -Fmax;
+    const real t109 = p1 - t82;
+    const real t110 = p2 - p4*phi2;
+    const real t111 = -Fpre*(t51 + t53) + y1 - y2;
+    const real t112 = L5*t111;
+    const real t113 = v1 - v2;
+    const real t114 = L5*t113;
+    const real t115 = t92 + t96;
+    const real t116 = t112 + t113;
+    const real t117 = (W6*W6);
+    const real t118 = -t57 - t60 - t77 - t78 + t79 + t81 + t88;
+    const real t119 = -FhatS*sF + gFS*t116;
+    const real t120 = t103 - t104;
+    const real t121 = t93 + t97;
+    const real t122 = -t87;
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real vd = -t1;
     const real vd_dot = t2;
     const real zetad = t10 + t13;
     const real zetad_dot = t28;
-    const real F_Dd = -FhatM*t36 - L3*t29 - t11*t30 + t28 + t59;
-    const real F_Dd_dot = r_d1*(L3*t15 + t87) + r_d2*(L3*t14 + t39*t4*t83 + t39*t5*t84 + t85) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t85) - t36*(nhm_fmax(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatM - t90))) + nhm_fmin(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t87) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t91 - A2*t34*t92) - t59);
-    const real sigma_dotd = -t94;
-    const real sigma_dotd_dot = -t96;
-    const real F_Sd = -FhatS*t97 - L6*t98 - t100 - t93*t99 - t96;
-    const real F_Sd_dot = t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t95*(-L5*L6 - t99) - t97*(nhm_fmax(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatS - t90))) + nhm_fmin(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(FhatS + Fmax)))) + v*(C02*L1*t33*t39*t79 - t103 - t65 - t86) + v1*(-t102 + t65) + v2*(t102 + t103) + (-L5 - L6)*(t100 + t68*t91 + t71*t92);
+    const real F_Dd = -FhatM*t37 - L3*t29 - t11*t30 + t28 - t31 - t32 + t39 + t41 - t42 - t43 + t58 + t61 + t64 + t66 + t68 - t72 - t73 - t74;
+    const real F_Dd_dot = r_d1*(L3*t15 + t105) + r_d2*(L3*t14 + t100*t4 + t102*t5 + t90) + r_d3*t75 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t76 - t85 - t90) - t37*(nhm_fmax(0, t107)*nhm_fmin(1, nhm_fmax(0, t106*(-FhatM - t108))) + nhm_fmin(0, t107)*nhm_fmin(1, nhm_fmax(0, t106*(FhatM + Fmax)))) + t84*(t4*t59 + t76) + t89*(t5*t62 + t85) + v*(-L3*t18 - t105 + t21*(-t6 - t8) - t65 - t67) + v1*(t65 - t94 + t98) + v2*(t67 + t94 - t98) + (-t19 - t75)*(t3*(A1*t109*t34 - A2*t110*t36) + t31 + t32 - t39 - t41 + t42 + t43 - t58 - t61 - t64 - t66 - t68 + t72 + t73 + t74);
+    const real sigma_dotd = -t112;
+    const real sigma_dotd_dot = -t114;
+    const real F_Sd = -FhatS*t115 - L6*t116 - t111*t117 - t114 - t118;
+    const real F_Sd_dot = r_d1*t120 + r_d2*(t100 - t102) + t113*(-L5*L6 - t117) - t115*(nhm_fmax(0, t119)*nhm_fmin(1, nhm_fmax(0, t106*(-FhatS - t108))) + nhm_fmin(0, t119)*nhm_fmin(1, nhm_fmax(0, t106*(FhatS + Fmax)))) + t27*(-t34 + t36) + t84*(t34 + t59) + t89*(-t36 - t62) + v*(-t120 - t122 - t80) + v1*(-t121 + t80) + v2*(t121 + t122) + (-L5 - L6)*(t109*t83 + t110*t86 + t118);
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(vd) ||

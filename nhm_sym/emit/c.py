@@ -23,11 +23,13 @@ is deterministic: everything iterated is in spec order or sorted.
 
 from __future__ import annotations
 
+import hashlib
 import importlib.resources
 import re
 import textwrap
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import jinja2
@@ -579,14 +581,43 @@ def _environment() -> jinja2.Environment:
     )
 
 
-def _banner(banner: Mapping[str, str], template: str, source: str) -> list[tuple[str, str]]:
+DIGEST_CHARS = 16
+"""Hex digits of the sha256 digests in the banner: 64 bits, enough to tell versions apart."""
+
+REGENERATE = "make generate (python -m nhm_sym.cli generate --out generated)"
+
+
+def _digest(parts: Iterable[tuple[str, bytes]]) -> str:
+    h = hashlib.sha256()
+    for name, content in parts:
+        h.update(name.encode() + b"\0" + content + b"\0")
+    return "sha256:" + h.hexdigest()[:DIGEST_CHARS]
+
+
+def source_digests() -> dict[str, str]:
+    """Digests of what turns a spec into text beyond the tool versions: every C template
+    (``templates/c/*.jinja``, the banner and common header included) and this emitter.
+    The package version does not change from commit to commit; these do."""
+    root = importlib.resources.files("nhm_sym.templates") / "c"
+    names = sorted(t.name for t in root.iterdir() if t.name.endswith(".jinja"))
+    templates = _digest((n, (root / n).read_bytes()) for n in names)
+    emitter = _digest([("c.py", Path(__file__).read_bytes())])
+    return {"templates": templates, "emitter": emitter}
+
+
+def _banner(
+    banner: Mapping[str, str], template: str, source: str, digests: Mapping[str, str]
+) -> list[tuple[str, str]]:
     missing = [k for k in BANNER_KEYS if k not in banner]
     if missing:
         raise GenerationError(f"banner lacks {missing}; it needs {list(BANNER_KEYS)}")
-    extra = sorted(k for k in banner if k not in BANNER_KEYS and k not in ("source", "template"))
+    own = ("source", "template", "templates", "emitter", "command")
+    extra = sorted(k for k in banner if k not in BANNER_KEYS and k not in own)
     rows = [("generator", banner["generator"]), ("template", f"templates/c/{template}")]
     rows.append(("source", source))
     rows += [(k, banner[k]) for k in BANNER_KEYS[1:]] + [(k, banner[k]) for k in extra]
+    rows += [("templates", digests["templates"]), ("emitter", f"nhm_sym/emit/c.py "
+             f"{digests['emitter']}"), ("command", REGENERATE)]  # fmt: skip
     return [(k, _comment(str(v))) for k, v in rows]
 
 
@@ -599,7 +630,8 @@ def render_c(specs: Sequence[FunctionSpec], banner: Mapping[str, str]) -> dict[s
         The functions; each gives ``<name>.h`` and ``<name>.c``.
     banner : mapping
         ``generator``, ``sympy``, ``casadi``, ``jinja2``: tool versions printed in
-        each file's banner (``source`` and ``template`` are filled per file).
+        each file's banner (``source`` and ``template`` are filled per file, then the
+        digests of :func:`source_digests` and the command that regenerates the file).
 
     Returns
     -------
@@ -611,18 +643,21 @@ def render_c(specs: Sequence[FunctionSpec], banner: Mapping[str, str]) -> dict[s
     if len(set(names)) != len(names):
         raise GenerationError(f"function names repeat: {names}")
     status = [(n, c, _comment(d)) for n, c, d in STATUS]
+    digests = source_digests()
     out = {
         COMMON_HEADER: env.get_template("nhm_common.h.jinja").render(
-            banner=_banner(banner, "nhm_common.h.jinja", "shared by every generated function"),
+            banner=_banner(
+                banner, "nhm_common.h.jinja", "shared by every generated function", digests
+            ),
             status=status,
-        )
+        )  # fmt: skip
     }
     for spec in specs:
         fn = lower(spec)
         for suffix in ("h", "c"):
             template = f"function.{suffix}.jinja"
             out[f"{spec.name}.{suffix}"] = env.get_template(template).render(
-                banner=_banner(banner, template, fn.source), f=fn, status=status,
+                banner=_banner(banner, template, fn.source, digests), f=fn, status=status,
                 common=COMMON_HEADER,
             )  # fmt: skip
     return out
