@@ -65,7 +65,7 @@ DESIGN_RULES: tuple[tuple[str, Rule], ...] = (
     (r"[A-Z](max|lay)\w*", _POSITIVE),  # projection bounds and layers (layers divide)
 )
 """Rules of the design constants, by full-match pattern of the name. A constant matching
-none (a set point such as ``sigma_r``) may take any finite value."""
+none (a set point or a preload, of either sign) may take any finite value."""
 
 
 @cache

@@ -46,9 +46,7 @@ _DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "
 _DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "sF", "sD")
 
 
-def expected_rule(
-    name: str, lugre: bool, source: str
-) -> tuple[float, bool, float | None] | None:
+def expected_rule(name: str, lugre: bool, source: str) -> tuple[float, bool, float | None] | None:
     """``(lower, strict, upper)`` the parameter must satisfy, or None (any finite value).
 
     ``lugre``: the function has LuGre friction, whose Stribeck curve divides by ``C_i``;
