@@ -300,13 +300,28 @@ def _compile(design: Design, which: str) -> Compiled:
 
 
 def _points(c: Compiled, n: int, seed: int) -> list[np.ndarray]:
-    """In-domain states and references (nhm_sym.sampling); estimates inside the projection."""
+    """In-domain states and references (nhm_sym.sampling); estimates inside the projection.
+
+    Every other point has ``r'`` chosen so that piston 1's desired velocity ``psi_1`` is
+    within ``3 eps_f`` of zero: there ``tanh(psi_1/eps_f)`` is not saturated and every
+    term its derivatives bring (the reference's rates among them) counts.
+    """
     rng = np.random.default_rng(seed)
     ctrl = catalog.function_spec("nhm_reduced_ctrl" if c.which == "reduced" else "nhm_ctrl")
     bounds = np.array(sw.estimate_bounds("ours_reduced" if c.which == "reduced" else "ours"))
+    g = {k: v.value for k, v in (reduced.GAINS if c.which == "reduced" else full.GAINS).items()}
+    state = ctrl.inputs[0].elements
     cols: list[list[np.ndarray]] = [[], [], [], []]
-    for _ in range(n):
+    for i in range(n):
         z, r, _, _ = random_inputs(ctrl, rng)
+        if i % 2:
+            at = dict(zip(state, z, strict=True))
+            if c.which == "reduced":  # psi = r' - L1 (y1 - r)
+                offset = g["L1"] * (at["y1"] - r[0])
+            else:  # psi_1 = r' - L1 (x - r) - L5 (y1 - y2 - sigma_r)/2
+                squeeze = at["y1"] - at["y2"] - g["sigma_r"]
+                offset = g["L1"] * (at["x"] - r[0]) + g["L5"] * squeeze / 2
+            r[1] = offset + rng.uniform(-3, 3) * g["eps_f"]
         rn = rng.uniform(-1, 1, 1) * 0.01 * 20.0 ** len(r)
         dhat = rng.uniform(-0.5, 0.5, len(bounds)) * bounds  # inside [-(max - layer), max - layer]
         for col, val in zip(cols, (z, r, rn, dhat), strict=True):

@@ -6,13 +6,10 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
- *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 12672 operations (sympy count_ops) before cse, 644 after. */
+ * 13104 operations (sympy count_ops) before cse, 646 after. */
 
 #include "nhm_ctrl.h"
 
@@ -251,118 +248,122 @@ int nhm_ctrl(
     const real t62 = k2*y2;
     const real t63 = -t54*(t59 + t60 + t61 + t62) + t55*v + t56*v + t57*x + t58*x;
     const real t64 = -t63;
-    const real t65 = D1*t50;
-    const real t66 = t65*v1;
-    const real t67 = t50*t59;
-    const real t68 = t50*t61;
-    const real t69 = p3*phi1;
-    const real t70 = A1*t50;
-    const real t71 = 1/eps_f;
-    const real t72 = L5*t71;
-    const real t73 = (NHM_R(0.5))*t72;
-    const real t74 = sigma_r*t73;
-    const real t75 = t73*y2;
-    const real t76 = t73*y1;
-    const real t77 = L1*t71;
-    const real t78 = r_d0*t77 + r_d1*t71 - t77*x;
-    const real t79 = t74 + t75 - t76 + t78;
-    const real t80 = C01*t50;
-    const real t81 = t80*NHM_TANH(t79);
-    const real t82 = A1*p1*t50 + d1*t50*v + k1*t50*x - t66 - t67 - t68 - t69*t70 - t81;
-    const real t83 = D2*t52;
-    const real t84 = A2*t52;
-    const real t85 = -t74 - t75 + t76 + t78;
-    const real t86 = C02*t52;
-    const real t87 = t86*NHM_TANH(t85);
-    const real t88 = t83*v2;
-    const real t89 = k2*t52;
-    const real t90 = t52*t60 + t52*t62 - t53*v + t87 + t88 - t89*x;
-    const real t91 = A2*p4*phi2*t52 - p2*t84 - t90;
-    const real t92 = (NHM_R(0.5))*t50;
-    const real t93 = (NHM_R(0.5))*t52;
-    const real t94 = t92 + t93;
-    const real t95 = 1/Flay;
-    const real t96 = -FhatS*sF + gFS*t46*(t94*t94);
-    const real t97 = -Fmax;
-    const real t98 = nhm_fmax(0, t96)*nhm_fmin(1, nhm_fmax(0, t95*(-FhatS - t97))) + nhm_fmin(0, t96)*nhm_fmin(1, nhm_fmax(0, t95*(FhatS + Fmax)));
-    const real t99 = k1*t50;
-    const real t100 = 1/(NHM_COSH(t79)*NHM_COSH(t79));
-    const real t101 = C01*t100*t72*t92;
-    const real t102 = 1/(NHM_COSH(t85)*NHM_COSH(t85));
-    const real t103 = C02*t102*t72*t93;
-    const real t104 = t101 + t103;
-    const real t105 = -t89;
-    const real t106 = t100*t80;
-    const real t107 = t106*t77;
-    const real t108 = p1 - t69;
-    const real t109 = p2 - p4*phi2;
-    const real t110 = t108*t70 + t109*t84 + t51*v - t66 - t67 - t68 - t81 + t90 + t99*x;
-    const real t111 = FhatS*t94 + L5*t43 + L6*t46 + t110 + t44*t45;
-    const real t112 = L1 + L2;
-    const real t113 = L3 + t112;
-    const real t114 = A1*t59;
-    const real t115 = d1*t36;
-    const real t116 = d2*t40;
-    const real t117 = t41*t60;
-    const real t118 = d1*t39;
-    const real t119 = d2*t38;
-    const real t120 = -r_d0 + x;
-    const real t121 = L1*t120 - r_d1 + v;
-    const real t122 = (W2*W2);
-    const real t123 = -L1*r_d1 + L1*v + L2*t121 - r_d2 + t120*t122 - t63;
-    const real t124 = -t57;
-    const real t125 = (d1*d1);
-    const real t126 = t125*t50*t54;
-    const real t127 = t124 + t126;
-    const real t128 = -t58;
-    const real t129 = (d2*d2);
-    const real t130 = t129*t52*t54;
-    const real t131 = t128 + t130;
-    const real t132 = t51*t57;
-    const real t133 = t101*t55;
-    const real t134 = t103*t56;
-    const real t135 = t53*t58;
-    const real t136 = t102*t86;
-    const real t137 = (W3*W3);
-    const real t138 = L1*L2 + t122;
-    const real t139 = t137 + t138;
-    const real t140 = L1*t137 + t107*t55 + t136*t56*t77;
-    const real t141 = -t55 - t56;
-    const real t142 = t112 + t141;
-    const real t143 = -t142;
-    const real t144 = t124 + t128 + t138;
-    const real t145 = t51 + t53;
-    const real t146 = -FhatM*sF + (NHM_R(0.25))*gFM*t123*(t145*t145)/(m*m);
-    const real t147 = nhm_fmax(0, t146)*nhm_fmin(1, nhm_fmax(0, t95*(-FhatM - t97))) + nhm_fmin(0, t146)*nhm_fmin(1, nhm_fmax(0, t95*(FhatM + Fmax)));
-    const real t148 = -d1*k1*t50*t54*x - d2*k2*t52*t54*x - k1*t54*v1 - k2*t54*v2 - t125*t50*t54*v + t126*v1 - t129*t52*t54*v + t130*v2 + t132*y1 + t135*y2 - t54*(A1*t108*t51 - A2*t109*t53) + t55*t66 + t55*t81 + t56*t87 + t56*t88;
-    const real t149 = (NHM_R(0.5))*FhatM*t145*t54 + L3*t123 - r_d1*t138 - r_d2*t112 - r_d3 + t121*t137 - t143*t64 + t144*v - t148;
-    const real t150 = -DhatM - L4*t149 - (W4*W4)*t123 + phi1*t114*t8 + phi2*t117*t23 + r_d1*(L3*t138 + t140) + r_d2*(L3*t112 + t106*t55*t71 + t136*t56*t71 + t139) + r_d3*t113 + r_d4 + t114*t13 + t115*t13 + t115*t8 + t116*t23 + t116*t26 + t117*t26 - t118*t13 - t118*t8 - t119*t23 - t119*t26 + t14*t48 - NHM_R(0.5)*t145*t147*t54 - t148*(-t113 - t141) - t24*t49 - t27*t49 + t48*t9 + t64*(-L3*t142 - t127 - t131 - t139 + t143*(-t55 - t56)) + t82*(t127 + t55*t65) + t91*(t131 + t56*t83) + v*(-L3*t144 - t132 - t135 - t140 + t143*(-t57 - t58)) + v1*(t132 - t133 + t134) + v2*(t133 - t134 + t135);
-    const real t151 = (-DhatS - L7*t111 - (W7*W7)*t46 + phi1*t31*t35 - phi2*t29*t42 + t110*(-L5 - L6) - t150*t34 + t29*t38 - t29*t40 + t29*t49 + t30*t38 - t30*t40 - t30*t42 + t30*t49 + t31*t36 - t31*t39 + t32*t47 + t33*t35 + t33*t36 - t33*t39 + t33*t48 + t43*(-L5*L6 - t44) + t64*(-t51 + t53) + t82*(t51 + t65) + t91*(-t53 - t83) - t94*t98 + v*(C02*L1*t102*t52*t71 - t105 - t107 - t99) + v1*(-t104 + t99) + v2*(t104 + t105))/(t18*t29 + t25*t30 - t28*t34);
-    const real t152 = t16*(t150 - t151*t28);
-    const real t153 = d1*t11;
-    const real t154 = 10/DmaxM;
-    const real t155 = -DhatM*sD + gDM*t149;
-    const real t156 = 10/DmaxS;
-    const real t157 = -DhatS*sD + gDS*t111;
+    const real t65 = 1/eps_f;
+    const real t66 = L5*t65;
+    const real t67 = (NHM_R(0.5))*t66;
+    const real t68 = sigma_r*t67;
+    const real t69 = t67*y2;
+    const real t70 = t67*y1;
+    const real t71 = L1*t65;
+    const real t72 = r_d0*t71 + r_d1*t65 - t71*x;
+    const real t73 = t68 + t69 - t70 + t72;
+    const real t74 = 1/(NHM_COSH(t73)*NHM_COSH(t73));
+    const real t75 = C01*t50;
+    const real t76 = t74*t75;
+    const real t77 = t65*t76;
+    const real t78 = -t68 - t69 + t70 + t72;
+    const real t79 = 1/(NHM_COSH(t78)*NHM_COSH(t78));
+    const real t80 = C02*t52;
+    const real t81 = t79*t80;
+    const real t82 = t65*t81;
+    const real t83 = D1*t50;
+    const real t84 = t83*v1;
+    const real t85 = t50*t59;
+    const real t86 = t50*t61;
+    const real t87 = p3*phi1;
+    const real t88 = A1*t50;
+    const real t89 = t75*NHM_TANH(t73);
+    const real t90 = A1*p1*t50 + d1*t50*v + k1*t50*x - t84 - t85 - t86 - t87*t88 - t89;
+    const real t91 = t71*t76;
+    const real t92 = t71*t81;
+    const real t93 = t91 - t92;
+    const real t94 = D2*t52;
+    const real t95 = A2*t52;
+    const real t96 = t80*NHM_TANH(t78);
+    const real t97 = t94*v2;
+    const real t98 = k2*t52;
+    const real t99 = t52*t60 + t52*t62 - t53*v + t96 + t97 - t98*x;
+    const real t100 = A2*p4*phi2*t52 - p2*t95 - t99;
+    const real t101 = (NHM_R(0.5))*t50;
+    const real t102 = (NHM_R(0.5))*t52;
+    const real t103 = t101 + t102;
+    const real t104 = 1/Flay;
+    const real t105 = -FhatS*sF + gFS*(t103*t103)*t46;
+    const real t106 = -Fmax;
+    const real t107 = nhm_fmax(0, t105)*nhm_fmin(1, nhm_fmax(0, t104*(-FhatS - t106))) + nhm_fmin(0, t105)*nhm_fmin(1, nhm_fmax(0, t104*(FhatS + Fmax)));
+    const real t108 = k1*t50;
+    const real t109 = C01*t101*t66*t74;
+    const real t110 = C02*t102*t66*t79;
+    const real t111 = t109 + t110;
+    const real t112 = -t98;
+    const real t113 = p1 - t87;
+    const real t114 = p2 - p4*phi2;
+    const real t115 = t108*x + t113*t88 + t114*t95 + t51*v - t84 - t85 - t86 - t89 + t99;
+    const real t116 = FhatS*t103 + L5*t43 + L6*t46 + t115 + t44*t45;
+    const real t117 = L1 + L2;
+    const real t118 = L3 + t117;
+    const real t119 = A1*t59;
+    const real t120 = d1*t36;
+    const real t121 = d2*t40;
+    const real t122 = t41*t60;
+    const real t123 = d1*t39;
+    const real t124 = d2*t38;
+    const real t125 = -r_d0 + x;
+    const real t126 = L1*t125 - r_d1 + v;
+    const real t127 = (W2*W2);
+    const real t128 = -L1*r_d1 + L1*v + L2*t126 - r_d2 + t125*t127 - t63;
+    const real t129 = -t57;
+    const real t130 = (d1*d1);
+    const real t131 = t130*t50*t54;
+    const real t132 = t129 + t131;
+    const real t133 = -t58;
+    const real t134 = (d2*d2);
+    const real t135 = t134*t52*t54;
+    const real t136 = t133 + t135;
+    const real t137 = t51*t57;
+    const real t138 = t109*t55;
+    const real t139 = t110*t56;
+    const real t140 = t53*t58;
+    const real t141 = (W3*W3);
+    const real t142 = L1*L2 + t127;
+    const real t143 = t141 + t142;
+    const real t144 = L1*t141 + t55*t91 + t56*t92;
+    const real t145 = -t55 - t56;
+    const real t146 = t117 + t145;
+    const real t147 = -t146;
+    const real t148 = t129 + t133 + t142;
+    const real t149 = t51 + t53;
+    const real t150 = -FhatM*sF + (NHM_R(0.25))*gFM*t128*(t149*t149)/(m*m);
+    const real t151 = nhm_fmax(0, t150)*nhm_fmin(1, nhm_fmax(0, t104*(-FhatM - t106))) + nhm_fmin(0, t150)*nhm_fmin(1, nhm_fmax(0, t104*(FhatM + Fmax)));
+    const real t152 = -d1*k1*t50*t54*x - d2*k2*t52*t54*x - k1*t54*v1 - k2*t54*v2 - t130*t50*t54*v + t131*v1 - t134*t52*t54*v + t135*v2 + t137*y1 + t140*y2 - t54*(A1*t113*t51 - A2*t114*t53) + t55*t84 + t55*t89 + t56*t96 + t56*t97;
+    const real t153 = (NHM_R(0.5))*FhatM*t149*t54 + L3*t128 - r_d1*t142 - r_d2*t117 - r_d3 + t126*t141 - t147*t64 + t148*v - t152;
+    const real t154 = -DhatM - L4*t153 - (W4*W4)*t128 + phi1*t119*t8 + phi2*t122*t23 + r_d1*(L3*t142 + t144) + r_d2*(L3*t117 + t143 + t55*t77 + t56*t82) + r_d3*t118 + r_d4 + t100*(t136 + t56*t94) + t119*t13 + t120*t13 + t120*t8 + t121*t23 + t121*t26 + t122*t26 - t123*t13 - t123*t8 - t124*t23 - t124*t26 + t14*t48 - NHM_R(0.5)*t149*t151*t54 - t152*(-t118 - t145) - t24*t49 - t27*t49 + t48*t9 + t64*(-L3*t146 - t132 - t136 - t143 + t147*(-t55 - t56)) + t90*(t132 + t55*t83) + v*(-L3*t148 - t137 - t140 - t144 + t147*(-t57 - t58)) + v1*(t137 - t138 + t139) + v2*(t138 - t139 + t140);
+    const real t155 = (-DhatS - L7*t116 - (W7*W7)*t46 + phi1*t31*t35 - phi2*t29*t42 + r_d1*t93 + r_d2*(t77 - t82) + t100*(-t53 - t94) - t103*t107 + t115*(-L5 - L6) - t154*t34 + t29*t38 - t29*t40 + t29*t49 + t30*t38 - t30*t40 - t30*t42 + t30*t49 + t31*t36 - t31*t39 + t32*t47 + t33*t35 + t33*t36 - t33*t39 + t33*t48 + t43*(-L5*L6 - t44) + t64*(-t51 + t53) + t90*(t51 + t83) + v*(-t108 - t112 - t93) + v1*(t108 - t111) + v2*(t111 + t112))/(t18*t29 + t25*t30 - t28*t34);
+    const real t156 = t16*(t154 - t155*t28);
+    const real t157 = d1*t11;
+    const real t158 = 10/DmaxM;
+    const real t159 = -DhatM*sD + gDM*t153;
+    const real t160 = 10/DmaxS;
+    const real t161 = -DhatS*sD + gDS*t116;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, t15*nhm_fmin(0, t152)/(NHM_SQRT(p1)*t13*t153 + t153*t8*NHM_SQRT(-p3 - t10)) + nhm_fmax(0, t152)));
-    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t28*nhm_fmin(0, t151)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + nhm_fmax(0, t151)));
+    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, t15*nhm_fmin(0, t156)/(NHM_SQRT(p1)*t13*t157 + t157*t8*NHM_SQRT(-p3 - t10)) + nhm_fmax(0, t156)));
+    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t28*nhm_fmin(0, t155)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + nhm_fmax(0, t155)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dFhatM = t147;
-    const real dDhatM = nhm_fmax(0, t155)*nhm_fmin(1, nhm_fmax(0, t154*(-DhatM + DmaxM))) + nhm_fmin(0, t155)*nhm_fmin(1, nhm_fmax(0, t154*(DhatM + DmaxM)));
-    const real dFhatS = t98;
-    const real dDhatS = nhm_fmax(0, t157)*nhm_fmin(1, nhm_fmax(0, t156*(-DhatS + DmaxS))) + nhm_fmin(0, t157)*nhm_fmin(1, nhm_fmax(0, t156*(DhatS + DmaxS)));
+    const real dFhatM = t151;
+    const real dDhatM = nhm_fmax(0, t159)*nhm_fmin(1, nhm_fmax(0, t158*(-DhatM + DmaxM))) + nhm_fmin(0, t159)*nhm_fmin(1, nhm_fmax(0, t158*(DhatM + DmaxM)));
+    const real dFhatS = t107;
+    const real dDhatS = nhm_fmax(0, t161)*nhm_fmin(1, nhm_fmax(0, t160*(-DhatS + DmaxS))) + nhm_fmin(0, t161)*nhm_fmin(1, nhm_fmax(0, t160*(DhatS + DmaxS)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t120;
-    const real e2 = t121;
-    const real e3 = t123;
-    const real e4 = t149;
+    const real e1 = t125;
+    const real e2 = t126;
+    const real e3 = t128;
+    const real e4 = t153;
     const real e5 = t45;
     const real e6 = t46;
-    const real e7 = t111;
+    const real e7 = t116;
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(u1) ||

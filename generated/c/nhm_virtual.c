@@ -6,13 +6,10 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
- *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1593 operations (sympy count_ops) before cse, 375 after. */
+ * 1701 operations (sympy count_ops) before cse, 377 after. */
 
 #include "nhm_virtual.h"
 
@@ -248,26 +245,30 @@ int nhm_virtual(
     const real t81 = C02*t40*t79*t80;
     const real t82 = t5*t81;
     const real t83 = t48*t75;
-    const real t84 = t51*t79;
-    const real t85 = t15 + t30;
-    const real t86 = t45*t83;
-    const real t87 = L1*t30 + t4*t86 + t45*t5*t84;
-    const real t88 = 1/Flay;
-    const real t89 = -FhatM*sF + (NHM_R(0.25))*gFM*t29*(t35*t35)/(m*m);
-    const real t90 = -Fmax;
-    const real t91 = p1 - t67;
-    const real t92 = p2 - p4*phi2;
-    const real t93 = -sigma_r + y1 - y2;
-    const real t94 = L5*t93;
-    const real t95 = v1 - v2;
-    const real t96 = L5*t95;
-    const real t97 = t76 + t80;
-    const real t98 = t94 + t95;
-    const real t99 = (W6*W6);
-    const real t100 = -t49 - t54 - t62 - t63 + t64 + t66 + t73;
-    const real t101 = -FhatS*sF + gFS*(t97*t97)*t98;
-    const real t102 = t77 + t81;
-    const real t103 = -t72;
+    const real t84 = t39*t83;
+    const real t85 = t51*t79;
+    const real t86 = t39*t85;
+    const real t87 = t15 + t30;
+    const real t88 = t45*t83;
+    const real t89 = t45*t85;
+    const real t90 = L1*t30 + t4*t88 + t5*t89;
+    const real t91 = 1/Flay;
+    const real t92 = -FhatM*sF + (NHM_R(0.25))*gFM*t29*(t35*t35)/(m*m);
+    const real t93 = -Fmax;
+    const real t94 = p1 - t67;
+    const real t95 = p2 - p4*phi2;
+    const real t96 = -sigma_r + y1 - y2;
+    const real t97 = L5*t96;
+    const real t98 = v1 - v2;
+    const real t99 = L5*t98;
+    const real t100 = t76 + t80;
+    const real t101 = t97 + t98;
+    const real t102 = (W6*W6);
+    const real t103 = -t49 - t54 - t62 - t63 + t64 + t66 + t73;
+    const real t104 = t88 - t89;
+    const real t105 = -FhatS*sF + gFS*(t100*t100)*t101;
+    const real t106 = t77 + t81;
+    const real t107 = -t72;
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real vd = -t1;
@@ -275,11 +276,11 @@ int nhm_virtual(
     const real zetad = t10 + t13;
     const real zetad_dot = t28;
     const real F_Dd = -FhatM*t36 - L3*t29 - t11*t30 + t28 + t59;
-    const real F_Dd_dot = r_d1*(L3*t15 + t87) + r_d2*(L3*t14 + t39*t4*t83 + t39*t5*t84 + t85) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t85) - t36*(nhm_fmax(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatM - t90))) + nhm_fmin(0, t89)*nhm_fmin(1, nhm_fmax(0, t88*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t87) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t91 - A2*t34*t92) - t59);
-    const real sigma_dotd = -t94;
-    const real sigma_dotd_dot = -t96;
-    const real F_Sd = -FhatS*t97 - L6*t98 - t100 - t93*t99 - t96;
-    const real F_Sd_dot = t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t95*(-L5*L6 - t99) - t97*(nhm_fmax(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(-FhatS - t90))) + nhm_fmin(0, t101)*nhm_fmin(1, nhm_fmax(0, t88*(FhatS + Fmax)))) + v*(C02*L1*t33*t39*t79 - t103 - t65 - t86) + v1*(-t102 + t65) + v2*(t102 + t103) + (-L5 - L6)*(t100 + t68*t91 + t71*t92);
+    const real F_Dd_dot = r_d1*(L3*t15 + t90) + r_d2*(L3*t14 + t4*t84 + t5*t86 + t87) + r_d3*t60 + r_d4 + t27*(-L3*t20 + t21*(-t4 - t5) - t61 - t70 - t87) - t36*(nhm_fmax(0, t92)*nhm_fmin(1, nhm_fmax(0, t91*(-FhatM - t93))) + nhm_fmin(0, t92)*nhm_fmin(1, nhm_fmax(0, t91*(FhatM + Fmax)))) + t69*(t4*t53 + t61) + t74*(t5*t55 + t70) + v*(-L3*t18 + t21*(-t6 - t8) - t57 - t58 - t90) + v1*(t57 - t78 + t82) + v2*(t58 + t78 - t82) + (-t19 - t60)*(t3*(A1*t32*t94 - A2*t34*t95) - t59);
+    const real sigma_dotd = -t97;
+    const real sigma_dotd_dot = -t99;
+    const real F_Sd = -FhatS*t100 - L6*t101 - t102*t96 - t103 - t99;
+    const real F_Sd_dot = r_d1*t104 + r_d2*(t84 - t86) - t100*(nhm_fmax(0, t105)*nhm_fmin(1, nhm_fmax(0, t91*(-FhatS - t93))) + nhm_fmin(0, t105)*nhm_fmin(1, nhm_fmax(0, t91*(FhatS + Fmax)))) + t27*(-t32 + t34) + t69*(t32 + t53) + t74*(-t34 - t55) + t98*(-L5*L6 - t102) + v*(-t104 - t107 - t65) + v1*(-t106 + t65) + v2*(t106 + t107) + (-L5 - L6)*(t103 + t68*t94 + t71*t95);
 
     /* defensive: outputs are written all together or not at all */
     if (!isfinite(vd) ||

@@ -171,6 +171,7 @@ def ours_design(saturated: bool = True) -> Design:
     leak_M = bias("DhatM", wM[3] / G["gDM"], sp.S.One, G["DmaxM"], G["DmaxM"] / 10, G["sD"])
     leak_S = bias("DhatS", wS[2] / G["gDS"], sp.S.One, G["DmaxS"], G["DmaxS"] / 10, G["sD"])
     field = full_field()
+    ref = tuple(sym(f"r{i}") for i in range(5))
     motion = ChainSpec(
         name="motion",
         steps=(
@@ -180,7 +181,7 @@ def ours_design(saturated: bool = True) -> Design:
             Step(F_D, G["L4"], "e4", "F_Dd", weight=wM[3], robust=leak_M),
         ),
         field=field,
-        reference=tuple(sym(f"r{i}") for i in range(5)),
+        reference=ref,
     )
     sq_ref = tuple(sym(f"sr{i}") for i in range(4))
     squeeze = ChainSpec(
@@ -190,7 +191,9 @@ def ours_design(saturated: bool = True) -> Design:
             Step(sigma_dot, G["L6"], "e6", "sigma_dotd", weight=wS[1], robust=fric_S),
             Step(F_S, G["L7"], "e7", "F_Sd", weight=wS[2], robust=leak_S),
         ),
-        field=field,
+        # the friction model reads the motion reference (psi_i holds r0, r1), so the squeeze
+        # chain differentiates it too: its field carries r_i' = r_(i+1)
+        field=field | {ref[i]: ref[i + 1] for i in range(len(ref) - 1)},
         reference=sq_ref,
     )
     d = derive("ours", [motion, squeeze], U, modes=VALVE_MODES)
