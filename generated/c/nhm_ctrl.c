@@ -6,6 +6,9 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
+ *   templates  sha256:c0e5e03524bd7f39
+ *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
