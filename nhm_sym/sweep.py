@@ -11,6 +11,12 @@ values.
 
 The step metrics (:func:`step_metrics`) are defined here once, for the sweep, the
 report and the tests.
+
+Our full design holds an internal preload (``Fpre``, :func:`~nhm_sym.designs.ours.full.
+preload_force`), so its runs start where a machine would be before the step: at rest
+with the preload already built up (:func:`initial_state`), not at the relaxed springs
+of the simulator's default hold. From the relaxed state the squeeze set point (94 mm)
+would be a step at ``t = 0`` that drives both spools to their stroke.
 """
 
 from __future__ import annotations
@@ -23,10 +29,12 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 
+from . import equilibrium, generated
 from . import simulate as sim
-from .errors import ParameterError
+from .errors import DomainError, ParameterError
 from .params import Parameters
 from .reference_signals import Step
 
@@ -129,6 +137,54 @@ def step_metrics(result: sim.SimulationResult, output: str, step: Step = STEP) -
     )
 
 
+def preload_of(design: str) -> float:
+    """N, the internal preload the emitted law of ``design`` holds at rest (0 if it has none)."""
+    info = sim.function_info(sim.DESIGNS[design].controller)
+    return dict(zip(info.params.elements, info.defaults, strict=True)).get("Fpre", 0.0)
+
+
+def preloaded_hold(
+    params: Parameters, preload: float, position: float = 0.0, plant: str = "nhm_plant_lugre"
+) -> tuple[float, ...]:
+    """The full plant at rest with both springs carrying ``preload`` (N), mass at ``position``.
+
+    The pistons sit at ``position + preload/k1`` and ``position - preload/k2``; the
+    pressures and spools are the plant's hold (:func:`~nhm_sym.equilibrium.hold_equilibrium`)
+    of the plant written in coordinates shifted by those offsets, so the same solver
+    finds them: each piston force balances its spring, the flows balance the bypass
+    and the leakage. Bristle states are zero (friction unloaded, as in the relaxed hold).
+
+    Raises
+    ------
+    DomainError
+        If a piston would sit at or beyond its end stop.
+    """
+    names = sim.function_info(plant).inputs[0].elements
+    shift = np.zeros(len(names))
+    for name, offset in (("y1", preload / params.k1), ("y2", -preload / params.k2)):
+        y0 = params.value("y0" + name[1])
+        if not abs(position + offset) < y0:
+            raise DomainError(
+                f"preloaded hold: {name} = {position + offset!r} m with preload {preload!r} N "
+                f"is outside the stroke +-{y0} m"
+            )
+        shift[names.index(name)] = offset
+    f = generated.load(plant)
+    x, u, p = (ca.SX.sym(n, f.size1_in(i)) for i, n in enumerate(("x", "u", "p")))
+    shifted = ca.Function(plant, [x, u, p], [f(x + ca.DM(shift), u, p)])
+    hold = equilibrium.hold_equilibrium(plant, params, position, function=shifted)
+    return tuple(float(v) for v in np.asarray(hold.x) + shift)
+
+
+def initial_state(design: str, friction: float, leakage: float) -> tuple[float, ...] | None:
+    """The state a run of ``design`` starts in: its preloaded hold, or None (the default)."""
+    preload = preload_of(design) if design in sim.DESIGNS else 0.0
+    if preload == 0.0:
+        return None
+    actual = Parameters().perturbed(friction=friction, leakage=leakage)
+    return preloaded_hold(actual, preload, STEP.initial)
+
+
 def run_step(
     design: str,
     friction: float = TARGET_CASE["friction"],
@@ -136,12 +192,22 @@ def run_step(
     adaptive: bool = True,
     t_end: float = T_END,
 ) -> sim.SimulationResult:
-    """One run of a design (ours or the paper's) on its LuGre plant, the 10 mm step."""
+    """One run of a design (ours or the paper's) on its LuGre plant, the 10 mm step.
+
+    It starts at the design's :func:`initial_state` (the preloaded hold for ``ours``).
+    """
     plant = OURS[design].plant if design in OURS else PAPER_OUTPUT[design][0]
+    x0 = initial_state(design, friction, leakage)
     # the valve's stroke limits the spool the plant sees, whatever the law commands
     return sim.simulate(plant, design, STEP, t_end, friction=friction, leakage=leakage,
-                        adaptive=adaptive, spool_limit=Parameters().xv_max,
+                        adaptive=adaptive, spool_limit=Parameters().xv_max, x0=x0,
                         progress=False)  # fmt: skip
+
+
+def squeeze_setpoint(design: str) -> float:
+    """m, the squeeze ``y1 - y2`` the law of ``design`` holds: ``Fpre (1/k1 + 1/k2)``."""
+    p = Parameters()
+    return preload_of(design) * (1 / p.k1 + 1 / p.k2)
 
 
 def output_of(design: str) -> str:
@@ -318,7 +384,8 @@ class Targets:
     """Largest change of an estimate over the 30 s hold (from the end of the 3 s step run
     to 33 s), relative to its projection bound (0 = no growth)."""
     squeeze_peak: float
-    """m, largest |y1 - y2| (full design), nan for the reduced design."""
+    """m, largest |y1 - y2 - sigma_r| off the squeeze set point (full design), nan for the
+    reduced design."""
     ps: float
 
     def rows(self) -> list[tuple[str, str, str, bool]]:
@@ -342,7 +409,8 @@ class Targets:
              self.off.final_error > m.final_error and self.off.peak_error > m.peak_error),
         ]  # fmt: skip
         if not math.isnan(self.squeeze_peak):
-            rows.append(("squeeze y1 - y2", "bounded", f"{self.squeeze_peak * 1e6:.3g} um peak",
+            rows.append(("squeeze y1 - y2", "bounded",
+                         f"{self.squeeze_peak * 1e6:.3g} um peak off its set point",
                          self.squeeze_peak < 1e-3))  # fmt: skip
         return rows
 
@@ -372,8 +440,10 @@ def measure_targets(design: str) -> Targets:
     off = step_metrics(run_step(design, adaptive=False), out)
     hold = run_step(design, t_end=T_END + HOLD)
     drift = estimate_drift(hold, estimate_bounds(design), HOLD)
-    squeeze = (float(np.max(np.abs(hold["y1"] - hold["y2"]))) if "y2" in hold.names["states"]
-               else math.nan)  # fmt: skip
+    if "y2" in hold.names["states"]:
+        squeeze = float(np.max(np.abs(hold["y1"] - hold["y2"] - squeeze_setpoint(design))))
+    else:
+        squeeze = math.nan
     return Targets(design, m, off, drift, squeeze, Parameters().ps)
 
 

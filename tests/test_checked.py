@@ -238,7 +238,7 @@ def test_every_emitted_parameter_has_a_rule_or_is_a_set_point() -> None:
         names = e["params"]["elements"]
         rules = checked.param_rules(names, e["source"])
         free |= {n for n, rule in zip(names, rules, strict=True) if rule is None}
-    assert free == {"sigma_r"}, free
+    assert free == {"Fpre"}, free
 
 
 def test_check_params_names_the_first_bad_element() -> None:

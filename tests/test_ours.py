@@ -186,7 +186,7 @@ from typing import Any  # noqa: E402
 
 import casadi as ca  # noqa: E402
 
-from nhm_sym import catalog  # noqa: E402
+from nhm_sym import catalog, generated  # noqa: E402
 from nhm_sym import simulate as sim  # noqa: E402
 from nhm_sym import sweep as sw  # noqa: E402
 from nhm_sym.backstep import Design  # noqa: E402
@@ -319,7 +319,7 @@ def _points(c: Compiled, n: int, seed: int) -> list[np.ndarray]:
             if c.which == "reduced":  # psi = r' - L1 (y1 - r)
                 offset = g["L1"] * (at["y1"] - r[0])
             else:  # psi_1 = r' - L1 (x - r) - L5 (y1 - y2 - sigma_r)/2
-                squeeze = at["y1"] - at["y2"] - g["sigma_r"]
+                squeeze = at["y1"] - at["y2"] - sw.squeeze_setpoint("ours")
                 offset = g["L1"] * (at["x"] - r[0]) + g["L5"] * squeeze / 2
             r[1] = offset + rng.uniform(-3, 3) * g["eps_f"]
         rn = rng.uniform(-1, 1, 1) * 0.01 * 20.0 ** len(r)
@@ -414,17 +414,18 @@ def test_hydraulic_frequency_by_hand() -> None:
 
 # ---------------------------------------------------------------- closed-loop targets
 
-FULL_PRESSURE_FLOOR = 0.9e5
-"""Pa. Issue 5 asks for > 1 bar; the full design reaches 0.93 bar and cannot do better
-on this plant: at the end of the move the pushing cylinder creeps with its spool just
-open (x1 > 0), the bypass v1 short-circuits its chambers (p1 = p3), and then
-p1 = p3 = F/((1 - phi1) A1) with F its friction, 60-72 N at +20 %: 0.83-0.99 bar.
-This floor guards what is measured (README, 'Our design')."""
 SETTLING_SLACK = 5e-3
 """s. The full design's x cannot settle before its reference (a 5th-order filter, which
 takes 0.530 s to settle to 2 % itself); it may lag it by at most this."""
 SQUEEZE_BOUND = 1e-4
-"""m. |y1 - y2| over the run, 0.1 mm: 1 % of the step (measured: 24 um)."""
+"""m. |y1 - y2 - sigma_r| over the run, 0.1 mm: 1 % of the step (measured: 30 um)."""
+REST_ERROR_TOL = 1e-12
+"""m, the errors at the preloaded hold scaled to metres by their Lyapunov weights: rounding
+of the hold's pressures (solved to ~1e-15 relative) and of O(0.1 m) positions."""
+CREEP_REL_TOL = 0.01
+"""At the pressure minimum the pushing cylinder creeps (0.2 mm/s): its chambers agree and
+its force is preload plus friction, up to the piston's inertia and the damper's force at
+the creep speed, both below 0.1 %; 1 % leaves room for the output grid's sampling."""
 
 
 @pytest.fixture(scope="module", params=["ours_reduced", "ours"])
@@ -454,12 +455,13 @@ def test_targets_of_issue_5(targets: sw.Targets) -> None:
     # adaptive beats adaptation off on the same uncertain plant
     assert targets.off.final_error > 10 * m.final_error
     assert targets.off.peak_error > 2 * m.peak_error
+    assert m.min_pressure > sw.PRESSURE_CLEARANCE
     if targets.design == "ours_reduced":
         assert m.settling <= sw.TARGET_SETTLING
-        assert m.min_pressure > sw.PRESSURE_CLEARANCE
     else:
         assert m.settling <= _reference_settling(5) + SETTLING_SLACK
-        assert m.min_pressure > FULL_PRESSURE_FLOOR
+        # the preload's floor holds with the target plant's friction above C1,lo
+        assert m.min_pressure > full.CREEP_PRESSURE
         assert targets.squeeze_peak < SQUEEZE_BOUND
 
 
@@ -482,3 +484,86 @@ def test_stiction_leaves_no_steady_error() -> None:
     assert bristle_force > p.C01
     assert abs(res["Fhat1"][-1]) > 0.5 * p.C01
     assert abs(res["y1"][-1] - 0.01) < 1e-6
+
+
+# ---------------------------------------------------------------- the preload (full design)
+
+
+def test_preload_force_by_hand() -> None:
+    """``Fpre = max(0, max_i((1 - phi_i) A_i p_creep - C_i,lo))``, and the law holds it."""
+    p = Parameters()
+    hand = (1 - p.phi1) * p.A1 * full.CREEP_PRESSURE - p.C1_range[0]
+    assert full.preload_force(p) == pytest.approx(hand, rel=RTOL_EXACT)
+    assert sw.preload_of("ours") == pytest.approx(hand, rel=RTOL_EXACT)  # the emitted default
+    assert sw.preload_of("ours_reduced") == 0.0 and sw.preload_of("paper") == 0.0
+    # the cylinder that needs more sets it; a floor the friction alone covers needs none
+    big2 = p.replace(A2=2 * p.A2)
+    assert full.preload_force(big2) == pytest.approx(
+        (1 - p.phi2) * 2 * p.A2 * full.CREEP_PRESSURE - p.C2_range[0], rel=RTOL_EXACT
+    )
+    assert full.preload_force(p, creep_pressure=0.5e5) == 0.0
+    # the set point is the squeeze at which both springs carry Fpre
+    values = _values("full")
+    sigma_r = float(full.squeeze_setpoint().xreplace(values))
+    assert sigma_r == pytest.approx(hand / p.k1 + hand / p.k2, rel=RTOL_EXACT)
+    assert sw.squeeze_setpoint("ours") == pytest.approx(sigma_r, rel=RTOL_EXACT)
+
+
+def test_preloaded_hold_is_the_rest_of_the_closed_loop() -> None:
+    """At the preloaded hold the emitted plant is at rest, both springs carry Fpre, and the
+    emitted law, with zero errors, commands exactly the hold spool: no kick at t = 0."""
+    p = Parameters()
+    x0 = np.array(sw.preloaded_hold(p, sw.preload_of("ours")))
+    plant = sim.function_info("nhm_plant_lugre")
+    names = plant.inputs[0].elements
+    z = dict(zip(names, x0, strict=True))
+    f_pre = sw.preload_of("ours")
+    assert p.k1 * (z["y1"] - z["x"]) == pytest.approx(f_pre, rel=1e-12)
+    assert p.k2 * (z["x"] - z["y2"]) == pytest.approx(f_pre, rel=1e-12)
+    ctrl = sim.function_info("nhm_ctrl")
+    pc = sim.param_vector(ctrl, p)
+    z10 = x0[: ctrl.input("z").size]
+    u, _, e = (np.asarray(v).ravel() for v in generated.load("nhm_ctrl")(
+        z10, np.zeros(ctrl.input("r").size), np.zeros(ctrl.input("dhat").size), pc))  # fmt: skip
+    # each error in metres: divided by the coupling frequencies up its chain (sqrt of w_k)
+    g = {k: v.value for k, v in full.GAINS.items()}
+    to_m = np.cumprod([1.0, g["W2"], g["W3"], g["W4"], 1.0, g["W6"], g["W7"]])
+    to_m[4:] = np.cumprod([1.0, g["W6"], g["W7"]])
+    print("\nerrors at the preloaded hold, in metres:", e / to_m)
+    assert np.max(np.abs(e / to_m)) < REST_ERROR_TOL
+    rates = np.asarray(generated.load("nhm_plant_lugre")(x0, u, sim.param_vector(plant, p)))
+    scale = np.array([p.beta if n.startswith("p") else 1.0 for n in names])
+    assert np.max(np.abs(rates.ravel() / scale)) < 1e-9
+
+
+def test_relaxed_start_would_kick() -> None:
+    """Why runs start preloaded: from the relaxed hold the 94 mm squeeze set point is a step at
+    t = 0 that drives the spools to their stroke; from the preloaded hold it is not."""
+    p = Parameters()
+    kw: dict[str, Any] = dict(friction=0.2, leakage=0.1, spool_limit=p.xv_max, progress=False)
+    relaxed = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1, **kw)
+    pre = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1,
+                       x0=sw.initial_state("ours", 0.2, 0.1), **kw)  # fmt: skip
+    assert np.max(np.abs(relaxed.inputs)) == pytest.approx(p.xv_max, rel=1e-9)
+    assert np.max(np.abs(pre.inputs)) < 0.5 * p.xv_max
+
+
+def test_creeping_cylinder_pressure_is_its_force_over_the_annulus() -> None:
+    """The mechanism the preload is sized by: at the run's lowest pressure the pushing
+    cylinder creeps with its chambers short-circuited by the bypass (p1 = p3 = p), and
+    ``(1 - phi1) A1 p`` is the preload plus its LuGre friction, at least ``C1``."""
+    res = sw.run_step("ours")
+    p = Parameters()
+    actual = p.perturbed(**sw.TARGET_CASE)
+    pressures = np.vstack([res[n] for n in ("p1", "p3", "p2", "p4")])
+    k = int(np.argmin(np.min(pressures, axis=0)))
+    p1, p3, v1, s1 = res["p1"][k], res["p3"][k], res["v1"][k], res["s1"][k]
+    assert np.argmin(pressures[:, k]) in (0, 1)  # cylinder 1 pushes the +10 mm step
+    assert abs(p1 - p3) < CREEP_REL_TOL * p1
+    g = actual.C1 * (1 + (actual.Fs_ratio - 1) * np.exp(-((v1 / actual.vs) ** 2)))
+    s_dot = v1 - actual.sigma0 * abs(v1) * s1 / g
+    friction = actual.sigma0 * s1 + actual.sigma1 * s_dot + actual.D1 * v1
+    annulus = (1 - p.phi1) * p.A1
+    assert annulus * min(p1, p3) == pytest.approx(sw.preload_of("ours") + friction,
+                                                  rel=CREEP_REL_TOL)  # fmt: skip
+    assert min(p1, p3) > (sw.preload_of("ours") + actual.C1) / annulus * (1 - CREEP_REL_TOL)

@@ -12,11 +12,15 @@ import pytest
 from nhm_sym import simulate as sim
 from nhm_sym import sweep as sw
 from nhm_sym.cli import main
-from nhm_sym.errors import ParameterError
+from nhm_sym.errors import DomainError, ParameterError
+from nhm_sym.params import Parameters
 from nhm_sym.reference_signals import Step
 
 DT = 1e-4
 """s, grid of the synthetic responses: the settling time is found to within one sample."""
+HOLD_FORCE_REL_TOL = 1e-8
+"""The hold solver leaves 1e-9 m/s^2 in each piston's row (equilibrium.EQUILIBRIUM_TOL):
+6e-9 N of a 20 N preload, with margin."""
 
 
 def _result(t: np.ndarray, y: np.ndarray, completed: bool = True) -> sim.SimulationResult:
@@ -117,3 +121,18 @@ def test_cli_sweep_writes_table_and_figure(
     rows = sw.read_csv(tmp_path / "sweep_ours.csv")
     assert {r.design for r in rows} == set(sw.OURS) and len(rows) == 8
     assert "ours_reduced worst case" in out and "ours worst case" in out
+
+
+def test_preloaded_hold_refuses_a_preload_beyond_the_stroke() -> None:
+    """A preload whose spring offset puts a piston at its end stop has no hold; one inside
+    the stroke is a hold with the pistons off the mass by preload/k_i."""
+    p = Parameters()
+    with pytest.raises(DomainError, match=r"y1 = 0\.1 m with preload 100\.0 N"):
+        sw.preloaded_hold(p, p.k1 * p.y01)
+    x0 = dict(zip(sim.function_info("nhm_plant_lugre").inputs[0].elements,
+                  sw.preloaded_hold(p, 20.0, position=0.01), strict=True))  # fmt: skip
+    assert x0["x"] == 0.01
+    assert x0["y1"] == pytest.approx(0.01 + 20.0 / p.k1, rel=1e-15)
+    assert x0["y2"] == pytest.approx(0.01 - 20.0 / p.k2, rel=1e-15)
+    # the hold's pressures carry the preload: A1 (p1 - phi1 p3) = k1 (y1 - x)
+    assert p.A1 * (x0["p1"] - p.phi1 * x0["p3"]) == pytest.approx(20.0, rel=HOLD_FORCE_REL_TOL)

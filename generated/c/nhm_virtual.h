@@ -93,7 +93,7 @@ extern "C" {
 #define NHM_VIRTUAL_P_L7               38 /* [1/s] */
 #define NHM_VIRTUAL_P_W6               39 /* [rad/s] */
 #define NHM_VIRTUAL_P_W7               40 /* [rad/s] */
-#define NHM_VIRTUAL_P_sigma_r          41 /* [m] */
+#define NHM_VIRTUAL_P_Fpre             41 /* [N] */
 #define NHM_VIRTUAL_P_eps_f            42 /* [m/s] */
 #define NHM_VIRTUAL_P_gFM              43 /* [N s/m] */
 #define NHM_VIRTUAL_P_gFS              44 /* [N/m] */
@@ -167,10 +167,10 @@ extern "C" {
         1000.0, /* 38 L7 [1/s] */ \
         40.0, /* 39 W6 [rad/s] */ \
         1000.0, /* 40 W7 [rad/s] */ \
-        0.0, /* 41 sigma_r [m] */ \
+        47.0, /* 41 Fpre [N] */ \
         0.002, /* 42 eps_f [m/s] */ \
-        1700.0, /* 43 gFM [N s/m] */ \
-        550000.0, /* 44 gFS [N/m] */ \
+        472000.0, /* 43 gFM [N s/m] */ \
+        15300.0, /* 44 gFS [N/m] */ \
         0.01, /* 45 sF [1/s] */ \
         300.0, /* 46 Fmax [N] */ \
         30.0, /* 47 Flay [N] */ \

@@ -4,11 +4,13 @@ Outputs (after Prabel and Aschemann 2014, who control the position and the force
 coupled cylinders exert on each other):
 
 - the **mass position** ``x``, which tracks ``r``;
-- the **squeeze** ``sigma = y1 - y2``, held at ``sigma_r`` (default 0). At rest the mass
-  sits where the springs balance, so ``sigma = 0`` means no internal force
-  (``F1 + F2 = k1 (y1 - x) + k2 (x - y2) = 0`` for ``y1 = y2 = x``); a nonzero ``sigma``
-  is the two cylinders pressing the mass between them (MATH.md section 5: the paper's two
-  chains drove it to +9.8/-9.0 mm).
+- the **squeeze** ``sigma = y1 - y2``, held at ``sigma_r = Fpre (1/k1 + 1/k2)``: the
+  target is a force, the internal preload ``Fpre`` with which the two cylinders press
+  the mass between them. At rest ``m x'' = F1 - F2 = 0``, so both springs carry the same
+  force ``F``, ``y1 - x = F/k1``, ``x - y2 = F/k2`` and ``sigma = F (1/k1 + 1/k2)``: the
+  set point gives ``F = Fpre`` exactly, whatever the mass position. Why a preload, and
+  how large: :func:`preload_force`. (The paper's two chains, fighting over ``x``, drove
+  the squeeze to +9.8/-9.0 mm, MATH.md section 5.)
 
 Each output has its own chain and each error is compensated by one chain only. The
 motion chain works in auxiliary coordinates chosen so that it is in strict feedback
@@ -46,10 +48,43 @@ import sympy as sp
 
 from ...backstep import ChainSpec, Design, Step, derive, total_derivative
 from ...errors import DesignError
+from ...params import Parameters
 from ...plant import P, nhm_plant
 from ...symbols import U, Z, sym
 from ..gains import Gain, gain_symbols
 from .common import VALVE_MODES, bias, design_field, saturate
+
+CREEP_PRESSURE = 1.2e5
+"""Pa, the pressure floor the preload keeps a creeping, pushing cylinder at, over the
+whole friction interval: issue 5's 1 bar with 20 % margin. A higher floor costs stroke
+(2 mm of squeeze per newton, :func:`preload_force`): at 1.5 bar the pistons would sit
+69 mm off the mass, and near the end stops with leakage -50 % the motion chain hunts."""
+
+
+def preload_force(params: Parameters, creep_pressure: float = CREEP_PRESSURE) -> float:
+    """N, the internal preload that keeps a pushing cylinder's pressures above ``creep_pressure``.
+
+    At the end of a move the pushing cylinder creeps with its spool just open: the
+    bypass short-circuits its chambers (``p_pis = p_rod = p``) and its piston force is
+    ``(1 - phi_i) A_i p``. At a creep that force is what the spring and the friction ask,
+    ``Fpre + F_fric`` (the mass is at rest, so the spring carries the preload), and
+    LuGre's creep friction is at least its Coulomb level, at least the interval's lower
+    end ``C_i,lo = C0i - dCi``. So ``p >= (Fpre + C_i,lo)/((1 - phi_i) A_i)``, and
+
+        Fpre = max(0, max_i ((1 - phi_i) A_i creep_pressure - C_i,lo)).
+
+    Either cylinder pushes, by the direction of the move. At Table II and 1.2 bar:
+    ``0.5 * 1450 mm^2 * 1.2 bar - 40 N = 87 - 40 = 47 N``. Its price is stroke: the
+    springs are soft (``k_i = 1000 N/m``), so the squeeze is ``Fpre (1/k1 + 1/k2) = 94 mm``
+    and each piston sits ``Fpre/k_i = 47 mm`` off the mass.
+    """
+    need = [
+        (1 - params.value(f"phi{i}")) * params.value(f"A{i}") * creep_pressure
+        - (params.value(f"C0{i}") - params.value(f"dC{i}"))
+        for i in (1, 2)
+    ]
+    return max(0.0, *need)
+
 
 GAINS: dict[str, Gain] = {
     "L1": Gain(40.0, "1/s", "position loop: twice the reference filter's a = 20 rad/s"),
@@ -64,10 +99,26 @@ GAINS: dict[str, Gain] = {
     "L7": Gain(1000.0, "1/s", "squeeze force loop: = L4"),
     "W6": Gain(40.0, "rad/s", "e5-e6 coupling frequency: = L5"),
     "W7": Gain(1000.0, "rad/s", "e6-e7 coupling frequency: = L7"),
-    "sigma_r": Gain(0.0, "m", "squeeze set point y1 - y2: no internal force at rest"),
+    "Fpre": Gain(
+        preload_force(Parameters()),
+        "N",
+        "internal preload: (1 - phi1) A1 1.2 bar - C1,lo = 87 - 40 N, so a creeping "
+        "pushing cylinder stays above 1.2 bar; squeeze set point 94 mm",
+    ),
     "eps_f": Gain(2e-3, "m/s", "friction compensation full above 4 mm/s of desired speed"),
-    "gFM": Gain(1.7e3, "N s/m", "FhatM' = gFM e3; at rest gFM (L1 L2 + W2^2) = 8e6 N/(m s)"),
-    "gFS": Gain(5.5e5, "N/m", "FhatS' = gFS e6; at rest e6 = L5 e5; as the reduced gF1"),
+    "gFM": Gain(
+        4.72e5,
+        "N s/m",
+        "FhatM' = gFM e3; PI pair with the drive row at sqrt(gFM phi_M) = 2.8e3 rad/s, "
+        "error-system poles -102 +- 2811j: stiff against piston friction (tuned on "
+        "LuGre; the integral corner 2.4 L1, gFM = 1.7e3, left 0.11 mm of peak error)",
+    ),
+    "gFS": Gain(
+        1.53e4,
+        "N/m",
+        "FhatS' = gFS e6; PI pair with the squeeze-velocity row at sqrt(gFS phi_S) = "
+        "50 rad/s, about L5; the squeeze has no settling target",
+    ),
     "sF": Gain(0.01, "1/s", "forgetting of the friction estimates: 100 s"),
     "Fmax": Gain(300.0, "N", "projection bound of the friction estimates: 5 C01"),
     "Flay": Gain(30.0, "N", "projection layer of the friction estimates: 10 %"),
@@ -100,12 +151,17 @@ def aux_definitions() -> dict[sp.Symbol, sp.Expr]:
     }
 
 
+def squeeze_setpoint() -> sp.Expr:
+    """``sigma_r = Fpre (1/k1 + 1/k2)``, m: the squeeze at which both springs carry ``Fpre``."""
+    return G["Fpre"] * (1 / P["k1"] + 1 / P["k2"])
+
+
 def desired_piston_velocities() -> dict[sp.Symbol, sp.Expr]:
     """``psi_i``: the mass's desired velocity plus or minus half the squeeze's."""
     x, _, y1, v1, y2, v2, *_ = Z
     r0, r1 = sym("r0"), sym("r1")
     vd = r1 - G["L1"] * (x - r0)
-    sd = -G["L5"] * (y1 - y2 - G["sigma_r"])
+    sd = -G["L5"] * (y1 - y2 - squeeze_setpoint())
     return {v1: vd + sd / 2, v2: vd - sd / 2}
 
 
@@ -166,8 +222,9 @@ def ours_design(saturated: bool = True) -> Design:
     # sigma_dot' as -(+-dF_i/m_i); the estimates are forces (N) on these regressors.
     phi_M = (d1 / m1 + d2 / m2) / (2 * m)
     phi_S = (1 / m1 + 1 / m2) / 2
-    fric_M = bias("FhatM", wM[2] / (phi_M * G["gFM"]), phi_M, G["Fmax"], G["Flay"], G["sF"])
-    fric_S = bias("FhatS", wS[1] / (phi_S * G["gFS"]), phi_S, G["Fmax"], G["Flay"], G["sF"])
+    # the gradient law is w e phi/q: q = w phi/g makes it FhatM' = gFM e3, FhatS' = gFS e6
+    fric_M = bias("FhatM", wM[2] * phi_M / G["gFM"], phi_M, G["Fmax"], G["Flay"], G["sF"])
+    fric_S = bias("FhatS", wS[1] * phi_S / G["gFS"], phi_S, G["Fmax"], G["Flay"], G["sF"])
     leak_M = bias("DhatM", wM[3] / G["gDM"], sp.S.One, G["DmaxM"], G["DmaxM"] / 10, G["sD"])
     leak_S = bias("DhatS", wS[2] / G["gDS"], sp.S.One, G["DmaxS"], G["DmaxS"] / 10, G["sD"])
     field = full_field()
@@ -198,6 +255,7 @@ def ours_design(saturated: bool = True) -> Design:
     )
     d = derive("ours", [motion, squeeze], U, modes=VALVE_MODES)
     rep: dict[sp.Basic, sp.Basic] = dict(aux_definitions())
-    rep |= {sq_ref[0]: G["sigma_r"]} | {s: sp.S.Zero for s in sq_ref[1:]}
+    # a constant set point: the run starts at the preloaded hold (sweep.initial_state)
+    rep |= {sq_ref[0]: squeeze_setpoint()} | {s: sp.S.Zero for s in sq_ref[1:]}
     d = d.substitute(rep)
     return saturate(d, P["xv_max"]) if saturated else d
