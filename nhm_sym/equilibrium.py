@@ -8,6 +8,7 @@ gives ``p3 = ps/(1 + phi1)``, ``p1 = phi1 p3`` (26.7 and 53.3 bar at Table II).
 
 from __future__ import annotations
 
+import math
 import numbers
 from dataclasses import dataclass
 
@@ -39,6 +40,7 @@ def hold_equilibrium(
     params: Parameters | None = None,
     position: float = 0.0,
     function: ca.Function | None = None,
+    preload: float = 0.0,
 ) -> Equilibrium:
     """Solve ``f(x, u) = 0`` with all velocities zero and the pistons at ``position``.
 
@@ -53,6 +55,10 @@ def hold_equilibrium(
     function : casadi.Function, optional
         The plant function; by default the emitted one (``generated.load``). Generation
         passes the one it is about to emit, before ``generated/`` exists.
+    preload : float
+        N, full plant only: both springs carry ``preload`` with the mass at ``position``
+        (pistons at ``position + preload/k1`` and ``position - preload/k2``), the
+        internal force a squeeze-controlling design holds at rest.
     """
     params = Parameters() if params is None else params
     if not isinstance(params, Parameters):
@@ -70,16 +76,27 @@ def hold_equilibrium(
     else:
         names, n_u = tuple(entry["inputs"][0]["elements"]), entry["inputs"][1]["size"]
         param_names = tuple(entry["params"]["elements"])
+    if not (isinstance(preload, (int, float)) and math.isfinite(preload)):
+        raise ParameterError(f"preload = {preload!r} N must be a finite number")
+    offsets = {"y1": preload / params.k1, "y2": -preload / params.k2}
+    if preload and "y2" not in names:
+        raise ParameterError(f"preload = {preload!r} N needs both cylinders; {plant} has one")
     for name in ("y1", "y2"):
-        if name in names and not abs(position) < params.value("y0" + name[1]):
-            raise DomainError(f"hold position {position!r} m is outside the stroke of {name}")
+        y = position + offsets[name]
+        if name in names and not abs(y) < params.value("y0" + name[1]):
+            raise DomainError(
+                f"hold position {name} = {y!r} m (position {position!r} m, preload {preload!r} N)"
+                f" is outside the stroke +-{params.value('y0' + name[1])} m"
+            )
     p = np.array([params.value(n) for n in param_names])  # these parameters, not the defaults
     phi, ps = params.phi1, params.ps
     pressure_idx = [i for i, n in enumerate(names) if n.startswith("p")]
     x = np.zeros(len(names))
     for i, n in enumerate(names):
-        if n in ("x", "y1", "y2"):
+        if n == "x":
             x[i] = position
+        elif n in ("y1", "y2"):
+            x[i] = position + offsets[n]
         elif n in ("p3", "p4"):
             x[i] = ps / (1 + phi)
         elif n in ("p1", "p2"):

@@ -1122,12 +1122,18 @@ def _initial(
     """Initial plant state, the ``pc`` vector (controller parameters or held spool), estimates.
 
     The default initial state is the *plant's* hold equilibrium (its actual leakage),
-    the rest state a machine would be in before the run starts.
+    the rest state a machine would be in before the run starts; for a law that holds an
+    internal preload (a parameter ``Fpre``, N) the springs already carry it, so the run
+    does not start with a step in the squeeze set point.
     """
     x_port, u_port = pinfo.inputs[0], pinfo.inputs[1]
     hold = None
     if x0 is None or (cinfo is None and spool is None):
-        hold = equilibrium.hold_equilibrium(pinfo.name, actual, position)
+        preload = 0.0
+        if cinfo is not None and "Fpre" in cinfo.params.elements:
+            pc = param_vector(cinfo, nominal, gains)
+            preload = float(pc[cinfo.params.elements.index("Fpre")])
+        hold = equilibrium.hold_equilibrium(pinfo.name, actual, position, preload=preload)
     if x0 is not None:
         x_init = _vector("x0", x0, x_port.size, x_port.elements)
     else:

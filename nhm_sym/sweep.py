@@ -29,12 +29,11 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
-import casadi as ca
 import numpy as np
 
-from . import equilibrium, generated
+from . import equilibrium
 from . import simulate as sim
-from .errors import DomainError, ParameterError
+from .errors import ParameterError
 from .params import Parameters
 from .reference_signals import Step
 
@@ -149,31 +148,18 @@ def preloaded_hold(
     """The full plant at rest with both springs carrying ``preload`` (N), mass at ``position``.
 
     The pistons sit at ``position + preload/k1`` and ``position - preload/k2``; the
-    pressures and spools are the plant's hold (:func:`~nhm_sym.equilibrium.hold_equilibrium`)
-    of the plant written in coordinates shifted by those offsets, so the same solver
-    finds them: each piston force balances its spring, the flows balance the bypass
-    and the leakage. Bristle states are zero (friction unloaded, as in the relaxed hold).
+    pressures and spools are the plant's hold
+    (:func:`~nhm_sym.equilibrium.hold_equilibrium` with ``preload``): each piston force
+    balances its spring, the flows balance the bypass and the leakage. Bristle states
+    are zero (friction unloaded, as in the relaxed hold).
 
     Raises
     ------
     DomainError
         If a piston would sit at or beyond its end stop.
     """
-    names = sim.function_info(plant).inputs[0].elements
-    shift = np.zeros(len(names))
-    for name, offset in (("y1", preload / params.k1), ("y2", -preload / params.k2)):
-        y0 = params.value("y0" + name[1])
-        if not abs(position + offset) < y0:
-            raise DomainError(
-                f"preloaded hold: {name} = {position + offset!r} m with preload {preload!r} N "
-                f"is outside the stroke +-{y0} m"
-            )
-        shift[names.index(name)] = offset
-    f = generated.load(plant)
-    x, u, p = (ca.SX.sym(n, f.size1_in(i)) for i, n in enumerate(("x", "u", "p")))
-    shifted = ca.Function(plant, [x, u, p], [f(x + ca.DM(shift), u, p)])
-    hold = equilibrium.hold_equilibrium(plant, params, position, function=shifted)
-    return tuple(float(v) for v in np.asarray(hold.x) + shift)
+    hold = equilibrium.hold_equilibrium(plant, params, position, preload=preload)
+    return hold.x
 
 
 def initial_state(design: str, friction: float, leakage: float) -> tuple[float, ...] | None:

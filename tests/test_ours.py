@@ -186,7 +186,7 @@ from typing import Any  # noqa: E402
 
 import casadi as ca  # noqa: E402
 
-from nhm_sym import catalog, generated  # noqa: E402
+from nhm_sym import catalog, equilibrium, generated  # noqa: E402
 from nhm_sym import simulate as sim  # noqa: E402
 from nhm_sym import sweep as sw  # noqa: E402
 from nhm_sym.backstep import Design  # noqa: E402
@@ -537,13 +537,15 @@ def test_preloaded_hold_is_the_rest_of_the_closed_loop() -> None:
 
 
 def test_relaxed_start_would_kick() -> None:
-    """Why runs start preloaded: from the relaxed hold the 94 mm squeeze set point is a step at
-    t = 0 that drives the spools to their stroke; from the preloaded hold it is not."""
+    """Why runs start preloaded (the simulator's default for a law with ``Fpre``): from the
+    relaxed hold the 94 mm squeeze set point is a step at t = 0 that drives the spools to
+    their stroke; from the preloaded hold it is not."""
     p = Parameters()
     kw: dict[str, Any] = dict(friction=0.2, leakage=0.1, spool_limit=p.xv_max, progress=False)
-    relaxed = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1, **kw)
-    pre = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1,
-                       x0=sw.initial_state("ours", 0.2, 0.1), **kw)  # fmt: skip
+    relaxed_hold = equilibrium.hold_equilibrium("nhm_plant_lugre", p.perturbed(0.2, 0.1), 0.0)
+    relaxed = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1, x0=relaxed_hold.x, **kw)
+    pre = sim.simulate("full_lugre", "ours", RefStep(0.0), 0.1, **kw)
+    assert np.allclose(pre.states[0], sw.initial_state("ours", 0.2, 0.1), rtol=1e-12)
     assert np.max(np.abs(relaxed.inputs)) == pytest.approx(p.xv_max, rel=1e-9)
     assert np.max(np.abs(pre.inputs)) < 0.5 * p.xv_max
 

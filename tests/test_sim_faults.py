@@ -75,16 +75,22 @@ def test_closed_loop_end_stop(plant: str, design: str) -> None:
     assert r["u1"][-2] > 0  # it got there pushing, the law was still running
 
 
-@pytest.mark.parametrize(("plant", "design"), [("reduced_lugre", "ours_reduced"),
-                                               ("full_lugre", "ours")])  # fmt: skip
-def test_closed_loop_cavitation(plant: str, design: str) -> None:
-    """+-50 mm at 20 Hz asks 6 m/s of a valve that feeds 0.4: the piston side cavitates."""
-    r = sim.simulate(plant, design, Sine(amplitude=0.05, frequency=20.0), 0.5,
-                     spool_limit=SPOOL_LIMIT)  # fmt: skip
-    _assert_stopped(r, "pressure p1", "below zero")
-    assert r["p1"][-1] == pytest.approx(sim.PRESSURE_MARGIN, abs=1.0)
-    assert np.all(r["p1"][:-1] > sim.PRESSURE_MARGIN)
-    assert r.stop_time is not None and r.stop_time > 0.01  # mid-run, after tracking a while
+@pytest.mark.parametrize(
+    ("plant", "design", "reference", "pressure"),
+    [
+        # +-50 mm at 20 Hz asks 6 m/s of a valve that feeds 0.4: the piston side cavitates
+        ("reduced_lugre", "ours_reduced", Sine(amplitude=0.05, frequency=20.0), "p1"),
+        # the preloaded full plant: +-30 mm at 30 Hz (5.7 m/s) empties cylinder 2's piston side
+        ("full_lugre", "ours", Sine(amplitude=0.03, frequency=30.0), "p2"),
+    ],
+)
+def test_closed_loop_cavitation(plant: str, design: str, reference: Sine, pressure: str) -> None:
+    """A reference faster than the valve can feed: a piston side cavitates mid-run."""
+    r = sim.simulate(plant, design, reference, 0.5, spool_limit=SPOOL_LIMIT)
+    _assert_stopped(r, f"pressure {pressure}", "below zero")
+    assert r[pressure][-1] == pytest.approx(sim.PRESSURE_MARGIN, abs=1.0)
+    assert np.all(r[pressure][:-1] > sim.PRESSURE_MARGIN)
+    assert r.stop_time is not None and r.stop_time > 0.005  # mid-run, after tracking a while
     assert r.t[-1] == pytest.approx(r.stop_time, abs=1e-12)
 
 

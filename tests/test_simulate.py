@@ -430,3 +430,24 @@ def test_spool_limit_saturates_what_the_plant_sees() -> None:
     assert not np.allclose(free["y1"], limited["y1"])
     with pytest.raises(ParameterError, match="spool_limit"):
         sim.simulate("reduced_lugre", None, Step(0.0), 0.02, spool_limit=-1.0)
+
+
+def test_preloaded_hold_is_at_rest_and_the_default_start_of_a_preloading_law() -> None:
+    """Both springs carry Fpre at the hold; a law with an Fpre parameter starts there."""
+    p = Parameters()
+    fpre = 47.0
+    hold = equilibrium.hold_equilibrium("nhm_plant_lugre", p, 0.0, preload=fpre)
+    names = sim.function_info("nhm_plant_lugre").inputs[0].elements
+    x = dict(zip(names, hold.x, strict=True))
+    assert x["y1"] == pytest.approx(fpre / p.k1) and x["y2"] == pytest.approx(-fpre / p.k2)
+    pp = sim.param_vector(sim.function_info("nhm_plant_lugre"), p)
+    xdot = np.asarray(sim.generated.load("nhm_plant_lugre")(hold.x, hold.u, pp)).ravel()
+    assert np.max(np.abs(xdot)) < 1e-3  # Pa/s and m/s^2: rest
+    with pytest.raises(ParameterError, match="both cylinders"):
+        equilibrium.hold_equilibrium("nhm_reduced_plant", p, 0.0, preload=fpre)
+    with pytest.raises(DomainError, match="outside the stroke"):
+        equilibrium.hold_equilibrium("nhm_plant", p, 0.0, preload=p.k1 * p.y01)
+    r = sim.simulate("full_lugre", "ours", Step(0.01), 0.002, progress=False)
+    info = sim.function_info("nhm_ctrl")
+    preload = dict(zip(info.params.elements, info.defaults, strict=True))["Fpre"]
+    assert r["y1"][0] == pytest.approx(preload / p.k1, rel=1e-9)

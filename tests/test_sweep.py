@@ -127,7 +127,7 @@ def test_preloaded_hold_refuses_a_preload_beyond_the_stroke() -> None:
     """A preload whose spring offset puts a piston at its end stop has no hold; one inside
     the stroke is a hold with the pistons off the mass by preload/k_i."""
     p = Parameters()
-    with pytest.raises(DomainError, match=r"y1 = 0\.1 m with preload 100\.0 N"):
+    with pytest.raises(DomainError, match=r"y1 = 0\.1 m \(position 0\.0 m, preload 100\.0 N\)"):
         sw.preloaded_hold(p, p.k1 * p.y01)
     x0 = dict(zip(sim.function_info("nhm_plant_lugre").inputs[0].elements,
                   sw.preloaded_hold(p, 20.0, position=0.01), strict=True))  # fmt: skip
