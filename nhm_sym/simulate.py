@@ -35,7 +35,7 @@ import scipy.integrate
 import scipy.optimize
 from tqdm import tqdm
 
-from . import equilibrium, generated
+from . import checked, equilibrium, generated
 from .errors import DesignError, DomainError, ParameterError, ShapeError
 from .params import Parameters
 from .reference_signals import RampHold, Reference, Sine, Step
@@ -132,6 +132,17 @@ REJECT_RATE = 1e100
 stepped below zero takes sqrt of a negative number): LSODA accepts a step whose error
 estimate is NaN, while this finite, enormous rate makes every solver reject the step and
 shorten it. Small enough that a step times it cannot overflow."""
+
+STALL_STEP = 1e-12
+"""s. An accepted step this short after a non-finite right-hand side means the solver is
+shrinking its step towards a rate it cannot integrate (an estimate's rate of -inf while
+the states stay finite): the run stops there instead of creeping on forever. The
+fastest mode of the plant is ~1e-4 s; no healthy step comes near this."""
+
+MAX_BAD_EVALUATIONS = 500
+"""Non-finite right-hand sides in a row, with no step accepted, before a run is given up:
+a solver rejecting its way towards a rate it cannot integrate (Radau can loop inside one
+step) stops with the cause instead of hanging. A healthy rejection sequence needs tens."""
 
 CVODES_CHUNK = 50
 """Output samples per CVODES call; events are checked between calls on the samples."""
@@ -661,11 +672,17 @@ class _Rhs:
         self.jf = _Evaluator(loop.jac, fixed)
         self.names = loop.names
         self.bad: tuple[float, list[str]] | None = None
+        self.bad_in_a_row = 0
 
     def __call__(self, t: float, y: np.ndarray) -> np.ndarray:
         out = self.f(t, y)
         finite = np.isfinite(out)
         if not np.all(finite):
+            self.bad_in_a_row += 1
+            if self.bad_in_a_row > MAX_BAD_EVALUATIONS:
+                raise ArithmeticError(
+                    f"{MAX_BAD_EVALUATIONS} non-finite right-hand sides in a row near t = {t:.4f} s"
+                )
             if self.bad is None:
                 self.bad = (
                     t,
@@ -732,6 +749,11 @@ def _integrate_scipy(
                     Xs.append(last[1])
                 break
             last = (t_new, y.copy())
+            rhs.bad_in_a_row = 0
+            if rhs.bad is not None and t_new - t_old < STALL_STEP:
+                reason = _failure(method, t_new, "the step collapsed below 1e-12 s", rhs)
+                stop = t_new
+                break
             sol = solver.dense_output()
             g_new = [ev.g(y) for ev in events]
             hits = [(_locate(ev, sol, t_old, t_new), i) for i, ev in enumerate(events)
@@ -1063,11 +1085,15 @@ def simulate(
         vinfo = function_info(fns.virtual) if fns.virtual else None
         _check_compatible(design, cinfo, pinfo)
     pp = param_vector(pinfo, actual)
+    # the same rules the emitted C applies: a gain of -1 or a NaN must not run silently
+    checked.check_params(pinfo.name, pinfo.params.elements, pp, _entry(pinfo.name)["source"])
     pv = param_vector(vinfo, nominal, gains) if vinfo is not None else np.zeros(0)
     bounds = design is not None and DESIGNS[design].bounds
     x_init, pc, d_init = _initial(
         pinfo, cinfo, actual, nominal, reference.start, x0, dhat0, spool, gains, bounds
     )
+    if cinfo is not None:
+        checked.check_params(cinfo.name, cinfo.params.elements, pc, _entry(cinfo.name)["source"])
     if spool_limit is not None:
         spool_limit = _real("spool_limit", spool_limit, 0.0)
     loop = _assemble(pinfo, cinfo, vinfo, reference, pv, spool_limit)

@@ -7,6 +7,7 @@ Horizons are short (0.1-1 s of simulated time) so the file runs in seconds.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import numpy as np
@@ -220,12 +221,12 @@ def test_non_finite_event_mid_run() -> None:
 
 
 @pytest.mark.parametrize("method", ["LSODA", "cvodes"])
-def test_non_finite_event_at_start(method: str) -> None:
-    """LuGre with zero Coulomb level divides 0 by 0 at rest: stop at t = 0 naming the rates."""
+def test_a_plant_that_is_not_finite_at_rest_is_refused(method: str) -> None:
+    """LuGre with zero Coulomb level divides 0 by 0 at rest: refused before the run,
+    naming the parameter and why (the emitted C's rule)."""
     P = Parameters().replace(C1=0.0)
-    r = sim.simulate(params=P, x0=[0.0, 0.0, 53.3e5, 26.7e5, 0.0], t_end=0.1, method=method)
-    _assert_stopped(r, "non-finite value", "ds1")
-    assert r.stop_time == 0.0 and len(r.t) == 1
+    with pytest.raises(ParameterError, match=r"\(C1\) = 0\.0 N must be > 0 \(LuGre"):
+        sim.simulate(params=P, x0=[0.0, 0.0, 53.3e5, 26.7e5, 0.0], t_end=0.1, method=method)
 
 
 # --------------------------------------------------------------------------- closed loop
@@ -451,3 +452,24 @@ def test_preloaded_hold_is_at_rest_and_the_default_start_of_a_preloading_law() -
     info = sim.function_info("nhm_ctrl")
     preload = dict(zip(info.params.elements, info.defaults, strict=True))["Fpre"]
     assert r["y1"][0] == pytest.approx(preload / p.k1, rel=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("gains", "words"),
+    [({"L1": -1.0}, "(L1) = -1.0 must be > 0"), ({"L2": math.nan}, "(L2) = nan is not finite"),
+     ({"q1": 0.0}, "(q1) = 0.0 must be > 0")],
+)  # fmt: skip
+def test_gains_are_checked_before_the_run(gains: dict[str, float], words: str) -> None:
+    """The controller's parameter vector obeys the rules the emitted C applies."""
+    with pytest.raises(ParameterError, match=re.escape(words)):
+        sim.simulate("reduced_lugre", "paper_reduced", Step(0.01), 0.01, gains=gains)
+
+
+def test_a_rate_that_cannot_be_integrated_stops_the_run() -> None:
+    """A 1e300 m reference saturates our law's spool but drives dDhat1 to -inf: the solver
+    would shrink its step forever; the run stops, names the rate, keeps its data."""
+    r = sim.simulate("reduced_lugre", "ours_reduced", Step(1e300, delay=0.01), 0.02,
+                     progress=False)  # fmt: skip
+    assert not r.completed and r.stop_reason is not None
+    assert "non-finite value in dDhat1" in r.stop_reason
+    assert 0.009 <= r.t[-1] <= 0.0101 and np.all(np.isfinite(r.states))
