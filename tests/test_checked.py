@@ -363,8 +363,12 @@ def test_catalogue_and_loader_refuse_unknown_names() -> None:
     [
         ({"plant": "nhm_nope"}, GenerationError, "no generated function 'nhm_nope'"),
         ({"plant": CTRL}, GenerationError, rf"'{CTRL}' is not a plant \(its source: design"),
-        ({"position": math.nan}, DomainError, r"hold position nan m is outside the stroke of y1"),
-        ({"position": 0.1}, DomainError, r"hold position 0.1 m is outside the stroke of y1"),
+        ({"position": math.nan}, DomainError, r"hold position y1 = nan m \(position nan m"),
+        (
+            {"position": 0.1},
+            DomainError,
+            r"hold position y1 = 0.1 m \(position 0.1 m, preload 0.0 N\) is outside the stroke",
+        ),
         ({"position": "0"}, DomainError, r"hold position '0' must be a real number"),
         ({"params": {"m": 1.0}}, ParameterError, r"params must be a Parameters object, got \{"),
     ],
