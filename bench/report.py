@@ -253,11 +253,12 @@ def _profile_notes(prof: dict[str, Any]) -> list[str]:
             if k.startswith("libm ") and v - theirs.get(k, 0.0) >= 1
         ]
         notes.append(
-            f"- `{name}`: our C executes {ours['total'] - theirs['total']:,.0f} more instructions "
-            f"a call than CasADi's ({ours['total']:,.0f} vs {theirs['total']:,.0f}): "
+            f"- `{name}`: our C executes {ours['total']:,.0f} instructions a call, CasADi's "
+            f"{theirs['total']:,.0f} ({ours['total'] - theirs['total']:+,.0f}): "
             f"{ours.get('own code', 0) - theirs.get('own code', 0):+,.0f} in the function body "
             f"(expressions, parameter-rule, domain and output checks), {checks:+,.0f} in the "
-            f"inlined helpers (input finiteness loop, signed root), "
+            f"inlined helpers of nhm_common.h (the checks' slow path, nhm_min2, nhm_sech2, "
+            f"signed root), "
             f"{_libm(ours) - _libm(theirs):+,.0f} in libm"
             + (f" ({', '.join(extra)})" if extra else "")
             + "."

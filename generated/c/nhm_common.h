@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H
@@ -38,6 +38,7 @@ typedef float real;
 #define NHM_COS cosf
 #define NHM_FABS fabsf
 #define NHM_POW powf
+#define NHM_SECH2_CUT 43.0f
 #else
 typedef double real;
 #define NHM_R(x) x
@@ -50,6 +51,7 @@ typedef double real;
 #define NHM_COS cos
 #define NHM_FABS fabs
 #define NHM_POW pow
+#define NHM_SECH2_CUT 354.0
 #endif
 
 /* Status codes returned by every generated function. On any nonzero code the
@@ -59,6 +61,14 @@ typedef double real;
 #define NHM_ERR_DOMAIN            2 /* a state is outside the physical domain: a piston at or past an end stop (|y_i| >= y0i) or a pressure outside [0, ps] */
 #define NHM_ERR_NONFINITE_OUTPUT  3 /* an output came out NaN or +-Inf although the inputs were finite, in the domain and the parameters physical: an overflow, e.g. a velocity of 1e300 m/s */
 #define NHM_ERR_PARAM             4 /* a parameter is non-physical (a mass, area, length, supply pressure, gain, weight or smoothing width <= 0, a negative damping, friction or leakage coefficient, an area ratio outside (0, 1]); checked before anything is computed */
+
+/* The checks' fast path is taken on almost every call; the slow path only decides which
+ * status to return. */
+#if defined(__GNUC__) || defined(__clang__)
+#define NHM_UNLIKELY(c) __builtin_expect(!!(c), 0)
+#else
+#define NHM_UNLIKELY(c) (c)
+#endif
 
 /* sign(a): -1, 0 or 1, as sympy's sign. */
 static inline real nhm_sign(real a)
@@ -77,6 +87,27 @@ static inline real nhm_fmax(real a, real b)
 static inline real nhm_fmin(real a, real b)
 {
     return (isnan(a) || isnan(b)) ? a + b : (a < b ? a : b);
+}
+
+/* sech(a)^2 = 1 - tanh(a)^2 = 4 e / (1 + e)^2 with e = exp(-2|a|), exactly: a few
+ * rounding errors at any a, where 1 - tanh(a)^2 cancels to 0 past |a| ~ 19 (float ~ 9)
+ * and 1/cosh(a)^2 overflows cosh past |a| ~ 710 (glibc's slow errno path) and needs two
+ * calls. Past NHM_SECH2_CUT (exp(-2 cut) just above the smallest normal real) the true
+ * value is below it and 0 is returned without calling exp into its underflow path; NaN
+ * stays NaN (the comparisons are false for it). */
+static inline real nhm_sech2(real a)
+{
+    const real m = NHM_FABS(a);
+    const real e = NHM_EXP(-2 * (m > NHM_SECH2_CUT ? NHM_SECH2_CUT : m));
+    const real s = 4 * e / ((1 + e) * (1 + e));
+    return m > NHM_SECH2_CUT ? 0 : s;
+}
+
+/* min(a, b) as one minsd, for the checks' fast path only: it drops a NaN (returns b),
+ * which is harmless there because the same path tests every input for NaN and Inf. */
+static inline real nhm_min2(real a, real b)
+{
+    return a < b ? a : b;
 }
 
 /* Signed square root sign(d)*sqrt(|d|): orifice flow in either direction. */

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 14074 operations (sympy count_ops) before cse, 671 after. */
+ * 14074 operations (sympy count_ops) before cse, 667 after. */
 
 #include "nhm_ctrl.h"
 
@@ -20,14 +20,6 @@ int nhm_ctrl(
     const real z[10], const real r[5], const real dhat[4], const real p[53],
     real u[2], real dhat_dot[4], real e[7])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(z, 10) ||
-        !nhm_all_finite(r, 5) ||
-        !nhm_all_finite(dhat, 4) ||
-        !nhm_all_finite(p, 53)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* z: measured state */
     const real x = z[0]; /* [m] */
     const real v = z[1]; /* [m/s] */
@@ -108,81 +100,115 @@ int nhm_ctrl(
     const real DmaxM = p[51]; /* [m/s^4] */
     const real DmaxS = p[52]; /* [m/s^3] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
-        !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < Cd2) || /* Cd2 > 0 */
-        !(0 < Ad2) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 < xv_max) || /* xv_max > 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= C02) || /* C02 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 <= c02) || /* c02 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < L4) || /* L4 > 0 */
-        !(0 < W2) || /* W2 > 0 */
-        !(0 < W3) || /* W3 > 0 */
-        !(0 < W4) || /* W4 > 0 */
-        !(0 < L5) || /* L5 > 0 */
-        !(0 < L6) || /* L6 > 0 */
-        !(0 < L7) || /* L7 > 0 */
-        !(0 < W6) || /* W6 > 0 */
-        !(0 < W7) || /* W7 > 0 */
-        !(0 < eps_f) || /* eps_f > 0 */
-        !(0 <= gFM) || /* gFM >= 0 */
-        !(0 <= gFS) || /* gFS >= 0 */
-        !(0 <= sF) || /* sF >= 0 */
-        !(0 < Fmax) || /* Fmax > 0 */
-        !(0 < Flay) || /* Flay > 0 */
-        !(0 <= gDM) || /* gDM >= 0 */
-        !(0 <= gDS) || /* gDS >= 0 */
-        !(0 <= sD) || /* sD >= 0 */
-        !(0 < DmaxM) || /* DmaxM > 0 */
-        !(0 < DmaxS)) { /* DmaxS > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((((x + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + ((((p2 + r_d0) + r_d1) + (r_d2
+        + r_d3)) + ((r_d4 + FhatM) + (DhatM + FhatS)))) + (((((DhatS + m) + k1) + (k2 + d1)) + ((d2
+        + m1) + (m2 + A1))) + ((((A2 + phi1) + phi2) + (y01 + y02)) + ((rho + beta) + (Cd + w))))) +
+        ((((((Cd1 + Ad1) + Cd2) + (Ad2 + ps)) + ((D1 + D2) + (xv_max + C01))) + ((((C02 + c01) +
+        c02) + (L1 + L2)) + ((L3 + L4) + (W2 + W3)))) + (((((W4 + L5) + L6) + (L7 + W6)) + ((W7 +
+        Fpre) + (eps_f + gFM))) + ((((gFS + sF) + Fmax) + (Flay + gDM)) + ((gDS + sD) + (DmaxM +
+        DmaxS))))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(d1,
+        d2), m1)), nhm_min2(nhm_min2(nhm_min2(m2, A1), A2), nhm_min2(phi1, phi2))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(nhm_min2(beta, Cd), w)),
+        nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), Cd2), nhm_min2(Ad2, ps)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max, L1), L2), nhm_min2(nhm_min2(L3, L4),
+        W2)), nhm_min2(nhm_min2(nhm_min2(W3, W4), L5), nhm_min2(L6, L7))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(W6, W7), eps_f), nhm_min2(nhm_min2(Fmax, Flay), DmaxM)),
+        nhm_min2(nhm_min2(nhm_min2(DmaxS, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
+        y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), D1), nhm_min2(nhm_min2(D2,
+        C01), C02)), nhm_min2(nhm_min2(nhm_min2(c01, c02), gFM), nhm_min2(gFS, sF))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(gDM, gDS), sD), nhm_min2(nhm_min2(p3, ps - p3), p4)),
+        nhm_min2(nhm_min2(nhm_min2(ps - p4, p1), ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(z, 10) ||
+            !nhm_all_finite(r, 5) ||
+            !nhm_all_finite(dhat, 4) ||
+            !nhm_all_finite(p, 53)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+            !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < Cd2) || /* Cd2 > 0 */
+            !(0 < Ad2) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 < xv_max) || /* xv_max > 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= C02) || /* C02 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 <= c02) || /* c02 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < L4) || /* L4 > 0 */
+            !(0 < W2) || /* W2 > 0 */
+            !(0 < W3) || /* W3 > 0 */
+            !(0 < W4) || /* W4 > 0 */
+            !(0 < L5) || /* L5 > 0 */
+            !(0 < L6) || /* L6 > 0 */
+            !(0 < L7) || /* L7 > 0 */
+            !(0 < W6) || /* W6 > 0 */
+            !(0 < W7) || /* W7 > 0 */
+            !(0 < eps_f) || /* eps_f > 0 */
+            !(0 <= gFM) || /* gFM >= 0 */
+            !(0 <= gFS) || /* gFS >= 0 */
+            !(0 <= sF) || /* sF >= 0 */
+            !(0 < Fmax) || /* Fmax > 0 */
+            !(0 < Flay) || /* Flay > 0 */
+            !(0 <= gDM) || /* gDM >= 0 */
+            !(0 <= gDS) || /* gDS >= 0 */
+            !(0 <= sD) || /* sD >= 0 */
+            !(0 < DmaxM) || /* DmaxM > 0 */
+            !(0 < DmaxS)) { /* DmaxS > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -291,10 +317,10 @@ int nhm_ctrl(
     const real t102 = k2*t54;
     const real t103 = -t101 - t102*x + t54*t64 + t54*t66 - t55*v + t97;
     const real t104 = A2*p4*phi2*t54 - p2*t96 - t103;
-    const real t105 = 1/(NHM_COSH(t91)*NHM_COSH(t91));
+    const real t105 = nhm_sech2(t91);
     const real t106 = t105*t92;
     const real t107 = t106*t82;
-    const real t108 = 1/(NHM_COSH(t98)*NHM_COSH(t98));
+    const real t108 = nhm_sech2(t98);
     const real t109 = t100*t108;
     const real t110 = t109*t82;
     const real t111 = t106*t84;
@@ -340,10 +366,10 @@ int nhm_ctrl(
     const real t151 = t116*t58;
     const real t152 = t55*t61;
     const real t153 = L1*t146 + t111*t57 + t112*t58;
-    const real t154 = -FhatM*sF + gFM*t134;
-    const real t155 = nhm_fmax(0, t154)*nhm_fmin(1, nhm_fmax(0, t72*(-FhatM - t74))) + nhm_fmin(0, t154)*nhm_fmin(1, nhm_fmax(0, t72*(FhatM + Fmax)));
-    const real t156 = t53 + t55;
-    const real t157 = t135 + t139 + t147;
+    const real t154 = t135 + t139 + t147;
+    const real t155 = -FhatM*sF + gFM*t134;
+    const real t156 = nhm_fmax(0, t155)*nhm_fmin(1, nhm_fmax(0, t72*(-FhatM - t74))) + nhm_fmin(0, t155)*nhm_fmin(1, nhm_fmax(0, t72*(FhatM + Fmax)));
+    const real t157 = t53 + t55;
     const real t158 = t57*t77;
     const real t159 = t58*t97;
     const real t160 = t149*y1;
@@ -352,8 +378,8 @@ int nhm_ctrl(
     const real t163 = t141*v2;
     const real t164 = A1*t119*t53 - A2*t120*t55;
     const real t165 = t57*t93;
-    const real t166 = C02*d2*t54*t56*t99 + (NHM_R(0.5))*FhatM*t156*t56 + L3*t134 + d1*k1*t52*t56*x + d2*k2*t54*t56*x + k1*t56*v1 + k2*t56*v2 - r_d1*t147 - r_d2*t123 - r_d3 + t132*t146 + t136*t52*t56*v + t140*t54*t56*v - t145*t68 + t157*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165;
-    const real t167 = -DhatM - L4*t166 - (W4*W4)*t134 + phi1*t125*t8 + phi2*t128*t23 + r_d1*(L3*t147 + t153) + r_d2*(L3*t123 + t107*t57 + t110*t58 + t148) + r_d3*t124 + r_d4 + t104*(t142 + t58*t95) + t125*t13 + t126*t13 + t126*t8 + t127*t23 + t127*t26 + t128*t26 - t129*t13 - t129*t8 - t130*t23 - t130*t26 + t14*t50 - NHM_R(0.5)*t155*t156*t56 - t24*t51 - t27*t51 + t50*t9 + t68*(-L3*t144 - t138 - t142 + t145*(-t57 - t58) - t148) + t94*(t138 + t57*t76) + v*(-L3*t157 + t145*(-t59 - t61) - t149 - t152 - t153) + v1*(t149 - t150 + t151) + v2*(t150 - t151 + t152) + (-t124 - t143)*(t101*t58 + t137*v + t141*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165 + t53*t60 + t55*t62 + t59*v1 + t61*v2);
+    const real t166 = C02*d2*t54*t56*t99 + (NHM_R(0.5))*FhatM*t157*t56 + L3*t134 + d1*k1*t52*t56*x + d2*k2*t54*t56*x + k1*t56*v1 + k2*t56*v2 - r_d1*t147 - r_d2*t123 - r_d3 + t132*t146 + t136*t52*t56*v + t140*t54*t56*v - t145*t68 + t154*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165;
+    const real t167 = -DhatM - L4*t166 - (W4*W4)*t134 + phi1*t125*t8 + phi2*t128*t23 + r_d1*(L3*t147 + t153) + r_d2*(L3*t123 + t107*t57 + t110*t58 + t148) + r_d3*t124 + r_d4 + t104*(t142 + t58*t95) + t125*t13 + t126*t13 + t126*t8 + t127*t23 + t127*t26 + t128*t26 - t129*t13 - t129*t8 - t130*t23 - t130*t26 + t14*t50 - NHM_R(0.5)*t156*t157*t56 - t24*t51 - t27*t51 + t50*t9 + t68*(-L3*t144 - t138 - t142 + t145*(-t57 - t58) - t148) + t94*(t138 + t57*t76) + v*(-L3*t154 + t145*(-t59 - t61) - t149 - t152 - t153) + v1*(t149 - t150 + t151) + v2*(t150 - t151 + t152) + (-t124 - t143)*(t101*t58 + t137*v + t141*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165 + t53*t60 + t55*t62 + t59*v1 + t61*v2);
     const real t168 = (-DhatS - L7*t122 - (W7*W7)*t48 + phi1*t31*t35 - phi2*t29*t42 + r_d1*t113 + r_d2*(t107 - t110) + t104*(-t55 - t95) + t121*(-L5 - L6) - t167*t34 + t29*t38 - t29*t40 + t29*t51 + t30*t38 - t30*t40 - t30*t42 + t30*t51 + t31*t36 - t31*t39 + t32*t49 + t33*t35 + t33*t36 - t33*t39 + t33*t50 + t43*(-L5*L6 - t44) + t68*(-t53 + t55) - t71*t75 + t94*(t53 + t76) + v*(-t113 - t114 - t118) + v1*(t114 - t117) + v2*(t117 + t118))/(t18*t29 + t25*t30 - t28*t34);
     const real t169 = t16*(t167 - t168*t28);
     const real t170 = d1*t11;
@@ -367,7 +393,7 @@ int nhm_ctrl(
     const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t28*nhm_fmin(0, t168)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + nhm_fmax(0, t168)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dFhatM = t155;
+    const real dFhatM = t156;
     const real dDhatM = nhm_fmax(0, t172)*nhm_fmin(1, nhm_fmax(0, t171*(-DhatM + DmaxM))) + nhm_fmin(0, t172)*nhm_fmin(1, nhm_fmax(0, t171*(DhatM + DmaxM)));
     const real dFhatS = t75;
     const real dDhatS = nhm_fmax(0, t174)*nhm_fmin(1, nhm_fmax(0, t173*(-DhatS + DmaxS))) + nhm_fmin(0, t174)*nhm_fmin(1, nhm_fmax(0, t173*(DhatS + DmaxS)));
@@ -381,8 +407,11 @@ int nhm_ctrl(
     const real e6 = t48;
     const real e7 = t122;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(u1) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((u1 + u2) + (dFhatM + dDhatM)) + ((dFhatS + dDhatS) + e1)) + (((e2 + e3) + e4) + ((e5 +
+        e6) + e7)));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(u2) ||
         !isfinite(dFhatM) ||
         !isfinite(dDhatM) ||
@@ -394,7 +423,7 @@ int nhm_ctrl(
         !isfinite(e4) ||
         !isfinite(e5) ||
         !isfinite(e6) ||
-        !isfinite(e7)) {
+        !isfinite(e7))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;

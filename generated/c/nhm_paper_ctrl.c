@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_ctrl: Control law of the paper design: spool inputs, adaptation and errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 39853 operations (sympy count_ops) before cse, 1271 after. */
+ * 39853 operations (sympy count_ops) before cse, 1264 after. */
 
 #include "nhm_paper_ctrl.h"
 
@@ -20,14 +20,6 @@ int nhm_paper_ctrl(
     const real z[10], const real r[6], const real dhat[6], const real p[46],
     real u[2], real dhat_dot[6], real e[8])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(z, 10) ||
-        !nhm_all_finite(r, 6) ||
-        !nhm_all_finite(dhat, 6) ||
-        !nhm_all_finite(p, 46)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* z: measured state */
     const real x = z[0]; /* [m] */
     const real v = z[1]; /* [m/s] */
@@ -104,75 +96,108 @@ int nhm_paper_ctrl(
     const real eps_vel = p[44]; /* [m/s] */
     const real eps_p = p[45]; /* [Pa] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < Cd2) || /* Cd2 > 0 */
-        !(0 < Ad2) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= C02) || /* C02 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 <= c02) || /* c02 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < L4) || /* L4 > 0 */
-        !(0 < L5) || /* L5 > 0 */
-        !(0 < L6) || /* L6 > 0 */
-        !(0 < L7) || /* L7 > 0 */
-        !(0 < L8) || /* L8 > 0 */
-        !(0 < L9) || /* L9 > 0 */
-        !(0 < q1) || /* q1 > 0 */
-        !(0 < q2) || /* q2 > 0 */
-        !(0 < q3) || /* q3 > 0 */
-        !(0 < q4) || /* q4 > 0 */
-        !(0 < q5) || /* q5 > 0 */
-        !(0 < q6) || /* q6 > 0 */
-        !(0 < eps_v) || /* eps_v > 0 */
-        !(0 < eps_vel) || /* eps_vel > 0 */
-        !(0 < eps_p)) { /* eps_p > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((((x + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 + r_d2))
+        + ((r_d3 + r_d4) + (r_d5 + Dhat1)))) + (((((Dhat2 + Dhat3) + Dhat4) + (Dhat5 + Dhat6)) + ((m
+        + k1) + (k2 + d1))) + (((d2 + m1) + (m2 + A1)) + ((A2 + phi1) + (phi2 + y01))))) + ((((((y02
+        + rho) + beta) + (Cd + w)) + ((Cd1 + Ad1) + (Cd2 + Ad2))) + (((ps + D1) + (D2 + C01)) +
+        ((C02 + c01) + (c02 + L1)))) + (((((L2 + L3) + L4) + (L5 + L6)) + ((L7 + L8) + (L9 + q1))) +
+        (((q2 + q3) + (q4 + q5)) + ((q6 + eps_v) + (eps_vel + eps_p))))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(m1,
+        m2), A1)), nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(y01, y02))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(rho, beta), Cd), nhm_min2(w, Cd1)),
+        nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(ps, L1)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(L2, L3), L4), nhm_min2(nhm_min2(L5, L6), L7)),
+        nhm_min2(nhm_min2(nhm_min2(L8, L9), q1), nhm_min2(q2, q3))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(q4, q5), q6), nhm_min2(eps_v, eps_vel)),
+        nhm_min2(nhm_min2(nhm_min2(eps_p, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
+        y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, D1)),
+        nhm_min2(nhm_min2(D2, C01), nhm_min2(C02, c01))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(c02,
+        p3), ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps -
+        p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(z, 10) ||
+            !nhm_all_finite(r, 6) ||
+            !nhm_all_finite(dhat, 6) ||
+            !nhm_all_finite(p, 46)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < Cd2) || /* Cd2 > 0 */
+            !(0 < Ad2) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= C02) || /* C02 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 <= c02) || /* c02 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < L4) || /* L4 > 0 */
+            !(0 < L5) || /* L5 > 0 */
+            !(0 < L6) || /* L6 > 0 */
+            !(0 < L7) || /* L7 > 0 */
+            !(0 < L8) || /* L8 > 0 */
+            !(0 < L9) || /* L9 > 0 */
+            !(0 < q1) || /* q1 > 0 */
+            !(0 < q2) || /* q2 > 0 */
+            !(0 < q3) || /* q3 > 0 */
+            !(0 < q4) || /* q4 > 0 */
+            !(0 < q5) || /* q5 > 0 */
+            !(0 < q6) || /* q6 > 0 */
+            !(0 < eps_v) || /* eps_v > 0 */
+            !(0 < eps_vel) || /* eps_vel > 0 */
+            !(0 < eps_p)) { /* eps_p > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -205,325 +230,327 @@ int nhm_paper_ctrl(
     const real t26 = L1*t25 - r_d1 + v;
     const real t27 = 1/eps_vel;
     const real t28 = t26*t27;
-    const real t29 = NHM_COSH(t28);
-    const real t30 = 1/(t29*t29);
-    const real t31 = t27*t30;
-    const real t32 = Dhat1*t31;
-    const real t33 = L1 + L2 + t32;
-    const real t34 = t15*t33;
-    const real t35 = L1*L2 + L1*t32 + 1;
-    const real t36 = t15*t35;
-    const real t37 = 1/q1;
-    const real t38 = NHM_TANH(t28);
-    const real t39 = (t38*t38);
-    const real t40 = k1*t23;
-    const real t41 = k2*t23;
-    const real t42 = -t40 - t41;
-    const real t43 = -t35 - t42;
-    const real t44 = t15*t43;
-    const real t45 = d1*t23;
-    const real t46 = d2*t23;
-    const real t47 = t40*x + t41*x + t45*v + t46*v;
-    const real t48 = k1*t23*y1 - t47;
-    const real t49 = -t45 - t46;
-    const real t50 = t33 + t49;
-    const real t51 = -t50;
-    const real t52 = t15*t51;
-    const real t53 = Dhat1*t38;
-    const real t54 = L1*r_d1;
-    const real t55 = L1*v;
-    const real t56 = r_d2 + t24 + t47 + t54 - t55;
-    const real t57 = t15*(-L2*t26 - t53 + t56);
-    const real t58 = -t57 + y1;
-    const real t59 = L3*t58 + k1*t23*t26 + m*t14*t26*t37*t39 - r_d1*t36 - r_d2*t34 - t22 - t44*v - t48*t52 + v1;
-    const real t60 = 1/m1;
-    const real t61 = A1*t60;
-    const real t62 = t27*t59;
-    const real t63 = Dhat2*t27/(NHM_COSH(t62)*NHM_COSH(t62));
-    const real t64 = L3*t15;
-    const real t65 = t34 + t64;
-    const real t66 = 1/eps_v;
-    const real t67 = t66*v1;
-    const real t68 = d1*t60;
-    const real t69 = k1*t60;
-    const real t70 = C01*t60*NHM_TANH(t67) + D1*t60*v1 + p3*phi1*t61 - t68*v + t68*v1 - t69*x + t69*y1;
-    const real t71 = -t68;
-    const real t72 = L3 + t50;
-    const real t73 = NHM_TANH(t62);
-    const real t74 = t59/q2;
-    const real t75 = -t65;
-    const real t76 = 4*t30;
-    const real t77 = t15*t76;
-    const real t78 = t48*t77;
-    const real t79 = 1/(eps_vel*eps_vel);
-    const real t80 = t53*t79;
-    const real t81 = t37*t38;
-    const real t82 = t28*t30;
-    const real t83 = t81*t82;
-    const real t84 = t77*t80;
-    const real t85 = t15*t37;
-    const real t86 = t39*t85;
-    const real t87 = t33*t64 + t36 + t40 + t86;
-    const real t88 = -t69;
-    const real t89 = 2*t79;
-    const real t90 = t30*t89;
-    const real t91 = t53*t90;
-    const real t92 = r_d2*t91;
-    const real t93 = t54*t91;
-    const real t94 = -t45 - t46;
-    const real t95 = t15*t48*t91;
-    const real t96 = t15*t92;
-    const real t97 = 2*t15;
-    const real t98 = t83*t97;
-    const real t99 = -t15*t55*t91 + t15*t93 - t95 + t96 + t98;
-    const real t100 = -L3*m*t14*t51 - m*t14*t43 - m*t14*t51*t94 + t40 + t86 + t99;
-    const real t101 = -t100;
-    const real t102 = t15*t38;
-    const real t103 = t15*t31;
-    const real t104 = -L1*m*r_d1*t14*t27*t30 - m*r_d2*t14*t27*t30 + t103*t48 + t103*t55 + t38*t64;
-    const real t105 = t31*t64;
-    const real t106 = t102*t90;
-    const real t107 = r_d2*t106;
-    const real t108 = (L1*L1);
-    const real t109 = t106*t108;
-    const real t110 = t106*t48;
-    const real t111 = L1*t105 + L1*t107 - L1*t110 + r_d1*t109 - t109*v;
-    const real t112 = L1*t103;
-    const real t113 = t105 + t106*t54 - t106*t55 + t107 - t110 + t112;
-    const real t114 = -t40 - t41;
-    const real t115 = -t103*t114 - t111;
-    const real t116 = -t103*t94 - t113;
-    const real t117 = t26*t81;
-    const real t118 = L1*t40;
-    const real t119 = L1*t86;
-    const real t120 = L1*t95;
-    const real t121 = t15*t91;
-    const real t122 = t108*t121;
-    const real t123 = t122*v;
-    const real t124 = L1*t96;
-    const real t125 = r_d1*t122;
-    const real t126 = L1*t98;
-    const real t127 = t118 + t119 - t120 - t123 + t124 + t125 + t126;
-    const real t128 = L3*t36 + t127;
-    const real t129 = t87 + t99;
-    const real t130 = -L3*m*t14*t43 - m*t114*t14*t51 + t127;
-    const real t131 = -t104;
-    const real t132 = t131*t81;
-    const real t133 = p1 - t16*(-Dhat2*t73 - L4*t59 + r_d1*t128 + r_d2*t129 + r_d3*t65 + r_d4*t15 + t101*t48 - t130*v + t132*t26 + t57 + t70 - t72*v1 - y1);
-    const real t134 = 1/eps_p;
-    const real t135 = NHM_TANH(t133*t134);
-    const real t136 = t91*v1;
-    const real t137 = L1*t136;
-    const real t138 = t22*t91;
-    const real t139 = L1*t138;
-    const real t140 = L1*t132;
-    const real t141 = t131*t37*t82;
-    const real t142 = L1*t141;
-    const real t143 = -t128;
-    const real t144 = 1/(t29*t29*t29*t29);
-    const real t145 = 1/(eps_vel*eps_vel*eps_vel);
-    const real t146 = r_d2*t145;
-    const real t147 = t144*t146;
-    const real t148 = Dhat1*t97;
-    const real t149 = t147*t148;
-    const real t150 = (L1*L1*L1);
-    const real t151 = t144*t145;
-    const real t152 = t148*t151;
-    const real t153 = t150*t152;
-    const real t154 = t144*t26*t89;
-    const real t155 = t154*t85;
-    const real t156 = t64*t91;
-    const real t157 = 4*t81;
-    const real t158 = t103*t157;
-    const real t159 = t146*t39;
-    const real t160 = Dhat1*t159;
-    const real t161 = t160*t77;
-    const real t162 = t145*t39;
-    const real t163 = Dhat1*t162;
-    const real t164 = t163*t77;
-    const real t165 = r_d1*t164;
-    const real t166 = t150*v;
-    const real t167 = t76*t79;
-    const real t168 = t167*t26*t86;
-    const real t169 = t152*t48;
-    const real t170 = t163*t78;
-    const real t171 = -r_d1*t153 - t108*t149 - t108*t155 + t108*t156 - t108*t158 + t108*t161 + t108*t168 + t108*t169 - t108*t170 + t150*t165 + t153*v - t164*t166;
-    const real t172 = t108*t152;
-    const real t173 = L1*t77;
-    const real t174 = t108*v;
-    const real t175 = t167*t26;
-    const real t176 = -L1*t149 - L1*t155 + L1*t156 + L1*t169 - L1*t170 - r_d1*t172 + t108*t165 - t112*t157 + t119*t175 + t122 + t160*t173 - t164*t174 + t172*v;
-    const real t177 = t114*t121;
-    const real t178 = -L1*t177 - t171;
-    const real t179 = t121*t94;
-    const real t180 = L1*t179 + t176;
-    const real t181 = -t180;
-    const real t182 = t173*t80;
-    const real t183 = -t149 - t152*t54 + t152*t55 - t155 + t156 - t158 + t161 + t164*t54 - t164*t55 + t168 + t169 - t170 + t182;
-    const real t184 = -t176 - t177;
-    const real t185 = -t179 - t183;
-    const real t186 = -t129;
-    const real t187 = t177 + t180;
-    const real t188 = A2*y02;
-    const real t189 = A2*y2;
-    const real t190 = 1/(phi2*t188 + phi2*t189);
-    const real t191 = beta*phi2*t190;
-    const real t192 = 1/(t188 - t189);
-    const real t193 = beta*t192;
-    const real t194 = 1/k2;
-    const real t195 = m*t194;
-    const real t196 = 1/A2;
-    const real t197 = m2*t196;
-    const real t198 = A2*v2;
-    const real t199 = beta*c02;
-    const real t200 = nhm_ssqrt(p2 - p4);
-    const real t201 = 1/m2;
-    const real t202 = r_d3*t195;
-    const real t203 = Dhat4*t31;
-    const real t204 = L1 + L6 + t203;
-    const real t205 = t195*t204;
-    const real t206 = L1*L6 + L1*t203 + 1;
-    const real t207 = t195*t206;
-    const real t208 = 1/q4;
-    const real t209 = -t206 - t42;
-    const real t210 = t195*t209;
-    const real t211 = k2*t23*y2 - t47;
-    const real t212 = t204 + t49;
-    const real t213 = -t212;
-    const real t214 = t195*t213;
-    const real t215 = Dhat4*t38;
-    const real t216 = t195*(-L6*t26 - t215 + t56);
-    const real t217 = -t216 + y2;
-    const real t218 = L7*t217 + k2*t23*t26 + m*t194*t208*t26*t39 - r_d1*t207 - r_d2*t205 - t202 - t210*v - t211*t214 + v2;
-    const real t219 = t218*t27;
-    const real t220 = Dhat5*t27/(NHM_COSH(t219)*NHM_COSH(t219));
-    const real t221 = L7*t195;
-    const real t222 = t205 + t221;
-    const real t223 = A2*t201;
-    const real t224 = t66*v2;
-    const real t225 = d2*t201;
-    const real t226 = k2*t201;
-    const real t227 = C02*t201*NHM_TANH(t224) + D2*t201*v2 - p4*phi2*t223 - t225*v + t225*v2 - t226*x + t226*y2;
-    const real t228 = -t225;
-    const real t229 = L7 + t212;
-    const real t230 = 1/q5;
-    const real t231 = NHM_TANH(t219);
-    const real t232 = -t222;
-    const real t233 = t195*t211;
-    const real t234 = t167*t215;
-    const real t235 = t208*t38;
-    const real t236 = t235*t82;
-    const real t237 = t195*t234;
-    const real t238 = t195*t208;
-    const real t239 = t238*t39;
-    const real t240 = t204*t221 + t207 + t239 + t41;
-    const real t241 = -t226;
-    const real t242 = t215*t90;
-    const real t243 = r_d2*t242;
-    const real t244 = t242*t54;
-    const real t245 = t195*t211*t242;
-    const real t246 = t195*t243;
-    const real t247 = 2*t195;
-    const real t248 = t236*t247;
-    const real t249 = -t195*t242*t55 + t195*t244 - t245 + t246 + t248;
-    const real t250 = -L7*m*t194*t213 - m*t194*t209 - m*t194*t213*t94 + t239 + t249 + t41;
-    const real t251 = -t250;
-    const real t252 = t195*t38;
-    const real t253 = t195*t31;
-    const real t254 = -L1*m*r_d1*t194*t27*t30 - m*r_d2*t194*t27*t30 + t211*t253 + t221*t38 + t253*t55;
-    const real t255 = t221*t31;
-    const real t256 = t252*t90;
-    const real t257 = r_d2*t256;
-    const real t258 = t108*t256;
-    const real t259 = t211*t256;
-    const real t260 = L1*t255 + L1*t257 - L1*t259 + r_d1*t258 - t258*v;
-    const real t261 = L1*t253;
-    const real t262 = t255 + t256*t54 - t256*t55 + t257 - t259 + t261;
-    const real t263 = -t114*t253 - t260;
-    const real t264 = -t253*t94 - t262;
-    const real t265 = t235*t26;
-    const real t266 = L1*t41;
-    const real t267 = L1*t239;
-    const real t268 = L1*t245;
-    const real t269 = t195*t242;
-    const real t270 = t108*t269;
-    const real t271 = t270*v;
-    const real t272 = L1*t246;
-    const real t273 = r_d1*t270;
-    const real t274 = L1*t248;
-    const real t275 = t266 + t267 - t268 - t271 + t272 + t273 + t274;
-    const real t276 = L7*t207 + t275;
-    const real t277 = t240 + t249;
-    const real t278 = -L7*m*t194*t209 - m*t114*t194*t213 + t275;
-    const real t279 = -t254;
-    const real t280 = t235*t279;
-    const real t281 = p2 + t197*(-Dhat5*t231 - L8*t218 + r_d1*t276 + r_d2*t277 + r_d3*t222 + r_d4*t195 + t211*t251 + t216 + t227 - t229*v2 + t26*t280 - t278*v - y2);
-    const real t282 = NHM_TANH(t134*t281);
-    const real t283 = t242*v2;
-    const real t284 = L1*t283;
-    const real t285 = t202*t242;
-    const real t286 = L1*t285;
-    const real t287 = L1*t280;
-    const real t288 = t208*t279*t82;
-    const real t289 = L1*t288;
-    const real t290 = -t276;
-    const real t291 = Dhat4*t247;
-    const real t292 = t147*t291;
-    const real t293 = t151*t291;
-    const real t294 = t150*t293;
-    const real t295 = t154*t238;
-    const real t296 = t221*t242;
-    const real t297 = 4*t235;
-    const real t298 = t253*t297;
-    const real t299 = Dhat4*t76;
-    const real t300 = t159*t299;
-    const real t301 = t195*t300;
-    const real t302 = t162*t299;
-    const real t303 = t195*t302;
-    const real t304 = r_d1*t303;
-    const real t305 = t167*t239*t26;
-    const real t306 = t211*t293;
-    const real t307 = t233*t302;
-    const real t308 = -r_d1*t294 - t108*t292 - t108*t295 + t108*t296 - t108*t298 + t108*t301 + t108*t305 + t108*t306 - t108*t307 + t150*t304 - t166*t303 + t294*v;
-    const real t309 = t108*t293;
-    const real t310 = L1*t195;
-    const real t311 = -L1*t292 - L1*t295 + L1*t296 + L1*t306 - L1*t307 - r_d1*t309 + t108*t304 - t174*t303 + t175*t267 - t261*t297 + t270 + t300*t310 + t309*v;
-    const real t312 = t114*t269;
-    const real t313 = -L1*t312 - t308;
-    const real t314 = t269*t94;
-    const real t315 = L1*t314 + t311;
-    const real t316 = -t315;
-    const real t317 = t234*t310;
-    const real t318 = -t292 - t293*t54 + t293*t55 - t295 + t296 - t298 + t301 + t303*t54 - t303*t55 + t305 + t306 - t307 + t317;
-    const real t319 = -t311 - t312;
-    const real t320 = -t314 - t318;
-    const real t321 = -t277;
-    const real t322 = t312 + t315;
+    const real t29 = nhm_sech2(t28);
+    const real t30 = t27*t29;
+    const real t31 = Dhat1*t30;
+    const real t32 = L1 + L2 + t31;
+    const real t33 = t15*t32;
+    const real t34 = L1*L2 + L1*t31 + 1;
+    const real t35 = t15*t34;
+    const real t36 = 1/q1;
+    const real t37 = NHM_TANH(t28);
+    const real t38 = (t37*t37);
+    const real t39 = k1*t23;
+    const real t40 = k2*t23;
+    const real t41 = -t39 - t40;
+    const real t42 = -t34 - t41;
+    const real t43 = t15*t42;
+    const real t44 = d1*t23;
+    const real t45 = d2*t23;
+    const real t46 = t39*x + t40*x + t44*v + t45*v;
+    const real t47 = k1*t23*y1 - t46;
+    const real t48 = -t44 - t45;
+    const real t49 = t32 + t48;
+    const real t50 = -t49;
+    const real t51 = t15*t50;
+    const real t52 = Dhat1*t37;
+    const real t53 = L1*r_d1;
+    const real t54 = L1*v;
+    const real t55 = r_d2 + t24 + t46 + t53 - t54;
+    const real t56 = t15*(-L2*t26 - t52 + t55);
+    const real t57 = -t56 + y1;
+    const real t58 = L3*t57 + k1*t23*t26 + m*t14*t26*t36*t38 - r_d1*t35 - r_d2*t33 - t22 - t43*v - t47*t51 + v1;
+    const real t59 = 1/m1;
+    const real t60 = A1*t59;
+    const real t61 = t27*t58;
+    const real t62 = Dhat2*t27*nhm_sech2(t61);
+    const real t63 = L3*t15;
+    const real t64 = t33 + t63;
+    const real t65 = 1/eps_v;
+    const real t66 = t65*v1;
+    const real t67 = d1*t59;
+    const real t68 = k1*t59;
+    const real t69 = C01*t59*NHM_TANH(t66) + D1*t59*v1 + p3*phi1*t60 - t67*v + t67*v1 - t68*x + t68*y1;
+    const real t70 = -t67;
+    const real t71 = L3 + t49;
+    const real t72 = NHM_TANH(t61);
+    const real t73 = t58/q2;
+    const real t74 = -t64;
+    const real t75 = 4*t29;
+    const real t76 = t15*t75;
+    const real t77 = t47*t76;
+    const real t78 = 1/(eps_vel*eps_vel);
+    const real t79 = t52*t78;
+    const real t80 = t36*t37;
+    const real t81 = t28*t29;
+    const real t82 = t80*t81;
+    const real t83 = t76*t79;
+    const real t84 = t15*t36;
+    const real t85 = t38*t84;
+    const real t86 = t32*t63 + t35 + t39 + t85;
+    const real t87 = -t68;
+    const real t88 = 2*t78;
+    const real t89 = t29*t88;
+    const real t90 = t52*t89;
+    const real t91 = r_d2*t90;
+    const real t92 = t53*t90;
+    const real t93 = -t44 - t45;
+    const real t94 = t15*t47*t90;
+    const real t95 = t15*t91;
+    const real t96 = 2*t15;
+    const real t97 = t82*t96;
+    const real t98 = -t15*t54*t90 + t15*t92 - t94 + t95 + t97;
+    const real t99 = -L3*m*t14*t50 - m*t14*t42 - m*t14*t50*t93 + t39 + t85 + t98;
+    const real t100 = -t99;
+    const real t101 = t15*t37;
+    const real t102 = t15*t30;
+    const real t103 = -L1*m*r_d1*t14*t27*t29 - m*r_d2*t14*t27*t29 + t102*t47 + t102*t54 + t37*t63;
+    const real t104 = t30*t63;
+    const real t105 = t101*t89;
+    const real t106 = r_d2*t105;
+    const real t107 = (L1*L1);
+    const real t108 = t105*t107;
+    const real t109 = t105*t47;
+    const real t110 = L1*t104 + L1*t106 - L1*t109 + r_d1*t108 - t108*v;
+    const real t111 = L1*t102;
+    const real t112 = t104 + t105*t53 - t105*t54 + t106 - t109 + t111;
+    const real t113 = -t39 - t40;
+    const real t114 = -t102*t113 - t110;
+    const real t115 = -t102*t93 - t112;
+    const real t116 = t26*t80;
+    const real t117 = L1*t39;
+    const real t118 = L1*t85;
+    const real t119 = L1*t94;
+    const real t120 = t15*t90;
+    const real t121 = t107*t120;
+    const real t122 = t121*v;
+    const real t123 = L1*t95;
+    const real t124 = r_d1*t121;
+    const real t125 = L1*t97;
+    const real t126 = t117 + t118 - t119 - t122 + t123 + t124 + t125;
+    const real t127 = L3*t35 + t126;
+    const real t128 = t86 + t98;
+    const real t129 = -L3*m*t14*t42 - m*t113*t14*t50 + t126;
+    const real t130 = -t103;
+    const real t131 = t130*t80;
+    const real t132 = p1 - t16*(-Dhat2*t72 - L4*t58 + r_d1*t127 + r_d2*t128 + r_d3*t64 + r_d4*t15 + t100*t47 - t129*v + t131*t26 + t56 + t69 - t71*v1 - y1);
+    const real t133 = 1/eps_p;
+    const real t134 = NHM_TANH(t132*t133);
+    const real t135 = t90*v1;
+    const real t136 = L1*t135;
+    const real t137 = t22*t90;
+    const real t138 = L1*t137;
+    const real t139 = L1*t131;
+    const real t140 = t130*t36*t81;
+    const real t141 = L1*t140;
+    const real t142 = -t127;
+    const real t143 = (t29*t29);
+    const real t144 = 1/(eps_vel*eps_vel*eps_vel);
+    const real t145 = r_d2*t144;
+    const real t146 = t143*t145;
+    const real t147 = Dhat1*t96;
+    const real t148 = t146*t147;
+    const real t149 = (L1*L1*L1);
+    const real t150 = t143*t144;
+    const real t151 = t147*t150;
+    const real t152 = t149*t151;
+    const real t153 = t143*t26*t88;
+    const real t154 = t153*t84;
+    const real t155 = t63*t90;
+    const real t156 = 4*t80;
+    const real t157 = t102*t156;
+    const real t158 = t145*t38;
+    const real t159 = Dhat1*t158;
+    const real t160 = t159*t76;
+    const real t161 = t144*t38;
+    const real t162 = Dhat1*t161;
+    const real t163 = t162*t76;
+    const real t164 = r_d1*t163;
+    const real t165 = t149*v;
+    const real t166 = t75*t78;
+    const real t167 = t166*t26*t85;
+    const real t168 = t151*t47;
+    const real t169 = t162*t77;
+    const real t170 = -r_d1*t152 - t107*t148 - t107*t154 + t107*t155 - t107*t157 + t107*t160 + t107*t167 + t107*t168 - t107*t169 + t149*t164 + t152*v - t163*t165;
+    const real t171 = t107*t151;
+    const real t172 = L1*t76;
+    const real t173 = t107*v;
+    const real t174 = t166*t26;
+    const real t175 = -L1*t148 - L1*t154 + L1*t155 + L1*t168 - L1*t169 - r_d1*t171 + t107*t164 - t111*t156 + t118*t174 + t121 + t159*t172 - t163*t173 + t171*v;
+    const real t176 = t113*t120;
+    const real t177 = -L1*t176 - t170;
+    const real t178 = t120*t93;
+    const real t179 = L1*t178 + t175;
+    const real t180 = -t179;
+    const real t181 = t172*t79;
+    const real t182 = -t148 - t151*t53 + t151*t54 - t154 + t155 - t157 + t160 + t163*t53 - t163*t54 + t167 + t168 - t169 + t181;
+    const real t183 = -t175 - t176;
+    const real t184 = -t178 - t182;
+    const real t185 = -t128;
+    const real t186 = t176 + t179;
+    const real t187 = A2*y02;
+    const real t188 = A2*y2;
+    const real t189 = 1/(phi2*t187 + phi2*t188);
+    const real t190 = beta*phi2*t189;
+    const real t191 = 1/(t187 - t188);
+    const real t192 = beta*t191;
+    const real t193 = 1/k2;
+    const real t194 = m*t193;
+    const real t195 = 1/A2;
+    const real t196 = m2*t195;
+    const real t197 = A2*v2;
+    const real t198 = beta*c02;
+    const real t199 = nhm_ssqrt(p2 - p4);
+    const real t200 = 1/m2;
+    const real t201 = r_d3*t194;
+    const real t202 = Dhat4*t30;
+    const real t203 = L1 + L6 + t202;
+    const real t204 = t194*t203;
+    const real t205 = L1*L6 + L1*t202 + 1;
+    const real t206 = t194*t205;
+    const real t207 = 1/q4;
+    const real t208 = -t205 - t41;
+    const real t209 = t194*t208;
+    const real t210 = k2*t23*y2 - t46;
+    const real t211 = t203 + t48;
+    const real t212 = -t211;
+    const real t213 = t194*t212;
+    const real t214 = Dhat4*t37;
+    const real t215 = t194*(-L6*t26 - t214 + t55);
+    const real t216 = -t215 + y2;
+    const real t217 = L7*t216 + k2*t23*t26 + m*t193*t207*t26*t38 - r_d1*t206 - r_d2*t204 - t201 - t209*v - t210*t213 + v2;
+    const real t218 = t217*t27;
+    const real t219 = Dhat5*t27*nhm_sech2(t218);
+    const real t220 = L7*t194;
+    const real t221 = t204 + t220;
+    const real t222 = A2*t200;
+    const real t223 = t65*v2;
+    const real t224 = d2*t200;
+    const real t225 = k2*t200;
+    const real t226 = C02*t200*NHM_TANH(t223) + D2*t200*v2 - p4*phi2*t222 - t224*v + t224*v2 - t225*x + t225*y2;
+    const real t227 = -t224;
+    const real t228 = L7 + t211;
+    const real t229 = 1/q5;
+    const real t230 = NHM_TANH(t218);
+    const real t231 = -t221;
+    const real t232 = t194*t210;
+    const real t233 = t166*t214;
+    const real t234 = t207*t37;
+    const real t235 = t234*t81;
+    const real t236 = t194*t233;
+    const real t237 = t194*t207;
+    const real t238 = t237*t38;
+    const real t239 = t203*t220 + t206 + t238 + t40;
+    const real t240 = -t225;
+    const real t241 = t214*t89;
+    const real t242 = r_d2*t241;
+    const real t243 = t241*t53;
+    const real t244 = t194*t210*t241;
+    const real t245 = t194*t242;
+    const real t246 = 2*t194;
+    const real t247 = t235*t246;
+    const real t248 = -t194*t241*t54 + t194*t243 - t244 + t245 + t247;
+    const real t249 = -L7*m*t193*t212 - m*t193*t208 - m*t193*t212*t93 + t238 + t248 + t40;
+    const real t250 = -t249;
+    const real t251 = t194*t37;
+    const real t252 = t194*t30;
+    const real t253 = -L1*m*r_d1*t193*t27*t29 - m*r_d2*t193*t27*t29 + t210*t252 + t220*t37 + t252*t54;
+    const real t254 = t220*t30;
+    const real t255 = t251*t89;
+    const real t256 = r_d2*t255;
+    const real t257 = t107*t255;
+    const real t258 = t210*t255;
+    const real t259 = L1*t254 + L1*t256 - L1*t258 + r_d1*t257 - t257*v;
+    const real t260 = L1*t252;
+    const real t261 = t254 + t255*t53 - t255*t54 + t256 - t258 + t260;
+    const real t262 = -t113*t252 - t259;
+    const real t263 = -t252*t93 - t261;
+    const real t264 = t234*t26;
+    const real t265 = L1*t40;
+    const real t266 = L1*t238;
+    const real t267 = L1*t244;
+    const real t268 = t194*t241;
+    const real t269 = t107*t268;
+    const real t270 = t269*v;
+    const real t271 = L1*t245;
+    const real t272 = r_d1*t269;
+    const real t273 = L1*t247;
+    const real t274 = t265 + t266 - t267 - t270 + t271 + t272 + t273;
+    const real t275 = L7*t206 + t274;
+    const real t276 = t239 + t248;
+    const real t277 = -L7*m*t193*t208 - m*t113*t193*t212 + t274;
+    const real t278 = -t253;
+    const real t279 = t234*t278;
+    const real t280 = p2 + t196*(-Dhat5*t230 - L8*t217 + r_d1*t275 + r_d2*t276 + r_d3*t221 + r_d4*t194 + t210*t250 + t215 + t226 - t228*v2 + t26*t279 - t277*v - y2);
+    const real t281 = NHM_TANH(t133*t280);
+    const real t282 = t241*v2;
+    const real t283 = L1*t282;
+    const real t284 = t201*t241;
+    const real t285 = L1*t284;
+    const real t286 = L1*t279;
+    const real t287 = t207*t278*t81;
+    const real t288 = L1*t287;
+    const real t289 = -t275;
+    const real t290 = Dhat4*t246;
+    const real t291 = t146*t290;
+    const real t292 = t150*t290;
+    const real t293 = t149*t292;
+    const real t294 = t153*t237;
+    const real t295 = t220*t241;
+    const real t296 = 4*t234;
+    const real t297 = t252*t296;
+    const real t298 = Dhat4*t75;
+    const real t299 = t158*t298;
+    const real t300 = t194*t299;
+    const real t301 = t161*t298;
+    const real t302 = t194*t301;
+    const real t303 = r_d1*t302;
+    const real t304 = t166*t238*t26;
+    const real t305 = t210*t292;
+    const real t306 = t232*t301;
+    const real t307 = -r_d1*t293 - t107*t291 - t107*t294 + t107*t295 - t107*t297 + t107*t300 + t107*t304 + t107*t305 - t107*t306 + t149*t303 - t165*t302 + t293*v;
+    const real t308 = t107*t292;
+    const real t309 = L1*t194;
+    const real t310 = -L1*t291 - L1*t294 + L1*t295 + L1*t305 - L1*t306 - r_d1*t308 + t107*t303 - t173*t302 + t174*t266 - t260*t296 + t269 + t299*t309 + t308*v;
+    const real t311 = t113*t268;
+    const real t312 = -L1*t311 - t307;
+    const real t313 = t268*t93;
+    const real t314 = L1*t313 + t310;
+    const real t315 = -t314;
+    const real t316 = t233*t309;
+    const real t317 = -t291 - t292*t53 + t292*t54 - t294 + t295 - t297 + t300 + t302*t53 - t302*t54 + t304 + t305 - t306 + t316;
+    const real t318 = -t310 - t311;
+    const real t319 = -t313 - t317;
+    const real t320 = -t276;
+    const real t321 = t311 + t314;
 
     /* u: spool positions */
-    const real u1 = (-Dhat3*t135 - L5*t133 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(-L4*t143 + r_d1*t171 + r_d2*t176 + t111*t117 - t137 + t139 - t140 - t142 - t143*t63 + t178*v + t181*t48 + t36) + r_d2*t16*(-L4*t186 + r_d1*t176 + r_d2*t183 + t113*t117 + t128 - t132 - t136 + t138 - t141 + t184*v + t185*t48 - t186*t63 + t34) + r_d3*t16*(-L4*t75 + r_d2*t84 + 3*t15*t83 + t15 + t54*t84 - t55*t84 - t63*t75 - t78*t80 + t87) + r_d4*t16*(L4*t15 + t15*t63 + t65) + r_d5*t15*t16 + t117*t16*(-L4*t104 + r_d1*t111 + r_d2*t113 - t102 - t104*t63 + t115*v + t116*t48 + t22*t31 - t31*v1) + t16*t48*(-L4*t100 + r_d1*t181 + r_d2*t185 - t100*t63 + t101*t94 + t114*t52 + t116*t117 - t118 - t119 + t120 + t123 - t124 - t125 - t126 + t132 + t136 - t138 + t141 + t187*v + t43*t64 + t48*(t183 + t84*t94) + t52 + t71) - t16*(t73*t73)*t74 + t16*v*(-L4*t130 + r_d1*t178 + r_d2*t184 + t101*t114 + t115*t117 - t130*t63 + t137 - t139 + t140 + t142 + t187*t48 + t44 + t88 + v*(t114*t182 + t171)) + t16*v1*(2*Dhat1*L1*t30*t38*t79*v + 2*Dhat1*t30*t38*t48*t79 - L4*t72 + k1*t101*t23 - t63*t72 - t83 - t88 - t92 - t93 - 1) + t16*(A1*p1*t60 - t70)*(C01*t60*t66/(NHM_COSH(t67)*NHM_COSH(t67)) + D1*t60 - L4 - t63 - t71 - t72) + t17*t4 + t20*t8 - t59*t61)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 - t0));
-    const real u2 = (A2*t201*t218 + Ad2*Cd2*beta*t192*t200*t5*t6 - Dhat6*t282 - L9*t281 + beta*c02*p2*t192 + m2*t196*t218*t230*(t231*t231) - p4*t192*t199 + phi2*(Ad2*Cd2*beta*t190*t200*t5*t6 + beta*c02*p2*t190 - p4*t190*t199 - t191*t198) - r_d1*t197*(-L8*t290 + r_d1*t308 + r_d2*t311 + t207 + t211*t316 - t220*t290 + t260*t265 - t284 + t286 - t287 - t289 + t313*v) - r_d2*t197*(-L8*t321 + r_d1*t311 + r_d2*t318 + t205 + t211*t320 - t220*t321 + t262*t265 + t276 - t280 - t283 + t285 - t288 + t319*v) - r_d3*t197*(-L8*t232 + r_d2*t237 + 3*t195*t236 + t195 - t220*t232 - t233*t234 + t237*t54 - t237*t55 + t240) - r_d4*t197*(L8*t195 + t195*t220 + t222) - r_d5*t195*t197 - t193*t198 - t197*t211*(-L8*t250 + r_d1*t316 + r_d2*t320 + t114*t214 + t209*t221 + t211*(t237*t94 + t318) + t214 - t220*t250 + t228 + t251*t94 + t264*t265 - t266 - t267 + t268 + t271 - t272 - t273 - t274 + t280 + t283 - t285 + t288 + t322*v) - t197*t265*(-L8*t254 + r_d1*t260 + r_d2*t262 + t202*t31 + t211*t264 - t220*t254 - t252 + t263*v - t31*v2) - t197*v*(-L8*t278 + r_d1*t313 + r_d2*t319 + t114*t251 + t210 + t211*t322 - t220*t278 + t241 + t263*t265 + t284 - t286 + t287 + t289 + v*(t114*t317 + t308)) - t197*v2*(2*Dhat4*L1*t30*t38*t79*v + 2*Dhat4*t211*t30*t38*t79 - L8*t229 + k2*t23*t251 - t220*t229 - t236 - t241 - t243 - t244 - 1) - t197*(-p2*t223 - t227)*(C02*t201*t66/(NHM_COSH(t224)*NHM_COSH(t224)) + D2*t201 - L8 - t220 - t228 - t229))/(NHM_SQRT(p4)*t13*t191 + t193*t7*t9*NHM_SQRT(-p2 - t0));
+    const real u1 = (-Dhat3*t134 - L5*t132 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(-L4*t142 + r_d1*t170 + r_d2*t175 + t110*t116 - t136 + t138 - t139 - t141 - t142*t62 + t177*v + t180*t47 + t35) + r_d2*t16*(-L4*t185 + r_d1*t175 + r_d2*t182 + t112*t116 + t127 - t131 - t135 + t137 - t140 + t183*v + t184*t47 - t185*t62 + t33) + r_d3*t16*(-L4*t74 + r_d2*t83 + 3*t15*t82 + t15 + t53*t83 - t54*t83 - t62*t74 - t77*t79 + t86) + r_d4*t16*(L4*t15 + t15*t62 + t64) + r_d5*t15*t16 + t116*t16*(-L4*t103 + r_d1*t110 + r_d2*t112 - t101 - t103*t62 + t114*v + t115*t47 + t22*t30 - t30*v1) + t16*t47*(-L4*t99 + r_d1*t180 + r_d2*t184 + t100*t93 + t113*t51 + t115*t116 - t117 - t118 + t119 + t122 - t123 - t124 - t125 + t131 + t135 - t137 + t140 + t186*v + t42*t63 + t47*(t182 + t83*t93) + t51 - t62*t99 + t70) - t16*(t72*t72)*t73 + t16*v*(-L4*t129 + r_d1*t177 + r_d2*t183 + t100*t113 + t114*t116 - t129*t62 + t136 - t138 + t139 + t141 + t186*t47 + t43 + t87 + v*(t113*t181 + t170)) + t16*v1*(2*Dhat1*L1*t29*t37*t78*v + 2*Dhat1*t29*t37*t47*t78 - L4*t71 + k1*t100*t23 - t62*t71 - t82 - t87 - t91 - t92 - 1) + t16*(A1*p1*t59 - t69)*(C01*t59*t65*nhm_sech2(t66) + D1*t59 - L4 - t62 - t70 - t71) + t17*t4 + t20*t8 - t58*t60)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 - t0));
+    const real u2 = (A2*t200*t217 + Ad2*Cd2*beta*t191*t199*t5*t6 - Dhat6*t281 - L9*t280 + beta*c02*p2*t191 + m2*t195*t217*t229*(t230*t230) - p4*t191*t198 + phi2*(Ad2*Cd2*beta*t189*t199*t5*t6 + beta*c02*p2*t189 - p4*t189*t198 - t190*t197) - r_d1*t196*(-L8*t289 + r_d1*t307 + r_d2*t310 + t206 + t210*t315 - t219*t289 + t259*t264 - t283 + t285 - t286 - t288 + t312*v) - r_d2*t196*(-L8*t320 + r_d1*t310 + r_d2*t317 + t204 + t210*t319 - t219*t320 + t261*t264 + t275 - t279 - t282 + t284 - t287 + t318*v) - r_d3*t196*(-L8*t231 + r_d2*t236 + 3*t194*t235 + t194 - t219*t231 - t232*t233 + t236*t53 - t236*t54 + t239) - r_d4*t196*(L8*t194 + t194*t219 + t221) - r_d5*t194*t196 - t192*t197 - t196*t210*(-L8*t249 + r_d1*t315 + r_d2*t319 + t113*t213 + t208*t220 + t210*(t236*t93 + t317) + t213 - t219*t249 + t227 + t250*t93 + t263*t264 - t265 - t266 + t267 + t270 - t271 - t272 - t273 + t279 + t282 - t284 + t287 + t321*v) - t196*t264*(-L8*t253 + r_d1*t259 + r_d2*t261 + t201*t30 + t210*t263 - t219*t253 - t251 + t262*v - t30*v2) - t196*v*(-L8*t277 + r_d1*t312 + r_d2*t318 + t113*t250 + t209 + t210*t321 - t219*t277 + t240 + t262*t264 + t283 - t285 + t286 + t288 + v*(t113*t316 + t307)) - t196*v2*(2*Dhat4*L1*t29*t37*t78*v + 2*Dhat4*t210*t29*t37*t78 - L8*t228 + k2*t23*t250 - t219*t228 - t235 - t240 - t242 - t243 - 1) - t196*(-p2*t222 - t226)*(C02*t200*t65*nhm_sech2(t223) + D2*t200 - L8 - t219 - t227 - t228))/(NHM_SQRT(p4)*t13*t190 + t192*t7*t9*NHM_SQRT(-p2 - t0));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dDhat1 = t117;
-    const real dDhat2 = t73*t74;
-    const real dDhat3 = t133*t135/q3;
-    const real dDhat4 = t265;
-    const real dDhat5 = t218*t230*t231;
-    const real dDhat6 = t281*t282/q6;
+    const real dDhat1 = t116;
+    const real dDhat2 = t72*t73;
+    const real dDhat3 = t132*t134/q3;
+    const real dDhat4 = t264;
+    const real dDhat5 = t217*t229*t230;
+    const real dDhat6 = t280*t281/q6;
 
     /* e: tracking and virtual-control errors */
     const real e1 = t25;
     const real e2 = t26;
-    const real e3 = t58;
-    const real e4 = t59;
-    const real e9 = t133;
-    const real e5 = t217;
-    const real e6 = t218;
-    const real e10 = t281;
+    const real e3 = t57;
+    const real e4 = t58;
+    const real e9 = t132;
+    const real e5 = t216;
+    const real e6 = t217;
+    const real e10 = t280;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(u1) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((u1 + u2) + (dDhat1 + dDhat2)) + ((dDhat3 + dDhat4) + (dDhat5 + dDhat6))) + (((e1 + e2) +
+        (e3 + e4)) + ((e9 + e5) + (e6 + e10))));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(u2) ||
         !isfinite(dDhat1) ||
         !isfinite(dDhat2) ||
@@ -538,7 +565,7 @@ int nhm_paper_ctrl(
         !isfinite(e9) ||
         !isfinite(e5) ||
         !isfinite(e6) ||
-        !isfinite(e10)) {
+        !isfinite(e10))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;

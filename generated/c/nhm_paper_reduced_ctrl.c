@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 483 operations (sympy count_ops) before cse, 150 after. */
+ * 483 operations (sympy count_ops) before cse, 148 after. */
 
 #include "nhm_paper_reduced_ctrl.h"
 
@@ -20,14 +20,6 @@ int nhm_paper_reduced_ctrl(
     const real x[4], const real r[4], const real dhat[2], const real p[24],
     real u[1], real dhat_dot[2], real e[3])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 4) ||
-        !nhm_all_finite(r, 4) ||
-        !nhm_all_finite(dhat, 2) ||
-        !nhm_all_finite(p, 24)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: measured state */
     const real y1 = x[0]; /* [m] */
     const real v1 = x[1]; /* [m/s] */
@@ -70,44 +62,67 @@ int nhm_paper_reduced_ctrl(
     const real eps_vel = p[22]; /* [m/s] */
     const real eps_p = p[23]; /* [Pa] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < k1) || /* k1 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < q1) || /* q1 > 0 */
-        !(0 < q2) || /* q2 > 0 */
-        !(0 < eps_v) || /* eps_v > 0 */
-        !(0 < eps_vel) || /* eps_vel > 0 */
-        !(0 < eps_p)) { /* eps_p > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((y1 + v1) + p3) + (p1 + r_d0)) + ((r_d1 + r_d2) + (r_d3 + Dhat1))) + (((Dhat2 + k1) +
+        (d1 + m1)) + ((A1 + phi1) + (y01 + rho)))) + (((((beta + Cd) + w) + (Cd1 + Ad1)) + ((ps +
+        D1) + (C01 + c01))) + (((L1 + L2) + (L3 + q1)) + ((q2 + eps_v) + (eps_vel + eps_p)))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
+        rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(Cd1, Ad1))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, L1), L2), nhm_min2(nhm_min2(L3, q1), q2)),
+        nhm_min2(nhm_min2(nhm_min2(eps_v, eps_vel), eps_p), nhm_min2(y1 - (-y01), y01 - y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(C01, c01)),
+        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 2) ||
+            !nhm_all_finite(p, 24)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < k1) || /* k1 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < q1) || /* q1 > 0 */
+            !(0 < q2) || /* q2 > 0 */
+            !(0 < eps_v) || /* eps_v > 0 */
+            !(0 < eps_vel) || /* eps_vel > 0 */
+            !(0 < eps_p)) { /* eps_p > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -133,7 +148,7 @@ int nhm_paper_reduced_ctrl(
     const real t19 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
     const real t20 = 1/eps_vel;
     const real t21 = t16*t20;
-    const real t22 = Dhat1*t20/(NHM_COSH(t21)*NHM_COSH(t21));
+    const real t22 = Dhat1*t20*nhm_sech2(t21);
     const real t23 = L1*L2 + L1*t22 + 1;
     const real t24 = NHM_TANH(t21);
     const real t25 = t16/q1;
@@ -148,7 +163,7 @@ int nhm_paper_reduced_ctrl(
     const real t34 = NHM_TANH(t33/eps_p);
 
     /* u: spool positions */
-    const real u1 = (-Dhat2*t34 - L3*t33 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(L1 + L2 + t22) + r_d3*t10 - t10*(t24*t24)*t25 + t10*v1*(k1*t17 - t23) + t10*(A1*p1*t17 - t32)*(-L1 - L2 - t22 + t27*t29/(NHM_COSH(t28)*NHM_COSH(t28)) + t30 + t31) + t11*t3 - t16*t18 + t19*t5)/(NHM_SQRT(p3)*t4*t6*t9 + t5*t6*NHM_SQRT(-p1 + ps));
+    const real u1 = (-Dhat2*t34 - L3*t33 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(L1 + L2 + t22) + r_d3*t10 - t10*(t24*t24)*t25 + t10*v1*(k1*t17 - t23) + t10*(A1*p1*t17 - t32)*(-L1 - L2 - t22 + t27*t29*nhm_sech2(t28) + t30 + t31) + t11*t3 - t16*t18 + t19*t5)/(NHM_SQRT(p3)*t4*t6*t9 + t5*t6*NHM_SQRT(-p1 + ps));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dDhat1 = t24*t25;
@@ -159,13 +174,15 @@ int nhm_paper_reduced_ctrl(
     const real e2 = t16;
     const real e3 = t33;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(u1) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((u1 + dDhat1) + dDhat2) + ((e1 + e2) + e3));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dDhat1) ||
         !isfinite(dDhat2) ||
         !isfinite(e1) ||
         !isfinite(e2) ||
-        !isfinite(e3)) {
+        !isfinite(e3))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_virtual: Virtual controls and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 574 operations (sympy count_ops) before cse, 153 after. */
+ * 574 operations (sympy count_ops) before cse, 151 after. */
 
 #include "nhm_paper_reduced_virtual.h"
 
@@ -20,14 +20,6 @@ int nhm_paper_reduced_virtual(
     const real x[4], const real r[4], const real dhat[2], const real p[24],
     real xd[4])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 4) ||
-        !nhm_all_finite(r, 4) ||
-        !nhm_all_finite(dhat, 2) ||
-        !nhm_all_finite(p, 24)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: measured state */
     const real y1 = x[0]; /* [m] */
     const real v1 = x[1]; /* [m/s] */
@@ -69,44 +61,67 @@ int nhm_paper_reduced_virtual(
     const real eps_vel = p[22]; /* [m/s] */
     const real eps_p = p[23]; /* [Pa] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < k1) || /* k1 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < q1) || /* q1 > 0 */
-        !(0 < p[20]) || /* q2 > 0 */
-        !(0 < eps_v) || /* eps_v > 0 */
-        !(0 < eps_vel) || /* eps_vel > 0 */
-        !(0 < eps_p)) { /* eps_p > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((y1 + v1) + p3) + (p1 + r_d0)) + ((r_d1 + r_d2) + (r_d3 + Dhat1))) + (((Dhat2 + k1) +
+        (d1 + m1)) + ((A1 + phi1) + (y01 + rho)))) + (((((beta + Cd) + w) + (Cd1 + Ad1)) + ((ps +
+        D1) + (C01 + c01))) + (((L1 + L2) + (L3 + q1)) + ((p[20] + eps_v) + (eps_vel + eps_p)))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
+        rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(Cd1, Ad1))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, L1), L2), nhm_min2(nhm_min2(L3, q1), p[20])),
+        nhm_min2(nhm_min2(nhm_min2(eps_v, eps_vel), eps_p), nhm_min2(y1 - (-y01), y01 - y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(C01, c01)),
+        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 2) ||
+            !nhm_all_finite(p, 24)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < k1) || /* k1 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < q1) || /* q1 > 0 */
+            !(0 < p[20]) || /* q2 > 0 */
+            !(0 < eps_v) || /* eps_v > 0 */
+            !(0 < eps_vel) || /* eps_vel > 0 */
+            !(0 < eps_p)) { /* eps_p > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -146,9 +161,9 @@ int nhm_paper_reduced_virtual(
     const real t33 = p1*t29 - p3*t29 + t26*t30 + t31*t32;
     const real t34 = p1 - t16;
     const real t35 = t19*t28;
-    const real t36 = Dhat1*t3/(NHM_COSH(t5)*NHM_COSH(t5));
+    const real t36 = Dhat1*t3*nhm_sech2(t5);
     const real t37 = L1*L2 + L1*t36 + 1;
-    const real t38 = r_d1*t15*t37 + r_d2*t15*(L1 + L2 + t36) + r_d3*t15 + t15*v1*(k1*t9 - t37) + t15*(A1*p1*t9 - t14)*(-L1 - L2 + t10*t7/(NHM_COSH(t8)*NHM_COSH(t8)) + t11 + t12 - t36) - t15*t4*(t6*t6)/q1;
+    const real t38 = r_d1*t15*t37 + r_d2*t15*(L1 + L2 + t36) + r_d3*t15 + t15*v1*(k1*t9 - t37) + t15*(A1*p1*t9 - t14)*(-L1 - L2 + t10*t7*nhm_sech2(t8) + t11 + t12 - t36) - t15*t4*(t6*t6)/q1;
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = -t1;
@@ -156,11 +171,13 @@ int nhm_paper_reduced_virtual(
     const real p1d = t16;
     const real p1d_dot = phi1*(-t27*t31*(-Dhat2*NHM_TANH(t34/eps_p) - L3*t34 + p1*t35 - p3*t35 + phi1*t33 - t13*t4 + t20*t30 + t22*t32 + t38)/(t21*t26*t27 + t22*t23*NHM_SQRT(-p1 + ps)) + t33) + t38;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(v1d) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((v1d + v1d_dot) + (p1d + p1d_dot));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(v1d) ||
         !isfinite(v1d_dot) ||
         !isfinite(p1d) ||
-        !isfinite(p1d_dot)) {
+        !isfinite(p1d_dot))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xd[0] = v1d;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_virtual: Virtual controls and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 61592 operations (sympy count_ops) before cse, 1268 after. */
+ * 61592 operations (sympy count_ops) before cse, 1261 after. */
 
 #include "nhm_paper_virtual.h"
 
@@ -20,14 +20,6 @@ int nhm_paper_virtual(
     const real z[10], const real r[6], const real dhat[6], const real p[46],
     real xd[14])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(z, 10) ||
-        !nhm_all_finite(r, 6) ||
-        !nhm_all_finite(dhat, 6) ||
-        !nhm_all_finite(p, 46)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* z: measured state */
     const real x = z[0]; /* [m] */
     const real v = z[1]; /* [m/s] */
@@ -102,75 +94,108 @@ int nhm_paper_virtual(
     const real eps_vel = p[44]; /* [m/s] */
     const real eps_p = p[45]; /* [Pa] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < Cd2) || /* Cd2 > 0 */
-        !(0 < Ad2) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= C02) || /* C02 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 <= c02) || /* c02 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < L4) || /* L4 > 0 */
-        !(0 < L5) || /* L5 > 0 */
-        !(0 < L6) || /* L6 > 0 */
-        !(0 < L7) || /* L7 > 0 */
-        !(0 < L8) || /* L8 > 0 */
-        !(0 < L9) || /* L9 > 0 */
-        !(0 < q1) || /* q1 > 0 */
-        !(0 < q2) || /* q2 > 0 */
-        !(0 < p[39]) || /* q3 > 0 */
-        !(0 < q4) || /* q4 > 0 */
-        !(0 < q5) || /* q5 > 0 */
-        !(0 < p[42]) || /* q6 > 0 */
-        !(0 < eps_v) || /* eps_v > 0 */
-        !(0 < eps_vel) || /* eps_vel > 0 */
-        !(0 < eps_p)) { /* eps_p > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((((x + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 + r_d2))
+        + ((r_d3 + r_d4) + (r_d5 + Dhat1)))) + (((((Dhat2 + Dhat3) + Dhat4) + (Dhat5 + Dhat6)) + ((m
+        + k1) + (k2 + d1))) + (((d2 + m1) + (m2 + A1)) + ((A2 + phi1) + (phi2 + y01))))) + ((((((y02
+        + rho) + beta) + (Cd + w)) + ((Cd1 + Ad1) + (Cd2 + Ad2))) + (((ps + D1) + (D2 + C01)) +
+        ((C02 + c01) + (c02 + L1)))) + (((((L2 + L3) + L4) + (L5 + L6)) + ((L7 + L8) + (L9 + q1))) +
+        (((q2 + p[39]) + (q4 + q5)) + ((p[42] + eps_v) + (eps_vel + eps_p))))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(m1,
+        m2), A1)), nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(y01, y02))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(rho, beta), Cd), nhm_min2(w, Cd1)),
+        nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(ps, L1)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(L2, L3), L4), nhm_min2(nhm_min2(L5, L6), L7)),
+        nhm_min2(nhm_min2(nhm_min2(L8, L9), q1), nhm_min2(q2, p[39]))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(q4, q5), p[42]), nhm_min2(eps_v, eps_vel)),
+        nhm_min2(nhm_min2(nhm_min2(eps_p, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
+        y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, D1)),
+        nhm_min2(nhm_min2(D2, C01), nhm_min2(C02, c01))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(c02,
+        p3), ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps -
+        p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(z, 10) ||
+            !nhm_all_finite(r, 6) ||
+            !nhm_all_finite(dhat, 6) ||
+            !nhm_all_finite(p, 46)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < Cd2) || /* Cd2 > 0 */
+            !(0 < Ad2) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= C02) || /* C02 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 <= c02) || /* c02 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < L4) || /* L4 > 0 */
+            !(0 < L5) || /* L5 > 0 */
+            !(0 < L6) || /* L6 > 0 */
+            !(0 < L7) || /* L7 > 0 */
+            !(0 < L8) || /* L8 > 0 */
+            !(0 < L9) || /* L9 > 0 */
+            !(0 < q1) || /* q1 > 0 */
+            !(0 < q2) || /* q2 > 0 */
+            !(0 < p[39]) || /* q3 > 0 */
+            !(0 < q4) || /* q4 > 0 */
+            !(0 < q5) || /* q5 > 0 */
+            !(0 < p[42]) || /* q6 > 0 */
+            !(0 < eps_v) || /* eps_v > 0 */
+            !(0 < eps_vel) || /* eps_vel > 0 */
+            !(0 < eps_p)) { /* eps_p > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -195,339 +220,341 @@ int nhm_paper_virtual(
     const real t18 = m*t17;
     const real t19 = t18*(-L2*t6 + t16 - t9);
     const real t20 = r_d3*t18;
-    const real t21 = NHM_COSH(t7);
-    const real t22 = 1/(t21*t21);
-    const real t23 = t22*t5;
-    const real t24 = Dhat1*t23;
-    const real t25 = L1 + L2 + t24;
-    const real t26 = t18*t25;
-    const real t27 = L1*L2 + L1*t24 + 1;
-    const real t28 = t18*t27;
-    const real t29 = (t8*t8);
-    const real t30 = 1/q1;
-    const real t31 = t18*t30;
-    const real t32 = t29*t31;
-    const real t33 = t32*t6;
-    const real t34 = -t13 - t14;
-    const real t35 = -t27 - t34;
-    const real t36 = t18*t35;
-    const real t37 = k1*t10*y1 - t15;
-    const real t38 = -t11 - t12;
-    const real t39 = t25 + t38;
-    const real t40 = -t39;
-    const real t41 = t18*t40;
-    const real t42 = r_d1*t28 + r_d2*t26 + t20 - t33 + t36*v + t37*t41;
-    const real t43 = -L3*(-t19 + y1) - t13*t6 + t42;
-    const real t44 = L3*t18;
-    const real t45 = t26 + t44;
-    const real t46 = L3 + t39;
-    const real t47 = t18*t23;
-    const real t48 = -L1*m*r_d1*t17*t22*t5 - m*r_d2*t17*t22*t5 + t3*t47 + t37*t47 + t44*t8;
-    const real t49 = -t48;
-    const real t50 = t30*t8;
-    const real t51 = t49*t50;
-    const real t52 = L1*t13;
-    const real t53 = L1*t32;
-    const real t54 = 1/(eps_vel*eps_vel);
-    const real t55 = 2*t54;
-    const real t56 = t22*t55;
-    const real t57 = t56*t9;
-    const real t58 = t18*t37*t57;
-    const real t59 = L1*t58;
-    const real t60 = (L1*L1);
-    const real t61 = t18*t57;
-    const real t62 = t60*t61;
-    const real t63 = t62*v;
-    const real t64 = r_d2*t57;
-    const real t65 = t18*t64;
-    const real t66 = L1*t65;
-    const real t67 = r_d1*t62;
-    const real t68 = t22*t7;
-    const real t69 = t50*t68;
-    const real t70 = 2*t18;
-    const real t71 = t69*t70;
-    const real t72 = L1*t71;
-    const real t73 = t52 + t53 - t59 - t63 + t66 + t67 + t72;
-    const real t74 = L3*t28 + t73;
-    const real t75 = t13 + t25*t44 + t28 + t32;
-    const real t76 = t2*t57;
-    const real t77 = -t18*t3*t57 + t18*t76 - t58 + t65 + t71;
-    const real t78 = t75 + t77;
-    const real t79 = -t13 - t14;
-    const real t80 = -L3*m*t17*t35 - m*t17*t40*t79 + t73;
-    const real t81 = -t11 - t12;
-    const real t82 = -L3*m*t17*t40 - m*t17*t35 - m*t17*t40*t81 + t13 + t32 + t77;
-    const real t83 = -t82;
-    const real t84 = r_d1*t74 + r_d2*t78 + r_d3*t45 + r_d4*t18 + t37*t83 - t46*v1 + t51*t6 - t80*v;
-    const real t85 = -t43 + v1;
-    const real t86 = t5*t85;
-    const real t87 = NHM_TANH(t86);
-    const real t88 = 1/eps_v;
-    const real t89 = t88*v1;
-    const real t90 = 1/m1;
-    const real t91 = d1*t90;
-    const real t92 = k1*t90;
-    const real t93 = A1*t90;
-    const real t94 = C01*t90*NHM_TANH(t89) + D1*t90*v1 + p3*phi1*t93 - t91*v + t91*v1 - t92*x + t92*y1;
-    const real t95 = m1/A1;
-    const real t96 = t95*(-Dhat2*t87 - L4*t85 + t19 + t84 + t94 - y1);
-    const real t97 = NHM_SQRT(p3);
-    const real t98 = -ps;
-    const real t99 = A1*y01;
-    const real t100 = A1*y1;
-    const real t101 = 1/(t100 + t99);
-    const real t102 = beta*t101;
-    const real t103 = NHM_R(1.4142135623730951);
-    const real t104 = NHM_SQRT(1/rho);
-    const real t105 = t103*t104;
-    const real t106 = t102*t105;
-    const real t107 = Cd*w;
-    const real t108 = 1/(-phi1*t100 + phi1*t99);
-    const real t109 = beta*t108;
-    const real t110 = phi1*t109;
-    const real t111 = t105*t107;
-    const real t112 = beta*c01;
-    const real t113 = t108*t112;
-    const real t114 = A1*v1;
-    const real t115 = t105*t109;
-    const real t116 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
-    const real t117 = p1*t113 - p3*t113 + t110*t114 + t115*t116;
-    const real t118 = 1/eps_p;
-    const real t119 = p1 - t96;
-    const real t120 = t101*t112;
-    const real t121 = t57*v1;
-    const real t122 = L1*t121;
-    const real t123 = t20*t57;
-    const real t124 = L1*t123;
-    const real t125 = L1*t51;
-    const real t126 = t30*t49*t68;
-    const real t127 = L1*t126;
-    const real t128 = t23*t44;
-    const real t129 = t18*t8;
-    const real t130 = t129*t56;
-    const real t131 = r_d2*t130;
-    const real t132 = t130*t60;
-    const real t133 = t130*t37;
-    const real t134 = L1*t128 + L1*t131 - L1*t133 + r_d1*t132 - t132*v;
-    const real t135 = t50*t6;
-    const real t136 = -t74;
-    const real t137 = 1/(t21*t21*t21*t21);
-    const real t138 = 1/(eps_vel*eps_vel*eps_vel);
-    const real t139 = r_d2*t138;
-    const real t140 = t137*t139;
-    const real t141 = Dhat1*t70;
-    const real t142 = t140*t141;
-    const real t143 = (L1*L1*L1);
-    const real t144 = t137*t138;
-    const real t145 = t141*t144;
-    const real t146 = t143*t145;
-    const real t147 = t137*t55*t6;
-    const real t148 = t147*t31;
-    const real t149 = t44*t57;
-    const real t150 = 4*t50;
-    const real t151 = t150*t47;
-    const real t152 = 4*t22;
-    const real t153 = t152*t18;
-    const real t154 = t139*t29;
-    const real t155 = Dhat1*t154;
-    const real t156 = t153*t155;
-    const real t157 = t138*t29;
-    const real t158 = Dhat1*t157;
-    const real t159 = t153*t158;
-    const real t160 = r_d1*t159;
-    const real t161 = t143*v;
-    const real t162 = t152*t54;
-    const real t163 = t162*t33;
-    const real t164 = t145*t37;
-    const real t165 = t153*t37;
-    const real t166 = t158*t165;
-    const real t167 = -r_d1*t146 - t142*t60 + t143*t160 + t146*v - t148*t60 + t149*t60 - t151*t60 + t156*t60 - t159*t161 + t163*t60 + t164*t60 - t166*t60;
-    const real t168 = t145*t60;
-    const real t169 = L1*t47;
-    const real t170 = L1*t153;
-    const real t171 = t60*v;
-    const real t172 = -L1*t142 - L1*t148 + L1*t149 + L1*t163 + L1*t164 - L1*t166 - r_d1*t168 - t150*t169 + t155*t170 - t159*t171 + t160*t60 + t168*v + t62;
-    const real t173 = t61*t79;
-    const real t174 = -L1*t173 - t167;
-    const real t175 = Dhat2*t5/(NHM_COSH(t86)*NHM_COSH(t86));
-    const real t176 = t61*t81;
-    const real t177 = L1*t176 + t172;
-    const real t178 = -t177;
-    const real t179 = t54*t9;
-    const real t180 = t170*t179;
-    const real t181 = -t142 - t145*t2 + t145*t3 - t148 + t149 - t151 + t156 + t159*t2 - t159*t3 + t163 + t164 - t166 + t180;
-    const real t182 = -t172 - t173;
-    const real t183 = -t176 - t181;
-    const real t184 = -t78;
-    const real t185 = t128 + t130*t2 - t130*t3 + t131 - t133 + t169;
-    const real t186 = -t45;
-    const real t187 = t153*t179;
-    const real t188 = -t92;
-    const real t189 = -t134 - t47*t79;
-    const real t190 = t173 + t177;
-    const real t191 = -t91;
-    const real t192 = -t185 - t47*t81;
-    const real t193 = r_d1*t95*(-L4*t136 + r_d1*t167 + r_d2*t172 - t122 + t124 - t125 - t127 + t134*t135 - t136*t175 + t174*v + t178*t37 + t28) + r_d2*t95*(-L4*t184 + r_d1*t172 + r_d2*t181 - t121 + t123 - t126 + t135*t185 - t175*t184 + t182*v + t183*t37 + t26 - t51 + t74) + r_d3*t95*(-L4*t186 + r_d2*t187 - t165*t179 - t175*t186 + 3*t18*t69 + t18 + t187*t2 - t187*t3 + t75) + r_d4*t95*(L4*t18 + t175*t18 + t45) + r_d5*t18*t95 + t135*t95*(-L4*t48 + r_d1*t134 + r_d2*t185 - t129 - t175*t48 + t189*v + t192*t37 + t20*t23 - t23*v1) + t37*t95*(-L4*t82 + r_d1*t178 + r_d2*t183 + t121 - t123 + t126 + t135*t192 - t175*t82 + t190*v + t191 + t35*t44 + t37*(t181 + t187*t81) + t41*t79 + t41 + t51 - t52 - t53 + t59 + t63 - t66 - t67 - t72 + t81*t83) + t95*v*(-L4*t80 + r_d1*t174 + r_d2*t182 + t122 - t124 + t125 + t127 + t135*t189 - t175*t80 + t188 + t190*t37 + t36 + t79*t83 + v*(t167 + t180*t79)) + t95*v1*(2*Dhat1*L1*t22*t54*t8*v + 2*Dhat1*t22*t37*t54*t8 - L4*t46 + k1*t10*t83 - t175*t46 - t188 - t64 - t69 - t76 - 1) + t95*(A1*p1*t90 - t94)*(C01*t88*t90/(NHM_COSH(t89)*NHM_COSH(t89)) + D1*t90 - L4 - t175 - t191 - t46) - t85*(t87*t87)*t95/q2;
-    const real t194 = Dhat4*t8;
-    const real t195 = 1/k2;
-    const real t196 = m*t195;
-    const real t197 = t196*(-L6*t6 + t16 - t194);
-    const real t198 = r_d3*t196;
-    const real t199 = Dhat4*t23;
-    const real t200 = L1 + L6 + t199;
-    const real t201 = t196*t200;
-    const real t202 = L1*L6 + L1*t199 + 1;
-    const real t203 = t196*t202;
-    const real t204 = 1/q4;
-    const real t205 = t196*t204;
-    const real t206 = t205*t29;
-    const real t207 = t206*t6;
-    const real t208 = -t202 - t34;
-    const real t209 = t196*t208;
-    const real t210 = k2*t10*y2 - t15;
-    const real t211 = t200 + t38;
-    const real t212 = -t211;
-    const real t213 = t196*t212;
-    const real t214 = r_d1*t203 + r_d2*t201 + t198 - t207 + t209*v + t210*t213;
-    const real t215 = -L7*(-t197 + y2) - t14*t6 + t214;
-    const real t216 = L7*t196;
-    const real t217 = t201 + t216;
-    const real t218 = L7 + t211;
-    const real t219 = t196*t23;
-    const real t220 = -L1*m*r_d1*t195*t22*t5 - m*r_d2*t195*t22*t5 + t210*t219 + t216*t8 + t219*t3;
-    const real t221 = -t220;
-    const real t222 = t204*t8;
-    const real t223 = t221*t222;
-    const real t224 = L1*t14;
-    const real t225 = L1*t206;
-    const real t226 = t194*t56;
-    const real t227 = t196*t210*t226;
-    const real t228 = L1*t227;
-    const real t229 = t196*t226;
-    const real t230 = t229*t60;
-    const real t231 = t230*v;
-    const real t232 = r_d2*t226;
-    const real t233 = t196*t232;
-    const real t234 = L1*t233;
-    const real t235 = r_d1*t230;
-    const real t236 = t222*t68;
-    const real t237 = 2*t196;
-    const real t238 = t236*t237;
-    const real t239 = L1*t238;
-    const real t240 = t224 + t225 - t228 - t231 + t234 + t235 + t239;
-    const real t241 = L7*t203 + t240;
-    const real t242 = t14 + t200*t216 + t203 + t206;
-    const real t243 = t2*t226;
-    const real t244 = -t196*t226*t3 + t196*t243 - t227 + t233 + t238;
-    const real t245 = t242 + t244;
-    const real t246 = -L7*m*t195*t208 - m*t195*t212*t79 + t240;
-    const real t247 = -L7*m*t195*t212 - m*t195*t208 - m*t195*t212*t81 + t14 + t206 + t244;
-    const real t248 = -t247;
-    const real t249 = r_d1*t241 + r_d2*t245 + r_d3*t217 + r_d4*t196 + t210*t248 - t218*v2 + t223*t6 - t246*v;
-    const real t250 = -t215 + v2;
-    const real t251 = t250*t5;
-    const real t252 = NHM_TANH(t251);
-    const real t253 = t88*v2;
-    const real t254 = 1/m2;
-    const real t255 = d2*t254;
-    const real t256 = k2*t254;
-    const real t257 = A2*t254;
-    const real t258 = C02*t254*NHM_TANH(t253) + D2*t254*v2 - p4*phi2*t257 - t255*v + t255*v2 - t256*x + t256*y2;
-    const real t259 = 1/A2;
-    const real t260 = m2*t259;
-    const real t261 = t260*(-Dhat5*t252 - L8*t250 + t197 + t249 + t258 - y2);
-    const real t262 = NHM_SQRT(p4);
-    const real t263 = A2*y02;
-    const real t264 = A2*y2;
-    const real t265 = 1/(phi2*t263 + phi2*t264);
-    const real t266 = beta*t265;
-    const real t267 = phi2*t266;
-    const real t268 = 1/(t263 - t264);
-    const real t269 = beta*t268;
-    const real t270 = p2 + t261;
-    const real t271 = beta*c02;
-    const real t272 = A2*v2;
-    const real t273 = nhm_ssqrt(p2 - p4);
-    const real t274 = -Ad2*Cd2*beta*t103*t104*t265*t273 - beta*c02*p2*t265 + p4*t265*t271 + t267*t272;
-    const real t275 = t226*v2;
-    const real t276 = L1*t275;
-    const real t277 = t198*t226;
-    const real t278 = L1*t277;
-    const real t279 = L1*t223;
-    const real t280 = t204*t221*t68;
-    const real t281 = L1*t280;
-    const real t282 = t216*t23;
-    const real t283 = t196*t8;
-    const real t284 = t283*t56;
-    const real t285 = r_d2*t284;
-    const real t286 = t284*t60;
-    const real t287 = t210*t284;
-    const real t288 = L1*t282 + L1*t285 - L1*t287 + r_d1*t286 - t286*v;
-    const real t289 = t222*t6;
-    const real t290 = -t241;
-    const real t291 = Dhat4*t237;
-    const real t292 = t140*t291;
-    const real t293 = t144*t291;
-    const real t294 = t143*t293;
-    const real t295 = t147*t205;
-    const real t296 = t216*t226;
-    const real t297 = 4*t222;
-    const real t298 = t219*t297;
-    const real t299 = Dhat4*t152;
-    const real t300 = t154*t299;
-    const real t301 = t196*t300;
-    const real t302 = t157*t299;
-    const real t303 = t196*t302;
-    const real t304 = r_d1*t303;
-    const real t305 = t162*t207;
-    const real t306 = t210*t293;
-    const real t307 = t196*t210;
-    const real t308 = t302*t307;
-    const real t309 = -r_d1*t294 + t143*t304 - t161*t303 - t292*t60 + t294*v - t295*t60 + t296*t60 - t298*t60 + t301*t60 + t305*t60 + t306*t60 - t308*t60;
-    const real t310 = t293*t60;
-    const real t311 = L1*t219;
-    const real t312 = L1*t196;
-    const real t313 = -L1*t292 - L1*t295 + L1*t296 + L1*t305 + L1*t306 - L1*t308 - r_d1*t310 - t171*t303 + t230 - t297*t311 + t300*t312 + t304*t60 + t310*v;
-    const real t314 = t229*t79;
-    const real t315 = -L1*t314 - t309;
-    const real t316 = Dhat5*t5/(NHM_COSH(t251)*NHM_COSH(t251));
-    const real t317 = t229*t81;
-    const real t318 = L1*t317 + t313;
-    const real t319 = -t318;
-    const real t320 = t162*t194;
-    const real t321 = t312*t320;
-    const real t322 = -t2*t293 + t2*t303 - t292 + t293*t3 - t295 + t296 - t298 - t3*t303 + t301 + t305 + t306 - t308 + t321;
-    const real t323 = -t313 - t314;
-    const real t324 = -t317 - t322;
-    const real t325 = -t245;
-    const real t326 = t2*t284 + t282 - t284*t3 + t285 - t287 + t311;
-    const real t327 = -t217;
-    const real t328 = t196*t320;
-    const real t329 = -t256;
-    const real t330 = -t219*t79 - t288;
-    const real t331 = t314 + t318;
-    const real t332 = -t255;
-    const real t333 = -t219*t81 - t326;
-    const real t334 = -m2*t250*(t252*t252)*t259/q5 + r_d1*t260*(-L8*t290 + r_d1*t309 + r_d2*t313 + t203 + t210*t319 - t276 + t278 - t279 - t281 + t288*t289 - t290*t316 + t315*v) + r_d2*t260*(-L8*t325 + r_d1*t313 + r_d2*t322 + t201 + t210*t324 - t223 + t241 - t275 + t277 - t280 + t289*t326 - t316*t325 + t323*v) + r_d3*t260*(-L8*t327 + r_d2*t328 + 3*t196*t236 + t196 + t2*t328 + t242 - t3*t328 - t307*t320 - t316*t327) + r_d4*t260*(L8*t196 + t196*t316 + t217) + r_d5*t196*t260 + t210*t260*(-L8*t247 + r_d1*t319 + r_d2*t324 + t208*t216 + t210*(t322 + t328*t81) + t213*t79 + t213 + t223 - t224 - t225 + t228 + t231 - t234 - t235 - t239 - t247*t316 + t248*t81 + t275 - t277 + t280 + t289*t333 + t331*v + t332) + t260*t289*(-L8*t220 + r_d1*t288 + r_d2*t326 + t198*t23 + t210*t333 - t220*t316 - t23*v2 - t283 + t330*v) + t260*v*(-L8*t246 + r_d1*t315 + r_d2*t323 + t209 + t210*t331 - t246*t316 + t248*t79 + t276 - t278 + t279 + t281 + t289*t330 + t329 + v*(t309 + t321*t79)) + t260*v2*(2*Dhat4*L1*t22*t54*t8*v + 2*Dhat4*t210*t22*t54*t8 - L8*t218 + k2*t10*t248 - t218*t316 - t232 - t236 - t243 - t329 - 1) + t260*(-p2*t257 - t258)*(C02*t254*t88/(NHM_COSH(t253)*NHM_COSH(t253)) + D2*t254 - L8 - t218 - t316 - t332);
+    const real t21 = nhm_sech2(t7);
+    const real t22 = t21*t5;
+    const real t23 = Dhat1*t22;
+    const real t24 = L1 + L2 + t23;
+    const real t25 = t18*t24;
+    const real t26 = L1*L2 + L1*t23 + 1;
+    const real t27 = t18*t26;
+    const real t28 = (t8*t8);
+    const real t29 = 1/q1;
+    const real t30 = t18*t29;
+    const real t31 = t28*t30;
+    const real t32 = t31*t6;
+    const real t33 = -t13 - t14;
+    const real t34 = -t26 - t33;
+    const real t35 = t18*t34;
+    const real t36 = k1*t10*y1 - t15;
+    const real t37 = -t11 - t12;
+    const real t38 = t24 + t37;
+    const real t39 = -t38;
+    const real t40 = t18*t39;
+    const real t41 = r_d1*t27 + r_d2*t25 + t20 - t32 + t35*v + t36*t40;
+    const real t42 = -L3*(-t19 + y1) - t13*t6 + t41;
+    const real t43 = L3*t18;
+    const real t44 = t25 + t43;
+    const real t45 = L3 + t38;
+    const real t46 = t18*t22;
+    const real t47 = -L1*m*r_d1*t17*t21*t5 - m*r_d2*t17*t21*t5 + t3*t46 + t36*t46 + t43*t8;
+    const real t48 = -t47;
+    const real t49 = t29*t8;
+    const real t50 = t48*t49;
+    const real t51 = L1*t13;
+    const real t52 = L1*t31;
+    const real t53 = 1/(eps_vel*eps_vel);
+    const real t54 = 2*t53;
+    const real t55 = t21*t54;
+    const real t56 = t55*t9;
+    const real t57 = t18*t36*t56;
+    const real t58 = L1*t57;
+    const real t59 = (L1*L1);
+    const real t60 = t18*t56;
+    const real t61 = t59*t60;
+    const real t62 = t61*v;
+    const real t63 = r_d2*t56;
+    const real t64 = t18*t63;
+    const real t65 = L1*t64;
+    const real t66 = r_d1*t61;
+    const real t67 = t21*t7;
+    const real t68 = t49*t67;
+    const real t69 = 2*t18;
+    const real t70 = t68*t69;
+    const real t71 = L1*t70;
+    const real t72 = t51 + t52 - t58 - t62 + t65 + t66 + t71;
+    const real t73 = L3*t27 + t72;
+    const real t74 = t13 + t24*t43 + t27 + t31;
+    const real t75 = t2*t56;
+    const real t76 = -t18*t3*t56 + t18*t75 - t57 + t64 + t70;
+    const real t77 = t74 + t76;
+    const real t78 = -t13 - t14;
+    const real t79 = -L3*m*t17*t34 - m*t17*t39*t78 + t72;
+    const real t80 = -t11 - t12;
+    const real t81 = -L3*m*t17*t39 - m*t17*t34 - m*t17*t39*t80 + t13 + t31 + t76;
+    const real t82 = -t81;
+    const real t83 = r_d1*t73 + r_d2*t77 + r_d3*t44 + r_d4*t18 + t36*t82 - t45*v1 + t50*t6 - t79*v;
+    const real t84 = -t42 + v1;
+    const real t85 = t5*t84;
+    const real t86 = NHM_TANH(t85);
+    const real t87 = 1/eps_v;
+    const real t88 = t87*v1;
+    const real t89 = 1/m1;
+    const real t90 = d1*t89;
+    const real t91 = k1*t89;
+    const real t92 = A1*t89;
+    const real t93 = C01*t89*NHM_TANH(t88) + D1*t89*v1 + p3*phi1*t92 - t90*v + t90*v1 - t91*x + t91*y1;
+    const real t94 = m1/A1;
+    const real t95 = t94*(-Dhat2*t86 - L4*t84 + t19 + t83 + t93 - y1);
+    const real t96 = NHM_SQRT(p3);
+    const real t97 = -ps;
+    const real t98 = A1*y01;
+    const real t99 = A1*y1;
+    const real t100 = 1/(t98 + t99);
+    const real t101 = beta*t100;
+    const real t102 = NHM_R(1.4142135623730951);
+    const real t103 = NHM_SQRT(1/rho);
+    const real t104 = t102*t103;
+    const real t105 = t101*t104;
+    const real t106 = Cd*w;
+    const real t107 = 1/(phi1*t98 - phi1*t99);
+    const real t108 = beta*t107;
+    const real t109 = phi1*t108;
+    const real t110 = t104*t106;
+    const real t111 = beta*c01;
+    const real t112 = t107*t111;
+    const real t113 = A1*v1;
+    const real t114 = t104*t108;
+    const real t115 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t116 = p1*t112 - p3*t112 + t109*t113 + t114*t115;
+    const real t117 = 1/eps_p;
+    const real t118 = p1 - t95;
+    const real t119 = t100*t111;
+    const real t120 = t56*v1;
+    const real t121 = L1*t120;
+    const real t122 = t20*t56;
+    const real t123 = L1*t122;
+    const real t124 = L1*t50;
+    const real t125 = t29*t48*t67;
+    const real t126 = L1*t125;
+    const real t127 = t22*t43;
+    const real t128 = t18*t8;
+    const real t129 = t128*t55;
+    const real t130 = r_d2*t129;
+    const real t131 = t129*t59;
+    const real t132 = t129*t36;
+    const real t133 = L1*t127 + L1*t130 - L1*t132 + r_d1*t131 - t131*v;
+    const real t134 = t49*t6;
+    const real t135 = -t73;
+    const real t136 = (t21*t21);
+    const real t137 = 1/(eps_vel*eps_vel*eps_vel);
+    const real t138 = r_d2*t137;
+    const real t139 = t136*t138;
+    const real t140 = Dhat1*t69;
+    const real t141 = t139*t140;
+    const real t142 = (L1*L1*L1);
+    const real t143 = t136*t137;
+    const real t144 = t140*t143;
+    const real t145 = t142*t144;
+    const real t146 = t136*t54*t6;
+    const real t147 = t146*t30;
+    const real t148 = t43*t56;
+    const real t149 = 4*t49;
+    const real t150 = t149*t46;
+    const real t151 = 4*t21;
+    const real t152 = t151*t18;
+    const real t153 = t138*t28;
+    const real t154 = Dhat1*t153;
+    const real t155 = t152*t154;
+    const real t156 = t137*t28;
+    const real t157 = Dhat1*t156;
+    const real t158 = t152*t157;
+    const real t159 = r_d1*t158;
+    const real t160 = t142*v;
+    const real t161 = t151*t53;
+    const real t162 = t161*t32;
+    const real t163 = t144*t36;
+    const real t164 = t152*t36;
+    const real t165 = t157*t164;
+    const real t166 = -r_d1*t145 - t141*t59 + t142*t159 + t145*v - t147*t59 + t148*t59 - t150*t59 + t155*t59 - t158*t160 + t162*t59 + t163*t59 - t165*t59;
+    const real t167 = t144*t59;
+    const real t168 = L1*t46;
+    const real t169 = L1*t152;
+    const real t170 = t59*v;
+    const real t171 = -L1*t141 - L1*t147 + L1*t148 + L1*t162 + L1*t163 - L1*t165 - r_d1*t167 - t149*t168 + t154*t169 - t158*t170 + t159*t59 + t167*v + t61;
+    const real t172 = t60*t78;
+    const real t173 = -L1*t172 - t166;
+    const real t174 = Dhat2*t5*nhm_sech2(t85);
+    const real t175 = t60*t80;
+    const real t176 = L1*t175 + t171;
+    const real t177 = -t176;
+    const real t178 = t53*t9;
+    const real t179 = t169*t178;
+    const real t180 = -t141 - t144*t2 + t144*t3 - t147 + t148 - t150 + t155 + t158*t2 - t158*t3 + t162 + t163 - t165 + t179;
+    const real t181 = -t171 - t172;
+    const real t182 = -t175 - t180;
+    const real t183 = -t77;
+    const real t184 = t127 + t129*t2 - t129*t3 + t130 - t132 + t168;
+    const real t185 = -t44;
+    const real t186 = t152*t178;
+    const real t187 = -t91;
+    const real t188 = -t133 - t46*t78;
+    const real t189 = t172 + t176;
+    const real t190 = -t90;
+    const real t191 = -t184 - t46*t80;
+    const real t192 = r_d1*t94*(-L4*t135 + r_d1*t166 + r_d2*t171 - t121 + t123 - t124 - t126 + t133*t134 - t135*t174 + t173*v + t177*t36 + t27) + r_d2*t94*(-L4*t183 + r_d1*t171 + r_d2*t180 - t120 + t122 - t125 + t134*t184 - t174*t183 + t181*v + t182*t36 + t25 - t50 + t73) + r_d3*t94*(-L4*t185 + r_d2*t186 - t164*t178 - t174*t185 + 3*t18*t68 + t18 + t186*t2 - t186*t3 + t74) + r_d4*t94*(L4*t18 + t174*t18 + t44) + r_d5*t18*t94 + t134*t94*(-L4*t47 + r_d1*t133 + r_d2*t184 - t128 - t174*t47 + t188*v + t191*t36 + t20*t22 - t22*v1) + t36*t94*(-L4*t81 + r_d1*t177 + r_d2*t182 + t120 - t122 + t125 + t134*t191 - t174*t81 + t189*v + t190 + t34*t43 + t36*(t180 + t186*t80) + t40*t78 + t40 + t50 - t51 - t52 + t58 + t62 - t65 - t66 - t71 + t80*t82) + t94*v*(-L4*t79 + r_d1*t173 + r_d2*t181 + t121 - t123 + t124 + t126 + t134*t188 - t174*t79 + t187 + t189*t36 + t35 + t78*t82 + v*(t166 + t179*t78)) + t94*v1*(2*Dhat1*L1*t21*t53*t8*v + 2*Dhat1*t21*t36*t53*t8 - L4*t45 + k1*t10*t82 - t174*t45 - t187 - t63 - t68 - t75 - 1) + t94*(A1*p1*t89 - t93)*(C01*t87*t89*nhm_sech2(t88) + D1*t89 - L4 - t174 - t190 - t45) - t84*(t86*t86)*t94/q2;
+    const real t193 = Dhat4*t8;
+    const real t194 = 1/k2;
+    const real t195 = m*t194;
+    const real t196 = t195*(-L6*t6 + t16 - t193);
+    const real t197 = r_d3*t195;
+    const real t198 = Dhat4*t22;
+    const real t199 = L1 + L6 + t198;
+    const real t200 = t195*t199;
+    const real t201 = L1*L6 + L1*t198 + 1;
+    const real t202 = t195*t201;
+    const real t203 = 1/q4;
+    const real t204 = t195*t203;
+    const real t205 = t204*t28;
+    const real t206 = t205*t6;
+    const real t207 = -t201 - t33;
+    const real t208 = t195*t207;
+    const real t209 = k2*t10*y2 - t15;
+    const real t210 = t199 + t37;
+    const real t211 = -t210;
+    const real t212 = t195*t211;
+    const real t213 = r_d1*t202 + r_d2*t200 + t197 - t206 + t208*v + t209*t212;
+    const real t214 = -L7*(-t196 + y2) - t14*t6 + t213;
+    const real t215 = L7*t195;
+    const real t216 = t200 + t215;
+    const real t217 = L7 + t210;
+    const real t218 = t195*t22;
+    const real t219 = -L1*m*r_d1*t194*t21*t5 - m*r_d2*t194*t21*t5 + t209*t218 + t215*t8 + t218*t3;
+    const real t220 = -t219;
+    const real t221 = t203*t8;
+    const real t222 = t220*t221;
+    const real t223 = L1*t14;
+    const real t224 = L1*t205;
+    const real t225 = t193*t55;
+    const real t226 = t195*t209*t225;
+    const real t227 = L1*t226;
+    const real t228 = t195*t225;
+    const real t229 = t228*t59;
+    const real t230 = t229*v;
+    const real t231 = r_d2*t225;
+    const real t232 = t195*t231;
+    const real t233 = L1*t232;
+    const real t234 = r_d1*t229;
+    const real t235 = t221*t67;
+    const real t236 = 2*t195;
+    const real t237 = t235*t236;
+    const real t238 = L1*t237;
+    const real t239 = t223 + t224 - t227 - t230 + t233 + t234 + t238;
+    const real t240 = L7*t202 + t239;
+    const real t241 = t14 + t199*t215 + t202 + t205;
+    const real t242 = t2*t225;
+    const real t243 = -t195*t225*t3 + t195*t242 - t226 + t232 + t237;
+    const real t244 = t241 + t243;
+    const real t245 = -L7*m*t194*t207 - m*t194*t211*t78 + t239;
+    const real t246 = -L7*m*t194*t211 - m*t194*t207 - m*t194*t211*t80 + t14 + t205 + t243;
+    const real t247 = -t246;
+    const real t248 = r_d1*t240 + r_d2*t244 + r_d3*t216 + r_d4*t195 + t209*t247 - t217*v2 + t222*t6 - t245*v;
+    const real t249 = -t214 + v2;
+    const real t250 = t249*t5;
+    const real t251 = NHM_TANH(t250);
+    const real t252 = t87*v2;
+    const real t253 = 1/m2;
+    const real t254 = d2*t253;
+    const real t255 = k2*t253;
+    const real t256 = A2*t253;
+    const real t257 = C02*t253*NHM_TANH(t252) + D2*t253*v2 - p4*phi2*t256 - t254*v + t254*v2 - t255*x + t255*y2;
+    const real t258 = 1/A2;
+    const real t259 = m2*t258;
+    const real t260 = t259*(-Dhat5*t251 - L8*t249 + t196 + t248 + t257 - y2);
+    const real t261 = NHM_SQRT(p4);
+    const real t262 = A2*y02;
+    const real t263 = A2*y2;
+    const real t264 = 1/(phi2*t262 + phi2*t263);
+    const real t265 = beta*t264;
+    const real t266 = phi2*t265;
+    const real t267 = 1/(t262 - t263);
+    const real t268 = beta*t267;
+    const real t269 = p2 + t260;
+    const real t270 = beta*c02;
+    const real t271 = A2*v2;
+    const real t272 = nhm_ssqrt(p2 - p4);
+    const real t273 = -Ad2*Cd2*beta*t102*t103*t264*t272 - beta*c02*p2*t264 + p4*t264*t270 + t266*t271;
+    const real t274 = t225*v2;
+    const real t275 = L1*t274;
+    const real t276 = t197*t225;
+    const real t277 = L1*t276;
+    const real t278 = L1*t222;
+    const real t279 = t203*t220*t67;
+    const real t280 = L1*t279;
+    const real t281 = t215*t22;
+    const real t282 = t195*t8;
+    const real t283 = t282*t55;
+    const real t284 = r_d2*t283;
+    const real t285 = t283*t59;
+    const real t286 = t209*t283;
+    const real t287 = L1*t281 + L1*t284 - L1*t286 + r_d1*t285 - t285*v;
+    const real t288 = t221*t6;
+    const real t289 = -t240;
+    const real t290 = Dhat4*t236;
+    const real t291 = t139*t290;
+    const real t292 = t143*t290;
+    const real t293 = t142*t292;
+    const real t294 = t146*t204;
+    const real t295 = t215*t225;
+    const real t296 = 4*t221;
+    const real t297 = t218*t296;
+    const real t298 = Dhat4*t151;
+    const real t299 = t153*t298;
+    const real t300 = t195*t299;
+    const real t301 = t156*t298;
+    const real t302 = t195*t301;
+    const real t303 = r_d1*t302;
+    const real t304 = t161*t206;
+    const real t305 = t209*t292;
+    const real t306 = t195*t209;
+    const real t307 = t301*t306;
+    const real t308 = -r_d1*t293 + t142*t303 - t160*t302 - t291*t59 + t293*v - t294*t59 + t295*t59 - t297*t59 + t300*t59 + t304*t59 + t305*t59 - t307*t59;
+    const real t309 = t292*t59;
+    const real t310 = L1*t218;
+    const real t311 = L1*t195;
+    const real t312 = -L1*t291 - L1*t294 + L1*t295 + L1*t304 + L1*t305 - L1*t307 - r_d1*t309 - t170*t302 + t229 - t296*t310 + t299*t311 + t303*t59 + t309*v;
+    const real t313 = t228*t78;
+    const real t314 = -L1*t313 - t308;
+    const real t315 = Dhat5*t5*nhm_sech2(t250);
+    const real t316 = t228*t80;
+    const real t317 = L1*t316 + t312;
+    const real t318 = -t317;
+    const real t319 = t161*t193;
+    const real t320 = t311*t319;
+    const real t321 = -t2*t292 + t2*t302 - t291 + t292*t3 - t294 + t295 - t297 - t3*t302 + t300 + t304 + t305 - t307 + t320;
+    const real t322 = -t312 - t313;
+    const real t323 = -t316 - t321;
+    const real t324 = -t244;
+    const real t325 = t2*t283 + t281 - t283*t3 + t284 - t286 + t310;
+    const real t326 = -t216;
+    const real t327 = t195*t319;
+    const real t328 = -t255;
+    const real t329 = -t218*t78 - t287;
+    const real t330 = t313 + t317;
+    const real t331 = -t254;
+    const real t332 = -t218*t80 - t325;
+    const real t333 = -m2*t249*(t251*t251)*t258/q5 + r_d1*t259*(-L8*t289 + r_d1*t308 + r_d2*t312 + t202 + t209*t318 - t275 + t277 - t278 - t280 + t287*t288 - t289*t315 + t314*v) + r_d2*t259*(-L8*t324 + r_d1*t312 + r_d2*t321 + t200 + t209*t323 - t222 + t240 - t274 + t276 - t279 + t288*t325 - t315*t324 + t322*v) + r_d3*t259*(-L8*t326 + r_d2*t327 + 3*t195*t235 + t195 + t2*t327 + t241 - t3*t327 - t306*t319 - t315*t326) + r_d4*t259*(L8*t195 + t195*t315 + t216) + r_d5*t195*t259 + t209*t259*(-L8*t246 + r_d1*t318 + r_d2*t323 + t207*t215 + t209*(t321 + t327*t80) + t212*t78 + t212 + t222 - t223 - t224 + t227 + t230 - t233 - t234 - t238 - t246*t315 + t247*t80 + t274 - t276 + t279 + t288*t332 + t330*v + t331) + t259*t288*(-L8*t219 + r_d1*t287 + r_d2*t325 + t197*t22 + t209*t332 - t219*t315 - t22*v2 - t282 + t329*v) + t259*v*(-L8*t245 + r_d1*t314 + r_d2*t322 + t208 + t209*t330 - t245*t315 + t247*t78 + t275 - t277 + t278 + t280 + t288*t329 + t328 + v*(t308 + t320*t78)) + t259*v2*(2*Dhat4*L1*t21*t53*t8*v + 2*Dhat4*t209*t21*t53*t8 - L8*t217 + k2*t10*t247 - t217*t315 - t231 - t235 - t242 - t328 - 1) + t259*(-p2*t256 - t257)*(C02*t253*t87*nhm_sech2(t252) + D2*t253 - L8 - t217 - t315 - t331);
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real z2d = -t1;
     const real z2d_dot = t4;
     const real z3d = t19;
-    const real z3d_dot = t42;
-    const real z4d = t43;
-    const real z4d_dot = t84;
-    const real z9d = t96;
-    const real z9d_dot = phi1*(-t107*t115*t97*(-Dhat3*NHM_TANH(t118*t119) - L5*t119 + p1*t120 - p3*t120 + phi1*t117 + t102*t114 + t106*t116 + t193 - t85*t93)/(t106*t107*NHM_SQRT(-p1 - t98) + t110*t111*t97) + t117) + t193;
-    const real z5d = t197;
-    const real z5d_dot = t214;
-    const real z6d = t215;
-    const real z6d_dot = t249;
-    const real z10d = -t261;
-    const real z10d_dot = phi2*(-t105*t107*t262*t266*(A2*t250*t254 + Ad2*Cd2*beta*t103*t104*t268*t273 - Dhat6*NHM_TANH(t118*t270) - L9*t270 + beta*c02*p2*t268 - p4*t268*t271 - phi2*t274 - t269*t272 - t334)/(t105*t107*t269*NHM_SQRT(-p2 - t98) + t111*t262*t267) - t274) - t334;
+    const real z3d_dot = t41;
+    const real z4d = t42;
+    const real z4d_dot = t83;
+    const real z9d = t95;
+    const real z9d_dot = phi1*(-t106*t114*t96*(-Dhat3*NHM_TANH(t117*t118) - L5*t118 + p1*t119 - p3*t119 + phi1*t116 + t101*t113 + t105*t115 + t192 - t84*t92)/(t105*t106*NHM_SQRT(-p1 - t97) + t109*t110*t96) + t116) + t192;
+    const real z5d = t196;
+    const real z5d_dot = t213;
+    const real z6d = t214;
+    const real z6d_dot = t248;
+    const real z10d = -t260;
+    const real z10d_dot = phi2*(-t104*t106*t261*t265*(A2*t249*t253 + Ad2*Cd2*beta*t102*t103*t267*t272 - Dhat6*NHM_TANH(t117*t269) - L9*t269 + beta*c02*p2*t267 - p4*t267*t270 - phi2*t273 - t268*t271 - t333)/(t104*t106*t268*NHM_SQRT(-p2 - t97) + t110*t261*t266) - t273) - t333;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(z2d) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((z2d + z2d_dot) + (z3d + z3d_dot)) + ((z4d + z4d_dot) + z9d)) + (((z9d_dot + z5d) +
+        (z5d_dot + z6d)) + ((z6d_dot + z10d) + z10d_dot)));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(z2d) ||
         !isfinite(z2d_dot) ||
         !isfinite(z3d) ||
         !isfinite(z3d_dot) ||
@@ -540,7 +567,7 @@ int nhm_paper_virtual(
         !isfinite(z6d) ||
         !isfinite(z6d_dot) ||
         !isfinite(z10d) ||
-        !isfinite(z10d_dot)) {
+        !isfinite(z10d_dot))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xd[0] = z2d;

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant: Right-hand side of the nhm plant.
@@ -20,13 +20,6 @@ int nhm_plant(
     const real z[10], const real u[2], const real p[28],
     real zdot[10])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(z, 10) ||
-        !nhm_all_finite(u, 2) ||
-        !nhm_all_finite(p, 28)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* z: state */
     const real x = z[0]; /* [m] */
     const real v = z[1]; /* [m/s] */
@@ -73,57 +66,82 @@ int nhm_plant(
     const real c1 = p[26]; /* [m^3/(s Pa)] */
     const real c2 = p[27]; /* [m^3/(s Pa)] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < Cd2) || /* Cd2 > 0 */
-        !(0 < Ad2) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= C1) || /* C1 >= 0 */
-        !(0 <= C2) || /* C2 >= 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 <= c1) || /* c1 >= 0 */
-        !(0 <= c2)) { /* c2 >= 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((x + v) + y1) + (v1 + y2)) + (((v2 + p3) + p4) + (p1 + p2))) + ((((u1 + u2) + m) + (k1
+        + k2)) + (((d1 + d2) + m1) + (m2 + A1)))) + (((((A2 + phi1) + phi2) + (y01 + y02)) + (((rho
+        + beta) + Cd) + (w + Cd1))) + ((((Ad1 + Cd2) + Ad2) + (ps + C1)) + (((C2 + D1) + D2) + (c1 +
+        c2)))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(m1, m2), A1)),
+        nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(nhm_min2(y01, y02), rho))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(nhm_min2(Cd1, Ad1), Cd2)),
+        nhm_min2(nhm_min2(nhm_min2(Ad2, ps), y1 - (-y01)), nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)),
+        y02 - y2)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, C1)),
+        nhm_min2(nhm_min2(C2, D1), nhm_min2(D2, c1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(c2, p3),
+        ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(z, 10) ||
+            !nhm_all_finite(u, 2) ||
+            !nhm_all_finite(p, 28)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < Cd2) || /* Cd2 > 0 */
+            !(0 < Ad2) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= C1) || /* C1 >= 0 */
+            !(0 <= C2) || /* C2 >= 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 <= c1) || /* c1 >= 0 */
+            !(0 <= c2)) { /* c2 >= 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -161,8 +179,10 @@ int nhm_plant(
     const real dp1 = t14*(Cd*t6*t7*w*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 - t12)) - c1*t5 - t4 - t9)/(y01 + y1);
     const real dp2 = t20*(-c2*t16 + t13*(NHM_SQRT(p2)*t19 + t18*NHM_SQRT(-p2 - t12)) + t15 + t17)/(t2 + y02);
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(dx) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dx + dv) + dy1) + (dv1 + dy2)) + (((dv2 + dp3) + dp4) + (dp1 + dp2)));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
         !isfinite(dv1) ||
@@ -171,7 +191,7 @@ int nhm_plant(
         !isfinite(dp3) ||
         !isfinite(dp4) ||
         !isfinite(dp1) ||
-        !isfinite(dp2)) {
+        !isfinite(dp2))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     zdot[0] = dx;

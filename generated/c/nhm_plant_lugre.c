@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_lugre: Right-hand side of the nhm_lugre plant.
@@ -20,13 +20,6 @@ int nhm_plant_lugre(
     const real x[12], const real u[2], const real p[32],
     real xdot[12])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 12) ||
-        !nhm_all_finite(u, 2) ||
-        !nhm_all_finite(p, 32)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: state */
     const real x_ = x[0]; /* [m] */
     const real v = x[1]; /* [m/s] */
@@ -79,61 +72,87 @@ int nhm_plant_lugre(
     const real Fs_ratio = p[30]; /* [1] */
     const real vs = p[31]; /* [m/s] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 <= d2) || /* d2 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < Cd2) || /* Cd2 > 0 */
-        !(0 < Ad2) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 < C1) || /* C1 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
-        !(0 < C2) || /* C2 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 <= c1) || /* c1 >= 0 */
-        !(0 <= c2) || /* c2 >= 0 */
-        !(0 < sigma0) || /* sigma0 > 0 */
-        !(0 < sigma1) || /* sigma1 > 0 */
-        !(1 <= Fs_ratio) || /* Fs_ratio >= 1 */
-        !(0 < vs)) { /* vs > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((x_ + v) + y1) + ((v1 + y2) + v2)) + (((p3 + p4) + p1) + ((p2 + s1) + s2))) + ((((u1 +
+        u2) + m) + ((k1 + k2) + d1)) + (((d2 + m1) + m2) + (A1 + A2)))) + (((((phi1 + phi2) + y01) +
+        ((y02 + rho) + beta)) + (((Cd + w) + Cd1) + ((Ad1 + Cd2) + Ad2))) + ((((ps + C1) + C2) +
+        ((D1 + D2) + c1)) + (((c2 + sigma0) + sigma1) + (Fs_ratio + vs)))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, m1)),
+        nhm_min2(nhm_min2(m2, A1), nhm_min2(A2, phi1))), nhm_min2(nhm_min2(nhm_min2(phi2, y01),
+        nhm_min2(y02, rho)), nhm_min2(nhm_min2(beta, Cd), w))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), nhm_min2(Cd2, Ad2)), nhm_min2(nhm_min2(ps,
+        C1), C2)), nhm_min2(nhm_min2(nhm_min2(sigma0, sigma1), nhm_min2(vs, y1 - (-y01))),
+        nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)), y02 - y2)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, D1)),
+        nhm_min2(nhm_min2(D2, c1), nhm_min2(c2, Fs_ratio - (1)))), nhm_min2(nhm_min2(nhm_min2(p3, ps
+        - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 12) ||
+            !nhm_all_finite(u, 2) ||
+            !nhm_all_finite(p, 32)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < Cd2) || /* Cd2 > 0 */
+            !(0 < Ad2) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 < C1) || /* C1 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
+            !(0 < C2) || /* C2 > 0: LuGre's bristle rate divides by g(v), which vanishes with C_i */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 <= c1) || /* c1 >= 0 */
+            !(0 <= c2) || /* c2 >= 0 */
+            !(0 < sigma0) || /* sigma0 > 0 */
+            !(0 < sigma1) || /* sigma1 > 0 */
+            !(1 <= Fs_ratio) || /* Fs_ratio >= 1 */
+            !(0 < vs)) { /* vs > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -181,8 +200,10 @@ int nhm_plant_lugre(
     const real ds1 = t9;
     const real ds2 = t11;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(dx) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dx + dv) + dy1) + ((dv1 + dy2) + dv2)) + (((dp3 + dp4) + dp1) + ((dp2 + ds1) + ds2)));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
         !isfinite(dv1) ||
@@ -193,7 +214,7 @@ int nhm_plant_lugre(
         !isfinite(dp1) ||
         !isfinite(dp2) ||
         !isfinite(ds1) ||
-        !isfinite(ds2)) {
+        !isfinite(ds2))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xdot[0] = dx;

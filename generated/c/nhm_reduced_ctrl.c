@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_ctrl: Control law of our reduced design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 882 operations (sympy count_ops) before cse, 194 after. */
+ * 882 operations (sympy count_ops) before cse, 193 after. */
 
 #include "nhm_reduced_ctrl.h"
 
@@ -20,14 +20,6 @@ int nhm_reduced_ctrl(
     const real x[4], const real r[4], const real dhat[2], const real p[31],
     real u[1], real dhat_dot[2], real e[3])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 4) ||
-        !nhm_all_finite(r, 4) ||
-        !nhm_all_finite(dhat, 2) ||
-        !nhm_all_finite(p, 31)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: measured state */
     const real y1 = x[0]; /* [m] */
     const real v1 = x[1]; /* [m/s] */
@@ -77,51 +69,77 @@ int nhm_reduced_ctrl(
     const real Dmax1 = p[29]; /* [Pa/s] */
     const real Dlay1 = p[30]; /* [Pa/s] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < k1) || /* k1 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 < xv_max) || /* xv_max > 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < W2) || /* W2 > 0 */
-        !(0 < W3) || /* W3 > 0 */
-        !(0 < eps_f) || /* eps_f > 0 */
-        !(0 <= gF1) || /* gF1 >= 0 */
-        !(0 <= sF1) || /* sF1 >= 0 */
-        !(0 < Fmax1) || /* Fmax1 > 0 */
-        !(0 < Flay1) || /* Flay1 > 0 */
-        !(0 <= gD1) || /* gD1 >= 0 */
-        !(0 <= sD1) || /* sD1 >= 0 */
-        !(0 < Dmax1) || /* Dmax1 > 0 */
-        !(0 < Dlay1)) { /* Dlay1 > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((y1 + v1) + p3) + ((p1 + r_d0) + r_d1)) + (((r_d2 + r_d3) + Fhat1) + (Dhat1 + k1))) +
+        ((((d1 + m1) + A1) + (phi1 + y01)) + (((rho + beta) + Cd) + (w + Cd1)))) + (((((Ad1 + ps) +
+        D1) + (xv_max + C01)) + (((c01 + L1) + L2) + (L3 + W2))) + ((((W3 + eps_f) + gF1) + (sF1 +
+        Fmax1)) + (((Flay1 + gD1) + sD1) + (Dmax1 + Dlay1)))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)),
+        nhm_min2(nhm_min2(y01, rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1),
+        nhm_min2(nhm_min2(Ad1, ps), xv_max))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(L1, L2), L3),
+        nhm_min2(nhm_min2(W2, W3), eps_f)), nhm_min2(nhm_min2(nhm_min2(Fmax1, Flay1), Dmax1),
+        nhm_min2(nhm_min2(Dlay1, y1 - (-y01)), y01 - y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, C01)),
+        nhm_min2(nhm_min2(c01, gF1), sF1)), nhm_min2(nhm_min2(nhm_min2(gD1, sD1), p3),
+        nhm_min2(nhm_min2(ps - p3, p1), ps - p1))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 2) ||
+            !nhm_all_finite(p, 31)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < k1) || /* k1 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 < xv_max) || /* xv_max > 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < W2) || /* W2 > 0 */
+            !(0 < W3) || /* W3 > 0 */
+            !(0 < eps_f) || /* eps_f > 0 */
+            !(0 <= gF1) || /* gF1 >= 0 */
+            !(0 <= sF1) || /* sF1 >= 0 */
+            !(0 < Fmax1) || /* Fmax1 > 0 */
+            !(0 < Flay1) || /* Flay1 > 0 */
+            !(0 <= gD1) || /* gD1 >= 0 */
+            !(0 <= sD1) || /* sD1 >= 0 */
+            !(0 < Dmax1) || /* Dmax1 > 0 */
+            !(0 < Dlay1)) { /* Dlay1 > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -152,7 +170,7 @@ int nhm_reduced_ctrl(
     const real t24 = r_d0*t23 + r_d1*t22 - t23*y1;
     const real t25 = 1/m1;
     const real t26 = C01*t25;
-    const real t27 = t26/(NHM_COSH(t24)*NHM_COSH(t24));
+    const real t27 = t26*nhm_sech2(t24);
     const real t28 = (W2*W2);
     const real t29 = L1*L2 + t23*t27 + t28;
     const real t30 = 1/Flay1;
@@ -179,13 +197,15 @@ int nhm_reduced_ctrl(
     const real e2 = t20;
     const real e3 = t37;
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(u1) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((u1 + dFhat1) + dDhat1) + ((e1 + e2) + e3));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dFhat1) ||
         !isfinite(dDhat1) ||
         !isfinite(e1) ||
         !isfinite(e2) ||
-        !isfinite(e3)) {
+        !isfinite(e3))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant: Right-hand side of the reduced plant.
@@ -20,13 +20,6 @@ int nhm_reduced_plant(
     const real x[4], const real u[1], const real p[16],
     real xdot[4])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 4) ||
-        !nhm_all_finite(u, 1) ||
-        !nhm_all_finite(p, 16)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: state */
     const real y1 = x[0]; /* [m] */
     const real v1 = x[1]; /* [m/s] */
@@ -54,36 +47,56 @@ int nhm_reduced_plant(
     const real D1 = p[14]; /* [N s/m] */
     const real c1 = p[15]; /* [m^3/(s Pa)] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < k1) || /* k1 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= C1) || /* C1 >= 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= c1)) { /* c1 >= 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((y1 + v1) + p3) + ((p1 + u1) + k1)) + (((d1 + m1) + A1) + (phi1 + y01))) + ((((rho +
+        beta) + Cd) + (w + Cd1)) + (((Ad1 + ps) + C1) + (D1 + c1))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)), nhm_min2(nhm_min2(y01,
+        rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), nhm_min2(Cd1, Ad1)), nhm_min2(nhm_min2(ps,
+        y1 - (-y01)), y01 - y1))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), C1), nhm_min2(D1, c1)),
+        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(u, 1) ||
+            !nhm_all_finite(p, 16)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < k1) || /* k1 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= C1) || /* C1 >= 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= c1)) { /* c1 >= 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -104,11 +117,13 @@ int nhm_reduced_plant(
     const real dp3 = t9*(-Cd*t4*w*(NHM_SQRT(p3)*t6 + t7*NHM_SQRT(-p3 - t8)) + c1*t1 + phi1*t0 + t5)/(phi1*(y01 - y1));
     const real dp1 = t9*(Cd*t2*t3*w*(NHM_SQRT(p1)*t7 + t6*NHM_SQRT(-p1 - t8)) - c1*t1 - t0 - t5)/(y01 + y1);
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(dy1) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((dy1 + dv1) + (dp3 + dp1));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||
-        !isfinite(dp1)) {
+        !isfinite(dp1))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xdot[0] = dy1;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1677 operations (sympy count_ops) before cse, 184 after. */
+ * 1677 operations (sympy count_ops) before cse, 183 after. */
 
 #include "nhm_reduced_virtual.h"
 
@@ -20,14 +20,6 @@ int nhm_reduced_virtual(
     const real x[4], const real r[4], const real dhat[2], const real p[31],
     real xd[4])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(x, 4) ||
-        !nhm_all_finite(r, 4) ||
-        !nhm_all_finite(dhat, 2) ||
-        !nhm_all_finite(p, 31)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* x: measured state */
     const real y1 = x[0]; /* [m] */
     const real v1 = x[1]; /* [m/s] */
@@ -73,51 +65,77 @@ int nhm_reduced_virtual(
     const real Fmax1 = p[25]; /* [N] */
     const real Flay1 = p[26]; /* [N] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < k1) || /* k1 > 0 */
-        !(0 <= d1) || /* d1 >= 0 */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < rho) || /* rho > 0 */
-        !(0 < beta) || /* beta > 0 */
-        !(0 < Cd) || /* Cd > 0 */
-        !(0 < w) || /* w > 0 */
-        !(0 < Cd1) || /* Cd1 > 0 */
-        !(0 < Ad1) || /* Ad1 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 < xv_max) || /* xv_max > 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= c01) || /* c01 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < W2) || /* W2 > 0 */
-        !(0 < W3) || /* W3 > 0 */
-        !(0 < eps_f) || /* eps_f > 0 */
-        !(0 <= gF1) || /* gF1 >= 0 */
-        !(0 <= sF1) || /* sF1 >= 0 */
-        !(0 < Fmax1) || /* Fmax1 > 0 */
-        !(0 < Flay1) || /* Flay1 > 0 */
-        !(0 <= p[27]) || /* gD1 >= 0 */
-        !(0 <= p[28]) || /* sD1 >= 0 */
-        !(0 < p[29]) || /* Dmax1 > 0 */
-        !(0 < p[30])) { /* Dlay1 > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = ((((((y1 + v1) + p3) + ((p1 + r_d0) + r_d1)) + (((r_d2 + r_d3) + Fhat1) + (Dhat1 + k1))) +
+        ((((d1 + m1) + A1) + (phi1 + y01)) + (((rho + beta) + Cd) + (w + Cd1)))) + (((((Ad1 + ps) +
+        D1) + (xv_max + C01)) + (((c01 + L1) + L2) + (L3 + W2))) + ((((W3 + eps_f) + gF1) + (sF1 +
+        Fmax1)) + (((Flay1 + p[27]) + p[28]) + (p[29] + p[30])))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)),
+        nhm_min2(nhm_min2(y01, rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1),
+        nhm_min2(nhm_min2(Ad1, ps), xv_max))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(L1, L2), L3),
+        nhm_min2(nhm_min2(W2, W3), eps_f)), nhm_min2(nhm_min2(nhm_min2(Fmax1, Flay1), p[29]),
+        nhm_min2(nhm_min2(p[30], y1 - (-y01)), y01 - y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, C01)),
+        nhm_min2(nhm_min2(c01, gF1), sF1)), nhm_min2(nhm_min2(nhm_min2(p[27], p[28]), p3),
+        nhm_min2(nhm_min2(ps - p3, p1), ps - p1))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 2) ||
+            !nhm_all_finite(p, 31)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < k1) || /* k1 > 0 */
+            !(0 <= d1) || /* d1 >= 0 */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < beta) || /* beta > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 < xv_max) || /* xv_max > 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < W2) || /* W2 > 0 */
+            !(0 < W3) || /* W3 > 0 */
+            !(0 < eps_f) || /* eps_f > 0 */
+            !(0 <= gF1) || /* gF1 >= 0 */
+            !(0 <= sF1) || /* sF1 >= 0 */
+            !(0 < Fmax1) || /* Fmax1 > 0 */
+            !(0 < Flay1) || /* Flay1 > 0 */
+            !(0 <= p[27]) || /* gD1 >= 0 */
+            !(0 <= p[28]) || /* sD1 >= 0 */
+            !(0 < p[29]) || /* Dmax1 > 0 */
+            !(0 < p[30])) { /* Dlay1 > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -159,7 +177,7 @@ int nhm_reduced_virtual(
     const real t35 = t25*t32;
     const real t36 = 1/Flay1;
     const real t37 = -Fhat1*sF1 + gF1*t4;
-    const real t38 = t9/(NHM_COSH(t8)*NHM_COSH(t8));
+    const real t38 = t9*nhm_sech2(t8);
     const real t39 = L1*L2 + t38*t7 + t5;
     const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t39) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
     const real t41 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t40)/t30;
@@ -172,11 +190,13 @@ int nhm_reduced_virtual(
     const real p1d = t15;
     const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(v1d) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((v1d + v1d_dot) + (p1d + p1d_dot));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(v1d) ||
         !isfinite(v1d_dot) ||
         !isfinite(p1d) ||
-        !isfinite(p1d_dot)) {
+        !isfinite(p1d_dot))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xd[0] = v1d;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c0e5e03524bd7f39
- *   emitter    nhm_sym/emit/c.py sha256:f09aed7b95b4cdce
+ *   templates  sha256:c97cdbbf26578538
+ *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1883 operations (sympy count_ops) before cse, 390 after. */
+ * 1883 operations (sympy count_ops) before cse, 386 after. */
 
 #include "nhm_virtual.h"
 
@@ -20,14 +20,6 @@ int nhm_virtual(
     const real z[10], const real r[5], const real dhat[4], const real p[53],
     real xd[10])
 {
-    /* NaN or Inf anywhere would propagate silently into the outputs */
-    if (!nhm_all_finite(z, 10) ||
-        !nhm_all_finite(r, 5) ||
-        !nhm_all_finite(dhat, 4) ||
-        !nhm_all_finite(p, 53)) {
-        return NHM_ERR_NONFINITE_INPUT;
-    }
-
     /* z: measured state */
     const real x = z[0]; /* [m] */
     const real v = z[1]; /* [m/s] */
@@ -86,81 +78,115 @@ int nhm_virtual(
     const real Fmax = p[46]; /* [N] */
     const real Flay = p[47]; /* [N] */
 
-    /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
-     * plausible-looking numbers or a division by zero; refused before anything is computed */
-    if (!(0 < m) || /* m > 0 */
-        !(0 < k1) || /* k1 > 0 */
-        !(0 < k2) || /* k2 > 0 */
-        !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
-        !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
-        !(0 < m1) || /* m1 > 0 */
-        !(0 < m2) || /* m2 > 0 */
-        !(0 < A1) || /* A1 > 0 */
-        !(0 < A2) || /* A2 > 0 */
-        !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
-        !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
-        !(0 < y01) || /* y01 > 0 */
-        !(0 < y02) || /* y02 > 0 */
-        !(0 < p[13]) || /* rho > 0 */
-        !(0 < p[14]) || /* beta > 0 */
-        !(0 < p[15]) || /* Cd > 0 */
-        !(0 < p[16]) || /* w > 0 */
-        !(0 < p[17]) || /* Cd1 > 0 */
-        !(0 < p[18]) || /* Ad1 > 0 */
-        !(0 < p[19]) || /* Cd2 > 0 */
-        !(0 < p[20]) || /* Ad2 > 0 */
-        !(0 < ps) || /* ps > 0 */
-        !(0 <= D1) || /* D1 >= 0 */
-        !(0 <= D2) || /* D2 >= 0 */
-        !(0 < p[24]) || /* xv_max > 0 */
-        !(0 <= C01) || /* C01 >= 0 */
-        !(0 <= C02) || /* C02 >= 0 */
-        !(0 <= p[27]) || /* c01 >= 0 */
-        !(0 <= p[28]) || /* c02 >= 0 */
-        !(0 < L1) || /* L1 > 0 */
-        !(0 < L2) || /* L2 > 0 */
-        !(0 < L3) || /* L3 > 0 */
-        !(0 < p[32]) || /* L4 > 0 */
-        !(0 < W2) || /* W2 > 0 */
-        !(0 < W3) || /* W3 > 0 */
-        !(0 < p[35]) || /* W4 > 0 */
-        !(0 < L5) || /* L5 > 0 */
-        !(0 < L6) || /* L6 > 0 */
-        !(0 < p[38]) || /* L7 > 0 */
-        !(0 < W6) || /* W6 > 0 */
-        !(0 < p[40]) || /* W7 > 0 */
-        !(0 < eps_f) || /* eps_f > 0 */
-        !(0 <= gFM) || /* gFM >= 0 */
-        !(0 <= gFS) || /* gFS >= 0 */
-        !(0 <= sF) || /* sF >= 0 */
-        !(0 < Fmax) || /* Fmax > 0 */
-        !(0 < Flay) || /* Flay > 0 */
-        !(0 <= p[48]) || /* gDM >= 0 */
-        !(0 <= p[49]) || /* gDS >= 0 */
-        !(0 <= p[50]) || /* sD >= 0 */
-        !(0 < p[51]) || /* DmaxM > 0 */
-        !(0 < p[52])) { /* DmaxS > 0 */
-        return NHM_ERR_PARAM;
-    }
-
-    /* physical domain: outside it the model is not defined */
-    if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
-        return NHM_ERR_DOMAIN;
-    }
-    if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
-        return NHM_ERR_DOMAIN;
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((((x + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + ((((p2 + r_d0) + r_d1) + (r_d2
+        + r_d3)) + ((r_d4 + FhatM) + (dhat[1] + FhatS)))) + (((((dhat[3] + m) + k1) + (k2 + d1)) +
+        ((d2 + m1) + (m2 + A1))) + ((((A2 + phi1) + phi2) + (y01 + y02)) + ((p[13] + p[14]) + (p[15]
+        + p[16]))))) + ((((((p[17] + p[18]) + p[19]) + (p[20] + ps)) + ((D1 + D2) + (p[24] + C01)))
+        + ((((C02 + p[27]) + p[28]) + (L1 + L2)) + ((L3 + p[32]) + (W2 + W3)))) + (((((p[35] + L5) +
+        L6) + (p[38] + W6)) + ((p[40] + Fpre) + (eps_f + gFM))) + ((((gFS + sF) + Fmax) + (Flay +
+        p[48])) + ((p[49] + p[50]) + (p[51] + p[52]))))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(d1,
+        d2), m1)), nhm_min2(nhm_min2(nhm_min2(m2, A1), A2), nhm_min2(phi1, phi2))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), p[13]), nhm_min2(nhm_min2(p[14], p[15]),
+        p[16])), nhm_min2(nhm_min2(nhm_min2(p[17], p[18]), p[19]), nhm_min2(p[20], ps)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(p[24], L1), L2), nhm_min2(nhm_min2(L3, p[32]),
+        W2)), nhm_min2(nhm_min2(nhm_min2(W3, p[35]), L5), nhm_min2(L6, p[38]))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(W6, p[40]), eps_f), nhm_min2(nhm_min2(Fmax, Flay),
+        p[51])), nhm_min2(nhm_min2(nhm_min2(p[52], y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02),
+        y02 - y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), D1), nhm_min2(nhm_min2(D2,
+        C01), C02)), nhm_min2(nhm_min2(nhm_min2(p[27], p[28]), gFM), nhm_min2(gFS, sF))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(p[48], p[49]), p[50]), nhm_min2(nhm_min2(p3, ps - p3),
+        p4)), nhm_min2(nhm_min2(nhm_min2(ps - p4, p1), ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(z, 10) ||
+            !nhm_all_finite(r, 5) ||
+            !nhm_all_finite(dhat, 4) ||
+            !nhm_all_finite(p, 53)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
+            !(0 < k2) || /* k2 > 0 */
+            !(0 < d1) || /* d1 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+            !(0 < d2) || /* d2 > 0: the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m */
+            !(0 < m1) || /* m1 > 0 */
+            !(0 < m2) || /* m2 > 0 */
+            !(0 < A1) || /* A1 > 0 */
+            !(0 < A2) || /* A2 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
+            !(0 < phi2 && phi2 <= 1) || /* phi2 in (0, 1] */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < y02) || /* y02 > 0 */
+            !(0 < p[13]) || /* rho > 0 */
+            !(0 < p[14]) || /* beta > 0 */
+            !(0 < p[15]) || /* Cd > 0 */
+            !(0 < p[16]) || /* w > 0 */
+            !(0 < p[17]) || /* Cd1 > 0 */
+            !(0 < p[18]) || /* Ad1 > 0 */
+            !(0 < p[19]) || /* Cd2 > 0 */
+            !(0 < p[20]) || /* Ad2 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 <= D1) || /* D1 >= 0 */
+            !(0 <= D2) || /* D2 >= 0 */
+            !(0 < p[24]) || /* xv_max > 0 */
+            !(0 <= C01) || /* C01 >= 0 */
+            !(0 <= C02) || /* C02 >= 0 */
+            !(0 <= p[27]) || /* c01 >= 0 */
+            !(0 <= p[28]) || /* c02 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 < L2) || /* L2 > 0 */
+            !(0 < L3) || /* L3 > 0 */
+            !(0 < p[32]) || /* L4 > 0 */
+            !(0 < W2) || /* W2 > 0 */
+            !(0 < W3) || /* W3 > 0 */
+            !(0 < p[35]) || /* W4 > 0 */
+            !(0 < L5) || /* L5 > 0 */
+            !(0 < L6) || /* L6 > 0 */
+            !(0 < p[38]) || /* L7 > 0 */
+            !(0 < W6) || /* W6 > 0 */
+            !(0 < p[40]) || /* W7 > 0 */
+            !(0 < eps_f) || /* eps_f > 0 */
+            !(0 <= gFM) || /* gFM >= 0 */
+            !(0 <= gFS) || /* gFS >= 0 */
+            !(0 <= sF) || /* sF >= 0 */
+            !(0 < Fmax) || /* Fmax > 0 */
+            !(0 < Flay) || /* Flay > 0 */
+            !(0 <= p[48]) || /* gDM >= 0 */
+            !(0 <= p[49]) || /* gDS >= 0 */
+            !(0 <= p[50]) || /* sD >= 0 */
+            !(0 < p[51]) || /* DmaxM > 0 */
+            !(0 < p[52])) { /* DmaxS > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(-y02 < y2 && y2 < y02)) { /* piston 2 inside its stroke (|y2| < y02) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p4 && p4 <= ps)) { /* pressure p4 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p2 && p2 <= ps)) { /* pressure p2 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
     }
 
     /* common subexpressions */
@@ -255,11 +281,11 @@ int nhm_virtual(
     const real t88 = t23*t35 + t25*t35 - t36*v + t63 - t71 - t87*x;
     const real t89 = A2*p4*phi2*t35 - p2*t86 - t88;
     const real t90 = t15 + t30;
-    const real t91 = 1/(NHM_COSH(t55)*NHM_COSH(t55));
+    const real t91 = nhm_sech2(t55);
     const real t92 = (NHM_R(0.5))*t33;
     const real t93 = C01*t49*t91*t92;
     const real t94 = t4*t93;
-    const real t95 = 1/(NHM_COSH(t69)*NHM_COSH(t69));
+    const real t95 = nhm_sech2(t69);
     const real t96 = (NHM_R(0.5))*t35;
     const real t97 = C02*t49*t95*t96;
     const real t98 = t5*t97;
@@ -300,8 +326,11 @@ int nhm_virtual(
     const real F_Sd = -FhatS*t115 - L6*t116 - t111*t117 - t114 - t118;
     const real F_Sd_dot = r_d1*t120 + r_d2*(t100 - t102) + t113*(-L5*L6 - t117) - t115*(nhm_fmax(0, t119)*nhm_fmin(1, nhm_fmax(0, t106*(-FhatS - t108))) + nhm_fmin(0, t119)*nhm_fmin(1, nhm_fmax(0, t106*(FhatS + Fmax)))) + t27*(-t34 + t36) + t84*(t34 + t59) + t89*(-t36 - t62) + v*(-t120 - t122 - t80) + v1*(-t121 + t80) + v2*(t121 + t122) + (-L5 - L6)*(t109*t83 + t110*t86 + t118);
 
-    /* defensive: outputs are written all together or not at all */
-    if (!isfinite(vd) ||
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((vd + vd_dot) + zetad) + (zetad_dot + F_Dd)) + (((F_Dd_dot + sigma_dotd) +
+        sigma_dotd_dot) + (F_Sd + F_Sd_dot)));
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(vd) ||
         !isfinite(vd_dot) ||
         !isfinite(zetad) ||
         !isfinite(zetad_dot) ||
@@ -310,7 +339,7 @@ int nhm_virtual(
         !isfinite(sigma_dotd) ||
         !isfinite(sigma_dotd_dot) ||
         !isfinite(F_Sd) ||
-        !isfinite(F_Sd_dot)) {
+        !isfinite(F_Sd_dot))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     xd[0] = vd;

@@ -6,9 +6,12 @@ into a ``const`` local of its own name, so the C reads like the math. This path
 was chosen over wrapping CasADi's CodeGenerator by measurement: ``nhm_paper_ctrl``
 called in a C loop over 64 in-domain points, gcc 12 -O2, best of 11 runs, took
 239 ns/call as CasADi's C and 169 ns/call as this printer's C of the same
-expressions (both without checks). As shipped, with the input, domain and output
-checks (about 40 ns) and the ``cosh`` form of :func:`stable_forms` (about 45 ns),
-it takes 257 ns/call.
+expressions (both without checks). The checks cost little on the common path: one
+balanced sum over every input element (finite unless one is NaN or Inf), the minimum of
+the parameter rules and domain bounds written as differences, one branch; only when that
+fails do the per-element checks run, to return the status of the first that fails.
+``1 - tanh(a)**2`` prints as ``nhm_sech2(a)`` (one ``exp``, see :class:`Sech2`); see
+``BENCHMARKS.md`` for the measured ratios to CasADi's C.
 
 The printer maps every function to a macro of ``nhm_common.h`` (``NHM_SQRT``,
 ``NHM_TANH``, ...) that selects the float or double libm call, prints numeric
@@ -107,6 +110,17 @@ _RESERVED = frozenset(
 )
 
 
+class Sech2(sp.Function):
+    """``sech(a)**2 = 1 - tanh(a)**2``, inert: what :func:`stable_forms` writes for the
+    emitter, so that ``cse`` sees one subexpression per argument and the C makes one
+    call, ``nhm_sech2`` of ``nhm_common.h`` (one ``exp``, no overflow, no cancellation)."""
+
+    nargs = 1
+
+    def _eval_rewrite_as_cosh(self, a: sp.Expr, **kwargs: Any) -> sp.Expr:
+        return sp.cosh(a) ** -2
+
+
 class _Printer(C99CodePrinter):
     """sympy's C99 printer bound to our names and our float/double macros."""
 
@@ -190,6 +204,9 @@ class _Printer(C99CodePrinter):
     def _print_cosh(self, expr: sp.Expr) -> str:
         return self._unary("NHM_COSH", expr)
 
+    def _print_Sech2(self, expr: Sech2) -> str:
+        return self._unary("nhm_sech2", expr)
+
     def _print_sin(self, expr: sp.Expr) -> str:
         return self._unary("NHM_SIN", expr)
 
@@ -231,8 +248,8 @@ class _Printer(C99CodePrinter):
         return self._print_not_supported(expr)
 
 
-_FUNCTIONS = (sp.exp, sp.log, sp.tanh, sp.cosh, sp.sin, sp.cos, sp.Abs, sp.sign, SignedSqrt,
-              sp.Max, sp.Min)  # fmt: skip
+_FUNCTIONS = (sp.exp, sp.log, sp.tanh, sp.cosh, Sech2, sp.sin, sp.cos, sp.Abs, sp.sign,
+              SignedSqrt, sp.Max, sp.Min)  # fmt: skip
 _ARITHMETIC = (sp.Add, sp.Mul, sp.Pow, sp.Symbol, sp.Number, sp.NumberSymbol)
 
 
@@ -305,11 +322,23 @@ class CPort:
 
 
 @dataclass(frozen=True)
+class Margin:
+    """``0 < value`` (strict) or ``0 <= value``: one comparison of a check as a difference,
+    ``v - lo`` or ``hi - v``. For finite reals its sign is exact (gradual underflow: a
+    difference is 0 only between equal numbers), so it decides exactly what ``lo < v``
+    decides, and the fast path takes the minimum of many with one ``minsd`` each."""
+
+    value: str
+    strict: bool
+
+
+@dataclass(frozen=True)
 class DomainCheck:
     """``if (!(condition)) return NHM_ERR_DOMAIN;`` with what it checks."""
 
     condition: str
     what: str
+    margins: tuple[Margin, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -319,6 +348,7 @@ class ParamCheck:
     condition: str
     what: str
     why: str
+    margins: tuple[Margin, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -352,6 +382,11 @@ class LoweredFunction:
     results: tuple[tuple[Assignment, ...], ...]
     ops_before: int
     ops_after: int
+    fast_inputs: str = ""
+    fast_strict: str = ""
+    fast_loose: str = ""
+    fast_outputs: str = ""
+    fast_domain: tuple[str, ...] = ()
 
     @property
     def all_inputs(self) -> tuple[CPort, ...]:
@@ -397,13 +432,15 @@ def _is_tanh_square_complement(node: sp.Basic) -> sp.Expr | None:
     return None
 
 
-def stable_forms(exprs: Sequence[sp.Expr]) -> list[sp.Expr]:
-    """The same values in forms that do not cancel: ``1 - tanh(a)**2`` becomes ``cosh(a)**-2``.
+def stable_forms(exprs: Sequence[sp.Expr], *, inert: bool = False) -> list[sp.Expr]:
+    """The same values in forms that do not cancel: ``1 - tanh(a)**2`` becomes ``cosh(a)**-2``
+    (or, with ``inert``, :class:`Sech2` ``(a)``, the emitter's form).
 
     ``1 - tanh(a)**2`` (the derivative of the smoothed sign) loses every digit once
     ``tanh(a)**2`` rounds to 1: at ``|a|`` of about 9 in float, 19 in double. The
-    identity is exact; ``cosh`` overflowing for large ``|a|`` gives the right limit 0.
-    Rebuilt bottom-up, each distinct subexpression once.
+    identity is exact. Rebuilt bottom-up, each distinct subexpression once; ``Max`` and
+    ``Min`` are rebuilt unevaluated: their arguments changed form, not value, and sympy's
+    evaluation of them (``factor_terms`` over every pair) took most of ``make generate``.
     """
     memo: dict[sp.Basic, sp.Basic] = {}
     stack: list[tuple[sp.Basic, bool]] = [(e, False) for e in exprs]
@@ -419,9 +456,17 @@ def stable_forms(exprs: Sequence[sp.Expr]) -> list[sp.Expr]:
             stack.extend((a, False) for a in node.args if a not in memo)
             continue
         args = tuple(memo[a] for a in node.args)
-        new = node if args == node.args else node.func(*args)
+        if all(x is y for x, y in zip(args, node.args, strict=True)):
+            new = node
+        elif isinstance(node, (sp.Max, sp.Min)):
+            new = node.func(*args, evaluate=False)
+        else:
+            new = node.func(*args)
         a = _is_tanh_square_complement(new)
-        memo[node] = sp.cosh(a) ** -2 if a is not None else new
+        if a is None:
+            memo[node] = new
+        else:
+            memo[node] = Sech2(a) if inert else sp.cosh(a) ** -2
     return [memo[e] for e in exprs]
 
 
@@ -467,10 +512,44 @@ def _param_checks(params: CPort, source: str) -> tuple[ParamCheck, ...]:
         v = el.local if el.used else f"{params.name}[{el.index}]"
         op = "<" if rule.strict else "<="
         cond = f"{_bound_literal(rule.lower)} {op} {v}"
+        margins = [Margin(_difference(v, _bound_literal(rule.lower)), rule.strict)]
         if rule.upper is not None:
             cond += f" && {v} <= {_bound_literal(rule.upper)}"
-        out.append(ParamCheck(cond, f"{el.name} {rule.what}", rule.why))
+            margins.append(Margin(_difference(_bound_literal(rule.upper), v), False))
+        out.append(ParamCheck(cond, f"{el.name} {rule.what}", rule.why, tuple(margins)))
     return tuple(out)
+
+
+def _difference(a: str, b: str) -> str:
+    """``a - b`` as C; ``a`` alone when ``b`` is the literal 0."""
+    if b == "0":
+        return a
+    return f"{a} - {b}" if _IDENT.match(b) or b.startswith("NHM_R(") else f"{a} - ({b})"
+
+
+def _finite_if_inputs_are(bound: sp.Expr) -> bool:
+    """Whether ``bound`` is a number, a symbol or a negated symbol: finite for finite inputs."""
+    if isinstance(bound, sp.Mul) and len(bound.args) == 2 and sp.S.NegativeOne in bound.args:
+        return all(isinstance(a, (sp.Symbol, sp.Number)) for a in bound.args)
+    return isinstance(bound, (sp.Symbol, sp.Number))
+
+
+def _tree(items: Sequence[str], combine: str) -> str:
+    """A balanced tree of ``combine`` (``+`` or a two-argument function) over ``items``:
+    depth log2(n), so the operations run in parallel rather than in one chain of n."""
+    if len(items) == 1:
+        return items[0]
+    half = (len(items) + 1) // 2
+    left, right = _tree(items[:half], combine), _tree(items[half:], combine)
+    return f"({left} + {right})" if combine == "+" else f"{combine}({left}, {right})"
+
+
+FAST_WRAP = 92
+"""Line width the fast-path expressions are wrapped to (8 columns of indent before them)."""
+
+
+def _wrapped(text: str) -> str:
+    return "\n        ".join(textwrap.wrap(text, FAST_WRAP, break_on_hyphens=False))
 
 
 def lower(spec: FunctionSpec) -> LoweredFunction:
@@ -487,7 +566,9 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     namer = _Namer(p.name for p in spec.all_inputs + spec.outputs)
     exprs = [e for port in spec.outputs for e in port.entries]
     replacements, reduced = sp.cse(
-        stable_forms(exprs), symbols=sp.numbered_symbols(TEMP_PREFIX, real=True), order="canonical"
+        stable_forms(exprs, inert=True),
+        symbols=sp.numbered_symbols(TEMP_PREFIX, real=True),
+        order="canonical",
     )
     _check_nodes([sub for _, sub in replacements] + list(reduced), spec.name)
     used: set[sp.Basic] = set()
@@ -528,13 +609,22 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     printer = _Printer(names)
 
     domain = []
+    fast_domain: list[str] = []
     for port_name, index, bound in spec.domain:
         port = next(p for p in spec.all_inputs if p.name == port_name)
         _check_nodes([bound.lower, bound.upper], f"{spec.name}: bound of {port_name}[{index}]")
         v = printer.doprint(port.entries[index])
         lo, hi = printer.doprint(bound.lower), printer.doprint(bound.upper)
         op = "<" if bound.strict else "<="
-        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", _comment(bound.what)))
+        margins: tuple[Margin, ...] = ()
+        if _finite_if_inputs_are(bound.lower) and _finite_if_inputs_are(bound.upper):
+            margins = (Margin(_difference(v, lo), bound.strict),
+                       Margin(_difference(hi, v), bound.strict))  # fmt: skip
+        else:
+            # a bound that finite inputs could make NaN (0*inf after an overflow): its margin
+            # could be dropped by nhm_min2, so the fast path compares it as the slow one does
+            fast_domain.append(f"(int)({lo} {op} {v}) & (int)({v} {op} {hi})")
+        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", _comment(bound.what), margins))
     temps = tuple(Assignment(str(s), printer.doprint(sub)) for s, sub in replacements)
     results = []
     k = 0
@@ -549,6 +639,15 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
     checks = _param_checks(params, spec.source)
+    every = [m for c in checks for m in c.margins] + [m for d in domain for m in d.margins]
+    strict = [m.value for m in every if m.strict]
+    loose = [m.value for m in every if not m.strict]
+    every_input = [
+        el.local if el.used else f"{port.name}[{el.index}]"
+        for port in inputs + (params,)
+        for el in port.elements
+    ]
+    every_output = [el.local for port in outputs for el in port.elements]
     # wrapped between rules, never inside one ("Cd" / "> 0"); reasons after the list
     words = ", ".join(c.what.replace(" ", "\0") for c in checks)
     rules = [line.replace("\0", " ") for line in textwrap.wrap(words, 80)]
@@ -560,6 +659,11 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         inputs=inputs, params=params, outputs=outputs, param_defaults=defaults,
         param_checks=checks, param_rules=tuple(rules), domain=tuple(domain),
         temporaries=temps, results=tuple(results),
+        fast_inputs=_wrapped(_tree(every_input, "+")),
+        fast_strict=_wrapped(_tree(strict, "nhm_min2")) if strict else "",
+        fast_loose=_wrapped(_tree(loose, "nhm_min2")) if loose else "",
+        fast_outputs=_wrapped(_tree(every_output, "+")),
+        fast_domain=tuple(fast_domain),
         ops_before=int(sp.count_ops(exprs)),
         ops_after=int(sp.count_ops([sub for _, sub in replacements]) + sp.count_ops(list(reduced))),
     )  # fmt: skip
