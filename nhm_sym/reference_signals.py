@@ -113,6 +113,21 @@ def _ramp_integral(x: Any, a: float, N: int, ops: _Ops) -> Any:
     return (x - total) / a
 
 
+def _check_filtered(
+    kind: str, amplitude: float, rate: float, delay: float, initial: float, order: int | None
+) -> None:
+    """The options every filtered reference shares: finite levels, a positive filter rate,
+    a delay >= 0, a filter exponent >= 1."""
+    _finite(kind, "amplitude", amplitude)
+    _positive(kind, "rate", rate)
+    _finite(kind, "delay", delay)
+    if delay < 0:
+        raise ParameterError(f"{kind}: delay = {delay!r} s must be >= 0")
+    _finite(kind, "initial", initial)
+    if order is not None and (isinstance(order, bool) or order < 1):
+        raise ParameterError(f"{kind}: order = {order!r} must be an integer >= 1")
+
+
 @dataclass(frozen=True)
 class Step:
     """A step of ``amplitude`` (m) at ``delay`` (s) from ``initial`` (m), filtered.
@@ -138,14 +153,7 @@ class Step:
     order: int | None = None
 
     def __post_init__(self) -> None:
-        _finite("Step", "amplitude", self.amplitude)
-        _positive("Step", "rate", self.rate)
-        _finite("Step", "delay", self.delay)
-        if self.delay < 0:
-            raise ParameterError(f"Step: delay = {self.delay!r} s must be >= 0")
-        _finite("Step", "initial", self.initial)
-        if self.order is not None and (isinstance(self.order, bool) or self.order < 1):
-            raise ParameterError(f"Step: order = {self.order!r} must be an integer >= 1")
+        _check_filtered("Step", self.amplitude, self.rate, self.delay, self.initial, self.order)
 
     @property
     def start(self) -> float:
@@ -185,15 +193,8 @@ class RampHold:
     order: int | None = None
 
     def __post_init__(self) -> None:
-        _finite("RampHold", "amplitude", self.amplitude)
         _positive("RampHold", "duration", self.duration)
-        _positive("RampHold", "rate", self.rate)
-        _finite("RampHold", "delay", self.delay)
-        if self.delay < 0:
-            raise ParameterError(f"RampHold: delay = {self.delay!r} s must be >= 0")
-        _finite("RampHold", "initial", self.initial)
-        if self.order is not None and (isinstance(self.order, bool) or self.order < 1):
-            raise ParameterError(f"RampHold: order = {self.order!r} must be an integer >= 1")
+        _check_filtered("RampHold", self.amplitude, self.rate, self.delay, self.initial, self.order)
 
     @property
     def start(self) -> float:
