@@ -33,8 +33,8 @@ def our_c_missing() -> str | None:
 
 def simulator_missing() -> str | None:
     """Why the simulation rows cannot be measured yet, or None."""
-    if importlib.util.find_spec("nhm_sym.simulate") is None:
-        return "nhm_sym/simulate.py (issue 4) does not exist"
+    if importlib.util.find_spec("nhm_sym.simulation") is None:
+        return "nhm_sym/simulation.py (issue 4) does not exist"
     return None
 
 

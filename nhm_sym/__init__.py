@@ -29,6 +29,9 @@ from .errors import (
 from .generated import load
 from .params import Parameters
 from .plant import Plant, nhm_plant, reduced_plant, state_space
+from .reference_signals import RampHold, Sine
+from .reference_signals import Step as StepReference
+from .simulation import SimulationResult, simulate
 
 __all__ = [
     "FUNCTION_NAMES",
@@ -41,10 +44,14 @@ __all__ = [
     "ParameterError",
     "Parameters",
     "Plant",
+    "RampHold",
     "Robust",
     "ShapeError",
+    "Sine",
     "SimulationError",
+    "SimulationResult",
     "Step",
+    "StepReference",
     "derive",
     "evaluate",
     "function_spec",
@@ -55,5 +62,6 @@ __all__ = [
     "paper_design",
     "paper_reduced_design",
     "reduced_plant",
+    "simulate",
     "state_space",
 ]

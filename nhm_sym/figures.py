@@ -21,7 +21,7 @@ from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
 from .params import Parameters
-from .simulate import PAPER_CASES, PAPER_STEP, SimulationResult, run_paper_cases
+from .simulation import PAPER_CASES, PAPER_STEP, SimulationResult, run_paper_cases
 
 __all__ = ["FIGURE_NAMES", "paper_figures", "write_figures"]
 
@@ -162,7 +162,7 @@ def write_figures(out_dir: Path, results: Sequence[SimulationResult] | None = No
     out_dir : Path
         Created if missing.
     results : sequence of SimulationResult, optional
-        The three cases; default :func:`~nhm_sym.simulate.run_paper_cases` over 3 s.
+        The three cases; default :func:`~nhm_sym.simulation.run_paper_cases` over 3 s.
 
     Returns
     -------

@@ -32,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from . import equilibrium
-from . import simulate as sim
+from . import simulation as sim
 from .errors import ParameterError
 from .params import Parameters
 from .reference_signals import Step

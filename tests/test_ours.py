@@ -187,7 +187,7 @@ from typing import Any  # noqa: E402
 import casadi as ca  # noqa: E402
 
 from nhm_sym import catalog, equilibrium, generated  # noqa: E402
-from nhm_sym import simulate as sim  # noqa: E402
+from nhm_sym import simulation as sim  # noqa: E402
 from nhm_sym import sweep as sw  # noqa: E402
 from nhm_sym.backstep import Design  # noqa: E402
 from nhm_sym.designs.ours import full, reduced, specs  # noqa: E402

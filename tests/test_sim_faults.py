@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from nhm_sym import generated
-from nhm_sym import simulate as sim
+from nhm_sym import simulation as sim
 from nhm_sym.params import Parameters
 from nhm_sym.reference_signals import Sine, Step
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from nhm_sym import catalog, equilibrium
-from nhm_sym import simulate as sim
+from nhm_sym import simulation as sim
 from nhm_sym.errors import DesignError, DomainError, ParameterError, ShapeError
 from nhm_sym.params import Parameters
 from nhm_sym.reference import lambdify_spec
