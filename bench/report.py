@@ -258,7 +258,7 @@ def _profile_notes(prof: dict[str, Any]) -> list[str]:
             f"{ours.get('own code', 0) - theirs.get('own code', 0):+,.0f} in the function body "
             f"(expressions, parameter-rule, domain and output checks), {checks:+,.0f} in the "
             f"inlined helpers of nhm_common.h (the checks' slow path, nhm_min2, nhm_sech2, "
-            f"signed root), "
+            f"nhm_tanh_sech2, signed root), "
             f"{_libm(ours) - _libm(theirs):+,.0f} in libm"
             + (f" ({', '.join(extra)})" if extra else "")
             + "."

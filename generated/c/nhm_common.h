@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H
@@ -38,7 +38,9 @@ typedef float real;
 #define NHM_COS cosf
 #define NHM_FABS fabsf
 #define NHM_POW powf
+#define NHM_COPYSIGN copysignf
 #define NHM_SECH2_CUT 43.0f
+#define NHM_TANH_ONE 9.0f
 #else
 typedef double real;
 #define NHM_R(x) x
@@ -51,7 +53,9 @@ typedef double real;
 #define NHM_COS cos
 #define NHM_FABS fabs
 #define NHM_POW pow
+#define NHM_COPYSIGN copysign
 #define NHM_SECH2_CUT 354.0
+#define NHM_TANH_ONE 19.0
 #endif
 
 /* Status codes returned by every generated function. On any nonzero code the
@@ -101,6 +105,41 @@ static inline real nhm_sech2(real a)
     const real e = NHM_EXP(-2 * (m > NHM_SECH2_CUT ? NHM_SECH2_CUT : m));
     const real s = 4 * e / ((1 + e) * (1 + e));
     return m > NHM_SECH2_CUT ? 0 : s;
+}
+
+/* tanh(a) and sech(a)^2 of the same a, for the price of one libm call: the law needs
+ * both of each smoothed sign (its value and its derivative), and libm's tanh makes the
+ * exp of nhm_sech2 a second call. From e = exp(-2|a|): tanh = sign(a) (1 - e)/(1 + e) and
+ * sech^2 = 4 e / (1 + e)^2. Below NHM_TANH_SECH2_SMALL, 1 - e would cancel (e > 1/3), so
+ * there tanh comes from libm and sech^2 = 1 - tanh^2, which cannot cancel (tanh^2 < 1/4).
+ * Past NHM_TANH_ONE (e below half an ulp of 1) 1 - e and 1 + e round to 1, so the same
+ * formulas give tanh = sign(a) and sech^2 = 4 e exactly: that branch skips the two
+ * divisions, and (as nhm_sech2) the exp past NHM_SECH2_CUT. NaN fails every comparison,
+ * takes the general branch and stays NaN in both. */
+#define NHM_TANH_SECH2_SMALL NHM_R(0.55)
+
+typedef struct {
+    real t; /* tanh(a) */
+    real s; /* sech(a)^2 = 1 - tanh(a)^2 */
+} nhm_tanh_sech2_pair;
+
+static inline nhm_tanh_sech2_pair nhm_tanh_sech2(real a)
+{
+    nhm_tanh_sech2_pair r;
+    const real m = NHM_FABS(a);
+    if (m < NHM_TANH_SECH2_SMALL) {
+        r.t = NHM_TANH(a);
+        r.s = 1 - r.t * r.t;
+    } else if (m > NHM_TANH_ONE) {
+        r.t = NHM_COPYSIGN(1, a);
+        r.s = m > NHM_SECH2_CUT ? 0 : 4 * NHM_EXP(-2 * m);
+    } else {
+        const real e = NHM_EXP(-2 * m);
+        const real q = 1 + e;
+        r.t = NHM_COPYSIGN((1 - e) / q, a);
+        r.s = 4 * e / (q * q);
+    }
+    return r;
 }
 
 /* min(a, b) as one minsd, for the checks' fast path only: it drops a NaN (returns b),

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 14074 operations (sympy count_ops) before cse, 667 after. */
+ * 14074 operations (sympy count_ops) before cse, 669 after. */
 
 #include "nhm_ctrl.h"
 
@@ -303,24 +303,24 @@ int nhm_ctrl(
     const real t88 = (NHM_R(0.5))*t87;
     const real t89 = Fpre*t88;
     const real t90 = t45*t89 + t46*t89 - t88*y1 + t88*y2;
-    const real t91 = t83 + t85 - t86 + t90;
+    const nhm_tanh_sech2_pair t91 = nhm_tanh_sech2(t83 + t85 - t86 + t90);
     const real t92 = C01*t52;
-    const real t93 = t92*NHM_TANH(t91);
+    const real t93 = t92*t91.t;
     const real t94 = A1*p1*t52 + d1*t52*v + k1*t52*x - t77 - t78 - t79 - t80*t81 - t93;
     const real t95 = D2*t54;
     const real t96 = A2*t54;
     const real t97 = t95*v2;
-    const real t98 = -t83 - t85 + t86 + t90;
-    const real t99 = NHM_TANH(t98);
+    const nhm_tanh_sech2_pair t98 = nhm_tanh_sech2(-t83 - t85 + t86 + t90);
+    const real t99 = t98.t;
     const real t100 = C02*t54;
     const real t101 = t100*t99;
     const real t102 = k2*t54;
     const real t103 = -t101 - t102*x + t54*t64 + t54*t66 - t55*v + t97;
     const real t104 = A2*p4*phi2*t54 - p2*t96 - t103;
-    const real t105 = nhm_sech2(t91);
+    const real t105 = t91.s;
     const real t106 = t105*t92;
     const real t107 = t106*t82;
-    const real t108 = nhm_sech2(t98);
+    const real t108 = t98.s;
     const real t109 = t100*t108;
     const real t110 = t109*t82;
     const real t111 = t106*t84;
@@ -366,10 +366,10 @@ int nhm_ctrl(
     const real t151 = t116*t58;
     const real t152 = t55*t61;
     const real t153 = L1*t146 + t111*t57 + t112*t58;
-    const real t154 = t135 + t139 + t147;
-    const real t155 = -FhatM*sF + gFM*t134;
-    const real t156 = nhm_fmax(0, t155)*nhm_fmin(1, nhm_fmax(0, t72*(-FhatM - t74))) + nhm_fmin(0, t155)*nhm_fmin(1, nhm_fmax(0, t72*(FhatM + Fmax)));
-    const real t157 = t53 + t55;
+    const real t154 = -FhatM*sF + gFM*t134;
+    const real t155 = nhm_fmax(0, t154)*nhm_fmin(1, nhm_fmax(0, t72*(-FhatM - t74))) + nhm_fmin(0, t154)*nhm_fmin(1, nhm_fmax(0, t72*(FhatM + Fmax)));
+    const real t156 = t53 + t55;
+    const real t157 = t135 + t139 + t147;
     const real t158 = t57*t77;
     const real t159 = t58*t97;
     const real t160 = t149*y1;
@@ -378,8 +378,8 @@ int nhm_ctrl(
     const real t163 = t141*v2;
     const real t164 = A1*t119*t53 - A2*t120*t55;
     const real t165 = t57*t93;
-    const real t166 = C02*d2*t54*t56*t99 + (NHM_R(0.5))*FhatM*t157*t56 + L3*t134 + d1*k1*t52*t56*x + d2*k2*t54*t56*x + k1*t56*v1 + k2*t56*v2 - r_d1*t147 - r_d2*t123 - r_d3 + t132*t146 + t136*t52*t56*v + t140*t54*t56*v - t145*t68 + t154*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165;
-    const real t167 = -DhatM - L4*t166 - (W4*W4)*t134 + phi1*t125*t8 + phi2*t128*t23 + r_d1*(L3*t147 + t153) + r_d2*(L3*t123 + t107*t57 + t110*t58 + t148) + r_d3*t124 + r_d4 + t104*(t142 + t58*t95) + t125*t13 + t126*t13 + t126*t8 + t127*t23 + t127*t26 + t128*t26 - t129*t13 - t129*t8 - t130*t23 - t130*t26 + t14*t50 - NHM_R(0.5)*t156*t157*t56 - t24*t51 - t27*t51 + t50*t9 + t68*(-L3*t144 - t138 - t142 + t145*(-t57 - t58) - t148) + t94*(t138 + t57*t76) + v*(-L3*t154 + t145*(-t59 - t61) - t149 - t152 - t153) + v1*(t149 - t150 + t151) + v2*(t150 - t151 + t152) + (-t124 - t143)*(t101*t58 + t137*v + t141*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165 + t53*t60 + t55*t62 + t59*v1 + t61*v2);
+    const real t166 = C02*d2*t54*t56*t99 + (NHM_R(0.5))*FhatM*t156*t56 + L3*t134 + d1*k1*t52*t56*x + d2*k2*t54*t56*x + k1*t56*v1 + k2*t56*v2 - r_d1*t147 - r_d2*t123 - r_d3 + t132*t146 + t136*t52*t56*v + t140*t54*t56*v - t145*t68 + t157*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165;
+    const real t167 = -DhatM - L4*t166 - (W4*W4)*t134 + phi1*t125*t8 + phi2*t128*t23 + r_d1*(L3*t147 + t153) + r_d2*(L3*t123 + t107*t57 + t110*t58 + t148) + r_d3*t124 + r_d4 + t104*(t142 + t58*t95) + t125*t13 + t126*t13 + t126*t8 + t127*t23 + t127*t26 + t128*t26 - t129*t13 - t129*t8 - t130*t23 - t130*t26 + t14*t50 - NHM_R(0.5)*t155*t156*t56 - t24*t51 - t27*t51 + t50*t9 + t68*(-L3*t144 - t138 - t142 + t145*(-t57 - t58) - t148) + t94*(t138 + t57*t76) + v*(-L3*t157 + t145*(-t59 - t61) - t149 - t152 - t153) + v1*(t149 - t150 + t151) + v2*(t150 - t151 + t152) + (-t124 - t143)*(t101*t58 + t137*v + t141*v - t158 - t159 - t160 - t161 - t162 - t163 + t164*t56 - t165 + t53*t60 + t55*t62 + t59*v1 + t61*v2);
     const real t168 = (-DhatS - L7*t122 - (W7*W7)*t48 + phi1*t31*t35 - phi2*t29*t42 + r_d1*t113 + r_d2*(t107 - t110) + t104*(-t55 - t95) + t121*(-L5 - L6) - t167*t34 + t29*t38 - t29*t40 + t29*t51 + t30*t38 - t30*t40 - t30*t42 + t30*t51 + t31*t36 - t31*t39 + t32*t49 + t33*t35 + t33*t36 - t33*t39 + t33*t50 + t43*(-L5*L6 - t44) + t68*(-t53 + t55) - t71*t75 + t94*(t53 + t76) + v*(-t113 - t114 - t118) + v1*(t114 - t117) + v2*(t117 + t118))/(t18*t29 + t25*t30 - t28*t34);
     const real t169 = t16*(t167 - t168*t28);
     const real t170 = d1*t11;
@@ -393,7 +393,7 @@ int nhm_ctrl(
     const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t28*nhm_fmin(0, t168)/(-NHM_SQRT(p2)*t17*t27 - t17*t24*NHM_SQRT(-p4 - t10)) + nhm_fmax(0, t168)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dFhatM = t156;
+    const real dFhatM = t155;
     const real dDhatM = nhm_fmax(0, t172)*nhm_fmin(1, nhm_fmax(0, t171*(-DhatM + DmaxM))) + nhm_fmin(0, t172)*nhm_fmin(1, nhm_fmax(0, t171*(DhatM + DmaxM)));
     const real dFhatS = t75;
     const real dDhatS = nhm_fmax(0, t174)*nhm_fmin(1, nhm_fmax(0, t173*(-DhatS + DmaxS))) + nhm_fmin(0, t174)*nhm_fmin(1, nhm_fmax(0, t173*(DhatS + DmaxS)));

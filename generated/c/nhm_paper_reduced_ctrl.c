@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 483 operations (sympy count_ops) before cse, 148 after. */
+ * 483 operations (sympy count_ops) before cse, 150 after. */
 
 #include "nhm_paper_reduced_ctrl.h"
 
@@ -147,23 +147,23 @@ int nhm_paper_reduced_ctrl(
     const real t18 = A1*t17;
     const real t19 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
     const real t20 = 1/eps_vel;
-    const real t21 = t16*t20;
-    const real t22 = Dhat1*t20*nhm_sech2(t21);
+    const nhm_tanh_sech2_pair t21 = nhm_tanh_sech2(t16*t20);
+    const real t22 = Dhat1*t20*t21.s;
     const real t23 = L1*L2 + L1*t22 + 1;
-    const real t24 = NHM_TANH(t21);
+    const real t24 = t21.t;
     const real t25 = t16/q1;
     const real t26 = t12*t7;
     const real t27 = 1/eps_v;
-    const real t28 = t27*v1;
+    const nhm_tanh_sech2_pair t28 = nhm_tanh_sech2(t27*v1);
     const real t29 = C01*t17;
     const real t30 = D1*t17;
     const real t31 = d1*t17;
-    const real t32 = k1*t17*y1 + p3*phi1*t18 + t29*NHM_TANH(t28) + t30*v1 + t31*v1;
+    const real t32 = k1*t17*y1 + p3*phi1*t18 + t29*t28.t + t30*v1 + t31*v1;
     const real t33 = p1 - t10*(-Dhat1*t24 + L1*r_d1 - L1*v1 - L2*t16 + r_d2 + t14 + t32);
     const real t34 = NHM_TANH(t33/eps_p);
 
     /* u: spool positions */
-    const real u1 = (-Dhat2*t34 - L3*t33 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(L1 + L2 + t22) + r_d3*t10 - t10*(t24*t24)*t25 + t10*v1*(k1*t17 - t23) + t10*(A1*p1*t17 - t32)*(-L1 - L2 - t22 + t27*t29*nhm_sech2(t28) + t30 + t31) + t11*t3 - t16*t18 + t19*t5)/(NHM_SQRT(p3)*t4*t6*t9 + t5*t6*NHM_SQRT(-p1 + ps));
+    const real u1 = (-Dhat2*t34 - L3*t33 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(L1 + L2 + t22) + r_d3*t10 - t10*(t24*t24)*t25 + t10*v1*(k1*t17 - t23) + t10*(A1*p1*t17 - t32)*(-L1 - L2 - t22 + t27*t29*t28.s + t30 + t31) + t11*t3 - t16*t18 + t19*t5)/(NHM_SQRT(p3)*t4*t6*t9 + t5*t6*NHM_SQRT(-p1 + ps));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dDhat1 = t24*t25;

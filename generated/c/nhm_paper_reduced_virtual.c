@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_virtual: Virtual controls and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 574 operations (sympy count_ops) before cse, 151 after. */
+ * 574 operations (sympy count_ops) before cse, 153 after. */
 
 #include "nhm_paper_reduced_virtual.h"
 
@@ -130,16 +130,16 @@ int nhm_paper_reduced_virtual(
     const real t2 = L1*r_d1 - L1*v1 + r_d2;
     const real t3 = 1/eps_vel;
     const real t4 = t1 + v1;
-    const real t5 = t3*t4;
-    const real t6 = NHM_TANH(t5);
+    const nhm_tanh_sech2_pair t5 = nhm_tanh_sech2(t3*t4);
+    const real t6 = t5.t;
     const real t7 = 1/eps_v;
-    const real t8 = t7*v1;
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(t7*v1);
     const real t9 = 1/m1;
     const real t10 = C01*t9;
     const real t11 = D1*t9;
     const real t12 = d1*t9;
     const real t13 = A1*t9;
-    const real t14 = k1*t9*y1 + p3*phi1*t13 + t10*NHM_TANH(t8) + t11*v1 + t12*v1;
+    const real t14 = k1*t9*y1 + p3*phi1*t13 + t10*t8.t + t11*v1 + t12*v1;
     const real t15 = m1/A1;
     const real t16 = t15*(-Dhat1*t6 - L2*t4 + t0 + t14 + t2);
     const real t17 = A1*y01;
@@ -161,9 +161,9 @@ int nhm_paper_reduced_virtual(
     const real t33 = p1*t29 - p3*t29 + t26*t30 + t31*t32;
     const real t34 = p1 - t16;
     const real t35 = t19*t28;
-    const real t36 = Dhat1*t3*nhm_sech2(t5);
+    const real t36 = Dhat1*t3*t5.s;
     const real t37 = L1*L2 + L1*t36 + 1;
-    const real t38 = r_d1*t15*t37 + r_d2*t15*(L1 + L2 + t36) + r_d3*t15 + t15*v1*(k1*t9 - t37) + t15*(A1*p1*t9 - t14)*(-L1 - L2 + t10*t7*nhm_sech2(t8) + t11 + t12 - t36) - t15*t4*(t6*t6)/q1;
+    const real t38 = r_d1*t15*t37 + r_d2*t15*(L1 + L2 + t36) + r_d3*t15 + t15*v1*(k1*t9 - t37) + t15*(A1*p1*t9 - t14)*(-L1 - L2 + t10*t7*t8.s + t11 + t12 - t36) - t15*t4*(t6*t6)/q1;
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = -t1;

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_PLANT_LUGRE_H

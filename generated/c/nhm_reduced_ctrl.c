@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_ctrl: Control law of our reduced design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 882 operations (sympy count_ops) before cse, 193 after. */
+ * 882 operations (sympy count_ops) before cse, 194 after. */
 
 #include "nhm_reduced_ctrl.h"
 
@@ -167,10 +167,10 @@ int nhm_reduced_ctrl(
     const real t21 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
     const real t22 = 1/eps_f;
     const real t23 = L1*t22;
-    const real t24 = r_d0*t23 + r_d1*t22 - t23*y1;
+    const nhm_tanh_sech2_pair t24 = nhm_tanh_sech2(r_d0*t23 + r_d1*t22 - t23*y1);
     const real t25 = 1/m1;
     const real t26 = C01*t25;
-    const real t27 = t26*nhm_sech2(t24);
+    const real t27 = t26*t24.s;
     const real t28 = (W2*W2);
     const real t29 = L1*L2 + t23*t27 + t28;
     const real t30 = 1/Flay1;
@@ -179,7 +179,7 @@ int nhm_reduced_ctrl(
     const real t33 = t17*t9;
     const real t34 = D1*t25;
     const real t35 = d1*t25;
-    const real t36 = A1*p3*phi1*t25 + k1*t25*y1 + t26*NHM_TANH(t24) + t34*v1 + t35*v1;
+    const real t36 = A1*p3*phi1*t25 + k1*t25*y1 + t26*t24.t + t34*v1 + t35*v1;
     const real t37 = p1 - t15*(-Fhat1*t25 + L1*r_d1 - L1*v1 - L2*t20 + r_d2 - t19*t28 + t36);
     const real t38 = (-Dhat1 - L3*t37 - (W3*W3)*t15*t20 + p1*t18 - p3*t18 + phi1*(p1*t33 - p3*t33 + t10*t21*t5 + t11*t16) + r_d1*t15*t29 + r_d2*t15*(L1 + L2 + t22*t27) + r_d3*t15 - t14*t32 + t15*v1*(k1*t25 - t29) + t15*(A1*p1*t25 - t36)*(-L1 - L2 + t34 + t35) + t16*t4 + t21*t6)/t13;
     const real t39 = 1/Dlay1;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1677 operations (sympy count_ops) before cse, 183 after. */
+ * 1677 operations (sympy count_ops) before cse, 184 after. */
 
 #include "nhm_reduced_virtual.h"
 
@@ -147,11 +147,11 @@ int nhm_reduced_virtual(
     const real t5 = (W2*W2);
     const real t6 = 1/eps_f;
     const real t7 = L1*t6;
-    const real t8 = r_d0*t7 + r_d1*t6 - t7*y1;
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
     const real t9 = C01*t3;
     const real t10 = D1*t3;
     const real t11 = d1*t3;
-    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*NHM_TANH(t8);
+    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
     const real t13 = 1/A1;
     const real t14 = m1*t13;
     const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
@@ -177,7 +177,7 @@ int nhm_reduced_virtual(
     const real t35 = t25*t32;
     const real t36 = 1/Flay1;
     const real t37 = -Fhat1*sF1 + gF1*t4;
-    const real t38 = t9*nhm_sech2(t8);
+    const real t38 = t9*t8.s;
     const real t39 = L1*L2 + t38*t7 + t5;
     const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*v1*(k1*t3 - t39) + t14*(A1*p1*t3 - t12)*(-L1 - L2 + t10 + t11);
     const real t41 = (-Dhat1 - L3*(p1 - t15) - (W3*W3)*t14*t4 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t40)/t30;

@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:c97cdbbf26578538
- *   emitter    nhm_sym/emit/c.py sha256:7bb3a25dada857af
+ *   templates  sha256:f18c5aa140642ca5
+ *   emitter    nhm_sym/emit/c.py sha256:988d813977c38143
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1883 operations (sympy count_ops) before cse, 386 after. */
+ * 1883 operations (sympy count_ops) before cse, 388 after. */
 
 #include "nhm_virtual.h"
 
@@ -245,9 +245,9 @@ int nhm_virtual(
     const real t52 = Fpre*t50;
     const real t53 = 1/k2;
     const real t54 = -t50*y1 + t50*y2 + t51*t52 + t52*t53;
-    const real t55 = t45 + t47 - t48 + t54;
+    const nhm_tanh_sech2_pair t55 = nhm_tanh_sech2(t45 + t47 - t48 + t54);
     const real t56 = C01*t33;
-    const real t57 = t56*NHM_TANH(t55);
+    const real t57 = t56*t55.t;
     const real t58 = t4*t57;
     const real t59 = D1*t33;
     const real t60 = t59*v1;
@@ -259,9 +259,9 @@ int nhm_virtual(
     const real t66 = t65*y1;
     const real t67 = t36*t8;
     const real t68 = t67*y2;
-    const real t69 = -t45 - t47 + t48 + t54;
+    const nhm_tanh_sech2_pair t69 = nhm_tanh_sech2(-t45 - t47 + t48 + t54);
     const real t70 = C02*t35;
-    const real t71 = t70*NHM_TANH(t69);
+    const real t71 = t70*t69.t;
     const real t72 = t5*t71;
     const real t73 = t34*t7;
     const real t74 = t36*t9;
@@ -281,11 +281,11 @@ int nhm_virtual(
     const real t88 = t23*t35 + t25*t35 - t36*v + t63 - t71 - t87*x;
     const real t89 = A2*p4*phi2*t35 - p2*t86 - t88;
     const real t90 = t15 + t30;
-    const real t91 = nhm_sech2(t55);
+    const real t91 = t55.s;
     const real t92 = (NHM_R(0.5))*t33;
     const real t93 = C01*t49*t91*t92;
     const real t94 = t4*t93;
-    const real t95 = nhm_sech2(t69);
+    const real t95 = t69.s;
     const real t96 = (NHM_R(0.5))*t35;
     const real t97 = C02*t49*t95*t96;
     const real t98 = t5*t97;

@@ -10,8 +10,10 @@ expressions (both without checks). The checks cost little on the common path: on
 balanced sum over every input element (finite unless one is NaN or Inf), the minimum of
 the parameter rules and domain bounds written as differences, one branch; only when that
 fails do the per-element checks run, to return the status of the first that fails.
-``1 - tanh(a)**2`` prints as ``nhm_sech2(a)`` (one ``exp``, see :class:`Sech2`); see
-``BENCHMARKS.md`` for the measured ratios to CasADi's C.
+``1 - tanh(a)**2`` prints as ``nhm_sech2(a)`` (one ``exp``, see :class:`Sech2`), and where
+the same ``a`` also needs ``tanh(a)`` both come from one ``nhm_tanh_sech2(a)`` temporary
+(one libm call for the pair, see :class:`TanhSech2`); see ``BENCHMARKS.md`` for the
+measured ratios to CasADi's C.
 
 The printer maps every function to a macro of ``nhm_common.h`` (``NHM_SQRT``,
 ``NHM_TANH``, ...) that selects the float or double libm call, prints numeric
@@ -30,7 +32,7 @@ import hashlib
 import importlib.resources
 import re
 import textwrap
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -121,6 +123,36 @@ class Sech2(sp.Function):
         return sp.cosh(a) ** -2
 
 
+class TanhSech2(sp.Function):
+    """The pair ``(tanh(a), sech(a)**2)``, inert: written by :func:`pair_tanh_sech2` where
+    one ``a`` needs both, so that ``cse`` makes it one temporary of C type
+    :data:`PAIR_CTYPE` and the C makes one libm call for both (``nhm_tanh_sech2``)."""
+
+    nargs = 1
+
+
+class PairTanh(sp.Function):
+    """``tanh(a)`` read from a :class:`TanhSech2` ``(a)`` (C: ``pair.t``)."""
+
+    nargs = 1
+
+    def _eval_rewrite_as_tanh(self, pair: sp.Expr, **kwargs: Any) -> sp.Expr:
+        return sp.tanh(pair.args[0])
+
+
+class PairSech2(sp.Function):
+    """``sech(a)**2`` read from a :class:`TanhSech2` ``(a)`` (C: ``pair.s``)."""
+
+    nargs = 1
+
+    def _eval_rewrite_as_cosh(self, pair: sp.Expr, **kwargs: Any) -> sp.Expr:
+        return sp.cosh(pair.args[0]) ** -2
+
+
+PAIR_CTYPE = "nhm_tanh_sech2_pair"
+"""C type of a :class:`TanhSech2` temporary (``nhm_common.h``)."""
+
+
 class _Printer(C99CodePrinter):
     """sympy's C99 printer bound to our names and our float/double macros."""
 
@@ -207,6 +239,20 @@ class _Printer(C99CodePrinter):
     def _print_Sech2(self, expr: Sech2) -> str:
         return self._unary("nhm_sech2", expr)
 
+    def _print_TanhSech2(self, expr: TanhSech2) -> str:
+        return self._unary("nhm_tanh_sech2", expr)
+
+    def _member(self, field: str, expr: sp.Expr) -> str:
+        if len(expr.args) != 1 or not isinstance(expr.args[0], (TanhSech2, sp.Symbol)):
+            raise GenerationError(f"{type(expr).__name__} of no tanh/sech2 pair: {expr}")
+        return f"{self._print(expr.args[0])}.{field}"
+
+    def _print_PairTanh(self, expr: PairTanh) -> str:
+        return self._member("t", expr)
+
+    def _print_PairSech2(self, expr: PairSech2) -> str:
+        return self._member("s", expr)
+
     def _print_sin(self, expr: sp.Expr) -> str:
         return self._unary("NHM_SIN", expr)
 
@@ -248,8 +294,8 @@ class _Printer(C99CodePrinter):
         return self._print_not_supported(expr)
 
 
-_FUNCTIONS = (sp.exp, sp.log, sp.tanh, sp.cosh, Sech2, sp.sin, sp.cos, sp.Abs, sp.sign,
-              SignedSqrt, sp.Max, sp.Min)  # fmt: skip
+_FUNCTIONS = (sp.exp, sp.log, sp.tanh, sp.cosh, Sech2, TanhSech2, PairTanh, PairSech2,
+              sp.sin, sp.cos, sp.Abs, sp.sign, SignedSqrt, sp.Max, sp.Min)  # fmt: skip
 _ARITHMETIC = (sp.Add, sp.Mul, sp.Pow, sp.Symbol, sp.Number, sp.NumberSymbol)
 
 
@@ -353,10 +399,11 @@ class ParamCheck:
 
 @dataclass(frozen=True)
 class Assignment:
-    """``const real name = expression;``"""
+    """``const ctype name = expression;``"""
 
     name: str
     expression: str
+    ctype: str = "real"
 
 
 @dataclass(frozen=True)
@@ -442,6 +489,19 @@ def stable_forms(exprs: Sequence[sp.Expr], *, inert: bool = False) -> list[sp.Ex
     ``Min`` are rebuilt unevaluated: their arguments changed form, not value, and sympy's
     evaluation of them (``factor_terms`` over every pair) took most of ``make generate``.
     """
+
+    def transform(new: sp.Basic) -> sp.Basic:
+        a = _is_tanh_square_complement(new)
+        if a is None:
+            return new
+        return Sech2(a) if inert else sp.cosh(a) ** -2
+
+    return _rebuild(exprs, transform)
+
+
+def _rebuild(exprs: Sequence[sp.Expr], transform: Callable[[sp.Basic], sp.Basic]) -> list[sp.Expr]:
+    """``exprs`` rebuilt bottom-up with ``transform`` applied to every node after its
+    arguments, each distinct subexpression once (the laws are DAGs far larger as trees)."""
     memo: dict[sp.Basic, sp.Basic] = {}
     stack: list[tuple[sp.Basic, bool]] = [(e, False) for e in exprs]
     while stack:
@@ -449,7 +509,7 @@ def stable_forms(exprs: Sequence[sp.Expr], *, inert: bool = False) -> list[sp.Ex
         if node in memo:
             continue
         if not node.args:
-            memo[node] = node
+            memo[node] = transform(node)
             continue
         if not ready:
             stack.append((node, True))
@@ -462,12 +522,39 @@ def stable_forms(exprs: Sequence[sp.Expr], *, inert: bool = False) -> list[sp.Ex
             new = node.func(*args, evaluate=False)
         else:
             new = node.func(*args)
-        a = _is_tanh_square_complement(new)
-        if a is None:
-            memo[node] = new
-        else:
-            memo[node] = Sech2(a) if inert else sp.cosh(a) ** -2
+        memo[node] = transform(new)
     return [memo[e] for e in exprs]
+
+
+def _ctype(value: sp.Basic) -> str:
+    """C type of a temporary holding ``value``."""
+    return PAIR_CTYPE if isinstance(value, TanhSech2) else "real"
+
+
+def pair_tanh_sech2(exprs: Sequence[sp.Expr]) -> list[sp.Expr]:
+    """``tanh(a)`` and :class:`Sech2` ``(a)`` of one ``a`` read from one :class:`TanhSech2`
+    ``(a)`` (the same values): the C then calls one ``exp`` for both, where libm's
+    ``tanh`` beside ``nhm_sech2`` cost two. A ``tanh`` or ``Sech2`` alone is left as is."""
+    tanh_args: set[sp.Basic] = set()
+    sech2_args: set[sp.Basic] = set()
+    for e in exprs:
+        for node in sp.preorder_traversal(e):
+            if isinstance(node, sp.tanh):
+                tanh_args.add(node.args[0])
+            elif isinstance(node, Sech2):
+                sech2_args.add(node.args[0])
+    both = tanh_args & sech2_args
+    if not both:
+        return list(exprs)
+
+    def transform(node: sp.Basic) -> sp.Basic:
+        if isinstance(node, sp.tanh) and node.args[0] in both:
+            return PairTanh(TanhSech2(node.args[0]))
+        if isinstance(node, Sech2) and node.args[0] in both:
+            return PairSech2(TanhSech2(node.args[0]))
+        return node
+
+    return _rebuild(exprs, transform)
 
 
 def _check_ports(spec: FunctionSpec) -> None:
@@ -566,7 +653,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     namer = _Namer(p.name for p in spec.all_inputs + spec.outputs)
     exprs = [e for port in spec.outputs for e in port.entries]
     replacements, reduced = sp.cse(
-        stable_forms(exprs, inert=True),
+        pair_tanh_sech2(stable_forms(exprs, inert=True)),
         symbols=sp.numbered_symbols(TEMP_PREFIX, real=True),
         order="canonical",
     )
@@ -625,7 +712,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
             # could be dropped by nhm_min2, so the fast path compares it as the slow one does
             fast_domain.append(f"(int)({lo} {op} {v}) & (int)({v} {op} {hi})")
         domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", _comment(bound.what), margins))
-    temps = tuple(Assignment(str(s), printer.doprint(sub)) for s, sub in replacements)
+    temps = tuple(Assignment(str(s), printer.doprint(sub), _ctype(sub)) for s, sub in replacements)
     results = []
     k = 0
     for cport in outputs:
