@@ -180,13 +180,13 @@ def run_step(
 ) -> sim.SimulationResult:
     """One run of a design (ours or the paper's) on its LuGre plant, the 10 mm step.
 
-    It starts at the design's :func:`initial_state` (the preloaded hold for ``ours``).
+    It starts where the simulator starts a law by default, the design's
+    :func:`initial_state` (the preloaded hold for ``ours``).
     """
     plant = OURS[design].plant if design in OURS else PAPER_OUTPUT[design][0]
-    x0 = initial_state(design, friction, leakage)
     # the valve's stroke limits the spool the plant sees, whatever the law commands
     return sim.simulate(plant, design, STEP, t_end, friction=friction, leakage=leakage,
-                        adaptive=adaptive, spool_limit=Parameters().xv_max, x0=x0,
+                        adaptive=adaptive, spool_limit=Parameters().xv_max,
                         progress=False)  # fmt: skip
 
 
