@@ -259,3 +259,65 @@ def _plain(e: sp.Expr) -> sp.Expr:
     """``e`` with the inert grouping removed and the signed root written out."""
     e = e.replace(ParamGroup, lambda v: v)
     return e.replace(SignedSqrt, lambda a: sp.sign(a) * sp.sqrt(sp.Abs(a)))
+
+
+def _per_call_count(exprs: list[sp.Expr], params: frozenset[sp.Symbol]) -> int:
+    """count_ops of the state-dependent temporaries and outputs after cse and the split,
+    computed here from sympy's cse and the split, not through lower."""
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t", real=True),
+                                   order="canonical")  # fmt: skip
+    h = hoist(replacements, reduced, params, "t")
+    return int(sp.count_ops([sub for _, sub in h.temporaries] + list(h.outputs)))
+
+
+GROUPING_RECORD = re.compile(
+    r"grouped before cse: (yes|no) \((\d+) operations per call\s+\*\s+grouped, (\d+) not"
+)
+
+
+@pytest.mark.parametrize("name", ["nhm_reduced_plant", "nhm_virtual", "nhm_reduced_ctrl"])
+def test_grouping_is_chosen_by_the_per_call_count(name: str) -> None:
+    """The emitted C is grouped exactly where grouping leaves fewer operations per call
+    (nhm_reduced_plant and nhm_reduced_ctrl gain, nhm_virtual would lose), and its recorded
+    per-call count is the chosen form's."""
+    from nhm_sym.emit.c.rewrites import C_REWRITES, apply_rewrites
+
+    spec = _spec(name)
+    params = frozenset(e for e in spec.params.entries if isinstance(e, sp.Symbol))
+    exprs = apply_rewrites([e for port in spec.outputs for e in port.entries], C_REWRITES)
+    plain = _per_call_count(exprs, params)
+    grouped = _per_call_count(group_parameters(exprs, params), params)
+    text = (GEN / f"{name}.c").read_text()
+    match = GROUPING_RECORD.search(text)
+    assert match, f"{name}.c does not record its grouping"
+    assert match.groups() == ("yes" if grouped < plain else "no", str(grouped), str(plain))
+    ops_eval = re.search(r"after, (\d+) of them\s+\* per call", text)
+    assert ops_eval and int(ops_eval.group(1)) == min(grouped, plain)
+    assert grouped != plain  # each case decides one way, none by the tie rule
+
+
+def test_every_function_records_its_choice() -> None:
+    for name in NAMES:
+        match = GROUPING_RECORD.search((GEN / f"{name}.c").read_text())
+        assert match, f"{name}.c does not record its grouping"
+        chosen, grouped, plain = match.group(1), int(match.group(2)), int(match.group(3))
+        assert chosen == ("yes" if grouped < plain else "no"), (name, match.groups())
+    # the paper's full law is the one the grouping made slower: it stays ungrouped
+    match = GROUPING_RECORD.search((GEN / "nhm_paper_ctrl.c").read_text())
+    assert match and match.group(1) == "no"
+
+
+def test_choose_grouping_decides_by_count_and_keeps_ties_plain() -> None:
+    from nhm_sym.emit.c.hoist import choose_grouping
+
+    k, a = sp.symbols("k a", positive=True)
+    x = sp.Symbol("x", real=True)
+    params = frozenset({k, a})
+    # k*a*x: grouped, k*a is hoisted and one product is left per call (two ungrouped)
+    h, g = choose_grouping([k * a * x], params, "t")
+    assert (g.grouped, g.ops_grouped, g.ops_plain) == (True, 1, 2)
+    assert [str(e) for e in h.outputs] == [f"{h.constants[0][0]}*x"]
+    # k*x: nothing to group, the same count both ways: the plain form
+    h, g = choose_grouping([k * x], params, "t")
+    assert (g.grouped, g.ops_grouped, g.ops_plain) == (False, 1, 1)
+    assert h.outputs == (k * x,)

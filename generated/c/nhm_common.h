@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   templates  sha256:a3ba4e35815ff28e
+ *   emitter    nhm_sym/emit/c sha256:e3c83accffafd2df
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H

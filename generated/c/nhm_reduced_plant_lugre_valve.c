@@ -6,14 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   templates  sha256:a3ba4e35815ff28e
+ *   emitter    nhm_sym/emit/c sha256:e3c83accffafd2df
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_lugre_valve: Right-hand side of the reduced_lugre_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
  * 190 operations (sympy count_ops) before cse, 128 after, 91 of them
- * per call of nhm_reduced_plant_lugre_valve_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_valve_hoist). */
+ * per call of nhm_reduced_plant_lugre_valve_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_valve_hoist).
+ * Parameter-only factors grouped before cse: yes (91 operations per call
+ * grouped, 105 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_lugre_valve.h"
 

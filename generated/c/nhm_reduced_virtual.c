@@ -6,14 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   templates  sha256:a3ba4e35815ff28e
+ *   emitter    nhm_sym/emit/c sha256:e3c83accffafd2df
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1677 operations (sympy count_ops) before cse, 221 after, 155 of them
- * per call of nhm_reduced_virtual_eval (the rest, of parameters only, in nhm_reduced_virtual_hoist). */
+ * 1677 operations (sympy count_ops) before cse, 183 after, 153 of them
+ * per call of nhm_reduced_virtual_eval (the rest, of parameters only, in nhm_reduced_virtual_hoist).
+ * Parameter-only factors grouped before cse: no (155 operations per call
+ * grouped, 153 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_virtual.h"
 
@@ -141,89 +143,64 @@ int nhm_reduced_virtual(
     }
 
     /* of parameters only (nhm_reduced_virtual_hoist computes these once) */
-    const real t0 = -L1;
-    const real t1 = t0;
-    const real t4 = 1/A1;
-    const real t5 = m1*t4;
-    const real t6 = t5;
-    const real t7 = 1/m1;
-    const real t8 = A1*phi1;
-    const real t9 = t7*t8;
-    const real t10 = D1*t7;
-    const real t11 = d1*t7;
-    const real t12 = k1*t7;
-    const real t13 = (W2*W2);
-    const real t14 = -L2;
-    const real t16 = C01*t7;
-    const real t17 = 1/eps_f;
-    const real t18 = L1*t17;
-    const real t23 = -xv_max;
-    const real t24 = -ps;
-    const real t26 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t27 = Cd*t26*w;
-    const real t30 = phi1*t27;
-    const real t33 = beta*c01;
-    const real t37 = 1/Flay1;
-    const real t39 = -t12;
-    const real t40 = L1*L2 + t13;
-    const real t41 = t16*t18;
-    const real t48 = -t18;
-    const real t49 = -t7;
-    const real t50 = -t13;
-    const real t51 = A1*y01;
-    const real t52 = t8*y01;
-    const real t53 = -t8;
-    const real t54 = -t24;
-    const real t55 = -t33;
-    const real t56 = Ad1*Cd1*t26;
-    const real t57 = -sF1;
-    const real t58 = beta*t8;
-    const real t59 = -t4;
-    const real t60 = A1*t7;
-    const real t61 = -t9;
-    const real t62 = -t16;
-    const real t63 = -t10;
-    const real t64 = -t11;
-    const real t65 = t5*(t0 + t10 + t11 + t14);
-    const real t66 = t16*t17;
-    const real t67 = L1 + L2;
-    const real t68 = -t41;
-    const real t69 = -t39 - t40;
-    const real t70 = -(W3*W3)*t5;
-    const real t71 = -t5;
-    const real t72 = -L3;
-    const real t73 = A1*beta;
-    const real t74 = -t30;
+    const real t3 = 1/m1;
+    const real t5 = (W2*W2);
+    const real t6 = 1/eps_f;
+    const real t7 = L1*t6;
+    const real t9 = C01*t3;
+    const real t10 = D1*t3;
+    const real t11 = d1*t3;
+    const real t13 = 1/A1;
+    const real t14 = m1*t13;
+    const real t16 = -xv_max;
+    const real t17 = -ps;
+    const real t18 = A1*y01;
+    const real t22 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t23 = Cd*t22*w;
+    const real t32 = beta*c01;
+    const real t36 = 1/Flay1;
+    const real t44 = phi1*t18;
+    const real t45 = -t17;
+    const real t46 = L1*L2;
+    const real t47 = k1*t3;
+    const real t48 = -L1 - L2 + t10 + t11;
+    const real t49 = (W3*W3);
 
     /* common subexpressions */
-    const real t2 = -r_d0 + y1;
-    const real t3 = L1*r_d1 + r_d2 + t1*v1;
-    const real t15 = L1*t2 - r_d1 + v1;
-    const nhm_tanh_sech2_pair t19 = nhm_tanh_sech2(r_d0*t18 + r_d1*t17 + t48*y1);
-    const real t20 = t19.t;
-    const real t21 = Fhat1*t49 + p3*t9 + t10*v1 + t11*v1 + t12*y1 + t14*t15 + t16*t20 + t2*t50 + t3;
-    const real t22 = NHM_SQRT(p3);
-    const real t25 = 1/(A1*y1 + t51);
-    const real t28 = t25*t27;
-    const real t29 = 1/(t52 + t53*y1);
-    const real t31 = t29*t30;
-    const real t32 = t22*t31 + t28*NHM_SQRT(-p1 + t54);
-    const real t34 = p1*t33;
-    const real t35 = p3*t55;
-    const real t36 = t56*nhm_ssqrt(p1 - p3);
-    const real t38 = Fhat1*t57 + gF1*t15;
-    const real t42 = t19.s;
-    const real t43 = phi1*(t29*t34 + t29*t35 + t29*t36 + t29*t58*v1) + r_d1*t6*(t40 + t41*t42) + r_d2*t6*(t42*t66 + t67) + r_d3*t6 + t59*(nhm_fmax(0, t38)*nhm_fmin(1, nhm_fmax(0, t37*(-Fhat1 + Fmax1))) + nhm_fmin(0, t38)*nhm_fmin(1, nhm_fmax(0, t37*(Fhat1 + Fmax1)))) + t6*v1*(t42*t68 + t69) + t65*(p1*t60 + p3*t61 + t20*t62 + t39*y1 + t63*v1 + t64*v1);
-    const real t44 = (-Dhat1 + t15*t70 + t25*t34 + t25*t35 + t25*t36 + t25*t73*v1 + t43 + t72*(p1 + t21*t71))/t32;
-    const real t45 = NHM_SQRT(-p3 + t54);
-    const real t46 = nhm_fmin(xv_max, t32*nhm_fmin(0, t44)/(NHM_SQRT(p1)*t28 + t31*t45) + nhm_fmax(0, t44));
-    const real t47 = t29*t74;
+    const real t0 = -r_d0 + y1;
+    const real t1 = L1*t0 - r_d1;
+    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t4 = t1 + v1;
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
+    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
+    const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
+    const real t19 = A1*y1;
+    const real t20 = 1/(t18 + t19);
+    const real t21 = beta*t20;
+    const real t24 = t21*t23;
+    const real t25 = 1/(-phi1*t19 + t44);
+    const real t26 = beta*t25;
+    const real t27 = phi1*t26;
+    const real t28 = t23*t27;
+    const real t29 = NHM_SQRT(p3)*t28;
+    const real t30 = t24*NHM_SQRT(-p1 + t45) + t29;
+    const real t31 = A1*v1;
+    const real t33 = t20*t32;
+    const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
+    const real t35 = t25*t32;
+    const real t37 = -Fhat1*sF1 + gF1*t4;
+    const real t38 = t9*t8.s;
+    const real t39 = t38*t7 + t46 + t5;
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*t48*(A1*p1*t3 - t12) + t14*v1*(-t39 + t47);
+    const real t41 = (-Dhat1 - L3*(p1 - t15) + p1*t33 - p3*t33 - t14*t4*t49 + t21*t31 + t21*t34 + t40)/t30;
+    const real t42 = t28*NHM_SQRT(-p3 + t45);
+    const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
-    const real v1d = r_d1 + t1*t2;
-    const real v1d_dot = t3;
-    const real p1d = t21*t6;
-    const real p1d_dot = t22*t47*nhm_fmax(0, nhm_fmax(t23, t46)) + t43 + t45*t47*nhm_fmin(0, nhm_fmax(t23, t46));
+    const real v1d = -t1;
+    const real v1d_dot = t2;
+    const real p1d = t15;
+    const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -319,107 +296,52 @@ int nhm_reduced_virtual_hoist(nhm_reduced_virtual_hoisted *h, const real p[31])
             return NHM_ERR_PARAM;
         }
     }
-    const real t0 = -L1;
-    const real t1 = t0;
-    const real t4 = 1/A1;
-    const real t5 = m1*t4;
-    const real t6 = t5;
-    const real t7 = 1/m1;
-    const real t8 = A1*phi1;
-    const real t9 = t7*t8;
-    const real t10 = D1*t7;
-    const real t11 = d1*t7;
-    const real t12 = k1*t7;
-    const real t13 = (W2*W2);
-    const real t14 = -L2;
-    const real t16 = C01*t7;
-    const real t17 = 1/eps_f;
-    const real t18 = L1*t17;
-    const real t23 = -xv_max;
-    const real t24 = -ps;
-    const real t26 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t27 = Cd*t26*w;
-    const real t30 = phi1*t27;
-    const real t33 = beta*c01;
-    const real t37 = 1/Flay1;
-    const real t39 = -t12;
-    const real t40 = L1*L2 + t13;
-    const real t41 = t16*t18;
-    const real t48 = -t18;
-    const real t49 = -t7;
-    const real t50 = -t13;
-    const real t51 = A1*y01;
-    const real t52 = t8*y01;
-    const real t53 = -t8;
-    const real t54 = -t24;
-    const real t55 = -t33;
-    const real t56 = Ad1*Cd1*t26;
-    const real t57 = -sF1;
-    const real t58 = beta*t8;
-    const real t59 = -t4;
-    const real t60 = A1*t7;
-    const real t61 = -t9;
-    const real t62 = -t16;
-    const real t63 = -t10;
-    const real t64 = -t11;
-    const real t65 = t5*(t0 + t10 + t11 + t14);
-    const real t66 = t16*t17;
-    const real t67 = L1 + L2;
-    const real t68 = -t41;
-    const real t69 = -t39 - t40;
-    const real t70 = -(W3*W3)*t5;
-    const real t71 = -t5;
-    const real t72 = -L3;
-    const real t73 = A1*beta;
-    const real t74 = -t30;
+    const real t3 = 1/m1;
+    const real t5 = (W2*W2);
+    const real t6 = 1/eps_f;
+    const real t7 = L1*t6;
+    const real t9 = C01*t3;
+    const real t10 = D1*t3;
+    const real t11 = d1*t3;
+    const real t13 = 1/A1;
+    const real t14 = m1*t13;
+    const real t16 = -xv_max;
+    const real t17 = -ps;
+    const real t18 = A1*y01;
+    const real t22 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t23 = Cd*t22*w;
+    const real t32 = beta*c01;
+    const real t36 = 1/Flay1;
+    const real t44 = phi1*t18;
+    const real t45 = -t17;
+    const real t46 = L1*L2;
+    const real t47 = k1*t3;
+    const real t48 = -L1 - L2 + t10 + t11;
+    const real t49 = (W3*W3);
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t1;
-    h->c[1] = t6;
-    h->c[2] = t9;
-    h->c[3] = t10;
-    h->c[4] = t11;
-    h->c[5] = t12;
-    h->c[6] = t14;
-    h->c[7] = t16;
-    h->c[8] = t17;
-    h->c[9] = t18;
-    h->c[10] = t23;
-    h->c[11] = t27;
-    h->c[12] = t30;
-    h->c[13] = t33;
-    h->c[14] = t37;
-    h->c[15] = t39;
-    h->c[16] = t40;
-    h->c[17] = t41;
-    h->c[18] = t48;
-    h->c[19] = t49;
-    h->c[20] = t50;
-    h->c[21] = t51;
-    h->c[22] = t52;
-    h->c[23] = t53;
-    h->c[24] = t54;
-    h->c[25] = t55;
-    h->c[26] = t56;
-    h->c[27] = t57;
-    h->c[28] = t58;
-    h->c[29] = t59;
-    h->c[30] = t60;
-    h->c[31] = t61;
-    h->c[32] = t62;
-    h->c[33] = t63;
-    h->c[34] = t64;
-    h->c[35] = t65;
-    h->c[36] = t66;
-    h->c[37] = t67;
-    h->c[38] = t68;
-    h->c[39] = t69;
-    h->c[40] = t70;
-    h->c[41] = t71;
-    h->c[42] = t72;
-    h->c[43] = t73;
-    h->c[44] = t74;
+    h->c[0] = t3;
+    h->c[1] = t5;
+    h->c[2] = t6;
+    h->c[3] = t7;
+    h->c[4] = t9;
+    h->c[5] = t10;
+    h->c[6] = t11;
+    h->c[7] = t13;
+    h->c[8] = t14;
+    h->c[9] = t16;
+    h->c[10] = t18;
+    h->c[11] = t22;
+    h->c[12] = t23;
+    h->c[13] = t32;
+    h->c[14] = t36;
+    h->c[15] = t44;
+    h->c[16] = t45;
+    h->c[17] = t46;
+    h->c[18] = t47;
+    h->c[19] = t48;
+    h->c[20] = t49;
     return NHM_OK;
 }
 
@@ -438,59 +360,42 @@ int nhm_reduced_virtual_eval(
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Fhat1 = dhat[0]; /* [N] */
     const real Dhat1 = dhat[1]; /* [Pa/s] */
+    const real k1 = h->p[0]; /* [N/m] */
     const real A1 = h->p[3]; /* [m^2] */
     const real phi1 = h->p[4]; /* [1] */
     const real y01 = h->p[5]; /* [m] */
+    const real beta = h->p[7]; /* [Pa] */
+    const real Cd1 = h->p[10]; /* [1] */
+    const real Ad1 = h->p[11]; /* [m^2] */
     const real ps = h->p[12]; /* [Pa] */
     const real xv_max = h->p[14]; /* [m] */
     const real L1 = h->p[17]; /* [1/s] */
+    const real L2 = h->p[18]; /* [1/s] */
+    const real L3 = h->p[19]; /* [1/s] */
     const real gF1 = h->p[23]; /* [N/m] */
+    const real sF1 = h->p[24]; /* [1/s] */
     const real Fmax1 = h->p[25]; /* [N] */
-    const real t1 = h->c[0];
-    const real t6 = h->c[1];
-    const real t9 = h->c[2];
-    const real t10 = h->c[3];
-    const real t11 = h->c[4];
-    const real t12 = h->c[5];
-    const real t14 = h->c[6];
-    const real t16 = h->c[7];
-    const real t17 = h->c[8];
-    const real t18 = h->c[9];
-    const real t23 = h->c[10];
-    const real t27 = h->c[11];
-    const real t30 = h->c[12];
-    const real t33 = h->c[13];
-    const real t37 = h->c[14];
-    const real t39 = h->c[15];
-    const real t40 = h->c[16];
-    const real t41 = h->c[17];
-    const real t48 = h->c[18];
-    const real t49 = h->c[19];
-    const real t50 = h->c[20];
-    const real t51 = h->c[21];
-    const real t52 = h->c[22];
-    const real t53 = h->c[23];
-    const real t54 = h->c[24];
-    const real t55 = h->c[25];
-    const real t56 = h->c[26];
-    const real t57 = h->c[27];
-    const real t58 = h->c[28];
-    const real t59 = h->c[29];
-    const real t60 = h->c[30];
-    const real t61 = h->c[31];
-    const real t62 = h->c[32];
-    const real t63 = h->c[33];
-    const real t64 = h->c[34];
-    const real t65 = h->c[35];
-    const real t66 = h->c[36];
-    const real t67 = h->c[37];
-    const real t68 = h->c[38];
-    const real t69 = h->c[39];
-    const real t70 = h->c[40];
-    const real t71 = h->c[41];
-    const real t72 = h->c[42];
-    const real t73 = h->c[43];
-    const real t74 = h->c[44];
+    const real t3 = h->c[0];
+    const real t5 = h->c[1];
+    const real t6 = h->c[2];
+    const real t7 = h->c[3];
+    const real t9 = h->c[4];
+    const real t10 = h->c[5];
+    const real t11 = h->c[6];
+    const real t13 = h->c[7];
+    const real t14 = h->c[8];
+    const real t16 = h->c[9];
+    const real t18 = h->c[10];
+    const real t22 = h->c[11];
+    const real t23 = h->c[12];
+    const real t32 = h->c[13];
+    const real t36 = h->c[14];
+    const real t44 = h->c[15];
+    const real t45 = h->c[16];
+    const real t46 = h->c[17];
+    const real t47 = h->c[18];
+    const real t48 = h->c[19];
+    const real t49 = h->c[20];
     /* the checks of nhm_reduced_virtual but those of p (done by nhm_reduced_virtual_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Fhat1 + Dhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -513,34 +418,40 @@ int nhm_reduced_virtual_eval(
     }
 
     /* common subexpressions */
-    const real t2 = -r_d0 + y1;
-    const real t3 = L1*r_d1 + r_d2 + t1*v1;
-    const real t15 = L1*t2 - r_d1 + v1;
-    const nhm_tanh_sech2_pair t19 = nhm_tanh_sech2(r_d0*t18 + r_d1*t17 + t48*y1);
-    const real t20 = t19.t;
-    const real t21 = Fhat1*t49 + p3*t9 + t10*v1 + t11*v1 + t12*y1 + t14*t15 + t16*t20 + t2*t50 + t3;
-    const real t22 = NHM_SQRT(p3);
-    const real t25 = 1/(A1*y1 + t51);
-    const real t28 = t25*t27;
-    const real t29 = 1/(t52 + t53*y1);
-    const real t31 = t29*t30;
-    const real t32 = t22*t31 + t28*NHM_SQRT(-p1 + t54);
-    const real t34 = p1*t33;
-    const real t35 = p3*t55;
-    const real t36 = t56*nhm_ssqrt(p1 - p3);
-    const real t38 = Fhat1*t57 + gF1*t15;
-    const real t42 = t19.s;
-    const real t43 = phi1*(t29*t34 + t29*t35 + t29*t36 + t29*t58*v1) + r_d1*t6*(t40 + t41*t42) + r_d2*t6*(t42*t66 + t67) + r_d3*t6 + t59*(nhm_fmax(0, t38)*nhm_fmin(1, nhm_fmax(0, t37*(-Fhat1 + Fmax1))) + nhm_fmin(0, t38)*nhm_fmin(1, nhm_fmax(0, t37*(Fhat1 + Fmax1)))) + t6*v1*(t42*t68 + t69) + t65*(p1*t60 + p3*t61 + t20*t62 + t39*y1 + t63*v1 + t64*v1);
-    const real t44 = (-Dhat1 + t15*t70 + t25*t34 + t25*t35 + t25*t36 + t25*t73*v1 + t43 + t72*(p1 + t21*t71))/t32;
-    const real t45 = NHM_SQRT(-p3 + t54);
-    const real t46 = nhm_fmin(xv_max, t32*nhm_fmin(0, t44)/(NHM_SQRT(p1)*t28 + t31*t45) + nhm_fmax(0, t44));
-    const real t47 = t29*t74;
+    const real t0 = -r_d0 + y1;
+    const real t1 = L1*t0 - r_d1;
+    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t4 = t1 + v1;
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
+    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
+    const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
+    const real t19 = A1*y1;
+    const real t20 = 1/(t18 + t19);
+    const real t21 = beta*t20;
+    const real t24 = t21*t23;
+    const real t25 = 1/(-phi1*t19 + t44);
+    const real t26 = beta*t25;
+    const real t27 = phi1*t26;
+    const real t28 = t23*t27;
+    const real t29 = NHM_SQRT(p3)*t28;
+    const real t30 = t24*NHM_SQRT(-p1 + t45) + t29;
+    const real t31 = A1*v1;
+    const real t33 = t20*t32;
+    const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
+    const real t35 = t25*t32;
+    const real t37 = -Fhat1*sF1 + gF1*t4;
+    const real t38 = t9*t8.s;
+    const real t39 = t38*t7 + t46 + t5;
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*t48*(A1*p1*t3 - t12) + t14*v1*(-t39 + t47);
+    const real t41 = (-Dhat1 - L3*(p1 - t15) + p1*t33 - p3*t33 - t14*t4*t49 + t21*t31 + t21*t34 + t40)/t30;
+    const real t42 = t28*NHM_SQRT(-p3 + t45);
+    const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
-    const real v1d = r_d1 + t1*t2;
-    const real v1d_dot = t3;
-    const real p1d = t21*t6;
-    const real p1d_dot = t22*t47*nhm_fmax(0, nhm_fmax(t23, t46)) + t43 + t45*t47*nhm_fmin(0, nhm_fmax(t23, t46));
+    const real v1d = -t1;
+    const real v1d_dot = t2;
+    const real p1d = t15;
+    const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

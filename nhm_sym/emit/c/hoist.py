@@ -6,6 +6,9 @@ parameter-only subexpression left inside the state-dependent code, each taken on
 computed by ``<name>_hoist`` once per parameter vector, and the state-dependent rest,
 computed by ``<name>_eval`` per call. The one-call ``<name>`` computes both, the constants
 as locals, from the same expressions: the three give bit-identical outputs.
+
+:func:`choose_grouping` decides, per function, whether the expressions enter ``cse``
+grouped (``PARAM_REWRITES``) or as they are: by the operation count of the per-call path.
 """
 
 from __future__ import annotations
@@ -16,9 +19,9 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ...errors import GenerationError
-from .rewrites import ParamGroup, TanhSech2
+from .rewrites import PARAM_REWRITES, ParamGroup, TanhSech2, apply_param_rewrites
 
-__all__ = ["Hoisted", "hoist"]
+__all__ = ["Grouping", "Hoisted", "choose_grouping", "hoist", "per_call_ops"]
 
 
 @dataclass(frozen=True)
@@ -108,3 +111,49 @@ def hoist(
         read |= e.free_symbols
     stored = tuple(sym for sym, _ in constants if sym in read)
     return Hoisted(tuple(constants), stored, tuple(temporaries), tuple(outputs))
+
+
+def _split(exprs: Sequence[sp.Expr], params: frozenset[sp.Symbol], prefix: str) -> Hoisted:
+    """``exprs`` after ``cse`` (canonical order) and :func:`hoist`."""
+    replacements, reduced = sp.cse(
+        exprs, symbols=sp.numbered_symbols(prefix, real=True), order="canonical"
+    )
+    return hoist(replacements, reduced, params, prefix)
+
+
+def per_call_ops(h: Hoisted) -> int:
+    """sympy ``count_ops`` of what ``<name>_eval`` computes: the state-dependent
+    temporaries and the outputs (the criterion of :func:`choose_grouping`)."""
+    return int(sp.count_ops([sub for _, sub in h.temporaries] + list(h.outputs)))
+
+
+@dataclass(frozen=True)
+class Grouping:
+    """Which form a function is emitted in: ``grouped`` (after :data:`PARAM_REWRITES`) or
+    not, with the per-call operation count of each (:func:`per_call_ops`)."""
+
+    grouped: bool
+    ops_grouped: int
+    ops_plain: int
+
+
+def choose_grouping(
+    exprs: Sequence[sp.Expr], params: frozenset[sp.Symbol], prefix: str
+) -> tuple[Hoisted, Grouping]:
+    """The split of ``exprs`` (after ``C_REWRITES``; temporaries ``<prefix><k>``) with the
+    parameter grouping of :data:`PARAM_REWRITES` or without it, whichever leaves fewer
+    operations per call.
+
+    The grouping lets the hoisting take ``k1*A1/m`` out of ``k1*A1*x/m``, but it also
+    hides the grouped factors from ``cse``, which then cannot share them with products
+    grouped differently: on the paper's full law it adds work per call. So it is decided
+    per function, here, by a count of the per-call path after ``cse`` (``count_ops``,
+    every operation 1; a tie keeps the ungrouped form, the plainer C): deterministic, a
+    pure function of the expressions, never a timing, so ``generated/`` stays
+    byte-reproducible."""
+    plain = _split(exprs, params, prefix)
+    grouped = _split(apply_param_rewrites(exprs, params, PARAM_REWRITES), params, prefix)
+    choice = Grouping(False, per_call_ops(grouped), per_call_ops(plain))
+    if choice.ops_grouped < choice.ops_plain:
+        return grouped, Grouping(True, choice.ops_grouped, choice.ops_plain)
+    return plain, choice

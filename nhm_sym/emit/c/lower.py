@@ -1,9 +1,10 @@
 """Lowering: one :class:`~nhm_sym.emit.spec.FunctionSpec` to what the C templates print.
 
-The rewrite passes (:data:`~nhm_sym.emit.c.rewrites.C_REWRITES`, then
-:data:`~nhm_sym.emit.c.rewrites.PARAM_REWRITES`), then ``sympy.cse`` in canonical order,
-then the split into the parameter-only part (:func:`hoist`), then the printer; checks
-of parameters and domain as data.
+The rewrite passes (:data:`~nhm_sym.emit.c.rewrites.C_REWRITES`, then, per function where
+they lower the per-call work, :data:`~nhm_sym.emit.c.rewrites.PARAM_REWRITES`:
+:func:`~nhm_sym.emit.c.hoist.choose_grouping`), then ``sympy.cse`` in canonical order,
+then the split into the parameter-only part (:func:`~nhm_sym.emit.c.hoist.hoist`), then
+the printer; checks of parameters and domain as data.
 """
 
 from __future__ import annotations
@@ -18,13 +19,12 @@ import sympy as sp
 from ...errors import GenerationError, NhmError
 from ...rules import param_rules
 from ..spec import FunctionSpec, Port
-from .hoist import Hoisted, hoist
+from .hoist import Grouping, Hoisted, choose_grouping
 from .printer import CPrinter, c_literal, check_nodes, comment, literal
 from .rewrites import (
     C_REWRITES,
     PAIR_CTYPE,
     TanhSech2,
-    apply_param_rewrites,
     apply_rewrites,
 )
 
@@ -122,7 +122,9 @@ class LoweredFunction:
 
     ``ops_before`` and ``ops_after`` are sympy ``count_ops`` of the outputs before
     ``cse`` and of the temporaries plus reduced outputs after it; ``ops_eval`` of what
-    ``<name>_eval`` computes per call (the constants hoisted out).
+    ``<name>_eval`` computes per call (the constants hoisted out); ``grouping`` whether
+    the parameter grouping was applied, and why
+    (:func:`~nhm_sym.emit.c.hoist.choose_grouping`).
 
     Hoisting: ``constants`` are computed from the parameters only (by ``<name>_hoist``
     once, by ``<name>`` as locals), ``stored`` the ones the per-call code reads, as
@@ -164,6 +166,7 @@ class LoweredFunction:
     fast_param_strict: str = ""
     fast_param_loose: str = ""
     ops_eval: int = 0
+    grouping: Grouping | None = None
 
     @property
     def all_inputs(self) -> tuple[CPort, ...]:
@@ -283,15 +286,13 @@ def _wrapped(text: str) -> str:
     return "\n        ".join(textwrap.wrap(text, FAST_WRAP, break_on_hyphens=False))
 
 
-def _cse(spec: FunctionSpec) -> tuple[list[sp.Expr], Hoisted]:
-    """The outputs' entries, and them after the rewrites, ``cse`` and :func:`hoist`."""
+def _cse(spec: FunctionSpec) -> tuple[list[sp.Expr], Hoisted, Grouping]:
+    """The outputs' entries, and them after the rewrites, ``cse`` and :func:`hoist` (in the
+    form :func:`~nhm_sym.emit.c.hoist.choose_grouping` picks)."""
     exprs = [e for port in spec.outputs for e in port.entries]
     params = frozenset(e for e in spec.params.entries if isinstance(e, sp.Symbol))
-    rewritten = apply_param_rewrites(apply_rewrites(exprs, C_REWRITES), params)
-    replacements, reduced = sp.cse(
-        rewritten, symbols=sp.numbered_symbols(TEMP_PREFIX, real=True), order="canonical"
-    )
-    return exprs, hoist(replacements, reduced, params, TEMP_PREFIX)
+    h, grouping = choose_grouping(apply_rewrites(exprs, C_REWRITES), params, TEMP_PREFIX)
+    return exprs, h, grouping
 
 
 def _fast(items: Sequence[str], combine: str) -> str:
@@ -310,7 +311,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     _check_ports(spec)
     macro = _macro_prefix(spec.name)
     namer = _Namer(p.name for p in spec.all_inputs + spec.outputs)
-    exprs, h = _cse(spec)
+    exprs, h, grouping = _cse(spec)
     constant_exprs = [sub for _, sub in h.constants]
     state_exprs = [sub for _, sub in h.temporaries] + list(h.outputs)
     check_nodes(constant_exprs + state_exprs, spec.name)
@@ -429,7 +430,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         fast_param_loose=_fast([m.value for m in param_margins if not m.strict], "nhm_min2"),
         ops_before=int(sp.count_ops(exprs)),
         ops_after=int(sp.count_ops(constant_exprs) + sp.count_ops(state_exprs)),
-        ops_eval=ops_eval,
+        ops_eval=ops_eval, grouping=grouping,
     )  # fmt: skip
 
 
