@@ -243,6 +243,8 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         printed to stderr with its cause, time and state).
     """
     _refuse_ignored(args)
+    if args.sil is not None:
+        return _cmd_sil(args)
     sim = importlib.import_module("nhm_sym.sim")
     reference = sim.build_reference(
         args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
@@ -269,6 +271,33 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     for why in report.failures:
         print(f"{PROG}: run failed: {why}", file=sys.stderr)
     return RUN_FAILED if report.failures else 0
+
+
+def _cmd_sil(args: argparse.Namespace) -> int:
+    """``simulate --sil``: the design's C controller on the rig (a sampled scenario; the
+    ``rig`` preset unless one is given), checked against its reference; 3 if it failed."""
+    sim = importlib.import_module("nhm_sym.sim")
+    sil = importlib.import_module("nhm_sym.sim.sil")
+    if args.design == "none" or args.reference != "step" or args.no_adapt:
+        raise _usage("--sil runs a design's controller to a step (--reference step, adaptive)")
+    options = scenario_args.scenario_options(args)
+    preset = options.pop("preset")
+    base = sim.SCENARIOS["rig" if preset == "ideal" and "control_rate" not in options else preset]
+    scenario = dataclasses.replace(base, t_end=float(args.t_end), **options)
+    kwargs = {"rate": args.rate} if args.rate is not None else {}
+    # the default plant stands for the design's own (the SIL runs on no other)
+    plant = None if args.plant == "reduced_lugre" else args.plant
+    text, run = sil.sil_report(
+        args.design, plant, scenario,
+        setpoint=(args.initial or 0.0) + (0.01 if args.amplitude is None else args.amplitude),
+        friction=args.friction, leakage=args.leakage, gains=_gains(args.gain) or None,
+        precision=args.sil, csv=None if args.csv is None else pathlib.Path(args.csv), **kwargs,
+    )  # fmt: skip
+    print(text)
+    if run.result.failed:
+        print(f"{PROG}: run failed: {run.result.stop_reason}", file=sys.stderr)
+        return RUN_FAILED
+    return 0
 
 
 def _cmd_rig_table(args: argparse.Namespace) -> int:
@@ -465,6 +494,10 @@ def _add_simulate_options(p: argparse.ArgumentParser) -> None:
                    help="saturate the spool the plant sees at +-M m (the valve's stroke; "
                         "default: none, the paper's model)")  # fmt: skip
     p.add_argument("--method", default="LSODA", help="LSODA, Radau, BDF or cvodes")
+    p.add_argument("--sil", nargs="?", const="double", choices=("double", "float"), default=None,
+                   help="software in the loop: the design's compiled C controller (this real) "
+                        "on its own plant under a sampled scenario (default: --scenario rig), "
+                        "checked sample by sample against its CasADi reference")  # fmt: skip
     p.add_argument("--csv", metavar="FILE", default=None,
                    help="write every signal to FILE (the paper's three cases: FILE's stem "
                         "with _1, _2, _3); every path written is printed")  # fmt: skip

@@ -79,10 +79,12 @@ class ReferenceController:
         self.ref[0] = y0[0]
         self.dhat = np.zeros(info.input("dhat").size)
         self.u = np.zeros(info.output("u").size)
+        self.e = np.zeros(info.output("e").size)
+        """The law's errors at the last step (what the C does not return)."""
 
     def step(self, y: np.ndarray, setpoint: float) -> np.ndarray:
         """The command for ``y``; advances the estimates and the reference."""
-        u, rate, _ = (np.array(v, dtype=float).reshape(-1) for v in
+        u, rate, e = (np.array(v, dtype=float).reshape(-1) for v in
                       self.law(y, self.ref, self.dhat, self.p))  # fmt: skip
         if not np.all(np.isfinite(u)):
             raise DomainError(f"{self.design}: the law gave u = {u}")
@@ -95,7 +97,7 @@ class ReferenceController:
         self.ref = self.phi @ dev
         self.ref[0] += setpoint
         self.dhat = new
-        self.u = u
+        self.u, self.e = u, e
         return u
 
 

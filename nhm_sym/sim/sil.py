@@ -1,0 +1,361 @@
+"""Software in the loop: the compiled C controller on the rig, checked against its reference.
+
+:func:`run_sil` closes the loop of a design on its plant at the scenario's control rate
+with the stateful C controller (:class:`nhm_sym.controller.Controller`, the generated
+``<prefix>_step``) as the controller, under the rig's sensors, exactly as the sampled
+loop (:mod:`nhm_sym.sim.sampled`) feeds its law: per sample the sensors read the plant
+(:func:`~nhm_sym.sim.sampled.sensors_for`: seeded noise, quantization), an unmeasured
+velocity is the backward difference of its measured position, the vector goes through
+the :class:`~nhm_sym.sim.sensors.DelayLine`, and the command is held over the sample
+while :class:`~nhm_sym.controller_ref.SampledPlant` (CVODES) integrates the plant.
+
+At every sample the independent implementation of the same discrete update
+(:class:`~nhm_sym.controller_ref.ReferenceController`: the law's CasADi function, the
+filter from ``expm``, the bounds from the manifest) is started from the C's state and fed
+the same measurement; the largest differences of command, estimates and reference over
+the run are in :attr:`SilRun.differences`. A sample the C refuses (a measurement out of
+its domain) is applied as the C's documented safe command and counted in
+:attr:`SilRun.refused`; the reference is not compared there.
+
+What differs from :func:`~nhm_sym.sim.sampled.run_sampled` (whose law is the continuous
+law with a sampled analytic reference and Euler estimates): the controller is the C's
+own discrete update (its reference filter driven by the set point, the projection and
+the anti-windup); a stop (piston at its end stop, pressure at 0 or supply, a CVODES
+failure) is found at the sample, not interpolated between samples; a servo-valve plant's
+spool is projected onto its stroke after each sample (the plant's rate clamp holds it
+there), without locating the impact inside the sample.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from .. import equilibrium
+from ..controller import DEFAULT_RATE, Controller, MeasurementError
+from ..controller_ref import ReferenceController, SampledPlant
+from ..errors import DesignError, ParameterError
+from ..params import Parameters
+from .events import check_inside, stop_events
+from .functions import FunctionInfo, designs, function_info, plants
+from .result import SimulationResult, SolverStats
+from .sampled import VELOCITY_OF, sensors_for
+from .scenario import SCENARIOS, Scenario
+from .sensors import DelayLine, NoiseSource
+
+__all__ = ["SIL_SCENARIO", "SilRun", "run_sil", "sil_report"]
+
+SIL_SCENARIO: Scenario = SCENARIOS["rig"]
+"""The default: issue 11's rig (1 kHz, one sample of delay, noisy quantized positions,
+noisy pressures, no velocity sensor, the 80 Hz servo valve), 3 s."""
+
+
+@dataclass(frozen=True)
+class SilRun:
+    """A software-in-the-loop run.
+
+    ``result``: the run as the simulator records one (states, the C's estimates and
+    reference at each sample before its step, the commands applied, the law's errors from
+    the reference evaluation), for :func:`nhm_sym.experiments.metrics.rig_metrics`.
+    ``differences``: per quantity (``u``, ``dhat``, ``ref``: after each step) the largest
+    C-minus-reference difference over the compared samples, relative to the element's
+    largest magnitude over the run, the worst element. ``refused``: samples the C
+    refused. ``precision``: the C's ``real``.
+    """
+
+    result: SimulationResult
+    differences: Mapping[str, float]
+    refused: int
+    compared: int
+    precision: str
+
+
+def _relative(got: list[np.ndarray], want: list[np.ndarray]) -> float:
+    if not got:
+        return 0.0
+    g, w = np.array(got, dtype=float), np.array(want, dtype=float)
+    scale = np.abs(w).max(axis=0)
+    diff = np.abs(g - w).max(axis=0)
+    # an element that is 0 throughout in the reference: its difference is its own scale
+    scale = np.where(scale > 0, scale, 1.0)
+    return float((diff / scale).max())
+
+
+def _plant_of(design: str, scenario: Scenario) -> str:
+    plant = plants()[designs()[design].plants[0]]
+    if scenario.valve:
+        plant += "_valve"
+        if plant not in plants().values():
+            raise ParameterError(f"scenario.valve: no servo-valve plant {plant!r} is emitted")
+    return plant
+
+
+def _start(design: str, plant: str, actual: Parameters, position: float) -> np.ndarray:
+    """The plant at rest at ``position``, with the design's internal preload built up."""
+    d = designs()[design]
+    info = function_info(d.controller)
+    preload = 0.0
+    if d.preload is not None:
+        preload = dict(zip(info.params.elements, info.defaults, strict=True))[d.preload]
+    hold = equilibrium.hold_equilibrium(plant, actual, position, preload=preload)
+    return np.array(hold.x, dtype=float)
+
+
+class _Spools:
+    """A servo-valve plant's spools projected onto the closed stroke after each sample."""
+
+    def __init__(self, names: tuple[str, ...], roles: tuple[str, ...], limit: float) -> None:
+        self.pos = [i for i, r in enumerate(roles) if r == "spool"]
+        self.rate = [names.index("d" + names[i]) for i in self.pos]
+        self.limit = limit
+
+    def project(self, x: np.ndarray) -> np.ndarray:
+        for i, j in zip(self.pos, self.rate, strict=True):
+            if abs(x[i]) >= self.limit:
+                side = math.copysign(1.0, x[i])
+                x[i] = side * self.limit
+                if x[j] * side > 0:
+                    x[j] = 0.0
+        return x
+
+
+def run_sil(
+    design: str,
+    scenario: Scenario = SIL_SCENARIO,
+    *,
+    setpoint: float = 0.01,
+    friction: float = 0.2,
+    leakage: float = 0.1,
+    params: Parameters | None = None,
+    gains: Mapping[str, float] | None = None,
+    rate: float = DEFAULT_RATE,
+    precision: str = "double",
+    build_dir: Path | None = None,
+) -> SilRun:
+    """``design``'s C controller on its plant (perturbed by ``friction``/``leakage``, the
+    targets' case by default) under ``scenario``'s rig from rest at 0 to ``setpoint`` (m).
+
+    The controller knows the nominal ``params`` (and ``gains``); the plant is
+    ``params.perturbed(friction, leakage)``. ``rate``: rad/s of the C's reference filter.
+
+    Raises
+    ------
+    ParameterError
+        If the scenario is not sampled, or a value is out of range.
+    DesignError
+        If the scenario does not measure, or cannot difference, an input of the law.
+    """
+    if not scenario.sampled or scenario.control_rate is None:
+        raise ParameterError("run_sil needs a sampled scenario: set control_rate (Hz)")
+    started = time.perf_counter()
+    dt = 1.0 / scenario.control_rate
+    nominal = params or Parameters()
+    if scenario.valve_bandwidth is not None:
+        nominal = replace(nominal, f_v=scenario.valve_bandwidth)
+    if scenario.valve_damping is not None:
+        nominal = replace(nominal, zeta_v=scenario.valve_damping)
+    actual = nominal.perturbed(friction=friction, leakage=leakage)
+    plant_fn = _plant_of(design, scenario)
+    pinfo = function_info(plant_fn)
+    cinfo = function_info(designs()[design].controller)
+    xport = pinfo.inputs[0]
+    x0 = tuple(float(v) for v in _start(design, plant_fn, actual, 0.0))
+    plant = SampledPlant(plant_fn, actual, dt, x0, nominal.xv_max)
+    events = stop_events(xport.elements, xport.roles, dict(xport.limits), actual, xport.elements)
+    check_inside(events, plant.x)
+    spools = _Spools(xport.elements, xport.roles, nominal.xv_max)
+    sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
+    noise = NoiseSource(sensors)
+    rule = _rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
+    loop = _Loop(design, dt, nominal, gains, rate, precision, build_dir, setpoint)
+    n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
+    prev: dict[str, float] | None = None
+    delay: DelayLine | None = None
+    reason: str | None = None
+    stop: float | None = None
+    failed = False
+    for k in range(n_samples + 1):
+        t = k * dt
+        hit = next((ev for ev in events if not ev.g(plant.x) > 0), None)
+        if hit is not None:
+            stop, reason, failed = t, f"{hit.describe(plant.x)} at t = {t:.4f} s", hit.failure
+            break
+        reading = dict(zip(sensors.measured, sensors.measure(plant.x, noise), strict=True))
+        prev = reading if prev is None else prev
+        xm = np.array([reading[n] if how == "read" else (reading[n] - prev[n]) / dt
+                       for how, n in rule])  # fmt: skip
+        prev = reading
+        delay = DelayLine(scenario.delay, xm) if delay is None else delay
+        u = loop.sample(t, delay.push(xm), plant.x)
+        if k == n_samples:
+            break
+        try:
+            plant.x = spools.project(plant.advance(u).copy())
+        except RuntimeError as err:
+            stop, failed = t, True
+            reason = f"cvodes failed after t = {t:.4f} s: {str(err).strip().splitlines()[-1]}"
+            break
+    meta = {"plant": plant_fn, "design": design, "method": "sil", "precision": precision,
+            "setpoint": setpoint, "friction": friction, "leakage": leakage, "rate": rate,
+            "t_end": scenario.t_end, "control_rate": scenario.control_rate,
+            "delay": scenario.delay, "seed": scenario.seed, "valve": scenario.valve}  # fmt: skip
+    stats = SolverStats(len(loop.t), 0, 0, time.perf_counter() - started)
+    result = loop.result(pinfo, cinfo, reason, stop, stats, meta, failed)
+    return SilRun(result, loop.differences(), loop.refused, loop.compared, precision)
+
+
+def _rule(inputs: tuple[str, ...], measured: tuple[str, ...], law: str) -> list[tuple[str, str]]:
+    """Per law input: ``("read", name)`` or ``("diff", its position)`` (as the sampled loop)."""
+    out = []
+    for n in inputs:
+        if n in measured:
+            out.append(("read", n))
+        elif n in VELOCITY_OF and VELOCITY_OF[n] in measured:
+            out.append(("diff", VELOCITY_OF[n]))
+        else:
+            raise DesignError(
+                f"controller {law} needs {n!r}, which this scenario does not measure "
+                f"(measured: {list(measured)}) and cannot difference"
+            )
+    return out
+
+
+class _Loop:
+    """The C controller and its reference, stepped together; what they did, per sample."""
+
+    def __init__(self, design: str, dt: float, nominal: Parameters,
+                 gains: Mapping[str, float] | None, rate: float, precision: str,
+                 build_dir: Path | None, setpoint: float) -> None:  # fmt: skip
+        self.setpoint = setpoint
+        self.first = True
+        self.args = (design, dt, nominal, gains, rate, precision, build_dir)
+        self.refused = self.compared = 0
+        self.t: list[float] = []
+        self.rows: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "d", "u", "e", "r")}
+        self.pairs: dict[str, tuple[list[np.ndarray], list[np.ndarray]]] = {
+            k: ([], []) for k in ("u", "dhat", "ref")
+        }
+
+    def _open(self, y0: np.ndarray) -> None:
+        design, dt, nominal, gains, rate, precision, build_dir = self.args
+        self.c = Controller(design, dt, nominal, gains=gains, rate=rate, y0=y0,
+                            precision=precision, build_dir=build_dir)  # fmt: skip
+        self.ref = ReferenceController(design, dt, self.c.p, rate, y0)
+        self.first = False
+
+    def sample(self, t: float, fed: np.ndarray, x: np.ndarray) -> np.ndarray:
+        """The command for the measurement ``fed`` (the plant's true state ``x`` recorded)."""
+        if self.first:
+            self._open(fed)  # the controller starts at rest at its first measurement
+        ref0 = np.array(self.c.state.reference, dtype=float)
+        d0 = np.array(self.c.estimates, dtype=float)
+        try:
+            u = self.c.step(fed, self.setpoint)
+            ok = True
+        except MeasurementError as err:
+            u, ok = np.asarray(err.command, dtype=float), False
+            self.refused += 1
+        u = np.asarray(u, dtype=float)
+        e = np.full(self.c.info.output("e").size, np.nan)
+        if ok:
+            self.ref.ref, self.ref.dhat = ref0.copy(), d0.copy()
+            ur = self.ref.step(fed, self.setpoint)
+            e = np.asarray(self.ref.e, dtype=float)
+            for key, a, b in (("u", u, ur), ("dhat", self.c.estimates, self.ref.dhat),
+                              ("ref", self.c.state.reference, self.ref.ref)):  # fmt: skip
+                self.pairs[key][0].append(np.array(a, dtype=float))
+                self.pairs[key][1].append(np.array(b, dtype=float))
+            self.compared += 1
+        self.t.append(t)
+        for key, v in (("x", x), ("d", d0), ("u", u), ("e", e), ("r", ref0)):
+            self.rows[key].append(np.array(v, dtype=float))
+        return u
+
+    def differences(self) -> dict[str, float]:
+        return {k: _relative(*v) for k, v in self.pairs.items()}
+
+    def result(self, pinfo: FunctionInfo, cinfo: FunctionInfo, reason: str | None,
+               stop: float | None, stats: SolverStats, meta: Mapping[str, object],
+               failed: bool) -> SimulationResult:  # fmt: skip
+        n_ref = cinfo.input("r").size
+        est, err, xport = cinfo.input("dhat"), cinfo.output("e"), pinfo.inputs[0]
+        names = {"states": xport.elements, "estimates": est.elements,
+                 "inputs": pinfo.inputs[1].elements, "errors": err.elements, "virtual": (),
+                 "reference": tuple(f"r_d{i}" for i in range(n_ref))}  # fmt: skip
+        units = {"states": xport.units, "estimates": est.units, "inputs": pinfo.inputs[1].units,
+                 "errors": err.units, "virtual": (),
+                 "reference": tuple("m" if i == 0 else f"m/s^{i}" for i in range(n_ref))
+                 }  # fmt: skip
+
+        def block(key: str, width: int) -> np.ndarray:
+            return np.array(self.rows[key], dtype=float).reshape(len(self.t), width)
+
+        return SimulationResult(
+            t=np.array(self.t, dtype=float), states=block("x", len(names["states"])),
+            estimates=block("d", len(names["estimates"])),
+            inputs=block("u", len(names["inputs"])), errors=block("e", len(names["errors"])),
+            virtual=np.zeros((len(self.t), 0)), reference=block("r", n_ref), names=names,
+            units=units, stop_reason=reason, stop_time=stop, stats=stats, meta=meta,
+            failed=failed,
+        )  # fmt: skip
+
+
+def sil_report(
+    design: str,
+    plant: str | None,
+    scenario: Scenario,
+    *,
+    setpoint: float = 0.01,
+    friction: float | None = None,
+    leakage: float | None = None,
+    gains: Mapping[str, float] | None = None,
+    rate: float = DEFAULT_RATE,
+    precision: str = "double",
+    csv: Path | None = None,
+) -> tuple[str, SilRun]:
+    """The text ``nhm-sym simulate --sil`` prints for one :func:`run_sil`, and the run.
+
+    ``plant``: a short plant name, which must be the design's own (its first; None takes
+    it); ``friction``/``leakage`` None: the targets' case. ``csv``: the run's signals
+    written there (:meth:`SimulationResult.to_csv`).
+    """
+    from ..experiments.metrics import rig_metrics  # the metrics are the experiments' own
+
+    if design not in designs():
+        raise ParameterError(f"design = {design!r}: known {list(designs())}")
+    own = designs()[design].plants[0]
+    if plant is not None and plant != own:
+        raise ParameterError(f"--sil runs {design} on its own plant {own!r}, not {plant!r}")
+    friction = 0.2 if friction is None else friction
+    leakage = 0.1 if leakage is None else leakage
+    run = run_sil(design, scenario, setpoint=setpoint, friction=friction, leakage=leakage,
+                  gains=gains, rate=rate, precision=precision)  # fmt: skip
+    r = run.result
+    m = rig_metrics(r, designs()[design].output)
+    s = m.step
+    diffs = ", ".join(f"{k} {v:.2g}" for k, v in run.differences.items())
+    lines = [
+        f"software in the loop: {design}'s C controller ({precision}) on {r.meta['plant']}, "
+        f"{scenario.control_rate:g} Hz, delay {scenario.delay}, valve "
+        f"{'yes' if scenario.valve else 'no'}, seed {scenario.seed}, to {setpoint * 1e3:g} mm "
+        f"(friction {friction:+g}, leakage {leakage:+g})",
+        "completed" if r.completed else f"stopped: {r.stop_reason}",
+        f"C vs the CasADi reference update, largest relative difference over {run.compared} "
+        f"samples: {diffs}; samples refused: {run.refused}",
+        f"final error {s.final_error * 1e3:.4g} mm, settling {s.settling:.3g} s, overshoot "
+        f"{s.overshoot * 100:.3g} %, max command {s.max_spool * 1e3:.3g} mm, pressures "
+        f"{s.min_pressure / 1e5:.3g} .. {s.peak_pressure / 1e5:.3g} bar",
+        f"last second: spool jitter {m.jitter_std * 1e6:.3g} um std, pressure ripple "
+        f"{m.ripple / 1e5:.3g} bar std, limit cycle "
+        + (f"yes ({m.cycle_frequency:.3g} Hz)" if m.limit_cycle else "no")
+        + f"; at the stroke {m.saturation:.3g} s",
+    ]
+    if csv is not None:
+        for path in r.to_csv(csv):
+            lines.append(f"wrote {path}")
+    return "\n".join(lines), run
