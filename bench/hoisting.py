@@ -26,6 +26,7 @@ one-call function and the per-call path, and CasADi's C.
 
 from __future__ import annotations
 
+import os
 import statistics
 import subprocess
 import sys
@@ -342,12 +343,16 @@ def run(settings: percall.Settings, names: Sequence[str], root: Path = BUILD) ->
     ``root`` (the smoke run's own, so the two can run at once)."""
     from nhm_sym.catalog import function_spec
 
+    load0 = os.getloadavg()[0]
     points, recordings = operating_points()
     c_dir = BENCH_DIR.parent / "generated" / "c"
     functions = {}
     profiles = {}
     prof_missing = profile.available()
-    for name in names:
+    # the servo-valve plants came after the C before hoisting and have no operating points
+    # of FAMILIES: they are left out here, named in the section
+    skipped = [n for n in names if n not in points["hold"]]
+    for name in [n for n in names if n in points["hold"]]:
         spec = function_spec(name)
         print(f"  hoisting {name}", file=sys.stderr)
         functions[name] = per_call(spec, {p: points[p][name] for p in POINTS}, c_dir, settings,
@@ -357,7 +362,8 @@ def run(settings: percall.Settings, names: Sequence[str], root: Path = BUILD) ->
     step = controller_step(recordings["full"], settings, root)
     return {"before": BEFORE, "points": list(POINTS), "flags": list(settings.flags),
             "functions": functions, "instructions": profiles,
-            "instructions_missing": prof_missing, "step": step}  # fmt: skip
+            "instructions_missing": prof_missing, "step": step, "skipped": skipped,
+            "load_average": [load0, os.getloadavg()[0]]}  # fmt: skip
 
 
 # --- report -------------------------------------------------------------------------------
@@ -408,6 +414,15 @@ def markdown(section: Mapping[str, Any]) -> list[str]:
         "with the spools at the stroke).",
         "",
     ]
+    if section.get("load_average"):
+        la = section["load_average"]
+        lines += [f"Machine load average {la[0]:.1f} at the start, {la[1]:.1f} at the end "
+                  "(2 cores shared: above 2, other jobs take turns with the loops, and a "
+                  "round's ratio can pair a slowed block with an unslowed one; the "
+                  "instruction counts are unaffected).", ""]  # fmt: skip
+    if section.get("skipped"):
+        lines += [f"Not measured here (no operating point, no C before hoisting): "
+                  f"{', '.join(section['skipped'])}.", ""]  # fmt: skip
     for flags in section["flags"]:
         header = ["function", *(f"{p}: eval" for p in points), *(f"{p}: one-call" for p in points),
                   *(f"{p}: before" for p in points), *(f"{p}: CasADi" for p in points)]  # fmt: skip
