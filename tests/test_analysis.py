@@ -10,14 +10,16 @@ import casadi as ca
 import control
 import numpy as np
 import pytest
+import scipy.integrate
 import scipy.linalg
 
 from nhm_sym import sim
 from nhm_sym.analysis import limits
 from nhm_sym.analysis import linear as la
-from nhm_sym.analysis.loopmap import Sampling, build
+from nhm_sym.analysis.loopmap import Sampling, build, sampling_of
+from nhm_sym.analysis.report import resolve_sampling
 from nhm_sym.cli import main
-from nhm_sym.errors import DomainError
+from nhm_sym.errors import DomainError, ParameterError
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
 from nhm_sym.sim.functions import function_info, load_function, param_vector
@@ -42,6 +44,10 @@ pair's share cost a few percent."""
 LINEAR_AGREE_TOL = 1e-4
 """Nonlinear against linear propagation of a 1 nm kick, relative to its peak: the
 neglected second-order terms are some 1e-6 of it."""
+
+ODE_AGREE_TOL = 1e-7
+"""One sample of the map's CVODES (1e-12 on scaled states) against scipy's Radau at
+1e-11 of the same emitted right-hand side, on scaled states: both far below it."""
 
 RIG = Sampling(1000.0, 1, 80.0, 0.7, velocity_sensors=False)
 
@@ -288,3 +294,62 @@ def test_cli_analyze_prints_the_verdict_and_writes_the_bode(tmp_path: Path, caps
     out = capsys.readouterr().out
     assert "UNSTABLE" in out and "u1" in out
     assert png.stat().st_size > 10_000
+
+
+def test_a_scenario_maps_onto_the_sampling_the_analysis_runs() -> None:
+    """The adapter: rate, delay, valve and velocity source from the scenario; the valve's
+    unset bandwidth and damping from the parameters; a continuous scenario refused."""
+    assert sampling_of(sim.SCENARIOS["rig"]) == RIG
+    p = Parameters()
+    bare = dataclasses.replace(sim.SCENARIOS["rig"], valve_bandwidth=None, valve_damping=None)
+    assert sampling_of(bare) == Sampling(1000.0, 1, p.f_v, p.zeta_v, velocity_sensors=False)
+    no_valve = dataclasses.replace(bare, valve=False, control_rate=2000.0, delay=0)
+    assert sampling_of(no_valve) == Sampling(2000.0, 0, None, velocity_sensors=False)
+    with pytest.raises(ParameterError, match="control_rate"):
+        sampling_of(sim.SCENARIOS["ideal"])
+    assert resolve_sampling("rig", delay=0) == dataclasses.replace(RIG, delay=0)
+    assert resolve_sampling("ideal", rate=5000.0) == Sampling(5000.0)
+    with pytest.raises(ParameterError, match="unknown scenario"):
+        resolve_sampling("lab")
+
+
+def test_the_valve_is_the_emitted_valve_plant_at_the_samplings_bandwidth() -> None:
+    """With a valve the map integrates the emitted ``*_valve`` twin of the plant (its
+    state, its parameters at the sampling's bandwidth and damping): one sample of the map
+    from a state off the hold is one sample of that function, integrated here by scipy."""
+    s = Sampling(1000.0, 0, 120.0, 0.5)
+    loop = build("ours_reduced", s)
+    assert loop.plant_function == "nhm_reduced_plant_lugre_valve"
+    info = function_info(loop.plant_function)
+    assert loop.names[: info.inputs[0].size] == info.inputs[0].elements
+    pv = dict(zip(info.params.elements, loop.plant_params, strict=True))
+    assert (pv["f_v"], pv["zeta_v"]) == (120.0, 0.5)
+    hold = la.hold_point(loop, 0.001)
+    x0 = hold.s[: info.inputs[0].size].copy()
+    x0[loop.names.index("dxv1")] = 0.05  # the spool moving: its lag's rows count
+    point = la.Point(np.r_[x0, hold.s[len(x0) :]], hold.r, "spool moving")
+    u = np.array(loop.law(point.s, point.r)).ravel()
+    f = load_function(info.name)
+    sol = scipy.integrate.solve_ivp(
+        lambda _t, x: np.array(f(x, u, loop.plant_params)).ravel(), (0.0, s.period), x0,
+        method="Radau", rtol=1e-11, atol=1e-12 * loop.scale[: len(x0)],
+    )  # fmt: skip
+    nxt = np.array(loop.step(point.s, np.zeros(1), point.r)).ravel()[: len(x0)]
+    assert np.max(np.abs((nxt - sol.y[:, -1]) / loop.scale[: len(x0)])) < ODE_AGREE_TOL
+
+
+def test_cli_analyze_takes_the_rig_scenario(capsys) -> None:  # type: ignore[no-untyped-def]
+    """``--scenario rig`` is the rig's explicit settings, and the reduced design's rig loop
+    (whose runs ring in a limit cycle, README's rig table) is reported unstable."""
+    assert main(["analyze", "--design", "ours_reduced", "--scenario", "rig"]) == 0
+    by_scenario = capsys.readouterr().out
+    argv = ["analyze", "--design", "ours_reduced", "--rate", "1000", "--delay", "1",
+            "--valve-bandwidth", "80", "--valve-damping", "0.7",
+            "--differenced-velocity"]  # fmt: skip
+    assert main(argv) == 0
+    explicit = capsys.readouterr().out
+    assert "(scenario rig)" in by_scenario and "nhm_reduced_plant_lugre_valve" in by_scenario
+    assert by_scenario.replace(" (scenario rig)", "") == explicit
+    assert "UNSTABLE" in by_scenario
+    assert main(["analyze", "--design", "ours_reduced", "--scenario", "ideal"]) == 1
+    assert "control_rate" in capsys.readouterr().err

@@ -146,8 +146,9 @@ def hold_point(
 
 def run_point(loop: SampledLoop, run: SimulationResult, t: float) -> Point:
     """The state of ``run`` (of the same plant and design) at time ``t`` (s), interpolated:
-    the valves, if ``loop`` has them and the run does not, at the run's spool at rest; the
-    sensor history from the run at ``t - T, t - 2T, ...``."""
+    the valves, if ``loop`` has them, from the run's spool states (a run of the valve
+    plant), else at the run's spool at rest; the sensor history from the run at
+    ``t - T, t - 2T, ...``."""
     if not run.t[0] + loop.sampling.history * loop.sampling.period <= t <= run.t[-1]:
         raise DomainError(
             f"t = {t!r} s is outside the run's history window "
@@ -161,7 +162,11 @@ def run_point(loop: SampledLoop, run: SimulationResult, t: float) -> Point:
     n_x = loop.n_plant
     names = loop.names
     x = [at("states", n, t) for n in names[:n_x]]
-    if loop.sampling.valve_bandwidth is not None:
+    valves = loop.names[n_x : len(loop.names) - loop.n_estimates - len(loop.sensed)
+                        * loop.sampling.history]  # fmt: skip
+    if valves and all(n in run.names["states"] for n in valves):
+        x += [at("states", n, t) for n in valves]
+    elif valves:
         for u in run.names["inputs"]:
             x += [at("inputs", u, t), 0.0]
     n_a = len(x)
@@ -209,7 +214,8 @@ def check_point(loop: SampledLoop, point: Point) -> None:
     vector("s", list(point.s), len(loop.names), loop.names)
     vector("r", list(point.r), loop.n_reference, tuple(f"r_d{i}" for i in range(loop.n_reference)))
     u = np.zeros(len(loop.commands))
-    checked.check_inputs(loop.plant_function, [point.s[: loop.n_plant], u, loop.plant_params])
+    n = function_info(loop.plant_function).inputs[0].size  # the valve twin has the spools too
+    checked.check_inputs(loop.plant_function, [point.s[:n], u, loop.plant_params])
 
 
 def _call(loop: SampledLoop, point: Point, f: ca.Function, *args: np.ndarray) -> list[np.ndarray]:

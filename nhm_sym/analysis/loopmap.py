@@ -10,13 +10,19 @@ The map's state, in order: the plant's states (then ``xv_i, dxv_i`` per valve), 
 estimates, and the sensor history, ``history`` blocks of the sensed elements, newest
 first. The plant is integrated over the sample by CVODES in scaled coordinates, so the
 map's Jacobian is the exact discretisation of the linearised plant with the held command.
+With a valve, what is integrated is the emitted servo-valve twin of the plant (the
+``*_valve`` plant the simulator runs, its spools' second-order lag and hard stop), at
+the sampling's bandwidth and damping.
+
+A rig :class:`~nhm_sym.sim.Scenario` enters through one adapter, :func:`sampling_of`, so
+the analysis sees the scenario's rate, delay, valve and velocity source.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import casadi as ca
 import numpy as np
@@ -30,7 +36,9 @@ from ..sim.functions import (
     function_info,
     load_function,
     param_vector,
+    plants,
 )
+from ..sim.scenario import Scenario
 
 __all__ = [
     "INTEGRATOR_TOL",
@@ -38,7 +46,7 @@ __all__ = [
     "SampledLoop",
     "Sampling",
     "build",
-    "valve_rhs",
+    "sampling_of",
 ]
 
 INTEGRATOR_TOL = 1e-12
@@ -56,10 +64,11 @@ class Sampling:
     """How the controller runs: sample rate, latency, valve, velocity sensors.
 
     ``rate`` (Hz); ``delay``: whole samples between measuring and using a measurement;
-    ``valve_bandwidth`` (Hz) and ``valve_damping``: the servo valve as the second-order
-    lag ``xv'' = wv^2 (uc - xv) - 2 zeta wv xv'``, ``wv = 2 pi valve_bandwidth``, or None
-    for a spool that follows its command at once; ``velocity_sensors``: False to feed the
-    law backward differences of the measured positions. A rig ``Scenario`` maps onto this.
+    ``valve_bandwidth`` (Hz) and ``valve_damping``: the servo valve, the emitted
+    ``*_valve`` plant's second-order lag ``xv'' = wv^2 (uc - xv) - 2 zeta wv xv'``,
+    ``wv = 2 pi valve_bandwidth``, with its hard stop, or None for a spool that follows
+    its command at once; ``velocity_sensors``: False to feed the law backward differences
+    of the measured positions. A rig ``Scenario`` maps onto this by :func:`sampling_of`.
     """
 
     rate: float
@@ -111,55 +120,62 @@ class SampledLoop:
     step: ca.Function
     law: ca.Function
     plant_function: str
+    """The emitted function integrated over a sample: the plant, or its ``*_valve`` twin."""
     plant_params: np.ndarray
+    """Its parameter vector (the plant's actual parameters, the sampling's valve)."""
 
     @property
     def n_reference(self) -> int:
         return int(self.law.size1_in(1))
 
 
-def valve_rhs(xv: ca.MX, dxv: ca.MX, uc: ca.MX, bandwidth: float, damping: float) -> ca.MX:
-    """The spool's acceleration, ``wv^2 (uc - xv) - 2 zeta wv xv'`` (``plant.valve_rows``
-    inside the stroke). The one place that decides where the valve comes from: composed
-    here with the emitted plant until the valve plants are emitted."""
-    wv = 2.0 * math.pi * bandwidth
-    return wv**2 * (uc - xv) - 2.0 * damping * wv * dxv
+def sampling_of(scenario: Scenario, params: Parameters | None = None) -> Sampling:
+    """The analysis' view of a sampled ``scenario``: its rate, delay, valve (bandwidth and
+    damping, the parameters' ``f_v``/``zeta_v`` where the scenario leaves them unset) and
+    velocity source. What a linearisation cannot hold is left out: the sensors' noise and
+    quantization, the stroke's saturation.
+
+    Raises
+    ------
+    ParameterError
+        If ``scenario`` is continuous (no ``control_rate``): the map is of one sample.
+    """
+    if not isinstance(scenario, Scenario):
+        raise ParameterError(f"sampling_of: expected a Scenario, got {scenario!r}")
+    if scenario.control_rate is None:
+        raise ParameterError(
+            "the sampled-loop analysis needs a scenario with a control_rate; this one is "
+            "continuous (e.g. 'ideal')"
+        )
+    p = params or Parameters()
+    bandwidth = damping = None
+    if scenario.valve:
+        bandwidth = scenario.valve_bandwidth if scenario.valve_bandwidth is not None else p.f_v
+        damping = scenario.valve_damping if scenario.valve_damping is not None else p.zeta_v
+    base = Sampling(float(scenario.control_rate), scenario.delay, bandwidth,
+                    velocity_sensors=scenario.velocity_sensors)  # fmt: skip
+    return base if damping is None else replace(base, valve_damping=damping)
 
 
 def _plant_states(
     pinfo: FunctionInfo, s: Sampling, xv_max: float
 ) -> tuple[list[str], list[str], list[float]]:
+    """Names, units and scales of the integrated function's state (``pinfo``: the plant,
+    or its valve twin, whose spool and spool-rate states follow the plant's)."""
     port = pinfo.inputs[0]
     names, units = list(port.elements), list(port.units)
-    scale = [ROLE_SCALES[r] for r in port.roles]
-    if s.valve_bandwidth is not None:
-        wv = 2.0 * math.pi * s.valve_bandwidth
-        for u in pinfo.inputs[1].elements:
-            i = u[-1]
-            names += [f"xv{i}", f"dxv{i}"]
-            units += ["m", "m/s"]
-            scale += [xv_max, wv * xv_max]
+    wv = 2.0 * math.pi * (s.valve_bandwidth or 0.0)
+    valve_scales = {"spool": xv_max, "spool_rate": wv * xv_max}
+    scale = [valve_scales[r] if r in valve_scales else ROLE_SCALES[r] for r in port.roles]
     return names, units, scale
 
 
 def _integrator(pinfo: FunctionInfo, pp: np.ndarray, s: Sampling, scale: np.ndarray) -> ca.Function:
-    """CVODES over one sample of the plant (and valves) with the command held, scaled states."""
-    n_x = pinfo.inputs[0].size
-    n_u = pinfo.inputs[1].size
+    """CVODES over one sample of the emitted ``pinfo`` (the plant or its valve twin) with
+    the command held, on scaled states."""
     xs = ca.MX.sym("xs", len(scale))
-    u = ca.MX.sym("u", n_u)
-    x = xs * ca.DM(scale)
-    fp = load_function(pinfo.name)
-    if s.valve_bandwidth is None:
-        dx = fp(x, u, ca.DM(pp))
-    else:
-        xv = ca.vertcat(*[x[n_x + 2 * j] for j in range(n_u)])
-        dxv = ca.vertcat(*[x[n_x + 2 * j + 1] for j in range(n_u)])
-        acc = valve_rhs(xv, dxv, u, s.valve_bandwidth, s.valve_damping)
-        rows = [fp(x[:n_x], xv, ca.DM(pp))]
-        for j in range(n_u):
-            rows += [dxv[j], acc[j]]
-        dx = ca.vertcat(*rows)
+    u = ca.MX.sym("u", pinfo.inputs[1].size)
+    dx = load_function(pinfo.name)(xs * ca.DM(scale), u, ca.DM(pp))
     opts = {
         "abstol": INTEGRATOR_TOL,
         "reltol": INTEGRATOR_TOL,
@@ -198,7 +214,12 @@ def build(
     plant = plant or d.plants[0]
     pname = _plant_function(plant)
     pinfo, cinfo = function_info(pname), function_info(d.controller)
-    names, units, scale_l = _plant_states(pinfo, sampling, nominal.xv_max)
+    # what is integrated: the plant, or with a valve its emitted servo-valve twin
+    iinfo = pinfo
+    if sampling.valve_bandwidth is not None:
+        iinfo = function_info(_plant_function(plant + "_valve"))
+        actual = replace(actual, f_v=sampling.valve_bandwidth, zeta_v=sampling.valve_damping)
+    names, units, scale_l = _plant_states(iinfo, sampling, nominal.xv_max)
     n_a, n_x, n_u = len(names), pinfo.inputs[0].size, pinfo.inputs[1].size
     x_port, m_port = pinfo.inputs[0], cinfo.inputs[0]
     est = cinfo.input("dhat")
@@ -220,8 +241,8 @@ def build(
     ]
     meas = _measurement(m_port.elements, sensed, differenced, blocks, sampling)
     u, dd, _ = load_function(cinfo.name)(meas, r, dhat, ca.DM(pc))
-    pp = param_vector(pinfo, actual)
-    phi = _integrator(pinfo, pp, sampling, scale[:n_a])
+    pp = param_vector(iinfo, actual)
+    phi = _integrator(iinfo, pp, sampling, scale[:n_a])
     x_next = phi(x0=x / ca.DM(scale[:n_a]), u=u + w)["xf"] * ca.DM(scale[:n_a])
     parts = [x_next, dhat + sampling.period * dd, *blocks[: sampling.history]]
     step = ca.Function(
@@ -243,7 +264,7 @@ def build(
         sensed=sensed,
         step=step,
         law=law,
-        plant_function=pname,
+        plant_function=iinfo.name,
         plant_params=pp,
     )
 
@@ -305,8 +326,6 @@ def _design(name: str) -> DesignInfo:
 
 
 def _plant_function(name: str) -> str:
-    from ..sim.functions import plants
-
     table = plants()
     if name not in table:
         raise ParameterError(f"unknown plant {name!r}; the catalog has {sorted(table)}")

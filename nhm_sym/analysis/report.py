@@ -2,14 +2,20 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import pathlib
 
+from ..errors import ParameterError
+from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
 from .limits import Limit, delay_limit, rate_limit, valve_limit
 from .linear import Linear, hold_point, linearise, margins, poles, residual
-from .loopmap import Sampling, build
+from .loopmap import Sampling, build, sampling_of
 
-__all__ = ["FIXED_POINT_TOL", "analyze_hold", "analyze_report"]
+__all__ = ["DEFAULT_RATE", "FIXED_POINT_TOL", "analyze_hold", "analyze_report", "resolve_sampling"]
+
+DEFAULT_RATE = 1000.0
+"""Hz, the sample rate analysed when neither a scenario nor a rate is given (the rig's)."""
 
 FIXED_POINT_TOL = 1e-6
 """Largest scaled one-sample drift at which the hold counts as an equilibrium of the loop
@@ -44,30 +50,67 @@ def _limit_line(lim: Limit) -> str:
     return f"  {lim.note}: {value} (bracket {lim.bracket})"
 
 
+def resolve_sampling(
+    scenario: str | None = None,
+    rate: float | None = None,
+    delay: int | None = None,
+    valve_bandwidth: float | None = None,
+    valve_damping: float | None = None,
+    velocity_sensors: bool | None = None,
+) -> Sampling:
+    """The sampling the report analyses: the preset ``scenario`` through
+    :func:`~.loopmap.sampling_of` (None: :data:`DEFAULT_RATE`, no delay, no valve,
+    velocities measured), each setting given here replacing the scenario's (a continuous
+    preset, ``ideal``, needs the ``rate``)."""
+    if scenario is None:
+        base = Sampling(DEFAULT_RATE)
+    elif scenario not in SCENARIOS:
+        raise ParameterError(f"analyze: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
+    else:
+        preset = SCENARIOS[scenario]
+        if rate is not None and not preset.sampled:  # a continuous preset, sampled at rate
+            preset = dataclasses.replace(preset, control_rate=rate)
+        base = sampling_of(preset)
+    return dataclasses.replace(
+        base,
+        rate=base.rate if rate is None else rate,
+        delay=base.delay if delay is None else delay,
+        valve_bandwidth=base.valve_bandwidth if valve_bandwidth is None else valve_bandwidth,
+        valve_damping=base.valve_damping if valve_damping is None else valve_damping,
+        velocity_sensors=base.velocity_sensors if velocity_sensors is None else velocity_sensors,
+    )
+
+
 def analyze_report(
     design: str,
-    rate: float,
-    delay: int = 0,
+    rate: float | None = None,
+    delay: int | None = None,
     valve_bandwidth: float | None = None,
-    valve_damping: float = 0.7,
-    velocity_sensors: bool = True,
+    valve_damping: float | None = None,
+    velocity_sensors: bool | None = None,
     position: float = 0.0,
     count: int = 8,
     limits: bool = False,
     bode: pathlib.Path | None = None,
+    scenario: str | None = None,
 ) -> str:
     """The poles (the ``count`` slowest-decaying, conjugates once), each loop's margins and,
     with ``limits``, the stability limits in rate, delay and valve bandwidth; ``bode``: a
-    PNG of each loop's Bode plot written there."""
-    s = Sampling(rate, delay, valve_bandwidth, valve_damping, velocity_sensors)
+    PNG of each loop's Bode plot written there. The sampling: :func:`resolve_sampling`."""
+    s = resolve_sampling(scenario, rate, delay, valve_bandwidth, valve_damping, velocity_sensors)
+    rate, delay, valve_damping = s.rate, s.delay, s.valve_damping
     lin = analyze_hold(design, s, position)
     valve = (
-        "none" if valve_bandwidth is None else f"{valve_bandwidth:g} Hz, damping {valve_damping:g}"
+        "none"
+        if s.valve_bandwidth is None
+        else f"{s.valve_bandwidth:g} Hz, damping {s.valve_damping:g} ({lin.loop.plant_function})"
     )
     res = float(abs(residual(lin.loop, lin.point)).max())
+    where = "" if scenario is None else f" (scenario {scenario})"
     lines = [
-        f"design {design} on {lin.loop.plant}, {rate:g} Hz, delay {delay} sample(s), valve "
-        f"{valve}, velocity {'measured' if velocity_sensors else 'by backward difference'}",
+        f"design {design} on {lin.loop.plant}{where}, {rate:g} Hz, delay {delay} sample(s), "
+        f"valve {valve}, velocity "
+        f"{'measured' if s.velocity_sensors else 'by backward difference'}",
         f"{lin.point.label}: {len(lin.loop.names)} states, fixed-point residual {res:.1e} "
         f"(scaled), {'STABLE' if lin.stable else 'UNSTABLE'}",
         *(
@@ -94,8 +137,8 @@ def analyze_report(
         lines.append(_limit_line(delay_limit(design, s)))
         base = (
             s
-            if valve_bandwidth is not None
-            else Sampling(rate, delay, 80.0, valve_damping, velocity_sensors)
+            if s.valve_bandwidth is not None
+            else dataclasses.replace(s, valve_bandwidth=RIG_VALVE_BANDWIDTH)
         )
         lines.append(_limit_line(valve_limit(design, base)))
     if bode is not None:
