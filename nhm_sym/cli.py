@@ -1,5 +1,5 @@
 """Command-line interface: ``nhm-sym derive | generate | simulate | figures | sweep |
-campaign | rig-table | fmu | analyze | demo``.
+campaign | rig-table | fmu | analyze | targets | demo``.
 
 This module only parses arguments and dispatches. Each subcommand's implementation
 lives in another module of the package and is imported lazily, when that subcommand
@@ -20,9 +20,9 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.plots.paper.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``sweep``
-    ``nhm_sym.experiments.sweep_report(out_dir: pathlib.Path, points: int, workers: int | None,
-    figures: bool[, designs]) -> str``; the report (worst cases, targets, written files) is
-    printed.
+    ``nhm_sym.experiments.sweep_report(out_dir: pathlib.Path, workers: int | None,
+    figures: bool[, designs, points, scenario, t_end]) -> str``; the report (worst cases,
+    targets or pass fractions, written files) is printed.
 ``campaign``
     ``nhm_sym.experiments.campaign_table.campaign_report(out_dir, design, runs, seed, workers,
     scheduler, t_end, figures) -> str``; the report (worst cases, the fraction meeting every
@@ -32,9 +32,13 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     plants: list[str] | None, designs: list[str] | None, compiler: str)
     -> list[pathlib.Path]``; the FMUs' paths are printed, one a line.
 ``analyze``
-    ``nhm_sym.analysis.report.analyze_report(design, rate, delay, valve_bandwidth,
-    valve_damping, velocity_sensors, position, limits, bode) -> str``; the table of poles,
+    ``nhm_sym.analysis.report.analyze_report(design, scenario, rate, delay, valve_bandwidth,
+    valve_damping, velocity_sensors, position, limits, bode) -> str`` (None: the scenario's
+    setting); the table of poles,
     loop margins (and stability limits) of the linearised sampled loop is printed.
+``targets``
+    ``nhm_sym.experiments.rig_targets.targets_report(designs, scenario, label) -> str``; the
+    table of every rig and ideal target, measured, and a verdict per design is printed.
 ``demo``
     ``generate`` into ``generated/``, the paper's three cases
     with ``nhm_sym.sim.run_paper_cases``, their figures and CSVs with ``figures``
@@ -86,6 +90,7 @@ IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
     "rig-table": ("nhm_sym.experiments.rigtable", "rig_table_report"),
     "fmu": ("nhm_sym.emit.fmu_build", "build_fmus"),
     "analyze": ("nhm_sym.analysis.report", "analyze_report"),
+    "targets": ("nhm_sym.experiments.rig_targets", "targets_report"),
 }
 
 
@@ -300,17 +305,23 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     Parameters
     ----------
     args : argparse.Namespace
-        Parsed arguments, with ``out``, ``points``, ``workers``, ``no_figures``, ``design``.
+        Parsed arguments, with ``out``, ``points``, ``workers``, ``no_figures``, ``design``,
+        ``scenario``, ``t_end``.
 
     Returns
     -------
     int
         Exit status.
     """
-    chosen = {"designs": tuple(args.design)} if args.design else {}
+    chosen: dict[str, Any] = {"designs": tuple(args.design)} if args.design else {}
+    if args.points is not None:
+        chosen["points"] = int(args.points)
+    if args.scenario != "ideal":
+        chosen.update(scenario=args.scenario, t_end=float(args.t_end))
+    elif args.t_end != 3.0:
+        raise _usage("--t-end needs --scenario rig: the ideal grid's runs are 3 s (the targets')")
     report = _load("sweep")(
         out_dir=pathlib.Path(args.out),
-        points=int(args.points),
         workers=args.workers,
         figures=not args.no_figures,
         **chosen,
@@ -374,17 +385,41 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     """Run ``analyze``: the sampled loop linearised at its hold, poles, margins, limits."""
     report = _load("analyze")(
         design=args.design,
-        rate=float(args.rate),
-        delay=int(args.delay),
-        valve_bandwidth=None if args.valve_bandwidth is None else float(args.valve_bandwidth),
-        valve_damping=float(args.valve_damping),
-        velocity_sensors=not args.differenced_velocity,
+        scenario=args.scenario,
+        rate=args.rate,
+        delay=args.delay,
+        valve_bandwidth=args.valve_bandwidth,
+        valve_damping=args.valve_damping,
+        velocity_sensors=False if args.differenced_velocity else None,
         position=float(args.position),
         limits=bool(args.limits),
         bode=None if args.bode is None else pathlib.Path(args.bode),
     )
     print(report)
     return 0
+
+
+def _cmd_targets(args: argparse.Namespace) -> int:
+    """Run ``targets``: each design against the rig targets under the scenario, and ideal's."""
+    options = scenario_args.scenario_options(args)
+    preset = options.pop("preset")
+    sim = importlib.import_module("nhm_sym.sim")
+    scenario = dataclasses.replace(sim.SCENARIOS[preset], **options)
+    label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
+    chosen = {"designs": tuple(args.design)} if args.design else {}
+    print(_load("targets")(scenario=scenario, label=label, **chosen))
+    return 0
+
+
+def _add_targets(sub: Any) -> None:
+    """The ``targets`` subcommand's options: the designs and the scenario."""
+    p = sub.add_parser("targets", help="the rig targets (and ideal's) of designs, measured")
+    p.add_argument("--design", action="append", default=[],
+                   choices=list(_manifest_section("designs")) or None,
+                   help="a design (repeatable; default: the rig targets' designs, "
+                        "nhm_sym.experiments.rig_targets.TARGET_DESIGNS)")  # fmt: skip
+    scenario_args.add_scenario_arguments(p, default="rig")
+    p.set_defaults(handler=_cmd_targets)
 
 
 def _add_analyze(sub: Any) -> None:
@@ -395,15 +430,21 @@ def _add_analyze(sub: Any) -> None:
         default="ours_reduced",
         help=f"{', '.join(_manifest_section('designs'))} (default: ours_reduced)",
     )
-    p.add_argument("--rate", type=float, default=1000.0, help="sample rate, Hz (default 1000)")
-    p.add_argument("--delay", type=int, default=0, help="delay in samples (default 0)")
+    p.add_argument("--scenario", choices=scenario_args.SCENARIO_NAMES, default=None,
+                   help="analyse a sampled preset's loop (rig: its rate, delay, valve and "
+                        "differenced velocities); the options below override it")  # fmt: skip
+    p.add_argument("--rate", type=float, default=None,
+                   help="sample rate, Hz (default: the scenario's, else 1000)")  # fmt: skip
+    p.add_argument("--delay", type=int, default=None,
+                   help="delay in samples (default: the scenario's, else 0)")  # fmt: skip
     p.add_argument(
         "--valve-bandwidth",
         type=float,
         default=None,
-        help="servo-valve bandwidth, Hz (default: no valve)",
+        help="servo-valve bandwidth, Hz (default: the scenario's, else no valve)",
     )
-    p.add_argument("--valve-damping", type=float, default=0.7, help="valve damping (default 0.7)")
+    p.add_argument("--valve-damping", type=float, default=None,
+                   help="valve damping (default: the scenario's, else 0.7)")  # fmt: skip
     p.add_argument(
         "--differenced-velocity",
         action="store_true",
@@ -520,7 +561,26 @@ def build_parser() -> argparse.ArgumentParser:
         "sweep", help="robustness grid of our designs (friction x leakage), CSV and figures"
     )
     p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
-    p.add_argument("--points", type=int, default=5, help="grid points per interval (>= 2)")
+    p.add_argument(
+        "--points",
+        type=int,
+        default=None,
+        help="grid points per interval (>= 2; default 5, with --scenario rig 3)",
+    )
+    p.add_argument(
+        "--scenario",
+        choices=("ideal", "rig"),
+        default="ideal",
+        help="ideal: friction x leakage in the continuous loop; rig: also valve "
+        "bandwidth 60-150 Hz and sample rate 1-5 kHz under the rig preset, "
+        "into rig_sweep.csv and rig_sweep.md (default: ideal)",
+    )
+    p.add_argument(
+        "--t-end",
+        type=float,
+        default=3.0,
+        help="s, each rig run's length (--scenario rig only; default 3)",
+    )
     p.add_argument("--workers", type=int, default=None, help="processes (default: the cores)")
     p.add_argument(
         "--no-figures", action="store_true", help="only the grid: no comparison figures, targets"
@@ -563,6 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(handler=_cmd_fmu)
 
     _add_analyze(sub)
+    _add_targets(sub)
 
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"

@@ -16,12 +16,12 @@ SCENARIO_NAMES: tuple[str, ...] = ("ideal", "rig")
 """The presets of :data:`nhm_sym.sim.SCENARIOS` (a test keeps the two lists equal)."""
 
 
-def add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
-    """``--scenario`` and the rig overrides on ``parser``."""
+def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "ideal") -> None:
+    """``--scenario`` (preset ``default`` unless given) and the rig overrides on ``parser``."""
     g = parser.add_argument_group("rig scenario")
-    g.add_argument("--scenario", choices=SCENARIO_NAMES, default="ideal",
+    g.add_argument("--scenario", choices=SCENARIO_NAMES, default=default,
                    help="ideal: the paper's continuous loop; rig: 1 kHz, 1 sample delay, "
-                        "80 Hz valve, sensor noise (default: ideal)")  # fmt: skip
+                        f"80 Hz valve, sensor noise (default: {default})")  # fmt: skip
     g.add_argument("--sample-rate", type=float, default=None, metavar="HZ",
                    help="controller sample rate with zero-order hold")  # fmt: skip
     g.add_argument("--delay-samples", type=int, default=None, metavar="N",

@@ -14,9 +14,11 @@ worker lost mid-chunk costs that chunk, which the scheduler reruns elsewhere; a 
 kills worker after worker (Dask's ``allowed-failures``) becomes rows naming that.
 
 Run functions are registered by name in :data:`RUNNERS`: ``ideal`` (the compiled ideal
-loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters) and ``sweep`` (the
+loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters), ``sweep`` (the
 sweep's relative friction and leakage deviations through
-:func:`~nhm_sym.experiments.runs.run_step`). The sampled rig plugs in as another entry.
+:func:`~nhm_sym.experiments.runs.run_step`) and ``rig_grid`` (the rig grid of
+:mod:`~nhm_sym.experiments.rig_sweep`: friction, leakage, valve bandwidth and sample rate
+under the spec's scenario, measured by the rig targets' metrics).
 """
 
 from __future__ import annotations
@@ -27,15 +29,17 @@ import os
 import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
 
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
 from ..sim import compiled
+from ..sim.scenario import SCENARIOS, Scenario
 from .distributions import applicable, draw, plant_parameters
 from .metrics import StepMetrics, step_metrics
+from .rig_targets import point_metrics, rig_run
 from .runs import STEP, T_END, output_of, run_step
 from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, TARGET_SETTLING
 
@@ -64,10 +68,12 @@ METRICS: tuple[str, ...] = tuple(f.name for f in fields(StepMetrics))
 
 @dataclass(frozen=True)
 class CampaignSpec:
-    """How every run of a campaign is run: the run function's name and the run's length, s."""
+    """How every run of a campaign is run: the run function's name and the run's length, s;
+    ``scenario``: the base scenario of a ``rig_grid`` run (None: the ``rig`` preset)."""
 
     runner: str = "ideal"
     t_end: float = T_END
+    scenario: Scenario | None = None
 
 
 @dataclass(frozen=True)
@@ -97,11 +103,22 @@ def _run_sweep(point: Point, spec: CampaignSpec) -> tuple[StepMetrics, str | Non
     return step_metrics(r, output_of(point.design)), r.stop_reason
 
 
-RUNNERS: dict[str, Callable[[Point, CampaignSpec], tuple[StepMetrics, str | None]]] = {
+def _run_rig_grid(point: Point, spec: CampaignSpec) -> tuple[Any, str | None]:
+    x = dict(point.inputs)
+    base = spec.scenario or SCENARIOS["rig"]
+    scenario = replace(base, control_rate=x["control_rate"], valve=True,
+                       valve_bandwidth=x["valve_bandwidth"])  # fmt: skip
+    r = rig_run(point.design, scenario, spec.t_end, x["friction"], x["leakage"])
+    return point_metrics(r, output_of(point.design)), r.stop_reason
+
+
+RUNNERS: dict[str, Callable[[Point, CampaignSpec], tuple[Any, str | None]]] = {
     "ideal": _run_ideal,
     "sweep": _run_sweep,
+    "rig_grid": _run_rig_grid,
 }
-"""Run function by name: a point and the spec to the step metrics and the stop reason."""
+"""Run function by name: a point and the spec to the metrics (a dataclass: the step
+metrics, or the rig's :class:`~.rig_targets.RigPointMetrics`) and the stop reason."""
 
 
 def _row(point: Point, m: StepMetrics | None, stop: str | None, error: str) -> dict[str, Any]:
@@ -250,7 +267,7 @@ def campaign(
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
-    if scenario not in RUNNERS or scenario == "sweep":
+    if scenario not in RUNNERS or scenario in ("sweep", "rig_grid"):
         raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: ['ideal']")
     started = time.perf_counter()
     draws = draw(seed, runs, scenario)

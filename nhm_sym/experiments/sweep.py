@@ -165,13 +165,25 @@ def sweep_report(
     workers: int | None = None,
     figures: bool = True,
     designs: Sequence[str] = tuple(OURS),
+    scenario: str = "ideal",
+    t_end: float = T_END,
 ) -> str:
     """The CLI's ``sweep``: the grid to CSV and a figure, the comparison figures, the targets.
 
     ``designs``: registry names (default our two); files are named ``sweep_ours.*`` for
     the default, else ``sweep_<design>_<design>.*``. The comparison figures and the
-    targets are our designs', written only for the default.
+    targets are our designs', written only for the default. ``scenario``: ``ideal`` (this
+    grid, ``t_end`` is fixed at 3 s) or a sampled preset (``rig``): the rig grid of
+    :func:`~.rig_sweep.rig_sweep_report` over friction, leakage, valve and sample rate,
+    ``points`` per axis, runs of ``t_end`` s, into ``rig_sweep.{csv,md}``.
     """
+    if scenario != "ideal":
+        from ..sim.scenario import SCENARIOS
+        from .rig_sweep import rig_sweep_report
+
+        if scenario not in SCENARIOS:
+            raise ParameterError(f"sweep: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
+        return rig_sweep_report(out_dir, points, workers, designs, SCENARIOS[scenario], t_end)
     from ..plots.comparison import comparison_figures  # plotting only when asked for
     from ..plots.sweep import plot_sweep
 

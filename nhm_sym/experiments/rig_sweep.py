@@ -1,0 +1,263 @@
+"""The robust grid on the rig (issue 12, item 5): ``nhm-sym sweep --scenario rig``.
+
+Each design runs on its first plant (LuGre) over a grid of the plant's Coulomb friction
+(+-20 %) and leakage (+-50 %) off the controller's nominal values, the servo valve's
+bandwidth (60-150 Hz) and the controller's sample rate (1-5 kHz), every other setting the
+base scenario's (default the ``rig`` preset: one sample of delay, valve damping 0.7,
+the rig's sensors, no velocity sensors), the 10 mm filtered step, the command limited
+to the stroke. Every point is measured by the rig targets' step metrics
+(:func:`~.rig_targets.point_metrics`) and checked against their targets
+(:func:`~.rig_targets.step_checks`); the estimates' 30 s hold is not run per point (it
+would make every point eleven times as long): ``nhm-sym targets`` measures it at the
+targets' case. The grid runs on the campaign engine (runner ``rig_grid``).
+
+The report: per design, the worst case of each metric with the point it happened at,
+and the fraction of points meeting each target and all of them; CSV and markdown.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+from .. import sim
+from ..errors import ParameterError, SimulationError
+from ..params import Parameters
+from ..sim.scenario import SCENARIOS, Scenario
+from .campaign import CampaignSpec, Point, run_points
+from .rig_targets import TARGET_DESIGNS, RigPointMetrics, step_checks
+from .runs import T_END
+from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
+
+__all__ = [
+    "AXES",
+    "CONTROL_RATES",
+    "RIG_DEFAULT_POINTS",
+    "RigGridPoint",
+    "VALVE_BANDWIDTHS",
+    "WORST",
+    "pass_fractions",
+    "read_rig_csv",
+    "rig_grid",
+    "rig_sweep",
+    "rig_sweep_markdown",
+    "rig_sweep_report",
+    "worst_cases",
+    "write_rig_csv",
+]
+
+VALVE_BANDWIDTHS = (60.0, 150.0)
+"""Hz, issue 12: the valve bandwidths of the grid, from a slow proportional valve to a
+servo valve (the rig's 80 Hz inside)."""
+CONTROL_RATES = (1000.0, 5000.0)
+"""Hz, issue 12: the controller's sample rates of the grid (the rig's 1 kHz the slowest)."""
+RIG_DEFAULT_POINTS = 3
+"""Points per axis of the CLI's rig grid: 3^4 = 81 runs per design, each axis' ends and
+middle; a 5 kHz run costs five times a 1 kHz one, so 5 points (625 runs) is an hours-long
+grid on a few cores (``--points 5`` runs it)."""
+
+AXES: tuple[str, ...] = ("friction", "leakage", "valve_bandwidth", "control_rate")
+"""The grid's inputs, in the order of :func:`rig_grid`'s tuples and the CSV's columns."""
+
+
+@dataclass(frozen=True)
+class RigGridPoint:
+    """One grid point: the design, the point (relative deviations; Hz) and what it did."""
+
+    design: str
+    friction: float
+    leakage: float
+    valve_bandwidth: float
+    control_rate: float
+    metrics: RigPointMetrics
+    stop_reason: str
+    meets_targets: bool
+
+
+def _point(
+    design: str, at: Sequence[float], m: RigPointMetrics, stop: str, met: bool
+) -> RigGridPoint:
+    friction, leakage, valve_bandwidth, control_rate = at
+    return RigGridPoint(design, friction, leakage, valve_bandwidth, control_rate, m, stop, met)
+
+
+def rig_grid(points: int = RIG_DEFAULT_POINTS) -> list[tuple[float, float, float, float]]:
+    """``(friction, leakage, valve_bandwidth, control_rate)`` over the four intervals,
+    ``points`` evenly spaced values each, ends included."""
+    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
+        raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
+    fr = np.linspace(-FRICTION_SPAN, FRICTION_SPAN, points)
+    lk = np.linspace(-LEAKAGE_SPAN, LEAKAGE_SPAN, points)
+    fv = np.linspace(*VALVE_BANDWIDTHS, points)
+    rate = np.linspace(*CONTROL_RATES, points)
+    return [(float(a), float(b), float(c), float(d))
+            for a in fr for b in lk for c in fv for d in rate]  # fmt: skip
+
+
+def rig_sweep(
+    designs: Sequence[str] = TARGET_DESIGNS,
+    points: int = RIG_DEFAULT_POINTS,
+    scenario: Scenario = SCENARIOS["rig"],
+    t_end: float = T_END,
+    workers: int | None = None,
+    scheduler: str | None = None,
+) -> list[RigGridPoint]:
+    """Every design over :func:`rig_grid` under ``scenario``, on the campaign engine.
+
+    A run that raises is an error here (a stopped run is a row: ``completed`` false).
+    """
+    for d in designs:
+        if d not in sim.designs():
+            raise ParameterError(f"rig sweep: unknown design {d!r}; known: {list(sim.designs())}")
+    if not isinstance(scenario, Scenario) or not scenario.sampled:
+        raise ParameterError(
+            f"rig sweep: needs a sampled Scenario (control_rate), got {scenario!r}"
+        )
+    todo = [(d, g) for d in designs for g in rig_grid(points)]
+    pts = [Point(i, d, tuple(zip(AXES, g, strict=True))) for i, (d, g) in enumerate(todo)]
+    rows = run_points(pts, CampaignSpec("rig_grid", t_end, scenario), workers=workers,
+                      scheduler=scheduler, chunk=1, progress=False)  # fmt: skip
+    bad = [r for r in rows if r["error"]]
+    if bad:
+        raise SimulationError(f"rig sweep: run {bad[0]['run']} failed: {bad[0]['error']}")
+    ps = Parameters().ps
+    out = []
+    for r in rows:
+        m = RigPointMetrics(**{f.name: r[f.name] for f in fields(RigPointMetrics)})
+        out.append(_point(r["design"], [float(r[a]) for a in AXES], m, str(r["stop_reason"]),
+                          all(step_checks(m, ps).values())))  # fmt: skip
+    return out
+
+
+METRIC_NAMES: tuple[str, ...] = tuple(f.name for f in fields(RigPointMetrics))
+COLUMNS: tuple[str, ...] = ("design", *AXES, *METRIC_NAMES, "stop_reason", "meets_targets")
+"""The CSV's columns, SI units (relative deviations, Hz, m, Pa)."""
+
+
+def write_rig_csv(results: Sequence[RigGridPoint], path: Path) -> Path:
+    """The grid's table, one row per point (floats as ``repr``, read back exactly)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(COLUMNS)
+        for r in results:
+            row: list[object] = [r.design, *(getattr(r, a) for a in AXES)]
+            row += [repr(v) if isinstance(v, float) else v
+                    for v in (getattr(r.metrics, n) for n in METRIC_NAMES)]  # fmt: skip
+            w.writerow([*row, r.stop_reason, r.meets_targets])
+    return path
+
+
+def read_rig_csv(path: Path) -> list[RigGridPoint]:
+    """A table written by :func:`write_rig_csv`."""
+    out = []
+    with path.open(newline="") as fh:
+        for row in csv.DictReader(fh):
+            m = RigPointMetrics(**{n: (row[n] == "True") if n == "completed" else float(row[n])
+                                   for n in METRIC_NAMES})  # type: ignore[arg-type]  # fmt: skip
+            out.append(_point(row["design"], [float(row[a]) for a in AXES], m,
+                              row["stop_reason"], row["meets_targets"] == "True"))  # fmt: skip
+    return out
+
+
+WORST: tuple[tuple[str, str], ...] = (
+    ("final_error", "max"), ("peak_error", "max"), ("jitter_step", "max"),
+    ("jitter_std", "max"), ("min_pressure", "min"), ("peak_pressure", "max"),
+    ("overshoot", "max"),
+)  # fmt: skip
+"""Each metric and which end of it is worst. A point whose run stopped early counts as
+the worst of every metric it has no value for (``inf`` errors; NaN jitter)."""
+
+
+def _key(value: float, worst: str) -> float:
+    if math.isnan(value):
+        return math.inf
+    return value if worst == "max" else -value
+
+
+def worst_cases(results: Sequence[RigGridPoint], design: str) -> dict[str, RigGridPoint]:
+    """Metric -> the point of ``design`` where it was worst (:data:`WORST`)."""
+    pts = [r for r in results if r.design == design]
+    if not pts:
+        raise ParameterError(f"rig sweep: no results for design {design!r}")
+    out = {}
+    for metric, end in WORST:
+
+        def key(r: RigGridPoint, metric: str = metric, end: str = end) -> float:
+            return _key(getattr(r.metrics, metric), end)
+
+        out[metric] = max(pts, key=key)
+    return out
+
+
+def pass_fractions(results: Sequence[RigGridPoint], design: str) -> dict[str, float]:
+    """Target -> the fraction of ``design``'s points meeting it, and ``all`` of them."""
+    pts = [r for r in results if r.design == design]
+    if not pts:
+        raise ParameterError(f"rig sweep: no results for design {design!r}")
+    ps = Parameters().ps
+    checks = [step_checks(r.metrics, ps) for r in pts]
+    out = {k: sum(c[k] for c in checks) / len(pts) for k in checks[0]}
+    out["all"] = sum(r.meets_targets for r in pts) / len(pts)
+    return out
+
+
+def _fmt_point(p: RigGridPoint) -> str:
+    return (f"friction {p.friction:+.0%}, leakage {p.leakage:+.0%}, valve "
+            f"{p.valve_bandwidth:g} Hz, {p.control_rate / 1e3:g} kHz")  # fmt: skip
+
+
+def _fmt_value(metric: str, v: float) -> str:
+    if math.isnan(v) or math.isinf(v):
+        return "- (run stopped)"
+    if metric.endswith("pressure"):
+        return f"{v / 1e5:.3f} bar"
+    if metric == "overshoot":
+        return f"{v * 100:.3g} %"
+    if metric == "peak_error":
+        return f"{v * 1e3:.3g} mm"
+    return f"{v * 1e6:.3g} um"
+
+
+def rig_sweep_markdown(results: Sequence[RigGridPoint], designs: Sequence[str]) -> str:
+    """Per design: the worst case of each metric and where, the pass fraction per target."""
+    lines = ["| design | metric | worst | at |", "|---|---|---|---|"]
+    for d in designs:
+        for metric, p in worst_cases(results, d).items():
+            value = _fmt_value(metric, getattr(p.metrics, metric))
+            lines.append(f"| {d} | {metric} | {value} | {_fmt_point(p)} |")
+    lines += ["", "| design | points | " + " | ".join(pass_fractions(results, designs[0])) + " |",
+              "|---|---|" + "---|" * len(pass_fractions(results, designs[0]))]  # fmt: skip
+    for d in designs:
+        n = sum(r.design == d for r in results)
+        cells = [f"{v:.0%}" for v in pass_fractions(results, d).values()]
+        lines.append(f"| {d} | {n} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def rig_sweep_report(
+    out_dir: Path = Path("figures"),
+    points: int = RIG_DEFAULT_POINTS,
+    workers: int | None = None,
+    designs: Sequence[str] = TARGET_DESIGNS,
+    scenario: Scenario = SCENARIOS["rig"],
+    t_end: float = T_END,
+    stem: str = "rig_sweep",
+) -> str:
+    """The CLI's ``sweep --scenario rig``: the grid, ``<stem>.csv`` and ``<stem>.md``."""
+    designs = tuple(designs)
+    results = rig_sweep(designs, points, scenario, t_end, workers)
+    md = rig_sweep_markdown(results, designs)
+    csv_path = write_rig_csv(results, out_dir / f"{stem}.csv")
+    md_path = out_dir / f"{stem}.md"
+    md_path.write_text(md)
+    head = (f"rig sweep: {len(results)} runs, friction +-{FRICTION_SPAN:.0%} x leakage "
+            f"+-{LEAKAGE_SPAN:.0%} x valve {VALVE_BANDWIDTHS[0]:g}-{VALVE_BANDWIDTHS[1]:g} Hz x "
+            f"{CONTROL_RATES[0] / 1e3:g}-{CONTROL_RATES[1] / 1e3:g} kHz, {points} points each, "
+            f"{t_end:g} s; step targets per point (the 30 s hold: nhm-sym targets)")  # fmt: skip
+    return f"{head}\n{md}\nwrote {csv_path}\nwrote {md_path}"

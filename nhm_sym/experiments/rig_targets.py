@@ -1,0 +1,339 @@
+"""The rig targets (issue 12, item 5), each a named constant, and their measurement.
+
+A design is measured on its first plant (LuGre) with the targets' plant deviations
+(Coulomb friction +20 %, leakage +10 %: :data:`~.runs.TARGET_CASE`), the 10 mm step
+through the reference filter, the command limited to the valve's stroke (+-1 mm):
+
+- under the rig scenario (default the ``rig`` preset), one run of ``t_end + hold``
+  (3 s + 30 s). The step targets are read off its first ``t_end`` (:func:`head`: the
+  sampled loop draws its noise sample by sample, so the first 3 s of the long run are
+  the 3 s run), the estimate targets off the hold after it;
+- under ``ideal``, the 3 s run of the ideal targets (issue 5's final error, overshoot).
+
+:func:`evaluate` turns those runs into :class:`RigTargets`, every target with its measured
+value and whether it is met; :func:`measure_rig_targets` makes the runs; ``nhm-sym
+targets`` prints :func:`targets_report`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .. import sim
+from ..errors import ParameterError
+from ..params import Parameters
+from ..sim.result import GROUPS
+from ..sim.scenario import SCENARIOS, Scenario
+from .metrics import rig_metrics, step_metrics
+from .runs import STEP, T_END, TARGET_CASE, output_of
+from .targets import HOLD, PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, estimate_bounds
+
+__all__ = [
+    "DRIFT_WINDOW",
+    "FINAL_WINDOW",
+    "TARGET_DESIGNS",
+    "RIG_DRIFT_FRACTION",
+    "RIG_FINAL_ERROR",
+    "RIG_JITTER",
+    "RIG_PEAK_ERROR",
+    "RigPointMetrics",
+    "RigTargets",
+    "Target",
+    "estimate_excursion",
+    "evaluate",
+    "final_error_mean",
+    "head",
+    "measure_rig_targets",
+    "point_metrics",
+    "rig_run",
+    "step_checks",
+    "targets_markdown",
+    "targets_report",
+]
+
+RIG_FINAL_ERROR = 10e-6
+"""m, issue 12: the final error, the mean of ``|y - r|`` over the last :data:`FINAL_WINDOW`."""
+FINAL_WINDOW = 0.5
+"""s, issue 12: the final error is averaged over the last half second (noise averages out)."""
+RIG_PEAK_ERROR = 0.3e-3
+"""m, issue 12: the largest ``|y - r|`` over the step run."""
+RIG_JITTER = 10e-6
+"""m, issue 12, no limit cycle: the spool's RMS sample-to-sample change and its standard
+deviation over the last second (:func:`~.oscillation.spool_jitter`) each at most this."""
+DRIFT_WINDOW = 10.0
+"""s: the estimates' drift is their change over the last 10 s of the hold."""
+RIG_DRIFT_FRACTION = 0.02
+"""Bounded estimates (issue 12 says "bounded over a 30 s hold"; made measurable here):
+every estimate inside its projection bound over the whole hold, and over the hold's last
+:data:`DRIFT_WINDOW` moved by at most 2 % of that bound. The projection alone keeps an
+estimate inside its bound in continuous time; the drift says whether it has come to
+rest, not merely not yet reached the bound (at 2 % per 10 s an estimate would need 500 s
+to cross its range: slower than any loop and than the forgetting of our designs)."""
+
+TARGET_DESIGNS: tuple[str, ...] = ("ours_reduced", "ours")
+"""The designs measured against the rig targets by default; the rig designs join here."""
+
+
+@dataclass(frozen=True)
+class Target:
+    """One target: its key, what, where (scenario), required, measured (SI) as shown,
+    whether met. ``value`` is the number compared (for the pressures the lowest, for the
+    estimates the drift)."""
+
+    key: str
+    name: str
+    scenario: str
+    required: str
+    value: float
+    shown: str
+    met: bool
+
+
+@dataclass(frozen=True)
+class RigTargets:
+    """Every rig and ideal target of one design, measured."""
+
+    design: str
+    scenario: str
+    targets: tuple[Target, ...]
+
+    @property
+    def met(self) -> bool:
+        """Whether every target is met."""
+        return all(t.met for t in self.targets)
+
+
+@dataclass(frozen=True)
+class RigPointMetrics:
+    """The step metrics of a rig run that the targets read (SI units).
+
+    ``final_error``: mean ``|y - r|`` over the last :data:`FINAL_WINDOW`; ``peak_error``:
+    max ``|y - r|``; ``jitter_step``/``jitter_std``: the spool's over the last second;
+    ``min_pressure``/``peak_pressure``: over every chamber and the run; ``overshoot``:
+    relative to the step. A run that stopped early has ``inf`` errors and NaN jitter.
+    """
+
+    final_error: float
+    peak_error: float
+    jitter_step: float
+    jitter_std: float
+    min_pressure: float
+    peak_pressure: float
+    overshoot: float
+    completed: bool
+
+
+def head(result: sim.SimulationResult, t_end: float) -> sim.SimulationResult:
+    """``result`` up to ``t_end`` (s): its samples at ``t <= t_end``; completed if it ran past."""
+    n = int(np.searchsorted(result.t, t_end * (1 + 1e-12), side="right"))
+    ran_past = result.completed or (result.stop_time is not None and result.stop_time > t_end)
+    cut = {g: getattr(result, g)[:n] for g in ("t", *GROUPS)}
+    return replace(
+        result, **cut, stop_reason=None if ran_past else result.stop_reason,
+        stop_time=None if ran_past else result.stop_time,
+    )  # fmt: skip
+
+
+def final_error_mean(result: sim.SimulationResult, output: str, window: float) -> float:
+    """Mean ``|y - r|`` over the last ``window`` s; ``inf`` for a run that stopped early."""
+    if not result.completed:
+        return math.inf
+    keep = result.t >= result.t[-1] - window * (1 + 1e-9)
+    return float(np.mean(np.abs(result[output][keep] - result["r_d0"][keep])))
+
+
+def point_metrics(
+    result: sim.SimulationResult, output: str, params: Parameters | None = None
+) -> RigPointMetrics:
+    """The metrics the step targets read, of one run (the 3 s step)."""
+    rm = rig_metrics(result, output, STEP, params)
+    s = rm.step
+    return RigPointMetrics(
+        final_error=final_error_mean(result, output, FINAL_WINDOW),
+        peak_error=s.peak_error if s.completed else math.inf,
+        jitter_step=rm.jitter_step,
+        jitter_std=rm.jitter_std,
+        min_pressure=s.min_pressure,
+        peak_pressure=s.peak_pressure,
+        overshoot=s.overshoot,
+        completed=s.completed,
+    )
+
+
+def step_checks(m: RigPointMetrics, ps: float) -> dict[str, bool]:
+    """Each step target of the rig for one run (``ps``: the supply pressure, Pa).
+
+    A NaN (no last second to read) fails its comparison, as it should.
+    """
+    return {
+        "final_error": m.completed and m.final_error <= RIG_FINAL_ERROR,
+        "peak_error": m.completed and m.peak_error <= RIG_PEAK_ERROR,
+        "jitter_step": m.completed and m.jitter_step <= RIG_JITTER,
+        "jitter_std": m.completed and m.jitter_std <= RIG_JITTER,
+        "pressures": m.completed
+        and PRESSURE_CLEARANCE < m.min_pressure
+        and m.peak_pressure < ps - PRESSURE_CLEARANCE,
+    }
+
+
+def estimate_excursion(
+    result: sim.SimulationResult, bounds: Sequence[float], since: float
+) -> float:
+    """Largest ``|dhat| / bound`` over the samples at ``t >= since`` (s); ``inf`` if the
+    run stopped before ``since`` (nothing was held)."""
+    keep = result.t >= since
+    if not np.any(keep):
+        return math.inf
+    if not result.estimates.shape[1]:
+        return 0.0
+    return float(np.max(np.abs(result.estimates[keep]) / np.asarray(bounds)))
+
+
+def _drift(result: sim.SimulationResult, bounds: Sequence[float], window: float) -> float:
+    """Largest ``|dhat(end) - dhat(end - window)| / bound``; ``inf`` for a stopped run."""
+    if not result.completed:
+        return math.inf
+    i0 = int(np.searchsorted(result.t, result.t[-1] - window * (1 + 1e-9)))
+    d = np.abs(result.estimates[-1] - result.estimates[i0]) / np.asarray(bounds)
+    return float(np.max(d)) if d.size else 0.0
+
+
+def _um(v: float) -> str:
+    return f"{v * 1e6:.3g} um" if math.isfinite(v) else "- (run stopped)"
+
+
+def _mm(v: float) -> str:
+    return f"{v * 1e3:.3g} mm" if math.isfinite(v) else "- (run stopped)"
+
+
+def evaluate(
+    design: str,
+    scenario: str,
+    long_run: sim.SimulationResult,
+    ideal_run: sim.SimulationResult,
+    t_end: float = T_END,
+    params: Parameters | None = None,
+) -> RigTargets:
+    """The targets of ``design`` from its rig run of ``t_end`` + the hold and its ideal run.
+
+    ``scenario``: the label of the rig run's scenario. The estimates' bounds are the
+    design's projection bounds at the emitted defaults.
+    """
+    params = params or Parameters()
+    out, ps = output_of(design), params.ps
+    m = point_metrics(head(long_run, t_end), out, params)
+    ok = step_checks(m, ps)
+    bounds = estimate_bounds(design)
+    hold = float(long_run.meta.get("t_end", long_run.t[-1])) - t_end
+    excursion = estimate_excursion(long_run, bounds, t_end)
+    drift = _drift(long_run, bounds, DRIFT_WINDOW)
+    held = long_run.completed and excursion <= 1.0 and drift <= RIG_DRIFT_FRACTION
+    ideal = step_metrics(ideal_run, out, STEP)
+    lo, hi = PRESSURE_CLEARANCE / 1e5, (ps - PRESSURE_CLEARANCE) / 1e5
+    est = f"up to {excursion:.3g} of the bound, drift {drift:.3g} of it" + (
+        "" if long_run.completed else f" (stopped: {long_run.stop_reason})"
+    )
+    rows = (
+        Target("final_error", "final error, mean over the last 0.5 s", scenario, "<= 10 um",
+               m.final_error, _um(m.final_error), ok["final_error"]),
+        Target("peak_error", "peak tracking error", scenario, "<= 0.3 mm", m.peak_error,
+               _mm(m.peak_error), ok["peak_error"]),
+        Target("jitter_step", "spool jitter, RMS step (last 1 s)", scenario, "<= 10 um",
+               m.jitter_step, _um(m.jitter_step), ok["jitter_step"]),
+        Target("jitter_std", "spool jitter, std (last 1 s)", scenario, "<= 10 um",
+               m.jitter_std, _um(m.jitter_std), ok["jitter_std"]),
+        Target("pressures", "pressures", scenario, f"inside ({lo:g}, {hi:g}) bar", m.min_pressure,
+               f"{m.min_pressure / 1e5:.3f} .. {m.peak_pressure / 1e5:.2f} bar", ok["pressures"]),
+        Target("estimates", f"estimates over a {hold:g} s hold", scenario,
+               f"inside the bound, drift <= {RIG_DRIFT_FRACTION:.0%} of it in the last "
+               f"{DRIFT_WINDOW:g} s", drift, est, held),
+        Target("ideal_final_error", "final error", "ideal", "<= 10 um", ideal.final_error,
+               _um(ideal.final_error), ideal.final_error <= TARGET_FINAL_ERROR),
+        Target("ideal_overshoot", "overshoot", "ideal", "<= 2 %", ideal.overshoot,
+               f"{ideal.overshoot * 100:.3g} %",
+               ideal.completed and ideal.overshoot <= TARGET_OVERSHOOT),
+    )  # fmt: skip
+    return RigTargets(design, scenario, rows)
+
+
+def rig_run(
+    design: str,
+    scenario: Scenario,
+    t_end: float,
+    friction: float = TARGET_CASE["friction"],
+    leakage: float = TARGET_CASE["leakage"],
+) -> sim.SimulationResult:
+    """One run of ``design`` on its first plant under ``scenario`` for ``t_end`` s: the
+    plant's Coulomb friction and leakage off nominal by ``friction``, ``leakage`` (default
+    the targets' case), the 10 mm step, the command limited to the stroke, the design's
+    default start."""
+    sc = replace(scenario, t_end=t_end, spool_limit=Parameters().xv_max, progress=False)
+    return sim.simulate(sim.designs()[design].plants[0], design, STEP, sc, friction=friction,
+                        leakage=leakage)  # fmt: skip
+
+
+def measure_rig_targets(
+    design: str,
+    scenario: Scenario | str = "rig",
+    *,
+    t_end: float = T_END,
+    hold: float = HOLD,
+    label: str | None = None,
+) -> RigTargets:
+    """Run ``design`` under ``scenario`` (a preset name or a :class:`Scenario`) for
+    ``t_end + hold`` s and under ``ideal`` for ``t_end`` s, and :func:`evaluate` them.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown design or preset, ``t_end`` shorter than the last-second windows,
+        or a hold shorter than :data:`DRIFT_WINDOW`.
+    """
+    if design not in sim.designs():
+        raise ParameterError(f"targets: unknown design {design!r}; known: {list(sim.designs())}")
+    if isinstance(scenario, str):
+        if scenario not in SCENARIOS:
+            raise ParameterError(
+                f"targets: unknown scenario {scenario!r}; known: {list(SCENARIOS)}"
+            )
+        label, scenario = label or scenario, SCENARIOS[scenario]
+    if not (isinstance(t_end, (int, float)) and t_end >= 1.0):
+        raise ParameterError(f"targets: t_end = {t_end!r} s must be >= 1 s (the jitter's window)")
+    if not (isinstance(hold, (int, float)) and hold >= DRIFT_WINDOW):
+        raise ParameterError(f"targets: hold = {hold!r} s must be >= {DRIFT_WINDOW:g} s")
+    long_run = rig_run(design, scenario, t_end + hold)
+    ideal_run = rig_run(design, SCENARIOS["ideal"], t_end)
+    return evaluate(design, label or "scenario", long_run, ideal_run, t_end)
+
+
+def targets_markdown(results: Sequence[RigTargets]) -> str:
+    """The targets of each design as one markdown table."""
+    lines = [
+        "| design | scenario | target | required | measured | met |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in results:
+        lines += [f"| {r.design} | {t.scenario} | {t.name} | {t.required} | {t.shown} | "
+                  f"{'yes' if t.met else 'NO'} |" for t in r.targets]  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+def targets_report(
+    designs: Sequence[str] = TARGET_DESIGNS,
+    scenario: Scenario | str = "rig",
+    label: str | None = None,
+) -> str:
+    """The CLI's ``targets``: every target of each design, measured, and a verdict line each."""
+    results = [measure_rig_targets(d, scenario, label=label) for d in designs]
+    lines = [targets_markdown(results).rstrip("\n")]
+    for r in results:
+        missed = [t.name for t in r.targets if not t.met]
+        verdict = (
+            "meets every target" if not missed else f"misses {len(missed)}: " + "; ".join(missed)
+        )
+        lines.append(f"{r.design}: {verdict}")
+    return "\n".join(lines)
