@@ -317,8 +317,12 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     if args.points is not None:
         chosen["points"] = int(args.points)
     if args.scenario != "ideal":
-        chosen.update(scenario=args.scenario, t_end=float(args.t_end))
-    elif args.t_end != 3.0:
+        if args.no_figures:
+            raise _usage("--no-figures: the rig grid (--scenario rig) draws no figures")
+        chosen["scenario"] = args.scenario
+        if args.t_end is not None:
+            chosen["t_end"] = float(args.t_end)
+    elif args.t_end is not None:
         raise _usage("--t-end needs --scenario rig: the ideal grid's runs are 3 s (the targets')")
     report = _load("sweep")(
         out_dir=pathlib.Path(args.out),
@@ -578,7 +582,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--t-end",
         type=float,
-        default=3.0,
+        default=None,
         help="s, each rig run's length (--scenario rig only; default 3)",
     )
     p.add_argument("--workers", type=int, default=None, help="processes (default: the cores)")

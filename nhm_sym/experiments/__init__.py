@@ -6,7 +6,8 @@ a design, its start), :mod:`.metrics` (step metrics, one definition for every ca
 :mod:`.oscillation` (jitter, ripple, limit cycles and saturation of sampled signals),
 :mod:`.distributions` (what a campaign samples, as data), :mod:`.campaign` (Monte Carlo
 campaigns on Dask, the engine the sweep runs on), :mod:`.campaign_table` (its table,
-worst cases, rank correlations, the CLI's report).
+worst cases, rank correlations, the CLI's report), :mod:`.rig_targets` (issue 12's rig
+targets, measured), :mod:`.rig_sweep` (the robust grid on the rig).
 """
 
 from .metrics import (
