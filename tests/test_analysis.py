@@ -353,3 +353,16 @@ def test_cli_analyze_takes_the_rig_scenario(capsys) -> None:  # type: ignore[no-
     assert "UNSTABLE" in by_scenario
     assert main(["analyze", "--design", "ours_reduced", "--scenario", "ideal"]) == 1
     assert "control_rate" in capsys.readouterr().err
+
+
+def test_run_point_of_a_valve_run_reads_its_spools() -> None:
+    """A run of the valve plant carries the spools' states: the point takes them, not the
+    command at rest."""
+    sc = dataclasses.replace(sim.SCENARIOS["rig"], t_end=0.05, progress=False)
+    run = sim.simulate("reduced_lugre", "ours_reduced", StepSignal(0.002), sc)
+    loop = build("ours_reduced", RIG)
+    point = la.run_point(loop, run, 0.04)
+    j = int(np.argmin(np.abs(run.t - 0.04)))
+    for n in ("xv1", "dxv1"):
+        assert point.s[loop.names.index(n)] == pytest.approx(run[n][j], rel=1e-12, abs=0.0)
+    assert run["dxv1"][j] != 0.0
