@@ -161,10 +161,10 @@ def _fmt_point(p: SweepPoint) -> str:
 
 def sweep_report(
     out_dir: Path = Path("figures"),
-    points: int = DEFAULT_POINTS,
+    points: int | None = None,
     workers: int | None = None,
     figures: bool = True,
-    designs: Sequence[str] = tuple(OURS),
+    designs: Sequence[str] | None = None,
     scenario: str = "ideal",
     t_end: float = T_END,
 ) -> str:
@@ -172,22 +172,29 @@ def sweep_report(
 
     ``designs``: registry names (default our two); files are named ``sweep_ours.*`` for
     the default, else ``sweep_<design>_<design>.*``. The comparison figures and the
-    targets are our designs', written only for the default. ``scenario``: ``ideal`` (this
-    grid, ``t_end`` is fixed at 3 s) or a sampled preset (``rig``): the rig grid of
-    :func:`~.rig_sweep.rig_sweep_report` over friction, leakage, valve and sample rate,
-    ``points`` per axis, runs of ``t_end`` s, into ``rig_sweep.{csv,md}``.
+    targets are our designs', written only for the default. ``points``: per interval
+    (default :data:`DEFAULT_POINTS`). ``scenario``: ``ideal`` (this grid, ``t_end`` is
+    fixed at 3 s) or a sampled preset (``rig``): the rig grid of
+    :func:`~.rig_sweep.rig_sweep_report` over friction, leakage, valve and sample rate
+    (default: the rig targets' designs, its own default points per axis), runs of
+    ``t_end`` s, into ``rig_sweep.{csv,md}``.
     """
     if scenario != "ideal":
         from ..sim.scenario import SCENARIOS
-        from .rig_sweep import rig_sweep_report
+        from .rig_sweep import RIG_DEFAULT_POINTS, rig_sweep_report
+        from .rig_targets import TARGET_DESIGNS
 
         if scenario not in SCENARIOS:
             raise ParameterError(f"sweep: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
-        return rig_sweep_report(out_dir, points, workers, designs, SCENARIOS[scenario], t_end)
+        return rig_sweep_report(
+            out_dir, RIG_DEFAULT_POINTS if points is None else points, workers,
+            TARGET_DESIGNS if designs is None else designs, SCENARIOS[scenario], t_end,
+        )  # fmt: skip
     from ..plots.comparison import comparison_figures  # plotting only when asked for
     from ..plots.sweep import plot_sweep
 
-    designs = tuple(designs)
+    designs = tuple(OURS) if designs is None else tuple(designs)
+    points = DEFAULT_POINTS if points is None else points
     results = sweep(designs=designs, points=points, workers=workers)
     stem = "sweep_ours" if designs == tuple(OURS) else "sweep_" + "_".join(designs)
     written = [write_csv(results, out_dir / f"{stem}.csv"),
