@@ -186,8 +186,8 @@ class ChainSpec:
             raise DesignError(
                 f"chain {self.name!r}: adaptation {self.adaptation!r} is not 'smooth' or 'paper'"
             )
-        if len(self.steps) < 2:
-            raise DesignError(f"chain {self.name!r}: needs at least two steps")
+        if not self.steps:
+            raise DesignError(f"chain {self.name!r}: needs at least one step")
         if len(self.reference) < len(self.steps) + 1:
             raise DesignError(
                 f"chain {self.name!r}: {len(self.steps)} steps need r .. r^({len(self.steps)}), "

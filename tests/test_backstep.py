@@ -339,9 +339,18 @@ def test_too_few_reference_derivatives_raise() -> None:
                   {x1: x2, x2: u}, r[:2])  # fmt: skip
 
 
-def test_single_step_and_missing_field_raise() -> None:
-    with pytest.raises(DesignError, match="at least two steps"):
-        ChainSpec("one", (Step(x1, L1, "e1", "x1d"),), {x1: u}, r[:2])
+def test_single_step_chain_is_the_output_loop() -> None:
+    """One step, ``x1' = a x1 + b u``: the law gives ``e1' = -L1 e1`` on the model."""
+    a, b = sp.symbols("a b", positive=True)
+    d = derive("one", [ChainSpec("one", (Step(x1, L1, "e1", "x1d"),), {x1: a * x1 + b * u},
+                                 r[:2])], (u,))  # fmt: skip
+    closed = (a * x1 + b * u).xreplace({u: d.law[0]}) - r[1]
+    assert sp.simplify(closed + L1 * (x1 - r[0])) == 0
+
+
+def test_empty_chain_and_missing_field_raise() -> None:
+    with pytest.raises(DesignError, match="at least one step"):
+        ChainSpec("none", (), {x1: u}, r[:2])
     with pytest.raises(DesignError, match="no field entry for state x2"):
         ChainSpec("gap", (Step(x1, L1, "e1", "x1d"), Step(x2, L2, "e2", "x2d")), {x1: x2}, r[:3])
 

@@ -322,7 +322,7 @@ def _chain(**kw: Any) -> ChainSpec:
     [
         ({"form": "smoth"}, r"chain 'toy': form 'smoth' is not 'smooth' or 'exact'"),
         ({"adaptation": "fast"}, r"chain 'toy': adaptation 'fast' is not 'smooth' or 'paper'"),
-        ({"steps": (Step(x1, L1, "e1", "x1d"),)}, r"chain 'toy': needs at least two steps"),
+        ({"steps": ()}, r"chain 'toy': needs at least one step"),
         ({"reference": r[:2]}, r"2 steps need r .. r\^\(2\), got 2 reference signals"),
         ({"field": {x1: x2}}, r"chain 'toy': no field entry for state x2"),
     ],

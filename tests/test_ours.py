@@ -195,10 +195,10 @@ from nhm_sym import (  # noqa: E402
 from nhm_sym import experiments as sw  # noqa: E402
 from nhm_sym.backstep import Design  # noqa: E402
 from nhm_sym.designs.ours import full, reduced, specs  # noqa: E402
-from nhm_sym.designs.ours.common import hydraulic_frequency  # noqa: E402
 from nhm_sym.emit.casadi import to_casadi  # noqa: E402
 from nhm_sym.params import Parameters  # noqa: E402
 from nhm_sym.plant import state_space  # noqa: E402
+from nhm_sym.rig_gains import hydraulic_frequency  # noqa: E402
 from nhm_sym.signals import StepSignal  # noqa: E402
 from nhm_sym.symbols import NOMINAL, PARAM  # noqa: E402
 from nhm_sym.testing.sampling import random_inputs  # noqa: E402

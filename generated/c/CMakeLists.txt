@@ -35,10 +35,14 @@ set(NHM_SYM_SOURCES
     nhm_ctrl.c
     nhm_reduced_virtual.c
     nhm_virtual.c
+    nhm_rig_reduced_ctrl.c
+    nhm_rig_ctrl.c
     nhm_paper_controller.c
     nhm_paper_reduced_controller.c
     nhm_ours_reduced_controller.c
     nhm_ours_controller.c
+    nhm_ours_rig_reduced_controller.c
+    nhm_ours_rig_controller.c
 )
 set(NHM_SYM_HEADERS
     nhm_common.h
@@ -58,10 +62,14 @@ set(NHM_SYM_HEADERS
     nhm_ctrl.h
     nhm_reduced_virtual.h
     nhm_virtual.h
+    nhm_rig_reduced_ctrl.h
+    nhm_rig_ctrl.h
     nhm_paper_controller.h
     nhm_paper_reduced_controller.h
     nhm_ours_reduced_controller.h
     nhm_ours_controller.h
+    nhm_ours_rig_reduced_controller.h
+    nhm_ours_rig_controller.h
 )
 
 include(GNUInstallDirs)

@@ -24,6 +24,7 @@ from . import paper, paper_specs
 from .gains import Gain
 from .ours import full as ours_full
 from .ours import reduced as ours_reduced
+from .ours import rig as ours_rig
 from .ours import specs as ours_specs
 
 __all__ = [
@@ -89,6 +90,10 @@ class DesignEntry:
     estimate_bounds: Mapping[str, str] = field(default_factory=dict)
     signed_estimates: bool = False
     preload: str | None = None
+    gain_rule: Mapping[str, str] = field(default_factory=dict)
+    """Gain name -> the output of :func:`nhm_sym.rig_gains.rig_gains` it takes (``"L"`` the
+    loop gain, ``"g"`` the adaptation gain), for designs whose gains follow the rig's limits;
+    ``"mass"`` -> ``"yes"`` when the rule's mass limit applies (the complete system)."""
 
 
 PLANTS: dict[str, PlantEntry] = {}
@@ -211,4 +216,19 @@ register(DesignEntry(
     estimate_units={k: ours_specs.ESTIMATE_UNITS[k] for k in ("FhatM", "DhatM", "FhatS", "DhatS")},
     estimate_bounds={"FhatM": "Fmax", "DhatM": "DmaxM", "FhatS": "Fmax", "DhatS": "DmaxS"},
     signed_estimates=True, preload="Fpre",
+))  # fmt: skip
+register(DesignEntry(
+    "ours_rig_reduced", "ours_rig", ours_rig.ours_rig_reduced_design, ("reduced_lugre", "reduced"),
+    "y1", "nhm_rig_reduced_ctrl", None, _ours("reduced", ours_specs.rig_ctrl_spec), None,
+    ours_rig.GAINS_REDUCED, ours_specs.ERROR_UNITS_RIG_REDUCED,
+    estimate_units={"Qhat1": "m/s"}, estimate_bounds={"Qhat1": "Qmax1"}, signed_estimates=True,
+    gain_rule={"L1": "L", "gQ1": "g"},
+))  # fmt: skip
+register(DesignEntry(
+    "ours_rig", "ours_rig", ours_rig.ours_rig_design, ("full_lugre", "full"), "x",
+    "nhm_rig_ctrl", None, _ours("full", ours_specs.rig_ctrl_spec), None,
+    ours_rig.GAINS_FULL, ours_specs.ERROR_UNITS_RIG_FULL,
+    estimate_units={"QhatM": "m/s", "QhatS": "m/s"},
+    estimate_bounds={"QhatM": "QmaxM", "QhatS": "QmaxS"}, signed_estimates=True, preload="Fpre",
+    gain_rule={"LM": "L", "gQM": "g", "LS": "L", "gQS": "g", "mass": "yes"},
 ))  # fmt: skip

@@ -116,6 +116,7 @@ def registry_sections(emitted: set[str]) -> dict[str, Any]:
             "signed_estimates": d.signed_estimates,
             "start": {"preload": d.preload},
             "stateful_controller": controller_prefix(d.name),
+            "gain_rule": dict(d.gain_rule),
             "gains": {
                 k: {"value": g.value, "unit": g.unit, "reason": g.reason}
                 for k, g in d.gains.items()

@@ -158,11 +158,14 @@ def controller_spec(
              )  # fmt: skip
     outs = (u, dd, e)
     exprs = [ex for port in outs for ex in port.entries]
+    domain = _domain((x,), plant)
+    # a law that does not read a bound's parameter (y0i when no volume enters) still checks it
+    exprs += [sp.sympify(e) for _, _, b in domain for e in (b.lower, b.upper)]
     p, defaults = param_port(order_params(exprs, gain_order), params, gains)
     _check_closed(name, outs, (x, r, dhat, p))
     return FunctionSpec(
         name=name, source=f"design {design.name}",
         doc=f"Control law of the {design.name} design: spool inputs, adaptation and errors.",
         inputs=(x, r, dhat), outputs=outs, params=p, param_defaults=defaults,
-        domain=_domain((x,), plant),
+        domain=domain,
     )  # fmt: skip

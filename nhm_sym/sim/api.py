@@ -39,6 +39,7 @@ from .events import absolute_tolerances, check_inside, stop_events
 from .functions import FunctionInfo, designs, function_info, param_vector, plants
 from .loop import Evaluator, Loop, assemble
 from .result import Run, SimulationResult, SolverStats
+from .ruled import ruled_gains
 from .sampled import SampledRun, run_sampled
 from .scenario import SCENARIOS, Scenario, output_grid
 from .scipy_stepper import integrate_scipy
@@ -201,6 +202,7 @@ def _simulate(
         cinfo = function_info(fns.controller)
         vinfo = function_info(fns.virtual) if fns.virtual else None
         check_compatible(design, cinfo, pinfo)
+        gains = ruled_gains(designs()[design], scenario, nominal, gains)
     pp = param_vector(pinfo, actual)
     # the same rules the emitted C applies: a gain of -1 or a NaN must not run silently
     checked.check_params(

@@ -6,7 +6,7 @@ Everything here is read from ``generated/manifest.json`` through :mod:`nhm_sym.g
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
@@ -143,6 +143,9 @@ class DesignInfo:
     bounds: bool
     preload: str | None
     estimate_bounds: Mapping[str, str]
+    gain_rule: Mapping[str, str] = field(default_factory=dict)
+    """Gain -> the rig gain rule's output it takes (:mod:`nhm_sym.rig_gains`); empty when the
+    design's gains are fixed."""
 
 
 def designs() -> dict[str, DesignInfo]:
@@ -153,7 +156,7 @@ def designs() -> dict[str, DesignInfo]:
             name=name, family=str(d["family"]), controller=str(d["controller"]),
             virtual=d["virtual"], plants=tuple(d["plants"]), output=str(d["output"]),
             bounds=not d["signed_estimates"], preload=d["start"]["preload"],
-            estimate_bounds=dict(d["estimate_bounds"]),
+            estimate_bounds=dict(d["estimate_bounds"]), gain_rule=dict(d.get("gain_rule", {})),
         )  # fmt: skip
     return out
 

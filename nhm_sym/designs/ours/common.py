@@ -23,13 +23,11 @@ dynamics and Stribeck peak) is covered by signed, projected, sigma-modified esti
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Mapping
 
 import sympy as sp
 
 from ...backstep import Design, InputModes, Projection, Robust
-from ...params import Parameters
 from ...plant import P, Plant
 from ...symbols import NOMINAL, U, sym
 from ..gains import Gain
@@ -43,25 +41,6 @@ VALVE_MODES: tuple[InputModes, ...] = tuple(
     for u in U
 )
 """The two modes of each 4/3 valve: ``u >= 0`` feeds the piston side, ``u < 0`` the rod side."""
-
-
-def hydraulic_frequency(params: Parameters, cylinder: int = 1, y: float = 0.0) -> float:
-    """Natural frequency of a piston on its two oil columns, rad/s.
-
-    ``omega_h = sqrt(beta A^2 (1/V_pis + phi^2/V_rod) / m_i)`` with ``V_pis = A (y0 + y)``
-    and ``V_rod = phi A (y0 - y)`` (eq. 6); the spring ``k_i`` adds ~1e-5 of it. At
-    Table II and mid-stroke: 2143 rad/s (341 Hz). This bounds the pressure loops'
-    gains: a loop at or above ``omega_h`` asks the valve to fight the oil spring.
-    """
-    A = params.value(f"A{cylinder}")
-    phi = params.value(f"phi{cylinder}")
-    y0 = params.value(f"y0{cylinder}")
-    m = params.value(f"m{cylinder}")
-    s = 1.0 if cylinder == 1 else -1.0
-    v_pis = A * (y0 + s * y)
-    v_rod = phi * A * (y0 - s * y)
-    k_h = params.beta * A**2 * (1 / v_pis + phi**2 / v_rod)
-    return math.sqrt(k_h / m)
 
 
 def design_field(

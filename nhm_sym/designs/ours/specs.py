@@ -20,7 +20,7 @@ from ...emit.spec import FunctionSpec, Port, controller_spec, order_params, para
 from ...params import Parameters
 from ...plant import Plant, nhm_plant, reduced_plant
 from ..gains import Gain
-from . import full, reduced
+from . import full, reduced, rig
 from .common import design_field, gain_table
 
 ERROR_UNITS_REDUCED = {"e1": "m", "e2": "m/s", "e3": "Pa"}
@@ -28,6 +28,8 @@ ERROR_UNITS_FULL = {
     "e1": "m", "e2": "m/s", "e3": "m/s^2", "e4": "m/s^3",
     "e5": "m", "e6": "m/s", "e7": "m/s^2",
 }  # fmt: skip
+ERROR_UNITS_RIG_REDUCED = {"e1": "m"}
+ERROR_UNITS_RIG_FULL = {"e1": "m", "e5": "m"}
 ESTIMATE_UNITS = {
     "Fhat1": "N", "Dhat1": "Pa/s",
     "FhatM": "N", "DhatM": "m/s^4", "FhatS": "N", "DhatS": "m/s^3",
@@ -62,6 +64,32 @@ def ctrl_spec(name: str, which: str, d: Design, params: Parameters | None = None
     return dataclasses.replace(
         spec,
         doc=f"Control law of our {which} design: spool inputs (saturated), adaptation, errors.",
+        inputs=(spec.inputs[0], spec.inputs[1], dhat),
+        outputs=(spec.outputs[0], rates, spec.outputs[2]),
+    )
+
+
+def rig_ctrl_spec(
+    name: str, which: str, d: Design, params: Parameters | None = None
+) -> FunctionSpec:
+    """``(u, dhat_dot, e) = name(x, r, dhat, p)`` of our ``"reduced"`` or ``"full"`` rig design.
+
+    The law reads positions and pressures only; the velocities of ``x`` are in the port
+    (the signature of every law) and do not enter.
+    """
+    gains = rig.GAINS_REDUCED if which == "reduced" else rig.GAINS_FULL
+    G = rig.GR if which == "reduced" else rig.GF
+    units = ERROR_UNITS_RIG_REDUCED if which == "reduced" else ERROR_UNITS_RIG_FULL
+    spec = controller_spec(name, d, _plant(which), gain_table(gains), list(G.values()), params,
+                           units)  # fmt: skip
+    dhat = dataclasses.replace(
+        spec.inputs[2], units=("m/s",) * len(spec.inputs[2].elements),
+        doc="adaptive flow biases as piston velocities, signed, projected",
+    )  # fmt: skip
+    rates = dataclasses.replace(spec.outputs[1], units=("m/s^2",) * len(dhat.elements))
+    return dataclasses.replace(
+        spec,
+        doc=f"Control law of our {which} rig design: spool inputs (saturated), adaptation, errors.",
         inputs=(spec.inputs[0], spec.inputs[1], dhat),
         outputs=(spec.outputs[0], rates, spec.outputs[2]),
     )

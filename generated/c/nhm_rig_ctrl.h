@@ -1,0 +1,196 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.h.jinja
+ *   source     design ours_rig
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ *   templates  sha256:1aa4e6a4285eb388
+ *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   command    make generate (python -m nhm_sym.cli generate --out generated)
+ */
+#ifndef NHM_RIG_CTRL_H
+#define NHM_RIG_CTRL_H
+
+#include "nhm_common.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Argument layouts: NHM_RIG_CTRL_<ARG>_<element> is the element's index in <arg>,
+ * the comment its unit (SI). */
+
+/* z[10]: measured state */
+#define NHM_RIG_CTRL_Z_SIZE 10
+#define NHM_RIG_CTRL_Z_x                0 /* [m] */
+#define NHM_RIG_CTRL_Z_v                1 /* [m/s] */
+#define NHM_RIG_CTRL_Z_y1               2 /* [m] */
+#define NHM_RIG_CTRL_Z_v1               3 /* [m/s] */
+#define NHM_RIG_CTRL_Z_y2               4 /* [m] */
+#define NHM_RIG_CTRL_Z_v2               5 /* [m/s] */
+#define NHM_RIG_CTRL_Z_p3               6 /* [Pa] */
+#define NHM_RIG_CTRL_Z_p4               7 /* [Pa] */
+#define NHM_RIG_CTRL_Z_p1               8 /* [Pa] */
+#define NHM_RIG_CTRL_Z_p2               9 /* [Pa] */
+
+/* r[5]: reference and its time derivatives r, r', ..., r^(n) */
+#define NHM_RIG_CTRL_R_SIZE 5
+#define NHM_RIG_CTRL_R_r_d0             0 /* [m] */
+#define NHM_RIG_CTRL_R_r_d1             1 /* [m/s^1] */
+#define NHM_RIG_CTRL_R_r_d2             2 /* [m/s^2] */
+#define NHM_RIG_CTRL_R_r_d3             3 /* [m/s^3] */
+#define NHM_RIG_CTRL_R_r_d4             4 /* [m/s^4] */
+
+/* dhat[2]: adaptive flow biases as piston velocities, signed, projected */
+#define NHM_RIG_CTRL_DHAT_SIZE 2
+#define NHM_RIG_CTRL_DHAT_QhatM         0 /* [m/s] */
+#define NHM_RIG_CTRL_DHAT_QhatS         1 /* [m/s] */
+
+/* p[31]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_CTRL_P_SIZE 31
+#define NHM_RIG_CTRL_P_k1               0 /* [N/m] */
+#define NHM_RIG_CTRL_P_k2               1 /* [N/m] */
+#define NHM_RIG_CTRL_P_d1               2 /* [N s/m] */
+#define NHM_RIG_CTRL_P_d2               3 /* [N s/m] */
+#define NHM_RIG_CTRL_P_A1               4 /* [m^2] */
+#define NHM_RIG_CTRL_P_A2               5 /* [m^2] */
+#define NHM_RIG_CTRL_P_y01              6 /* [m] */
+#define NHM_RIG_CTRL_P_y02              7 /* [m] */
+#define NHM_RIG_CTRL_P_rho              8 /* [kg/m^3] */
+#define NHM_RIG_CTRL_P_Cd               9 /* [1] */
+#define NHM_RIG_CTRL_P_w               10 /* [m] */
+#define NHM_RIG_CTRL_P_Cd1             11 /* [1] */
+#define NHM_RIG_CTRL_P_Ad1             12 /* [m^2] */
+#define NHM_RIG_CTRL_P_Cd2             13 /* [1] */
+#define NHM_RIG_CTRL_P_Ad2             14 /* [m^2] */
+#define NHM_RIG_CTRL_P_ps              15 /* [Pa] */
+#define NHM_RIG_CTRL_P_xv_max          16 /* [m] */
+#define NHM_RIG_CTRL_P_c01             17 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_c02             18 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_LM              19 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQM             20 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQM             21 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxM           22 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayM           23 /* [m/s] */
+#define NHM_RIG_CTRL_P_LS              24 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQS             25 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQS             26 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxS           27 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayS           28 /* [m/s] */
+#define NHM_RIG_CTRL_P_dp_reg          29 /* [Pa] */
+#define NHM_RIG_CTRL_P_Fpre            30 /* [N] */
+
+/* u[2]: spool positions */
+#define NHM_RIG_CTRL_U_SIZE 2
+#define NHM_RIG_CTRL_U_u1               0 /* [m] */
+#define NHM_RIG_CTRL_U_u2               1 /* [m] */
+
+/* dhat_dot[2]: adaptation laws dDhat/dt */
+#define NHM_RIG_CTRL_DHAT_DOT_SIZE 2
+#define NHM_RIG_CTRL_DHAT_DOT_dQhatM    0 /* [m/s^2] */
+#define NHM_RIG_CTRL_DHAT_DOT_dQhatS    1 /* [m/s^2] */
+
+/* e[2]: tracking and virtual-control errors */
+#define NHM_RIG_CTRL_E_SIZE 2
+#define NHM_RIG_CTRL_E_e1               0 /* [m] */
+#define NHM_RIG_CTRL_E_e5               1 /* [m] */
+
+/* The default parameter vector (SI), for an initializer:
+ *     real p[NHM_RIG_CTRL_P_SIZE] = NHM_RIG_CTRL_P_DEFAULT;
+ * A macro rather than a static const array: the caller owns (and may tune) its copy,
+ * and a header array would be duplicated, and warned about as unused, in every file
+ * that includes this one. */
+#define NHM_RIG_CTRL_P_DEFAULT \
+    { \
+        1000.0, /* 0 k1 [N/m] */ \
+        1000.0, /* 1 k2 [N/m] */ \
+        1000.0, /* 2 d1 [N s/m] */ \
+        1000.0, /* 3 d2 [N s/m] */ \
+        0.00145, /* 4 A1 [m^2] */ \
+        0.00145, /* 5 A2 [m^2] */ \
+        0.1, /* 6 y01 [m] */ \
+        0.1, /* 7 y02 [m] */ \
+        900.0, /* 8 rho [kg/m^3] */ \
+        0.65, /* 9 Cd [1] */ \
+        0.007, /* 10 w [m] */ \
+        0.65, /* 11 Cd1 [1] */ \
+        5e-07, /* 12 Ad1 [m^2] */ \
+        0.65, /* 13 Cd2 [1] */ \
+        5e-07, /* 14 Ad2 [m^2] */ \
+        8000000.0, /* 15 ps [Pa] */ \
+        0.001, /* 16 xv_max [m] */ \
+        1e-11, /* 17 c01 [m^3/(s Pa)] */ \
+        1e-11, /* 18 c02 [m^3/(s Pa)] */ \
+        46.672142042058596, /* 19 LM [1/s] */ \
+        544.5722106985233, /* 20 gQM [1/s^2] */ \
+        0.01, /* 21 sQM [1/s] */ \
+        0.05, /* 22 QmaxM [m/s] */ \
+        0.005, /* 23 QlayM [m/s] */ \
+        46.672142042058596, /* 24 LS [1/s] */ \
+        544.5722106985233, /* 25 gQS [1/s^2] */ \
+        0.01, /* 26 sQS [1/s] */ \
+        0.05, /* 27 QmaxS [m/s] */ \
+        0.005, /* 28 QlayS [m/s] */ \
+        100000.0, /* 29 dp_reg [Pa] */ \
+        47.0, /* 30 Fpre [N] */ \
+    }
+
+/* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
+ *
+ * Source: design ours_rig.
+ * z: in, measured state
+ * r: in, reference and its time derivatives r, r', ..., r^(n)
+ * dhat: in, adaptive flow biases as piston velocities, signed, projected
+ * p: in, parameters, SI; defaults in the header's initializer
+ * u: out, spool positions
+ * dhat_dot: out, adaptation laws dDhat/dt
+ * e: out, tracking and virtual-control errors
+ *
+ * Returns NHM_OK (0) and writes every output, or, writing none:
+ * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
+ * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
+ *     k1 > 0, k2 > 0, d1 >= 0, d2 >= 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0, rho > 0,
+ *     Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0, c01 >= 0,
+ *     c02 >= 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, gQS >= 0, sQS >= 0,
+ *     QmaxS > 0, QlayS > 0;
+ * NHM_ERR_DOMAIN if a state is outside the physical domain:
+ *     piston 1 inside its stroke (|y1| < y01);
+ *     piston 2 inside its stroke (|y2| < y02);
+ *     pressure p3 in [0, ps];
+ *     pressure p4 in [0, ps];
+ *     pressure p1 in [0, ps];
+ *     pressure p2 in [0, ps];
+ * NHM_ERR_NONFINITE_OUTPUT if an output is not finite (an overflow).
+ * The first check that fails, in this order, sets the status.
+ * Reentrant: no heap, no global or static state. */
+int nhm_rig_ctrl(
+    const real z[10], const real r[5], const real dhat[2], const real p[31],
+    real u[2], real dhat_dot[2], real e[2]);
+
+/* The same function in two parts, for a caller that keeps p fixed over many calls:
+ * nhm_rig_ctrl_hoist() checks p once, as nhm_rig_ctrl() does, and computes every subexpression
+ * of parameters only into the caller's nhm_rig_ctrl_hoisted; nhm_rig_ctrl_eval() then does the
+ * per-call work. Their outputs equal nhm_rig_ctrl()'s bit for bit (the same expressions in the
+ * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
+ * NHM_ERR_PARAM as nhm_rig_ctrl() would for that p, writing nothing into h; eval, with an h
+ * that hoist accepted, returns what nhm_rig_ctrl() returns for the other inputs. */
+#define NHM_RIG_CTRL_HOISTED_SIZE      39 /* constants the per-call part reads */
+typedef struct {
+    real p[31]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
+    real c[39]; /* the parameter-only subexpressions (at least one member: C99) */
+} nhm_rig_ctrl_hoisted;
+
+int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31]);
+
+int nhm_rig_ctrl_eval(
+    const nhm_rig_ctrl_hoisted *h,
+    const real z[10], const real r[5], const real dhat[2],
+    real u[2], real dhat_dot[2], real e[2]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* NHM_RIG_CTRL_H */

@@ -1,0 +1,304 @@
+/* GENERATED FILE, DO NOT EDIT: change the template or the derivation, then `make generate`.
+ *
+ *   generator  nhm-sym 0.1.0
+ *   template   templates/c/function.c.jinja
+ *   source     design ours_rig_reduced
+ *   sympy      1.14.0
+ *   casadi     3.8.2
+ *   jinja2     3.1.6
+ *   templates  sha256:1aa4e6a4285eb388
+ *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   command    make generate (python -m nhm_sym.cli generate --out generated)
+ */
+/* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
+ * Expression code: sympy cse (canonical order) and sympy's C99 printer;
+ * 173 operations (sympy count_ops) before cse, 77 after, 54 of them
+ * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist). */
+
+#include "nhm_rig_reduced_ctrl.h"
+
+
+int nhm_rig_reduced_ctrl(
+    const real x[4], const real r[4], const real dhat[1], const real p[16],
+    real u[1], real dhat_dot[1], real e[1])
+{
+    /* x: measured state */
+    const real y1 = x[0]; /* [m] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+
+    /* r: reference and its time derivatives r, r', ..., r^(n) */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+
+    /* dhat: adaptive flow biases as piston velocities, signed, projected */
+    const real Qhat1 = dhat[0]; /* [m/s] */
+
+    /* p: parameters, SI; defaults in the header's initializer */
+    const real A1 = p[0]; /* [m^2] */
+    const real y01 = p[1]; /* [m] */
+    const real rho = p[2]; /* [kg/m^3] */
+    const real Cd = p[3]; /* [1] */
+    const real w = p[4]; /* [m] */
+    const real Cd1 = p[5]; /* [1] */
+    const real Ad1 = p[6]; /* [m^2] */
+    const real ps = p[7]; /* [Pa] */
+    const real xv_max = p[8]; /* [m] */
+    const real c01 = p[9]; /* [m^3/(s Pa)] */
+    const real L1 = p[10]; /* [1/s] */
+    const real gQ1 = p[11]; /* [1/s^2] */
+    const real sQ1 = p[12]; /* [1/s] */
+    const real Qmax1 = p[13]; /* [m/s] */
+    const real Qlay1 = p[14]; /* [m/s] */
+    const real dp_reg = p[15]; /* [Pa] */
+
+    /* Checks, fast path, without a branch per element: the sum of every input element is
+     * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
+     * parameter rule and domain bound is a difference whose sign decides it exactly, so
+     * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
+     * implies passing every check below; failing it, the checks below run one by one, in
+     * order, and return the status of the first that fails. */
+    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + r[2])) + (((r[3] + Qhat1) + A1) + ((y01 +
+        rho) + Cd))) + ((((w + Cd1) + Ad1) + ((ps + xv_max) + c01)) + (((L1 + gQ1) + sQ1) + ((Qmax1
+        + Qlay1) + dp_reg))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
+        Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
+        nhm_min2(nhm_min2(Qlay1, y1 - (-y01)), y01 - y1))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), nhm_min2(sQ1, p3)), nhm_min2(nhm_min2(ps - p3, p1), ps
+        - p1)))))) {
+        /* NaN or Inf anywhere would propagate silently into the outputs */
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 1) ||
+            !nhm_all_finite(p, 16)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
+         * plausible-looking numbers or a division by zero; refused before anything is computed */
+        if (!(0 < A1) || /* A1 > 0 */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 < xv_max) || /* xv_max > 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 <= gQ1) || /* gQ1 >= 0 */
+            !(0 <= sQ1) || /* sQ1 >= 0 */
+            !(0 < Qmax1) || /* Qmax1 > 0 */
+            !(0 < Qlay1)) { /* Qlay1 > 0 */
+            return NHM_ERR_PARAM;
+        }
+        /* physical domain: outside it the model is not defined */
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+    }
+
+    /* of parameters only (nhm_rig_reduced_ctrl_hoist computes these once) */
+    const real t1 = NHM_R(1.4142135623730951);
+    const real t2 = NHM_SQRT(1/rho);
+    const real t3 = 1/A1;
+    const real t4 = c01*t3;
+    const real t6 = Ad1*Cd1*t1*t2*t3;
+    const real t9 = 1/Qlay1;
+    const real t11 = (dp_reg*dp_reg);
+    const real t12 = -t4;
+    const real t13 = -L1;
+    const real t14 = -t6;
+    const real t15 = (NHM_R(0.5))*A1*t1/(Cd*t2*w);
+    const real t16 = -sQ1;
+    const real t17 = -xv_max;
+
+    /* common subexpressions */
+    const real t0 = NHM_SQRT(-p1 + ps);
+    const real t5 = -r_d0 + y1;
+    const real t7 = NHM_POW((p1*p1) - 2*p1*p3 + (p3*p3) + t11, -NHM_R(0.25));
+    const real t8 = t15*(-Qhat1 + p1*t4 + p1*t6*t7 + p3*t12 + p3*t14*t7 + r_d1 + t13*t5)/t0;
+    const real t10 = Qhat1*t16 + gQ1*t5;
+
+    /* u: spool positions */
+    const real u1 = nhm_fmax(t17, nhm_fmin(xv_max, nhm_fmax(0, t8) + t0*nhm_fmin(0, t8)/NHM_SQRT(p1)));
+
+    /* dhat_dot: adaptation laws dDhat/dt */
+    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
+
+    /* e: tracking and virtual-control errors */
+    const real e1 = t5;
+
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((u1 + dQhat1) + e1);
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
+        !isfinite(dQhat1) ||
+        !isfinite(e1))) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    u[0] = u1;
+    dhat_dot[0] = dQhat1;
+    e[0] = e1;
+    return NHM_OK;
+}
+
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16])
+{
+    const real A1 = p[0]; /* [m^2] */
+    const real y01 = p[1]; /* [m] */
+    const real rho = p[2]; /* [kg/m^3] */
+    const real Cd = p[3]; /* [1] */
+    const real w = p[4]; /* [m] */
+    const real Cd1 = p[5]; /* [1] */
+    const real Ad1 = p[6]; /* [m^2] */
+    const real ps = p[7]; /* [Pa] */
+    const real xv_max = p[8]; /* [m] */
+    const real c01 = p[9]; /* [m^3/(s Pa)] */
+    const real L1 = p[10]; /* [1/s] */
+    const real gQ1 = p[11]; /* [1/s^2] */
+    const real sQ1 = p[12]; /* [1/s] */
+    const real Qmax1 = p[13]; /* [m/s] */
+    const real Qlay1 = p[14]; /* [m/s] */
+    const real dp_reg = p[15]; /* [Pa] */
+    int i;
+    /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
+    const real nhm_in = ((((A1 + y01) + (rho + Cd)) + ((w + Cd1) + (Ad1 + ps))) + (((xv_max + c01) + (L1 + gQ1)) +
+        ((sQ1 + Qmax1) + (Qlay1 + dp_reg))));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), rho), nhm_min2(nhm_min2(Cd, w), Cd1)),
+        nhm_min2(nhm_min2(nhm_min2(Ad1, ps), xv_max), nhm_min2(nhm_min2(L1, Qmax1), Qlay1))))
+        & (int)(0 <= nhm_min2(nhm_min2(c01, gQ1), sQ1))))) {
+        if (!nhm_all_finite(p, 16)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        if (!(0 < A1) || /* A1 > 0 */
+            !(0 < y01) || /* y01 > 0 */
+            !(0 < rho) || /* rho > 0 */
+            !(0 < Cd) || /* Cd > 0 */
+            !(0 < w) || /* w > 0 */
+            !(0 < Cd1) || /* Cd1 > 0 */
+            !(0 < Ad1) || /* Ad1 > 0 */
+            !(0 < ps) || /* ps > 0 */
+            !(0 < xv_max) || /* xv_max > 0 */
+            !(0 <= c01) || /* c01 >= 0 */
+            !(0 < L1) || /* L1 > 0 */
+            !(0 <= gQ1) || /* gQ1 >= 0 */
+            !(0 <= sQ1) || /* sQ1 >= 0 */
+            !(0 < Qmax1) || /* Qmax1 > 0 */
+            !(0 < Qlay1)) { /* Qlay1 > 0 */
+            return NHM_ERR_PARAM;
+        }
+    }
+    const real t1 = NHM_R(1.4142135623730951);
+    const real t2 = NHM_SQRT(1/rho);
+    const real t3 = 1/A1;
+    const real t4 = c01*t3;
+    const real t6 = Ad1*Cd1*t1*t2*t3;
+    const real t9 = 1/Qlay1;
+    const real t11 = (dp_reg*dp_reg);
+    const real t12 = -t4;
+    const real t13 = -L1;
+    const real t14 = -t6;
+    const real t15 = (NHM_R(0.5))*A1*t1/(Cd*t2*w);
+    const real t16 = -sQ1;
+    const real t17 = -xv_max;
+    for (i = 0; i < 16; ++i) {
+        h->p[i] = p[i];
+    }
+    h->c[0] = t4;
+    h->c[1] = t6;
+    h->c[2] = t9;
+    h->c[3] = t11;
+    h->c[4] = t12;
+    h->c[5] = t13;
+    h->c[6] = t14;
+    h->c[7] = t15;
+    h->c[8] = t16;
+    h->c[9] = t17;
+    return NHM_OK;
+}
+
+int nhm_rig_reduced_ctrl_eval(
+    const nhm_rig_reduced_ctrl_hoisted *h,
+    const real x[4], const real r[4], const real dhat[1],
+    real u[1], real dhat_dot[1], real e[1])
+{
+    const real y1 = x[0]; /* [m] */
+    const real p3 = x[2]; /* [Pa] */
+    const real p1 = x[3]; /* [Pa] */
+    const real r_d0 = r[0]; /* [m] */
+    const real r_d1 = r[1]; /* [m/s^1] */
+    const real Qhat1 = dhat[0]; /* [m/s] */
+    const real y01 = h->p[1]; /* [m] */
+    const real ps = h->p[7]; /* [Pa] */
+    const real xv_max = h->p[8]; /* [m] */
+    const real gQ1 = h->p[11]; /* [1/s^2] */
+    const real Qmax1 = h->p[13]; /* [m/s] */
+    const real t4 = h->c[0];
+    const real t6 = h->c[1];
+    const real t9 = h->c[2];
+    const real t11 = h->c[3];
+    const real t12 = h->c[4];
+    const real t13 = h->c[5];
+    const real t14 = h->c[6];
+    const real t15 = h->c[7];
+    const real t16 = h->c[8];
+    const real t17 = h->c[9];
+    /* the checks of nhm_rig_reduced_ctrl but those of p (done by nhm_rig_reduced_ctrl_hoist), in its order */
+    const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r[2]) + (r[3] + Qhat1)));
+    if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
+        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        if (!nhm_all_finite(x, 4) ||
+            !nhm_all_finite(r, 4) ||
+            !nhm_all_finite(dhat, 1)) {
+            return NHM_ERR_NONFINITE_INPUT;
+        }
+        if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p3 && p3 <= ps)) { /* pressure p3 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+        if (!(0 <= p1 && p1 <= ps)) { /* pressure p1 in [0, ps] */
+            return NHM_ERR_DOMAIN;
+        }
+    }
+
+    /* common subexpressions */
+    const real t0 = NHM_SQRT(-p1 + ps);
+    const real t5 = -r_d0 + y1;
+    const real t7 = NHM_POW((p1*p1) - 2*p1*p3 + (p3*p3) + t11, -NHM_R(0.25));
+    const real t8 = t15*(-Qhat1 + p1*t4 + p1*t6*t7 + p3*t12 + p3*t14*t7 + r_d1 + t13*t5)/t0;
+    const real t10 = Qhat1*t16 + gQ1*t5;
+
+    /* u: spool positions */
+    const real u1 = nhm_fmax(t17, nhm_fmin(xv_max, nhm_fmax(0, t8) + t0*nhm_fmin(0, t8)/NHM_SQRT(p1)));
+
+    /* dhat_dot: adaptation laws dDhat/dt */
+    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
+
+    /* e: tracking and virtual-control errors */
+    const real e1 = t5;
+
+    /* defensive: outputs are written all together or not at all; their sum is finite
+     * unless one is not (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((u1 + dQhat1) + e1);
+    if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
+        !isfinite(dQhat1) ||
+        !isfinite(e1))) {
+        return NHM_ERR_NONFINITE_OUTPUT;
+    }
+    u[0] = u1;
+    dhat_dot[0] = dQhat1;
+    e[0] = e1;
+    return NHM_OK;
+}

@@ -1,0 +1,201 @@
+"""Our rig designs: the valve's flow inverted on quasi-static chambers, gains from the rig.
+
+Why not the pressure chain. Our ideal designs step ``position -> velocity -> pressure ->
+spool``: the pressure step cancels the oil column's stiffness term ``beta A v / V`` in
+``p'``, a feedback of the piston velocity that acts at the hydraulic natural frequency
+(2143 rad/s). Sampled at 1 kHz (Nyquist 3142 rad/s), held, delayed and passed through an
+80 Hz valve, that cancellation arrives with more than half a turn of phase and feeds the
+hydraulic mode instead of cancelling it: no choice of the chain's gains fixes it (README,
+"On a rig").
+
+What the rig designs do instead. Below the hydraulic frequency a chamber is rigid: setting
+``p_pis' = 0`` in its flow continuity (eq. 1) gives the piston velocity the valve's flow
+makes, ``y_i' = (Q_pis(u_i, p_pis) - q_bypass - c0i (p_pis - p_rod)) / A_i``, solved
+from the plant's own row (:func:`quasi_static_velocity`). The tracked output's rate is
+then a function of the spools and the measured pressures, and each chain is one step:
+the output's error ``e' = -L e`` through the valve's inverse, with the valve's two modes
+(:data:`~.common.VALVE_MODES`, the engine picks the mode by the sign of the solution).
+The oil column, the valve and the mass behind its dampers are left to their own
+(stable) dynamics; the gain rule (:mod:`nhm_sym.rig_gains`) keeps every loop below all
+three. Nothing differentiates a measurement: the law needs positions and pressures
+only, no velocity.
+
+Each chain carries a signed flow-bias estimate ``Qhat`` (m/s, a velocity), integral
+action: leakage and bypass deviations, the valve's flow-gain error, a piston held by
+stiction while the pressure builds: whatever keeps the output from following the flow
+the law asks, the estimate takes up. Friction enters only through the pressure it needs,
+which the flow gain reads from the sensors.
+
+- reduced (``ours_rig_reduced``): ``y1`` through valve 1;
+- complete (``ours_rig``): the mass position ``x`` and the squeeze ``sigma = y1 - y2``
+  (set to the preload's, as :mod:`.full`), with the mass quasi-static behind its dampers
+  too: ``x' = (k1 (y1 - x) + k2 (y2 - x) + d1 y1' + d2 y2') / (d1 + d2)``, solved from the
+  plant's mass row with ``x'' = 0``.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from ...backstep import ChainSpec, Design, Robust, Step, derive
+from ...errors import DesignError
+from ...params import Parameters
+from ...plant import P, nhm_plant, reduced_plant
+from ...rig_gains import RigLimits, rig_gains
+from ...symbols import NOMINAL, SignedSqrt, U, Z, sym
+from ..gains import Gain, gain_symbols
+from .common import VALVE_MODES, bias, saturate
+from .full import preload_force
+
+__all__ = [
+    "GAINS_FULL",
+    "GAINS_REDUCED",
+    "GF",
+    "GR",
+    "full_rig_field",
+    "ours_rig_design",
+    "ours_rig_reduced_design",
+    "quasi_static_velocity",
+    "reduced_rig_field",
+]
+
+RIG = RigLimits()
+"""The ``rig`` preset's limits (1 kHz, one sample of delay, 80 Hz valve of damping 0.7): the
+defaults are the gain rule's values there; a run on another rig applies the rule to it."""
+
+
+def _rule(mass: bool) -> dict[str, float]:
+    return rig_gains(RIG, Parameters(), mass=mass)
+
+
+def _common(prefix: str, mass: bool) -> dict[str, Gain]:
+    g = _rule(mass)
+    return {
+        f"L{prefix}": Gain(g["L"], "1/s", "gain rule (nhm_sym.rig_gains) at the rig preset"),
+        f"gQ{prefix}": Gain(g["g"], "1/s^2", "gain rule: L^2/4, loop and estimate at L/2"),
+        f"sQ{prefix}": Gain(0.01, "1/s", "forgets in 100 s; leaves sQ Qmax/g < 0.3 um of error"),
+        f"Qmax{prefix}": Gain(0.05, "m/s", "bound of Qhat: +-50 % leakage at 80 bar is 0.028 m/s"),
+        f"Qlay{prefix}": Gain(0.005, "m/s", "projection layer of Qhat: 10 % of the bound"),
+    }
+
+
+DP_REG = Gain(1e5, "Pa", "bypass root's slope bounded below 1 bar: 5x the rig's pressure noise")
+
+
+GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG}
+"""Constants of ``ours_rig_reduced``, each with its reason (README, 'Our rig designs')."""
+
+GAINS_FULL: dict[str, Gain] = _common("M", mass=True) | _common("S", mass=True) | {
+    "dp_reg": DP_REG,
+    "Fpre": Gain(preload_force(Parameters()), "N",
+                 "internal preload, as the full design's: squeeze set point 94 mm"),
+}  # fmt: skip
+"""Constants of ``ours_rig``: motion (``M``) and squeeze (``S``) loops, the preload."""
+
+GR = gain_symbols(GAINS_REDUCED)
+GF = gain_symbols(GAINS_FULL)
+
+
+def quasi_static_velocity(pressure_rate: sp.Expr, velocity: sp.Symbol) -> sp.Expr:
+    """The velocity at which ``pressure_rate`` (a plant row, affine in it) vanishes."""
+    b = sp.diff(pressure_rate, velocity)
+    if b == 0 or velocity in b.free_symbols:
+        raise DesignError(f"the pressure row is not affine in {velocity}")
+    return sp.simplify(-(pressure_rate - b * velocity) / b)
+
+
+def _nominal(e: sp.Expr, G: dict[str, sp.Symbol]) -> sp.Expr:
+    """Nominal leakage, and the bypass orifice's root with its slope bounded at ``dp = 0``.
+
+    ``ssqrt(dp)`` has an unbounded slope at ``dp = 0``, where a creeping cylinder's bypass
+    holds its chambers: the law would feed the pressure sensors' noise (and the oil
+    column's ripple) to the spool with an unbounded gain. ``dp (dp^2 + dp_reg^2)^(-1/4)``
+    is the root to 1 % for ``|dp| > 7 dp_reg`` and smooth through zero; the flow it
+    leaves out near zero is a bias ``Qhat`` takes up.
+    """
+    e = e.xreplace({P["c1"]: NOMINAL["c01"], P["c2"]: NOMINAL["c02"]})
+    return e.replace(SignedSqrt, lambda d: d * (d**2 + G["dp_reg"] ** 2) ** sp.Rational(-1, 4))
+
+
+def _rows(
+    plant_rhs: tuple[sp.Expr, ...], states: tuple[sp.Symbol, ...]
+) -> dict[sp.Symbol, sp.Expr]:
+    return dict(zip(states, plant_rhs, strict=True))
+
+
+def reduced_rig_field() -> dict[sp.Symbol, sp.Expr]:
+    """``{y1: y1'}`` of the quasi-static chamber 1, nominal leakage, both valve modes."""
+    plant = reduced_plant()
+    rows = _rows(plant.rhs, plant.states)
+    _, _, y1, v1, _, _, _, _, p1, _ = Z
+    return {y1: _nominal(quasi_static_velocity(rows[p1], v1), GR)}
+
+
+def full_rig_field() -> dict[sp.Symbol, sp.Expr]:
+    """``{x: x', sigma: sigma'}``: quasi-static piston chambers and the mass behind its dampers."""
+    plant = nhm_plant()
+    rows = _rows(plant.rhs, plant.states)
+    x, v, y1, v1, y2, v2, _, _, p1, p2 = Z
+    piston = {v1: _nominal(quasi_static_velocity(rows[p1], v1), GF),
+              v2: _nominal(quasi_static_velocity(rows[p2], v2), GF)}  # fmt: skip
+    mass = quasi_static_velocity(rows[v], v).xreplace(piston)
+    return {x: mass, sym("sigma"): piston[v1] - piston[v2]}
+
+
+def _bias(name: str, suffix: str, G: dict[str, sp.Symbol]) -> Robust:
+    # the gradient law is w e phi / q with w = 1, phi = 1: q = 1/gQ makes it Qhat' = gQ e
+    return bias(name, 1 / G[f"gQ{suffix}"], sp.S.One, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
+                G[f"sQ{suffix}"])  # fmt: skip
+
+
+def ours_rig_reduced_design(saturated: bool = True) -> Design:
+    """``nhm_rig_reduced_ctrl``: one step ``y1 -> u1``, error ``e1`` (m), estimate ``Qhat1``.
+
+    Closed loop on the design model: ``e1' = -L1 e1 - Qhat1 + Q1`` with ``Qhat1' = gQ1 e1``
+    (projected, sigma-modified), ``Q1`` the flow error as a velocity.
+    """
+    _, _, y1, *_ = Z
+    chain = ChainSpec(
+        name="u1",
+        steps=(Step(y1, GR["L1"], "e1", "y1d", robust=_bias("Qhat1", "1", GR)),),
+        field=reduced_rig_field(),
+        # the reference filter of the other designs, (a/(s+a))^4: the step needs only r, r'
+        reference=tuple(sym(f"r{i}") for i in range(4)),
+    )
+    d = derive("ours_rig_reduced", [chain], (U[0],), modes=VALVE_MODES[:1])
+    return saturate(d, P["xv_max"]) if saturated else d
+
+
+def squeeze_setpoint() -> sp.Expr:
+    """``sigma_r = Fpre (1/k1 + 1/k2)``, m."""
+    return GF["Fpre"] * (1 / P["k1"] + 1 / P["k2"])
+
+
+def ours_rig_design(saturated: bool = True) -> Design:
+    """``nhm_rig_ctrl``: motion ``x -> (u1, u2)`` and squeeze ``sigma -> (u1, u2)``, one step each.
+
+    Errors ``e1`` (m, the mass) and ``e5`` (m, the squeeze, named as in :mod:`.full`),
+    estimates ``QhatM``, ``QhatS`` (m/s). ``B`` mixes the two valves' flows: the motion row
+    reads ``d_i/(d1 + d2)`` of each piston's velocity, the squeeze row their difference.
+    """
+    x, *_ = Z
+    sigma = sym("sigma")
+    field = full_rig_field()
+    ref = tuple(sym(f"r{i}") for i in range(5))
+    sq_ref = tuple(sym(f"sr{i}") for i in range(2))
+    motion = ChainSpec(
+        name="motion",
+        steps=(Step(x, GF["LM"], "e1", "xd", robust=_bias("QhatM", "M", GF)),),
+        field=field, reference=ref,
+    )  # fmt: skip
+    squeeze = ChainSpec(
+        name="squeeze",
+        steps=(Step(sigma, GF["LS"], "e5", "sigmad", robust=_bias("QhatS", "S", GF)),),
+        field=field, reference=sq_ref,
+    )  # fmt: skip
+    d = derive("ours_rig", [motion, squeeze], U, modes=VALVE_MODES)
+    _, _, y1, _, y2, *_ = Z
+    rep: dict[sp.Basic, sp.Basic] = {sigma: y1 - y2, sq_ref[0]: squeeze_setpoint(),
+                                     sq_ref[1]: sp.S.Zero}  # fmt: skip
+    d = d.substitute(rep)
+    return saturate(d, P["xv_max"]) if saturated else d

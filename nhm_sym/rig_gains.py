@@ -1,0 +1,124 @@
+"""The gain rule of the rig designs: each loop's bandwidth from the rig's own limits.
+
+A loop closed through a sampled controller, a servo valve and the oil column cannot be
+faster than the slowest of three limits, each of which the rule turns into a rate:
+
+- **delay**: sample-and-hold (half a sample), ``delay`` samples of latency and the valve's
+  lag act, below their own bandwidths, as one dead time
+  ``T_d = (delay + 1/2)/f_s + 2 zeta_v/omega_v`` (the phase of a second-order lag is
+  ``-2 zeta_v omega/omega_v`` at low frequency). A loop of bandwidth ``L`` loses
+  ``L T_d`` rad of phase to it; the rule spends at most :data:`PHASE_BUDGET` on it.
+- **the oil column**: the rig designs invert the flow of the valve as if the chambers
+  were rigid (quasi-static pressures); that holds for loops well below the hydraulic
+  natural frequency ``omega_h``: ``L <= omega_h /`` :data:`HYDRAULIC_SEPARATION`.
+- **the mass behind the dampers** (complete system only): the mass follows the pistons
+  with the time constant ``m/(d1 + d2)``, also treated as instantaneous:
+  ``L <= ((d1 + d2)/m) /`` :data:`MASS_SEPARATION`.
+
+Each adaptive estimate is an integrator on its loop's error, so loop and estimate form
+the pair ``s^2 + L s + g``; the rule sets ``g = L^2/4``: both modes at ``L/2``, damping 1,
+so no estimate mode is faster or less damped than the loop it sits in.
+
+Pure numbers of the parameters and the rig; the designs take their defaults from it at
+the ``rig`` preset, and the simulator applies it to the scenario a user runs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .errors import ParameterError
+from .params import Parameters
+
+__all__ = [
+    "HYDRAULIC_SEPARATION",
+    "MASS_SEPARATION",
+    "PHASE_BUDGET",
+    "RigLimits",
+    "hydraulic_frequency",
+    "loop_bandwidth",
+    "rig_gains",
+]
+
+PHASE_BUDGET = 0.2
+"""rad (11 deg): the phase the rig's dead time may take from a loop at its bandwidth. The
+rest of a first-order loop's 90 deg is margin for what the rule does not model (the valve's
+second-order roll-off, the oil column, the noise filter of a rig's sensors)."""
+
+HYDRAULIC_SEPARATION = 10.0
+"""A loop at most a tenth of the hydraulic natural frequency: there the oil column's
+compliance moves the flow-to-velocity gain by about 1 % (``(L/omega_h)^2``)."""
+
+MASS_SEPARATION = 4.0
+"""A loop at most a quarter of the mass's damper pole ``(d1 + d2)/m``: the phase the
+neglected lag takes, ``atan(1/4)`` = 14 deg at the loop's bandwidth, is the delay budget's
+size again."""
+
+
+@dataclass(frozen=True)
+class RigLimits:
+    """What limits a loop: sample rate (Hz; None for a continuous controller), delay (samples),
+    servo valve bandwidth (Hz; None for an instantaneous spool) and damping."""
+
+    sample_rate: float | None = 1000.0
+    delay: int = 1
+    valve_bandwidth: float | None = 80.0
+    valve_damping: float = 0.7
+
+    def __post_init__(self) -> None:
+        for name in ("sample_rate", "valve_bandwidth"):
+            v = getattr(self, name)
+            if v is not None and not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"{name} = {v!r} must be a finite number > 0 or None")
+        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
+            raise ParameterError(f"delay = {self.delay!r} must be an integer >= 0")
+        z = self.valve_damping
+        if not (isinstance(z, (int, float)) and math.isfinite(z) and z > 0):
+            raise ParameterError(f"valve_damping = {z!r} must be a finite number > 0")
+        if self.delay and self.sample_rate is None:
+            raise ParameterError("a delay in samples needs a sample_rate")
+
+    def dead_time(self) -> float:
+        """s: ``(delay + 1/2)/f_s + 2 zeta_v/omega_v``, the loop's equivalent dead time."""
+        t = 0.0 if self.sample_rate is None else (self.delay + 0.5) / self.sample_rate
+        if self.valve_bandwidth is not None:
+            t += 2 * self.valve_damping / (2 * math.pi * self.valve_bandwidth)
+        return t
+
+
+def hydraulic_frequency(params: Parameters, cylinder: int = 1, y: float = 0.0) -> float:
+    """Natural frequency of a piston on its two oil columns, rad/s.
+
+    ``omega_h = sqrt(beta A^2 (1/V_pis + phi^2/V_rod) / m_i)`` with ``V_pis = A (y0 + y)``
+    and ``V_rod = phi A (y0 - y)`` (eq. 6); the spring ``k_i`` adds ~1e-5 of it. At
+    Table II and mid-stroke: 2143 rad/s (341 Hz).
+    """
+    A = params.value(f"A{cylinder}")
+    phi = params.value(f"phi{cylinder}")
+    y0 = params.value(f"y0{cylinder}")
+    m = params.value(f"m{cylinder}")
+    s = 1.0 if cylinder == 1 else -1.0
+    v_pis = A * (y0 + s * y)
+    v_rod = phi * A * (y0 - s * y)
+    k_h = params.beta * A**2 * (1 / v_pis + phi**2 / v_rod)
+    return math.sqrt(k_h / m)
+
+
+def loop_bandwidth(limits: RigLimits, params: Parameters, mass: bool) -> float:
+    """1/s: the fastest loop the three limits allow (``mass``: the complete system's)."""
+    rates = [min(hydraulic_frequency(params, i) for i in (1, 2)) / HYDRAULIC_SEPARATION]
+    t = limits.dead_time()
+    if t > 0:
+        rates.append(PHASE_BUDGET / t)
+    if mass:
+        damper = (params.value("d1") + params.value("d2")) / params.value("m")
+        rates.append(damper / MASS_SEPARATION)
+    return min(rates)
+
+
+def rig_gains(limits: RigLimits, params: Parameters | None = None,
+              mass: bool = False) -> dict[str, float]:  # fmt: skip
+    """The loop gain ``L`` (1/s) and the adaptation gain ``g = L^2/4`` (1/s^2) of a rig design."""
+    L = loop_bandwidth(limits, params or Parameters(), mass)
+    return {"L": L, "g": L**2 / 4}
