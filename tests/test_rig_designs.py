@@ -1,0 +1,237 @@
+"""Our rig designs (nhm_sym.designs.ours.rig): the quasi-static field, the closed-loop error
+system and the Lyapunov identity on the design model, the emitted law against sympy, and the
+issue's rig targets measured in the sampled loop."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import replace
+from functools import cache
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from nhm_sym import generated, sim
+from nhm_sym.backstep import Design, total_derivative
+from nhm_sym.designs.ours import rig
+from nhm_sym.experiments.metrics import rig_metrics
+from nhm_sym.params import Parameters
+from nhm_sym.plant import P, nhm_plant, reduced_plant
+from nhm_sym.signals import StepSignal
+from nhm_sym.symbols import NOMINAL, U, Z, sym
+
+IDENTITY_RTOL = 1e-9
+"""Relative: the error system and the Lyapunov identity hold exactly; what is left is the
+rounding of terms of size ``L e`` (1e-3 m/s) against cancellations of the same size."""
+
+LAW_RTOL = 1e-11
+"""Relative, emitted CasADi law vs the lambdified sympy law: rounding of ~100 operations."""
+
+N_POINTS = 40
+"""Random points per check, both valve modes among them."""
+
+x, v, y1, v1, y2, v2, p3, p4, p1, p2 = Z
+r = tuple(sym(f"r{i}") for i in range(5))
+
+
+@cache
+def _design(full: bool, saturated: bool) -> Design:
+    return rig.ours_rig_design(saturated) if full else rig.ours_rig_reduced_design(saturated)
+
+
+def _params(G: dict[str, sp.Symbol], gains: dict) -> dict[sp.Symbol, float]:
+    par = Parameters()
+    out: dict[sp.Symbol, float] = {s: par.value(s.name) for s in P.values()}
+    out |= {s: par.value(s.name) for s in NOMINAL.values()}
+    out |= {G[k]: g.value for k, g in gains.items()}
+    return out
+
+
+def _points(rng: np.random.Generator, full: bool) -> list[dict[sp.Symbol, float]]:
+    """Inside the domain: pistons within +-50 mm, pressures within (5, 75) bar."""
+    pts = []
+    for _ in range(N_POINTS):
+        pt = {y1: rng.uniform(-0.05, 0.05), p1: rng.uniform(5e5, 7.5e6),
+              p3: rng.uniform(5e5, 7.5e6), r[0]: rng.uniform(-0.02, 0.02),
+              r[1]: rng.uniform(-0.1, 0.1), sym("Qhat1"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+        if full:
+            pt |= {x: rng.uniform(-0.05, 0.05), y2: rng.uniform(-0.1, 0.0),
+                   p2: rng.uniform(5e5, 7.5e6), p4: rng.uniform(5e5, 7.5e6),
+                   sym("QhatM"): rng.uniform(-0.02, 0.02),
+                   sym("QhatS"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+        pts.append(pt)
+    return pts
+
+
+def test_quasi_static_velocity_zeroes_the_pressure_row() -> None:
+    """The derived velocity is the one at which the plant's own chamber row vanishes."""
+    rows = dict(zip(reduced_plant().states, reduced_plant().rhs, strict=True))
+    vq = rig.quasi_static_velocity(rows[p1], v1)
+    assert sp.simplify(rows[p1].xreplace({v1: vq})) == 0
+    full = dict(zip(nhm_plant().states, nhm_plant().rhs, strict=True))
+    assert sp.simplify(full[p2].xreplace({v2: rig.quasi_static_velocity(full[p2], v2)})) == 0
+    # the mass row: x'' = 0 gives (k1 (y1 - x) + k2 (y2 - x) + d1 v1 + d2 v2)/(d1 + d2)
+    mass = rig.quasi_static_velocity(full[v], v)
+    k1, k2, d1, d2 = P["k1"], P["k2"], P["d1"], P["d2"]
+    by_hand = (k1 * (y1 - x) + k2 * (y2 - x) + d1 * v1 + d2 * v2) / (d1 + d2)
+    assert sp.simplify(mass - by_hand) == 0
+
+
+def test_reduced_field_is_the_valve_flow_by_hand() -> None:
+    """``y1' = (Q1 - q5 - c01 (p1 - p3))/A1``, restated from the valve and orifice laws."""
+    par = Parameters()
+    f = sp.lambdify((y1, p1, p3, U[0]), rig.reduced_rig_field()[y1].xreplace(
+        _params(rig.GR, rig.GAINS_REDUCED)), "numpy")  # fmt: skip
+    k = par.Cd * par.w * np.sqrt(2 / par.rho)
+    reg = rig.GAINS_REDUCED["dp_reg"].value
+    rng = np.random.default_rng(11)
+    for _ in range(N_POINTS):
+        pa, pb, u = rng.uniform(5e5, 7.5e6), rng.uniform(5e5, 7.5e6), rng.uniform(-1e-3, 1e-3)
+        q = k * u * (np.sqrt(par.ps - pa) if u >= 0 else np.sqrt(pa))
+        dp = pa - pb
+        q5 = par.Cd1 * par.Ad1 * np.sqrt(2 / par.rho) * dp * (dp**2 + reg**2) ** -0.25
+        want = (q - q5 - par.c01 * dp) / par.A1
+        assert f(0.0, pa, pb, u) == pytest.approx(want, rel=IDENTITY_RTOL)
+
+
+def _numeric(exprs: list[sp.Expr], values: dict) -> Callable[[dict], list[float]]:
+    """``exprs`` with ``values`` substituted, evaluated at a point by numpy (lambdify)."""
+    fixed = [sp.sympify(e).xreplace(values) for e in exprs]
+    free = sorted(set().union(*(e.free_symbols for e in fixed)), key=str)
+    f = sp.lambdify(free, fixed, "numpy")
+    return lambda pt: [float(v) for v in f(*(pt[s] for s in free))]
+
+
+def _closed(d: Design, field: dict, G: dict, gains: dict) -> Callable[[dict], tuple]:
+    law = {u: ex for u, ex in zip(d.inputs, d.law, strict=True)}
+    rows = [field[c.spec.steps[0].state].xreplace(law) - c.virtual_dot[0] for c in d.chains]
+    targets = [c.last_target for c in d.chains]
+    f = _numeric([*rows, *targets, d.law[0]], _params(G, gains))
+    n = len(rows)
+
+    def at(pt: dict) -> tuple:
+        ev = f(pt)
+        return ev[:n], ev[n : 2 * n], ev[2 * n]
+
+    return at
+
+
+@pytest.mark.parametrize("which", ["reduced", "full"])
+def test_error_system_on_the_design_model(which: str) -> None:
+    """With the raw law in the design field: ``e' = -L e - Qhat`` for every chain, both modes."""
+    full = which == "full"
+    d = _design(full, False)
+    field = rig.full_rig_field() if full else rig.reduced_rig_field()
+    G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
+    at = _closed(d, field, G, gains)
+    signs = set()
+    for pt in _points(np.random.default_rng(5), full):
+        rates, targets, u0 = at(pt)
+        for got, want in zip(rates, targets, strict=True):
+            assert got == pytest.approx(want, rel=IDENTITY_RTOL, abs=1e-15)
+        signs.add(u0 > 0)
+    assert signs == {True, False}, "both valve modes are exercised"
+
+
+def test_target_is_the_loop_with_the_estimate() -> None:
+    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias)."""
+    d = rig.ours_rig_reduced_design(saturated=False)
+    e = y1 - r[0]
+    assert sp.expand(d.chains[0].last_target - (-rig.GR["L1"] * e - sym("Qhat1"))) == 0
+
+
+@pytest.mark.parametrize("which", ["reduced", "full"])
+def test_lyapunov_identity(which: str) -> None:
+    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model, the estimate
+    inside its projection's interior, no uncertainty left (``Qbar`` = 0)."""
+    full = which == "full"
+    d = _design(full, False)
+    G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
+    field = rig.full_rig_field() if full else rig.reduced_rig_field()
+    law = {u: ex for u, ex in zip(d.inputs, d.law, strict=True)}
+    suffixes = ("M", "S") if full else ("1",)
+    raw = {}
+    for c, s in zip(d.chains, suffixes, strict=True):
+        est = sym(f"Qhat{s}")
+        raw[est] = G[f"gQ{s}"] * c.errors[0] - G[f"sQ{s}"] * est
+    V = sp.Add(*(c.lyapunov for c in d.chains)).xreplace({c.spec.steps[0].robust.bound: 0
+                                                          for c in d.chains})  # fmt: skip
+    states = {s: f.xreplace(law) for s, f in field.items() if s != sym("sigma")}
+    if full:
+        states[y1] = field[sym("sigma")].xreplace(law)  # sigma = y1 - y2 with y2 held
+    ref = list(r) if full else list(r[:4])
+    Vdot = total_derivative(V, states, ref, raw)
+    want = sp.Add(*(
+        -G[f"L{s}"] * c.errors[0] ** 2 - G[f"sQ{s}"] * sym(f"Qhat{s}") ** 2 / G[f"gQ{s}"]
+        for c, s in zip(d.chains, suffixes, strict=True)
+    ))  # fmt: skip
+    f = _numeric([Vdot, want], _params(G, gains))
+    for pt in _points(np.random.default_rng(8), full):
+        got, exp = f(pt)
+        assert got == pytest.approx(exp, rel=IDENTITY_RTOL, abs=1e-18)
+
+
+@pytest.mark.parametrize(("which", "fn"), [("reduced", "nhm_rig_reduced_ctrl"),
+                                           ("full", "nhm_rig_ctrl")])  # fmt: skip
+def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
+    """The emitted CasADi law against the lambdified (saturated) sympy law, both modes."""
+    full = which == "full"
+    d = _design(full, True)
+    G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
+    info = sim.function_info(fn)
+    f = generated.load(fn)
+    states = nhm_plant().states if full else reduced_plant().states
+    refs = info.inputs[1].size
+    est = d.estimates
+    values = _params(G, gains)
+    pv = sim.param_vector(info, Parameters())
+    lam = sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in d.law], "numpy")
+    for pt in _points(np.random.default_rng(3), full):
+        xs = [pt.get(s, 0.0) for s in states]
+        rs = [pt.get(s, 0.0) for s in r[:refs]]
+        es = [pt[s] for s in est]
+        got = np.array(f(xs, rs, es, pv)[0]).ravel()
+        np.testing.assert_allclose(got, lam(xs, rs, es), rtol=LAW_RTOL, atol=1e-18)
+
+
+# ----------------------------------------------------------------- the rig targets (issue 12)
+
+FINAL_ERROR = 10e-6
+"""m, mean |e| over the last 0.5 s (issue 12's target)."""
+PEAK_ERROR = 0.3e-3
+"""m, the largest tracking error over the run."""
+JITTER = 10e-6
+"""m, both the RMS sample-to-sample spool change and the spool's std over the last second."""
+PRESSURE_MARGIN = 1e5
+"""Pa: every chamber inside (1 bar, ps - 1 bar)."""
+OVERSHOOT = 2.0
+"""%, on the ideal loop."""
+
+CASES = [("ours_rig_reduced", "reduced_lugre", "y1"), ("ours_rig", "full_lugre", "x")]
+STEP = StepSignal(amplitude=0.01)
+
+
+@pytest.mark.parametrize(("design", "plant", "output"), CASES)
+def test_rig_targets_on_the_rig_preset(design: str, plant: str, output: str) -> None:
+    """Issue 12's case: rig preset, LuGre, Coulomb +20 %, leakage +10 %, spool +-1 mm, 3 s."""
+    sc = replace(sim.SCENARIOS["rig"], spool_limit=Parameters().xv_max, progress=False)
+    res = sim.simulate(plant, design, STEP, sc, friction=0.2, leakage=0.1)
+    assert res.stop_reason is None
+    m = rig_metrics(res, output, STEP)
+    assert m.step.final_error <= FINAL_ERROR
+    assert m.step.peak_error <= PEAK_ERROR
+    assert m.jitter_step <= JITTER and m.jitter_std <= JITTER
+    assert not m.limit_cycle
+    ps = Parameters().ps
+    assert PRESSURE_MARGIN < m.step.min_pressure and m.step.peak_pressure < ps - PRESSURE_MARGIN
+
+
+@pytest.mark.parametrize(("design", "plant", "output"), CASES)
+def test_ideal_targets_still_hold(design: str, plant: str, output: str) -> None:
+    """The ideal loop, the gain rule applied to it: final error and overshoot as before."""
+    sc = replace(sim.SCENARIOS["ideal"], spool_limit=Parameters().xv_max, progress=False)
+    res = sim.simulate(plant, design, STEP, sc, friction=0.2, leakage=0.1)
+    m = rig_metrics(res, output, STEP)
+    assert res.stop_reason is None
+    assert m.step.final_error <= FINAL_ERROR and m.step.overshoot <= OVERSHOOT

@@ -1,0 +1,103 @@
+"""The rig gain rule (nhm_sym.rig_gains) and its application to a run (nhm_sym.sim.ruled)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from nhm_sym import generated, sim
+from nhm_sym.errors import ParameterError
+from nhm_sym.params import Parameters
+from nhm_sym.rig_gains import (
+    HYDRAULIC_SEPARATION,
+    MASS_SEPARATION,
+    PHASE_BUDGET,
+    RigLimits,
+    hydraulic_frequency,
+    loop_bandwidth,
+    rig_gains,
+)
+from nhm_sym.sim.ruled import rig_limits, ruled_gains
+
+REL = 1e-12
+"""Relative: the rule is a handful of closed-form operations."""
+
+
+def test_dead_time_of_the_rig_preset() -> None:
+    """1 kHz, one sample of delay, 80 Hz valve of damping 0.7: 1.5 ms + 2*0.7/(2 pi 80)."""
+    want = 1.5e-3 + 2 * 0.7 / (2 * math.pi * 80.0)
+    assert RigLimits().dead_time() == pytest.approx(want, rel=REL)
+    assert RigLimits(sample_rate=None, delay=0, valve_bandwidth=None).dead_time() == 0.0
+
+
+def test_the_binding_limit_sets_the_bandwidth() -> None:
+    par = Parameters()
+    rig = RigLimits()
+    assert loop_bandwidth(rig, par, mass=False) == pytest.approx(
+        PHASE_BUDGET / rig.dead_time(), rel=REL
+    )
+    ideal = RigLimits(sample_rate=None, delay=0, valve_bandwidth=None)
+    assert loop_bandwidth(ideal, par, mass=False) == pytest.approx(
+        hydraulic_frequency(par) / HYDRAULIC_SEPARATION, rel=REL
+    )
+    damper = (par.value("d1") + par.value("d2")) / par.value("m")
+    assert loop_bandwidth(ideal, par, mass=True) == pytest.approx(damper / MASS_SEPARATION, rel=REL)
+
+
+def test_faster_rig_faster_loop() -> None:
+    slow = rig_gains(RigLimits(sample_rate=1000.0, valve_bandwidth=60.0))["L"]
+    fast = rig_gains(RigLimits(sample_rate=5000.0, valve_bandwidth=150.0))["L"]
+    assert fast > slow
+
+
+def test_adaptation_pair_is_critically_damped_at_half_the_loop() -> None:
+    """``s^2 + L s + g``: a double root at ``-L/2``, no estimate mode faster or less damped."""
+    g = rig_gains(RigLimits())
+    roots = np.roots([1.0, g["L"], g["g"]])
+    np.testing.assert_allclose(roots.real, [-g["L"] / 2] * 2, rtol=1e-6)
+    assert np.max(np.abs(roots.imag)) < 1e-6 * g["L"]
+
+
+def test_emitted_defaults_are_the_rule_at_the_rig_preset() -> None:
+    designs = generated.manifest()["designs"]
+    for name, mass in (("ours_rig_reduced", False), ("ours_rig", True)):
+        entry = designs[name]
+        rule = rig_gains(RigLimits(), Parameters(), mass=mass)
+        for gain, out in entry["gain_rule"].items():
+            if gain != "mass":
+                assert entry["gains"][gain]["value"] == pytest.approx(rule[out], rel=REL), gain
+
+
+@pytest.mark.parametrize(
+    ("kw", "pattern"),
+    [({"sample_rate": -1.0}, "sample_rate = -1.0"), ({"delay": 1.5}, "delay = 1.5"),
+     ({"valve_bandwidth": float("nan")}, "valve_bandwidth = nan"),
+     ({"valve_damping": 0.0}, "valve_damping = 0.0"),
+     ({"sample_rate": None, "delay": 2}, "a delay in samples needs a sample_rate")],
+)  # fmt: skip
+def test_bad_limits_are_named(kw: dict, pattern: str) -> None:
+    with pytest.raises(ParameterError, match=pattern):
+        RigLimits(**kw)
+
+
+def test_a_run_takes_the_rule_for_its_scenario() -> None:
+    par = Parameters()
+    info = sim.designs()["ours_rig_reduced"]
+    five = replace(sim.SCENARIOS["rig"], control_rate=5000.0, valve_bandwidth=150.0)
+    assert rig_limits(five, par) == RigLimits(5000.0, 1, 150.0, 0.7)
+    got = ruled_gains(info, five, par, None)
+    assert got is not None
+    assert got["L1"] == pytest.approx(rig_gains(RigLimits(5000.0, 1, 150.0, 0.7))["L"], rel=REL)
+    mine = ruled_gains(info, five, par, {"L1": 10.0})
+    assert mine is not None and mine["L1"] == 10.0, "the caller's gain wins"
+    assert ruled_gains(sim.designs()["ours"], five, par, None) is None, "no rule, no change"
+
+
+def test_the_run_records_the_ruled_gains() -> None:
+    sc = replace(sim.SCENARIOS["ideal"], t_end=0.05, progress=False)
+    res = sim.simulate("reduced_lugre", "ours_rig_reduced", scenario=sc)
+    ideal = rig_gains(RigLimits(sample_rate=None, delay=0, valve_bandwidth=None))
+    assert res.meta["gains"]["L1"] == pytest.approx(ideal["L"], rel=REL)
