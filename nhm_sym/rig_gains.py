@@ -46,9 +46,11 @@ PHASE_BUDGET = 0.2
 rest of a first-order loop's 90 deg is margin for what the rule does not model (the valve's
 second-order roll-off, the oil column, the noise filter of a rig's sensors)."""
 
-HYDRAULIC_SEPARATION = 10.0
-"""A loop at most a tenth of the hydraulic natural frequency: there the oil column's
-compliance moves the flow-to-velocity gain by about 1 % (``(L/omega_h)^2``)."""
+HYDRAULIC_SEPARATION = 20.0
+"""A loop at most a twentieth of the hydraulic natural frequency: there the oil column's
+compliance moves the flow-to-velocity gain by about ``(L/omega_h)^2`` = 0.25 %. At a tenth,
+the reduced design's ideal loop (where this limit binds) came near its 2 % overshoot target
+(README, 'Our rig designs')."""
 
 MASS_SEPARATION = 4.0
 """A loop at most a quarter of the mass's damper pole ``(d1 + d2)/m``: the phase the

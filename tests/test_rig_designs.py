@@ -210,6 +210,13 @@ OVERSHOOT = 2.0
 
 CASES = [("ours_rig_reduced", "reduced_lugre", "y1"), ("ours_rig", "full_lugre", "x")]
 STEP = StepSignal(amplitude=0.01)
+FINAL_WINDOW = 0.5
+"""s: the final error is the mean ``|y - target|`` over the run's last half second."""
+
+
+def _final(res: sim.SimulationResult, output: str) -> float:
+    late = res.t > res.t[-1] - FINAL_WINDOW
+    return float(np.mean(np.abs(res[output][late] - (STEP.initial + STEP.amplitude))))
 
 
 @pytest.mark.parametrize(("design", "plant", "output"), CASES)
@@ -219,7 +226,7 @@ def test_rig_targets_on_the_rig_preset(design: str, plant: str, output: str) -> 
     res = sim.simulate(plant, design, STEP, sc, friction=0.2, leakage=0.1)
     assert res.stop_reason is None
     m = rig_metrics(res, output, STEP)
-    assert m.step.final_error <= FINAL_ERROR
+    assert _final(res, output) <= FINAL_ERROR
     assert m.step.peak_error <= PEAK_ERROR
     assert m.jitter_step <= JITTER and m.jitter_std <= JITTER
     assert not m.limit_cycle
@@ -234,4 +241,4 @@ def test_ideal_targets_still_hold(design: str, plant: str, output: str) -> None:
     res = sim.simulate(plant, design, STEP, sc, friction=0.2, leakage=0.1)
     m = rig_metrics(res, output, STEP)
     assert res.stop_reason is None
-    assert m.step.final_error <= FINAL_ERROR and m.step.overshoot <= OVERSHOOT
+    assert _final(res, output) <= FINAL_ERROR and 100 * m.step.overshoot <= OVERSHOOT

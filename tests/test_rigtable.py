@@ -92,3 +92,4 @@ def test_demo_summary_says_what_works() -> None:
     assert "FAILS: piston y1 at its end stop" in lines[0]
     assert "works: settles in 0.53 s" in lines[1]
     assert "oscillates" in lines[2] or "does not settle" in lines[2]
+    assert "works: settles" in lines[3] and "works: settles" in lines[4], "our rig design"

@@ -44,8 +44,11 @@ __all__ = [
 EFFECT_RATE = 5000.0
 """Hz: the controller rate of the delay and noise rows (the table's fastest sampling)."""
 
-RIG_DESIGNS: tuple[str, ...] = ("paper", "paper_reduced", "ours", "ours_reduced")
-"""The designs of the table: the paper's and ours, full and reduced."""
+RIG_DESIGNS: tuple[str, ...] = (
+    "paper", "paper_reduced", "ours", "ours_reduced", "ours_rig", "ours_rig_reduced",
+)  # fmt: skip
+"""The designs of the table: the paper's, our ideal-loop ones and our rig ones, full and
+reduced."""
 
 
 def rig_rows() -> dict[str, Scenario]:
@@ -153,12 +156,14 @@ DEMO_RUNS: tuple[tuple[str, str, str], ...] = (
     ("paper_reduced", "ideal", "the paper's reduced design, ideal loop"),
     ("ours", "ideal", "our design, ideal loop"),
     ("ours", "rig", "our design on the rig"),
+    ("ours_rig", "ideal", "our rig design, ideal loop"),
+    ("ours_rig", "rig", "our rig design on the rig"),
 )
 """The demo's runs: (design, table row, what it shows)."""
 
 
 def demo_summary() -> str:
-    """The demo's one summary table: the paper's case, our design under ``ideal`` and ``rig``.
+    """The demo's one summary table: the paper's case, our designs under ``ideal`` and ``rig``.
 
     Each run as in the table (:func:`run_row`), with a verdict a newcomer can read.
     """
