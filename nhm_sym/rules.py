@@ -59,13 +59,14 @@ NOMINAL_NAMES: tuple[str, ...] = ("C01", "C02", "c01", "c02", "dC1", "dC2", "dc1
 """Assumption 1's midpoints and half-widths: a friction or leakage level, >= 0."""
 
 DESIGN_RULES: tuple[tuple[str, Rule], ...] = (
-    (r"L\d+", _POSITIVE),  # error gains: L <= 0 removes the damping the proof relies on
+    (r"L(\d+|[A-Z])", _POSITIVE),  # error gains: L <= 0 removes the damping the proof relies on
     (r"q\d+", _POSITIVE),  # adaptation gains q_j enter as 1/q_j
     (r"eps\w*", _POSITIVE),  # smoothing widths divide: tanh(e/eps)
     (r"W\d+|w_\w+|k_\w+", _POSITIVE),  # Lyapunov weights and coupling frequencies
     (r"g[A-Z]\w*", _NONNEGATIVE),  # adaptation rates: 0 switches adaptation off
     (r"s[A-Z]\w*", _NONNEGATIVE),  # sigma-modification leak rates
     (r"[A-Z](max|lay)\w*", _POSITIVE),  # projection bounds and layers (layers divide)
+    (r"dp_\w+", _POSITIVE),  # pressure regularisations: their square is what keeps a root finite
 )
 """Rules of the design constants, by full-match pattern of the name. A constant matching
 none (a set point or a preload, of either sign) may take any finite value."""
@@ -116,12 +117,20 @@ _DAMPER_DRIVE = Rule(
     why="the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m",
 )
 
+_DAMPER_MASS = Rule(
+    0.0,
+    strict=True,
+    why="the rig law moves the mass through the dampers: x' = (... + d1 y1' + d2 y2')/(d1 + d2)",
+)
+
 SOURCE_RULES: dict[str, dict[str, Rule]] = {
     "design ours": {"d1": _DAMPER_DRIVE, "d2": _DAMPER_DRIVE},
+    "design ours_rig": {"d1": _DAMPER_MASS, "d2": _DAMPER_MASS},
 }
 """Rules a function's source adds to :func:`param_rule`'s: parameters its law divides by.
 With ``d1 = 0`` our full design's input gain vanishes and its law computes 0/0, which the
-spool saturation (a min/max) then turned into a full opening (found by the harness)."""
+spool saturation (a min/max) then turned into a full opening (found by the harness); our
+rig design's mixing of the two valves divides by each damper (found the same way)."""
 
 
 def param_rules(names: Sequence[str], source: str = "") -> tuple[Rule | None, ...]:

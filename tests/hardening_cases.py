@@ -43,19 +43,21 @@ NONFINITE_VALUES = (math.nan, math.inf, -math.inf)
 # nhm_sym.checked.param_rule (which the C is generated from): gains, adaptation gains,
 # smoothing widths, weights, projection bounds and layers > 0; nominal friction and
 # leakage, adaptation and leak rates >= 0. A test checks the two agree on every name.
-_DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "Dmax", "Dlay")
-_DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "sF", "sD")
+_DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "Dmax", "Dlay",
+                             "Qmax", "Qlay", "dp_")  # fmt: skip
+_DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "gQ", "sF", "sD", "sQ")
 
 
 def expected_rule(name: str, lugre: bool, source: str) -> tuple[float, bool, float | None] | None:
     """``(lower, strict, upper)`` the parameter must satisfy, or None (any finite value).
 
     ``lugre``: the function has LuGre friction, whose Stribeck curve divides by ``C_i``;
-    ``source`` ``"design ours"``: the full law drives the mass through the dampers ``d_i``.
+    ``source`` ``"design ours"``, ``"design ours_rig"``: the full laws drive the mass through
+    the dampers ``d_i``.
     """
     if lugre and name in ("C1", "C2"):
         return (0.0, True, None)
-    if source == "design ours" and name in ("d1", "d2"):
+    if source in ("design ours", "design ours_rig") and name in ("d1", "d2"):
         return (0.0, True, None)
     if name in POSITIVE:
         return (0.0, True, None)
@@ -286,21 +288,28 @@ def adversarial_cases(spec: FunctionSpec, rng: np.random.Generator) -> Iterator[
                 want = frozenset({DOMAIN})  # y0 or ps moved past the state: a domain error
             yield Case(cat, label(p_index, i), args, want)
 
-    # the order of the checks: non-finite, then parameters, then the domain
-    m1 = spec.params.elements.index("m1")
+    # the order of the checks: non-finite, then parameters, then the domain; a zero piston
+    # mass, or piston area where no mass enters (the rig laws)
+    mass = "m1" if "m1" in spec.params.elements else "A1"
+    m1 = spec.params.elements.index(mass)
     piston = next(lim for lim in lims if lim.strict)
     bad_p = _with(base, p_index, m1, 0.0)
     both = _with(bad_p, piston.port, piston.index, piston.upper)
-    yield Case("zero mass and piston at end stop", "p[m1], " + label(piston.port, piston.index),
-               both, frozenset({PARAM}))  # fmt: skip
+    yield Case(f"zero {mass} and piston at end stop",
+               f"p[{mass}], " + label(piston.port, piston.index), both,
+               frozenset({PARAM}))  # fmt: skip
     nan_too = _with(both, 0, 0, math.nan)
-    yield Case("NaN, zero mass and piston at end stop", "x[0], p[m1], ...", nan_too,
+    yield Case(f"NaN, zero {mass} and piston at end stop", f"x[0], p[{mass}], ...", nan_too,
                frozenset({NONFINITE}))  # fmt: skip
     fast = tuple(np.array(a, copy=True) for a in base)
     for i, unit in enumerate(ports[0].units):
         if unit == "m/s":
             fast[0][i] = 1e300
-    yield Case("velocities of 1e300 m/s", "every velocity", fast, frozenset({OVERFLOW}))
+    what = "every velocity"
+    if len(ports) > 1 and ports[1].name == "r":  # a law may read no velocity (the rig laws):
+        fast[1][0] = 1e307  # its error's rate (gain ~5e2 1/s^2) overflows on the reference
+        what = "every velocity at 1e300, the reference"
+    yield Case(f"{what} huge", what, fast, frozenset({OVERFLOW}))
     fast_at_stop = _with(fast, piston.port, piston.index, piston.upper)
-    yield Case("velocities of 1e300 m/s and piston at end stop", "every velocity, piston",
+    yield Case(f"{what} huge and piston at end stop", f"{what}, piston",
                fast_at_stop, frozenset({DOMAIN}))  # fmt: skip

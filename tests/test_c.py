@@ -312,8 +312,9 @@ def test_closed_bounds_accepted(libs: dict[str, CLibrary], name: str) -> None:
 @pytest.mark.parametrize("precision", list(PRECISIONS))
 @pytest.mark.parametrize("name", catalog.FUNCTION_NAMES)
 def test_nonfinite_output_rejected(libs: dict[str, CLibrary], name: str, precision: str) -> None:
-    """Velocities near the type's largest value overflow the pressure rates: finite inputs
-    in the domain, non-finite results, nothing written."""
+    """Velocities (and a law's reference) near the type's largest value overflow the
+    pressure rates (the adaptation rates): finite inputs in the domain, non-finite results,
+    nothing written."""
     spec = spec_of(name)
     args = _fresh(name)
     state = spec.inputs[0]
@@ -321,15 +322,19 @@ def test_nonfinite_output_rejected(libs: dict[str, CLibrary], name: str, precisi
     for i, unit in enumerate(state.units):
         if unit == "m/s":
             args[0][i] = big
+    if spec.inputs[1].name == "r":  # a law may read no velocity (the rig laws): its error's
+        args[1][0] = big  # rate overflows on the reference instead
     _call_expect(libs[precision], name, args, "NHM_ERR_NONFINITE_OUTPUT")
 
 
 @pytest.mark.parametrize("name", catalog.FUNCTION_NAMES)
 def test_nonphysical_parameter_rejected(libs: dict[str, CLibrary], name: str) -> None:
-    """A zero piston mass would divide by zero: refused as a parameter, nothing written."""
+    """A zero piston mass (or, where no mass enters, piston area) would divide by zero:
+    refused as a parameter, nothing written."""
     spec = spec_of(name)
     args = _fresh(name)
-    args[-1][spec.params.elements.index("m1")] = 0.0
+    which = "m1" if "m1" in spec.params.elements else "A1"
+    args[-1][spec.params.elements.index(which)] = 0.0
     _call_expect(libs["double"], name, args, "NHM_ERR_PARAM")
 
 

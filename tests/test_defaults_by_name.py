@@ -22,6 +22,7 @@ from nhm_sym.designs import paper
 from nhm_sym.designs.gains import Gain
 from nhm_sym.designs.ours import full as ours_full
 from nhm_sym.designs.ours import reduced as ours_reduced
+from nhm_sym.designs.ours import rig as ours_rig
 from nhm_sym.params import Parameters
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -32,6 +33,8 @@ GAIN_TABLES: Mapping[str, Mapping[str, Gain]] = {
     "paper_reduced": paper.GAINS,
     "ours": ours_full.GAINS,
     "ours_reduced": ours_reduced.GAINS,
+    "ours_rig": ours_rig.GAINS_FULL,
+    "ours_rig_reduced": ours_rig.GAINS_REDUCED,
 }
 """The gain table each design's functions take their constants from, by design name."""
 

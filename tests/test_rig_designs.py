@@ -79,7 +79,8 @@ def test_quasi_static_velocity_zeroes_the_pressure_row() -> None:
 
 
 def test_reduced_field_is_the_valve_flow_by_hand() -> None:
-    """``y1' = (Q1 - q5 - c01 (p1 - p3))/A1``, restated from the valve and orifice laws."""
+    """``y1' = (Q1 - q5 - c01 (p1 - p3))/A1``, restated from the valve and orifice laws with
+    their roots regularised as the design model says."""
     par = Parameters()
     f = sp.lambdify((y1, p1, p3, U[0]), rig.reduced_rig_field()[y1].xreplace(
         _params(rig.GR, rig.GAINS_REDUCED)), "numpy")  # fmt: skip
@@ -88,7 +89,11 @@ def test_reduced_field_is_the_valve_flow_by_hand() -> None:
     rng = np.random.default_rng(11)
     for _ in range(N_POINTS):
         pa, pb, u = rng.uniform(5e5, 7.5e6), rng.uniform(5e5, 7.5e6), rng.uniform(-1e-3, 1e-3)
-        q = k * u * (np.sqrt(par.ps - pa) if u >= 0 else np.sqrt(pa))
+
+        def root(d: float) -> float:  # the valve's root with its slope bounded at zero
+            return float((d**2 + reg**2) ** 0.25)
+
+        q = k * u * (root(par.ps - pa) if u >= 0 else root(pa))
         dp = pa - pb
         q5 = par.Cd1 * par.Ad1 * np.sqrt(2 / par.rho) * dp * (dp**2 + reg**2) ** -0.25
         want = (q - q5 - par.c01 * dp) / par.A1

@@ -7,7 +7,7 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   emitter    nhm_sym/emit/c sha256:83c70e96967fec9d
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_virtual: Virtual controls and their analytic derivatives.

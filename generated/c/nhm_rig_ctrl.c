@@ -7,12 +7,12 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   emitter    nhm_sym/emit/c sha256:83c70e96967fec9d
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1949 operations (sympy count_ops) before cse, 221 after, 151 of them
+ * 2053 operations (sympy count_ops) before cse, 227 after, 155 of them
  * per call of nhm_rig_ctrl_eval (the rest, of parameters only, in nhm_rig_ctrl_hoist). */
 
 #include "nhm_rig_ctrl.h"
@@ -84,14 +84,15 @@ int nhm_rig_ctrl(
         + c02))) + ((((LM + gQM) + sQM) + ((QmaxM + QlayM) + LS)) + (((gQS + sQS) + QmaxS) + ((QlayS
         + dp_reg) + Fpre)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), A1), nhm_min2(nhm_min2(A2, y01),
-        y02)), nhm_min2(nhm_min2(nhm_min2(rho, Cd), w), nhm_min2(nhm_min2(Cd1, Ad1), Cd2))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad2, ps), xv_max), nhm_min2(nhm_min2(QmaxM, QlayM),
-        QmaxS)), nhm_min2(nhm_min2(nhm_min2(QlayS, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02),
-        y02 - y2)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), nhm_min2(c01, c02)), nhm_min2(nhm_min2(gQM,
-        sQM), nhm_min2(gQS, sQS))), nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)),
-        nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), nhm_min2(d1, d2)),
+        nhm_min2(nhm_min2(A1, A2), y01)), nhm_min2(nhm_min2(nhm_min2(y02, rho), nhm_min2(Cd, w)),
+        nhm_min2(nhm_min2(Cd1, Ad1), Cd2))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad2, ps),
+        nhm_min2(xv_max, LM)), nhm_min2(nhm_min2(QmaxM, QlayM), LS)),
+        nhm_min2(nhm_min2(nhm_min2(QmaxS, QlayS), nhm_min2(dp_reg, y1 - (-y01))),
+        nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)), y02 - y2)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(c01, c02), nhm_min2(gQM, sQM)), nhm_min2(nhm_min2(gQS,
+        sQS), p3)), nhm_min2(nhm_min2(nhm_min2(ps - p3, p4), nhm_min2(ps - p4, p1)),
+        nhm_min2(nhm_min2(ps - p1, p2), ps - p2))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
@@ -103,8 +104,8 @@ int nhm_rig_ctrl(
          * plausible-looking numbers or a division by zero; refused before anything is computed */
         if (!(0 < k1) || /* k1 > 0 */
             !(0 < k2) || /* k2 > 0 */
-            !(0 <= d1) || /* d1 >= 0 */
-            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < d1) || /* d1 > 0: the rig law moves the mass through the dampers: x' = (... + d1 y1' + d2 y2')/(d1 + d2) */
+            !(0 < d2) || /* d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1 y1' + d2 y2')/(d1 + d2) */
             !(0 < A1) || /* A1 > 0 */
             !(0 < A2) || /* A2 > 0 */
             !(0 < y01) || /* y01 > 0 */
@@ -120,14 +121,17 @@ int nhm_rig_ctrl(
             !(0 < xv_max) || /* xv_max > 0 */
             !(0 <= c01) || /* c01 >= 0 */
             !(0 <= c02) || /* c02 >= 0 */
+            !(0 < LM) || /* LM > 0 */
             !(0 <= gQM) || /* gQM >= 0 */
             !(0 <= sQM) || /* sQM >= 0 */
             !(0 < QmaxM) || /* QmaxM > 0 */
             !(0 < QlayM) || /* QlayM > 0 */
+            !(0 < LS) || /* LS > 0 */
             !(0 <= gQS) || /* gQS >= 0 */
             !(0 <= sQS) || /* sQS >= 0 */
             !(0 < QmaxS) || /* QmaxS > 0 */
-            !(0 < QlayS)) { /* QlayS > 0 */
+            !(0 < QlayS) || /* QlayS > 0 */
+            !(0 < dp_reg)) { /* dp_reg > 0 */
             return NHM_ERR_PARAM;
         }
         /* physical domain: outside it the model is not defined */
@@ -153,87 +157,91 @@ int nhm_rig_ctrl(
 
     /* of parameters only (nhm_rig_ctrl_hoist computes these once) */
     const real t0 = -xv_max;
-    const real t1 = -ps;
-    const real t3 = NHM_R(1.4142135623730951);
-    const real t4 = NHM_SQRT(1/rho);
-    const real t5 = A1*d1;
-    const real t6 = A1*d2;
-    const real t7 = t5 + t6;
-    const real t8 = t7/d1;
-    const real t10 = A2*d1;
-    const real t11 = A2*d2;
-    const real t12 = d2/(t10 + t11);
-    const real t13 = t3*t4;
-    const real t14 = Cd*t13*w;
-    const real t15 = t12*t14;
-    const real t16 = 1/A2;
-    const real t17 = 1/A1;
-    const real t18 = t17*t8;
-    const real t19 = c01*t17;
-    const real t20 = c02*t16;
-    const real t22 = Ad1*Cd1*t13;
-    const real t23 = t17*t22;
-    const real t24 = (dp_reg*dp_reg);
-    const real t27 = Ad2*Cd2*t13;
-    const real t28 = t16*t27;
-    const real t31 = 1/(d1 + d2);
-    const real t32 = k1*t31;
-    const real t33 = k2*t31;
-    const real t35 = c01*d1/t7;
-    const real t36 = c02*t12;
-    const real t37 = d1*t22;
-    const real t39 = d2*t27;
-    const real t44 = 1/QlayM;
-    const real t46 = 1/QlayS;
-    const real t48 = -t1;
-    const real t49 = -Fpre*(1/k2 + 1/k1);
-    const real t50 = -t36;
-    const real t51 = -t35;
-    const real t52 = -LM;
-    const real t53 = -t32;
-    const real t54 = -t33;
-    const real t55 = -t39;
-    const real t56 = -t37;
-    const real t57 = t14*t16;
-    const real t58 = t15*t18;
-    const real t59 = -t19;
-    const real t60 = -t20;
-    const real t61 = -LS;
-    const real t62 = -t18;
+    const real t2 = -2*ps;
+    const real t3 = (dp_reg*dp_reg);
+    const real t4 = (ps*ps) + t3;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = A1*d1;
+    const real t9 = A1*d2;
+    const real t10 = t8 + t9;
+    const real t11 = t10/d1;
+    const real t14 = A2*d1;
+    const real t15 = A2*d2;
+    const real t16 = d2/(t14 + t15);
+    const real t17 = t6*t7;
+    const real t18 = Cd*t17*w;
+    const real t19 = t16*t18;
+    const real t20 = 1/A2;
+    const real t21 = 1/A1;
+    const real t22 = t11*t21;
+    const real t23 = c01*t21;
+    const real t24 = c02*t20;
+    const real t26 = Ad1*Cd1*t17;
+    const real t27 = t21*t26;
+    const real t31 = Ad2*Cd2*t17;
+    const real t32 = t20*t31;
+    const real t36 = 1/(d1 + d2);
+    const real t37 = k1*t36;
+    const real t38 = k2*t36;
+    const real t40 = c01*d1/t10;
+    const real t41 = c02*t16;
+    const real t42 = d1*t26;
+    const real t44 = d2*t31;
+    const real t49 = 1/QlayM;
+    const real t51 = 1/QlayS;
+    const real t53 = -Fpre*(1/k2 + 1/k1);
+    const real t54 = -t41;
+    const real t55 = -t40;
+    const real t56 = -LM;
+    const real t57 = -t37;
+    const real t58 = -t38;
+    const real t59 = -t44;
+    const real t60 = -t42;
+    const real t61 = t18*t20;
+    const real t62 = t19*t22;
     const real t63 = -t23;
-    const real t64 = -t28;
-    const real t65 = (NHM_R(0.5))*t3*t8/(Cd*t4*w);
-    const real t66 = -sQM;
-    const real t67 = -sQS;
+    const real t64 = -t24;
+    const real t65 = -LS;
+    const real t66 = -t22;
+    const real t67 = -t27;
+    const real t68 = -t32;
+    const real t69 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
+    const real t70 = -sQM;
+    const real t71 = -sQS;
 
     /* common subexpressions */
-    const real t2 = NHM_SQRT(-p1 + t48);
-    const real t9 = NHM_SQRT(-p2 + t48);
-    const real t21 = t49 + y1 - y2;
-    const real t25 = NHM_POW((p1*p1) - 2*p1*p3 + (p3*p3) + t24, NHM_R(0.25));
-    const real t26 = 1/t25;
-    const real t29 = NHM_POW((p2*p2) - 2*p2*p4 + (p4*p4) + t24, NHM_R(0.25));
+    const real t1 = (p1*p1);
+    const real t5 = NHM_SQRT(NHM_SQRT(p1*t2 + t1 + t4));
+    const real t12 = (p2*p2);
+    const real t13 = NHM_SQRT(NHM_SQRT(p2*t2 + t12 + t4));
+    const real t25 = t53 + y1 - y2;
+    const real t28 = t1 + t3;
+    const real t29 = NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t28));
     const real t30 = 1/t29;
-    const real t34 = -r_d0 + x;
-    const real t38 = 1/(t25*t5 + t25*t6);
-    const real t40 = 1/(t10*t29 + t11*t29);
-    const real t41 = -QhatM + p1*t35 + p1*t37*t38 + p2*t40*t55 + p2*t50 + p3*t38*t56 + p3*t51 + p4*t36 + p4*t39*t40 + r_d1 + t32*x + t33*x + t34*t52 + t53*y1 + t54*y2;
-    const real t42 = (-QhatS + p1*t19 + p1*t23*t26 + p2*t20 + p2*t28*t30 + p3*t26*t63 + p3*t59 + p4*t30*t64 + p4*t60 + t21*t61 + t41*t62)/(t57*t9 + t58*t9);
-    const real t43 = t65*(t15*t42*t9 + t41)/t2;
-    const real t45 = QhatM*t66 + gQM*t34;
-    const real t47 = QhatS*t67 + gQS*t21;
+    const real t33 = t12 + t3;
+    const real t34 = NHM_SQRT(NHM_SQRT(-2*p2*p4 + (p4*p4) + t33));
+    const real t35 = 1/t34;
+    const real t39 = -r_d0 + x;
+    const real t43 = 1/(t29*t8 + t29*t9);
+    const real t45 = 1/(t14*t34 + t15*t34);
+    const real t46 = -QhatM + p1*t40 + p1*t42*t43 + p2*t45*t59 + p2*t54 + p3*t43*t60 + p3*t55 + p4*t41 + p4*t44*t45 + r_d1 + t37*x + t38*x + t39*t56 + t57*y1 + t58*y2;
+    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t67 + p3*t63 + p4*t35*t68 + p4*t64 + t25*t65 + t46*t66)/(t13*t61 + t13*t62);
+    const real t48 = t69*(t13*t19*t47 + t46)/t5;
+    const real t50 = QhatM*t70 + gQM*t39;
+    const real t52 = QhatS*t71 + gQS*t25;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t43) + t2*nhm_fmin(0, t43)/NHM_SQRT(p1)));
-    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t42) + t9*nhm_fmin(0, t42)/NHM_SQRT(p2)));
+    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t48) + t5*nhm_fmin(0, t48)/NHM_SQRT(NHM_SQRT(t28))));
+    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t13*nhm_fmin(0, t47)/NHM_SQRT(NHM_SQRT(t33)) + nhm_fmax(0, t47)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhatM = nhm_fmax(0, t45)*nhm_fmin(1, nhm_fmax(0, t44*(-QhatM + QmaxM))) + nhm_fmin(0, t45)*nhm_fmin(1, nhm_fmax(0, t44*(QhatM + QmaxM)));
-    const real dQhatS = nhm_fmax(0, t47)*nhm_fmin(1, nhm_fmax(0, t46*(-QhatS + QmaxS))) + nhm_fmin(0, t47)*nhm_fmin(1, nhm_fmax(0, t46*(QhatS + QmaxS)));
+    const real dQhatM = nhm_fmax(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(-QhatM + QmaxM))) + nhm_fmin(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(QhatM + QmaxM)));
+    const real dQhatS = nhm_fmax(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(-QhatS + QmaxS))) + nhm_fmin(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(QhatS + QmaxS)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t34;
-    const real e5 = t21;
+    const real e1 = t39;
+    const real e5 = t25;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -294,19 +302,18 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
         + Cd2) + (Ad2 + ps)))) + ((((xv_max + c01) + (c02 + LM)) + ((gQM + sQM) + (QmaxM + QlayM)))
         + (((LS + gQS) + (sQS + QmaxS)) + ((QlayS + dp_reg) + Fpre))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), A1), nhm_min2(A2, y01)),
-        nhm_min2(nhm_min2(nhm_min2(y02, rho), Cd), nhm_min2(w, Cd1))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(ps, xv_max)),
-        nhm_min2(nhm_min2(QmaxM, QlayM), nhm_min2(QmaxS, QlayS)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, d2), nhm_min2(c01, c02)), nhm_min2(nhm_min2(gQM, sQM),
-        nhm_min2(gQS, sQS))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), d1), nhm_min2(nhm_min2(d2, A1), A2)),
+        nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(nhm_min2(Cd, w), Cd1))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(nhm_min2(ps, xv_max), LM)),
+        nhm_min2(nhm_min2(nhm_min2(QmaxM, QlayM), LS), nhm_min2(nhm_min2(QmaxS, QlayS), dp_reg)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, c02), gQM), nhm_min2(nhm_min2(sQM, gQS), sQS)))))) {
         if (!nhm_all_finite(p, 31)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(0 < k1) || /* k1 > 0 */
             !(0 < k2) || /* k2 > 0 */
-            !(0 <= d1) || /* d1 >= 0 */
-            !(0 <= d2) || /* d2 >= 0 */
+            !(0 < d1) || /* d1 > 0 */
+            !(0 < d2) || /* d2 > 0 */
             !(0 < A1) || /* A1 > 0 */
             !(0 < A2) || /* A2 > 0 */
             !(0 < y01) || /* y01 > 0 */
@@ -322,112 +329,116 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
             !(0 < xv_max) || /* xv_max > 0 */
             !(0 <= c01) || /* c01 >= 0 */
             !(0 <= c02) || /* c02 >= 0 */
+            !(0 < LM) || /* LM > 0 */
             !(0 <= gQM) || /* gQM >= 0 */
             !(0 <= sQM) || /* sQM >= 0 */
             !(0 < QmaxM) || /* QmaxM > 0 */
             !(0 < QlayM) || /* QlayM > 0 */
+            !(0 < LS) || /* LS > 0 */
             !(0 <= gQS) || /* gQS >= 0 */
             !(0 <= sQS) || /* sQS >= 0 */
             !(0 < QmaxS) || /* QmaxS > 0 */
-            !(0 < QlayS)) { /* QlayS > 0 */
+            !(0 < QlayS) || /* QlayS > 0 */
+            !(0 < dp_reg)) { /* dp_reg > 0 */
             return NHM_ERR_PARAM;
         }
     }
     const real t0 = -xv_max;
-    const real t1 = -ps;
-    const real t3 = NHM_R(1.4142135623730951);
-    const real t4 = NHM_SQRT(1/rho);
-    const real t5 = A1*d1;
-    const real t6 = A1*d2;
-    const real t7 = t5 + t6;
-    const real t8 = t7/d1;
-    const real t10 = A2*d1;
-    const real t11 = A2*d2;
-    const real t12 = d2/(t10 + t11);
-    const real t13 = t3*t4;
-    const real t14 = Cd*t13*w;
-    const real t15 = t12*t14;
-    const real t16 = 1/A2;
-    const real t17 = 1/A1;
-    const real t18 = t17*t8;
-    const real t19 = c01*t17;
-    const real t20 = c02*t16;
-    const real t22 = Ad1*Cd1*t13;
-    const real t23 = t17*t22;
-    const real t24 = (dp_reg*dp_reg);
-    const real t27 = Ad2*Cd2*t13;
-    const real t28 = t16*t27;
-    const real t31 = 1/(d1 + d2);
-    const real t32 = k1*t31;
-    const real t33 = k2*t31;
-    const real t35 = c01*d1/t7;
-    const real t36 = c02*t12;
-    const real t37 = d1*t22;
-    const real t39 = d2*t27;
-    const real t44 = 1/QlayM;
-    const real t46 = 1/QlayS;
-    const real t48 = -t1;
-    const real t49 = -Fpre*(1/k2 + 1/k1);
-    const real t50 = -t36;
-    const real t51 = -t35;
-    const real t52 = -LM;
-    const real t53 = -t32;
-    const real t54 = -t33;
-    const real t55 = -t39;
-    const real t56 = -t37;
-    const real t57 = t14*t16;
-    const real t58 = t15*t18;
-    const real t59 = -t19;
-    const real t60 = -t20;
-    const real t61 = -LS;
-    const real t62 = -t18;
+    const real t2 = -2*ps;
+    const real t3 = (dp_reg*dp_reg);
+    const real t4 = (ps*ps) + t3;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = A1*d1;
+    const real t9 = A1*d2;
+    const real t10 = t8 + t9;
+    const real t11 = t10/d1;
+    const real t14 = A2*d1;
+    const real t15 = A2*d2;
+    const real t16 = d2/(t14 + t15);
+    const real t17 = t6*t7;
+    const real t18 = Cd*t17*w;
+    const real t19 = t16*t18;
+    const real t20 = 1/A2;
+    const real t21 = 1/A1;
+    const real t22 = t11*t21;
+    const real t23 = c01*t21;
+    const real t24 = c02*t20;
+    const real t26 = Ad1*Cd1*t17;
+    const real t27 = t21*t26;
+    const real t31 = Ad2*Cd2*t17;
+    const real t32 = t20*t31;
+    const real t36 = 1/(d1 + d2);
+    const real t37 = k1*t36;
+    const real t38 = k2*t36;
+    const real t40 = c01*d1/t10;
+    const real t41 = c02*t16;
+    const real t42 = d1*t26;
+    const real t44 = d2*t31;
+    const real t49 = 1/QlayM;
+    const real t51 = 1/QlayS;
+    const real t53 = -Fpre*(1/k2 + 1/k1);
+    const real t54 = -t41;
+    const real t55 = -t40;
+    const real t56 = -LM;
+    const real t57 = -t37;
+    const real t58 = -t38;
+    const real t59 = -t44;
+    const real t60 = -t42;
+    const real t61 = t18*t20;
+    const real t62 = t19*t22;
     const real t63 = -t23;
-    const real t64 = -t28;
-    const real t65 = (NHM_R(0.5))*t3*t8/(Cd*t4*w);
-    const real t66 = -sQM;
-    const real t67 = -sQS;
+    const real t64 = -t24;
+    const real t65 = -LS;
+    const real t66 = -t22;
+    const real t67 = -t27;
+    const real t68 = -t32;
+    const real t69 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
+    const real t70 = -sQM;
+    const real t71 = -sQS;
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
     h->c[0] = t0;
-    h->c[1] = t5;
-    h->c[2] = t6;
-    h->c[3] = t10;
-    h->c[4] = t11;
-    h->c[5] = t15;
-    h->c[6] = t19;
-    h->c[7] = t20;
-    h->c[8] = t23;
-    h->c[9] = t24;
-    h->c[10] = t28;
-    h->c[11] = t32;
-    h->c[12] = t33;
-    h->c[13] = t35;
-    h->c[14] = t36;
-    h->c[15] = t37;
-    h->c[16] = t39;
-    h->c[17] = t44;
-    h->c[18] = t46;
-    h->c[19] = t48;
-    h->c[20] = t49;
-    h->c[21] = t50;
-    h->c[22] = t51;
-    h->c[23] = t52;
-    h->c[24] = t53;
-    h->c[25] = t54;
-    h->c[26] = t55;
-    h->c[27] = t56;
-    h->c[28] = t57;
-    h->c[29] = t58;
-    h->c[30] = t59;
-    h->c[31] = t60;
-    h->c[32] = t61;
-    h->c[33] = t62;
-    h->c[34] = t63;
-    h->c[35] = t64;
-    h->c[36] = t65;
-    h->c[37] = t66;
-    h->c[38] = t67;
+    h->c[1] = t2;
+    h->c[2] = t3;
+    h->c[3] = t4;
+    h->c[4] = t8;
+    h->c[5] = t9;
+    h->c[6] = t14;
+    h->c[7] = t15;
+    h->c[8] = t19;
+    h->c[9] = t23;
+    h->c[10] = t24;
+    h->c[11] = t27;
+    h->c[12] = t32;
+    h->c[13] = t37;
+    h->c[14] = t38;
+    h->c[15] = t40;
+    h->c[16] = t41;
+    h->c[17] = t42;
+    h->c[18] = t44;
+    h->c[19] = t49;
+    h->c[20] = t51;
+    h->c[21] = t53;
+    h->c[22] = t54;
+    h->c[23] = t55;
+    h->c[24] = t56;
+    h->c[25] = t57;
+    h->c[26] = t58;
+    h->c[27] = t59;
+    h->c[28] = t60;
+    h->c[29] = t61;
+    h->c[30] = t62;
+    h->c[31] = t63;
+    h->c[32] = t64;
+    h->c[33] = t65;
+    h->c[34] = t66;
+    h->c[35] = t67;
+    h->c[36] = t68;
+    h->c[37] = t69;
+    h->c[38] = t70;
+    h->c[39] = t71;
     return NHM_OK;
 }
 
@@ -456,44 +467,45 @@ int nhm_rig_ctrl_eval(
     const real gQS = h->p[25]; /* [1/s^2] */
     const real QmaxS = h->p[27]; /* [m/s] */
     const real t0 = h->c[0];
-    const real t5 = h->c[1];
-    const real t6 = h->c[2];
-    const real t10 = h->c[3];
-    const real t11 = h->c[4];
-    const real t15 = h->c[5];
-    const real t19 = h->c[6];
-    const real t20 = h->c[7];
-    const real t23 = h->c[8];
-    const real t24 = h->c[9];
-    const real t28 = h->c[10];
-    const real t32 = h->c[11];
-    const real t33 = h->c[12];
-    const real t35 = h->c[13];
-    const real t36 = h->c[14];
-    const real t37 = h->c[15];
-    const real t39 = h->c[16];
-    const real t44 = h->c[17];
-    const real t46 = h->c[18];
-    const real t48 = h->c[19];
-    const real t49 = h->c[20];
-    const real t50 = h->c[21];
-    const real t51 = h->c[22];
-    const real t52 = h->c[23];
-    const real t53 = h->c[24];
-    const real t54 = h->c[25];
-    const real t55 = h->c[26];
-    const real t56 = h->c[27];
-    const real t57 = h->c[28];
-    const real t58 = h->c[29];
-    const real t59 = h->c[30];
-    const real t60 = h->c[31];
-    const real t61 = h->c[32];
-    const real t62 = h->c[33];
-    const real t63 = h->c[34];
-    const real t64 = h->c[35];
-    const real t65 = h->c[36];
-    const real t66 = h->c[37];
-    const real t67 = h->c[38];
+    const real t2 = h->c[1];
+    const real t3 = h->c[2];
+    const real t4 = h->c[3];
+    const real t8 = h->c[4];
+    const real t9 = h->c[5];
+    const real t14 = h->c[6];
+    const real t15 = h->c[7];
+    const real t19 = h->c[8];
+    const real t23 = h->c[9];
+    const real t24 = h->c[10];
+    const real t27 = h->c[11];
+    const real t32 = h->c[12];
+    const real t37 = h->c[13];
+    const real t38 = h->c[14];
+    const real t40 = h->c[15];
+    const real t41 = h->c[16];
+    const real t42 = h->c[17];
+    const real t44 = h->c[18];
+    const real t49 = h->c[19];
+    const real t51 = h->c[20];
+    const real t53 = h->c[21];
+    const real t54 = h->c[22];
+    const real t55 = h->c[23];
+    const real t56 = h->c[24];
+    const real t57 = h->c[25];
+    const real t58 = h->c[26];
+    const real t59 = h->c[27];
+    const real t60 = h->c[28];
+    const real t61 = h->c[29];
+    const real t62 = h->c[30];
+    const real t63 = h->c[31];
+    const real t64 = h->c[32];
+    const real t65 = h->c[33];
+    const real t66 = h->c[34];
+    const real t67 = h->c[35];
+    const real t68 = h->c[36];
+    const real t69 = h->c[37];
+    const real t70 = h->c[38];
+    const real t71 = h->c[39];
     /* the checks of nhm_rig_ctrl but those of p (done by nhm_rig_ctrl_hoist), in its order */
     const real nhm_in = (((((x + z[1]) + y1) + (z[3] + y2)) + ((z[5] + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 +
         r[2])) + ((r[3] + r[4]) + (QhatM + QhatS))));
@@ -527,33 +539,37 @@ int nhm_rig_ctrl_eval(
     }
 
     /* common subexpressions */
-    const real t2 = NHM_SQRT(-p1 + t48);
-    const real t9 = NHM_SQRT(-p2 + t48);
-    const real t21 = t49 + y1 - y2;
-    const real t25 = NHM_POW((p1*p1) - 2*p1*p3 + (p3*p3) + t24, NHM_R(0.25));
-    const real t26 = 1/t25;
-    const real t29 = NHM_POW((p2*p2) - 2*p2*p4 + (p4*p4) + t24, NHM_R(0.25));
+    const real t1 = (p1*p1);
+    const real t5 = NHM_SQRT(NHM_SQRT(p1*t2 + t1 + t4));
+    const real t12 = (p2*p2);
+    const real t13 = NHM_SQRT(NHM_SQRT(p2*t2 + t12 + t4));
+    const real t25 = t53 + y1 - y2;
+    const real t28 = t1 + t3;
+    const real t29 = NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t28));
     const real t30 = 1/t29;
-    const real t34 = -r_d0 + x;
-    const real t38 = 1/(t25*t5 + t25*t6);
-    const real t40 = 1/(t10*t29 + t11*t29);
-    const real t41 = -QhatM + p1*t35 + p1*t37*t38 + p2*t40*t55 + p2*t50 + p3*t38*t56 + p3*t51 + p4*t36 + p4*t39*t40 + r_d1 + t32*x + t33*x + t34*t52 + t53*y1 + t54*y2;
-    const real t42 = (-QhatS + p1*t19 + p1*t23*t26 + p2*t20 + p2*t28*t30 + p3*t26*t63 + p3*t59 + p4*t30*t64 + p4*t60 + t21*t61 + t41*t62)/(t57*t9 + t58*t9);
-    const real t43 = t65*(t15*t42*t9 + t41)/t2;
-    const real t45 = QhatM*t66 + gQM*t34;
-    const real t47 = QhatS*t67 + gQS*t21;
+    const real t33 = t12 + t3;
+    const real t34 = NHM_SQRT(NHM_SQRT(-2*p2*p4 + (p4*p4) + t33));
+    const real t35 = 1/t34;
+    const real t39 = -r_d0 + x;
+    const real t43 = 1/(t29*t8 + t29*t9);
+    const real t45 = 1/(t14*t34 + t15*t34);
+    const real t46 = -QhatM + p1*t40 + p1*t42*t43 + p2*t45*t59 + p2*t54 + p3*t43*t60 + p3*t55 + p4*t41 + p4*t44*t45 + r_d1 + t37*x + t38*x + t39*t56 + t57*y1 + t58*y2;
+    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t67 + p3*t63 + p4*t35*t68 + p4*t64 + t25*t65 + t46*t66)/(t13*t61 + t13*t62);
+    const real t48 = t69*(t13*t19*t47 + t46)/t5;
+    const real t50 = QhatM*t70 + gQM*t39;
+    const real t52 = QhatS*t71 + gQS*t25;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t43) + t2*nhm_fmin(0, t43)/NHM_SQRT(p1)));
-    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t42) + t9*nhm_fmin(0, t42)/NHM_SQRT(p2)));
+    const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t48) + t5*nhm_fmin(0, t48)/NHM_SQRT(NHM_SQRT(t28))));
+    const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t13*nhm_fmin(0, t47)/NHM_SQRT(NHM_SQRT(t33)) + nhm_fmax(0, t47)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhatM = nhm_fmax(0, t45)*nhm_fmin(1, nhm_fmax(0, t44*(-QhatM + QmaxM))) + nhm_fmin(0, t45)*nhm_fmin(1, nhm_fmax(0, t44*(QhatM + QmaxM)));
-    const real dQhatS = nhm_fmax(0, t47)*nhm_fmin(1, nhm_fmax(0, t46*(-QhatS + QmaxS))) + nhm_fmin(0, t47)*nhm_fmin(1, nhm_fmax(0, t46*(QhatS + QmaxS)));
+    const real dQhatM = nhm_fmax(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(-QhatM + QmaxM))) + nhm_fmin(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(QhatM + QmaxM)));
+    const real dQhatS = nhm_fmax(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(-QhatS + QmaxS))) + nhm_fmin(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(QhatS + QmaxS)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t34;
-    const real e5 = t21;
+    const real e1 = t39;
+    const real e5 = t25;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

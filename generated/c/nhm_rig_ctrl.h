@@ -7,7 +7,7 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   emitter    nhm_sym/emit/c sha256:83c70e96967fec9d
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_RIG_CTRL_H
@@ -151,10 +151,12 @@ extern "C" {
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
- *     k1 > 0, k2 > 0, d1 >= 0, d2 >= 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0, rho > 0,
+ *     k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0, rho > 0,
  *     Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0, c01 >= 0,
- *     c02 >= 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, gQS >= 0, sQS >= 0,
- *     QmaxS > 0, QlayS > 0;
+ *     c02 >= 0, LM > 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0, gQS >= 0,
+ *     sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0
+ *     (d1 > 0, d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1
+ *     y1' + d2 y2')/(d1 + d2));
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     piston 2 inside its stroke (|y2| < y02);
@@ -176,10 +178,10 @@ int nhm_rig_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_ctrl() returns for the other inputs. */
-#define NHM_RIG_CTRL_HOISTED_SIZE      39 /* constants the per-call part reads */
+#define NHM_RIG_CTRL_HOISTED_SIZE      40 /* constants the per-call part reads */
 typedef struct {
     real p[31]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
-    real c[39]; /* the parameter-only subexpressions (at least one member: C99) */
+    real c[40]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_ctrl_hoisted;
 
 int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31]);

@@ -7,7 +7,7 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:1aa4e6a4285eb388
- *   emitter    nhm_sym/emit/c sha256:95090b18d8389ada
+ *   emitter    nhm_sym/emit/c sha256:83c70e96967fec9d
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_RIG_REDUCED_CTRL_H
@@ -111,7 +111,7 @@ extern "C" {
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
  *     A1 > 0, y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, ps > 0, xv_max > 0,
- *     c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0;
+ *     c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0, dp_reg > 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];
@@ -130,10 +130,10 @@ int nhm_rig_reduced_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_reduced_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
-#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 10 /* constants the per-call part reads */
+#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 12 /* constants the per-call part reads */
 typedef struct {
     real p[16]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
-    real c[10]; /* the parameter-only subexpressions (at least one member: C99) */
+    real c[12]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
 int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]);

@@ -42,7 +42,14 @@ def _reference(port: Port, rng: np.random.Generator) -> np.ndarray:
     return np.asarray(rng.uniform(-1, 1, port.size) * scale)
 
 
+FLOW_BIAS = 0.02
+"""m/s: a flow-bias estimate (unit m/s, signed) sampled in +-FLOW_BIAS, the size +-50 %
+leakage reaches at 40 bar (the rig designs' Qhat)."""
+
+
 def _estimates(port: Port, rng: np.random.Generator) -> np.ndarray:
+    if port.units and all(u == "m/s" for u in port.units):
+        return rng.uniform(-FLOW_BIAS, FLOW_BIAS, port.size)
     # estimates bound error rates: m/s^2 for velocity steps, Pa/s for pressure steps
     pressure_like = np.array([i % 3 == 2 or port.size == 2 and i == 1 for i in range(port.size)])
     return rng.uniform(0, 1, port.size) * np.where(pressure_like, 1e5, 1.0)

@@ -106,16 +106,25 @@ def quasi_static_velocity(pressure_rate: sp.Expr, velocity: sp.Symbol) -> sp.Exp
 
 
 def _nominal(e: sp.Expr, G: dict[str, sp.Symbol]) -> sp.Expr:
-    """Nominal leakage, and the bypass orifice's root with its slope bounded at ``dp = 0``.
+    """Nominal leakage, and every root of a pressure with its slope bounded at zero.
 
-    ``ssqrt(dp)`` has an unbounded slope at ``dp = 0``, where a creeping cylinder's bypass
-    holds its chambers: the law would feed the pressure sensors' noise (and the oil
-    column's ripple) to the spool with an unbounded gain. ``dp (dp^2 + dp_reg^2)^(-1/4)``
-    is the root to 1 % for ``|dp| > 7 dp_reg`` and smooth through zero; the flow it
-    leaves out near zero is a bias ``Qhat`` takes up.
+    ``ssqrt(dp)`` of the bypass has an unbounded slope at ``dp = 0``, where a creeping
+    cylinder's bypass holds its chambers: the law would pass the pressure sensors' noise
+    (and the oil column's ripple) to the spool with an unbounded gain; it becomes
+    ``dp (dp^2 + dp_reg^2)^(-1/4)``. The valve's ``sqrt(ps - p)`` and ``sqrt(p)`` vanish
+    at the closed ends of the pressure domain, where the valve's inverse would divide by
+    zero; they become ``(d^2 + dp_reg^2)^(1/4)``. Each is its root to 1 % for
+    ``|d| > 7 dp_reg`` and smooth through zero; the flow the change leaves out near zero is
+    a bias ``Qhat`` takes up.
     """
     e = e.xreplace({P["c1"]: NOMINAL["c01"], P["c2"]: NOMINAL["c02"]})
-    return e.replace(SignedSqrt, lambda d: d * (d**2 + G["dp_reg"] ** 2) ** sp.Rational(-1, 4))
+    reg = G["dp_reg"]
+    pressures = set(Z[6:])
+    e = e.replace(SignedSqrt, lambda d: d * (d**2 + reg**2) ** sp.Rational(-1, 4))
+    return e.replace(
+        lambda a: a.is_Pow and a.exp == sp.S.Half and bool(a.base.free_symbols & pressures),
+        lambda a: (a.base**2 + reg**2) ** sp.Rational(1, 4),
+    )
 
 
 def _rows(

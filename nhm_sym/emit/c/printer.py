@@ -69,7 +69,7 @@ class CPrinter(C99CodePrinter):
     def _print_Half(self, expr: sp.Expr) -> str:
         return literal(0.5)
 
-    # --- powers: small integers as products, halves as square roots
+    # --- powers: small integers as products, halves and quarters as square roots
     def _print_Pow(self, expr: sp.Pow) -> str:
         if expr.is_number:
             return literal(_real_number(expr))
@@ -86,6 +86,9 @@ class CPrinter(C99CodePrinter):
             root = f"NHM_SQRT({self._print(base)})"
             term = root if k == 0 else f"({'*'.join([b] * k)}*{root})"
             return term if ex > 0 else f"1/{term}"
+        if ex.is_Rational and ex.q == 4 and abs(int(ex.p)) == 1:  # quarter powers: two roots
+            root = f"NHM_SQRT(NHM_SQRT({self._print(base)}))"
+            return root if ex > 0 else f"1/{root}"
         return f"NHM_POW({self._print(base)}, {self._print(ex)})"
 
     # --- functions: each to a macro or helper of nhm_common.h
