@@ -7,7 +7,7 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:e3c83accffafd2df
+ *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
