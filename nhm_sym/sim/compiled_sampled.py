@@ -1,0 +1,459 @@
+"""The sampled (rig) loop as one compiled CasADi call: what :mod:`nhm_sym.sim.sampled` does
+per sample, without Python between the samples.
+
+One sample of the rig's loop is a function of what the loop carries (plant state,
+estimates, the last reading, the delay line) and of what it is given (the sample's time,
+its pre-drawn sensor noise, whether it is the first): sensors (noise, then quantization
+by ``step * rint(value / step)``, ties to even as numpy), the backward difference of an
+unmeasured velocity, the delay line, the control law once, the command's stroke, the
+plant over the interval by CVODES with the command held, the estimates by forward Euler.
+That sample is chained over the run by ``Function.mapaccum``; the plant's integrator and
+the sample's arithmetic are compiled by CasADi's JIT (the system compiler, ``-O2``, no
+``-ffast-math``) and cached on disk as :mod:`nhm_sym.sim.compiled` caches its loops. The
+noise is drawn beforehand by the same seeded :class:`~nhm_sym.sim.sensors.NoiseSource`
+(a channel's stream is the same drawn at once or one value per sample).
+
+Each operation is the Python loop's, in its order, so a run is that loop's run up to the
+last bits of CVODES (its Jacobian is the same expression, compiled instead of
+interpreted). What the Python loop decides per sample is decided here on the returned
+trajectory:
+
+- a piston at its end stop or a pressure out of ``[0, ps]`` between two samples: the run
+  is cut there exactly as the Python loop cuts it (event located by the same linear
+  interpolation, the last sample's signals kept);
+- anything else the Python loop treats specially (a spool reaching its hard stop, whose
+  impact rule restarts the interval; a non-finite law output or plant state; CVODES
+  failing in an interval) before that: the run is redone by
+  :func:`~nhm_sym.sim.sampled.run_sampled`, whose result is returned (``meta["backend"]``
+  says which ran).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import time
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from functools import lru_cache
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from .. import checked
+from ..errors import ParameterError
+from ..params import Parameters
+from ..signals import ReferenceSignal
+from .api import (
+    PAPER_STEP,
+    _check_carries,
+    _check_options,
+    _resolve_plant,
+    _rig_meta,
+    _with_valve,
+    changed_params,
+    versions,
+)
+from .arguments import real
+from .compiled import _cached, _jit_options, cache_dir
+from .cvodes import _crossing
+from .events import (
+    END_STOP_CLEARANCE,
+    PRESSURE_MARGIN,
+    Event,
+    absolute_tolerances,
+    check_inside,
+    stop_events,
+)
+from .functions import FunctionInfo, designs, function_info, load_function, param_vector
+from .result import SimulationResult, SolverStats
+from .sampled import (
+    SAMPLED_MAX_STEPS,
+    STOP_REACHED_REL,
+    SampledRun,
+    _collect,
+    _controller,
+    _inputs_rule,
+    _Stops,
+    run_sampled,
+    sensors_for,
+)
+from .scenario import SCENARIOS, Scenario
+from .sensors import NoiseSource
+from .start import check_compatible, initial
+
+__all__ = [
+    "CompiledSampled",
+    "compiled_sampled",
+    "prepare",
+    "run_compiled_sampled",
+    "simulate",
+    "simulate_sampled",
+]
+
+
+@dataclass(frozen=True)
+class CompiledSampled:
+    """The compiled sampled loop of one plant, design, reference, scenario and virtual-law
+    parameter vector; ``run``: the whole run in one call (see :func:`compiled_sampled`).
+
+    ``measured``: indices of the measured plant states (in the sensors' order);
+    ``steps``: their quantization steps; ``n_samples``: the run's last sample index.
+    """
+
+    run: ca.Function
+    measured: tuple[int, ...]
+    steps: tuple[float, ...]
+    n_samples: int
+    delay: int
+    key: str
+
+
+def _rint(z: ca.SX) -> ca.SX:
+    """``numpy.rint(z)``, exactly: nearest integer, ties to even.
+
+    ``z - floor(z)`` is exact in binary floating point, so the comparison with 1/2 is; a
+    tie goes to the even neighbour. (The shorter ``(z + 2^52) - 2^52`` is folded to ``z``
+    by CasADi's simplifier.)
+    """
+    r = ca.floor(z)
+    d = z - r
+    odd = ca.fabs(ca.fmod(r, 2)) == 1
+    return ca.if_else(d > 0.5, r + 1, ca.if_else(d < 0.5, r, ca.if_else(odd, r + 1, r)))
+
+
+def _sample_fn(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: ReferenceSignal,
+               pv: np.ndarray, n: int, measured: tuple[int, ...], steps: tuple[float, ...],
+               rule: list[tuple[int, int]], delay: int, Ts: float,
+               spool_limit: float | None) -> ca.Function:  # fmt: skip
+    """One sample up to the law: sensors, difference, delay, law, stroke (see the module).
+
+    ``(x, prev, buf, t, w, first, dhat, pc) -> (reading, xm, fed, u, u_plant, dd, e,
+    xd, r, buf')``; ``rule``: per law input ``(0, j)`` reading ``j``, ``(1, j)`` its
+    difference; ``buf``: the delay line, oldest first.
+    """
+    ctrl = _controller(cinfo, vinfo, reference, pv)
+    nm, ni = len(measured), cinfo.inputs[0].size
+    x, prev, w = ca.SX.sym("x", n), ca.SX.sym("prev", nm), ca.SX.sym("w", nm)
+    buf, t, first = ca.SX.sym("buf", delay * ni), ca.SX.sym("t"), ca.SX.sym("first")
+    dhat, pc = ca.SX.sym("dhat", cinfo.input("dhat").size), ca.SX.sym("pc", cinfo.params.size)
+    reading = []
+    for j, (i, step) in enumerate(zip(measured, steps, strict=True)):
+        v = x[i] + w[j]
+        reading.append(step * _rint(v / step) if step > 0 else v)
+    rd = ca.vertcat(*reading)
+    last = ca.if_else(first, rd, prev)  # the first sample differences against itself
+    xm = ca.vertcat(*[rd[j] if how == 0 else (rd[j] - last[j]) / Ts for how, j in rule])
+    if delay == 0:
+        fed, nxt = xm, buf
+    else:
+        line = ca.if_else(first, ca.repmat(xm, delay, 1), buf)  # the first sample fills it
+        fed, nxt = line[:ni], ca.vertcat(line[ni:], xm)
+    u, dd, e, xd, r = ctrl(t, fed, dhat, pc)
+    up = u if spool_limit is None else ca.fmin(ca.fmax(u, -spool_limit), spool_limit)
+    return ca.Function("nhm_rig_sample", [x, prev, buf, t, w, first, dhat, pc],
+                       [rd, xm, fed, u, up, dd, e, xd, r, nxt])  # fmt: skip
+
+
+def _plant_integrator(pinfo: FunctionInfo, rtol: float, Ts: float, name: str) -> ca.Function:
+    """CVODES over one interval, as the Python loop's: ``(x / scale, [u, pp, scale, mask])``."""
+    fp = load_function(pinfo.name)
+    n, nu, npp = pinfo.inputs[0].size, pinfo.inputs[1].size, pinfo.params.size
+    xs, tau = ca.MX.sym("xs", n), ca.MX.sym("tau")
+    par = ca.MX.sym("par", nu + npp + 2 * n)
+    u, pp = par[:nu], par[nu : nu + npp]
+    scale, mask = par[nu + npp : nu + npp + n], par[nu + npp + n :]
+    ode = Ts * mask * fp(xs * scale, u, pp) / scale
+    opts = {"abstol": 1.0, "reltol": rtol, "max_num_steps": SAMPLED_MAX_STEPS,
+            "show_eval_warnings": False, "disable_internal_warnings": True}  # fmt: skip
+    dae = {"x": xs, "t": tau, "p": par, "ode": ode}
+    return ca.integrator(name, "cvodes", dae, 0.0, [1.0], {**opts, **_jit_options(name)})
+
+
+def _run_fn(sample: ca.Function, plant: ca.Function, sizes: tuple[int, ...], Ts: float,
+            n_samples: int, name: str) -> ca.Function:  # fmt: skip
+    """The whole run: ``n_samples`` samples with their intervals chained, then the last one.
+
+    ``(carry0, T, W, FIRST, pp, pc, scale, mask, t_last, w_last) -> (carries, records,
+    last)``: a carry is ``[x, dhat, reading, delay line]`` after each interval; a record,
+    per sample,
+    ``[x, dhat, u, e, xd, r, xm, fed, dd]`` (``u`` before the stroke's limit).
+    """
+    n, nd, nm, nbuf, npp = sizes
+    carry = ca.MX.sym("carry", n + nd + nm + nbuf)
+    t, w, first = ca.MX.sym("t"), ca.MX.sym("w", nm), ca.MX.sym("first")
+    pp, pc = ca.MX.sym("pp", npp), ca.MX.sym("pc", sample.size1_in(7))
+    scale, mask = ca.MX.sym("scale", n), ca.MX.sym("mask", n + nd)
+    x, dhat = carry[:n], carry[n : n + nd]
+    prev, buf = carry[n + nd : n + nd + nm], carry[n + nd + nm :]
+    rd, xm, fed, u, up, dd, e, xd, r, nxt = sample(x, prev, buf, t, w, first, dhat, pc)
+    xf = plant(x0=x / scale, p=ca.vertcat(up, pp, scale, mask[:n]))["xf"] * scale
+    dnext = dhat + Ts * mask[n:] * dd  # the Python loop's order: (Ts * mask) * dd
+    record = ca.vertcat(x, dhat, u, e, xd, r, xm, fed, dd)
+    ins = [carry, t, w, first, pp, pc, scale, mask]
+    step = ca.Function(f"{name}_step", ins, [ca.vertcat(xf, dnext, rd, nxt), record])
+    chain = step.mapaccum(f"{name}_chain", n_samples, [0], [0])
+    T, W = ca.MX.sym("T", 1, n_samples), ca.MX.sym("W", nm, n_samples)
+    F = ca.MX.sym("F", 1, n_samples)
+    carries, records = chain(carry, T, W, F, pp, pc, scale, mask)
+    end = carries[:, -1]
+    t_last, w_last = ca.MX.sym("t_last"), ca.MX.sym("w_last", nm)
+    x_end, d_end = end[:n], end[n : n + nd]
+    prev_end, buf_end = end[n + nd : n + nd + nm], end[n + nd + nm :]
+    _, xm, fed, u, _, dd, e, xd, r, _ = sample(x_end, prev_end, buf_end, t_last, w_last, 0,
+                                               d_end, pc)  # fmt: skip
+    last = ca.vertcat(end[:n], end[n : n + nd], u, e, xd, r, xm, fed, dd)
+    return ca.Function(name, [carry, T, W, F, pp, pc, scale, mask, t_last, w_last],
+                       [carries, records, last])  # fmt: skip
+
+
+@lru_cache(maxsize=16)
+def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionInfo | None,
+                     reference: ReferenceSignal, pv: tuple[float, ...],
+                     scenario: Scenario) -> CompiledSampled:  # fmt: skip
+    """The compiled sampled loop (compiled once per machine, cached; see the module)."""
+    assert scenario.control_rate is not None
+    Ts = 1.0 / scenario.control_rate
+    n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
+    xport = pinfo.inputs[0]
+    n = xport.size
+    sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
+    chans = [ch for ch in sensors.channels if ch.measured]
+    measured = tuple(xport.elements.index(ch.name) for ch in chans)
+    steps = tuple(ch.step for ch in chans)
+    rule = [(0 if how == "read" else 1, sensors.measured.index(name))
+            for how, name in _inputs_rule(cinfo, sensors)]  # fmt: skip
+    args = (cinfo, vinfo, reference, np.array(pv), n, measured, steps, rule, scenario.delay, Ts,
+            scenario.spool_limit)  # fmt: skip
+    plain = _sample_fn(*args)
+    fp = load_function(pinfo.name)
+    digest = hashlib.sha256()
+    parts = (
+        ca.CasadiMeta.version(),
+        plain.serialize(),
+        fp.serialize(),
+        repr(Ts),
+        repr(scenario.rtol),
+        n_samples,
+        SAMPLED_MAX_STEPS,
+        repr(_jit_options("")),
+    )
+    for part in parts:
+        digest.update(str(part).encode())
+    key = digest.hexdigest()[:20]
+    name = f"nhm_rig_{key}"
+    sizes = (n, cinfo.input("dhat").size, len(measured), scenario.delay * cinfo.inputs[0].size,
+             pinfo.params.size)  # fmt: skip
+
+    def build() -> ca.Function:
+        sample = ca.Function(f"{name}_sample", plain.sx_in(), plain.call(plain.sx_in()),
+                             _jit_options(f"{name}_sample"))  # fmt: skip
+        plant = _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant")
+        return _run_fn(sample, plant, sizes, Ts, n_samples, name)
+
+    run = _cached(cache_dir() / f"{name}.casadi", build)
+    return CompiledSampled(run, measured, steps, n_samples, scenario.delay, key)
+
+
+def _candidates(pinfo: FunctionInfo, params: Parameters, X: np.ndarray) -> np.ndarray:
+    """Samples where a stop event may fire (its bounds, vectorized); :func:`_crossing` decides."""
+    port = pinfo.inputs[0]
+    limits = dict(port.limits)
+    hit: np.ndarray = ~np.all(np.isfinite(X), axis=1)
+    for i, (n, role) in enumerate(zip(port.elements, port.roles, strict=True)):
+        if role == "piston":
+            hit |= np.abs(X[:, i]) >= params.value(limits[n]) - END_STOP_CLEARANCE
+        elif role == "pressure":
+            hit |= (X[:, i] <= PRESSURE_MARGIN) | (X[:, i] >= params.ps - PRESSURE_MARGIN)
+    return np.nonzero(hit)[0]
+
+
+Hit = tuple[float, np.ndarray, str, bool]
+
+
+def _first_event(events: list[Event], pinfo: FunctionInfo, params: Parameters, t: np.ndarray,
+                 X: np.ndarray) -> tuple[int, Hit] | None:  # fmt: skip
+    for k in _candidates(pinfo, params, X):
+        if k > 0:
+            hit = _crossing(events, t[k - 1], X[k - 1], t[k], X[k])
+            if hit is not None:
+                return int(k), hit
+    return None
+
+
+def _special(stops: _Stops, X: np.ndarray, u: np.ndarray, dd: np.ndarray) -> int | None:
+    """The first sample the Python loop treats otherwise than this one (see the module):
+    ``j`` for a spool at its stop or a non-finite state at sample ``j``, ``j + 1`` for a
+    non-finite law output at ``j`` (that sample is still recorded, an event at it wins)."""
+    reach = stops.limit * (1 - STOP_REACHED_REL)
+    bad = [int(j) for j in np.nonzero(np.any(np.abs(X[:, stops.pos]) >= reach, axis=1))[0]]
+    bad += list(np.nonzero(~np.all(np.isfinite(X), axis=1))[0])
+    law = ~(np.all(np.isfinite(u), axis=1) & np.all(np.isfinite(dd), axis=1))
+    bad += [int(j) + 1 for j in np.nonzero(law)[0]]
+    return min(bad) if bad else None
+
+
+def run_compiled_sampled(
+    pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionInfo | None,
+    reference: ReferenceSignal, pv: np.ndarray, pp: np.ndarray, pc: np.ndarray,
+    x0: np.ndarray, d0: np.ndarray, mask: np.ndarray, events: list[Event], atol: np.ndarray,
+    scenario: Scenario, params: Parameters, meta: Mapping[str, object],
+) -> SampledRun:  # fmt: skip
+    """:func:`~nhm_sym.sim.sampled.run_sampled`, its arguments, compiled (see the module)."""
+    started = time.perf_counter()
+    cl = compiled_sampled(pinfo, cinfo, vinfo, reference, tuple(float(v) for v in pv),
+                          _shape(scenario))  # fmt: skip
+    xport = pinfo.inputs[0]
+    n, nd, N = xport.size, len(d0), cl.n_samples
+    stops = _Stops(xport.elements, xport.roles, params.xv_max)
+    sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
+    noise = NoiseSource(sensors)
+    W = np.array([noise.draw(name, N + 1) for name in sensors.measured]).reshape(-1, N + 1)
+    assert scenario.control_rate is not None
+    Ts = 1.0 / scenario.control_rate
+    T = np.arange(N + 1) * Ts
+    x = stops.project(x0)
+    carry0 = np.concatenate([x, d0, np.zeros(len(cl.measured) + cl.delay * cinfo.inputs[0].size)])
+    first = np.zeros(N)
+    first[0] = 1.0
+
+    def fallback(why: str) -> SampledRun:  # the Python loop's run; meta says why it ran
+        out = {**meta, "backend": "casadi", "compiled_fallback": why}
+        return run_sampled(pinfo, cinfo, vinfo, reference, pv, pp, pc, x0, d0, mask, events,
+                           atol, scenario, params, out)  # fmt: skip
+
+    try:
+        carries, records, last = cl.run(carry0, T[:N], W[:, :N], first, pp, pc, atol[:n], mask,
+                                        T[N], W[:, N])  # fmt: skip
+    except RuntimeError:  # CVODES failed in some interval: the Python loop says where and why
+        return fallback("cvodes failed")
+    R = np.hstack([np.asarray(records), np.asarray(last)]).T
+    widths = [n, nd, cinfo.output("u").size, cinfo.output("e").size,
+              vinfo.output("xd").size if vinfo else 0, cinfo.input("r").size,
+              cinfo.inputs[0].size, cinfo.inputs[0].size, nd]  # fmt: skip
+    X, D, U, E, XD, Rr, M, F, DD = np.split(R, np.cumsum(widths)[:-1], axis=1)
+    found = _first_event(events, pinfo, params, T, X)
+    special = _special(stops, X, U, DD)
+    if special is not None and (found is None or special <= found[0]):
+        return fallback(f"special at sample {special}")
+    if scenario.spool_limit is not None:
+        U = np.clip(U, -scenario.spool_limit, scenario.spool_limit)
+    ts, reason, stop = list(T), None, None
+    blocks = {"x": X, "d": D, "u": U, "e": E, "xd": XD, "r": Rr, "m": M, "f": F}
+    if found is not None:  # cut as the Python loop cuts: the last sample's signals kept
+        k, (te, xe, what, failed) = found
+        ts = [*T[:k], te]
+        blocks = {key: np.vstack([b[:k], b[k - 1 : k]]) for key, b in blocks.items()}
+        blocks["x"][-1] = xe
+        reason, stop = f"{what} at t = {te:.4f} s", te
+    rows = {key: list(b) for key, b in blocks.items()}
+    stats = SolverStats(len(ts) - 1, 0, 0, time.perf_counter() - started)
+    out = {**meta, "backend": "compiled", "compiled": cl.key}
+    return _collect(pinfo, cinfo, vinfo, ts, rows, reason, stop, stats, out,
+                    found is not None and found[1][3])  # fmt: skip
+
+
+def _shape(scenario: Scenario) -> Scenario:
+    """What of ``scenario`` shapes the compiled function: not the noise (it is an input),
+    the seed, the valve's bandwidth (a plant parameter) or the progress bar."""
+    return replace(scenario, seed=0, progress=False, position_noise=0.0, pressure_noise=0.0,
+                   valve_bandwidth=None, valve_damping=None)  # fmt: skip
+
+
+def _functions(plant: str, design: str, scenario: Scenario) -> tuple[FunctionInfo, ...]:
+    """The plant's, the law's and (or None) the virtual law's function info."""
+    if not isinstance(scenario, Scenario) or not scenario.sampled:
+        raise ParameterError("the compiled sampled loop needs a Scenario with control_rate")
+    plant_fn = _resolve_plant(plant, scenario.valve)
+    if design not in designs():
+        raise ParameterError(f"unknown design {design!r}; known: {list(designs())}")
+    info = designs()[design]
+    _check_carries(design, plant_fn, info.plants)
+    pinfo, cinfo = function_info(plant_fn), function_info(info.controller)
+    check_compatible(design, cinfo, pinfo)
+    return pinfo, cinfo, *((function_info(info.virtual),) if info.virtual else ())
+
+
+def prepare(plant: str, design: str, reference: ReferenceSignal = PAPER_STEP,
+            scenario: Scenario = SCENARIOS["rig"], params: Parameters | None = None,
+            ) -> CompiledSampled:  # fmt: skip
+    """Compile (or load from the cache) the loop :func:`simulate_sampled` of these runs."""
+    pinfo, cinfo, *virtual = _functions(plant, design, scenario)
+    vinfo = virtual[0] if virtual else None
+    nominal = _with_valve(params or Parameters(), scenario)
+    pv = param_vector(vinfo, nominal) if vinfo is not None else np.zeros(0)
+    return compiled_sampled(pinfo, cinfo, vinfo, reference, tuple(float(v) for v in pv),
+                            _shape(scenario))  # fmt: skip
+
+
+def simulate_sampled(
+    plant: str = "reduced_lugre",
+    design: str = "paper_reduced",
+    reference: ReferenceSignal = PAPER_STEP,
+    scenario: Scenario = SCENARIOS["rig"],
+    *,
+    leakage: float = 0.0,
+    friction: float = 0.0,
+    adaptive: bool = True,
+    params: Parameters | None = None,
+    actual: Parameters | None = None,
+    x0: tuple[float, ...] | None = None,
+    label: str = "",
+) -> SampledRun:
+    """:func:`nhm_sym.sim.simulate_sampled` of ``design`` on ``plant``, compiled.
+
+    ``params``: the controller's nominal parameters (default Table II, the scenario's
+    valve bandwidth and damping where it sets them); ``actual``: the plant's (default
+    ``params.perturbed(friction, leakage)``; if given, ``friction`` and ``leakage`` must be
+    0). The emitted gains are used.
+
+    Raises
+    ------
+    ParameterError, ShapeError, DomainError, DesignError
+        On invalid arguments, before anything is integrated.
+    """
+    _check_options(design, scenario, reference)
+    pinfo, cinfo, *virtual = _functions(plant, design, scenario)
+    vinfo = virtual[0] if virtual else None
+    leakage = real("leakage", leakage, -1.0)
+    friction = real("friction", friction, -1.0)
+    nominal = _with_valve(params or Parameters(), scenario)
+    if actual is not None and (leakage or friction):
+        raise ParameterError("give friction and leakage inside `actual`, not both")
+    if actual is not None and not isinstance(actual, Parameters):
+        raise ParameterError(f"actual must be a Parameters object, got {actual!r}")
+    actual = actual or nominal.perturbed(friction=friction, leakage=leakage)
+    info = designs()[design]
+    pp = param_vector(pinfo, actual)
+    checked.check_params(pinfo.name, pinfo.params.elements, pp,
+                         rules=checked.manifest_rules(pinfo.name))  # fmt: skip
+    pv = param_vector(vinfo, nominal) if vinfo is not None else np.zeros(0)
+    x_init, pc, d_init = initial(pinfo, cinfo, actual, nominal, reference.start, x0, None,
+                                 None, None, info.bounds, info.preload)  # fmt: skip
+    checked.check_params(cinfo.name, cinfo.params.elements, pc,
+                         rules=checked.manifest_rules(cinfo.name))  # fmt: skip
+    port, est = pinfo.inputs[0], cinfo.input("dhat")
+    names, units = port.elements + est.elements, port.units + est.units
+    mask = np.ones(len(names))
+    if not adaptive:
+        mask[port.size :] = 0.0
+    events = stop_events(port.elements, port.roles, dict(port.limits), actual, names)
+    check_inside(events, x_init)
+    X0 = np.concatenate([x_init, d_init])
+    atol = absolute_tolerances(names, units, port.roles, X0, scenario.rtol)
+    meta = {
+        "plant": pinfo.name, "design": design, "reference": repr(reference),
+        "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
+        "method": "sampled cvodes", "rtol": scenario.rtol, "jacobian": True,
+        "spool_limit": scenario.spool_limit, "frozen": [], "label": label,
+        "params": changed_params(nominal), "x0": [float(v) for v in x_init],
+        "dhat0": [float(v) for v in d_init], "versions": versions(), **_rig_meta(scenario),
+    }  # fmt: skip
+    return run_compiled_sampled(pinfo, cinfo, vinfo, reference, pv, pp, pc, x_init, d_init,
+                                mask, events, atol, scenario, actual, meta)  # fmt: skip
+
+
+def simulate(*args: Any, **options: Any) -> SimulationResult:
+    """:func:`simulate_sampled`'s :class:`SimulationResult` (its arguments)."""
+    return simulate_sampled(*args, **options).result
