@@ -326,7 +326,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     ----------
     args : argparse.Namespace
         Parsed arguments: ``out``, ``design``, ``runs``, ``seed``, ``workers``,
-        ``scheduler``, ``t_end``, ``no_figures``.
+        ``scheduler``, ``t_end``, ``scenario``, ``no_figures``.
 
     Returns
     -------
@@ -336,7 +336,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     report = _load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
-        t_end=float(args.t_end), figures=not args.no_figures,
+        t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
     )  # fmt: skip
     print(report)
     return 0
@@ -547,6 +547,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="a running Dask scheduler (tcp://host:8786) instead of a local cluster",
     )
     p.add_argument("--t-end", type=float, default=3.0, help="s, length of each run")
+    p.add_argument("--scenario", choices=("ideal", "rig"), default="ideal",
+                   help="ideal: the continuous loop; rig: the sampled rig preset (compiled), "
+                        "the valve bandwidth and the noise seed drawn too")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
     p.set_defaults(handler=_cmd_campaign)
 

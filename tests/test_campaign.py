@@ -92,6 +92,30 @@ def test_same_seed_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
     assert all(r["completed"] for r in one.rows) and not any(r["error"] for r in one.rows)
 
 
+def test_rig_campaign_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
+    one = cp.campaign("ours_reduced", runs=4, seed=3, scenario="rig", t_end=SHORT, workers=1,
+                      chunk=2)  # fmt: skip
+    two = cp.campaign("ours_reduced", runs=4, seed=3, scenario="rig", t_end=SHORT, workers=2,
+                      chunk=2)  # fmt: skip
+    assert ct.write_table(one, tmp_path / "one").read_bytes() == (
+        ct.write_table(two, tmp_path / "two").read_bytes()
+    )
+    assert set(cp.RIG_METRICS) <= set(one.columns) and {"f_v", "noise_seed"} <= set(one.inputs)
+    pts = [cp.Point(i, "ours_reduced", tuple(d.items()))
+           for i, d in enumerate(dist.draw(3, 4, "rig"))]  # fmt: skip
+    here = cp.run_chunk(cp.CampaignSpec("rig", SHORT), pts)
+    for r, h in zip(one.rows, here, strict=True):
+        assert {k: r[k] for k in h} == h
+    # each run's own noise seed and valve: no two runs read the same
+    assert (
+        len({r["jitter_std"] for r in one.rows}) == 4
+        or len({r["peak_error"] for r in one.rows}) == 4
+    )
+    back = ct.read_table(tmp_path / "one.csv")
+    assert [r["saturation"] for r in back] == [r["saturation"] for r in one.rows]
+    assert all(r["completed"] for r in one.rows) and not any(r["error"] for r in one.rows)
+
+
 def test_a_lost_worker_costs_only_its_chunk_and_a_failed_run_is_a_row(tmp_path: Path) -> None:
     marker = tmp_path / "killed"
     pts = [cp.Point(i, "ours_reduced", tuple(d.items()))
@@ -124,7 +148,7 @@ def test_bad_campaign_arguments() -> None:
     with pytest.raises(ParameterError, match="unknown design"):
         cp.campaign("nope", runs=2)
     with pytest.raises(ParameterError, match="scenario"):
-        cp.campaign("ours", runs=2, scenario="rig")
+        cp.campaign("ours", runs=2, scenario="sweep")
     with pytest.raises(ParameterError, match="workers"):
         cp.run_points([], cp.CampaignSpec(), workers=0)
     with pytest.raises(ParameterError, match="chunk"):

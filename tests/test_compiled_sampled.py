@@ -86,9 +86,14 @@ def test_a_run_that_stops_stops_where_the_python_loop_does(design: str) -> None:
 
 
 def test_an_event_is_cut_on_the_compiled_trajectory() -> None:
-    # the paper's full design at 2 kHz: a pressure leaves [0, ps] after ~20 ms
+    # the paper's full design at 2 kHz: p2 reaches zero in the run's last interval, so the
+    # compiled run integrates nothing beyond it (past it CVODES fails: the Python loop's run)
+    a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.0195))
+    assert b.result.meta["backend"] == "compiled"
+    assert a.result.stop_reason and "pressure p2 below zero" in a.result.stop_reason
+    _agree(a, b)
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.1))
-    assert a.result.stop_reason and "pressure" in a.result.stop_reason
+    assert b.result.meta["compiled_fallback"] == "cvodes failed"
     _agree(a, b)
 
 

@@ -14,9 +14,11 @@ worker lost mid-chunk costs that chunk, which the scheduler reruns elsewhere; a 
 kills worker after worker (Dask's ``allowed-failures``) becomes rows naming that.
 
 Run functions are registered by name in :data:`RUNNERS`: ``ideal`` (the compiled ideal
-loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters) and ``sweep`` (the
-sweep's relative friction and leakage deviations through
-:func:`~nhm_sym.experiments.runs.run_step`). The sampled rig plugs in as another entry.
+loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters), ``rig`` (the
+compiled sampled loop, :mod:`nhm_sym.sim.compiled_sampled`, under the ``rig`` preset with
+the drawn plant parameters, valve bandwidth and noise seed; its rows add
+:data:`RIG_METRICS`) and ``sweep`` (the sweep's relative friction and leakage deviations
+through :func:`~nhm_sym.experiments.runs.run_step`).
 """
 
 from __future__ import annotations
@@ -27,27 +29,31 @@ import os
 import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, fields, replace
 from typing import Any
+
+import numpy as np
 
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
-from ..sim import compiled
+from ..sim import compiled, compiled_sampled
 from .distributions import applicable, draw, plant_parameters
-from .metrics import StepMetrics, step_metrics
+from .metrics import RigMetrics, StepMetrics, rig_metrics, step_metrics
 from .runs import STEP, T_END, output_of, run_step
 from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, TARGET_SETTLING
 
 __all__ = [
     "DEFAULT_CHUNK",
     "METRICS",
+    "RIG_METRICS",
     "RUNNERS",
     "Campaign",
     "CampaignSpec",
     "Point",
     "campaign",
     "meets_targets",
+    "metric_columns",
     "run_chunk",
     "target_checks",
     "run_points",
@@ -60,6 +66,9 @@ against the scheduler's ~1 ms per task, short enough that a lost worker costs li
 
 METRICS: tuple[str, ...] = tuple(f.name for f in fields(StepMetrics))
 """The metric columns, every field of :class:`~nhm_sym.experiments.metrics.StepMetrics`."""
+RIG_METRICS: tuple[str, ...] = tuple(f.name for f in fields(RigMetrics) if f.name != "step")
+"""The further columns of a ``rig`` campaign: the rest of
+:class:`~nhm_sym.experiments.metrics.RigMetrics` (a frequency that is not there is NaN)."""
 
 
 @dataclass(frozen=True)
@@ -79,35 +88,69 @@ class Point:
     inputs: tuple[tuple[str, float], ...]
 
 
-def scenario_of(spec: CampaignSpec) -> sim.Scenario:
-    """The ideal loop of a campaign run: the valve's stroke limits the spool, quiet."""
+def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
+    """The loop of a campaign run, the valve's stroke limiting the spool, quiet: the ideal
+    loop, or for ``rig`` the preset with the run's sensor noise seed."""
+    if spec.runner == "rig":
+        return replace(sim.SCENARIOS["rig"], t_end=spec.t_end, spool_limit=Parameters().xv_max,
+                       progress=False, seed=noise_seed)  # fmt: skip
     return sim.Scenario(t_end=spec.t_end, spool_limit=Parameters().xv_max, progress=False)
 
 
-def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[StepMetrics, str | None]:
+Metrics = dict[str, Any]
+
+
+def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     actual = plant_parameters(dict(point.inputs))
     plant = sim.designs()[point.design].plants[0]
     r = compiled.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual)
-    return step_metrics(r, output_of(point.design)), r.stop_reason
+    return asdict(step_metrics(r, output_of(point.design))), r.stop_reason
 
 
-def _run_sweep(point: Point, spec: CampaignSpec) -> tuple[StepMetrics, str | None]:
+def _run_rig(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
+    x = dict(point.inputs)
+    actual = plant_parameters(x)  # the drawn valve bandwidth included; the seed is no parameter
+    plant = sim.designs()[point.design].plants[0]
+    scenario = scenario_of(spec, int(x["noise_seed"]))
+    r = compiled_sampled.simulate(plant, point.design, STEP, scenario, actual=actual)
+    m = rig_metrics(r, output_of(point.design), STEP)
+    extra = {k: _plain(v) for k, v in asdict(m).items() if k != "step"}
+    return {**asdict(m.step), **extra}, r.stop_reason
+
+
+def _plain(v: Any) -> float | bool:
+    """A metric as the table holds it: a Python float or bool (None, no frequency: NaN)."""
+    if v is None:
+        return math.nan
+    return bool(v) if isinstance(v, (bool, np.bool_)) else float(v)
+
+
+def _run_sweep(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     x = dict(point.inputs)
     r = run_step(point.design, x["friction"], x["leakage"], t_end=spec.t_end)
-    return step_metrics(r, output_of(point.design)), r.stop_reason
+    return asdict(step_metrics(r, output_of(point.design))), r.stop_reason
 
 
-RUNNERS: dict[str, Callable[[Point, CampaignSpec], tuple[StepMetrics, str | None]]] = {
+RUNNERS: dict[str, Callable[[Point, CampaignSpec], tuple[Metrics, str | None]]] = {
     "ideal": _run_ideal,
+    "rig": _run_rig,
     "sweep": _run_sweep,
 }
-"""Run function by name: a point and the spec to the step metrics and the stop reason."""
+"""Run function by name: a point and the spec to the metric columns and the stop reason."""
 
 
-def _row(point: Point, m: StepMetrics | None, stop: str | None, error: str) -> dict[str, Any]:
-    metrics = asdict(m) if m is not None else {k: math.nan for k in METRICS}
+def metric_columns(runner: str) -> tuple[str, ...]:
+    """The metric columns of a campaign run by ``runner``."""
+    return METRICS + RIG_METRICS if runner == "rig" else METRICS
+
+
+def _row(point: Point, m: Metrics | None, stop: str | None, error: str,
+         runner: str = "ideal") -> dict[str, Any]:  # fmt: skip
+    metrics = m if m is not None else {k: math.nan for k in metric_columns(runner)}
     if m is None:
         metrics["completed"] = False
+        if runner == "rig":
+            metrics["limit_cycle"] = False
     return {"run": point.index, "design": point.design, **dict(point.inputs), **metrics,
             "stop_reason": stop or "", "error": error}  # fmt: skip
 
@@ -120,9 +163,9 @@ def run_chunk(spec: CampaignSpec, points: Sequence[Point]) -> list[dict[str, Any
         try:
             m, stop = runner(p, spec)
         except Exception as err:  # noqa: BLE001 - any failure of one run is that run's row
-            out.append(_row(p, None, None, f"{type(err).__name__}: {err}"))
+            out.append(_row(p, None, None, f"{type(err).__name__}: {err}", spec.runner))
             continue
-        out.append(_row(p, m, stop, ""))
+        out.append(_row(p, m, stop, "", spec.runner))
     return out
 
 
@@ -175,7 +218,7 @@ def run_points(
                 rows += fut.result()
             except Exception as err:  # noqa: BLE001 - a lost chunk is rows naming why
                 why = f"chunk lost: {type(err).__name__}: {err}"
-                rows += [_row(p, None, None, why) for p in futures[fut]]
+                rows += [_row(p, None, None, why, spec.runner) for p in futures[fut]]
             bar.update(len(futures[fut]))
         bar.close()
     finally:
@@ -222,12 +265,13 @@ class Campaign:
     rows: tuple[Mapping[str, Any], ...]
     wall_time: float
     workers: int | None
+    scenario: str = "ideal"
 
     @property
     def columns(self) -> tuple[str, ...]:
         """``run, design, seed``, the inputs, the metrics, ``meets_targets``, the causes."""
-        return ("run", "design", "seed", *self.inputs, *METRICS, "meets_targets",
-                "stop_reason", "error")  # fmt: skip
+        return ("run", "design", "seed", *self.inputs, *metric_columns(self.scenario),
+                "meets_targets", "stop_reason", "error")  # fmt: skip
 
 
 def campaign(
@@ -245,20 +289,25 @@ def campaign(
 ) -> Campaign:
     """``runs`` closed loops of ``design`` on its first plant, every uncertain input drawn.
 
-    ``scenario``: ``ideal`` (the continuous loop, compiled); the sampled rig is not wired
-    into the simulator yet. Same ``seed``, same table, whatever ``workers``.
+    ``scenario``: ``ideal`` (the continuous loop, compiled) or ``rig`` (the sampled rig
+    preset, compiled; the valve bandwidth and the noise seed drawn too). Same ``seed``,
+    same table, whatever ``workers``.
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
     if scenario not in RUNNERS or scenario == "sweep":
-        raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: ['ideal']")
+        raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: ['ideal', 'rig']")
     started = time.perf_counter()
     draws = draw(seed, runs, scenario)
     names = tuple(u.name for u in applicable(scenario))
     points = [Point(i, design, tuple(d.items())) for i, d in enumerate(draws)]
     spec = CampaignSpec(scenario, t_end)
     # compiled once here, loaded by the workers from the cache (a remote one compiles its own)
-    compiled.compiled_loop(sim.designs()[design].plants[0], design, STEP, scenario_of(spec))
+    plant = sim.designs()[design].plants[0]
+    if scenario == "rig":
+        compiled_sampled.prepare(plant, design, STEP, scenario_of(spec))
+    else:
+        compiled.compiled_loop(plant, design, STEP, scenario_of(spec))
     rows = run_points(points, spec, workers=workers, scheduler=scheduler, chunk=chunk,
                       progress=progress, chunk_fn=chunk_fn)  # fmt: skip
     table = []
@@ -266,4 +315,4 @@ def campaign(
         ps = d.get("ps", Parameters().ps)
         table.append({**r, "seed": seed, "meets_targets": meets_targets(r, ps)})
     wall = time.perf_counter() - started
-    return Campaign(design, seed, names, tuple(table), wall, workers)
+    return Campaign(design, seed, names, tuple(table), wall, workers, scenario)

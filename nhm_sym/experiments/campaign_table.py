@@ -38,7 +38,7 @@ WORST: dict[str, str] = {
 """Which end of each metric is the worst."""
 
 _TEXT = ("design", "stop_reason", "error")
-_BOOL = ("completed", "meets_targets")
+_BOOL = ("completed", "meets_targets", "limit_cycle")
 
 
 def write_table(c: Campaign, path: Path) -> Path:
@@ -130,23 +130,26 @@ def campaign_report(
     scheduler: str | None = None,
     t_end: float = 3.0,
     figures: bool = True,
+    scenario: str = "ideal",
 ) -> str:
     """The CLI's ``campaign``: run it, write the table and figures, say what happened."""
-    c = campaign(design, runs, seed, t_end=t_end, workers=workers, scheduler=scheduler)
-    stem = out_dir / f"campaign_{design}_{seed}"
+    c = campaign(design, runs, seed, scenario=scenario, t_end=t_end, workers=workers,
+                 scheduler=scheduler)  # fmt: skip
+    stem = out_dir / (f"campaign_{design}_{seed}" if scenario == "ideal"
+                      else f"campaign_{design}_{scenario}_{seed}")  # fmt: skip
     written = [write_table(c, stem)]
     rows = c.rows
     if figures:
         from ..plots.campaign import plot_campaign  # plotting only when asked for
 
-        written += plot_campaign(rows, c.inputs, out_dir, f"campaign_{design}_{seed}")
+        written += plot_campaign(rows, c.inputs, out_dir, stem.name)
     met = sum(bool(r["meets_targets"]) for r in rows)
     checks = [target_checks(r, r.get("ps", Parameters().ps)) for r in rows]
     each = ", ".join(f"{k} {sum(c[k] for c in checks) / len(rows):.1%}" for k in checks[0])
     failed = [r for r in rows if r["error"]]
     stopped = [r for r in rows if not r["error"] and r["stop_reason"]]
     lines = [
-        f"campaign: {design}, {len(rows)} runs of {t_end} s, seed {seed}, "
+        f"campaign: {design}, {scenario}, {len(rows)} runs of {t_end} s, seed {seed}, "
         f"{c.wall_time:.1f} s wall ({len(rows) / c.wall_time:.1f} runs/s)",
         f"  meets every target: {met} of {len(rows)} ({met / len(rows):.1%}; each: {each})",
         f"  stopped early: {len(stopped)}; failed: {len(failed)}",
