@@ -18,6 +18,7 @@ from nhm_sym import sim
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments.runs import STEP, TARGET_CASE
 from nhm_sym.params import Parameters
+from nhm_sym.signals import StepSignal
 from nhm_sym.sim import compiled_sampled as cs
 from nhm_sym.sim.compiled_sampled import _rint
 
@@ -94,6 +95,20 @@ def test_an_event_is_cut_on_the_compiled_trajectory() -> None:
     _agree(a, b)
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.1))
     assert b.result.meta["compiled_fallback"] == "cvodes failed"
+    _agree(a, b)
+
+
+def test_a_spool_at_its_stop_is_the_python_loops_run() -> None:
+    # a 30 mm step with the command unlimited: our full design drives a spool into its stop,
+    # where the Python loop's impact rule restarts the interval
+    sc = replace(RIG, t_end=0.3, spool_limit=None)
+    ref = StepSignal(amplitude=0.03, rate=20.0)
+    plant = sim.designs()["ours"].plants[0]
+    a = sim.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)
+    b = cs.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)
+    assert "a spool at its stop at sample" in str(b.result.meta["compiled_fallback"])
+    xv = b.result.states[:, [b.result.names["states"].index(n) for n in ("xv1", "xv2")]]
+    assert np.max(np.abs(xv)) == Parameters().xv_max  # set onto the stop by the impact rule
     _agree(a, b)
 
 

@@ -282,16 +282,23 @@ def _first_event(events: list[Event], pinfo: FunctionInfo, params: Parameters, t
     return None
 
 
-def _special(stops: _Stops, X: np.ndarray, u: np.ndarray, dd: np.ndarray) -> int | None:
-    """The first sample the Python loop treats otherwise than this one (see the module):
-    ``j`` for a spool at its stop or a non-finite state at sample ``j``, ``j + 1`` for a
-    non-finite law output at ``j`` (that sample is still recorded, an event at it wins)."""
+def _special(stops: _Stops, X: np.ndarray, u: np.ndarray,
+             dd: np.ndarray) -> tuple[int, str] | None:  # fmt: skip
+    """The first sample the Python loop treats otherwise than this one (see the module), and
+    what: ``j`` for a spool at its stop or a non-finite state at sample ``j``, ``j + 1`` for
+    a non-finite law output at ``j`` (that sample is still recorded, an event at it wins)."""
     reach = stops.limit * (1 - STOP_REACHED_REL)
-    bad = [int(j) for j in np.nonzero(np.any(np.abs(X[:, stops.pos]) >= reach, axis=1))[0]]
-    bad += list(np.nonzero(~np.all(np.isfinite(X), axis=1))[0])
-    law = ~(np.all(np.isfinite(u), axis=1) & np.all(np.isfinite(dd), axis=1))
-    bad += [int(j) + 1 for j in np.nonzero(law)[0]]
-    return min(bad) if bad else None
+    found: list[tuple[int, str]] = []
+    spool = np.nonzero(np.any(np.abs(X[:, stops.pos]) >= reach, axis=1))[0]
+    if spool.size:
+        found.append((int(spool[0]), f"a spool at its stop at sample {int(spool[0])}"))
+    state = np.nonzero(~np.all(np.isfinite(X), axis=1))[0]
+    if state.size:
+        found.append((int(state[0]), f"a non-finite plant state at sample {int(state[0])}"))
+    law = np.nonzero(~(np.all(np.isfinite(u), axis=1) & np.all(np.isfinite(dd), axis=1)))[0]
+    if law.size:
+        found.append((int(law[0]) + 1, f"a non-finite law output at sample {int(law[0])}"))
+    return min(found) if found else None
 
 
 def run_compiled_sampled(
@@ -335,8 +342,8 @@ def run_compiled_sampled(
     X, D, U, E, XD, Rr, M, F, DD = np.split(R, np.cumsum(widths)[:-1], axis=1)
     found = _first_event(events, pinfo, params, T, X)
     special = _special(stops, X, U, DD)
-    if special is not None and (found is None or special <= found[0]):
-        return fallback(f"special at sample {special}")
+    if special is not None and (found is None or special[0] <= found[0]):
+        return fallback(special[1])
     if scenario.spool_limit is not None:
         U = np.clip(U, -scenario.spool_limit, scenario.spool_limit)
     ts, reason, stop = list(T), None, None
