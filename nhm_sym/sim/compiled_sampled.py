@@ -14,8 +14,13 @@ noise is drawn beforehand by the same seeded :class:`~nhm_sym.sim.sensors.NoiseS
 (a channel's stream is the same drawn at once or one value per sample).
 
 Each operation is the Python loop's, in its order, so a run is that loop's run up to the
-last bits of CVODES (its Jacobian is the same expression, compiled instead of
-interpreted). What the Python loop decides per sample is decided here on the returned
+last bits (the same CVODES with the same right-hand side and Jacobian expressions,
+compiled instead of interpreted). That is the only way to reproduce it sample for sample:
+with noise, quantization and a limit cycle the rig loop is sensitive, and CVODES at
+another tolerance already moves its samples by the size of the signals within a fraction
+of a second (a faster fixed-step scheme could agree in its metrics, not per sample). The
+cost is CVODES restarted at every sample, as in the Python loop; what is saved is
+Python between the samples. What the Python loop decides per sample is decided here on the returned
 trajectory:
 
 - a piston at its end stop or a pressure out of ``[0, ps]`` between two samples: the run
