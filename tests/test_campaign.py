@@ -167,3 +167,17 @@ def test_cli_campaign_writes_table_and_figures(
     assert (tmp_path / "campaign_ours_reduced_2_metrics.png").is_file()
     assert (tmp_path / "campaign_ours_reduced_2_drivers.png").is_file()
     assert "meets every target" in out and "worst final_error" in out
+
+
+def test_cli_rig_campaign_writes_its_table(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code = main(["campaign", "--design", "ours_reduced", "--runs", "2", "--workers", "1",
+                 "--scenario", "rig", "--t-end", str(SHORT), "--seed", "4", "--no-figures",
+                 "--out", str(tmp_path)])  # fmt: skip
+    out = capsys.readouterr().out
+    assert code == 0
+    table = next(tmp_path.glob("campaign_ours_reduced_rig_4.*"))
+    rows = ct.read_table(table)
+    assert len(rows) == 2 and set(cp.RIG_METRICS) <= set(rows[0])
+    assert "ours_reduced, rig, 2 runs" in out
