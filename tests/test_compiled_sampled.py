@@ -86,15 +86,17 @@ def test_a_run_that_stops_stops_where_the_python_loop_does(design: str) -> None:
     _agree(a, b)
 
 
-def test_an_event_is_cut_on_the_compiled_trajectory() -> None:
+def test_an_event_is_cut_on_the_compiled_trajectory(capsys: pytest.CaptureFixture[str]) -> None:
     # the paper's full design at 2 kHz: p2 reaches zero in the run's last interval, so the
     # compiled run integrates nothing beyond it (past it CVODES fails: the Python loop's run)
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.0195))
     assert b.result.meta["backend"] == "compiled"
     assert a.result.stop_reason and "pressure p2 below zero" in a.result.stop_reason
     _agree(a, b)
+    capsys.readouterr()
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.1))
     assert b.result.meta["compiled_fallback"] == "cvodes failed"
+    assert "Input 0" not in capsys.readouterr().err  # CasADi's dump of the failed call dropped
     _agree(a, b)
 
 

@@ -35,8 +35,11 @@ trajectory:
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import io
 import math
+import sys
 import time
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
@@ -335,11 +338,14 @@ def run_compiled_sampled(
         return run_sampled(pinfo, cinfo, vinfo, reference, pv, pp, pc, x0, d0, mask, events,
                            atol, scenario, params, out)  # fmt: skip
 
+    said = io.StringIO()  # CasADi dumps a failing call's inputs here; kept only on success
     try:
-        carries, records, last = cl.run(carry0, T[:N], W[:, :N], first, pp, pc, atol[:n], mask,
-                                        T[N], W[:, N])  # fmt: skip
+        with contextlib.redirect_stderr(said):
+            _, records, last = cl.run(carry0, T[:N], W[:, :N], first, pp, pc, atol[:n], mask,
+                                      T[N], W[:, N])  # fmt: skip
     except RuntimeError:  # CVODES failed in some interval: the Python loop says where and why
         return fallback("cvodes failed")
+    sys.stderr.write(said.getvalue())
     R = np.hstack([np.asarray(records), np.asarray(last)]).T
     widths = [n, nd, cinfo.output("u").size, cinfo.output("e").size,
               vinfo.output("xd").size if vinfo else 0, cinfo.input("r").size,
