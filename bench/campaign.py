@@ -130,10 +130,13 @@ def measure(quick: bool) -> dict[str, Any]:
     out["big"] = _campaign(big, 2, t_end)
     out["big"]["extrapolated_10000_s"] = out["big"]["wall_s"] * 10000 / big
     out["rig_single"] = _rig_single(t_end, 2 if quick else 5)
-    rn = 4 if quick else 40
-    out["rig_scaling"] = [_campaign(rn, w, t_end, "rig") for w in (1, 2)]
-    rbig = 8 if quick else 200
-    out["rig_big"] = _campaign(rbig, 2, t_end, "rig")
+    if quick:  # one small rig campaign stands for every row: the smoke run stays short
+        out["rig_scaling"] = [_campaign(4, 2, t_end, "rig")]
+        out["rig_big"] = dict(out["rig_scaling"][0])
+    else:
+        out["rig_scaling"] = [_campaign(40, w, t_end, "rig") for w in (1, 2)]
+        out["rig_big"] = _campaign(200, 2, t_end, "rig")
+    rbig = out["rig_big"]["runs"]
     out["rig_big"]["extrapolated_10000_s"] = out["rig_big"]["wall_s"] * 10000 / rbig
     out["load_average"] = [load0, os.getloadavg()[0]]
     out["quick"] = quick
