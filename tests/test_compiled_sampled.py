@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 
 from nhm_sym import sim
-from nhm_sym.errors import ParameterError
+from nhm_sym.errors import DesignError, ParameterError
 from nhm_sym.experiments.runs import STEP, TARGET_CASE
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
 from nhm_sym.sim import compiled_sampled as cs
-from nhm_sym.sim.compiled_sampled import _rint
+from nhm_sym.sim.sampled_function import _rint
 
 AGREEMENT_REL = 1e-12
 """Largest accepted difference of a signal between the two loops, relative to that signal's
@@ -135,5 +135,7 @@ def test_rint_is_numpys() -> None:
 def test_needs_a_sampled_scenario() -> None:
     with pytest.raises(ParameterError, match="control_rate"):
         cs.simulate_sampled("full_lugre", "ours", STEP, sim.SCENARIOS["ideal"])
-    with pytest.raises(ParameterError, match="design"):
+    with pytest.raises(DesignError, match="nope"):
         cs.simulate_sampled("full_lugre", "nope", STEP, RIG)
+    with pytest.raises(ParameterError, match="friction and leakage"):
+        cs.simulate_sampled("full_lugre", "ours", STEP, RIG, friction=0.1, actual=Parameters())
