@@ -30,7 +30,7 @@ from ..errors import ParameterError, SimulationError
 from ..params import Parameters
 from ..sim.scenario import SCENARIOS, Scenario
 from .campaign import CampaignSpec, Point, run_points
-from .rig_targets import TARGET_DESIGNS, RigPointMetrics, step_checks
+from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
 
@@ -100,7 +100,7 @@ def rig_grid(points: int = RIG_DEFAULT_POINTS) -> list[tuple[float, float, float
 
 
 def rig_sweep(
-    designs: Sequence[str] = TARGET_DESIGNS,
+    designs: Sequence[str] = GRID_DESIGNS,
     points: int = RIG_DEFAULT_POINTS,
     scenario: Scenario = SCENARIOS["rig"],
     t_end: float = T_END,
@@ -244,7 +244,7 @@ def rig_sweep_report(
     out_dir: Path = Path("figures"),
     points: int = RIG_DEFAULT_POINTS,
     workers: int | None = None,
-    designs: Sequence[str] = TARGET_DESIGNS,
+    designs: Sequence[str] = GRID_DESIGNS,
     scenario: Scenario = SCENARIOS["rig"],
     t_end: float = T_END,
     stem: str = "rig_sweep",

@@ -35,6 +35,7 @@ from .targets import HOLD, PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSH
 __all__ = [
     "DRIFT_WINDOW",
     "FINAL_WINDOW",
+    "GRID_DESIGNS",
     "TARGET_DESIGNS",
     "RIG_DRIFT_FRACTION",
     "RIG_FINAL_ERROR",
@@ -74,8 +75,12 @@ estimate inside its bound in continuous time; the drift says whether it has come
 rest, not merely not yet reached the bound (at 2 % per 10 s an estimate would need 500 s
 to cross its range: slower than any loop and than the forgetting of our designs)."""
 
-TARGET_DESIGNS: tuple[str, ...] = ("ours_reduced", "ours")
-"""The designs measured against the rig targets by default; the rig designs join here."""
+TARGET_DESIGNS: tuple[str, ...] = ("ours_rig_reduced", "ours_rig", "ours_reduced", "ours")
+"""The designs measured against the rig targets by default: our rig designs, and our
+ideal-loop designs for comparison."""
+
+GRID_DESIGNS: tuple[str, ...] = ("ours_rig_reduced", "ours_rig")
+"""The designs the robust rig grid runs by default: the rig designs."""
 
 
 @dataclass(frozen=True)

@@ -182,13 +182,13 @@ def sweep_report(
     if scenario != "ideal":
         from ..sim.scenario import SCENARIOS
         from .rig_sweep import RIG_DEFAULT_POINTS, rig_sweep_report
-        from .rig_targets import TARGET_DESIGNS
+        from .rig_targets import GRID_DESIGNS
 
         if scenario not in SCENARIOS:
             raise ParameterError(f"sweep: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
         return rig_sweep_report(
             out_dir, RIG_DEFAULT_POINTS if points is None else points, workers,
-            TARGET_DESIGNS if designs is None else designs, SCENARIOS[scenario], t_end,
+            GRID_DESIGNS if designs is None else designs, SCENARIOS[scenario], t_end,
         )  # fmt: skip
     from ..plots.comparison import comparison_figures  # plotting only when asked for
     from ..plots.sweep import plot_sweep

@@ -71,6 +71,7 @@ from .events import (
 )
 from .functions import FunctionInfo, designs, function_info, param_vector
 from .result import SimulationResult, SolverStats
+from .ruled import ruled_gains
 from .sampled import STOP_REACHED_REL, SampledRun, _collect, _Stops, run_sampled, sensors_for
 from .sampled_function import CompiledSampled, compiled_sampled
 from .scenario import SCENARIOS, Scenario
@@ -223,7 +224,8 @@ def prepare(plant: str, design: str, reference: ReferenceSignal = PAPER_STEP,
     pinfo, cinfo, *virtual = _functions(plant, design, scenario)
     vinfo = virtual[0] if virtual else None
     nominal = _with_valve(params or Parameters(), scenario)
-    pv = param_vector(vinfo, nominal) if vinfo is not None else np.zeros(0)
+    gains = ruled_gains(designs()[design], scenario, nominal, None)
+    pv = param_vector(vinfo, nominal, gains) if vinfo is not None else np.zeros(0)
     return compiled_sampled(pinfo, cinfo, vinfo, reference, tuple(float(v) for v in pv),
                             _shape(scenario))  # fmt: skip
 
@@ -247,7 +249,8 @@ def simulate_sampled(
     ``params``: the controller's nominal parameters (default Table II, the scenario's
     valve bandwidth and damping where it sets them); ``actual``: the plant's (default
     ``params.perturbed(friction, leakage)``; if given, ``friction`` and ``leakage`` must be
-    0). The emitted gains are used.
+    0). The emitted gains are used, or, for a design with a gain rule, the rule's for
+    ``scenario`` (:mod:`.ruled`), as :func:`nhm_sym.sim.simulate` does.
 
     Raises
     ------
@@ -269,9 +272,10 @@ def simulate_sampled(
     pp = param_vector(pinfo, actual)
     checked.check_params(pinfo.name, pinfo.params.elements, pp,
                          rules=checked.manifest_rules(pinfo.name))  # fmt: skip
-    pv = param_vector(vinfo, nominal) if vinfo is not None else np.zeros(0)
+    gains = ruled_gains(info, scenario, nominal, None)
+    pv = param_vector(vinfo, nominal, gains) if vinfo is not None else np.zeros(0)
     x_init, pc, d_init = initial(pinfo, cinfo, actual, nominal, reference.start, x0, None,
-                                 None, None, info.bounds, info.preload)  # fmt: skip
+                                 None, gains, info.bounds, info.preload)  # fmt: skip
     checked.check_params(cinfo.name, cinfo.params.elements, pc,
                          rules=checked.manifest_rules(cinfo.name))  # fmt: skip
     port, est = pinfo.inputs[0], cinfo.input("dhat")
