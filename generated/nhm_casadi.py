@@ -26,5 +26,7 @@ nhm_reduced_ctrl = _ca.Function.load(str(_DIR / "nhm_reduced_ctrl.casadi"))
 nhm_ctrl = _ca.Function.load(str(_DIR / "nhm_ctrl.casadi"))
 nhm_reduced_virtual = _ca.Function.load(str(_DIR / "nhm_reduced_virtual.casadi"))
 nhm_virtual = _ca.Function.load(str(_DIR / "nhm_virtual.casadi"))
+nhm_reduced_observer = _ca.Function.load(str(_DIR / "nhm_reduced_observer.casadi"))
+nhm_observer = _ca.Function.load(str(_DIR / "nhm_observer.casadi"))
 
-__all__ = ['nhm_plant', 'nhm_plant_lugre', 'nhm_reduced_plant', 'nhm_reduced_plant_lugre', 'nhm_plant_valve', 'nhm_plant_lugre_valve', 'nhm_reduced_plant_valve', 'nhm_reduced_plant_lugre_valve', 'nhm_paper_ctrl', 'nhm_paper_reduced_ctrl', 'nhm_paper_virtual', 'nhm_paper_reduced_virtual', 'nhm_reduced_ctrl', 'nhm_ctrl', 'nhm_reduced_virtual', 'nhm_virtual']
+__all__ = ['nhm_plant', 'nhm_plant_lugre', 'nhm_reduced_plant', 'nhm_reduced_plant_lugre', 'nhm_plant_valve', 'nhm_plant_lugre_valve', 'nhm_reduced_plant_valve', 'nhm_reduced_plant_lugre_valve', 'nhm_paper_ctrl', 'nhm_paper_reduced_ctrl', 'nhm_paper_virtual', 'nhm_paper_reduced_virtual', 'nhm_reduced_ctrl', 'nhm_ctrl', 'nhm_reduced_virtual', 'nhm_virtual', 'nhm_reduced_observer', 'nhm_observer']

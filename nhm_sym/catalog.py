@@ -14,6 +14,7 @@ from .backstep import Design
 from .designs import registry
 from .emit.spec import FunctionSpec, plant_spec
 from .errors import GenerationError
+from .observer import OBSERVERS, observer_function_spec
 from .params import Parameters
 
 __all__ = ["FUNCTION_NAMES", "design", "function_names", "function_spec", "function_specs"]
@@ -27,7 +28,8 @@ def design(name: str) -> Design:
 
 def _specs(params: Parameters) -> dict[str, Callable[[], FunctionSpec]]:
     """Every function's spec builder, in emission order: the plants, then per design
-    family the control laws of its designs followed by their virtual controls."""
+    family the control laws of its designs followed by their virtual controls, then the
+    velocity observers (:data:`nhm_sym.observer.OBSERVERS`)."""
     out: dict[str, Callable[[], FunctionSpec]] = {}
     for p in registry.PLANTS.values():
         out[p.function] = partial(_plant_spec, p, params)
@@ -38,6 +40,8 @@ def _specs(params: Parameters) -> dict[str, Callable[[], FunctionSpec]]:
         for e in entries:
             if e.virtual is not None and e.virtual_spec is not None:
                 out[e.virtual] = partial(_design_spec, e, e.virtual, e.virtual_spec, params)
+    for name in OBSERVERS:
+        out[name] = partial(observer_function_spec, name, params)
     return out
 
 

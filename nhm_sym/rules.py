@@ -116,8 +116,17 @@ _DAMPER_DRIVE = Rule(
     why="the law drives the mass through the dampers: F_D = (d1 f1/m1 - d2 f2/m2)/m",
 )
 
+_OBSERVER_DAMPING = Rule(
+    0.0, strict=True, upper=1.0,
+    why="the observer's error poles all have modulus 1/t_obs only for damping in (0, 1], "
+    "which its dt bound relies on",
+)  # fmt: skip
+_OBSERVER_TIME = Rule(0.0, strict=True, why="the observer's gains divide by its time constant")
+
 SOURCE_RULES: dict[str, dict[str, Rule]] = {
     "design ours": {"d1": _DAMPER_DRIVE, "d2": _DAMPER_DRIVE},
+    "observer reduced": {"zeta_obs": _OBSERVER_DAMPING, "t_obs": _OBSERVER_TIME},
+    "observer nhm": {"zeta_obs": _OBSERVER_DAMPING, "t_obs": _OBSERVER_TIME},
 }
 """Rules a function's source adds to :func:`param_rule`'s: parameters its law divides by.
 With ``d1 = 0`` our full design's input gain vanishes and its law computes 0/0, which the

@@ -178,7 +178,8 @@ def test_float_matches_reference(libs: dict[str, CLibrary], name: str) -> None:
     assert worst <= ROUNDING_FACTOR["float"], f"{name}: {worst:.3g} rounding scales ({where})"
 
 
-VALVE_FUNCTIONS = [n for n in catalog.FUNCTION_NAMES if "virtual" not in n]
+VALVE_FUNCTIONS = [n for n in catalog.FUNCTION_NAMES if "virtual" not in n and "observer" not in n]
+"""Functions with a spool: the plants (input u) and the laws (output u), not the observers."""
 
 
 @pytest.mark.parametrize("name", VALVE_FUNCTIONS)

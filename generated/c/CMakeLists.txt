@@ -35,6 +35,8 @@ set(NHM_SYM_SOURCES
     nhm_ctrl.c
     nhm_reduced_virtual.c
     nhm_virtual.c
+    nhm_reduced_observer.c
+    nhm_observer.c
     nhm_paper_controller.c
     nhm_paper_reduced_controller.c
     nhm_ours_reduced_controller.c
@@ -58,6 +60,8 @@ set(NHM_SYM_HEADERS
     nhm_ctrl.h
     nhm_reduced_virtual.h
     nhm_virtual.h
+    nhm_reduced_observer.h
+    nhm_observer.h
     nhm_paper_controller.h
     nhm_paper_reduced_controller.h
     nhm_ours_reduced_controller.h

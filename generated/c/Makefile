@@ -13,10 +13,10 @@ PREFIX = /usr/local
 DESTDIR =
 OBJDIR = obj
 
-SOURCES = nhm_plant.c nhm_plant_lugre.c nhm_reduced_plant.c nhm_reduced_plant_lugre.c nhm_plant_valve.c nhm_plant_lugre_valve.c nhm_reduced_plant_valve.c nhm_reduced_plant_lugre_valve.c nhm_paper_ctrl.c nhm_paper_reduced_ctrl.c nhm_paper_virtual.c nhm_paper_reduced_virtual.c nhm_reduced_ctrl.c nhm_ctrl.c nhm_reduced_virtual.c nhm_virtual.c nhm_paper_controller.c nhm_paper_reduced_controller.c nhm_ours_reduced_controller.c nhm_ours_controller.c
-HEADERS = nhm_common.h nhm_plant.h nhm_plant_lugre.h nhm_reduced_plant.h nhm_reduced_plant_lugre.h nhm_plant_valve.h nhm_plant_lugre_valve.h nhm_reduced_plant_valve.h nhm_reduced_plant_lugre_valve.h nhm_paper_ctrl.h nhm_paper_reduced_ctrl.h nhm_paper_virtual.h nhm_paper_reduced_virtual.h nhm_reduced_ctrl.h nhm_ctrl.h nhm_reduced_virtual.h nhm_virtual.h nhm_paper_controller.h nhm_paper_reduced_controller.h nhm_ours_reduced_controller.h nhm_ours_controller.h
-STATIC_OBJS = $(OBJDIR)/static/nhm_plant.o $(OBJDIR)/static/nhm_plant_lugre.o $(OBJDIR)/static/nhm_reduced_plant.o $(OBJDIR)/static/nhm_reduced_plant_lugre.o $(OBJDIR)/static/nhm_plant_valve.o $(OBJDIR)/static/nhm_plant_lugre_valve.o $(OBJDIR)/static/nhm_reduced_plant_valve.o $(OBJDIR)/static/nhm_reduced_plant_lugre_valve.o $(OBJDIR)/static/nhm_paper_ctrl.o $(OBJDIR)/static/nhm_paper_reduced_ctrl.o $(OBJDIR)/static/nhm_paper_virtual.o $(OBJDIR)/static/nhm_paper_reduced_virtual.o $(OBJDIR)/static/nhm_reduced_ctrl.o $(OBJDIR)/static/nhm_ctrl.o $(OBJDIR)/static/nhm_reduced_virtual.o $(OBJDIR)/static/nhm_virtual.o $(OBJDIR)/static/nhm_paper_controller.o $(OBJDIR)/static/nhm_paper_reduced_controller.o $(OBJDIR)/static/nhm_ours_reduced_controller.o $(OBJDIR)/static/nhm_ours_controller.o
-SHARED_OBJS = $(OBJDIR)/shared/nhm_plant.o $(OBJDIR)/shared/nhm_plant_lugre.o $(OBJDIR)/shared/nhm_reduced_plant.o $(OBJDIR)/shared/nhm_reduced_plant_lugre.o $(OBJDIR)/shared/nhm_plant_valve.o $(OBJDIR)/shared/nhm_plant_lugre_valve.o $(OBJDIR)/shared/nhm_reduced_plant_valve.o $(OBJDIR)/shared/nhm_reduced_plant_lugre_valve.o $(OBJDIR)/shared/nhm_paper_ctrl.o $(OBJDIR)/shared/nhm_paper_reduced_ctrl.o $(OBJDIR)/shared/nhm_paper_virtual.o $(OBJDIR)/shared/nhm_paper_reduced_virtual.o $(OBJDIR)/shared/nhm_reduced_ctrl.o $(OBJDIR)/shared/nhm_ctrl.o $(OBJDIR)/shared/nhm_reduced_virtual.o $(OBJDIR)/shared/nhm_virtual.o $(OBJDIR)/shared/nhm_paper_controller.o $(OBJDIR)/shared/nhm_paper_reduced_controller.o $(OBJDIR)/shared/nhm_ours_reduced_controller.o $(OBJDIR)/shared/nhm_ours_controller.o
+SOURCES = nhm_plant.c nhm_plant_lugre.c nhm_reduced_plant.c nhm_reduced_plant_lugre.c nhm_plant_valve.c nhm_plant_lugre_valve.c nhm_reduced_plant_valve.c nhm_reduced_plant_lugre_valve.c nhm_paper_ctrl.c nhm_paper_reduced_ctrl.c nhm_paper_virtual.c nhm_paper_reduced_virtual.c nhm_reduced_ctrl.c nhm_ctrl.c nhm_reduced_virtual.c nhm_virtual.c nhm_reduced_observer.c nhm_observer.c nhm_paper_controller.c nhm_paper_reduced_controller.c nhm_ours_reduced_controller.c nhm_ours_controller.c
+HEADERS = nhm_common.h nhm_plant.h nhm_plant_lugre.h nhm_reduced_plant.h nhm_reduced_plant_lugre.h nhm_plant_valve.h nhm_plant_lugre_valve.h nhm_reduced_plant_valve.h nhm_reduced_plant_lugre_valve.h nhm_paper_ctrl.h nhm_paper_reduced_ctrl.h nhm_paper_virtual.h nhm_paper_reduced_virtual.h nhm_reduced_ctrl.h nhm_ctrl.h nhm_reduced_virtual.h nhm_virtual.h nhm_reduced_observer.h nhm_observer.h nhm_paper_controller.h nhm_paper_reduced_controller.h nhm_ours_reduced_controller.h nhm_ours_controller.h
+STATIC_OBJS = $(OBJDIR)/static/nhm_plant.o $(OBJDIR)/static/nhm_plant_lugre.o $(OBJDIR)/static/nhm_reduced_plant.o $(OBJDIR)/static/nhm_reduced_plant_lugre.o $(OBJDIR)/static/nhm_plant_valve.o $(OBJDIR)/static/nhm_plant_lugre_valve.o $(OBJDIR)/static/nhm_reduced_plant_valve.o $(OBJDIR)/static/nhm_reduced_plant_lugre_valve.o $(OBJDIR)/static/nhm_paper_ctrl.o $(OBJDIR)/static/nhm_paper_reduced_ctrl.o $(OBJDIR)/static/nhm_paper_virtual.o $(OBJDIR)/static/nhm_paper_reduced_virtual.o $(OBJDIR)/static/nhm_reduced_ctrl.o $(OBJDIR)/static/nhm_ctrl.o $(OBJDIR)/static/nhm_reduced_virtual.o $(OBJDIR)/static/nhm_virtual.o $(OBJDIR)/static/nhm_reduced_observer.o $(OBJDIR)/static/nhm_observer.o $(OBJDIR)/static/nhm_paper_controller.o $(OBJDIR)/static/nhm_paper_reduced_controller.o $(OBJDIR)/static/nhm_ours_reduced_controller.o $(OBJDIR)/static/nhm_ours_controller.o
+SHARED_OBJS = $(OBJDIR)/shared/nhm_plant.o $(OBJDIR)/shared/nhm_plant_lugre.o $(OBJDIR)/shared/nhm_reduced_plant.o $(OBJDIR)/shared/nhm_reduced_plant_lugre.o $(OBJDIR)/shared/nhm_plant_valve.o $(OBJDIR)/shared/nhm_plant_lugre_valve.o $(OBJDIR)/shared/nhm_reduced_plant_valve.o $(OBJDIR)/shared/nhm_reduced_plant_lugre_valve.o $(OBJDIR)/shared/nhm_paper_ctrl.o $(OBJDIR)/shared/nhm_paper_reduced_ctrl.o $(OBJDIR)/shared/nhm_paper_virtual.o $(OBJDIR)/shared/nhm_paper_reduced_virtual.o $(OBJDIR)/shared/nhm_reduced_ctrl.o $(OBJDIR)/shared/nhm_ctrl.o $(OBJDIR)/shared/nhm_reduced_virtual.o $(OBJDIR)/shared/nhm_virtual.o $(OBJDIR)/shared/nhm_reduced_observer.o $(OBJDIR)/shared/nhm_observer.o $(OBJDIR)/shared/nhm_paper_controller.o $(OBJDIR)/shared/nhm_paper_reduced_controller.o $(OBJDIR)/shared/nhm_ours_reduced_controller.o $(OBJDIR)/shared/nhm_ours_controller.o
 
 all: libnhm_sym.a libnhm_sym.so
 
@@ -153,6 +153,22 @@ $(OBJDIR)/static/nhm_virtual.o: nhm_virtual.c $(HEADERS)
 $(OBJDIR)/shared/nhm_virtual.o: nhm_virtual.c $(HEADERS)
 	mkdir -p $(OBJDIR)/shared
 	$(CC) $(CFLAGS) -fPIC -c nhm_virtual.c -o $@
+
+$(OBJDIR)/static/nhm_reduced_observer.o: nhm_reduced_observer.c $(HEADERS)
+	mkdir -p $(OBJDIR)/static
+	$(CC) $(CFLAGS) -c nhm_reduced_observer.c -o $@
+
+$(OBJDIR)/shared/nhm_reduced_observer.o: nhm_reduced_observer.c $(HEADERS)
+	mkdir -p $(OBJDIR)/shared
+	$(CC) $(CFLAGS) -fPIC -c nhm_reduced_observer.c -o $@
+
+$(OBJDIR)/static/nhm_observer.o: nhm_observer.c $(HEADERS)
+	mkdir -p $(OBJDIR)/static
+	$(CC) $(CFLAGS) -c nhm_observer.c -o $@
+
+$(OBJDIR)/shared/nhm_observer.o: nhm_observer.c $(HEADERS)
+	mkdir -p $(OBJDIR)/shared
+	$(CC) $(CFLAGS) -fPIC -c nhm_observer.c -o $@
 
 $(OBJDIR)/static/nhm_paper_controller.o: nhm_paper_controller.c $(HEADERS)
 	mkdir -p $(OBJDIR)/static

@@ -19,7 +19,23 @@ PRESSURE_MARGIN = 0.02
 """Pressures sampled in (0.02 ps, 0.98 ps): inside (0, ps), away from the sqrt(p) kinks."""
 
 
+OBSERVER_FORCE = 200.0
+"""N: an observer's disturbance force sampled in +-200 N, a few times the Coulomb level."""
+OBSERVER_DT = 1e-3
+"""s: an observer's sample time, sampled in (0.1, 1) of the rig's 1 ms period (inside the
+RK4 bound 2 t_obs of the default bandwidth)."""
+
+
 def _element(name: str, unit: str, rng: np.random.Generator, params: Parameters) -> float:
+    if name.endswith("_prev"):  # an observer's previous sample: as the current one
+        return _element(name[: -len("_prev")], unit, rng, params)
+    if name.endswith("_hat"):  # an observer's estimate: as the state it estimates
+        base = name[: -len("_hat")]
+        if base.startswith("F_"):
+            return float(rng.uniform(-1, 1) * OBSERVER_FORCE)
+        return _element(base, unit, rng, params)
+    if name == "dt":
+        return float(rng.uniform(0.1, 1) * OBSERVER_DT)
     if name in ("y1", "y2"):
         return float(rng.uniform(-1, 1) * STROKE_FRACTION * params.value("y0" + name[1]))
     if name == "x":
