@@ -10,10 +10,12 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-__all__ = ["SCENARIO_NAMES", "add_scenario_arguments", "scenario_options"]
+__all__ = ["SCENARIO_NAMES", "VELOCITY_NAMES", "add_scenario_arguments", "scenario_options"]
 
 SCENARIO_NAMES: tuple[str, ...] = ("ideal", "rig")
 """The presets of :data:`nhm_sym.sim.SCENARIOS` (a test keeps the two lists equal)."""
+VELOCITY_NAMES: tuple[str, ...] = ("difference", "filtered", "observer")
+"""The methods of :data:`nhm_sym.sim.scenario.VELOCITY_METHODS` (a test keeps them equal)."""
 
 
 def add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,6 +35,13 @@ def add_scenario_arguments(parser: argparse.ArgumentParser) -> None:
                    help="exact sensors (no noise, no quantization; velocities still differenced "
                         "if not measured)")  # fmt: skip
     g.add_argument("--seed", type=int, default=None, help="seed of the sensor noise")
+    g.add_argument("--velocity", choices=VELOCITY_NAMES, default=None,
+                   help="an unmeasured velocity: backward difference of the position (default), "
+                        "that difference filtered, or the model-based observer on positions "
+                        "and pressures")  # fmt: skip
+    g.add_argument("--velocity-bandwidth", type=float, default=None, metavar="HZ",
+                   help="corner of the filter / bandwidth of the observer (default: 5 %% of "
+                        "the sample rate)")  # fmt: skip
 
 
 def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -44,6 +53,10 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
         out["delay"] = args.delay_samples
     if args.seed is not None:
         out["seed"] = args.seed
+    if args.velocity is not None:
+        out["velocity"] = args.velocity
+    if args.velocity_bandwidth is not None:
+        out["velocity_bandwidth"] = args.velocity_bandwidth
     if args.no_noise:
         out.update(position_noise=0.0, position_step=0.0, pressure_noise=0.0, pressure_step=0.0)
     if args.no_valve:

@@ -4,9 +4,11 @@ Per controller sample ``k`` at ``t_k = k / control_rate``:
 
 1. the sensors read the plant's true state (:class:`~nhm_sym.sim.sensors.SensorSpec`:
    seeded noise, then quantization) and the controller's input vector is formed: a
-   measured element as read, an unmeasured velocity as the **backward difference** of its
-   measured (noisy, quantized) position, ``(y_k - y_{k-1}) / Ts`` (0 at the first sample;
-   a velocity observer is a later issue);
+   measured element as read, an unmeasured velocity as the scenario's ``velocity``
+   estimator makes it from the readings (:mod:`nhm_sym.sim.velocity`): by default the
+   **backward difference** of its measured (noisy, quantized) position,
+   ``(y_k - y_{k-1}) / Ts`` (0 at the first sample), or that difference filtered, or the
+   emitted model-based observer on the measured positions and pressures;
 2. the input vector goes through a :class:`~nhm_sym.sim.sensors.DelayLine` of ``delay``
    samples (the first sample fills it);
 3. the emitted control law is evaluated once on it; its spool command is held over
@@ -48,6 +50,7 @@ from .functions import FunctionInfo, load_function
 from .result import SimulationResult, SolverStats
 from .scenario import Scenario, progress_bar
 from .sensors import Channel, DelayLine, NoiseSource, SensorSpec
+from .velocity import estimator
 
 __all__ = [
     "IMPACT_BISECTIONS",
@@ -72,7 +75,7 @@ holds it there to the integrator's local error (atol 1 nm against 1 mm is 1e-6),
 bisection's predicate must not wait for the exact value."""
 
 VELOCITY_OF: Mapping[str, str] = {"v": "x", "v1": "y1", "v2": "y2"}
-"""Velocity state -> the position it is the rate of: what a backward difference reads."""
+"""Velocity state -> the position it is the rate of: what a velocity estimator reads."""
 
 
 @dataclass(frozen=True)
@@ -240,12 +243,13 @@ def run_sampled(
     ctrl = _controller(cinfo, vinfo, reference, pv)
     sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
     rule = _inputs_rule(cinfo, sensors)
+    velocity = estimator(scenario.velocity, pinfo, [n for how, n in rule if how == "diff"], Ts,
+                         scenario.velocity_bandwidth, params)  # fmt: skip
     noise = NoiseSource(sensors)
     dmask = mask[n:]
     rows: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "d", "u", "e", "xd", "r", "m", "f")}
     ts: list[float] = []
     x, dhat = stops.project(x0), d0.copy()
-    prev: dict[str, float] | None = None
     delay: DelayLine | None = None
     reason: str | None = None
     stop: float | None = None
@@ -265,10 +269,8 @@ def run_sampled(
                     stop, reason = te, f"{what} at t = {te:.4f} s"
                     break
             reading = dict(zip(sensors.measured, sensors.measure(x, noise), strict=True))
-            prev = reading if prev is None else prev
-            xm = np.array([reading[name] if how == "read" else (reading[name] - prev[name]) / Ts
-                           for how, name in rule])  # fmt: skip
-            prev = reading
+            vel = velocity.step(reading)
+            xm = np.array([reading[name] if how == "read" else vel[name] for how, name in rule])
             delay = DelayLine(scenario.delay, xm) if delay is None else delay
             fed = delay.push(xm)
             u, dd, e, xd, r = (np.asarray(v, dtype=float).ravel() for v in ctrl(t, fed, dhat, pc))

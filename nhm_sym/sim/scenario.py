@@ -29,6 +29,7 @@ __all__ = [
     "RIG_VALVE_BANDWIDTH",
     "RIG_VALVE_DAMPING",
     "SCENARIOS",
+    "VELOCITY_METHODS",
     "Scenario",
     "output_grid",
     "progress_bar",
@@ -51,6 +52,10 @@ RIG_VALVE_DAMPING = 0.7
 """The rig valve's damping ratio, the usual second-order fit of a servo valve's response."""
 
 
+VELOCITY_METHODS: tuple[str, ...] = ("difference", "filtered", "observer")
+"""How a sampled controller gets an unmeasured velocity (:mod:`nhm_sym.sim.velocity`)."""
+
+
 @dataclass(frozen=True)
 class Scenario:
     """How the loop is run; every field is checked on construction.
@@ -71,7 +76,13 @@ class Scenario:
     the white noise on every position reading (mass and pistons) and its quantization
     step; ``pressure_noise``/``pressure_step``: Pa, the same for the chamber pressures.
     ``velocity_sensors``: False measures no velocity: the controller gets the backward
-    difference of the measured position instead. ``seed``: of the noise, >= 0. A sampled
+    difference of the measured position instead, or what ``velocity`` says: one of
+    :data:`VELOCITY_METHODS`, ``"difference"`` (the default), ``"filtered"`` (that
+    difference low-passed at ``velocity_bandwidth`` Hz) or ``"observer"`` (the emitted
+    model-based observer of bandwidth ``velocity_bandwidth`` Hz, on the measured positions
+    and pressures; its update refuses ``2 pi bandwidth / rate >= 2``);
+    ``velocity_bandwidth`` None is :func:`nhm_sym.sim.velocity.default_bandwidth` of the
+    rate. ``seed``: of the noise, >= 0. A sampled
     run's output grid is its controller's samples (``sample_time`` is not used).
     ``valve``: the plant's spools are second-order lags of the commands with the hard stop
     (the ``*_valve`` plants), of ``valve_bandwidth`` Hz and ``valve_damping`` (None: the
@@ -98,6 +109,8 @@ class Scenario:
     valve: bool = False
     valve_bandwidth: float | None = None
     valve_damping: float | None = None
+    velocity: str = "difference"
+    velocity_bandwidth: float | None = None
 
     @property
     def sampled(self) -> bool:
@@ -147,6 +160,26 @@ class Scenario:
             real("valve_damping", self.valve_damping, 0.0)
         if not self.valve and (self.valve_bandwidth, self.valve_damping) != (None, None):
             raise ParameterError("valve_bandwidth and valve_damping need valve=True")
+        self._check_velocity()
+
+    def _check_velocity(self) -> None:
+        if self.velocity not in VELOCITY_METHODS:
+            raise ParameterError(f"velocity = {self.velocity!r}; known: {list(VELOCITY_METHODS)}")
+        if self.velocity != "difference" and self.velocity_sensors:
+            raise ParameterError(
+                f"velocity = {self.velocity!r} estimates unmeasured velocities: it needs "
+                "velocity_sensors=False (and a control_rate)"
+            )
+        if self.velocity_bandwidth is not None:
+            bw = real("velocity_bandwidth", self.velocity_bandwidth, 0.0)
+            if self.velocity == "difference":
+                raise ParameterError("velocity_bandwidth needs velocity='filtered' or 'observer'")
+            assert self.control_rate is not None  # velocity_sensors=False needs a rate
+            if not bw < 0.5 * self.control_rate:
+                raise ParameterError(
+                    f"velocity_bandwidth = {bw!r} Hz must be below half the control rate "
+                    f"({0.5 * self.control_rate:g} Hz)"
+                )
 
 
 SCENARIOS: dict[str, Scenario] = {
