@@ -55,6 +55,10 @@ def expected_rule(name: str, lugre: bool, source: str) -> tuple[float, bool, flo
     """
     if lugre and name in ("C1", "C2"):
         return (0.0, True, None)
+    if source.startswith("observer") and name == "t_obs":  # its gains divide by it
+        return (0.0, True, None)
+    if source.startswith("observer") and name == "zeta_obs":  # poles of modulus 1/t_obs
+        return (0.0, True, 1.0)
     if source == "design ours" and name in ("d1", "d2"):
         return (0.0, True, None)
     if name in POSITIVE:
@@ -192,7 +196,17 @@ def adversarial_cases(spec: FunctionSpec, rng: np.random.Generator) -> Iterator[
     # pistons at and past the end stops; pressures negative, at the limits, above supply
     for lim in lims:
         at = (lim.port, lim.index)
-        if lim.strict:  # a piston: the open interval (-y0, y0)
+        if lim.element == "dt":  # an observer's sample time: (0, its stability bound)
+            for v, cat, want in (
+                (0.0, "sample time 0", DOMAIN), (-0.0, "sample time -0.0", DOMAIN),
+                (-1e-3, "negative sample time", DOMAIN),
+                (lim.upper, "sample time at its stability bound", DOMAIN),
+                (_nudge(lim.upper, math.inf), "sample time one ulp past its bound", DOMAIN),
+                (_nudge(lim.upper, 0.0), "sample time one ulp inside its bound", OK),
+                (5e-324, "subnormal sample time", OK),
+            ):  # fmt: skip
+                yield Case(cat, label(*at), _with(base, *at, v), frozenset({want}))
+        elif lim.strict:  # a piston: the open interval (-y0, y0)
             for v in (lim.lower, lim.upper):
                 yield Case("piston at an end stop", label(*at), _with(base, *at, v),
                            frozenset({DOMAIN}))  # fmt: skip
@@ -300,7 +314,11 @@ def adversarial_cases(spec: FunctionSpec, rng: np.random.Generator) -> Iterator[
     for i, unit in enumerate(ports[0].units):
         if unit == "m/s":
             fast[0][i] = 1e300
-    yield Case("velocities of 1e300 m/s", "every velocity", fast, frozenset({OVERFLOW}))
+    # a plant's or a law's rates overflow; an observer's update is linear in its state, with
+    # gains of order 1/t_obs^3 m dt^2, so a velocity of 1e300 m/s may stay finite
+    linear = spec.source.startswith("observer")
+    yield Case("velocities of 1e300 m/s", "every velocity", fast,
+               OK_OR_OVERFLOW if linear else frozenset({OVERFLOW}))  # fmt: skip
     fast_at_stop = _with(fast, piston.port, piston.index, piston.upper)
     yield Case("velocities of 1e300 m/s and piston at end stop", "every velocity, piston",
                fast_at_stop, frozenset({DOMAIN}))  # fmt: skip

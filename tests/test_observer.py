@@ -61,6 +61,13 @@ STATE_SCALE = np.array([1e-3, 0.1, 100.0])
 """m, m/s, N: the scale of an observer's position, velocity and force, which the update
 matrices are compared in (its raw entries span 1e-21 to 1e5 between units)."""
 
+HOLD_POSITION_TOL = 1e-15
+"""m: positions at the hold after one update: a few ulp of the piston positions (0.1 m)."""
+HOLD_RATE_TOL = 1e-9
+"""m/s and N: velocities and disturbance forces after one update from the hold, where the
+piston and spring forces (1e3 N, from pressures of 1e6 Pa) cancel: their rounding,
+times the gains over a sample."""
+
 
 def _p(name: str) -> np.ndarray:
     return np.array(generated.entry(name)["params"]["defaults"], dtype=float)
@@ -269,8 +276,8 @@ def test_hold_is_a_fixed_point(name: str, plant: str) -> None:
     pr = np.array([x[n] for n in e["inputs"][4]["elements"]])
     xh = np.concatenate([y, np.zeros(2 * y.size)])
     nxt = np.asarray(generated.load(name)(xh, y, pr, y, pr, 1e-3, _p(name))).ravel()
-    assert np.abs(nxt[: y.size] - y).max() <= 1e-15
-    assert np.abs(nxt[y.size :]).max() <= 1e-9  # m/s and N against forces of 1e3 N
+    assert np.abs(nxt[: y.size] - y).max() <= HOLD_POSITION_TOL
+    assert np.abs(nxt[y.size :]).max() <= HOLD_RATE_TOL
 
 
 # ---------------------------------------------------------------- convergence on a run
