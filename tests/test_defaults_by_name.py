@@ -11,6 +11,7 @@ catches it.
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from pathlib import Path
@@ -22,6 +23,7 @@ from nhm_sym.designs import paper
 from nhm_sym.designs.gains import Gain
 from nhm_sym.designs.ours import full as ours_full
 from nhm_sym.designs.ours import reduced as ours_reduced
+from nhm_sym.observer import DEFAULT_BANDWIDTH, DEFAULT_DAMPING
 from nhm_sym.params import Parameters
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -37,11 +39,15 @@ GAIN_TABLES: Mapping[str, Mapping[str, Gain]] = {
 
 
 def _expected(source: str) -> dict[str, tuple[float, str]]:
-    """``{element: (value, unit)}`` a function of ``source`` ("plant x" / "design y") may read."""
+    """``{element: (value, unit)}`` a function of ``source`` ("plant x" / "design y" /
+    "observer z") may read."""
     params = Parameters()
     units = Parameters.units()
     out = {name: (params.value(name), units[name]) for name in units}
     kind, _, which = source.partition(" ")
+    if kind == "observer":  # its bandwidth rule at the rig's rate, and its damping
+        out |= {"t_obs": (1 / (2 * math.pi * DEFAULT_BANDWIDTH), "s"),
+                "zeta_obs": (DEFAULT_DAMPING, "1")}  # fmt: skip
     if kind == "design":
         gains = GAIN_TABLES[which]
         clash = set(gains) & set(out)

@@ -119,6 +119,8 @@ def in_domain(draw: st.DrawFn, name: str) -> list[np.ndarray]:
         for i, (el, unit) in enumerate(zip(port.elements, port.units, strict=True)):
             frac = draw(fracs)
             v = _state_value(el, unit, frac, params) if k == 0 else None
+            if el == "dt":  # an observer's sample time: > 0, over the upper half of sampling's
+                v = (3 + frac) / 4 * float(r.scale[k][i])
             if v is None:
                 lo = -1.0 if r.signed[k][i] else 0.0
                 v = (lo + (frac + 1) / 2 * (1 - lo)) * float(r.scale[k][i])
