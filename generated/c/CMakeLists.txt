@@ -37,6 +37,8 @@ set(NHM_SYM_SOURCES
     nhm_virtual.c
     nhm_rig_reduced_ctrl.c
     nhm_rig_ctrl.c
+    nhm_reduced_observer.c
+    nhm_observer.c
     nhm_paper_controller.c
     nhm_paper_reduced_controller.c
     nhm_ours_reduced_controller.c
@@ -64,6 +66,8 @@ set(NHM_SYM_HEADERS
     nhm_virtual.h
     nhm_rig_reduced_ctrl.h
     nhm_rig_ctrl.h
+    nhm_reduced_observer.h
+    nhm_observer.h
     nhm_paper_controller.h
     nhm_paper_reduced_controller.h
     nhm_ours_reduced_controller.h
