@@ -161,6 +161,19 @@ def designs() -> dict[str, DesignInfo]:
     return out
 
 
+def estimate_bound_indices(cinfo: FunctionInfo) -> tuple[int, ...] | None:
+    """Where in the law ``cinfo``'s ``p`` each estimate's projection bound is (the estimate
+    stays in ``+-p[i]``), from the manifest; None when the design's estimates are not
+    projected (the paper's bounds of ``|Delta|``)."""
+    for d in designs().values():
+        if d.controller == cinfo.name:
+            if d.bounds or not d.estimate_bounds:
+                return None
+            names = cinfo.input("dhat").elements
+            return tuple(cinfo.params.elements.index(d.estimate_bounds[n]) for n in names)
+    return None
+
+
 def plants() -> dict[str, str]:
     """Plant name -> emitted plant function, from the manifest, in registry order."""
     return {name: str(p["function"]) for name, p in generated.manifest().get("plants", {}).items()}

@@ -13,7 +13,9 @@ Per controller sample ``k`` at ``t_k = k / control_rate``:
    samples (the first sample fills it);
 3. the emitted control law is evaluated once on it; its spool command is held over
    ``[t_k, t_{k+1})`` (zero-order hold) and its estimates are integrated per sample,
-   ``dhat_{k+1} = dhat_k + Ts dhat'_k`` (forward Euler, what a rig's controller runs);
+   ``dhat_{k+1} = dhat_k + Ts dhat'_k`` (forward Euler, what a rig's controller runs),
+   then clipped to their projection bounds (the emitted controller's projection after the
+   update: the projection's layer alone does not stop an Euler step);
 4. the plant is integrated over the interval by one CasADi CVODES integrator, created
    once and called per sample, on the state scaled by the per-state absolute tolerances
    (as :mod:`nhm_sym.sim.cvodes`).
@@ -46,7 +48,7 @@ from ..params import Parameters
 from ..signals import ReferenceSignal
 from .cvodes import _crossing
 from .events import Event
-from .functions import FunctionInfo, load_function
+from .functions import FunctionInfo, estimate_bound_indices, load_function
 from .result import SimulationResult, SolverStats
 from .scenario import Scenario, progress_bar
 from .sensors import Channel, DelayLine, NoiseSource, SensorSpec
@@ -247,6 +249,8 @@ def run_sampled(
                          scenario.velocity_bandwidth, params)  # fmt: skip
     noise = NoiseSource(sensors)
     dmask = mask[n:]
+    bound = estimate_bound_indices(cinfo)
+    limits = None if bound is None else list(bound)
     rows: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "d", "u", "e", "xd", "r", "m", "f")}
     ts: list[float] = []
     x, dhat = stops.project(x0), d0.copy()
@@ -310,6 +314,8 @@ def run_sampled(
                 failed = True
                 break
             dhat = dhat + Ts * dmask * dd
+            if limits is not None:  # projection after the update, as the emitted controller
+                dhat = np.clip(dhat, -pc[limits], pc[limits])
             bar.update(t + Ts - bar.n)
     finally:
         bar.close()

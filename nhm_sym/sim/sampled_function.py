@@ -17,7 +17,7 @@ import numpy as np
 
 from ..signals import ReferenceSignal
 from .compiled import _cached, _jit_options, cache_dir
-from .functions import FunctionInfo, load_function
+from .functions import FunctionInfo, estimate_bound_indices, load_function
 from .sampled import SAMPLED_MAX_STEPS, _controller, _inputs_rule, sensors_for
 from .scenario import Scenario
 
@@ -103,7 +103,7 @@ def _plant_integrator(pinfo: FunctionInfo, rtol: float, Ts: float, name: str) ->
 
 
 def _run_fn(sample: ca.Function, plant: ca.Function, sizes: tuple[int, ...], Ts: float,
-            n_samples: int, name: str) -> ca.Function:  # fmt: skip
+            n_samples: int, name: str, limits: tuple[int, ...] | None) -> ca.Function:  # fmt: skip
     """The whole run: ``n_samples`` samples with their intervals chained, then the last one.
 
     ``(carry0, T, W, FIRST, pp, pc, scale, mask, t_last, w_last) -> (carries, records,
@@ -121,6 +121,9 @@ def _run_fn(sample: ca.Function, plant: ca.Function, sizes: tuple[int, ...], Ts:
     rd, xm, fed, u, up, dd, e, xd, r, nxt = sample(x, prev, buf, t, w, first, dhat, pc)
     xf = plant(x0=x / scale, p=ca.vertcat(up, pp, scale, mask[:n]))["xf"] * scale
     dnext = dhat + Ts * mask[n:] * dd  # the Python loop's order: (Ts * mask) * dd
+    if limits is not None:  # clipped to the projection bounds, as the Python loop
+        hi = ca.vertcat(*[pc[i] for i in limits])
+        dnext = ca.fmin(ca.fmax(dnext, -hi), hi)
     record = ca.vertcat(x, dhat, u, e, xd, r, xm, fed, dd)
     ins = [carry, t, w, first, pp, pc, scale, mask]
     step = ca.Function(f"{name}_step", ins, [ca.vertcat(xf, dnext, rd, nxt), record])
@@ -159,6 +162,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
             scenario.spool_limit)  # fmt: skip
     plain = _sample_fn(*args)
     fp = load_function(pinfo.name)
+    limits = estimate_bound_indices(cinfo)
     digest = hashlib.sha256()
     parts = (
         ca.CasadiMeta.version(),
@@ -169,6 +173,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         n_samples,
         SAMPLED_MAX_STEPS,
         repr(_jit_options("")),
+        repr(limits),
     )
     for part in parts:
         digest.update(str(part).encode())
@@ -181,7 +186,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         sample = ca.Function(f"{name}_sample", plain.sx_in(), plain.call(plain.sx_in()),
                              _jit_options(f"{name}_sample"))  # fmt: skip
         plant = _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant")
-        return _run_fn(sample, plant, sizes, Ts, n_samples, name)
+        return _run_fn(sample, plant, sizes, Ts, n_samples, name, limits)
 
     run = _cached(cache_dir() / f"{name}.casadi", build)
     return CompiledSampled(run, measured, steps, n_samples, scenario.delay, key)
