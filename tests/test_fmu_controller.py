@@ -32,7 +32,10 @@ LOOP_DESIGN = "ours_reduced"
 """Our reduced design: the loop the closed-loop check runs."""
 
 DT = 5e-4
-"""s, 2 kHz: the sample rate at which the current designs meet their targets."""
+"""s, 2 kHz: the sample rate at which our ideal-loop designs meet their targets."""
+
+RIG_DT = 1e-3
+"""s, 1 kHz: the rig's sample rate, the one our rig designs' gains are set for."""
 
 LOOP_T = 0.5
 """s, length of the closed loop: the step's rise (a = 20 rad/s) and the adaptation's start."""
@@ -55,7 +58,7 @@ error at 1e-4). The README gives the measured errors."""
 @pytest.fixture(scope="module")
 def fmus(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
     out = tmp_path_factory.mktemp("fmu")
-    plants = [sim.plants()[sim.designs()[LOOP_DESIGN].plants[0]]]
+    plants = sorted({_plant_of(d, v) for d, _, v in LOOPS})
     return {p.stem: p for p in build_fmus(GENERATED, out, plants=plants, designs=DESIGNS)}
 
 
@@ -179,44 +182,58 @@ def test_sample_by_sample_against_the_controller_and_the_law(
                                    atol=ERROR_RTOL * np.abs(e_ref).max())  # fmt: skip
 
 
+LOOPS = [("ours_reduced", DT, False), ("ours_rig_reduced", RIG_DT, False),
+         ("ours_rig_reduced", RIG_DT, True)]  # fmt: skip
+"""The closed loops of two FMUs: our reduced design at 2 kHz, our rig design at the rig's
+1 kHz (the rate its gains are set for), and that again on the servo-valve plant (the
+rig's 80 Hz valve and its spool stop inside the plant FMU)."""
+
+
+def _plant_of(design: str, valve: bool) -> str:
+    plant = sim.designs()[design].plants[0]
+    return sim.plants()[plant + "_valve" if valve else plant]
+
+
 def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndarray,
-              steps: int, setpoint: float) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
+              steps: int, setpoint: float, design: str = LOOP_DESIGN, dt: float = DT,
+              valve: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """The two FMUs, coupled by a Gauss-Seidel master: controller first (u from y(t)), then
-    the plant over [t, t + DT] with u held, as SampledPlant does."""
-    plant_name = sim.plants()[sim.designs()[LOOP_DESIGN].plants[0]]
+    the plant over [t, t + dt] with u held, as SampledPlant does."""
+    plant_name = _plant_of(design, valve)
     info = sim.function_info(plant_name)
     states, unames = list(info.inputs[0].elements), list(info.input("u").elements)
-    names, _, _ = _names(LOOP_DESIGN)
+    names, commands, _ = _names(design)  # the law's spools; a valve plant's commands
     plant = slave(fmus[plant_name])
     plant.set(list(info.params.elements), sim.param_vector(info, actual))
     plant.set(states, x0)
     plant.fmu.exitInitializationMode()
-    ctl = slave(fmus[controller_names(generated.manifest())[LOOP_DESIGN]])
-    ctl.set(["dt", "rate", *names], [DT, experiments.STEP.rate, *plant.get(names)])
+    ctl = slave(fmus[controller_names(generated.manifest())[design]])
+    ctl.set(["dt", "rate", *names], [dt, experiments.STEP.rate, *plant.get(names)])
     ctl.fmu.exitInitializationMode()
     ys, us = [], []
     for k in range(steps):
         ys.append(plant.get(names))
         ctl.set([*names, "setpoint"], [*ys[-1], setpoint])
-        ctl.fmu.doStep(currentCommunicationPoint=k * DT, communicationStepSize=DT)
-        us.append(ctl.get(unames))
+        ctl.fmu.doStep(currentCommunicationPoint=k * dt, communicationStepSize=dt)
+        us.append(ctl.get(commands))
         plant.set(unames, us[-1])
-        plant.fmu.doStep(currentCommunicationPoint=k * DT, communicationStepSize=DT)
+        plant.fmu.doStep(currentCommunicationPoint=k * dt, communicationStepSize=dt)
     return np.array(ys), np.array(us)
 
 
+@pytest.mark.parametrize(("design", "dt", "valve"), LOOPS)
 def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
-    fmus: dict[str, Path], slave: Any, build_dir: Path
+    fmus: dict[str, Path], slave: Any, build_dir: Path, design: str, dt: float, valve: bool
 ) -> None:
     actual = Parameters().perturbed(**experiments.TARGET_CASE)
-    plant_name = sim.plants()[sim.designs()[LOOP_DESIGN].plants[0]]
+    plant_name = _plant_of(design, valve)
     x0 = np.array(equilibrium.hold_equilibrium(plant_name, actual, experiments.STEP.initial).x)
     setpoint = experiments.STEP.initial + experiments.STEP.amplitude
-    steps = int(round(LOOP_T / DT))
-    ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint)
-    names, _, _ = _names(LOOP_DESIGN)
-    plant = SampledPlant(plant_name, actual, DT, x0, Parameters().xv_max)
-    ctl = Controller(LOOP_DESIGN, DT, y0=plant.measure(names), rate=experiments.STEP.rate,
+    steps = int(round(LOOP_T / dt))
+    ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint, design, dt, valve)
+    names, _, _ = _names(design)
+    plant = SampledPlant(plant_name, actual, dt, x0, Parameters().xv_max)
+    ctl = Controller(design, dt, y0=plant.measure(names), rate=experiments.STEP.rate,
                      build_dir=build_dir)  # fmt: skip
     ys_ref, us_ref = [], []
     for _ in range(steps):
@@ -225,7 +242,7 @@ def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
         plant.advance(us_ref[-1])
     for got, want, what in ((ys, np.array(ys_ref), names), (us, np.array(us_ref), ["u"])):
         err = np.abs(got - want).max(axis=0) / np.abs(want).max(axis=0)
-        print(f"closed loop {what}: relative error {err}")
+        print(f"closed loop {design} {'valve ' if valve else ''}{what}: relative error {err}")
         assert err.max() <= LOOP_RTOL, f"{what}: {err}"
     assert abs(ys[-1, 0] - setpoint) < 0.1 * experiments.STEP.amplitude  # the step was taken
 
