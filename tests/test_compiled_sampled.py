@@ -101,10 +101,10 @@ def test_an_event_is_cut_on_the_compiled_trajectory(capsys: pytest.CaptureFixtur
 
 
 def test_a_spool_at_its_stop_is_the_python_loops_run() -> None:
-    # a 30 mm step with the command unlimited: our full design drives a spool into its stop,
-    # where the Python loop's impact rule restarts the interval
+    # a fast 30 mm step (a = 200 rad/s) with the command unlimited: our full design drives a
+    # spool into its stop, where the Python loop's impact rule restarts the interval
     sc = replace(RIG, t_end=0.3, spool_limit=None)
-    ref = StepSignal(amplitude=0.03, rate=20.0)
+    ref = StepSignal(amplitude=0.03, rate=200.0)
     plant = sim.designs()["ours"].plants[0]
     a = sim.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)
     b = cs.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)

@@ -19,6 +19,7 @@ import pytest
 
 from nhm_sym import sim
 from nhm_sym.generated import load
+from nhm_sym.controller_ref import estimate_bounds
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
 
@@ -90,15 +91,20 @@ def test_controller_sample_by_sample() -> None:
     info = sim.designs()[DESIGN]
     fc = load(info.controller)
     pc = sim.param_vector(sim.function_info(info.controller), Parameters())
+    lo, hi = estimate_bounds(DESIGN, pc)
     Ts = 1.0 / 1000.0
+    clipped = 0
     for j in range(len(res.t) - 1):
         u, dd, e = (np.asarray(v).ravel() for v in fc(run.fed[j], res.reference[j],
                                                         res.estimates[j], pc))  # fmt: skip
         np.testing.assert_allclose(res.inputs[j], np.clip(u, -XMAX, XMAX) if rig.spool_limit
                                    else u, rtol=CTRL_REL_TOL, atol=1e-18)  # fmt: skip
         np.testing.assert_allclose(res.errors[j], e, rtol=CTRL_REL_TOL, atol=1e-15)
-        np.testing.assert_allclose(res.estimates[j + 1], res.estimates[j] + Ts * dd,
-                                   rtol=CTRL_REL_TOL, atol=1e-12)  # fmt: skip
+        # forward Euler, then the projection's bounds (the emitted controller's order)
+        want = np.clip(res.estimates[j] + Ts * dd, lo, hi)
+        clipped += int(np.any(want != res.estimates[j] + Ts * dd))
+        np.testing.assert_allclose(res.estimates[j + 1], want, rtol=CTRL_REL_TOL, atol=1e-12)
+    assert clipped, "this run's Euler steps leave the bounds: the clip is exercised"
     # the reference is the step's closed form at the sample times
     r = STEP.derivatives(res.t, res.reference.shape[1] - 1).T
     np.testing.assert_allclose(res.reference, r, rtol=1e-12, atol=1e-15)
