@@ -31,7 +31,7 @@ def commands() -> list[list[str]]:
 def test_quick_start_is_short_and_has_two_commands() -> None:
     body = [line for line in quick_start().splitlines()[1:] if line.strip()]
     assert len(body) <= QUICK_START_LINES
-    assert len(commands()) == 2
+    assert len(commands()) == 3
 
 
 def test_the_working_design_tracks_to_under_a_micrometre(
@@ -46,10 +46,25 @@ def test_the_working_design_tracks_to_under_a_micrometre(
     assert abs(e1) < 1e-6
 
 
+RIG_FINAL_ERROR = 10e-6
+"""m: issue 12's final-error target; the run's last sample is read (one noisy sample, so
+only the target, not the 0.5 s mean's micrometre, is asserted)."""
+
+
+def test_the_rig_design_holds_on_the_rig(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = commands()[1]
+    assert "rig" in argv and "ours_rig" in argv
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    assert "reached t_end" in out
+    e1 = float(re.search(r"final errors: e1 (\S+) m", out).group(1))  # type: ignore[union-attr]
+    assert abs(e1) < RIG_FINAL_ERROR
+
+
 def test_the_papers_design_loses_the_piston_in_every_case(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    argv = commands()[1]
+    argv = commands()[2]
     assert main(argv) == 0, "an end stop is a result of the model, not a failed run"
     out = capsys.readouterr().out
     stops = [float(t) for t in re.findall(r"end stop .* at t = (\S+) s", out)]
