@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 
 from nhm_sym import sim
-from nhm_sym.generated import load
 from nhm_sym.controller_ref import estimate_bounds
+from nhm_sym.generated import load
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
 

@@ -60,6 +60,7 @@ __all__ = [
     "STOP_REACHED_REL",
     "VELOCITY_OF",
     "SampledRun",
+    "inputs_rule",
     "run_sampled",
     "sensors_for",
 ]
@@ -206,21 +207,27 @@ def _controller(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: Refe
     return ca.Function("nhm_sampled_ctrl", [t, xm, dhat, pc], [u, dd, e, xd, r]).expand()
 
 
-def _inputs_rule(cinfo: FunctionInfo, sensors: SensorSpec) -> list[tuple[str, str]]:
-    """Per controller input: ``("read", name)`` or ``("diff", its position)``."""
-    measured = set(sensors.measured)
+def inputs_rule(inputs: Sequence[str], measured: Sequence[str],
+                law: str) -> list[tuple[str, str]]:  # fmt: skip
+    """Per law input: ``("read", name)`` or ``("diff", its position)``; a DesignError for an
+    input the sensors do not give and no position differences."""
     out = []
-    for n in cinfo.inputs[0].elements:
+    for n in inputs:
         if n in measured:
             out.append(("read", n))
         elif n in VELOCITY_OF and VELOCITY_OF[n] in measured:
             out.append(("diff", VELOCITY_OF[n]))
         else:
             raise DesignError(
-                f"controller {cinfo.name} needs {n!r}, which this scenario does not measure "
-                f"(measured: {list(sensors.measured)}) and cannot difference"
+                f"controller {law} needs {n!r}, which this scenario does not measure "
+                f"(measured: {list(measured)}) and cannot difference"
             )
     return out
+
+
+def _inputs_rule(cinfo: FunctionInfo, sensors: SensorSpec) -> list[tuple[str, str]]:
+    """:func:`inputs_rule` of a law's state port under ``sensors``."""
+    return inputs_rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
 
 
 def run_sampled(

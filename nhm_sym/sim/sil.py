@@ -39,12 +39,12 @@ import numpy as np
 from .. import equilibrium
 from ..controller import DEFAULT_RATE, Controller, MeasurementError
 from ..controller_ref import ReferenceController, SampledPlant
-from ..errors import DesignError, ParameterError
+from ..errors import ParameterError
 from ..params import Parameters
 from .events import check_inside, stop_events
 from .functions import FunctionInfo, designs, function_info, plants
 from .result import SimulationResult, SolverStats
-from .sampled import VELOCITY_OF, sensors_for
+from .sampled import inputs_rule, sensors_for
 from .scenario import SCENARIOS, Scenario
 from .sensors import DelayLine, NoiseSource
 
@@ -171,7 +171,7 @@ def run_sil(
     spools = _Spools(xport.elements, xport.roles, nominal.xv_max)
     sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
     noise = NoiseSource(sensors)
-    rule = _rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
+    rule = inputs_rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
     loop = _Loop(design, dt, nominal, gains, rate, precision, build_dir, setpoint)
     n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
     prev: dict[str, float] | None = None
@@ -207,22 +207,6 @@ def run_sil(
     stats = SolverStats(len(loop.t), 0, 0, time.perf_counter() - started)
     result = loop.result(pinfo, cinfo, reason, stop, stats, meta, failed)
     return SilRun(result, loop.differences(), loop.refused, loop.compared, precision)
-
-
-def _rule(inputs: tuple[str, ...], measured: tuple[str, ...], law: str) -> list[tuple[str, str]]:
-    """Per law input: ``("read", name)`` or ``("diff", its position)`` (as the sampled loop)."""
-    out = []
-    for n in inputs:
-        if n in measured:
-            out.append(("read", n))
-        elif n in VELOCITY_OF and VELOCITY_OF[n] in measured:
-            out.append(("diff", VELOCITY_OF[n]))
-        else:
-            raise DesignError(
-                f"controller {law} needs {n!r}, which this scenario does not measure "
-                f"(measured: {list(measured)}) and cannot difference"
-            )
-    return out
 
 
 class _Loop:
