@@ -43,7 +43,14 @@ from ..sim import compiled, compiled_sampled
 from ..sim.scenario import SCENARIOS, Scenario
 from .distributions import applicable, draw, plant_parameters
 from .metrics import RigMetrics, StepMetrics, rig_metrics, step_metrics
-from .rig_targets import RigPointMetrics, point_metrics, rig_run
+from .rig_targets import (
+    RIG_FINAL_ERROR,
+    RIG_JITTER,
+    RIG_PEAK_ERROR,
+    RigPointMetrics,
+    point_metrics,
+    rig_run,
+)
 from .runs import STEP, T_END, output_of, run_step
 from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, TARGET_SETTLING
 
@@ -255,21 +262,31 @@ def _workers(workers: int | None) -> int:
 
 
 def target_checks(row: Mapping[str, Any], ps: float) -> dict[str, bool]:
-    """Each step target of issue 5 for one run (``ps``: its supply pressure, Pa)."""
+    """Each step target for one run (``ps``: its supply pressure, Pa): issue 5's for an
+    ideal run; issue 12's rig targets for a rig run (a row with jitter columns), with the
+    final error read at the last sample (one noisy sample: stricter than the targets' mean
+    over the last 0.5 s)."""
     ran = bool(row["completed"]) and not row["error"]
+    pressures = (ran and PRESSURE_CLEARANCE < row["min_pressure"]
+                 and row["peak_pressure"] < ps - PRESSURE_CLEARANCE)  # fmt: skip
+    if "jitter_step" in row:
+        return {
+            "final_error": ran and row["final_error"] <= RIG_FINAL_ERROR,
+            "peak_error": ran and row["peak_error"] <= RIG_PEAK_ERROR,
+            "jitter": ran and max(row["jitter_step"], row["jitter_std"]) <= RIG_JITTER,
+            "pressures": bool(pressures),
+        }
     return {
         "final_error": ran and row["final_error"] <= TARGET_FINAL_ERROR,
         "settling": ran and row["settling"] <= TARGET_SETTLING,
         "overshoot": ran and row["overshoot"] <= TARGET_OVERSHOOT,
         "spool": ran and row["max_spool"] <= Parameters().xv_max,
-        "pressures": ran
-        and PRESSURE_CLEARANCE < row["min_pressure"]
-        and row["peak_pressure"] < ps - PRESSURE_CLEARANCE,
+        "pressures": bool(pressures),
     }
 
 
 def meets_targets(row: Mapping[str, Any], ps: float) -> bool:
-    """Whether a run met every step target (final error, settling, overshoot, spool, pressures)."""
+    """Whether a run met every step target of :func:`target_checks`."""
     return all(target_checks(row, ps).values())
 
 
