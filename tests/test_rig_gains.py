@@ -101,3 +101,8 @@ def test_the_run_records_the_ruled_gains() -> None:
     res = sim.simulate("reduced_lugre", "ours_rig_reduced", scenario=sc)
     ideal = rig_gains(RigLimits(sample_rate=None, delay=0, valve_bandwidth=None))
     assert res.meta["gains"]["L1"] == pytest.approx(ideal["L"], rel=REL)
+
+
+def test_the_rule_defaults_are_the_rig_preset() -> None:
+    """The build side's RigLimits() (the emitted defaults' rig) is the simulator's rig preset."""
+    assert rig_limits(sim.SCENARIOS["rig"], Parameters()) == RigLimits()
