@@ -80,7 +80,7 @@ def _common(prefix: str, mass: bool) -> dict[str, Gain]:
     }
 
 
-DP_REG = Gain(1e5, "Pa", "bypass root's slope bounded below 1 bar: 5x the rig's pressure noise")
+DP_REG = Gain(1e5, "Pa", "pressure roots' slopes bounded below 1 bar: 5x the rig's pressure noise")
 
 
 GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG}
