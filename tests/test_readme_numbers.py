@@ -45,7 +45,13 @@ def quoted(text: str) -> tuple[float, float]:
 
 
 def assert_quoted(what: str, text: str, value: float, scale: float = 1.0) -> None:
-    """``value / scale`` is the README's ``text`` to the digits it shows."""
+    """``value / scale`` is the README's ``text`` to the digits it shows; a text ``< X`` is
+    a bound, quoted for a value at the integrator's noise level (our complete system's
+    overshoot: some 30 nm on one CPU, none on another)."""
+    if text.startswith("< "):
+        bound = float(text[2:])
+        assert value / scale < bound, f"README {what}: {text}, computed {value / scale!r}"
+        return
     q, tol = quoted(text)
     assert abs(value / scale - q) <= tol, f"README {what}: {text}, computed {value / scale!r}"
 
