@@ -10,12 +10,20 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-__all__ = ["SCENARIO_NAMES", "VELOCITY_NAMES", "add_scenario_arguments", "scenario_options"]
+__all__ = [
+    "INTERVAL_NAMES",
+    "SCENARIO_NAMES",
+    "VELOCITY_NAMES",
+    "add_scenario_arguments",
+    "scenario_options",
+]
 
 SCENARIO_NAMES: tuple[str, ...] = ("ideal", "rig")
 """The presets of :data:`nhm_sym.sim.SCENARIOS` (a test keeps the two lists equal)."""
 VELOCITY_NAMES: tuple[str, ...] = ("difference", "filtered", "observer")
 """The methods of :data:`nhm_sym.sim.scenario.VELOCITY_METHODS` (a test keeps them equal)."""
+INTERVAL_NAMES: tuple[str, ...] = ("cvodes", "ros2")
+"""The plant intervals of :data:`nhm_sym.sim.scenario.INTERVALS` (a test keeps them equal)."""
 
 
 def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "ideal") -> None:
@@ -42,6 +50,11 @@ def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "idea
     g.add_argument("--velocity-bandwidth", type=float, default=None, metavar="HZ",
                    help="corner of the filter / bandwidth of the observer (default: 5 %% of "
                         "the sample rate)")  # fmt: skip
+    g.add_argument("--interval", choices=INTERVAL_NAMES, default=None,
+                   help="how the plant is integrated between samples: cvodes (variable "
+                        "step, the default) or ros2 (fixed-step Rosenbrock, faster)")  # fmt: skip
+    g.add_argument("--fixed-step", type=float, default=None, metavar="S",
+                   help="longest ros2 step, s (default: sim.scenario.FIXED_STEP)")  # fmt: skip
 
 
 def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -57,6 +70,10 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
         out["velocity"] = args.velocity
     if args.velocity_bandwidth is not None:
         out["velocity_bandwidth"] = args.velocity_bandwidth
+    if args.interval is not None:
+        out["interval"] = args.interval
+    if args.fixed_step is not None:
+        out["fixed_step"] = args.fixed_step
     if args.no_noise:
         out.update(position_noise=0.0, position_step=0.0, pressure_noise=0.0, pressure_step=0.0)
     if args.no_valve:

@@ -56,6 +56,10 @@ def test_rig_preset_is_the_issue_rig() -> None:
         ({"control_rate": 1e3, "seed": -2}, "seed"),
         ({"valve_bandwidth": 80.0}, "need valve=True"),
         ({"valve": True, "valve_bandwidth": 0.0}, "valve_bandwidth"),
+        ({"control_rate": 1e3, "interval": "rk4"}, "interval"),
+        ({"interval": "ros2"}, "set control_rate"),
+        ({"control_rate": 1e3, "interval": "ros2", "fixed_step": 0.0}, "fixed_step"),
+        ({"control_rate": 1e3, "fixed_step": math.inf}, "fixed_step"),
     ],
 )
 def test_bad_scenarios_are_refused(kwargs: dict[str, object], match: str) -> None:
@@ -109,9 +113,21 @@ def test_quantization_is_exact() -> None:
 
 
 def test_cli_scenario_names_are_the_presets() -> None:
-    from nhm_sym.scenario_args import SCENARIO_NAMES
+    from nhm_sym.scenario_args import INTERVAL_NAMES, SCENARIO_NAMES
+    from nhm_sym.sim.scenario import INTERVALS
 
     assert set(SCENARIO_NAMES) == set(SCENARIOS)
+    assert INTERVAL_NAMES == INTERVALS
+
+
+def test_cli_simulate_rig_with_ros2(capsys: pytest.CaptureFixture[str]) -> None:
+    from nhm_sym.cli import main
+
+    argv = ["simulate", "--scenario", "rig", "--plant", "reduced_lugre", "--design",
+            "ours_rig_reduced", "--leakage", "0", "--t-end", "0.05", "--interval", "ros2",
+            "--fixed-step", "2.5e-4"]  # fmt: skip
+    assert main(argv) == 0
+    assert "sampled ros2" in capsys.readouterr().out
 
 
 def test_cli_simulate_rig(capsys: pytest.CaptureFixture[str]) -> None:

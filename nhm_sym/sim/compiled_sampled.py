@@ -18,9 +18,14 @@ last bits (the same CVODES with the same right-hand side and Jacobian expression
 compiled instead of interpreted). That is the only way to reproduce it sample for sample:
 with noise, quantization and a limit cycle the rig loop is sensitive, and CVODES at
 another tolerance already moves its samples by the size of the signals within a fraction
-of a second (a faster fixed-step scheme could agree in its metrics, not per sample). The
-cost is CVODES restarted at every sample, as in the Python loop; what is saved is
-Python between the samples. What the Python loop decides per sample is decided here on the returned
+of a second. The cost is CVODES restarted at every sample, as in the Python loop; what is
+saved is Python between the samples.
+
+With ``interval="ros2"`` the plant's interval is the fixed-step Rosenbrock method of
+:mod:`nhm_sym.sim.rosenbrock` (the Python loop runs the same update in numpy): no
+restart, no step-size search, an order of magnitude cheaper, and what the campaigns run.
+It agrees with the CVODES loop in its metrics, not per sample (the tests state how far).
+What the Python loop decides per sample is decided here on the returned
 trajectory:
 
 - a piston at its end stop or a pressure out of ``[0, ps]`` between two samples: the run
@@ -39,7 +44,7 @@ import contextlib
 import io
 import sys
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
@@ -72,10 +77,11 @@ from .events import (
 from .functions import FunctionInfo, designs, function_info, param_vector
 from .result import SimulationResult, SolverStats
 from .ruled import ruled_gains
-from .sampled import STOP_REACHED_REL, SampledRun, _collect, _Stops, run_sampled, sensors_for
+from .sampled import SampledRun, _collect, _Stops, run_sampled, sensors_for
 from .sampled_function import CompiledSampled, compiled_sampled
 from .scenario import SCENARIOS, Scenario
 from .sensors import NoiseSource
+from .spool_stop import STOP_REACHED_REL
 from .start import check_compatible, initial
 
 __all__ = [
@@ -114,15 +120,16 @@ def _first_event(events: list[Event], pinfo: FunctionInfo, params: Parameters, t
     return None
 
 
-def _special(stops: _Stops, X: np.ndarray, u: np.ndarray,
-             dd: np.ndarray) -> tuple[int, str] | None:  # fmt: skip
+def _special(stops: _Stops, X: np.ndarray, u: np.ndarray, dd: np.ndarray,
+             impacts: bool) -> tuple[int, str] | None:  # fmt: skip
     """The first sample the Python loop treats otherwise than this one (see the module), and
-    what: ``j`` for a spool at its stop or a non-finite state at sample ``j``, ``j + 1`` for
-    a non-finite law output at ``j`` (that sample is still recorded, an event at it wins)."""
+    what: ``j`` for a spool at its stop (if the interval locates ``impacts``: CVODES's, not
+    ROS2's) or a non-finite state at sample ``j``, ``j + 1`` for a non-finite law output at
+    ``j`` (that sample is still recorded, an event at it wins)."""
     reach = stops.limit * (1 - STOP_REACHED_REL)
     found: list[tuple[int, str]] = []
     spool = np.nonzero(np.any(np.abs(X[:, stops.pos]) >= reach, axis=1))[0]
-    if spool.size:
+    if impacts and spool.size:
         found.append((int(spool[0]), f"a spool at its stop at sample {int(spool[0])}"))
     state = np.nonzero(~np.all(np.isfinite(X), axis=1))[0]
     if state.size:
@@ -176,7 +183,7 @@ def run_compiled_sampled(
               cinfo.inputs[0].size, cinfo.inputs[0].size, nd]  # fmt: skip
     X, D, U, E, XD, Rr, M, F, DD = np.split(R, np.cumsum(widths)[:-1], axis=1)
     found = _first_event(events, pinfo, params, T, X)
-    special = _special(stops, X, U, DD)
+    special = _special(stops, X, U, DD, scenario.interval == "cvodes")
     if special is not None and (found is None or special[0] <= found[0]):
         return fallback(special[1])
     if scenario.spool_limit is not None:
@@ -241,7 +248,8 @@ def simulate_sampled(
     adaptive: bool = True,
     params: Parameters | None = None,
     actual: Parameters | None = None,
-    x0: tuple[float, ...] | None = None,
+    gains: Mapping[str, float] | None = None,
+    x0: Sequence[float] | None = None,
     label: str = "",
 ) -> SampledRun:
     """:func:`nhm_sym.sim.simulate_sampled` of ``design`` on ``plant``, compiled.
@@ -249,8 +257,9 @@ def simulate_sampled(
     ``params``: the controller's nominal parameters (default Table II, the scenario's
     valve bandwidth and damping where it sets them); ``actual``: the plant's (default
     ``params.perturbed(friction, leakage)``; if given, ``friction`` and ``leakage`` must be
-    0). The emitted gains are used, or, for a design with a gain rule, the rule's for
-    ``scenario`` (:mod:`.ruled`), as :func:`nhm_sym.sim.simulate` does.
+    0). ``gains``: design constants by name; the rest are the emitted defaults, or, for a
+    design with a gain rule, the rule's for ``scenario`` (:mod:`.ruled`), as
+    :func:`nhm_sym.sim.simulate` does.
 
     Raises
     ------
@@ -272,7 +281,7 @@ def simulate_sampled(
     pp = param_vector(pinfo, actual)
     checked.check_params(pinfo.name, pinfo.params.elements, pp,
                          rules=checked.manifest_rules(pinfo.name))  # fmt: skip
-    gains = ruled_gains(info, scenario, nominal, None)
+    gains = ruled_gains(info, scenario, nominal, gains)
     pv = param_vector(vinfo, nominal, gains) if vinfo is not None else np.zeros(0)
     x_init, pc, d_init = initial(pinfo, cinfo, actual, nominal, reference.start, x0, None,
                                  None, gains, info.bounds, info.preload)  # fmt: skip
@@ -290,7 +299,7 @@ def simulate_sampled(
     meta = {
         "plant": pinfo.name, "design": design, "reference": repr(reference),
         "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
-        "method": "sampled cvodes", "rtol": scenario.rtol, "jacobian": True,
+        "method": f"sampled {scenario.interval}", "rtol": scenario.rtol, "jacobian": True,
         "spool_limit": scenario.spool_limit, "frozen": [], "label": label,
         "params": changed_params(nominal), "x0": [float(v) for v in x_init],
         "dhat0": [float(v) for v in d_init], "versions": versions(), **_rig_meta(scenario),

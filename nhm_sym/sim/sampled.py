@@ -18,14 +18,16 @@ Per controller sample ``k`` at ``t_k = k / control_rate``:
    update: the projection's layer alone does not stop an Euler step);
 4. the plant is integrated over the interval by one CasADi CVODES integrator, created
    once and called per sample, on the state scaled by the per-state absolute tolerances
-   (as :mod:`nhm_sym.sim.cvodes`).
+   (as :mod:`nhm_sym.sim.cvodes`); or, with ``interval="ros2"``, by the fixed-step
+   Rosenbrock method of :mod:`nhm_sym.sim.rosenbrock` (what the campaigns run compiled).
 
 A valve plant's hard stop (:class:`nhm_sym.plant.ValveStop`): the right-hand side clamps
 the spool's rates at the stop; the **impact rule** is applied here. When an interval
 ends with a spool at its stop that started inside, the impact time is bisected, the
 spool set onto the stop with zero rate there, and the rest of the interval integrated
 from it. Every interval ends with the spool projected onto its closed stroke (the
-clamp holds it only to the integrator's local error).
+clamp holds it only to the integrator's local error; :mod:`nhm_sym.sim.spool_stop`).
+ROS2 projects after each of its steps instead and locates no impact.
 
 A run stops and keeps its samples, as the continuous loop does, when a piston reaches
 its end stop or a pressure leaves ``[0, ps]`` (located between two samples by linear
@@ -50,8 +52,10 @@ from .cvodes import _crossing
 from .events import Event
 from .functions import FunctionInfo, estimate_bound_indices, load_function
 from .result import SimulationResult, SolverStats
+from .rosenbrock import Ros2Plant
 from .scenario import Scenario, progress_bar
 from .sensors import Channel, DelayLine, NoiseSource, SensorSpec
+from .spool_stop import STOP_REACHED_REL, project_spools, reached, spool_indices
 from .velocity import estimator
 
 __all__ = [
@@ -71,11 +75,6 @@ call that is stuck (it then fails and the run stops)."""
 
 IMPACT_BISECTIONS = 40
 """Halvings locating a spool's impact inside a sample interval: 1 ms / 2^40 < 1 fs."""
-
-STOP_REACHED_REL = 1e-9
-"""A spool within this fraction of the stroke of its stop has reached it: the rhs clamp
-holds it there to the integrator's local error (atol 1 nm against 1 mm is 1e-6), so the
-bisection's predicate must not wait for the exact value."""
 
 VELOCITY_OF: Mapping[str, str] = {"v": "x", "v1": "y1", "v2": "y2"}
 """Velocity state -> the position it is the rate of: what a velocity estimator reads."""
@@ -140,25 +139,18 @@ class _Stops:
     """The spools' hard stops of a valve plant: the impact rule and the projection."""
 
     def __init__(self, names: Sequence[str], roles: Sequence[str], limit: float) -> None:
-        self.pos = [i for i, r in enumerate(roles) if r == "spool"]
-        self.rate = [names.index("d" + names[i]) for i in self.pos]
+        self.spools = spool_indices(names, roles)
+        self.pos = [i for i, _ in self.spools]
         self.limit = limit
 
     def reached(self, x: np.ndarray) -> bool:
-        return any(abs(x[i]) >= self.limit * (1 - STOP_REACHED_REL) for i in self.pos)
+        return reached(x, self.spools, self.limit)
 
     def project(self, x: np.ndarray) -> np.ndarray:
         """Spools onto the closed stroke; one on its stop moving outward stops (no rebound)."""
-        x = x.copy()
-        for i, j in zip(self.pos, self.rate, strict=True):
-            if abs(x[i]) >= self.limit * (1 - STOP_REACHED_REL):
-                side = math.copysign(1.0, x[i])
-                x[i] = side * self.limit
-                if x[j] * side > 0:
-                    x[j] = 0.0
-        return x
+        return project_spools(x, self.spools, self.limit)
 
-    def interval(self, plant: _Plant, x: np.ndarray, u: np.ndarray, pp: np.ndarray,
+    def interval(self, plant: _Plant | Ros2Plant, x: np.ndarray, u: np.ndarray, pp: np.ndarray,
                  h: float) -> np.ndarray:  # fmt: skip
         """``x`` after ``h`` s with the impact rule: each impact located, then restarted."""
         for _ in range(len(self.pos) + 1):
@@ -178,7 +170,7 @@ class _Stops:
         return self.project(plant.step(x, u, pp, h))
 
 
-def _approach(plant: _Plant, x: np.ndarray, u: np.ndarray, pp: np.ndarray,
+def _approach(plant: _Plant | Ros2Plant, x: np.ndarray, u: np.ndarray, pp: np.ndarray,
               h: float) -> tuple[float, np.ndarray]:  # fmt: skip
     """The longest step (bisected :data:`IMPACT_BISECTIONS` times) CVODES can take, its state."""
     lo, hi, xe = 0.0, h, x
@@ -247,7 +239,9 @@ def run_sampled(
     n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
     xport = pinfo.inputs[0]
     n = xport.size
-    plant = _Plant(pinfo, mask[:n], atol[:n], scenario.rtol)
+    ros2 = scenario.interval == "ros2"
+    plant: _Plant | Ros2Plant = (Ros2Plant(pinfo, mask[:n], atol[:n], scenario.fixed_step) if ros2
+                                 else _Plant(pinfo, mask[:n], atol[:n], scenario.rtol))  # fmt: skip
     stops = _Stops(xport.elements, xport.roles, params.xv_max)
     ctrl = _controller(cinfo, vinfo, reference, pv)
     sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
@@ -297,8 +291,8 @@ def run_sampled(
                 break
             if k == n_samples:
                 break
-            try:
-                x = stops.interval(plant, x, u, pp, Ts)
+            try:  # ROS2 projects the spools itself, after each of its steps
+                x = plant.step(x, u, pp, Ts) if ros2 else stops.interval(plant, x, u, pp, Ts)
             except RuntimeError as err:
                 # as close to the failure as CVODES gets: an event just before it is found
                 h, xe = _approach(plant, x, u, pp, Ts)

@@ -1,7 +1,8 @@
 """The one CasADi function of a sampled (rig) run: one sample of the Python sampled loop
 (:mod:`nhm_sym.sim.sampled`) written as CasADi expressions and chained over the run by
-``Function.mapaccum``; the plant's CVODES interval and the sample's arithmetic compiled by
-CasADi's JIT and the whole function cached on disk (:mod:`nhm_sym.sim.compiled`'s cache).
+``Function.mapaccum``; the plant's interval (CVODES, or ROS2 as CasADi expressions) and
+the sample's arithmetic compiled by CasADi's JIT and the whole function cached on disk
+(:mod:`nhm_sym.sim.compiled`'s cache).
 :mod:`nhm_sym.sim.compiled_sampled` calls it and reads the trajectory.
 """
 
@@ -18,8 +19,10 @@ import numpy as np
 from ..signals import ReferenceSignal
 from .compiled import _cached, _jit_options, cache_dir
 from .functions import FunctionInfo, estimate_bound_indices, load_function
+from .rosenbrock import ros2_interval, substeps
 from .sampled import SAMPLED_MAX_STEPS, _controller, _inputs_rule, sensors_for
 from .scenario import Scenario
+from .spool_stop import spool_indices
 
 __all__ = ["CompiledSampled", "compiled_sampled"]
 
@@ -102,6 +105,28 @@ def _plant_integrator(pinfo: FunctionInfo, rtol: float, Ts: float, name: str) ->
     return ca.integrator(name, "cvodes", dae, 0.0, [1.0], {**opts, **_jit_options(name)})
 
 
+def _plant_ros2(pinfo: FunctionInfo, Ts: float, fixed_step: float, name: str,
+                jit: bool = True) -> ca.Function:  # fmt: skip
+    """ROS2 over one interval (:mod:`.rosenbrock`), the CVODES interval's signature;
+    compiled unless not ``jit`` (what the cache key serializes)."""
+    fp = load_function(pinfo.name)
+    port = pinfo.inputs[0]
+    n, nu, npp = port.size, pinfo.inputs[1].size, pinfo.params.size
+    xs, par = ca.SX.sym("xs", n), ca.SX.sym("par", nu + npp + 2 * n)
+    u, pp = par[:nu], par[nu : nu + npp]
+    scale, mask = par[nu + npp : nu + npp + n], par[nu + npp + n :]
+    spools = spool_indices(port.elements, port.roles)
+    limit = pp[pinfo.params.elements.index("xv_max")] if spools else ca.SX(0)
+    k = substeps(Ts, fixed_step)
+
+    def f(z: ca.SX) -> ca.SX:
+        return mask * fp(z * scale, u, pp) / scale
+
+    xf = ros2_interval(f, xs, Ts / k, k, scale, spools, limit)
+    opts = _jit_options(name) if jit else {}
+    return ca.Function(name, [xs, par], [xf], ["x0", "p"], ["xf"], opts)
+
+
 def _run_fn(sample: ca.Function, plant: ca.Function, sizes: tuple[int, ...], Ts: float,
             n_samples: int, name: str, limits: tuple[int, ...] | None) -> ca.Function:  # fmt: skip
     """The whole run: ``n_samples`` samples with their intervals chained, then the last one.
@@ -174,6 +199,12 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         SAMPLED_MAX_STEPS,
         repr(_jit_options("")),
         repr(limits),
+        scenario.interval,
+        repr(scenario.fixed_step),
+        # ROS2's update is ours, not CVODES's: its expressions are part of the key
+        _plant_ros2(pinfo, Ts, scenario.fixed_step, "key", jit=False).serialize()
+        if scenario.interval == "ros2"
+        else "",
     )
     for part in parts:
         digest.update(str(part).encode())
@@ -185,7 +216,9 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
     def build() -> ca.Function:
         sample = ca.Function(f"{name}_sample", plain.sx_in(), plain.call(plain.sx_in()),
                              _jit_options(f"{name}_sample"))  # fmt: skip
-        plant = _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant")
+        plant = (_plant_ros2(pinfo, Ts, scenario.fixed_step, f"{name}_plant")
+                 if scenario.interval == "ros2"
+                 else _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant"))  # fmt: skip
         return _run_fn(sample, plant, sizes, Ts, n_samples, name, limits)
 
     run = _cached(cache_dir() / f"{name}.casadi", build)

@@ -23,6 +23,8 @@ from .sensors import RIG_POSITION_NOISE, RIG_POSITION_STEP, RIG_PRESSURE_NOISE
 
 __all__ = [
     "DEFAULT_SAMPLE_TIME",
+    "FIXED_STEP",
+    "INTERVALS",
     "METHODS",
     "PROGRESS_DELAY",
     "RIG_CONTROL_RATE",
@@ -51,6 +53,15 @@ RIG_VALVE_BANDWIDTH = 80.0
 RIG_VALVE_DAMPING = 0.7
 """The rig valve's damping ratio, the usual second-order fit of a servo valve's response."""
 
+
+FIXED_STEP = 1.25e-4
+"""s: the longest ROS2 step of ``interval="ros2"`` (8 per sample at 1 kHz). Its error on
+the rig designs' target case is far below the sensors' noise and resolution (the tests
+state the agreement with the CVODES interval it stands in for)."""
+
+INTERVALS: tuple[str, ...] = ("cvodes", "ros2")
+"""How the sampled loop integrates the plant over a sample: CVODES (variable step, the
+per-state tolerances) or ROS2 (fixed step, :mod:`nhm_sym.sim.rosenbrock`)."""
 
 VELOCITY_METHODS: tuple[str, ...] = ("difference", "filtered", "observer")
 """How a sampled controller gets an unmeasured velocity (:mod:`nhm_sym.sim.velocity`)."""
@@ -82,7 +93,10 @@ class Scenario:
     model-based observer of bandwidth ``velocity_bandwidth`` Hz, on the measured positions
     and pressures; its update refuses ``2 pi bandwidth / rate >= 2``);
     ``velocity_bandwidth`` None is :func:`nhm_sym.sim.velocity.default_bandwidth` of the
-    rate. ``seed``: of the noise, >= 0. A sampled
+    rate. ``seed``: of the noise, >= 0. ``interval``: one of :data:`INTERVALS`, how the
+    plant is integrated over a sample: ``"cvodes"`` at ``rtol`` (the default) or
+    ``"ros2"``, the fixed-step Rosenbrock method with steps of at most ``fixed_step`` s
+    (> 0; one step a sample if longer), the campaigns' fast loop. A sampled
     run's output grid is its controller's samples (``sample_time`` is not used).
     ``valve``: the plant's spools are second-order lags of the commands with the hard stop
     (the ``*_valve`` plants), of ``valve_bandwidth`` Hz and ``valve_damping`` (None: the
@@ -111,6 +125,8 @@ class Scenario:
     valve_damping: float | None = None
     velocity: str = "difference"
     velocity_bandwidth: float | None = None
+    interval: str = "cvodes"
+    fixed_step: float = FIXED_STEP
 
     @property
     def sampled(self) -> bool:
@@ -161,6 +177,14 @@ class Scenario:
         if not self.valve and (self.valve_bandwidth, self.valve_damping) != (None, None):
             raise ParameterError("valve_bandwidth and valve_damping need valve=True")
         self._check_velocity()
+        self._check_interval()
+
+    def _check_interval(self) -> None:
+        if self.interval not in INTERVALS:
+            raise ParameterError(f"interval = {self.interval!r}; known: {list(INTERVALS)}")
+        real("fixed_step", self.fixed_step, 0.0)
+        if self.interval == "ros2" and self.control_rate is None:
+            raise ParameterError("interval = 'ros2' integrates a sampled loop: set control_rate")
 
     def _check_velocity(self) -> None:
         if self.velocity not in VELOCITY_METHODS:
