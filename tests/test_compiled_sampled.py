@@ -139,3 +139,88 @@ def test_needs_a_sampled_scenario() -> None:
         cs.simulate_sampled("full_lugre", "nope", STEP, RIG)
     with pytest.raises(ParameterError, match="friction and leakage"):
         cs.simulate_sampled("full_lugre", "ours", STEP, RIG, friction=0.1, actual=Parameters())
+
+
+# --- the ROS2 interval (interval="ros2"): the campaigns' fast loop ---------------------------
+
+ROS2_TWIN_REL = 1e-9
+"""The compiled ROS2 loop against the Python ROS2 loop (the same update in numpy), per
+signal relative to its largest magnitude: both solve with another factorization (sparse
+QR, LU), ~1e-14 per interval, and the closed loop carries that over 300 samples; a
+different update (a coefficient, the Jacobian's point, the projection) is off by far more.
+Without quantization: a reading on a rounding boundary would turn 1e-14 into 1 um."""
+
+ROS2_SIGNAL_REL = {"position": 1e-4, "other": 2e-2}
+"""ROS2 (8 steps per sample) against CVODES (rtol 1e-6) over a 3 s rig run with exact
+sensors, per signal relative to its range over the run: ROS2 is of order 2 at 125 us; the
+positions it tracks agree to a few 1e-6 of the step, and the fastest signals, the spool
+rates (a kink at every sample), to a few 1e-3 (measured 3e-6 and 4e-3 on ``ours_rig``)."""
+
+ROS2_METRIC_TOL = {"final_error": 0.2e-6, "peak_error": 0.01, "jitter_std": 0.03,
+                   "min_pressure": 0.02}  # fmt: skip
+"""ROS2 against CVODES on the rig preset (noise, quantization): the final error to 0.2 um
+absolute (a fifth of the position sensor's resolution: a reading that rounds the other
+way moves it by that), the rest relative. Measured on the rig designs' target case:
+0.025 um, 0.1 %, 0.5 %, 0.7 %."""
+
+
+@pytest.mark.parametrize("design", ["ours_rig", "ours_rig_reduced"])
+def test_ros2_compiled_is_the_python_ros2_loop(design: str) -> None:
+    sc = replace(RIG, t_end=0.3, interval="ros2", position_step=0.0)
+    a, b = _both(design, sc)
+    assert b.result.meta["backend"] == "compiled" and a.result.meta["method"] == "sampled ros2"
+    for name in SIGNALS[1:]:
+        x, y = getattr(a.result, name), getattr(b.result, name)
+        if x.size:
+            assert np.all(np.abs(x - y) <= ROS2_TWIN_REL * (np.max(np.abs(x), axis=0) + 1e-300))
+
+
+def test_ros2_agrees_with_cvodes_on_every_signal() -> None:
+    sc = replace(RIG, position_noise=0.0, position_step=0.0, pressure_noise=0.0)
+    plant = sim.designs()["ours_rig"].plants[0]
+    a = cs.simulate_sampled(plant, "ours_rig", STEP, sc, **TARGET_CASE).result
+    b = cs.simulate_sampled(plant, "ours_rig", STEP, replace(sc, interval="ros2"),
+                            **TARGET_CASE).result  # fmt: skip
+    assert a.completed and b.completed and b.meta["backend"] == "compiled"
+    roles = dict(zip(a.names["states"], sim.function_info(a.meta["plant"]).inputs[0].roles,
+                     strict=True))  # fmt: skip
+    for name in (*a.names["states"], *a.names["inputs"], *a.names["errors"]):
+        kind = "position" if roles.get(name) in ("position", "piston") else "other"
+        dev = np.max(np.abs(a[name] - b[name])) / np.ptp(a[name])
+        assert dev <= ROS2_SIGNAL_REL[kind], (name, dev)
+
+
+@pytest.mark.parametrize("design", ["ours_rig", "ours_rig_reduced"])
+def test_ros2_metrics_agree_with_cvodes_on_the_rig(design: str) -> None:
+    from nhm_sym.experiments.metrics import rig_metrics
+    from nhm_sym.experiments.runs import output_of
+
+    plant = sim.designs()[design].plants[0]
+    runs = [cs.simulate_sampled(plant, design, STEP, replace(RIG, interval=i),
+                                **TARGET_CASE).result for i in ("cvodes", "ros2")]  # fmt: skip
+    a, b = (rig_metrics(r, output_of(design), STEP) for r in runs)
+    assert abs(a.step.final_error - b.step.final_error) <= ROS2_METRIC_TOL["final_error"]
+    assert a.step.settling == b.step.settling
+    for key, x, y in (("peak_error", a.step.peak_error, b.step.peak_error),
+                      ("jitter_std", a.jitter_std, b.jitter_std),
+                      ("min_pressure", a.step.min_pressure, b.step.min_pressure)):  # fmt: skip
+        assert abs(x - y) <= ROS2_METRIC_TOL[key] * abs(x), key
+
+
+def test_simulate_compiled_is_the_compiled_loop() -> None:
+    sc = replace(RIG, t_end=0.2)
+    plant = sim.designs()["ours_rig"].plants[0]
+    a = sim.simulate(plant, "ours_rig", STEP, sc, compiled=True, gains={"LM": 40.0})
+    b = cs.simulate_sampled(plant, "ours_rig", STEP, sc, gains={"LM": 40.0}).result
+    c = sim.simulate(plant, "ours_rig", STEP, sc, gains={"LM": 40.0})
+    assert a.meta["backend"] == "compiled" and c.meta["backend"] == "casadi"
+    np.testing.assert_array_equal(a.states, b.states)
+    assert (
+        np.max(np.abs(a.states - c.states) / (np.max(np.abs(c.states), axis=0) + 1e-300))
+        <= AGREEMENT_REL
+    )
+    with pytest.raises(ParameterError, match="dhat0"):
+        sim.simulate(plant, "ours_rig", STEP, sc, compiled=True, dhat0=(0.0, 0.0))
+    with pytest.raises(ParameterError, match="gains"):
+        sim.simulate(plant, "ours_rig", STEP, sim.SCENARIOS["ideal"], compiled=True,
+                     gains={"LM": 40.0})  # fmt: skip

@@ -275,10 +275,10 @@ def rig_run(
     """One run of ``design`` on its first plant under ``scenario`` for ``t_end`` s: the
     plant's Coulomb friction and leakage off nominal by ``friction``, ``leakage`` (default
     the targets' case), the 10 mm step, the command limited to the stroke, the design's
-    default start."""
+    default start; compiled (the Python loop's run, or the same update for ROS2)."""
     sc = replace(scenario, t_end=t_end, spool_limit=Parameters().xv_max, progress=False)
     return sim.simulate(sim.designs()[design].plants[0], design, STEP, sc, friction=friction,
-                        leakage=leakage)  # fmt: skip
+                        leakage=leakage, compiled=True)  # fmt: skip
 
 
 def measure_rig_targets(

@@ -92,6 +92,7 @@ def simulate(
     spool: Sequence[float] | None = None,
     frozen: Sequence[str] = (),
     label: str = "",
+    compiled: bool = False,
 ) -> SimulationResult:
     """Simulate ``plant`` under ``design`` tracking ``reference`` as ``scenario`` says.
 
@@ -128,6 +129,12 @@ def simulate(
         Plant states whose derivatives are set to zero (held at ``x0``).
     label : str
         Stored in ``meta``.
+    compiled : bool
+        Run the loop compiled (built once per machine, then cached): a sampled scenario by
+        :mod:`nhm_sym.sim.compiled_sampled` (its CVODES interval is this loop's up to the
+        last bits; its ROS2 interval the same update as this one's), the continuous loop by
+        :mod:`nhm_sym.sim.compiled` (CVODES; no ``gains``). Neither takes ``dhat0``,
+        ``spool`` or ``frozen``.
 
     Returns
     -------
@@ -139,9 +146,43 @@ def simulate(
     ParameterError, ShapeError, DomainError, DesignError
         On invalid arguments, before anything is integrated.
     """
+    if compiled:
+        return _compiled(plant, design, reference, scenario, leakage, friction, adaptive,
+                         params, gains, x0, dhat0, spool, frozen, label)  # fmt: skip
     run = _simulate(plant, design, reference, scenario, leakage, friction, adaptive, params,
                     gains, x0, dhat0, spool, frozen, label)  # fmt: skip
     return run.result if isinstance(run, SampledRun) else run
+
+
+def _compiled(
+    plant: str, design: str | None, reference: ReferenceSignal, scenario: Scenario,
+    leakage: float, friction: float, adaptive: bool, params: Parameters | None,
+    gains: Mapping[str, float] | None, x0: Sequence[float] | None,
+    dhat0: Sequence[float] | None, spool: Sequence[float] | None, frozen: Sequence[str],
+    label: str,
+) -> SimulationResult:  # fmt: skip
+    """:func:`simulate` with ``compiled=True``: the options the compiled loops take."""
+    given = [k for k, v in (("dhat0", dhat0), ("spool", spool), ("frozen", tuple(frozen)))
+             if v is not None and v != ()]  # fmt: skip
+    if design is None:
+        raise ParameterError("compiled=True needs a design (the open loop runs uncompiled)")
+    if not scenario.sampled and gains:
+        given.append("gains")
+    if given:
+        raise ParameterError(f"compiled=True does not take {', '.join(given)}; drop it or "
+                             "run compiled=False")  # fmt: skip
+    # imported here: both compiled loops build on this module
+    if scenario.sampled:
+        from .compiled_sampled import simulate_sampled
+
+        return simulate_sampled(plant, design, reference, scenario, leakage=leakage,
+                                friction=friction, adaptive=adaptive, params=params,
+                                gains=gains, x0=x0, label=label).result  # fmt: skip
+    from .compiled import simulate as simulate_compiled
+
+    return simulate_compiled(plant, design, reference, scenario, leakage=leakage,
+                             friction=friction, adaptive=adaptive, params=params,
+                             x0=None if x0 is None else tuple(x0), label=label)  # fmt: skip
 
 
 def simulate_sampled(
@@ -231,7 +272,7 @@ def _simulate(
     meta = {
         "plant": plant_fn, "design": design, "reference": repr(reference),
         "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
-        "method": "sampled cvodes" if scenario.sampled else scenario.method,
+        "method": f"sampled {scenario.interval}" if scenario.sampled else scenario.method,
         "backend": "casadi", "rtol": scenario.rtol,
         "jacobian": scenario.jacobian, "sample_time": scenario.sample_time,
         "spool_limit": scenario.spool_limit, "frozen": list(frozen), "label": label,
@@ -273,7 +314,7 @@ def _simulate(
 def _rig_meta(scenario: Scenario) -> dict[str, Any]:
     keys = ("control_rate", "delay", "position_noise", "position_step", "pressure_noise",
             "pressure_step", "velocity_sensors", "seed", "valve", "valve_bandwidth",
-            "valve_damping")  # fmt: skip
+            "valve_damping", "interval", "fixed_step")  # fmt: skip
     return {k: getattr(scenario, k) for k in keys}
 
 

@@ -140,8 +140,9 @@ def simulate_report(
 
     The three cases run when neither ``leakage`` nor ``friction`` is given on the paper's
     own plant and design; then ``adaptive=False`` is refused (the third case is already
-    the non-adaptive one). ``csv``: one CSV and its JSON record per run, each path in
-    :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
+    the non-adaptive one). One run of a design under a sampled scenario runs compiled
+    (:func:`~nhm_sym.sim.simulate`'s ``compiled``). ``csv``: one CSV and its JSON record
+    per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
     """
     paper = leakage is None and friction is None
     paper = paper and plant == "reduced_lugre" and design == "paper_reduced"
@@ -155,7 +156,8 @@ def simulate_report(
     else:
         results = (
             simulate(plant, design, reference, scenario, leakage=leakage or 0.0,
-                     friction=friction or 0.0, adaptive=adaptive, gains=gains),
+                     friction=friction or 0.0, adaptive=adaptive, gains=gains,
+                     compiled=scenario.sampled and design is not None),
         )  # fmt: skip
     written: list[Path] = []
     if csv is not None:
