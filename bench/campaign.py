@@ -1,9 +1,11 @@
 """The compiled ideal loop and the Monte Carlo campaign: wall time of one run, throughput
 over 1 and 2 workers (campaign overhead included: cluster start, chunking, collection),
-and a large ideal campaign of the complete system (``ours`` on its LuGre plant); the same
-under the ``rig`` preset: one run of the compiled sampled loop against the Python sampled
-loop (the ratio measured in the same process, back to back), the rig campaign's
-throughput on 1 and 2 workers and a larger rig campaign.
+and a 10,000-run ideal campaign of the complete system (``ours`` on its LuGre plant); the
+same under the ``rig`` preset for the rig design of the complete system (``ours_rig``):
+one run of the compiled sampled loop with its ROS2 interval (what the campaigns run) and
+with its CVODES interval, against the Python sampled loop (ratios measured in the same
+process, back to back), the rig campaign's throughput on 1 and 2 workers and a
+10,000-run rig campaign.
 
 Measured, never asserted. The machine is shared: its load average is recorded with the
 numbers (a load above the core count slows every row).
@@ -30,6 +32,10 @@ __all__ = ["DESIGN", "measure", "markdown"]
 
 DESIGN = "ours"
 """The complete system: our full design on the full LuGre plant."""
+RIG_DESIGN = "ours_rig"
+"""The complete system on the rig: our rig design of it, on the full LuGre plant."""
+BIG_RUNS = 10_000
+"""The large campaigns' runs (issue 17), run in full, not extrapolated."""
 
 RUN_TARGET = 0.020
 """s, issue 17: a 3 s run of the complete system in the ideal loop."""
@@ -45,33 +51,45 @@ RIG_BIG_TARGET = 600.0
 """s, issue 17: 10,000 rig runs on this machine's two cores."""
 
 
-def _rig_single(t_end: float, reps: int) -> dict[str, Any]:
-    """One rig run of the complete system: compiled and Python loops, alternated per rep."""
-    plant = sim.designs()[DESIGN].plants[0]
-    scenario = replace(sim.SCENARIOS["rig"], t_end=t_end, spool_limit=Parameters().xv_max,
-                       progress=False)  # fmt: skip
-    t0 = time.perf_counter()
-    compiled_sampled.prepare(plant, DESIGN, STEP, scenario)
-    first = time.perf_counter() - t0
-    comp, comp_cpu, py, py_cpu = [], [], [], []
+def _timed(fn: Any, reps: int) -> tuple[float, float, Any]:
+    """Median wall and CPU seconds of ``reps`` calls of ``fn``, and its last result."""
+    wall, cpu = [], []
+    out = None
     for _ in range(reps):
         t0, c0 = time.perf_counter(), time.process_time()
-        b = compiled_sampled.simulate_sampled(plant, DESIGN, STEP, scenario, **TARGET_CASE)
-        comp.append(time.perf_counter() - t0)
-        comp_cpu.append(time.process_time() - c0)
-        t0, c0 = time.perf_counter(), time.process_time()
-        a = sim.simulate_sampled(plant, DESIGN, STEP, scenario, **TARGET_CASE)
-        py.append(time.perf_counter() - t0)
-        py_cpu.append(time.process_time() - c0)
-    same = all(np.array_equal(getattr(a.result, k), getattr(b.result, k))
+        out = fn()
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu), out
+
+
+def _rig_single(t_end: float, reps: int) -> dict[str, Any]:
+    """One rig run of the complete system: the compiled loop (ROS2, CVODES), the Python one."""
+    plant = sim.designs()[RIG_DESIGN].plants[0]
+    base = replace(sim.SCENARIOS["rig"], t_end=t_end, spool_limit=Parameters().xv_max,
+                   progress=False)  # fmt: skip
+    ros2 = replace(base, interval="ros2")
+    t0 = time.perf_counter()
+    compiled_sampled.prepare(plant, RIG_DESIGN, STEP, ros2)
+    first = time.perf_counter() - t0
+    compiled_sampled.prepare(plant, RIG_DESIGN, STEP, base)
+
+    def run(sc: sim.Scenario) -> Any:
+        return compiled_sampled.simulate_sampled(plant, RIG_DESIGN, STEP, sc, **TARGET_CASE)
+
+    r_wall, r_cpu, r = _timed(lambda: run(ros2), reps)
+    c_wall, c_cpu, c = _timed(lambda: run(base), reps)
+    p_wall, p_cpu, p = _timed(
+        lambda: sim.simulate_sampled(plant, RIG_DESIGN, STEP, base, **TARGET_CASE), 1
+    )
+    same = all(np.array_equal(getattr(p.result, k), getattr(c.result, k))
                for k in ("t", "states", "estimates", "inputs"))  # fmt: skip
     return {
-        "t_end": t_end, "reps": reps, "build_or_load_s": first,
-        "compiled_s": statistics.median(comp), "compiled_cpu_s": statistics.median(comp_cpu),
-        "python_s": statistics.median(py), "python_cpu_s": statistics.median(py_cpu),
-        "ratio": statistics.median(p / c for p, c in zip(py, comp, strict=True)),
-        "backend": b.result.meta.get("backend"), "identical": same,
-        "samples": len(b.result.t),
+        "design": RIG_DESIGN, "t_end": t_end, "reps": reps, "build_or_load_s": first,
+        "ros2_s": r_wall, "ros2_cpu_s": r_cpu, "compiled_s": c_wall, "compiled_cpu_s": c_cpu,
+        "python_s": p_wall, "python_cpu_s": p_cpu, "ratio": p_cpu / c_cpu,
+        "ros2_ratio": c_cpu / r_cpu, "backend": r.result.meta.get("backend"),
+        "identical": same, "samples": len(r.result.t),
     }  # fmt: skip
 
 
@@ -103,13 +121,14 @@ def _single(t_end: float, reps: int) -> dict[str, Any]:
 
 
 def _campaign(runs: int, workers: int, t_end: float, scenario: str = "ideal") -> dict[str, Any]:
-    c = cp.campaign(DESIGN, runs, seed=0, scenario=scenario, t_end=t_end, workers=workers,
+    design = RIG_DESIGN if scenario == "rig" else DESIGN
+    c = cp.campaign(design, runs, seed=0, scenario=scenario, t_end=t_end, workers=workers,
                     progress=False)  # fmt: skip
     rows = c.rows
     worst = ct.worst_cases(rows)
     checks = [cp.target_checks(r, r.get("ps", Parameters().ps)) for r in rows]
     return {
-        "runs": runs, "workers": workers, "t_end": t_end, "wall_s": c.wall_time,
+        "design": design, "runs": runs, "workers": workers, "t_end": t_end, "wall_s": c.wall_time,
         "runs_per_s": runs / c.wall_time, "runs_per_s_per_core": runs / c.wall_time / workers,
         "meets_every_target": sum(bool(r["meets_targets"]) for r in rows) / runs,
         "meets_each_target": {k: sum(ch[k] for ch in checks) / runs for k in checks[0]},
@@ -124,20 +143,16 @@ def measure(quick: bool) -> dict[str, Any]:
     t_end = 0.3 if quick else 3.0
     load0 = os.getloadavg()[0]
     out: dict[str, Any] = {"single": _single(t_end, 3 if quick else 10)}
-    n = 8 if quick else 200
+    n = 8 if quick else 400
     out["scaling"] = [_campaign(n, w, t_end) for w in (1, 2)]
-    big = 16 if quick else 1000
-    out["big"] = _campaign(big, 2, t_end)
-    out["big"]["extrapolated_10000_s"] = out["big"]["wall_s"] * 10000 / big
+    out["big"] = _campaign(16 if quick else BIG_RUNS, 2, t_end)
     out["rig_single"] = _rig_single(t_end, 2 if quick else 5)
     if quick:  # one small rig campaign stands for every row: the smoke run stays short
         out["rig_scaling"] = [_campaign(4, 2, t_end, "rig")]
         out["rig_big"] = dict(out["rig_scaling"][0])
     else:
-        out["rig_scaling"] = [_campaign(40, w, t_end, "rig") for w in (1, 2)]
-        out["rig_big"] = _campaign(200, 2, t_end, "rig")
-    rbig = out["rig_big"]["runs"]
-    out["rig_big"]["extrapolated_10000_s"] = out["rig_big"]["wall_s"] * 10000 / rbig
+        out["rig_scaling"] = [_campaign(n, w, t_end, "rig") for w in (1, 2)]
+        out["rig_big"] = _campaign(BIG_RUNS, 2, t_end, "rig")
     out["load_average"] = [load0, os.getloadavg()[0]]
     out["quick"] = quick
     return out
@@ -172,13 +187,13 @@ def markdown(data: dict[str, Any]) -> list[str]:
             f"| {r['workers']} | {r['runs']} | {r['wall_s']:.1f} | {rate:.1f} "
             f"| {per_core:.1f} | {ok} |"
         )
-    ext = big["extrapolated_10000_s"]
+    wall = big["wall_s"]
     w = big["worst"]
     lines += [
         "",
-        f"Campaign walls include starting the local cluster. 10,000 ideal runs on 2 workers, "
-        f"extrapolated from the {big['runs']}-run campaign: **{ext:.0f} s** (target < "
-        f"{BIG_TARGET:.0f} s: {'met' if ext < BIG_TARGET else 'missed'}).",
+        f"Campaign walls include starting the local cluster. {big['runs']:,} ideal runs on "
+        f"{big['workers']} workers: **{wall:.0f} s** (target for 10,000 < {BIG_TARGET:.0f} "
+        f"s: {'met' if wall * 10000 / big['runs'] < BIG_TARGET else 'missed'}).",
         "",
         f"The {big['runs']}-run campaign (seed 0, every uncertain input drawn): "
         f"{big['meets_every_target']:.1%} of runs meet every step target ("
@@ -198,35 +213,45 @@ def markdown(data: dict[str, Any]) -> list[str]:
 
 def _rig_markdown(data: dict[str, Any]) -> list[str]:
     s, big = data["rig_single"], data["rig_big"]
-    ok = "met" if min(s["compiled_s"], s["compiled_cpu_s"]) <= RIG_RUN_TARGET else "missed"
+    best = min(s["ros2_s"], s["ros2_cpu_s"])
+    ok = "met" if best <= RIG_RUN_TARGET else "missed"
     lines = [
         f"Under the `rig` preset (1 kHz, {s['samples']} samples): one {s['t_end']:g} s run of "
-        f"`{DESIGN}`, compiled sampled loop (`nhm_sym.sim.compiled_sampled`): "
-        f"**{s['compiled_s'] * 1e3:.0f} ms** wall, {s['compiled_cpu_s'] * 1e3:.0f} ms CPU "
-        f"(median of {s['reps']}; target <= {RIG_RUN_TARGET * 1e3:.0f} ms: {ok}); the Python "
-        f"sampled loop of the same run: {s['python_s'] * 1e3:.0f} ms wall, "
-        f"{s['python_cpu_s'] * 1e3:.0f} ms CPU; ratio (same process, back to back) "
-        f"**{s['ratio']:.1f}x**; backend `{s['backend']}`, trajectories identical: "
-        f"{'yes' if s['identical'] else 'no'}. Compiling the loop once: "
+        f"`{s['design']}` (target case), compiled sampled loop with the ROS2 interval (what "
+        f"the campaigns run): **{s['ros2_s'] * 1e3:.0f} ms** wall, "
+        f"{s['ros2_cpu_s'] * 1e3:.0f} ms CPU (median of {s['reps']}; target <= "
+        f"{RIG_RUN_TARGET * 1e3:.0f} ms: {ok}; backend `{s['backend']}`). With the CVODES "
+        f"interval: {s['compiled_s'] * 1e3:.0f} ms wall, {s['compiled_cpu_s'] * 1e3:.0f} ms "
+        f"CPU ({s['ros2_ratio']:.1f}x ROS2's CPU); the Python sampled loop: "
+        f"{s['python_s'] * 1e3:.0f} ms wall, {s['python_cpu_s'] * 1e3:.0f} ms CPU "
+        f"({s['ratio']:.1f}x the compiled CVODES loop's; trajectories identical: "
+        f"{'yes' if s['identical'] else 'no'}). Compiling the ROS2 loop once: "
         f"{s['build_or_load_s']:.1f} s (or loading it from the cache).",
         "",
-        "| scenario | workers | runs | wall (s) | runs/s | runs/s/core | target >= 10/s/core |",
-        "|---|---:|---:|---:|---:|---:|---|",
+        "| scenario | design | workers | runs | wall (s) | runs/s | runs/s/core "
+        "| target >= 10/s/core |",
+        "|---|---|---:|---:|---:|---:|---:|---|",
     ]
     for r in data["rig_scaling"] + [big]:
         met = "met" if r["runs_per_s_per_core"] >= RIG_RATE_TARGET else "missed"
         rate, per_core = r["runs_per_s"], r["runs_per_s_per_core"]
-        lines.append(f"| rig | {r['workers']} | {r['runs']} | {r['wall_s']:.1f} | "
-                     f"{rate:.2f} | {per_core:.2f} | {met} |")  # fmt: skip
-    ext = big["extrapolated_10000_s"]
+        lines.append(f"| rig | {r.get('design', DESIGN)} | {r['workers']} | {r['runs']} | "
+                     f"{r['wall_s']:.1f} | {rate:.2f} | {per_core:.2f} | {met} |")  # fmt: skip
+    wall = big["wall_s"]
+    w = big["worst"]
     lines += [
         "",
-        f"10,000 rig runs on 2 workers, extrapolated from the {big['runs']}-run campaign: "
-        f"**{ext:.0f} s** (target < {RIG_BIG_TARGET:.0f} s: "
-        f"{'met' if ext < RIG_BIG_TARGET else 'missed'}). The {big['runs']}-run rig campaign: "
-        f"{big['meets_every_target']:.1%} of runs meet every step target ("
+        f"{big['runs']:,} rig runs on {big['workers']} workers: **{wall:.0f} s** (target for "
+        f"10,000 < {RIG_BIG_TARGET:.0f} s: "
+        f"{'met' if wall * 10000 / big['runs'] < RIG_BIG_TARGET else 'missed'}). The "
+        f"{big['runs']}-run rig campaign: {big['meets_every_target']:.1%} of runs meet every "
+        "rig target ("
         + ", ".join(f"{k} {v:.1%}" for k, v in big["meets_each_target"].items())
-        + f"); {big['completed']} completed, {big['failed']} failed.",
+        + f"); {big['completed']} completed, {big['failed']} failed. Worst: final error "
+        f"{w['final_error']['value'] * 1e6:.3g} um (run {w['final_error']['run']}), peak "
+        f"error {w['peak_error']['value'] * 1e3:.3g} mm (run {w['peak_error']['run']}), min "
+        f"pressure {w['min_pressure']['value'] / 1e5:.3g} bar (run "
+        f"{w['min_pressure']['run']}).",
         "",
     ]
     return lines

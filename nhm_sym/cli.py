@@ -370,7 +370,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     ----------
     args : argparse.Namespace
         Parsed arguments: ``out``, ``design``, ``runs``, ``seed``, ``workers``,
-        ``scheduler``, ``t_end``, ``scenario``, ``no_figures``.
+        ``scheduler``, ``t_end``, ``scenario``, ``interval``, ``no_figures``.
 
     Returns
     -------
@@ -381,6 +381,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
         t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
+        interval=args.interval,
     )  # fmt: skip
     print(report)
     return 0
@@ -647,6 +648,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scenario", choices=("ideal", "rig"), default="ideal",
                    help="ideal: the continuous loop; rig: the sampled rig preset (compiled), "
                         "the valve bandwidth and the noise seed drawn too")  # fmt: skip
+    p.add_argument("--interval", choices=("ros2", "cvodes"), default="ros2",
+                   help="rig: the plant between samples by fixed-step ROS2 (default, fast) "
+                        "or CVODES")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
     p.set_defaults(handler=_cmd_campaign)
 

@@ -180,4 +180,4 @@ def test_cli_rig_campaign_writes_its_table(
     table = next(tmp_path.glob("campaign_ours_reduced_rig_4.*"))
     rows = ct.read_table(table)
     assert len(rows) == 2 and set(cp.RIG_METRICS) <= set(rows[0])
-    assert "ours_reduced, rig, 2 runs" in out
+    assert "ours_reduced, rig (ros2), 2 runs" in out

@@ -57,6 +57,7 @@ from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, T
 __all__ = [
     "DEFAULT_CHUNK",
     "METRICS",
+    "RIG_INTERVAL",
     "RIG_METRICS",
     "RUNNERS",
     "Campaign",
@@ -70,6 +71,10 @@ __all__ = [
     "run_points",
     "scenario_of",
 ]
+
+RIG_INTERVAL = "ros2"
+"""A ``rig`` campaign's plant interval: the fixed-step ROS2, an order of magnitude cheaper
+than CVODES restarted per sample and within the tolerances its tests state of it."""
 
 DEFAULT_CHUNK = 20
 """Runs per Dask task: a few tenths of a second of work each for the ideal loop, long
@@ -85,11 +90,14 @@ RIG_METRICS: tuple[str, ...] = tuple(f.name for f in fields(RigMetrics) if f.nam
 @dataclass(frozen=True)
 class CampaignSpec:
     """How every run of a campaign is run: the run function's name and the run's length, s;
-    ``scenario``: the base scenario of a ``rig_grid`` run (None: the ``rig`` preset)."""
+    ``scenario``: the base scenario of a ``rig_grid`` run (None: the ``rig`` preset);
+    ``interval``: how a ``rig`` run integrates the plant between samples
+    (:data:`nhm_sym.sim.scenario.INTERVALS`; :data:`RIG_INTERVAL` by default)."""
 
     runner: str = "ideal"
     t_end: float = T_END
     scenario: Scenario | None = None
+    interval: str = RIG_INTERVAL
 
 
 @dataclass(frozen=True)
@@ -103,10 +111,11 @@ class Point:
 
 def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
     """The loop of a campaign run, the valve's stroke limiting the spool, quiet: the ideal
-    loop, or for ``rig`` the preset with the run's sensor noise seed."""
+    loop, or for ``rig`` the preset with the run's sensor noise seed and the spec's
+    interval."""
     if spec.runner == "rig":
         return replace(sim.SCENARIOS["rig"], t_end=spec.t_end, spool_limit=Parameters().xv_max,
-                       progress=False, seed=noise_seed)  # fmt: skip
+                       progress=False, seed=noise_seed, interval=spec.interval)  # fmt: skip
     return sim.Scenario(t_end=spec.t_end, spool_limit=Parameters().xv_max, progress=False)
 
 
@@ -321,12 +330,14 @@ def campaign(
     chunk: int = DEFAULT_CHUNK,
     progress: bool | None = None,
     chunk_fn: ChunkFn = run_chunk,
+    interval: str = RIG_INTERVAL,
 ) -> Campaign:
     """``runs`` closed loops of ``design`` on its first plant, every uncertain input drawn.
 
     ``scenario``: ``ideal`` (the continuous loop, compiled) or ``rig`` (the sampled rig
-    preset, compiled; the valve bandwidth and the noise seed drawn too). Same ``seed``,
-    same table, whatever ``workers``.
+    preset, compiled; the valve bandwidth and the noise seed drawn too; ``interval``: its
+    plant interval, ``"ros2"`` or ``"cvodes"``). Same ``seed``, same table, whatever
+    ``workers``.
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
@@ -336,7 +347,10 @@ def campaign(
     draws = draw(seed, runs, scenario)
     names = tuple(u.name for u in applicable(scenario))
     points = [Point(i, design, tuple(d.items())) for i, d in enumerate(draws)]
-    spec = CampaignSpec(scenario, t_end)
+    if interval not in sim.scenario.INTERVALS:
+        raise ParameterError(f"campaign: interval = {interval!r}; known: "
+                             f"{list(sim.scenario.INTERVALS)}")  # fmt: skip
+    spec = CampaignSpec(scenario, t_end, interval=interval)
     # compiled once here, loaded by the workers from the cache (a remote one compiles its own)
     plant = sim.designs()[design].plants[0]
     if scenario == "rig":
