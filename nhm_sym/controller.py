@@ -34,6 +34,8 @@ import numpy as np
 from . import checked, equilibrium, generated, sim
 from .errors import DomainError, GenerationError, NhmError, ParameterError, ShapeError
 from .params import Parameters
+from .rig_gains import RigLimits
+from .sim.ruled import limited_gains
 
 __all__ = [
     "DEFAULT_RATE",
@@ -245,7 +247,11 @@ class Controller:
     params : Parameters, optional
         Nominal plant parameters for the law's ``p`` (default Table II).
     gains : mapping, optional
-        Design constants by name; the rest keep the emitted defaults.
+        Design constants by name; the rest keep the emitted defaults, or for a design with
+        a gain rule (our rig designs), the rule's for ``rig``.
+    rig : RigLimits, optional
+        The rig a design with a gain rule is sized for (:mod:`nhm_sym.rig_gains`); default
+        this ``dt``, one sample of delay and the valve of ``params`` (``f_v``, ``zeta_v``).
     rate : float
         rad/s, ``a`` of the reference filter ``(a/(s+a))^(n+1)``.
     y0 : sequence, optional
@@ -269,6 +275,7 @@ class Controller:
         params: Parameters | None = None,
         *,
         gains: Mapping[str, float] | None = None,
+        rig: RigLimits | None = None,
         rate: float = DEFAULT_RATE,
         y0: Sequence[float] | np.ndarray | None = None,
         precision: str = "double",
@@ -287,7 +294,11 @@ class Controller:
         self.dt, self.rate = float(dt), float(rate)
         self._params = params
         self.info = sim.function_info(self.law)
-        self.p = sim.param_vector(self.info, params or Parameters(), gains)
+        nominal = params or Parameters()
+        valve = {"valve_bandwidth": nominal.f_v, "valve_damping": nominal.zeta_v}
+        limits = rig or RigLimits(sample_rate=1.0 / self.dt, delay=1, **valve)
+        gains = limited_gains(sim.designs()[design], limits, nominal, gains)
+        self.p = sim.param_vector(self.info, nominal, gains)
         checked.check_params(self.law, self.info.params.elements, self.p,
                              generated.entry(self.law)["source"])  # fmt: skip
         if precision not in PRECISIONS:

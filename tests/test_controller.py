@@ -260,3 +260,25 @@ def test_bad_step_arguments(build_dir) -> None:
         ctl.step(y, "a")  # type: ignore[arg-type]
     with pytest.raises(MeasurementError, match="setpoint = inf is not finite"):
         ctl.step(y, float("inf"))
+
+
+def test_a_ruled_design_takes_the_rule_at_its_own_rate(build_dir) -> None:
+    """Our rig designs' gains follow the rig: the rule at the controller's dt (and its
+    rig), the emitted defaults only where that is the preset's rig; given gains win."""
+    from nhm_sym.rig_gains import RigLimits, rig_gains
+
+    params = Parameters()
+    info = sim.function_info(sim.designs()["ours_rig_reduced"].controller)
+    names = list(info.params.elements)
+    at_1k = Controller("ours_rig_reduced", 1e-3, build_dir=build_dir)
+    np.testing.assert_allclose(at_1k.p, sim.param_vector(info, params), rtol=1e-12)
+    fast = Controller("ours_rig_reduced", 2.5e-4, build_dir=build_dir)
+    want = rig_gains(RigLimits(sample_rate=4000.0, delay=1), params, mass=False)
+    assert fast.p[names.index("L1")] == pytest.approx(want["L"], rel=1e-12)
+    assert fast.p[names.index("gQ1")] == pytest.approx(want["g"], rel=1e-12)
+    assert fast.p[names.index("L1")] > at_1k.p[names.index("L1")]
+    slow_valve = RigLimits(sample_rate=4000.0, delay=2, valve_bandwidth=40.0)
+    c = Controller("ours_rig_reduced", 2.5e-4, rig=slow_valve, gains={"gQ1": 7.0},
+                   build_dir=build_dir)  # fmt: skip
+    assert c.p[names.index("L1")] == pytest.approx(rig_gains(slow_valve, params)["L"])
+    assert c.p[names.index("gQ1")] == 7.0

@@ -23,6 +23,7 @@ from nhm_sym.controller_ref import SampledPlant
 from nhm_sym.emit.fmu_build import build_fmus
 from nhm_sym.emit.fmu_controller import CONTROLLER_RATE, DEFAULT_DT, controller_names
 from nhm_sym.params import Parameters
+from nhm_sym.rig_gains import RigLimits
 from nhm_sym.testing.fmi import LoggedInstance
 
 GENERATED = Path(__file__).resolve().parents[1] / "generated"
@@ -165,7 +166,9 @@ def test_sample_by_sample_against_the_controller_and_the_law(
     fmu = slave(fmus[prefix])
     fmu.set(["dt"], [DT])
     y0 = np.array(_starts(design))
-    ctl = Controller(design, DT, y0=y0, build_dir=build_dir)
+    # the FMU's parameters are the emitted defaults, which for a ruled design are the rule
+    # at the preset's rig (RigLimits()), not at this dt: the Controller is given that rig
+    ctl = Controller(design, DT, y0=y0, build_dir=build_dir, rig=RigLimits())
     assert np.array_equal(ctl.p, np.array(_law(design)["params"]["defaults"]))
     fmu.fmu.exitInitializationMode()
     assert np.all(fmu.get(unames) == 0.0)

@@ -16,7 +16,7 @@ from ..rig_gains import RigLimits, rig_gains
 from .functions import DesignInfo
 from .scenario import Scenario
 
-__all__ = ["rig_limits", "ruled_gains"]
+__all__ = ["limited_gains", "rig_limits", "ruled_gains"]
 
 
 def rig_limits(scenario: Scenario, params: Parameters) -> RigLimits:
@@ -33,9 +33,15 @@ def rig_limits(scenario: Scenario, params: Parameters) -> RigLimits:
 def ruled_gains(info: DesignInfo, scenario: Scenario, params: Parameters,
                 gains: Mapping[str, float] | None) -> Mapping[str, float] | None:  # fmt: skip
     """``gains`` over the rule's for ``scenario`` (``gains`` alone for a design without a rule)."""
+    return limited_gains(info, rig_limits(scenario, params), params, gains)
+
+
+def limited_gains(info: DesignInfo, limits: RigLimits, params: Parameters,
+                  gains: Mapping[str, float] | None) -> Mapping[str, float] | None:  # fmt: skip
+    """``gains`` over the rule's for a rig of ``limits`` (``gains`` alone without a rule)."""
     if not info.gain_rule:
         return gains
     mass = info.gain_rule.get("mass") == "yes"
-    rule = rig_gains(rig_limits(scenario, params), params, mass=mass)
+    rule = rig_gains(limits, params, mass=mass)
     out = {k: rule[v] for k, v in info.gain_rule.items() if k != "mass"}
     return out | dict(gains or {})

@@ -41,9 +41,11 @@ from ..controller import DEFAULT_RATE, Controller, MeasurementError
 from ..controller_ref import ReferenceController, SampledPlant
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig_gains import RigLimits
 from .events import check_inside, stop_events
 from .functions import FunctionInfo, designs, function_info, plants
 from .result import SimulationResult, SolverStats
+from .ruled import rig_limits
 from .sampled import inputs_rule, sensors_for
 from .scenario import SCENARIOS, Scenario
 from .sensors import DelayLine, NoiseSource
@@ -172,7 +174,8 @@ def run_sil(
     sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
     noise = NoiseSource(sensors)
     rule = inputs_rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
-    loop = _Loop(design, dt, nominal, gains, rate, precision, build_dir, setpoint)
+    loop = _Loop(design, dt, nominal, gains, rate, precision, build_dir, setpoint,
+                 rig_limits(scenario, nominal))  # fmt: skip
     n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
     prev: dict[str, float] | None = None
     delay: DelayLine | None = None
@@ -214,10 +217,10 @@ class _Loop:
 
     def __init__(self, design: str, dt: float, nominal: Parameters,
                  gains: Mapping[str, float] | None, rate: float, precision: str,
-                 build_dir: Path | None, setpoint: float) -> None:  # fmt: skip
+                 build_dir: Path | None, setpoint: float, rig: RigLimits) -> None:  # fmt: skip
         self.setpoint = setpoint
         self.first = True
-        self.args = (design, dt, nominal, gains, rate, precision, build_dir)
+        self.args = (design, dt, nominal, gains, rate, precision, build_dir, rig)
         self.refused = self.compared = 0
         self.t: list[float] = []
         self.rows: dict[str, list[np.ndarray]] = {k: [] for k in ("x", "d", "u", "e", "r")}
@@ -226,8 +229,8 @@ class _Loop:
         }
 
     def _open(self, y0: np.ndarray) -> None:
-        design, dt, nominal, gains, rate, precision, build_dir = self.args
-        self.c = Controller(design, dt, nominal, gains=gains, rate=rate, y0=y0,
+        design, dt, nominal, gains, rate, precision, build_dir, rig = self.args
+        self.c = Controller(design, dt, nominal, gains=gains, rig=rig, rate=rate, y0=y0,
                             precision=precision, build_dir=build_dir)  # fmt: skip
         self.ref = ReferenceController(design, dt, self.c.p, rate, y0)
         self.first = False
