@@ -48,6 +48,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import Any
 
+import casadi as ca
 import numpy as np
 
 from .. import checked
@@ -170,14 +171,13 @@ def run_compiled_sampled(
                            atol, scenario, params, out)  # fmt: skip
 
     said = io.StringIO()  # CasADi dumps a failing call's inputs here; kept only on success
-    try:
-        with contextlib.redirect_stderr(said):
-            _, records, last = cl.run(carry0, T[:N], W[:, :N], first, pp, pc, atol[:n], mask,
-                                      T[N], W[:, N])  # fmt: skip
-    except RuntimeError:  # CVODES failed in some interval: the Python loop says where and why
+    args = [carry0, T[:N], W[:, :N], first, pp, pc, atol[:n], mask, T[N], W[:, N]]
+    with contextlib.redirect_stderr(said):
+        outputs = _evaluate(cl.run, args)
+    if outputs is None:  # CVODES failed in some interval: the Python loop says where and why
         return fallback("cvodes failed")
     sys.stderr.write(said.getvalue())
-    R = np.hstack([np.asarray(records), np.asarray(last)]).T
+    R = np.vstack([outputs[1], outputs[2]])
     widths = [n, nd, cinfo.output("u").size, cinfo.output("e").size,
               vinfo.output("xd").size if vinfo else 0, cinfo.input("r").size,
               cinfo.inputs[0].size, cinfo.inputs[0].size, nd]  # fmt: skip
@@ -201,6 +201,34 @@ def run_compiled_sampled(
     out = {**meta, "backend": "compiled", "compiled": cl.key}
     return _collect(pinfo, cinfo, vinfo, ts, rows, reason, stop, stats, out,
                     found is not None and found[1][3])  # fmt: skip
+
+
+def _evaluate(f: ca.Function, args: list[np.ndarray]) -> list[np.ndarray] | None:
+    """``f``'s outputs on ``args`` through CasADi's buffer interface (no copies to and from
+    DM: on a 3000-sample run those cost a sixth of the run), None if ``f`` failed.
+
+    An input or output of ``size1 x size2`` is a C-order numpy array of shape
+    ``(size2, size1)``: CasADi's column-major layout (a row a sample).
+    """
+    buf: Any  # casadi's stub wants a byte size the binding does not take
+    buf, trigger = f.buffer()
+    keep = []
+    for i, a in enumerate(args):
+        arr = np.ascontiguousarray(np.asarray(a, dtype=float).T)
+        assert arr.size == f.nnz_in(i) and f.sparsity_in(i).is_dense()
+        keep.append(arr)
+        buf.set_arg(i, arr.data)
+    out = []
+    for k in range(f.n_out()):
+        assert f.sparsity_out(k).is_dense()
+        res = np.zeros((f.size2_out(k), f.size1_out(k)))
+        out.append(res)
+        buf.set_res(k, res.data)
+    try:
+        trigger()
+    except RuntimeError:
+        return None
+    return out if buf.ret() == 0 else None
 
 
 def _shape(scenario: Scenario) -> Scenario:
