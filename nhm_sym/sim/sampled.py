@@ -41,6 +41,7 @@ import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import casadi as ca
 import numpy as np
@@ -64,6 +65,7 @@ __all__ = [
     "STOP_REACHED_REL",
     "VELOCITY_OF",
     "SampledRun",
+    "cvodes_options",
     "inputs_rule",
     "run_sampled",
     "sensors_for",
@@ -110,6 +112,15 @@ def sensors_for(names: Sequence[str], units: Sequence[str], roles: Sequence[str]
     return SensorSpec(tuple(channels), scenario.seed)
 
 
+def cvodes_options(rtol: float) -> dict[str, Any]:
+    """The interval's CVODES options, the Python and the compiled loop's alike: per-state
+    tolerances through the scaling (``abstol`` 1 on the scaled state). Not ``expand``: SX
+    folds the Python loop's constant scaling differently from the compiled loop's
+    symbolic one, and the two would no longer be the same run to the last bit."""
+    return {"abstol": 1.0, "reltol": rtol, "max_num_steps": SAMPLED_MAX_STEPS,
+            "show_eval_warnings": False, "disable_internal_warnings": True}  # fmt: skip
+
+
 class _Plant:
     """CVODES over one sample interval with the command held: ``x(t+h) = F(x(t), u, pp, h)``."""
 
@@ -120,10 +131,9 @@ class _Plant:
         xs, tau, par = ca.MX.sym("xs", n), ca.MX.sym("tau"), ca.MX.sym("par", nu + npp + 1)
         u, pp, h = par[:nu], par[nu : nu + npp], par[nu + npp]
         ode = h * ca.DM(mask) * fp(xs * ca.DM(scale), u, pp) / ca.DM(scale)
-        opts = {"abstol": 1.0, "reltol": rtol, "max_num_steps": SAMPLED_MAX_STEPS,
-                "show_eval_warnings": False, "disable_internal_warnings": True}  # fmt: skip
         dae = {"x": xs, "t": tau, "p": par, "ode": ode}
-        self._F = ca.integrator("nhm_sampled_plant", "cvodes", dae, 0.0, [1.0], opts)
+        self._F = ca.integrator("nhm_sampled_plant", "cvodes", dae, 0.0, [1.0],
+                                cvodes_options(rtol))  # fmt: skip
         self._scale = scale
         self.calls = 0
 

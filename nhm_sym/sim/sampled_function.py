@@ -20,7 +20,7 @@ from ..signals import ReferenceSignal
 from .compiled import _cached, _jit_options, cache_dir
 from .functions import FunctionInfo, estimate_bound_indices, load_function
 from .rosenbrock import ros2_interval, substeps
-from .sampled import SAMPLED_MAX_STEPS, _controller, _inputs_rule, sensors_for
+from .sampled import _controller, _inputs_rule, cvodes_options, sensors_for
 from .scenario import Scenario
 from .spool_stop import spool_indices
 
@@ -99,10 +99,9 @@ def _plant_integrator(pinfo: FunctionInfo, rtol: float, Ts: float, name: str) ->
     u, pp = par[:nu], par[nu : nu + npp]
     scale, mask = par[nu + npp : nu + npp + n], par[nu + npp + n :]
     ode = Ts * mask * fp(xs * scale, u, pp) / scale
-    opts = {"abstol": 1.0, "reltol": rtol, "max_num_steps": SAMPLED_MAX_STEPS,
-            "show_eval_warnings": False, "disable_internal_warnings": True}  # fmt: skip
     dae = {"x": xs, "t": tau, "p": par, "ode": ode}
-    return ca.integrator(name, "cvodes", dae, 0.0, [1.0], {**opts, **_jit_options(name)})
+    return ca.integrator(name, "cvodes", dae, 0.0, [1.0],
+                         {**cvodes_options(rtol), **_jit_options(name)})  # fmt: skip
 
 
 def _plant_ros2(pinfo: FunctionInfo, Ts: float, fixed_step: float, name: str,
@@ -196,7 +195,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         repr(Ts),
         repr(scenario.rtol),
         n_samples,
-        SAMPLED_MAX_STEPS,
+        repr(cvodes_options(scenario.rtol)),
         repr(_jit_options("")),
         repr(limits),
         scenario.interval,
