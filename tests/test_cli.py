@@ -7,7 +7,7 @@ import pathlib
 import numpy as np
 import pytest
 
-from nhm_sym import cli
+from nhm_sym import commands
 from nhm_sym.cli import RUN_FAILED, main
 
 
@@ -115,7 +115,7 @@ def test_derive_takes_a_design_name_and_derives_its_family(
         asked.append(family)
         return ""
 
-    monkeypatch.setattr(cli, "_load", lambda command: derive)
+    monkeypatch.setattr(commands, "_load", lambda command: derive)
     assert main(["derive", "--design", "ours_reduced"]) == 0
     assert main(["derive", "--design", "paper"]) == 0
     assert asked == ["ours", "paper"]
