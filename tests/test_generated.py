@@ -107,8 +107,9 @@ def test_manifest_hold_states_are_equilibria() -> None:
         f = generated.load(name)
         p = generated.entry(name)["params"]["defaults"]
         xdot = np.asarray(f(init["hold_state"], init["hold_input"], p)).ravel()
-        # pressure rates are ~1e9 Pa/s per unit of imbalance; 1e-3 Pa/s is rest
-        assert np.max(np.abs(xdot)) < 1e-3, (name, xdot)
+        # pressure rates are ~1e9 Pa/s per unit of imbalance; the manifest's 12 significant
+        # digits (generate.HOLD_DIGITS) leave ~1e-3 Pa/s; 1e-2 Pa/s (36 Pa an hour) is rest
+        assert np.max(np.abs(xdot)) < 1e-2, (name, xdot)
         assert all(u < 0 for u in init["hold_input"]), (
             "holding needs x_i < 0 (docs/model.md#the-hold-equilibrium)"
         )

@@ -82,7 +82,7 @@ def manifest(specs: Sequence[FunctionSpec]) -> dict[str, Any]:
         if s.source.startswith("plant"):
             eq = solve_hold(casadi_function(s), s.inputs[0].elements, s.inputs[1].size,
                             s.params.elements, Parameters(), 0.0, 0.0, s.name)  # fmt: skip
-            plants[s.name] = {"hold_state": list(eq.x), "hold_input": list(eq.u)}
+            plants[s.name] = {"hold_state": _portable(eq.x), "hold_input": _portable(eq.u)}
     return {
         "banner": BANNER.format(generator=versions()["generator"], source="nhm_sym.catalog"),
         "versions": versions(),
@@ -90,6 +90,18 @@ def manifest(specs: Sequence[FunctionSpec]) -> dict[str, Any]:
         "initial_states": plants,
         **registry_sections({s.name for s in specs}),
     }
+
+
+HOLD_DIGITS = 12
+"""Significant digits of the manifest's hold states. They are solved numerically here, and
+the solver's last bits differ from CPU to CPU (BLAS kernels sum in another order), while
+``generated/`` must be the same bytes on every machine: 12 digits are the same everywhere
+and far finer than any use of them (1e-5 Pa of a 53 bar chamber)."""
+
+
+def _portable(values: Sequence[float]) -> list[float]:
+    """``values`` to :data:`HOLD_DIGITS` significant digits."""
+    return [float(f"{v:.{HOLD_DIGITS}g}") for v in values]
 
 
 def registry_sections(emitted: set[str]) -> dict[str, Any]:
