@@ -26,6 +26,7 @@ import sympy as sp
 
 from nhm_sym import catalog
 from nhm_sym.emit.c import COMMON_HEADER, STATUS, STATUS_CODES, render_c, stable_forms
+from nhm_sym.emit.c.lower import c_forms
 from nhm_sym.emit.spec import FunctionSpec, Port
 from nhm_sym.errors import GenerationError
 from nhm_sym.testing import sampling
@@ -241,6 +242,70 @@ def test_stable_forms_preserve_values() -> None:
     for point in inputs_at(spec.name, 20):
         for u, v in zip(before(point), after(point), strict=True):
             assert abs(u - v) <= STABLE_RTOL * max(abs(u), mpmath.mpf(1e-300)), (u, v)
+
+
+ROOT_SELECTS = {"nhm_plant": 4, "nhm_reduced_plant_lugre_valve": 2}
+"""Functions of both valve kinds and the valve sums :func:`select_roots` turns into one root
+each: two orifices per spool and cylinder side of each cylinder (2 cylinders, 1 cylinder)."""
+
+
+def _edge_points(spec: FunctionSpec, base: list[np.ndarray]) -> list[list[np.ndarray]]:
+    """``base`` with each spool opening a select gates on at 0, and each pressure at 0 and
+    at its upper bound (the roots' arguments at their ends)."""
+    from nhm_sym.emit.c.rewrites import RootSelect
+
+    ports = enumerate(spec.all_inputs)
+    where = {e: (j, i) for j, port in ports for i, e in enumerate(port.entries)}
+    values = {e: float(base[j][i]) for e, (j, i) in where.items()}
+    selects = {r for e in c_forms(spec) for r in e.atoms(RootSelect)}
+    gates = {a for r in selects for a in r.args[0].atoms(sp.Symbol)}
+    edits: list[tuple[sp.Basic, float]] = [(a, 0.0) for a in sorted(gates, key=str)]
+    for port_name, index, bound in spec.domain:
+        if bound.lower == 0:
+            entry = next(p for p in spec.inputs if p.name == port_name).entries[index]
+            edits += [(entry, 0.0), (entry, float(bound.upper.subs(values)))]
+    out = []
+    for entry, value in edits:
+        point = [a.copy() for a in base]
+        j, i = where[entry]
+        point[j][i] = value
+        out.append(point)
+    return out
+
+
+@pytest.mark.parametrize("name", sorted(ROOT_SELECTS))
+def test_root_select_preserves_values(name: str) -> None:
+    """One root per valve orifice pair: the forms the C is printed from agree with the
+    original sums at 40 digits, in the domain and at its closed ends (spool at 0, pressure
+    at 0 and at the supply), and every valve sum was rewritten."""
+    from nhm_sym.emit.c.rewrites import RootSelect
+
+    spec = spec_of(name)
+    exprs = [e for p in spec.outputs for e in p.entries]
+    forms = c_forms(spec)
+    selects = set().union(*(e.atoms(RootSelect) for e in forms))
+    assert len(selects) == ROOT_SELECTS[name], selects
+    plain = [e.rewrite(sp.Piecewise) for e in forms]
+    before, after = _mp_values(spec, exprs), _mp_values(spec, plain)
+    points = inputs_at(name, 20)
+    for point in points + _edge_points(spec, points[0]):
+        for u, v in zip(before(point), after(point), strict=True):
+            assert abs(u - v) <= STABLE_RTOL * max(abs(u), mpmath.mpf(1e-300)), (u, v)
+
+
+def test_root_select_needs_both_roots_nonnegative() -> None:
+    """The sum becomes one root only where both roots' arguments are known >= 0 and both
+    gates open on the same opening: otherwise the root not taken could be NaN, which the
+    sum would pass on (status 3) and the select would drop."""
+    from nhm_sym.emit.c.rewrites import RootSelect, select_roots
+
+    a, b, x, ps = sp.symbols("a b x ps", real=True)
+    valve = sp.Max(0, a) * sp.sqrt(x) + sp.Min(0, a) * sp.sqrt(ps - x)
+    known = frozenset({x, ps - x})
+    assert select_roots([valve], known) == [a * RootSelect(a, x, ps - x)]
+    assert select_roots([valve], frozenset({x})) == [valve]
+    other = sp.Max(0, a) * sp.sqrt(x) + sp.Min(0, b) * sp.sqrt(ps - x)
+    assert select_roots([other], known) == [other]
 
 
 # --- status codes ---------------------------------------------------------------------------

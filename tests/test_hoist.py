@@ -280,11 +280,11 @@ def test_grouping_is_chosen_by_the_per_call_count(name: str) -> None:
     """The emitted C is grouped exactly where grouping leaves fewer operations per call
     (nhm_reduced_plant and nhm_reduced_ctrl gain, nhm_virtual would lose), and its recorded
     per-call count is the chosen form's."""
-    from nhm_sym.emit.c.rewrites import C_REWRITES, apply_rewrites
+    from nhm_sym.emit.c.lower import c_forms
 
     spec = _spec(name)
     params = frozenset(e for e in spec.params.entries if isinstance(e, sp.Symbol))
-    exprs = apply_rewrites([e for port in spec.outputs for e in port.entries], C_REWRITES)
+    exprs = c_forms(spec)
     plain = _per_call_count(exprs, params)
     grouped = _per_call_count(group_parameters(exprs, params), params)
     text = (GEN / f"{name}.c").read_text()

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H
@@ -82,15 +82,17 @@ static inline real nhm_sign(real a)
 
 /* max(a, b) and min(a, b) that propagate NaN. C's fmax and fmin return the other
  * argument: a 0/0 inside a saturated law came out as a plausible full spool opening.
- * With these the NaN reaches the output check (NHM_ERR_NONFINITE_OUTPUT). */
+ * With these the NaN reaches the output check (NHM_ERR_NONFINITE_OUTPUT). A NaN b fails
+ * the comparison, so b is returned: only a needs a test, which the compiler drops for a
+ * literal (the printer puts numbers first), leaving one maxsd/minsd. */
 static inline real nhm_fmax(real a, real b)
 {
-    return (isnan(a) || isnan(b)) ? a + b : (a > b ? a : b);
+    return isnan(a) ? a : (a > b ? a : b);
 }
 
 static inline real nhm_fmin(real a, real b)
 {
-    return (isnan(a) || isnan(b)) ? a + b : (a < b ? a : b);
+    return isnan(a) ? a : (a < b ? a : b);
 }
 
 /* sech(a)^2 = 1 - tanh(a)^2 = 4 e / (1 + e)^2 with e = exp(-2|a|), exactly: a few

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_observer: Velocity observer of the nhm plant: the estimate at this sample.
@@ -703,83 +703,10 @@ int nhm_observer_eval(
     const real p1 = pr[2]; /* [Pa] */
     const real p2 = pr[3]; /* [Pa] */
     const real dt_ = dt[0]; /* [s] */
-    const real A1 = h->p[7]; /* [m^2] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[13]; /* [Pa] */
     const real t_obs = h->p[16]; /* [s] */
-    const real t0 = h->c[0];
-    const real t6 = h->c[1];
-    const real t9 = h->c[2];
-    const real t12 = h->c[3];
-    const real t23 = h->c[4];
-    const real t24 = h->c[5];
-    const real t27 = h->c[6];
-    const real t29 = h->c[7];
-    const real t35 = h->c[8];
-    const real t37 = h->c[9];
-    const real t38 = h->c[10];
-    const real t39 = h->c[11];
-    const real t41 = h->c[12];
-    const real t44 = h->c[13];
-    const real t49 = h->c[14];
-    const real t55 = h->c[15];
-    const real t56 = h->c[16];
-    const real t59 = h->c[17];
-    const real t61 = h->c[18];
-    const real t67 = h->c[19];
-    const real t69 = h->c[20];
-    const real t70 = h->c[21];
-    const real t71 = h->c[22];
-    const real t72 = h->c[23];
-    const real t73 = h->c[24];
-    const real t76 = h->c[25];
-    const real t80 = h->c[26];
-    const real t88 = h->c[27];
-    const real t92 = h->c[28];
-    const real t95 = h->c[29];
-    const real t96 = h->c[30];
-    const real t98 = h->c[31];
-    const real t130 = h->c[32];
-    const real t132 = h->c[33];
-    const real t133 = h->c[34];
-    const real t137 = h->c[35];
-    const real t139 = h->c[36];
-    const real t142 = h->c[37];
-    const real t144 = h->c[38];
-    const real t145 = h->c[39];
-    const real t147 = h->c[40];
-    const real t151 = h->c[41];
-    const real t153 = h->c[42];
-    const real t155 = h->c[43];
-    const real t157 = h->c[44];
-    const real t161 = h->c[45];
-    const real t162 = h->c[46];
-    const real t163 = h->c[47];
-    const real t164 = h->c[48];
-    const real t166 = h->c[49];
-    const real t167 = h->c[50];
-    const real t169 = h->c[51];
-    const real t171 = h->c[52];
-    const real t172 = h->c[53];
-    const real t173 = h->c[54];
-    const real t174 = h->c[55];
-    const real t175 = h->c[56];
-    const real t176 = h->c[57];
-    const real t177 = h->c[58];
-    const real t179 = h->c[59];
-    const real t181 = h->c[60];
-    const real t182 = h->c[61];
-    const real t183 = h->c[62];
-    const real t184 = h->c[63];
-    const real t185 = h->c[64];
-    const real t186 = h->c[65];
-    const real t187 = h->c[66];
-    const real t188 = h->c[67];
-    const real t189 = h->c[68];
-    const real t190 = h->c[69];
-    const real t191 = h->c[70];
-    const real t192 = h->c[71];
     /* the checks of nhm_observer but those of p (done by nhm_observer_hoist), in its order */
     const real nhm_in = (((((x_hat_prev + y1_hat_prev) + y2_hat_prev) + ((v_hat_prev + v1_hat_prev) + v2_hat_prev))
         + (((F_x_hat_prev + F_y1_hat_prev) + F_y2_hat_prev) + ((x_prev + y1_prev) + y2_prev))) +
@@ -842,46 +769,82 @@ int nhm_observer_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t1 = -x_hat_prev + x_prev;
     const real t7 = -y1_hat_prev + y1_prev;
     const real t10 = -y2_hat_prev + y2_prev;
+    const real t12 = h->c[3];
+    const real t6 = h->c[1];
+    const real t9 = h->c[2];
     const real t13 = t1*t6 + t10*t12 + t7*t9;
     const real t14 = (NHM_R(0.5))*dt_;
     const real t15 = t14*(t13 + v_hat_prev) + x_hat_prev;
     const real t16 = -NHM_R(0.5)*x - NHM_R(0.5)*x_prev;
     const real t17 = -t15 - t16;
+    const real t188 = h->c[67];
     const real t20 = dt_*t188;
     const real t21 = F_x_hat_prev + t17*t20;
+    const real t27 = h->c[6];
+    const real t29 = h->c[7];
     const real t30 = t1*t29 + t27*t7;
     const real t31 = t14*(t30 + v1_hat_prev) + y1_hat_prev;
     const real t32 = -NHM_R(0.5)*y1 - NHM_R(0.5)*y1_prev;
     const real t33 = -t31 - t32;
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t24 = h->c[5];
+    const real t35 = h->c[8];
+    const real t37 = h->c[9];
+    const real t38 = h->c[10];
+    const real t39 = h->c[11];
+    const real t41 = h->c[12];
+    const real t44 = h->c[13];
+    const real t49 = h->c[14];
     const real t50 = F_y1_hat_prev*t24 + t1*t44 + t10*t41 + t24*(A1*p1_prev + p3_prev*t39) + t29*v_hat_prev + t35*x_hat_prev + t37*y1_hat_prev + t38*v1_hat_prev + t49*t7;
     const real t51 = dt_*t50;
     const real t52 = (NHM_R(0.5))*t51 + v1_hat_prev;
     const real t53 = t14*(t17*t29 + t27*t33 + t52) + y1_hat_prev;
+    const real t59 = h->c[17];
+    const real t61 = h->c[18];
     const real t62 = t1*t61 + t10*t59;
     const real t63 = t14*(t62 + v2_hat_prev) + y2_hat_prev;
     const real t64 = -NHM_R(0.5)*y2 - NHM_R(0.5)*y2_prev;
     const real t65 = -t63 - t64;
+    const real t56 = h->c[16];
+    const real t67 = h->c[19];
+    const real t69 = h->c[20];
+    const real t70 = h->c[21];
+    const real t71 = h->c[22];
+    const real t72 = h->c[23];
+    const real t73 = h->c[24];
+    const real t76 = h->c[25];
+    const real t80 = h->c[26];
     const real t81 = F_y2_hat_prev*t56 + t1*t76 + t10*t80 + t56*(p2_prev*t72 + p4_prev*t73) + t61*v_hat_prev + t67*x_hat_prev + t69*y2_hat_prev + t7*t71 + t70*v2_hat_prev;
     const real t82 = dt_*t81;
     const real t83 = (NHM_R(0.5))*t82 + v2_hat_prev;
     const real t84 = t14*(t17*t61 + t59*t65 + t83) + y2_hat_prev;
     const real t89 = -t32 - t53;
     const real t93 = -t64 - t84;
+    const real t0 = h->c[0];
+    const real t23 = h->c[4];
+    const real t55 = h->c[15];
+    const real t88 = h->c[27];
+    const real t92 = h->c[28];
+    const real t95 = h->c[29];
+    const real t96 = h->c[30];
+    const real t98 = h->c[31];
     const real t99 = F_x_hat_prev*t0 + t1*t98 + t10*t92 + t12*v2_hat_prev + t23*y1_hat_prev + t55*y2_hat_prev + t7*t88 + t9*v1_hat_prev + t95*x_hat_prev + t96*v_hat_prev;
     const real t100 = dt_*t99;
     const real t101 = (NHM_R(0.5))*t100 + v_hat_prev;
     const real t102 = t14*(t101 + t12*t65 + t17*t6 + t33*t9) + x_hat_prev;
     const real t103 = -t102 - t16;
+    const real t189 = h->c[68];
     const real t105 = dt_*t189;
     const real t106 = F_y1_hat_prev + t105*t7;
     const real t107 = A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) + t39*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev);
     const real t108 = t107*t24;
     const real t109 = dt_*(t101*t29 + t106*t24 + t108 + t15*t35 + t17*t44 + t31*t37 + t33*t49 + t38*t52 + t41*t65);
     const real t110 = (NHM_R(0.5))*t109 + v1_hat_prev;
+    const real t190 = h->c[69];
     const real t112 = dt_*t190;
     const real t113 = F_y2_hat_prev + t10*t112;
     const real t114 = t72*((NHM_R(0.5))*p2 + (NHM_R(0.5))*p2_prev) + t73*((NHM_R(0.5))*p4 + (NHM_R(0.5))*p4_prev);
@@ -908,14 +871,51 @@ int nhm_observer_eval(
     const real t150 = t121 + v_hat_prev;
 
     /* xhat: observer state at this sample (its velocities are the estimates) */
+    const real t130 = h->c[32];
+    const real t132 = h->c[33];
+    const real t133 = h->c[34];
     const real x_hat = t134*(t100 + t103*t130 + t119 + t12*t127 + t121 + t123*t6 + t125*t9 + t13 + t130*t17 + t132*t33 + t132*t89 + t133*t65 + t133*t93 + 6*v_hat_prev) + x_hat_prev;
+    const real t137 = h->c[35];
+    const real t139 = h->c[36];
     const real y1_hat = t134*(t103*t137 + t109 + t123*t29 + t125*t27 + t136 + t137*t17 + t139*t33 + t139*t89 + t30 + t51 + 6*v1_hat_prev) + y1_hat_prev;
+    const real t142 = h->c[37];
+    const real t144 = h->c[38];
     const real y2_hat = t134*(t103*t142 + t116 + t123*t61 + t127*t59 + t141 + t142*t17 + t144*t65 + t144*t93 + t62 + t82 + 6*v2_hat_prev) + y2_hat_prev;
+    const real t145 = h->c[39];
+    const real t147 = h->c[40];
+    const real t151 = h->c[41];
+    const real t153 = h->c[42];
+    const real t155 = h->c[43];
+    const real t157 = h->c[44];
+    const real t161 = h->c[45];
+    const real t162 = h->c[46];
+    const real t163 = h->c[47];
     const real v_hat = t134*(t0*(F_x_hat_prev + dt_*t103*t145) + t101*t151 + t102*t153 + t103*t161 + t110*t132 + t117*t133 + t118*t147 + t12*t149 + t120*t151 + t122*t95 + t123*t98 + t124*t23 + t125*t88 + t126*t55 + t127*t92 + t132*t52 + t133*t83 + t147*t21 + t148*t9 + t15*t153 + t150*t96 + t155*t31 + t155*t53 + t157*t63 + t157*t84 + t161*t17 + t162*t33 + t162*t89 + t163*t65 + t163*t93 + t99) + v_hat_prev;
+    const real t164 = h->c[48];
+    const real t166 = h->c[49];
+    const real t167 = h->c[50];
+    const real t169 = h->c[51];
+    const real t171 = h->c[52];
+    const real t172 = h->c[53];
+    const real t173 = h->c[54];
+    const real t174 = h->c[55];
+    const real t191 = h->c[70];
     const real v1_hat = t134*(t101*t137 + t102*t169 + t103*t172 + t106*t166 + t107*t191 + t110*t167 + t120*t137 + t122*t35 + t123*t44 + t124*t37 + t125*t49 + t127*t41 + t135*t166 + t148*t38 + t15*t169 + t150*t29 + t167*t52 + t17*t172 + t171*t31 + t171*t53 + t173*t33 + t173*t89 + t174*t65 + t174*t93 + t24*(F_y1_hat_prev + dt_*t164*t89) + t24*(A1*p1 + p3*t39) + t50) + v1_hat_prev;
+    const real t175 = h->c[56];
+    const real t176 = h->c[57];
+    const real t177 = h->c[58];
+    const real t179 = h->c[59];
+    const real t181 = h->c[60];
+    const real t182 = h->c[61];
+    const real t183 = h->c[62];
+    const real t184 = h->c[63];
+    const real t192 = h->c[71];
     const real v2_hat = t134*(t101*t142 + t102*t179 + t103*t182 + t113*t176 + t114*t192 + t117*t177 + t120*t142 + t122*t67 + t123*t76 + t125*t71 + t126*t69 + t127*t80 + t140*t176 + t149*t70 + t15*t179 + t150*t61 + t17*t182 + t177*t83 + t181*t63 + t181*t84 + t183*t33 + t183*t89 + t184*t65 + t184*t93 + t56*(F_y2_hat_prev + dt_*t175*t93) + t56*(p2*t72 + p4*t73) + t81) + v2_hat_prev;
+    const real t185 = h->c[64];
     const real F_x_hat = F_x_hat_prev + t134*(t1*t145 + t103*t185 + t123*t145 + t17*t185);
+    const real t186 = h->c[65];
     const real F_y1_hat = F_y1_hat_prev + t134*(t125*t164 + t164*t7 + t186*t33 + t186*t89);
+    const real t187 = h->c[66];
     const real F_y2_hat = F_y2_hat_prev + t134*(t10*t175 + t127*t175 + t187*t65 + t187*t93);
 
     /* defensive: outputs are written all together or not at all; their sum is finite

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
@@ -399,52 +399,8 @@ int nhm_paper_reduced_ctrl_eval(
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Dhat1 = dhat[0]; /* [] */
     const real Dhat2 = dhat[1]; /* [] */
-    const real A1 = h->p[3]; /* [m^2] */
-    const real phi1 = h->p[4]; /* [1] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real L1 = h->p[16]; /* [1/s] */
-    const real t2 = h->c[0];
-    const real t6 = h->c[1];
-    const real t7 = h->c[2];
-    const real t11 = h->c[3];
-    const real t16 = h->c[4];
-    const real t19 = h->c[5];
-    const real t20 = h->c[6];
-    const real t21 = h->c[7];
-    const real t23 = h->c[8];
-    const real t24 = h->c[9];
-    const real t25 = h->c[10];
-    const real t26 = h->c[11];
-    const real t27 = h->c[12];
-    const real t28 = h->c[13];
-    const real t29 = h->c[14];
-    const real t30 = h->c[15];
-    const real t31 = h->c[16];
-    const real t36 = h->c[17];
-    const real t37 = h->c[18];
-    const real t38 = h->c[19];
-    const real t39 = h->c[20];
-    const real t40 = h->c[21];
-    const real t41 = h->c[22];
-    const real t42 = h->c[23];
-    const real t43 = h->c[24];
-    const real t44 = h->c[25];
-    const real t45 = h->c[26];
-    const real t46 = h->c[27];
-    const real t47 = h->c[28];
-    const real t48 = h->c[29];
-    const real t49 = h->c[30];
-    const real t50 = h->c[31];
-    const real t51 = h->c[32];
-    const real t52 = h->c[33];
-    const real t53 = h->c[34];
-    const real t54 = h->c[35];
-    const real t55 = h->c[36];
-    const real t56 = h->c[37];
-    const real t57 = h->c[38];
-    const real t58 = h->c[39];
-    const real t59 = h->c[40];
     /* the checks of nhm_paper_reduced_ctrl but those of p (done by nhm_paper_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Dhat1 + Dhat2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -466,28 +422,72 @@ int nhm_paper_reduced_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t36 = h->c[17];
     const real t0 = 1/(A1*y1 + t36);
+    const real t37 = h->c[18];
+    const real t38 = h->c[19];
     const real t4 = 1/(t37 + t38*y1);
+    const real t7 = h->c[2];
     const real t8 = p1*t7;
+    const real t39 = h->c[20];
     const real t9 = p3*t39;
     const real t12 = r_d0 - y1;
     const real t13 = -t12;
+    const real L1 = h->p[16]; /* [1/s] */
     const real t14 = L1*t13 - r_d1 + v1;
+    const real t40 = h->c[21];
     const real t15 = t40*nhm_ssqrt(p1 - p3);
+    const real t16 = h->c[4];
     const nhm_tanh_sech2_pair t17 = nhm_tanh_sech2(t14*t16);
     const real t18 = Dhat1*t17.s;
     const real t22 = t17.t;
+    const real t31 = h->c[16];
     const nhm_tanh_sech2_pair t32 = nhm_tanh_sech2(t31*v1);
     const real t33 = t32.t;
+    const real t23 = h->c[8];
+    const real t25 = h->c[10];
+    const real t26 = h->c[11];
+    const real t27 = h->c[12];
+    const real t28 = h->c[13];
+    const real t29 = h->c[14];
+    const real t30 = h->c[15];
+    const real t41 = h->c[22];
     const real t34 = p1 + t41*(-Dhat1*t22 + L1*r_d1 + p3*t25 + r_d2 + t12 + t14*t29 + t23*y1 + t26*v1 + t27*v1 + t28*v1 + t30*t33);
+    const real t42 = h->c[23];
     const real t35 = NHM_TANH(t34*t42);
 
     /* u: spool positions */
+    const real phi1 = h->p[4]; /* [1] */
+    const real t11 = h->c[3];
+    const real t19 = h->c[5];
+    const real t2 = h->c[0];
+    const real t20 = h->c[6];
+    const real t24 = h->c[9];
+    const real t43 = h->c[24];
+    const real t44 = h->c[25];
+    const real t45 = h->c[26];
+    const real t46 = h->c[27];
+    const real t47 = h->c[28];
+    const real t48 = h->c[29];
+    const real t49 = h->c[30];
+    const real t50 = h->c[31];
+    const real t51 = h->c[32];
+    const real t52 = h->c[33];
+    const real t53 = h->c[34];
+    const real t54 = h->c[35];
+    const real t55 = h->c[36];
+    const real t56 = h->c[37];
+    const real t57 = h->c[38];
+    const real t58 = h->c[39];
+    const real t6 = h->c[1];
     const real u1 = (-Dhat2*t35 + phi1*(t15*t4 + t4*t44*v1 + t4*t8 + t4*t9) + r_d1*t6*(t18*t20 + t19) + r_d2*t6*(t16*t18 + t47) + r_d3*t6 + t0*t15 + t0*t48*v1 + t0*t8 + t0*t9 + t14*(t22*t22)*t49 + t14*t45 + t34*t46 + t6*v1*(t18*t50 + t51) + t6*(t18*t52 + t53*t32.s + t54)*(p1*t11 + p3*t55 + t24*y1 + t33*t56 + t57*v1 + t58*v1))/(NHM_SQRT(p3)*t4*t43 + t0*t2*NHM_SQRT(-p1 + ps));
 
     /* dhat_dot: adaptation laws dDhat/dt */
+    const real t21 = h->c[7];
     const real dDhat1 = t14*t21*t22;
+    const real t59 = h->c[40];
     const real dDhat2 = t34*t35*t59;
 
     /* e: tracking and virtual-control errors */

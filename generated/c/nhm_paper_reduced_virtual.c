@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_virtual: Virtual controls and their analytic derivatives.
@@ -390,51 +390,8 @@ int nhm_paper_reduced_virtual_eval(
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Dhat1 = dhat[0]; /* [] */
     const real Dhat2 = dhat[1]; /* [] */
-    const real A1 = h->p[3]; /* [m^2] */
-    const real phi1 = h->p[4]; /* [1] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real L1 = h->p[16]; /* [1/s] */
-    const real t1 = h->c[0];
-    const real t6 = h->c[1];
-    const real t9 = h->c[2];
-    const real t10 = h->c[3];
-    const real t11 = h->c[4];
-    const real t12 = h->c[5];
-    const real t13 = h->c[6];
-    const real t15 = h->c[7];
-    const real t16 = h->c[8];
-    const real t19 = h->c[9];
-    const real t25 = h->c[10];
-    const real t28 = h->c[11];
-    const real t34 = h->c[12];
-    const real t35 = h->c[13];
-    const real t36 = h->c[14];
-    const real t38 = h->c[15];
-    const real t40 = h->c[16];
-    const real t41 = h->c[17];
-    const real t42 = h->c[18];
-    const real t43 = h->c[19];
-    const real t44 = h->c[20];
-    const real t45 = h->c[21];
-    const real t46 = h->c[22];
-    const real t47 = h->c[23];
-    const real t48 = h->c[24];
-    const real t49 = h->c[25];
-    const real t50 = h->c[26];
-    const real t51 = h->c[27];
-    const real t52 = h->c[28];
-    const real t53 = h->c[29];
-    const real t54 = h->c[30];
-    const real t55 = h->c[31];
-    const real t56 = h->c[32];
-    const real t57 = h->c[33];
-    const real t58 = h->c[34];
-    const real t59 = h->c[35];
-    const real t60 = h->c[36];
-    const real t61 = h->c[37];
-    const real t62 = h->c[38];
-    const real t63 = h->c[39];
     /* the checks of nhm_paper_reduced_virtual but those of p (done by nhm_paper_reduced_virtual_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Dhat1 + Dhat2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -456,31 +413,74 @@ int nhm_paper_reduced_virtual_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t2 = r_d0 - y1;
     const real t3 = -t2;
+    const real L1 = h->p[16]; /* [1/s] */
+    const real t1 = h->c[0];
     const real t4 = L1*r_d1 + r_d2 + t1*v1;
     const real t14 = L1*t3 - r_d1 + v1;
+    const real t16 = h->c[8];
     const nhm_tanh_sech2_pair t17 = nhm_tanh_sech2(t16*v1);
     const real t18 = t17.t;
+    const real t19 = h->c[9];
     const nhm_tanh_sech2_pair t20 = nhm_tanh_sech2(t14*t19);
     const real t21 = t20.t;
+    const real t10 = h->c[3];
+    const real t11 = h->c[4];
+    const real t12 = h->c[5];
+    const real t13 = h->c[6];
+    const real t15 = h->c[7];
+    const real t9 = h->c[2];
     const real t22 = -Dhat1*t21 + p3*t9 + t10*v1 + t11*v1 + t12*y1 + t13*t14 + t15*t18 + t2 + t4;
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t40 = h->c[16];
     const real t23 = 1/(A1*y1 + t40);
+    const real t41 = h->c[17];
+    const real t42 = h->c[18];
     const real t26 = 1/(t41 + t42*y1);
     const real t27 = NHM_SQRT(p3)*t26;
+    const real t28 = h->c[11];
     const real t29 = p1*t28;
+    const real t43 = h->c[19];
     const real t30 = p3*t43;
+    const real t44 = h->c[20];
     const real t31 = t44*nhm_ssqrt(p1 - p3);
+    const real t45 = h->c[21];
     const real t32 = t26*t29 + t26*t30 + t26*t31 + t26*t45*v1;
+    const real t46 = h->c[22];
     const real t33 = p1 + t22*t46;
     const real t37 = Dhat1*t20.s;
+    const real t34 = h->c[12];
+    const real t35 = h->c[13];
+    const real t36 = h->c[14];
+    const real t38 = h->c[15];
+    const real t47 = h->c[23];
+    const real t48 = h->c[24];
+    const real t49 = h->c[25];
+    const real t50 = h->c[26];
+    const real t51 = h->c[27];
+    const real t52 = h->c[28];
+    const real t53 = h->c[29];
+    const real t54 = h->c[30];
+    const real t55 = h->c[31];
+    const real t56 = h->c[32];
+    const real t57 = h->c[33];
+    const real t6 = h->c[1];
     const real t39 = r_d1*t6*(t35 + t36*t37) + r_d2*t6*(t19*t37 + t47) + r_d3*t6 + t14*(t21*t21)*t48 + t6*v1*(t37*t49 + t50) + t6*(t37*t51 + t52*t17.s + t53)*(p1*t34 + p3*t54 + t18*t55 + t38*y1 + t56*v1 + t57*v1);
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = r_d1 + t1*t3;
     const real v1d_dot = t4;
     const real p1d = t22*t6;
+    const real phi1 = h->p[4]; /* [1] */
+    const real t25 = h->c[10];
+    const real t58 = h->c[34];
+    const real t59 = h->c[35];
+    const real t60 = h->c[36];
+    const real t61 = h->c[37];
+    const real t62 = h->c[38];
+    const real t63 = h->c[39];
     const real p1d_dot = phi1*(t27*t63*(-Dhat2*NHM_TANH(t33*t61) + phi1*t32 + t14*t59 + t23*t29 + t23*t30 + t23*t31 + t23*t62*v1 + t33*t60 + t39)/(t23*t25*NHM_SQRT(-p1 + ps) + t27*t58) + t32) + t39;
 
     /* defensive: outputs are written all together or not at all; their sum is finite

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant: Right-hand side of the nhm plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 208 operations (sympy count_ops) before cse, 161 after, 121 of them
+ * 208 operations (sympy count_ops) before cse, 137 after, 97 of them
  * per call of nhm_plant_eval (the rest, of parameters only, in nhm_plant_hoist).
- * Parameter-only factors grouped before cse: yes (121 operations per call
- * grouped, 126 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (97 operations per call
+ * grouped, 101 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant.h"
 
@@ -155,33 +155,33 @@ int nhm_plant(
     const real t9 = -c1;
     const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t13 = Ad1*Cd1*t12;
-    const real t14 = Cd*t12*w;
-    const real t15 = -t14;
-    const real t18 = -ps;
-    const real t19 = beta/A2;
-    const real t20 = -c2;
-    const real t23 = Ad2*Cd2*t12;
-    const real t26 = t14;
-    const real t27 = 1/m;
-    const real t28 = -d2;
-    const real t29 = -k2;
-    const real t30 = 1/m1;
-    const real t31 = -t6;
-    const real t32 = -d1;
-    const real t33 = -k1;
-    const real t34 = -D1;
-    const real t35 = -C1;
-    const real t36 = 1/m2;
-    const real t37 = -A2;
-    const real t38 = -D2;
-    const real t39 = -C2;
-    const real t40 = -t18;
-    const real t41 = t8/phi1;
-    const real t42 = -t7;
-    const real t43 = t19/phi2;
-    const real t44 = -t13;
-    const real t45 = -A1;
-    const real t46 = -t23;
+    const real t14 = -ps;
+    const real t15 = Cd*t12*w;
+    const real t16 = -t15;
+    const real t17 = beta/A2;
+    const real t18 = -c2;
+    const real t21 = Ad2*Cd2*t12;
+    const real t22 = t15;
+    const real t23 = 1/m;
+    const real t24 = -d2;
+    const real t25 = -k2;
+    const real t26 = 1/m1;
+    const real t27 = -t6;
+    const real t28 = -d1;
+    const real t29 = -k1;
+    const real t30 = -D1;
+    const real t31 = -C1;
+    const real t32 = 1/m2;
+    const real t33 = -A2;
+    const real t34 = -D2;
+    const real t35 = -C2;
+    const real t36 = -t14;
+    const real t37 = t8/phi1;
+    const real t38 = -t7;
+    const real t39 = t17/phi2;
+    const real t40 = -t13;
+    const real t41 = -A1;
+    const real t42 = -t21;
 
     /* common subexpressions */
     const real t0 = -v + v1;
@@ -192,24 +192,20 @@ int nhm_plant(
     const real t5 = t4 + x;
     const real t10 = p1 - p3;
     const real t11 = nhm_ssqrt(t10);
-    const real t16 = nhm_fmax(0, u1);
-    const real t17 = nhm_fmin(0, u1);
-    const real t21 = p2 - p4;
-    const real t22 = nhm_ssqrt(t21);
-    const real t24 = nhm_fmax(0, u2);
-    const real t25 = nhm_fmin(0, u2);
+    const real t19 = p2 - p4;
+    const real t20 = nhm_ssqrt(t19);
 
     /* zdot: state derivative */
     const real dx = v;
-    const real dv = t27*(d1*t0 + k1*t2 + t28*t3 + t29*t5);
+    const real dv = t23*(d1*t0 + k1*t2 + t24*t3 + t25*t5);
     const real dy1 = v1;
-    const real dv1 = t30*(A1*p1 + p3*t31 + t0*t32 + t2*t33 + t34*v1 + t35*nhm_sign(v1));
+    const real dv1 = t26*(A1*p1 + p3*t27 + t0*t28 + t2*t29 + t30*v1 + t31*nhm_sign(v1));
     const real dy2 = v2;
-    const real dv2 = t36*(d2*t3 + k2*t5 + p2*t37 + p4*t7 + t38*v2 + t39*nhm_sign(v2));
-    const real dp3 = t41*(-t10*t9 + t11*t13 + t15*(NHM_SQRT(p3)*t16 + t17*NHM_SQRT(-p3 + t40)) + t6*v1)/(t1 + y01);
-    const real dp4 = t43*(t15*(NHM_SQRT(p4)*t24 + t25*NHM_SQRT(-p4 + t40)) - t20*t21 + t22*t23 + t42*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t44 + t26*(NHM_SQRT(p1)*t17 + t16*NHM_SQRT(-p1 + t40)) + t45*v1)/(y01 + y1);
-    const real dp2 = t19*(A2*v2 + t20*t21 + t22*t46 + t26*(NHM_SQRT(p2)*t25 + t24*NHM_SQRT(-p2 + t40)))/(t4 + y02);
+    const real dv2 = t32*(d2*t3 + k2*t5 + p2*t33 + p4*t7 + t34*v2 + t35*nhm_sign(v2));
+    const real dp3 = t37*(-t10*t9 + t11*t13 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t36) + t6*v1)/(t1 + y01);
+    const real dp4 = t39*(t16*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t36) - t18*t19 + t20*t21 + t38*v2)/(y02 + y2);
+    const real dp1 = t8*(t10*t9 + t11*t40 + t22*u1*NHM_SQRT(u1 > 0 ? -p1 + t36 : p1) + t41*v1)/(y01 + y1);
+    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t42 + t22*u2*NHM_SQRT(u2 > 0 ? -p2 + t36 : p2))/(t4 + y02);
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -321,33 +317,33 @@ int nhm_plant_hoist(nhm_plant_hoisted *h, const real p[28])
     const real t9 = -c1;
     const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t13 = Ad1*Cd1*t12;
-    const real t14 = Cd*t12*w;
-    const real t15 = -t14;
-    const real t18 = -ps;
-    const real t19 = beta/A2;
-    const real t20 = -c2;
-    const real t23 = Ad2*Cd2*t12;
-    const real t26 = t14;
-    const real t27 = 1/m;
-    const real t28 = -d2;
-    const real t29 = -k2;
-    const real t30 = 1/m1;
-    const real t31 = -t6;
-    const real t32 = -d1;
-    const real t33 = -k1;
-    const real t34 = -D1;
-    const real t35 = -C1;
-    const real t36 = 1/m2;
-    const real t37 = -A2;
-    const real t38 = -D2;
-    const real t39 = -C2;
-    const real t40 = -t18;
-    const real t41 = t8/phi1;
-    const real t42 = -t7;
-    const real t43 = t19/phi2;
-    const real t44 = -t13;
-    const real t45 = -A1;
-    const real t46 = -t23;
+    const real t14 = -ps;
+    const real t15 = Cd*t12*w;
+    const real t16 = -t15;
+    const real t17 = beta/A2;
+    const real t18 = -c2;
+    const real t21 = Ad2*Cd2*t12;
+    const real t22 = t15;
+    const real t23 = 1/m;
+    const real t24 = -d2;
+    const real t25 = -k2;
+    const real t26 = 1/m1;
+    const real t27 = -t6;
+    const real t28 = -d1;
+    const real t29 = -k1;
+    const real t30 = -D1;
+    const real t31 = -C1;
+    const real t32 = 1/m2;
+    const real t33 = -A2;
+    const real t34 = -D2;
+    const real t35 = -C2;
+    const real t36 = -t14;
+    const real t37 = t8/phi1;
+    const real t38 = -t7;
+    const real t39 = t17/phi2;
+    const real t40 = -t13;
+    const real t41 = -A1;
+    const real t42 = -t21;
     for (i = 0; i < 28; ++i) {
         h->p[i] = p[i];
     }
@@ -356,31 +352,31 @@ int nhm_plant_hoist(nhm_plant_hoisted *h, const real p[28])
     h->c[2] = t8;
     h->c[3] = t9;
     h->c[4] = t13;
-    h->c[5] = t15;
-    h->c[6] = t19;
-    h->c[7] = t20;
-    h->c[8] = t23;
-    h->c[9] = t26;
-    h->c[10] = t27;
-    h->c[11] = t28;
-    h->c[12] = t29;
-    h->c[13] = t30;
-    h->c[14] = t31;
-    h->c[15] = t32;
-    h->c[16] = t33;
-    h->c[17] = t34;
-    h->c[18] = t35;
-    h->c[19] = t36;
-    h->c[20] = t37;
-    h->c[21] = t38;
-    h->c[22] = t39;
-    h->c[23] = t40;
-    h->c[24] = t41;
-    h->c[25] = t42;
-    h->c[26] = t43;
-    h->c[27] = t44;
-    h->c[28] = t45;
-    h->c[29] = t46;
+    h->c[5] = t16;
+    h->c[6] = t17;
+    h->c[7] = t18;
+    h->c[8] = t21;
+    h->c[9] = t22;
+    h->c[10] = t23;
+    h->c[11] = t24;
+    h->c[12] = t25;
+    h->c[13] = t26;
+    h->c[14] = t27;
+    h->c[15] = t28;
+    h->c[16] = t29;
+    h->c[17] = t30;
+    h->c[18] = t31;
+    h->c[19] = t32;
+    h->c[20] = t33;
+    h->c[21] = t34;
+    h->c[22] = t35;
+    h->c[23] = t36;
+    h->c[24] = t37;
+    h->c[25] = t38;
+    h->c[26] = t39;
+    h->c[27] = t40;
+    h->c[28] = t41;
+    h->c[29] = t42;
     return NHM_OK;
 }
 
@@ -401,45 +397,9 @@ int nhm_plant_eval(
     const real p2 = z[9]; /* [Pa] */
     const real u1 = u[0]; /* [m] */
     const real u2 = u[1]; /* [m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real A1 = h->p[7]; /* [m^2] */
-    const real A2 = h->p[8]; /* [m^2] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[21]; /* [Pa] */
-    const real t6 = h->c[0];
-    const real t7 = h->c[1];
-    const real t8 = h->c[2];
-    const real t9 = h->c[3];
-    const real t13 = h->c[4];
-    const real t15 = h->c[5];
-    const real t19 = h->c[6];
-    const real t20 = h->c[7];
-    const real t23 = h->c[8];
-    const real t26 = h->c[9];
-    const real t27 = h->c[10];
-    const real t28 = h->c[11];
-    const real t29 = h->c[12];
-    const real t30 = h->c[13];
-    const real t31 = h->c[14];
-    const real t32 = h->c[15];
-    const real t33 = h->c[16];
-    const real t34 = h->c[17];
-    const real t35 = h->c[18];
-    const real t36 = h->c[19];
-    const real t37 = h->c[20];
-    const real t38 = h->c[21];
-    const real t39 = h->c[22];
-    const real t40 = h->c[23];
-    const real t41 = h->c[24];
-    const real t42 = h->c[25];
-    const real t43 = h->c[26];
-    const real t44 = h->c[27];
-    const real t45 = h->c[28];
-    const real t46 = h->c[29];
     /* the checks of nhm_plant but those of p (done by nhm_plant_hoist), in its order */
     const real nhm_in = ((((x + v) + y1) + ((v1 + y2) + v2)) + (((p3 + p4) + p1) + ((p2 + u1) + u2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -470,7 +430,7 @@ int nhm_plant_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -v + v1;
     const real t1 = -y1;
     const real t2 = -t1 - x;
@@ -479,24 +439,56 @@ int nhm_plant_eval(
     const real t5 = t4 + x;
     const real t10 = p1 - p3;
     const real t11 = nhm_ssqrt(t10);
-    const real t16 = nhm_fmax(0, u1);
-    const real t17 = nhm_fmin(0, u1);
-    const real t21 = p2 - p4;
-    const real t22 = nhm_ssqrt(t21);
-    const real t24 = nhm_fmax(0, u2);
-    const real t25 = nhm_fmin(0, u2);
+    const real t19 = p2 - p4;
+    const real t20 = nhm_ssqrt(t19);
 
     /* zdot: state derivative */
     const real dx = v;
-    const real dv = t27*(d1*t0 + k1*t2 + t28*t3 + t29*t5);
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t23 = h->c[10];
+    const real t24 = h->c[11];
+    const real t25 = h->c[12];
+    const real dv = t23*(d1*t0 + k1*t2 + t24*t3 + t25*t5);
     const real dy1 = v1;
-    const real dv1 = t30*(A1*p1 + p3*t31 + t0*t32 + t2*t33 + t34*v1 + t35*nhm_sign(v1));
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t26 = h->c[13];
+    const real t27 = h->c[14];
+    const real t28 = h->c[15];
+    const real t29 = h->c[16];
+    const real t30 = h->c[17];
+    const real t31 = h->c[18];
+    const real dv1 = t26*(A1*p1 + p3*t27 + t0*t28 + t2*t29 + t30*v1 + t31*nhm_sign(v1));
     const real dy2 = v2;
-    const real dv2 = t36*(d2*t3 + k2*t5 + p2*t37 + p4*t7 + t38*v2 + t39*nhm_sign(v2));
-    const real dp3 = t41*(-t10*t9 + t11*t13 + t15*(NHM_SQRT(p3)*t16 + t17*NHM_SQRT(-p3 + t40)) + t6*v1)/(t1 + y01);
-    const real dp4 = t43*(t15*(NHM_SQRT(p4)*t24 + t25*NHM_SQRT(-p4 + t40)) - t20*t21 + t22*t23 + t42*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t44 + t26*(NHM_SQRT(p1)*t17 + t16*NHM_SQRT(-p1 + t40)) + t45*v1)/(y01 + y1);
-    const real dp2 = t19*(A2*v2 + t20*t21 + t22*t46 + t26*(NHM_SQRT(p2)*t25 + t24*NHM_SQRT(-p2 + t40)))/(t4 + y02);
+    const real d2 = h->p[4]; /* [N s/m] */
+    const real k2 = h->p[2]; /* [N/m] */
+    const real t32 = h->c[19];
+    const real t33 = h->c[20];
+    const real t34 = h->c[21];
+    const real t35 = h->c[22];
+    const real t7 = h->c[1];
+    const real dv2 = t32*(d2*t3 + k2*t5 + p2*t33 + p4*t7 + t34*v2 + t35*nhm_sign(v2));
+    const real t13 = h->c[4];
+    const real t16 = h->c[5];
+    const real t36 = h->c[23];
+    const real t37 = h->c[24];
+    const real t6 = h->c[0];
+    const real t9 = h->c[3];
+    const real dp3 = t37*(-t10*t9 + t11*t13 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t36) + t6*v1)/(t1 + y01);
+    const real t18 = h->c[7];
+    const real t21 = h->c[8];
+    const real t38 = h->c[25];
+    const real t39 = h->c[26];
+    const real dp4 = t39*(t16*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t36) - t18*t19 + t20*t21 + t38*v2)/(y02 + y2);
+    const real t22 = h->c[9];
+    const real t40 = h->c[27];
+    const real t41 = h->c[28];
+    const real t8 = h->c[2];
+    const real dp1 = t8*(t10*t9 + t11*t40 + t22*u1*NHM_SQRT(u1 > 0 ? -p1 + t36 : p1) + t41*v1)/(y01 + y1);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t17 = h->c[6];
+    const real t42 = h->c[29];
+    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t42 + t22*u2*NHM_SQRT(u2 > 0 ? -p2 + t36 : p2))/(t4 + y02);
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_lugre: Right-hand side of the nhm_lugre plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 262 operations (sympy count_ops) before cse, 187 after, 141 of them
+ * 262 operations (sympy count_ops) before cse, 163 after, 117 of them
  * per call of nhm_plant_lugre_eval (the rest, of parameters only, in nhm_plant_lugre_hoist).
- * Parameter-only factors grouped before cse: yes (141 operations per call
- * grouped, 153 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (117 operations per call
+ * grouped, 128 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_lugre.h"
 
@@ -170,33 +170,33 @@ int nhm_plant_lugre(
     const real t17 = -c1;
     const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t21 = Ad1*Cd1*t20;
-    const real t22 = Cd*t20*w;
-    const real t23 = -t22;
-    const real t26 = -ps;
-    const real t27 = beta/A2;
-    const real t28 = -c2;
-    const real t31 = Ad2*Cd2*t20;
-    const real t34 = t22;
-    const real t35 = C1*t10;
-    const real t36 = C2*t10;
-    const real t37 = 1/m;
-    const real t38 = -d2;
-    const real t39 = -k2;
-    const real t40 = 1/m1;
-    const real t41 = -t8;
-    const real t42 = -d1;
-    const real t43 = -k1;
-    const real t44 = -D1;
-    const real t45 = 1/m2;
-    const real t46 = -A2;
-    const real t47 = -D2;
-    const real t48 = -t26;
-    const real t49 = t16/phi1;
-    const real t50 = -t13;
-    const real t51 = t27/phi2;
-    const real t52 = -t21;
-    const real t53 = -A1;
-    const real t54 = -t31;
+    const real t22 = -ps;
+    const real t23 = Cd*t20*w;
+    const real t24 = -t23;
+    const real t25 = beta/A2;
+    const real t26 = -c2;
+    const real t29 = Ad2*Cd2*t20;
+    const real t30 = t23;
+    const real t31 = C1*t10;
+    const real t32 = C2*t10;
+    const real t33 = 1/m;
+    const real t34 = -d2;
+    const real t35 = -k2;
+    const real t36 = 1/m1;
+    const real t37 = -t8;
+    const real t38 = -d1;
+    const real t39 = -k1;
+    const real t40 = -D1;
+    const real t41 = 1/m2;
+    const real t42 = -A2;
+    const real t43 = -D2;
+    const real t44 = -t22;
+    const real t45 = t16/phi1;
+    const real t46 = -t13;
+    const real t47 = t25/phi2;
+    const real t48 = -t21;
+    const real t49 = -A1;
+    const real t50 = -t29;
 
     /* common subexpressions */
     const real t0 = -v + v1;
@@ -206,29 +206,25 @@ int nhm_plant_lugre(
     const real t4 = -y2;
     const real t5 = t4 + x_;
     const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t35*NHM_EXP(t11*(v1*v1))) + v1;
+    const real t12 = t7*NHM_FABS(v1)/(C1 + t31*NHM_EXP(t11*(v1*v1))) + v1;
     const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t36*NHM_EXP(t11*(v2*v2))) + v2;
+    const real t15 = t14*NHM_FABS(v2)/(C2 + t32*NHM_EXP(t11*(v2*v2))) + v2;
     const real t18 = p1 - p3;
     const real t19 = nhm_ssqrt(t18);
-    const real t24 = nhm_fmax(0, u1);
-    const real t25 = nhm_fmin(0, u1);
-    const real t29 = p2 - p4;
-    const real t30 = nhm_ssqrt(t29);
-    const real t32 = nhm_fmax(0, u2);
-    const real t33 = nhm_fmin(0, u2);
+    const real t27 = p2 - p4;
+    const real t28 = nhm_ssqrt(t27);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t37*(d1*t0 + k1*t2 + t3*t38 + t39*t5);
+    const real dv = t33*(d1*t0 + k1*t2 + t3*t34 + t35*t5);
     const real dy1 = v1;
-    const real dv1 = t40*(A1*p1 + p3*t41 + t0*t42 + t12*t9 + t2*t43 + t44*v1 + t7);
+    const real dv1 = t36*(A1*p1 + p3*t37 + t0*t38 + t12*t9 + t2*t39 + t40*v1 + t7);
     const real dy2 = v2;
-    const real dv2 = t45*(d2*t3 + k2*t5 + p2*t46 + p4*t13 + t14 + t15*t9 + t47*v2);
-    const real dp3 = t49*(-t17*t18 + t19*t21 + t23*(NHM_SQRT(p3)*t24 + t25*NHM_SQRT(-p3 + t48)) + t8*v1)/(t1 + y01);
-    const real dp4 = t51*(t23*(NHM_SQRT(p4)*t32 + t33*NHM_SQRT(-p4 + t48)) - t28*t29 + t30*t31 + t50*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t52 + t34*(NHM_SQRT(p1)*t25 + t24*NHM_SQRT(-p1 + t48)) + t53*v1)/(y01 + y1);
-    const real dp2 = t27*(A2*v2 + t28*t29 + t30*t54 + t34*(NHM_SQRT(p2)*t33 + t32*NHM_SQRT(-p2 + t48)))/(t4 + y02);
+    const real dv2 = t41*(d2*t3 + k2*t5 + p2*t42 + p4*t13 + t14 + t15*t9 + t43*v2);
+    const real dp3 = t45*(-t17*t18 + t19*t21 + t24*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44) + t8*v1)/(t1 + y01);
+    const real dp4 = t47*(t24*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44) - t26*t27 + t28*t29 + t46*v2)/(y02 + y2);
+    const real dp1 = t16*(t17*t18 + t19*t48 + t30*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1) + t49*v1)/(y01 + y1);
+    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t50 + t30*u2*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
     const real ds1 = t12;
     const real ds2 = t15;
 
@@ -359,33 +355,33 @@ int nhm_plant_lugre_hoist(nhm_plant_lugre_hoisted *h, const real p[32])
     const real t17 = -c1;
     const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t21 = Ad1*Cd1*t20;
-    const real t22 = Cd*t20*w;
-    const real t23 = -t22;
-    const real t26 = -ps;
-    const real t27 = beta/A2;
-    const real t28 = -c2;
-    const real t31 = Ad2*Cd2*t20;
-    const real t34 = t22;
-    const real t35 = C1*t10;
-    const real t36 = C2*t10;
-    const real t37 = 1/m;
-    const real t38 = -d2;
-    const real t39 = -k2;
-    const real t40 = 1/m1;
-    const real t41 = -t8;
-    const real t42 = -d1;
-    const real t43 = -k1;
-    const real t44 = -D1;
-    const real t45 = 1/m2;
-    const real t46 = -A2;
-    const real t47 = -D2;
-    const real t48 = -t26;
-    const real t49 = t16/phi1;
-    const real t50 = -t13;
-    const real t51 = t27/phi2;
-    const real t52 = -t21;
-    const real t53 = -A1;
-    const real t54 = -t31;
+    const real t22 = -ps;
+    const real t23 = Cd*t20*w;
+    const real t24 = -t23;
+    const real t25 = beta/A2;
+    const real t26 = -c2;
+    const real t29 = Ad2*Cd2*t20;
+    const real t30 = t23;
+    const real t31 = C1*t10;
+    const real t32 = C2*t10;
+    const real t33 = 1/m;
+    const real t34 = -d2;
+    const real t35 = -k2;
+    const real t36 = 1/m1;
+    const real t37 = -t8;
+    const real t38 = -d1;
+    const real t39 = -k1;
+    const real t40 = -D1;
+    const real t41 = 1/m2;
+    const real t42 = -A2;
+    const real t43 = -D2;
+    const real t44 = -t22;
+    const real t45 = t16/phi1;
+    const real t46 = -t13;
+    const real t47 = t25/phi2;
+    const real t48 = -t21;
+    const real t49 = -A1;
+    const real t50 = -t29;
     for (i = 0; i < 32; ++i) {
         h->p[i] = p[i];
     }
@@ -397,31 +393,31 @@ int nhm_plant_lugre_hoist(nhm_plant_lugre_hoisted *h, const real p[32])
     h->c[5] = t16;
     h->c[6] = t17;
     h->c[7] = t21;
-    h->c[8] = t23;
-    h->c[9] = t27;
-    h->c[10] = t28;
-    h->c[11] = t31;
-    h->c[12] = t34;
-    h->c[13] = t35;
-    h->c[14] = t36;
-    h->c[15] = t37;
-    h->c[16] = t38;
-    h->c[17] = t39;
-    h->c[18] = t40;
-    h->c[19] = t41;
-    h->c[20] = t42;
-    h->c[21] = t43;
-    h->c[22] = t44;
-    h->c[23] = t45;
-    h->c[24] = t46;
-    h->c[25] = t47;
-    h->c[26] = t48;
-    h->c[27] = t49;
-    h->c[28] = t50;
-    h->c[29] = t51;
-    h->c[30] = t52;
-    h->c[31] = t53;
-    h->c[32] = t54;
+    h->c[8] = t24;
+    h->c[9] = t25;
+    h->c[10] = t26;
+    h->c[11] = t29;
+    h->c[12] = t30;
+    h->c[13] = t31;
+    h->c[14] = t32;
+    h->c[15] = t33;
+    h->c[16] = t34;
+    h->c[17] = t35;
+    h->c[18] = t36;
+    h->c[19] = t37;
+    h->c[20] = t38;
+    h->c[21] = t39;
+    h->c[22] = t40;
+    h->c[23] = t41;
+    h->c[24] = t42;
+    h->c[25] = t43;
+    h->c[26] = t44;
+    h->c[27] = t45;
+    h->c[28] = t46;
+    h->c[29] = t47;
+    h->c[30] = t48;
+    h->c[31] = t49;
+    h->c[32] = t50;
     return NHM_OK;
 }
 
@@ -444,50 +440,9 @@ int nhm_plant_lugre_eval(
     const real s2 = x[11]; /* [m] */
     const real u1 = u[0]; /* [m] */
     const real u2 = u[1]; /* [m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real A1 = h->p[7]; /* [m^2] */
-    const real A2 = h->p[8]; /* [m^2] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[21]; /* [Pa] */
-    const real C1 = h->p[22]; /* [N] */
-    const real C2 = h->p[23]; /* [N] */
-    const real t6 = h->c[0];
-    const real t8 = h->c[1];
-    const real t9 = h->c[2];
-    const real t11 = h->c[3];
-    const real t13 = h->c[4];
-    const real t16 = h->c[5];
-    const real t17 = h->c[6];
-    const real t21 = h->c[7];
-    const real t23 = h->c[8];
-    const real t27 = h->c[9];
-    const real t28 = h->c[10];
-    const real t31 = h->c[11];
-    const real t34 = h->c[12];
-    const real t35 = h->c[13];
-    const real t36 = h->c[14];
-    const real t37 = h->c[15];
-    const real t38 = h->c[16];
-    const real t39 = h->c[17];
-    const real t40 = h->c[18];
-    const real t41 = h->c[19];
-    const real t42 = h->c[20];
-    const real t43 = h->c[21];
-    const real t44 = h->c[22];
-    const real t45 = h->c[23];
-    const real t46 = h->c[24];
-    const real t47 = h->c[25];
-    const real t48 = h->c[26];
-    const real t49 = h->c[27];
-    const real t50 = h->c[28];
-    const real t51 = h->c[29];
-    const real t52 = h->c[30];
-    const real t53 = h->c[31];
-    const real t54 = h->c[32];
     /* the checks of nhm_plant_lugre but those of p (done by nhm_plant_lugre_hoist), in its order */
     const real nhm_in = ((((x_ + v) + (y1 + v1)) + ((y2 + v2) + p3)) + (((p4 + p1) + (p2 + s1)) + ((s2 + u1) + u2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -518,37 +473,74 @@ int nhm_plant_lugre_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -v + v1;
     const real t1 = -y1;
     const real t2 = -t1 - x_;
     const real t3 = v - v2;
     const real t4 = -y2;
     const real t5 = t4 + x_;
+    const real t6 = h->c[0];
     const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t35*NHM_EXP(t11*(v1*v1))) + v1;
+    const real C1 = h->p[22]; /* [N] */
+    const real t11 = h->c[3];
+    const real t31 = h->c[13];
+    const real t12 = t7*NHM_FABS(v1)/(C1 + t31*NHM_EXP(t11*(v1*v1))) + v1;
     const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t36*NHM_EXP(t11*(v2*v2))) + v2;
+    const real C2 = h->p[23]; /* [N] */
+    const real t32 = h->c[14];
+    const real t15 = t14*NHM_FABS(v2)/(C2 + t32*NHM_EXP(t11*(v2*v2))) + v2;
     const real t18 = p1 - p3;
     const real t19 = nhm_ssqrt(t18);
-    const real t24 = nhm_fmax(0, u1);
-    const real t25 = nhm_fmin(0, u1);
-    const real t29 = p2 - p4;
-    const real t30 = nhm_ssqrt(t29);
-    const real t32 = nhm_fmax(0, u2);
-    const real t33 = nhm_fmin(0, u2);
+    const real t27 = p2 - p4;
+    const real t28 = nhm_ssqrt(t27);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t37*(d1*t0 + k1*t2 + t3*t38 + t39*t5);
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t33 = h->c[15];
+    const real t34 = h->c[16];
+    const real t35 = h->c[17];
+    const real dv = t33*(d1*t0 + k1*t2 + t3*t34 + t35*t5);
     const real dy1 = v1;
-    const real dv1 = t40*(A1*p1 + p3*t41 + t0*t42 + t12*t9 + t2*t43 + t44*v1 + t7);
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t36 = h->c[18];
+    const real t37 = h->c[19];
+    const real t38 = h->c[20];
+    const real t39 = h->c[21];
+    const real t40 = h->c[22];
+    const real t9 = h->c[2];
+    const real dv1 = t36*(A1*p1 + p3*t37 + t0*t38 + t12*t9 + t2*t39 + t40*v1 + t7);
     const real dy2 = v2;
-    const real dv2 = t45*(d2*t3 + k2*t5 + p2*t46 + p4*t13 + t14 + t15*t9 + t47*v2);
-    const real dp3 = t49*(-t17*t18 + t19*t21 + t23*(NHM_SQRT(p3)*t24 + t25*NHM_SQRT(-p3 + t48)) + t8*v1)/(t1 + y01);
-    const real dp4 = t51*(t23*(NHM_SQRT(p4)*t32 + t33*NHM_SQRT(-p4 + t48)) - t28*t29 + t30*t31 + t50*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t52 + t34*(NHM_SQRT(p1)*t25 + t24*NHM_SQRT(-p1 + t48)) + t53*v1)/(y01 + y1);
-    const real dp2 = t27*(A2*v2 + t28*t29 + t30*t54 + t34*(NHM_SQRT(p2)*t33 + t32*NHM_SQRT(-p2 + t48)))/(t4 + y02);
+    const real d2 = h->p[4]; /* [N s/m] */
+    const real k2 = h->p[2]; /* [N/m] */
+    const real t13 = h->c[4];
+    const real t41 = h->c[23];
+    const real t42 = h->c[24];
+    const real t43 = h->c[25];
+    const real dv2 = t41*(d2*t3 + k2*t5 + p2*t42 + p4*t13 + t14 + t15*t9 + t43*v2);
+    const real t17 = h->c[6];
+    const real t21 = h->c[7];
+    const real t24 = h->c[8];
+    const real t44 = h->c[26];
+    const real t45 = h->c[27];
+    const real t8 = h->c[1];
+    const real dp3 = t45*(-t17*t18 + t19*t21 + t24*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44) + t8*v1)/(t1 + y01);
+    const real t26 = h->c[10];
+    const real t29 = h->c[11];
+    const real t46 = h->c[28];
+    const real t47 = h->c[29];
+    const real dp4 = t47*(t24*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44) - t26*t27 + t28*t29 + t46*v2)/(y02 + y2);
+    const real t16 = h->c[5];
+    const real t30 = h->c[12];
+    const real t48 = h->c[30];
+    const real t49 = h->c[31];
+    const real dp1 = t16*(t17*t18 + t19*t48 + t30*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1) + t49*v1)/(y01 + y1);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t25 = h->c[9];
+    const real t50 = h->c[32];
+    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t50 + t30*u2*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
     const real ds1 = t12;
     const real ds2 = t15;
 

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_lugre_valve: Right-hand side of the nhm_lugre_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 396 operations (sympy count_ops) before cse, 250 after, 197 of them
+ * 396 operations (sympy count_ops) before cse, 226 after, 173 of them
  * per call of nhm_plant_lugre_valve_eval (the rest, of parameters only, in nhm_plant_lugre_valve_hoist).
- * Parameter-only factors grouped before cse: yes (197 operations per call
- * grouped, 215 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (173 operations per call
+ * grouped, 190 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_lugre_valve.h"
 
@@ -189,37 +189,37 @@ int nhm_plant_lugre_valve(
     const real t17 = -c1;
     const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t21 = Ad1*Cd1*t20;
-    const real t22 = Cd*t20*w;
-    const real t23 = -t22;
-    const real t26 = -ps;
-    const real t27 = beta/A2;
-    const real t28 = -c2;
-    const real t31 = Ad2*Cd2*t20;
-    const real t34 = t22;
-    const real t36 = -xv_max;
-    const real t39 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t40 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t46 = C1*t10;
-    const real t47 = C2*t10;
-    const real t48 = -xv_max;
-    const real t49 = 1/m;
-    const real t50 = -d2;
-    const real t51 = -k2;
-    const real t52 = 1/m1;
-    const real t53 = -t8;
-    const real t54 = -d1;
-    const real t55 = -k1;
-    const real t56 = -D1;
-    const real t57 = 1/m2;
-    const real t58 = -A2;
-    const real t59 = -D2;
-    const real t60 = -t26;
-    const real t61 = t16/phi1;
-    const real t62 = -t13;
-    const real t63 = t27/phi2;
-    const real t64 = -t21;
-    const real t65 = -A1;
-    const real t66 = -t31;
+    const real t22 = -ps;
+    const real t23 = Cd*t20*w;
+    const real t24 = -t23;
+    const real t25 = beta/A2;
+    const real t26 = -c2;
+    const real t29 = Ad2*Cd2*t20;
+    const real t30 = t23;
+    const real t32 = -xv_max;
+    const real t35 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t36 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t42 = C1*t10;
+    const real t43 = C2*t10;
+    const real t44 = -xv_max;
+    const real t45 = 1/m;
+    const real t46 = -d2;
+    const real t47 = -k2;
+    const real t48 = 1/m1;
+    const real t49 = -t8;
+    const real t50 = -d1;
+    const real t51 = -k1;
+    const real t52 = -D1;
+    const real t53 = 1/m2;
+    const real t54 = -A2;
+    const real t55 = -D2;
+    const real t56 = -t22;
+    const real t57 = t16/phi1;
+    const real t58 = -t13;
+    const real t59 = t25/phi2;
+    const real t60 = -t21;
+    const real t61 = -A1;
+    const real t62 = -t29;
 
     /* common subexpressions */
     const real t0 = -v + v1;
@@ -229,43 +229,39 @@ int nhm_plant_lugre_valve(
     const real t4 = -y2;
     const real t5 = t4 + x_;
     const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t46*NHM_EXP(t11*(v1*v1))) + v1;
+    const real t12 = t7*NHM_FABS(v1)/(C1 + t42*NHM_EXP(t11*(v1*v1))) + v1;
     const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t47*NHM_EXP(t11*(v2*v2))) + v2;
+    const real t15 = t14*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t11*(v2*v2))) + v2;
     const real t18 = p1 - p3;
     const real t19 = nhm_ssqrt(t18);
-    const real t24 = nhm_fmax(0, xv1);
-    const real t25 = nhm_fmin(0, xv1);
-    const real t29 = p2 - p4;
-    const real t30 = nhm_ssqrt(t29);
-    const real t32 = nhm_fmax(0, xv2);
-    const real t33 = nhm_fmin(0, xv2);
-    const real t35 = nhm_sign(dxv1);
-    const real t37 = nhm_fmin(1, t35 + 1)*nhm_fmin(1, nhm_sign(t36 + xv1) + 1);
-    const real t38 = nhm_fmin(1, 1 - t35)*nhm_fmin(1, nhm_sign(t48 - xv1) + 1);
-    const real t41 = dxv1*t39 + t40*(uc1 - xv1);
-    const real t42 = nhm_sign(dxv2);
-    const real t43 = nhm_fmin(1, t42 + 1)*nhm_fmin(1, nhm_sign(t36 + xv2) + 1);
-    const real t44 = nhm_fmin(1, 1 - t42)*nhm_fmin(1, nhm_sign(t48 - xv2) + 1);
-    const real t45 = dxv2*t39 + t40*(uc2 - xv2);
+    const real t27 = p2 - p4;
+    const real t28 = nhm_ssqrt(t27);
+    const real t31 = nhm_sign(dxv1);
+    const real t33 = nhm_fmin(1, t31 + 1)*nhm_fmin(1, nhm_sign(t32 + xv1) + 1);
+    const real t34 = nhm_fmin(1, 1 - t31)*nhm_fmin(1, nhm_sign(t44 - xv1) + 1);
+    const real t37 = dxv1*t35 + t36*(uc1 - xv1);
+    const real t38 = nhm_sign(dxv2);
+    const real t39 = nhm_fmin(1, t38 + 1)*nhm_fmin(1, nhm_sign(t32 + xv2) + 1);
+    const real t40 = nhm_fmin(1, 1 - t38)*nhm_fmin(1, nhm_sign(t44 - xv2) + 1);
+    const real t41 = dxv2*t35 + t36*(uc2 - xv2);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t49*(d1*t0 + k1*t2 + t3*t50 + t5*t51);
+    const real dv = t45*(d1*t0 + k1*t2 + t3*t46 + t47*t5);
     const real dy1 = v1;
-    const real dv1 = t52*(A1*p1 + p3*t53 + t0*t54 + t12*t9 + t2*t55 + t56*v1 + t7);
+    const real dv1 = t48*(A1*p1 + p3*t49 + t0*t50 + t12*t9 + t2*t51 + t52*v1 + t7);
     const real dy2 = v2;
-    const real dv2 = t57*(d2*t3 + k2*t5 + p2*t58 + p4*t13 + t14 + t15*t9 + t59*v2);
-    const real dp3 = t61*(-t17*t18 + t19*t21 + t23*(NHM_SQRT(p3)*t24 + t25*NHM_SQRT(-p3 + t60)) + t8*v1)/(t1 + y01);
-    const real dp4 = t63*(t23*(NHM_SQRT(p4)*t32 + t33*NHM_SQRT(-p4 + t60)) - t28*t29 + t30*t31 + t62*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t64 + t34*(NHM_SQRT(p1)*t25 + t24*NHM_SQRT(-p1 + t60)) + t65*v1)/(y01 + y1);
-    const real dp2 = t27*(A2*v2 + t28*t29 + t30*t66 + t34*(NHM_SQRT(p2)*t33 + t32*NHM_SQRT(-p2 + t60)))/(t4 + y02);
+    const real dv2 = t53*(d2*t3 + k2*t5 + p2*t54 + p4*t13 + t14 + t15*t9 + t55*v2);
+    const real dp3 = t57*(-t17*t18 + t19*t21 + t24*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t56) + t8*v1)/(t1 + y01);
+    const real dp4 = t59*(t24*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t56) - t26*t27 + t28*t29 + t58*v2)/(y02 + y2);
+    const real dp1 = t16*(t17*t18 + t19*t60 + t30*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t56 : p1) + t61*v1)/(y01 + y1);
+    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t62 + t30*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t56 : p2))/(t4 + y02);
     const real ds1 = t12;
     const real ds2 = t15;
-    const real dxv1_ = dxv1*(-t37 - t38 + 1);
-    const real ddxv1 = -t37*nhm_fmax(0, t41) - t38*nhm_fmin(0, t41) + t41;
-    const real dxv2_ = dxv2*(-t43 - t44 + 1);
-    const real ddxv2 = -t43*nhm_fmax(0, t45) - t44*nhm_fmin(0, t45) + t45;
+    const real dxv1_ = dxv1*(-t33 - t34 + 1);
+    const real ddxv1 = -t33*nhm_fmax(0, t37) - t34*nhm_fmin(0, t37) + t37;
+    const real dxv2_ = dxv2*(-t39 - t40 + 1);
+    const real ddxv2 = -t39*nhm_fmax(0, t41) - t40*nhm_fmin(0, t41) + t41;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -409,37 +405,37 @@ int nhm_plant_lugre_valve_hoist(nhm_plant_lugre_valve_hoisted *h, const real p[3
     const real t17 = -c1;
     const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t21 = Ad1*Cd1*t20;
-    const real t22 = Cd*t20*w;
-    const real t23 = -t22;
-    const real t26 = -ps;
-    const real t27 = beta/A2;
-    const real t28 = -c2;
-    const real t31 = Ad2*Cd2*t20;
-    const real t34 = t22;
-    const real t36 = -xv_max;
-    const real t39 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t40 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t46 = C1*t10;
-    const real t47 = C2*t10;
-    const real t48 = -xv_max;
-    const real t49 = 1/m;
-    const real t50 = -d2;
-    const real t51 = -k2;
-    const real t52 = 1/m1;
-    const real t53 = -t8;
-    const real t54 = -d1;
-    const real t55 = -k1;
-    const real t56 = -D1;
-    const real t57 = 1/m2;
-    const real t58 = -A2;
-    const real t59 = -D2;
-    const real t60 = -t26;
-    const real t61 = t16/phi1;
-    const real t62 = -t13;
-    const real t63 = t27/phi2;
-    const real t64 = -t21;
-    const real t65 = -A1;
-    const real t66 = -t31;
+    const real t22 = -ps;
+    const real t23 = Cd*t20*w;
+    const real t24 = -t23;
+    const real t25 = beta/A2;
+    const real t26 = -c2;
+    const real t29 = Ad2*Cd2*t20;
+    const real t30 = t23;
+    const real t32 = -xv_max;
+    const real t35 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t36 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t42 = C1*t10;
+    const real t43 = C2*t10;
+    const real t44 = -xv_max;
+    const real t45 = 1/m;
+    const real t46 = -d2;
+    const real t47 = -k2;
+    const real t48 = 1/m1;
+    const real t49 = -t8;
+    const real t50 = -d1;
+    const real t51 = -k1;
+    const real t52 = -D1;
+    const real t53 = 1/m2;
+    const real t54 = -A2;
+    const real t55 = -D2;
+    const real t56 = -t22;
+    const real t57 = t16/phi1;
+    const real t58 = -t13;
+    const real t59 = t25/phi2;
+    const real t60 = -t21;
+    const real t61 = -A1;
+    const real t62 = -t29;
     for (i = 0; i < 35; ++i) {
         h->p[i] = p[i];
     }
@@ -451,35 +447,35 @@ int nhm_plant_lugre_valve_hoist(nhm_plant_lugre_valve_hoisted *h, const real p[3
     h->c[5] = t16;
     h->c[6] = t17;
     h->c[7] = t21;
-    h->c[8] = t23;
-    h->c[9] = t27;
-    h->c[10] = t28;
-    h->c[11] = t31;
-    h->c[12] = t34;
-    h->c[13] = t36;
-    h->c[14] = t39;
-    h->c[15] = t40;
-    h->c[16] = t46;
-    h->c[17] = t47;
-    h->c[18] = t48;
-    h->c[19] = t49;
-    h->c[20] = t50;
-    h->c[21] = t51;
-    h->c[22] = t52;
-    h->c[23] = t53;
-    h->c[24] = t54;
-    h->c[25] = t55;
-    h->c[26] = t56;
-    h->c[27] = t57;
-    h->c[28] = t58;
-    h->c[29] = t59;
-    h->c[30] = t60;
-    h->c[31] = t61;
-    h->c[32] = t62;
-    h->c[33] = t63;
-    h->c[34] = t64;
-    h->c[35] = t65;
-    h->c[36] = t66;
+    h->c[8] = t24;
+    h->c[9] = t25;
+    h->c[10] = t26;
+    h->c[11] = t29;
+    h->c[12] = t30;
+    h->c[13] = t32;
+    h->c[14] = t35;
+    h->c[15] = t36;
+    h->c[16] = t42;
+    h->c[17] = t43;
+    h->c[18] = t44;
+    h->c[19] = t45;
+    h->c[20] = t46;
+    h->c[21] = t47;
+    h->c[22] = t48;
+    h->c[23] = t49;
+    h->c[24] = t50;
+    h->c[25] = t51;
+    h->c[26] = t52;
+    h->c[27] = t53;
+    h->c[28] = t54;
+    h->c[29] = t55;
+    h->c[30] = t56;
+    h->c[31] = t57;
+    h->c[32] = t58;
+    h->c[33] = t59;
+    h->c[34] = t60;
+    h->c[35] = t61;
+    h->c[36] = t62;
     return NHM_OK;
 }
 
@@ -506,55 +502,10 @@ int nhm_plant_lugre_valve_eval(
     const real dxv2 = x[15]; /* [m/s] */
     const real uc1 = u[0]; /* [m] */
     const real uc2 = u[1]; /* [m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real A1 = h->p[7]; /* [m^2] */
-    const real A2 = h->p[8]; /* [m^2] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[21]; /* [Pa] */
-    const real C1 = h->p[22]; /* [N] */
-    const real C2 = h->p[23]; /* [N] */
     const real xv_max = h->p[32]; /* [m] */
-    const real t6 = h->c[0];
-    const real t8 = h->c[1];
-    const real t9 = h->c[2];
-    const real t11 = h->c[3];
-    const real t13 = h->c[4];
-    const real t16 = h->c[5];
-    const real t17 = h->c[6];
-    const real t21 = h->c[7];
-    const real t23 = h->c[8];
-    const real t27 = h->c[9];
-    const real t28 = h->c[10];
-    const real t31 = h->c[11];
-    const real t34 = h->c[12];
-    const real t36 = h->c[13];
-    const real t39 = h->c[14];
-    const real t40 = h->c[15];
-    const real t46 = h->c[16];
-    const real t47 = h->c[17];
-    const real t48 = h->c[18];
-    const real t49 = h->c[19];
-    const real t50 = h->c[20];
-    const real t51 = h->c[21];
-    const real t52 = h->c[22];
-    const real t53 = h->c[23];
-    const real t54 = h->c[24];
-    const real t55 = h->c[25];
-    const real t56 = h->c[26];
-    const real t57 = h->c[27];
-    const real t58 = h->c[28];
-    const real t59 = h->c[29];
-    const real t60 = h->c[30];
-    const real t61 = h->c[31];
-    const real t62 = h->c[32];
-    const real t63 = h->c[33];
-    const real t64 = h->c[34];
-    const real t65 = h->c[35];
-    const real t66 = h->c[36];
     /* the checks of nhm_plant_lugre_valve but those of p (done by nhm_plant_lugre_valve_hoist), in its order */
     const real nhm_in = (((((x_ + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + ((((p2 + s1) + s2) + (xv1 +
         dxv1)) + ((xv2 + dxv2) + (uc1 + uc2))));
@@ -593,51 +544,92 @@ int nhm_plant_lugre_valve_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -v + v1;
     const real t1 = -y1;
     const real t2 = -t1 - x_;
     const real t3 = v - v2;
     const real t4 = -y2;
     const real t5 = t4 + x_;
+    const real t6 = h->c[0];
     const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t46*NHM_EXP(t11*(v1*v1))) + v1;
+    const real C1 = h->p[22]; /* [N] */
+    const real t11 = h->c[3];
+    const real t42 = h->c[16];
+    const real t12 = t7*NHM_FABS(v1)/(C1 + t42*NHM_EXP(t11*(v1*v1))) + v1;
     const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t47*NHM_EXP(t11*(v2*v2))) + v2;
+    const real C2 = h->p[23]; /* [N] */
+    const real t43 = h->c[17];
+    const real t15 = t14*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t11*(v2*v2))) + v2;
     const real t18 = p1 - p3;
     const real t19 = nhm_ssqrt(t18);
-    const real t24 = nhm_fmax(0, xv1);
-    const real t25 = nhm_fmin(0, xv1);
-    const real t29 = p2 - p4;
-    const real t30 = nhm_ssqrt(t29);
-    const real t32 = nhm_fmax(0, xv2);
-    const real t33 = nhm_fmin(0, xv2);
-    const real t35 = nhm_sign(dxv1);
-    const real t37 = nhm_fmin(1, t35 + 1)*nhm_fmin(1, nhm_sign(t36 + xv1) + 1);
-    const real t38 = nhm_fmin(1, 1 - t35)*nhm_fmin(1, nhm_sign(t48 - xv1) + 1);
-    const real t41 = dxv1*t39 + t40*(uc1 - xv1);
-    const real t42 = nhm_sign(dxv2);
-    const real t43 = nhm_fmin(1, t42 + 1)*nhm_fmin(1, nhm_sign(t36 + xv2) + 1);
-    const real t44 = nhm_fmin(1, 1 - t42)*nhm_fmin(1, nhm_sign(t48 - xv2) + 1);
-    const real t45 = dxv2*t39 + t40*(uc2 - xv2);
+    const real t27 = p2 - p4;
+    const real t28 = nhm_ssqrt(t27);
+    const real t31 = nhm_sign(dxv1);
+    const real t32 = h->c[13];
+    const real t33 = nhm_fmin(1, t31 + 1)*nhm_fmin(1, nhm_sign(t32 + xv1) + 1);
+    const real t44 = h->c[18];
+    const real t34 = nhm_fmin(1, 1 - t31)*nhm_fmin(1, nhm_sign(t44 - xv1) + 1);
+    const real t35 = h->c[14];
+    const real t36 = h->c[15];
+    const real t37 = dxv1*t35 + t36*(uc1 - xv1);
+    const real t38 = nhm_sign(dxv2);
+    const real t39 = nhm_fmin(1, t38 + 1)*nhm_fmin(1, nhm_sign(t32 + xv2) + 1);
+    const real t40 = nhm_fmin(1, 1 - t38)*nhm_fmin(1, nhm_sign(t44 - xv2) + 1);
+    const real t41 = dxv2*t35 + t36*(uc2 - xv2);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t49*(d1*t0 + k1*t2 + t3*t50 + t5*t51);
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t45 = h->c[19];
+    const real t46 = h->c[20];
+    const real t47 = h->c[21];
+    const real dv = t45*(d1*t0 + k1*t2 + t3*t46 + t47*t5);
     const real dy1 = v1;
-    const real dv1 = t52*(A1*p1 + p3*t53 + t0*t54 + t12*t9 + t2*t55 + t56*v1 + t7);
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t48 = h->c[22];
+    const real t49 = h->c[23];
+    const real t50 = h->c[24];
+    const real t51 = h->c[25];
+    const real t52 = h->c[26];
+    const real t9 = h->c[2];
+    const real dv1 = t48*(A1*p1 + p3*t49 + t0*t50 + t12*t9 + t2*t51 + t52*v1 + t7);
     const real dy2 = v2;
-    const real dv2 = t57*(d2*t3 + k2*t5 + p2*t58 + p4*t13 + t14 + t15*t9 + t59*v2);
-    const real dp3 = t61*(-t17*t18 + t19*t21 + t23*(NHM_SQRT(p3)*t24 + t25*NHM_SQRT(-p3 + t60)) + t8*v1)/(t1 + y01);
-    const real dp4 = t63*(t23*(NHM_SQRT(p4)*t32 + t33*NHM_SQRT(-p4 + t60)) - t28*t29 + t30*t31 + t62*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t64 + t34*(NHM_SQRT(p1)*t25 + t24*NHM_SQRT(-p1 + t60)) + t65*v1)/(y01 + y1);
-    const real dp2 = t27*(A2*v2 + t28*t29 + t30*t66 + t34*(NHM_SQRT(p2)*t33 + t32*NHM_SQRT(-p2 + t60)))/(t4 + y02);
+    const real d2 = h->p[4]; /* [N s/m] */
+    const real k2 = h->p[2]; /* [N/m] */
+    const real t13 = h->c[4];
+    const real t53 = h->c[27];
+    const real t54 = h->c[28];
+    const real t55 = h->c[29];
+    const real dv2 = t53*(d2*t3 + k2*t5 + p2*t54 + p4*t13 + t14 + t15*t9 + t55*v2);
+    const real t17 = h->c[6];
+    const real t21 = h->c[7];
+    const real t24 = h->c[8];
+    const real t56 = h->c[30];
+    const real t57 = h->c[31];
+    const real t8 = h->c[1];
+    const real dp3 = t57*(-t17*t18 + t19*t21 + t24*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t56) + t8*v1)/(t1 + y01);
+    const real t26 = h->c[10];
+    const real t29 = h->c[11];
+    const real t58 = h->c[32];
+    const real t59 = h->c[33];
+    const real dp4 = t59*(t24*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t56) - t26*t27 + t28*t29 + t58*v2)/(y02 + y2);
+    const real t16 = h->c[5];
+    const real t30 = h->c[12];
+    const real t60 = h->c[34];
+    const real t61 = h->c[35];
+    const real dp1 = t16*(t17*t18 + t19*t60 + t30*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t56 : p1) + t61*v1)/(y01 + y1);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t25 = h->c[9];
+    const real t62 = h->c[36];
+    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t62 + t30*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t56 : p2))/(t4 + y02);
     const real ds1 = t12;
     const real ds2 = t15;
-    const real dxv1_ = dxv1*(-t37 - t38 + 1);
-    const real ddxv1 = -t37*nhm_fmax(0, t41) - t38*nhm_fmin(0, t41) + t41;
-    const real dxv2_ = dxv2*(-t43 - t44 + 1);
-    const real ddxv2 = -t43*nhm_fmax(0, t45) - t44*nhm_fmin(0, t45) + t45;
+    const real dxv1_ = dxv1*(-t33 - t34 + 1);
+    const real ddxv1 = -t33*nhm_fmax(0, t37) - t34*nhm_fmin(0, t37) + t37;
+    const real dxv2_ = dxv2*(-t39 - t40 + 1);
+    const real ddxv2 = -t39*nhm_fmax(0, t41) - t40*nhm_fmin(0, t41) + t41;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_valve: Right-hand side of the nhm_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 342 operations (sympy count_ops) before cse, 224 after, 177 of them
+ * 342 operations (sympy count_ops) before cse, 200 after, 153 of them
  * per call of nhm_plant_valve_eval (the rest, of parameters only, in nhm_plant_valve_hoist).
- * Parameter-only factors grouped before cse: yes (177 operations per call
- * grouped, 188 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (153 operations per call
+ * grouped, 163 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_valve.h"
 
@@ -173,37 +173,37 @@ int nhm_plant_valve(
     const real t9 = -c1;
     const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t13 = Ad1*Cd1*t12;
-    const real t14 = Cd*t12*w;
-    const real t15 = -t14;
-    const real t18 = -ps;
-    const real t19 = beta/A2;
-    const real t20 = -c2;
-    const real t23 = Ad2*Cd2*t12;
-    const real t26 = t14;
-    const real t28 = -xv_max;
-    const real t31 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t32 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t38 = -xv_max;
-    const real t39 = 1/m;
-    const real t40 = -d2;
-    const real t41 = -k2;
-    const real t42 = 1/m1;
-    const real t43 = -t6;
-    const real t44 = -d1;
-    const real t45 = -k1;
-    const real t46 = -D1;
-    const real t47 = -C1;
-    const real t48 = 1/m2;
-    const real t49 = -A2;
-    const real t50 = -D2;
-    const real t51 = -C2;
-    const real t52 = -t18;
-    const real t53 = t8/phi1;
-    const real t54 = -t7;
-    const real t55 = t19/phi2;
-    const real t56 = -t13;
-    const real t57 = -A1;
-    const real t58 = -t23;
+    const real t14 = -ps;
+    const real t15 = Cd*t12*w;
+    const real t16 = -t15;
+    const real t17 = beta/A2;
+    const real t18 = -c2;
+    const real t21 = Ad2*Cd2*t12;
+    const real t22 = t15;
+    const real t24 = -xv_max;
+    const real t27 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t28 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t34 = -xv_max;
+    const real t35 = 1/m;
+    const real t36 = -d2;
+    const real t37 = -k2;
+    const real t38 = 1/m1;
+    const real t39 = -t6;
+    const real t40 = -d1;
+    const real t41 = -k1;
+    const real t42 = -D1;
+    const real t43 = -C1;
+    const real t44 = 1/m2;
+    const real t45 = -A2;
+    const real t46 = -D2;
+    const real t47 = -C2;
+    const real t48 = -t14;
+    const real t49 = t8/phi1;
+    const real t50 = -t7;
+    const real t51 = t17/phi2;
+    const real t52 = -t13;
+    const real t53 = -A1;
+    const real t54 = -t21;
 
     /* common subexpressions */
     const real t0 = -v + v1;
@@ -214,36 +214,32 @@ int nhm_plant_valve(
     const real t5 = t4 + x_;
     const real t10 = p1 - p3;
     const real t11 = nhm_ssqrt(t10);
-    const real t16 = nhm_fmax(0, xv1);
-    const real t17 = nhm_fmin(0, xv1);
-    const real t21 = p2 - p4;
-    const real t22 = nhm_ssqrt(t21);
-    const real t24 = nhm_fmax(0, xv2);
-    const real t25 = nhm_fmin(0, xv2);
-    const real t27 = nhm_sign(dxv1);
-    const real t29 = nhm_fmin(1, t27 + 1)*nhm_fmin(1, nhm_sign(t28 + xv1) + 1);
-    const real t30 = nhm_fmin(1, 1 - t27)*nhm_fmin(1, nhm_sign(t38 - xv1) + 1);
-    const real t33 = dxv1*t31 + t32*(uc1 - xv1);
-    const real t34 = nhm_sign(dxv2);
-    const real t35 = nhm_fmin(1, t34 + 1)*nhm_fmin(1, nhm_sign(t28 + xv2) + 1);
-    const real t36 = nhm_fmin(1, 1 - t34)*nhm_fmin(1, nhm_sign(t38 - xv2) + 1);
-    const real t37 = dxv2*t31 + t32*(uc2 - xv2);
+    const real t19 = p2 - p4;
+    const real t20 = nhm_ssqrt(t19);
+    const real t23 = nhm_sign(dxv1);
+    const real t25 = nhm_fmin(1, t23 + 1)*nhm_fmin(1, nhm_sign(t24 + xv1) + 1);
+    const real t26 = nhm_fmin(1, 1 - t23)*nhm_fmin(1, nhm_sign(t34 - xv1) + 1);
+    const real t29 = dxv1*t27 + t28*(uc1 - xv1);
+    const real t30 = nhm_sign(dxv2);
+    const real t31 = nhm_fmin(1, t30 + 1)*nhm_fmin(1, nhm_sign(t24 + xv2) + 1);
+    const real t32 = nhm_fmin(1, 1 - t30)*nhm_fmin(1, nhm_sign(t34 - xv2) + 1);
+    const real t33 = dxv2*t27 + t28*(uc2 - xv2);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t39*(d1*t0 + k1*t2 + t3*t40 + t41*t5);
+    const real dv = t35*(d1*t0 + k1*t2 + t3*t36 + t37*t5);
     const real dy1 = v1;
-    const real dv1 = t42*(A1*p1 + p3*t43 + t0*t44 + t2*t45 + t46*v1 + t47*nhm_sign(v1));
+    const real dv1 = t38*(A1*p1 + p3*t39 + t0*t40 + t2*t41 + t42*v1 + t43*nhm_sign(v1));
     const real dy2 = v2;
-    const real dv2 = t48*(d2*t3 + k2*t5 + p2*t49 + p4*t7 + t50*v2 + t51*nhm_sign(v2));
-    const real dp3 = t53*(-t10*t9 + t11*t13 + t15*(NHM_SQRT(p3)*t16 + t17*NHM_SQRT(-p3 + t52)) + t6*v1)/(t1 + y01);
-    const real dp4 = t55*(t15*(NHM_SQRT(p4)*t24 + t25*NHM_SQRT(-p4 + t52)) - t20*t21 + t22*t23 + t54*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t56 + t26*(NHM_SQRT(p1)*t17 + t16*NHM_SQRT(-p1 + t52)) + t57*v1)/(y01 + y1);
-    const real dp2 = t19*(A2*v2 + t20*t21 + t22*t58 + t26*(NHM_SQRT(p2)*t25 + t24*NHM_SQRT(-p2 + t52)))/(t4 + y02);
-    const real dxv1_ = dxv1*(-t29 - t30 + 1);
-    const real ddxv1 = -t29*nhm_fmax(0, t33) - t30*nhm_fmin(0, t33) + t33;
-    const real dxv2_ = dxv2*(-t35 - t36 + 1);
-    const real ddxv2 = -t35*nhm_fmax(0, t37) - t36*nhm_fmin(0, t37) + t37;
+    const real dv2 = t44*(d2*t3 + k2*t5 + p2*t45 + p4*t7 + t46*v2 + t47*nhm_sign(v2));
+    const real dp3 = t49*(-t10*t9 + t11*t13 + t16*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t48) + t6*v1)/(t1 + y01);
+    const real dp4 = t51*(t16*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t48) - t18*t19 + t20*t21 + t50*v2)/(y02 + y2);
+    const real dp1 = t8*(t10*t9 + t11*t52 + t22*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t48 : p1) + t53*v1)/(y01 + y1);
+    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t54 + t22*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t48 : p2))/(t4 + y02);
+    const real dxv1_ = dxv1*(-t25 - t26 + 1);
+    const real ddxv1 = -t25*nhm_fmax(0, t29) - t26*nhm_fmin(0, t29) + t29;
+    const real dxv2_ = dxv2*(-t31 - t32 + 1);
+    const real ddxv2 = -t31*nhm_fmax(0, t33) - t32*nhm_fmin(0, t33) + t33;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -370,37 +366,37 @@ int nhm_plant_valve_hoist(nhm_plant_valve_hoisted *h, const real p[31])
     const real t9 = -c1;
     const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t13 = Ad1*Cd1*t12;
-    const real t14 = Cd*t12*w;
-    const real t15 = -t14;
-    const real t18 = -ps;
-    const real t19 = beta/A2;
-    const real t20 = -c2;
-    const real t23 = Ad2*Cd2*t12;
-    const real t26 = t14;
-    const real t28 = -xv_max;
-    const real t31 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t32 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t38 = -xv_max;
-    const real t39 = 1/m;
-    const real t40 = -d2;
-    const real t41 = -k2;
-    const real t42 = 1/m1;
-    const real t43 = -t6;
-    const real t44 = -d1;
-    const real t45 = -k1;
-    const real t46 = -D1;
-    const real t47 = -C1;
-    const real t48 = 1/m2;
-    const real t49 = -A2;
-    const real t50 = -D2;
-    const real t51 = -C2;
-    const real t52 = -t18;
-    const real t53 = t8/phi1;
-    const real t54 = -t7;
-    const real t55 = t19/phi2;
-    const real t56 = -t13;
-    const real t57 = -A1;
-    const real t58 = -t23;
+    const real t14 = -ps;
+    const real t15 = Cd*t12*w;
+    const real t16 = -t15;
+    const real t17 = beta/A2;
+    const real t18 = -c2;
+    const real t21 = Ad2*Cd2*t12;
+    const real t22 = t15;
+    const real t24 = -xv_max;
+    const real t27 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t28 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t34 = -xv_max;
+    const real t35 = 1/m;
+    const real t36 = -d2;
+    const real t37 = -k2;
+    const real t38 = 1/m1;
+    const real t39 = -t6;
+    const real t40 = -d1;
+    const real t41 = -k1;
+    const real t42 = -D1;
+    const real t43 = -C1;
+    const real t44 = 1/m2;
+    const real t45 = -A2;
+    const real t46 = -D2;
+    const real t47 = -C2;
+    const real t48 = -t14;
+    const real t49 = t8/phi1;
+    const real t50 = -t7;
+    const real t51 = t17/phi2;
+    const real t52 = -t13;
+    const real t53 = -A1;
+    const real t54 = -t21;
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
@@ -409,35 +405,35 @@ int nhm_plant_valve_hoist(nhm_plant_valve_hoisted *h, const real p[31])
     h->c[2] = t8;
     h->c[3] = t9;
     h->c[4] = t13;
-    h->c[5] = t15;
-    h->c[6] = t19;
-    h->c[7] = t20;
-    h->c[8] = t23;
-    h->c[9] = t26;
-    h->c[10] = t28;
-    h->c[11] = t31;
-    h->c[12] = t32;
-    h->c[13] = t38;
-    h->c[14] = t39;
-    h->c[15] = t40;
-    h->c[16] = t41;
-    h->c[17] = t42;
-    h->c[18] = t43;
-    h->c[19] = t44;
-    h->c[20] = t45;
-    h->c[21] = t46;
-    h->c[22] = t47;
-    h->c[23] = t48;
-    h->c[24] = t49;
-    h->c[25] = t50;
-    h->c[26] = t51;
-    h->c[27] = t52;
-    h->c[28] = t53;
-    h->c[29] = t54;
-    h->c[30] = t55;
-    h->c[31] = t56;
-    h->c[32] = t57;
-    h->c[33] = t58;
+    h->c[5] = t16;
+    h->c[6] = t17;
+    h->c[7] = t18;
+    h->c[8] = t21;
+    h->c[9] = t22;
+    h->c[10] = t24;
+    h->c[11] = t27;
+    h->c[12] = t28;
+    h->c[13] = t34;
+    h->c[14] = t35;
+    h->c[15] = t36;
+    h->c[16] = t37;
+    h->c[17] = t38;
+    h->c[18] = t39;
+    h->c[19] = t40;
+    h->c[20] = t41;
+    h->c[21] = t42;
+    h->c[22] = t43;
+    h->c[23] = t44;
+    h->c[24] = t45;
+    h->c[25] = t46;
+    h->c[26] = t47;
+    h->c[27] = t48;
+    h->c[28] = t49;
+    h->c[29] = t50;
+    h->c[30] = t51;
+    h->c[31] = t52;
+    h->c[32] = t53;
+    h->c[33] = t54;
     return NHM_OK;
 }
 
@@ -462,50 +458,10 @@ int nhm_plant_valve_eval(
     const real dxv2 = x[13]; /* [m/s] */
     const real uc1 = u[0]; /* [m] */
     const real uc2 = u[1]; /* [m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real A1 = h->p[7]; /* [m^2] */
-    const real A2 = h->p[8]; /* [m^2] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[21]; /* [Pa] */
     const real xv_max = h->p[28]; /* [m] */
-    const real t6 = h->c[0];
-    const real t7 = h->c[1];
-    const real t8 = h->c[2];
-    const real t9 = h->c[3];
-    const real t13 = h->c[4];
-    const real t15 = h->c[5];
-    const real t19 = h->c[6];
-    const real t20 = h->c[7];
-    const real t23 = h->c[8];
-    const real t26 = h->c[9];
-    const real t28 = h->c[10];
-    const real t31 = h->c[11];
-    const real t32 = h->c[12];
-    const real t38 = h->c[13];
-    const real t39 = h->c[14];
-    const real t40 = h->c[15];
-    const real t41 = h->c[16];
-    const real t42 = h->c[17];
-    const real t43 = h->c[18];
-    const real t44 = h->c[19];
-    const real t45 = h->c[20];
-    const real t46 = h->c[21];
-    const real t47 = h->c[22];
-    const real t48 = h->c[23];
-    const real t49 = h->c[24];
-    const real t50 = h->c[25];
-    const real t51 = h->c[26];
-    const real t52 = h->c[27];
-    const real t53 = h->c[28];
-    const real t54 = h->c[29];
-    const real t55 = h->c[30];
-    const real t56 = h->c[31];
-    const real t57 = h->c[32];
-    const real t58 = h->c[33];
     /* the checks of nhm_plant_valve but those of p (done by nhm_plant_valve_hoist), in its order */
     const real nhm_in = ((((x_ + v) + (y1 + v1)) + ((y2 + v2) + (p3 + p4))) + (((p1 + p2) + (xv1 + dxv1)) + ((xv2 +
         dxv2) + (uc1 + uc2))));
@@ -544,7 +500,7 @@ int nhm_plant_valve_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -v + v1;
     const real t1 = -y1;
     const real t2 = -t1 - x_;
@@ -553,36 +509,72 @@ int nhm_plant_valve_eval(
     const real t5 = t4 + x_;
     const real t10 = p1 - p3;
     const real t11 = nhm_ssqrt(t10);
-    const real t16 = nhm_fmax(0, xv1);
-    const real t17 = nhm_fmin(0, xv1);
-    const real t21 = p2 - p4;
-    const real t22 = nhm_ssqrt(t21);
-    const real t24 = nhm_fmax(0, xv2);
-    const real t25 = nhm_fmin(0, xv2);
-    const real t27 = nhm_sign(dxv1);
-    const real t29 = nhm_fmin(1, t27 + 1)*nhm_fmin(1, nhm_sign(t28 + xv1) + 1);
-    const real t30 = nhm_fmin(1, 1 - t27)*nhm_fmin(1, nhm_sign(t38 - xv1) + 1);
-    const real t33 = dxv1*t31 + t32*(uc1 - xv1);
-    const real t34 = nhm_sign(dxv2);
-    const real t35 = nhm_fmin(1, t34 + 1)*nhm_fmin(1, nhm_sign(t28 + xv2) + 1);
-    const real t36 = nhm_fmin(1, 1 - t34)*nhm_fmin(1, nhm_sign(t38 - xv2) + 1);
-    const real t37 = dxv2*t31 + t32*(uc2 - xv2);
+    const real t19 = p2 - p4;
+    const real t20 = nhm_ssqrt(t19);
+    const real t23 = nhm_sign(dxv1);
+    const real t24 = h->c[10];
+    const real t25 = nhm_fmin(1, t23 + 1)*nhm_fmin(1, nhm_sign(t24 + xv1) + 1);
+    const real t34 = h->c[13];
+    const real t26 = nhm_fmin(1, 1 - t23)*nhm_fmin(1, nhm_sign(t34 - xv1) + 1);
+    const real t27 = h->c[11];
+    const real t28 = h->c[12];
+    const real t29 = dxv1*t27 + t28*(uc1 - xv1);
+    const real t30 = nhm_sign(dxv2);
+    const real t31 = nhm_fmin(1, t30 + 1)*nhm_fmin(1, nhm_sign(t24 + xv2) + 1);
+    const real t32 = nhm_fmin(1, 1 - t30)*nhm_fmin(1, nhm_sign(t34 - xv2) + 1);
+    const real t33 = dxv2*t27 + t28*(uc2 - xv2);
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t39*(d1*t0 + k1*t2 + t3*t40 + t41*t5);
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t35 = h->c[14];
+    const real t36 = h->c[15];
+    const real t37 = h->c[16];
+    const real dv = t35*(d1*t0 + k1*t2 + t3*t36 + t37*t5);
     const real dy1 = v1;
-    const real dv1 = t42*(A1*p1 + p3*t43 + t0*t44 + t2*t45 + t46*v1 + t47*nhm_sign(v1));
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t38 = h->c[17];
+    const real t39 = h->c[18];
+    const real t40 = h->c[19];
+    const real t41 = h->c[20];
+    const real t42 = h->c[21];
+    const real t43 = h->c[22];
+    const real dv1 = t38*(A1*p1 + p3*t39 + t0*t40 + t2*t41 + t42*v1 + t43*nhm_sign(v1));
     const real dy2 = v2;
-    const real dv2 = t48*(d2*t3 + k2*t5 + p2*t49 + p4*t7 + t50*v2 + t51*nhm_sign(v2));
-    const real dp3 = t53*(-t10*t9 + t11*t13 + t15*(NHM_SQRT(p3)*t16 + t17*NHM_SQRT(-p3 + t52)) + t6*v1)/(t1 + y01);
-    const real dp4 = t55*(t15*(NHM_SQRT(p4)*t24 + t25*NHM_SQRT(-p4 + t52)) - t20*t21 + t22*t23 + t54*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t56 + t26*(NHM_SQRT(p1)*t17 + t16*NHM_SQRT(-p1 + t52)) + t57*v1)/(y01 + y1);
-    const real dp2 = t19*(A2*v2 + t20*t21 + t22*t58 + t26*(NHM_SQRT(p2)*t25 + t24*NHM_SQRT(-p2 + t52)))/(t4 + y02);
-    const real dxv1_ = dxv1*(-t29 - t30 + 1);
-    const real ddxv1 = -t29*nhm_fmax(0, t33) - t30*nhm_fmin(0, t33) + t33;
-    const real dxv2_ = dxv2*(-t35 - t36 + 1);
-    const real ddxv2 = -t35*nhm_fmax(0, t37) - t36*nhm_fmin(0, t37) + t37;
+    const real d2 = h->p[4]; /* [N s/m] */
+    const real k2 = h->p[2]; /* [N/m] */
+    const real t44 = h->c[23];
+    const real t45 = h->c[24];
+    const real t46 = h->c[25];
+    const real t47 = h->c[26];
+    const real t7 = h->c[1];
+    const real dv2 = t44*(d2*t3 + k2*t5 + p2*t45 + p4*t7 + t46*v2 + t47*nhm_sign(v2));
+    const real t13 = h->c[4];
+    const real t16 = h->c[5];
+    const real t48 = h->c[27];
+    const real t49 = h->c[28];
+    const real t6 = h->c[0];
+    const real t9 = h->c[3];
+    const real dp3 = t49*(-t10*t9 + t11*t13 + t16*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t48) + t6*v1)/(t1 + y01);
+    const real t18 = h->c[7];
+    const real t21 = h->c[8];
+    const real t50 = h->c[29];
+    const real t51 = h->c[30];
+    const real dp4 = t51*(t16*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t48) - t18*t19 + t20*t21 + t50*v2)/(y02 + y2);
+    const real t22 = h->c[9];
+    const real t52 = h->c[31];
+    const real t53 = h->c[32];
+    const real t8 = h->c[2];
+    const real dp1 = t8*(t10*t9 + t11*t52 + t22*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t48 : p1) + t53*v1)/(y01 + y1);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t17 = h->c[6];
+    const real t54 = h->c[33];
+    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t54 + t22*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t48 : p2))/(t4 + y02);
+    const real dxv1_ = dxv1*(-t25 - t26 + 1);
+    const real ddxv1 = -t25*nhm_fmax(0, t29) - t26*nhm_fmin(0, t29) + t29;
+    const real dxv2_ = dxv2*(-t31 - t32 + 1);
+    const real ddxv2 = -t31*nhm_fmax(0, t33) - t32*nhm_fmin(0, t33) + t33;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_ctrl: Control law of our reduced design: spool inputs (saturated), adaptation, errors.
@@ -455,62 +455,8 @@ int nhm_reduced_ctrl_eval(
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Fhat1 = dhat[0]; /* [N] */
     const real Dhat1 = dhat[1]; /* [Pa/s] */
-    const real A1 = h->p[3]; /* [m^2] */
-    const real phi1 = h->p[4]; /* [1] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real xv_max = h->p[14]; /* [m] */
-    const real L1 = h->p[17]; /* [1/s] */
-    const real gF1 = h->p[23]; /* [N/m] */
-    const real Fmax1 = h->p[25]; /* [N] */
-    const real gD1 = h->p[27]; /* [1/s^2] */
-    const real Dmax1 = h->p[29]; /* [Pa/s] */
-    const real t1 = h->c[0];
-    const real t4 = h->c[1];
-    const real t12 = h->c[2];
-    const real t13 = h->c[3];
-    const real t19 = h->c[4];
-    const real t21 = h->c[5];
-    const real t22 = h->c[6];
-    const real t26 = h->c[7];
-    const real t27 = h->c[8];
-    const real t28 = h->c[9];
-    const real t29 = h->c[10];
-    const real t30 = h->c[11];
-    const real t33 = h->c[12];
-    const real t34 = h->c[13];
-    const real t35 = h->c[14];
-    const real t36 = h->c[15];
-    const real t37 = h->c[16];
-    const real t41 = h->c[17];
-    const real t43 = h->c[18];
-    const real t44 = h->c[19];
-    const real t45 = h->c[20];
-    const real t46 = h->c[21];
-    const real t47 = h->c[22];
-    const real t48 = h->c[23];
-    const real t49 = h->c[24];
-    const real t50 = h->c[25];
-    const real t51 = h->c[26];
-    const real t52 = h->c[27];
-    const real t53 = h->c[28];
-    const real t54 = h->c[29];
-    const real t55 = h->c[30];
-    const real t56 = h->c[31];
-    const real t57 = h->c[32];
-    const real t58 = h->c[33];
-    const real t59 = h->c[34];
-    const real t60 = h->c[35];
-    const real t61 = h->c[36];
-    const real t62 = h->c[37];
-    const real t63 = h->c[38];
-    const real t64 = h->c[39];
-    const real t65 = h->c[40];
-    const real t66 = h->c[41];
-    const real t67 = h->c[42];
-    const real t68 = h->c[43];
-    const real t69 = h->c[44];
-    const real t70 = h->c[45];
     /* the checks of nhm_reduced_ctrl but those of p (done by nhm_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Fhat1 + Dhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -532,31 +478,85 @@ int nhm_reduced_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t1 = h->c[0];
     const real t2 = 1/(A1*y1 + t1);
+    const real t4 = h->c[1];
     const real t5 = t2*t4;
+    const real t43 = h->c[18];
+    const real t44 = h->c[19];
     const real t7 = 1/(t43 + t44*y1);
+    const real t45 = h->c[20];
     const real t8 = t45*t7;
+    const real t46 = h->c[21];
     const real t9 = NHM_SQRT(p3)*t8 + t5*NHM_SQRT(-p1 + t46);
+    const real t13 = h->c[3];
     const real t14 = p1*t13;
+    const real t47 = h->c[22];
     const real t15 = p3*t47;
     const real t16 = -r_d0 + y1;
+    const real L1 = h->p[17]; /* [1/s] */
     const real t17 = L1*t16 - r_d1 + v1;
+    const real t48 = h->c[23];
     const real t18 = t48*nhm_ssqrt(p1 - p3);
+    const real t19 = h->c[4];
+    const real t22 = h->c[6];
+    const real t49 = h->c[24];
     const nhm_tanh_sech2_pair t23 = nhm_tanh_sech2(r_d0*t22 + r_d1*t19 + t49*y1);
     const real t24 = t23.s;
+    const real gF1 = h->p[23]; /* [N/m] */
+    const real t50 = h->c[25];
     const real t31 = Fhat1*t50 + gF1*t17;
+    const real Fmax1 = h->p[25]; /* [N] */
+    const real t30 = h->c[11];
     const real t32 = nhm_fmax(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(-Fhat1 + Fmax1))) + nhm_fmin(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(Fhat1 + Fmax1)));
     const real t38 = t23.t;
+    const real t21 = h->c[5];
+    const real t28 = h->c[9];
+    const real t33 = h->c[12];
+    const real t34 = h->c[13];
+    const real t35 = h->c[14];
+    const real t36 = h->c[15];
+    const real t37 = h->c[16];
+    const real t51 = h->c[26];
+    const real t52 = h->c[27];
+    const real t53 = h->c[28];
     const real t39 = p1 + t53*(Fhat1*t51 + L1*r_d1 + p3*t37 + r_d2 + t16*t52 + t17*t34 + t21*t38 + t28*y1 + t33*v1 + t35*v1 + t36*v1);
+    const real phi1 = h->p[4]; /* [1] */
+    const real t12 = h->c[2];
+    const real t26 = h->c[7];
+    const real t27 = h->c[8];
+    const real t29 = h->c[10];
+    const real t54 = h->c[29];
+    const real t55 = h->c[30];
+    const real t56 = h->c[31];
+    const real t57 = h->c[32];
+    const real t58 = h->c[33];
+    const real t59 = h->c[34];
+    const real t60 = h->c[35];
+    const real t61 = h->c[36];
+    const real t62 = h->c[37];
+    const real t63 = h->c[38];
+    const real t64 = h->c[39];
+    const real t65 = h->c[40];
+    const real t66 = h->c[41];
+    const real t67 = h->c[42];
+    const real t68 = h->c[43];
     const real t40 = (-Dhat1 + phi1*(t14*t7 + t15*t7 + t18*t7 + t54*t7*v1) + r_d1*t12*(t24*t27 + t26) + r_d2*t12*(t24*t64 + t65) + r_d3*t12 + t12*v1*(t24*t66 + t67) + t14*t2 + t15*t2 + t17*t55 + t18*t2 + t2*t68*v1 + t32*t56 + t39*t57 + t63*(p1*t58 + p3*t59 + t29*y1 + t38*t60 + t61*v1 + t62*v1))/t9;
+    const real gD1 = h->p[27]; /* [1/s^2] */
+    const real t69 = h->c[44];
     const real t42 = Dhat1*t69 + gD1*t39;
 
     /* u: spool positions */
+    const real t70 = h->c[45];
+    const real xv_max = h->p[14]; /* [m] */
     const real u1 = nhm_fmax(t70, nhm_fmin(xv_max, t9*nhm_fmin(0, t40)/(NHM_SQRT(p1)*t5 + t8*NHM_SQRT(-p3 + t46)) + nhm_fmax(0, t40)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhat1 = t32;
+    const real Dmax1 = h->p[29]; /* [Pa/s] */
+    const real t41 = h->c[17];
     const real dDhat1 = nhm_fmax(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(-Dhat1 + Dmax1))) + nhm_fmin(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(Dhat1 + Dmax1)));
 
     /* e: tracking and virtual-control errors */

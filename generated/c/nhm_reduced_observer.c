@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_observer: Velocity observer of the reduced plant: the estimate at this sample.
@@ -256,17 +256,9 @@ int nhm_reduced_observer_eval(
     const real p3 = pr[0]; /* [Pa] */
     const real p1 = pr[1]; /* [Pa] */
     const real dt_ = dt[0]; /* [s] */
-    const real A1 = h->p[3]; /* [m^2] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[6]; /* [Pa] */
     const real t_obs = h->p[8]; /* [s] */
-    const real t2 = h->c[0];
-    const real t3 = h->c[1];
-    const real t4 = h->c[2];
-    const real t11 = h->c[3];
-    const real t12 = h->c[4];
-    const real t13 = h->c[5];
-    const real t20 = h->c[6];
     /* the checks of nhm_reduced_observer but those of p (done by nhm_reduced_observer_hoist), in its order */
     const real nhm_in = ((((y1_hat_prev + v1_hat_prev) + F_y1_hat_prev) + (y1_prev + p3_prev)) + (((p1_prev + y1) +
         p3) + (p1 + dt_)));
@@ -306,20 +298,28 @@ int nhm_reduced_observer_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -y1_hat_prev + y1_prev;
+    const real t4 = h->c[2];
     const real t5 = t0*t4;
     const real t6 = (NHM_R(0.5))*dt_;
     const real t7 = t6*(t5 + v1_hat_prev) + y1_hat_prev;
     const real t8 = -NHM_R(0.5)*y1 - NHM_R(0.5)*y1_prev;
     const real t9 = -t7 - t8;
     const real t10 = t4*t9;
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t11 = h->c[3];
+    const real t12 = h->c[4];
+    const real t13 = h->c[5];
+    const real t2 = h->c[0];
+    const real t3 = h->c[1];
     const real t14 = F_y1_hat_prev*t2 + t0*t13 - t11*y1_hat_prev + t2*(A1*p1_prev - p3_prev*t12) + t3*v1_hat_prev;
     const real t15 = dt_*t14;
     const real t16 = (NHM_R(0.5))*t15 + v1_hat_prev;
     const real t17 = t6*(t10 + t16) + y1_hat_prev;
     const real t18 = -t17 - t8;
     const real t19 = t18*t4;
+    const real t20 = h->c[6];
     const real t21 = t0*t20;
     const real t22 = t2*(F_y1_hat_prev + t21*t6);
     const real t23 = t2*(A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) - t12*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev));

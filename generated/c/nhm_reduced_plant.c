@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant: Right-hand side of the reduced plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 96 operations (sympy count_ops) before cse, 78 after, 53 of them
+ * 96 operations (sympy count_ops) before cse, 66 after, 41 of them
  * per call of nhm_reduced_plant_eval (the rest, of parameters only, in nhm_reduced_plant_hoist).
- * Parameter-only factors grouped before cse: yes (53 operations per call
- * grouped, 61 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (41 operations per call
+ * grouped, 49 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant.h"
 
@@ -109,31 +109,29 @@ int nhm_reduced_plant(
     const real t2 = -c1;
     const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t6 = Ad1*Cd1*t5;
-    const real t7 = Cd*t5*w;
-    const real t10 = -ps;
-    const real t11 = 1/m1;
-    const real t12 = -t0;
-    const real t13 = -D1;
-    const real t14 = -d1;
-    const real t15 = -k1;
-    const real t16 = -C1;
-    const real t17 = -t10;
-    const real t18 = -t7;
-    const real t19 = t1/phi1;
-    const real t20 = -t6;
-    const real t21 = -A1;
+    const real t7 = -ps;
+    const real t8 = Cd*t5*w;
+    const real t9 = 1/m1;
+    const real t10 = -t0;
+    const real t11 = -D1;
+    const real t12 = -d1;
+    const real t13 = -k1;
+    const real t14 = -C1;
+    const real t15 = -t8;
+    const real t16 = -t7;
+    const real t17 = t1/phi1;
+    const real t18 = -t6;
+    const real t19 = -A1;
 
     /* common subexpressions */
     const real t3 = p1 - p3;
     const real t4 = nhm_ssqrt(t3);
-    const real t8 = nhm_fmax(0, u1);
-    const real t9 = nhm_fmin(0, u1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t11*(A1*p1 + p3*t12 + t13*v1 + t14*v1 + t15*y1 + t16*nhm_sign(v1));
-    const real dp3 = t19*(t0*v1 + t18*(NHM_SQRT(p3)*t8 + t9*NHM_SQRT(-p3 + t17)) - t2*t3 + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t2*t3 + t20*t4 + t21*v1 + t7*(NHM_SQRT(p1)*t9 + t8*NHM_SQRT(-p1 + t17)))/(y01 + y1);
+    const real dv1 = t9*(A1*p1 + p3*t10 + t11*v1 + t12*v1 + t13*y1 + t14*nhm_sign(v1));
+    const real dp3 = t17*(t0*v1 + t15*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t16) - t2*t3 + t4*t6)/(y01 - y1);
+    const real dp1 = t1*(t18*t4 + t19*v1 + t2*t3 + t8*u1*NHM_SQRT(u1 > 0 ? -p1 + t16 : p1))/(y01 + y1);
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -204,19 +202,19 @@ int nhm_reduced_plant_hoist(nhm_reduced_plant_hoisted *h, const real p[16])
     const real t2 = -c1;
     const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t6 = Ad1*Cd1*t5;
-    const real t7 = Cd*t5*w;
-    const real t10 = -ps;
-    const real t11 = 1/m1;
-    const real t12 = -t0;
-    const real t13 = -D1;
-    const real t14 = -d1;
-    const real t15 = -k1;
-    const real t16 = -C1;
-    const real t17 = -t10;
-    const real t18 = -t7;
-    const real t19 = t1/phi1;
-    const real t20 = -t6;
-    const real t21 = -A1;
+    const real t7 = -ps;
+    const real t8 = Cd*t5*w;
+    const real t9 = 1/m1;
+    const real t10 = -t0;
+    const real t11 = -D1;
+    const real t12 = -d1;
+    const real t13 = -k1;
+    const real t14 = -C1;
+    const real t15 = -t8;
+    const real t16 = -t7;
+    const real t17 = t1/phi1;
+    const real t18 = -t6;
+    const real t19 = -A1;
     for (i = 0; i < 16; ++i) {
         h->p[i] = p[i];
     }
@@ -224,18 +222,18 @@ int nhm_reduced_plant_hoist(nhm_reduced_plant_hoisted *h, const real p[16])
     h->c[1] = t1;
     h->c[2] = t2;
     h->c[3] = t6;
-    h->c[4] = t7;
-    h->c[5] = t11;
-    h->c[6] = t12;
-    h->c[7] = t13;
-    h->c[8] = t14;
-    h->c[9] = t15;
-    h->c[10] = t16;
-    h->c[11] = t17;
-    h->c[12] = t18;
-    h->c[13] = t19;
-    h->c[14] = t20;
-    h->c[15] = t21;
+    h->c[4] = t8;
+    h->c[5] = t9;
+    h->c[6] = t10;
+    h->c[7] = t11;
+    h->c[8] = t12;
+    h->c[9] = t13;
+    h->c[10] = t14;
+    h->c[11] = t15;
+    h->c[12] = t16;
+    h->c[13] = t17;
+    h->c[14] = t18;
+    h->c[15] = t19;
     return NHM_OK;
 }
 
@@ -249,25 +247,8 @@ int nhm_reduced_plant_eval(
     const real p3 = x[2]; /* [Pa] */
     const real p1 = x[3]; /* [Pa] */
     const real u1 = u[0]; /* [m] */
-    const real A1 = h->p[3]; /* [m^2] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real t0 = h->c[0];
-    const real t1 = h->c[1];
-    const real t2 = h->c[2];
-    const real t6 = h->c[3];
-    const real t7 = h->c[4];
-    const real t11 = h->c[5];
-    const real t12 = h->c[6];
-    const real t13 = h->c[7];
-    const real t14 = h->c[8];
-    const real t15 = h->c[9];
-    const real t16 = h->c[10];
-    const real t17 = h->c[11];
-    const real t18 = h->c[12];
-    const real t19 = h->c[13];
-    const real t20 = h->c[14];
-    const real t21 = h->c[15];
     /* the checks of nhm_reduced_plant but those of p (done by nhm_reduced_plant_hoist), in its order */
     const real nhm_in = (((y1 + v1) + p3) + (p1 + u1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -288,17 +269,32 @@ int nhm_reduced_plant_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t3 = p1 - p3;
     const real t4 = nhm_ssqrt(t3);
-    const real t8 = nhm_fmax(0, u1);
-    const real t9 = nhm_fmin(0, u1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t11*(A1*p1 + p3*t12 + t13*v1 + t14*v1 + t15*y1 + t16*nhm_sign(v1));
-    const real dp3 = t19*(t0*v1 + t18*(NHM_SQRT(p3)*t8 + t9*NHM_SQRT(-p3 + t17)) - t2*t3 + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t2*t3 + t20*t4 + t21*v1 + t7*(NHM_SQRT(p1)*t9 + t8*NHM_SQRT(-p1 + t17)))/(y01 + y1);
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t10 = h->c[6];
+    const real t11 = h->c[7];
+    const real t12 = h->c[8];
+    const real t13 = h->c[9];
+    const real t14 = h->c[10];
+    const real t9 = h->c[5];
+    const real dv1 = t9*(A1*p1 + p3*t10 + t11*v1 + t12*v1 + t13*y1 + t14*nhm_sign(v1));
+    const real t0 = h->c[0];
+    const real t15 = h->c[11];
+    const real t16 = h->c[12];
+    const real t17 = h->c[13];
+    const real t2 = h->c[2];
+    const real t6 = h->c[3];
+    const real dp3 = t17*(t0*v1 + t15*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t16) - t2*t3 + t4*t6)/(y01 - y1);
+    const real t1 = h->c[1];
+    const real t18 = h->c[14];
+    const real t19 = h->c[15];
+    const real t8 = h->c[4];
+    const real dp1 = t1*(t18*t4 + t19*v1 + t2*t3 + t8*u1*NHM_SQRT(u1 > 0 ? -p1 + t16 : p1))/(y01 + y1);
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

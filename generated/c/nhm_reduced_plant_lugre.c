@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_lugre: Right-hand side of the reduced_lugre plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 123 operations (sympy count_ops) before cse, 94 after, 63 of them
+ * 123 operations (sympy count_ops) before cse, 82 after, 51 of them
  * per call of nhm_reduced_plant_lugre_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_hoist).
- * Parameter-only factors grouped before cse: yes (63 operations per call
- * grouped, 72 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (51 operations per call
+ * grouped, 60 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_lugre.h"
 
@@ -120,36 +120,34 @@ int nhm_reduced_plant_lugre(
     const real t4 = -c1;
     const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t8 = Ad1*Cd1*t7;
-    const real t9 = Cd*t7*w;
-    const real t12 = -ps;
-    const real t13 = -sigma0;
-    const real t14 = C1*(Fs_ratio - 1);
-    const real t15 = -1/(vs*vs);
-    const real t16 = 1/m1;
-    const real t17 = -t1;
-    const real t18 = -sigma1;
-    const real t19 = -D1;
-    const real t20 = -d1;
-    const real t21 = -k1;
-    const real t22 = -t12;
-    const real t23 = -t9;
-    const real t24 = t3/phi1;
-    const real t25 = -t8;
-    const real t26 = -A1;
+    const real t9 = -ps;
+    const real t10 = Cd*t7*w;
+    const real t11 = -sigma0;
+    const real t12 = C1*(Fs_ratio - 1);
+    const real t13 = -1/(vs*vs);
+    const real t14 = 1/m1;
+    const real t15 = -t1;
+    const real t16 = -sigma1;
+    const real t17 = -D1;
+    const real t18 = -d1;
+    const real t19 = -k1;
+    const real t20 = -t10;
+    const real t21 = -t9;
+    const real t22 = t3/phi1;
+    const real t23 = -t8;
+    const real t24 = -A1;
 
     /* common subexpressions */
-    const real t0 = s1*t13;
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t14*NHM_EXP(t15*(v1*v1))) + v1;
+    const real t0 = s1*t11;
+    const real t2 = t0*NHM_FABS(v1)/(C1 + t12*NHM_EXP(t13*(v1*v1))) + v1;
     const real t5 = p1 - p3;
     const real t6 = nhm_ssqrt(t5);
-    const real t10 = nhm_fmax(0, u1);
-    const real t11 = nhm_fmin(0, u1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t16*(A1*p1 + p3*t17 + t0 + t18*t2 + t19*v1 + t20*v1 + t21*y1);
-    const real dp3 = t24*(t1*v1 + t23*(NHM_SQRT(p3)*t10 + t11*NHM_SQRT(-p3 + t22)) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t25*t6 + t26*v1 + t4*t5 + t9*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 + t22)))/(y01 + y1);
+    const real dv1 = t14*(A1*p1 + p3*t15 + t0 + t16*t2 + t17*v1 + t18*v1 + t19*y1);
+    const real dp3 = t22*(t1*v1 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) - t4*t5 + t6*t8)/(y01 - y1);
+    const real dp1 = t3*(t10*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) + t23*t6 + t24*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
@@ -232,22 +230,22 @@ int nhm_reduced_plant_lugre_hoist(nhm_reduced_plant_lugre_hoisted *h, const real
     const real t4 = -c1;
     const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t8 = Ad1*Cd1*t7;
-    const real t9 = Cd*t7*w;
-    const real t12 = -ps;
-    const real t13 = -sigma0;
-    const real t14 = C1*(Fs_ratio - 1);
-    const real t15 = -1/(vs*vs);
-    const real t16 = 1/m1;
-    const real t17 = -t1;
-    const real t18 = -sigma1;
-    const real t19 = -D1;
-    const real t20 = -d1;
-    const real t21 = -k1;
-    const real t22 = -t12;
-    const real t23 = -t9;
-    const real t24 = t3/phi1;
-    const real t25 = -t8;
-    const real t26 = -A1;
+    const real t9 = -ps;
+    const real t10 = Cd*t7*w;
+    const real t11 = -sigma0;
+    const real t12 = C1*(Fs_ratio - 1);
+    const real t13 = -1/(vs*vs);
+    const real t14 = 1/m1;
+    const real t15 = -t1;
+    const real t16 = -sigma1;
+    const real t17 = -D1;
+    const real t18 = -d1;
+    const real t19 = -k1;
+    const real t20 = -t10;
+    const real t21 = -t9;
+    const real t22 = t3/phi1;
+    const real t23 = -t8;
+    const real t24 = -A1;
     for (i = 0; i < 20; ++i) {
         h->p[i] = p[i];
     }
@@ -255,21 +253,21 @@ int nhm_reduced_plant_lugre_hoist(nhm_reduced_plant_lugre_hoisted *h, const real
     h->c[1] = t3;
     h->c[2] = t4;
     h->c[3] = t8;
-    h->c[4] = t9;
-    h->c[5] = t13;
-    h->c[6] = t14;
-    h->c[7] = t15;
-    h->c[8] = t16;
-    h->c[9] = t17;
-    h->c[10] = t18;
-    h->c[11] = t19;
-    h->c[12] = t20;
-    h->c[13] = t21;
-    h->c[14] = t22;
-    h->c[15] = t23;
-    h->c[16] = t24;
-    h->c[17] = t25;
-    h->c[18] = t26;
+    h->c[4] = t10;
+    h->c[5] = t11;
+    h->c[6] = t12;
+    h->c[7] = t13;
+    h->c[8] = t14;
+    h->c[9] = t15;
+    h->c[10] = t16;
+    h->c[11] = t17;
+    h->c[12] = t18;
+    h->c[13] = t19;
+    h->c[14] = t20;
+    h->c[15] = t21;
+    h->c[16] = t22;
+    h->c[17] = t23;
+    h->c[18] = t24;
     return NHM_OK;
 }
 
@@ -284,29 +282,8 @@ int nhm_reduced_plant_lugre_eval(
     const real p1 = x[3]; /* [Pa] */
     const real s1 = x[4]; /* [m] */
     const real u1 = u[0]; /* [m] */
-    const real A1 = h->p[3]; /* [m^2] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real C1 = h->p[13]; /* [N] */
-    const real t1 = h->c[0];
-    const real t3 = h->c[1];
-    const real t4 = h->c[2];
-    const real t8 = h->c[3];
-    const real t9 = h->c[4];
-    const real t13 = h->c[5];
-    const real t14 = h->c[6];
-    const real t15 = h->c[7];
-    const real t16 = h->c[8];
-    const real t17 = h->c[9];
-    const real t18 = h->c[10];
-    const real t19 = h->c[11];
-    const real t20 = h->c[12];
-    const real t21 = h->c[13];
-    const real t22 = h->c[14];
-    const real t23 = h->c[15];
-    const real t24 = h->c[16];
-    const real t25 = h->c[17];
-    const real t26 = h->c[18];
     /* the checks of nhm_reduced_plant_lugre but those of p (done by nhm_reduced_plant_lugre_hoist), in its order */
     const real nhm_in = (((y1 + v1) + p3) + ((p1 + s1) + u1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -327,19 +304,38 @@ int nhm_reduced_plant_lugre_eval(
         }
     }
 
-    /* common subexpressions */
-    const real t0 = s1*t13;
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t14*NHM_EXP(t15*(v1*v1))) + v1;
+    /* common subexpressions (each hoisted value read where first used) */
+    const real t11 = h->c[5];
+    const real t0 = s1*t11;
+    const real C1 = h->p[13]; /* [N] */
+    const real t12 = h->c[6];
+    const real t13 = h->c[7];
+    const real t2 = t0*NHM_FABS(v1)/(C1 + t12*NHM_EXP(t13*(v1*v1))) + v1;
     const real t5 = p1 - p3;
     const real t6 = nhm_ssqrt(t5);
-    const real t10 = nhm_fmax(0, u1);
-    const real t11 = nhm_fmin(0, u1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t16*(A1*p1 + p3*t17 + t0 + t18*t2 + t19*v1 + t20*v1 + t21*y1);
-    const real dp3 = t24*(t1*v1 + t23*(NHM_SQRT(p3)*t10 + t11*NHM_SQRT(-p3 + t22)) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t25*t6 + t26*v1 + t4*t5 + t9*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 + t22)))/(y01 + y1);
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t14 = h->c[8];
+    const real t15 = h->c[9];
+    const real t16 = h->c[10];
+    const real t17 = h->c[11];
+    const real t18 = h->c[12];
+    const real t19 = h->c[13];
+    const real dv1 = t14*(A1*p1 + p3*t15 + t0 + t16*t2 + t17*v1 + t18*v1 + t19*y1);
+    const real t1 = h->c[0];
+    const real t20 = h->c[14];
+    const real t21 = h->c[15];
+    const real t22 = h->c[16];
+    const real t4 = h->c[2];
+    const real t8 = h->c[3];
+    const real dp3 = t22*(t1*v1 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) - t4*t5 + t6*t8)/(y01 - y1);
+    const real t10 = h->c[4];
+    const real t23 = h->c[17];
+    const real t24 = h->c[18];
+    const real t3 = h->c[1];
+    const real dp1 = t3*(t10*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) + t23*t6 + t24*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
 
     /* defensive: outputs are written all together or not at all; their sum is finite

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_lugre_valve: Right-hand side of the reduced_lugre_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 190 operations (sympy count_ops) before cse, 128 after, 91 of them
+ * 190 operations (sympy count_ops) before cse, 116 after, 79 of them
  * per call of nhm_reduced_plant_lugre_valve_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_valve_hoist).
- * Parameter-only factors grouped before cse: yes (91 operations per call
- * grouped, 105 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (79 operations per call
+ * grouped, 93 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_lugre_valve.h"
 
@@ -132,46 +132,44 @@ int nhm_reduced_plant_lugre_valve(
     const real t4 = -c1;
     const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t8 = Ad1*Cd1*t7;
-    const real t9 = Cd*t7*w;
-    const real t12 = -ps;
-    const real t17 = -sigma0;
-    const real t18 = C1*(Fs_ratio - 1);
-    const real t19 = -1/(vs*vs);
-    const real t20 = -xv_max;
-    const real t21 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t22 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t23 = 1/m1;
-    const real t24 = -t1;
-    const real t25 = -sigma1;
-    const real t26 = -D1;
-    const real t27 = -d1;
-    const real t28 = -k1;
-    const real t29 = -t12;
-    const real t30 = -t9;
-    const real t31 = t3/phi1;
-    const real t32 = -t8;
-    const real t33 = -A1;
+    const real t9 = -ps;
+    const real t10 = Cd*t7*w;
+    const real t15 = -sigma0;
+    const real t16 = C1*(Fs_ratio - 1);
+    const real t17 = -1/(vs*vs);
+    const real t18 = -xv_max;
+    const real t19 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t20 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t21 = 1/m1;
+    const real t22 = -t1;
+    const real t23 = -sigma1;
+    const real t24 = -D1;
+    const real t25 = -d1;
+    const real t26 = -k1;
+    const real t27 = -t10;
+    const real t28 = -t9;
+    const real t29 = t3/phi1;
+    const real t30 = -t8;
+    const real t31 = -A1;
 
     /* common subexpressions */
-    const real t0 = s1*t17;
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t18*NHM_EXP(t19*(v1*v1))) + v1;
+    const real t0 = s1*t15;
+    const real t2 = t0*NHM_FABS(v1)/(C1 + t16*NHM_EXP(t17*(v1*v1))) + v1;
     const real t5 = p1 - p3;
     const real t6 = nhm_ssqrt(t5);
-    const real t10 = nhm_fmax(0, xv1);
-    const real t11 = nhm_fmin(0, xv1);
-    const real t13 = nhm_sign(dxv1);
-    const real t14 = nhm_fmin(1, t13 + 1)*nhm_fmin(1, nhm_sign(t20 + xv1) + 1);
-    const real t15 = nhm_fmin(1, 1 - t13)*nhm_fmin(1, nhm_sign(t20 - xv1) + 1);
-    const real t16 = dxv1*t21 + t22*(uc1 - xv1);
+    const real t11 = nhm_sign(dxv1);
+    const real t12 = nhm_fmin(1, t11 + 1)*nhm_fmin(1, nhm_sign(t18 + xv1) + 1);
+    const real t13 = nhm_fmin(1, 1 - t11)*nhm_fmin(1, nhm_sign(t18 - xv1) + 1);
+    const real t14 = dxv1*t19 + t20*(uc1 - xv1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t23*(A1*p1 + p3*t24 + t0 + t2*t25 + t26*v1 + t27*v1 + t28*y1);
-    const real dp3 = t31*(t1*v1 + t30*(NHM_SQRT(p3)*t10 + t11*NHM_SQRT(-p3 + t29)) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t32*t6 + t33*v1 + t4*t5 + t9*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 + t29)))/(y01 + y1);
+    const real dv1 = t21*(A1*p1 + p3*t22 + t0 + t2*t23 + t24*v1 + t25*v1 + t26*y1);
+    const real dp3 = t29*(t1*v1 + t27*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t28) - t4*t5 + t6*t8)/(y01 - y1);
+    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t28 : p1) + t30*t6 + t31*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
-    const real dxv1_ = dxv1*(-t14 - t15 + 1);
-    const real ddxv1 = -t14*nhm_fmax(0, t16) - t15*nhm_fmin(0, t16) + t16;
+    const real dxv1_ = dxv1*(-t12 - t13 + 1);
+    const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -265,25 +263,25 @@ int nhm_reduced_plant_lugre_valve_hoist(nhm_reduced_plant_lugre_valve_hoisted *h
     const real t4 = -c1;
     const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t8 = Ad1*Cd1*t7;
-    const real t9 = Cd*t7*w;
-    const real t12 = -ps;
-    const real t17 = -sigma0;
-    const real t18 = C1*(Fs_ratio - 1);
-    const real t19 = -1/(vs*vs);
-    const real t20 = -xv_max;
-    const real t21 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t22 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t23 = 1/m1;
-    const real t24 = -t1;
-    const real t25 = -sigma1;
-    const real t26 = -D1;
-    const real t27 = -d1;
-    const real t28 = -k1;
-    const real t29 = -t12;
-    const real t30 = -t9;
-    const real t31 = t3/phi1;
-    const real t32 = -t8;
-    const real t33 = -A1;
+    const real t9 = -ps;
+    const real t10 = Cd*t7*w;
+    const real t15 = -sigma0;
+    const real t16 = C1*(Fs_ratio - 1);
+    const real t17 = -1/(vs*vs);
+    const real t18 = -xv_max;
+    const real t19 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t20 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t21 = 1/m1;
+    const real t22 = -t1;
+    const real t23 = -sigma1;
+    const real t24 = -D1;
+    const real t25 = -d1;
+    const real t26 = -k1;
+    const real t27 = -t10;
+    const real t28 = -t9;
+    const real t29 = t3/phi1;
+    const real t30 = -t8;
+    const real t31 = -A1;
     for (i = 0; i < 23; ++i) {
         h->p[i] = p[i];
     }
@@ -291,24 +289,24 @@ int nhm_reduced_plant_lugre_valve_hoist(nhm_reduced_plant_lugre_valve_hoisted *h
     h->c[1] = t3;
     h->c[2] = t4;
     h->c[3] = t8;
-    h->c[4] = t9;
-    h->c[5] = t17;
-    h->c[6] = t18;
-    h->c[7] = t19;
-    h->c[8] = t20;
-    h->c[9] = t21;
-    h->c[10] = t22;
-    h->c[11] = t23;
-    h->c[12] = t24;
-    h->c[13] = t25;
-    h->c[14] = t26;
-    h->c[15] = t27;
-    h->c[16] = t28;
-    h->c[17] = t29;
-    h->c[18] = t30;
-    h->c[19] = t31;
-    h->c[20] = t32;
-    h->c[21] = t33;
+    h->c[4] = t10;
+    h->c[5] = t15;
+    h->c[6] = t16;
+    h->c[7] = t17;
+    h->c[8] = t18;
+    h->c[9] = t19;
+    h->c[10] = t20;
+    h->c[11] = t21;
+    h->c[12] = t22;
+    h->c[13] = t23;
+    h->c[14] = t24;
+    h->c[15] = t25;
+    h->c[16] = t26;
+    h->c[17] = t27;
+    h->c[18] = t28;
+    h->c[19] = t29;
+    h->c[20] = t30;
+    h->c[21] = t31;
     return NHM_OK;
 }
 
@@ -325,33 +323,9 @@ int nhm_reduced_plant_lugre_valve_eval(
     const real xv1 = x[5]; /* [m] */
     const real dxv1 = x[6]; /* [m/s] */
     const real uc1 = u[0]; /* [m] */
-    const real A1 = h->p[3]; /* [m^2] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
-    const real C1 = h->p[13]; /* [N] */
     const real xv_max = h->p[20]; /* [m] */
-    const real t1 = h->c[0];
-    const real t3 = h->c[1];
-    const real t4 = h->c[2];
-    const real t8 = h->c[3];
-    const real t9 = h->c[4];
-    const real t17 = h->c[5];
-    const real t18 = h->c[6];
-    const real t19 = h->c[7];
-    const real t20 = h->c[8];
-    const real t21 = h->c[9];
-    const real t22 = h->c[10];
-    const real t23 = h->c[11];
-    const real t24 = h->c[12];
-    const real t25 = h->c[13];
-    const real t26 = h->c[14];
-    const real t27 = h->c[15];
-    const real t28 = h->c[16];
-    const real t29 = h->c[17];
-    const real t30 = h->c[18];
-    const real t31 = h->c[19];
-    const real t32 = h->c[20];
-    const real t33 = h->c[21];
     /* the checks of nhm_reduced_plant_lugre_valve but those of p (done by nhm_reduced_plant_lugre_valve_hoist), in its order */
     const real nhm_in = (((y1 + v1) + (p3 + p1)) + ((s1 + xv1) + (dxv1 + uc1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -376,26 +350,48 @@ int nhm_reduced_plant_lugre_valve_eval(
         }
     }
 
-    /* common subexpressions */
-    const real t0 = s1*t17;
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t18*NHM_EXP(t19*(v1*v1))) + v1;
+    /* common subexpressions (each hoisted value read where first used) */
+    const real t15 = h->c[5];
+    const real t0 = s1*t15;
+    const real C1 = h->p[13]; /* [N] */
+    const real t16 = h->c[6];
+    const real t17 = h->c[7];
+    const real t2 = t0*NHM_FABS(v1)/(C1 + t16*NHM_EXP(t17*(v1*v1))) + v1;
     const real t5 = p1 - p3;
     const real t6 = nhm_ssqrt(t5);
-    const real t10 = nhm_fmax(0, xv1);
-    const real t11 = nhm_fmin(0, xv1);
-    const real t13 = nhm_sign(dxv1);
-    const real t14 = nhm_fmin(1, t13 + 1)*nhm_fmin(1, nhm_sign(t20 + xv1) + 1);
-    const real t15 = nhm_fmin(1, 1 - t13)*nhm_fmin(1, nhm_sign(t20 - xv1) + 1);
-    const real t16 = dxv1*t21 + t22*(uc1 - xv1);
+    const real t11 = nhm_sign(dxv1);
+    const real t18 = h->c[8];
+    const real t12 = nhm_fmin(1, t11 + 1)*nhm_fmin(1, nhm_sign(t18 + xv1) + 1);
+    const real t13 = nhm_fmin(1, 1 - t11)*nhm_fmin(1, nhm_sign(t18 - xv1) + 1);
+    const real t19 = h->c[9];
+    const real t20 = h->c[10];
+    const real t14 = dxv1*t19 + t20*(uc1 - xv1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t23*(A1*p1 + p3*t24 + t0 + t2*t25 + t26*v1 + t27*v1 + t28*y1);
-    const real dp3 = t31*(t1*v1 + t30*(NHM_SQRT(p3)*t10 + t11*NHM_SQRT(-p3 + t29)) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t32*t6 + t33*v1 + t4*t5 + t9*(NHM_SQRT(p1)*t11 + t10*NHM_SQRT(-p1 + t29)))/(y01 + y1);
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t21 = h->c[11];
+    const real t22 = h->c[12];
+    const real t23 = h->c[13];
+    const real t24 = h->c[14];
+    const real t25 = h->c[15];
+    const real t26 = h->c[16];
+    const real dv1 = t21*(A1*p1 + p3*t22 + t0 + t2*t23 + t24*v1 + t25*v1 + t26*y1);
+    const real t1 = h->c[0];
+    const real t27 = h->c[17];
+    const real t28 = h->c[18];
+    const real t29 = h->c[19];
+    const real t4 = h->c[2];
+    const real t8 = h->c[3];
+    const real dp3 = t29*(t1*v1 + t27*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t28) - t4*t5 + t6*t8)/(y01 - y1);
+    const real t10 = h->c[4];
+    const real t3 = h->c[1];
+    const real t30 = h->c[20];
+    const real t31 = h->c[21];
+    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t28 : p1) + t30*t6 + t31*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
-    const real dxv1_ = dxv1*(-t14 - t15 + 1);
-    const real ddxv1 = -t14*nhm_fmax(0, t16) - t15*nhm_fmin(0, t16) + t16;
+    const real dxv1_ = dxv1*(-t12 - t13 + 1);
+    const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

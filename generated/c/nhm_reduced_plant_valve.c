@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_valve: Right-hand side of the reduced_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 163 operations (sympy count_ops) before cse, 112 after, 81 of them
+ * 163 operations (sympy count_ops) before cse, 100 after, 69 of them
  * per call of nhm_reduced_plant_valve_eval (the rest, of parameters only, in nhm_reduced_plant_valve_hoist).
- * Parameter-only factors grouped before cse: yes (81 operations per call
- * grouped, 94 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (69 operations per call
+ * grouped, 82 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_valve.h"
 
@@ -121,40 +121,38 @@ int nhm_reduced_plant_valve(
     const real t2 = -c1;
     const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t6 = Ad1*Cd1*t5;
-    const real t7 = Cd*t5*w;
-    const real t10 = -ps;
-    const real t15 = -xv_max;
-    const real t16 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t17 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t18 = 1/m1;
-    const real t19 = -t0;
-    const real t20 = -D1;
-    const real t21 = -d1;
-    const real t22 = -k1;
-    const real t23 = -C1;
-    const real t24 = -t10;
-    const real t25 = -t7;
-    const real t26 = t1/phi1;
-    const real t27 = -t6;
-    const real t28 = -A1;
+    const real t7 = -ps;
+    const real t8 = Cd*t5*w;
+    const real t13 = -xv_max;
+    const real t14 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t15 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t16 = 1/m1;
+    const real t17 = -t0;
+    const real t18 = -D1;
+    const real t19 = -d1;
+    const real t20 = -k1;
+    const real t21 = -C1;
+    const real t22 = -t8;
+    const real t23 = -t7;
+    const real t24 = t1/phi1;
+    const real t25 = -t6;
+    const real t26 = -A1;
 
     /* common subexpressions */
     const real t3 = p1 - p3;
     const real t4 = nhm_ssqrt(t3);
-    const real t8 = nhm_fmax(0, xv1);
-    const real t9 = nhm_fmin(0, xv1);
-    const real t11 = nhm_sign(dxv1);
-    const real t12 = nhm_fmin(1, t11 + 1)*nhm_fmin(1, nhm_sign(t15 + xv1) + 1);
-    const real t13 = nhm_fmin(1, 1 - t11)*nhm_fmin(1, nhm_sign(t15 - xv1) + 1);
-    const real t14 = dxv1*t16 + t17*(uc1 - xv1);
+    const real t9 = nhm_sign(dxv1);
+    const real t10 = nhm_fmin(1, t9 + 1)*nhm_fmin(1, nhm_sign(t13 + xv1) + 1);
+    const real t11 = nhm_fmin(1, 1 - t9)*nhm_fmin(1, nhm_sign(t13 - xv1) + 1);
+    const real t12 = dxv1*t14 + t15*(uc1 - xv1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t18*(A1*p1 + p3*t19 + t20*v1 + t21*v1 + t22*y1 + t23*nhm_sign(v1));
-    const real dp3 = t26*(t0*v1 - t2*t3 + t25*(NHM_SQRT(p3)*t8 + t9*NHM_SQRT(-p3 + t24)) + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t2*t3 + t27*t4 + t28*v1 + t7*(NHM_SQRT(p1)*t9 + t8*NHM_SQRT(-p1 + t24)))/(y01 + y1);
-    const real dxv1_ = dxv1*(-t12 - t13 + 1);
-    const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
+    const real dv1 = t16*(A1*p1 + p3*t17 + t18*v1 + t19*v1 + t20*y1 + t21*nhm_sign(v1));
+    const real dp3 = t24*(t0*v1 - t2*t3 + t22*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t23) + t4*t6)/(y01 - y1);
+    const real dp1 = t1*(t2*t3 + t25*t4 + t26*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t23 : p1))/(y01 + y1);
+    const real dxv1_ = dxv1*(-t10 - t11 + 1);
+    const real ddxv1 = -t10*nhm_fmax(0, t12) - t11*nhm_fmin(0, t12) + t12;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */
@@ -236,22 +234,22 @@ int nhm_reduced_plant_valve_hoist(nhm_reduced_plant_valve_hoisted *h, const real
     const real t2 = -c1;
     const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
     const real t6 = Ad1*Cd1*t5;
-    const real t7 = Cd*t5*w;
-    const real t10 = -ps;
-    const real t15 = -xv_max;
-    const real t16 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t17 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t18 = 1/m1;
-    const real t19 = -t0;
-    const real t20 = -D1;
-    const real t21 = -d1;
-    const real t22 = -k1;
-    const real t23 = -C1;
-    const real t24 = -t10;
-    const real t25 = -t7;
-    const real t26 = t1/phi1;
-    const real t27 = -t6;
-    const real t28 = -A1;
+    const real t7 = -ps;
+    const real t8 = Cd*t5*w;
+    const real t13 = -xv_max;
+    const real t14 = -NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t15 = NHM_R(39.47841760435743)*(f_v*f_v);
+    const real t16 = 1/m1;
+    const real t17 = -t0;
+    const real t18 = -D1;
+    const real t19 = -d1;
+    const real t20 = -k1;
+    const real t21 = -C1;
+    const real t22 = -t8;
+    const real t23 = -t7;
+    const real t24 = t1/phi1;
+    const real t25 = -t6;
+    const real t26 = -A1;
     for (i = 0; i < 19; ++i) {
         h->p[i] = p[i];
     }
@@ -259,21 +257,21 @@ int nhm_reduced_plant_valve_hoist(nhm_reduced_plant_valve_hoisted *h, const real
     h->c[1] = t1;
     h->c[2] = t2;
     h->c[3] = t6;
-    h->c[4] = t7;
-    h->c[5] = t15;
-    h->c[6] = t16;
-    h->c[7] = t17;
-    h->c[8] = t18;
-    h->c[9] = t19;
-    h->c[10] = t20;
-    h->c[11] = t21;
-    h->c[12] = t22;
-    h->c[13] = t23;
-    h->c[14] = t24;
-    h->c[15] = t25;
-    h->c[16] = t26;
-    h->c[17] = t27;
-    h->c[18] = t28;
+    h->c[4] = t8;
+    h->c[5] = t13;
+    h->c[6] = t14;
+    h->c[7] = t15;
+    h->c[8] = t16;
+    h->c[9] = t17;
+    h->c[10] = t18;
+    h->c[11] = t19;
+    h->c[12] = t20;
+    h->c[13] = t21;
+    h->c[14] = t22;
+    h->c[15] = t23;
+    h->c[16] = t24;
+    h->c[17] = t25;
+    h->c[18] = t26;
     return NHM_OK;
 }
 
@@ -289,29 +287,9 @@ int nhm_reduced_plant_valve_eval(
     const real xv1 = x[4]; /* [m] */
     const real dxv1 = x[5]; /* [m/s] */
     const real uc1 = u[0]; /* [m] */
-    const real A1 = h->p[3]; /* [m^2] */
     const real y01 = h->p[5]; /* [m] */
     const real ps = h->p[12]; /* [Pa] */
     const real xv_max = h->p[16]; /* [m] */
-    const real t0 = h->c[0];
-    const real t1 = h->c[1];
-    const real t2 = h->c[2];
-    const real t6 = h->c[3];
-    const real t7 = h->c[4];
-    const real t15 = h->c[5];
-    const real t16 = h->c[6];
-    const real t17 = h->c[7];
-    const real t18 = h->c[8];
-    const real t19 = h->c[9];
-    const real t20 = h->c[10];
-    const real t21 = h->c[11];
-    const real t22 = h->c[12];
-    const real t23 = h->c[13];
-    const real t24 = h->c[14];
-    const real t25 = h->c[15];
-    const real t26 = h->c[16];
-    const real t27 = h->c[17];
-    const real t28 = h->c[18];
     /* the checks of nhm_reduced_plant_valve but those of p (done by nhm_reduced_plant_valve_hoist), in its order */
     const real nhm_in = (((y1 + v1) + (p3 + p1)) + ((xv1 + dxv1) + uc1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -336,23 +314,41 @@ int nhm_reduced_plant_valve_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t3 = p1 - p3;
     const real t4 = nhm_ssqrt(t3);
-    const real t8 = nhm_fmax(0, xv1);
-    const real t9 = nhm_fmin(0, xv1);
-    const real t11 = nhm_sign(dxv1);
-    const real t12 = nhm_fmin(1, t11 + 1)*nhm_fmin(1, nhm_sign(t15 + xv1) + 1);
-    const real t13 = nhm_fmin(1, 1 - t11)*nhm_fmin(1, nhm_sign(t15 - xv1) + 1);
-    const real t14 = dxv1*t16 + t17*(uc1 - xv1);
+    const real t9 = nhm_sign(dxv1);
+    const real t13 = h->c[5];
+    const real t10 = nhm_fmin(1, t9 + 1)*nhm_fmin(1, nhm_sign(t13 + xv1) + 1);
+    const real t11 = nhm_fmin(1, 1 - t9)*nhm_fmin(1, nhm_sign(t13 - xv1) + 1);
+    const real t14 = h->c[6];
+    const real t15 = h->c[7];
+    const real t12 = dxv1*t14 + t15*(uc1 - xv1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t18*(A1*p1 + p3*t19 + t20*v1 + t21*v1 + t22*y1 + t23*nhm_sign(v1));
-    const real dp3 = t26*(t0*v1 - t2*t3 + t25*(NHM_SQRT(p3)*t8 + t9*NHM_SQRT(-p3 + t24)) + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t2*t3 + t27*t4 + t28*v1 + t7*(NHM_SQRT(p1)*t9 + t8*NHM_SQRT(-p1 + t24)))/(y01 + y1);
-    const real dxv1_ = dxv1*(-t12 - t13 + 1);
-    const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t16 = h->c[8];
+    const real t17 = h->c[9];
+    const real t18 = h->c[10];
+    const real t19 = h->c[11];
+    const real t20 = h->c[12];
+    const real t21 = h->c[13];
+    const real dv1 = t16*(A1*p1 + p3*t17 + t18*v1 + t19*v1 + t20*y1 + t21*nhm_sign(v1));
+    const real t0 = h->c[0];
+    const real t2 = h->c[2];
+    const real t22 = h->c[14];
+    const real t23 = h->c[15];
+    const real t24 = h->c[16];
+    const real t6 = h->c[3];
+    const real dp3 = t24*(t0*v1 - t2*t3 + t22*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t23) + t4*t6)/(y01 - y1);
+    const real t1 = h->c[1];
+    const real t25 = h->c[17];
+    const real t26 = h->c[18];
+    const real t8 = h->c[4];
+    const real dp1 = t1*(t2*t3 + t25*t4 + t26*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t23 : p1))/(y01 + y1);
+    const real dxv1_ = dxv1*(-t10 - t11 + 1);
+    const real ddxv1 = -t10*nhm_fmax(0, t12) - t11*nhm_fmin(0, t12) + t12;
 
     /* defensive: outputs are written all together or not at all; their sum is finite
      * unless one is not (or it overflows: then the per-element test decides) */

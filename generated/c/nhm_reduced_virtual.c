@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
@@ -360,42 +360,8 @@ int nhm_reduced_virtual_eval(
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Fhat1 = dhat[0]; /* [N] */
     const real Dhat1 = dhat[1]; /* [Pa/s] */
-    const real k1 = h->p[0]; /* [N/m] */
-    const real A1 = h->p[3]; /* [m^2] */
-    const real phi1 = h->p[4]; /* [1] */
     const real y01 = h->p[5]; /* [m] */
-    const real beta = h->p[7]; /* [Pa] */
-    const real Cd1 = h->p[10]; /* [1] */
-    const real Ad1 = h->p[11]; /* [m^2] */
     const real ps = h->p[12]; /* [Pa] */
-    const real xv_max = h->p[14]; /* [m] */
-    const real L1 = h->p[17]; /* [1/s] */
-    const real L2 = h->p[18]; /* [1/s] */
-    const real L3 = h->p[19]; /* [1/s] */
-    const real gF1 = h->p[23]; /* [N/m] */
-    const real sF1 = h->p[24]; /* [1/s] */
-    const real Fmax1 = h->p[25]; /* [N] */
-    const real t3 = h->c[0];
-    const real t5 = h->c[1];
-    const real t6 = h->c[2];
-    const real t7 = h->c[3];
-    const real t9 = h->c[4];
-    const real t10 = h->c[5];
-    const real t11 = h->c[6];
-    const real t13 = h->c[7];
-    const real t14 = h->c[8];
-    const real t16 = h->c[9];
-    const real t18 = h->c[10];
-    const real t22 = h->c[11];
-    const real t23 = h->c[12];
-    const real t32 = h->c[13];
-    const real t36 = h->c[14];
-    const real t44 = h->c[15];
-    const real t45 = h->c[16];
-    const real t46 = h->c[17];
-    const real t47 = h->c[18];
-    const real t48 = h->c[19];
-    const real t49 = h->c[20];
     /* the checks of nhm_reduced_virtual but those of p (done by nhm_reduced_virtual_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Fhat1 + Dhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -417,40 +383,74 @@ int nhm_reduced_virtual_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t0 = -r_d0 + y1;
+    const real L1 = h->p[17]; /* [1/s] */
     const real t1 = L1*t0 - r_d1;
     const real t2 = L1*r_d1 - L1*v1 + r_d2;
     const real t4 = t1 + v1;
+    const real t6 = h->c[2];
+    const real t7 = h->c[3];
     const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
+    const real A1 = h->p[3]; /* [m^2] */
+    const real k1 = h->p[0]; /* [N/m] */
+    const real phi1 = h->p[4]; /* [1] */
+    const real t10 = h->c[5];
+    const real t11 = h->c[6];
+    const real t3 = h->c[0];
+    const real t9 = h->c[4];
     const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
+    const real L2 = h->p[18]; /* [1/s] */
+    const real t14 = h->c[8];
+    const real t5 = h->c[1];
     const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
     const real t19 = A1*y1;
+    const real t18 = h->c[10];
     const real t20 = 1/(t18 + t19);
+    const real beta = h->p[7]; /* [Pa] */
     const real t21 = beta*t20;
+    const real t23 = h->c[12];
     const real t24 = t21*t23;
+    const real t44 = h->c[15];
     const real t25 = 1/(-phi1*t19 + t44);
     const real t26 = beta*t25;
     const real t27 = phi1*t26;
     const real t28 = t23*t27;
     const real t29 = NHM_SQRT(p3)*t28;
+    const real t45 = h->c[16];
     const real t30 = t24*NHM_SQRT(-p1 + t45) + t29;
     const real t31 = A1*v1;
+    const real t32 = h->c[13];
     const real t33 = t20*t32;
+    const real Ad1 = h->p[11]; /* [m^2] */
+    const real Cd1 = h->p[10]; /* [1] */
+    const real t22 = h->c[11];
     const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
     const real t35 = t25*t32;
+    const real gF1 = h->p[23]; /* [N/m] */
+    const real sF1 = h->p[24]; /* [1/s] */
     const real t37 = -Fhat1*sF1 + gF1*t4;
     const real t38 = t9*t8.s;
+    const real t46 = h->c[17];
     const real t39 = t38*t7 + t46 + t5;
+    const real Fmax1 = h->p[25]; /* [N] */
+    const real t13 = h->c[7];
+    const real t36 = h->c[14];
+    const real t47 = h->c[18];
+    const real t48 = h->c[19];
     const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*t48*(A1*p1*t3 - t12) + t14*v1*(-t39 + t47);
+    const real L3 = h->p[19]; /* [1/s] */
+    const real t49 = h->c[20];
     const real t41 = (-Dhat1 - L3*(p1 - t15) + p1*t33 - p3*t33 - t14*t4*t49 + t21*t31 + t21*t34 + t40)/t30;
     const real t42 = t28*NHM_SQRT(-p3 + t45);
+    const real xv_max = h->p[14]; /* [m] */
     const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
     const real v1d = -t1;
     const real v1d_dot = t2;
     const real p1d = t15;
+    const real t16 = h->c[9];
     const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
     /* defensive: outputs are written all together or not at all; their sum is finite

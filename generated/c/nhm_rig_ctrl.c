@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
@@ -463,51 +463,6 @@ int nhm_rig_ctrl_eval(
     const real y01 = h->p[6]; /* [m] */
     const real y02 = h->p[7]; /* [m] */
     const real ps = h->p[15]; /* [Pa] */
-    const real xv_max = h->p[16]; /* [m] */
-    const real gQM = h->p[20]; /* [1/s^2] */
-    const real QmaxM = h->p[22]; /* [m/s] */
-    const real gQS = h->p[25]; /* [1/s^2] */
-    const real QmaxS = h->p[27]; /* [m/s] */
-    const real t0 = h->c[0];
-    const real t2 = h->c[1];
-    const real t3 = h->c[2];
-    const real t4 = h->c[3];
-    const real t8 = h->c[4];
-    const real t9 = h->c[5];
-    const real t14 = h->c[6];
-    const real t15 = h->c[7];
-    const real t19 = h->c[8];
-    const real t23 = h->c[9];
-    const real t24 = h->c[10];
-    const real t27 = h->c[11];
-    const real t32 = h->c[12];
-    const real t37 = h->c[13];
-    const real t38 = h->c[14];
-    const real t40 = h->c[15];
-    const real t41 = h->c[16];
-    const real t42 = h->c[17];
-    const real t44 = h->c[18];
-    const real t49 = h->c[19];
-    const real t51 = h->c[20];
-    const real t53 = h->c[21];
-    const real t54 = h->c[22];
-    const real t55 = h->c[23];
-    const real t56 = h->c[24];
-    const real t57 = h->c[25];
-    const real t58 = h->c[26];
-    const real t59 = h->c[27];
-    const real t60 = h->c[28];
-    const real t61 = h->c[29];
-    const real t62 = h->c[30];
-    const real t63 = h->c[31];
-    const real t64 = h->c[32];
-    const real t65 = h->c[33];
-    const real t66 = h->c[34];
-    const real t67 = h->c[35];
-    const real t68 = h->c[36];
-    const real t69 = h->c[37];
-    const real t70 = h->c[38];
-    const real t71 = h->c[39];
     /* the checks of nhm_rig_ctrl but those of p (done by nhm_rig_ctrl_hoist), in its order */
     const real nhm_in = (((((x + z[1]) + y1) + (z[3] + y2)) + ((z[5] + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 +
         r[2])) + ((r[3] + r[4]) + (QhatM + QhatS))));
@@ -540,12 +495,16 @@ int nhm_rig_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t1 = (p1*p1);
+    const real t2 = h->c[1];
+    const real t4 = h->c[3];
     const real t5 = NHM_SQRT(NHM_SQRT(p1*t2 + t1 + t4));
     const real t12 = (p2*p2);
     const real t13 = NHM_SQRT(NHM_SQRT(p2*t2 + t12 + t4));
+    const real t53 = h->c[21];
     const real t25 = t53 + y1 - y2;
+    const real t3 = h->c[2];
     const real t28 = t1 + t3;
     const real t29 = NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t28));
     const real t30 = 1/t29;
@@ -553,20 +512,61 @@ int nhm_rig_ctrl_eval(
     const real t34 = NHM_SQRT(NHM_SQRT(-2*p2*p4 + (p4*p4) + t33));
     const real t35 = 1/t34;
     const real t39 = -r_d0 + x;
+    const real t8 = h->c[4];
+    const real t9 = h->c[5];
     const real t43 = 1/(t29*t8 + t29*t9);
+    const real t14 = h->c[6];
+    const real t15 = h->c[7];
     const real t45 = 1/(t14*t34 + t15*t34);
+    const real t37 = h->c[13];
+    const real t38 = h->c[14];
+    const real t40 = h->c[15];
+    const real t41 = h->c[16];
+    const real t42 = h->c[17];
+    const real t44 = h->c[18];
+    const real t54 = h->c[22];
+    const real t55 = h->c[23];
+    const real t56 = h->c[24];
+    const real t57 = h->c[25];
+    const real t58 = h->c[26];
+    const real t59 = h->c[27];
+    const real t60 = h->c[28];
     const real t46 = -QhatM + p1*t40 + p1*t42*t43 + p2*t45*t59 + p2*t54 + p3*t43*t60 + p3*t55 + p4*t41 + p4*t44*t45 + r_d1 + t37*x + t38*x + t39*t56 + t57*y1 + t58*y2;
+    const real t23 = h->c[9];
+    const real t24 = h->c[10];
+    const real t27 = h->c[11];
+    const real t32 = h->c[12];
+    const real t61 = h->c[29];
+    const real t62 = h->c[30];
+    const real t63 = h->c[31];
+    const real t64 = h->c[32];
+    const real t65 = h->c[33];
+    const real t66 = h->c[34];
+    const real t67 = h->c[35];
+    const real t68 = h->c[36];
     const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t67 + p3*t63 + p4*t35*t68 + p4*t64 + t25*t65 + t46*t66)/(t13*t61 + t13*t62);
+    const real t19 = h->c[8];
+    const real t69 = h->c[37];
     const real t48 = t69*(t13*t19*t47 + t46)/t5;
+    const real gQM = h->p[20]; /* [1/s^2] */
+    const real t70 = h->c[38];
     const real t50 = QhatM*t70 + gQM*t39;
+    const real gQS = h->p[25]; /* [1/s^2] */
+    const real t71 = h->c[39];
     const real t52 = QhatS*t71 + gQS*t25;
 
     /* u: spool positions */
+    const real t0 = h->c[0];
+    const real xv_max = h->p[16]; /* [m] */
     const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t48) + t5*nhm_fmin(0, t48)/NHM_SQRT(NHM_SQRT(t28))));
     const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t13*nhm_fmin(0, t47)/NHM_SQRT(NHM_SQRT(t33)) + nhm_fmax(0, t47)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
+    const real QmaxM = h->p[22]; /* [m/s] */
+    const real t49 = h->c[19];
     const real dQhatM = nhm_fmax(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(-QhatM + QmaxM))) + nhm_fmin(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(QhatM + QmaxM)));
+    const real QmaxS = h->p[27]; /* [m/s] */
+    const real t51 = h->c[20];
     const real dQhatS = nhm_fmax(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(-QhatS + QmaxS))) + nhm_fmin(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(QhatS + QmaxS)));
 
     /* e: tracking and virtual-control errors */

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:7cb9a7ea7c3c1021
+ *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
@@ -252,21 +252,6 @@ int nhm_rig_reduced_ctrl_eval(
     const real Qhat1 = dhat[0]; /* [m/s] */
     const real y01 = h->p[1]; /* [m] */
     const real ps = h->p[7]; /* [Pa] */
-    const real xv_max = h->p[8]; /* [m] */
-    const real gQ1 = h->p[11]; /* [1/s^2] */
-    const real Qmax1 = h->p[13]; /* [m/s] */
-    const real t3 = h->c[0];
-    const real t6 = h->c[1];
-    const real t8 = h->c[2];
-    const real t12 = h->c[3];
-    const real t14 = h->c[4];
-    const real t15 = h->c[5];
-    const real t16 = h->c[6];
-    const real t17 = h->c[7];
-    const real t18 = h->c[8];
-    const real t19 = h->c[9];
-    const real t20 = h->c[10];
-    const real t21 = h->c[11];
     /* the checks of nhm_rig_reduced_ctrl but those of p (done by nhm_rig_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r[2]) + (r[3] + Qhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
@@ -288,19 +273,34 @@ int nhm_rig_reduced_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t2 = (p1*p1);
+    const real t14 = h->c[4];
+    const real t15 = h->c[5];
     const real t4 = NHM_SQRT(NHM_SQRT(p1*t14 + t15 + t2));
     const real t7 = -r_d0 + y1;
+    const real t3 = h->c[0];
     const real t9 = t2 + t3;
     const real t10 = 1/NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t9));
+    const real t16 = h->c[6];
+    const real t17 = h->c[7];
+    const real t18 = h->c[8];
+    const real t19 = h->c[9];
+    const real t6 = h->c[1];
+    const real t8 = h->c[2];
     const real t11 = t19*(-Qhat1 + p1*t10*t8 + p1*t6 + p3*t10*t18 + p3*t16 + r_d1 + t17*t7)/t4;
+    const real gQ1 = h->p[11]; /* [1/s^2] */
+    const real t20 = h->c[10];
     const real t13 = Qhat1*t20 + gQ1*t7;
 
     /* u: spool positions */
+    const real t21 = h->c[11];
+    const real xv_max = h->p[8]; /* [m] */
     const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, t4*nhm_fmin(0, t11)/NHM_SQRT(NHM_SQRT(t9)) + nhm_fmax(0, t11)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
+    const real Qmax1 = h->p[13]; /* [m/s] */
+    const real t12 = h->c[3];
     const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + Qmax1))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */

@@ -26,9 +26,10 @@ from .rewrites import (
     PAIR_CTYPE,
     TanhSech2,
     apply_rewrites,
+    select_roots,
 )
 
-__all__ = ["TEMP_PREFIX", "LoweredFunction", "lower"]
+__all__ = ["TEMP_PREFIX", "LoweredFunction", "c_forms", "lower"]
 
 TEMP_PREFIX = "t"
 """Common-subexpression temporaries are ``t0, t1, ...``; no element may be named so."""
@@ -108,12 +109,27 @@ class ParamCheck:
 
 
 @dataclass(frozen=True)
+class Load:
+    """``const real name = source; /* comment */``: a value ``<name>_eval`` reads from the
+    hoisted struct (``h->c[i]``, ``h->p[i]``)."""
+
+    name: str
+    source: str
+    comment: str = ""
+
+
+@dataclass(frozen=True)
 class Assignment:
-    """``const ctype name = expression;``"""
+    """``const ctype name = expression;``; in ``<name>_eval`` preceded by ``loads``: the
+    hoisted values it is the first to read. Read there, not at the top, because the C
+    compiler keeps each local where it is declared: read at the top and used at the end,
+    every one of them was held in a register or spilled to the stack across the checks
+    and the code before its use (gcc -O2 on nhm_plant: one store and one reload each)."""
 
     name: str
     expression: str
     ctype: str = "real"
+    loads: tuple[Load, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -130,7 +146,9 @@ class LoweredFunction:
     once, by ``<name>`` as locals), ``stored`` the ones the per-call code reads, as
     ``(index in the hoisted struct's c, name)``; ``temporaries`` and ``results`` are the
     per-call code. ``hoist_params``/``eval_params`` are the parameter elements each of
-    ``<name>_hoist``/``<name>_eval`` reads into locals. ``fast_state``,
+    ``<name>_hoist``/``<name>_eval`` reads into locals before the checks (for the
+    latter, the ones the domain bounds read; the others it reads where first used, as
+    the stored constants: :attr:`Assignment.loads`). ``fast_state``,
     ``fast_state_strict``/``_loose`` and ``fast_params``, ``fast_param_strict``/``_loose``
     split the fast-path checks between them.
     """
@@ -291,8 +309,30 @@ def _cse(spec: FunctionSpec) -> tuple[list[sp.Expr], Hoisted, Grouping]:
     form :func:`~nhm_sym.emit.c.hoist.choose_grouping` picks)."""
     exprs = [e for port in spec.outputs for e in port.entries]
     params = frozenset(e for e in spec.params.entries if isinstance(e, sp.Symbol))
-    h, grouping = choose_grouping(apply_rewrites(exprs, C_REWRITES), params, TEMP_PREFIX)
+    h, grouping = choose_grouping(c_forms(spec), params, TEMP_PREFIX)
     return exprs, h, grouping
+
+
+def c_forms(spec: FunctionSpec) -> list[sp.Expr]:
+    """The outputs' entries after the rewrite passes, before ``cse``: :data:`C_REWRITES`,
+    then :func:`~nhm_sym.emit.c.rewrites.select_roots` with what the domain keeps
+    nonnegative."""
+    exprs = [e for port in spec.outputs for e in port.entries]
+    return select_roots(apply_rewrites(exprs, C_REWRITES), _nonnegative(spec))
+
+
+def _nonnegative(spec: FunctionSpec) -> frozenset[sp.Expr]:
+    """Expressions finite and >= 0 for every input the domain checks pass: each input
+    ``s`` checked to lie in ``[0, hi]``, and ``hi - s`` (``s <= hi`` makes the rounded
+    difference >= 0, and both in ``[0, hi]`` keeps it finite)."""
+    out: set[sp.Expr] = set()
+    for port_name, index, bound in spec.domain:
+        if bound.lower != 0:
+            continue
+        port = next(p for p in spec.all_inputs if p.name == port_name)
+        s = port.entries[index]
+        out |= {s, bound.upper - s}
+    return frozenset(out)
 
 
 def _fast(items: Sequence[str], combine: str) -> str:
@@ -374,17 +414,35 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
             fast_domain.append(f"(int)({lo} {op} {v}) & (int)({v} {op} {hi})")
         domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", comment(bound.what), margins))
     constants = tuple(Assignment(str(sym), printer.doprint(sub)) for sym, sub in h.constants)
+    checked: set[sp.Basic] = set()
+    for _, _, bound in spec.domain:
+        checked |= bound.lower.free_symbols | bound.upper.free_symbols
+    by_symbol = dict(zip(spec.params.entries, params.elements, strict=True))
+    pending: dict[sp.Basic, Load] = {
+        sym: Load(el.local, f"h->p[{el.index}]", f"[{el.unit}]")
+        for sym, el in by_symbol.items() if sym in state_used and sym not in checked
+    }  # fmt: skip
+    pending.update({sym: Load(str(sym), f"h->c[{i}]") for i, sym in enumerate(h.stored)})
+
+    def loads(expr: sp.Basic) -> tuple[Load, ...]:
+        first = sorted((s for s in expr.free_symbols if s in pending), key=sp.default_sort_key)
+        return tuple(pending.pop(s) for s in first)
+
     temps = tuple(
-        Assignment(str(sym), printer.doprint(sub), _ctype(sub)) for sym, sub in h.temporaries
+        Assignment(str(sym), printer.doprint(sub), _ctype(sub), loads(sub))
+        for sym, sub in h.temporaries
     )
     results = []
     k = 0
     for cport in outputs:
         row = []
         for el in cport.elements:
-            row.append(Assignment(el.local, printer.doprint(h.outputs[k])))
+            row.append(Assignment(el.local, printer.doprint(h.outputs[k]), "real",
+                                  loads(h.outputs[k])))  # fmt: skip
             k += 1
         results.append(tuple(row))
+    if pending:
+        raise GenerationError(f"{spec.name}: hoisted values read by nothing: {list(pending)}")
     defaults = tuple(
         c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
@@ -408,7 +466,8 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     hoist_names = {el.name for el in hoist_params}
     hoist_values = [el.local if el.name in hoist_names else f"p[{el.index}]"
                     for el in params.elements]  # fmt: skip
-    eval_params = tuple(el for el in params.elements if entries[el.name] in state_used)
+    eval_params = tuple(el for el in params.elements
+                        if entries[el.name] in state_used & checked)  # fmt: skip
     stored = tuple(enumerate(str(sym) for sym in h.stored))
     ops_eval = int(sp.count_ops(state_exprs))
     return LoweredFunction(

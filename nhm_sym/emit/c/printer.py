@@ -14,7 +14,7 @@ from sympy.printing.precedence import PRECEDENCE
 
 from ...errors import GenerationError
 from ...symbols import SignedSqrt
-from .rewrites import PairSech2, PairTanh, ParamGroup, Sech2, TanhSech2
+from .rewrites import PairSech2, PairTanh, ParamGroup, RootSelect, Sech2, TanhSech2
 
 __all__ = ["MAX_MUL_POWER", "CPrinter", "c_literal", "check_nodes", "comment", "literal"]
 
@@ -126,6 +126,11 @@ class CPrinter(C99CodePrinter):
     def _print_PairSech2(self, expr: PairSech2) -> str:
         return self._member("s", expr)
 
+    def _print_RootSelect(self, expr: RootSelect) -> str:
+        a, x, y = (self._print(arg) for arg in expr.args)
+        # one root of the selected argument: the comparison and the select are branch-free
+        return f"NHM_SQRT({a} > 0 ? {x} : {y})"
+
     def _print_ParamGroup(self, expr: ParamGroup) -> str:
         return f"({self._print(expr.args[0])})"
 
@@ -171,7 +176,8 @@ class CPrinter(C99CodePrinter):
 
 
 _FUNCTIONS = (sp.exp, sp.log, sp.tanh, sp.cosh, Sech2, TanhSech2, PairTanh, PairSech2,
-              ParamGroup, sp.sin, sp.cos, sp.Abs, sp.sign, SignedSqrt, sp.Max, sp.Min)  # fmt: skip
+              ParamGroup, RootSelect, sp.sin, sp.cos, sp.Abs, sp.sign, SignedSqrt, sp.Max,
+              sp.Min)  # fmt: skip
 _ARITHMETIC = (sp.Add, sp.Mul, sp.Pow, sp.Symbol, sp.Number, sp.NumberSymbol)
 
 

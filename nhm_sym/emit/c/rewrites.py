@@ -24,6 +24,7 @@ __all__ = [
     "PARAM_REWRITES",
     "ParamGroup",
     "ParamRewrite",
+    "RootSelect",
     "PairSech2",
     "PairTanh",
     "Rewrite",
@@ -33,6 +34,7 @@ __all__ = [
     "apply_rewrites",
     "group_parameters",
     "pair_tanh_sech2",
+    "select_roots",
     "stable_forms",
 ]
 
@@ -80,6 +82,19 @@ class ParamGroup(sp.Function):
     hoisting to take. Prints as its argument in parentheses (so C computes it first)."""
 
     nargs = 1
+
+
+class RootSelect(sp.Function):
+    """``sqrt(X)`` if ``a > 0`` else ``sqrt(Y)``, inert: written by :func:`select_roots`
+    for a valve's two orifices (C: ``NHM_SQRT(a > 0 ? X : Y)``, one root where the sum
+    ``Max(0, a)*sqrt(X) + Min(0, a)*sqrt(Y)`` took two)."""
+
+    nargs = 3
+
+    def _eval_rewrite_as_Piecewise(
+        self, a: sp.Expr, x: sp.Expr, y: sp.Expr, **kwargs: Any
+    ) -> sp.Expr:
+        return sp.Piecewise((sp.sqrt(x), a > 0), (sp.sqrt(y), True))
 
 
 PAIR_CTYPE = "nhm_tanh_sech2_pair"
@@ -168,6 +183,48 @@ def pair_tanh_sech2(exprs: Sequence[sp.Expr]) -> list[sp.Expr]:
         if isinstance(node, Sech2) and node.args[0] in both:
             return PairSech2(TanhSech2(node.args[0]))
         return node
+
+    return _rebuild(exprs, transform)
+
+
+def _gated_root(term: sp.Basic) -> tuple[type, sp.Expr, sp.Expr] | None:
+    """``(Max or Min, a, X)`` if ``term`` is ``Max(0, a)*sqrt(X)`` or ``Min(0, a)*sqrt(X)``."""
+    if not (isinstance(term, sp.Mul) and len(term.args) == 2):
+        return None
+    gate = next((f for f in term.args if isinstance(f, (sp.Max, sp.Min))), None)
+    root = next((f for f in term.args if isinstance(f, sp.Pow) and f.exp == sp.S.Half), None)
+    if gate is None or root is None or len(gate.args) != 2 or sp.S.Zero not in gate.args:
+        return None
+    a = gate.args[1] if gate.args[0] == sp.S.Zero else gate.args[0]
+    return type(gate), a, root.base
+
+
+def select_roots(exprs: Sequence[sp.Expr], nonnegative: frozenset[sp.Expr]) -> list[sp.Expr]:
+    """Every sum ``Max(0, a)*sqrt(X) + Min(0, a)*sqrt(Y)`` (a valve's flow: the spool
+    opening ``a`` feeds one orifice or the other) written as ``a*RootSelect(a, X, Y)``, one
+    square root for two, where ``X`` and ``Y`` are both in ``nonnegative``: expressions the
+    function's domain checks keep finite and >= 0 (a pressure in ``[0, ps]``, ``ps`` minus
+    it), so that the root not taken is finite and its product with the zero gate is 0.
+
+    The same value for every input that passes the checks: for ``a > 0`` the sum is
+    ``a*sqrt(X) + 0*sqrt(Y) = a*sqrt(X)`` exactly, for ``a < 0`` ``a*sqrt(Y)``, for
+    ``a = 0`` zero (its sign may differ), for NaN ``a`` NaN. Without that guarantee a root
+    of a negative number in the branch not taken would make the sum NaN (status 3) and the
+    select a number, so other sums are left as they are."""
+
+    def transform(node: sp.Basic) -> sp.Basic:
+        if not (isinstance(node, sp.Add) and len(node.args) == 2):
+            return node
+        parts = [_gated_root(t) for t in node.args]
+        if parts[0] is None or parts[1] is None:
+            return node
+        gates = {kind: (a, x) for kind, a, x in parts}  # type: ignore[misc]
+        if set(gates) != {sp.Max, sp.Min} or gates[sp.Max][0] != gates[sp.Min][0]:
+            return node
+        (a, x), (_, y) = gates[sp.Max], gates[sp.Min]
+        if x not in nonnegative or y not in nonnegative:
+            return node
+        return a * RootSelect(a, x, y)
 
     return _rebuild(exprs, transform)
 
