@@ -14,7 +14,9 @@ reference and estimates :data:`MID_TIME` into the 10 mm step on the LuGre plant,
 design closing the loop at 1 kHz and the paper's fed the same measurements), and
 ``saturated``: the laws at ``mid_motion`` with every smoothing width scaled by
 :data:`SATURATE`, so each ``tanh`` sits in its saturated branch; the plants (which
-smooth nothing) at ``mid_motion`` with the spools at the stroke.
+smooth nothing) at ``mid_motion`` with the spools at the stroke. Each servo-valve plant
+(``<plant>_valve``) at the point of its plant, each spool at rest at its plant's opening
+(:func:`with_valves`).
 
 The controller step (``step.c``): ``<prefix>_step`` of our full design at 1 kHz on
 measurements recorded along the step, the struct restored from its recorded bytes every
@@ -67,6 +69,11 @@ FAMILIES = {
     "reduced": ("ours_reduced", "paper_reduced", "nhm_reduced_plant", "nhm_reduced_plant_lugre"),
 }
 """State family -> (our design, the paper's on the same states, Coulomb plant, LuGre plant)."""
+RIG = {"full": "ours_rig", "reduced": "ours_rig_reduced"}
+"""State family -> our rig design, fed the same measurements as the paper's (its laws
+smooth nothing, so their ``saturated`` point is their ``mid_motion`` one)."""
+STEPPED = {"ours": "full", "ours_rig": "full", "ours_rig_reduced": "reduced"}
+"""The designs whose controller step is timed, and the family whose recording drives it."""
 BENCH_DIR = Path(__file__).resolve().parent
 BUILD = cloop.BUILD_DIR / "hoisting"
 
@@ -81,8 +88,10 @@ def _law_inputs(design: str, y: np.ndarray, ctl: Controller) -> list[np.ndarray]
 
 def _mid_motion(family: str) -> dict[str, Any]:
     """Our design's loop on the LuGre plant to :data:`MID_TIME`; every function's inputs
-    there, and the recorded measurements and struct of the step benchmark."""
+    there, and the recorded measurements and structs (double, float) of the designs of
+    :data:`STEPPED` in ``family``, for the step benchmark."""
     ours, paper, coulomb, lugre = FAMILIES[family]
+    rig = RIG[family]
     actual = Parameters().perturbed(**experiments.TARGET_CASE)
     x0 = experiments.initial_state(ours, **experiments.TARGET_CASE)
     if x0 is None:
@@ -91,10 +100,12 @@ def _mid_motion(family: str) -> dict[str, Any]:
     names = sim.function_info(sim.designs()[ours].controller).inputs[0].elements
     setpoint = experiments.STEP.initial + experiments.STEP.amplitude
     y0 = plant.measure(names)
-    ctls = {d: Controller(d, DT, y0=y0, rate=experiments.STEP.rate) for d in (ours, paper)}
-    single = Controller(ours, DT, y0=y0, rate=experiments.STEP.rate, precision="float")
+    ctls = {d: Controller(d, DT, y0=y0, rate=experiments.STEP.rate) for d in (ours, paper, rig)}
+    stepped = [d for d, f in STEPPED.items() if f == family]
+    singles = {d: Controller(d, DT, y0=y0, rate=experiments.STEP.rate, precision="float")
+               for d in stepped}  # fmt: skip
     u = np.zeros(2)
-    record: list[tuple[np.ndarray, bytes, bytes]] = []
+    record: list[tuple[np.ndarray, dict[str, dict[str, bytes]]]] = []
     steps = int(round(MID_TIME / DT))
     out: dict[str, Any] = {}
     for k in range(steps + STEP_VARIANTS):
@@ -108,8 +119,10 @@ def _mid_motion(family: str) -> dict[str, Any]:
                           u.copy(), sim.param_vector(sim.function_info(coulomb), actual)],
             }  # fmt: skip
         if k >= steps:
-            record.append((y, ctls[ours].raw(), single.raw()))
-        single.step(y, setpoint)  # float, alongside: its struct for the float step
+            record.append((y, {d: {"double": ctls[d].raw(), "float": singles[d].raw()}
+                               for d in stepped}))  # fmt: skip
+        for single in singles.values():
+            single.step(y, setpoint)  # float, alongside: its struct for the float step
         for d, c in ctls.items():
             cmd = c.step(y, setpoint)
             if d == ours:
@@ -123,7 +136,7 @@ def _mid_motion(family: str) -> dict[str, Any]:
 def _hold(family: str) -> dict[str, Any]:
     ours, paper, coulomb, lugre = FAMILIES[family]
     out: dict[str, Any] = {"laws": {}, "plants": {}}
-    for d in (ours, paper):
+    for d in (ours, paper, RIG[family]):
         ctl = Controller(d, DT, rate=experiments.STEP.rate)
         out["laws"][d] = _law_inputs(d, default_start(d), ctl)
     for name in (coulomb, lugre):
@@ -148,18 +161,57 @@ def _saturated(mid: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+VALVE_SUFFIX = "_valve"
+"""A servo-valve plant is its plant's name plus this (``sim.plants()``)."""
+SPOOL_STATES = ("xv", "dxv")
+"""Per spool, the valve plant's states after its plant's: opening and its rate."""
+STROKE_MARGIN = 1e-6
+"""Relative: a spool state at the stroke sits this far inside it, because the loop scales
+the states by up to ``1 + 1.5e-8`` per variant (``loop.c``), which would leave the domain
+``|xv| <= xv_max`` there and time the domain error instead."""
+
+
+def _valve_inputs(name: str, x: np.ndarray, u: np.ndarray, params: Parameters) -> list[np.ndarray]:
+    """The valve plant ``name``'s inputs at its plant's state ``x`` and spool openings
+    ``u``: each spool at rest there (rate 0, commanded where it is), just inside the stroke
+    where ``u`` is at it (``saturated``: :data:`STROKE_MARGIN`)."""
+    info = sim.function_info(name)
+    inside = params.xv_max * (1 - STROKE_MARGIN)
+    xv = np.clip(u, -inside, inside)
+    spools = np.ravel(np.column_stack([xv, np.zeros_like(xv)]))
+    want = [f"{s}{i + 1}" for i in range(len(u)) for s in SPOOL_STATES]
+    got = list(info.inputs[0].elements[len(x) :])
+    if got != want:
+        raise RuntimeError(f"{name}: states after its plant's are {got}, not {want}")
+    return [np.concatenate([x, spools]), xv, sim.param_vector(info, params)]
+
+
+def with_valves(
+    plants: Mapping[str, list[np.ndarray]], params: Parameters
+) -> dict[str, list[np.ndarray]]:
+    """``plants`` and, for each with a servo-valve twin, the twin at the same point."""
+    out = dict(plants)
+    emitted = set(sim.plants().values())
+    for name, (x, u, _) in plants.items():
+        if name + VALVE_SUFFIX in emitted:
+            out[name + VALVE_SUFFIX] = _valve_inputs(name + VALVE_SUFFIX, x, u, params)
+    return out
+
+
 def operating_points() -> tuple[dict[str, dict[str, list[np.ndarray]]], dict[str, Any]]:
     """``{point: {function: inputs}}`` for every law and plant, and the step recordings."""
     points: dict[str, dict[str, list[np.ndarray]]] = {p: {} for p in POINTS}
     recordings = {}
+    actual = Parameters().perturbed(**experiments.TARGET_CASE)
     for family in FAMILIES:
         mid = _mid_motion(family)
         recordings[family] = mid
-        for point, data in (("hold", _hold(family)), ("mid_motion", mid),
-                            ("saturated", _saturated(mid))):  # fmt: skip
+        for point, data, params in (("hold", _hold(family), Parameters()),
+                                    ("mid_motion", mid, actual),
+                                    ("saturated", _saturated(mid), actual)):  # fmt: skip
             for d, inputs in data["laws"].items():
                 points[point][sim.designs()[d].controller] = inputs
-            points[point].update(data["plants"])
+            points[point].update(with_valves(data["plants"], params))
     return points, recordings
 
 
@@ -186,6 +238,14 @@ def eval_implementation(spec: FunctionSpec, c_dir: Path) -> cloop.Implementation
                                 f"{spec.name}_eval({', '.join(args)})")  # fmt: skip
 
 
+def has_before(name: str) -> bool:
+    """Whether ``generated/c`` at :data:`BEFORE` holds ``name`` (the servo-valve plants
+    came after it)."""
+    proc = subprocess.run(["git", "cat-file", "-e", f"{BEFORE}:generated/c/{name}.c"],
+                          cwd=BENCH_DIR.parent, capture_output=True)  # fmt: skip
+    return proc.returncode == 0
+
+
 def before_implementation(spec: FunctionSpec, root: Path) -> cloop.Implementation:
     """The C at :data:`BEFORE`, its function renamed ``<name>_before`` (it links beside ours)."""
     out = root / spec.name
@@ -210,11 +270,14 @@ def _git_show(path: str) -> str:
 
 
 def implementations(spec: FunctionSpec, c_dir: Path, root: Path) -> list[cloop.Implementation]:
+    """Ours (one-call and per-call path), the C before hoisting where it exists, CasADi's C
+    and the empty callee (last)."""
     f = casadi_function(spec)
+    before = [before_implementation(spec, root / "before")] if has_before(spec.name) else []
     return [
         percall.ours_implementation(spec, c_dir),
         eval_implementation(spec, c_dir),
-        before_implementation(spec, root / "before"),
+        *before,
         cloop.casadi_implementation(f, root / "casadi_c" / spec.name),
         cloop.noop_implementation(root / "noop"),
     ]
@@ -248,7 +311,9 @@ def per_call(
                     _check(f"{spec.name} via {label} at {point}", r.outputs, want, scales)
             rows[f"{point}@{flags}"] = {
                 "ns": {k: r.median_ns for k, r in runs.items()},
-                "ratio": {k: _paired(runs, k) for k in ("our_eval", "our_c", "before")},
+                "ratio": {
+                    k: _paired(runs, k) for k in ("our_eval", "our_c", "before") if k in runs
+                },
             }
     return rows
 
@@ -284,8 +349,8 @@ def _bytes(data: bytes) -> str:
 def step_header(design: str, precision: str, recording: Mapping[str, Any]) -> str:
     """``bench_step.h``: the controller, its recorded struct and measurements."""
     prefix = generated.manifest()["designs"][design]["stateful_controller"]
-    ys = [y for y, _, _ in recording["record"][:STEP_VARIANTS]]
-    raw = recording["record"][0][1 if precision == "double" else 2]
+    ys = [y for y, _ in recording["record"][:STEP_VARIANTS]]
+    raw = recording["record"][0][1][design][precision]
     rows = ",\n    ".join("{" + ", ".join(repr(float(v)) for v in y) + "}" for y in ys)
     return "\n".join([
         f'#include "{prefix}.h"',
@@ -349,8 +414,7 @@ def run(settings: percall.Settings, names: Sequence[str], root: Path = BUILD) ->
     functions = {}
     profiles = {}
     prof_missing = profile.available()
-    # the servo-valve plants came after the C before hoisting and have no operating points
-    # of FAMILIES: they are left out here, named in the section
+    # a function with no operating point here is left out, named in the section
     skipped = [n for n in names if n not in points["hold"]]
     for name in [n for n in names if n in points["hold"]]:
         spec = function_spec(name)
@@ -359,10 +423,12 @@ def run(settings: percall.Settings, names: Sequence[str], root: Path = BUILD) ->
                                    root)  # fmt: skip
         if prof_missing is None:
             profiles[name] = instructions(spec, points["mid_motion"][name], c_dir, root)
-    step = controller_step(recordings["full"], settings, root)
+    steps = {d: controller_step(recordings[family], settings, root / d, d)
+             for d, family in STEPPED.items()}  # fmt: skip
     return {"before": BEFORE, "points": list(POINTS), "flags": list(settings.flags),
             "functions": functions, "instructions": profiles,
-            "instructions_missing": prof_missing, "step": step, "skipped": skipped,
+            "instructions_missing": prof_missing, "step": steps.pop("ours"),
+            "rig_steps": steps, "skipped": skipped,
             "load_average": [load0, os.getloadavg()[0]]}  # fmt: skip
 
 
@@ -392,7 +458,13 @@ def targets(section: Mapping[str, Any]) -> list[dict[str, Any]]:
     return out
 
 
+NOT_MEASURED = "n/a"
+"""A table cell with no implementation to measure (no C before hoisting)."""
+
+
 def _cell(ns: Mapping[str, float], ratio: Mapping[str, float], label: str) -> str:
+    if label not in ns:
+        return NOT_MEASURED
     return f"{ns[label]:.0f} ({ratio[label]:.2f})"
 
 
@@ -421,8 +493,13 @@ def markdown(section: Mapping[str, Any]) -> list[str]:
                   "round's ratio can pair a slowed block with an unslowed one; the "
                   "instruction counts are unaffected).", ""]  # fmt: skip
     if section.get("skipped"):
-        lines += [f"Not measured here (no operating point, no C before hoisting): "
+        lines += [f"Not measured here (no operating point): "
                   f"{', '.join(section['skipped'])}.", ""]  # fmt: skip
+    absent = [n for n, rows in section["functions"].items()
+              if not any("before" in r["ns"] for r in rows.values())]  # fmt: skip
+    if absent:
+        lines += [f"No C before hoisting (the function came after it): {', '.join(absent)}.",
+                  ""]  # fmt: skip
     for flags in section["flags"]:
         header = ["function", *(f"{p}: eval" for p in points), *(f"{p}: one-call" for p in points),
                   *(f"{p}: before" for p in points), *(f"{p}: CasADi" for p in points)]  # fmt: skip
@@ -444,13 +521,20 @@ def markdown(section: Mapping[str, Any]) -> list[str]:
         lines += ["| function | before hoisting | one-call | eval (hoisted) | CasADi C |",
                   "| :--- | ---: | ---: | ---: | ---: |"]  # fmt: skip
         for name, row in section["instructions"].items():
-            lines.append(f"| {name} | {row['before']:.0f} | {row['our_c']:.0f} | "
+            before = f"{row['before']:.0f}" if "before" in row else NOT_MEASURED
+            lines.append(f"| {name} | {before} | {row['our_c']:.0f} | "
                          f"{row['our_eval']:.0f} | {row['casadi_c']:.0f} |")  # fmt: skip
         lines.append("")
     lines += ["### Controller step (`nhm_ours_controller_step`, complete system), ns per step", "",
               "| build | step | restore alone |", "| :--- | ---: | ---: |"]  # fmt: skip
     for key, row in section["step"].items():
         lines.append(f"| {key} | {row['step']:.1f} | {row['restore']:.1f} |")
+    for design, rows in section.get("rig_steps", {}).items():
+        prefix = generated.manifest()["designs"][design]["stateful_controller"]
+        lines += ["", f"`{prefix}_step` ({design}, on the measurements of the same loop):", "",
+                  "| build | step | restore alone |", "| :--- | ---: | ---: |"]  # fmt: skip
+        for key, row in rows.items():
+            lines.append(f"| {key} | {row['step']:.1f} | {row['restore']:.1f} |")
     lines += ["", f"The step loop cycles through {STEP_VARIANTS} recorded measurements and "
               "restores the recorded struct before each cycle; `restore alone` is that loop "
               "without the step, included in `step`. On this shared machine the ns columns "
