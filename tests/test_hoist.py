@@ -275,11 +275,11 @@ GROUPING_RECORD = re.compile(
 )
 
 
-@pytest.mark.parametrize("name", ["nhm_reduced_plant", "nhm_virtual", "nhm_reduced_ctrl"])
+@pytest.mark.parametrize("name", ["nhm_reduced_plant", "nhm_virtual", "nhm_ctrl"])
 def test_grouping_is_chosen_by_the_per_call_count(name: str) -> None:
     """The emitted C is grouped exactly where grouping leaves fewer operations per call
-    (nhm_reduced_plant and nhm_reduced_ctrl gain, nhm_virtual would lose), and its recorded
-    per-call count is the chosen form's."""
+    (nhm_ctrl gains; nhm_reduced_plant and nhm_virtual would lose, now that the split groups
+    parameter factors after cse too), and its recorded per-call count is the chosen form's."""
     from nhm_sym.emit.c.lower import c_forms
 
     spec = _spec(name)
@@ -313,10 +313,12 @@ def test_choose_grouping_decides_by_count_and_keeps_ties_plain() -> None:
     k, a = sp.symbols("k a", positive=True)
     x = sp.Symbol("x", real=True)
     params = frozenset({k, a})
-    # k*a*x: grouped, k*a is hoisted and one product is left per call (two ungrouped)
+    # k*a*x: k*a is hoisted either way (grouped before cse, or by the split after it), one
+    # product is left per call: a tie, so the plain form
     h, g = choose_grouping([k * a * x], params, "t")
-    assert (g.grouped, g.ops_grouped, g.ops_plain) == (True, 1, 2)
+    assert (g.grouped, g.ops_grouped, g.ops_plain) == (False, 1, 1)
     assert [str(e) for e in h.outputs] == [f"{h.constants[0][0]}*x"]
+    assert h.constants[0][1] == k * a
     # k*x: nothing to group, the same count both ways: the plain form
     h, g = choose_grouping([k * x], params, "t")
     assert (g.grouped, g.ops_grouped, g.ops_plain) == (False, 1, 1)

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H
@@ -144,11 +144,17 @@ static inline nhm_tanh_sech2_pair nhm_tanh_sech2(real a)
     return r;
 }
 
-/* min(a, b) as one minsd, for the checks' fast path only: it drops a NaN (returns b),
- * which is harmless there because the same path tests every input for NaN and Inf. */
+/* min(a, b) and max(a, b) as one minsd/maxsd, for the checks' fast path only: they drop a
+ * NaN (return b), which is harmless there because the same path tests every input for NaN
+ * and Inf. */
 static inline real nhm_min2(real a, real b)
 {
     return a < b ? a : b;
+}
+
+static inline real nhm_max2(real a, real b)
+{
+    return a > b ? a : b;
 }
 
 /* Signed square root sign(d)*sqrt(|d|): orifice flow in either direction. */

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 14074 operations (sympy count_ops) before cse, 717 after, 498 of them
+ * 14074 operations (sympy count_ops) before cse, 718 after, 498 of them
  * per call of nhm_ctrl_eval (the rest, of parameters only, in nhm_ctrl_hoist).
  * Parameter-only factors grouped before cse: yes (498 operations per call
- * grouped, 549 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 508 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_ctrl.h"
 
@@ -120,17 +120,17 @@ int nhm_ctrl(
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(d1,
         d2), m1)), nhm_min2(nhm_min2(nhm_min2(m2, A1), A2), nhm_min2(phi1, phi2))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(nhm_min2(beta, Cd), w)),
-        nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), Cd2), nhm_min2(Ad2, ps)))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max, L1), L2), nhm_min2(nhm_min2(L3, L4),
-        W2)), nhm_min2(nhm_min2(nhm_min2(W3, W4), L5), nhm_min2(L6, L7))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(W6, W7), eps_f), nhm_min2(nhm_min2(Fmax, Flay), DmaxM)),
-        nhm_min2(nhm_min2(nhm_min2(DmaxS, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
-        y2))))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), D1), nhm_min2(nhm_min2(D2,
-        C01), C02)), nhm_min2(nhm_min2(nhm_min2(c01, c02), gFM), nhm_min2(gFS, sF))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(gDM, gDS), sD), nhm_min2(nhm_min2(p3, ps - p3), p4)),
-        nhm_min2(nhm_min2(nhm_min2(ps - p4, p1), ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(beta, Cd)),
+        nhm_min2(nhm_min2(nhm_min2(w, Cd1), Ad1), nhm_min2(Cd2, Ad2)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, xv_max), L1), nhm_min2(nhm_min2(L2, L3),
+        L4)), nhm_min2(nhm_min2(nhm_min2(W2, W3), W4), nhm_min2(L5, L6))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(L7, W6), W7), nhm_min2(eps_f, Fmax)),
+        nhm_min2(nhm_min2(nhm_min2(Flay, DmaxM), DmaxS), nhm_min2(y01 - NHM_FABS(y1), y02 -
+        NHM_FABS(y2)))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), nhm_min2(D1, D2)),
+        nhm_min2(nhm_min2(C01, C02), nhm_min2(c01, c02))), nhm_min2(nhm_min2(nhm_min2(gFM, gFS),
+        nhm_min2(sF, gDM)), nhm_min2(nhm_min2(gDS, sD), nhm_min2(nhm_min2(nhm_min2(p3, p4),
+        nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2)))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
@@ -385,9 +385,10 @@ int nhm_ctrl(
     const real t232 = -t77 - t96;
     const real t233 = -t108;
     const real t234 = -t109;
-    const real t235 = -phi2*t42;
-    const real t236 = -t42;
-    const real t237 = phi1*t37;
+    const real t235 = -t68;
+    const real t236 = -phi2*t42;
+    const real t237 = -t42;
+    const real t238 = phi1*t37;
 
     /* common subexpressions */
     const real t1 = NHM_SQRT(p3);
@@ -452,7 +453,7 @@ int nhm_ctrl(
     const real t157 = t100*t145 + t133*v + t135*v + t142*x + t147*x + t197*t87 + t198*v1 + t199*v1 + t200*v2 + t201*v2 + t202*y1 + t203*y2 + t58*(t110*t195 + t111*t196) + t63*v1 + t65*v2;
     const real t158 = FhatM*t153 + L3*t129 + r_d1*t150 + r_d2*t148 - r_d3 + t127*t137 + t131*t67 + t156*v + t157;
     const real t159 = -DhatM + r_d1*(t103*t151 + t105*t152 + t204) + r_d2*(t103*t205 + t105*t206 + t207) + r_d3*t115 + r_d4 + t101*t208 + t11*t117 + t11*t120*v1 + t11*t122 + t11*t124 + t117*t7 + t119*t18 + t119*t22 + t121*t18 + t121*t22 + t122*t7 + t123*t22*v2 + t124*t7 + t125*t18 + t125*t22 + t129*t209 + t155*t210 + t157*t211 + t158*t212 + t18*t220*v2 + t213*t67 + t214*t89 + t221*t7*v1 + v*(t103*t215 + t105*t216 + t217) + v1*(t103*t218 + t105*t146 + t142) + v2*(t103*t144 + t105*t219 + t147);
-    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t26*v2 + t236*t28*v2 + t237*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 - t68*t73 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
+    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t73 + t236*t26*v2 + t237*t28*v2 + t238*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
     const real t161 = t14*(t159 - t160*t24);
     const real t164 = DhatM*t163 + gDM*t158;
     const real t166 = DhatS*t163 + gDS*t113;
@@ -476,8 +477,9 @@ int nhm_ctrl(
     const real e6 = t46;
     const real e7 = t113;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dFhatM + dDhatM)) + ((dFhatS + dDhatS) + e1)) + (((e2 + e3) + e4) + ((e5 +
         e6) + e7)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
@@ -812,9 +814,10 @@ int nhm_ctrl_hoist(nhm_ctrl_hoisted *h, const real p[53])
     const real t232 = -t77 - t96;
     const real t233 = -t108;
     const real t234 = -t109;
-    const real t235 = -phi2*t42;
-    const real t236 = -t42;
-    const real t237 = phi1*t37;
+    const real t235 = -t68;
+    const real t236 = -phi2*t42;
+    const real t237 = -t42;
+    const real t238 = phi1*t37;
     for (i = 0; i < 53; ++i) {
         h->p[i] = p[i];
     }
@@ -959,6 +962,7 @@ int nhm_ctrl_hoist(nhm_ctrl_hoisted *h, const real p[53])
     h->c[138] = t235;
     h->c[139] = t236;
     h->c[140] = t237;
+    h->c[141] = t238;
     return NHM_OK;
 }
 
@@ -993,9 +997,9 @@ int nhm_ctrl_eval(
     const real nhm_in = (((((x + v) + y1) + (v1 + y2)) + (((v2 + p3) + p4) + (p1 + p2))) + ((((r_d0 + r_d1) + r_d2)
         + (r_d3 + r_d4)) + ((FhatM + DhatM) + (FhatS + DhatS))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
             !nhm_all_finite(dhat, 4)) {
@@ -1233,9 +1237,10 @@ int nhm_ctrl_eval(
     const real t235 = h->c[138];
     const real t236 = h->c[139];
     const real t237 = h->c[140];
+    const real t238 = h->c[141];
     const real t37 = h->c[12];
     const real t96 = h->c[38];
-    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t26*v2 + t236*t28*v2 + t237*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 - t68*t73 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
+    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t73 + t236*t26*v2 + t237*t28*v2 + t238*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
     const real t161 = t14*(t159 - t160*t24);
     const real gDM = h->p[48]; /* [1/s^2] */
     const real t163 = h->c[68];
@@ -1268,8 +1273,9 @@ int nhm_ctrl_eval(
     const real e6 = t46;
     const real e7 = t113;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dFhatM + dDhatM)) + ((dFhatS + dDhatS) + e1)) + (((e2 + e3) + e4) + ((e5 +
         e6) + e7)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||

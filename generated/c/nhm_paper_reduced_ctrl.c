@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_reduced_ctrl: Control law of the paper_reduced design: spool inputs, adaptation and errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 483 operations (sympy count_ops) before cse, 183 after, 126 of them
+ * 483 operations (sympy count_ops) before cse, 158 after, 119 of them
  * per call of nhm_paper_reduced_ctrl_eval (the rest, of parameters only, in nhm_paper_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: yes (126 operations per call
- * grouped, 130 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (126 operations per call
+ * grouped, 119 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_paper_reduced_ctrl.h"
 
@@ -78,10 +78,10 @@ int nhm_paper_reduced_ctrl(
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
         rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(Cd1, Ad1))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, L1), L2), nhm_min2(nhm_min2(L3, q1), q2)),
-        nhm_min2(nhm_min2(nhm_min2(eps_v, eps_vel), eps_p), nhm_min2(y1 - (-y01), y01 - y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(C01, c01)),
-        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, L1), L2), nhm_min2(L3, q1)),
+        nhm_min2(nhm_min2(nhm_min2(q2, eps_v), eps_vel), nhm_min2(eps_p, y01 - NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, C01)), nhm_min2(nhm_min2(c01,
+        nhm_min2(p3, p1)), ps - nhm_max2(p3, p1))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
@@ -130,83 +130,78 @@ int nhm_paper_reduced_ctrl(
     }
 
     /* of parameters only (nhm_paper_reduced_ctrl_hoist computes these once) */
-    const real t1 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t2 = Cd*t1*w;
-    const real t3 = A1*phi1;
-    const real t5 = m1/A1;
-    const real t6 = t5;
-    const real t7 = beta*c01;
-    const real t10 = 1/m1;
-    const real t11 = A1*t10;
-    const real t16 = 1/eps_vel;
-    const real t19 = L1*L2 + 1;
-    const real t20 = L1*t16;
-    const real t21 = 1/q1;
-    const real t23 = k1*t10;
-    const real t24 = -t23;
-    const real t25 = t10*t3;
-    const real t26 = -L1;
-    const real t27 = D1*t10;
-    const real t28 = d1*t10;
-    const real t29 = -L2;
-    const real t30 = C01*t10;
-    const real t31 = 1/eps_v;
-    const real t36 = A1*y01;
-    const real t37 = t3*y01;
-    const real t38 = -t3;
-    const real t39 = -t7;
-    const real t40 = Ad1*Cd1*t1;
-    const real t41 = -t5;
-    const real t42 = 1/eps_p;
-    const real t43 = phi1*t2;
-    const real t44 = beta*t3;
-    const real t45 = -t11;
-    const real t46 = -L3;
-    const real t47 = L1 + L2;
-    const real t48 = A1*beta;
-    const real t49 = -t21*t5;
-    const real t50 = -t20;
-    const real t51 = -t19 - t24;
-    const real t52 = -t16;
-    const real t53 = t30*t31;
-    const real t54 = t26 + t27 + t28 + t29;
-    const real t55 = -t25;
-    const real t56 = -t30;
-    const real t57 = -t27;
-    const real t58 = -t28;
-    const real t59 = 1/q2;
+    const real t0 = A1*y01;
+    const real t4 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t6 = Cd*w;
+    const real t10 = m1/A1;
+    const real t12 = beta*c01;
+    const real t17 = 1/m1;
+    const real t18 = A1*t17;
+    const real t20 = 1/eps_vel;
+    const real t27 = 1/eps_v;
+    const real t29 = C01*t17;
+    const real t30 = D1*t17;
+    const real t31 = d1*t17;
+    const real t35 = phi1*t0;
+    const real t36 = -phi1;
+    const real t37 = Ad1*Cd1;
+    const real t38 = L1*L2 + 1;
+    const real t39 = 1/q1;
+    const real t40 = k1*t17;
+    const real t41 = phi1*t18;
+    const real t42 = -t10;
+    const real t43 = -L1;
+    const real t44 = -L2;
+    const real t45 = 1/eps_p;
+    const real t46 = t4*t6;
+    const real t47 = -L3;
+    const real t48 = -t18;
+    const real t49 = L1 + L2;
+    const real t50 = A1*t17;
+    const real t51 = -L1 - L2 + t30 + t31;
+    const real t52 = t27*t29;
+    const real t53 = 1/q2;
 
     /* common subexpressions */
-    const real t0 = 1/(A1*y1 + t36);
-    const real t4 = 1/(t37 + t38*y1);
-    const real t8 = p1*t7;
-    const real t9 = p3*t39;
-    const real t12 = r_d0 - y1;
-    const real t13 = -t12;
-    const real t14 = L1*t13 - r_d1 + v1;
-    const real t15 = t40*nhm_ssqrt(p1 - p3);
-    const nhm_tanh_sech2_pair t17 = nhm_tanh_sech2(t14*t16);
-    const real t18 = Dhat1*t17.s;
-    const real t22 = t17.t;
-    const nhm_tanh_sech2_pair t32 = nhm_tanh_sech2(t31*v1);
-    const real t33 = t32.t;
-    const real t34 = p1 + t41*(-Dhat1*t22 + L1*r_d1 + p3*t25 + r_d2 + t12 + t14*t29 + t23*y1 + t26*v1 + t27*v1 + t28*v1 + t30*t33);
-    const real t35 = NHM_TANH(t34*t42);
+    const real t1 = A1*y1;
+    const real t2 = 1/(t0 + t1);
+    const real t3 = beta*t2;
+    const real t5 = t3*t4;
+    const real t7 = 1/(t1*t36 + t35);
+    const real t8 = beta*t7;
+    const real t9 = phi1*t8;
+    const real t11 = A1*v1;
+    const real t13 = t12*t2;
+    const real t14 = r_d0 - y1;
+    const real t15 = -t14;
+    const real t16 = L1*t15 - r_d1 + v1;
+    const real t19 = t37*nhm_ssqrt(p1 - p3);
+    const nhm_tanh_sech2_pair t21 = nhm_tanh_sech2(t16*t20);
+    const real t22 = Dhat1*t20*t21.s;
+    const real t23 = L1*t22 + t38;
+    const real t24 = t21.t;
+    const real t25 = t16*t39;
+    const real t26 = t12*t7;
+    const nhm_tanh_sech2_pair t28 = nhm_tanh_sech2(t27*v1);
+    const real t32 = p3*t41 + t29*t28.t + t30*v1 + t31*v1 + t40*y1;
+    const real t33 = p1 + t42*(-Dhat1*t24 + L1*r_d1 + r_d2 + t14 + t16*t44 + t32 + t43*v1);
+    const real t34 = NHM_TANH(t33*t45);
 
     /* u: spool positions */
-    const real u1 = (-Dhat2*t35 + phi1*(t15*t4 + t4*t44*v1 + t4*t8 + t4*t9) + r_d1*t6*(t18*t20 + t19) + r_d2*t6*(t16*t18 + t47) + r_d3*t6 + t0*t15 + t0*t48*v1 + t0*t8 + t0*t9 + t14*(t22*t22)*t49 + t14*t45 + t34*t46 + t6*v1*(t18*t50 + t51) + t6*(t18*t52 + t53*t32.s + t54)*(p1*t11 + p3*t55 + t24*y1 + t33*t56 + t57*v1 + t58*v1))/(NHM_SQRT(p3)*t4*t43 + t0*t2*NHM_SQRT(-p1 + ps));
+    const real u1 = (-Dhat2*t34 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(t22 + t49) + r_d3*t10 + t10*v1*(-t23 + t40) + t10*(p1*t50 - t32)*(-t22 + t51 + t52*t28.s) + t11*t3 + t16*t48 + t19*t5 + (t24*t24)*t25*t42 + t33*t47)/(NHM_SQRT(p3)*t46*t9 + t5*t6*NHM_SQRT(-p1 + ps));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dDhat1 = t14*t21*t22;
-    const real dDhat2 = t34*t35*t59;
+    const real dDhat1 = t24*t25;
+    const real dDhat2 = t33*t34*t53;
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t13;
-    const real e2 = t14;
-    const real e3 = t34;
+    const real e1 = t15;
+    const real e2 = t16;
+    const real e3 = t33;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + dDhat1) + dDhat2) + ((e1 + e2) + e3));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dDhat1) ||
@@ -292,95 +287,69 @@ int nhm_paper_reduced_ctrl_hoist(nhm_paper_reduced_ctrl_hoisted *h, const real p
             return NHM_ERR_PARAM;
         }
     }
-    const real t1 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t2 = Cd*t1*w;
-    const real t3 = A1*phi1;
-    const real t5 = m1/A1;
-    const real t6 = t5;
-    const real t7 = beta*c01;
-    const real t10 = 1/m1;
-    const real t11 = A1*t10;
-    const real t16 = 1/eps_vel;
-    const real t19 = L1*L2 + 1;
-    const real t20 = L1*t16;
-    const real t21 = 1/q1;
-    const real t23 = k1*t10;
-    const real t24 = -t23;
-    const real t25 = t10*t3;
-    const real t26 = -L1;
-    const real t27 = D1*t10;
-    const real t28 = d1*t10;
-    const real t29 = -L2;
-    const real t30 = C01*t10;
-    const real t31 = 1/eps_v;
-    const real t36 = A1*y01;
-    const real t37 = t3*y01;
-    const real t38 = -t3;
-    const real t39 = -t7;
-    const real t40 = Ad1*Cd1*t1;
-    const real t41 = -t5;
-    const real t42 = 1/eps_p;
-    const real t43 = phi1*t2;
-    const real t44 = beta*t3;
-    const real t45 = -t11;
-    const real t46 = -L3;
-    const real t47 = L1 + L2;
-    const real t48 = A1*beta;
-    const real t49 = -t21*t5;
-    const real t50 = -t20;
-    const real t51 = -t19 - t24;
-    const real t52 = -t16;
-    const real t53 = t30*t31;
-    const real t54 = t26 + t27 + t28 + t29;
-    const real t55 = -t25;
-    const real t56 = -t30;
-    const real t57 = -t27;
-    const real t58 = -t28;
-    const real t59 = 1/q2;
+    const real t0 = A1*y01;
+    const real t4 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t6 = Cd*w;
+    const real t10 = m1/A1;
+    const real t12 = beta*c01;
+    const real t17 = 1/m1;
+    const real t18 = A1*t17;
+    const real t20 = 1/eps_vel;
+    const real t27 = 1/eps_v;
+    const real t29 = C01*t17;
+    const real t30 = D1*t17;
+    const real t31 = d1*t17;
+    const real t35 = phi1*t0;
+    const real t36 = -phi1;
+    const real t37 = Ad1*Cd1;
+    const real t38 = L1*L2 + 1;
+    const real t39 = 1/q1;
+    const real t40 = k1*t17;
+    const real t41 = phi1*t18;
+    const real t42 = -t10;
+    const real t43 = -L1;
+    const real t44 = -L2;
+    const real t45 = 1/eps_p;
+    const real t46 = t4*t6;
+    const real t47 = -L3;
+    const real t48 = -t18;
+    const real t49 = L1 + L2;
+    const real t50 = A1*t17;
+    const real t51 = -L1 - L2 + t30 + t31;
+    const real t52 = t27*t29;
+    const real t53 = 1/q2;
     for (i = 0; i < 24; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t2;
-    h->c[1] = t6;
-    h->c[2] = t7;
-    h->c[3] = t11;
-    h->c[4] = t16;
-    h->c[5] = t19;
-    h->c[6] = t20;
-    h->c[7] = t21;
-    h->c[8] = t23;
-    h->c[9] = t24;
-    h->c[10] = t25;
-    h->c[11] = t26;
-    h->c[12] = t27;
-    h->c[13] = t28;
-    h->c[14] = t29;
-    h->c[15] = t30;
-    h->c[16] = t31;
-    h->c[17] = t36;
-    h->c[18] = t37;
-    h->c[19] = t38;
-    h->c[20] = t39;
-    h->c[21] = t40;
-    h->c[22] = t41;
-    h->c[23] = t42;
-    h->c[24] = t43;
-    h->c[25] = t44;
-    h->c[26] = t45;
-    h->c[27] = t46;
-    h->c[28] = t47;
-    h->c[29] = t48;
-    h->c[30] = t49;
-    h->c[31] = t50;
-    h->c[32] = t51;
-    h->c[33] = t52;
-    h->c[34] = t53;
-    h->c[35] = t54;
-    h->c[36] = t55;
-    h->c[37] = t56;
-    h->c[38] = t57;
-    h->c[39] = t58;
-    h->c[40] = t59;
+    h->c[0] = t0;
+    h->c[1] = t4;
+    h->c[2] = t6;
+    h->c[3] = t10;
+    h->c[4] = t12;
+    h->c[5] = t20;
+    h->c[6] = t27;
+    h->c[7] = t29;
+    h->c[8] = t30;
+    h->c[9] = t31;
+    h->c[10] = t35;
+    h->c[11] = t36;
+    h->c[12] = t37;
+    h->c[13] = t38;
+    h->c[14] = t39;
+    h->c[15] = t40;
+    h->c[16] = t41;
+    h->c[17] = t42;
+    h->c[18] = t43;
+    h->c[19] = t44;
+    h->c[20] = t45;
+    h->c[21] = t46;
+    h->c[22] = t47;
+    h->c[23] = t48;
+    h->c[24] = t49;
+    h->c[25] = t50;
+    h->c[26] = t51;
+    h->c[27] = t52;
+    h->c[28] = t53;
     return NHM_OK;
 }
 
@@ -404,8 +373,8 @@ int nhm_paper_reduced_ctrl_eval(
     /* the checks of nhm_paper_reduced_ctrl but those of p (done by nhm_paper_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Dhat1 + Dhat2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 2)) {
@@ -424,79 +393,77 @@ int nhm_paper_reduced_ctrl_eval(
 
     /* common subexpressions (each hoisted value read where first used) */
     const real A1 = h->p[3]; /* [m^2] */
-    const real t36 = h->c[17];
-    const real t0 = 1/(A1*y1 + t36);
-    const real t37 = h->c[18];
-    const real t38 = h->c[19];
-    const real t4 = 1/(t37 + t38*y1);
-    const real t7 = h->c[2];
-    const real t8 = p1*t7;
-    const real t39 = h->c[20];
-    const real t9 = p3*t39;
-    const real t12 = r_d0 - y1;
-    const real t13 = -t12;
+    const real t1 = A1*y1;
+    const real t0 = h->c[0];
+    const real t2 = 1/(t0 + t1);
+    const real beta = h->p[7]; /* [Pa] */
+    const real t3 = beta*t2;
+    const real t4 = h->c[1];
+    const real t5 = t3*t4;
+    const real t35 = h->c[10];
+    const real t36 = h->c[11];
+    const real t7 = 1/(t1*t36 + t35);
+    const real t8 = beta*t7;
+    const real phi1 = h->p[4]; /* [1] */
+    const real t9 = phi1*t8;
+    const real t11 = A1*v1;
+    const real t12 = h->c[4];
+    const real t13 = t12*t2;
+    const real t14 = r_d0 - y1;
+    const real t15 = -t14;
     const real L1 = h->p[16]; /* [1/s] */
-    const real t14 = L1*t13 - r_d1 + v1;
-    const real t40 = h->c[21];
-    const real t15 = t40*nhm_ssqrt(p1 - p3);
-    const real t16 = h->c[4];
-    const nhm_tanh_sech2_pair t17 = nhm_tanh_sech2(t14*t16);
-    const real t18 = Dhat1*t17.s;
-    const real t22 = t17.t;
-    const real t31 = h->c[16];
-    const nhm_tanh_sech2_pair t32 = nhm_tanh_sech2(t31*v1);
-    const real t33 = t32.t;
-    const real t23 = h->c[8];
-    const real t25 = h->c[10];
-    const real t26 = h->c[11];
-    const real t27 = h->c[12];
-    const real t28 = h->c[13];
-    const real t29 = h->c[14];
-    const real t30 = h->c[15];
-    const real t41 = h->c[22];
-    const real t34 = p1 + t41*(-Dhat1*t22 + L1*r_d1 + p3*t25 + r_d2 + t12 + t14*t29 + t23*y1 + t26*v1 + t27*v1 + t28*v1 + t30*t33);
-    const real t42 = h->c[23];
-    const real t35 = NHM_TANH(t34*t42);
+    const real t16 = L1*t15 - r_d1 + v1;
+    const real t37 = h->c[12];
+    const real t19 = t37*nhm_ssqrt(p1 - p3);
+    const real t20 = h->c[5];
+    const nhm_tanh_sech2_pair t21 = nhm_tanh_sech2(t16*t20);
+    const real t22 = Dhat1*t20*t21.s;
+    const real t38 = h->c[13];
+    const real t23 = L1*t22 + t38;
+    const real t24 = t21.t;
+    const real t39 = h->c[14];
+    const real t25 = t16*t39;
+    const real t26 = t12*t7;
+    const real t27 = h->c[6];
+    const nhm_tanh_sech2_pair t28 = nhm_tanh_sech2(t27*v1);
+    const real t29 = h->c[7];
+    const real t30 = h->c[8];
+    const real t31 = h->c[9];
+    const real t40 = h->c[15];
+    const real t41 = h->c[16];
+    const real t32 = p3*t41 + t29*t28.t + t30*v1 + t31*v1 + t40*y1;
+    const real t42 = h->c[17];
+    const real t43 = h->c[18];
+    const real t44 = h->c[19];
+    const real t33 = p1 + t42*(-Dhat1*t24 + L1*r_d1 + r_d2 + t14 + t16*t44 + t32 + t43*v1);
+    const real t45 = h->c[20];
+    const real t34 = NHM_TANH(t33*t45);
 
     /* u: spool positions */
-    const real phi1 = h->p[4]; /* [1] */
-    const real t11 = h->c[3];
-    const real t19 = h->c[5];
-    const real t2 = h->c[0];
-    const real t20 = h->c[6];
-    const real t24 = h->c[9];
-    const real t43 = h->c[24];
-    const real t44 = h->c[25];
-    const real t45 = h->c[26];
-    const real t46 = h->c[27];
-    const real t47 = h->c[28];
-    const real t48 = h->c[29];
-    const real t49 = h->c[30];
-    const real t50 = h->c[31];
-    const real t51 = h->c[32];
-    const real t52 = h->c[33];
-    const real t53 = h->c[34];
-    const real t54 = h->c[35];
-    const real t55 = h->c[36];
-    const real t56 = h->c[37];
-    const real t57 = h->c[38];
-    const real t58 = h->c[39];
-    const real t6 = h->c[1];
-    const real u1 = (-Dhat2*t35 + phi1*(t15*t4 + t4*t44*v1 + t4*t8 + t4*t9) + r_d1*t6*(t18*t20 + t19) + r_d2*t6*(t16*t18 + t47) + r_d3*t6 + t0*t15 + t0*t48*v1 + t0*t8 + t0*t9 + t14*(t22*t22)*t49 + t14*t45 + t34*t46 + t6*v1*(t18*t50 + t51) + t6*(t18*t52 + t53*t32.s + t54)*(p1*t11 + p3*t55 + t24*y1 + t33*t56 + t57*v1 + t58*v1))/(NHM_SQRT(p3)*t4*t43 + t0*t2*NHM_SQRT(-p1 + ps));
+    const real t10 = h->c[3];
+    const real t46 = h->c[21];
+    const real t47 = h->c[22];
+    const real t48 = h->c[23];
+    const real t49 = h->c[24];
+    const real t50 = h->c[25];
+    const real t51 = h->c[26];
+    const real t52 = h->c[27];
+    const real t6 = h->c[2];
+    const real u1 = (-Dhat2*t34 + p1*t13 - p3*t13 + phi1*(p1*t26 - p3*t26 + t11*t9 + t19*t4*t8) + r_d1*t10*t23 + r_d2*t10*(t22 + t49) + r_d3*t10 + t10*v1*(-t23 + t40) + t10*(p1*t50 - t32)*(-t22 + t51 + t52*t28.s) + t11*t3 + t16*t48 + t19*t5 + (t24*t24)*t25*t42 + t33*t47)/(NHM_SQRT(p3)*t46*t9 + t5*t6*NHM_SQRT(-p1 + ps));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real t21 = h->c[7];
-    const real dDhat1 = t14*t21*t22;
-    const real t59 = h->c[40];
-    const real dDhat2 = t34*t35*t59;
+    const real dDhat1 = t24*t25;
+    const real t53 = h->c[28];
+    const real dDhat2 = t33*t34*t53;
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t13;
-    const real e2 = t14;
-    const real e3 = t34;
+    const real e1 = t15;
+    const real e2 = t16;
+    const real e3 = t33;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + dDhat1) + dDhat2) + ((e1 + e2) + e3));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dDhat1) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant: Right-hand side of the nhm plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 208 operations (sympy count_ops) before cse, 137 after, 97 of them
+ * 208 operations (sympy count_ops) before cse, 127 after, 88 of them
  * per call of nhm_plant_eval (the rest, of parameters only, in nhm_plant_hoist).
- * Parameter-only factors grouped before cse: yes (97 operations per call
- * grouped, 101 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (97 operations per call
+ * grouped, 88 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant.h"
 
@@ -82,13 +82,13 @@ int nhm_plant(
         c2)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(m1, m2), A1)),
-        nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(nhm_min2(y01, y02), rho))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(nhm_min2(Cd1, Ad1), Cd2)),
-        nhm_min2(nhm_min2(nhm_min2(Ad2, ps), y1 - (-y01)), nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)),
-        y02 - y2)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, C1)),
-        nhm_min2(nhm_min2(C2, D1), nhm_min2(D2, c1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(c2, p3),
-        ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(y01, y02))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(rho, beta), Cd), nhm_min2(nhm_min2(w, Cd1), Ad1)),
+        nhm_min2(nhm_min2(nhm_min2(Cd2, Ad2), ps), nhm_min2(y01 - NHM_FABS(y1), y02 -
+        NHM_FABS(y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(nhm_min2(1 - phi2, C1),
+        C2)), nhm_min2(nhm_min2(nhm_min2(D1, D2), c1), nhm_min2(nhm_min2(c2, nhm_min2(nhm_min2(p3,
+        p4), nhm_min2(p1, p2))), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(u, 2) ||
@@ -149,67 +149,65 @@ int nhm_plant(
     }
 
     /* of parameters only (nhm_plant_hoist computes these once) */
-    const real t6 = A1*phi1;
-    const real t7 = A2*phi2;
-    const real t8 = beta/A1;
-    const real t9 = -c1;
-    const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t13 = Ad1*Cd1*t12;
-    const real t14 = -ps;
-    const real t15 = Cd*t12*w;
-    const real t16 = -t15;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = t6*t7;
+    const real t10 = -ps;
+    const real t11 = Cd*t8*w;
+    const real t12 = beta/A1;
     const real t17 = beta/A2;
-    const real t18 = -c2;
-    const real t21 = Ad2*Cd2*t12;
-    const real t22 = t15;
-    const real t23 = 1/m;
-    const real t24 = -d2;
-    const real t25 = -k2;
-    const real t26 = 1/m1;
-    const real t27 = -t6;
-    const real t28 = -d1;
-    const real t29 = -k1;
-    const real t30 = -D1;
-    const real t31 = -C1;
-    const real t32 = 1/m2;
-    const real t33 = -A2;
-    const real t34 = -D2;
-    const real t35 = -C2;
-    const real t36 = -t14;
-    const real t37 = t8/phi1;
-    const real t38 = -t7;
-    const real t39 = t17/phi2;
-    const real t40 = -t13;
-    const real t41 = -A1;
-    const real t42 = -t21;
+    const real t18 = -d2;
+    const real t19 = -k2;
+    const real t20 = Ad1*Cd1*t8;
+    const real t21 = -Ad2*Cd2*t8;
+    const real t22 = 1/m;
+    const real t23 = 1/m1;
+    const real t24 = -C1;
+    const real t25 = -D1;
+    const real t26 = -A1*phi1;
+    const real t27 = 1/m2;
+    const real t28 = -A2;
+    const real t29 = -C2;
+    const real t30 = -D2;
+    const real t31 = A2*phi2;
+    const real t32 = t12/phi1;
+    const real t33 = -t11;
+    const real t34 = -t10;
+    const real t35 = t17/phi2;
+    const real t36 = -phi2;
+    const real t37 = -c1;
+    const real t38 = Cd*t6*t7*w;
+    const real t39 = -c2;
 
     /* common subexpressions */
-    const real t0 = -v + v1;
-    const real t1 = -y1;
-    const real t2 = -t1 - x;
-    const real t3 = v - v2;
-    const real t4 = -y2;
-    const real t5 = t4 + x;
-    const real t10 = p1 - p3;
-    const real t11 = nhm_ssqrt(t10);
-    const real t19 = p2 - p4;
-    const real t20 = nhm_ssqrt(t19);
+    const real t0 = -y1;
+    const real t1 = d1*(-v + v1) + k1*(-t0 - x);
+    const real t2 = -y2;
+    const real t3 = t18*(v - v2) + t19*(t2 + x);
+    const real t4 = A1*v1;
+    const real t5 = p1 - p3;
+    const real t9 = t20*nhm_ssqrt(t5);
+    const real t13 = A2*v2;
+    const real t14 = p2 - p4;
+    const real t15 = t21*nhm_ssqrt(t14);
+    const real t16 = t11*u2;
 
     /* zdot: state derivative */
     const real dx = v;
-    const real dv = t23*(d1*t0 + k1*t2 + t24*t3 + t25*t5);
+    const real dv = t22*(t1 + t3);
     const real dy1 = v1;
-    const real dv1 = t26*(A1*p1 + p3*t27 + t0*t28 + t2*t29 + t30*v1 + t31*nhm_sign(v1));
+    const real dv1 = t23*(A1*p1 + p3*t26 - t1 + t24*nhm_sign(v1) + t25*v1);
     const real dy2 = v2;
-    const real dv2 = t32*(d2*t3 + k2*t5 + p2*t33 + p4*t7 + t34*v2 + t35*nhm_sign(v2));
-    const real dp3 = t37*(-t10*t9 + t11*t13 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t36) + t6*v1)/(t1 + y01);
-    const real dp4 = t39*(t16*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t36) - t18*t19 + t20*t21 + t38*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t40 + t22*u1*NHM_SQRT(u1 > 0 ? -p1 + t36 : p1) + t41*v1)/(y01 + y1);
-    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t42 + t22*u2*NHM_SQRT(u2 > 0 ? -p2 + t36 : p2))/(t4 + y02);
+    const real dv2 = t27*(p2*t28 + p4*t31 + t29*nhm_sign(v2) - t3 + t30*v2);
+    const real dp3 = t32*(c1*t5 + phi1*t4 + t33*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t34) + t9)/(t0 + y01);
+    const real dp4 = t35*(c2*t14 + t13*t36 - t15 - t16*NHM_SQRT(u2 > 0 ? p4 : -p4 + t34))/(y02 + y2);
+    const real dp1 = t12*(t37*t5 + t38*u1*NHM_SQRT(u1 > 0 ? -p1 + t34 : p1) - t4 - t9)/(y01 + y1);
+    const real dp2 = t17*(t13 + t14*t39 + t15 + t16*NHM_SQRT(u2 > 0 ? -p2 + t34 : p2))/(t2 + y02);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + dy1) + (dv1 + dy2)) + (((dv2 + dp3) + dp4) + (dp1 + dp2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv + dv1) + (dv2 + dp3)) + ((dp4 + dp1) + dp2));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
@@ -311,72 +309,63 @@ int nhm_plant_hoist(nhm_plant_hoisted *h, const real p[28])
             return NHM_ERR_PARAM;
         }
     }
-    const real t6 = A1*phi1;
-    const real t7 = A2*phi2;
-    const real t8 = beta/A1;
-    const real t9 = -c1;
-    const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t13 = Ad1*Cd1*t12;
-    const real t14 = -ps;
-    const real t15 = Cd*t12*w;
-    const real t16 = -t15;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = t6*t7;
+    const real t10 = -ps;
+    const real t11 = Cd*t8*w;
+    const real t12 = beta/A1;
     const real t17 = beta/A2;
-    const real t18 = -c2;
-    const real t21 = Ad2*Cd2*t12;
-    const real t22 = t15;
-    const real t23 = 1/m;
-    const real t24 = -d2;
-    const real t25 = -k2;
-    const real t26 = 1/m1;
-    const real t27 = -t6;
-    const real t28 = -d1;
-    const real t29 = -k1;
-    const real t30 = -D1;
-    const real t31 = -C1;
-    const real t32 = 1/m2;
-    const real t33 = -A2;
-    const real t34 = -D2;
-    const real t35 = -C2;
-    const real t36 = -t14;
-    const real t37 = t8/phi1;
-    const real t38 = -t7;
-    const real t39 = t17/phi2;
-    const real t40 = -t13;
-    const real t41 = -A1;
-    const real t42 = -t21;
+    const real t18 = -d2;
+    const real t19 = -k2;
+    const real t20 = Ad1*Cd1*t8;
+    const real t21 = -Ad2*Cd2*t8;
+    const real t22 = 1/m;
+    const real t23 = 1/m1;
+    const real t24 = -C1;
+    const real t25 = -D1;
+    const real t26 = -A1*phi1;
+    const real t27 = 1/m2;
+    const real t28 = -A2;
+    const real t29 = -C2;
+    const real t30 = -D2;
+    const real t31 = A2*phi2;
+    const real t32 = t12/phi1;
+    const real t33 = -t11;
+    const real t34 = -t10;
+    const real t35 = t17/phi2;
+    const real t36 = -phi2;
+    const real t37 = -c1;
+    const real t38 = Cd*t6*t7*w;
+    const real t39 = -c2;
     for (i = 0; i < 28; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t6;
-    h->c[1] = t7;
-    h->c[2] = t8;
-    h->c[3] = t9;
-    h->c[4] = t13;
-    h->c[5] = t16;
-    h->c[6] = t17;
-    h->c[7] = t18;
-    h->c[8] = t21;
-    h->c[9] = t22;
-    h->c[10] = t23;
-    h->c[11] = t24;
-    h->c[12] = t25;
-    h->c[13] = t26;
-    h->c[14] = t27;
-    h->c[15] = t28;
-    h->c[16] = t29;
-    h->c[17] = t30;
-    h->c[18] = t31;
-    h->c[19] = t32;
-    h->c[20] = t33;
-    h->c[21] = t34;
-    h->c[22] = t35;
-    h->c[23] = t36;
-    h->c[24] = t37;
-    h->c[25] = t38;
-    h->c[26] = t39;
-    h->c[27] = t40;
-    h->c[28] = t41;
-    h->c[29] = t42;
+    h->c[0] = t11;
+    h->c[1] = t12;
+    h->c[2] = t17;
+    h->c[3] = t18;
+    h->c[4] = t19;
+    h->c[5] = t20;
+    h->c[6] = t21;
+    h->c[7] = t22;
+    h->c[8] = t23;
+    h->c[9] = t24;
+    h->c[10] = t25;
+    h->c[11] = t26;
+    h->c[12] = t27;
+    h->c[13] = t28;
+    h->c[14] = t29;
+    h->c[15] = t30;
+    h->c[16] = t31;
+    h->c[17] = t32;
+    h->c[18] = t33;
+    h->c[19] = t34;
+    h->c[20] = t35;
+    h->c[21] = t36;
+    h->c[22] = t37;
+    h->c[23] = t38;
+    h->c[24] = t39;
     return NHM_OK;
 }
 
@@ -403,9 +392,9 @@ int nhm_plant_eval(
     /* the checks of nhm_plant but those of p (done by nhm_plant_hoist), in its order */
     const real nhm_in = ((((x + v) + y1) + ((v1 + y2) + v2)) + (((p3 + p4) + p1) + ((p2 + u1) + u2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(u, 2)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -431,68 +420,66 @@ int nhm_plant_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t0 = -v + v1;
-    const real t1 = -y1;
-    const real t2 = -t1 - x;
-    const real t3 = v - v2;
-    const real t4 = -y2;
-    const real t5 = t4 + x;
-    const real t10 = p1 - p3;
-    const real t11 = nhm_ssqrt(t10);
-    const real t19 = p2 - p4;
-    const real t20 = nhm_ssqrt(t19);
+    const real t0 = -y1;
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t1 = d1*(-v + v1) + k1*(-t0 - x);
+    const real t2 = -y2;
+    const real t18 = h->c[3];
+    const real t19 = h->c[4];
+    const real t3 = t18*(v - v2) + t19*(t2 + x);
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t4 = A1*v1;
+    const real t5 = p1 - p3;
+    const real t20 = h->c[5];
+    const real t9 = t20*nhm_ssqrt(t5);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t13 = A2*v2;
+    const real t14 = p2 - p4;
+    const real t21 = h->c[6];
+    const real t15 = t21*nhm_ssqrt(t14);
+    const real t11 = h->c[0];
+    const real t16 = t11*u2;
 
     /* zdot: state derivative */
     const real dx = v;
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real t23 = h->c[10];
-    const real t24 = h->c[11];
-    const real t25 = h->c[12];
-    const real dv = t23*(d1*t0 + k1*t2 + t24*t3 + t25*t5);
+    const real t22 = h->c[7];
+    const real dv = t22*(t1 + t3);
     const real dy1 = v1;
-    const real A1 = h->p[7]; /* [m^2] */
-    const real t26 = h->c[13];
-    const real t27 = h->c[14];
-    const real t28 = h->c[15];
-    const real t29 = h->c[16];
-    const real t30 = h->c[17];
-    const real t31 = h->c[18];
-    const real dv1 = t26*(A1*p1 + p3*t27 + t0*t28 + t2*t29 + t30*v1 + t31*nhm_sign(v1));
+    const real t23 = h->c[8];
+    const real t24 = h->c[9];
+    const real t25 = h->c[10];
+    const real t26 = h->c[11];
+    const real dv1 = t23*(A1*p1 + p3*t26 - t1 + t24*nhm_sign(v1) + t25*v1);
     const real dy2 = v2;
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real t32 = h->c[19];
-    const real t33 = h->c[20];
-    const real t34 = h->c[21];
-    const real t35 = h->c[22];
-    const real t7 = h->c[1];
-    const real dv2 = t32*(d2*t3 + k2*t5 + p2*t33 + p4*t7 + t34*v2 + t35*nhm_sign(v2));
-    const real t13 = h->c[4];
-    const real t16 = h->c[5];
-    const real t36 = h->c[23];
-    const real t37 = h->c[24];
-    const real t6 = h->c[0];
-    const real t9 = h->c[3];
-    const real dp3 = t37*(-t10*t9 + t11*t13 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t36) + t6*v1)/(t1 + y01);
-    const real t18 = h->c[7];
-    const real t21 = h->c[8];
-    const real t38 = h->c[25];
-    const real t39 = h->c[26];
-    const real dp4 = t39*(t16*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t36) - t18*t19 + t20*t21 + t38*v2)/(y02 + y2);
-    const real t22 = h->c[9];
-    const real t40 = h->c[27];
-    const real t41 = h->c[28];
-    const real t8 = h->c[2];
-    const real dp1 = t8*(t10*t9 + t11*t40 + t22*u1*NHM_SQRT(u1 > 0 ? -p1 + t36 : p1) + t41*v1)/(y01 + y1);
-    const real A2 = h->p[8]; /* [m^2] */
-    const real t17 = h->c[6];
-    const real t42 = h->c[29];
-    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t42 + t22*u2*NHM_SQRT(u2 > 0 ? -p2 + t36 : p2))/(t4 + y02);
+    const real t27 = h->c[12];
+    const real t28 = h->c[13];
+    const real t29 = h->c[14];
+    const real t30 = h->c[15];
+    const real t31 = h->c[16];
+    const real dv2 = t27*(p2*t28 + p4*t31 + t29*nhm_sign(v2) - t3 + t30*v2);
+    const real c1 = h->p[26]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[9]; /* [1] */
+    const real t32 = h->c[17];
+    const real t33 = h->c[18];
+    const real t34 = h->c[19];
+    const real dp3 = t32*(c1*t5 + phi1*t4 + t33*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t34) + t9)/(t0 + y01);
+    const real c2 = h->p[27]; /* [m^3/(s Pa)] */
+    const real t35 = h->c[20];
+    const real t36 = h->c[21];
+    const real dp4 = t35*(c2*t14 + t13*t36 - t15 - t16*NHM_SQRT(u2 > 0 ? p4 : -p4 + t34))/(y02 + y2);
+    const real t12 = h->c[1];
+    const real t37 = h->c[22];
+    const real t38 = h->c[23];
+    const real dp1 = t12*(t37*t5 + t38*u1*NHM_SQRT(u1 > 0 ? -p1 + t34 : p1) - t4 - t9)/(y01 + y1);
+    const real t17 = h->c[2];
+    const real t39 = h->c[24];
+    const real dp2 = t17*(t13 + t14*t39 + t15 + t16*NHM_SQRT(u2 > 0 ? -p2 + t34 : p2))/(t2 + y02);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + dy1) + (dv1 + dy2)) + (((dv2 + dp3) + dp4) + (dp1 + dp2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv + dv1) + (dv2 + dp3)) + ((dp4 + dp1) + dp2));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||

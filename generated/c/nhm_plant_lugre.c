@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_lugre: Right-hand side of the nhm_lugre plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 262 operations (sympy count_ops) before cse, 163 after, 117 of them
+ * 262 operations (sympy count_ops) before cse, 157 after, 113 of them
  * per call of nhm_plant_lugre_eval (the rest, of parameters only, in nhm_plant_lugre_hoist).
- * Parameter-only factors grouped before cse: yes (117 operations per call
- * grouped, 128 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (117 operations per call
+ * grouped, 113 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_lugre.h"
 
@@ -88,14 +88,13 @@ int nhm_plant_lugre(
         ((D1 + D2) + c1)) + (((c2 + sigma0) + sigma1) + (Fs_ratio + vs)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, m1)),
-        nhm_min2(nhm_min2(m2, A1), nhm_min2(A2, phi1))), nhm_min2(nhm_min2(nhm_min2(phi2, y01),
-        nhm_min2(y02, rho)), nhm_min2(nhm_min2(beta, Cd), w))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), nhm_min2(Cd2, Ad2)), nhm_min2(nhm_min2(ps,
-        C1), C2)), nhm_min2(nhm_min2(nhm_min2(sigma0, sigma1), nhm_min2(vs, y1 - (-y01))),
-        nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)), y02 - y2)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, D1)),
-        nhm_min2(nhm_min2(D2, c1), nhm_min2(c2, Fs_ratio - (1)))), nhm_min2(nhm_min2(nhm_min2(p3, ps
-        - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        nhm_min2(nhm_min2(m2, A1), A2)), nhm_min2(nhm_min2(nhm_min2(phi1, phi2), nhm_min2(y01,
+        y02)), nhm_min2(nhm_min2(rho, beta), Cd))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(w, Cd1),
+        nhm_min2(Ad1, Cd2)), nhm_min2(nhm_min2(Ad2, ps), C1)), nhm_min2(nhm_min2(nhm_min2(C2,
+        sigma0), sigma1), nhm_min2(nhm_min2(vs, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(nhm_min2(1 - phi2, D1),
+        D2)), nhm_min2(nhm_min2(nhm_min2(c1, c2), Fs_ratio - (1)), nhm_min2(nhm_min2(nhm_min2(p3,
+        p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 12) ||
             !nhm_all_finite(u, 2) ||
@@ -160,77 +159,77 @@ int nhm_plant_lugre(
     }
 
     /* of parameters only (nhm_plant_lugre_hoist computes these once) */
-    const real t6 = -sigma0;
-    const real t8 = A1*phi1;
-    const real t9 = -sigma1;
-    const real t10 = Fs_ratio - 1;
-    const real t11 = -1/(vs*vs);
-    const real t13 = A2*phi2;
-    const real t16 = beta/A1;
-    const real t17 = -c1;
-    const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t21 = Ad1*Cd1*t20;
-    const real t22 = -ps;
-    const real t23 = Cd*t20*w;
-    const real t24 = -t23;
+    const real t7 = Fs_ratio - 1;
+    const real t8 = 1/(vs*vs);
+    const real t14 = NHM_R(1.4142135623730951);
+    const real t15 = NHM_SQRT(1/rho);
+    const real t16 = t14*t15;
+    const real t18 = -ps;
+    const real t19 = Cd*t16*w;
+    const real t20 = beta/A1;
     const real t25 = beta/A2;
-    const real t26 = -c2;
-    const real t29 = Ad2*Cd2*t20;
-    const real t30 = t23;
-    const real t31 = C1*t10;
-    const real t32 = C2*t10;
+    const real t26 = -d2;
+    const real t27 = -k2;
+    const real t28 = C1*t7;
+    const real t29 = -t8;
+    const real t30 = C2*t7;
+    const real t31 = Ad1*Cd1*t16;
+    const real t32 = -Ad2*Cd2*t16;
     const real t33 = 1/m;
-    const real t34 = -d2;
-    const real t35 = -k2;
-    const real t36 = 1/m1;
-    const real t37 = -t8;
-    const real t38 = -d1;
-    const real t39 = -k1;
-    const real t40 = -D1;
-    const real t41 = 1/m2;
-    const real t42 = -A2;
-    const real t43 = -D2;
-    const real t44 = -t22;
-    const real t45 = t16/phi1;
-    const real t46 = -t13;
-    const real t47 = t25/phi2;
-    const real t48 = -t21;
-    const real t49 = -A1;
-    const real t50 = -t29;
+    const real t34 = 1/m1;
+    const real t35 = -D1;
+    const real t36 = -sigma1;
+    const real t37 = -A1*phi1;
+    const real t38 = 1/m2;
+    const real t39 = -A2;
+    const real t40 = -D2;
+    const real t41 = A2*phi2;
+    const real t42 = t20/phi1;
+    const real t43 = -t19;
+    const real t44 = -t18;
+    const real t45 = t25/phi2;
+    const real t46 = -phi2;
+    const real t47 = -c1;
+    const real t48 = Cd*t14*t15*w;
+    const real t49 = -c2;
 
     /* common subexpressions */
-    const real t0 = -v + v1;
+    const real t0 = -v1;
     const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
+    const real t2 = d1*(-t0 - v) + k1*(-t1 - x_);
+    const real t3 = -v2;
     const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t31*NHM_EXP(t11*(v1*v1))) + v1;
-    const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t32*NHM_EXP(t11*(v2*v2))) + v2;
-    const real t18 = p1 - p3;
-    const real t19 = nhm_ssqrt(t18);
-    const real t27 = p2 - p4;
-    const real t28 = nhm_ssqrt(t27);
+    const real t5 = t26*(t3 + v) + t27*(t4 + x_);
+    const real t6 = s1*sigma0;
+    const real t9 = -t0 - t6*NHM_FABS(v1)/(C1 + t28*NHM_EXP(t29*(v1*v1)));
+    const real t10 = s2*sigma0;
+    const real t11 = -t10*NHM_FABS(v2)/(C2 + t30*NHM_EXP(t29*(v2*v2))) - t3;
+    const real t12 = A1*v1;
+    const real t13 = p1 - p3;
+    const real t17 = t31*nhm_ssqrt(t13);
+    const real t21 = A2*v2;
+    const real t22 = p2 - p4;
+    const real t23 = t32*nhm_ssqrt(t22);
+    const real t24 = t19*u2;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t33*(d1*t0 + k1*t2 + t3*t34 + t35*t5);
+    const real dv = t33*(t2 + t5);
     const real dy1 = v1;
-    const real dv1 = t36*(A1*p1 + p3*t37 + t0*t38 + t12*t9 + t2*t39 + t40*v1 + t7);
+    const real dv1 = t34*(A1*p1 + p3*t37 - t2 + t35*v1 + t36*t9 - t6);
     const real dy2 = v2;
-    const real dv2 = t41*(d2*t3 + k2*t5 + p2*t42 + p4*t13 + t14 + t15*t9 + t43*v2);
-    const real dp3 = t45*(-t17*t18 + t19*t21 + t24*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44) + t8*v1)/(t1 + y01);
-    const real dp4 = t47*(t24*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44) - t26*t27 + t28*t29 + t46*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t48 + t30*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1) + t49*v1)/(y01 + y1);
-    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t50 + t30*u2*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
-    const real ds1 = t12;
-    const real ds2 = t15;
+    const real dv2 = t38*(p2*t39 + p4*t41 - t10 + t11*t36 + t40*v2 - t5);
+    const real dp3 = t42*(c1*t13 + phi1*t12 + t17 + t43*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44))/(t1 + y01);
+    const real dp4 = t45*(c2*t22 + t21*t46 - t23 - t24*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44))/(y02 + y2);
+    const real dp1 = t20*(-t12 + t13*t47 - t17 + t48*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1))/(y01 + y1);
+    const real dp2 = t25*(t21 + t22*t49 + t23 + t24*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
+    const real ds1 = t9;
+    const real ds2 = t11;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + dy1) + ((dv1 + dy2) + dv2)) + (((dp3 + dp4) + dp1) + ((dp2 + ds1) + ds2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + dv2) + (dp3 + dp4)) + ((dp1 + dp2) + (ds1 + ds2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
@@ -345,79 +344,69 @@ int nhm_plant_lugre_hoist(nhm_plant_lugre_hoisted *h, const real p[32])
             return NHM_ERR_PARAM;
         }
     }
-    const real t6 = -sigma0;
-    const real t8 = A1*phi1;
-    const real t9 = -sigma1;
-    const real t10 = Fs_ratio - 1;
-    const real t11 = -1/(vs*vs);
-    const real t13 = A2*phi2;
-    const real t16 = beta/A1;
-    const real t17 = -c1;
-    const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t21 = Ad1*Cd1*t20;
-    const real t22 = -ps;
-    const real t23 = Cd*t20*w;
-    const real t24 = -t23;
+    const real t7 = Fs_ratio - 1;
+    const real t8 = 1/(vs*vs);
+    const real t14 = NHM_R(1.4142135623730951);
+    const real t15 = NHM_SQRT(1/rho);
+    const real t16 = t14*t15;
+    const real t18 = -ps;
+    const real t19 = Cd*t16*w;
+    const real t20 = beta/A1;
     const real t25 = beta/A2;
-    const real t26 = -c2;
-    const real t29 = Ad2*Cd2*t20;
-    const real t30 = t23;
-    const real t31 = C1*t10;
-    const real t32 = C2*t10;
+    const real t26 = -d2;
+    const real t27 = -k2;
+    const real t28 = C1*t7;
+    const real t29 = -t8;
+    const real t30 = C2*t7;
+    const real t31 = Ad1*Cd1*t16;
+    const real t32 = -Ad2*Cd2*t16;
     const real t33 = 1/m;
-    const real t34 = -d2;
-    const real t35 = -k2;
-    const real t36 = 1/m1;
-    const real t37 = -t8;
-    const real t38 = -d1;
-    const real t39 = -k1;
-    const real t40 = -D1;
-    const real t41 = 1/m2;
-    const real t42 = -A2;
-    const real t43 = -D2;
-    const real t44 = -t22;
-    const real t45 = t16/phi1;
-    const real t46 = -t13;
-    const real t47 = t25/phi2;
-    const real t48 = -t21;
-    const real t49 = -A1;
-    const real t50 = -t29;
+    const real t34 = 1/m1;
+    const real t35 = -D1;
+    const real t36 = -sigma1;
+    const real t37 = -A1*phi1;
+    const real t38 = 1/m2;
+    const real t39 = -A2;
+    const real t40 = -D2;
+    const real t41 = A2*phi2;
+    const real t42 = t20/phi1;
+    const real t43 = -t19;
+    const real t44 = -t18;
+    const real t45 = t25/phi2;
+    const real t46 = -phi2;
+    const real t47 = -c1;
+    const real t48 = Cd*t14*t15*w;
+    const real t49 = -c2;
     for (i = 0; i < 32; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t6;
-    h->c[1] = t8;
-    h->c[2] = t9;
-    h->c[3] = t11;
-    h->c[4] = t13;
-    h->c[5] = t16;
-    h->c[6] = t17;
-    h->c[7] = t21;
-    h->c[8] = t24;
-    h->c[9] = t25;
-    h->c[10] = t26;
-    h->c[11] = t29;
-    h->c[12] = t30;
-    h->c[13] = t31;
-    h->c[14] = t32;
-    h->c[15] = t33;
-    h->c[16] = t34;
-    h->c[17] = t35;
-    h->c[18] = t36;
-    h->c[19] = t37;
-    h->c[20] = t38;
-    h->c[21] = t39;
-    h->c[22] = t40;
-    h->c[23] = t41;
-    h->c[24] = t42;
-    h->c[25] = t43;
-    h->c[26] = t44;
-    h->c[27] = t45;
-    h->c[28] = t46;
-    h->c[29] = t47;
-    h->c[30] = t48;
-    h->c[31] = t49;
-    h->c[32] = t50;
+    h->c[0] = t19;
+    h->c[1] = t20;
+    h->c[2] = t25;
+    h->c[3] = t26;
+    h->c[4] = t27;
+    h->c[5] = t28;
+    h->c[6] = t29;
+    h->c[7] = t30;
+    h->c[8] = t31;
+    h->c[9] = t32;
+    h->c[10] = t33;
+    h->c[11] = t34;
+    h->c[12] = t35;
+    h->c[13] = t36;
+    h->c[14] = t37;
+    h->c[15] = t38;
+    h->c[16] = t39;
+    h->c[17] = t40;
+    h->c[18] = t41;
+    h->c[19] = t42;
+    h->c[20] = t43;
+    h->c[21] = t44;
+    h->c[22] = t45;
+    h->c[23] = t46;
+    h->c[24] = t47;
+    h->c[25] = t48;
+    h->c[26] = t49;
     return NHM_OK;
 }
 
@@ -446,9 +435,9 @@ int nhm_plant_lugre_eval(
     /* the checks of nhm_plant_lugre but those of p (done by nhm_plant_lugre_hoist), in its order */
     const real nhm_in = ((((x_ + v) + (y1 + v1)) + ((y2 + v2) + p3)) + (((p4 + p1) + (p2 + s1)) + ((s2 + u1) + u2)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(x, 12) ||
             !nhm_all_finite(u, 2)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -474,79 +463,79 @@ int nhm_plant_lugre_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t0 = -v + v1;
+    const real t0 = -v1;
     const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t2 = d1*(-t0 - v) + k1*(-t1 - x_);
+    const real t3 = -v2;
     const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t6 = h->c[0];
-    const real t7 = s1*t6;
+    const real t26 = h->c[3];
+    const real t27 = h->c[4];
+    const real t5 = t26*(t3 + v) + t27*(t4 + x_);
+    const real sigma0 = h->p[28]; /* [N/m] */
+    const real t6 = s1*sigma0;
     const real C1 = h->p[22]; /* [N] */
-    const real t11 = h->c[3];
-    const real t31 = h->c[13];
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t31*NHM_EXP(t11*(v1*v1))) + v1;
-    const real t14 = s2*t6;
+    const real t28 = h->c[5];
+    const real t29 = h->c[6];
+    const real t9 = -t0 - t6*NHM_FABS(v1)/(C1 + t28*NHM_EXP(t29*(v1*v1)));
+    const real t10 = s2*sigma0;
     const real C2 = h->p[23]; /* [N] */
-    const real t32 = h->c[14];
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t32*NHM_EXP(t11*(v2*v2))) + v2;
-    const real t18 = p1 - p3;
-    const real t19 = nhm_ssqrt(t18);
-    const real t27 = p2 - p4;
-    const real t28 = nhm_ssqrt(t27);
+    const real t30 = h->c[7];
+    const real t11 = -t10*NHM_FABS(v2)/(C2 + t30*NHM_EXP(t29*(v2*v2))) - t3;
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t12 = A1*v1;
+    const real t13 = p1 - p3;
+    const real t31 = h->c[8];
+    const real t17 = t31*nhm_ssqrt(t13);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t21 = A2*v2;
+    const real t22 = p2 - p4;
+    const real t32 = h->c[9];
+    const real t23 = t32*nhm_ssqrt(t22);
+    const real t19 = h->c[0];
+    const real t24 = t19*u2;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real t33 = h->c[15];
-    const real t34 = h->c[16];
-    const real t35 = h->c[17];
-    const real dv = t33*(d1*t0 + k1*t2 + t3*t34 + t35*t5);
+    const real t33 = h->c[10];
+    const real dv = t33*(t2 + t5);
     const real dy1 = v1;
-    const real A1 = h->p[7]; /* [m^2] */
-    const real t36 = h->c[18];
-    const real t37 = h->c[19];
-    const real t38 = h->c[20];
-    const real t39 = h->c[21];
-    const real t40 = h->c[22];
-    const real t9 = h->c[2];
-    const real dv1 = t36*(A1*p1 + p3*t37 + t0*t38 + t12*t9 + t2*t39 + t40*v1 + t7);
+    const real t34 = h->c[11];
+    const real t35 = h->c[12];
+    const real t36 = h->c[13];
+    const real t37 = h->c[14];
+    const real dv1 = t34*(A1*p1 + p3*t37 - t2 + t35*v1 + t36*t9 - t6);
     const real dy2 = v2;
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real t13 = h->c[4];
-    const real t41 = h->c[23];
-    const real t42 = h->c[24];
-    const real t43 = h->c[25];
-    const real dv2 = t41*(d2*t3 + k2*t5 + p2*t42 + p4*t13 + t14 + t15*t9 + t43*v2);
-    const real t17 = h->c[6];
-    const real t21 = h->c[7];
-    const real t24 = h->c[8];
-    const real t44 = h->c[26];
-    const real t45 = h->c[27];
-    const real t8 = h->c[1];
-    const real dp3 = t45*(-t17*t18 + t19*t21 + t24*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44) + t8*v1)/(t1 + y01);
-    const real t26 = h->c[10];
-    const real t29 = h->c[11];
-    const real t46 = h->c[28];
-    const real t47 = h->c[29];
-    const real dp4 = t47*(t24*u2*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44) - t26*t27 + t28*t29 + t46*v2)/(y02 + y2);
-    const real t16 = h->c[5];
-    const real t30 = h->c[12];
-    const real t48 = h->c[30];
-    const real t49 = h->c[31];
-    const real dp1 = t16*(t17*t18 + t19*t48 + t30*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1) + t49*v1)/(y01 + y1);
-    const real A2 = h->p[8]; /* [m^2] */
-    const real t25 = h->c[9];
-    const real t50 = h->c[32];
-    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t50 + t30*u2*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
-    const real ds1 = t12;
-    const real ds2 = t15;
+    const real t38 = h->c[15];
+    const real t39 = h->c[16];
+    const real t40 = h->c[17];
+    const real t41 = h->c[18];
+    const real dv2 = t38*(p2*t39 + p4*t41 - t10 + t11*t36 + t40*v2 - t5);
+    const real c1 = h->p[26]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[9]; /* [1] */
+    const real t42 = h->c[19];
+    const real t43 = h->c[20];
+    const real t44 = h->c[21];
+    const real dp3 = t42*(c1*t13 + phi1*t12 + t17 + t43*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t44))/(t1 + y01);
+    const real c2 = h->p[27]; /* [m^3/(s Pa)] */
+    const real t45 = h->c[22];
+    const real t46 = h->c[23];
+    const real dp4 = t45*(c2*t22 + t21*t46 - t23 - t24*NHM_SQRT(u2 > 0 ? p4 : -p4 + t44))/(y02 + y2);
+    const real t20 = h->c[1];
+    const real t47 = h->c[24];
+    const real t48 = h->c[25];
+    const real dp1 = t20*(-t12 + t13*t47 - t17 + t48*u1*NHM_SQRT(u1 > 0 ? -p1 + t44 : p1))/(y01 + y1);
+    const real t25 = h->c[2];
+    const real t49 = h->c[26];
+    const real dp2 = t25*(t21 + t22*t49 + t23 + t24*NHM_SQRT(u2 > 0 ? -p2 + t44 : p2))/(t4 + y02);
+    const real ds1 = t9;
+    const real ds2 = t11;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + dy1) + ((dv1 + dy2) + dv2)) + (((dp3 + dp4) + dp1) + ((dp2 + ds1) + ds2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + dv2) + (dp3 + dp4)) + ((dp1 + dp2) + (ds1 + ds2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_lugre_valve: Right-hand side of the nhm_lugre_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 396 operations (sympy count_ops) before cse, 226 after, 173 of them
+ * 396 operations (sympy count_ops) before cse, 224 after, 173 of them
  * per call of nhm_plant_lugre_valve_eval (the rest, of parameters only, in nhm_plant_lugre_valve_hoist).
- * Parameter-only factors grouped before cse: yes (173 operations per call
- * grouped, 190 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (173 operations per call
+ * grouped, 173 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_lugre_valve.h"
 
@@ -97,15 +97,14 @@ int nhm_plant_lugre_valve(
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, m1)),
         nhm_min2(nhm_min2(m2, A1), nhm_min2(A2, phi1))), nhm_min2(nhm_min2(nhm_min2(phi2, y01),
-        nhm_min2(y02, rho)), nhm_min2(nhm_min2(beta, Cd), nhm_min2(w, Cd1)))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), nhm_min2(Ad2, ps)), nhm_min2(nhm_min2(C1,
-        C2), nhm_min2(sigma0, sigma1))), nhm_min2(nhm_min2(nhm_min2(vs, xv_max), nhm_min2(f_v,
-        zeta_v)), nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2))))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(nhm_min2(1 - phi2,
-        D1), D2)), nhm_min2(nhm_min2(nhm_min2(c1, c2), Fs_ratio - (1)), nhm_min2(p3, ps - p3))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(p4, ps - p4), p1), nhm_min2(ps - p1, p2)),
-        nhm_min2(nhm_min2(nhm_min2(ps - p2, xv1 - (-xv_max)), xv_max - xv1), nhm_min2(xv2 -
-        (-xv_max), xv_max - xv2)))))))) {
+        nhm_min2(y02, rho)), nhm_min2(nhm_min2(beta, Cd), w))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), nhm_min2(Cd2, Ad2)), nhm_min2(nhm_min2(ps,
+        C1), nhm_min2(C2, sigma0))), nhm_min2(nhm_min2(nhm_min2(sigma1, vs), nhm_min2(xv_max, f_v)),
+        nhm_min2(nhm_min2(zeta_v, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), nhm_min2(1 - phi1, 1 - phi2)),
+        nhm_min2(nhm_min2(D1, D2), c1)), nhm_min2(nhm_min2(nhm_min2(c2, Fs_ratio - (1)), xv_max -
+        NHM_FABS(xv1)), nhm_min2(nhm_min2(xv_max - NHM_FABS(xv2), nhm_min2(nhm_min2(p3, p4),
+        nhm_min2(p1, p2))), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 16) ||
             !nhm_all_finite(u, 2) ||
@@ -179,94 +178,97 @@ int nhm_plant_lugre_valve(
     }
 
     /* of parameters only (nhm_plant_lugre_valve_hoist computes these once) */
-    const real t6 = -sigma0;
-    const real t8 = A1*phi1;
-    const real t9 = -sigma1;
-    const real t10 = Fs_ratio - 1;
-    const real t11 = -1/(vs*vs);
-    const real t13 = A2*phi2;
-    const real t16 = beta/A1;
-    const real t17 = -c1;
-    const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t21 = Ad1*Cd1*t20;
-    const real t22 = -ps;
-    const real t23 = Cd*t20*w;
-    const real t24 = -t23;
+    const real t7 = Fs_ratio - 1;
+    const real t8 = 1/(vs*vs);
+    const real t14 = NHM_R(1.4142135623730951);
+    const real t15 = NHM_SQRT(1/rho);
+    const real t16 = t14*t15;
+    const real t18 = -ps;
+    const real t19 = Cd*t16*w;
+    const real t20 = beta/A1;
     const real t25 = beta/A2;
-    const real t26 = -c2;
-    const real t29 = Ad2*Cd2*t20;
-    const real t30 = t23;
-    const real t32 = -xv_max;
-    const real t35 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t36 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t42 = C1*t10;
-    const real t43 = C2*t10;
-    const real t44 = -xv_max;
-    const real t45 = 1/m;
-    const real t46 = -d2;
-    const real t47 = -k2;
-    const real t48 = 1/m1;
-    const real t49 = -t8;
-    const real t50 = -d1;
-    const real t51 = -k1;
-    const real t52 = -D1;
+    const real t27 = -xv_max;
+    const real t30 = NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t31 = (f_v*f_v);
+    const real t39 = -d2;
+    const real t40 = -k2;
+    const real t41 = C1*t7;
+    const real t42 = -t8;
+    const real t43 = C2*t7;
+    const real t44 = Ad1*Cd1*t16;
+    const real t45 = -Ad2*Cd2*t16;
+    const real t46 = -xv_max;
+    const real t47 = -NHM_R(39.47841760435743)*t31;
+    const real t48 = 1/m;
+    const real t49 = 1/m1;
+    const real t50 = -D1;
+    const real t51 = -sigma1;
+    const real t52 = -A1*phi1;
     const real t53 = 1/m2;
     const real t54 = -A2;
     const real t55 = -D2;
-    const real t56 = -t22;
-    const real t57 = t16/phi1;
-    const real t58 = -t13;
-    const real t59 = t25/phi2;
-    const real t60 = -t21;
-    const real t61 = -A1;
-    const real t62 = -t29;
+    const real t56 = A2*phi2;
+    const real t57 = t20/phi1;
+    const real t58 = -t19;
+    const real t59 = -t18;
+    const real t60 = t25/phi2;
+    const real t61 = -phi2;
+    const real t62 = -c1;
+    const real t63 = Cd*t14*t15*w;
+    const real t64 = -c2;
 
     /* common subexpressions */
-    const real t0 = -v + v1;
+    const real t0 = -v1;
     const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
+    const real t2 = d1*(-t0 - v) + k1*(-t1 - x_);
+    const real t3 = -v2;
     const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t7 = s1*t6;
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t42*NHM_EXP(t11*(v1*v1))) + v1;
-    const real t14 = s2*t6;
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t11*(v2*v2))) + v2;
-    const real t18 = p1 - p3;
-    const real t19 = nhm_ssqrt(t18);
-    const real t27 = p2 - p4;
-    const real t28 = nhm_ssqrt(t27);
-    const real t31 = nhm_sign(dxv1);
-    const real t33 = nhm_fmin(1, t31 + 1)*nhm_fmin(1, nhm_sign(t32 + xv1) + 1);
-    const real t34 = nhm_fmin(1, 1 - t31)*nhm_fmin(1, nhm_sign(t44 - xv1) + 1);
-    const real t37 = dxv1*t35 + t36*(uc1 - xv1);
-    const real t38 = nhm_sign(dxv2);
-    const real t39 = nhm_fmin(1, t38 + 1)*nhm_fmin(1, nhm_sign(t32 + xv2) + 1);
-    const real t40 = nhm_fmin(1, 1 - t38)*nhm_fmin(1, nhm_sign(t44 - xv2) + 1);
-    const real t41 = dxv2*t35 + t36*(uc2 - xv2);
+    const real t5 = t39*(t3 + v) + t40*(t4 + x_);
+    const real t6 = s1*sigma0;
+    const real t9 = -t0 - t6*NHM_FABS(v1)/(C1 + t41*NHM_EXP(t42*(v1*v1)));
+    const real t10 = s2*sigma0;
+    const real t11 = -t10*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t42*(v2*v2))) - t3;
+    const real t12 = A1*v1;
+    const real t13 = p1 - p3;
+    const real t17 = t44*nhm_ssqrt(t13);
+    const real t21 = A2*v2;
+    const real t22 = p2 - p4;
+    const real t23 = t45*nhm_ssqrt(t22);
+    const real t24 = t19*xv2;
+    const real t26 = nhm_sign(dxv1);
+    const real t28 = nhm_fmin(1, t26 + 1)*nhm_fmin(1, nhm_sign(t27 + xv1) + 1);
+    const real t29 = nhm_fmin(1, 1 - t26)*nhm_fmin(1, nhm_sign(t46 - xv1) + 1);
+    const real t32 = dxv1*t30 + t47*(uc1 - xv1);
+    const real t33 = -t32;
+    const real t34 = nhm_sign(dxv2);
+    const real t35 = nhm_fmin(1, t34 + 1)*nhm_fmin(1, nhm_sign(t27 + xv2) + 1);
+    const real t36 = nhm_fmin(1, 1 - t34)*nhm_fmin(1, nhm_sign(t46 - xv2) + 1);
+    const real t37 = dxv2*t30 + t47*(uc2 - xv2);
+    const real t38 = -t37;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t45*(d1*t0 + k1*t2 + t3*t46 + t47*t5);
+    const real dv = t48*(t2 + t5);
     const real dy1 = v1;
-    const real dv1 = t48*(A1*p1 + p3*t49 + t0*t50 + t12*t9 + t2*t51 + t52*v1 + t7);
+    const real dv1 = t49*(A1*p1 + p3*t52 - t2 + t50*v1 + t51*t9 - t6);
     const real dy2 = v2;
-    const real dv2 = t53*(d2*t3 + k2*t5 + p2*t54 + p4*t13 + t14 + t15*t9 + t55*v2);
-    const real dp3 = t57*(-t17*t18 + t19*t21 + t24*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t56) + t8*v1)/(t1 + y01);
-    const real dp4 = t59*(t24*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t56) - t26*t27 + t28*t29 + t58*v2)/(y02 + y2);
-    const real dp1 = t16*(t17*t18 + t19*t60 + t30*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t56 : p1) + t61*v1)/(y01 + y1);
-    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t62 + t30*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t56 : p2))/(t4 + y02);
-    const real ds1 = t12;
-    const real ds2 = t15;
-    const real dxv1_ = dxv1*(-t33 - t34 + 1);
-    const real ddxv1 = -t33*nhm_fmax(0, t37) - t34*nhm_fmin(0, t37) + t37;
-    const real dxv2_ = dxv2*(-t39 - t40 + 1);
-    const real ddxv2 = -t39*nhm_fmax(0, t41) - t40*nhm_fmin(0, t41) + t41;
+    const real dv2 = t53*(p2*t54 + p4*t56 - t10 + t11*t51 - t5 + t55*v2);
+    const real dp3 = t57*(c1*t13 + phi1*t12 + t17 + t58*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t59))/(t1 + y01);
+    const real dp4 = t60*(c2*t22 + t21*t61 - t23 - t24*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t59))/(y02 + y2);
+    const real dp1 = t20*(-t12 + t13*t62 - t17 + t63*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t59 : p1))/(y01 + y1);
+    const real dp2 = t25*(t21 + t22*t64 + t23 + t24*NHM_SQRT(xv2 > 0 ? -p2 + t59 : p2))/(t4 + y02);
+    const real ds1 = t9;
+    const real ds2 = t11;
+    const real dxv1_ = dxv1*(-t28 - t29 + 1);
+    const real ddxv1 = -t28*nhm_fmax(0, t33) - t29*nhm_fmin(0, t33) - t32;
+    const real dxv2_ = dxv2*(-t35 - t36 + 1);
+    const real ddxv2 = -t35*nhm_fmax(0, t38) - t36*nhm_fmin(0, t38) - t37;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + (dy1 + dv1)) + ((dy2 + dv2) + (dp3 + dp4))) + (((dp1 + dp2) + (ds1 + ds2)) +
-        ((dxv1_ + ddxv1) + (dxv2_ + ddxv2))));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + (dv2 + dp3)) + ((dp4 + dp1) + dp2)) + (((ds1 + ds2) + dxv1_) + ((ddxv1 +
+        dxv2_) + ddxv2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
@@ -395,87 +397,78 @@ int nhm_plant_lugre_valve_hoist(nhm_plant_lugre_valve_hoisted *h, const real p[3
             return NHM_ERR_PARAM;
         }
     }
-    const real t6 = -sigma0;
-    const real t8 = A1*phi1;
-    const real t9 = -sigma1;
-    const real t10 = Fs_ratio - 1;
-    const real t11 = -1/(vs*vs);
-    const real t13 = A2*phi2;
-    const real t16 = beta/A1;
-    const real t17 = -c1;
-    const real t20 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t21 = Ad1*Cd1*t20;
-    const real t22 = -ps;
-    const real t23 = Cd*t20*w;
-    const real t24 = -t23;
+    const real t7 = Fs_ratio - 1;
+    const real t8 = 1/(vs*vs);
+    const real t14 = NHM_R(1.4142135623730951);
+    const real t15 = NHM_SQRT(1/rho);
+    const real t16 = t14*t15;
+    const real t18 = -ps;
+    const real t19 = Cd*t16*w;
+    const real t20 = beta/A1;
     const real t25 = beta/A2;
-    const real t26 = -c2;
-    const real t29 = Ad2*Cd2*t20;
-    const real t30 = t23;
-    const real t32 = -xv_max;
-    const real t35 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t36 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t42 = C1*t10;
-    const real t43 = C2*t10;
-    const real t44 = -xv_max;
-    const real t45 = 1/m;
-    const real t46 = -d2;
-    const real t47 = -k2;
-    const real t48 = 1/m1;
-    const real t49 = -t8;
-    const real t50 = -d1;
-    const real t51 = -k1;
-    const real t52 = -D1;
+    const real t27 = -xv_max;
+    const real t30 = NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t31 = (f_v*f_v);
+    const real t39 = -d2;
+    const real t40 = -k2;
+    const real t41 = C1*t7;
+    const real t42 = -t8;
+    const real t43 = C2*t7;
+    const real t44 = Ad1*Cd1*t16;
+    const real t45 = -Ad2*Cd2*t16;
+    const real t46 = -xv_max;
+    const real t47 = -NHM_R(39.47841760435743)*t31;
+    const real t48 = 1/m;
+    const real t49 = 1/m1;
+    const real t50 = -D1;
+    const real t51 = -sigma1;
+    const real t52 = -A1*phi1;
     const real t53 = 1/m2;
     const real t54 = -A2;
     const real t55 = -D2;
-    const real t56 = -t22;
-    const real t57 = t16/phi1;
-    const real t58 = -t13;
-    const real t59 = t25/phi2;
-    const real t60 = -t21;
-    const real t61 = -A1;
-    const real t62 = -t29;
+    const real t56 = A2*phi2;
+    const real t57 = t20/phi1;
+    const real t58 = -t19;
+    const real t59 = -t18;
+    const real t60 = t25/phi2;
+    const real t61 = -phi2;
+    const real t62 = -c1;
+    const real t63 = Cd*t14*t15*w;
+    const real t64 = -c2;
     for (i = 0; i < 35; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t6;
-    h->c[1] = t8;
-    h->c[2] = t9;
-    h->c[3] = t11;
-    h->c[4] = t13;
-    h->c[5] = t16;
-    h->c[6] = t17;
-    h->c[7] = t21;
-    h->c[8] = t24;
-    h->c[9] = t25;
-    h->c[10] = t26;
-    h->c[11] = t29;
-    h->c[12] = t30;
-    h->c[13] = t32;
-    h->c[14] = t35;
-    h->c[15] = t36;
-    h->c[16] = t42;
-    h->c[17] = t43;
-    h->c[18] = t44;
-    h->c[19] = t45;
-    h->c[20] = t46;
-    h->c[21] = t47;
-    h->c[22] = t48;
-    h->c[23] = t49;
-    h->c[24] = t50;
-    h->c[25] = t51;
-    h->c[26] = t52;
-    h->c[27] = t53;
-    h->c[28] = t54;
-    h->c[29] = t55;
-    h->c[30] = t56;
-    h->c[31] = t57;
-    h->c[32] = t58;
-    h->c[33] = t59;
-    h->c[34] = t60;
-    h->c[35] = t61;
-    h->c[36] = t62;
+    h->c[0] = t19;
+    h->c[1] = t20;
+    h->c[2] = t25;
+    h->c[3] = t27;
+    h->c[4] = t30;
+    h->c[5] = t39;
+    h->c[6] = t40;
+    h->c[7] = t41;
+    h->c[8] = t42;
+    h->c[9] = t43;
+    h->c[10] = t44;
+    h->c[11] = t45;
+    h->c[12] = t46;
+    h->c[13] = t47;
+    h->c[14] = t48;
+    h->c[15] = t49;
+    h->c[16] = t50;
+    h->c[17] = t51;
+    h->c[18] = t52;
+    h->c[19] = t53;
+    h->c[20] = t54;
+    h->c[21] = t55;
+    h->c[22] = t56;
+    h->c[23] = t57;
+    h->c[24] = t58;
+    h->c[25] = t59;
+    h->c[26] = t60;
+    h->c[27] = t61;
+    h->c[28] = t62;
+    h->c[29] = t63;
+    h->c[30] = t64;
     return NHM_OK;
 }
 
@@ -510,10 +503,10 @@ int nhm_plant_lugre_valve_eval(
     const real nhm_in = (((((x_ + v) + y1) + (v1 + y2)) + ((v2 + p3) + (p4 + p1))) + ((((p2 + s1) + s2) + (xv1 +
         dxv1)) + ((xv2 + dxv2) + (uc1 + uc2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), p4), nhm_min2(nhm_min2(ps - p4, p1), ps -
-        p1)), nhm_min2(nhm_min2(nhm_min2(p2, ps - p2), xv1 - (-xv_max)), nhm_min2(nhm_min2(xv_max -
-        xv1, xv2 - (-xv_max)), xv_max - xv2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(xv_max - NHM_FABS(xv1), xv_max - NHM_FABS(xv2)),
+        nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2)))))))) {
         if (!nhm_all_finite(x, 16) ||
             !nhm_all_finite(u, 2)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -545,96 +538,98 @@ int nhm_plant_lugre_valve_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t0 = -v + v1;
+    const real t0 = -v1;
     const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t2 = d1*(-t0 - v) + k1*(-t1 - x_);
+    const real t3 = -v2;
     const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t6 = h->c[0];
-    const real t7 = s1*t6;
+    const real t39 = h->c[5];
+    const real t40 = h->c[6];
+    const real t5 = t39*(t3 + v) + t40*(t4 + x_);
+    const real sigma0 = h->p[28]; /* [N/m] */
+    const real t6 = s1*sigma0;
     const real C1 = h->p[22]; /* [N] */
-    const real t11 = h->c[3];
-    const real t42 = h->c[16];
-    const real t12 = t7*NHM_FABS(v1)/(C1 + t42*NHM_EXP(t11*(v1*v1))) + v1;
-    const real t14 = s2*t6;
+    const real t41 = h->c[7];
+    const real t42 = h->c[8];
+    const real t9 = -t0 - t6*NHM_FABS(v1)/(C1 + t41*NHM_EXP(t42*(v1*v1)));
+    const real t10 = s2*sigma0;
     const real C2 = h->p[23]; /* [N] */
-    const real t43 = h->c[17];
-    const real t15 = t14*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t11*(v2*v2))) + v2;
-    const real t18 = p1 - p3;
-    const real t19 = nhm_ssqrt(t18);
-    const real t27 = p2 - p4;
-    const real t28 = nhm_ssqrt(t27);
-    const real t31 = nhm_sign(dxv1);
-    const real t32 = h->c[13];
-    const real t33 = nhm_fmin(1, t31 + 1)*nhm_fmin(1, nhm_sign(t32 + xv1) + 1);
-    const real t44 = h->c[18];
-    const real t34 = nhm_fmin(1, 1 - t31)*nhm_fmin(1, nhm_sign(t44 - xv1) + 1);
-    const real t35 = h->c[14];
-    const real t36 = h->c[15];
-    const real t37 = dxv1*t35 + t36*(uc1 - xv1);
-    const real t38 = nhm_sign(dxv2);
-    const real t39 = nhm_fmin(1, t38 + 1)*nhm_fmin(1, nhm_sign(t32 + xv2) + 1);
-    const real t40 = nhm_fmin(1, 1 - t38)*nhm_fmin(1, nhm_sign(t44 - xv2) + 1);
-    const real t41 = dxv2*t35 + t36*(uc2 - xv2);
+    const real t43 = h->c[9];
+    const real t11 = -t10*NHM_FABS(v2)/(C2 + t43*NHM_EXP(t42*(v2*v2))) - t3;
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t12 = A1*v1;
+    const real t13 = p1 - p3;
+    const real t44 = h->c[10];
+    const real t17 = t44*nhm_ssqrt(t13);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t21 = A2*v2;
+    const real t22 = p2 - p4;
+    const real t45 = h->c[11];
+    const real t23 = t45*nhm_ssqrt(t22);
+    const real t19 = h->c[0];
+    const real t24 = t19*xv2;
+    const real t26 = nhm_sign(dxv1);
+    const real t27 = h->c[3];
+    const real t28 = nhm_fmin(1, t26 + 1)*nhm_fmin(1, nhm_sign(t27 + xv1) + 1);
+    const real t46 = h->c[12];
+    const real t29 = nhm_fmin(1, 1 - t26)*nhm_fmin(1, nhm_sign(t46 - xv1) + 1);
+    const real t30 = h->c[4];
+    const real t47 = h->c[13];
+    const real t32 = dxv1*t30 + t47*(uc1 - xv1);
+    const real t33 = -t32;
+    const real t34 = nhm_sign(dxv2);
+    const real t35 = nhm_fmin(1, t34 + 1)*nhm_fmin(1, nhm_sign(t27 + xv2) + 1);
+    const real t36 = nhm_fmin(1, 1 - t34)*nhm_fmin(1, nhm_sign(t46 - xv2) + 1);
+    const real t37 = dxv2*t30 + t47*(uc2 - xv2);
+    const real t38 = -t37;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real t45 = h->c[19];
-    const real t46 = h->c[20];
-    const real t47 = h->c[21];
-    const real dv = t45*(d1*t0 + k1*t2 + t3*t46 + t47*t5);
+    const real t48 = h->c[14];
+    const real dv = t48*(t2 + t5);
     const real dy1 = v1;
-    const real A1 = h->p[7]; /* [m^2] */
-    const real t48 = h->c[22];
-    const real t49 = h->c[23];
-    const real t50 = h->c[24];
-    const real t51 = h->c[25];
-    const real t52 = h->c[26];
-    const real t9 = h->c[2];
-    const real dv1 = t48*(A1*p1 + p3*t49 + t0*t50 + t12*t9 + t2*t51 + t52*v1 + t7);
+    const real t49 = h->c[15];
+    const real t50 = h->c[16];
+    const real t51 = h->c[17];
+    const real t52 = h->c[18];
+    const real dv1 = t49*(A1*p1 + p3*t52 - t2 + t50*v1 + t51*t9 - t6);
     const real dy2 = v2;
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real t13 = h->c[4];
-    const real t53 = h->c[27];
-    const real t54 = h->c[28];
-    const real t55 = h->c[29];
-    const real dv2 = t53*(d2*t3 + k2*t5 + p2*t54 + p4*t13 + t14 + t15*t9 + t55*v2);
-    const real t17 = h->c[6];
-    const real t21 = h->c[7];
-    const real t24 = h->c[8];
-    const real t56 = h->c[30];
-    const real t57 = h->c[31];
-    const real t8 = h->c[1];
-    const real dp3 = t57*(-t17*t18 + t19*t21 + t24*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t56) + t8*v1)/(t1 + y01);
-    const real t26 = h->c[10];
-    const real t29 = h->c[11];
-    const real t58 = h->c[32];
-    const real t59 = h->c[33];
-    const real dp4 = t59*(t24*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t56) - t26*t27 + t28*t29 + t58*v2)/(y02 + y2);
-    const real t16 = h->c[5];
-    const real t30 = h->c[12];
-    const real t60 = h->c[34];
-    const real t61 = h->c[35];
-    const real dp1 = t16*(t17*t18 + t19*t60 + t30*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t56 : p1) + t61*v1)/(y01 + y1);
-    const real A2 = h->p[8]; /* [m^2] */
-    const real t25 = h->c[9];
-    const real t62 = h->c[36];
-    const real dp2 = t25*(A2*v2 + t26*t27 + t28*t62 + t30*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t56 : p2))/(t4 + y02);
-    const real ds1 = t12;
-    const real ds2 = t15;
-    const real dxv1_ = dxv1*(-t33 - t34 + 1);
-    const real ddxv1 = -t33*nhm_fmax(0, t37) - t34*nhm_fmin(0, t37) + t37;
-    const real dxv2_ = dxv2*(-t39 - t40 + 1);
-    const real ddxv2 = -t39*nhm_fmax(0, t41) - t40*nhm_fmin(0, t41) + t41;
+    const real t53 = h->c[19];
+    const real t54 = h->c[20];
+    const real t55 = h->c[21];
+    const real t56 = h->c[22];
+    const real dv2 = t53*(p2*t54 + p4*t56 - t10 + t11*t51 - t5 + t55*v2);
+    const real c1 = h->p[26]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[9]; /* [1] */
+    const real t57 = h->c[23];
+    const real t58 = h->c[24];
+    const real t59 = h->c[25];
+    const real dp3 = t57*(c1*t13 + phi1*t12 + t17 + t58*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t59))/(t1 + y01);
+    const real c2 = h->p[27]; /* [m^3/(s Pa)] */
+    const real t60 = h->c[26];
+    const real t61 = h->c[27];
+    const real dp4 = t60*(c2*t22 + t21*t61 - t23 - t24*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t59))/(y02 + y2);
+    const real t20 = h->c[1];
+    const real t62 = h->c[28];
+    const real t63 = h->c[29];
+    const real dp1 = t20*(-t12 + t13*t62 - t17 + t63*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t59 : p1))/(y01 + y1);
+    const real t25 = h->c[2];
+    const real t64 = h->c[30];
+    const real dp2 = t25*(t21 + t22*t64 + t23 + t24*NHM_SQRT(xv2 > 0 ? -p2 + t59 : p2))/(t4 + y02);
+    const real ds1 = t9;
+    const real ds2 = t11;
+    const real dxv1_ = dxv1*(-t28 - t29 + 1);
+    const real ddxv1 = -t28*nhm_fmax(0, t33) - t29*nhm_fmin(0, t33) - t32;
+    const real dxv2_ = dxv2*(-t35 - t36 + 1);
+    const real ddxv2 = -t35*nhm_fmax(0, t38) - t36*nhm_fmin(0, t38) - t37;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + (dy1 + dv1)) + ((dy2 + dv2) + (dp3 + dp4))) + (((dp1 + dp2) + (ds1 + ds2)) +
-        ((dxv1_ + ddxv1) + (dxv2_ + ddxv2))));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + (dv2 + dp3)) + ((dp4 + dp1) + dp2)) + (((ds1 + ds2) + dxv1_) + ((ddxv1 +
+        dxv2_) + ddxv2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_PLANT_LUGRE_VALVE_H
@@ -187,10 +187,10 @@ int nhm_plant_lugre_valve(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_plant_lugre_valve() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_plant_lugre_valve() returns for the other inputs. */
-#define NHM_PLANT_LUGRE_VALVE_HOISTED_SIZE 37 /* constants the per-call part reads */
+#define NHM_PLANT_LUGRE_VALVE_HOISTED_SIZE 31 /* constants the per-call part reads */
 typedef struct {
     real p[35]; /* the checked parameter vector, layout NHM_PLANT_LUGRE_VALVE_P_* */
-    real c[37]; /* the parameter-only subexpressions (at least one member: C99) */
+    real c[31]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_plant_lugre_valve_hoisted;
 
 int nhm_plant_lugre_valve_hoist(nhm_plant_lugre_valve_hoisted *h, const real p[35]);

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_plant_valve: Right-hand side of the nhm_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 342 operations (sympy count_ops) before cse, 200 after, 153 of them
+ * 342 operations (sympy count_ops) before cse, 194 after, 148 of them
  * per call of nhm_plant_valve_eval (the rest, of parameters only, in nhm_plant_valve_hoist).
- * Parameter-only factors grouped before cse: yes (153 operations per call
- * grouped, 163 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (153 operations per call
+ * grouped, 148 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_plant_valve.h"
 
@@ -89,15 +89,14 @@ int nhm_plant_valve(
         + ((((Ad2 + ps) + C1) + ((C2 + D1) + D2)) + (((c1 + c2) + xv_max) + (f_v + zeta_v)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, m1)),
-        nhm_min2(nhm_min2(m2, A1), A2)), nhm_min2(nhm_min2(nhm_min2(phi1, phi2), nhm_min2(y01,
-        y02)), nhm_min2(nhm_min2(rho, beta), Cd))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(w, Cd1),
-        nhm_min2(Ad1, Cd2)), nhm_min2(nhm_min2(Ad2, ps), xv_max)), nhm_min2(nhm_min2(nhm_min2(f_v,
-        zeta_v), y1 - (-y01)), nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)), y02 - y2)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(nhm_min2(1 - phi2,
-        C1), C2)), nhm_min2(nhm_min2(nhm_min2(D1, D2), c1), nhm_min2(c2, p3))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps - p3, p4), ps - p4), nhm_min2(nhm_min2(p1, ps - p1),
-        p2)), nhm_min2(nhm_min2(nhm_min2(ps - p2, xv1 - (-xv_max)), xv_max - xv1), nhm_min2(xv2 -
-        (-xv_max), xv_max - xv2)))))))) {
+        nhm_min2(nhm_min2(m2, A1), A2)), nhm_min2(nhm_min2(nhm_min2(phi1, phi2), y01),
+        nhm_min2(nhm_min2(y02, rho), beta))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1),
+        nhm_min2(nhm_min2(Ad1, Cd2), Ad2)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), f_v),
+        nhm_min2(nhm_min2(zeta_v, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), nhm_min2(1 - phi1, 1 - phi2)),
+        nhm_min2(nhm_min2(C1, C2), D1)), nhm_min2(nhm_min2(nhm_min2(D2, c1), nhm_min2(c2, xv_max -
+        NHM_FABS(xv1))), nhm_min2(nhm_min2(xv_max - NHM_FABS(xv2), nhm_min2(nhm_min2(p3, p4),
+        nhm_min2(p1, p2))), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 14) ||
             !nhm_all_finite(u, 2) ||
@@ -167,84 +166,84 @@ int nhm_plant_valve(
     }
 
     /* of parameters only (nhm_plant_valve_hoist computes these once) */
-    const real t6 = A1*phi1;
-    const real t7 = A2*phi2;
-    const real t8 = beta/A1;
-    const real t9 = -c1;
-    const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t13 = Ad1*Cd1*t12;
-    const real t14 = -ps;
-    const real t15 = Cd*t12*w;
-    const real t16 = -t15;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = t6*t7;
+    const real t10 = -ps;
+    const real t11 = Cd*t8*w;
+    const real t12 = beta/A1;
     const real t17 = beta/A2;
-    const real t18 = -c2;
-    const real t21 = Ad2*Cd2*t12;
-    const real t22 = t15;
-    const real t24 = -xv_max;
-    const real t27 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t28 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t34 = -xv_max;
-    const real t35 = 1/m;
-    const real t36 = -d2;
-    const real t37 = -k2;
+    const real t19 = -xv_max;
+    const real t22 = NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t23 = (f_v*f_v);
+    const real t31 = -d2;
+    const real t32 = -k2;
+    const real t33 = Ad1*Cd1*t8;
+    const real t34 = -Ad2*Cd2*t8;
+    const real t35 = -xv_max;
+    const real t36 = -NHM_R(39.47841760435743)*t23;
+    const real t37 = 1/m;
     const real t38 = 1/m1;
-    const real t39 = -t6;
-    const real t40 = -d1;
-    const real t41 = -k1;
-    const real t42 = -D1;
-    const real t43 = -C1;
-    const real t44 = 1/m2;
-    const real t45 = -A2;
-    const real t46 = -D2;
-    const real t47 = -C2;
-    const real t48 = -t14;
-    const real t49 = t8/phi1;
-    const real t50 = -t7;
-    const real t51 = t17/phi2;
-    const real t52 = -t13;
-    const real t53 = -A1;
-    const real t54 = -t21;
+    const real t39 = -C1;
+    const real t40 = -D1;
+    const real t41 = -A1*phi1;
+    const real t42 = 1/m2;
+    const real t43 = -A2;
+    const real t44 = -C2;
+    const real t45 = -D2;
+    const real t46 = A2*phi2;
+    const real t47 = t12/phi1;
+    const real t48 = -t11;
+    const real t49 = -t10;
+    const real t50 = t17/phi2;
+    const real t51 = -phi2;
+    const real t52 = -c1;
+    const real t53 = Cd*t6*t7*w;
+    const real t54 = -c2;
 
     /* common subexpressions */
-    const real t0 = -v + v1;
-    const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
-    const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t10 = p1 - p3;
-    const real t11 = nhm_ssqrt(t10);
-    const real t19 = p2 - p4;
-    const real t20 = nhm_ssqrt(t19);
-    const real t23 = nhm_sign(dxv1);
-    const real t25 = nhm_fmin(1, t23 + 1)*nhm_fmin(1, nhm_sign(t24 + xv1) + 1);
-    const real t26 = nhm_fmin(1, 1 - t23)*nhm_fmin(1, nhm_sign(t34 - xv1) + 1);
-    const real t29 = dxv1*t27 + t28*(uc1 - xv1);
-    const real t30 = nhm_sign(dxv2);
-    const real t31 = nhm_fmin(1, t30 + 1)*nhm_fmin(1, nhm_sign(t24 + xv2) + 1);
-    const real t32 = nhm_fmin(1, 1 - t30)*nhm_fmin(1, nhm_sign(t34 - xv2) + 1);
-    const real t33 = dxv2*t27 + t28*(uc2 - xv2);
+    const real t0 = -y1;
+    const real t1 = d1*(-v + v1) + k1*(-t0 - x_);
+    const real t2 = -y2;
+    const real t3 = t31*(v - v2) + t32*(t2 + x_);
+    const real t4 = A1*v1;
+    const real t5 = p1 - p3;
+    const real t9 = t33*nhm_ssqrt(t5);
+    const real t13 = A2*v2;
+    const real t14 = p2 - p4;
+    const real t15 = t34*nhm_ssqrt(t14);
+    const real t16 = t11*xv2;
+    const real t18 = nhm_sign(dxv1);
+    const real t20 = nhm_fmin(1, t18 + 1)*nhm_fmin(1, nhm_sign(t19 + xv1) + 1);
+    const real t21 = nhm_fmin(1, 1 - t18)*nhm_fmin(1, nhm_sign(t35 - xv1) + 1);
+    const real t24 = dxv1*t22 + t36*(uc1 - xv1);
+    const real t25 = -t24;
+    const real t26 = nhm_sign(dxv2);
+    const real t27 = nhm_fmin(1, t26 + 1)*nhm_fmin(1, nhm_sign(t19 + xv2) + 1);
+    const real t28 = nhm_fmin(1, 1 - t26)*nhm_fmin(1, nhm_sign(t35 - xv2) + 1);
+    const real t29 = dxv2*t22 + t36*(uc2 - xv2);
+    const real t30 = -t29;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real dv = t35*(d1*t0 + k1*t2 + t3*t36 + t37*t5);
+    const real dv = t37*(t1 + t3);
     const real dy1 = v1;
-    const real dv1 = t38*(A1*p1 + p3*t39 + t0*t40 + t2*t41 + t42*v1 + t43*nhm_sign(v1));
+    const real dv1 = t38*(A1*p1 + p3*t41 - t1 + t39*nhm_sign(v1) + t40*v1);
     const real dy2 = v2;
-    const real dv2 = t44*(d2*t3 + k2*t5 + p2*t45 + p4*t7 + t46*v2 + t47*nhm_sign(v2));
-    const real dp3 = t49*(-t10*t9 + t11*t13 + t16*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t48) + t6*v1)/(t1 + y01);
-    const real dp4 = t51*(t16*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t48) - t18*t19 + t20*t21 + t50*v2)/(y02 + y2);
-    const real dp1 = t8*(t10*t9 + t11*t52 + t22*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t48 : p1) + t53*v1)/(y01 + y1);
-    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t54 + t22*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t48 : p2))/(t4 + y02);
-    const real dxv1_ = dxv1*(-t25 - t26 + 1);
-    const real ddxv1 = -t25*nhm_fmax(0, t29) - t26*nhm_fmin(0, t29) + t29;
-    const real dxv2_ = dxv2*(-t31 - t32 + 1);
-    const real ddxv2 = -t31*nhm_fmax(0, t33) - t32*nhm_fmin(0, t33) + t33;
+    const real dv2 = t42*(p2*t43 + p4*t46 - t3 + t44*nhm_sign(v2) + t45*v2);
+    const real dp3 = t47*(c1*t5 + phi1*t4 + t48*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t49) + t9)/(t0 + y01);
+    const real dp4 = t50*(c2*t14 + t13*t51 - t15 - t16*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t49))/(y02 + y2);
+    const real dp1 = t12*(-t4 + t5*t52 + t53*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t49 : p1) - t9)/(y01 + y1);
+    const real dp2 = t17*(t13 + t14*t54 + t15 + t16*NHM_SQRT(xv2 > 0 ? -p2 + t49 : p2))/(t2 + y02);
+    const real dxv1_ = dxv1*(-t20 - t21 + 1);
+    const real ddxv1 = -t20*nhm_fmax(0, t25) - t21*nhm_fmin(0, t25) - t24;
+    const real dxv2_ = dxv2*(-t27 - t28 + 1);
+    const real ddxv2 = -t27*nhm_fmax(0, t30) - t28*nhm_fmin(0, t30) - t29;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + (dy1 + dv1)) + ((dy2 + dv2) + dp3)) + (((dp4 + dp1) + (dp2 + dxv1_)) +
-        ((ddxv1 + dxv2_) + ddxv2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + dv2) + ((dp3 + dp4) + dp1)) + (((dp2 + dxv1_) + ddxv1) + (dxv2_ + ddxv2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||
@@ -360,80 +359,72 @@ int nhm_plant_valve_hoist(nhm_plant_valve_hoisted *h, const real p[31])
             return NHM_ERR_PARAM;
         }
     }
-    const real t6 = A1*phi1;
-    const real t7 = A2*phi2;
-    const real t8 = beta/A1;
-    const real t9 = -c1;
-    const real t12 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t13 = Ad1*Cd1*t12;
-    const real t14 = -ps;
-    const real t15 = Cd*t12*w;
-    const real t16 = -t15;
+    const real t6 = NHM_R(1.4142135623730951);
+    const real t7 = NHM_SQRT(1/rho);
+    const real t8 = t6*t7;
+    const real t10 = -ps;
+    const real t11 = Cd*t8*w;
+    const real t12 = beta/A1;
     const real t17 = beta/A2;
-    const real t18 = -c2;
-    const real t21 = Ad2*Cd2*t12;
-    const real t22 = t15;
-    const real t24 = -xv_max;
-    const real t27 = -NHM_R(12.566370614359172)*f_v*zeta_v;
-    const real t28 = NHM_R(39.47841760435743)*(f_v*f_v);
-    const real t34 = -xv_max;
-    const real t35 = 1/m;
-    const real t36 = -d2;
-    const real t37 = -k2;
+    const real t19 = -xv_max;
+    const real t22 = NHM_R(12.566370614359172)*f_v*zeta_v;
+    const real t23 = (f_v*f_v);
+    const real t31 = -d2;
+    const real t32 = -k2;
+    const real t33 = Ad1*Cd1*t8;
+    const real t34 = -Ad2*Cd2*t8;
+    const real t35 = -xv_max;
+    const real t36 = -NHM_R(39.47841760435743)*t23;
+    const real t37 = 1/m;
     const real t38 = 1/m1;
-    const real t39 = -t6;
-    const real t40 = -d1;
-    const real t41 = -k1;
-    const real t42 = -D1;
-    const real t43 = -C1;
-    const real t44 = 1/m2;
-    const real t45 = -A2;
-    const real t46 = -D2;
-    const real t47 = -C2;
-    const real t48 = -t14;
-    const real t49 = t8/phi1;
-    const real t50 = -t7;
-    const real t51 = t17/phi2;
-    const real t52 = -t13;
-    const real t53 = -A1;
-    const real t54 = -t21;
+    const real t39 = -C1;
+    const real t40 = -D1;
+    const real t41 = -A1*phi1;
+    const real t42 = 1/m2;
+    const real t43 = -A2;
+    const real t44 = -C2;
+    const real t45 = -D2;
+    const real t46 = A2*phi2;
+    const real t47 = t12/phi1;
+    const real t48 = -t11;
+    const real t49 = -t10;
+    const real t50 = t17/phi2;
+    const real t51 = -phi2;
+    const real t52 = -c1;
+    const real t53 = Cd*t6*t7*w;
+    const real t54 = -c2;
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t6;
-    h->c[1] = t7;
-    h->c[2] = t8;
-    h->c[3] = t9;
-    h->c[4] = t13;
-    h->c[5] = t16;
-    h->c[6] = t17;
-    h->c[7] = t18;
-    h->c[8] = t21;
-    h->c[9] = t22;
-    h->c[10] = t24;
-    h->c[11] = t27;
-    h->c[12] = t28;
-    h->c[13] = t34;
-    h->c[14] = t35;
-    h->c[15] = t36;
-    h->c[16] = t37;
-    h->c[17] = t38;
-    h->c[18] = t39;
-    h->c[19] = t40;
-    h->c[20] = t41;
-    h->c[21] = t42;
-    h->c[22] = t43;
-    h->c[23] = t44;
-    h->c[24] = t45;
-    h->c[25] = t46;
-    h->c[26] = t47;
-    h->c[27] = t48;
-    h->c[28] = t49;
-    h->c[29] = t50;
-    h->c[30] = t51;
-    h->c[31] = t52;
-    h->c[32] = t53;
-    h->c[33] = t54;
+    h->c[0] = t11;
+    h->c[1] = t12;
+    h->c[2] = t17;
+    h->c[3] = t19;
+    h->c[4] = t22;
+    h->c[5] = t31;
+    h->c[6] = t32;
+    h->c[7] = t33;
+    h->c[8] = t34;
+    h->c[9] = t35;
+    h->c[10] = t36;
+    h->c[11] = t37;
+    h->c[12] = t38;
+    h->c[13] = t39;
+    h->c[14] = t40;
+    h->c[15] = t41;
+    h->c[16] = t42;
+    h->c[17] = t43;
+    h->c[18] = t44;
+    h->c[19] = t45;
+    h->c[20] = t46;
+    h->c[21] = t47;
+    h->c[22] = t48;
+    h->c[23] = t49;
+    h->c[24] = t50;
+    h->c[25] = t51;
+    h->c[26] = t52;
+    h->c[27] = t53;
+    h->c[28] = t54;
     return NHM_OK;
 }
 
@@ -466,10 +457,10 @@ int nhm_plant_valve_eval(
     const real nhm_in = ((((x_ + v) + (y1 + v1)) + ((y2 + v2) + (p3 + p4))) + (((p1 + p2) + (xv1 + dxv1)) + ((xv2 +
         dxv2) + (uc1 + uc2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), p4), nhm_min2(nhm_min2(ps - p4, p1), ps -
-        p1)), nhm_min2(nhm_min2(nhm_min2(p2, ps - p2), xv1 - (-xv_max)), nhm_min2(nhm_min2(xv_max -
-        xv1, xv2 - (-xv_max)), xv_max - xv2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(xv_max - NHM_FABS(xv1), xv_max - NHM_FABS(xv2)),
+        nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2)))))))) {
         if (!nhm_all_finite(x, 14) ||
             !nhm_all_finite(u, 2)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -501,85 +492,84 @@ int nhm_plant_valve_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t0 = -v + v1;
-    const real t1 = -y1;
-    const real t2 = -t1 - x_;
-    const real t3 = v - v2;
-    const real t4 = -y2;
-    const real t5 = t4 + x_;
-    const real t10 = p1 - p3;
-    const real t11 = nhm_ssqrt(t10);
-    const real t19 = p2 - p4;
-    const real t20 = nhm_ssqrt(t19);
-    const real t23 = nhm_sign(dxv1);
-    const real t24 = h->c[10];
-    const real t25 = nhm_fmin(1, t23 + 1)*nhm_fmin(1, nhm_sign(t24 + xv1) + 1);
-    const real t34 = h->c[13];
-    const real t26 = nhm_fmin(1, 1 - t23)*nhm_fmin(1, nhm_sign(t34 - xv1) + 1);
-    const real t27 = h->c[11];
-    const real t28 = h->c[12];
-    const real t29 = dxv1*t27 + t28*(uc1 - xv1);
-    const real t30 = nhm_sign(dxv2);
-    const real t31 = nhm_fmin(1, t30 + 1)*nhm_fmin(1, nhm_sign(t24 + xv2) + 1);
-    const real t32 = nhm_fmin(1, 1 - t30)*nhm_fmin(1, nhm_sign(t34 - xv2) + 1);
-    const real t33 = dxv2*t27 + t28*(uc2 - xv2);
+    const real t0 = -y1;
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real t1 = d1*(-v + v1) + k1*(-t0 - x_);
+    const real t2 = -y2;
+    const real t31 = h->c[5];
+    const real t32 = h->c[6];
+    const real t3 = t31*(v - v2) + t32*(t2 + x_);
+    const real A1 = h->p[7]; /* [m^2] */
+    const real t4 = A1*v1;
+    const real t5 = p1 - p3;
+    const real t33 = h->c[7];
+    const real t9 = t33*nhm_ssqrt(t5);
+    const real A2 = h->p[8]; /* [m^2] */
+    const real t13 = A2*v2;
+    const real t14 = p2 - p4;
+    const real t34 = h->c[8];
+    const real t15 = t34*nhm_ssqrt(t14);
+    const real t11 = h->c[0];
+    const real t16 = t11*xv2;
+    const real t18 = nhm_sign(dxv1);
+    const real t19 = h->c[3];
+    const real t20 = nhm_fmin(1, t18 + 1)*nhm_fmin(1, nhm_sign(t19 + xv1) + 1);
+    const real t35 = h->c[9];
+    const real t21 = nhm_fmin(1, 1 - t18)*nhm_fmin(1, nhm_sign(t35 - xv1) + 1);
+    const real t22 = h->c[4];
+    const real t36 = h->c[10];
+    const real t24 = dxv1*t22 + t36*(uc1 - xv1);
+    const real t25 = -t24;
+    const real t26 = nhm_sign(dxv2);
+    const real t27 = nhm_fmin(1, t26 + 1)*nhm_fmin(1, nhm_sign(t19 + xv2) + 1);
+    const real t28 = nhm_fmin(1, 1 - t26)*nhm_fmin(1, nhm_sign(t35 - xv2) + 1);
+    const real t29 = dxv2*t22 + t36*(uc2 - xv2);
+    const real t30 = -t29;
 
     /* xdot: state derivative */
     const real dx = v;
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real t35 = h->c[14];
-    const real t36 = h->c[15];
-    const real t37 = h->c[16];
-    const real dv = t35*(d1*t0 + k1*t2 + t3*t36 + t37*t5);
+    const real t37 = h->c[11];
+    const real dv = t37*(t1 + t3);
     const real dy1 = v1;
-    const real A1 = h->p[7]; /* [m^2] */
-    const real t38 = h->c[17];
-    const real t39 = h->c[18];
-    const real t40 = h->c[19];
-    const real t41 = h->c[20];
-    const real t42 = h->c[21];
-    const real t43 = h->c[22];
-    const real dv1 = t38*(A1*p1 + p3*t39 + t0*t40 + t2*t41 + t42*v1 + t43*nhm_sign(v1));
+    const real t38 = h->c[12];
+    const real t39 = h->c[13];
+    const real t40 = h->c[14];
+    const real t41 = h->c[15];
+    const real dv1 = t38*(A1*p1 + p3*t41 - t1 + t39*nhm_sign(v1) + t40*v1);
     const real dy2 = v2;
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real t44 = h->c[23];
-    const real t45 = h->c[24];
-    const real t46 = h->c[25];
-    const real t47 = h->c[26];
-    const real t7 = h->c[1];
-    const real dv2 = t44*(d2*t3 + k2*t5 + p2*t45 + p4*t7 + t46*v2 + t47*nhm_sign(v2));
-    const real t13 = h->c[4];
-    const real t16 = h->c[5];
-    const real t48 = h->c[27];
-    const real t49 = h->c[28];
-    const real t6 = h->c[0];
-    const real t9 = h->c[3];
-    const real dp3 = t49*(-t10*t9 + t11*t13 + t16*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t48) + t6*v1)/(t1 + y01);
-    const real t18 = h->c[7];
-    const real t21 = h->c[8];
-    const real t50 = h->c[29];
-    const real t51 = h->c[30];
-    const real dp4 = t51*(t16*xv2*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t48) - t18*t19 + t20*t21 + t50*v2)/(y02 + y2);
-    const real t22 = h->c[9];
-    const real t52 = h->c[31];
-    const real t53 = h->c[32];
-    const real t8 = h->c[2];
-    const real dp1 = t8*(t10*t9 + t11*t52 + t22*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t48 : p1) + t53*v1)/(y01 + y1);
-    const real A2 = h->p[8]; /* [m^2] */
-    const real t17 = h->c[6];
-    const real t54 = h->c[33];
-    const real dp2 = t17*(A2*v2 + t18*t19 + t20*t54 + t22*xv2*NHM_SQRT(xv2 > 0 ? -p2 + t48 : p2))/(t4 + y02);
-    const real dxv1_ = dxv1*(-t25 - t26 + 1);
-    const real ddxv1 = -t25*nhm_fmax(0, t29) - t26*nhm_fmin(0, t29) + t29;
-    const real dxv2_ = dxv2*(-t31 - t32 + 1);
-    const real ddxv2 = -t31*nhm_fmax(0, t33) - t32*nhm_fmin(0, t33) + t33;
+    const real t42 = h->c[16];
+    const real t43 = h->c[17];
+    const real t44 = h->c[18];
+    const real t45 = h->c[19];
+    const real t46 = h->c[20];
+    const real dv2 = t42*(p2*t43 + p4*t46 - t3 + t44*nhm_sign(v2) + t45*v2);
+    const real c1 = h->p[26]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[9]; /* [1] */
+    const real t47 = h->c[21];
+    const real t48 = h->c[22];
+    const real t49 = h->c[23];
+    const real dp3 = t47*(c1*t5 + phi1*t4 + t48*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t49) + t9)/(t0 + y01);
+    const real c2 = h->p[27]; /* [m^3/(s Pa)] */
+    const real t50 = h->c[24];
+    const real t51 = h->c[25];
+    const real dp4 = t50*(c2*t14 + t13*t51 - t15 - t16*NHM_SQRT(xv2 > 0 ? p4 : -p4 + t49))/(y02 + y2);
+    const real t12 = h->c[1];
+    const real t52 = h->c[26];
+    const real t53 = h->c[27];
+    const real dp1 = t12*(-t4 + t5*t52 + t53*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t49 : p1) - t9)/(y01 + y1);
+    const real t17 = h->c[2];
+    const real t54 = h->c[28];
+    const real dp2 = t17*(t13 + t14*t54 + t15 + t16*NHM_SQRT(xv2 > 0 ? -p2 + t49 : p2))/(t2 + y02);
+    const real dxv1_ = dxv1*(-t20 - t21 + 1);
+    const real ddxv1 = -t20*nhm_fmax(0, t25) - t21*nhm_fmin(0, t25) - t24;
+    const real dxv2_ = dxv2*(-t27 - t28 + 1);
+    const real ddxv2 = -t27*nhm_fmax(0, t30) - t28*nhm_fmin(0, t30) - t29;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((((dx + dv) + (dy1 + dv1)) + ((dy2 + dv2) + dp3)) + (((dp4 + dp1) + (dp2 + dxv1_)) +
-        ((ddxv1 + dxv2_) + ddxv2)));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((((dv + dv1) + dv2) + ((dp3 + dp4) + dp1)) + (((dp2 + dxv1_) + ddxv1) + (dxv2_ + ddxv2)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dx) ||
         !isfinite(dv) ||
         !isfinite(dy1) ||

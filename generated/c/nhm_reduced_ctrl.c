@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_ctrl: Control law of our reduced design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 882 operations (sympy count_ops) before cse, 225 after, 158 of them
+ * 882 operations (sympy count_ops) before cse, 204 after, 153 of them
  * per call of nhm_reduced_ctrl_eval (the rest, of parameters only, in nhm_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: yes (158 operations per call
- * grouped, 163 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (158 operations per call
+ * grouped, 153 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_ctrl.h"
 
@@ -84,14 +84,14 @@ int nhm_reduced_ctrl(
         D1) + (xv_max + C01)) + (((c01 + L1) + L2) + (L3 + W2))) + ((((W3 + eps_f) + gF1) + (sF1 +
         Fmax1)) + (((Flay1 + gD1) + sD1) + (Dmax1 + Dlay1)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)),
-        nhm_min2(nhm_min2(y01, rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1),
-        nhm_min2(nhm_min2(Ad1, ps), xv_max))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(L1, L2), L3),
-        nhm_min2(nhm_min2(W2, W3), eps_f)), nhm_min2(nhm_min2(nhm_min2(Fmax1, Flay1), Dmax1),
-        nhm_min2(nhm_min2(Dlay1, y1 - (-y01)), y01 - y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, C01)),
-        nhm_min2(nhm_min2(c01, gF1), sF1)), nhm_min2(nhm_min2(nhm_min2(gD1, sD1), p3),
-        nhm_min2(nhm_min2(ps - p3, p1), ps - p1))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
+        rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(nhm_min2(Cd1, Ad1), ps))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max, L1), L2), nhm_min2(nhm_min2(L3, W2), W3)),
+        nhm_min2(nhm_min2(nhm_min2(eps_f, Fmax1), Flay1), nhm_min2(nhm_min2(Dmax1, Dlay1), y01 -
+        NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(nhm_min2(C01, c01), gF1)),
+        nhm_min2(nhm_min2(nhm_min2(sF1, gD1), sD1), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
+        p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
@@ -149,92 +149,86 @@ int nhm_reduced_ctrl(
     /* of parameters only (nhm_reduced_ctrl_hoist computes these once) */
     const real t0 = -ps;
     const real t1 = A1*y01;
-    const real t3 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t4 = Cd*t3*w;
-    const real t6 = A1*phi1;
-    const real t10 = 1/A1;
-    const real t11 = m1*t10;
-    const real t12 = t11;
-    const real t13 = beta*c01;
-    const real t19 = 1/eps_f;
-    const real t20 = 1/m1;
-    const real t21 = C01*t20;
-    const real t22 = L1*t19;
-    const real t25 = (W2*W2);
-    const real t26 = L1*L2 + t25;
-    const real t27 = t21*t22;
-    const real t28 = k1*t20;
-    const real t29 = -t28;
+    const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t7 = Cd*w;
+    const real t14 = 1/A1;
+    const real t15 = m1*t14;
+    const real t17 = beta*c01;
+    const real t22 = 1/eps_f;
+    const real t23 = L1*t22;
+    const real t25 = 1/m1;
+    const real t26 = C01*t25;
+    const real t28 = (W2*W2);
     const real t30 = 1/Flay1;
-    const real t33 = -L1;
-    const real t34 = -L2;
-    const real t35 = D1*t20;
-    const real t36 = d1*t20;
-    const real t37 = t20*t6;
-    const real t41 = 1/Dlay1;
-    const real t43 = phi1*t1;
-    const real t44 = -t6;
-    const real t45 = phi1*t4;
-    const real t46 = -t0;
-    const real t47 = -t13;
-    const real t48 = Ad1*Cd1*t3;
-    const real t49 = -t22;
-    const real t50 = -sF1;
-    const real t51 = -t20;
+    const real t34 = D1*t25;
+    const real t35 = d1*t25;
+    const real t39 = 1/Dlay1;
+    const real t41 = phi1*t1;
+    const real t42 = -phi1;
+    const real t43 = t5*t7;
+    const real t44 = -t0;
+    const real t45 = Ad1*Cd1;
+    const real t46 = -t23;
+    const real t47 = L1*L2 + t28;
+    const real t48 = -sF1;
+    const real t49 = k1*t25;
+    const real t50 = A1*phi1*t25;
+    const real t51 = -t15;
     const real t52 = -t25;
-    const real t53 = -t11;
-    const real t54 = beta*t6;
-    const real t55 = -(W3*W3)*t11;
-    const real t56 = -t10;
-    const real t57 = -L3;
-    const real t58 = A1*t20;
-    const real t59 = -t37;
-    const real t60 = -t21;
-    const real t61 = -t35;
-    const real t62 = -t36;
-    const real t63 = t11*(t33 + t34 + t35 + t36);
-    const real t64 = t19*t21;
-    const real t65 = L1 + L2;
-    const real t66 = -t27;
-    const real t67 = -t26 - t29;
-    const real t68 = A1*beta;
-    const real t69 = -sD1;
-    const real t70 = -xv_max;
+    const real t53 = -L1;
+    const real t54 = -L2;
+    const real t55 = -t28;
+    const real t56 = -L3;
+    const real t57 = -t14;
+    const real t58 = L1 + L2;
+    const real t59 = t15*(-L1 - L2 + t34 + t35);
+    const real t60 = A1*t25;
+    const real t61 = -(W3*W3)*t15;
+    const real t62 = -sD1;
+    const real t63 = -xv_max;
 
     /* common subexpressions */
-    const real t2 = 1/(A1*y1 + t1);
-    const real t5 = t2*t4;
-    const real t7 = 1/(t43 + t44*y1);
-    const real t8 = t45*t7;
-    const real t9 = NHM_SQRT(p3)*t8 + t5*NHM_SQRT(-p1 + t46);
-    const real t14 = p1*t13;
-    const real t15 = p3*t47;
-    const real t16 = -r_d0 + y1;
-    const real t17 = L1*t16 - r_d1 + v1;
-    const real t18 = t48*nhm_ssqrt(p1 - p3);
-    const nhm_tanh_sech2_pair t23 = nhm_tanh_sech2(r_d0*t22 + r_d1*t19 + t49*y1);
-    const real t24 = t23.s;
-    const real t31 = Fhat1*t50 + gF1*t17;
+    const real t2 = A1*y1;
+    const real t3 = 1/(t1 + t2);
+    const real t4 = beta*t3;
+    const real t6 = t4*t5;
+    const real t8 = t6*t7;
+    const real t9 = 1/(t2*t42 + t41);
+    const real t10 = beta*t9;
+    const real t11 = phi1*t10;
+    const real t12 = t11*t43;
+    const real t13 = NHM_SQRT(p3)*t12 + t8*NHM_SQRT(-p1 + t44);
+    const real t16 = A1*v1;
+    const real t18 = t17*t3;
+    const real t19 = -r_d0 + y1;
+    const real t20 = L1*t19 - r_d1 + v1;
+    const real t21 = t45*nhm_ssqrt(p1 - p3);
+    const nhm_tanh_sech2_pair t24 = nhm_tanh_sech2(r_d0*t23 + r_d1*t22 + t46*y1);
+    const real t27 = t26*t24.s;
+    const real t29 = t23*t27 + t47;
+    const real t31 = Fhat1*t48 + gF1*t20;
     const real t32 = nhm_fmax(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(-Fhat1 + Fmax1))) + nhm_fmin(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(Fhat1 + Fmax1)));
-    const real t38 = t23.t;
-    const real t39 = p1 + t53*(Fhat1*t51 + L1*r_d1 + p3*t37 + r_d2 + t16*t52 + t17*t34 + t21*t38 + t28*y1 + t33*v1 + t35*v1 + t36*v1);
-    const real t40 = (-Dhat1 + phi1*(t14*t7 + t15*t7 + t18*t7 + t54*t7*v1) + r_d1*t12*(t24*t27 + t26) + r_d2*t12*(t24*t64 + t65) + r_d3*t12 + t12*v1*(t24*t66 + t67) + t14*t2 + t15*t2 + t17*t55 + t18*t2 + t2*t68*v1 + t32*t56 + t39*t57 + t63*(p1*t58 + p3*t59 + t29*y1 + t38*t60 + t61*v1 + t62*v1))/t9;
-    const real t42 = Dhat1*t69 + gD1*t39;
+    const real t33 = t17*t9;
+    const real t36 = p3*t50 + t26*t24.t + t34*v1 + t35*v1 + t49*y1;
+    const real t37 = p1 + t51*(Fhat1*t52 + L1*r_d1 + r_d2 + t19*t55 + t20*t54 + t36 + t53*v1);
+    const real t38 = (-Dhat1 + p1*t18 - p3*t18 + phi1*(p1*t33 - p3*t33 + t10*t21*t5 + t11*t16) + r_d1*t15*t29 + r_d2*t15*(t22*t27 + t58) + r_d3*t15 + t15*v1*(-t29 + t49) + t16*t4 + t20*t61 + t21*t6 + t32*t57 + t37*t56 + t59*(p1*t60 - t36))/t13;
+    const real t40 = Dhat1*t62 + gD1*t37;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t70, nhm_fmin(xv_max, t9*nhm_fmin(0, t40)/(NHM_SQRT(p1)*t5 + t8*NHM_SQRT(-p3 + t46)) + nhm_fmax(0, t40)));
+    const real u1 = nhm_fmax(t63, nhm_fmin(xv_max, t13*nhm_fmin(0, t38)/(NHM_SQRT(p1)*t8 + t12*NHM_SQRT(-p3 + t44)) + nhm_fmax(0, t38)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhat1 = t32;
-    const real dDhat1 = nhm_fmax(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(-Dhat1 + Dmax1))) + nhm_fmin(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(Dhat1 + Dmax1)));
+    const real dDhat1 = nhm_fmax(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(-Dhat1 + Dmax1))) + nhm_fmin(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(Dhat1 + Dmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t16;
-    const real e2 = t17;
-    const real e3 = t39;
+    const real e1 = t19;
+    const real e2 = t20;
+    const real e3 = t37;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + dFhat1) + dDhat1) + ((e1 + e2) + e3));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dFhat1) ||
@@ -337,106 +331,81 @@ int nhm_reduced_ctrl_hoist(nhm_reduced_ctrl_hoisted *h, const real p[31])
     }
     const real t0 = -ps;
     const real t1 = A1*y01;
-    const real t3 = NHM_R(1.4142135623730951)*beta*NHM_SQRT(1/rho);
-    const real t4 = Cd*t3*w;
-    const real t6 = A1*phi1;
-    const real t10 = 1/A1;
-    const real t11 = m1*t10;
-    const real t12 = t11;
-    const real t13 = beta*c01;
-    const real t19 = 1/eps_f;
-    const real t20 = 1/m1;
-    const real t21 = C01*t20;
-    const real t22 = L1*t19;
-    const real t25 = (W2*W2);
-    const real t26 = L1*L2 + t25;
-    const real t27 = t21*t22;
-    const real t28 = k1*t20;
-    const real t29 = -t28;
+    const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
+    const real t7 = Cd*w;
+    const real t14 = 1/A1;
+    const real t15 = m1*t14;
+    const real t17 = beta*c01;
+    const real t22 = 1/eps_f;
+    const real t23 = L1*t22;
+    const real t25 = 1/m1;
+    const real t26 = C01*t25;
+    const real t28 = (W2*W2);
     const real t30 = 1/Flay1;
-    const real t33 = -L1;
-    const real t34 = -L2;
-    const real t35 = D1*t20;
-    const real t36 = d1*t20;
-    const real t37 = t20*t6;
-    const real t41 = 1/Dlay1;
-    const real t43 = phi1*t1;
-    const real t44 = -t6;
-    const real t45 = phi1*t4;
-    const real t46 = -t0;
-    const real t47 = -t13;
-    const real t48 = Ad1*Cd1*t3;
-    const real t49 = -t22;
-    const real t50 = -sF1;
-    const real t51 = -t20;
+    const real t34 = D1*t25;
+    const real t35 = d1*t25;
+    const real t39 = 1/Dlay1;
+    const real t41 = phi1*t1;
+    const real t42 = -phi1;
+    const real t43 = t5*t7;
+    const real t44 = -t0;
+    const real t45 = Ad1*Cd1;
+    const real t46 = -t23;
+    const real t47 = L1*L2 + t28;
+    const real t48 = -sF1;
+    const real t49 = k1*t25;
+    const real t50 = A1*phi1*t25;
+    const real t51 = -t15;
     const real t52 = -t25;
-    const real t53 = -t11;
-    const real t54 = beta*t6;
-    const real t55 = -(W3*W3)*t11;
-    const real t56 = -t10;
-    const real t57 = -L3;
-    const real t58 = A1*t20;
-    const real t59 = -t37;
-    const real t60 = -t21;
-    const real t61 = -t35;
-    const real t62 = -t36;
-    const real t63 = t11*(t33 + t34 + t35 + t36);
-    const real t64 = t19*t21;
-    const real t65 = L1 + L2;
-    const real t66 = -t27;
-    const real t67 = -t26 - t29;
-    const real t68 = A1*beta;
-    const real t69 = -sD1;
-    const real t70 = -xv_max;
+    const real t53 = -L1;
+    const real t54 = -L2;
+    const real t55 = -t28;
+    const real t56 = -L3;
+    const real t57 = -t14;
+    const real t58 = L1 + L2;
+    const real t59 = t15*(-L1 - L2 + t34 + t35);
+    const real t60 = A1*t25;
+    const real t61 = -(W3*W3)*t15;
+    const real t62 = -sD1;
+    const real t63 = -xv_max;
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
     h->c[0] = t1;
-    h->c[1] = t4;
-    h->c[2] = t12;
-    h->c[3] = t13;
-    h->c[4] = t19;
-    h->c[5] = t21;
-    h->c[6] = t22;
+    h->c[1] = t5;
+    h->c[2] = t7;
+    h->c[3] = t15;
+    h->c[4] = t17;
+    h->c[5] = t22;
+    h->c[6] = t23;
     h->c[7] = t26;
-    h->c[8] = t27;
-    h->c[9] = t28;
-    h->c[10] = t29;
-    h->c[11] = t30;
-    h->c[12] = t33;
-    h->c[13] = t34;
-    h->c[14] = t35;
-    h->c[15] = t36;
-    h->c[16] = t37;
-    h->c[17] = t41;
-    h->c[18] = t43;
-    h->c[19] = t44;
-    h->c[20] = t45;
-    h->c[21] = t46;
-    h->c[22] = t47;
-    h->c[23] = t48;
-    h->c[24] = t49;
-    h->c[25] = t50;
-    h->c[26] = t51;
-    h->c[27] = t52;
-    h->c[28] = t53;
-    h->c[29] = t54;
-    h->c[30] = t55;
-    h->c[31] = t56;
-    h->c[32] = t57;
-    h->c[33] = t58;
-    h->c[34] = t59;
-    h->c[35] = t60;
-    h->c[36] = t61;
-    h->c[37] = t62;
-    h->c[38] = t63;
-    h->c[39] = t64;
-    h->c[40] = t65;
-    h->c[41] = t66;
-    h->c[42] = t67;
-    h->c[43] = t68;
-    h->c[44] = t69;
-    h->c[45] = t70;
+    h->c[8] = t30;
+    h->c[9] = t34;
+    h->c[10] = t35;
+    h->c[11] = t39;
+    h->c[12] = t41;
+    h->c[13] = t42;
+    h->c[14] = t43;
+    h->c[15] = t44;
+    h->c[16] = t45;
+    h->c[17] = t46;
+    h->c[18] = t47;
+    h->c[19] = t48;
+    h->c[20] = t49;
+    h->c[21] = t50;
+    h->c[22] = t51;
+    h->c[23] = t52;
+    h->c[24] = t53;
+    h->c[25] = t54;
+    h->c[26] = t55;
+    h->c[27] = t56;
+    h->c[28] = t57;
+    h->c[29] = t58;
+    h->c[30] = t59;
+    h->c[31] = t60;
+    h->c[32] = t61;
+    h->c[33] = t62;
+    h->c[34] = t63;
     return NHM_OK;
 }
 
@@ -460,8 +429,8 @@ int nhm_reduced_ctrl_eval(
     /* the checks of nhm_reduced_ctrl but those of p (done by nhm_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Fhat1 + Dhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 2)) {
@@ -480,92 +449,90 @@ int nhm_reduced_ctrl_eval(
 
     /* common subexpressions (each hoisted value read where first used) */
     const real A1 = h->p[3]; /* [m^2] */
+    const real t2 = A1*y1;
     const real t1 = h->c[0];
-    const real t2 = 1/(A1*y1 + t1);
-    const real t4 = h->c[1];
-    const real t5 = t2*t4;
-    const real t43 = h->c[18];
-    const real t44 = h->c[19];
-    const real t7 = 1/(t43 + t44*y1);
-    const real t45 = h->c[20];
-    const real t8 = t45*t7;
-    const real t46 = h->c[21];
-    const real t9 = NHM_SQRT(p3)*t8 + t5*NHM_SQRT(-p1 + t46);
-    const real t13 = h->c[3];
-    const real t14 = p1*t13;
-    const real t47 = h->c[22];
-    const real t15 = p3*t47;
-    const real t16 = -r_d0 + y1;
-    const real L1 = h->p[17]; /* [1/s] */
-    const real t17 = L1*t16 - r_d1 + v1;
-    const real t48 = h->c[23];
-    const real t18 = t48*nhm_ssqrt(p1 - p3);
-    const real t19 = h->c[4];
-    const real t22 = h->c[6];
-    const real t49 = h->c[24];
-    const nhm_tanh_sech2_pair t23 = nhm_tanh_sech2(r_d0*t22 + r_d1*t19 + t49*y1);
-    const real t24 = t23.s;
-    const real gF1 = h->p[23]; /* [N/m] */
-    const real t50 = h->c[25];
-    const real t31 = Fhat1*t50 + gF1*t17;
-    const real Fmax1 = h->p[25]; /* [N] */
-    const real t30 = h->c[11];
-    const real t32 = nhm_fmax(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(-Fhat1 + Fmax1))) + nhm_fmin(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(Fhat1 + Fmax1)));
-    const real t38 = t23.t;
-    const real t21 = h->c[5];
-    const real t28 = h->c[9];
-    const real t33 = h->c[12];
-    const real t34 = h->c[13];
-    const real t35 = h->c[14];
-    const real t36 = h->c[15];
-    const real t37 = h->c[16];
-    const real t51 = h->c[26];
-    const real t52 = h->c[27];
-    const real t53 = h->c[28];
-    const real t39 = p1 + t53*(Fhat1*t51 + L1*r_d1 + p3*t37 + r_d2 + t16*t52 + t17*t34 + t21*t38 + t28*y1 + t33*v1 + t35*v1 + t36*v1);
+    const real t3 = 1/(t1 + t2);
+    const real beta = h->p[7]; /* [Pa] */
+    const real t4 = beta*t3;
+    const real t5 = h->c[1];
+    const real t6 = t4*t5;
+    const real t7 = h->c[2];
+    const real t8 = t6*t7;
+    const real t41 = h->c[12];
+    const real t42 = h->c[13];
+    const real t9 = 1/(t2*t42 + t41);
+    const real t10 = beta*t9;
     const real phi1 = h->p[4]; /* [1] */
-    const real t12 = h->c[2];
+    const real t11 = phi1*t10;
+    const real t43 = h->c[14];
+    const real t12 = t11*t43;
+    const real t44 = h->c[15];
+    const real t13 = NHM_SQRT(p3)*t12 + t8*NHM_SQRT(-p1 + t44);
+    const real t16 = A1*v1;
+    const real t17 = h->c[4];
+    const real t18 = t17*t3;
+    const real t19 = -r_d0 + y1;
+    const real L1 = h->p[17]; /* [1/s] */
+    const real t20 = L1*t19 - r_d1 + v1;
+    const real t45 = h->c[16];
+    const real t21 = t45*nhm_ssqrt(p1 - p3);
+    const real t22 = h->c[5];
+    const real t23 = h->c[6];
+    const real t46 = h->c[17];
+    const nhm_tanh_sech2_pair t24 = nhm_tanh_sech2(r_d0*t23 + r_d1*t22 + t46*y1);
     const real t26 = h->c[7];
-    const real t27 = h->c[8];
-    const real t29 = h->c[10];
-    const real t54 = h->c[29];
-    const real t55 = h->c[30];
-    const real t56 = h->c[31];
-    const real t57 = h->c[32];
-    const real t58 = h->c[33];
-    const real t59 = h->c[34];
-    const real t60 = h->c[35];
-    const real t61 = h->c[36];
-    const real t62 = h->c[37];
-    const real t63 = h->c[38];
-    const real t64 = h->c[39];
-    const real t65 = h->c[40];
-    const real t66 = h->c[41];
-    const real t67 = h->c[42];
-    const real t68 = h->c[43];
-    const real t40 = (-Dhat1 + phi1*(t14*t7 + t15*t7 + t18*t7 + t54*t7*v1) + r_d1*t12*(t24*t27 + t26) + r_d2*t12*(t24*t64 + t65) + r_d3*t12 + t12*v1*(t24*t66 + t67) + t14*t2 + t15*t2 + t17*t55 + t18*t2 + t2*t68*v1 + t32*t56 + t39*t57 + t63*(p1*t58 + p3*t59 + t29*y1 + t38*t60 + t61*v1 + t62*v1))/t9;
+    const real t27 = t26*t24.s;
+    const real t47 = h->c[18];
+    const real t29 = t23*t27 + t47;
+    const real gF1 = h->p[23]; /* [N/m] */
+    const real t48 = h->c[19];
+    const real t31 = Fhat1*t48 + gF1*t20;
+    const real Fmax1 = h->p[25]; /* [N] */
+    const real t30 = h->c[8];
+    const real t32 = nhm_fmax(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(-Fhat1 + Fmax1))) + nhm_fmin(0, t31)*nhm_fmin(1, nhm_fmax(0, t30*(Fhat1 + Fmax1)));
+    const real t33 = t17*t9;
+    const real t34 = h->c[9];
+    const real t35 = h->c[10];
+    const real t49 = h->c[20];
+    const real t50 = h->c[21];
+    const real t36 = p3*t50 + t26*t24.t + t34*v1 + t35*v1 + t49*y1;
+    const real t51 = h->c[22];
+    const real t52 = h->c[23];
+    const real t53 = h->c[24];
+    const real t54 = h->c[25];
+    const real t55 = h->c[26];
+    const real t37 = p1 + t51*(Fhat1*t52 + L1*r_d1 + r_d2 + t19*t55 + t20*t54 + t36 + t53*v1);
+    const real t15 = h->c[3];
+    const real t56 = h->c[27];
+    const real t57 = h->c[28];
+    const real t58 = h->c[29];
+    const real t59 = h->c[30];
+    const real t60 = h->c[31];
+    const real t61 = h->c[32];
+    const real t38 = (-Dhat1 + p1*t18 - p3*t18 + phi1*(p1*t33 - p3*t33 + t10*t21*t5 + t11*t16) + r_d1*t15*t29 + r_d2*t15*(t22*t27 + t58) + r_d3*t15 + t15*v1*(-t29 + t49) + t16*t4 + t20*t61 + t21*t6 + t32*t57 + t37*t56 + t59*(p1*t60 - t36))/t13;
     const real gD1 = h->p[27]; /* [1/s^2] */
-    const real t69 = h->c[44];
-    const real t42 = Dhat1*t69 + gD1*t39;
+    const real t62 = h->c[33];
+    const real t40 = Dhat1*t62 + gD1*t37;
 
     /* u: spool positions */
-    const real t70 = h->c[45];
+    const real t63 = h->c[34];
     const real xv_max = h->p[14]; /* [m] */
-    const real u1 = nhm_fmax(t70, nhm_fmin(xv_max, t9*nhm_fmin(0, t40)/(NHM_SQRT(p1)*t5 + t8*NHM_SQRT(-p3 + t46)) + nhm_fmax(0, t40)));
+    const real u1 = nhm_fmax(t63, nhm_fmin(xv_max, t13*nhm_fmin(0, t38)/(NHM_SQRT(p1)*t8 + t12*NHM_SQRT(-p3 + t44)) + nhm_fmax(0, t38)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhat1 = t32;
     const real Dmax1 = h->p[29]; /* [Pa/s] */
-    const real t41 = h->c[17];
-    const real dDhat1 = nhm_fmax(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(-Dhat1 + Dmax1))) + nhm_fmin(0, t42)*nhm_fmin(1, nhm_fmax(0, t41*(Dhat1 + Dmax1)));
+    const real t39 = h->c[11];
+    const real dDhat1 = nhm_fmax(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(-Dhat1 + Dmax1))) + nhm_fmin(0, t40)*nhm_fmin(1, nhm_fmax(0, t39*(Dhat1 + Dmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t16;
-    const real e2 = t17;
-    const real e3 = t39;
+    const real e1 = t19;
+    const real e2 = t20;
+    const real e3 = t37;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + dFhat1) + dDhat1) + ((e1 + e2) + e3));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dFhat1) ||

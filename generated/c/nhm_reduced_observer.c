@@ -6,13 +6,13 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_observer: Velocity observer of the reduced plant: the estimate at this sample.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 2457 operations (sympy count_ops) before cse, 150 after, 133 of them
+ * 2457 operations (sympy count_ops) before cse, 152 after, 133 of them
  * per call of nhm_reduced_observer_eval (the rest, of parameters only, in nhm_reduced_observer_hoist).
  * Parameter-only factors grouped before cse: no (133 operations per call
  * grouped, 133 not; the form with fewer is emitted, a tie ungrouped). */
@@ -68,12 +68,12 @@ int nhm_reduced_observer(
         p3) + (p1 + dt_))) + ((((k1 + d1) + m1) + (A1 + phi1)) + (((y01 + ps) + D1) + (t_obs +
         zeta_obs))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01), ps)),
-        nhm_min2(nhm_min2(nhm_min2(t_obs, zeta_obs), y1_prev - (-y01)), nhm_min2(nhm_min2(y01 -
-        y1_prev, y1 - (-y01)), y01 - y1))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(nhm_min2(1 - zeta_obs,
-        p3_prev), ps - p3_prev)), nhm_min2(nhm_min2(nhm_min2(p1_prev, ps - p1_prev), p3),
-        nhm_min2(nhm_min2(ps - p3, p1), ps - p1))))
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(phi1, y01)),
+        nhm_min2(nhm_min2(nhm_min2(ps, t_obs), zeta_obs), nhm_min2(y01 - NHM_FABS(y1_prev), y01 -
+        NHM_FABS(y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(nhm_min2(1 - zeta_obs,
+        nhm_min2(nhm_min2(p3_prev, p1_prev), nhm_min2(p3, p1))), ps - nhm_max2(nhm_max2(p3_prev,
+        p1_prev), nhm_max2(p3, p1)))))
         & (int)(0 < dt_) & (int)(dt_ < NHM_R(2.0)*t_obs)))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(xhat_prev, 3) ||
@@ -132,6 +132,8 @@ int nhm_reduced_observer(
     const real t12 = A1*phi1;
     const real t13 = t1/(t_obs*t_obs) - t11 + t3*t4;
     const real t20 = m1/(t_obs*t_obs*t_obs);
+    const real t39 = -t12;
+    const real t40 = -t11;
 
     /* common subexpressions */
     const real t0 = -y1_hat_prev + y1_prev;
@@ -141,7 +143,7 @@ int nhm_reduced_observer(
     const real t8 = -NHM_R(0.5)*y1 - NHM_R(0.5)*y1_prev;
     const real t9 = -t7 - t8;
     const real t10 = t4*t9;
-    const real t14 = F_y1_hat_prev*t2 + t0*t13 - t11*y1_hat_prev + t2*(A1*p1_prev - p3_prev*t12) + t3*v1_hat_prev;
+    const real t14 = F_y1_hat_prev*t2 + t0*t13 + t2*(A1*p1_prev + p3_prev*t39) + t3*v1_hat_prev + t40*y1_hat_prev;
     const real t15 = dt_*t14;
     const real t16 = (NHM_R(0.5))*t15 + v1_hat_prev;
     const real t17 = t6*(t10 + t16) + y1_hat_prev;
@@ -149,7 +151,7 @@ int nhm_reduced_observer(
     const real t19 = t18*t4;
     const real t21 = t0*t20;
     const real t22 = t2*(F_y1_hat_prev + t21*t6);
-    const real t23 = t2*(A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) - t12*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev));
+    const real t23 = t2*(A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) + t39*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev));
     const real t24 = t11*t7;
     const real t25 = t13*t9;
     const real t26 = t16*t3;
@@ -168,11 +170,12 @@ int nhm_reduced_observer(
 
     /* xhat: observer state at this sample (its velocities are the estimates) */
     const real y1_hat = t37*(2*t10 + t15 + 2*t19 + t27 + t30*t4 + t36 + t5 + 6*v1_hat_prev) + y1_hat_prev;
-    const real v1_hat = t37*(-t11*t29 + t13*t30 + t14 + t2*(F_y1_hat_prev + dt_*t38) + t2*(A1*p1 - p3*t12) + 2*t22 + 4*t23 - 2*t24 + 2*t25 + 2*t26 + t3*(t36 + v1_hat_prev) + 2*t32 - 2*t33 + 2*t34 + 2*t35) + v1_hat_prev;
+    const real v1_hat = t37*(t13*t30 + t14 + t2*(F_y1_hat_prev + dt_*t38) + t2*(A1*p1 + p3*t39) + 2*t22 + 4*t23 - 2*t24 + 2*t25 + 2*t26 + t29*t40 + t3*(t36 + v1_hat_prev) + 2*t32 - 2*t33 + 2*t34 + 2*t35) + v1_hat_prev;
     const real F_y1_hat = F_y1_hat_prev + t37*(t20*t30 + t21 + 2*t31 + 2*t38);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((y1_hat + v1_hat) + F_y1_hat);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(y1_hat) ||
         !isfinite(v1_hat) ||
@@ -228,6 +231,8 @@ int nhm_reduced_observer_hoist(nhm_reduced_observer_hoisted *h, const real p[10]
     const real t12 = A1*phi1;
     const real t13 = t1/(t_obs*t_obs) - t11 + t3*t4;
     const real t20 = m1/(t_obs*t_obs*t_obs);
+    const real t39 = -t12;
+    const real t40 = -t11;
     for (i = 0; i < 10; ++i) {
         h->p[i] = p[i];
     }
@@ -235,9 +240,10 @@ int nhm_reduced_observer_hoist(nhm_reduced_observer_hoisted *h, const real p[10]
     h->c[1] = t3;
     h->c[2] = t4;
     h->c[3] = t11;
-    h->c[4] = t12;
-    h->c[5] = t13;
-    h->c[6] = t20;
+    h->c[4] = t13;
+    h->c[5] = t20;
+    h->c[6] = t39;
+    h->c[7] = t40;
     return NHM_OK;
 }
 
@@ -263,9 +269,9 @@ int nhm_reduced_observer_eval(
     const real nhm_in = ((((y1_hat_prev + v1_hat_prev) + F_y1_hat_prev) + (y1_prev + p3_prev)) + (((p1_prev + y1) +
         p3) + (p1 + dt_)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1_prev - (-y01), y01 - y1_prev), nhm_min2(y1 - (-y01), y01 - y1)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3_prev, ps - p3_prev), nhm_min2(p1_prev, ps - p1_prev)),
-        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1_prev), y01 - NHM_FABS(y1)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3_prev, p1_prev), nhm_min2(p3, p1)), ps -
+        nhm_max2(nhm_max2(p3_prev, p1_prev), nhm_max2(p3, p1))))
         & (int)(0 < dt_) & (int)(dt_ < NHM_R(2.0)*t_obs)))) {
         if (!nhm_all_finite(xhat_prev, 3) ||
             !nhm_all_finite(y_prev, 1) ||
@@ -308,21 +314,22 @@ int nhm_reduced_observer_eval(
     const real t9 = -t7 - t8;
     const real t10 = t4*t9;
     const real A1 = h->p[3]; /* [m^2] */
-    const real t11 = h->c[3];
-    const real t12 = h->c[4];
-    const real t13 = h->c[5];
+    const real t13 = h->c[4];
     const real t2 = h->c[0];
     const real t3 = h->c[1];
-    const real t14 = F_y1_hat_prev*t2 + t0*t13 - t11*y1_hat_prev + t2*(A1*p1_prev - p3_prev*t12) + t3*v1_hat_prev;
+    const real t39 = h->c[6];
+    const real t40 = h->c[7];
+    const real t14 = F_y1_hat_prev*t2 + t0*t13 + t2*(A1*p1_prev + p3_prev*t39) + t3*v1_hat_prev + t40*y1_hat_prev;
     const real t15 = dt_*t14;
     const real t16 = (NHM_R(0.5))*t15 + v1_hat_prev;
     const real t17 = t6*(t10 + t16) + y1_hat_prev;
     const real t18 = -t17 - t8;
     const real t19 = t18*t4;
-    const real t20 = h->c[6];
+    const real t20 = h->c[5];
     const real t21 = t0*t20;
     const real t22 = t2*(F_y1_hat_prev + t21*t6);
-    const real t23 = t2*(A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) - t12*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev));
+    const real t23 = t2*(A1*((NHM_R(0.5))*p1 + (NHM_R(0.5))*p1_prev) + t39*((NHM_R(0.5))*p3 + (NHM_R(0.5))*p3_prev));
+    const real t11 = h->c[3];
     const real t24 = t11*t7;
     const real t25 = t13*t9;
     const real t26 = t16*t3;
@@ -341,11 +348,12 @@ int nhm_reduced_observer_eval(
 
     /* xhat: observer state at this sample (its velocities are the estimates) */
     const real y1_hat = t37*(2*t10 + t15 + 2*t19 + t27 + t30*t4 + t36 + t5 + 6*v1_hat_prev) + y1_hat_prev;
-    const real v1_hat = t37*(-t11*t29 + t13*t30 + t14 + t2*(F_y1_hat_prev + dt_*t38) + t2*(A1*p1 - p3*t12) + 2*t22 + 4*t23 - 2*t24 + 2*t25 + 2*t26 + t3*(t36 + v1_hat_prev) + 2*t32 - 2*t33 + 2*t34 + 2*t35) + v1_hat_prev;
+    const real v1_hat = t37*(t13*t30 + t14 + t2*(F_y1_hat_prev + dt_*t38) + t2*(A1*p1 + p3*t39) + 2*t22 + 4*t23 - 2*t24 + 2*t25 + 2*t26 + t29*t40 + t3*(t36 + v1_hat_prev) + 2*t32 - 2*t33 + 2*t34 + 2*t35) + v1_hat_prev;
     const real F_y1_hat = F_y1_hat_prev + t37*(t20*t30 + t21 + 2*t31 + 2*t38);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((y1_hat + v1_hat) + F_y1_hat);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(y1_hat) ||
         !isfinite(v1_hat) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant: Right-hand side of the reduced plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 96 operations (sympy count_ops) before cse, 66 after, 41 of them
+ * 96 operations (sympy count_ops) before cse, 66 after, 40 of them
  * per call of nhm_reduced_plant_eval (the rest, of parameters only, in nhm_reduced_plant_hoist).
- * Parameter-only factors grouped before cse: yes (41 operations per call
- * grouped, 49 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (41 operations per call
+ * grouped, 40 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant.h"
 
@@ -61,10 +61,10 @@ int nhm_reduced_plant(
         beta) + Cd) + (w + Cd1)) + (((Ad1 + ps) + C1) + (D1 + c1))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)), nhm_min2(nhm_min2(y01,
-        rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), nhm_min2(Cd1, Ad1)), nhm_min2(nhm_min2(ps,
-        y1 - (-y01)), y01 - y1))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), C1), nhm_min2(D1, c1)),
-        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1), nhm_min2(nhm_min2(Ad1, ps), y01 -
+        NHM_FABS(y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(C1, D1)), nhm_min2(nhm_min2(c1,
+        nhm_min2(p3, p1)), ps - nhm_max2(p3, p1))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(u, 1) ||
@@ -104,38 +104,39 @@ int nhm_reduced_plant(
     }
 
     /* of parameters only (nhm_reduced_plant_hoist computes these once) */
-    const real t0 = A1*phi1;
-    const real t1 = beta/A1;
-    const real t2 = -c1;
-    const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t6 = Ad1*Cd1*t5;
-    const real t7 = -ps;
-    const real t8 = Cd*t5*w;
+    const real t2 = NHM_R(1.4142135623730951);
+    const real t3 = NHM_SQRT(1/rho);
+    const real t4 = t2*t3;
+    const real t6 = -ps;
+    const real t7 = beta/A1;
+    const real t8 = Ad1*Cd1*t4;
     const real t9 = 1/m1;
-    const real t10 = -t0;
+    const real t10 = -C1;
     const real t11 = -D1;
     const real t12 = -d1;
     const real t13 = -k1;
-    const real t14 = -C1;
-    const real t15 = -t8;
-    const real t16 = -t7;
-    const real t17 = t1/phi1;
-    const real t18 = -t6;
-    const real t19 = -A1;
+    const real t14 = -A1*phi1;
+    const real t15 = t7/phi1;
+    const real t16 = -Cd*t4*w;
+    const real t17 = -t6;
+    const real t18 = -c1;
+    const real t19 = Cd*t2*t3*w;
 
     /* common subexpressions */
-    const real t3 = p1 - p3;
-    const real t4 = nhm_ssqrt(t3);
+    const real t0 = A1*v1;
+    const real t1 = p1 - p3;
+    const real t5 = t8*nhm_ssqrt(t1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t9*(A1*p1 + p3*t10 + t11*v1 + t12*v1 + t13*y1 + t14*nhm_sign(v1));
-    const real dp3 = t17*(t0*v1 + t15*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t16) - t2*t3 + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t18*t4 + t19*v1 + t2*t3 + t8*u1*NHM_SQRT(u1 > 0 ? -p1 + t16 : p1))/(y01 + y1);
+    const real dv1 = t9*(A1*p1 + p3*t14 + t10*nhm_sign(v1) + t11*v1 + t12*v1 + t13*y1);
+    const real dp3 = t15*(c1*t1 + phi1*t0 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t17) + t5)/(y01 - y1);
+    const real dp1 = t7*(-t0 + t1*t18 + t19*u1*NHM_SQRT(u1 > 0 ? -p1 + t17 : p1) - t5)/(y01 + y1);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((dy1 + dv1) + (dp3 + dp1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((dv1 + dp3) + dp1);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||
@@ -197,43 +198,39 @@ int nhm_reduced_plant_hoist(nhm_reduced_plant_hoisted *h, const real p[16])
             return NHM_ERR_PARAM;
         }
     }
-    const real t0 = A1*phi1;
-    const real t1 = beta/A1;
-    const real t2 = -c1;
-    const real t5 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t6 = Ad1*Cd1*t5;
-    const real t7 = -ps;
-    const real t8 = Cd*t5*w;
+    const real t2 = NHM_R(1.4142135623730951);
+    const real t3 = NHM_SQRT(1/rho);
+    const real t4 = t2*t3;
+    const real t6 = -ps;
+    const real t7 = beta/A1;
+    const real t8 = Ad1*Cd1*t4;
     const real t9 = 1/m1;
-    const real t10 = -t0;
+    const real t10 = -C1;
     const real t11 = -D1;
     const real t12 = -d1;
     const real t13 = -k1;
-    const real t14 = -C1;
-    const real t15 = -t8;
-    const real t16 = -t7;
-    const real t17 = t1/phi1;
-    const real t18 = -t6;
-    const real t19 = -A1;
+    const real t14 = -A1*phi1;
+    const real t15 = t7/phi1;
+    const real t16 = -Cd*t4*w;
+    const real t17 = -t6;
+    const real t18 = -c1;
+    const real t19 = Cd*t2*t3*w;
     for (i = 0; i < 16; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t0;
-    h->c[1] = t1;
-    h->c[2] = t2;
-    h->c[3] = t6;
-    h->c[4] = t8;
-    h->c[5] = t9;
-    h->c[6] = t10;
-    h->c[7] = t11;
-    h->c[8] = t12;
-    h->c[9] = t13;
-    h->c[10] = t14;
-    h->c[11] = t15;
-    h->c[12] = t16;
-    h->c[13] = t17;
-    h->c[14] = t18;
-    h->c[15] = t19;
+    h->c[0] = t7;
+    h->c[1] = t8;
+    h->c[2] = t9;
+    h->c[3] = t10;
+    h->c[4] = t11;
+    h->c[5] = t12;
+    h->c[6] = t13;
+    h->c[7] = t14;
+    h->c[8] = t15;
+    h->c[9] = t16;
+    h->c[10] = t17;
+    h->c[11] = t18;
+    h->c[12] = t19;
     return NHM_OK;
 }
 
@@ -252,8 +249,8 @@ int nhm_reduced_plant_eval(
     /* the checks of nhm_reduced_plant but those of p (done by nhm_reduced_plant_hoist), in its order */
     const real nhm_in = (((y1 + v1) + p3) + (p1 + u1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(u, 1)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -270,35 +267,36 @@ int nhm_reduced_plant_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t3 = p1 - p3;
-    const real t4 = nhm_ssqrt(t3);
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t0 = A1*v1;
+    const real t1 = p1 - p3;
+    const real t8 = h->c[1];
+    const real t5 = t8*nhm_ssqrt(t1);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real A1 = h->p[3]; /* [m^2] */
-    const real t10 = h->c[6];
-    const real t11 = h->c[7];
-    const real t12 = h->c[8];
-    const real t13 = h->c[9];
-    const real t14 = h->c[10];
-    const real t9 = h->c[5];
-    const real dv1 = t9*(A1*p1 + p3*t10 + t11*v1 + t12*v1 + t13*y1 + t14*nhm_sign(v1));
-    const real t0 = h->c[0];
-    const real t15 = h->c[11];
-    const real t16 = h->c[12];
-    const real t17 = h->c[13];
-    const real t2 = h->c[2];
-    const real t6 = h->c[3];
-    const real dp3 = t17*(t0*v1 + t15*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t16) - t2*t3 + t4*t6)/(y01 - y1);
-    const real t1 = h->c[1];
-    const real t18 = h->c[14];
-    const real t19 = h->c[15];
-    const real t8 = h->c[4];
-    const real dp1 = t1*(t18*t4 + t19*v1 + t2*t3 + t8*u1*NHM_SQRT(u1 > 0 ? -p1 + t16 : p1))/(y01 + y1);
+    const real t10 = h->c[3];
+    const real t11 = h->c[4];
+    const real t12 = h->c[5];
+    const real t13 = h->c[6];
+    const real t14 = h->c[7];
+    const real t9 = h->c[2];
+    const real dv1 = t9*(A1*p1 + p3*t14 + t10*nhm_sign(v1) + t11*v1 + t12*v1 + t13*y1);
+    const real c1 = h->p[15]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[4]; /* [1] */
+    const real t15 = h->c[8];
+    const real t16 = h->c[9];
+    const real t17 = h->c[10];
+    const real dp3 = t15*(c1*t1 + phi1*t0 + t16*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t17) + t5)/(y01 - y1);
+    const real t18 = h->c[11];
+    const real t19 = h->c[12];
+    const real t7 = h->c[0];
+    const real dp1 = t7*(-t0 + t1*t18 + t19*u1*NHM_SQRT(u1 > 0 ? -p1 + t17 : p1) - t5)/(y01 + y1);
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((dy1 + dv1) + (dp3 + dp1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((dv1 + dp3) + dp1);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_lugre: Right-hand side of the reduced_lugre plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 123 operations (sympy count_ops) before cse, 82 after, 51 of them
+ * 123 operations (sympy count_ops) before cse, 81 after, 50 of them
  * per call of nhm_reduced_plant_lugre_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_hoist).
- * Parameter-only factors grouped before cse: yes (51 operations per call
- * grouped, 60 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (51 operations per call
+ * grouped, 50 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_lugre.h"
 
@@ -67,11 +67,10 @@ int nhm_reduced_plant_lugre(
         Fs_ratio) + vs))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(phi1, y01)),
-        nhm_min2(nhm_min2(rho, beta), nhm_min2(Cd, w))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd1,
-        Ad1), ps), nhm_min2(C1, sigma0)), nhm_min2(nhm_min2(sigma1, vs), nhm_min2(y1 - (-y01), y01 -
-        y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(c1, Fs_ratio - (1))),
-        nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1))))))) {
+        nhm_min2(nhm_min2(rho, beta), nhm_min2(Cd, w))), nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1),
+        nhm_min2(ps, C1)), nhm_min2(nhm_min2(sigma0, sigma1), nhm_min2(vs, y01 - NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, c1)), nhm_min2(nhm_min2(Fs_ratio -
+        (1), nhm_min2(p3, p1)), ps - nhm_max2(p3, p1))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 5) ||
             !nhm_all_finite(u, 1) ||
@@ -115,44 +114,44 @@ int nhm_reduced_plant_lugre(
     }
 
     /* of parameters only (nhm_reduced_plant_lugre_hoist computes these once) */
-    const real t1 = A1*phi1;
-    const real t3 = beta/A1;
-    const real t4 = -c1;
-    const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t8 = Ad1*Cd1*t7;
-    const real t9 = -ps;
-    const real t10 = Cd*t7*w;
-    const real t11 = -sigma0;
-    const real t12 = C1*(Fs_ratio - 1);
-    const real t13 = -1/(vs*vs);
-    const real t14 = 1/m1;
-    const real t15 = -t1;
-    const real t16 = -sigma1;
-    const real t17 = -D1;
-    const real t18 = -d1;
-    const real t19 = -k1;
-    const real t20 = -t10;
-    const real t21 = -t9;
-    const real t22 = t3/phi1;
-    const real t23 = -t8;
-    const real t24 = -A1;
+    const real t4 = NHM_R(1.4142135623730951);
+    const real t5 = NHM_SQRT(1/rho);
+    const real t6 = t4*t5;
+    const real t8 = -ps;
+    const real t9 = beta/A1;
+    const real t10 = C1*(Fs_ratio - 1);
+    const real t11 = -1/(vs*vs);
+    const real t12 = Ad1*Cd1*t6;
+    const real t13 = 1/m1;
+    const real t14 = -D1;
+    const real t15 = -d1;
+    const real t16 = -k1;
+    const real t17 = -sigma1;
+    const real t18 = -A1*phi1;
+    const real t19 = t9/phi1;
+    const real t20 = -Cd*t6*w;
+    const real t21 = -t8;
+    const real t22 = -c1;
+    const real t23 = Cd*t4*t5*w;
 
     /* common subexpressions */
-    const real t0 = s1*t11;
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t12*NHM_EXP(t13*(v1*v1))) + v1;
-    const real t5 = p1 - p3;
-    const real t6 = nhm_ssqrt(t5);
+    const real t0 = s1*sigma0;
+    const real t1 = -t0*NHM_FABS(v1)/(C1 + t10*NHM_EXP(t11*(v1*v1))) + v1;
+    const real t2 = A1*v1;
+    const real t3 = p1 - p3;
+    const real t7 = t12*nhm_ssqrt(t3);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real dv1 = t14*(A1*p1 + p3*t15 + t0 + t16*t2 + t17*v1 + t18*v1 + t19*y1);
-    const real dp3 = t22*(t1*v1 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t10*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) + t23*t6 + t24*v1 + t4*t5)/(y01 + y1);
-    const real ds1 = t2;
+    const real dv1 = t13*(A1*p1 + p3*t18 - t0 + t1*t17 + t14*v1 + t15*v1 + t16*y1);
+    const real dp3 = t19*(c1*t3 + phi1*t2 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) + t7)/(y01 - y1);
+    const real dp1 = t9*(-t2 + t22*t3 + t23*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) - t7)/(y01 + y1);
+    const real ds1 = t1;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + dp3) + (dp1 + ds1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((dv1 + dp3) + (dp1 + ds1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||
@@ -225,49 +224,43 @@ int nhm_reduced_plant_lugre_hoist(nhm_reduced_plant_lugre_hoisted *h, const real
             return NHM_ERR_PARAM;
         }
     }
-    const real t1 = A1*phi1;
-    const real t3 = beta/A1;
-    const real t4 = -c1;
-    const real t7 = NHM_R(1.4142135623730951)*NHM_SQRT(1/rho);
-    const real t8 = Ad1*Cd1*t7;
-    const real t9 = -ps;
-    const real t10 = Cd*t7*w;
-    const real t11 = -sigma0;
-    const real t12 = C1*(Fs_ratio - 1);
-    const real t13 = -1/(vs*vs);
-    const real t14 = 1/m1;
-    const real t15 = -t1;
-    const real t16 = -sigma1;
-    const real t17 = -D1;
-    const real t18 = -d1;
-    const real t19 = -k1;
-    const real t20 = -t10;
-    const real t21 = -t9;
-    const real t22 = t3/phi1;
-    const real t23 = -t8;
-    const real t24 = -A1;
+    const real t4 = NHM_R(1.4142135623730951);
+    const real t5 = NHM_SQRT(1/rho);
+    const real t6 = t4*t5;
+    const real t8 = -ps;
+    const real t9 = beta/A1;
+    const real t10 = C1*(Fs_ratio - 1);
+    const real t11 = -1/(vs*vs);
+    const real t12 = Ad1*Cd1*t6;
+    const real t13 = 1/m1;
+    const real t14 = -D1;
+    const real t15 = -d1;
+    const real t16 = -k1;
+    const real t17 = -sigma1;
+    const real t18 = -A1*phi1;
+    const real t19 = t9/phi1;
+    const real t20 = -Cd*t6*w;
+    const real t21 = -t8;
+    const real t22 = -c1;
+    const real t23 = Cd*t4*t5*w;
     for (i = 0; i < 20; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t1;
-    h->c[1] = t3;
-    h->c[2] = t4;
-    h->c[3] = t8;
-    h->c[4] = t10;
-    h->c[5] = t11;
-    h->c[6] = t12;
-    h->c[7] = t13;
-    h->c[8] = t14;
-    h->c[9] = t15;
-    h->c[10] = t16;
-    h->c[11] = t17;
-    h->c[12] = t18;
-    h->c[13] = t19;
-    h->c[14] = t20;
-    h->c[15] = t21;
-    h->c[16] = t22;
-    h->c[17] = t23;
-    h->c[18] = t24;
+    h->c[0] = t9;
+    h->c[1] = t10;
+    h->c[2] = t11;
+    h->c[3] = t12;
+    h->c[4] = t13;
+    h->c[5] = t14;
+    h->c[6] = t15;
+    h->c[7] = t16;
+    h->c[8] = t17;
+    h->c[9] = t18;
+    h->c[10] = t19;
+    h->c[11] = t20;
+    h->c[12] = t21;
+    h->c[13] = t22;
+    h->c[14] = t23;
     return NHM_OK;
 }
 
@@ -287,8 +280,8 @@ int nhm_reduced_plant_lugre_eval(
     /* the checks of nhm_reduced_plant_lugre but those of p (done by nhm_reduced_plant_lugre_hoist), in its order */
     const real nhm_in = (((y1 + v1) + p3) + ((p1 + s1) + u1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 5) ||
             !nhm_all_finite(u, 1)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -305,42 +298,43 @@ int nhm_reduced_plant_lugre_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t11 = h->c[5];
-    const real t0 = s1*t11;
+    const real sigma0 = h->p[16]; /* [N/m] */
+    const real t0 = s1*sigma0;
     const real C1 = h->p[13]; /* [N] */
-    const real t12 = h->c[6];
-    const real t13 = h->c[7];
-    const real t2 = t0*NHM_FABS(v1)/(C1 + t12*NHM_EXP(t13*(v1*v1))) + v1;
-    const real t5 = p1 - p3;
-    const real t6 = nhm_ssqrt(t5);
+    const real t10 = h->c[1];
+    const real t11 = h->c[2];
+    const real t1 = -t0*NHM_FABS(v1)/(C1 + t10*NHM_EXP(t11*(v1*v1))) + v1;
+    const real A1 = h->p[3]; /* [m^2] */
+    const real t2 = A1*v1;
+    const real t3 = p1 - p3;
+    const real t12 = h->c[3];
+    const real t7 = t12*nhm_ssqrt(t3);
 
     /* xdot: state derivative */
     const real dy1 = v1;
-    const real A1 = h->p[3]; /* [m^2] */
-    const real t14 = h->c[8];
-    const real t15 = h->c[9];
-    const real t16 = h->c[10];
-    const real t17 = h->c[11];
-    const real t18 = h->c[12];
-    const real t19 = h->c[13];
-    const real dv1 = t14*(A1*p1 + p3*t15 + t0 + t16*t2 + t17*v1 + t18*v1 + t19*y1);
-    const real t1 = h->c[0];
-    const real t20 = h->c[14];
-    const real t21 = h->c[15];
-    const real t22 = h->c[16];
-    const real t4 = h->c[2];
-    const real t8 = h->c[3];
-    const real dp3 = t22*(t1*v1 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) - t4*t5 + t6*t8)/(y01 - y1);
-    const real t10 = h->c[4];
-    const real t23 = h->c[17];
-    const real t24 = h->c[18];
-    const real t3 = h->c[1];
-    const real dp1 = t3*(t10*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) + t23*t6 + t24*v1 + t4*t5)/(y01 + y1);
-    const real ds1 = t2;
+    const real t13 = h->c[4];
+    const real t14 = h->c[5];
+    const real t15 = h->c[6];
+    const real t16 = h->c[7];
+    const real t17 = h->c[8];
+    const real t18 = h->c[9];
+    const real dv1 = t13*(A1*p1 + p3*t18 - t0 + t1*t17 + t14*v1 + t15*v1 + t16*y1);
+    const real c1 = h->p[15]; /* [m^3/(s Pa)] */
+    const real phi1 = h->p[4]; /* [1] */
+    const real t19 = h->c[10];
+    const real t20 = h->c[11];
+    const real t21 = h->c[12];
+    const real dp3 = t19*(c1*t3 + phi1*t2 + t20*u1*NHM_SQRT(u1 > 0 ? p3 : -p3 + t21) + t7)/(y01 - y1);
+    const real t22 = h->c[13];
+    const real t23 = h->c[14];
+    const real t9 = h->c[0];
+    const real dp1 = t9*(-t2 + t22*t3 + t23*u1*NHM_SQRT(u1 > 0 ? -p1 + t21 : p1) - t7)/(y01 + y1);
+    const real ds1 = t1;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + dp3) + (dp1 + ds1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = ((dv1 + dp3) + (dp1 + ds1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||

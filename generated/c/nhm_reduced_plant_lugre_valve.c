@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_lugre_valve: Right-hand side of the reduced_lugre_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 190 operations (sympy count_ops) before cse, 116 after, 79 of them
+ * 190 operations (sympy count_ops) before cse, 117 after, 79 of them
  * per call of nhm_reduced_plant_lugre_valve_eval (the rest, of parameters only, in nhm_reduced_plant_lugre_valve_hoist).
  * Parameter-only factors grouped before cse: yes (79 operations per call
- * grouped, 93 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 80 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_lugre_valve.h"
 
@@ -71,13 +71,12 @@ int nhm_reduced_plant_lugre_valve(
         ((phi1 + y01) + (rho + beta)))) + ((((Cd + w) + (Cd1 + Ad1)) + ((ps + C1) + (D1 + c1))) +
         (((sigma0 + sigma1) + (Fs_ratio + vs)) + ((xv_max + f_v) + zeta_v))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
-        rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(Cd1, Ad1))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, C1), sigma0), nhm_min2(sigma1, vs)),
-        nhm_min2(nhm_min2(nhm_min2(xv_max, f_v), zeta_v), nhm_min2(y1 - (-y01), y01 - y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(nhm_min2(c1, Fs_ratio -
-        (1)), p3)), nhm_min2(nhm_min2(nhm_min2(ps - p3, p1), ps - p1), nhm_min2(xv1 - (-xv_max),
-        xv_max - xv1))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(phi1, y01)),
+        nhm_min2(nhm_min2(nhm_min2(rho, beta), Cd), nhm_min2(w, Cd1))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, ps), C1), nhm_min2(sigma0, sigma1)),
+        nhm_min2(nhm_min2(nhm_min2(vs, xv_max), f_v), nhm_min2(zeta_v, y01 - NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, c1)), nhm_min2(nhm_min2(Fs_ratio -
+        (1), xv_max - NHM_FABS(xv1)), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 7) ||
             !nhm_all_finite(u, 1) ||
@@ -146,11 +145,12 @@ int nhm_reduced_plant_lugre_valve(
     const real t24 = -D1;
     const real t25 = -d1;
     const real t26 = -k1;
-    const real t27 = -t10;
-    const real t28 = -t9;
-    const real t29 = t3/phi1;
-    const real t30 = -t8;
-    const real t31 = -A1;
+    const real t27 = -t4;
+    const real t28 = -t10;
+    const real t29 = -t9;
+    const real t30 = t3/phi1;
+    const real t31 = -t8;
+    const real t32 = -A1;
 
     /* common subexpressions */
     const real t0 = s1*t15;
@@ -165,15 +165,16 @@ int nhm_reduced_plant_lugre_valve(
     /* xdot: state derivative */
     const real dy1 = v1;
     const real dv1 = t21*(A1*p1 + p3*t22 + t0 + t2*t23 + t24*v1 + t25*v1 + t26*y1);
-    const real dp3 = t29*(t1*v1 + t27*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t28) - t4*t5 + t6*t8)/(y01 - y1);
-    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t28 : p1) + t30*t6 + t31*v1 + t4*t5)/(y01 + y1);
+    const real dp3 = t30*(t1*v1 + t27*t5 + t28*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t29) + t6*t8)/(y01 - y1);
+    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t29 : p1) + t31*t6 + t32*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
     const real dxv1_ = dxv1*(-t12 - t13 + 1);
     const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + (dp3 + dp1)) + ((ds1 + dxv1_) + ddxv1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv1 + dp3) + dp1) + ((ds1 + dxv1_) + ddxv1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||
@@ -277,11 +278,12 @@ int nhm_reduced_plant_lugre_valve_hoist(nhm_reduced_plant_lugre_valve_hoisted *h
     const real t24 = -D1;
     const real t25 = -d1;
     const real t26 = -k1;
-    const real t27 = -t10;
-    const real t28 = -t9;
-    const real t29 = t3/phi1;
-    const real t30 = -t8;
-    const real t31 = -A1;
+    const real t27 = -t4;
+    const real t28 = -t10;
+    const real t29 = -t9;
+    const real t30 = t3/phi1;
+    const real t31 = -t8;
+    const real t32 = -A1;
     for (i = 0; i < 23; ++i) {
         h->p[i] = p[i];
     }
@@ -307,6 +309,7 @@ int nhm_reduced_plant_lugre_valve_hoist(nhm_reduced_plant_lugre_valve_hoisted *h
     h->c[19] = t29;
     h->c[20] = t30;
     h->c[21] = t31;
+    h->c[22] = t32;
     return NHM_OK;
 }
 
@@ -329,9 +332,8 @@ int nhm_reduced_plant_lugre_valve_eval(
     /* the checks of nhm_reduced_plant_lugre_valve but those of p (done by nhm_reduced_plant_lugre_valve_hoist), in its order */
     const real nhm_in = (((y1 + v1) + (p3 + p1)) + ((s1 + xv1) + (dxv1 + uc1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), p1), nhm_min2(nhm_min2(ps - p1, xv1 - (-xv_max)),
-        xv_max - xv1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(xv_max - NHM_FABS(xv1), nhm_min2(p3, p1)), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 7) ||
             !nhm_all_finite(u, 1)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -381,21 +383,23 @@ int nhm_reduced_plant_lugre_valve_eval(
     const real t27 = h->c[17];
     const real t28 = h->c[18];
     const real t29 = h->c[19];
-    const real t4 = h->c[2];
+    const real t30 = h->c[20];
     const real t8 = h->c[3];
-    const real dp3 = t29*(t1*v1 + t27*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t28) - t4*t5 + t6*t8)/(y01 - y1);
+    const real dp3 = t30*(t1*v1 + t27*t5 + t28*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t29) + t6*t8)/(y01 - y1);
     const real t10 = h->c[4];
     const real t3 = h->c[1];
-    const real t30 = h->c[20];
     const real t31 = h->c[21];
-    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t28 : p1) + t30*t6 + t31*v1 + t4*t5)/(y01 + y1);
+    const real t32 = h->c[22];
+    const real t4 = h->c[2];
+    const real dp1 = t3*(t10*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t29 : p1) + t31*t6 + t32*v1 + t4*t5)/(y01 + y1);
     const real ds1 = t2;
     const real dxv1_ = dxv1*(-t12 - t13 + 1);
     const real ddxv1 = -t12*nhm_fmax(0, t14) - t13*nhm_fmin(0, t14) + t14;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + (dp3 + dp1)) + ((ds1 + dxv1_) + ddxv1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv1 + dp3) + dp1) + ((ds1 + dxv1_) + ddxv1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_plant_valve: Right-hand side of the reduced_valve plant.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 163 operations (sympy count_ops) before cse, 100 after, 69 of them
+ * 163 operations (sympy count_ops) before cse, 101 after, 69 of them
  * per call of nhm_reduced_plant_valve_eval (the rest, of parameters only, in nhm_reduced_plant_valve_hoist).
  * Parameter-only factors grouped before cse: yes (69 operations per call
- * grouped, 82 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 70 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_plant_valve.h"
 
@@ -66,11 +66,11 @@ int nhm_reduced_plant_valve(
         y01))) + ((((rho + beta) + (Cd + w)) + ((Cd1 + Ad1) + ps)) + (((C1 + D1) + c1) + ((xv_max +
         f_v) + zeta_v))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(phi1, y01)),
-        nhm_min2(nhm_min2(rho, beta), nhm_min2(Cd, w))), nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1),
-        nhm_min2(ps, xv_max)), nhm_min2(nhm_min2(f_v, zeta_v), nhm_min2(y1 - (-y01), y01 - y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), C1), nhm_min2(nhm_min2(D1, c1), p3)),
-        nhm_min2(nhm_min2(nhm_min2(ps - p3, p1), ps - p1), nhm_min2(xv1 - (-xv_max), xv_max - xv1))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)), nhm_min2(nhm_min2(y01,
+        rho), nhm_min2(beta, Cd))), nhm_min2(nhm_min2(nhm_min2(w, Cd1), nhm_min2(Ad1, ps)),
+        nhm_min2(nhm_min2(xv_max, f_v), nhm_min2(zeta_v, y01 - NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(C1, D1)), nhm_min2(nhm_min2(c1, xv_max -
+        NHM_FABS(xv1)), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 6) ||
             !nhm_all_finite(u, 1) ||
@@ -132,11 +132,12 @@ int nhm_reduced_plant_valve(
     const real t19 = -d1;
     const real t20 = -k1;
     const real t21 = -C1;
-    const real t22 = -t8;
-    const real t23 = -t7;
-    const real t24 = t1/phi1;
-    const real t25 = -t6;
-    const real t26 = -A1;
+    const real t22 = -t2;
+    const real t23 = -t8;
+    const real t24 = -t7;
+    const real t25 = t1/phi1;
+    const real t26 = -t6;
+    const real t27 = -A1;
 
     /* common subexpressions */
     const real t3 = p1 - p3;
@@ -149,14 +150,15 @@ int nhm_reduced_plant_valve(
     /* xdot: state derivative */
     const real dy1 = v1;
     const real dv1 = t16*(A1*p1 + p3*t17 + t18*v1 + t19*v1 + t20*y1 + t21*nhm_sign(v1));
-    const real dp3 = t24*(t0*v1 - t2*t3 + t22*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t23) + t4*t6)/(y01 - y1);
-    const real dp1 = t1*(t2*t3 + t25*t4 + t26*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t23 : p1))/(y01 + y1);
+    const real dp3 = t25*(t0*v1 + t22*t3 + t23*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t24) + t4*t6)/(y01 - y1);
+    const real dp1 = t1*(t2*t3 + t26*t4 + t27*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t24 : p1))/(y01 + y1);
     const real dxv1_ = dxv1*(-t10 - t11 + 1);
     const real ddxv1 = -t10*nhm_fmax(0, t12) - t11*nhm_fmin(0, t12) + t12;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + dp3) + ((dp1 + dxv1_) + ddxv1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv1 + dp3) + dp1) + (dxv1_ + ddxv1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||
@@ -245,11 +247,12 @@ int nhm_reduced_plant_valve_hoist(nhm_reduced_plant_valve_hoisted *h, const real
     const real t19 = -d1;
     const real t20 = -k1;
     const real t21 = -C1;
-    const real t22 = -t8;
-    const real t23 = -t7;
-    const real t24 = t1/phi1;
-    const real t25 = -t6;
-    const real t26 = -A1;
+    const real t22 = -t2;
+    const real t23 = -t8;
+    const real t24 = -t7;
+    const real t25 = t1/phi1;
+    const real t26 = -t6;
+    const real t27 = -A1;
     for (i = 0; i < 19; ++i) {
         h->p[i] = p[i];
     }
@@ -272,6 +275,7 @@ int nhm_reduced_plant_valve_hoist(nhm_reduced_plant_valve_hoisted *h, const real
     h->c[16] = t24;
     h->c[17] = t25;
     h->c[18] = t26;
+    h->c[19] = t27;
     return NHM_OK;
 }
 
@@ -293,9 +297,8 @@ int nhm_reduced_plant_valve_eval(
     /* the checks of nhm_reduced_plant_valve but those of p (done by nhm_reduced_plant_valve_hoist), in its order */
     const real nhm_in = (((y1 + v1) + (p3 + p1)) + ((xv1 + dxv1) + uc1));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), p1), nhm_min2(nhm_min2(ps - p1, xv1 - (-xv_max)),
-        xv_max - xv1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(xv_max - NHM_FABS(xv1), nhm_min2(p3, p1)), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 6) ||
             !nhm_all_finite(u, 1)) {
             return NHM_ERR_NONFINITE_INPUT;
@@ -336,23 +339,25 @@ int nhm_reduced_plant_valve_eval(
     const real t21 = h->c[13];
     const real dv1 = t16*(A1*p1 + p3*t17 + t18*v1 + t19*v1 + t20*y1 + t21*nhm_sign(v1));
     const real t0 = h->c[0];
-    const real t2 = h->c[2];
     const real t22 = h->c[14];
     const real t23 = h->c[15];
     const real t24 = h->c[16];
-    const real t6 = h->c[3];
-    const real dp3 = t24*(t0*v1 - t2*t3 + t22*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t23) + t4*t6)/(y01 - y1);
-    const real t1 = h->c[1];
     const real t25 = h->c[17];
+    const real t6 = h->c[3];
+    const real dp3 = t25*(t0*v1 + t22*t3 + t23*xv1*NHM_SQRT(xv1 > 0 ? p3 : -p3 + t24) + t4*t6)/(y01 - y1);
+    const real t1 = h->c[1];
+    const real t2 = h->c[2];
     const real t26 = h->c[18];
+    const real t27 = h->c[19];
     const real t8 = h->c[4];
-    const real dp1 = t1*(t2*t3 + t25*t4 + t26*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t23 : p1))/(y01 + y1);
+    const real dp1 = t1*(t2*t3 + t26*t4 + t27*v1 + t8*xv1*NHM_SQRT(xv1 > 0 ? -p1 + t24 : p1))/(y01 + y1);
     const real dxv1_ = dxv1*(-t10 - t11 + 1);
     const real ddxv1 = -t10*nhm_fmax(0, t12) - t11*nhm_fmin(0, t12) + t12;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
-    const real nhm_out = (((dy1 + dv1) + dp3) + ((dp1 + dxv1_) + ddxv1));
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
+    const real nhm_out = (((dv1 + dp3) + dp1) + (dxv1_ + ddxv1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(dy1) ||
         !isfinite(dv1) ||
         !isfinite(dp3) ||

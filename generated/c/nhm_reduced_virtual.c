@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_reduced_virtual: Virtual controls of our design and their analytic derivatives.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 1677 operations (sympy count_ops) before cse, 183 after, 153 of them
+ * 1677 operations (sympy count_ops) before cse, 192 after, 143 of them
  * per call of nhm_reduced_virtual_eval (the rest, of parameters only, in nhm_reduced_virtual_hoist).
  * Parameter-only factors grouped before cse: no (155 operations per call
- * grouped, 153 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 143 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_reduced_virtual.h"
 
@@ -80,14 +80,14 @@ int nhm_reduced_virtual(
         D1) + (xv_max + C01)) + (((c01 + L1) + L2) + (L3 + W2))) + ((((W3 + eps_f) + gF1) + (sF1 +
         Fmax1)) + (((Flay1 + p[27]) + p[28]) + (p[29] + p[30])))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), nhm_min2(A1, phi1)),
-        nhm_min2(nhm_min2(y01, rho), beta)), nhm_min2(nhm_min2(nhm_min2(Cd, w), Cd1),
-        nhm_min2(nhm_min2(Ad1, ps), xv_max))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(L1, L2), L3),
-        nhm_min2(nhm_min2(W2, W3), eps_f)), nhm_min2(nhm_min2(nhm_min2(Fmax1, Flay1), p[29]),
-        nhm_min2(nhm_min2(p[30], y1 - (-y01)), y01 - y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), nhm_min2(D1, C01)),
-        nhm_min2(nhm_min2(c01, gF1), sF1)), nhm_min2(nhm_min2(nhm_min2(p[27], p[28]), p3),
-        nhm_min2(nhm_min2(ps - p3, p1), ps - p1))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, m1), A1), nhm_min2(nhm_min2(phi1, y01),
+        rho)), nhm_min2(nhm_min2(nhm_min2(beta, Cd), w), nhm_min2(nhm_min2(Cd1, Ad1), ps))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max, L1), L2), nhm_min2(nhm_min2(L3, W2), W3)),
+        nhm_min2(nhm_min2(nhm_min2(eps_f, Fmax1), Flay1), nhm_min2(nhm_min2(p[29], p[30]), y01 -
+        NHM_FABS(y1))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, 1 - phi1), D1), nhm_min2(nhm_min2(C01, c01), gF1)),
+        nhm_min2(nhm_min2(nhm_min2(sF1, p[27]), p[28]), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
+        p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
@@ -159,41 +159,54 @@ int nhm_reduced_virtual(
     const real t23 = Cd*t22*w;
     const real t32 = beta*c01;
     const real t36 = 1/Flay1;
-    const real t44 = phi1*t18;
-    const real t45 = -t17;
-    const real t46 = L1*L2;
-    const real t47 = k1*t3;
-    const real t48 = -L1 - L2 + t10 + t11;
-    const real t49 = (W3*W3);
+    const real t44 = -L1;
+    const real t45 = -t7;
+    const real t46 = k1*t3;
+    const real t47 = A1*phi1*t3;
+    const real t48 = -t3;
+    const real t49 = -L2;
+    const real t50 = -t5;
+    const real t51 = phi1*t18;
+    const real t52 = -phi1;
+    const real t53 = -t17;
+    const real t54 = Ad1*Cd1*t22;
+    const real t55 = -sF1;
+    const real t56 = L1*L2 + t5;
+    const real t57 = -t13;
+    const real t58 = L1 + L2;
+    const real t59 = t14*(-L1 - L2 + t10 + t11);
+    const real t60 = A1*t3;
+    const real t61 = -L3;
+    const real t62 = -(W3*W3)*t14;
 
     /* common subexpressions */
     const real t0 = -r_d0 + y1;
     const real t1 = L1*t0 - r_d1;
-    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t2 = L1*r_d1 + r_d2 + t44*v1;
     const real t4 = t1 + v1;
-    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
-    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
-    const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 + t45*y1);
+    const real t12 = p3*t47 + t10*v1 + t11*v1 + t46*y1 + t9*t8.t;
+    const real t15 = t14*(Fhat1*t48 + t0*t50 + t12 + t2 + t4*t49);
     const real t19 = A1*y1;
     const real t20 = 1/(t18 + t19);
     const real t21 = beta*t20;
     const real t24 = t21*t23;
-    const real t25 = 1/(-phi1*t19 + t44);
+    const real t25 = 1/(t19*t52 + t51);
     const real t26 = beta*t25;
     const real t27 = phi1*t26;
     const real t28 = t23*t27;
     const real t29 = NHM_SQRT(p3)*t28;
-    const real t30 = t24*NHM_SQRT(-p1 + t45) + t29;
+    const real t30 = t24*NHM_SQRT(-p1 + t53) + t29;
     const real t31 = A1*v1;
     const real t33 = t20*t32;
-    const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
+    const real t34 = t54*nhm_ssqrt(p1 - p3);
     const real t35 = t25*t32;
-    const real t37 = -Fhat1*sF1 + gF1*t4;
+    const real t37 = Fhat1*t55 + gF1*t4;
     const real t38 = t9*t8.s;
-    const real t39 = t38*t7 + t46 + t5;
-    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*t48*(A1*p1*t3 - t12) + t14*v1*(-t39 + t47);
-    const real t41 = (-Dhat1 - L3*(p1 - t15) + p1*t33 - p3*t33 - t14*t4*t49 + t21*t31 + t21*t34 + t40)/t30;
-    const real t42 = t28*NHM_SQRT(-p3 + t45);
+    const real t39 = t38*t7 + t56;
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(t38*t6 + t58) + r_d3*t14 + t14*v1*(-t39 + t46) + t57*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t59*(p1*t60 - t12);
+    const real t41 = (-Dhat1 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t4*t62 + t40 + t61*(p1 - t15))/t30;
+    const real t42 = t28*NHM_SQRT(-p3 + t53);
     const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
     /* xd: virtual controls x_k^d and their total time derivatives along the closed loop */
@@ -202,8 +215,9 @@ int nhm_reduced_virtual(
     const real p1d = t15;
     const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((v1d + v1d_dot) + (p1d + p1d_dot));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(v1d) ||
         !isfinite(v1d_dot) ||
@@ -312,36 +326,58 @@ int nhm_reduced_virtual_hoist(nhm_reduced_virtual_hoisted *h, const real p[31])
     const real t23 = Cd*t22*w;
     const real t32 = beta*c01;
     const real t36 = 1/Flay1;
-    const real t44 = phi1*t18;
-    const real t45 = -t17;
-    const real t46 = L1*L2;
-    const real t47 = k1*t3;
-    const real t48 = -L1 - L2 + t10 + t11;
-    const real t49 = (W3*W3);
+    const real t44 = -L1;
+    const real t45 = -t7;
+    const real t46 = k1*t3;
+    const real t47 = A1*phi1*t3;
+    const real t48 = -t3;
+    const real t49 = -L2;
+    const real t50 = -t5;
+    const real t51 = phi1*t18;
+    const real t52 = -phi1;
+    const real t53 = -t17;
+    const real t54 = Ad1*Cd1*t22;
+    const real t55 = -sF1;
+    const real t56 = L1*L2 + t5;
+    const real t57 = -t13;
+    const real t58 = L1 + L2;
+    const real t59 = t14*(-L1 - L2 + t10 + t11);
+    const real t60 = A1*t3;
+    const real t61 = -L3;
+    const real t62 = -(W3*W3)*t14;
     for (i = 0; i < 31; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t3;
-    h->c[1] = t5;
-    h->c[2] = t6;
-    h->c[3] = t7;
-    h->c[4] = t9;
-    h->c[5] = t10;
-    h->c[6] = t11;
-    h->c[7] = t13;
-    h->c[8] = t14;
-    h->c[9] = t16;
-    h->c[10] = t18;
-    h->c[11] = t22;
-    h->c[12] = t23;
-    h->c[13] = t32;
-    h->c[14] = t36;
-    h->c[15] = t44;
-    h->c[16] = t45;
-    h->c[17] = t46;
-    h->c[18] = t47;
-    h->c[19] = t48;
-    h->c[20] = t49;
+    h->c[0] = t6;
+    h->c[1] = t7;
+    h->c[2] = t9;
+    h->c[3] = t10;
+    h->c[4] = t11;
+    h->c[5] = t14;
+    h->c[6] = t16;
+    h->c[7] = t18;
+    h->c[8] = t23;
+    h->c[9] = t32;
+    h->c[10] = t36;
+    h->c[11] = t44;
+    h->c[12] = t45;
+    h->c[13] = t46;
+    h->c[14] = t47;
+    h->c[15] = t48;
+    h->c[16] = t49;
+    h->c[17] = t50;
+    h->c[18] = t51;
+    h->c[19] = t52;
+    h->c[20] = t53;
+    h->c[21] = t54;
+    h->c[22] = t55;
+    h->c[23] = t56;
+    h->c[24] = t57;
+    h->c[25] = t58;
+    h->c[26] = t59;
+    h->c[27] = t60;
+    h->c[28] = t61;
+    h->c[29] = t62;
     return NHM_OK;
 }
 
@@ -365,8 +401,8 @@ int nhm_reduced_virtual_eval(
     /* the checks of nhm_reduced_virtual but those of p (done by nhm_reduced_virtual_hoist), in its order */
     const real nhm_in = ((((y1 + v1) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Fhat1 + Dhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 2)) {
@@ -387,62 +423,65 @@ int nhm_reduced_virtual_eval(
     const real t0 = -r_d0 + y1;
     const real L1 = h->p[17]; /* [1/s] */
     const real t1 = L1*t0 - r_d1;
-    const real t2 = L1*r_d1 - L1*v1 + r_d2;
+    const real t44 = h->c[11];
+    const real t2 = L1*r_d1 + r_d2 + t44*v1;
     const real t4 = t1 + v1;
-    const real t6 = h->c[2];
-    const real t7 = h->c[3];
-    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 - t7*y1);
+    const real t45 = h->c[12];
+    const real t6 = h->c[0];
+    const real t7 = h->c[1];
+    const nhm_tanh_sech2_pair t8 = nhm_tanh_sech2(r_d0*t7 + r_d1*t6 + t45*y1);
+    const real t10 = h->c[3];
+    const real t11 = h->c[4];
+    const real t46 = h->c[13];
+    const real t47 = h->c[14];
+    const real t9 = h->c[2];
+    const real t12 = p3*t47 + t10*v1 + t11*v1 + t46*y1 + t9*t8.t;
+    const real t14 = h->c[5];
+    const real t48 = h->c[15];
+    const real t49 = h->c[16];
+    const real t50 = h->c[17];
+    const real t15 = t14*(Fhat1*t48 + t0*t50 + t12 + t2 + t4*t49);
     const real A1 = h->p[3]; /* [m^2] */
-    const real k1 = h->p[0]; /* [N/m] */
-    const real phi1 = h->p[4]; /* [1] */
-    const real t10 = h->c[5];
-    const real t11 = h->c[6];
-    const real t3 = h->c[0];
-    const real t9 = h->c[4];
-    const real t12 = A1*p3*phi1*t3 + k1*t3*y1 + t10*v1 + t11*v1 + t9*t8.t;
-    const real L2 = h->p[18]; /* [1/s] */
-    const real t14 = h->c[8];
-    const real t5 = h->c[1];
-    const real t15 = t14*(-Fhat1*t3 - L2*t4 - t0*t5 + t12 + t2);
     const real t19 = A1*y1;
-    const real t18 = h->c[10];
+    const real t18 = h->c[7];
     const real t20 = 1/(t18 + t19);
     const real beta = h->p[7]; /* [Pa] */
     const real t21 = beta*t20;
-    const real t23 = h->c[12];
+    const real t23 = h->c[8];
     const real t24 = t21*t23;
-    const real t44 = h->c[15];
-    const real t25 = 1/(-phi1*t19 + t44);
+    const real t51 = h->c[18];
+    const real t52 = h->c[19];
+    const real t25 = 1/(t19*t52 + t51);
     const real t26 = beta*t25;
+    const real phi1 = h->p[4]; /* [1] */
     const real t27 = phi1*t26;
     const real t28 = t23*t27;
     const real t29 = NHM_SQRT(p3)*t28;
-    const real t45 = h->c[16];
-    const real t30 = t24*NHM_SQRT(-p1 + t45) + t29;
+    const real t53 = h->c[20];
+    const real t30 = t24*NHM_SQRT(-p1 + t53) + t29;
     const real t31 = A1*v1;
-    const real t32 = h->c[13];
+    const real t32 = h->c[9];
     const real t33 = t20*t32;
-    const real Ad1 = h->p[11]; /* [m^2] */
-    const real Cd1 = h->p[10]; /* [1] */
-    const real t22 = h->c[11];
-    const real t34 = Ad1*Cd1*t22*nhm_ssqrt(p1 - p3);
+    const real t54 = h->c[21];
+    const real t34 = t54*nhm_ssqrt(p1 - p3);
     const real t35 = t25*t32;
     const real gF1 = h->p[23]; /* [N/m] */
-    const real sF1 = h->p[24]; /* [1/s] */
-    const real t37 = -Fhat1*sF1 + gF1*t4;
+    const real t55 = h->c[22];
+    const real t37 = Fhat1*t55 + gF1*t4;
     const real t38 = t9*t8.s;
-    const real t46 = h->c[17];
-    const real t39 = t38*t7 + t46 + t5;
+    const real t56 = h->c[23];
+    const real t39 = t38*t7 + t56;
     const real Fmax1 = h->p[25]; /* [N] */
-    const real t13 = h->c[7];
-    const real t36 = h->c[14];
-    const real t47 = h->c[18];
-    const real t48 = h->c[19];
-    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(L1 + L2 + t38*t6) + r_d3*t14 - t13*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t14*t48*(A1*p1*t3 - t12) + t14*v1*(-t39 + t47);
-    const real L3 = h->p[19]; /* [1/s] */
-    const real t49 = h->c[20];
-    const real t41 = (-Dhat1 - L3*(p1 - t15) + p1*t33 - p3*t33 - t14*t4*t49 + t21*t31 + t21*t34 + t40)/t30;
-    const real t42 = t28*NHM_SQRT(-p3 + t45);
+    const real t36 = h->c[10];
+    const real t57 = h->c[24];
+    const real t58 = h->c[25];
+    const real t59 = h->c[26];
+    const real t60 = h->c[27];
+    const real t40 = phi1*(p1*t35 - p3*t35 + t26*t34 + t27*t31) + r_d1*t14*t39 + r_d2*t14*(t38*t6 + t58) + r_d3*t14 + t14*v1*(-t39 + t46) + t57*(nhm_fmax(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(-Fhat1 + Fmax1))) + nhm_fmin(0, t37)*nhm_fmin(1, nhm_fmax(0, t36*(Fhat1 + Fmax1)))) + t59*(p1*t60 - t12);
+    const real t61 = h->c[28];
+    const real t62 = h->c[29];
+    const real t41 = (-Dhat1 + p1*t33 - p3*t33 + t21*t31 + t21*t34 + t4*t62 + t40 + t61*(p1 - t15))/t30;
+    const real t42 = t28*NHM_SQRT(-p3 + t53);
     const real xv_max = h->p[14]; /* [m] */
     const real t43 = nhm_fmin(xv_max, t30*nhm_fmin(0, t41)/(NHM_SQRT(p1)*t24 + t42) + nhm_fmax(0, t41));
 
@@ -450,11 +489,12 @@ int nhm_reduced_virtual_eval(
     const real v1d = -t1;
     const real v1d_dot = t2;
     const real p1d = t15;
-    const real t16 = h->c[9];
+    const real t16 = h->c[6];
     const real p1d_dot = -t29*nhm_fmax(0, nhm_fmax(t16, t43)) + t40 - t42*nhm_fmin(0, nhm_fmax(t16, t43));
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((v1d + v1d_dot) + (p1d + p1d_dot));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(v1d) ||
         !isfinite(v1d_dot) ||

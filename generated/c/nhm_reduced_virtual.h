@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_REDUCED_VIRTUAL_H
@@ -156,10 +156,10 @@ int nhm_reduced_virtual(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_reduced_virtual() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_reduced_virtual() returns for the other inputs. */
-#define NHM_REDUCED_VIRTUAL_HOISTED_SIZE 21 /* constants the per-call part reads */
+#define NHM_REDUCED_VIRTUAL_HOISTED_SIZE 30 /* constants the per-call part reads */
 typedef struct {
     real p[31]; /* the checked parameter vector, layout NHM_REDUCED_VIRTUAL_P_* */
-    real c[21]; /* the parameter-only subexpressions (at least one member: C99) */
+    real c[30]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_reduced_virtual_hoisted;
 
 int nhm_reduced_virtual_hoist(nhm_reduced_virtual_hoisted *h, const real p[31]);

@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
@@ -15,7 +15,7 @@
  * 2053 operations (sympy count_ops) before cse, 227 after, 155 of them
  * per call of nhm_rig_ctrl_eval (the rest, of parameters only, in nhm_rig_ctrl_hoist).
  * Parameter-only factors grouped before cse: yes (155 operations per call
- * grouped, 220 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 181 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_ctrl.h"
 
@@ -87,14 +87,13 @@ int nhm_rig_ctrl(
         + dp_reg) + Fpre)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), nhm_min2(d1, d2)),
-        nhm_min2(nhm_min2(A1, A2), y01)), nhm_min2(nhm_min2(nhm_min2(y02, rho), nhm_min2(Cd, w)),
-        nhm_min2(nhm_min2(Cd1, Ad1), Cd2))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad2, ps),
-        nhm_min2(xv_max, LM)), nhm_min2(nhm_min2(QmaxM, QlayM), LS)),
-        nhm_min2(nhm_min2(nhm_min2(QmaxS, QlayS), nhm_min2(dp_reg, y1 - (-y01))),
-        nhm_min2(nhm_min2(y01 - y1, y2 - (-y02)), y02 - y2)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(c01, c02), nhm_min2(gQM, sQM)), nhm_min2(nhm_min2(gQS,
-        sQS), p3)), nhm_min2(nhm_min2(nhm_min2(ps - p3, p4), nhm_min2(ps - p4, p1)),
-        nhm_min2(nhm_min2(ps - p1, p2), ps - p2))))))) {
+        nhm_min2(nhm_min2(A1, A2), y01)), nhm_min2(nhm_min2(nhm_min2(y02, rho), Cd),
+        nhm_min2(nhm_min2(w, Cd1), Ad1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd2, Ad2),
+        nhm_min2(ps, xv_max)), nhm_min2(nhm_min2(LM, QmaxM), QlayM)), nhm_min2(nhm_min2(nhm_min2(LS,
+        QmaxS), QlayS), nhm_min2(nhm_min2(dp_reg, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, c02), nhm_min2(gQM, sQM)), nhm_min2(nhm_min2(gQS, sQS),
+        nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
@@ -245,8 +244,9 @@ int nhm_rig_ctrl(
     const real e1 = t39;
     const real e5 = t25;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + u2) + dQhatM) + ((dQhatS + e1) + e5));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(u2) ||
@@ -467,9 +467,9 @@ int nhm_rig_ctrl_eval(
     const real nhm_in = (((((x + z[1]) + y1) + (z[3] + y2)) + ((z[5] + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 +
         r[2])) + ((r[3] + r[4]) + (QhatM + QhatS))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
             !nhm_all_finite(dhat, 2)) {
@@ -573,8 +573,9 @@ int nhm_rig_ctrl_eval(
     const real e1 = t39;
     const real e5 = t25;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = (((u1 + u2) + dQhatM) + ((dQhatS + e1) + e5));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(u2) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:7cb9a7ea7c3c1021
- *   emitter    nhm_sym/emit/c sha256:6b751a3a1401cd79
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 197 operations (sympy count_ops) before cse, 83 after, 56 of them
+ * 197 operations (sympy count_ops) before cse, 86 after, 56 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: yes (56 operations per call
- * grouped, 71 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (56 operations per call
+ * grouped, 56 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
@@ -65,10 +65,10 @@ int nhm_rig_reduced_ctrl(
         + Qlay1) + dp_reg))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
-        nhm_min2(Ad1, ps))), nhm_min2(nhm_min2(nhm_min2(xv_max, L1), nhm_min2(Qmax1, Qlay1)),
-        nhm_min2(nhm_min2(dp_reg, y1 - (-y01)), y01 - y1))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), nhm_min2(sQ1, p3)), nhm_min2(nhm_min2(ps - p3, p1), ps
-        - p1)))))) {
+        Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
+        nhm_min2(nhm_min2(Qlay1, dp_reg), y01 - NHM_FABS(y1)))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), sQ1), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
+        p1))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
@@ -111,40 +111,41 @@ int nhm_rig_reduced_ctrl(
     /* of parameters only (nhm_rig_reduced_ctrl_hoist computes these once) */
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
-    const real t3 = (dp_reg*dp_reg);
     const real t5 = 1/A1;
-    const real t6 = c01*t5;
-    const real t8 = Ad1*Cd1*t0*t1*t5;
-    const real t12 = 1/Qlay1;
-    const real t14 = -2*ps;
-    const real t15 = (ps*ps) + t3;
-    const real t16 = -t6;
-    const real t17 = -L1;
-    const real t18 = -t8;
-    const real t19 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t9 = 1/Qlay1;
+    const real t11 = (dp_reg*dp_reg);
+    const real t12 = (ps*ps);
+    const real t13 = -ps;
+    const real t14 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t15 = -L1;
+    const real t16 = c01*t5;
+    const real t17 = -c01*t5;
+    const real t18 = Ad1*Cd1*t0*t1*t5;
+    const real t19 = -Ad1*Cd1*t0*t1*t5;
     const real t20 = -sQ1;
     const real t21 = -xv_max;
 
     /* common subexpressions */
-    const real t2 = (p1*p1);
-    const real t4 = NHM_SQRT(NHM_SQRT(p1*t14 + t15 + t2));
-    const real t7 = -r_d0 + y1;
-    const real t9 = t2 + t3;
-    const real t10 = 1/NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t9));
-    const real t11 = t19*(-Qhat1 + p1*t10*t8 + p1*t6 + p3*t10*t18 + p3*t16 + r_d1 + t17*t7)/t4;
-    const real t13 = Qhat1*t20 + gQ1*t7;
+    const real t2 = 2*p1;
+    const real t3 = (p1*p1) + t11;
+    const real t4 = NHM_SQRT(NHM_SQRT(t12 + t13*t2 + t3));
+    const real t6 = -r_d0 + y1;
+    const real t7 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real t8 = t14*(-Qhat1 + p1*t16 + p1*t18*t7 + p3*t17 + p3*t19*t7 + r_d1 + t15*t6)/t4;
+    const real t10 = Qhat1*t20 + gQ1*t6;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, t4*nhm_fmin(0, t11)/NHM_SQRT(NHM_SQRT(t9)) + nhm_fmax(0, t11)));
+    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, nhm_fmax(0, t8) + t4*nhm_fmin(0, t8)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + Qmax1))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t7;
+    const real e1 = t6;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((u1 + dQhat1) + e1);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dQhat1) ||
@@ -208,26 +209,26 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]
     }
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
-    const real t3 = (dp_reg*dp_reg);
     const real t5 = 1/A1;
-    const real t6 = c01*t5;
-    const real t8 = Ad1*Cd1*t0*t1*t5;
-    const real t12 = 1/Qlay1;
-    const real t14 = -2*ps;
-    const real t15 = (ps*ps) + t3;
-    const real t16 = -t6;
-    const real t17 = -L1;
-    const real t18 = -t8;
-    const real t19 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t9 = 1/Qlay1;
+    const real t11 = (dp_reg*dp_reg);
+    const real t12 = (ps*ps);
+    const real t13 = -ps;
+    const real t14 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t15 = -L1;
+    const real t16 = c01*t5;
+    const real t17 = -c01*t5;
+    const real t18 = Ad1*Cd1*t0*t1*t5;
+    const real t19 = -Ad1*Cd1*t0*t1*t5;
     const real t20 = -sQ1;
     const real t21 = -xv_max;
     for (i = 0; i < 16; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t3;
-    h->c[1] = t6;
-    h->c[2] = t8;
-    h->c[3] = t12;
+    h->c[0] = t9;
+    h->c[1] = t11;
+    h->c[2] = t12;
+    h->c[3] = t13;
     h->c[4] = t14;
     h->c[5] = t15;
     h->c[6] = t16;
@@ -255,8 +256,8 @@ int nhm_rig_reduced_ctrl_eval(
     /* the checks of nhm_rig_reduced_ctrl but those of p (done by nhm_rig_reduced_ctrl_hoist), in its order */
     const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r[2]) + (r[3] + Qhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(y1 - (-y01), y01 - y1))
-        & (int)(0 <= nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p1, ps - p1)))))) {
+        & (int)(0 < y01 - NHM_FABS(y1))
+        & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 1)) {
@@ -274,40 +275,41 @@ int nhm_rig_reduced_ctrl_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t2 = (p1*p1);
+    const real t2 = 2*p1;
+    const real t11 = h->c[1];
+    const real t3 = (p1*p1) + t11;
+    const real t12 = h->c[2];
+    const real t13 = h->c[3];
+    const real t4 = NHM_SQRT(NHM_SQRT(t12 + t13*t2 + t3));
+    const real t6 = -r_d0 + y1;
+    const real t7 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
     const real t14 = h->c[4];
     const real t15 = h->c[5];
-    const real t4 = NHM_SQRT(NHM_SQRT(p1*t14 + t15 + t2));
-    const real t7 = -r_d0 + y1;
-    const real t3 = h->c[0];
-    const real t9 = t2 + t3;
-    const real t10 = 1/NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t9));
     const real t16 = h->c[6];
     const real t17 = h->c[7];
     const real t18 = h->c[8];
     const real t19 = h->c[9];
-    const real t6 = h->c[1];
-    const real t8 = h->c[2];
-    const real t11 = t19*(-Qhat1 + p1*t10*t8 + p1*t6 + p3*t10*t18 + p3*t16 + r_d1 + t17*t7)/t4;
+    const real t8 = t14*(-Qhat1 + p1*t16 + p1*t18*t7 + p3*t17 + p3*t19*t7 + r_d1 + t15*t6)/t4;
     const real gQ1 = h->p[11]; /* [1/s^2] */
     const real t20 = h->c[10];
-    const real t13 = Qhat1*t20 + gQ1*t7;
+    const real t10 = Qhat1*t20 + gQ1*t6;
 
     /* u: spool positions */
     const real t21 = h->c[11];
     const real xv_max = h->p[8]; /* [m] */
-    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, t4*nhm_fmin(0, t11)/NHM_SQRT(NHM_SQRT(t9)) + nhm_fmax(0, t11)));
+    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, nhm_fmax(0, t8) + t4*nhm_fmin(0, t8)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real Qmax1 = h->p[13]; /* [m/s] */
-    const real t12 = h->c[3];
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + Qmax1))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real t9 = h->c[0];
+    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t7;
+    const real e1 = t6;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((u1 + dQhat1) + e1);
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dQhat1) ||

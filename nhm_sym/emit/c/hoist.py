@@ -44,7 +44,9 @@ def _maximal(
     expr: sp.Basic, fixed: set[sp.Basic], taken: dict[sp.Basic, sp.Symbol], name: str, start: int
 ) -> sp.Basic:
     """``expr`` with every maximal non-atomic subexpression of ``fixed`` symbols only
-    replaced by a constant symbol (new ones added to ``taken``, named ``<name><k>``)."""
+    replaced by a constant symbol (new ones added to ``taken``, named ``<name><k>``), and
+    the ``fixed`` terms of every sum and factors of every product, where two or more,
+    by one."""
     memo: dict[sp.Basic, sp.Basic] = {}
 
     def walk(node: sp.Basic) -> sp.Basic:
@@ -58,6 +60,16 @@ def _maximal(
             out: sp.Basic = taken[node]
         elif not node.args:
             out = node
+        elif isinstance(node, (sp.Mul, sp.Add)) and len(_fixed_args(node, fixed)) >= 2:
+            # k1*A1*x/m after cse: its parameter-only factors are no node of their own, so
+            # they are taken together as one constant (what ParamGroup does before cse,
+            # here without hiding anything from cse); they are not walked, so no constant
+            # is made for a part of them that nothing would read
+            const = _fixed_args(node, fixed)
+            group = node.func(*const)
+            if group not in taken:
+                taken[group] = sp.Symbol(f"{name}{start + len(taken)}", real=True)
+            out = node.func(taken[group], *(walk(a) for a in node.args if a not in const))
         else:
             args = tuple(walk(a) for a in node.args)
             if all(x is y for x, y in zip(args, node.args, strict=True)):
@@ -70,6 +82,11 @@ def _maximal(
         return out
 
     return walk(expr)
+
+
+def _fixed_args(node: sp.Basic, fixed: set[sp.Basic]) -> list[sp.Basic]:
+    """The arguments of ``node`` of ``fixed`` symbols only (numbers included)."""
+    return [a for a in node.args if a.free_symbols <= fixed]
 
 
 def _unwrap(expr: sp.Basic) -> sp.Basic:

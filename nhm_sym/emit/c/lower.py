@@ -95,7 +95,18 @@ class DomainCheck:
 
     condition: str
     what: str
-    margins: tuple[Margin, ...] = ()
+
+
+@dataclass(frozen=True)
+class Bounded:
+    """One domain check with bounds finite for finite inputs, as C: ``lo < v < hi`` (or
+    ``<=``); ``symmetric`` if ``lo`` is ``-hi``."""
+
+    v: str
+    lo: str
+    hi: str
+    strict: bool
+    symmetric: bool
 
 
 @dataclass(frozen=True)
@@ -279,6 +290,31 @@ def _difference(a: str, b: str) -> str:
     return f"{a} - {b}" if _IDENT.match(b) or b.startswith("NHM_R(") else f"{a} - ({b})"
 
 
+def _domain_margins(bounded: Sequence[Bounded]) -> list[Margin]:
+    """The fast path's margins of the domain checks, as few as decide them exactly: ``hi -
+    |v|`` for ``-hi < v < hi`` (one where ``v - lo`` and ``hi - v`` took two and a
+    minimum); and for the others, grouped by bound, ``min(v...) - lo`` and ``hi -
+    max(v...)`` (four pressures in ``[0, ps]``: eight differences and seven minima became
+    one difference, three minima and three maxima). ``|v|``, minima and maxima of finite
+    numbers are exact, so each sign decides what its comparisons decide; a NaN they drop
+    is caught by the fast path's sum of the inputs."""
+    out = []
+    lows: dict[tuple[str, bool], list[str]] = {}
+    highs: dict[tuple[str, bool], list[str]] = {}
+    for b in bounded:
+        if b.symmetric:
+            out.append(Margin(f"{b.hi} - NHM_FABS({b.v})", b.strict))
+        else:
+            lows.setdefault((b.lo, b.strict), []).append(b.v)
+            highs.setdefault((b.hi, b.strict), []).append(b.v)
+    out += [Margin(_difference(_tree(vs, "nhm_min2"), lo), strict)
+            for (lo, strict), vs in lows.items()]  # fmt: skip
+    # a call binds tighter than the minus: no parentheses around the maximum
+    out += [Margin(f"{hi} - {_tree(vs, 'nhm_max2')}", strict)
+            for (hi, strict), vs in highs.items()]  # fmt: skip
+    return out
+
+
 def _finite_if_inputs_are(bound: sp.Expr) -> bool:
     """Whether ``bound`` is a number, a symbol or a negated symbol: finite for finite inputs."""
     if isinstance(bound, sp.Mul) and len(bound.args) == 2 and sp.S.NegativeOne in bound.args:
@@ -397,6 +433,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     printer = CPrinter(names)
 
     domain = []
+    bounded: list[Bounded] = []
     fast_domain: list[str] = []
     for port_name, index, bound in spec.domain:
         port = next(p for p in spec.all_inputs if p.name == port_name)
@@ -404,15 +441,14 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         v = printer.doprint(port.entries[index])
         lo, hi = printer.doprint(bound.lower), printer.doprint(bound.upper)
         op = "<" if bound.strict else "<="
-        margins: tuple[Margin, ...] = ()
         if _finite_if_inputs_are(bound.lower) and _finite_if_inputs_are(bound.upper):
-            margins = (Margin(_difference(v, lo), bound.strict),
-                       Margin(_difference(hi, v), bound.strict))  # fmt: skip
+            symmetric = bool(bound.lower == -bound.upper)
+            bounded.append(Bounded(v, lo, hi, bound.strict, symmetric))
         else:
             # a bound that finite inputs could make NaN (0*inf after an overflow): its margin
             # could be dropped by nhm_min2, so the fast path compares it as the slow one does
             fast_domain.append(f"(int)({lo} {op} {v}) & (int)({v} {op} {hi})")
-        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", comment(bound.what), margins))
+        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", comment(bound.what)))
     constants = tuple(Assignment(str(sym), printer.doprint(sub)) for sym, sub in h.constants)
     checked: set[sp.Basic] = set()
     for _, _, bound in spec.domain:
@@ -443,13 +479,18 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         results.append(tuple(row))
     if pending:
         raise GenerationError(f"{spec.name}: hoisted values read by nothing: {list(pending)}")
+    # an output that is an input element (a position's derivative, the velocity) passed the
+    # input check: finite, so the output check's sum leaves it out
+    given = set(names) - {sym for sym, _ in (*h.constants, *h.temporaries)}
+    locals_out = [el.local for port in outputs for el in port.elements]
+    unchecked = [el for el, e in zip(locals_out, h.outputs, strict=True) if e not in given]
     defaults = tuple(
         c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
     checks = _param_checks(params, spec.source)
     param_margins = [m for c in checks for m in c.margins]
-    domain_margins = [m for d in domain for m in d.margins]
+    domain_margins = _domain_margins(bounded)
     every = param_margins + domain_margins
 
     def values(ports: Sequence[CPort]) -> list[str]:
@@ -478,7 +519,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         fast_inputs=_fast(values(inputs + (params,)), "+"),
         fast_strict=_fast([m.value for m in every if m.strict], "nhm_min2"),
         fast_loose=_fast([m.value for m in every if not m.strict], "nhm_min2"),
-        fast_outputs=_fast([el.local for port in outputs for el in port.elements], "+"),
+        fast_outputs=_fast(unchecked, "+"),
         fast_domain=tuple(fast_domain),
         constants=constants, stored=stored, hoist_params=hoist_params, eval_params=eval_params,
         fast_state=_fast(values(inputs), "+"),
