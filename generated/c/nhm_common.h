@@ -6,8 +6,8 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_COMMON_H
@@ -82,15 +82,17 @@ static inline real nhm_sign(real a)
 
 /* max(a, b) and min(a, b) that propagate NaN. C's fmax and fmin return the other
  * argument: a 0/0 inside a saturated law came out as a plausible full spool opening.
- * With these the NaN reaches the output check (NHM_ERR_NONFINITE_OUTPUT). */
+ * With these the NaN reaches the output check (NHM_ERR_NONFINITE_OUTPUT). A NaN b fails
+ * the comparison, so b is returned: only a needs a test, which the compiler drops for a
+ * literal (the printer puts numbers first), leaving one maxsd/minsd. */
 static inline real nhm_fmax(real a, real b)
 {
-    return (isnan(a) || isnan(b)) ? a + b : (a > b ? a : b);
+    return isnan(a) ? a : (a > b ? a : b);
 }
 
 static inline real nhm_fmin(real a, real b)
 {
-    return (isnan(a) || isnan(b)) ? a + b : (a < b ? a : b);
+    return isnan(a) ? a : (a < b ? a : b);
 }
 
 /* sech(a)^2 = 1 - tanh(a)^2 = 4 e / (1 + e)^2 with e = exp(-2|a|), exactly: a few
@@ -142,11 +144,17 @@ static inline nhm_tanh_sech2_pair nhm_tanh_sech2(real a)
     return r;
 }
 
-/* min(a, b) as one minsd, for the checks' fast path only: it drops a NaN (returns b),
- * which is harmless there because the same path tests every input for NaN and Inf. */
+/* min(a, b) and max(a, b) as one minsd/maxsd, for the checks' fast path only: they drop a
+ * NaN (return b), which is harmless there because the same path tests every input for NaN
+ * and Inf. */
 static inline real nhm_min2(real a, real b)
 {
     return a < b ? a : b;
+}
+
+static inline real nhm_max2(real a, real b)
+{
+    return a > b ? a : b;
 }
 
 /* Signed square root sign(d)*sqrt(|d|): orifice flow in either direction. */

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_ctrl: Control law of our full design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 14074 operations (sympy count_ops) before cse, 717 after, 498 of them
+ * 14074 operations (sympy count_ops) before cse, 718 after, 498 of them
  * per call of nhm_ctrl_eval (the rest, of parameters only, in nhm_ctrl_hoist).
  * Parameter-only factors grouped before cse: yes (498 operations per call
- * grouped, 549 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 508 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_ctrl.h"
 
@@ -120,17 +120,17 @@ int nhm_ctrl(
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(d1,
         d2), m1)), nhm_min2(nhm_min2(nhm_min2(m2, A1), A2), nhm_min2(phi1, phi2))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(nhm_min2(beta, Cd), w)),
-        nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), Cd2), nhm_min2(Ad2, ps)))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max, L1), L2), nhm_min2(nhm_min2(L3, L4),
-        W2)), nhm_min2(nhm_min2(nhm_min2(W3, W4), L5), nhm_min2(L6, L7))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(W6, W7), eps_f), nhm_min2(nhm_min2(Fmax, Flay), DmaxM)),
-        nhm_min2(nhm_min2(nhm_min2(DmaxS, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
-        y2))))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), D1), nhm_min2(nhm_min2(D2,
-        C01), C02)), nhm_min2(nhm_min2(nhm_min2(c01, c02), gFM), nhm_min2(gFS, sF))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(gDM, gDS), sD), nhm_min2(nhm_min2(p3, ps - p3), p4)),
-        nhm_min2(nhm_min2(nhm_min2(ps - p4, p1), ps - p1), nhm_min2(p2, ps - p2)))))))) {
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(beta, Cd)),
+        nhm_min2(nhm_min2(nhm_min2(w, Cd1), Ad1), nhm_min2(Cd2, Ad2)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(ps, xv_max), L1), nhm_min2(nhm_min2(L2, L3),
+        L4)), nhm_min2(nhm_min2(nhm_min2(W2, W3), W4), nhm_min2(L5, L6))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(L7, W6), W7), nhm_min2(eps_f, Fmax)),
+        nhm_min2(nhm_min2(nhm_min2(Flay, DmaxM), DmaxS), nhm_min2(y01 - NHM_FABS(y1), y02 -
+        NHM_FABS(y2)))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, 1 - phi2), nhm_min2(D1, D2)),
+        nhm_min2(nhm_min2(C01, C02), nhm_min2(c01, c02))), nhm_min2(nhm_min2(nhm_min2(gFM, gFS),
+        nhm_min2(sF, gDM)), nhm_min2(nhm_min2(gDS, sD), nhm_min2(nhm_min2(nhm_min2(p3, p4),
+        nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2)))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
@@ -385,9 +385,10 @@ int nhm_ctrl(
     const real t232 = -t77 - t96;
     const real t233 = -t108;
     const real t234 = -t109;
-    const real t235 = -phi2*t42;
-    const real t236 = -t42;
-    const real t237 = phi1*t37;
+    const real t235 = -t68;
+    const real t236 = -phi2*t42;
+    const real t237 = -t42;
+    const real t238 = phi1*t37;
 
     /* common subexpressions */
     const real t1 = NHM_SQRT(p3);
@@ -452,7 +453,7 @@ int nhm_ctrl(
     const real t157 = t100*t145 + t133*v + t135*v + t142*x + t147*x + t197*t87 + t198*v1 + t199*v1 + t200*v2 + t201*v2 + t202*y1 + t203*y2 + t58*(t110*t195 + t111*t196) + t63*v1 + t65*v2;
     const real t158 = FhatM*t153 + L3*t129 + r_d1*t150 + r_d2*t148 - r_d3 + t127*t137 + t131*t67 + t156*v + t157;
     const real t159 = -DhatM + r_d1*(t103*t151 + t105*t152 + t204) + r_d2*(t103*t205 + t105*t206 + t207) + r_d3*t115 + r_d4 + t101*t208 + t11*t117 + t11*t120*v1 + t11*t122 + t11*t124 + t117*t7 + t119*t18 + t119*t22 + t121*t18 + t121*t22 + t122*t7 + t123*t22*v2 + t124*t7 + t125*t18 + t125*t22 + t129*t209 + t155*t210 + t157*t211 + t158*t212 + t18*t220*v2 + t213*t67 + t214*t89 + t221*t7*v1 + v*(t103*t215 + t105*t216 + t217) + v1*(t103*t218 + t105*t146 + t142) + v2*(t103*t144 + t105*t219 + t147);
-    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t26*v2 + t236*t28*v2 + t237*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 - t68*t73 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
+    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t73 + t236*t26*v2 + t237*t28*v2 + t238*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
     const real t161 = t14*(t159 - t160*t24);
     const real t164 = DhatM*t163 + gDM*t158;
     const real t166 = DhatS*t163 + gDS*t113;
@@ -476,8 +477,9 @@ int nhm_ctrl(
     const real e6 = t46;
     const real e7 = t113;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dFhatM + dDhatM)) + ((dFhatS + dDhatS) + e1)) + (((e2 + e3) + e4) + ((e5 +
         e6) + e7)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
@@ -812,9 +814,10 @@ int nhm_ctrl_hoist(nhm_ctrl_hoisted *h, const real p[53])
     const real t232 = -t77 - t96;
     const real t233 = -t108;
     const real t234 = -t109;
-    const real t235 = -phi2*t42;
-    const real t236 = -t42;
-    const real t237 = phi1*t37;
+    const real t235 = -t68;
+    const real t236 = -phi2*t42;
+    const real t237 = -t42;
+    const real t238 = phi1*t37;
     for (i = 0; i < 53; ++i) {
         h->p[i] = p[i];
     }
@@ -959,6 +962,7 @@ int nhm_ctrl_hoist(nhm_ctrl_hoisted *h, const real p[53])
     h->c[138] = t235;
     h->c[139] = t236;
     h->c[140] = t237;
+    h->c[141] = t238;
     return NHM_OK;
 }
 
@@ -986,176 +990,16 @@ int nhm_ctrl_eval(
     const real DhatM = dhat[1]; /* [m/s^4] */
     const real FhatS = dhat[2]; /* [N] */
     const real DhatS = dhat[3]; /* [m/s^3] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real d1 = h->p[3]; /* [N s/m] */
-    const real d2 = h->p[4]; /* [N s/m] */
-    const real m1 = h->p[5]; /* [kg] */
-    const real m2 = h->p[6]; /* [kg] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
     const real ps = h->p[21]; /* [Pa] */
-    const real xv_max = h->p[24]; /* [m] */
-    const real L1 = h->p[29]; /* [1/s] */
-    const real L2 = h->p[30]; /* [1/s] */
-    const real L3 = h->p[31]; /* [1/s] */
-    const real L5 = h->p[36]; /* [1/s] */
-    const real L6 = h->p[37]; /* [1/s] */
-    const real gFM = h->p[43]; /* [N s/m] */
-    const real gFS = h->p[44]; /* [N/m] */
-    const real Fmax = h->p[46]; /* [N] */
-    const real gDM = h->p[48]; /* [1/s^2] */
-    const real gDS = h->p[49]; /* [1/s^2] */
-    const real DmaxM = h->p[51]; /* [m/s^4] */
-    const real DmaxS = h->p[52]; /* [m/s^3] */
-    const real t0 = h->c[0];
-    const real t4 = h->c[1];
-    const real t5 = h->c[2];
-    const real t6 = h->c[3];
-    const real t16 = h->c[4];
-    const real t17 = h->c[5];
-    const real t19 = h->c[6];
-    const real t25 = h->c[7];
-    const real t27 = h->c[8];
-    const real t29 = h->c[9];
-    const real t33 = h->c[10];
-    const real t35 = h->c[11];
-    const real t37 = h->c[12];
-    const real t39 = h->c[13];
-    const real t48 = h->c[14];
-    const real t51 = h->c[15];
-    const real t54 = h->c[16];
-    const real t58 = h->c[17];
-    const real t60 = h->c[18];
-    const real t62 = h->c[19];
-    const real t63 = h->c[20];
-    const real t64 = h->c[21];
-    const real t65 = h->c[22];
-    const real t66 = h->c[23];
-    const real t68 = h->c[24];
-    const real t69 = h->c[25];
-    const real t70 = h->c[26];
-    const real t76 = h->c[27];
-    const real t77 = h->c[28];
-    const real t79 = h->c[29];
-    const real t81 = h->c[30];
-    const real t82 = h->c[31];
-    const real t83 = h->c[32];
-    const real t90 = h->c[33];
-    const real t91 = h->c[34];
-    const real t93 = h->c[35];
-    const real t94 = h->c[36];
-    const real t95 = h->c[37];
-    const real t96 = h->c[38];
-    const real t97 = h->c[39];
-    const real t98 = h->c[40];
-    const real t102 = h->c[41];
-    const real t106 = h->c[42];
-    const real t107 = h->c[43];
-    const real t108 = h->c[44];
-    const real t109 = h->c[45];
-    const real t115 = h->c[46];
-    const real t116 = h->c[47];
-    const real t118 = h->c[48];
-    const real t120 = h->c[49];
-    const real t123 = h->c[50];
-    const real t128 = h->c[51];
-    const real t131 = h->c[52];
-    const real t133 = h->c[53];
-    const real t135 = h->c[54];
-    const real t137 = h->c[55];
-    const real t142 = h->c[56];
-    const real t144 = h->c[57];
-    const real t145 = h->c[58];
-    const real t146 = h->c[59];
-    const real t147 = h->c[60];
-    const real t148 = h->c[61];
-    const real t150 = h->c[62];
-    const real t151 = h->c[63];
-    const real t152 = h->c[64];
-    const real t153 = h->c[65];
-    const real t156 = h->c[66];
-    const real t162 = h->c[67];
-    const real t163 = h->c[68];
-    const real t165 = h->c[69];
-    const real t167 = h->c[70];
-    const real t168 = h->c[71];
-    const real t169 = h->c[72];
-    const real t170 = h->c[73];
-    const real t171 = h->c[74];
-    const real t172 = h->c[75];
-    const real t173 = h->c[76];
-    const real t174 = h->c[77];
-    const real t175 = h->c[78];
-    const real t176 = h->c[79];
-    const real t177 = h->c[80];
-    const real t178 = h->c[81];
-    const real t179 = h->c[82];
-    const real t180 = h->c[83];
-    const real t181 = h->c[84];
-    const real t182 = h->c[85];
-    const real t183 = h->c[86];
-    const real t184 = h->c[87];
-    const real t185 = h->c[88];
-    const real t186 = h->c[89];
-    const real t187 = h->c[90];
-    const real t188 = h->c[91];
-    const real t189 = h->c[92];
-    const real t190 = h->c[93];
-    const real t191 = h->c[94];
-    const real t192 = h->c[95];
-    const real t193 = h->c[96];
-    const real t194 = h->c[97];
-    const real t195 = h->c[98];
-    const real t196 = h->c[99];
-    const real t197 = h->c[100];
-    const real t198 = h->c[101];
-    const real t199 = h->c[102];
-    const real t200 = h->c[103];
-    const real t201 = h->c[104];
-    const real t202 = h->c[105];
-    const real t203 = h->c[106];
-    const real t204 = h->c[107];
-    const real t205 = h->c[108];
-    const real t206 = h->c[109];
-    const real t207 = h->c[110];
-    const real t208 = h->c[111];
-    const real t209 = h->c[112];
-    const real t210 = h->c[113];
-    const real t211 = h->c[114];
-    const real t212 = h->c[115];
-    const real t213 = h->c[116];
-    const real t214 = h->c[117];
-    const real t215 = h->c[118];
-    const real t216 = h->c[119];
-    const real t217 = h->c[120];
-    const real t218 = h->c[121];
-    const real t219 = h->c[122];
-    const real t220 = h->c[123];
-    const real t221 = h->c[124];
-    const real t222 = h->c[125];
-    const real t223 = h->c[126];
-    const real t224 = h->c[127];
-    const real t225 = h->c[128];
-    const real t226 = h->c[129];
-    const real t227 = h->c[130];
-    const real t228 = h->c[131];
-    const real t229 = h->c[132];
-    const real t230 = h->c[133];
-    const real t231 = h->c[134];
-    const real t232 = h->c[135];
-    const real t233 = h->c[136];
-    const real t234 = h->c[137];
-    const real t235 = h->c[138];
-    const real t236 = h->c[139];
-    const real t237 = h->c[140];
     /* the checks of nhm_ctrl but those of p (done by nhm_ctrl_hoist), in its order */
     const real nhm_in = (((((x + v) + y1) + (v1 + y2)) + (((v2 + p3) + p4) + (p1 + p2))) + ((((r_d0 + r_d1) + r_d2)
         + (r_d3 + r_d4)) + ((FhatM + DhatM) + (FhatS + DhatS))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
             !nhm_all_finite(dhat, 4)) {
@@ -1181,82 +1025,243 @@ int nhm_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
     const real t1 = NHM_SQRT(p3);
+    const real t167 = h->c[70];
+    const real t6 = h->c[3];
     const real t7 = 1/(t167*y1 + t6);
+    const real t4 = h->c[1];
     const real t8 = t4*t7;
+    const real t168 = h->c[71];
     const real t10 = NHM_SQRT(-p1 + t168);
+    const real t5 = h->c[2];
     const real t11 = 1/(t5*y1 + t6);
     const real t12 = t11*t4;
     const real t13 = t1*t8 + t10*t12;
     const real t14 = 1/t13;
     const real t15 = NHM_SQRT(p4);
+    const real t16 = h->c[4];
+    const real t17 = h->c[5];
     const real t18 = 1/(t16*y2 + t17);
+    const real t19 = h->c[6];
     const real t20 = t18*t19;
     const real t21 = NHM_SQRT(-p2 + t168);
+    const real t169 = h->c[72];
     const real t22 = 1/(t169*y2 + t17);
     const real t23 = t19*t22;
     const real t24 = t15*t20 + t21*t23;
+    const real m2 = h->p[6]; /* [kg] */
+    const real t25 = h->c[7];
     const real t26 = 1/(m2*y2 + t25);
+    const real t170 = h->c[73];
     const real t28 = 1/(t170*y2 + t25);
+    const real t171 = h->c[74];
+    const real t29 = h->c[9];
     const real t30 = 1/(t171*y1 + t29);
+    const real m1 = h->p[5]; /* [kg] */
     const real t31 = 1/(m1*y1 + t29);
+    const real t27 = h->c[8];
     const real t32 = t14*(t1*t27*t30 + t10*t27*t31);
+    const real t33 = h->c[10];
     const real t34 = p1*t33;
+    const real t35 = h->c[11];
     const real t36 = p2*t35;
     const real t38 = v1 - v2;
+    const real t172 = h->c[75];
     const real t40 = p3*t172;
+    const real t173 = h->c[76];
     const real t41 = p4*t173;
+    const real t174 = h->c[77];
     const real t45 = t174 + y1 - y2;
+    const real L5 = h->p[36]; /* [1/s] */
     const real t46 = L5*t45 + t38;
     const real t47 = nhm_ssqrt(p1 - p3);
+    const real t48 = h->c[14];
     const real t49 = t47*t48;
     const real t50 = nhm_ssqrt(p2 - p4);
+    const real t51 = h->c[15];
     const real t52 = t50*t51;
+    const real d1 = h->p[3]; /* [N s/m] */
+    const real d2 = h->p[4]; /* [N s/m] */
+    const real k1 = h->p[1]; /* [N/m] */
+    const real k2 = h->p[2]; /* [N/m] */
+    const real t58 = h->c[17];
+    const real t60 = h->c[18];
+    const real t62 = h->c[19];
+    const real t64 = h->c[21];
+    const real t66 = h->c[23];
     const real t67 = t58*(d1*v1 + d2*v2 + k1*y1 + k2*y2) + t60*v + t62*v + t64*x + t66*x;
+    const real gFS = h->p[44]; /* [N/m] */
+    const real t70 = h->c[26];
     const real t71 = FhatS*t70 + gFS*t46;
+    const real Fmax = h->p[46]; /* [N] */
+    const real t175 = h->c[78];
+    const real t69 = h->c[25];
     const real t73 = nhm_fmax(0, t71)*nhm_fmin(1, nhm_fmax(0, t69*(-FhatS + t175))) + nhm_fmin(0, t71)*nhm_fmin(1, nhm_fmax(0, t69*(FhatS + Fmax)));
+    const real t176 = h->c[79];
+    const real t177 = h->c[80];
+    const real t83 = h->c[32];
     const real t85 = t176*y1 + t177 + t83*y2;
+    const real t79 = h->c[29];
+    const real t81 = h->c[30];
+    const real t82 = h->c[31];
     const nhm_tanh_sech2_pair t86 = nhm_tanh_sech2(r_d0*t81 + r_d1*t79 + t82*x + t85);
     const real t87 = t86.t;
+    const real t178 = h->c[81];
+    const real t179 = h->c[82];
+    const real t180 = h->c[83];
+    const real t181 = h->c[84];
+    const real t54 = h->c[16];
+    const real t77 = h->c[28];
     const real t88 = t178*t87 + t179*v1 + t180*v1 + t181*y1 + t54*v + t77*x;
+    const real t182 = h->c[85];
+    const real t76 = h->c[27];
     const real t89 = p1*t76 + p3*t182 + t88;
+    const real t183 = h->c[86];
     const nhm_tanh_sech2_pair t99 = nhm_tanh_sech2(r_d0*t82 + r_d1*t183 + t81*x + t85);
     const real t100 = t99.t;
+    const real t184 = h->c[87];
+    const real t185 = h->c[88];
+    const real t186 = h->c[89];
+    const real t91 = h->c[34];
+    const real t93 = h->c[35];
+    const real t95 = h->c[37];
+    const real t97 = h->c[39];
+    const real t98 = h->c[40];
     const real t101 = p2*t184 + p4*t185 + t100*t98 + t186*v2 + t91*v + t93*x + t95*v2 + t97*y2;
     const real t103 = t86.s;
     const real t105 = t99.s;
+    const real t187 = h->c[90];
     const real t110 = p1 + p3*t187;
+    const real t188 = h->c[91];
     const real t111 = p2 + p4*t188;
+    const real t189 = h->c[92];
+    const real t90 = h->c[33];
+    const real t94 = h->c[36];
     const real t112 = t100*t189 + t110*t76 + t111*t94 + t88 + t90*v2 + t91*v2 + t93*y2 + t95*v + t97*x;
+    const real L6 = h->p[37]; /* [1/s] */
+    const real t39 = h->c[13];
+    const real t68 = h->c[24];
     const real t113 = FhatS*t68 + L5*t38 + L6*t46 + t112 + t39*t45;
+    const real t116 = h->c[47];
     const real t117 = p1*t116;
+    const real t118 = h->c[48];
     const real t119 = p4*t118;
+    const real t190 = h->c[93];
     const real t121 = p2*t190;
+    const real t191 = h->c[94];
     const real t122 = p3*t191;
+    const real t192 = h->c[95];
     const real t124 = t192*t47;
+    const real t193 = h->c[96];
     const real t125 = t193*t50;
     const real t126 = -r_d0 + x;
+    const real L1 = h->p[29]; /* [1/s] */
     const real t127 = L1*t126 - r_d1 + v;
+    const real L2 = h->p[30]; /* [1/s] */
+    const real t128 = h->c[51];
+    const real t194 = h->c[97];
     const real t129 = L1*v + L2*t127 + r_d1*t194 - r_d2 + t126*t128 + t67;
+    const real gFM = h->p[43]; /* [N s/m] */
     const real t154 = FhatM*t70 + gFM*t129;
     const real t155 = nhm_fmax(0, t154)*nhm_fmin(1, nhm_fmax(0, t69*(-FhatM + t175))) + nhm_fmin(0, t154)*nhm_fmin(1, nhm_fmax(0, t69*(FhatM + Fmax)));
+    const real t133 = h->c[53];
+    const real t135 = h->c[54];
+    const real t142 = h->c[56];
+    const real t145 = h->c[58];
+    const real t147 = h->c[60];
+    const real t195 = h->c[98];
+    const real t196 = h->c[99];
+    const real t197 = h->c[100];
+    const real t198 = h->c[101];
+    const real t199 = h->c[102];
+    const real t200 = h->c[103];
+    const real t201 = h->c[104];
+    const real t202 = h->c[105];
+    const real t203 = h->c[106];
+    const real t63 = h->c[20];
+    const real t65 = h->c[22];
     const real t157 = t100*t145 + t133*v + t135*v + t142*x + t147*x + t197*t87 + t198*v1 + t199*v1 + t200*v2 + t201*v2 + t202*y1 + t203*y2 + t58*(t110*t195 + t111*t196) + t63*v1 + t65*v2;
+    const real L3 = h->p[31]; /* [1/s] */
+    const real t131 = h->c[52];
+    const real t137 = h->c[55];
+    const real t148 = h->c[61];
+    const real t150 = h->c[62];
+    const real t153 = h->c[65];
+    const real t156 = h->c[66];
     const real t158 = FhatM*t153 + L3*t129 + r_d1*t150 + r_d2*t148 - r_d3 + t127*t137 + t131*t67 + t156*v + t157;
+    const real t115 = h->c[46];
+    const real t120 = h->c[49];
+    const real t123 = h->c[50];
+    const real t144 = h->c[57];
+    const real t146 = h->c[59];
+    const real t151 = h->c[63];
+    const real t152 = h->c[64];
+    const real t204 = h->c[107];
+    const real t205 = h->c[108];
+    const real t206 = h->c[109];
+    const real t207 = h->c[110];
+    const real t208 = h->c[111];
+    const real t209 = h->c[112];
+    const real t210 = h->c[113];
+    const real t211 = h->c[114];
+    const real t212 = h->c[115];
+    const real t213 = h->c[116];
+    const real t214 = h->c[117];
+    const real t215 = h->c[118];
+    const real t216 = h->c[119];
+    const real t217 = h->c[120];
+    const real t218 = h->c[121];
+    const real t219 = h->c[122];
+    const real t220 = h->c[123];
+    const real t221 = h->c[124];
     const real t159 = -DhatM + r_d1*(t103*t151 + t105*t152 + t204) + r_d2*(t103*t205 + t105*t206 + t207) + r_d3*t115 + r_d4 + t101*t208 + t11*t117 + t11*t120*v1 + t11*t122 + t11*t124 + t117*t7 + t119*t18 + t119*t22 + t121*t18 + t121*t22 + t122*t7 + t123*t22*v2 + t124*t7 + t125*t18 + t125*t22 + t129*t209 + t155*t210 + t157*t211 + t158*t212 + t18*t220*v2 + t213*t67 + t214*t89 + t221*t7*v1 + v*(t103*t215 + t105*t216 + t217) + v1*(t103*t218 + t105*t146 + t142) + v2*(t103*t144 + t105*t219 + t147);
-    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t26*v2 + t236*t28*v2 + t237*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 - t68*t73 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
+    const real t102 = h->c[41];
+    const real t106 = h->c[42];
+    const real t107 = h->c[43];
+    const real t108 = h->c[44];
+    const real t109 = h->c[45];
+    const real t222 = h->c[125];
+    const real t223 = h->c[126];
+    const real t224 = h->c[127];
+    const real t225 = h->c[128];
+    const real t226 = h->c[129];
+    const real t227 = h->c[130];
+    const real t228 = h->c[131];
+    const real t229 = h->c[132];
+    const real t230 = h->c[133];
+    const real t231 = h->c[134];
+    const real t232 = h->c[135];
+    const real t233 = h->c[136];
+    const real t234 = h->c[137];
+    const real t235 = h->c[138];
+    const real t236 = h->c[139];
+    const real t237 = h->c[140];
+    const real t238 = h->c[141];
+    const real t37 = h->c[12];
+    const real t96 = h->c[38];
+    const real t160 = (-DhatS + r_d1*(t103*t106 + t105*t222) + r_d2*(t102*t103 + t105*t223) + t101*t224 + t112*t225 + t113*t226 - t159*t32 + t227*t38 + t228*t46 + t229*t67 + t230*t89 + t235*t73 + t236*t26*v2 + t237*t28*v2 + t238*t30*v1 + t26*t36 + t26*t41 + t26*t52 + t28*t36 + t28*t41 + t28*t52 + t30*t34 + t30*t40 + t30*t49 + t31*t34 + t31*t37*v1 + t31*t40 + t31*t49 + v*(t103*t231 + t105*t107 + t232) + v1*(t103*t233 + t105*t234 + t77) + v2*(t103*t108 + t105*t109 + t96))/(t15*t26*t27 + t21*t27*t28 - t24*t32);
     const real t161 = t14*(t159 - t160*t24);
+    const real gDM = h->p[48]; /* [1/s^2] */
+    const real t163 = h->c[68];
     const real t164 = DhatM*t163 + gDM*t158;
+    const real gDS = h->p[49]; /* [1/s^2] */
     const real t166 = DhatS*t163 + gDS*t113;
 
     /* u: spool positions */
+    const real t0 = h->c[0];
+    const real xv_max = h->p[24]; /* [m] */
     const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, t13*nhm_fmin(0, t161)/(NHM_SQRT(p1)*t12 + t8*NHM_SQRT(-p3 + t168)) + nhm_fmax(0, t161)));
     const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t24*nhm_fmin(0, t160)/(NHM_SQRT(p2)*t23 + t20*NHM_SQRT(-p4 + t168)) + nhm_fmax(0, t160)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dFhatM = t155;
+    const real DmaxM = h->p[51]; /* [m/s^4] */
+    const real t162 = h->c[67];
     const real dDhatM = nhm_fmax(0, t164)*nhm_fmin(1, nhm_fmax(0, t162*(-DhatM + DmaxM))) + nhm_fmin(0, t164)*nhm_fmin(1, nhm_fmax(0, t162*(DhatM + DmaxM)));
     const real dFhatS = t73;
+    const real DmaxS = h->p[52]; /* [m/s^3] */
+    const real t165 = h->c[69];
     const real dDhatS = nhm_fmax(0, t166)*nhm_fmin(1, nhm_fmax(0, t165*(-DhatS + DmaxS))) + nhm_fmin(0, t166)*nhm_fmin(1, nhm_fmax(0, t165*(DhatS + DmaxS)));
 
     /* e: tracking and virtual-control errors */
@@ -1268,8 +1273,9 @@ int nhm_ctrl_eval(
     const real e6 = t46;
     const real e7 = t113;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dFhatM + dDhatM)) + ((dFhatS + dDhatS) + e1)) + (((e2 + e3) + e4) + ((e5 +
         e6) + e7)));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||

@@ -6,16 +6,16 @@
  *   sympy      1.14.0
  *   casadi     3.8.2
  *   jinja2     3.1.6
- *   templates  sha256:a3ba4e35815ff28e
- *   emitter    nhm_sym/emit/c sha256:ca19ead8922fe568
+ *   templates  sha256:5ed4b3638b7f70ce
+ *   emitter    nhm_sym/emit/c sha256:7cc4c9d795938be3
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 /* nhm_paper_ctrl: Control law of the paper design: spool inputs, adaptation and errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 39853 operations (sympy count_ops) before cse, 1298 after, 1210 of them
+ * 39853 operations (sympy count_ops) before cse, 1304 after, 1116 of them
  * per call of nhm_paper_ctrl_eval (the rest, of parameters only, in nhm_paper_ctrl_hoist).
  * Parameter-only factors grouped before cse: no (1380 operations per call
- * grouped, 1210 not; the form with fewer is emitted, a tie ungrouped). */
+ * grouped, 1116 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_paper_ctrl.h"
 
@@ -113,19 +113,19 @@ int nhm_paper_ctrl(
         ((C02 + c01) + (c02 + L1)))) + (((((L2 + L3) + L4) + (L5 + L6)) + ((L7 + L8) + (L9 + q1))) +
         (((q2 + q3) + (q4 + q5)) + ((q6 + eps_v) + (eps_vel + eps_p))))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(nhm_min2(m1,
-        m2), A1)), nhm_min2(nhm_min2(nhm_min2(A2, phi1), phi2), nhm_min2(y01, y02))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(rho, beta), Cd), nhm_min2(w, Cd1)),
-        nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(ps, L1)))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(L2, L3), L4), nhm_min2(nhm_min2(L5, L6), L7)),
-        nhm_min2(nhm_min2(nhm_min2(L8, L9), q1), nhm_min2(q2, q3))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(q4, q5), q6), nhm_min2(eps_v, eps_vel)),
-        nhm_min2(nhm_min2(nhm_min2(eps_p, y1 - (-y01)), y01 - y1), nhm_min2(y2 - (-y02), y02 -
-        y2))))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(1 - phi2, D1)),
-        nhm_min2(nhm_min2(D2, C01), nhm_min2(C02, c01))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(c02,
-        p3), ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps - p1), nhm_min2(p2, ps -
-        p2)))))))) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), k2), nhm_min2(m1, m2)),
+        nhm_min2(nhm_min2(nhm_min2(A1, A2), phi1), nhm_min2(phi2, y01))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(y02, rho), beta), nhm_min2(Cd, w)),
+        nhm_min2(nhm_min2(nhm_min2(Cd1, Ad1), Cd2), nhm_min2(Ad2, ps)))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(L1, L2), L3), nhm_min2(L4, L5)),
+        nhm_min2(nhm_min2(nhm_min2(L6, L7), L8), nhm_min2(L9, q1))),
+        nhm_min2(nhm_min2(nhm_min2(nhm_min2(q2, q3), q4), nhm_min2(q5, q6)),
+        nhm_min2(nhm_min2(nhm_min2(eps_v, eps_vel), eps_p), nhm_min2(y01 - NHM_FABS(y1), y02 -
+        NHM_FABS(y2)))))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(d1, d2), 1 - phi1), nhm_min2(nhm_min2(1 - phi2, D1),
+        D2)), nhm_min2(nhm_min2(nhm_min2(C01, C02), c01), nhm_min2(nhm_min2(c02,
+        nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2))), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1,
+        p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 6) ||
@@ -264,38 +264,95 @@ int nhm_paper_ctrl(
     const real t278 = L1*t41;
     const real t333 = L1*t207;
     const real t347 = phi1*t1;
-    const real t348 = L1*L2;
-    const real t349 = -t42;
-    const real t350 = 1/q2;
-    const real t351 = phi2*t200;
-    const real t352 = L1*L6;
-    const real t353 = -t0;
-    const real t354 = L4*t15;
-    const real t355 = -t118;
-    const real t356 = -t88;
-    const real t357 = -L4;
-    const real t358 = -t71;
+    const real t348 = -phi1;
+    const real t349 = Ad1*Cd1;
+    const real t350 = L1 + L2;
+    const real t351 = L1*L2 + 1;
+    const real t352 = -t42;
+    const real t353 = k1*t23;
+    const real t354 = -L2;
+    const real t355 = m*t14*t37;
+    const real t356 = -t68;
+    const real t357 = -t69;
+    const real t358 = C01*t60;
     const real t359 = D1*t60;
-    const real t360 = L8*t207;
-    const real t361 = -t278;
-    const real t362 = -t253;
-    const real t363 = -L8;
-    const real t364 = -t240;
-    const real t365 = D2*t213;
-    const real t366 = 1/q3;
-    const real t367 = 1/q6;
+    const real t360 = phi1*t61;
+    const real t361 = 1/q2;
+    const real t362 = -t15;
+    const real t363 = -m*t14;
+    const real t364 = -L3*m*t14;
+    const real t365 = -m*t14*t94;
+    const real t366 = -m*t14*t27;
+    const real t367 = -L1*m*t14*t27;
+    const real t368 = -L1;
+    const real t369 = -t114;
+    const real t370 = -t94;
+    const real t371 = -m*t114*t14;
+    const real t372 = -t16;
+    const real t373 = -L4;
+    const real t374 = phi2*t200;
+    const real t375 = beta*phi2;
+    const real t376 = L1 + L6;
+    const real t377 = L1*L6 + 1;
+    const real t378 = k2*t23;
+    const real t379 = -L6;
+    const real t380 = m*t206*t220;
+    const real t381 = -t237;
+    const real t382 = -t238;
+    const real t383 = C02*t213;
+    const real t384 = D2*t213;
+    const real t385 = -phi2*t235;
+    const real t386 = -t207;
+    const real t387 = -m*t206;
+    const real t388 = -L7*m*t206;
+    const real t389 = -m*t206*t94;
+    const real t390 = -m*t206*t27;
+    const real t391 = -L1*m*t206*t27;
+    const real t392 = -m*t114*t206;
+    const real t393 = -L8;
+    const real t394 = -t0;
+    const real t395 = -L5;
+    const real t396 = -t61;
+    const real t397 = 3*t15;
+    const real t398 = L4*t15;
+    const real t399 = t15*t16;
+    const real t400 = -t118 + t71;
+    const real t401 = -t88 - 1;
+    const real t402 = 2*t79;
+    const real t403 = 2*L1*t79;
+    const real t404 = A1*t60;
+    const real t405 = D1*t60 - L4 - t71;
+    const real t406 = C01*t60*t66;
+    const real t407 = t7*t9;
+    const real t408 = -t211;
+    const real t409 = beta*c02;
+    const real t410 = Ad2*Cd2*beta*t5*t6;
+    const real t411 = -L9;
+    const real t412 = A2*t213;
+    const real t413 = -t209;
+    const real t414 = 3*t207;
+    const real t415 = L8*t207;
+    const real t416 = -t207*t209;
+    const real t417 = t240 - t278;
+    const real t418 = -t253 - 1;
+    const real t419 = -t235;
+    const real t420 = D2*t213 - L8 - t240;
+    const real t421 = C02*t213*t66;
+    const real t422 = m2*t208*t242;
+    const real t423 = 1/q3;
+    const real t424 = 1/q6;
 
     /* common subexpressions */
     const real t2 = A1*y1;
     const real t3 = 1/(t1 + t2);
     const real t4 = beta*t3;
     const real t8 = t4*t7;
-    const real t10 = 1/(-phi1*t2 + t347);
+    const real t10 = 1/(t2*t348 + t347);
     const real t11 = beta*t10;
     const real t12 = phi1*t11;
     const real t17 = A1*v1;
     const real t19 = t18*t3;
-    const real t20 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t20 = t349*nhm_ssqrt(p1 - p3);
     const real t21 = t10*t18;
     const real t22 = r_d3*t15;
     const real t24 = r_d0 - x;
@@ -306,16 +363,16 @@ int nhm_paper_ctrl(
     const real t30 = t29.s;
     const real t31 = t27*t30;
     const real t32 = Dhat1*t31;
-    const real t33 = L1 + L2 + t32;
+    const real t33 = t32 + t350;
     const real t34 = t15*t33;
-    const real t35 = L1*t32 + t348 + 1;
+    const real t35 = L1*t32 + t351;
     const real t36 = t15*t35;
     const real t38 = t29.t;
     const real t39 = (t38*t38);
-    const real t43 = t349 - t35;
+    const real t43 = -t35 + t352;
     const real t44 = t15*t43;
     const real t47 = t40*x + t41*x + t45*v + t46*v;
-    const real t48 = k1*t23*y1 - t47;
+    const real t48 = t353*y1 - t47;
     const real t50 = t33 + t49;
     const real t51 = -t50;
     const real t52 = t15*t51;
@@ -323,17 +380,17 @@ int nhm_paper_ctrl(
     const real t54 = L1*r_d1;
     const real t55 = L1*v;
     const real t56 = r_d2 + t24 + t47 + t54 - t55;
-    const real t57 = t15*(-L2*t26 - t53 + t56);
+    const real t57 = t15*(t26*t354 - t53 + t56);
     const real t58 = -t57 + y1;
-    const real t59 = L3*t58 + k1*t23*t26 + m*t14*t26*t37*t39 - r_d1*t36 - r_d2*t34 - t22 - t44*v - t48*t52 + v1;
+    const real t59 = L3*t58 - r_d1*t36 - r_d2*t34 - t22 + t26*t353 + t26*t355*t39 - t44*v - t48*t52 + v1;
     const real t62 = t27*t59;
     const real t63 = Dhat2*t27*nhm_sech2(t62);
     const real t65 = t34 + t64;
     const nhm_tanh_sech2_pair t67 = nhm_tanh_sech2(t66*v1);
-    const real t70 = C01*t60*t67.t + D1*t60*v1 + p3*phi1*t61 - t68*v + t68*v1 - t69*x + t69*y1;
+    const real t70 = p3*t360 + t356*v + t357*x + t358*t67.t + t359*v1 + t68*v1 + t69*y1;
     const real t72 = L3 + t50;
     const real t73 = NHM_TANH(t62);
-    const real t74 = t350*t59;
+    const real t74 = t361*t59;
     const real t75 = -t65;
     const real t76 = 4*t30;
     const real t77 = t15*t76;
@@ -352,22 +409,22 @@ int nhm_paper_ctrl(
     const real t95 = t15*t48*t91;
     const real t96 = t15*t92;
     const real t98 = t83*t97;
-    const real t99 = -t15*t55*t91 + t15*t93 - t95 + t96 + t98;
-    const real t100 = -L3*m*t14*t51 - m*t14*t43 - m*t14*t51*t94 + t40 + t86 + t99;
+    const real t99 = t15*t93 + t362*t55*t91 - t95 + t96 + t98;
+    const real t100 = t363*t43 + t364*t51 + t365*t51 + t40 + t86 + t99;
     const real t101 = -t100;
     const real t102 = t15*t38;
     const real t103 = t15*t31;
-    const real t104 = -L1*m*r_d1*t14*t27*t30 - m*r_d2*t14*t27*t30 + t103*t48 + t103*t55 + t38*t64;
+    const real t104 = r_d1*t30*t367 + r_d2*t30*t366 + t103*t48 + t103*t55 + t38*t64;
     const real t105 = t31*t64;
     const real t106 = t102*t90;
     const real t107 = r_d2*t106;
     const real t109 = t106*t108;
     const real t110 = t106*t48;
-    const real t111 = L1*t105 + L1*t107 - L1*t110 + r_d1*t109 - t109*v;
+    const real t111 = L1*t105 + L1*t107 + r_d1*t109 - t109*v + t110*t368;
     const real t112 = L1*t103;
     const real t113 = t105 + t106*t54 - t106*t55 + t107 - t110 + t112;
-    const real t115 = -t103*t114 - t111;
-    const real t116 = -t103*t94 - t113;
+    const real t115 = t103*t369 - t111;
+    const real t116 = t103*t370 - t113;
     const real t117 = t26*t81;
     const real t119 = L1*t86;
     const real t120 = L1*t95;
@@ -380,10 +437,10 @@ int nhm_paper_ctrl(
     const real t127 = t118 + t119 - t120 - t123 + t124 + t125 + t126;
     const real t128 = L3*t36 + t127;
     const real t129 = t87 + t99;
-    const real t130 = -L3*m*t14*t43 - m*t114*t14*t51 + t127;
+    const real t130 = t127 + t364*t43 + t371*t51;
     const real t131 = -t104;
     const real t132 = t131*t81;
-    const real t133 = p1 - t16*(-Dhat2*t73 - L4*t59 + r_d1*t128 + r_d2*t129 + r_d3*t65 + r_d4*t15 + t101*t48 - t130*v + t132*t26 + t57 + t70 - t72*v1 - y1);
+    const real t133 = p1 + t372*(-Dhat2*t73 + r_d1*t128 + r_d2*t129 + r_d3*t65 + r_d4*t15 + t101*t48 - t130*v + t132*t26 + t373*t59 + t57 + t70 - t72*v1 - y1);
     const real t135 = NHM_TANH(t133*t134);
     const real t136 = t91*v1;
     const real t137 = L1*t136;
@@ -434,10 +491,10 @@ int nhm_paper_ctrl(
     const real t184 = L1*t77;
     const real t185 = t108*v;
     const real t186 = t176*t26;
-    const real t187 = -L1*t149 - L1*t158 + L1*t160 + L1*t179 - L1*t181 - r_d1*t183 + t108*t172 - t112*t162 + t119*t186 + t122 + t166*t184 - t171*t185 + t183*v;
+    const real t187 = L1*t160 + L1*t179 - r_d1*t183 + t108*t172 - t112*t162 + t119*t186 + t122 + t149*t368 + t158*t368 + t166*t184 - t171*t185 + t181*t368 + t183*v;
     const real t188 = t114*t121;
     const real t189 = -t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182;
-    const real t190 = -L1*t188 - t189;
+    const real t190 = t188*t368 - t189;
     const real t191 = t121*t94;
     const real t192 = L1*t191 + t187;
     const real t193 = -t192;
@@ -448,33 +505,33 @@ int nhm_paper_ctrl(
     const real t198 = -t129;
     const real t199 = t188 + t192;
     const real t201 = A2*y2;
-    const real t202 = 1/(phi2*t201 + t351);
-    const real t203 = beta*phi2*t202;
+    const real t202 = 1/(phi2*t201 + t374);
+    const real t203 = t202*t375;
     const real t204 = 1/(t200 - t201);
     const real t205 = beta*t204;
     const real t210 = A2*v2;
     const real t212 = nhm_ssqrt(p2 - p4);
     const real t214 = r_d3*t207;
     const real t215 = Dhat4*t31;
-    const real t216 = L1 + L6 + t215;
+    const real t216 = t215 + t376;
     const real t217 = t207*t216;
-    const real t218 = L1*t215 + t352 + 1;
+    const real t218 = L1*t215 + t377;
     const real t219 = t207*t218;
-    const real t221 = -t218 + t349;
+    const real t221 = -t218 + t352;
     const real t222 = t207*t221;
-    const real t223 = k2*t23*y2 - t47;
+    const real t223 = t378*y2 - t47;
     const real t224 = t216 + t49;
     const real t225 = -t224;
     const real t226 = t207*t225;
     const real t227 = Dhat4*t38;
-    const real t228 = t207*(-L6*t26 - t227 + t56);
+    const real t228 = t207*(-t227 + t26*t379 + t56);
     const real t229 = -t228 + y2;
-    const real t230 = L7*t229 + k2*t23*t26 + m*t206*t220*t26*t39 - r_d1*t219 - r_d2*t217 - t214 - t222*v - t223*t226 + v2;
+    const real t230 = L7*t229 - r_d1*t219 - r_d2*t217 - t214 - t222*v - t223*t226 + t26*t378 + t26*t380*t39 + v2;
     const real t231 = t230*t27;
     const real t232 = Dhat5*t27*nhm_sech2(t231);
     const real t234 = t217 + t233;
     const nhm_tanh_sech2_pair t236 = nhm_tanh_sech2(t66*v2);
-    const real t239 = C02*t213*t236.t + D2*t213*v2 - p4*phi2*t235 - t237*v + t237*v2 - t238*x + t238*y2;
+    const real t239 = p4*t385 + t237*v2 + t238*y2 + t381*v + t382*x + t383*t236.t + t384*v2;
     const real t241 = L7 + t224;
     const real t243 = NHM_TANH(t231);
     const real t244 = -t234;
@@ -491,22 +548,22 @@ int nhm_paper_ctrl(
     const real t257 = t207*t223*t254;
     const real t258 = t207*t255;
     const real t260 = t248*t259;
-    const real t261 = -t207*t254*t55 + t207*t256 - t257 + t258 + t260;
-    const real t262 = -L7*m*t206*t225 - m*t206*t221 - m*t206*t225*t94 + t251 + t261 + t41;
+    const real t261 = t207*t256 + t254*t386*t55 - t257 + t258 + t260;
+    const real t262 = t221*t387 + t225*t388 + t225*t389 + t251 + t261 + t41;
     const real t263 = -t262;
     const real t264 = t207*t38;
     const real t265 = t207*t31;
-    const real t266 = -L1*m*r_d1*t206*t27*t30 - m*r_d2*t206*t27*t30 + t223*t265 + t233*t38 + t265*t55;
+    const real t266 = r_d1*t30*t391 + r_d2*t30*t390 + t223*t265 + t233*t38 + t265*t55;
     const real t267 = t233*t31;
     const real t268 = t264*t90;
     const real t269 = r_d2*t268;
     const real t270 = t108*t268;
     const real t271 = t223*t268;
-    const real t272 = L1*t267 + L1*t269 - L1*t271 + r_d1*t270 - t270*v;
+    const real t272 = L1*t267 + L1*t269 + r_d1*t270 - t270*v + t271*t368;
     const real t273 = L1*t265;
     const real t274 = t267 + t268*t54 - t268*t55 + t269 - t271 + t273;
-    const real t275 = -t114*t265 - t272;
-    const real t276 = -t265*t94 - t274;
+    const real t275 = t265*t369 - t272;
+    const real t276 = t265*t370 - t274;
     const real t277 = t247*t26;
     const real t279 = L1*t251;
     const real t280 = L1*t257;
@@ -519,10 +576,10 @@ int nhm_paper_ctrl(
     const real t287 = t278 + t279 - t280 - t283 + t284 + t285 + t286;
     const real t288 = L7*t219 + t287;
     const real t289 = t252 + t261;
-    const real t290 = -L7*m*t206*t221 - m*t114*t206*t225 + t287;
+    const real t290 = t221*t388 + t225*t392 + t287;
     const real t291 = -t266;
     const real t292 = t247*t291;
-    const real t293 = p2 + t209*(-Dhat5*t243 - L8*t230 + r_d1*t288 + r_d2*t289 + r_d3*t234 + r_d4*t207 + t223*t263 + t228 + t239 - t241*v2 + t26*t292 - t290*v - y2);
+    const real t293 = p2 + t209*(-Dhat5*t243 + r_d1*t288 + r_d2*t289 + r_d3*t234 + r_d4*t207 + t223*t263 + t228 + t230*t393 + t239 - t241*v2 + t26*t292 - t290*v - y2);
     const real t294 = NHM_TANH(t134*t293);
     const real t295 = t254*v2;
     const real t296 = L1*t295;
@@ -562,10 +619,10 @@ int nhm_paper_ctrl(
     const real t330 = t245*t321;
     const real t331 = t108*t330;
     const real t332 = t108*t306;
-    const real t334 = -L1*t304 - L1*t310 + L1*t312 + L1*t328 - L1*t330 - r_d1*t332 + t108*t323 - t185*t322 + t186*t279 - t273*t314 + t282 + t318*t333 + t332*v;
+    const real t334 = L1*t312 + L1*t328 - r_d1*t332 + t108*t323 - t185*t322 + t186*t279 - t273*t314 + t282 + t304*t368 + t310*t368 + t318*t333 + t330*t368 + t332*v;
     const real t335 = t114*t281;
     const real t336 = -t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331;
-    const real t337 = -L1*t335 - t336;
+    const real t337 = t335*t368 - t336;
     const real t338 = t281*t94;
     const real t339 = L1*t338 + t334;
     const real t340 = -t339;
@@ -577,16 +634,16 @@ int nhm_paper_ctrl(
     const real t346 = t335 + t339;
 
     /* u: spool positions */
-    const real u1 = (-Dhat3*t135 - L5*t133 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(-L4*t143 + r_d1*(-t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182) + r_d2*t187 + t111*t117 - t137 + t139 - t140 - t142 - t143*t63 + t190*v + t193*t48 + t36) + r_d2*t16*(-L4*t198 + r_d1*t187 + r_d2*t195 + t113*t117 + t128 - t132 - t136 + t138 - t141 + t196*v + t197*t48 - t198*t63 + t34) + r_d3*t16*(-L4*t75 + r_d2*t84 + 3*t15*t83 + t15 + t54*t84 - t55*t84 - t63*t75 - t78*t80 + t87) + r_d4*t16*(t15*t63 + t354 + t65) + r_d5*t15*t16 + t117*t16*(-L4*t104 + r_d1*t111 + r_d2*t113 - t102 - t104*t63 + t115*v + t116*t48 + t22*t31 - t31*v1) + t16*t48*(-L4*t100 + r_d1*t193 + r_d2*t197 - t100*t63 + t101*t94 + t114*t52 + t116*t117 - t119 + t120 + t123 - t124 - t125 - t126 + t132 + t136 - t138 + t141 + t199*v + t355 + t43*t64 + t48*(t195 + t84*t94) + t52 + t71) - t16*(t73*t73)*t74 + t16*v*(-L4*t130 + r_d1*t190 + r_d2*t196 + t101*t114 + t115*t117 - t130*t63 + t137 - t139 + t140 + t142 + t199*t48 + t44 + t88 + v*(t114*t194 + t189)) + t16*v1*(2*Dhat1*L1*t30*t38*t79*v + 2*Dhat1*t30*t38*t48*t79 - L4*t72 + k1*t101*t23 + t356 - t63*t72 - t83 - t92 - t93 - 1) + t16*(A1*p1*t60 - t70)*(C01*t60*t66*t67.s + t357 + t358 + t359 - t63 - t72) + t17*t4 + t20*t8 - t59*t61)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 + t353));
-    const real u2 = (A2*t213*t230 + Ad2*Cd2*beta*t204*t212*t5*t6 - Dhat6*t294 - L9*t293 + beta*c02*p2*t204 + m2*t208*t230*t242*(t243*t243) - p4*t204*t211 + phi2*(Ad2*Cd2*beta*t202*t212*t5*t6 + beta*c02*p2*t202 - p4*t202*t211 - t203*t210) - r_d1*t209*(-L8*t302 + r_d1*(-t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331) + r_d2*t334 + t219 + t223*t340 - t232*t302 + t272*t277 - t296 + t298 - t299 - t301 + t337*v) - r_d2*t209*(-L8*t345 + r_d1*t334 + r_d2*t342 + t217 + t223*t344 - t232*t345 + t274*t277 + t288 - t292 - t295 + t297 - t300 + t343*v) - r_d3*t209*(-L8*t244 + r_d2*t249 + 3*t207*t248 + t207 - t232*t244 - t245*t246 + t249*t54 - t249*t55 + t252) - r_d4*t209*(t207*t232 + t234 + t360) - r_d5*t207*t209 - t205*t210 - t209*t223*(-L8*t262 + r_d1*t340 + r_d2*t344 + t114*t226 + t221*t233 + t223*(t249*t94 + t342) + t226 - t232*t262 + t240 + t263*t94 + t276*t277 - t279 + t280 + t283 - t284 - t285 - t286 + t292 + t295 - t297 + t300 + t346*v + t361) - t209*t277*(-L8*t266 + r_d1*t272 + r_d2*t274 + t214*t31 + t223*t276 - t232*t266 - t264 + t275*v - t31*v2) - t209*v*(-L8*t290 + r_d1*t337 + r_d2*t343 + t114*t263 + t222 + t223*t346 - t232*t290 + t253 + t275*t277 + t296 - t298 + t299 + t301 + v*(t114*t341 + t336)) - t209*v2*(2*Dhat4*L1*t30*t38*t79*v + 2*Dhat4*t223*t30*t38*t79 - L8*t241 + k2*t23*t263 - t232*t241 - t248 - t255 - t256 + t362 - 1) - t209*(-p2*t235 - t239)*(C02*t213*t66*t236.s - t232 - t241 + t363 + t364 + t365))/(NHM_SQRT(p4)*t13*t203 + t205*t7*t9*NHM_SQRT(-p2 + t353));
+    const real u1 = (-Dhat3*t135 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(r_d1*(-t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182) + r_d2*t187 + t111*t117 - t137 + t139 - t140 - t142 + t143*t373 - t143*t63 + t190*v + t193*t48 + t36) + r_d2*t16*(r_d1*t187 + r_d2*t195 + t113*t117 + t128 - t132 - t136 + t138 - t141 + t196*v + t197*t48 + t198*t373 - t198*t63 + t34) + r_d3*t16*(r_d2*t84 + t15 + t373*t75 + t397*t83 + t54*t84 - t55*t84 - t63*t75 - t78*t80 + t87) + r_d4*t16*(t15*t63 + t398 + t65) + r_d5*t399 + t117*t16*(r_d1*t111 + r_d2*t113 - t102 + t104*t373 - t104*t63 + t115*v + t116*t48 + t22*t31 - t31*v1) + t133*t395 + t16*t48*(r_d1*t193 + r_d2*t197 + t100*t373 - t100*t63 + t101*t94 + t114*t52 + t116*t117 - t119 + t120 + t123 - t124 - t125 - t126 + t132 + t136 - t138 + t141 + t199*v + t400 + t43*t64 + t48*(t195 + t84*t94) + t52) + t16*v*(r_d1*t190 + r_d2*t196 + t101*t114 + t115*t117 + t130*t373 - t130*t63 + t137 - t139 + t140 + t142 + t199*t48 + t44 + t88 + v*(t114*t194 + t189)) + t16*v1*(Dhat1*t30*t38*t402*t48 + Dhat1*t30*t38*t403*v + t101*t353 + t373*t72 + t401 - t63*t72 - t83 - t92 - t93) + t16*(p1*t404 - t70)*(t405 + t406*t67.s - t63 - t72) + t17*t4 + t20*t8 + t372*(t73*t73)*t74 + t396*t59)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 + t394));
+    const real u2 = (-Dhat6*t294 + p2*t204*t409 + p4*t204*t408 + phi2*(p2*t202*t409 + p4*t202*t408 + t202*t212*t410 - t203*t210) + r_d1*t413*(r_d1*(-t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331) + r_d2*t334 + t219 + t223*t340 - t232*t302 + t272*t277 - t296 + t298 - t299 - t301 + t302*t393 + t337*v) + r_d2*t413*(r_d1*t334 + r_d2*t342 + t217 + t223*t344 - t232*t345 + t274*t277 + t288 - t292 - t295 + t297 - t300 + t343*v + t345*t393) + r_d3*t413*(r_d2*t249 + t207 - t232*t244 + t244*t393 - t245*t246 + t248*t414 + t249*t54 - t249*t55 + t252) + r_d4*t413*(t207*t232 + t234 + t415) + r_d5*t416 + t204*t212*t410 - t205*t210 + t223*t413*(r_d1*t340 + r_d2*t344 + t114*t226 + t221*t233 + t223*(t249*t94 + t342) + t226 - t232*t262 + t262*t393 + t263*t94 + t276*t277 - t279 + t280 + t283 - t284 - t285 - t286 + t292 + t295 - t297 + t300 + t346*v + t417) + t230*(t243*t243)*t422 + t230*t412 + t277*t413*(r_d1*t272 + r_d2*t274 + t214*t31 + t223*t276 - t232*t266 - t264 + t266*t393 + t275*v - t31*v2) + t293*t411 + t413*v*(r_d1*t337 + r_d2*t343 + t114*t263 + t222 + t223*t346 - t232*t290 + t253 + t275*t277 + t290*t393 + t296 - t298 + t299 + t301 + v*(t114*t341 + t336)) + t413*v2*(Dhat4*t223*t30*t38*t402 + Dhat4*t30*t38*t403*v - t232*t241 + t241*t393 - t248 - t255 - t256 + t263*t378 + t418) + t413*(p2*t419 - t239)*(-t232 - t241 + t420 + t421*t236.s))/(NHM_SQRT(p4)*t13*t203 + t205*t407*NHM_SQRT(-p2 + t394));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dDhat1 = t117;
     const real dDhat2 = t73*t74;
-    const real dDhat3 = t133*t135*t366;
+    const real dDhat3 = t133*t135*t423;
     const real dDhat4 = t277;
     const real dDhat5 = t230*t242*t243;
-    const real dDhat6 = t293*t294*t367;
+    const real dDhat6 = t293*t294*t424;
 
     /* e: tracking and virtual-control errors */
     const real e1 = t25;
@@ -598,8 +655,9 @@ int nhm_paper_ctrl(
     const real e6 = t230;
     const real e10 = t293;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dDhat1 + dDhat2)) + ((dDhat3 + dDhat4) + (dDhat5 + dDhat6))) + (((e1 + e2) +
         (e3 + e4)) + ((e9 + e5) + (e6 + e10))));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
@@ -815,106 +873,207 @@ int nhm_paper_ctrl_hoist(nhm_paper_ctrl_hoisted *h, const real p[46])
     const real t278 = L1*t41;
     const real t333 = L1*t207;
     const real t347 = phi1*t1;
-    const real t348 = L1*L2;
-    const real t349 = -t42;
-    const real t350 = 1/q2;
-    const real t351 = phi2*t200;
-    const real t352 = L1*L6;
-    const real t353 = -t0;
-    const real t354 = L4*t15;
-    const real t355 = -t118;
-    const real t356 = -t88;
-    const real t357 = -L4;
-    const real t358 = -t71;
+    const real t348 = -phi1;
+    const real t349 = Ad1*Cd1;
+    const real t350 = L1 + L2;
+    const real t351 = L1*L2 + 1;
+    const real t352 = -t42;
+    const real t353 = k1*t23;
+    const real t354 = -L2;
+    const real t355 = m*t14*t37;
+    const real t356 = -t68;
+    const real t357 = -t69;
+    const real t358 = C01*t60;
     const real t359 = D1*t60;
-    const real t360 = L8*t207;
-    const real t361 = -t278;
-    const real t362 = -t253;
-    const real t363 = -L8;
-    const real t364 = -t240;
-    const real t365 = D2*t213;
-    const real t366 = 1/q3;
-    const real t367 = 1/q6;
+    const real t360 = phi1*t61;
+    const real t361 = 1/q2;
+    const real t362 = -t15;
+    const real t363 = -m*t14;
+    const real t364 = -L3*m*t14;
+    const real t365 = -m*t14*t94;
+    const real t366 = -m*t14*t27;
+    const real t367 = -L1*m*t14*t27;
+    const real t368 = -L1;
+    const real t369 = -t114;
+    const real t370 = -t94;
+    const real t371 = -m*t114*t14;
+    const real t372 = -t16;
+    const real t373 = -L4;
+    const real t374 = phi2*t200;
+    const real t375 = beta*phi2;
+    const real t376 = L1 + L6;
+    const real t377 = L1*L6 + 1;
+    const real t378 = k2*t23;
+    const real t379 = -L6;
+    const real t380 = m*t206*t220;
+    const real t381 = -t237;
+    const real t382 = -t238;
+    const real t383 = C02*t213;
+    const real t384 = D2*t213;
+    const real t385 = -phi2*t235;
+    const real t386 = -t207;
+    const real t387 = -m*t206;
+    const real t388 = -L7*m*t206;
+    const real t389 = -m*t206*t94;
+    const real t390 = -m*t206*t27;
+    const real t391 = -L1*m*t206*t27;
+    const real t392 = -m*t114*t206;
+    const real t393 = -L8;
+    const real t394 = -t0;
+    const real t395 = -L5;
+    const real t396 = -t61;
+    const real t397 = 3*t15;
+    const real t398 = L4*t15;
+    const real t399 = t15*t16;
+    const real t400 = -t118 + t71;
+    const real t401 = -t88 - 1;
+    const real t402 = 2*t79;
+    const real t403 = 2*L1*t79;
+    const real t404 = A1*t60;
+    const real t405 = D1*t60 - L4 - t71;
+    const real t406 = C01*t60*t66;
+    const real t407 = t7*t9;
+    const real t408 = -t211;
+    const real t409 = beta*c02;
+    const real t410 = Ad2*Cd2*beta*t5*t6;
+    const real t411 = -L9;
+    const real t412 = A2*t213;
+    const real t413 = -t209;
+    const real t414 = 3*t207;
+    const real t415 = L8*t207;
+    const real t416 = -t207*t209;
+    const real t417 = t240 - t278;
+    const real t418 = -t253 - 1;
+    const real t419 = -t235;
+    const real t420 = D2*t213 - L8 - t240;
+    const real t421 = C02*t213*t66;
+    const real t422 = m2*t208*t242;
+    const real t423 = 1/q3;
+    const real t424 = 1/q6;
     for (i = 0; i < 46; ++i) {
         h->p[i] = p[i];
     }
     h->c[0] = t1;
-    h->c[1] = t5;
-    h->c[2] = t6;
-    h->c[3] = t7;
-    h->c[4] = t9;
-    h->c[5] = t13;
-    h->c[6] = t14;
-    h->c[7] = t15;
-    h->c[8] = t16;
-    h->c[9] = t18;
-    h->c[10] = t23;
-    h->c[11] = t27;
-    h->c[12] = t37;
-    h->c[13] = t40;
-    h->c[14] = t41;
-    h->c[15] = t45;
-    h->c[16] = t46;
-    h->c[17] = t49;
-    h->c[18] = t60;
-    h->c[19] = t61;
-    h->c[20] = t64;
-    h->c[21] = t66;
-    h->c[22] = t68;
-    h->c[23] = t69;
-    h->c[24] = t71;
-    h->c[25] = t79;
-    h->c[26] = t85;
-    h->c[27] = t88;
-    h->c[28] = t89;
-    h->c[29] = t94;
-    h->c[30] = t97;
-    h->c[31] = t108;
-    h->c[32] = t114;
-    h->c[33] = t118;
-    h->c[34] = t134;
-    h->c[35] = t145;
-    h->c[36] = t151;
-    h->c[37] = t200;
-    h->c[38] = t206;
-    h->c[39] = t207;
-    h->c[40] = t208;
-    h->c[41] = t209;
-    h->c[42] = t211;
-    h->c[43] = t213;
-    h->c[44] = t220;
-    h->c[45] = t233;
-    h->c[46] = t235;
-    h->c[47] = t237;
-    h->c[48] = t238;
-    h->c[49] = t240;
-    h->c[50] = t242;
-    h->c[51] = t250;
-    h->c[52] = t253;
-    h->c[53] = t259;
-    h->c[54] = t278;
-    h->c[55] = t333;
-    h->c[56] = t347;
-    h->c[57] = t348;
-    h->c[58] = t349;
-    h->c[59] = t350;
-    h->c[60] = t351;
-    h->c[61] = t352;
-    h->c[62] = t353;
-    h->c[63] = t354;
-    h->c[64] = t355;
-    h->c[65] = t356;
-    h->c[66] = t357;
-    h->c[67] = t358;
-    h->c[68] = t359;
-    h->c[69] = t360;
-    h->c[70] = t361;
-    h->c[71] = t362;
-    h->c[72] = t363;
-    h->c[73] = t364;
-    h->c[74] = t365;
-    h->c[75] = t366;
-    h->c[76] = t367;
+    h->c[1] = t7;
+    h->c[2] = t9;
+    h->c[3] = t13;
+    h->c[4] = t15;
+    h->c[5] = t16;
+    h->c[6] = t18;
+    h->c[7] = t27;
+    h->c[8] = t37;
+    h->c[9] = t40;
+    h->c[10] = t41;
+    h->c[11] = t45;
+    h->c[12] = t46;
+    h->c[13] = t49;
+    h->c[14] = t64;
+    h->c[15] = t66;
+    h->c[16] = t68;
+    h->c[17] = t69;
+    h->c[18] = t79;
+    h->c[19] = t85;
+    h->c[20] = t88;
+    h->c[21] = t89;
+    h->c[22] = t94;
+    h->c[23] = t97;
+    h->c[24] = t108;
+    h->c[25] = t114;
+    h->c[26] = t118;
+    h->c[27] = t134;
+    h->c[28] = t145;
+    h->c[29] = t151;
+    h->c[30] = t200;
+    h->c[31] = t207;
+    h->c[32] = t209;
+    h->c[33] = t220;
+    h->c[34] = t233;
+    h->c[35] = t237;
+    h->c[36] = t238;
+    h->c[37] = t242;
+    h->c[38] = t250;
+    h->c[39] = t253;
+    h->c[40] = t259;
+    h->c[41] = t278;
+    h->c[42] = t333;
+    h->c[43] = t347;
+    h->c[44] = t348;
+    h->c[45] = t349;
+    h->c[46] = t350;
+    h->c[47] = t351;
+    h->c[48] = t352;
+    h->c[49] = t353;
+    h->c[50] = t354;
+    h->c[51] = t355;
+    h->c[52] = t356;
+    h->c[53] = t357;
+    h->c[54] = t358;
+    h->c[55] = t359;
+    h->c[56] = t360;
+    h->c[57] = t361;
+    h->c[58] = t362;
+    h->c[59] = t363;
+    h->c[60] = t364;
+    h->c[61] = t365;
+    h->c[62] = t366;
+    h->c[63] = t367;
+    h->c[64] = t368;
+    h->c[65] = t369;
+    h->c[66] = t370;
+    h->c[67] = t371;
+    h->c[68] = t372;
+    h->c[69] = t373;
+    h->c[70] = t374;
+    h->c[71] = t375;
+    h->c[72] = t376;
+    h->c[73] = t377;
+    h->c[74] = t378;
+    h->c[75] = t379;
+    h->c[76] = t380;
+    h->c[77] = t381;
+    h->c[78] = t382;
+    h->c[79] = t383;
+    h->c[80] = t384;
+    h->c[81] = t385;
+    h->c[82] = t386;
+    h->c[83] = t387;
+    h->c[84] = t388;
+    h->c[85] = t389;
+    h->c[86] = t390;
+    h->c[87] = t391;
+    h->c[88] = t392;
+    h->c[89] = t393;
+    h->c[90] = t394;
+    h->c[91] = t395;
+    h->c[92] = t396;
+    h->c[93] = t397;
+    h->c[94] = t398;
+    h->c[95] = t399;
+    h->c[96] = t400;
+    h->c[97] = t401;
+    h->c[98] = t402;
+    h->c[99] = t403;
+    h->c[100] = t404;
+    h->c[101] = t405;
+    h->c[102] = t406;
+    h->c[103] = t407;
+    h->c[104] = t408;
+    h->c[105] = t409;
+    h->c[106] = t410;
+    h->c[107] = t411;
+    h->c[108] = t412;
+    h->c[109] = t413;
+    h->c[110] = t414;
+    h->c[111] = t415;
+    h->c[112] = t416;
+    h->c[113] = t417;
+    h->c[114] = t418;
+    h->c[115] = t419;
+    h->c[116] = t420;
+    h->c[117] = t421;
+    h->c[118] = t422;
+    h->c[119] = t423;
+    h->c[120] = t424;
     return NHM_OK;
 }
 
@@ -945,120 +1104,16 @@ int nhm_paper_ctrl_eval(
     const real Dhat4 = dhat[3]; /* [] */
     const real Dhat5 = dhat[4]; /* [] */
     const real Dhat6 = dhat[5]; /* [] */
-    const real m = h->p[0]; /* [kg] */
-    const real k1 = h->p[1]; /* [N/m] */
-    const real k2 = h->p[2]; /* [N/m] */
-    const real m2 = h->p[6]; /* [kg] */
-    const real A1 = h->p[7]; /* [m^2] */
-    const real A2 = h->p[8]; /* [m^2] */
-    const real phi1 = h->p[9]; /* [1] */
-    const real phi2 = h->p[10]; /* [1] */
     const real y01 = h->p[11]; /* [m] */
     const real y02 = h->p[12]; /* [m] */
-    const real beta = h->p[14]; /* [Pa] */
-    const real Cd1 = h->p[17]; /* [1] */
-    const real Ad1 = h->p[18]; /* [m^2] */
-    const real Cd2 = h->p[19]; /* [1] */
-    const real Ad2 = h->p[20]; /* [m^2] */
     const real ps = h->p[21]; /* [Pa] */
-    const real D1 = h->p[22]; /* [N s/m] */
-    const real D2 = h->p[23]; /* [N s/m] */
-    const real C01 = h->p[24]; /* [N] */
-    const real C02 = h->p[25]; /* [N] */
-    const real c02 = h->p[27]; /* [m^3/(s Pa)] */
-    const real L1 = h->p[28]; /* [1/s] */
-    const real L2 = h->p[29]; /* [1/s] */
-    const real L3 = h->p[30]; /* [1/s] */
-    const real L4 = h->p[31]; /* [1/s] */
-    const real L5 = h->p[32]; /* [1/s] */
-    const real L6 = h->p[33]; /* [1/s] */
-    const real L7 = h->p[34]; /* [1/s] */
-    const real L8 = h->p[35]; /* [1/s] */
-    const real L9 = h->p[36]; /* [1/s] */
-    const real t1 = h->c[0];
-    const real t5 = h->c[1];
-    const real t6 = h->c[2];
-    const real t7 = h->c[3];
-    const real t9 = h->c[4];
-    const real t13 = h->c[5];
-    const real t14 = h->c[6];
-    const real t15 = h->c[7];
-    const real t16 = h->c[8];
-    const real t18 = h->c[9];
-    const real t23 = h->c[10];
-    const real t27 = h->c[11];
-    const real t37 = h->c[12];
-    const real t40 = h->c[13];
-    const real t41 = h->c[14];
-    const real t45 = h->c[15];
-    const real t46 = h->c[16];
-    const real t49 = h->c[17];
-    const real t60 = h->c[18];
-    const real t61 = h->c[19];
-    const real t64 = h->c[20];
-    const real t66 = h->c[21];
-    const real t68 = h->c[22];
-    const real t69 = h->c[23];
-    const real t71 = h->c[24];
-    const real t79 = h->c[25];
-    const real t85 = h->c[26];
-    const real t88 = h->c[27];
-    const real t89 = h->c[28];
-    const real t94 = h->c[29];
-    const real t97 = h->c[30];
-    const real t108 = h->c[31];
-    const real t114 = h->c[32];
-    const real t118 = h->c[33];
-    const real t134 = h->c[34];
-    const real t145 = h->c[35];
-    const real t151 = h->c[36];
-    const real t200 = h->c[37];
-    const real t206 = h->c[38];
-    const real t207 = h->c[39];
-    const real t208 = h->c[40];
-    const real t209 = h->c[41];
-    const real t211 = h->c[42];
-    const real t213 = h->c[43];
-    const real t220 = h->c[44];
-    const real t233 = h->c[45];
-    const real t235 = h->c[46];
-    const real t237 = h->c[47];
-    const real t238 = h->c[48];
-    const real t240 = h->c[49];
-    const real t242 = h->c[50];
-    const real t250 = h->c[51];
-    const real t253 = h->c[52];
-    const real t259 = h->c[53];
-    const real t278 = h->c[54];
-    const real t333 = h->c[55];
-    const real t347 = h->c[56];
-    const real t348 = h->c[57];
-    const real t349 = h->c[58];
-    const real t350 = h->c[59];
-    const real t351 = h->c[60];
-    const real t352 = h->c[61];
-    const real t353 = h->c[62];
-    const real t354 = h->c[63];
-    const real t355 = h->c[64];
-    const real t356 = h->c[65];
-    const real t357 = h->c[66];
-    const real t358 = h->c[67];
-    const real t359 = h->c[68];
-    const real t360 = h->c[69];
-    const real t361 = h->c[70];
-    const real t362 = h->c[71];
-    const real t363 = h->c[72];
-    const real t364 = h->c[73];
-    const real t365 = h->c[74];
-    const real t366 = h->c[75];
-    const real t367 = h->c[76];
     /* the checks of nhm_paper_ctrl but those of p (done by nhm_paper_ctrl_hoist), in its order */
     const real nhm_in = (((((x + v) + y1) + ((v1 + y2) + v2)) + (((p3 + p4) + p1) + (p2 + r_d0))) + ((((r_d1 + r_d2)
         + r_d3) + ((r_d4 + r_d5) + Dhat1)) + (((Dhat2 + Dhat3) + Dhat4) + (Dhat5 + Dhat6))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(y1 - (-y01), y01 - y1), nhm_min2(y2 - (-y02), y02 - y2)))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, ps - p3), nhm_min2(p4, ps - p4)), nhm_min2(nhm_min2(p1, ps -
-        p1), nhm_min2(p2, ps - p2))))))) {
+        & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
+        nhm_max2(p1, p2))))))) {
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 6) ||
             !nhm_all_finite(dhat, 6)) {
@@ -1084,37 +1139,58 @@ int nhm_paper_ctrl_eval(
         }
     }
 
-    /* common subexpressions */
+    /* common subexpressions (each hoisted value read where first used) */
+    const real A1 = h->p[7]; /* [m^2] */
     const real t2 = A1*y1;
+    const real t1 = h->c[0];
     const real t3 = 1/(t1 + t2);
+    const real beta = h->p[14]; /* [Pa] */
     const real t4 = beta*t3;
+    const real t7 = h->c[1];
     const real t8 = t4*t7;
-    const real t10 = 1/(-phi1*t2 + t347);
+    const real t347 = h->c[43];
+    const real t348 = h->c[44];
+    const real t10 = 1/(t2*t348 + t347);
     const real t11 = beta*t10;
+    const real phi1 = h->p[9]; /* [1] */
     const real t12 = phi1*t11;
     const real t17 = A1*v1;
+    const real t18 = h->c[6];
     const real t19 = t18*t3;
-    const real t20 = Ad1*Cd1*nhm_ssqrt(p1 - p3);
+    const real t349 = h->c[45];
+    const real t20 = t349*nhm_ssqrt(p1 - p3);
     const real t21 = t10*t18;
+    const real t15 = h->c[4];
     const real t22 = r_d3*t15;
     const real t24 = r_d0 - x;
     const real t25 = -t24;
+    const real L1 = h->p[28]; /* [1/s] */
     const real t26 = L1*t25 - r_d1 + v;
+    const real t27 = h->c[7];
     const real t28 = t26*t27;
     const nhm_tanh_sech2_pair t29 = nhm_tanh_sech2(t28);
     const real t30 = t29.s;
     const real t31 = t27*t30;
     const real t32 = Dhat1*t31;
-    const real t33 = L1 + L2 + t32;
+    const real t350 = h->c[46];
+    const real t33 = t32 + t350;
     const real t34 = t15*t33;
-    const real t35 = L1*t32 + t348 + 1;
+    const real t351 = h->c[47];
+    const real t35 = L1*t32 + t351;
     const real t36 = t15*t35;
     const real t38 = t29.t;
     const real t39 = (t38*t38);
-    const real t43 = t349 - t35;
+    const real t352 = h->c[48];
+    const real t43 = -t35 + t352;
     const real t44 = t15*t43;
+    const real t40 = h->c[9];
+    const real t41 = h->c[10];
+    const real t45 = h->c[11];
+    const real t46 = h->c[12];
     const real t47 = t40*x + t41*x + t45*v + t46*v;
-    const real t48 = k1*t23*y1 - t47;
+    const real t353 = h->c[49];
+    const real t48 = t353*y1 - t47;
+    const real t49 = h->c[13];
     const real t50 = t33 + t49;
     const real t51 = -t50;
     const real t52 = t15*t51;
@@ -1122,51 +1198,79 @@ int nhm_paper_ctrl_eval(
     const real t54 = L1*r_d1;
     const real t55 = L1*v;
     const real t56 = r_d2 + t24 + t47 + t54 - t55;
-    const real t57 = t15*(-L2*t26 - t53 + t56);
+    const real t354 = h->c[50];
+    const real t57 = t15*(t26*t354 - t53 + t56);
     const real t58 = -t57 + y1;
-    const real t59 = L3*t58 + k1*t23*t26 + m*t14*t26*t37*t39 - r_d1*t36 - r_d2*t34 - t22 - t44*v - t48*t52 + v1;
+    const real L3 = h->p[30]; /* [1/s] */
+    const real t355 = h->c[51];
+    const real t59 = L3*t58 - r_d1*t36 - r_d2*t34 - t22 + t26*t353 + t26*t355*t39 - t44*v - t48*t52 + v1;
     const real t62 = t27*t59;
     const real t63 = Dhat2*t27*nhm_sech2(t62);
+    const real t64 = h->c[14];
     const real t65 = t34 + t64;
+    const real t66 = h->c[15];
     const nhm_tanh_sech2_pair t67 = nhm_tanh_sech2(t66*v1);
-    const real t70 = C01*t60*t67.t + D1*t60*v1 + p3*phi1*t61 - t68*v + t68*v1 - t69*x + t69*y1;
+    const real t356 = h->c[52];
+    const real t357 = h->c[53];
+    const real t358 = h->c[54];
+    const real t359 = h->c[55];
+    const real t360 = h->c[56];
+    const real t68 = h->c[16];
+    const real t69 = h->c[17];
+    const real t70 = p3*t360 + t356*v + t357*x + t358*t67.t + t359*v1 + t68*v1 + t69*y1;
     const real t72 = L3 + t50;
     const real t73 = NHM_TANH(t62);
-    const real t74 = t350*t59;
+    const real t361 = h->c[57];
+    const real t74 = t361*t59;
     const real t75 = -t65;
     const real t76 = 4*t30;
     const real t77 = t15*t76;
     const real t78 = t48*t77;
+    const real t79 = h->c[18];
     const real t80 = t53*t79;
+    const real t37 = h->c[8];
     const real t81 = t37*t38;
     const real t82 = t28*t30;
     const real t83 = t81*t82;
     const real t84 = t77*t80;
+    const real t85 = h->c[19];
     const real t86 = t39*t85;
     const real t87 = t33*t64 + t36 + t40 + t86;
+    const real t89 = h->c[21];
     const real t90 = t30*t89;
     const real t91 = t53*t90;
     const real t92 = r_d2*t91;
     const real t93 = t54*t91;
     const real t95 = t15*t48*t91;
     const real t96 = t15*t92;
+    const real t97 = h->c[23];
     const real t98 = t83*t97;
-    const real t99 = -t15*t55*t91 + t15*t93 - t95 + t96 + t98;
-    const real t100 = -L3*m*t14*t51 - m*t14*t43 - m*t14*t51*t94 + t40 + t86 + t99;
+    const real t362 = h->c[58];
+    const real t99 = t15*t93 + t362*t55*t91 - t95 + t96 + t98;
+    const real t363 = h->c[59];
+    const real t364 = h->c[60];
+    const real t365 = h->c[61];
+    const real t100 = t363*t43 + t364*t51 + t365*t51 + t40 + t86 + t99;
     const real t101 = -t100;
     const real t102 = t15*t38;
     const real t103 = t15*t31;
-    const real t104 = -L1*m*r_d1*t14*t27*t30 - m*r_d2*t14*t27*t30 + t103*t48 + t103*t55 + t38*t64;
+    const real t366 = h->c[62];
+    const real t367 = h->c[63];
+    const real t104 = r_d1*t30*t367 + r_d2*t30*t366 + t103*t48 + t103*t55 + t38*t64;
     const real t105 = t31*t64;
     const real t106 = t102*t90;
     const real t107 = r_d2*t106;
+    const real t108 = h->c[24];
     const real t109 = t106*t108;
     const real t110 = t106*t48;
-    const real t111 = L1*t105 + L1*t107 - L1*t110 + r_d1*t109 - t109*v;
+    const real t368 = h->c[64];
+    const real t111 = L1*t105 + L1*t107 + r_d1*t109 - t109*v + t110*t368;
     const real t112 = L1*t103;
     const real t113 = t105 + t106*t54 - t106*t55 + t107 - t110 + t112;
-    const real t115 = -t103*t114 - t111;
-    const real t116 = -t103*t94 - t113;
+    const real t369 = h->c[65];
+    const real t115 = t103*t369 - t111;
+    const real t370 = h->c[66];
+    const real t116 = t103*t370 - t113;
     const real t117 = t26*t81;
     const real t119 = L1*t86;
     const real t120 = L1*t95;
@@ -1176,13 +1280,18 @@ int nhm_paper_ctrl_eval(
     const real t124 = L1*t96;
     const real t125 = r_d1*t122;
     const real t126 = L1*t98;
+    const real t118 = h->c[26];
     const real t127 = t118 + t119 - t120 - t123 + t124 + t125 + t126;
     const real t128 = L3*t36 + t127;
     const real t129 = t87 + t99;
-    const real t130 = -L3*m*t14*t43 - m*t114*t14*t51 + t127;
+    const real t371 = h->c[67];
+    const real t130 = t127 + t364*t43 + t371*t51;
     const real t131 = -t104;
     const real t132 = t131*t81;
-    const real t133 = p1 - t16*(-Dhat2*t73 - L4*t59 + r_d1*t128 + r_d2*t129 + r_d3*t65 + r_d4*t15 + t101*t48 - t130*v + t132*t26 + t57 + t70 - t72*v1 - y1);
+    const real t372 = h->c[68];
+    const real t373 = h->c[69];
+    const real t133 = p1 + t372*(-Dhat2*t73 + r_d1*t128 + r_d2*t129 + r_d3*t65 + r_d4*t15 + t101*t48 - t130*v + t132*t26 + t373*t59 + t57 + t70 - t72*v1 - y1);
+    const real t134 = h->c[27];
     const real t135 = NHM_TANH(t133*t134);
     const real t136 = t91*v1;
     const real t137 = L1*t136;
@@ -1193,6 +1302,7 @@ int nhm_paper_ctrl_eval(
     const real t142 = L1*t141;
     const real t143 = -t128;
     const real t144 = (t30*t30);
+    const real t145 = h->c[28];
     const real t146 = r_d2*t145;
     const real t147 = t144*t146;
     const real t148 = Dhat1*t97;
@@ -1200,6 +1310,7 @@ int nhm_paper_ctrl_eval(
     const real t150 = t108*t149;
     const real t152 = t144*t145;
     const real t153 = t148*t152;
+    const real t151 = h->c[29];
     const real t154 = t151*t153;
     const real t155 = r_d1*t154;
     const real t156 = t154*v;
@@ -1233,10 +1344,12 @@ int nhm_paper_ctrl_eval(
     const real t184 = L1*t77;
     const real t185 = t108*v;
     const real t186 = t176*t26;
-    const real t187 = -L1*t149 - L1*t158 + L1*t160 + L1*t179 - L1*t181 - r_d1*t183 + t108*t172 - t112*t162 + t119*t186 + t122 + t166*t184 - t171*t185 + t183*v;
+    const real t187 = L1*t160 + L1*t179 - r_d1*t183 + t108*t172 - t112*t162 + t119*t186 + t122 + t149*t368 + t158*t368 + t166*t184 - t171*t185 + t181*t368 + t183*v;
+    const real t114 = h->c[25];
     const real t188 = t114*t121;
     const real t189 = -t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182;
-    const real t190 = -L1*t188 - t189;
+    const real t190 = t188*t368 - t189;
+    const real t94 = h->c[22];
     const real t191 = t121*t94;
     const real t192 = L1*t191 + t187;
     const real t193 = -t192;
@@ -1246,42 +1359,64 @@ int nhm_paper_ctrl_eval(
     const real t197 = -t191 - t195;
     const real t198 = -t129;
     const real t199 = t188 + t192;
+    const real A2 = h->p[8]; /* [m^2] */
     const real t201 = A2*y2;
-    const real t202 = 1/(phi2*t201 + t351);
-    const real t203 = beta*phi2*t202;
+    const real phi2 = h->p[10]; /* [1] */
+    const real t374 = h->c[70];
+    const real t202 = 1/(phi2*t201 + t374);
+    const real t375 = h->c[71];
+    const real t203 = t202*t375;
+    const real t200 = h->c[30];
     const real t204 = 1/(t200 - t201);
     const real t205 = beta*t204;
     const real t210 = A2*v2;
     const real t212 = nhm_ssqrt(p2 - p4);
+    const real t207 = h->c[31];
     const real t214 = r_d3*t207;
     const real t215 = Dhat4*t31;
-    const real t216 = L1 + L6 + t215;
+    const real t376 = h->c[72];
+    const real t216 = t215 + t376;
     const real t217 = t207*t216;
-    const real t218 = L1*t215 + t352 + 1;
+    const real t377 = h->c[73];
+    const real t218 = L1*t215 + t377;
     const real t219 = t207*t218;
-    const real t221 = -t218 + t349;
+    const real t221 = -t218 + t352;
     const real t222 = t207*t221;
-    const real t223 = k2*t23*y2 - t47;
+    const real t378 = h->c[74];
+    const real t223 = t378*y2 - t47;
     const real t224 = t216 + t49;
     const real t225 = -t224;
     const real t226 = t207*t225;
     const real t227 = Dhat4*t38;
-    const real t228 = t207*(-L6*t26 - t227 + t56);
+    const real t379 = h->c[75];
+    const real t228 = t207*(-t227 + t26*t379 + t56);
     const real t229 = -t228 + y2;
-    const real t230 = L7*t229 + k2*t23*t26 + m*t206*t220*t26*t39 - r_d1*t219 - r_d2*t217 - t214 - t222*v - t223*t226 + v2;
+    const real L7 = h->p[34]; /* [1/s] */
+    const real t380 = h->c[76];
+    const real t230 = L7*t229 - r_d1*t219 - r_d2*t217 - t214 - t222*v - t223*t226 + t26*t378 + t26*t380*t39 + v2;
     const real t231 = t230*t27;
     const real t232 = Dhat5*t27*nhm_sech2(t231);
+    const real t233 = h->c[34];
     const real t234 = t217 + t233;
     const nhm_tanh_sech2_pair t236 = nhm_tanh_sech2(t66*v2);
-    const real t239 = C02*t213*t236.t + D2*t213*v2 - p4*phi2*t235 - t237*v + t237*v2 - t238*x + t238*y2;
+    const real t237 = h->c[35];
+    const real t238 = h->c[36];
+    const real t381 = h->c[77];
+    const real t382 = h->c[78];
+    const real t383 = h->c[79];
+    const real t384 = h->c[80];
+    const real t385 = h->c[81];
+    const real t239 = p4*t385 + t237*v2 + t238*y2 + t381*v + t382*x + t383*t236.t + t384*v2;
     const real t241 = L7 + t224;
     const real t243 = NHM_TANH(t231);
     const real t244 = -t234;
     const real t245 = t207*t223;
     const real t246 = t176*t227;
+    const real t220 = h->c[33];
     const real t247 = t220*t38;
     const real t248 = t247*t82;
     const real t249 = t207*t246;
+    const real t250 = h->c[38];
     const real t251 = t250*t39;
     const real t252 = t216*t233 + t219 + t251 + t41;
     const real t254 = t227*t90;
@@ -1289,23 +1424,30 @@ int nhm_paper_ctrl_eval(
     const real t256 = t254*t54;
     const real t257 = t207*t223*t254;
     const real t258 = t207*t255;
+    const real t259 = h->c[40];
     const real t260 = t248*t259;
-    const real t261 = -t207*t254*t55 + t207*t256 - t257 + t258 + t260;
-    const real t262 = -L7*m*t206*t225 - m*t206*t221 - m*t206*t225*t94 + t251 + t261 + t41;
+    const real t386 = h->c[82];
+    const real t261 = t207*t256 + t254*t386*t55 - t257 + t258 + t260;
+    const real t387 = h->c[83];
+    const real t388 = h->c[84];
+    const real t389 = h->c[85];
+    const real t262 = t221*t387 + t225*t388 + t225*t389 + t251 + t261 + t41;
     const real t263 = -t262;
     const real t264 = t207*t38;
     const real t265 = t207*t31;
-    const real t266 = -L1*m*r_d1*t206*t27*t30 - m*r_d2*t206*t27*t30 + t223*t265 + t233*t38 + t265*t55;
+    const real t390 = h->c[86];
+    const real t391 = h->c[87];
+    const real t266 = r_d1*t30*t391 + r_d2*t30*t390 + t223*t265 + t233*t38 + t265*t55;
     const real t267 = t233*t31;
     const real t268 = t264*t90;
     const real t269 = r_d2*t268;
     const real t270 = t108*t268;
     const real t271 = t223*t268;
-    const real t272 = L1*t267 + L1*t269 - L1*t271 + r_d1*t270 - t270*v;
+    const real t272 = L1*t267 + L1*t269 + r_d1*t270 - t270*v + t271*t368;
     const real t273 = L1*t265;
     const real t274 = t267 + t268*t54 - t268*t55 + t269 - t271 + t273;
-    const real t275 = -t114*t265 - t272;
-    const real t276 = -t265*t94 - t274;
+    const real t275 = t265*t369 - t272;
+    const real t276 = t265*t370 - t274;
     const real t277 = t247*t26;
     const real t279 = L1*t251;
     const real t280 = L1*t257;
@@ -1315,13 +1457,17 @@ int nhm_paper_ctrl_eval(
     const real t284 = L1*t258;
     const real t285 = r_d1*t282;
     const real t286 = L1*t260;
+    const real t278 = h->c[41];
     const real t287 = t278 + t279 - t280 - t283 + t284 + t285 + t286;
     const real t288 = L7*t219 + t287;
     const real t289 = t252 + t261;
-    const real t290 = -L7*m*t206*t221 - m*t114*t206*t225 + t287;
+    const real t392 = h->c[88];
+    const real t290 = t221*t388 + t225*t392 + t287;
     const real t291 = -t266;
     const real t292 = t247*t291;
-    const real t293 = p2 + t209*(-Dhat5*t243 - L8*t230 + r_d1*t288 + r_d2*t289 + r_d3*t234 + r_d4*t207 + t223*t263 + t228 + t239 - t241*v2 + t26*t292 - t290*v - y2);
+    const real t209 = h->c[32];
+    const real t393 = h->c[89];
+    const real t293 = p2 + t209*(-Dhat5*t243 + r_d1*t288 + r_d2*t289 + r_d3*t234 + r_d4*t207 + t223*t263 + t228 + t230*t393 + t239 - t241*v2 + t26*t292 - t290*v - y2);
     const real t294 = NHM_TANH(t134*t293);
     const real t295 = t254*v2;
     const real t296 = L1*t295;
@@ -1361,10 +1507,11 @@ int nhm_paper_ctrl_eval(
     const real t330 = t245*t321;
     const real t331 = t108*t330;
     const real t332 = t108*t306;
-    const real t334 = -L1*t304 - L1*t310 + L1*t312 + L1*t328 - L1*t330 - r_d1*t332 + t108*t323 - t185*t322 + t186*t279 - t273*t314 + t282 + t318*t333 + t332*v;
+    const real t333 = h->c[42];
+    const real t334 = L1*t312 + L1*t328 - r_d1*t332 + t108*t323 - t185*t322 + t186*t279 - t273*t314 + t282 + t304*t368 + t310*t368 + t318*t333 + t330*t368 + t332*v;
     const real t335 = t114*t281;
     const real t336 = -t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331;
-    const real t337 = -L1*t335 - t336;
+    const real t337 = t335*t368 - t336;
     const real t338 = t281*t94;
     const real t339 = L1*t338 + t334;
     const real t340 = -t339;
@@ -1376,16 +1523,53 @@ int nhm_paper_ctrl_eval(
     const real t346 = t335 + t339;
 
     /* u: spool positions */
-    const real u1 = (-Dhat3*t135 - L5*t133 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(-L4*t143 + r_d1*(-t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182) + r_d2*t187 + t111*t117 - t137 + t139 - t140 - t142 - t143*t63 + t190*v + t193*t48 + t36) + r_d2*t16*(-L4*t198 + r_d1*t187 + r_d2*t195 + t113*t117 + t128 - t132 - t136 + t138 - t141 + t196*v + t197*t48 - t198*t63 + t34) + r_d3*t16*(-L4*t75 + r_d2*t84 + 3*t15*t83 + t15 + t54*t84 - t55*t84 - t63*t75 - t78*t80 + t87) + r_d4*t16*(t15*t63 + t354 + t65) + r_d5*t15*t16 + t117*t16*(-L4*t104 + r_d1*t111 + r_d2*t113 - t102 - t104*t63 + t115*v + t116*t48 + t22*t31 - t31*v1) + t16*t48*(-L4*t100 + r_d1*t193 + r_d2*t197 - t100*t63 + t101*t94 + t114*t52 + t116*t117 - t119 + t120 + t123 - t124 - t125 - t126 + t132 + t136 - t138 + t141 + t199*v + t355 + t43*t64 + t48*(t195 + t84*t94) + t52 + t71) - t16*(t73*t73)*t74 + t16*v*(-L4*t130 + r_d1*t190 + r_d2*t196 + t101*t114 + t115*t117 - t130*t63 + t137 - t139 + t140 + t142 + t199*t48 + t44 + t88 + v*(t114*t194 + t189)) + t16*v1*(2*Dhat1*L1*t30*t38*t79*v + 2*Dhat1*t30*t38*t48*t79 - L4*t72 + k1*t101*t23 + t356 - t63*t72 - t83 - t92 - t93 - 1) + t16*(A1*p1*t60 - t70)*(C01*t60*t66*t67.s + t357 + t358 + t359 - t63 - t72) + t17*t4 + t20*t8 - t59*t61)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 + t353));
-    const real u2 = (A2*t213*t230 + Ad2*Cd2*beta*t204*t212*t5*t6 - Dhat6*t294 - L9*t293 + beta*c02*p2*t204 + m2*t208*t230*t242*(t243*t243) - p4*t204*t211 + phi2*(Ad2*Cd2*beta*t202*t212*t5*t6 + beta*c02*p2*t202 - p4*t202*t211 - t203*t210) - r_d1*t209*(-L8*t302 + r_d1*(-t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331) + r_d2*t334 + t219 + t223*t340 - t232*t302 + t272*t277 - t296 + t298 - t299 - t301 + t337*v) - r_d2*t209*(-L8*t345 + r_d1*t334 + r_d2*t342 + t217 + t223*t344 - t232*t345 + t274*t277 + t288 - t292 - t295 + t297 - t300 + t343*v) - r_d3*t209*(-L8*t244 + r_d2*t249 + 3*t207*t248 + t207 - t232*t244 - t245*t246 + t249*t54 - t249*t55 + t252) - r_d4*t209*(t207*t232 + t234 + t360) - r_d5*t207*t209 - t205*t210 - t209*t223*(-L8*t262 + r_d1*t340 + r_d2*t344 + t114*t226 + t221*t233 + t223*(t249*t94 + t342) + t226 - t232*t262 + t240 + t263*t94 + t276*t277 - t279 + t280 + t283 - t284 - t285 - t286 + t292 + t295 - t297 + t300 + t346*v + t361) - t209*t277*(-L8*t266 + r_d1*t272 + r_d2*t274 + t214*t31 + t223*t276 - t232*t266 - t264 + t275*v - t31*v2) - t209*v*(-L8*t290 + r_d1*t337 + r_d2*t343 + t114*t263 + t222 + t223*t346 - t232*t290 + t253 + t275*t277 + t296 - t298 + t299 + t301 + v*(t114*t341 + t336)) - t209*v2*(2*Dhat4*L1*t30*t38*t79*v + 2*Dhat4*t223*t30*t38*t79 - L8*t241 + k2*t23*t263 - t232*t241 - t248 - t255 - t256 + t362 - 1) - t209*(-p2*t235 - t239)*(C02*t213*t66*t236.s - t232 - t241 + t363 + t364 + t365))/(NHM_SQRT(p4)*t13*t203 + t205*t7*t9*NHM_SQRT(-p2 + t353));
+    const real t13 = h->c[3];
+    const real t16 = h->c[5];
+    const real t394 = h->c[90];
+    const real t395 = h->c[91];
+    const real t396 = h->c[92];
+    const real t397 = h->c[93];
+    const real t398 = h->c[94];
+    const real t399 = h->c[95];
+    const real t400 = h->c[96];
+    const real t401 = h->c[97];
+    const real t402 = h->c[98];
+    const real t403 = h->c[99];
+    const real t404 = h->c[100];
+    const real t405 = h->c[101];
+    const real t406 = h->c[102];
+    const real t88 = h->c[20];
+    const real t9 = h->c[2];
+    const real u1 = (-Dhat3*t135 + p1*t19 - p3*t19 + phi1*(p1*t21 - p3*t21 + t11*t20*t7 + t12*t17) + r_d1*t16*(r_d1*(-t150 - t155 + t156 - t159 + t161 - t164 + t168 + t173 - t175 + t178 + t180 - t182) + r_d2*t187 + t111*t117 - t137 + t139 - t140 - t142 + t143*t373 - t143*t63 + t190*v + t193*t48 + t36) + r_d2*t16*(r_d1*t187 + r_d2*t195 + t113*t117 + t128 - t132 - t136 + t138 - t141 + t196*v + t197*t48 + t198*t373 - t198*t63 + t34) + r_d3*t16*(r_d2*t84 + t15 + t373*t75 + t397*t83 + t54*t84 - t55*t84 - t63*t75 - t78*t80 + t87) + r_d4*t16*(t15*t63 + t398 + t65) + r_d5*t399 + t117*t16*(r_d1*t111 + r_d2*t113 - t102 + t104*t373 - t104*t63 + t115*v + t116*t48 + t22*t31 - t31*v1) + t133*t395 + t16*t48*(r_d1*t193 + r_d2*t197 + t100*t373 - t100*t63 + t101*t94 + t114*t52 + t116*t117 - t119 + t120 + t123 - t124 - t125 - t126 + t132 + t136 - t138 + t141 + t199*v + t400 + t43*t64 + t48*(t195 + t84*t94) + t52) + t16*v*(r_d1*t190 + r_d2*t196 + t101*t114 + t115*t117 + t130*t373 - t130*t63 + t137 - t139 + t140 + t142 + t199*t48 + t44 + t88 + v*(t114*t194 + t189)) + t16*v1*(Dhat1*t30*t38*t402*t48 + Dhat1*t30*t38*t403*v + t101*t353 + t373*t72 + t401 - t63*t72 - t83 - t92 - t93) + t16*(p1*t404 - t70)*(t405 + t406*t67.s - t63 - t72) + t17*t4 + t20*t8 + t372*(t73*t73)*t74 + t396*t59)/(NHM_SQRT(p3)*t12*t13 + t8*t9*NHM_SQRT(-p1 + t394));
+    const real t253 = h->c[39];
+    const real t407 = h->c[103];
+    const real t408 = h->c[104];
+    const real t409 = h->c[105];
+    const real t410 = h->c[106];
+    const real t411 = h->c[107];
+    const real t412 = h->c[108];
+    const real t413 = h->c[109];
+    const real t414 = h->c[110];
+    const real t415 = h->c[111];
+    const real t416 = h->c[112];
+    const real t417 = h->c[113];
+    const real t418 = h->c[114];
+    const real t419 = h->c[115];
+    const real t420 = h->c[116];
+    const real t421 = h->c[117];
+    const real t422 = h->c[118];
+    const real u2 = (-Dhat6*t294 + p2*t204*t409 + p4*t204*t408 + phi2*(p2*t202*t409 + p4*t202*t408 + t202*t212*t410 - t203*t210) + r_d1*t413*(r_d1*(-t305 - t308 + t309 - t311 + t313 - t316 + t320 + t324 - t325 + t327 + t329 - t331) + r_d2*t334 + t219 + t223*t340 - t232*t302 + t272*t277 - t296 + t298 - t299 - t301 + t302*t393 + t337*v) + r_d2*t413*(r_d1*t334 + r_d2*t342 + t217 + t223*t344 - t232*t345 + t274*t277 + t288 - t292 - t295 + t297 - t300 + t343*v + t345*t393) + r_d3*t413*(r_d2*t249 + t207 - t232*t244 + t244*t393 - t245*t246 + t248*t414 + t249*t54 - t249*t55 + t252) + r_d4*t413*(t207*t232 + t234 + t415) + r_d5*t416 + t204*t212*t410 - t205*t210 + t223*t413*(r_d1*t340 + r_d2*t344 + t114*t226 + t221*t233 + t223*(t249*t94 + t342) + t226 - t232*t262 + t262*t393 + t263*t94 + t276*t277 - t279 + t280 + t283 - t284 - t285 - t286 + t292 + t295 - t297 + t300 + t346*v + t417) + t230*(t243*t243)*t422 + t230*t412 + t277*t413*(r_d1*t272 + r_d2*t274 + t214*t31 + t223*t276 - t232*t266 - t264 + t266*t393 + t275*v - t31*v2) + t293*t411 + t413*v*(r_d1*t337 + r_d2*t343 + t114*t263 + t222 + t223*t346 - t232*t290 + t253 + t275*t277 + t290*t393 + t296 - t298 + t299 + t301 + v*(t114*t341 + t336)) + t413*v2*(Dhat4*t223*t30*t38*t402 + Dhat4*t30*t38*t403*v - t232*t241 + t241*t393 - t248 - t255 - t256 + t263*t378 + t418) + t413*(p2*t419 - t239)*(-t232 - t241 + t420 + t421*t236.s))/(NHM_SQRT(p4)*t13*t203 + t205*t407*NHM_SQRT(-p2 + t394));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real dDhat1 = t117;
     const real dDhat2 = t73*t74;
-    const real dDhat3 = t133*t135*t366;
+    const real t423 = h->c[119];
+    const real dDhat3 = t133*t135*t423;
     const real dDhat4 = t277;
+    const real t242 = h->c[37];
     const real dDhat5 = t230*t242*t243;
-    const real dDhat6 = t293*t294*t367;
+    const real t424 = h->c[120];
+    const real dDhat6 = t293*t294*t424;
 
     /* e: tracking and virtual-control errors */
     const real e1 = t25;
@@ -1397,8 +1581,9 @@ int nhm_paper_ctrl_eval(
     const real e6 = t230;
     const real e10 = t293;
 
-    /* defensive: outputs are written all together or not at all; their sum is finite
-     * unless one is not (or it overflows: then the per-element test decides) */
+    /* defensive: outputs are written all together or not at all; the sum of those that
+     * are not an input element (which passed the input check) is finite unless one is not
+     * (or it overflows: then the per-element test decides) */
     const real nhm_out = ((((u1 + u2) + (dDhat1 + dDhat2)) + ((dDhat3 + dDhat4) + (dDhat5 + dDhat6))) + (((e1 + e2) +
         (e3 + e4)) + ((e9 + e5) + (e6 + e10))));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||

@@ -26,9 +26,10 @@ from .rewrites import (
     PAIR_CTYPE,
     TanhSech2,
     apply_rewrites,
+    select_roots,
 )
 
-__all__ = ["TEMP_PREFIX", "LoweredFunction", "lower"]
+__all__ = ["TEMP_PREFIX", "LoweredFunction", "c_forms", "lower"]
 
 TEMP_PREFIX = "t"
 """Common-subexpression temporaries are ``t0, t1, ...``; no element may be named so."""
@@ -94,7 +95,18 @@ class DomainCheck:
 
     condition: str
     what: str
-    margins: tuple[Margin, ...] = ()
+
+
+@dataclass(frozen=True)
+class Bounded:
+    """One domain check with bounds finite for finite inputs, as C: ``lo < v < hi`` (or
+    ``<=``); ``symmetric`` if ``lo`` is ``-hi``."""
+
+    v: str
+    lo: str
+    hi: str
+    strict: bool
+    symmetric: bool
 
 
 @dataclass(frozen=True)
@@ -108,12 +120,27 @@ class ParamCheck:
 
 
 @dataclass(frozen=True)
+class Load:
+    """``const real name = source; /* comment */``: a value ``<name>_eval`` reads from the
+    hoisted struct (``h->c[i]``, ``h->p[i]``)."""
+
+    name: str
+    source: str
+    comment: str = ""
+
+
+@dataclass(frozen=True)
 class Assignment:
-    """``const ctype name = expression;``"""
+    """``const ctype name = expression;``; in ``<name>_eval`` preceded by ``loads``: the
+    hoisted values it is the first to read. Read there, not at the top, because the C
+    compiler keeps each local where it is declared: read at the top and used at the end,
+    every one of them was held in a register or spilled to the stack across the checks
+    and the code before its use (gcc -O2 on nhm_plant: one store and one reload each)."""
 
     name: str
     expression: str
     ctype: str = "real"
+    loads: tuple[Load, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -130,7 +157,9 @@ class LoweredFunction:
     once, by ``<name>`` as locals), ``stored`` the ones the per-call code reads, as
     ``(index in the hoisted struct's c, name)``; ``temporaries`` and ``results`` are the
     per-call code. ``hoist_params``/``eval_params`` are the parameter elements each of
-    ``<name>_hoist``/``<name>_eval`` reads into locals. ``fast_state``,
+    ``<name>_hoist``/``<name>_eval`` reads into locals before the checks (for the
+    latter, the ones the domain bounds read; the others it reads where first used, as
+    the stored constants: :attr:`Assignment.loads`). ``fast_state``,
     ``fast_state_strict``/``_loose`` and ``fast_params``, ``fast_param_strict``/``_loose``
     split the fast-path checks between them.
     """
@@ -261,6 +290,31 @@ def _difference(a: str, b: str) -> str:
     return f"{a} - {b}" if _IDENT.match(b) or b.startswith("NHM_R(") else f"{a} - ({b})"
 
 
+def _domain_margins(bounded: Sequence[Bounded]) -> list[Margin]:
+    """The fast path's margins of the domain checks, as few as decide them exactly: ``hi -
+    |v|`` for ``-hi < v < hi`` (one where ``v - lo`` and ``hi - v`` took two and a
+    minimum); and for the others, grouped by bound, ``min(v...) - lo`` and ``hi -
+    max(v...)`` (four pressures in ``[0, ps]``: eight differences and seven minima became
+    one difference, three minima and three maxima). ``|v|``, minima and maxima of finite
+    numbers are exact, so each sign decides what its comparisons decide; a NaN they drop
+    is caught by the fast path's sum of the inputs."""
+    out = []
+    lows: dict[tuple[str, bool], list[str]] = {}
+    highs: dict[tuple[str, bool], list[str]] = {}
+    for b in bounded:
+        if b.symmetric:
+            out.append(Margin(f"{b.hi} - NHM_FABS({b.v})", b.strict))
+        else:
+            lows.setdefault((b.lo, b.strict), []).append(b.v)
+            highs.setdefault((b.hi, b.strict), []).append(b.v)
+    out += [Margin(_difference(_tree(vs, "nhm_min2"), lo), strict)
+            for (lo, strict), vs in lows.items()]  # fmt: skip
+    # a call binds tighter than the minus: no parentheses around the maximum
+    out += [Margin(f"{hi} - {_tree(vs, 'nhm_max2')}", strict)
+            for (hi, strict), vs in highs.items()]  # fmt: skip
+    return out
+
+
 def _finite_if_inputs_are(bound: sp.Expr) -> bool:
     """Whether ``bound`` is a number, a symbol or a negated symbol: finite for finite inputs."""
     if isinstance(bound, sp.Mul) and len(bound.args) == 2 and sp.S.NegativeOne in bound.args:
@@ -291,8 +345,30 @@ def _cse(spec: FunctionSpec) -> tuple[list[sp.Expr], Hoisted, Grouping]:
     form :func:`~nhm_sym.emit.c.hoist.choose_grouping` picks)."""
     exprs = [e for port in spec.outputs for e in port.entries]
     params = frozenset(e for e in spec.params.entries if isinstance(e, sp.Symbol))
-    h, grouping = choose_grouping(apply_rewrites(exprs, C_REWRITES), params, TEMP_PREFIX)
+    h, grouping = choose_grouping(c_forms(spec), params, TEMP_PREFIX)
     return exprs, h, grouping
+
+
+def c_forms(spec: FunctionSpec) -> list[sp.Expr]:
+    """The outputs' entries after the rewrite passes, before ``cse``: :data:`C_REWRITES`,
+    then :func:`~nhm_sym.emit.c.rewrites.select_roots` with what the domain keeps
+    nonnegative."""
+    exprs = [e for port in spec.outputs for e in port.entries]
+    return select_roots(apply_rewrites(exprs, C_REWRITES), _nonnegative(spec))
+
+
+def _nonnegative(spec: FunctionSpec) -> frozenset[sp.Expr]:
+    """Expressions finite and >= 0 for every input the domain checks pass: each input
+    ``s`` checked to lie in ``[0, hi]``, and ``hi - s`` (``s <= hi`` makes the rounded
+    difference >= 0, and both in ``[0, hi]`` keeps it finite)."""
+    out: set[sp.Expr] = set()
+    for port_name, index, bound in spec.domain:
+        if bound.lower != 0:
+            continue
+        port = next(p for p in spec.all_inputs if p.name == port_name)
+        s = port.entries[index]
+        out |= {s, bound.upper - s}
+    return frozenset(out)
 
 
 def _fast(items: Sequence[str], combine: str) -> str:
@@ -357,6 +433,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     printer = CPrinter(names)
 
     domain = []
+    bounded: list[Bounded] = []
     fast_domain: list[str] = []
     for port_name, index, bound in spec.domain:
         port = next(p for p in spec.all_inputs if p.name == port_name)
@@ -364,34 +441,56 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         v = printer.doprint(port.entries[index])
         lo, hi = printer.doprint(bound.lower), printer.doprint(bound.upper)
         op = "<" if bound.strict else "<="
-        margins: tuple[Margin, ...] = ()
         if _finite_if_inputs_are(bound.lower) and _finite_if_inputs_are(bound.upper):
-            margins = (Margin(_difference(v, lo), bound.strict),
-                       Margin(_difference(hi, v), bound.strict))  # fmt: skip
+            symmetric = bool(bound.lower == -bound.upper)
+            bounded.append(Bounded(v, lo, hi, bound.strict, symmetric))
         else:
             # a bound that finite inputs could make NaN (0*inf after an overflow): its margin
             # could be dropped by nhm_min2, so the fast path compares it as the slow one does
             fast_domain.append(f"(int)({lo} {op} {v}) & (int)({v} {op} {hi})")
-        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", comment(bound.what), margins))
+        domain.append(DomainCheck(f"{lo} {op} {v} && {v} {op} {hi}", comment(bound.what)))
     constants = tuple(Assignment(str(sym), printer.doprint(sub)) for sym, sub in h.constants)
+    checked: set[sp.Basic] = set()
+    for _, _, bound in spec.domain:
+        checked |= bound.lower.free_symbols | bound.upper.free_symbols
+    by_symbol = dict(zip(spec.params.entries, params.elements, strict=True))
+    pending: dict[sp.Basic, Load] = {
+        sym: Load(el.local, f"h->p[{el.index}]", f"[{el.unit}]")
+        for sym, el in by_symbol.items() if sym in state_used and sym not in checked
+    }  # fmt: skip
+    pending.update({sym: Load(str(sym), f"h->c[{i}]") for i, sym in enumerate(h.stored)})
+
+    def loads(expr: sp.Basic) -> tuple[Load, ...]:
+        first = sorted((s for s in expr.free_symbols if s in pending), key=sp.default_sort_key)
+        return tuple(pending.pop(s) for s in first)
+
     temps = tuple(
-        Assignment(str(sym), printer.doprint(sub), _ctype(sub)) for sym, sub in h.temporaries
+        Assignment(str(sym), printer.doprint(sub), _ctype(sub), loads(sub))
+        for sym, sub in h.temporaries
     )
     results = []
     k = 0
     for cport in outputs:
         row = []
         for el in cport.elements:
-            row.append(Assignment(el.local, printer.doprint(h.outputs[k])))
+            row.append(Assignment(el.local, printer.doprint(h.outputs[k]), "real",
+                                  loads(h.outputs[k])))  # fmt: skip
             k += 1
         results.append(tuple(row))
+    if pending:
+        raise GenerationError(f"{spec.name}: hoisted values read by nothing: {list(pending)}")
+    # an output that is an input element (a position's derivative, the velocity) passed the
+    # input check: finite, so the output check's sum leaves it out
+    given = set(names) - {sym for sym, _ in (*h.constants, *h.temporaries)}
+    locals_out = [el.local for port in outputs for el in port.elements]
+    unchecked = [el for el, e in zip(locals_out, h.outputs, strict=True) if e not in given]
     defaults = tuple(
         c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
     checks = _param_checks(params, spec.source)
     param_margins = [m for c in checks for m in c.margins]
-    domain_margins = [m for d in domain for m in d.margins]
+    domain_margins = _domain_margins(bounded)
     every = param_margins + domain_margins
 
     def values(ports: Sequence[CPort]) -> list[str]:
@@ -408,7 +507,8 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     hoist_names = {el.name for el in hoist_params}
     hoist_values = [el.local if el.name in hoist_names else f"p[{el.index}]"
                     for el in params.elements]  # fmt: skip
-    eval_params = tuple(el for el in params.elements if entries[el.name] in state_used)
+    eval_params = tuple(el for el in params.elements
+                        if entries[el.name] in state_used & checked)  # fmt: skip
     stored = tuple(enumerate(str(sym) for sym in h.stored))
     ops_eval = int(sp.count_ops(state_exprs))
     return LoweredFunction(
@@ -419,7 +519,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         fast_inputs=_fast(values(inputs + (params,)), "+"),
         fast_strict=_fast([m.value for m in every if m.strict], "nhm_min2"),
         fast_loose=_fast([m.value for m in every if not m.strict], "nhm_min2"),
-        fast_outputs=_fast([el.local for port in outputs for el in port.elements], "+"),
+        fast_outputs=_fast(unchecked, "+"),
         fast_domain=tuple(fast_domain),
         constants=constants, stored=stored, hoist_params=hoist_params, eval_params=eval_params,
         fast_state=_fast(values(inputs), "+"),
