@@ -109,6 +109,17 @@ class _Clock:
         self._t = now
 
 
+def per_call_sections(quick: bool) -> dict[str, Any]:
+    """The per-call and profile sections alone (``--per-call``)."""
+    settings = QUICK if quick else FULL
+    names = list(QUICK_FUNCTIONS) if quick else benchmarked_functions()
+    specs = [function_spec(n) for n in names]
+    cloop.BUILD_DIR.mkdir(parents=True, exist_ok=True)
+    c_dir, lib, missing = build_our_c(specs)
+    return {"per_call": per_call(specs, settings, c_dir, lib, missing),
+            "profile": profile.profile_all(specs[:1] if quick else specs, c_dir)}  # fmt: skip
+
+
 def run(quick: bool) -> dict[str, Any]:
     """Every section; ``quick`` for the smoke run."""
     settings = QUICK if quick else FULL
@@ -169,6 +180,11 @@ def main(argv: list[str] | None = None) -> int:
         "--hoisting", action="store_true",
         help="rerun only the hoisting section into the existing JSON, then re-render",
     )  # fmt: skip
+    ap.add_argument(
+        "--per-call", action="store_true",
+        help="rerun only the per-call and profile sections into the existing JSON, then "
+             "re-render",
+    )  # fmt: skip
     args = ap.parse_args(argv)
     default_dir = QUICK_DIR if args.quick else None
     results = args.results or (default_dir / "results.json" if default_dir else RESULTS)
@@ -178,6 +194,11 @@ def main(argv: list[str] | None = None) -> int:
     elif args.campaign_only:
         data = json.loads(results.read_text())
         data["campaign"] = campaign.measure(args.quick)
+        results.write_text(json.dumps(data, indent=1) + "\n")
+    elif args.per_call:
+        data = json.loads(results.read_text())
+        data.update(per_call_sections(args.quick))
+        data["targets"] = report.targets(data)
         results.write_text(json.dumps(data, indent=1) + "\n")
     elif args.hoisting:
         data = json.loads(results.read_text())
