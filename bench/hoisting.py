@@ -474,7 +474,7 @@ def markdown(section: Mapping[str, Any]) -> list[str]:
     lines = [
         "## Hoisted per-call path (issue 13)",
         "",
-        f"`bench/hoisting.py` (`bench/run.py --hoisting` reruns this section alone into the "
+        f"`bench/hoisting.py` (`bench/run.py --only hoisting` reruns this section alone into the "
         f"same JSON, so its date may differ from the header's). Per operating point, ns per "
         f"call and in parentheses the paired "
         f"ratio to CasADi's C (median over rounds of the per-round ratio): `eval` is "

@@ -109,43 +109,7 @@ class _Clock:
         self._t = now
 
 
-def per_call_sections(quick: bool) -> dict[str, Any]:
-    """The per-call and profile sections alone (``--per-call``)."""
-    settings = QUICK if quick else FULL
-    names = list(QUICK_FUNCTIONS) if quick else benchmarked_functions()
-    specs = [function_spec(n) for n in names]
-    cloop.BUILD_DIR.mkdir(parents=True, exist_ok=True)
-    c_dir, lib, missing = build_our_c(specs)
-    return {"per_call": per_call(specs, settings, c_dir, lib, missing),
-            "profile": profile.profile_all(specs[:1] if quick else specs, c_dir)}  # fmt: skip
-
-
-def run(quick: bool) -> dict[str, Any]:
-    """Every section; ``quick`` for the smoke run."""
-    settings = QUICK if quick else FULL
-    names = list(QUICK_FUNCTIONS) if quick else benchmarked_functions()
-    out: dict[str, Any] = {
-        "machine": machine.describe(),
-        "settings": {**asdict(settings), "quick": quick},
-    }
-    clock = _Clock()
-    specs = [function_spec(n) for n in names]
-    c_dir, lib, missing = build_our_c(specs)
-    clock.lap("derive and build")
-    out["per_call"] = per_call(specs, settings, c_dir, lib, missing)
-    clock.lap("per call")
-    out["profile"] = profile.profile_all(specs[:1] if quick else specs, c_dir)
-    clock.lap("profile")
-    out["hoisting"] = hoisting.run(
-        settings, names, QUICK_DIR / "hoisting" if quick else hoisting.BUILD
-    )
-    clock.lap("hoisting")
-    out["simulation"] = simulation.closed_loop(quick)
-    clock.lap("simulation")
-    out["batch"] = simulation.batch(quick)
-    clock.lap("batch")
-    out["campaign"] = campaign.measure(quick)
-    clock.lap("campaign")
+def _generation(quick: bool, names: list[str]) -> dict[str, Any]:
     with tempfile.TemporaryDirectory(dir=cloop.BUILD_DIR) as tmp:
         gen_dir = Path(tmp) / "generated"
         gen = generation.time_generate(gen_dir, names if quick else None)
@@ -157,8 +121,49 @@ def run(quick: bool) -> dict[str, Any]:
         emitted = sorted(p.stem for p in (gen_dir / "c").glob("*.c") if p.stem in listed)
     gen["casadi_c_files"] = generation.casadi_c_files(emitted)
     gen["derivation"] = None if quick else generation.derivation()
-    out["generation"] = gen
-    clock.lap("generation")
+    return gen
+
+
+SECTIONS: tuple[str, ...] = ("per_call", "hoisting", "simulation", "batch", "campaign",
+                             "generation")  # fmt: skip
+"""The sections of a run, in order (``per_call`` includes the profile)."""
+
+
+def run(quick: bool, only: tuple[str, ...] = SECTIONS,
+        previous: dict[str, Any] | None = None) -> dict[str, Any]:  # fmt: skip
+    """The sections ``only`` (default every one) over ``previous`` results; ``quick`` for
+    the smoke run. The machine line is this run's."""
+    settings = QUICK if quick else FULL
+    names = list(QUICK_FUNCTIONS) if quick else benchmarked_functions()
+    out: dict[str, Any] = dict(previous or {})
+    out["machine"] = machine.describe()
+    out["settings"] = {**asdict(settings), "quick": quick}
+    clock = _Clock()
+    if "per_call" in only:
+        specs = [function_spec(n) for n in names]
+        c_dir, lib, missing = build_our_c(specs)
+        clock.lap("derive and build")
+        out["per_call"] = per_call(specs, settings, c_dir, lib, missing)
+        clock.lap("per call")
+        out["profile"] = profile.profile_all(specs[:1] if quick else specs, c_dir)
+        clock.lap("profile")
+    if "hoisting" in only:
+        out["hoisting"] = hoisting.run(
+            settings, names, QUICK_DIR / "hoisting" if quick else hoisting.BUILD
+        )
+        clock.lap("hoisting")
+    if "simulation" in only:
+        out["simulation"] = simulation.closed_loop(quick)
+        clock.lap("simulation")
+    if "batch" in only:
+        out["batch"] = simulation.batch(quick)
+        clock.lap("batch")
+    if "campaign" in only:
+        out["campaign"] = campaign.measure(quick)
+        clock.lap("campaign")
+    if "generation" in only:
+        out["generation"] = _generation(quick, names)
+        clock.lap("generation")
     out["targets"] = report.targets(out)
     out["missing"] = available.everything_missing()
     return out
@@ -173,43 +178,24 @@ def main(argv: list[str] | None = None) -> int:
         "--render", action="store_true", help="only re-render the Markdown from the JSON"
     )
     ap.add_argument(
-        "--campaign-only", action="store_true",
-        help="only re-measure the compiled loop and campaign section into the existing JSON",
-    )  # fmt: skip
-    ap.add_argument(
-        "--hoisting", action="store_true",
-        help="rerun only the hoisting section into the existing JSON, then re-render",
-    )  # fmt: skip
-    ap.add_argument(
-        "--per-call", action="store_true",
-        help="rerun only the per-call and profile sections into the existing JSON, then "
-             "re-render",
+        "--only", metavar="SECTIONS", default=None,
+        help="rerun only these comma-separated sections into the existing JSON, then "
+             f"re-render ({', '.join(SECTIONS)})",
     )  # fmt: skip
     args = ap.parse_args(argv)
     default_dir = QUICK_DIR if args.quick else None
     results = args.results or (default_dir / "results.json" if default_dir else RESULTS)
     markdown = args.markdown or (default_dir / "BENCHMARKS.md" if default_dir else MARKDOWN)
+    cloop.BUILD_DIR.mkdir(parents=True, exist_ok=True)
     if args.render:
         data = json.loads(results.read_text())
-    elif args.campaign_only:
-        data = json.loads(results.read_text())
-        data["campaign"] = campaign.measure(args.quick)
-        results.write_text(json.dumps(data, indent=1) + "\n")
-    elif args.per_call:
-        data = json.loads(results.read_text())
-        data.update(per_call_sections(args.quick))
-        data["targets"] = report.targets(data)
-        results.write_text(json.dumps(data, indent=1) + "\n")
-    elif args.hoisting:
-        data = json.loads(results.read_text())
-        names = list(QUICK_FUNCTIONS) if args.quick else benchmarked_functions()
-        root = QUICK_DIR / "hoisting" if args.quick else hoisting.BUILD
-        data["hoisting"] = hoisting.run(QUICK if args.quick else FULL, names, root)
-        data["targets"] = report.targets(data)
-        results.write_text(json.dumps(data, indent=1) + "\n")
     else:
-        cloop.BUILD_DIR.mkdir(parents=True, exist_ok=True)
-        text = json.dumps(run(args.quick), indent=1) + "\n"
+        only = SECTIONS if args.only is None else tuple(args.only.split(","))
+        unknown = sorted(set(only) - set(SECTIONS))
+        if unknown:
+            ap.error(f"--only: unknown sections {unknown}; known: {list(SECTIONS)}")
+        previous = None if args.only is None else json.loads(results.read_text())
+        text = json.dumps(run(args.quick, only, previous), indent=1) + "\n"
         results.parent.mkdir(parents=True, exist_ok=True)
         results.write_text(text)
         data = json.loads(text)  # render what was written, so --render gives the same

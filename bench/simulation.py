@@ -177,12 +177,17 @@ def _ctypes_pair(problem: Problem, build_dir: Path) -> tuple[Evaluate, Evaluate]
 
 
 def cases() -> list[tuple[str, str, str]]:
-    """``(design, plant, controller)`` of every design the simulator knows: the reduced
-    designs on the reduced LuGre plant, the two-input designs on the full LuGre plant."""
+    """``(design, plant, controller)`` of every ideal-loop design the simulator knows: the
+    reduced designs on the reduced LuGre plant, the two-input designs on the full LuGre
+    plant. Not the rig designs (a gain rule): held in the ideal loop, their chambers sit
+    on the bypass's root at a zero pressure difference, where the integrators compared
+    here part ways by design (a non-Lipschitz point); the rig sections time them."""
     from nhm_sym import sim
 
     out = []
     for design, fns in sim.designs().items():
+        if fns.gain_rule:
+            continue
         two_inputs = sim.function_info(fns.controller).output("u").size == 2
         plant = sim.plants()["full_lugre" if two_inputs else "reduced_lugre"]
         out.append((design, plant, fns.controller))
