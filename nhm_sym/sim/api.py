@@ -162,8 +162,9 @@ def _compiled(
     label: str,
 ) -> SimulationResult:  # fmt: skip
     """:func:`simulate` with ``compiled=True``: the options the compiled loops take."""
-    given = [k for k, v in (("dhat0", dhat0), ("spool", spool), ("frozen", tuple(frozen)))
-             if v is not None and v != ()]  # fmt: skip
+    given = [k for k, v in (("dhat0", dhat0), ("spool", spool)) if v is not None]
+    if tuple(frozen):
+        given.append("frozen")
     if design is None:
         raise ParameterError("compiled=True needs a design (the open loop runs uncompiled)")
     if not scenario.sampled and gains:
