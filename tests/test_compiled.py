@@ -14,6 +14,7 @@ from nhm_sym.errors import ParameterError
 from nhm_sym.experiments.runs import STEP
 from nhm_sym.params import Parameters
 from nhm_sym.sim import compiled
+from nhm_sym.sim.bdf2 import Bdf2
 from nhm_sym.sim.result import GROUPS
 
 AGREEMENT = 1e-2
@@ -58,38 +59,42 @@ def _same_end(a: sim.SimulationResult, b: sim.SimulationResult) -> None:
     assert a.t.shape == b.t.shape and np.array_equal(a.t[:-1], b.t[:-1])
 
 
+@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
 @pytest.mark.parametrize("case", sim.PAPER_CASES, ids=lambda c: c.label)
-def test_paper_cases_agree(case: sim.Case) -> None:
+def test_paper_cases_agree(case: sim.Case, integrator: str) -> None:
     kw = {"leakage": case.leakage, "friction": case.friction, "adaptive": case.adaptive}
-    a = compiled.simulate("reduced_lugre", "paper_reduced", **kw)
+    a = compiled.simulate("reduced_lugre", "paper_reduced", integrator=integrator, **kw)
     b = sim.simulate("reduced_lugre", "paper_reduced", **kw)
     _same_end(a, b)
     dev = _deviation(a, b)
     assert max(dev.values()) < AGREEMENT, dev
-    assert a.meta["backend"] == "compiled"
+    assert a.meta["backend"] == "compiled" and a.meta["method"] == integrator
 
 
+@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
 @pytest.mark.parametrize("design", ["ours", "ours_reduced"])
-def test_our_designs_agree(design: str) -> None:
+def test_our_designs_agree(design: str, integrator: str) -> None:
     plant = sim.designs()[design].plants[0]
-    kw = {"friction": 0.2, "leakage": 0.1}
+    kw = {"friction": 0.2, "leakage": 0.1, "integrator": integrator}
     short = sim.Scenario(t_end=OURS_HORIZON, spool_limit=1e-3, rtol=TIGHT_RTOL, progress=False)
     a = compiled.simulate(plant, design, STEP, short, **kw)
+    kw.pop("integrator")
     b = sim.simulate(plant, design, STEP, short, **kw)
     assert a.completed and b.completed
     dev = _deviation(a, b)
     assert max(dev.values()) < AGREEMENT, dev
     full = sim.Scenario(t_end=3.0, spool_limit=1e-3, rtol=TIGHT_RTOL, progress=False)
-    a = compiled.simulate(plant, design, STEP, full, **kw)
+    a = compiled.simulate(plant, design, STEP, full, integrator=integrator, **kw)
     b = sim.simulate(plant, design, STEP, full, **kw)
     out = sim.designs()[design].output
     assert a.completed and b.completed
     assert float(np.max(np.abs(a[out] - b[out]))) < POSITION_ATOL
 
 
-def test_an_early_stop_is_located_like_the_reference() -> None:
+@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
+def test_an_early_stop_is_located_like_the_reference(integrator: str) -> None:
     # +300 % leakage: the paper's law runs piston 1 into its stop at once
-    a = compiled.simulate("reduced_lugre", "paper_reduced", leakage=3.0)
+    a = compiled.simulate("reduced_lugre", "paper_reduced", leakage=3.0, integrator=integrator)
     b = sim.simulate("reduced_lugre", "paper_reduced", leakage=3.0)
     assert a.stop_reason is not None and "end stop" in a.stop_reason
     assert a.stop_time == pytest.approx(b.stop_time, abs=sim.DEFAULT_SAMPLE_TIME)
@@ -115,9 +120,17 @@ def test_bad_arguments_are_refused() -> None:
         compiled.simulate(leakage=float("nan"))
     with pytest.raises(ParameterError, match="needs a design"):
         compiled.compiled_loop("reduced_lugre", None)
+    with pytest.raises(ParameterError, match="integrator = 'rk4'"):
+        compiled.simulate(integrator="rk4")
 
 
 def test_the_cache_is_reused(tmp_path: pytest.TempPathFactory) -> None:
-    cl = compiled.compiled_loop("reduced_lugre", "paper_reduced")
-    files = sorted(p.name for p in compiled.cache_dir().glob(f"nhm_cl_{cl.key}*.casadi"))
-    assert files == [f"nhm_cl_{cl.key}.casadi", f"nhm_cl_{cl.key}_out.casadi"]
+    # the loop's outputs are shared; each integrator keeps its own file beside them
+    for integrator, pattern in (("bdf2", "_bdf2_*.so"), ("cvodes", "_cvodes_*.casadi")):
+        cl = compiled.compiled_loop("reduced_lugre", "paper_reduced", integrator=integrator)
+        stem = f"nhm_cl_{cl.key}"
+        assert (compiled.cache_dir() / f"{stem}_out.casadi").exists()
+        kept = list(compiled.cache_dir().glob(stem + pattern))
+        assert kept
+        if isinstance(cl.integrator, Bdf2):
+            assert cl.integrator.lib in kept

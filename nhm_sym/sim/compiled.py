@@ -1,19 +1,24 @@
-"""The closed loop in compiled code: CVODES over C generated from the assembled loop.
+"""The closed loop in compiled code: an integrator over C generated from the assembled loop.
 
 :func:`simulate` (:func:`compiled_simulate` in the package) runs what
 :func:`nhm_sym.sim.simulate` runs, with the same start, events and result, but the
-closed loop (reference, law, valve stroke, plant) and its Jacobian are C: CasADi
-generates code for the CVODES integrator's right-hand side and Jacobian, compiles it
-once with ``-O2`` (CasADi's ``shell`` JIT) and the integrator is serialized with the
-binary embedded, under a name made of a hash of everything that shapes it
-(:func:`cache_dir`). Later runs, in this process or any other on the machine (the
-campaign's workers), load it in milliseconds.
+closed loop (reference, law, valve stroke, plant) and its Jacobian are C, integrated by
+one of :data:`INTEGRATORS`:
 
-One CVODES call integrates the whole output grid; the stop events are then checked on
-the samples and located between the two that bracket the first crossing, as
-:func:`nhm_sym.sim.cvodes.integrate_cvodes` does. A run CVODES cannot finish (a state
-past a bound where the model has no meaning) is redone by that chunked integrator,
-which finds where it failed.
+- ``"bdf2"`` (the default): the variable-step BDF2 of :mod:`nhm_sym.sim.bdf2`, C that
+  calls the loop's CasADi generated C directly, built once with the system compiler;
+- ``"cvodes"``: CasADi's CVODES over the same C, compiled once with ``-O2`` (CasADi's
+  ``shell`` JIT) and serialized with the binary embedded.
+
+Both are kept under names made of a hash of everything that shapes them
+(:func:`cache_dir`). Later runs, in this process or any other on the machine (the
+campaign's workers), load them in milliseconds.
+
+One call integrates the whole output grid; the stop events are then checked on the
+samples and located between the two that bracket the first crossing, as
+:func:`nhm_sym.sim.cvodes.integrate_cvodes` does. A run the integrator cannot finish (a
+state past a bound where the model has no meaning) is redone by that chunked
+integrator, which finds where it failed.
 
 What shapes a compiled loop is fixed per :class:`CompiledLoop` (plant, design,
 reference, scenario, the controller's nominal parameters and gains); what a run varies
@@ -43,6 +48,7 @@ from ..params import Parameters
 from ..signals import ReferenceSignal
 from .api import PAPER_STEP, _check_options, _resolve_plant
 from .arguments import real
+from .bdf2 import Bdf2, build
 from .cvodes import _crossing, integrate_cvodes
 from .events import (
     END_STOP_CLEARANCE,
@@ -61,6 +67,8 @@ from .start import check_compatible, initial, integration_mask
 __all__ = [
     "CACHE_ENV",
     "COMPILED_MAX_STEPS",
+    "DEFAULT_INTEGRATOR",
+    "INTEGRATORS",
     "JIT_FLAGS",
     "CompiledLoop",
     "cache_dir",
@@ -76,9 +84,14 @@ JIT_FLAGS: tuple[str, ...] = ("-O2",)
 """C compiler flags of the compiled loop: -O2, no -ffast-math (NaN checks must hold)."""
 
 COMPILED_MAX_STEPS = 1_000_000
-"""CVODES steps per run: far above what a 3 s run of the complete system takes (the
+"""Integrator steps per run: far above what a 3 s run of the complete system takes (the
 benchmark records it); the cap only bounds a run that is stuck, which then falls back to
 the chunked integrator."""
+
+INTEGRATORS = ("bdf2", "cvodes")
+"""The compiled loop's integrators (see the module)."""
+
+DEFAULT_INTEGRATOR = "bdf2"
 
 
 def cache_dir() -> Path:
@@ -91,15 +104,18 @@ def cache_dir() -> Path:
 class CompiledLoop:
     """A closed loop compiled for one plant, design, reference and scenario.
 
-    ``integrator``: CVODES over the grid from ``(x0 / scale, [scale, pp, pc, mask])``;
-    ``loop``: the assembled loop, its ``outputs`` compiled too; ``grid``: output times.
+    ``integrator``: over the grid from ``x0 / scale`` with ``[scale, pp, pc, mask]``, CVODES
+    (a ``casadi.Function``) or :class:`~nhm_sym.sim.bdf2.Bdf2`; ``method``: its name in
+    :data:`INTEGRATORS`; ``loop``: the assembled loop, its ``outputs`` compiled too;
+    ``grid``: output times.
     """
 
     plant: FunctionInfo
     controller: FunctionInfo | None
     design: str | None
     loop: Loop
-    integrator: ca.Function
+    integrator: ca.Function | Bdf2
+    method: str
     outputs: _Outputs
     grid: np.ndarray
     key: str
@@ -139,12 +155,16 @@ def compiled_loop(
     scenario: Scenario = SCENARIOS["ideal"],
     nominal: Parameters | None = None,
     gains: tuple[tuple[str, float], ...] = (),
+    integrator: str = DEFAULT_INTEGRATOR,
 ) -> CompiledLoop:
     """The compiled loop of ``plant`` under ``design`` (compiled once per machine, cached).
 
     ``nominal``: the controller's parameters (its virtual control's ``p`` is built in);
-    ``gains``: design constants as ``(name, value)`` pairs.
+    ``gains``: design constants as ``(name, value)`` pairs; ``integrator``: one of
+    :data:`INTEGRATORS`.
     """
+    if integrator not in INTEGRATORS:
+        raise ParameterError(f"integrator = {integrator!r}: choose one of {INTEGRATORS}")
     plant_fn = _resolve_plant(plant)
     _check_options(design, scenario, reference)
     nominal = nominal or Parameters()
@@ -168,22 +188,29 @@ def compiled_loop(
                             "max_num_steps": COMPILED_MAX_STEPS, "show_eval_warnings": False,
                             "disable_internal_warnings": True}  # fmt: skip
     dae = {"x": xs, "t": t, "p": par, "ode": ode}
+    ode_fn = ca.Function("ode", [t, xs, par], [ode])
     digest = hashlib.sha256()
-    for part in (ca.CasadiMeta.version(), json.dumps(opts, sort_keys=True), repr(_jit_options("")),
-                 ca.Function("ode", [t, xs, par], [ode]).serialize(),
+    for part in (ca.CasadiMeta.version(), repr(_jit_options("")), ode_fn.serialize(),
                  loop.outputs.serialize(), grid.tobytes().hex()):  # fmt: skip
         digest.update(str(part).encode())
     key = digest.hexdigest()[:20]
     folder = cache_dir()
     name = f"nhm_cl_{key}"
-    integ = _cached(folder / f"{name}.casadi", lambda: ca.integrator(
-        name, "cvodes", dae, 0.0, grid[1:], {**opts, **_jit_options(name)}))  # fmt: skip
+    integ: ca.Function | Bdf2
+    if integrator == "bdf2":
+        integ = Bdf2(build(ode_fn, folder, name), nX, par.numel())
+    else:
+        tag = hashlib.sha256(json.dumps(opts, sort_keys=True).encode()).hexdigest()[:8]
+        cv = f"{name}_cvodes_{tag}"
+        integ = _cached(folder / f"{cv}.casadi", lambda: ca.integrator(
+            cv, "cvodes", dae, 0.0, grid[1:], {**opts, **_jit_options(cv)}))  # fmt: skip
     out = loop.outputs
     ins = out.sx_in()
     outputs = _cached(folder / f"{name}_out.casadi", lambda: ca.Function(
         f"{name}_out", ins, out.call(ins), _jit_options(f"{name}_out")))  # fmt: skip
     loop = replace(loop, outputs=outputs)
-    return CompiledLoop(pinfo, cinfo, design, loop, integ, _Outputs(outputs, len(grid)), grid, key)
+    return CompiledLoop(pinfo, cinfo, design, loop, integ, integrator, _Outputs(outputs, len(grid)),
+                        grid, key)  # fmt: skip
 
 
 class _Outputs:
@@ -253,22 +280,33 @@ def _integrate(
     events: list[Event], atol: np.ndarray, scenario: Scenario,
 ) -> Run:  # fmt: skip
     start = time.perf_counter()
-    try:
-        res = cl.integrator(x0=X0 / atol, p=np.concatenate([atol, *fixed]))
-    except RuntimeError:
-        # CVODES stopped short of t_end: the chunked integrator finds where and why
-        return integrate_cvodes(cl.loop, fixed, X0, cl.grid, events, atol, scenario)
-    st = cl.integrator.stats()
-    X = np.vstack([X0, np.array(res["xf"]).T * atol])
-    found = _locate(cl, actual, events, X)
+    par = np.concatenate([atol, *fixed])
+    if isinstance(cl.integrator, Bdf2):
+        run = cl.integrator.run(X0 / atol, par, cl.grid, scenario.rtol, COMPILED_MAX_STEPS)
+        X = run.z * atol
+        st = run.stats
+        counts = (st["rhs"], st["jac"], st["lu"])
+        # a run that stopped short may have met a stop event before: then it is complete
+        found = _locate(cl, actual, events, X)
+        if not run.completed and found is None:
+            return integrate_cvodes(cl.loop, fixed, X0, cl.grid, events, atol, scenario)
+    else:
+        try:
+            res = cl.integrator(x0=X0 / atol, p=par)
+        except RuntimeError:
+            # CVODES stopped short of t_end: the chunked integrator finds where and why
+            return integrate_cvodes(cl.loop, fixed, X0, cl.grid, events, atol, scenario)
+        cv = cl.integrator.stats()
+        counts = (int(cv.get("nfevals", 0)), int(cv.get("n_call_jacF", 0)),
+                  int(cv.get("nlinsetups", 0)))  # fmt: skip
+        X = np.vstack([X0, np.array(res["xf"]).T * atol])
+        found = _locate(cl, actual, events, X)
     t, reason, stop, failed = cl.grid, None, None, False
     if found is not None:
         k, (te, xe, what, failed) = found
         t, X = np.append(cl.grid[:k], te), np.vstack([X[:k], xe])
         reason, stop = f"{what} at t = {te:.4f} s", te
-    stats = SolverStats(int(st.get("nfevals", 0)), int(st.get("n_call_jacF", 0)),
-                        int(st.get("nlinsetups", 0)), time.perf_counter() - start)  # fmt: skip
-    return Run(t, X, reason, stop, stats, failed)
+    return Run(t, X, reason, stop, SolverStats(*counts, time.perf_counter() - start), failed)
 
 
 def simulate(
@@ -284,13 +322,15 @@ def simulate(
     actual: Parameters | None = None,
     x0: tuple[float, ...] | None = None,
     label: str = "",
+    integrator: str = DEFAULT_INTEGRATOR,
 ) -> SimulationResult:
     """:func:`nhm_sym.sim.simulate` of ``design`` on ``plant``, compiled (see the module).
 
     ``params``: the controller's nominal parameters (default Table II); ``actual``: the
     plant's parameters (default ``params.perturbed(friction, leakage)``; if given,
-    ``friction`` and ``leakage`` must be 0: the deviations are in it). ``scenario.method``
-    is not used: the compiled loop is integrated by CVODES. The emitted gains are used.
+    ``friction`` and ``leakage`` must be 0: the deviations are in it). ``integrator``: one
+    of :data:`INTEGRATORS` (``scenario.method`` is the uncompiled simulator's, not used
+    here; ``scenario.rtol`` is). The emitted gains are used.
 
     Raises
     ------
@@ -306,7 +346,7 @@ def simulate(
     if actual is not None and not isinstance(actual, Parameters):
         raise ParameterError(f"actual must be a Parameters object, got {actual!r}")
     actual = actual or nominal.perturbed(friction=friction, leakage=leakage)
-    cl = compiled_loop(plant, design, reference, scenario, nominal)
+    cl = compiled_loop(plant, design, reference, scenario, nominal, integrator=integrator)
     pinfo, cinfo, loop = cl.plant, cl.controller, cl.loop
     assert cinfo is not None
     pp = param_vector(pinfo, actual)
@@ -339,7 +379,7 @@ def simulate(
     return _collect(cl, run, pp, pc, {
         "plant": pinfo.name, "design": design, "reference": repr(reference),
         "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
-        "method": "cvodes", "backend": "compiled", "rtol": scenario.rtol, "jacobian": True,
+        "method": cl.method, "backend": "compiled", "rtol": scenario.rtol, "jacobian": True,
         "frozen": [], "label": label, "compiled": cl.key,
     })  # fmt: skip
 
