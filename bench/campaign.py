@@ -107,11 +107,20 @@ def _single(t_end: float, reps: int) -> dict[str, Any]:
         cpu.append(time.process_time() - c0)
         integ.append(r.stats.wall_time)
         setup.append(r.stats.setup_time)
+    compiled.compiled_loop(plant, DESIGN, STEP, scenario, integrator="cvodes")
+    cv_wall, cv_cpu, cv = _timed(
+        lambda: compiled.simulate(
+            plant, DESIGN, STEP, scenario, integrator="cvodes", **TARGET_CASE
+        ),
+        max(3, reps // 3),
+    )
     t0 = time.perf_counter()
     ref = sim.simulate(plant, DESIGN, STEP, scenario, **TARGET_CASE)
     ref_wall = time.perf_counter() - t0
     return {
-        "t_end": t_end, "reps": reps, "build_or_load_s": first,
+        "t_end": t_end, "reps": reps, "build_or_load_s": first, "integrator": r.meta["method"],
+        "cvodes_s": cv_wall, "cvodes_cpu_s": cv_cpu,
+        "cvodes_integration_s": cv.stats.wall_time, "cvodes_rhs": cv.stats.rhs_evaluations,
         "total_s": statistics.median(total), "cpu_s": statistics.median(cpu),
         "integration_s": statistics.median(integ),
         "setup_s": statistics.median(setup), "rhs_evaluations": r.stats.rhs_evaluations,
@@ -167,14 +176,23 @@ def markdown(data: dict[str, Any]) -> list[str]:
         "shared with other work: every number here is slower than on an idle machine).",
         "",
         f"One {s['t_end']:g} s run of `{DESIGN}` on its LuGre plant (target case), compiled "
-        f"loop: **{s['total_s'] * 1e3:.0f} ms** wall (integration {s['integration_s'] * 1e3:.0f}"
+        f"loop ({s.get('integrator', 'cvodes').upper()}): **{s['total_s'] * 1e3:.1f} ms** wall "
+        f"(integration {s['integration_s'] * 1e3:.1f}"
         f" ms, {s['rhs_evaluations']} RHS and {s['jacobian_evaluations']} Jacobian "
         f"evaluations; start {s['setup_s'] * 1e3:.0f} ms), median of {s['reps']}; its CPU "
         f"time (what an idle core would take, the load's share aside): "
         f"**{s['cpu_s'] * 1e3:.0f} ms**; target <= {RUN_TARGET * 1e3:.0f} ms: "
         f"{'met' if min(s['total_s'], s['cpu_s']) <= RUN_TARGET else 'missed'}. "
         f"`nhm_sym.simulate` (LSODA) of the same run: {s['reference_lsoda_s'] * 1e3:.0f} ms "
-        f"({s['reference_rhs_evaluations']} RHS evaluations). Compiling the loop once: "
+        f"({s['reference_rhs_evaluations']} RHS evaluations). "
+        + (
+            f"The same loop under CVODES (`integrator='cvodes'`): {s['cvodes_s'] * 1e3:.0f} ms "
+            f"(integration {s['cvodes_integration_s'] * 1e3:.0f} ms, {s['cvodes_rhs']} RHS "
+            f"evaluations; CPU ratio {s['cvodes_cpu_s'] / s['cpu_s']:.1f}). "
+            if "cvodes_s" in s
+            else ""
+        )
+        + "Compiling the loop once: "
         f"{s['build_or_load_s']:.1f} s (or loading it from the cache).",
         "",
         "| workers | runs | wall (s) | runs/s | runs/s/core | target >= 50/s/core |",
