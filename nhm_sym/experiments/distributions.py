@@ -112,8 +112,9 @@ def draw(
 
 
 def plant_parameters(inputs: Mapping[str, float], nominal: Parameters | None = None) -> Parameters:
-    """The plant's parameters of one run: ``nominal`` with the drawn physical values."""
-    nominal = nominal or Parameters()
+    """The plant's parameters of one run: ``nominal`` (default Table II) with the drawn
+    physical values."""
+    nominal = nominal or _P  # frozen, so shared: a run builds one Parameters, not two
     fields = Parameters.units()
     physical: dict[str, Any] = {k: float(v) for k, v in inputs.items() if k in fields}
     return replace(nominal, **physical)

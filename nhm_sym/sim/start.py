@@ -32,11 +32,11 @@ def initial(
     step in the squeeze set point.
     """
     x_port, u_port = pinfo.inputs[0], pinfo.inputs[1]
-    hold = None
+    hold, pc = None, None
     if x0 is None or (cinfo is None and spool is None):
         preload = 0.0
         if cinfo is not None and preload_param is not None:
-            pc = param_vector(cinfo, nominal, gains)
+            pc = param_vector(cinfo, nominal, gains)  # built once: returned below too
             preload = float(pc[cinfo.params.elements.index(preload_param)])
         hold = equilibrium.hold_equilibrium(pinfo.name, actual, position, preload=preload)
     if x0 is not None:
@@ -69,7 +69,7 @@ def initial(
             raise DomainError(
                 f"dhat0[{i}] ({est.elements[i]}) = {v!r} must be >= 0: it bounds |Delta|"
             )
-    return x_init, param_vector(cinfo, nominal, gains), d_init
+    return x_init, param_vector(cinfo, nominal, gains) if pc is None else pc, d_init
 
 
 def integration_mask(
