@@ -8,6 +8,7 @@ carry (a CVODES failure, a spool at its stop) is the Python loop's own run.
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import casadi as ca
@@ -87,16 +88,25 @@ def test_a_run_that_stops_stops_where_the_python_loop_does(design: str) -> None:
 
 
 def test_an_event_is_cut_on_the_compiled_trajectory(capsys: pytest.CaptureFixture[str]) -> None:
-    # the paper's full design at 2 kHz: p2 reaches zero in the run's last interval, so the
-    # compiled run integrates nothing beyond it (past it CVODES fails: the Python loop's run)
-    a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.0195))
-    assert b.result.meta["backend"] == "compiled"
-    assert a.result.stop_reason and "pressure p2 below zero" in a.result.stop_reason
-    _agree(a, b)
-    capsys.readouterr()
+    # the paper's full design at 2 kHz: p2 reaches zero early on; past it CVODES fails, and
+    # the compiled loop hands the run to the Python loop
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.1))
+    assert a.result.stop_reason and "pressure p2 below zero" in a.result.stop_reason
     assert b.result.meta["compiled_fallback"] == "cvodes failed"
     assert "Input 0" not in capsys.readouterr().err  # CasADi's dump of the failed call dropped
+    _agree(a, b)
+    # the paper's reduced design runs piston 1 into its stop; ended in the sample interval
+    # where it gets there, before the model fails beyond it, the compiled run integrates
+    # nothing past the event and cuts it itself (where the interval is follows the
+    # start's last bits: it is found from the Python loop's run)
+    a, _ = _both("paper_reduced", replace(NO_VALVE_2K, t_end=1.0))
+    assert a.result.stop_reason and "end stop" in a.result.stop_reason
+    assert a.result.stop_time is not None
+    period = 1.0 / NO_VALVE_2K.control_rate
+    t_end = math.ceil(a.result.stop_time / period) * period
+    a, b = _both("paper_reduced", replace(NO_VALVE_2K, t_end=t_end))
+    assert b.result.meta["backend"] == "compiled"
+    assert a.result.stop_reason and "end stop" in a.result.stop_reason
     _agree(a, b)
 
 

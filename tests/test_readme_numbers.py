@@ -145,10 +145,11 @@ def test_targets_table(k: int) -> None:
     assert_quoted("min pressure", lo, m.min_pressure, 1e5)
     assert_quoted("peak pressure", hi, m.peak_pressure, 1e5)
     off = _metrics(design, adaptive=False)
-    m_off = re.match(rf"{NUMBER} um final.*?, {NUMBER} mm peak", cell["adaptation off, same plant"])
+    m_off = re.match(rf"((?:< )?{NUMBER}) um final.*?, {NUMBER} mm peak",
+                     cell["adaptation off, same plant"])  # fmt: skip
     assert m_off, cell["adaptation off, same plant"]
     assert_quoted("adaptation off final", m_off.group(1), off.final_error, 1e-6)
-    assert_quoted("adaptation off peak", m_off.group(2), off.peak_error, 1e-3)
+    assert_quoted("adaptation off peak", m_off.group(3), off.peak_error, 1e-3)
 
 
 def test_quoted_reads_the_last_digit() -> None:
