@@ -7,6 +7,12 @@ with a literal seed), so a failure reproduces.
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+import tempfile
+from typing import IO
+
 import pytest
 import sympy as sp
 
@@ -15,6 +21,56 @@ from nhm_sym.backstep import Design
 from nhm_sym.designs import paper
 from nhm_sym.params import Parameters
 from nhm_sym.symbols import NOMINAL, PARAM
+
+HASH_SEED_TEST = "test_generation_ignores_hash_seed"
+"""Needs all of ``generated/`` rendered in a process of another hash seed (tests/
+test_generated.py): the slowest single thing the suite does."""
+
+HASH_SEED_RENDER = (
+    "from nhm_sym.emit.generate import render_all; import hashlib\n"
+    "h = hashlib.sha256()\n"
+    "for rel, c in sorted(render_all().items()):\n"
+    "    h.update(rel.encode() + b'\\0' + c + b'\\0')\n"
+    "print(h.hexdigest())\n"
+)
+"""The digest of every generated file, rendered under ``PYTHONHASHSEED=12345``."""
+
+_HASH_SEED_RUN = pytest.StashKey[tuple[subprocess.Popen[bytes], IO[bytes], IO[bytes]]]()
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Start the hash-seed render as soon as its test is selected: it then runs on the
+    second core beside the rest of the suite instead of after it. Its output goes to
+    files, not pipes, so that it never waits for a reader."""
+    if any(item.name == HASH_SEED_TEST for item in items):
+        out, err = tempfile.TemporaryFile(), tempfile.TemporaryFile()
+        env = {**os.environ, "PYTHONHASHSEED": "12345"}
+        proc = subprocess.Popen([sys.executable, "-c", HASH_SEED_RENDER], env=env,
+                                stdout=out, stderr=err)  # fmt: skip
+        config.stash[_HASH_SEED_RUN] = (proc, out, err)
+
+
+@pytest.fixture
+def hash_seed_digest(pytestconfig: pytest.Config) -> str:
+    """What the hash-seed render printed (it is waited for here)."""
+    proc, out, err = pytestconfig.stash[_HASH_SEED_RUN]
+    proc.wait()
+    out.seek(0)
+    err.seek(0)
+    assert proc.returncode == 0, err.read().decode(errors="replace")
+    return out.read().decode().strip()
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    """A render nobody waited for (the run was interrupted) does not outlive the run."""
+    run = config.stash.get(_HASH_SEED_RUN, None)
+    if run is not None:
+        proc, out, err = run
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        out.close()
+        err.close()
 
 
 def numeric_values(params: Parameters) -> dict[sp.Symbol, float]:

@@ -9,8 +9,6 @@ import difflib
 import hashlib
 import json
 import os
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -69,19 +67,9 @@ def _digest(files: dict[str, bytes]) -> str:
     return h.hexdigest()
 
 
-def test_generation_ignores_hash_seed(rendered: dict[str, bytes]) -> None:
-    code = (
-        "from nhm_sym.emit.generate import render_all; import hashlib\n"
-        "h = hashlib.sha256()\n"
-        "for rel, c in sorted(render_all().items()):\n"
-        "    h.update(rel.encode() + b'\\0' + c + b'\\0')\n"
-        "print(h.hexdigest())\n"
-    )
-    env = {**os.environ, "PYTHONHASHSEED": "12345"}
-    out = subprocess.run(
-        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
-    )
-    assert out.stdout.strip() == _digest(rendered)
+def test_generation_ignores_hash_seed(rendered: dict[str, bytes], hash_seed_digest: str) -> None:
+    # rendered again in a process of another hash seed (started at collection, conftest.py)
+    assert hash_seed_digest == _digest(rendered)
 
 
 def test_module_and_loader_expose_every_function() -> None:
