@@ -245,6 +245,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--interval", choices=("ros2", "cvodes"), default="ros2",
                    help="rig: the plant between samples by fixed-step ROS2 (default, fast) "
                         "or CVODES")  # fmt: skip
+    p.add_argument("--integrator", choices=("bdf2", "cvodes"), default="bdf2",
+                   help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
+                        "(default, fast) or CVODES")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
     p.set_defaults(handler=_cmd_campaign)
 

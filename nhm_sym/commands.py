@@ -367,7 +367,8 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     ----------
     args : argparse.Namespace
         Parsed arguments: ``out``, ``design``, ``runs``, ``seed``, ``workers``,
-        ``scheduler``, ``t_end``, ``scenario``, ``interval``, ``no_figures``.
+        ``scheduler``, ``t_end``, ``scenario``, ``interval``, ``integrator``,
+        ``no_figures``.
 
     Returns
     -------
@@ -378,7 +379,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
         t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
-        interval=args.interval,
+        interval=args.interval, integrator=args.integrator,
     )  # fmt: skip
     print(report)
     return 0

@@ -21,6 +21,10 @@ from nhm_sym.testing.faults import kill_worker_once
 
 SHORT = 0.2
 """s per run in these tests: the loop is the same as in a 3 s run, only shorter."""
+INTEGRATOR_SPREAD = 1e-3
+"""Relative: the spool peak and lowest pressure of one run under the compiled loop's two
+integrators at rtol 1e-6 (measured up to 2e-5; tests/test_compiled.py holds each to the
+reference simulator)."""
 
 
 def test_draws_are_seeded_per_run_and_inside_their_laws() -> None:
@@ -153,6 +157,8 @@ def test_bad_campaign_arguments() -> None:
         cp.run_points([], cp.CampaignSpec(), workers=0)
     with pytest.raises(ParameterError, match="chunk"):
         cp.run_points([], cp.CampaignSpec(), chunk=0)
+    with pytest.raises(ParameterError, match="integrator = 'rk4'"):
+        cp.campaign("ours", runs=2, integrator="rk4")
 
 
 def test_cli_campaign_writes_table_and_figures(
@@ -167,6 +173,25 @@ def test_cli_campaign_writes_table_and_figures(
     assert (tmp_path / "campaign_ours_reduced_2_metrics.png").is_file()
     assert (tmp_path / "campaign_ours_reduced_2_drivers.png").is_file()
     assert "meets every target" in out and "worst final_error" in out
+
+
+def test_cli_campaign_runs_either_integrator(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the same draws under BDF2 and CVODES: the same runs to within two integrators' spread
+    tables = {}
+    for integrator in ("bdf2", "cvodes"):
+        out_dir = tmp_path / integrator
+        code = main(["campaign", "--design", "ours_reduced", "--runs", "3", "--workers", "1",
+                     "--t-end", str(SHORT), "--seed", "5", "--no-figures", "--integrator",
+                     integrator, "--out", str(out_dir)])  # fmt: skip
+        assert code == 0
+        assert f"ours_reduced, ideal ({integrator}), 3 runs" in capsys.readouterr().out
+        tables[integrator] = ct.read_table(next(out_dir.glob("campaign_ours_reduced_5.*")))
+    for a, b in zip(tables["bdf2"], tables["cvodes"], strict=True):
+        assert a["completed"] and b["completed"]
+        assert a["max_spool"] == pytest.approx(b["max_spool"], rel=INTEGRATOR_SPREAD)
+        assert a["min_pressure"] == pytest.approx(b["min_pressure"], rel=INTEGRATOR_SPREAD)
 
 
 def test_cli_rig_campaign_writes_its_table(

@@ -92,12 +92,15 @@ class CampaignSpec:
     """How every run of a campaign is run: the run function's name and the run's length, s;
     ``scenario``: the base scenario of a ``rig_grid`` run (None: the ``rig`` preset);
     ``interval``: how a ``rig`` run integrates the plant between samples
-    (:data:`nhm_sym.sim.scenario.INTERVALS`; :data:`RIG_INTERVAL` by default)."""
+    (:data:`nhm_sym.sim.scenario.INTERVALS`; :data:`RIG_INTERVAL` by default);
+    ``integrator``: an ``ideal`` run's compiled integrator
+    (:data:`nhm_sym.sim.compiled.INTEGRATORS`)."""
 
     runner: str = "ideal"
     t_end: float = T_END
     scenario: Scenario | None = None
     interval: str = RIG_INTERVAL
+    integrator: str = compiled.DEFAULT_INTEGRATOR
 
 
 @dataclass(frozen=True)
@@ -125,7 +128,8 @@ Metrics = dict[str, Any]
 def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     actual = plant_parameters(dict(point.inputs))
     plant = sim.designs()[point.design].plants[0]
-    r = compiled.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual)
+    r = compiled.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual,
+                          integrator=spec.integrator)  # fmt: skip
     return asdict(step_metrics(r, output_of(point.design))), r.stop_reason
 
 
@@ -331,13 +335,14 @@ def campaign(
     progress: bool | None = None,
     chunk_fn: ChunkFn = run_chunk,
     interval: str = RIG_INTERVAL,
+    integrator: str = compiled.DEFAULT_INTEGRATOR,
 ) -> Campaign:
     """``runs`` closed loops of ``design`` on its first plant, every uncertain input drawn.
 
     ``scenario``: ``ideal`` (the continuous loop, compiled) or ``rig`` (the sampled rig
     preset, compiled; the valve bandwidth and the noise seed drawn too; ``interval``: its
-    plant interval, ``"ros2"`` or ``"cvodes"``). Same ``seed``, same table, whatever
-    ``workers``.
+    plant interval, ``"ros2"`` or ``"cvodes"``; ``integrator``: the ideal loop's,
+    ``"bdf2"`` or ``"cvodes"``). Same ``seed``, same table, whatever ``workers``.
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
@@ -350,13 +355,16 @@ def campaign(
     if interval not in sim.scenario.INTERVALS:
         raise ParameterError(f"campaign: interval = {interval!r}; known: "
                              f"{list(sim.scenario.INTERVALS)}")  # fmt: skip
-    spec = CampaignSpec(scenario, t_end, interval=interval)
+    if integrator not in compiled.INTEGRATORS:
+        raise ParameterError(f"campaign: integrator = {integrator!r}; known: "
+                             f"{list(compiled.INTEGRATORS)}")  # fmt: skip
+    spec = CampaignSpec(scenario, t_end, interval=interval, integrator=integrator)
     # compiled once here, loaded by the workers from the cache (a remote one compiles its own)
     plant = sim.designs()[design].plants[0]
     if scenario == "rig":
         compiled_sampled.prepare(plant, design, STEP, scenario_of(spec))
     else:
-        compiled.compiled_loop(plant, design, STEP, scenario_of(spec))
+        compiled.compiled_loop(plant, design, STEP, scenario_of(spec), integrator=integrator)
     rows = run_points(points, spec, workers=workers, scheduler=scheduler, chunk=chunk,
                       progress=progress, chunk_fn=chunk_fn)  # fmt: skip
     table = []

@@ -14,6 +14,7 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from ..params import Parameters
+from ..sim.compiled import DEFAULT_INTEGRATOR
 from .campaign import RIG_INTERVAL, Campaign, campaign, target_checks
 
 __all__ = [
@@ -132,10 +133,11 @@ def campaign_report(
     figures: bool = True,
     scenario: str = "ideal",
     interval: str = RIG_INTERVAL,
+    integrator: str = DEFAULT_INTEGRATOR,
 ) -> str:
     """The CLI's ``campaign``: run it, write the table and figures, say what happened."""
     c = campaign(design, runs, seed, scenario=scenario, t_end=t_end, workers=workers,
-                 scheduler=scheduler, interval=interval)  # fmt: skip
+                 scheduler=scheduler, interval=interval, integrator=integrator)  # fmt: skip
     stem = out_dir / (f"campaign_{design}_{seed}" if scenario == "ideal"
                       else f"campaign_{design}_{scenario}_{seed}")  # fmt: skip
     written = [write_table(c, stem)]
@@ -150,7 +152,7 @@ def campaign_report(
     failed = [r for r in rows if r["error"]]
     stopped = [r for r in rows if not r["error"] and r["stop_reason"]]
     lines = [
-        f"campaign: {design}, {scenario}{f' ({interval})' if scenario == 'rig' else ''}, "
+        f"campaign: {design}, {scenario} ({interval if scenario == 'rig' else integrator}), "
         f"{len(rows)} runs of {t_end} s, seed {seed}, "
         f"{c.wall_time:.1f} s wall ({len(rows) / c.wall_time:.1f} runs/s)",
         f"  meets every target: {met} of {len(rows)} ({met / len(rows):.1%}; each: {each})",
