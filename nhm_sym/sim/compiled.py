@@ -92,6 +92,8 @@ INTEGRATORS = ("bdf2", "cvodes")
 """The compiled loop's integrators (see the module)."""
 
 DEFAULT_INTEGRATOR = "bdf2"
+"""What :func:`simulate` and the ideal campaigns use: BDF2, several times cheaper than
+CVODES on the complete system's loop (BENCHMARKS.md)."""
 
 
 def cache_dir() -> Path:
