@@ -46,6 +46,11 @@ VDP_ERROR_BOUND = 0.2
 periods: a jump mistimed by a step's length gives up to 4 (measured 0.03)."""
 
 
+SOLVE_RESIDUAL = 1e-12
+"""Backward error of the integrator's LU solve, relative to |a| |x|: partial pivoting
+keeps it at rounding (a few 1e-16 times a growth factor) on these well-posed matrices."""
+
+
 def _loop(
     folder: Path, stem: str, n: int, n_par: int, rhs: Callable[[ca.SX, ca.SX, ca.SX], ca.SX]
 ) -> Bdf2:
@@ -133,6 +138,26 @@ def test_a_state_without_meaning_stops_the_run_with_the_rows_before(folder: Path
 def test_the_step_budget_is_kept(linear: Bdf2) -> None:
     r = linear.run(Z0, np.ones(1), np.linspace(0.0, 5.0, 501), 1e-6, 3)
     assert STATUS[r.status] == "too many steps" and r.stats["steps"] == 3 and r.n_done == 1
+
+
+def test_the_dense_solve_is_numpys(linear: Bdf2) -> None:
+    # rows shuffled and scales spread: pivots off the diagonal at every column, so the row
+    # swaps must reach the right-hand side in the order the factorization made them
+    rng = np.random.default_rng(17)
+    for n in (1, 4, 16):
+        for _ in range(20):
+            a = rng.normal(size=(n, n)) * 10.0 ** rng.uniform(-3, 3, size=(n, 1))
+            a = a[rng.permutation(n)]
+            b = rng.normal(size=n)
+            want = np.linalg.solve(a, b)
+            got = linear.solve(a, b)
+            residual = np.max(np.abs(a @ got - b)) / (np.max(np.abs(a)) * np.max(np.abs(got)))
+            assert residual < SOLVE_RESIDUAL, (n, residual)
+            assert np.allclose(got, want, rtol=1e-6, atol=0), n
+    with pytest.raises(ParameterError, match="singular"):
+        linear.solve(np.array([[1.0, 2.0], [2.0, 4.0]]), np.ones(2))
+    with pytest.raises(ShapeError, match="square"):
+        linear.solve(np.ones((2, 3)), np.ones(2))
 
 
 def test_bad_arguments_are_refused(linear: Bdf2) -> None:

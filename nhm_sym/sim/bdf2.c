@@ -59,8 +59,12 @@ static int all_finite(int n, const double *v)
     return s == 0.0;
 }
 
-/* LU with partial pivoting of the column-major n x n matrix a, in place; 0 if singular. */
-static int lu_factor(int n, double *a, int *piv)
+int nhm_bdf2_lu_factor(int n, double *a, int *piv);
+void nhm_bdf2_lu_solve(int n, const double *a, const int *piv, double *b);
+
+/* LU with partial pivoting of the column-major n x n matrix a, in place; 0 if singular.
+ * Exported with the solve below so that tests check them against an independent solver. */
+int nhm_bdf2_lu_factor(int n, double *a, int *piv)
 {
     for (int k = 0; k < n; ++k) {
         int p = k;
@@ -92,7 +96,8 @@ static int lu_factor(int n, double *a, int *piv)
     return 1;
 }
 
-static void lu_solve(int n, const double *a, const int *piv, double *b)
+/* Solve (LU) x = b in place, a and piv from nhm_bdf2_lu_factor. */
+void nhm_bdf2_lu_solve(int n, const double *a, const int *piv, double *b)
 {
     /* every row swap first: the factorization swapped whole rows, L's columns included */
     for (int k = 0; k < n; ++k) {
@@ -198,7 +203,7 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
             stats[STAT_LU]++;
             for (int i = 0; i < n * n; ++i) lu[i] = -gamma * jac[i];
             for (int i = 0; i < n; ++i) lu[i + i * n] += 1.0;
-            have_lu = lu_factor(n, lu, piv);
+            have_lu = nhm_bdf2_lu_factor(n, lu, piv);
             gamma_lu = gamma;
             crate = 1.0; /* a new matrix: Newton's rate so far says nothing of it */
             if (!have_lu) {
@@ -225,7 +230,7 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
                 }
                 dl[i] = -gamma * r;
             }
-            lu_solve(n, lu, piv, dl);
+            nhm_bdf2_lu_solve(n, lu, piv, dl);
             for (int i = 0; i < n; ++i) y[i] += dl[i];
             double del = wrms(n, dl, y, rtol);
             if (it > 0) crate = fmax(0.3 * crate, del / delp);

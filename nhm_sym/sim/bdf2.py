@@ -160,6 +160,33 @@ class Bdf2:
                        ctypes.c_long, _dptr, _dptr, _iptr, _lptr,
                        ctypes.POINTER(ctypes.c_int)]  # fmt: skip
         self._run = fn
+        self._dll.nhm_bdf2_lu_factor.restype = ctypes.c_int
+        self._dll.nhm_bdf2_lu_factor.argtypes = [ctypes.c_int, _dptr, _iptr]
+        self._dll.nhm_bdf2_lu_solve.restype = None
+        self._dll.nhm_bdf2_lu_solve.argtypes = [ctypes.c_int, _dptr, _iptr, _dptr]
+
+    def solve(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """``a^-1 b`` by the integrator's own dense LU (partial pivoting), for checking it.
+
+        Raises
+        ------
+        ShapeError
+            Unless ``a`` is square and ``b`` a vector of its size.
+        ParameterError
+            When a pivot is zero (``a`` singular).
+        """
+        a = np.asarray(a, dtype=np.float64)
+        x = np.array(b, dtype=np.float64)
+        n = a.shape[0] if a.ndim == 2 else 0
+        if a.ndim != 2 or a.shape != (n, n) or x.shape != (n,) or n == 0:
+            raise ShapeError(f"solve takes a square matrix and a vector of its size, got "
+                             f"{a.shape} and {x.shape}")  # fmt: skip
+        lu = np.asfortranarray(a).ravel(order="K").copy()
+        piv = np.empty(n, dtype=np.intc)
+        if not self._dll.nhm_bdf2_lu_factor(n, lu, piv):
+            raise ParameterError("solve: the matrix is singular (a zero pivot)")
+        self._dll.nhm_bdf2_lu_solve(n, lu, piv, x)
+        return x
 
     def run(
         self, z0: np.ndarray, par: np.ndarray, grid: np.ndarray, rtol: float, max_steps: int
