@@ -159,3 +159,19 @@ def test_simulate_open_loop_and_bad_arguments(capsys: pytest.CaptureFixture[str]
         main(["simulate", "--t-end", "not-a-number"])
     assert excinfo.value.code == 2
     assert "--t-end" in capsys.readouterr().err
+
+
+def test_campaign_choices_are_the_library_s() -> None:
+    # the parser spells them out (it imports no simulator, to start fast); they must not
+    # drift from the tuples the library checks against
+    import argparse
+
+    from nhm_sym.cli import build_parser
+    from nhm_sym.sim.compiled import INTEGRATORS
+    from nhm_sym.sim.scenario import INTERVALS
+
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    opts = {o.dest: o for o in sub.choices["campaign"]._actions}
+    # the same names (the parser lists its default first)
+    assert set(opts["integrator"].choices) == set(INTEGRATORS)
+    assert set(opts["interval"].choices) == set(INTERVALS)
