@@ -5,7 +5,8 @@
  *     int nhm_loop_f(double t, const double *z, const double *par, double *dz);
  *     int nhm_loop_j(double t, const double *z, const double *par, double *jac);
  * which return 0 on success. States are scaled so that an absolute tolerance of 1 fits
- * every one of them; the error weight of state i is 1 / (rtol |z_i| + 1), as CVODES's.
+ * every one of them; the error weight of state i is 1 / (rtol |z_i| + 1), z the last
+ * accepted point, as CVODES's.
  *
  * The method: BDF2 on a variable grid (the derivative at t[n+1] of the quadratic through
  * the last three points equals f there), A-stable and L-stable, so that lightly damped
@@ -42,14 +43,20 @@ enum { STAT_STEPS, STAT_RHS, STAT_JAC, STAT_LU, STAT_ERR_FAILS, STAT_NEWTON_FAIL
 #define SHRINK_MIN 0.2
 #define NEWTON_SHRINK 0.25
 
-static double wrms(int n, const double *e, const double *y, double rtol)
+/* The weighted RMS norm of e, ewt the weights (set once a step: no division per state) */
+static double wrms(int n, const double *restrict e, const double *restrict ewt)
 {
     double s = 0.0;
     for (int i = 0; i < n; ++i) {
-        double w = e[i] / (rtol * fabs(y[i]) + 1.0);
+        double w = e[i] * ewt[i];
         s += w * w;
     }
     return sqrt(s / n);
+}
+
+static void weights(int n, const double *restrict y, double rtol, double *restrict ewt)
+{
+    for (int i = 0; i < n; ++i) ewt[i] = 1.0 / (rtol * fabs(y[i]) + 1.0);
 }
 
 static int all_finite(int n, const double *v)
@@ -60,7 +67,8 @@ static int all_finite(int n, const double *v)
 }
 
 int nhm_bdf2_lu_factor(int n, double *a, int *piv);
-void nhm_bdf2_lu_solve(int n, const double *a, const int *piv, double *b);
+void nhm_bdf2_lu_solve(int n, const double *restrict a, const int *restrict piv,
+                       double *restrict b);
 
 /* LU with partial pivoting of the column-major n x n matrix a, in place; 0 if singular.
  * Exported with the solve below so that tests check them against an independent solver. */
@@ -97,7 +105,8 @@ int nhm_bdf2_lu_factor(int n, double *a, int *piv)
 }
 
 /* Solve (LU) x = b in place, a and piv from nhm_bdf2_lu_factor. */
-void nhm_bdf2_lu_solve(int n, const double *a, const int *piv, double *b)
+void nhm_bdf2_lu_solve(int n, const double *restrict a, const int *restrict piv,
+                       double *restrict b)
 {
     /* every row swap first: the factorization swapped whole rows, L's columns included */
     for (int k = 0; k < n; ++k) {
@@ -128,7 +137,7 @@ static void quadratic(int n, double t, double t0, const double *y0, double t1, c
 
 /* Integrate from z0 at grid[0] over grid[1..n_grid-1] (increasing).
  *
- * out: n_grid x n, row k the state at grid[k] (row 0 is z0). work: 9 n + 2 n^2 doubles;
+ * out: n_grid x n, row k the state at grid[k] (row 0 is z0). work: 10 n + 2 n^2 doubles;
  * piv: n ints; stats: STAT_N longs (steps, rhs, jac, lu, error-test and Newton failures).
  * *n_done: grid rows written. Returns NHM_BDF2_OK or why it stopped short.
  */
@@ -140,7 +149,8 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
     double th[4];
     for (int k = 0; k < 4; ++k) hist[k] = work + k * n;
     double *yp = work + 4 * n, *y = work + 5 * n, *fy = work + 6 * n, *dl = work + 7 * n;
-    double *f0 = work + 8 * n, *jac = work + 9 * n, *lu = jac + n * n;
+    double *f0 = work + 8 * n, *ewt = work + 9 * n, *jac = work + 10 * n, *lu = jac + n * n;
+    double *dvec = f0; /* f0 serves the first step only; dvec the BDF2 steps */
     for (int k = 0; k < STAT_N; ++k) stats[k] = 0;
     int m = 1;                       /* points in hist */
     for (int i = 0; i < n; ++i) {
@@ -157,7 +167,8 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
         return NHM_BDF2_STEP_TOO_SMALL;
     stats[STAT_RHS]++;
     for (int i = 0; i < n; ++i) f0[i] = fy[i];
-    double nf = wrms(n, fy, hist[0], rtol);
+    weights(n, hist[0], rtol, ewt);
+    double nf = wrms(n, fy, ewt);
     double h = grid[1] - grid[0];
     if (nf > 0.0 && 0.01 / nf < h) h = 0.01 / nf;
 
@@ -186,6 +197,8 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
             c = 1.0 / h + 1.0 / (h + hp);
             gamma = 1.0 / c;
             quadratic(n, t1, th[m - 3], hist[m - 3], th[m - 2], hist[m - 2], tn, yn, yp);
+            double dc = h / (hp * (h + hp));
+            for (int i = 0; i < n; ++i) dvec[i] = (yn[i] - hist[m - 2][i]) * dc;
         }
         if (!have_jac || jac_age >= JAC_MAX_AGE) {
             stats[STAT_JAC]++;
@@ -214,25 +227,20 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
         }
         /* Newton on R(y) = (y - yn)/h - f (order 1) or c (y - yn) - d - f (order 2),
          * d = (yn - y[n-1]) / hp * h / (h + hp); corrections solve (I - gamma J) dl = -gamma R */
+        double cr = order == 1 ? 1.0 / h : c;
+        if (order == 1) {
+            for (int i = 0; i < n; ++i) dvec[i] = 0.0;
+        }
         for (int i = 0; i < n; ++i) y[i] = yp[i];
         int converged = 0;
         double delp = 0.0;
         for (int it = 0; it < NEWTON_ITERS; ++it) {
             stats[STAT_RHS]++;
             if (nhm_loop_f(t1, y, par, fy) != 0 || !all_finite(n, fy)) break;
-            for (int i = 0; i < n; ++i) {
-                double r;
-                if (order == 1) {
-                    r = (y[i] - yn[i]) / h - fy[i];
-                } else {
-                    double d = (yn[i] - hist[m - 2][i]) / hp * h / (h + hp);
-                    r = c * (y[i] - yn[i]) - d - fy[i];
-                }
-                dl[i] = -gamma * r;
-            }
+            for (int i = 0; i < n; ++i) dl[i] = -gamma * (cr * (y[i] - yn[i]) - dvec[i] - fy[i]);
             nhm_bdf2_lu_solve(n, lu, piv, dl);
             for (int i = 0; i < n; ++i) y[i] += dl[i];
-            double del = wrms(n, dl, y, rtol);
+            double del = wrms(n, dl, ewt);
             if (it > 0) crate = fmax(0.3 * crate, del / delp);
             if (del * fmin(1.0, crate) <= NEWTON_TOL) {
                 converged = all_finite(n, y);
@@ -260,16 +268,19 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
         } else {
             double ta = th[m - 3], tb = th[m - 2];
             double k3 = h * h * (h + hp) * (h + hp) / (2.0 * h + hp);
+            /* the divided differences' denominators, inverted once */
+            double i10 = 1.0 / (t1 - tn), i11 = 1.0 / (tn - tb), i12 = 1.0 / (tb - ta);
+            double i20 = 1.0 / (t1 - tb), i21 = 1.0 / (tn - ta), k30 = k3 / (t1 - ta);
+            const double *y1 = hist[m - 2], *y0 = hist[m - 3];
             for (int i = 0; i < n; ++i) {
-                double d10 = (y[i] - yn[i]) / (t1 - tn);
-                double d11 = (yn[i] - hist[m - 2][i]) / (tn - tb);
-                double d12 = (hist[m - 2][i] - hist[m - 3][i]) / (tb - ta);
-                double d20 = (d10 - d11) / (t1 - tb), d21 = (d11 - d12) / (tn - ta);
-                dl[i] = k3 * (d20 - d21) / (t1 - ta);
+                double d10 = (y[i] - yn[i]) * i10;
+                double d11 = (yn[i] - y1[i]) * i11;
+                double d12 = (y1[i] - y0[i]) * i12;
+                dl[i] = k30 * ((d10 - d11) * i20 - (d11 - d12) * i21);
             }
             q = 3.0;
         }
-        err = wrms(n, dl, y, rtol);
+        err = wrms(n, dl, ewt);
         if (!(err <= 1.0)) {
             stats[STAT_ERR_FAILS]++;
             hold_growth = 1;
@@ -300,6 +311,7 @@ int nhm_bdf2_run(int n, const double *z0, const double *par, const double *grid,
             m = 3;
         }
         for (int i = 0; i < n; ++i) hist[m][i] = y[i];
+        weights(n, y, rtol, ewt);
         th[m] = t1;
         ++m;
         if (m <= 2) continue; /* the start keeps its first step size */

@@ -216,7 +216,7 @@ class Bdf2:
         if max_steps < 1:
             raise ParameterError(f"max_steps = {max_steps!r} must be at least 1")
         out = np.empty((len(grid), n))
-        work = np.empty(9 * n + 2 * n * n)
+        work = np.empty(10 * n + 2 * n * n)
         piv = np.empty(n, dtype=np.intc)
         stats = np.zeros(len(_STATS), dtype=_LONG)
         done = ctypes.c_int(0)
