@@ -153,7 +153,7 @@ def _rebuild(exprs: Sequence[sp.Expr], transform: Callable[[sp.Basic], sp.Basic]
         args = tuple(memo[a] for a in node.args)
         if all(x is y for x, y in zip(args, node.args, strict=True)):
             new = node
-        elif isinstance(node, (sp.Max, sp.Min)):
+        elif isinstance(node, (sp.Max, sp.Min, sp.Function)):
             new = node.func(*args, evaluate=False)
         else:
             new = node.func(*args)
