@@ -16,8 +16,11 @@ setup: $(VENV)/.installed
 demo: setup
 	$(PY) -m nhm_sym.cli demo
 
+# The suite over TEST_WORKERS processes (pytest-xdist), a test file per worker at a time:
+# a file's module fixtures are then built once.
+TEST_WORKERS ?= 2
 test: setup
-	$(PY) -m pytest -q -rs
+	$(PY) -m pytest -q -rs -n $(TEST_WORKERS) --dist loadfile
 
 generate: setup
 	$(PY) -m nhm_sym.cli generate --out generated

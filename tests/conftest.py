@@ -24,7 +24,7 @@ from nhm_sym.symbols import NOMINAL, PARAM
 
 HASH_SEED_TEST = "test_generation_ignores_hash_seed"
 """Needs all of ``generated/`` rendered in a process of another hash seed (tests/
-test_generated.py): the slowest single thing the suite does."""
+test_generated.py): among the slowest things the suite does."""
 
 HASH_SEED_RENDER = (
     "from nhm_sym.emit.generate import render_all; import hashlib\n"
@@ -38,21 +38,31 @@ HASH_SEED_RENDER = (
 _HASH_SEED_RUN = pytest.StashKey[tuple[subprocess.Popen[bytes], IO[bytes], IO[bytes]]]()
 
 
+def _start_hash_seed_render(config: pytest.Config) -> None:
+    """The render in its own process; its output goes to files, not pipes, so that it
+    never waits for a reader."""
+    out, err = tempfile.TemporaryFile(), tempfile.TemporaryFile()
+    env = {**os.environ, "PYTHONHASHSEED": "12345"}
+    proc = subprocess.Popen([sys.executable, "-c", HASH_SEED_RENDER], env=env,
+                            stdout=out, stderr=err)  # fmt: skip
+    config.stash[_HASH_SEED_RUN] = (proc, out, err)
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """Start the hash-seed render as soon as its test is selected: it then runs on the
-    second core beside the rest of the suite instead of after it. Its output goes to
-    files, not pipes, so that it never waits for a reader."""
+    second core beside the rest of the suite instead of after it. Not in a pytest-xdist
+    worker: every worker collects every test, and the suite's workers hold the cores."""
+    if hasattr(config, "workerinput"):
+        return
     if any(item.name == HASH_SEED_TEST for item in items):
-        out, err = tempfile.TemporaryFile(), tempfile.TemporaryFile()
-        env = {**os.environ, "PYTHONHASHSEED": "12345"}
-        proc = subprocess.Popen([sys.executable, "-c", HASH_SEED_RENDER], env=env,
-                                stdout=out, stderr=err)  # fmt: skip
-        config.stash[_HASH_SEED_RUN] = (proc, out, err)
+        _start_hash_seed_render(config)
 
 
 @pytest.fixture
 def hash_seed_digest(pytestconfig: pytest.Config) -> str:
-    """What the hash-seed render printed (it is waited for here)."""
+    """What the hash-seed render printed (started here if collection did not; waited for)."""
+    if _HASH_SEED_RUN not in pytestconfig.stash:
+        _start_hash_seed_render(pytestconfig)
     proc, out, err = pytestconfig.stash[_HASH_SEED_RUN]
     proc.wait()
     out.seek(0)
