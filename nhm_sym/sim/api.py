@@ -25,6 +25,7 @@ import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -353,7 +354,9 @@ def versions() -> dict[str, str]:
     return out
 
 
+@cache
 def _package_version() -> str:
+    # read once a process: the lookup scans the installed distributions, and every run paid it
     try:
         return importlib.metadata.version("nhm-sym")
     except importlib.metadata.PackageNotFoundError:  # pragma: no cover - a source checkout
