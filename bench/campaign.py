@@ -135,7 +135,7 @@ def _campaign(runs: int, workers: int, t_end: float, scenario: str = "ideal") ->
                     progress=False)  # fmt: skip
     rows = c.rows
     worst = ct.worst_cases(rows)
-    checks = [cp.target_checks(r, r.get("ps", Parameters().ps)) for r in rows]
+    checks = [cp.target_checks(r, r.get("ps", Parameters().ps), scenario) for r in rows]
     return {
         "design": design, "runs": runs, "workers": workers, "t_end": t_end, "wall_s": c.wall_time,
         "runs_per_s": runs / c.wall_time, "runs_per_s_per_core": runs / c.wall_time / workers,
@@ -221,7 +221,14 @@ def markdown(data: dict[str, Any]) -> list[str]:
         f"{w['final_error']['value'] * 1e6:.3g} um (run {w['final_error']['run']}), settling "
         f"{w['settling']['value']:.3f} s, overshoot {w['overshoot']['value'] * 100:.3g} %, "
         f"min pressure {w['min_pressure']['value'] / 1e5:.3g} bar (run "
-        f"{w['min_pressure']['run']}), peak pressure {w['peak_pressure']['value'] / 1e5:.3g} bar.",
+        f"{w['min_pressure']['run']}), peak pressure {w['peak_pressure']['value'] / 1e5:.3g} bar"
+        + (
+            f"; over the last second, pressure ripple {w['ripple']['value'] / 1e5:.3g} bar (run "
+            f"{w['ripple']['run']}), spool jitter {w['jitter_std']['value'] * 1e6:.3g} um (run "
+            f"{w['jitter_std']['run']})."
+            if "ripple" in w
+            else "."
+        ),
         "",
     ]
     if "rig_single" in data:

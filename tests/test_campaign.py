@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import functools
 import math
+from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -25,6 +27,17 @@ INTEGRATOR_SPREAD = 1e-3
 """Relative: the spool peak and lowest pressure of one run under the compiled loop's two
 integrators at rtol 1e-6 (measured up to 2e-5; tests/test_compiled.py holds each to the
 reference simulator)."""
+
+
+def same_row(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
+    """Equal rows, a NaN (a frequency that is not there) equal to a NaN: one made on a
+    worker and pickled back is not the same object as one made here, and NaN != NaN."""
+
+    def same(x: Any, y: Any) -> bool:
+        nan = isinstance(x, float) and isinstance(y, float) and math.isnan(x) and math.isnan(y)
+        return nan or bool(x == y)
+
+    return a.keys() == b.keys() and all(same(a[k], b[k]) for k in a)
 
 
 def test_draws_are_seeded_per_run_and_inside_their_laws() -> None:
@@ -71,11 +84,43 @@ def test_meets_targets() -> None:
         "peak_pressure": 7e6,
     }
     ps = Parameters().ps
-    assert cp.meets_targets(ok, ps)
+    assert cp.meets_targets(ok, ps, "ideal")
     for k, v in (("final_error", 2e-5), ("settling", 0.6), ("overshoot", 0.03),
                  ("min_pressure", 0.5e5), ("peak_pressure", ps - 0.5e5), ("completed", False),
                  ("error", "boom")):  # fmt: skip
-        assert not cp.meets_targets({**ok, k: v}, ps), k
+        assert not cp.meets_targets({**ok, k: v}, ps, "ideal"), k
+    # the scenario, not the columns, says which targets: an ideal row has jitter columns too
+    rig = {**ok, "peak_error": 1e-4, "jitter_step": 1e-7, "jitter_std": 1e-7}
+    assert set(cp.target_checks(rig, ps, "rig")) == {"final_error", "peak_error", "jitter",
+                                                     "pressures"}  # fmt: skip
+    assert set(cp.target_checks(rig, ps, "ideal")) == set(cp.target_checks(ok, ps, "ideal"))
+    with pytest.raises(ParameterError, match="sweep"):
+        cp.target_checks(ok, ps, "sweep")
+
+
+HUNTING_DRAW = 75
+"""Run 75 of seed 0: bulk modulus -20 %, leakage c1 at half, supply +5 %. Our complete
+system hunts there at ~400 Hz in the ideal loop, for the whole run (measured: 406 Hz, a
+chamber pressure's standard deviation ~0.8 bar over the last second)."""
+HUNTING_BAND = (300.0, 500.0)
+"""Hz: where the hunting's dominant line must lie (the command is read at 1 kHz)."""
+HUNTING_RIPPLE = 0.1e5
+"""Pa: a pressure ripple the hunting run exceeds and the nominal run stays far below
+(measured ~1e2 Pa nominal, ~8e4 Pa hunting)."""
+
+
+def test_a_design_that_hunts_in_the_ideal_loop_shows_in_its_rows() -> None:
+    inputs = tuple(dist.draw(0, HUNTING_DRAW + 1)[HUNTING_DRAW].items())
+    nominal = tuple((k, Parameters().value(k)) for k, _ in inputs)
+    spec = cp.CampaignSpec("ideal", 3.0)
+    hunt, calm = cp.run_chunk(spec, [cp.Point(0, "ours", inputs), cp.Point(1, "ours", nominal)])
+    assert set(cp.RIG_METRICS) <= set(hunt)
+    # the step targets do not see it (settling aside, which no ideal run meets: README)
+    checks = cp.target_checks(hunt, dict(inputs)["ps"], "ideal")
+    assert hunt["completed"] and all(v for k, v in checks.items() if k != "settling")
+    assert HUNTING_BAND[0] < hunt["jitter_frequency"] < HUNTING_BAND[1]
+    assert hunt["ripple"] > HUNTING_RIPPLE > 10 * calm["ripple"]
+    assert not (HUNTING_BAND[0] < calm["jitter_frequency"] < HUNTING_BAND[1])
 
 
 def test_same_seed_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
@@ -90,7 +135,7 @@ def test_same_seed_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
            for i, d in enumerate(dist.draw(11, 6))]  # fmt: skip
     here = cp.run_chunk(cp.CampaignSpec("ideal", SHORT), pts)
     for r, h in zip(one.rows, here, strict=True):
-        assert {k: r[k] for k in h} == h
+        assert same_row({k: r[k] for k in h}, h)
     back = ct.read_table(tmp_path / "one.csv")
     assert [r["final_error"] for r in back] == [r["final_error"] for r in one.rows]
     assert all(r["completed"] for r in one.rows) and not any(r["error"] for r in one.rows)
@@ -109,7 +154,7 @@ def test_rig_campaign_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
            for i, d in enumerate(dist.draw(3, 4, "rig"))]  # fmt: skip
     here = cp.run_chunk(cp.CampaignSpec("rig", SHORT), pts)
     for r, h in zip(one.rows, here, strict=True):
-        assert {k: r[k] for k in h} == h
+        assert same_row({k: r[k] for k in h}, h)
     # each run's own noise seed and valve: no two runs read the same
     assert (
         len({r["jitter_std"] for r in one.rows}) == 4
@@ -135,7 +180,8 @@ def test_a_lost_worker_costs_only_its_chunk_and_a_failed_run_is_a_row(tmp_path: 
     assert "ParameterError" in rows[3]["error"] and "beta" in rows[3]["error"]
     assert math.isnan(rows[3]["final_error"]) and rows[3]["completed"] is False
     here = cp.run_chunk(spec, [p for p in pts if p.index != 3])
-    assert [r for r in rows if r["run"] != 3] == here
+    kept = [r for r in rows if r["run"] != 3]
+    assert len(kept) == len(here) and all(map(same_row, kept, here))
 
 
 def test_rank_correlation_and_worst_cases() -> None:

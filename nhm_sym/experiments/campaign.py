@@ -16,11 +16,11 @@ kills worker after worker (Dask's ``allowed-failures``) becomes rows naming that
 Run functions are registered by name in :data:`RUNNERS`: ``ideal`` (the compiled ideal
 loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters), ``rig`` (the
 compiled sampled loop, :mod:`nhm_sym.sim.compiled_sampled`, under the ``rig`` preset with
-the drawn plant parameters, valve bandwidth and noise seed; its rows add
-:data:`RIG_METRICS`), ``sweep`` (the sweep's relative friction and leakage deviations
-through :func:`~nhm_sym.experiments.runs.run_step`) and ``rig_grid`` (the rig grid of
-:mod:`~nhm_sym.experiments.rig_sweep`: friction, leakage, valve bandwidth and sample rate
-under the spec's scenario, measured by the rig targets' metrics).
+the drawn plant parameters, valve bandwidth and noise seed); the rows of both add
+:data:`RIG_METRICS` to the step metrics. ``sweep`` (the sweep's relative friction and
+leakage deviations through :func:`~nhm_sym.experiments.runs.run_step`) and ``rig_grid``
+(the rig grid of :mod:`~nhm_sym.experiments.rig_sweep`: friction, leakage, valve bandwidth
+and sample rate under the spec's scenario, measured by the rig targets' metrics).
 """
 
 from __future__ import annotations
@@ -83,7 +83,7 @@ against the scheduler's ~1 ms per task, short enough that a lost worker costs li
 METRICS: tuple[str, ...] = tuple(f.name for f in fields(StepMetrics))
 """The metric columns, every field of :class:`~nhm_sym.experiments.metrics.StepMetrics`."""
 RIG_METRICS: tuple[str, ...] = tuple(f.name for f in fields(RigMetrics) if f.name != "step")
-"""The further columns of a ``rig`` campaign: the rest of
+"""The further columns of an ``ideal`` or ``rig`` campaign: the rest of
 :class:`~nhm_sym.experiments.metrics.RigMetrics` (a frequency that is not there is NaN)."""
 
 
@@ -125,12 +125,19 @@ def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
 Metrics = dict[str, Any]
 
 
+def _oscillating(m: RigMetrics) -> Metrics:
+    """The step metrics and, over the last second, the oscillation metrics of one run."""
+    extra = {k: _plain(v) for k, v in asdict(m).items() if k != "step"}
+    return {**asdict(m.step), **extra}
+
+
 def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     actual = plant_parameters(dict(point.inputs))
     plant = sim.designs()[point.design].plants[0]
     r = compiled.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual,
                           integrator=spec.integrator)  # fmt: skip
-    return asdict(step_metrics(r, output_of(point.design))), r.stop_reason
+    # the rig's oscillation metrics too: a design that hunts in the ideal loop shows there
+    return _oscillating(rig_metrics(r, output_of(point.design), STEP)), r.stop_reason
 
 
 def _run_rig(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
@@ -139,9 +146,7 @@ def _run_rig(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     plant = sim.designs()[point.design].plants[0]
     scenario = scenario_of(spec, int(x["noise_seed"]))
     r = compiled_sampled.simulate(plant, point.design, STEP, scenario, actual=actual)
-    m = rig_metrics(r, output_of(point.design), STEP)
-    extra = {k: _plain(v) for k, v in asdict(m).items() if k != "step"}
-    return {**asdict(m.step), **extra}, r.stop_reason
+    return _oscillating(rig_metrics(r, output_of(point.design), STEP)), r.stop_reason
 
 
 def _plain(v: Any) -> float | bool:
@@ -179,7 +184,7 @@ def metric_columns(runner: str) -> tuple[str, ...]:
     """The metric columns of a campaign run by ``runner``."""
     if runner == "rig_grid":
         return tuple(f.name for f in fields(RigPointMetrics))
-    return METRICS + RIG_METRICS if runner == "rig" else METRICS
+    return METRICS + RIG_METRICS if runner in ("ideal", "rig") else METRICS
 
 
 def _row(point: Point, m: Metrics | None, stop: str | None, error: str,
@@ -187,7 +192,7 @@ def _row(point: Point, m: Metrics | None, stop: str | None, error: str,
     metrics = m if m is not None else {k: math.nan for k in metric_columns(runner)}
     if m is None:
         metrics["completed"] = False
-        if runner == "rig":
+        if runner in ("ideal", "rig"):
             metrics["limit_cycle"] = False
     return {"run": point.index, "design": point.design, **dict(point.inputs), **metrics,
             "stop_reason": stop or "", "error": error}  # fmt: skip
@@ -274,15 +279,17 @@ def _workers(workers: int | None) -> int:
     return workers
 
 
-def target_checks(row: Mapping[str, Any], ps: float) -> dict[str, bool]:
+def target_checks(row: Mapping[str, Any], ps: float, scenario: str) -> dict[str, bool]:
     """Each step target for one run (``ps``: its supply pressure, Pa): issue 5's for an
-    ideal run; issue 12's rig targets for a rig run (a row with jitter columns), with the
-    final error read at the last sample (one noisy sample: stricter than the targets' mean
-    over the last 0.5 s)."""
+    ``ideal`` run; issue 12's rig targets for a ``rig`` run, with the final error read at
+    the last sample (one noisy sample: stricter than the targets' mean over the last
+    0.5 s)."""
+    if scenario not in ("ideal", "rig"):
+        raise ParameterError(f"targets: scenario = {scenario!r}; known: ['ideal', 'rig']")
     ran = bool(row["completed"]) and not row["error"]
     pressures = (ran and PRESSURE_CLEARANCE < row["min_pressure"]
                  and row["peak_pressure"] < ps - PRESSURE_CLEARANCE)  # fmt: skip
-    if "jitter_step" in row:
+    if scenario == "rig":
         return {
             "final_error": ran and row["final_error"] <= RIG_FINAL_ERROR,
             "peak_error": ran and row["peak_error"] <= RIG_PEAK_ERROR,
@@ -298,9 +305,9 @@ def target_checks(row: Mapping[str, Any], ps: float) -> dict[str, bool]:
     }
 
 
-def meets_targets(row: Mapping[str, Any], ps: float) -> bool:
+def meets_targets(row: Mapping[str, Any], ps: float, scenario: str) -> bool:
     """Whether a run met every step target of :func:`target_checks`."""
-    return all(target_checks(row, ps).values())
+    return all(target_checks(row, ps, scenario).values())
 
 
 @dataclass(frozen=True)
@@ -370,6 +377,6 @@ def campaign(
     table = []
     for r, d in zip(rows, draws, strict=True):
         ps = d.get("ps", Parameters().ps)
-        table.append({**r, "seed": seed, "meets_targets": meets_targets(r, ps)})
+        table.append({**r, "seed": seed, "meets_targets": meets_targets(r, ps, scenario)})
     wall = time.perf_counter() - started
     return Campaign(design, seed, names, tuple(table), wall, workers, scenario)

@@ -35,8 +35,11 @@ WORST: dict[str, str] = {
     "peak_pressure": "max",
     "min_pressure": "min",
     "max_spool": "max",
+    "jitter_std": "max",
+    "ripple": "max",
 }
-"""Which end of each metric is the worst."""
+"""Which end of each metric is the worst (the step metrics, then the spool's and the
+pressures' oscillation over the last second)."""
 
 _TEXT = ("design", "stop_reason", "error")
 _BOOL = ("completed", "meets_targets", "limit_cycle")
@@ -117,7 +120,7 @@ def rank_correlations(
 DISPLAY: dict[str, tuple[float, str]] = {
     "final_error": (1e6, "um"), "settling": (1.0, "s"), "overshoot": (100.0, "%"),
     "peak_error": (1e3, "mm"), "peak_pressure": (1e-5, "bar"), "min_pressure": (1e-5, "bar"),
-    "max_spool": (1e3, "mm"),
+    "max_spool": (1e3, "mm"), "jitter_std": (1e3, "mm"), "ripple": (1e-5, "bar"),
 }  # fmt: skip
 """Metric -> (factor, unit) it is printed and plotted in."""
 
@@ -147,7 +150,7 @@ def campaign_report(
 
         written += plot_campaign(rows, c.inputs, out_dir, stem.name)
     met = sum(bool(r["meets_targets"]) for r in rows)
-    checks = [target_checks(r, r.get("ps", Parameters().ps)) for r in rows]
+    checks = [target_checks(r, r.get("ps", Parameters().ps), scenario) for r in rows]
     each = ", ".join(f"{k} {sum(c[k] for c in checks) / len(rows):.1%}" for k in checks[0])
     failed = [r for r in rows if r["error"]]
     stopped = [r for r in rows if not r["error"] and r["stop_reason"]]

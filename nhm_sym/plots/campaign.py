@@ -30,7 +30,8 @@ def plot_campaign(
     import matplotlib.pyplot as plt
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    fig, axes = plt.subplots(2, 4, figsize=(14, 6))
+    n_rows = -(-len(WORST) // 3)
+    fig, axes = plt.subplots(n_rows, 3, figsize=(12, 3 * n_rows))
     for ax, m in zip(axes.flat, WORST, strict=False):
         scale, unit = DISPLAY[m]
         v = np.array([r[m] for r in rows], dtype=float) * scale
@@ -40,7 +41,8 @@ def plot_campaign(
             ax.axvline(_TARGETS[m] * scale, color="C3", ls="--", label="target")
             ax.legend(fontsize=7)
         ax.set_xlabel(f"{m} ({unit})")
-    axes.flat[-1].axis("off")
+    for ax in axes.flat[len(WORST) :]:
+        ax.axis("off")
     met = sum(bool(r["meets_targets"]) for r in rows)
     fig.suptitle(f"{len(rows)} runs; {met} ({met / max(len(rows), 1):.1%}) meet every target")
     fig.tight_layout()
