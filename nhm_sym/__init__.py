@@ -12,7 +12,7 @@ Examples
 ['u1']
 """
 
-from .backstep import ChainSpec, Design, Robust, Step, derive
+from .backstep import ChainSpec, Design, Step, derive
 from .catalog import FUNCTION_NAMES, function_spec, function_specs
 from .checked import evaluate
 from .controller import Controller
@@ -30,6 +30,7 @@ from .errors import (
 from .generated import load
 from .params import Parameters
 from .plant import Plant, nhm_plant, reduced_plant, state_space
+from .robust import Robust
 from .signals import RampHoldSignal, SineSignal, StepSignal
 from .sim import SimulationResult, simulate
 

@@ -12,8 +12,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from nhm_sym.backstep import ChainSpec, InputModes, Projection, Robust, Step, derive
+from nhm_sym.backstep import ChainSpec, InputModes, Step, derive
 from nhm_sym.errors import DesignError
+from nhm_sym.robust import Projection, Robust
 
 x1, x2, x3 = sp.symbols("x1 x2 x3", real=True)
 u, th, zeta = sp.symbols("u theta zeta", real=True)

@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 from nhm_sym import catalog, generated, sim
-from nhm_sym.backstep import ChainSpec, Design, Robust, Step, derive
+from nhm_sym.backstep import ChainSpec, Design, Step, derive
 from nhm_sym.designs import DESIGNS, DesignEntry, paper, paper_specs, register
 from nhm_sym.designs.registry import design_entry, families
 from nhm_sym.emit.casadi import casadi_function
@@ -26,6 +26,7 @@ from nhm_sym.emit.spec import FunctionSpec
 from nhm_sym.errors import DesignError
 from nhm_sym.params import Parameters
 from nhm_sym.plant import reduced_plant
+from nhm_sym.robust import Robust
 from nhm_sym.signals import StepSignal
 from nhm_sym.symbols import U, Z, sym
 from nhm_sym.testing.cbuild import build_library

@@ -17,8 +17,9 @@ from collections.abc import Mapping
 
 import sympy as sp
 
-from ..backstep import AdaptationLaw, ChainSpec, Design, Form, Robust, Step, derive, smooth_signs
+from ..backstep import ChainSpec, Design, Step, derive
 from ..plant import P, Plant, nhm_plant, reduced_plant
+from ..robust import AdaptationLaw, Form, Robust, smooth_signs
 from ..symbols import NOMINAL, U, Z, sym
 from .gains import Gain, gain_symbols
 

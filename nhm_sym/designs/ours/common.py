@@ -27,8 +27,9 @@ from collections.abc import Mapping
 
 import sympy as sp
 
-from ...backstep import Design, InputModes, Projection, Robust
+from ...backstep import Design, InputModes
 from ...plant import P, Plant
+from ...robust import Projection, Robust
 from ...symbols import NOMINAL, U, sym
 from ..gains import Gain
 

@@ -37,11 +37,12 @@ from __future__ import annotations
 
 import sympy as sp
 
-from ...backstep import ChainSpec, Design, Robust, Step, derive
+from ...backstep import ChainSpec, Design, Step, derive
 from ...errors import DesignError
 from ...params import Parameters
 from ...plant import P, nhm_plant, reduced_plant
 from ...rig_gains import RigLimits, rig_gains
+from ...robust import Robust
 from ...symbols import NOMINAL, SignedSqrt, U, Z, sym
 from ..gains import Gain, gain_symbols
 from .common import VALVE_MODES, bias, saturate
