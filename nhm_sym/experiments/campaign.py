@@ -55,6 +55,7 @@ from .runs import STEP, T_END, output_of, run_step
 from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, TARGET_SETTLING
 
 __all__ = [
+    "CAMPAIGN_SCENARIOS",
     "DEFAULT_CHUNK",
     "METRICS",
     "RIG_INTERVAL",
@@ -82,6 +83,9 @@ against the scheduler's ~1 ms per task, short enough that a lost worker costs li
 
 METRICS: tuple[str, ...] = tuple(f.name for f in fields(StepMetrics))
 """The metric columns, every field of :class:`~nhm_sym.experiments.metrics.StepMetrics`."""
+CAMPAIGN_SCENARIOS: tuple[str, ...] = ("ideal", "rig")
+"""What ``campaign`` runs: its rows hold the step and the oscillation metrics and are
+checked against that scenario's targets (the sweep's runners are the engine's only)."""
 RIG_METRICS: tuple[str, ...] = tuple(f.name for f in fields(RigMetrics) if f.name != "step")
 """The further columns of an ``ideal`` or ``rig`` campaign: the rest of
 :class:`~nhm_sym.experiments.metrics.RigMetrics` (a frequency that is not there is NaN)."""
@@ -184,7 +188,7 @@ def metric_columns(runner: str) -> tuple[str, ...]:
     """The metric columns of a campaign run by ``runner``."""
     if runner == "rig_grid":
         return tuple(f.name for f in fields(RigPointMetrics))
-    return METRICS + RIG_METRICS if runner in ("ideal", "rig") else METRICS
+    return METRICS + RIG_METRICS if runner in CAMPAIGN_SCENARIOS else METRICS
 
 
 def _row(point: Point, m: Metrics | None, stop: str | None, error: str,
@@ -192,7 +196,7 @@ def _row(point: Point, m: Metrics | None, stop: str | None, error: str,
     metrics = m if m is not None else {k: math.nan for k in metric_columns(runner)}
     if m is None:
         metrics["completed"] = False
-        if runner in ("ideal", "rig"):
+        if runner in CAMPAIGN_SCENARIOS:
             metrics["limit_cycle"] = False
     return {"run": point.index, "design": point.design, **dict(point.inputs), **metrics,
             "stop_reason": stop or "", "error": error}  # fmt: skip
@@ -284,8 +288,9 @@ def target_checks(row: Mapping[str, Any], ps: float, scenario: str) -> dict[str,
     ``ideal`` run; issue 12's rig targets for a ``rig`` run, with the final error read at
     the last sample (one noisy sample: stricter than the targets' mean over the last
     0.5 s)."""
-    if scenario not in ("ideal", "rig"):
-        raise ParameterError(f"targets: scenario = {scenario!r}; known: ['ideal', 'rig']")
+    if scenario not in CAMPAIGN_SCENARIOS:
+        known = list(CAMPAIGN_SCENARIOS)
+        raise ParameterError(f"targets: scenario = {scenario!r}; known: {known}")
     ran = bool(row["completed"]) and not row["error"]
     pressures = (ran and PRESSURE_CLEARANCE < row["min_pressure"]
                  and row["peak_pressure"] < ps - PRESSURE_CLEARANCE)  # fmt: skip
@@ -353,8 +358,9 @@ def campaign(
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
-    if scenario not in RUNNERS or scenario in ("sweep", "rig_grid"):
-        raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: ['ideal', 'rig']")
+    if scenario not in CAMPAIGN_SCENARIOS:
+        known = list(CAMPAIGN_SCENARIOS)
+        raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: {known}")
     started = time.perf_counter()
     draws = draw(seed, runs, scenario)
     names = tuple(u.name for u in applicable(scenario))
