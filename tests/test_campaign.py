@@ -6,7 +6,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Mapping
-from dataclasses import replace
+from dataclasses import asdict, replace
 from pathlib import Path
 from typing import Any
 
@@ -18,7 +18,10 @@ from nhm_sym.errors import ParameterError
 from nhm_sym.experiments import campaign as cp
 from nhm_sym.experiments import campaign_table as ct
 from nhm_sym.experiments import distributions as dist
+from nhm_sym.experiments.metrics import rig_metrics
+from nhm_sym.experiments.runs import STEP, output_of
 from nhm_sym.params import Parameters
+from nhm_sym.sim import compiled
 from nhm_sym.testing.faults import kill_worker_once
 
 SHORT = 0.2
@@ -99,28 +102,39 @@ def test_meets_targets() -> None:
 
 
 HUNTING_DRAW = 75
-"""Run 75 of seed 0: bulk modulus -20 %, leakage c1 at half, supply +5 %. Our complete
-system hunts there at ~400 Hz in the ideal loop, for the whole run (measured: 406 Hz, a
-chamber pressure's standard deviation ~0.8 bar over the last second)."""
+"""Run 75 of seed 0: bulk modulus -20 %, leakage c1 at half, supply +5 %. With its drive
+loop at 2.5 L2 (``L3 = W4 = 200``) our complete system hunted there at ~400 Hz in the
+ideal loop for the whole run (406 Hz, a chamber pressure's standard deviation ~0.8 bar
+over the last second): the friction PI pair, too lightly damped. At 5 L2 it holds."""
 HUNTING_BAND = (300.0, 500.0)
-"""Hz: where the hunting's dominant line must lie (the command is read at 1 kHz)."""
+"""Hz: where that hunting's dominant line lay (the command is read at 1 kHz)."""
 HUNTING_RIPPLE = 0.1e5
-"""Pa: a pressure ripple the hunting run exceeds and the nominal run stays far below
-(measured ~1e2 Pa nominal, ~8e4 Pa hunting)."""
+"""Pa: the hunting run's pressure ripple was ~8e4 Pa; a held run is far below (~1e2 Pa)."""
 
 
-def test_a_design_that_hunts_in_the_ideal_loop_shows_in_its_rows() -> None:
+def test_ideal_rows_carry_their_runs_oscillation_metrics_and_ours_holds() -> None:
     inputs = tuple(dist.draw(0, HUNTING_DRAW + 1)[HUNTING_DRAW].items())
     nominal = tuple((k, Parameters().value(k)) for k, _ in inputs)
     spec = cp.CampaignSpec("ideal", 3.0)
-    hunt, calm = cp.run_chunk(spec, [cp.Point(0, "ours", inputs), cp.Point(1, "ours", nominal)])
-    assert set(cp.RIG_METRICS) <= set(hunt)
-    # the step targets do not see it (settling aside, which no ideal run meets: README)
-    checks = cp.target_checks(hunt, dict(inputs)["ps"], "ideal")
-    assert hunt["completed"] and all(v for k, v in checks.items() if k != "settling")
-    assert HUNTING_BAND[0] < hunt["jitter_frequency"] < HUNTING_BAND[1]
-    assert hunt["ripple"] > HUNTING_RIPPLE > 10 * calm["ripple"]
-    assert not (HUNTING_BAND[0] < calm["jitter_frequency"] < HUNTING_BAND[1])
+    rows = cp.run_chunk(spec, [cp.Point(0, "ours", inputs), cp.Point(1, "ours", nominal)])
+    for row, x in zip(rows, (inputs, nominal), strict=True):
+        # the row is the run's metrics, step and oscillation, computed here independently
+        r = compiled.simulate("full_lugre", "ours", STEP, cp.scenario_of(spec),
+                              actual=dist.plant_parameters(dict(x)))  # fmt: skip
+        m = rig_metrics(r, output_of("ours"), STEP)
+        here = {**asdict(m.step), "jitter_step": m.jitter_step, "jitter_std": m.jitter_std,
+                "jitter_frequency": m.jitter_frequency, "ripple": m.ripple,
+                "limit_cycle": m.limit_cycle, "cycle_frequency": m.cycle_frequency,
+                "saturation": m.saturation}  # fmt: skip
+        here = {k: math.nan if v is None else v for k, v in here.items()}
+        assert set(here) == set(cp.METRICS + cp.RIG_METRICS)
+        assert same_row({k: row[k] for k in here}, here)
+        checks = cp.target_checks(row, dict(x)["ps"], "ideal")
+        # settling aside, which no ideal run of the complete system meets (README)
+        assert row["completed"] and all(v for k, v in checks.items() if k != "settling")
+        assert not HUNTING_BAND[0] < row["jitter_frequency"] < HUNTING_BAND[1]
+        assert row["ripple"] < HUNTING_RIPPLE
+        assert not row["limit_cycle"]
 
 
 def test_same_seed_same_table_on_one_or_two_workers(tmp_path: Path) -> None:

@@ -90,11 +90,17 @@ def preload_force(params: Parameters, creep_pressure: float = CREEP_PRESSURE) ->
 GAINS: dict[str, Gain] = {
     "L1": Gain(40.0, "1/s", "position loop: twice the reference filter's a = 20 rad/s"),
     "L2": Gain(80.0, "1/s", "velocity loop: 2 L1"),
-    "L3": Gain(200.0, "1/s", "drive loop (zeta, the springs' and dampers' pull): 2.5 L2"),
+    "L3": Gain(
+        400.0,
+        "1/s",
+        "drive loop (zeta, the springs' and dampers' pull): 5 L2; it damps the friction "
+        "PI pair (real part -L3/2): at 2.5 L2 that pair, -102 +- 2811j, hunted at ~400 Hz "
+        "in the Monte Carlo draws of soft oil with leakage and supply off nominal",
+    ),
     "L4": Gain(1000.0, "1/s", "force loop: half the hydraulic natural frequency, 2143 rad/s"),
     "W2": Gain(40.0, "rad/s", "e1-e2 coupling frequency: = L1"),
     "W3": Gain(80.0, "rad/s", "e2-e3 coupling frequency: = L2"),
-    "W4": Gain(200.0, "rad/s", "e3-e4 coupling frequency: = L3"),
+    "W4": Gain(400.0, "rad/s", "e3-e4 coupling frequency: = L3"),
     "L5": Gain(40.0, "1/s", "squeeze loop: = L1, the cylinders move together as fast as x"),
     "L6": Gain(100.0, "1/s", "squeeze velocity loop: 2.5 L5, as the reduced design's L2"),
     "L7": Gain(1000.0, "1/s", "squeeze force loop: = L4"),
@@ -111,7 +117,7 @@ GAINS: dict[str, Gain] = {
         4.72e5,
         "N s/m",
         "FhatM' = gFM e3; PI pair with the drive row at sqrt(gFM phi_M) = 2.8e3 rad/s, "
-        "error-system poles -102 +- 2811j: stiff against piston friction (tuned on "
+        "error-system poles -209 +- 2827j: stiff against piston friction (tuned on "
         "LuGre; the integral corner 2.4 L1, gFM = 1.7e3, left 0.11 mm of peak error)",
     ),
     "gFS": Gain(
