@@ -36,6 +36,13 @@ RIG_DESIGN = "ours_rig"
 """The complete system on the rig: our rig design of it, on the full LuGre plant."""
 BIG_RUNS = 10_000
 """The large campaigns' runs (issue 17), run in full, not extrapolated."""
+SCALING_RUNS = 2000
+"""Ideal runs of the 1- and 2-worker rows: a cluster's start (a few seconds) is then a
+small part of each row, as in any campaign worth a cluster."""
+RIG_SCALING_RUNS = 400
+"""Rig runs of the 1- and 2-worker rows (a rig run costs several ideal ones)."""
+HEAP_RUNS = 400
+"""Ideal runs of each side of the worker-environment A/B (one worker)."""
 
 RUN_TARGET = 0.020
 """s, issue 17: a 3 s run of the complete system in the ideal loop."""
@@ -147,20 +154,45 @@ def _campaign(runs: int, workers: int, t_end: float, scenario: str = "ideal") ->
     }  # fmt: skip
 
 
+def _heap_ab(runs: int, t_end: float, rounds: int) -> dict[str, Any]:
+    """One worker's campaign with :data:`~nhm_sym.experiments.campaign.WORKER_ENVIRON` and
+    without it (Dask's own worker environment), alternated ``rounds`` times; the best wall
+    of each."""
+    saved = dict(cp.WORKER_ENVIRON)
+    walls: dict[str, list[float]] = {"with": [], "without": []}
+    try:
+        for _ in range(rounds):
+            for side in ("without", "with"):
+                cp.WORKER_ENVIRON.clear()
+                for k in saved:  # Dask's nanny copies them into this process: not inherited
+                    os.environ.pop(k, None)
+                if side == "with":
+                    cp.WORKER_ENVIRON.update(saved)
+                c = cp.campaign(DESIGN, runs, seed=0, t_end=t_end, workers=1, progress=False)
+                walls[side].append(c.wall_time)
+    finally:
+        cp.WORKER_ENVIRON.clear()
+        cp.WORKER_ENVIRON.update(saved)
+    best = {k: min(v) for k, v in walls.items()}
+    return {"runs": runs, "rounds": rounds, "environ": saved, "with_s": best["with"],
+            "without_s": best["without"], "ratio": best["without"] / best["with"]}  # fmt: skip
+
+
 def measure(quick: bool) -> dict[str, Any]:
     """Every row; ``quick``: short runs, few of them (the smoke run)."""
     t_end = 0.3 if quick else 3.0
     load0 = os.getloadavg()[0]
     out: dict[str, Any] = {"single": _single(t_end, 3 if quick else 10)}
-    n = 8 if quick else 400
+    n = 8 if quick else SCALING_RUNS
     out["scaling"] = [_campaign(n, w, t_end) for w in (1, 2)]
+    out["heap"] = _heap_ab(4 if quick else HEAP_RUNS, t_end, 1 if quick else 2)
     out["big"] = _campaign(16 if quick else BIG_RUNS, 2, t_end)
     out["rig_single"] = _rig_single(t_end, 2 if quick else 5)
     if quick:  # one small rig campaign stands for every row: the smoke run stays short
         out["rig_scaling"] = [_campaign(4, 2, t_end, "rig")]
         out["rig_big"] = dict(out["rig_scaling"][0])
     else:
-        out["rig_scaling"] = [_campaign(n, w, t_end, "rig") for w in (1, 2)]
+        out["rig_scaling"] = [_campaign(RIG_SCALING_RUNS, w, t_end, "rig") for w in (1, 2)]
         out["rig_big"] = _campaign(BIG_RUNS, 2, t_end, "rig")
     out["load_average"] = [load0, os.getloadavg()[0]]
     out["quick"] = quick
@@ -213,6 +245,7 @@ def markdown(data: dict[str, Any]) -> list[str]:
         f"{big['workers']} workers: **{wall:.0f} s** (target for 10,000 < {BIG_TARGET:.0f} "
         f"s: {'met' if wall * 10000 / big['runs'] < BIG_TARGET else 'missed'}).",
         "",
+        *_heap_markdown(data),
         f"The {big['runs']}-run campaign (seed 0, every uncertain input drawn): "
         f"{big['meets_every_target']:.1%} of runs meet every step target ("
         + ", ".join(f"{k} {v:.1%}" for k, v in big["meets_each_target"].items())
@@ -234,6 +267,20 @@ def markdown(data: dict[str, Any]) -> list[str]:
     if "rig_single" in data:
         lines += _rig_markdown(data)
     return lines
+
+
+def _heap_markdown(data: dict[str, Any]) -> list[str]:
+    if "heap" not in data:
+        return []
+    h = data["heap"]
+    env = ", ".join(f"`{k}={v}`" for k, v in h["environ"].items())
+    return [
+        f"The local workers' environment ({env}, `campaign.WORKER_ENVIRON`): {h['runs']} "
+        f"ideal runs on one worker took {h['with_s']:.2f} s with it and {h['without_s']:.2f} s "
+        f"in Dask's own worker environment (best of {h['rounds']} each, alternated): "
+        f"{h['ratio']:.2f}x.",
+        "",
+    ]
 
 
 def _rig_markdown(data: dict[str, Any]) -> list[str]:

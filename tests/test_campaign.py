@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import math
+import os
 from collections.abc import Mapping
 from dataclasses import asdict, replace
 from pathlib import Path
@@ -177,6 +178,32 @@ def test_rig_campaign_same_table_on_one_or_two_workers(tmp_path: Path) -> None:
     back = ct.read_table(tmp_path / "one.csv")
     assert [r["saturation"] for r in back] == [r["saturation"] for r in one.rows]
     assert all(r["completed"] for r in one.rows) and not any(r["error"] for r in one.rows)
+
+
+def _environ(keys: tuple[str, ...]) -> dict[str, str | None]:
+    return {k: os.environ.get(k) for k in keys}
+
+
+def test_local_workers_start_in_the_campaigns_environment(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The variables glibc reads at a process's start are in each local worker's
+    environment (set after its start they would do nothing), next to Dask's own."""
+    # Dask's nanny also writes them into this process's environment, where a worker
+    # would inherit them whatever the cluster was told: start without them
+    for k in cp.WORKER_ENVIRON:
+        monkeypatch.delenv(k, raising=False)
+    client, cluster = cp._client(1, None)
+    try:
+        keys = (*cp.WORKER_ENVIRON, "MALLOC_TRIM_THRESHOLD_")
+        seen = list(client.run(_environ, keys).values())
+    finally:
+        client.close()
+        cluster.close()
+    assert len(seen) == 1
+    assert {k: seen[0][k] for k in cp.WORKER_ENVIRON} == cp.WORKER_ENVIRON
+    # Dask's trim setting stays: ours only keeps mid-sized arrays on the heap
+    assert seen[0]["MALLOC_TRIM_THRESHOLD_"] is not None
 
 
 def test_a_lost_worker_costs_only_its_chunk_and_a_failed_run_is_a_row(tmp_path: Path) -> None:

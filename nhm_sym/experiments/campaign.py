@@ -61,6 +61,7 @@ __all__ = [
     "RIG_INTERVAL",
     "RIG_METRICS",
     "RUNNERS",
+    "WORKER_ENVIRON",
     "Campaign",
     "CampaignSpec",
     "Point",
@@ -80,6 +81,14 @@ than CVODES restarted per sample and within the tolerances its tests state of it
 DEFAULT_CHUNK = 20
 """Runs per Dask task: a few tenths of a second of work each for the ideal loop, long
 against the scheduler's ~1 ms per task, short enough that a lost worker costs little."""
+
+WORKER_ENVIRON: dict[str, str] = {"MALLOC_MMAP_THRESHOLD_": str(16 * 2**20)}
+"""Set in each local worker's environment before it starts. Dask sets glibc's trim
+threshold for its workers (``distributed.nanny.pre-spawn-environ``), and setting it also
+fixes glibc's mmap threshold at 128 KiB: every array of a run above that (its states on
+the output grid, a few hundred KB) would be a fresh mapping, faulted in page by page and
+unmapped again. Up to 16 MiB they stay on the heap (BENCHMARKS.md measures the cost).
+A user's own cluster (``scheduler``) keeps its workers' settings."""
 
 METRICS: tuple[str, ...] = tuple(f.name for f in fields(StepMetrics))
 """The metric columns, every field of :class:`~nhm_sym.experiments.metrics.StepMetrics`."""
@@ -220,12 +229,15 @@ ChunkFn = Callable[[CampaignSpec, Sequence[Point]], list[dict[str, Any]]]
 
 
 def _client(workers: int, scheduler: str | None) -> tuple[Any, Any]:
+    import dask
     from dask.distributed import Client, LocalCluster  # the engine's only import of Dask
 
     if scheduler is not None:
         return Client(scheduler), None
-    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=":0", silence_logs=logging.ERROR)  # fmt: skip
+    environ = {f"distributed.nanny.pre-spawn-environ.{k}": v for k, v in WORKER_ENVIRON.items()}
+    with dask.config.set(environ):
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=":0", silence_logs=logging.ERROR)  # fmt: skip
     return Client(cluster), cluster
 
 
