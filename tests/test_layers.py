@@ -13,7 +13,17 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "nhm_sym"
 
-BUILD = ("backstep", "catalog", "designs", "emit", "observer", "plant", "robust", "symbols")
+BUILD = (
+    "backstep",
+    "catalog",
+    "designs",
+    "emit",
+    "input_modes",
+    "observer",
+    "plant",
+    "robust",
+    "symbols",
+)
 """Stages that derive and emit (sympy): modules named so, or packages of that name."""
 
 RUN = (

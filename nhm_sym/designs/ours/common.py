@@ -12,7 +12,7 @@ both visible here:
   docs/errata.md#what-deriving-and-simulating-the-papers-design-showed).
 - Both valve modes are kept (``Max(u, 0)``/``Min(u, 0)`` of the plant): the engine
   derives the last step in the mode ``u >= 0`` and selects the mode by the sign of the
-  solution (:class:`~nhm_sym.backstep.InputModes`), so the law uses the true input gain
+  solution (:class:`~nhm_sym.input_modes.InputModes`), so the law uses the true input gain
   ``d e_last'/du`` of whichever mode the spool is in, never ``1/g93``.
 
 Everything the model leaves out (the deviations ``fC_i``, ``fc_i``, the LuGre bristle
@@ -27,7 +27,8 @@ from collections.abc import Mapping
 
 import sympy as sp
 
-from ...backstep import Design, InputModes
+from ...backstep import Design
+from ...input_modes import InputModes
 from ...plant import P, Plant
 from ...robust import Projection, Robust
 from ...symbols import NOMINAL, U, sym
