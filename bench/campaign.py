@@ -18,6 +18,7 @@ import statistics
 import time
 from dataclasses import replace
 from typing import Any
+from unittest import mock
 
 import numpy as np
 
@@ -160,19 +161,14 @@ def _heap_ab(runs: int, t_end: float, rounds: int) -> dict[str, Any]:
     of each."""
     saved = dict(cp.WORKER_ENVIRON)
     walls: dict[str, list[float]] = {"with": [], "without": []}
-    try:
-        for _ in range(rounds):
-            for side in ("without", "with"):
-                cp.WORKER_ENVIRON.clear()
-                for k in saved:  # Dask's nanny copies them into this process: not inherited
-                    os.environ.pop(k, None)
-                if side == "with":
-                    cp.WORKER_ENVIRON.update(saved)
+    for _ in range(rounds):
+        for side in ("without", "with"):
+            for k in saved:  # Dask's nanny copies them into this process: not inherited
+                os.environ.pop(k, None)
+            with mock.patch.dict(cp.WORKER_ENVIRON, {} if side == "without" else saved,
+                                 clear=True):  # fmt: skip
                 c = cp.campaign(DESIGN, runs, seed=0, t_end=t_end, workers=1, progress=False)
-                walls[side].append(c.wall_time)
-    finally:
-        cp.WORKER_ENVIRON.clear()
-        cp.WORKER_ENVIRON.update(saved)
+            walls[side].append(c.wall_time)
     best = {k: min(v) for k, v in walls.items()}
     return {"runs": runs, "rounds": rounds, "environ": saved, "with_s": best["with"],
             "without_s": best["without"], "ratio": best["without"] / best["with"]}  # fmt: skip

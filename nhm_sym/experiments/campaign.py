@@ -229,8 +229,8 @@ ChunkFn = Callable[[CampaignSpec, Sequence[Point]], list[dict[str, Any]]]
 
 
 def _client(workers: int, scheduler: str | None) -> tuple[Any, Any]:
-    import dask
-    from dask.distributed import Client, LocalCluster  # the engine's only import of Dask
+    import dask  # the engine's only imports of Dask: here and in run_points
+    from dask.distributed import Client, LocalCluster
 
     if scheduler is not None:
         return Client(scheduler), None
