@@ -27,7 +27,8 @@ from nhm_sym.experiments import campaign as cp
 from nhm_sym.experiments import campaign_table as ct
 from nhm_sym.experiments.runs import STEP, TARGET_CASE
 from nhm_sym.params import Parameters
-from nhm_sym.sim import compiled, compiled_sampled
+from nhm_sym.sim.compiled.continuous import compile_continuous
+from nhm_sym.sim.compiled.sampled import compile_sampled
 
 __all__ = ["DESIGN", "measure", "markdown"]
 
@@ -78,26 +79,26 @@ def _rig_single(t_end: float, reps: int) -> dict[str, Any]:
                    progress=False)  # fmt: skip
     ros2 = replace(base, interval="ros2")
     t0 = time.perf_counter()
-    compiled_sampled.prepare(plant, RIG_DESIGN, STEP, ros2)
+    compile_sampled(sim.prepare(plant, RIG_DESIGN, STEP, ros2))
     first = time.perf_counter() - t0
-    compiled_sampled.prepare(plant, RIG_DESIGN, STEP, base)
+    compile_sampled(sim.prepare(plant, RIG_DESIGN, STEP, base))
 
     def run(sc: sim.Scenario) -> Any:
-        return compiled_sampled.simulate_sampled(plant, RIG_DESIGN, STEP, sc, **TARGET_CASE)
+        return sim.simulate(plant, RIG_DESIGN, STEP, sc, backend="compiled", **TARGET_CASE)
 
     r_wall, r_cpu, r = _timed(lambda: run(ros2), reps)
     c_wall, c_cpu, c = _timed(lambda: run(base), reps)
     p_wall, p_cpu, p = _timed(
-        lambda: sim.simulate_sampled(plant, RIG_DESIGN, STEP, base, **TARGET_CASE), 1
+        lambda: sim.simulate(plant, RIG_DESIGN, STEP, base, backend="python", **TARGET_CASE), 1
     )
-    same = all(np.array_equal(getattr(p.result, k), getattr(c.result, k))
+    same = all(np.array_equal(getattr(p, k), getattr(c, k))
                for k in ("t", "states", "estimates", "inputs"))  # fmt: skip
     return {
         "design": RIG_DESIGN, "t_end": t_end, "reps": reps, "build_or_load_s": first,
         "ros2_s": r_wall, "ros2_cpu_s": r_cpu, "compiled_s": c_wall, "compiled_cpu_s": c_cpu,
         "python_s": p_wall, "python_cpu_s": p_cpu, "ratio": p_cpu / c_cpu,
-        "ros2_ratio": c_cpu / r_cpu, "backend": r.result.meta.get("backend"),
-        "identical": same, "samples": len(r.result.t),
+        "ros2_ratio": c_cpu / r_cpu, "backend": r.meta.get("backend"),
+        "identical": same, "samples": len(r.t),
     }  # fmt: skip
 
 
@@ -105,20 +106,20 @@ def _single(t_end: float, reps: int) -> dict[str, Any]:
     plant = sim.designs()[DESIGN].plants[0]
     scenario = sim.Scenario(t_end=t_end, spool_limit=Parameters().xv_max, progress=False)
     t0 = time.perf_counter()
-    compiled.compiled_loop(plant, DESIGN, STEP, scenario)
+    compile_continuous(sim.prepare(plant, DESIGN, STEP, scenario))
     first = time.perf_counter() - t0  # compile (cache miss) or load (cache hit)
     total, cpu, integ, setup = [], [], [], []
     for _ in range(reps):
         t0, c0 = time.perf_counter(), time.process_time()
-        r = compiled.simulate(plant, DESIGN, STEP, scenario, **TARGET_CASE)
+        r = sim.simulate(plant, DESIGN, STEP, scenario, backend="compiled", **TARGET_CASE)
         total.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
         integ.append(r.stats.wall_time)
         setup.append(r.stats.setup_time)
-    compiled.compiled_loop(plant, DESIGN, STEP, scenario, integrator="cvodes")
+    compile_continuous(sim.prepare(plant, DESIGN, STEP, scenario), "cvodes")
     cv_wall, cv_cpu, cv = _timed(
-        lambda: compiled.simulate(
-            plant, DESIGN, STEP, scenario, integrator="cvodes", **TARGET_CASE
+        lambda: sim.simulate(
+            plant, DESIGN, STEP, scenario, backend="compiled", integrator="cvodes", **TARGET_CASE
         ),
         max(3, reps // 3),
     )

@@ -40,7 +40,7 @@ import numpy as np
 
 from nhm_sym import equilibrium, experiments, generated, sim
 from nhm_sym.controller import Controller, default_start
-from nhm_sym.controller_ref import SampledPlant
+from nhm_sym.controller_ref import HeldPlant
 from nhm_sym.emit.casadi import casadi_function
 from nhm_sym.emit.spec import FunctionSpec
 from nhm_sym.params import Parameters
@@ -96,7 +96,7 @@ def _mid_motion(family: str) -> dict[str, Any]:
     x0 = experiments.initial_state(ours, **experiments.TARGET_CASE)
     if x0 is None:
         x0 = equilibrium.hold_equilibrium(lugre, actual, experiments.STEP.initial).x
-    plant = SampledPlant(lugre, actual, DT, x0, Parameters().xv_max)
+    plant = HeldPlant(lugre, actual, DT, x0, Parameters().xv_max)
     names = sim.function_info(sim.designs()[ours].controller).inputs[0].elements
     setpoint = experiments.STEP.initial + experiments.STEP.amplitude
     y0 = plant.measure(names)

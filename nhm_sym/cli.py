@@ -2,7 +2,7 @@
 campaign | rig-table | fmu | analyze | targets | demo``.
 
 This module only builds the parser and dispatches to the subcommands' handlers
-(:mod:`nhm_sym.commands`, which says what each one calls).
+(:mod:`nhm_sym.reporting.commands`, which says what each one calls).
 
 Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
 ``nhm-sym: error: <message>``), 2 on a usage error (including an option that what was
@@ -16,24 +16,24 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
-from . import scenario_args
-from .commands import (
+from .reporting import scenario_args
+from .reporting.commands import (
     PROG,
     REFERENCE_FLAGS,
     RUN_FAILED,
-    _cmd_analyze,
-    _cmd_campaign,
-    _cmd_demo,
-    _cmd_derive,
-    _cmd_figures,
-    _cmd_fmu,
-    _cmd_generate,
-    _cmd_rig_table,
-    _cmd_simulate,
-    _cmd_sweep,
-    _cmd_targets,
-    _manifest_section,
-    _UsageError,
+    UsageError,
+    cmd_analyze,
+    cmd_campaign,
+    cmd_demo,
+    cmd_derive,
+    cmd_figures,
+    cmd_fmu,
+    cmd_generate,
+    cmd_rig_table,
+    cmd_simulate,
+    cmd_sweep,
+    cmd_targets,
+    manifest_section,
 )
 
 __all__ = ["PROG", "RUN_FAILED", "build_parser", "main"]
@@ -43,11 +43,11 @@ def _add_targets(sub: Any) -> None:
     """The ``targets`` subcommand's options: the designs and the scenario."""
     p = sub.add_parser("targets", help="the rig targets (and ideal's) of designs, measured")
     p.add_argument("--design", action="append", default=[],
-                   choices=list(_manifest_section("designs")) or None,
+                   choices=list(manifest_section("designs")) or None,
                    help="a design (repeatable; default: the rig targets' designs, "
                         "nhm_sym.experiments.rig_targets.TARGET_DESIGNS)")  # fmt: skip
     scenario_args.add_scenario_arguments(p, default="rig")
-    p.set_defaults(handler=_cmd_targets)
+    p.set_defaults(handler=cmd_targets)
 
 
 def _add_analyze(sub: Any) -> None:
@@ -56,7 +56,7 @@ def _add_analyze(sub: Any) -> None:
     p.add_argument(
         "--design",
         default="ours_reduced",
-        help=f"{', '.join(_manifest_section('designs'))} (default: ours_reduced)",
+        help=f"{', '.join(manifest_section('designs'))} (default: ours_reduced)",
     )
     p.add_argument("--scenario", choices=scenario_args.SCENARIO_NAMES, default=None,
                    help="analyse a sampled preset's loop (rig: its rate, delay, valve and "
@@ -85,13 +85,13 @@ def _add_analyze(sub: Any) -> None:
         help="also the stability limits in rate, delay and valve bandwidth",
     )
     p.add_argument("--bode", metavar="PNG", default=None, help="write each loop's Bode plot")
-    p.set_defaults(handler=_cmd_analyze)
+    p.set_defaults(handler=cmd_analyze)
 
 
 def _plants_help() -> str:
     """The plants, recommended first: the LuGre plants, then the Coulomb-sign ones."""
     # a scenario with a servo valve picks each plant's *_valve twin itself
-    plants = {n: e for n, e in _manifest_section("plants").items() if not n.endswith("_valve")}
+    plants = {n: e for n, e in manifest_section("plants").items() if not n.endswith("_valve")}
     lugre = [n for n, e in plants.items() if e.get("friction") == "lugre"]
     rest = [n for n in plants if n not in lugre]
     return (
@@ -102,7 +102,7 @@ def _plants_help() -> str:
 
 
 def _designs_help() -> str:
-    designs = _manifest_section("designs")
+    designs = manifest_section("designs")
     fits = "; ".join(f"{n} on {', '.join(d['plants'])}" for n, d in designs.items())
     return f"{fits}; or none (open loop, spool held); default: paper_reduced"
 
@@ -161,7 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
     p = sub.add_parser("derive", help="derive a design and print its table")
-    designs = _manifest_section("designs")
+    designs = manifest_section("designs")
     families = sorted({d["family"] for d in designs.values()})
     p.add_argument(
         "--design",
@@ -170,24 +170,24 @@ def build_parser() -> argparse.ArgumentParser:
         help=f"a design ({', '.join(designs) or 'see the registry'}) or a family "
         f"({', '.join(families)}); a design's whole family is derived (default: paper)",
     )
-    p.set_defaults(handler=_cmd_derive)
+    p.set_defaults(handler=cmd_derive)
 
     p = sub.add_parser("generate", help="generate CasADi and C code into DIR")
     p.add_argument("--out", metavar="DIR", default="generated", help="output directory")
-    p.set_defaults(handler=_cmd_generate)
+    p.set_defaults(handler=cmd_generate)
 
     p = sub.add_parser("simulate", help="closed-loop simulation (default: the paper's three cases)")
     _add_simulate_options(p)
     scenario_args.add_scenario_arguments(p)
-    p.set_defaults(handler=_cmd_simulate)
+    p.set_defaults(handler=cmd_simulate)
 
     p = sub.add_parser("rig-table", help="every design under each rig effect: CSV and markdown")
     p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
-    p.set_defaults(handler=_cmd_rig_table)
+    p.set_defaults(handler=cmd_rig_table)
 
     p = sub.add_parser("figures", help="write the figures' data into DIR")
     p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
-    p.set_defaults(handler=_cmd_figures)
+    p.set_defaults(handler=cmd_figures)
 
     p = sub.add_parser(
         "sweep", help="robustness grid of our designs (friction x leakage), CSV and figures"
@@ -218,11 +218,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--no-figures", action="store_true", help="only the grid: no comparison figures, targets"
     )
     p.add_argument("--design", action="append", default=[],
-                   choices=list(_manifest_section("designs")) or None,
+                   choices=list(manifest_section("designs")) or None,
                    help="a design to sweep (repeatable; the names simulate takes; "
                         "default: ours_reduced and ours, with comparison figures and "
                         "targets)")  # fmt: skip
-    p.set_defaults(handler=_cmd_sweep)
+    p.set_defaults(handler=cmd_sweep)
 
     p = sub.add_parser(
         "campaign", help="Monte Carlo runs over every uncertain input on Dask: table, figures"
@@ -249,7 +249,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
                         "(default, fast) or CVODES")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
-    p.set_defaults(handler=_cmd_campaign)
+    p.set_defaults(handler=cmd_campaign)
 
     p = sub.add_parser(
         "fmu", help="build FMI 2.0 FMUs of the plants (ME + CS) and the controllers (CS) into DIR"
@@ -261,7 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--design", action="append", default=None, help="one design's controller (repeatable)"
     )
     p.add_argument("--cc", default="cc", help="C compiler (default: cc)")
-    p.set_defaults(handler=_cmd_fmu)
+    p.set_defaults(handler=cmd_fmu)
 
     _add_analyze(sub)
     _add_targets(sub)
@@ -269,7 +269,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"
     )
-    p.set_defaults(handler=_cmd_demo)
+    p.set_defaults(handler=cmd_demo)
 
     return parser
 
@@ -319,7 +319,7 @@ def main(argv: list[str] | None = None) -> int:
     handler: Callable[[argparse.Namespace], int] = args.handler
     try:
         return handler(args)
-    except _UsageError as exc:
+    except UsageError as exc:
         print(f"{PROG}: error: {exc}", file=sys.stderr)
         return 2
     except Exception as exc:

@@ -31,11 +31,11 @@ from typing import Any
 
 import numpy as np
 
-from . import checked, equilibrium, generated, sim
+from . import checked, equilibrium, generated, manifest
 from .errors import DomainError, GenerationError, NhmError, ParameterError, ShapeError
 from .params import Parameters
 from .rig_gains import RigLimits
-from .sim.ruled import limited_gains
+from .sim.gain_rules import limited_gains
 
 __all__ = [
     "DEFAULT_RATE",
@@ -110,7 +110,7 @@ def _prefix(design: str) -> str:
 
 def _law(design: str) -> str:
     _prefix(design)
-    return sim.designs()[design].controller
+    return manifest.designs()[design].controller
 
 
 def _sources(design: str) -> dict[str, bytes]:
@@ -169,7 +169,7 @@ def build_library(
 def struct_fields(design: str, creal: Any, constants: int) -> list[tuple[str, Any]]:
     """The C struct's members in order, as ctypes fields (the header's typedef), the law's
     hoisted struct last as ``p`` and ``c`` (``constants`` reals: at least 1, as in C)."""
-    info = sim.function_info(_law(design))
+    info = manifest.function_info(_law(design))
     n_ref = info.input("r").size
     n_d = info.input("dhat").size
     return [
@@ -221,11 +221,11 @@ def _view(field: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
 def default_start(design: str, params: Parameters | None = None) -> np.ndarray:
     """The law's state where the simulator starts ``design``: the hold at 0 (the preloaded
     hold for a law with an internal preload ``Fpre``), on the law's own plant."""
-    info = sim.function_info(_law(design))
-    d = sim.designs()[design]
-    functions = [sim.plants()[p] for p in d.plants]
+    info = manifest.function_info(_law(design))
+    d = manifest.designs()[design]
+    functions = [manifest.plants()[p] for p in d.plants]
     states = info.inputs[0].elements
-    fits = [f for f in functions if sim.function_info(f).inputs[0].elements == states]
+    fits = [f for f in functions if manifest.function_info(f).inputs[0].elements == states]
     if not fits:
         raise GenerationError(f"{d.controller}: no plant of design {design!r} has its state vector")
     defaults = dict(zip(info.params.elements, info.defaults, strict=True))
@@ -293,12 +293,12 @@ class Controller:
                 raise ParameterError(f"{self.prefix}: {name} = {value!r} must be finite and > 0")
         self.dt, self.rate = float(dt), float(rate)
         self._params = params
-        self.info = sim.function_info(self.law)
+        self.info = manifest.function_info(self.law)
         nominal = params or Parameters()
         valve = {"valve_bandwidth": nominal.f_v, "valve_damping": nominal.zeta_v}
         limits = rig or RigLimits(sample_rate=1.0 / self.dt, delay=1, **valve)
-        gains = limited_gains(sim.designs()[design], limits, nominal, gains)
-        self.p = sim.param_vector(self.info, nominal, gains)
+        gains = limited_gains(manifest.designs()[design], limits, nominal, gains)
+        self.p = manifest.param_vector(self.info, nominal, gains)
         checked.check_params(self.law, self.info.params.elements, self.p,
                              generated.entry(self.law)["source"])  # fmt: skip
         if precision not in PRECISIONS:

@@ -7,7 +7,7 @@ from the manifest's estimate bounds (not the C's expressions), the same rules fo
 update order, the projection and the anti-windup. It is the reference the C is checked
 against sample by sample.
 
-:class:`SampledPlant` is a plant between samples: CasADi's CVODES over one sample with
+:class:`HeldPlant` is a plant between samples: CasADi's CVODES over one sample with
 the spool held, for closed-loop runs of a sampled controller.
 """
 
@@ -17,15 +17,15 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-import casadi as ca
 import numpy as np
 import scipy.linalg
 
-from . import generated, sim
+from . import generated, manifest
 from .errors import DomainError, ParameterError
 from .params import Parameters
+from .sim.sampled.interval import held_input_cvodes
 
-__all__ = ["ReferenceController", "SampledPlant", "companion", "estimate_bounds"]
+__all__ = ["ReferenceController", "HeldPlant", "companion", "estimate_bounds"]
 
 PLANT_RTOL = 1e-8
 """CVODES relative tolerance between samples. Two controllers compared on one run read the
@@ -50,8 +50,8 @@ def estimate_bounds(design: str, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     Signed estimates (ours): ``+-`` the parameter the manifest's ``estimate_bounds`` names
     (tests check those names against the derived projections). The paper's: ``[0, inf)``.
     """
-    d = sim.designs()[design]
-    info = sim.function_info(d.controller)
+    d = manifest.designs()[design]
+    info = manifest.function_info(d.controller)
     names = info.input("dhat").elements
     if d.bounds:
         return np.zeros(len(names)), np.full(len(names), np.inf)
@@ -65,15 +65,15 @@ class ReferenceController:
 
     def __init__(self, design: str, dt: float, p: np.ndarray, rate: float, y0: np.ndarray):
         self.design = design
-        self.law = generated.load(sim.designs()[design].controller)
-        info = sim.function_info(sim.designs()[design].controller)
+        self.law = generated.load(manifest.designs()[design].controller)
+        info = manifest.function_info(manifest.designs()[design].controller)
         self.p = np.asarray(p, dtype=float)
         n = info.input("r").size
         self.phi = scipy.linalg.expm(companion(n, rate) * dt)
         self.lower, self.upper = estimate_bounds(design, self.p)
         params = dict(zip(info.params.elements, self.p, strict=True))
         # our laws clip the spools to the stroke; the paper's have no limit
-        self.u_max = params["xv_max"] if not sim.designs()[design].bounds else np.inf
+        self.u_max = params["xv_max"] if not manifest.designs()[design].bounds else np.inf
         self.dt = dt
         self.ref = np.zeros(n)
         self.ref[0] = y0[0]
@@ -102,7 +102,7 @@ class ReferenceController:
 
 
 @dataclass
-class SampledPlant:
+class HeldPlant:
     """``plant`` (an emitted plant name) held at a spool over each ``dt``, from ``x0``.
 
     ``params`` are the plant's actual parameters (perturbed as the run wants); the spool
@@ -116,16 +116,11 @@ class SampledPlant:
     spool_limit: float
 
     def __post_init__(self) -> None:
-        info = sim.function_info(self.plant)
+        info = manifest.function_info(self.plant)
         self.names = info.inputs[0].elements
-        self.pp = sim.param_vector(info, self.params)
-        f = generated.load(self.plant)
-        x = ca.MX.sym("x", len(self.names))
-        u = ca.MX.sym("u", info.input("u").size)
-        pp = ca.MX.sym("p", self.pp.size)
-        ode = {"x": x, "p": ca.vertcat(u, pp), "ode": f(x, u, pp)}
+        self.pp = manifest.param_vector(info, self.params)
         opts = {"reltol": PLANT_RTOL, "abstol": PLANT_ATOL, "show_eval_warnings": False}
-        self._F = ca.integrator("F", "cvodes", ode, 0.0, self.dt, opts)
+        self._F = held_input_cvodes(info, "F", opts, period=self.dt)
         self.x = np.array(self.x0, dtype=float)
         if self.x.size != len(self.names):
             raise ParameterError(f"{self.plant}: x0 needs {len(self.names)} values")

@@ -13,14 +13,11 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
 import sympy as sp
 
+from .chain import ChainResult, ChainSpec
 from .errors import DesignError
-
-if TYPE_CHECKING:  # the engine imports this module: its types only for the checker
-    from .backstep import ChainResult, ChainSpec
 
 __all__ = ["InputModes", "in_mode", "mode_gains"]
 

@@ -42,7 +42,7 @@ interval's start, middle and end, the inputs there): on the error it is exactly 
 degree-4 Taylor polynomial of that exponential, relative error ``(w dt)^5 / 120`` per
 step, and it contracts every error mode for ``w dt < RK4_LIMIT`` at any damping in
 ``(0, 1]``. The default (``DEFAULT_BANDWIDTH_RATIO`` of the run side's
-:mod:`nhm_sym.sim.velocity`, 5 % of the rate) is far inside it. A matrix exponential of
+:mod:`nhm_sym.sim.sampled.velocity`, 5 % of the rate) is far inside it. A matrix exponential of
 the parameters cannot be printed as C; RK4 can.
 """
 

@@ -17,12 +17,12 @@ from nhm_sym import sim
 from nhm_sym.analysis import limits
 from nhm_sym.analysis import linear as la
 from nhm_sym.analysis.loopmap import Sampling, build, sampling_of
-from nhm_sym.analysis.report import resolve_sampling
 from nhm_sym.cli import main
 from nhm_sym.errors import DomainError, ParameterError
+from nhm_sym.manifest import function_info, load_function, param_vector
 from nhm_sym.params import Parameters
+from nhm_sym.reporting.analysis import resolve_sampling
 from nhm_sym.signals import StepSignal
-from nhm_sym.sim.functions import function_info, load_function, param_vector
 
 FD_REL_STEP = 1e-5
 """Central-difference step per state, as a fraction of its scale (the map works near

@@ -16,7 +16,7 @@ import pytest
 import scipy.linalg
 
 from nhm_sym.errors import ParameterError, ShapeError
-from nhm_sym.sim.bdf2 import STATUS, Bdf2, build
+from nhm_sym.sim.compiled.bdf2 import STATUS, Bdf2, build
 
 A = np.array([[-50.0, 2000.0, 0, 0], [-2000.0, -50.0, 0, 0], [0, 0, -1.0, 0.5], [0, 0, 0, -0.1]])
 """A lightly damped fast mode (-50 +- 2000i, 88.6 degrees from the negative real axis, outside

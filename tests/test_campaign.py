@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from nhm_sym import sim
 from nhm_sym.cli import main
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments import campaign as cp
@@ -22,7 +23,6 @@ from nhm_sym.experiments import distributions as dist
 from nhm_sym.experiments.metrics import rig_metrics
 from nhm_sym.experiments.runs import STEP, output_of
 from nhm_sym.params import Parameters
-from nhm_sym.sim import compiled
 from nhm_sym.testing.faults import kill_worker_once
 
 SHORT = 0.2
@@ -120,8 +120,8 @@ def test_ideal_rows_carry_their_runs_oscillation_metrics_and_ours_holds() -> Non
     rows = cp.run_chunk(spec, [cp.Point(0, "ours", inputs), cp.Point(1, "ours", nominal)])
     for row, x in zip(rows, (inputs, nominal), strict=True):
         # the row is the run's metrics, step and oscillation, computed here independently
-        r = compiled.simulate("full_lugre", "ours", STEP, cp.scenario_of(spec),
-                              actual=dist.plant_parameters(dict(x)))  # fmt: skip
+        r = sim.simulate("full_lugre", "ours", STEP, cp.scenario_of(spec), backend="compiled",
+                         actual=dist.plant_parameters(dict(x)))  # fmt: skip
         m = rig_metrics(r, output_of("ours"), STEP)
         here = {**asdict(m.step), "jitter_step": m.jitter_step, "jitter_std": m.jitter_std,
                 "jitter_frequency": m.jitter_frequency, "ripple": m.ripple,

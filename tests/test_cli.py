@@ -7,8 +7,8 @@ import pathlib
 import numpy as np
 import pytest
 
-from nhm_sym import commands
 from nhm_sym.cli import RUN_FAILED, main
+from nhm_sym.reporting import commands
 
 
 def test_help_exits_zero(capsys: pytest.CaptureFixture[str]) -> None:
@@ -115,7 +115,7 @@ def test_derive_takes_a_design_name_and_derives_its_family(
         asked.append(family)
         return ""
 
-    monkeypatch.setattr(commands, "_load", lambda command: derive)
+    monkeypatch.setattr(commands, "load", lambda command: derive)
     assert main(["derive", "--design", "ours_reduced"]) == 0
     assert main(["derive", "--design", "paper"]) == 0
     assert asked == ["ours", "paper"]
@@ -167,7 +167,7 @@ def test_campaign_choices_are_the_library_s() -> None:
     import argparse
 
     from nhm_sym.cli import build_parser
-    from nhm_sym.sim.compiled import INTEGRATORS
+    from nhm_sym.sim.compiled.continuous import INTEGRATORS
     from nhm_sym.sim.scenario import INTERVALS
 
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))

@@ -1,4 +1,4 @@
-"""The compiled closed loop (:mod:`nhm_sym.sim.compiled`) against :func:`nhm_sym.sim.simulate`.
+"""The compiled continuous loop (:mod:`nhm_sym.sim.compiled.continuous`) against the Python one.
 
 The reference is today's simulator (``solve_ivp``'s LSODA over the CasADi loop), an
 independent integrator over an independent evaluation of the same emitted functions.
@@ -6,16 +6,22 @@ independent integrator over an independent evaluation of the same emitted functi
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 import pytest
 
 from nhm_sym import sim
 from nhm_sym.errors import ParameterError
+from nhm_sym.experiments.paper_cases import PAPER_CASES, Case
 from nhm_sym.experiments.runs import STEP
 from nhm_sym.params import Parameters
-from nhm_sym.sim import compiled
-from nhm_sym.sim.bdf2 import Bdf2
+from nhm_sym.sim.compiled import cache, continuous
+from nhm_sym.sim.compiled.bdf2 import Bdf2
 from nhm_sym.sim.result import GROUPS
+
+COMPILED = partial(sim.simulate, backend="compiled")
+"""The compiled continuous loop (backend ``continuous-compiled``)."""
 
 AGREEMENT = 1e-2
 """Largest deviation of any signal from the reference, relative to that signal's range over
@@ -59,11 +65,11 @@ def _same_end(a: sim.SimulationResult, b: sim.SimulationResult) -> None:
     assert a.t.shape == b.t.shape and np.array_equal(a.t[:-1], b.t[:-1])
 
 
-@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
-@pytest.mark.parametrize("case", sim.PAPER_CASES, ids=lambda c: c.label)
-def test_paper_cases_agree(case: sim.Case, integrator: str) -> None:
+@pytest.mark.parametrize("integrator", continuous.INTEGRATORS)
+@pytest.mark.parametrize("case", PAPER_CASES, ids=lambda c: c.label)
+def test_paper_cases_agree(case: Case, integrator: str) -> None:
     kw = {"leakage": case.leakage, "friction": case.friction, "adaptive": case.adaptive}
-    a = compiled.simulate("reduced_lugre", "paper_reduced", integrator=integrator, **kw)
+    a = COMPILED("reduced_lugre", "paper_reduced", integrator=integrator, **kw)
     b = sim.simulate("reduced_lugre", "paper_reduced", **kw)
     _same_end(a, b)
     dev = _deviation(a, b)
@@ -71,30 +77,30 @@ def test_paper_cases_agree(case: sim.Case, integrator: str) -> None:
     assert a.meta["backend"] == "compiled" and a.meta["method"] == integrator
 
 
-@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
+@pytest.mark.parametrize("integrator", continuous.INTEGRATORS)
 @pytest.mark.parametrize("design", ["ours", "ours_reduced"])
 def test_our_designs_agree(design: str, integrator: str) -> None:
     plant = sim.designs()[design].plants[0]
     kw = {"friction": 0.2, "leakage": 0.1, "integrator": integrator}
     short = sim.Scenario(t_end=OURS_HORIZON, spool_limit=1e-3, rtol=TIGHT_RTOL, progress=False)
-    a = compiled.simulate(plant, design, STEP, short, **kw)
+    a = COMPILED(plant, design, STEP, short, **kw)
     kw.pop("integrator")
     b = sim.simulate(plant, design, STEP, short, **kw)
     assert a.completed and b.completed
     dev = _deviation(a, b)
     assert max(dev.values()) < AGREEMENT, dev
     full = sim.Scenario(t_end=3.0, spool_limit=1e-3, rtol=TIGHT_RTOL, progress=False)
-    a = compiled.simulate(plant, design, STEP, full, integrator=integrator, **kw)
+    a = COMPILED(plant, design, STEP, full, integrator=integrator, **kw)
     b = sim.simulate(plant, design, STEP, full, **kw)
     out = sim.designs()[design].output
     assert a.completed and b.completed
     assert float(np.max(np.abs(a[out] - b[out]))) < POSITION_ATOL
 
 
-@pytest.mark.parametrize("integrator", compiled.INTEGRATORS)
+@pytest.mark.parametrize("integrator", continuous.INTEGRATORS)
 def test_an_early_stop_is_located_like_the_reference(integrator: str) -> None:
     # +300 % leakage: the paper's law runs piston 1 into its stop at once
-    a = compiled.simulate("reduced_lugre", "paper_reduced", leakage=3.0, integrator=integrator)
+    a = COMPILED("reduced_lugre", "paper_reduced", leakage=3.0, integrator=integrator)
     b = sim.simulate("reduced_lugre", "paper_reduced", leakage=3.0)
     assert a.stop_reason is not None and "end stop" in a.stop_reason
     assert a.stop_time == pytest.approx(b.stop_time, abs=sim.DEFAULT_SAMPLE_TIME)
@@ -104,10 +110,10 @@ def test_sampled_plant_parameters_reach_the_plant_only() -> None:
     # a different bulk modulus changes the run; giving it through `actual` equals the
     # default route for the nominal values
     scenario = sim.Scenario(t_end=0.05, progress=False)
-    base = compiled.simulate("reduced_lugre", "paper_reduced", STEP, scenario)
-    same = compiled.simulate("reduced_lugre", "paper_reduced", STEP, scenario,
+    base = COMPILED("reduced_lugre", "paper_reduced", STEP, scenario)
+    same = COMPILED("reduced_lugre", "paper_reduced", STEP, scenario,
                              actual=Parameters())  # fmt: skip
-    soft = compiled.simulate("reduced_lugre", "paper_reduced", STEP, scenario,
+    soft = COMPILED("reduced_lugre", "paper_reduced", STEP, scenario,
                              actual=Parameters(beta=0.5 * Parameters().beta))  # fmt: skip
     assert np.array_equal(base.states, same.states)
     assert not np.allclose(base.states, soft.states)
@@ -115,22 +121,24 @@ def test_sampled_plant_parameters_reach_the_plant_only() -> None:
 
 def test_bad_arguments_are_refused() -> None:
     with pytest.raises(ParameterError, match="actual"):
-        compiled.simulate(friction=0.1, actual=Parameters())
+        COMPILED(friction=0.1, actual=Parameters())
     with pytest.raises(ParameterError, match="leakage"):
-        compiled.simulate(leakage=float("nan"))
+        COMPILED(leakage=float("nan"))
     with pytest.raises(ParameterError, match="needs a design"):
-        compiled.compiled_loop("reduced_lugre", None)
+        COMPILED("reduced_lugre", None)
     with pytest.raises(ParameterError, match="integrator = 'rk4'"):
-        compiled.simulate(integrator="rk4")
+        COMPILED(integrator="rk4")
 
 
 def test_the_cache_is_reused(tmp_path: pytest.TempPathFactory) -> None:
     # the loop's outputs are shared; each integrator keeps its own file beside them
     for integrator, pattern in (("bdf2", "_bdf2_*.so"), ("cvodes", "_cvodes_*.casadi")):
-        cl = compiled.compiled_loop("reduced_lugre", "paper_reduced", integrator=integrator)
+        cl = continuous.compiled_loop(
+            "nhm_reduced_plant_lugre", "paper_reduced", integrator=integrator
+        )
         stem = f"nhm_cl_{cl.key}"
-        assert (compiled.cache_dir() / f"{stem}_out.casadi").exists()
-        kept = list(compiled.cache_dir().glob(stem + pattern))
+        assert (cache.cache_dir() / f"{stem}_out.casadi").exists()
+        kept = list(cache.cache_dir().glob(stem + pattern))
         assert kept
         if isinstance(cl.integrator, Bdf2):
             assert cl.integrator.lib in kept

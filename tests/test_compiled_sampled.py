@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from functools import partial
 
 import casadi as ca
 import numpy as np
@@ -20,8 +21,7 @@ from nhm_sym.errors import DesignError, ParameterError
 from nhm_sym.experiments.runs import STEP, TARGET_CASE
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
-from nhm_sym.sim import compiled_sampled as cs
-from nhm_sym.sim.sampled_function import _rint
+from nhm_sym.sim.compiled.sampled_function import _rint
 
 AGREEMENT_REL = 1e-12
 """Largest accepted difference of a signal between the two loops, relative to that signal's
@@ -30,6 +30,11 @@ commands, readings) are identical on this machine; an output no sample feeds bac
 virtual law) is compiled C against CasADi's interpreter, which may round one operation
 differently (1 ulp of a pressure set point, ~1e-16 relative). A different operation, a
 reading quantized differently, a sample out of place is off by far more."""
+
+PYTHON = partial(sim.simulate, backend="python")
+"""The Python sampled loop (backend ``sampled-python``)."""
+COMPILED = partial(sim.simulate, backend="compiled")
+"""The compiled sampled loop (backend ``sampled-compiled``)."""
 
 SIGNALS = ("t", "states", "estimates", "inputs", "errors", "virtual", "reference")
 
@@ -44,8 +49,9 @@ NO_VALVE_2K = sim.Scenario(
 """2 kHz, no delay, the rig's sensors, no valve model."""
 
 
-def _agree(a: sim.SampledRun, b: sim.SampledRun) -> None:
-    ra, rb = a.result, b.result
+def _agree(ra: sim.SimulationResult, rb: sim.SimulationResult) -> None:
+    a, b = ra.samples, rb.samples
+    assert a is not None and b is not None
     assert ra.stop_reason == rb.stop_reason
     assert ra.stop_time == rb.stop_time
     assert ra.completed == rb.completed and ra.failed == rb.failed
@@ -58,10 +64,10 @@ def _agree(a: sim.SampledRun, b: sim.SampledRun) -> None:
             assert np.all(np.abs(x - y) <= AGREEMENT_REL * scale), name
 
 
-def _both(design: str, scenario: sim.Scenario) -> tuple[sim.SampledRun, sim.SampledRun]:
+def _both(design: str, scenario: sim.Scenario) -> tuple[sim.SimulationResult, sim.SimulationResult]:
     plant = sim.designs()[design].plants[0]
-    a = sim.simulate_sampled(plant, design, STEP, scenario, **TARGET_CASE)
-    b = cs.simulate_sampled(plant, design, STEP, scenario, **TARGET_CASE)
+    a = PYTHON(plant, design, STEP, scenario, **TARGET_CASE)
+    b = COMPILED(plant, design, STEP, scenario, **TARGET_CASE)
     return a, b
 
 
@@ -69,21 +75,21 @@ def _both(design: str, scenario: sim.Scenario) -> tuple[sim.SampledRun, sim.Samp
 @pytest.mark.parametrize("scenario", [RIG, NO_VALVE_2K], ids=["rig", "2kHz-no-valve"])
 def test_compiled_rig_loop_is_the_python_loop(design: str, scenario: sim.Scenario) -> None:
     a, b = _both(design, replace(scenario, t_end=1.0))
-    assert b.result.meta["backend"] == "compiled"  # the compiled loop ran, no fallback
-    assert a.result.completed
+    assert b.meta["backend"] == "compiled"  # the compiled loop ran, no fallback
+    assert a.completed
     _agree(a, b)
 
 
 def test_three_second_rig_run_of_the_complete_system() -> None:
     a, b = _both("ours", RIG)
-    assert b.result.meta["backend"] == "compiled"
+    assert b.meta["backend"] == "compiled"
     _agree(a, b)
 
 
 @pytest.mark.parametrize("design", ["paper", "paper_reduced"])
 def test_a_run_that_stops_stops_where_the_python_loop_does(design: str) -> None:
     a, b = _both(design, RIG)
-    assert a.result.stop_reason and "end stop" in a.result.stop_reason
+    assert a.stop_reason and "end stop" in a.stop_reason
     _agree(a, b)
 
 
@@ -91,8 +97,8 @@ def test_an_event_is_cut_on_the_compiled_trajectory(capsys: pytest.CaptureFixtur
     # the paper's full design at 2 kHz: p2 reaches zero early on; past it CVODES fails, and
     # the compiled loop hands the run to the Python loop
     a, b = _both("paper", replace(NO_VALVE_2K, t_end=0.1))
-    assert a.result.stop_reason and "pressure p2 below zero" in a.result.stop_reason
-    assert b.result.meta["compiled_fallback"] == "cvodes failed"
+    assert a.stop_reason and "pressure p2 below zero" in a.stop_reason
+    assert b.meta["compiled_fallback"] == "cvodes failed"
     assert "Input 0" not in capsys.readouterr().err  # CasADi's dump of the failed call dropped
     _agree(a, b)
     # the paper's reduced design runs piston 1 into its stop; ended in the sample interval
@@ -100,13 +106,13 @@ def test_an_event_is_cut_on_the_compiled_trajectory(capsys: pytest.CaptureFixtur
     # nothing past the event and cuts it itself (where the interval is follows the
     # start's last bits: it is found from the Python loop's run)
     a, _ = _both("paper_reduced", replace(NO_VALVE_2K, t_end=1.0))
-    assert a.result.stop_reason and "end stop" in a.result.stop_reason
-    assert a.result.stop_time is not None
+    assert a.stop_reason and "end stop" in a.stop_reason
+    assert a.stop_time is not None
     period = 1.0 / NO_VALVE_2K.control_rate
-    t_end = math.ceil(a.result.stop_time / period) * period
+    t_end = math.ceil(a.stop_time / period) * period
     a, b = _both("paper_reduced", replace(NO_VALVE_2K, t_end=t_end))
-    assert b.result.meta["backend"] == "compiled"
-    assert a.result.stop_reason and "end stop" in a.result.stop_reason
+    assert b.meta["backend"] == "compiled"
+    assert a.stop_reason and "end stop" in a.stop_reason
     _agree(a, b)
 
 
@@ -116,10 +122,10 @@ def test_a_spool_at_its_stop_is_the_python_loops_run() -> None:
     sc = replace(RIG, t_end=0.3, spool_limit=None)
     ref = StepSignal(amplitude=0.03, rate=200.0)
     plant = sim.designs()["ours"].plants[0]
-    a = sim.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)
-    b = cs.simulate_sampled(plant, "ours", ref, sc, **TARGET_CASE)
-    assert "a spool at its stop at sample" in str(b.result.meta["compiled_fallback"])
-    xv = b.result.states[:, [b.result.names["states"].index(n) for n in ("xv1", "xv2")]]
+    a = PYTHON(plant, "ours", ref, sc, **TARGET_CASE)
+    b = COMPILED(plant, "ours", ref, sc, **TARGET_CASE)
+    assert "a spool at its stop at sample" in str(b.meta["compiled_fallback"])
+    xv = b.states[:, [b.names["states"].index(n) for n in ("xv1", "xv2")]]
     assert np.max(np.abs(xv)) == Parameters().xv_max  # set onto the stop by the impact rule
     _agree(a, b)
 
@@ -127,8 +133,10 @@ def test_a_spool_at_its_stop_is_the_python_loops_run() -> None:
 def test_delay_and_quantization_of_pressures() -> None:
     sc = replace(NO_VALVE_2K, t_end=0.3, delay=2, pressure_step=0.01e5)
     a, b = _both("ours_reduced", sc)
-    assert b.result.meta["backend"] == "compiled"
-    assert np.allclose(a.measured[:, -1] / 0.01e5, np.rint(a.measured[:, -1] / 0.01e5))
+    assert b.meta["backend"] == "compiled"
+    assert np.allclose(
+        a.samples.measured[:, -1] / 0.01e5, np.rint(a.samples.measured[:, -1] / 0.01e5)
+    )
     _agree(a, b)
 
 
@@ -143,12 +151,12 @@ def test_rint_is_numpys() -> None:
 
 
 def test_needs_a_sampled_scenario() -> None:
-    with pytest.raises(ParameterError, match="control_rate"):
-        cs.simulate_sampled("full_lugre", "ours", STEP, sim.SCENARIOS["ideal"])
+    with pytest.raises(ParameterError, match="runs a sampled loop"):
+        sim.simulate("full_lugre", "ours", STEP, sim.SCENARIOS["ideal"], backend="sampled-compiled")
     with pytest.raises(DesignError, match="nope"):
-        cs.simulate_sampled("full_lugre", "nope", STEP, RIG)
+        COMPILED("full_lugre", "nope", STEP, RIG)
     with pytest.raises(ParameterError, match="friction and leakage"):
-        cs.simulate_sampled("full_lugre", "ours", STEP, RIG, friction=0.1, actual=Parameters())
+        COMPILED("full_lugre", "ours", STEP, RIG, friction=0.1, actual=Parameters())
 
 
 # --- the ROS2 interval (interval="ros2"): the campaigns' fast loop ---------------------------
@@ -178,9 +186,9 @@ way moves it by that), the rest relative. Measured on the rig designs' target ca
 def test_ros2_compiled_is_the_python_ros2_loop(design: str) -> None:
     sc = replace(RIG, t_end=0.3, interval="ros2", position_step=0.0)
     a, b = _both(design, sc)
-    assert b.result.meta["backend"] == "compiled" and a.result.meta["method"] == "sampled ros2"
+    assert b.meta["backend"] == "compiled" and a.meta["method"] == "sampled ros2"
     for name in SIGNALS[1:]:
-        x, y = getattr(a.result, name), getattr(b.result, name)
+        x, y = getattr(a, name), getattr(b, name)
         if x.size:
             assert np.all(np.abs(x - y) <= ROS2_TWIN_REL * (np.max(np.abs(x), axis=0) + 1e-300))
 
@@ -188,9 +196,8 @@ def test_ros2_compiled_is_the_python_ros2_loop(design: str) -> None:
 def test_ros2_agrees_with_cvodes_on_every_signal() -> None:
     sc = replace(RIG, position_noise=0.0, position_step=0.0, pressure_noise=0.0)
     plant = sim.designs()["ours_rig"].plants[0]
-    a = cs.simulate_sampled(plant, "ours_rig", STEP, sc, **TARGET_CASE).result
-    b = cs.simulate_sampled(plant, "ours_rig", STEP, replace(sc, interval="ros2"),
-                            **TARGET_CASE).result  # fmt: skip
+    a = COMPILED(plant, "ours_rig", STEP, sc, **TARGET_CASE)
+    b = COMPILED(plant, "ours_rig", STEP, replace(sc, interval="ros2"), **TARGET_CASE)
     assert a.completed and b.completed and b.meta["backend"] == "compiled"
     roles = dict(zip(a.names["states"], sim.function_info(a.meta["plant"]).inputs[0].roles,
                      strict=True))  # fmt: skip
@@ -206,8 +213,8 @@ def test_ros2_metrics_agree_with_cvodes_on_the_rig(design: str) -> None:
     from nhm_sym.experiments.runs import output_of
 
     plant = sim.designs()[design].plants[0]
-    runs = [cs.simulate_sampled(plant, design, STEP, replace(RIG, interval=i),
-                                **TARGET_CASE).result for i in ("cvodes", "ros2")]  # fmt: skip
+    runs = [COMPILED(plant, design, STEP, replace(RIG, interval=i),
+                                **TARGET_CASE) for i in ("cvodes", "ros2")]  # fmt: skip
     a, b = (rig_metrics(r, output_of(design), STEP) for r in runs)
     assert abs(a.step.final_error - b.step.final_error) <= ROS2_METRIC_TOL["final_error"]
     assert a.step.settling == b.step.settling
@@ -217,12 +224,12 @@ def test_ros2_metrics_agree_with_cvodes_on_the_rig(design: str) -> None:
         assert abs(x - y) <= ROS2_METRIC_TOL[key] * abs(x), key
 
 
-def test_simulate_compiled_is_the_compiled_loop() -> None:
+def test_auto_runs_the_compiled_loop() -> None:
     sc = replace(RIG, t_end=0.2)
     plant = sim.designs()["ours_rig"].plants[0]
-    a = sim.simulate(plant, "ours_rig", STEP, sc, compiled=True, gains={"LM": 40.0})
-    b = cs.simulate_sampled(plant, "ours_rig", STEP, sc, gains={"LM": 40.0}).result
-    c = sim.simulate(plant, "ours_rig", STEP, sc, gains={"LM": 40.0})
+    a = sim.simulate(plant, "ours_rig", STEP, sc, gains={"LM": 40.0})
+    b = COMPILED(plant, "ours_rig", STEP, sc, gains={"LM": 40.0})
+    c = PYTHON(plant, "ours_rig", STEP, sc, gains={"LM": 40.0})
     assert a.meta["backend"] == "compiled" and c.meta["backend"] == "casadi"
     np.testing.assert_array_equal(a.states, b.states)
     assert (
@@ -230,7 +237,9 @@ def test_simulate_compiled_is_the_compiled_loop() -> None:
         <= AGREEMENT_REL
     )
     with pytest.raises(ParameterError, match="dhat0"):
-        sim.simulate(plant, "ours_rig", STEP, sc, compiled=True, dhat0=(0.0, 0.0))
-    with pytest.raises(ParameterError, match="gains"):
-        sim.simulate(plant, "ours_rig", STEP, sim.SCENARIOS["ideal"], compiled=True,
-                     gains={"LM": 40.0})  # fmt: skip
+        sim.simulate(plant, "ours_rig", STEP, sc, backend="compiled", dhat0=(0.0, 0.0))
+    # the compiled sampled loop differences the positions; another estimator is refused
+    with pytest.raises(ParameterError, match="velocity"):
+        sim.simulate(plant, "ours_rig", STEP, replace(sc, velocity="filtered"), backend="compiled")
+    auto = sim.simulate(plant, "ours_rig", STEP, replace(sc, velocity="filtered"))
+    assert auto.meta["backend"] == "casadi"

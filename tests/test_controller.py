@@ -13,7 +13,7 @@ import pytest
 
 from nhm_sym import equilibrium, experiments, sim
 from nhm_sym.controller import Controller, MeasurementError, controllers, default_start
-from nhm_sym.controller_ref import ReferenceController, SampledPlant, companion
+from nhm_sym.controller_ref import HeldPlant, ReferenceController, companion
 from nhm_sym.errors import ParameterError, ShapeError
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
@@ -86,14 +86,14 @@ class Run:
     upper: np.ndarray
 
 
-def target_plant(design: str, dt: float) -> SampledPlant:
+def target_plant(design: str, dt: float) -> HeldPlant:
     """The LuGre plant of the targets (friction +20 %, leakage +10 %) at its start."""
     actual = Parameters().perturbed(**experiments.TARGET_CASE)
     plant = sim.plants()[sim.designs()[design].plants[0]]
     x0 = experiments.initial_state(design, **experiments.TARGET_CASE)
     if x0 is None:
         x0 = equilibrium.hold_equilibrium(plant, actual, experiments.STEP.initial).x
-    return SampledPlant(plant, actual, dt, x0, Parameters().xv_max)
+    return HeldPlant(plant, actual, dt, x0, Parameters().xv_max)
 
 
 def _relative(got: list[np.ndarray], want: list[np.ndarray]) -> float:
@@ -181,7 +181,7 @@ def test_anti_windup_holds_estimates_while_a_spool_is_at_its_stroke(build_dir) -
     dt = LOOP_DT["ours"]
     actual = Parameters().perturbed(**experiments.TARGET_CASE)
     x0 = equilibrium.hold_equilibrium("nhm_plant_lugre", actual, 0.0).x
-    plant = SampledPlant("nhm_plant_lugre", actual, dt, x0, Parameters().xv_max)
+    plant = HeldPlant("nhm_plant_lugre", actual, dt, x0, Parameters().xv_max)
     names = sim.function_info("nhm_ctrl").inputs[0].elements
     y0 = plant.measure(names)
     ctl = Controller("ours", dt, y0=y0, build_dir=build_dir)

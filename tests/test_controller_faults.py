@@ -12,7 +12,7 @@ import pytest
 
 from nhm_sym import equilibrium, experiments, sim
 from nhm_sym.controller import Controller, MeasurementError, controllers, default_start
-from nhm_sym.controller_ref import SampledPlant
+from nhm_sym.controller_ref import HeldPlant
 from nhm_sym.params import Parameters
 
 DT = 5e-4
@@ -111,7 +111,7 @@ def _loop(design: str, make_fault: Callable[..., Fault] | None, build_dir: Path)
     x0 = experiments.initial_state(design, **experiments.TARGET_CASE)
     if x0 is None:
         x0 = equilibrium.hold_equilibrium(plant_name, actual, experiments.STEP.initial).x
-    plant = SampledPlant(plant_name, actual, DT, x0, Parameters().xv_max)
+    plant = HeldPlant(plant_name, actual, DT, x0, Parameters().xv_max)
     port = sim.function_info(sim.designs()[design].controller).inputs[0]
     fault = make_fault(port.elements, port.units) if make_fault else None
     last = plant.measure(port.elements)

@@ -19,7 +19,7 @@ from fmpy.validation import validate_fmu
 from nhm_sym import equilibrium, experiments, generated, sim
 from nhm_sym.cli import main
 from nhm_sym.controller import DEFAULT_RATE, Controller, MeasurementError
-from nhm_sym.controller_ref import SampledPlant
+from nhm_sym.controller_ref import HeldPlant
 from nhm_sym.emit.fmu_build import build_fmus
 from nhm_sym.emit.fmu_controller import CONTROLLER_RATE, DEFAULT_DT, controller_names
 from nhm_sym.params import Parameters
@@ -49,7 +49,7 @@ ERROR_RTOL = 1e-9
 inputs: rounding, amplified by the cancellations in the virtual controls."""
 
 LOOP_RTOL = 1e-5
-"""Closed loop of the two FMUs against nhm_sym.Controller + SampledPlant, relative to each
+"""Closed loop of the two FMUs against nhm_sym.Controller + HeldPlant, relative to each
 signal's largest magnitude over the run: the same C controller, so what differs is the plant
 FMU's fixed-step SDIRK2 (its default substep, second order) against CVODES at rtol 1e-8,
 fed back through the commands; the feedback damps it (tests/test_fmu.py bounds the open-loop
@@ -201,7 +201,7 @@ def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndar
               steps: int, setpoint: float, design: str = LOOP_DESIGN, dt: float = DT,
               valve: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """The two FMUs, coupled by a Gauss-Seidel master: controller first (u from y(t)), then
-    the plant over [t, t + dt] with u held, as SampledPlant does."""
+    the plant over [t, t + dt] with u held, as HeldPlant does."""
     plant_name = _plant_of(design, valve)
     info = sim.function_info(plant_name)
     states, unames = list(info.inputs[0].elements), list(info.input("u").elements)
@@ -235,7 +235,7 @@ def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
     steps = int(round(LOOP_T / dt))
     ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint, design, dt, valve)
     names, _, _ = _names(design)
-    plant = SampledPlant(plant_name, actual, dt, x0, Parameters().xv_max)
+    plant = HeldPlant(plant_name, actual, dt, x0, Parameters().xv_max)
     ctl = Controller(design, dt, y0=plant.measure(names), rate=experiments.STEP.rate,
                      build_dir=build_dir)  # fmt: skip
     ys_ref, us_ref = [], []

@@ -27,7 +27,7 @@ from nhm_sym.observer import (
     error_poles,
 )
 from nhm_sym.params import Parameters
-from nhm_sym.sim.velocity import ModelObserver, default_bandwidth
+from nhm_sym.sim.sampled.velocity import ModelObserver, default_bandwidth
 from nhm_sym.testing.sampling import random_inputs
 
 OBSERVERS = ("nhm_reduced_observer", "nhm_observer")

@@ -1,4 +1,4 @@
-"""The rig gain rule (nhm_sym.rig_gains) and its application to a run (nhm_sym.sim.ruled)."""
+"""The rig gain rule (nhm_sym.rig_gains) and its application to a run (nhm_sym.sim.gain_rules)."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ from nhm_sym.rig_gains import (
     loop_bandwidth,
     rig_gains,
 )
-from nhm_sym.sim.ruled import rig_limits, ruled_gains
+from nhm_sym.sim.gain_rules import rig_limits, ruled_gains
 
 REL = 1e-12
 """Relative: the rule is a handful of closed-form operations."""

@@ -1,4 +1,4 @@
-"""ROS2 (nhm_sym.sim.rosenbrock): its order and stability against exact solutions, and its
+"""ROS2 (nhm_sym.sim.sampled.rosenbrock): its order and stability against exact solutions, and its
 two implementations (CasADi expressions, numpy) against each other on the emitted plants."""
 
 from __future__ import annotations
@@ -9,11 +9,11 @@ import pytest
 from scipy.linalg import expm
 
 from nhm_sym import equilibrium
+from nhm_sym.manifest import FunctionInfo, function_info, param_vector
 from nhm_sym.params import Parameters
+from nhm_sym.sim.compiled.sampled_function import _plant_ros2
 from nhm_sym.sim.events import absolute_tolerances
-from nhm_sym.sim.functions import FunctionInfo, function_info, param_vector
-from nhm_sym.sim.rosenbrock import Ros2Plant, ros2_interval, substeps
-from nhm_sym.sim.sampled_function import _plant_ros2
+from nhm_sym.sim.sampled.rosenbrock import Ros2Plant, ros2_interval, substeps
 
 TWIN_REL = 1e-12
 """The two implementations after one 1 ms interval, relative to the largest state of the

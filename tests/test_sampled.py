@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from functools import partial
 
 import numpy as np
 import pytest
@@ -25,6 +26,9 @@ from nhm_sym.signals import StepSignal
 
 XMAX = Parameters().xv_max
 STEP = StepSignal(amplitude=0.01, rate=20.0)
+PYTHON = partial(sim.simulate, backend="python")
+"""The Python loop: this file checks it; tests/test_compiled_sampled.py holds the compiled
+one to it."""
 BASE = sim.Scenario(t_end=0.2, spool_limit=XMAX, progress=False)
 PLANT, DESIGN = "reduced_lugre", "ours_reduced"
 
@@ -43,7 +47,7 @@ CasADi function on the same numbers (the closed-loop one is expanded to SX), rou
 
 @pytest.fixture(scope="module")
 def continuous() -> sim.SimulationResult:
-    return sim.simulate(PLANT, DESIGN, STEP, BASE)
+    return PYTHON(PLANT, DESIGN, STEP, BASE)
 
 
 def _error(result: sim.SimulationResult, ref: sim.SimulationResult) -> float:
@@ -57,15 +61,15 @@ def _error(result: sim.SimulationResult, ref: sim.SimulationResult) -> float:
 def test_zero_order_hold_converges_to_the_continuous_loop(
     continuous: sim.SimulationResult,
 ) -> None:
-    slow = _error(sim.simulate(PLANT, DESIGN, STEP, replace(BASE, control_rate=1e3)), continuous)
-    fast = _error(sim.simulate(PLANT, DESIGN, STEP, replace(BASE, control_rate=1e4)), continuous)
+    slow = _error(PYTHON(PLANT, DESIGN, STEP, replace(BASE, control_rate=1e3)), continuous)
+    fast = _error(PYTHON(PLANT, DESIGN, STEP, replace(BASE, control_rate=1e4)), continuous)
     assert fast < ZOH_FAST_TOL
     assert fast * ZOH_ORDER_RATIO < slow
 
 
 def test_fast_valve_converges_to_the_plant_without_it(continuous: sim.SimulationResult) -> None:
-    fast = sim.simulate(PLANT, DESIGN, STEP, replace(BASE, valve=True, valve_bandwidth=2e4))
-    slow = sim.simulate(PLANT, DESIGN, STEP, replace(BASE, valve=True, valve_bandwidth=2e3))
+    fast = PYTHON(PLANT, DESIGN, STEP, replace(BASE, valve=True, valve_bandwidth=2e4))
+    slow = PYTHON(PLANT, DESIGN, STEP, replace(BASE, valve=True, valve_bandwidth=2e3))
     assert fast.meta["plant"] == "nhm_reduced_plant_lugre_valve"
     e_fast, e_slow = _error(fast, continuous), _error(slow, continuous)
     assert e_fast < VALVE_FAST_TOL
@@ -75,9 +79,9 @@ def test_fast_valve_converges_to_the_plant_without_it(continuous: sim.Simulation
 @pytest.mark.parametrize("k", [0, 1, 3])
 def test_delay_shifts_the_controller_input_by_k_samples(k: int) -> None:
     rig = replace(sim.SCENARIOS["rig"], t_end=0.05, delay=k, progress=False)
-    run = sim.simulate_sampled(PLANT, DESIGN, STEP, rig)
-    m, fed = run.measured, run.fed
-    assert len(m) == 51 and run.result.completed
+    run = PYTHON(PLANT, DESIGN, STEP, rig)
+    m, fed = run.samples.measured, run.samples.fed
+    assert len(m) == 51 and run.completed
     assert np.array_equal(fed[k:], m[: len(m) - k])
     assert np.array_equal(fed[:k], np.repeat(m[:1], k, axis=0))
     assert not np.array_equal(m[1:], m[:-1])  # the readings do change (noise, motion)
@@ -86,8 +90,8 @@ def test_delay_shifts_the_controller_input_by_k_samples(k: int) -> None:
 def test_controller_sample_by_sample() -> None:
     """Each sample's command, errors and next estimates from the emitted law, independently."""
     rig = replace(sim.SCENARIOS["rig"], t_end=0.05, progress=False)
-    run = sim.simulate_sampled(PLANT, DESIGN, STEP, rig)
-    res = run.result
+    run = PYTHON(PLANT, DESIGN, STEP, rig)
+    res = run
     info = sim.designs()[DESIGN]
     fc = load(info.controller)
     pc = sim.param_vector(sim.function_info(info.controller), Parameters())
@@ -95,7 +99,7 @@ def test_controller_sample_by_sample() -> None:
     Ts = 1.0 / 1000.0
     clipped = 0
     for j in range(len(res.t) - 1):
-        u, dd, e = (np.asarray(v).ravel() for v in fc(run.fed[j], res.reference[j],
+        u, dd, e = (np.asarray(v).ravel() for v in fc(run.samples.fed[j], res.reference[j],
                                                         res.estimates[j], pc))  # fmt: skip
         np.testing.assert_allclose(res.inputs[j], np.clip(u, -XMAX, XMAX) if rig.spool_limit
                                    else u, rtol=CTRL_REL_TOL, atol=1e-18)  # fmt: skip
@@ -109,7 +113,7 @@ def test_controller_sample_by_sample() -> None:
     r = STEP.derivatives(res.t, res.reference.shape[1] - 1).T
     np.testing.assert_allclose(res.reference, r, rtol=1e-12, atol=1e-15)
     # velocities are the backward difference of the fed position (no delay here is 1 sample)
-    y, v = run.measured[:, 0], run.measured[:, 1]
+    y, v = run.samples.measured[:, 0], run.samples.measured[:, 1]
     np.testing.assert_allclose(v[1:], np.diff(y) / Ts, rtol=1e-12, atol=1e-12)
     assert v[0] == 0.0
 
@@ -118,7 +122,7 @@ def test_valve_hard_stop_holds_in_closed_loop() -> None:
     """A step the rig's spool cannot follow: it sits on its stop, never past it."""
     big = StepSignal(amplitude=0.04, rate=200.0)
     rig = replace(sim.SCENARIOS["rig"], t_end=0.3, progress=False)
-    res = sim.simulate(PLANT, DESIGN, big, rig)
+    res = PYTHON(PLANT, DESIGN, big, rig)
     xv, dxv, uc = res["xv1"], res["dxv1"], res["uc1"]
     on = np.abs(xv) == XMAX
     assert np.max(np.abs(xv)) == XMAX  # exactly: the stroke is closed
@@ -129,7 +133,7 @@ def test_valve_hard_stop_holds_in_closed_loop() -> None:
 
 def test_stopped_sampled_run_keeps_its_data() -> None:
     """The paper's full design at 2 kHz drains a chamber: the event is found, the data kept."""
-    res = sim.simulate("full_lugre", "paper", STEP, replace(BASE, t_end=0.1, control_rate=2e3))
+    res = PYTHON("full_lugre", "paper", STEP, replace(BASE, t_end=0.1, control_rate=2e3))
     assert not res.completed and res.stop_reason is not None
     assert res.stop_reason.startswith("pressure") and res.stop_time is not None
     assert res.t[-1] == res.stop_time and len(res.t) > 10

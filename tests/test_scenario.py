@@ -14,9 +14,9 @@ import pytest
 
 from nhm_sym import sim
 from nhm_sym.errors import ParameterError
-from nhm_sym.sim.sampled import sensors_for
+from nhm_sym.sim.sampled.loop import sensors_for
+from nhm_sym.sim.sampled.sensors import NoiseSource, SensorSpec
 from nhm_sym.sim.scenario import SCENARIOS, Scenario
-from nhm_sym.sim.sensors import NoiseSource, SensorSpec
 from nhm_sym.units import BAR
 
 DRAWS = 20000
@@ -113,7 +113,7 @@ def test_quantization_is_exact() -> None:
 
 
 def test_cli_scenario_names_are_the_presets() -> None:
-    from nhm_sym.scenario_args import INTERVAL_NAMES, SCENARIO_NAMES
+    from nhm_sym.reporting.scenario_args import INTERVAL_NAMES, SCENARIO_NAMES
     from nhm_sym.sim.scenario import INTERVALS
 
     assert set(SCENARIO_NAMES) == set(SCENARIOS)
@@ -144,7 +144,7 @@ def test_cli_simulate_rig(capsys: pytest.CaptureFixture[str]) -> None:
 def test_cli_options_override_the_preset() -> None:
     import argparse
 
-    from nhm_sym.scenario_args import add_scenario_arguments, scenario_options
+    from nhm_sym.reporting.scenario_args import add_scenario_arguments, scenario_options
 
     p = argparse.ArgumentParser()
     add_scenario_arguments(p)

@@ -9,7 +9,7 @@ import pytest
 
 from nhm_sym.errors import DomainError, ParameterError, ShapeError
 from nhm_sym.plant import nhm_plant
-from nhm_sym.sim.sensors import (
+from nhm_sym.sim.sampled.sensors import (
     RIG_POSITION_NOISE,
     RIG_POSITION_STEP,
     RIG_PRESSURE_NOISE,

@@ -12,11 +12,11 @@ import pytest
 
 from nhm_sym import experiments, sim
 from nhm_sym.controller import Controller
-from nhm_sym.controller_ref import SampledPlant
+from nhm_sym.controller_ref import HeldPlant
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments.metrics import rig_metrics
 from nhm_sym.params import Parameters
-from nhm_sym.sim.sil import SIL_SCENARIO, SilRun, run_sil
+from nhm_sym.sil import SIL_SCENARIO, SilRun, run_sil
 
 DOUBLE_RTOL = 1e-12
 """C step against the reference step from the same state, relative to each element's
@@ -84,7 +84,7 @@ def test_sensor_path_matches_a_loop_written_out(delay: int, build_dir: Path) -> 
     run = run_sil(design, scenario, build_dir=build_dir)
     actual = Parameters().perturbed(**experiments.TARGET_CASE)
     plant_fn = sim.plants()[sim.designs()[design].plants[0]]
-    plant = SampledPlant(plant_fn, actual, dt, run.result.states[0], Parameters().xv_max)
+    plant = HeldPlant(plant_fn, actual, dt, run.result.states[0], Parameters().xv_max)
     names = sim.function_info(sim.designs()[design].controller).inputs[0].elements
     fed_history: list[np.ndarray] = []
     prev = plant.measure(names)

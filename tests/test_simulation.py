@@ -16,10 +16,13 @@ import pytest
 
 from nhm_sym import catalog, equilibrium, generated, sim
 from nhm_sym.errors import DesignError, DomainError, ParameterError, ShapeError
+from nhm_sym.experiments.paper_cases import PAPER_CASES, run_paper_cases
 from nhm_sym.params import Parameters
+from nhm_sym.plots import plot_result
+from nhm_sym.reporting.simulate import simulate_report
 from nhm_sym.signals import RampHoldSignal, SineSignal, StepSignal
-from nhm_sym.sim import loop as loop_module
-from nhm_sym.sim import scipy_stepper
+from nhm_sym.sim.continuous import assembly as loop_module
+from nhm_sym.sim.continuous import scipy_stepper
 from nhm_sym.testing.lambdified import lambdify_spec
 from nhm_sym.testing.sampling import random_inputs
 
@@ -335,7 +338,7 @@ def test_other_references_run(reference: RampHoldSignal | SineSignal) -> None:
 
 def test_paper_case_runs_to_the_end_stop() -> None:
     """The README's finding: the paper's design, taken literally, loses the piston."""
-    runs = sim.run_paper_cases(sim.Scenario(1.0))
+    runs = run_paper_cases(sim.Scenario(1.0))
     for r in runs:
         _assert_stopped(r, "end stop", "piston y1")
         # the piston is ~1 mm from its stop at +99 mm while the reference is still low
@@ -424,7 +427,7 @@ def test_repr_is_short_and_plot_draws(tmp_path: Path, lsoda_short: sim.Simulatio
 
     text = repr(lsoda_short)
     assert len(text) < 200 and "nhm_reduced_plant_lugre" in text and "completed" in text
-    fig = lsoda_short.plot(tmp_path / "r.png")
+    fig = plot_result(lsoda_short, tmp_path / "r.png")
     assert len(fig.axes) == 2 + len(set(lsoda_short.units["errors"]))
     assert np.std(imread(tmp_path / "r.png")[..., :3]) > 0.05
 
@@ -438,7 +441,7 @@ def test_write_figures(tmp_path: Path) -> None:
 
     from nhm_sym.plots.paper import FIGURE_NAMES, write_figures
 
-    results = sim.run_paper_cases(sim.Scenario(0.05))
+    results = run_paper_cases(sim.Scenario(0.05))
     paths = write_figures(tmp_path / "figs", results)
     assert [p.name for p in paths[:4]] == list(FIGURE_NAMES)
     for p in paths[:4]:
@@ -487,10 +490,10 @@ def test_bad_input_raises_naming_it(kwargs: dict[str, object], error: type, word
 
 
 def test_report_describes_each_case() -> None:
-    report = sim.simulate_report(scenario=sim.Scenario(0.3, progress=False))
+    report = simulate_report(scenario=sim.Scenario(0.3, progress=False))
     assert report.failures == () and report.written == ()
     text = report.text
-    for c in sim.PAPER_CASES:
+    for c in PAPER_CASES:
         assert c.label in text
     assert text.count("end stop") == 3
 

@@ -8,8 +8,8 @@ import pytest
 
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments.distributions import draw, plant_parameters
+from nhm_sym.manifest import designs, function_info, param_vector
 from nhm_sym.params import Parameters
-from nhm_sym.sim.functions import designs, function_info, param_vector
 from nhm_sym.sim.start import initial
 
 

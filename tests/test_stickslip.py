@@ -1,4 +1,4 @@
-"""Stick-slip of the Coulomb plants (``nhm_sym.sim.stickslip``) and the stall rule.
+"""Stick-slip of the Coulomb plants (``nhm_sym.sim.continuous.stickslip``) and the stall rule.
 
 Three independent checks of the sliding-mode treatment: a block under a sinusoidal force
 against its closed-form stick, breakaway and stop times; the Coulomb plant under our
@@ -20,10 +20,10 @@ from nhm_sym import sim
 from nhm_sym.errors import DesignError, ParameterError
 from nhm_sym.params import Parameters
 from nhm_sym.signals import StepSignal
-from nhm_sym.sim.loop import Loop
-from nhm_sym.sim.scipy_stepper import integrate_scipy
+from nhm_sym.sim.continuous.assembly import Loop
+from nhm_sym.sim.continuous.scipy_stepper import integrate_scipy
+from nhm_sym.sim.continuous.stickslip import SWITCH_XTOL, bisect_right
 from nhm_sym.sim.stall import STALL_HORIZON, STALL_WINDOW, StallWatch
-from nhm_sym.sim.stickslip import SWITCH_XTOL, bisect_right
 
 # ------------------------------------------------------------------ a block, in closed form
 

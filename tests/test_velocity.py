@@ -17,18 +17,19 @@ import numpy as np
 import pytest
 import scipy.signal
 
-from nhm_sym import scenario_args, sim
+from nhm_sym import sim
 from nhm_sym.errors import DomainError, ParameterError
 from nhm_sym.params import Parameters
+from nhm_sym.reporting import scenario_args
 from nhm_sym.signals import StepSignal
-from nhm_sym.sim.scenario import VELOCITY_METHODS
-from nhm_sym.sim.velocity import (
+from nhm_sym.sim.sampled.velocity import (
     BackwardDifference,
     FilteredDifference,
     ModelObserver,
     default_bandwidth,
     estimator,
 )
+from nhm_sym.sim.scenario import VELOCITY_METHODS
 
 STEP = StepSignal(amplitude=0.01, rate=20.0)
 RIG = replace(sim.SCENARIOS["rig"], t_end=0.1, spool_limit=Parameters().xv_max, progress=False)
@@ -124,23 +125,23 @@ def test_fed_velocity_is_the_estimators(design: str, velocity: str) -> None:
     """Every sample's velocity input is the estimator's output on that sample's readings,
     and the delay feeds it one sample later."""
     plant = sim.designs()[design].plants[0]
-    run = sim.simulate_sampled(plant, design, STEP, replace(NO_VALVE, velocity=velocity))
+    run = sim.simulate(plant, design, STEP, replace(NO_VALVE, velocity=velocity), backend="python")
     # ours diverges at 1 kHz (issue 12); every sample up to its stop is compared
-    assert len(run.measured) >= 50, run.result.stop_reason
-    inputs = list(run.controller_inputs)
+    assert len(run.samples.measured) >= 50, run.stop_reason
+    inputs = list(run.samples.inputs)
     pinfo = sim.function_info(sim.plants()[plant])
     vel = {"v": "x", "v1": "y1", "v2": "y2"}
     cols = [n for n in inputs if n in vel]
     est = estimator(velocity, pinfo, [vel[c] for c in cols], 1.0 / NO_VALVE.control_rate, None,
                     Parameters())  # fmt: skip
     # a stopped run repeats its last sample's readings at the stop: not a sample
-    measured = run.measured if run.result.completed else run.measured[:-1]
+    measured = run.samples.measured if run.completed else run.samples.measured[:-1]
     for k, row in enumerate(measured):
         reading = {n: float(v) for n, v in zip(inputs, row, strict=True) if n not in vel}
         got = est.step(reading)
         for c in cols:
             assert abs(row[inputs.index(c)] - got[vel[c]]) <= REPLAY_TOL, (k, c)
-    assert np.array_equal(run.fed[1 : len(measured)], measured[:-1])  # one sample of delay
+    assert np.array_equal(run.samples.fed[1 : len(measured)], measured[:-1])  # one sample of delay
 
 
 def test_observer_in_the_loop_tracks_the_true_velocity() -> None:
@@ -149,9 +150,9 @@ def test_observer_in_the_loop_tracks_the_true_velocity() -> None:
     At 5 kHz, where the design holds without the valve (at 1 kHz it rings)."""
     sc = replace(NO_VALVE, velocity="observer", position_noise=0.0, position_step=0.0,
                  pressure_noise=0.0, delay=0, control_rate=5000.0)  # fmt: skip
-    run = sim.simulate_sampled("reduced_lugre", "ours_reduced", STEP, sc)
-    assert run.result.completed, run.result.stop_reason
-    j = list(run.controller_inputs).index("v1")
-    n = len(run.result.t)
-    err = np.abs(run.measured[:n, j] - run.result["v1"][:n])
+    run = sim.simulate("reduced_lugre", "ours_reduced", STEP, sc, backend="python")
+    assert run.completed, run.stop_reason
+    j = list(run.samples.inputs).index("v1")
+    n = len(run.t)
+    err = np.abs(run.samples.measured[:n, j] - run["v1"][:n])
     assert err[50:].max() <= LOOP_VELOCITY_TOL, err.max()

@@ -13,7 +13,6 @@ import math
 import numpy as np
 import pytest
 
-from nhm_sym import sim
 from nhm_sym.experiments.velocity_table import (
     EstimatorRow,
     estimator_errors,
@@ -22,14 +21,14 @@ from nhm_sym.experiments.velocity_table import (
     velocity_error_rms,
     velocity_table_markdown,
 )
-from nhm_sym.sim.result import SimulationResult, SolverStats
+from nhm_sym.sim.result import ControllerSamples, SimulationResult, SolverStats
 
 ADVANTAGE = 2.0
 """The factor by which one estimator must beat another for the README's ordering to hold:
 well inside the measured margins, so a seed or a solver change does not flip it."""
 
 
-def _made_up_run() -> sim.SampledRun:
+def _made_up_run() -> SimulationResult:
     t = np.arange(5) * 1e-3
     states = np.column_stack([np.zeros(5), np.array([0.0, 1.0, 2.0, 3.0, 4.0])])
     names = {"states": ("y1", "v1"), "estimates": (), "inputs": (), "errors": (),
@@ -37,12 +36,22 @@ def _made_up_run() -> sim.SampledRun:
     units = {"states": ("m", "m/s"), "estimates": (), "inputs": (), "errors": (),
              "virtual": (), "reference": ()}  # fmt: skip
     empty = np.zeros((5, 0))
-    result = SimulationResult(t=t, states=states, estimates=empty, inputs=empty, errors=empty,
-                              virtual=empty, reference=empty, names=names, units=units,
-                              stop_reason=None, stop_time=None,
-                              stats=SolverStats(0, 0, 0, 0.0))  # fmt: skip
     measured = np.column_stack([np.zeros(5), np.array([9.0, 1.5, 2.0, 2.0, 4.0])])
-    return sim.SampledRun(result, ("y1", "v1"), measured, measured)
+    return SimulationResult(
+        t=t,
+        states=states,
+        estimates=empty,
+        inputs=empty,
+        errors=empty,
+        virtual=empty,
+        reference=empty,
+        names=names,
+        units=units,
+        stop_reason=None,
+        stop_time=None,
+        stats=SolverStats(0, 0, 0, 0.0),
+        samples=ControllerSamples(("y1", "v1"), measured, measured),
+    )
 
 
 def test_velocity_error_rms_by_hand() -> None:

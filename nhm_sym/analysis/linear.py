@@ -19,9 +19,9 @@ import numpy as np
 
 from .. import checked, equilibrium
 from ..errors import DomainError, SimulationError
+from ..manifest import designs, function_info, param_vector, plants
 from ..params import Parameters
 from ..sim.arguments import vector
-from ..sim.functions import designs, function_info, param_vector, plants
 from ..sim.result import SimulationResult
 from .loopmap import SampledLoop
 

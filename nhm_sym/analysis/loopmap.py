@@ -28,8 +28,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import DomainError, ParameterError
-from ..params import Parameters
-from ..sim.functions import (
+from ..manifest import (
     DesignInfo,
     FunctionInfo,
     designs,
@@ -38,6 +37,8 @@ from ..sim.functions import (
     param_vector,
     plants,
 )
+from ..params import Parameters
+from ..sim.sampled.interval import held_input_cvodes
 from ..sim.scenario import Scenario
 
 __all__ = [
@@ -173,17 +174,14 @@ def _plant_states(
 def _integrator(pinfo: FunctionInfo, pp: np.ndarray, s: Sampling, scale: np.ndarray) -> ca.Function:
     """CVODES over one sample of the emitted ``pinfo`` (the plant or its valve twin) with
     the command held, on scaled states."""
-    xs = ca.MX.sym("xs", len(scale))
-    u = ca.MX.sym("u", pinfo.inputs[1].size)
-    dx = load_function(pinfo.name)(xs * ca.DM(scale), u, ca.DM(pp))
     opts = {
         "abstol": INTEGRATOR_TOL,
         "reltol": INTEGRATOR_TOL,
         "max_num_steps": 100000,
         "show_eval_warnings": False,
     }
-    dae = {"x": xs, "u": u, "ode": dx / ca.DM(scale)}
-    return ca.integrator("nhm_sample", "cvodes", dae, 0.0, s.period, opts)
+    return held_input_cvodes(pinfo, "nhm_sample", opts, period=s.period, scale=scale,
+                             params=pp, command_as_input=True)  # fmt: skip
 
 
 def _velocity_source(pinfo: FunctionInfo, name: str) -> str:

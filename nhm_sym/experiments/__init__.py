@@ -1,12 +1,13 @@
 """Experiments on the emitted functions: runs, step metrics, targets, the robustness sweep.
 
-Simulation only; the figures are :mod:`nhm_sym.plots`'. Modules: :mod:`.runs` (one run of
+Simulation only: no experiment imports a plot; the figures are :mod:`nhm_sym.plots`', and
+:mod:`nhm_sym.reporting` composes both and writes the files. Modules: :mod:`.runs` (one run of
 a design, its start), :mod:`.metrics` (step metrics, one definition for every caller),
 :mod:`.targets` (the targets as named constants, measured), :mod:`.sweep` (the grid),
 :mod:`.oscillation` (jitter, ripple, limit cycles and saturation of sampled signals),
 :mod:`.distributions` (what a campaign samples, as data), :mod:`.campaign` (Monte Carlo
 campaigns on Dask, the engine the sweep runs on), :mod:`.campaign_table` (its table,
-worst cases, rank correlations, the CLI's report), :mod:`.rig_targets` (issue 12's rig
+worst cases, rank correlations), :mod:`.rig_targets` (issue 12's rig
 targets, measured), :mod:`.rig_sweep` (the robust grid on the rig).
 """
 
@@ -39,7 +40,6 @@ from .sweep import (
     grid,
     read_csv,
     sweep,
-    sweep_report,
     worst,
     write_csv,
 )
@@ -89,7 +89,6 @@ __all__ = [
     "step_metrics",
     "rig_metrics",
     "sweep",
-    "sweep_report",
     "worst",
     "write_csv",
 ]

@@ -14,8 +14,9 @@ worker lost mid-chunk costs that chunk, which the scheduler reruns elsewhere; a 
 kills worker after worker (Dask's ``allowed-failures``) becomes rows naming that.
 
 Run functions are registered by name in :data:`RUNNERS`: ``ideal`` (the compiled ideal
-loop, :mod:`nhm_sym.sim.compiled`, with the drawn plant parameters), ``rig`` (the
-compiled sampled loop, :mod:`nhm_sym.sim.compiled_sampled`, under the ``rig`` preset with
+loop, :func:`nhm_sym.sim.simulate`'s backend ``continuous-compiled``, with the drawn plant
+parameters), ``rig`` (the compiled sampled loop, backend ``sampled-compiled``, under the
+``rig`` preset with
 the drawn plant parameters, valve bandwidth and noise seed); the rows of both add
 :data:`RIG_METRICS` to the step metrics. ``sweep`` (the sweep's relative friction and
 leakage deviations through :func:`~nhm_sym.experiments.runs.run_step`) and ``rig_grid``
@@ -39,7 +40,8 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
-from ..sim import compiled, compiled_sampled
+from ..sim.compiled.continuous import DEFAULT_INTEGRATOR, INTEGRATORS, compile_continuous
+from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
 from .distributions import applicable, draw, plant_parameters
 from .metrics import RigMetrics, StepMetrics, rig_metrics, step_metrics
@@ -107,13 +109,13 @@ class CampaignSpec:
     ``interval``: how a ``rig`` run integrates the plant between samples
     (:data:`nhm_sym.sim.scenario.INTERVALS`; :data:`RIG_INTERVAL` by default);
     ``integrator``: an ``ideal`` run's compiled integrator
-    (:data:`nhm_sym.sim.compiled.INTEGRATORS`)."""
+    (:data:`nhm_sym.sim.compiled.continuous.INTEGRATORS`)."""
 
     runner: str = "ideal"
     t_end: float = T_END
     scenario: Scenario | None = None
     interval: str = RIG_INTERVAL
-    integrator: str = compiled.DEFAULT_INTEGRATOR
+    integrator: str = DEFAULT_INTEGRATOR
 
 
 @dataclass(frozen=True)
@@ -147,8 +149,8 @@ def _oscillating(m: RigMetrics) -> Metrics:
 def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     actual = plant_parameters(dict(point.inputs))
     plant = sim.designs()[point.design].plants[0]
-    r = compiled.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual,
-                          integrator=spec.integrator)  # fmt: skip
+    r = sim.simulate(plant, point.design, STEP, scenario_of(spec), actual=actual,
+                     backend="compiled", integrator=spec.integrator)  # fmt: skip
     # the rig's oscillation metrics too: a design that hunts in the ideal loop shows there
     return _oscillating(rig_metrics(r, output_of(point.design), STEP)), r.stop_reason
 
@@ -158,7 +160,7 @@ def _run_rig(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     actual = plant_parameters(x)  # the drawn valve bandwidth included; the seed is no parameter
     plant = sim.designs()[point.design].plants[0]
     scenario = scenario_of(spec, int(x["noise_seed"]))
-    r = compiled_sampled.simulate(plant, point.design, STEP, scenario, actual=actual)
+    r = sim.simulate(plant, point.design, STEP, scenario, actual=actual, backend="compiled")
     return _oscillating(rig_metrics(r, output_of(point.design), STEP)), r.stop_reason
 
 
@@ -359,7 +361,7 @@ def campaign(
     progress: bool | None = None,
     chunk_fn: ChunkFn = run_chunk,
     interval: str = RIG_INTERVAL,
-    integrator: str = compiled.DEFAULT_INTEGRATOR,
+    integrator: str = DEFAULT_INTEGRATOR,
 ) -> Campaign:
     """``runs`` closed loops of ``design`` on its first plant, every uncertain input drawn.
 
@@ -380,16 +382,17 @@ def campaign(
     if interval not in sim.scenario.INTERVALS:
         raise ParameterError(f"campaign: interval = {interval!r}; known: "
                              f"{list(sim.scenario.INTERVALS)}")  # fmt: skip
-    if integrator not in compiled.INTEGRATORS:
+    if integrator not in INTEGRATORS:
         raise ParameterError(f"campaign: integrator = {integrator!r}; known: "
-                             f"{list(compiled.INTEGRATORS)}")  # fmt: skip
+                             f"{list(INTEGRATORS)}")  # fmt: skip
     spec = CampaignSpec(scenario, t_end, interval=interval, integrator=integrator)
     # compiled once here, loaded by the workers from the cache (a remote one compiles its own)
     plant = sim.designs()[design].plants[0]
+    prepared = sim.prepare(plant, design, STEP, scenario_of(spec))
     if scenario == "rig":
-        compiled_sampled.prepare(plant, design, STEP, scenario_of(spec))
+        compile_sampled(prepared)
     else:
-        compiled.compiled_loop(plant, design, STEP, scenario_of(spec), integrator=integrator)
+        compile_continuous(prepared, integrator)
     rows = run_points(points, spec, workers=workers, scheduler=scheduler, chunk=chunk,
                       progress=progress, chunk_fn=chunk_fn)  # fmt: skip
     table = []

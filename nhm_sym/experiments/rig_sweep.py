@@ -46,7 +46,6 @@ __all__ = [
     "rig_grid",
     "rig_sweep",
     "rig_sweep_markdown",
-    "rig_sweep_report",
     "worst_cases",
     "write_rig_csv",
 ]
@@ -238,26 +237,3 @@ def rig_sweep_markdown(results: Sequence[RigGridPoint], designs: Sequence[str]) 
         cells = [f"{v:.0%}" for v in pass_fractions(results, d).values()]
         lines.append(f"| {d} | {n} | " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
-
-
-def rig_sweep_report(
-    out_dir: Path = Path("figures"),
-    points: int = RIG_DEFAULT_POINTS,
-    workers: int | None = None,
-    designs: Sequence[str] = GRID_DESIGNS,
-    scenario: Scenario = SCENARIOS["rig"],
-    t_end: float = T_END,
-    stem: str = "rig_sweep",
-) -> str:
-    """The CLI's ``sweep --scenario rig``: the grid, ``<stem>.csv`` and ``<stem>.md``."""
-    designs = tuple(designs)
-    results = rig_sweep(designs, points, scenario, t_end, workers)
-    md = rig_sweep_markdown(results, designs)
-    csv_path = write_rig_csv(results, out_dir / f"{stem}.csv")
-    md_path = out_dir / f"{stem}.md"
-    md_path.write_text(md)
-    head = (f"rig sweep: {len(results)} runs, friction +-{FRICTION_SPAN:.0%} x leakage "
-            f"+-{LEAKAGE_SPAN:.0%} x valve {VALVE_BANDWIDTHS[0]:g}-{VALVE_BANDWIDTHS[1]:g} Hz x "
-            f"{CONTROL_RATES[0] / 1e3:g}-{CONTROL_RATES[1] / 1e3:g} kHz, {points} points each, "
-            f"{t_end:g} s; step targets per point (the 30 s hold: nhm-sym targets)")  # fmt: skip
-    return f"{head}\n{md}\nwrote {csv_path}\nwrote {md_path}"

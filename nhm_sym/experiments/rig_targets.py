@@ -278,7 +278,7 @@ def rig_run(
     default start; compiled (the Python loop's run, or the same update for ROS2)."""
     sc = replace(scenario, t_end=t_end, spool_limit=Parameters().xv_max, progress=False)
     return sim.simulate(sim.designs()[design].plants[0], design, STEP, sc, friction=friction,
-                        leakage=leakage, compiled=True)  # fmt: skip
+                        leakage=leakage, backend="compiled")  # fmt: skip
 
 
 def measure_rig_targets(

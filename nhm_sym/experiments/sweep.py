@@ -21,7 +21,6 @@ from .. import sim
 from ..errors import ParameterError, SimulationError
 from .campaign import METRICS, CampaignSpec, Point, run_points
 from .runs import OURS, T_END
-from .targets import measure_targets
 
 __all__ = [
     "DEFAULT_POINTS",
@@ -32,7 +31,6 @@ __all__ = [
     "grid",
     "read_csv",
     "sweep",
-    "sweep_report",
     "worst",
     "write_csv",
 ]
@@ -153,72 +151,3 @@ def worst(results: Sequence[SweepPoint], design: str) -> Worst:
         max(pts, key=lambda r: r.peak_pressure),
         min(pts, key=lambda r: r.min_pressure),
     )
-
-
-def _fmt_point(p: SweepPoint) -> str:
-    return f"friction {p.friction:+.0%}, leakage {p.leakage:+.0%}"
-
-
-def sweep_report(
-    out_dir: Path = Path("figures"),
-    points: int | None = None,
-    workers: int | None = None,
-    figures: bool = True,
-    designs: Sequence[str] | None = None,
-    scenario: str = "ideal",
-    t_end: float = T_END,
-) -> str:
-    """The CLI's ``sweep``: the grid to CSV and a figure, the comparison figures, the targets.
-
-    ``designs``: registry names (default our two); files are named ``sweep_ours.*`` for
-    the default, else ``sweep_<design>_<design>.*``. The comparison figures and the
-    targets are our designs', written only for the default. ``points``: per interval
-    (default :data:`DEFAULT_POINTS`). ``scenario``: ``ideal`` (this grid, ``t_end`` is
-    fixed at 3 s) or a sampled preset (``rig``): the rig grid of
-    :func:`~.rig_sweep.rig_sweep_report` over friction, leakage, valve and sample rate
-    (default: the rig targets' designs, its own default points per axis), runs of
-    ``t_end`` s, into ``rig_sweep.{csv,md}``.
-    """
-    if scenario != "ideal":
-        from ..sim.scenario import SCENARIOS
-        from .rig_sweep import RIG_DEFAULT_POINTS, rig_sweep_report
-        from .rig_targets import GRID_DESIGNS
-
-        if scenario not in SCENARIOS:
-            raise ParameterError(f"sweep: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
-        return rig_sweep_report(
-            out_dir, RIG_DEFAULT_POINTS if points is None else points, workers,
-            GRID_DESIGNS if designs is None else designs, SCENARIOS[scenario], t_end,
-        )  # fmt: skip
-    from ..plots.comparison import comparison_figures  # plotting only when asked for
-    from ..plots.sweep import plot_sweep
-
-    designs = tuple(OURS) if designs is None else tuple(designs)
-    points = DEFAULT_POINTS if points is None else points
-    results = sweep(designs=designs, points=points, workers=workers)
-    stem = "sweep_ours" if designs == tuple(OURS) else "sweep_" + "_".join(designs)
-    written = [write_csv(results, out_dir / f"{stem}.csv"),
-               plot_sweep(results, out_dir / f"{stem}.png")]  # fmt: skip
-    lines = [f"sweep: {len(results)} runs, friction +-{FRICTION_SPAN:.0%} x leakage "
-             f"+-{LEAKAGE_SPAN:.0%}, {points} points each, {T_END} s"]  # fmt: skip
-    for d in designs:
-        w = worst(results, d)
-        lines += [
-            f"{d} worst case:",
-            f"  final error   {w.final_error.final_error * 1e6:.3g} um "
-            f"({_fmt_point(w.final_error)})",
-            f"  settling      {w.settling.settling:.3f} s ({_fmt_point(w.settling)})",
-            f"  overshoot     {w.overshoot.overshoot * 100:.3g} % ({_fmt_point(w.overshoot)})",
-            f"  peak pressure {w.peak_pressure.peak_pressure / 1e5:.2f} bar "
-            f"({_fmt_point(w.peak_pressure)})",
-            f"  min pressure  {w.min_pressure.min_pressure / 1e5:.3f} bar "
-            f"({_fmt_point(w.min_pressure)})",
-        ]
-    if figures and designs == tuple(OURS):
-        written += comparison_figures(out_dir)
-        for d in OURS:
-            lines.append(f"{d} targets (LuGre, Coulomb +20 %, leakage +10 %):")
-            for name, req, got, ok in measure_targets(d).rows():
-                lines.append(f"  {'met ' if ok else 'MISS'} {name}: {got} (target {req})")
-    lines += [f"wrote {p}" for p in written]
-    return "\n".join(lines)

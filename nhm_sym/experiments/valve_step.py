@@ -5,9 +5,10 @@ keeps its loop below the valve's bandwidth by the gain rule. The alternative the
 names, the spool as a further step with a first-order valve model whose state the
 controller integrates itself (:func:`~nhm_sym.designs.ours.rig.ours_rig_valve_step_design`),
 is not emitted (the sampled loop has no slot for a controller's own model states), so it
-is run here in a loop of its own: the rig's sensors (:class:`~nhm_sym.sim.sensors.NoiseSource`,
-the same seeded streams as the simulator's), one sample of delay, the command held over
-each sample, the valve plant integrated by CVODES (:class:`~nhm_sym.controller_ref.SampledPlant`),
+is run here in a loop of its own: the rig's sensors
+(:class:`~nhm_sym.sim.sampled.sensors.NoiseSource`, the same seeded streams as the
+simulator's), one sample of delay, the command held over each sample, the valve plant
+integrated by CVODES (:class:`~nhm_sym.controller_ref.HeldPlant`),
 the estimate by forward Euler as the simulator does, and the controller's valve model
 exactly (``xv += (1 - exp(-wm Ts)) (uc - xv)``). Both designs' laws are the sympy
 expressions through ``lambdify``, so the one-step design run here is also an independent
@@ -24,13 +25,13 @@ import numpy as np
 import sympy as sp
 
 from .. import sim
-from ..controller_ref import SampledPlant
+from ..controller_ref import HeldPlant
 from ..designs.ours import rig
 from ..params import Parameters
 from ..plant import P
 from ..signals import StepSignal
-from ..sim.sampled import sensors_for
-from ..sim.sensors import DelayLine, NoiseSource
+from ..sim.sampled.loop import sensors_for
+from ..sim.sampled.sensors import DelayLine, NoiseSource
 from ..symbols import NOMINAL, Z, sym
 from . import oscillation
 from .runs import TARGET_CASE
@@ -113,7 +114,7 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
     sensors = sensors_for(names, info.inputs[0].units, info.inputs[0].roles, scenario)
     source = NoiseSource(sensors)
     dt = 1.0 / float(scenario.control_rate or 1.0)
-    plant = SampledPlant(PLANT, actual, dt, start.states[0], par.xv_max)
+    plant = HeldPlant(PLANT, actual, dt, start.states[0], par.xv_max)
     measured = sensors.measured
     pick = [measured.index(n) for n in ("y1", "p1", "p3")]
     delay: DelayLine | None = None

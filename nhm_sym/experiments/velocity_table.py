@@ -4,7 +4,7 @@ Each design that needs velocities runs the 10 mm step of :mod:`.runs` on the tar
 plant (friction +20 %, leakage +10 %, LuGre), 3 s, the command limited to the valve's
 stroke, under each condition of :func:`conditions` and each velocity method of
 :data:`~nhm_sym.sim.scenario.VELOCITY_METHODS` at its default bandwidth
-(:func:`~nhm_sym.sim.velocity.default_bandwidth`). Measured: the RMS of the velocity
+(:func:`~nhm_sym.sim.sampled.velocity.default_bandwidth`). Measured: the RMS of the velocity
 the controller gets (before the delay) against the plant's true velocity at the same
 samples, over the whole run (every velocity input, the worst); spool jitter, final and
 peak error (:func:`~.metrics.rig_metrics`). The README's velocity table is its markdown.
@@ -24,11 +24,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import sim
+from ..errors import ParameterError
 from ..params import Parameters
-from ..sim.sampled import VELOCITY_OF, sensors_for
+from ..sim.sampled.loop import VELOCITY_OF, sensors_for
+from ..sim.sampled.sensors import NoiseSource
+from ..sim.sampled.velocity import estimator
 from ..sim.scenario import SCENARIOS, VELOCITY_METHODS, Scenario
-from ..sim.sensors import NoiseSource
-from ..sim.velocity import estimator
 from .metrics import RigMetrics, rig_metrics
 from .runs import STEP, T_END, TARGET_CASE, output_of
 
@@ -76,16 +77,19 @@ class VelocityRow:
     metrics: RigMetrics
 
 
-def velocity_error_rms(run: sim.SampledRun) -> float:
-    """m/s: RMS of each estimated velocity input against the true velocity, the worst one."""
-    r = run.result
+def velocity_error_rms(r: sim.SimulationResult) -> float:
+    """m/s: RMS of each estimated velocity input against the true velocity, the worst one
+    (``r``: a sampled run, its :attr:`~nhm_sym.sim.SimulationResult.samples`)."""
+    samples = r.samples
+    if samples is None:
+        raise ParameterError("velocity_error_rms needs a sampled run (its samples)")
     states = list(r.names["states"])
     worst = math.nan
-    for j, name in enumerate(run.controller_inputs):
+    for j, name in enumerate(samples.inputs):
         if name not in VELOCITY_OF or name not in states:
             continue
-        n = min(len(run.measured), len(r.t))
-        err = run.measured[1:n, j] - r.states[1:n, states.index(name)]
+        n = min(len(samples.measured), len(r.t))
+        err = samples.measured[1:n, j] - r.states[1:n, states.index(name)]
         rms = float(np.sqrt(np.mean(err**2))) if err.size else math.nan
         worst = rms if math.isnan(worst) else max(worst, rms)
     return worst
@@ -98,11 +102,10 @@ def run_velocity_row(design: str, condition: str, velocity: str,
     sc = replace(base, t_end=t_end, spool_limit=Parameters().xv_max, progress=False,
                  velocity=velocity)  # fmt: skip
     plant = sim.designs()[design].plants[0]
-    run = sim.simulate_sampled(plant, design, STEP, sc, friction=TARGET_CASE["friction"],
-                               leakage=TARGET_CASE["leakage"])  # fmt: skip
-    m = rig_metrics(run.result, output_of(design), STEP)
-    return VelocityRow(design, condition, velocity, run.result.stop_reason,
-                       velocity_error_rms(run), m)  # fmt: skip
+    r = sim.simulate(plant, design, STEP, sc, friction=TARGET_CASE["friction"],
+                     leakage=TARGET_CASE["leakage"])  # fmt: skip
+    m = rig_metrics(r, output_of(design), STEP)
+    return VelocityRow(design, condition, velocity, r.stop_reason, velocity_error_rms(r), m)
 
 
 def velocity_table(designs: Sequence[str] = VELOCITY_DESIGNS,

@@ -22,8 +22,9 @@ from typing import Literal
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 
+from ..experiments.paper_cases import PAPER_CASES, run_paper_cases
 from ..params import Parameters
-from ..sim import PAPER_CASES, PAPER_STEP, Scenario, SimulationResult, run_paper_cases
+from ..sim import PAPER_STEP, Scenario, SimulationResult
 
 __all__ = ["FIGURE_NAMES", "paper_figures", "write_figures"]
 
@@ -171,7 +172,7 @@ def write_figures(out_dir: Path, results: Sequence[SimulationResult] | None = No
     out_dir : Path
         Created if missing.
     results : sequence of SimulationResult, optional
-        The three cases; default :func:`~nhm_sym.sim.run_paper_cases` over 3 s.
+        The three cases; default :func:`~nhm_sym.experiments.paper_cases.run_paper_cases` over 3 s.
 
     Returns
     -------

@@ -1,16 +1,15 @@
 """One run at a glance: the tracked position against its reference, the errors, the inputs.
 
-What :meth:`nhm_sym.sim.SimulationResult.plot` draws. Units in square brackets, lengths
+Any run of :func:`nhm_sym.sim.simulate`. Units in square brackets, lengths
 in mm, spools in mm; an error panel per unit, since errors of one design mix m, m/s and Pa.
 """
 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-if TYPE_CHECKING:
-    from ..sim.result import SimulationResult
+from ..sim.result import SimulationResult
 
 __all__ = ["plot_result"]
 

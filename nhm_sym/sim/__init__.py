@@ -1,38 +1,19 @@
 """Closed-loop simulation of a plant under a design, through the emitted CasADi functions.
 
-Modules: :mod:`~nhm_sym.sim.api` (:func:`simulate`), :mod:`~nhm_sym.sim.scenario` (how a
-loop is run: :class:`Scenario`, :data:`SCENARIOS`), :mod:`~nhm_sym.sim.functions` (the
-manifest, typed), :mod:`~nhm_sym.sim.start` (initial state), :mod:`~nhm_sym.sim.loop`
-(assembly), :mod:`~nhm_sym.sim.events` (stop events, tolerances),
-:mod:`~nhm_sym.sim.scipy_stepper` and :mod:`~nhm_sym.sim.cvodes` (integration),
-:mod:`~nhm_sym.sim.result` (:class:`SimulationResult`, CSV), :mod:`~nhm_sym.sim.cases`
-(the paper's section IV cases), :mod:`~nhm_sym.sim.sensors` (rig sensors: noise,
-quantization, delay line, zero-order hold), :mod:`~nhm_sym.sim.sampled` (the sampled
-loop of a rig scenario), :mod:`~nhm_sym.sim.compiled` (the closed loop compiled to C under
-CVODES: :func:`compiled_simulate`).
+One entry point runs a loop: :func:`simulate` (:mod:`.backends`), which is
+:func:`prepare` (:mod:`.prepared`: a frozen :class:`PreparedRun`, everything a run is,
+checked once) then :func:`run` by one of :data:`BACKENDS`. Shared by every backend:
+:mod:`.scenario` (how a loop is run: :class:`Scenario`, :data:`SCENARIOS`), :mod:`.start`
+(initial state), :mod:`.events` (stop events, tolerances), :mod:`.gain_rules` (the gains
+a scenario's rig implies), :mod:`.result` (:class:`SimulationResult`, CSV). The loops:
+:mod:`.continuous` (assembled closed loop, ``solve_ivp`` and CVODES steppers),
+:mod:`.sampled` (the rig's sampled loop: sensors, velocity estimation, the plant over one
+sample), :mod:`.compiled` (both loops compiled to C, cached on disk).
+
+The typed manifest every run reads is :mod:`nhm_sym.manifest`.
 """
 
-from .api import PAPER_STEP, simulate, simulate_sampled
-from .cases import (
-    PAPER_CASES,
-    REFERENCE_OPTIONS,
-    Case,
-    Report,
-    build_reference,
-    describe,
-    run_paper_cases,
-    simulate_report,
-)
-from .compiled import simulate as compiled_simulate
-from .events import (
-    ATOL_BY_UNIT,
-    BRISTLE_ATOL,
-    DEFAULT_RTOL,
-    END_STOP_CLEARANCE,
-    ESTIMATE_ATOL_FLOOR,
-    PRESSURE_MARGIN,
-)
-from .functions import (
+from ..manifest import (
     DesignInfo,
     FunctionInfo,
     PortInfo,
@@ -41,42 +22,48 @@ from .functions import (
     param_vector,
     plants,
 )
-from .result import SimulationResult, SolverStats, read_csv
-from .sampled import SampledRun
-from .scenario import DEFAULT_SAMPLE_TIME, METHODS, SCENARIOS, Scenario
+from .backends import BACKENDS, SAME_ANSWER_REL, choose_backend, run, simulate
+from .events import (
+    ATOL_BY_UNIT,
+    BRISTLE_ATOL,
+    DEFAULT_RTOL,
+    END_STOP_CLEARANCE,
+    ESTIMATE_ATOL_FLOOR,
+    PRESSURE_MARGIN,
+)
+from .prepared import PAPER_STEP, PreparedRun, prepare
+from .result import ControllerSamples, SimulationResult, SolverStats, read_csv
+from .scenario import DEFAULT_SAMPLE_TIME, INTERVALS, METHODS, SCENARIOS, Scenario
 
 __all__ = [
     "ATOL_BY_UNIT",
+    "BACKENDS",
     "BRISTLE_ATOL",
     "DEFAULT_RTOL",
     "DEFAULT_SAMPLE_TIME",
     "END_STOP_CLEARANCE",
     "ESTIMATE_ATOL_FLOOR",
+    "INTERVALS",
     "METHODS",
-    "PAPER_CASES",
     "PAPER_STEP",
     "PRESSURE_MARGIN",
+    "SAME_ANSWER_REL",
     "SCENARIOS",
-    "Case",
-    "SampledRun",
-    "compiled_simulate",
+    "ControllerSamples",
     "DesignInfo",
     "FunctionInfo",
     "PortInfo",
+    "PreparedRun",
     "Scenario",
     "SimulationResult",
     "SolverStats",
-    "REFERENCE_OPTIONS",
-    "Report",
-    "build_reference",
-    "describe",
+    "choose_backend",
     "designs",
     "function_info",
     "param_vector",
     "plants",
+    "prepare",
     "read_csv",
-    "run_paper_cases",
+    "run",
     "simulate",
-    "simulate_report",
-    "simulate_sampled",
 ]

@@ -13,6 +13,7 @@ from ..errors import DomainError, ParameterError
 from ..params import Parameters
 
 __all__ = [
+    "crossing",
     "ATOL_BY_UNIT",
     "BRISTLE_ATOL",
     "DEFAULT_RTOL",
@@ -147,3 +148,22 @@ def absolute_tolerances(
         else:
             raise ParameterError(f"no absolute tolerance for state {n!r} [{un}]")
     return out
+
+
+def crossing(
+    events: Sequence[Event], t_a: float, x_a: np.ndarray, t_b: float, x_b: np.ndarray
+) -> tuple[float, np.ndarray, str, bool] | None:
+    """The first event whose ``g`` turns ``<= 0`` at ``x_b``, located by linear interpolation.
+
+    The last element: whether the stop is a failure (a non-finite value)."""
+    for ev in events:
+        gb = ev.g(x_b)
+        if gb > 0:
+            continue
+        if not math.isfinite(gb) or not np.all(np.isfinite(x_b)):
+            return t_b, x_b, ev.describe(x_b), True
+        ga = ev.g(x_a)
+        w = ga / (ga - gb) if ga != gb else 1.0
+        xe = x_a + w * (x_b - x_a)
+        return t_a + w * (t_b - t_a), xe, ev.describe(xe), ev.failure
+    return None

@@ -14,6 +14,7 @@ from ..errors import ShapeError
 
 __all__ = [
     "CSV_FORMAT",
+    "ControllerSamples",
     "GROUPS",
     "Run",
     "SimulationResult",
@@ -29,7 +30,7 @@ class SolverStats:
 
     ``wall_time`` is the integration, s; ``setup_time`` what came before it (assembling
     the closed loop, the hold equilibrium), s. ``switches``: stick-slip mode switches of
-    a Coulomb plant (each restarts the solver; :mod:`nhm_sym.sim.stickslip`).
+    a Coulomb plant (each restarts the solver; :mod:`nhm_sym.sim.continuous.stickslip`).
     """
 
     rhs_evaluations: int
@@ -38,6 +39,20 @@ class SolverStats:
     wall_time: float
     setup_time: float = 0.0
     switches: int = 0
+
+
+@dataclass(frozen=True, eq=False)
+class ControllerSamples:
+    """What a sampled controller saw, per sample (a row a sample, columns ``inputs``).
+
+    ``inputs``: the law's state inputs by name; ``measured``: its input vector as the
+    sensors and the velocity estimator made it (before the delay); ``fed``: what the law
+    was given (after the delay).
+    """
+
+    inputs: tuple[str, ...]
+    measured: np.ndarray
+    fed: np.ndarray
 
 
 GROUPS = ("states", "estimates", "inputs", "errors", "virtual", "reference")
@@ -55,7 +70,8 @@ class SimulationResult:
     ``r.table()`` all of them side by side; ``r.summary()`` final errors, peak pressures
     and how it ended; ``r.to_csv(path)`` the table as CSV (one header line, units in the
     column names) and how the run was made as JSON beside it, read back by
-    :func:`read_csv`; ``r.plot()`` a figure of position, errors and inputs. ``meta``
+    :func:`read_csv`. A figure of position, errors and inputs:
+    :func:`nhm_sym.plots.plot_result`. ``meta``
     records how the run was made (plant, design, reference, start, what differs from
     the defaults, solver, versions).
 
@@ -63,7 +79,8 @@ class SimulationResult:
     the run reached ``t_end``, otherwise a sentence naming the cause and the time.
     ``failed``: the run ended by a failure (the solver failed or stalled, a value stopped
     being finite), not at a physical limit of the model (an end stop, a pressure bound);
-    the reason then also names the state.
+    the reason then also names the state. ``samples``: a sampled run's
+    :class:`ControllerSamples` (None for a continuous run).
     """
 
     t: np.ndarray
@@ -80,6 +97,7 @@ class SimulationResult:
     stats: SolverStats
     meta: Mapping[str, Any] = field(default_factory=dict)
     failed: bool = False
+    samples: ControllerSamples | None = None
 
     def __post_init__(self) -> None:
         for g in ("t", *GROUPS):
@@ -101,16 +119,6 @@ class SimulationResult:
             f"SimulationResult(plant={m.get('plant')!r}, design={m.get('design')!r}, "
             f"{len(self.t)} samples over {t_last:g} s, {end})"
         )
-
-    def plot(self, path: str | Path | None = None) -> Any:
-        """A figure of the tracked position, the errors and the inputs (a matplotlib Figure).
-
-        ``path``: also written there as PNG. Drawn by
-        :func:`nhm_sym.plots.result.plot_result`.
-        """
-        from ..plots.result import plot_result  # plotting only when asked for
-
-        return plot_result(self, path)
 
     @property
     def completed(self) -> bool:
@@ -225,7 +233,12 @@ def read_csv(path: str | Path) -> SimulationResult:
         k += len(names[g])
     return SimulationResult(
         t=data[:, 0].copy(),
-        **cols,
+        states=cols["states"],
+        estimates=cols["estimates"],
+        inputs=cols["inputs"],
+        errors=cols["errors"],
+        virtual=cols["virtual"],
+        reference=cols["reference"],
         names=names,
         units=units,
         stop_reason=meta["stop_reason"],

@@ -17,9 +17,9 @@ import numpy as np
 from tqdm import tqdm
 
 from ..errors import ParameterError
+from ..units import BAR
 from .arguments import real
 from .events import DEFAULT_RTOL
-from .sensors import RIG_POSITION_NOISE, RIG_POSITION_STEP, RIG_PRESSURE_NOISE
 
 __all__ = [
     "DEFAULT_SAMPLE_TIME",
@@ -27,6 +27,9 @@ __all__ = [
     "INTERVALS",
     "METHODS",
     "PROGRESS_DELAY",
+    "RIG_POSITION_NOISE",
+    "RIG_POSITION_STEP",
+    "RIG_PRESSURE_NOISE",
     "RIG_CONTROL_RATE",
     "RIG_VALVE_BANDWIDTH",
     "RIG_VALVE_DAMPING",
@@ -54,6 +57,14 @@ RIG_VALVE_DAMPING = 0.7
 """The rig valve's damping ratio, the usual second-order fit of a servo valve's response."""
 
 
+RIG_POSITION_NOISE = 1e-6
+"""m RMS: an encoder or LVDT of about 1 um (issue 11's rig preset)."""
+RIG_POSITION_STEP = 1e-6
+"""m: 1 um resolution of the same position sensors."""
+RIG_PRESSURE_NOISE = 0.2 * BAR
+"""Pa RMS: a pressure transducer's noise, a few tenths of a percent of its full scale."""
+
+
 FIXED_STEP = 1.25e-4
 """s: the longest ROS2 step of ``interval="ros2"`` (8 per sample at 1 kHz). Its error on
 the rig designs' target case is far below the sensors' noise and resolution (the tests
@@ -61,10 +72,10 @@ state the agreement with the CVODES interval it stands in for)."""
 
 INTERVALS: tuple[str, ...] = ("cvodes", "ros2")
 """How the sampled loop integrates the plant over a sample: CVODES (variable step, the
-per-state tolerances) or ROS2 (fixed step, :mod:`nhm_sym.sim.rosenbrock`)."""
+per-state tolerances) or ROS2 (fixed step, :mod:`nhm_sym.sim.sampled.rosenbrock`)."""
 
 VELOCITY_METHODS: tuple[str, ...] = ("difference", "filtered", "observer")
-"""How a sampled controller gets an unmeasured velocity (:mod:`nhm_sym.sim.velocity`)."""
+"""How a sampled controller gets an unmeasured velocity (:mod:`nhm_sym.sim.sampled.velocity`)."""
 
 
 @dataclass(frozen=True)
@@ -80,7 +91,7 @@ class Scenario:
     model, no limit. ``progress``: a progress bar after :data:`PROGRESS_DELAY` s of wall
     time; None shows it on a TTY.
 
-    The rig (a ``control_rate`` makes the loop sampled, :mod:`nhm_sym.sim.sampled`):
+    The rig (a ``control_rate`` makes the loop sampled, :mod:`nhm_sym.sim.sampled.loop`):
     ``control_rate``: Hz, > 0, the controller's sample rate, its outputs held between
     samples (zero-order hold); None is the continuous loop. ``delay``: samples >= 0 of
     measurement/computation latency. ``position_noise``/``position_step``: m, the RMS of
@@ -92,7 +103,7 @@ class Scenario:
     difference low-passed at ``velocity_bandwidth`` Hz) or ``"observer"`` (the emitted
     model-based observer of bandwidth ``velocity_bandwidth`` Hz, on the measured positions
     and pressures; its update refuses ``2 pi bandwidth / rate >= 2``);
-    ``velocity_bandwidth`` None is :func:`nhm_sym.sim.velocity.default_bandwidth` of the
+    ``velocity_bandwidth`` None is :func:`nhm_sym.sim.sampled.velocity.default_bandwidth` of the
     rate. ``seed``: of the noise, >= 0. ``interval``: one of :data:`INTERVALS`, how the
     plant is integrated over a sample: ``"cvodes"`` at ``rtol`` (the default) or
     ``"ros2"``, the fixed-step Rosenbrock method with steps of at most ``fixed_step`` s

@@ -9,10 +9,9 @@ import numpy as np
 
 from .. import equilibrium
 from ..errors import DesignError, DomainError, ParameterError
+from ..manifest import FunctionInfo, param_vector
 from ..params import Parameters
 from .arguments import vector
-from .functions import FunctionInfo, param_vector
-from .loop import Loop
 
 __all__ = ["check_compatible", "initial", "integration_mask"]
 
@@ -73,11 +72,13 @@ def initial(
 
 
 def integration_mask(
-    pinfo: FunctionInfo, loop: Loop, frozen: Sequence[str], adaptive: bool
+    pinfo: FunctionInfo, size: int, frozen: Sequence[str], adaptive: bool
 ) -> np.ndarray:
-    """1 for integrated states, 0 for frozen ones (named states; estimates if not adaptive)."""
+    """1 for integrated elements, 0 for frozen ones (named states; estimates if not adaptive).
+
+    ``size``: of the integrated vector, the plant's states then the estimates."""
     names = pinfo.inputs[0].elements
-    mask = np.ones(len(loop.names))
+    mask = np.ones(size)
     if isinstance(frozen, str):
         raise ParameterError(f"frozen = {frozen!r} must be a sequence of state names")
     for n in frozen:
@@ -85,7 +86,7 @@ def integration_mask(
             raise ParameterError(f"frozen state {n!r} is not a state of {pinfo.name}: {names}")
         mask[names.index(n)] = 0.0
     if not adaptive:
-        mask[loop.n_plant :] = 0.0
+        mask[len(names) :] = 0.0
     return mask
 
 

@@ -9,7 +9,7 @@ generated C directly. :func:`build` compiles loop and integrator into one shared
 cached on disk like the CVODES loop; :class:`Bdf2` runs it through ``ctypes``.
 
 The ODE is ``z' = f(t, z, par)`` with ``z`` scaled so an absolute tolerance of 1 fits
-every state (:mod:`nhm_sym.sim.compiled` builds it); ``rtol`` is CVODES's relative
+every state (:mod:`nhm_sym.sim.compiled.continuous` builds it); ``rtol`` is CVODES's relative
 tolerance, with its error weights.
 """
 
@@ -27,7 +27,7 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-from ..errors import GenerationError, ParameterError, ShapeError
+from ...errors import GenerationError, ParameterError, ShapeError
 
 __all__ = [
     "BDF2_FLAGS",

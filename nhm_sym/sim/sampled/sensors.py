@@ -23,8 +23,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import DomainError, ParameterError, ShapeError
-from ..units import BAR
+from ...errors import DomainError, ParameterError, ShapeError
+from ..scenario import RIG_POSITION_NOISE, RIG_POSITION_STEP, RIG_PRESSURE_NOISE
 
 __all__ = [
     "Channel",
@@ -35,13 +35,6 @@ __all__ = [
     "rig_sensors",
     "zero_order_hold",
 ]
-
-RIG_POSITION_NOISE = 1e-6
-"""m RMS: an encoder or LVDT of about 1 um (issue 11's rig preset)."""
-RIG_POSITION_STEP = 1e-6
-"""m: 1 um resolution of the same position sensors."""
-RIG_PRESSURE_NOISE = 0.2 * BAR
-"""Pa RMS: a pressure transducer's noise, a few tenths of a percent of its full scale."""
 
 
 def _nonnegative(what: str, value: float) -> float:

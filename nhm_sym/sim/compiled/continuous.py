@@ -1,22 +1,23 @@
 """The closed loop in compiled code: an integrator over C generated from the assembled loop.
 
-:func:`simulate` (:func:`compiled_simulate` in the package) runs what
-:func:`nhm_sym.sim.simulate` runs, with the same start, events and result, but the
-closed loop (reference, law, valve stroke, plant) and its Jacobian are C, integrated by
-one of :data:`INTEGRATORS`:
+The backend ``continuous-compiled`` of :func:`nhm_sym.sim.simulate`
+(:func:`run_compiled_continuous`) runs what ``continuous-python`` runs, from the same
+:class:`~nhm_sym.sim.prepared.PreparedRun` to the same result, but the closed loop
+(reference, law, valve stroke, plant) and its Jacobian are C, integrated by one of
+:data:`INTEGRATORS`:
 
-- ``"bdf2"`` (the default): the variable-step BDF2 of :mod:`nhm_sym.sim.bdf2`, C that
+- ``"bdf2"`` (the default): the variable-step BDF2 of :mod:`nhm_sym.sim.compiled.bdf2`, C that
   calls the loop's CasADi generated C directly, built once with the system compiler;
 - ``"cvodes"``: CasADi's CVODES over the same C, compiled once with ``-O2`` (CasADi's
   ``shell`` JIT) and serialized with the binary embedded.
 
 Both are kept under names made of a hash of everything that shapes them
-(:func:`cache_dir`). Later runs, in this process or any other on the machine (the
+(:func:`~.cache.cache_dir`). Later runs, in this process or any other on the machine (the
 campaign's workers), load them in milliseconds.
 
 One call integrates the whole output grid; the stop events are then checked on the
 samples and located between the two that bracket the first crossing, as
-:func:`nhm_sym.sim.cvodes.integrate_cvodes` does. A run the integrator cannot finish (a
+:func:`nhm_sym.sim.continuous.cvodes.integrate_cvodes` does. A run the integrator cannot finish (a
 state past a bound where the model has no meaning) is redone by that chunked
 integrator, which finds where it failed.
 
@@ -27,61 +28,44 @@ reference, scenario, the controller's nominal parameters and gains); what a run 
 
 from __future__ import annotations
 
-import contextlib
 import hashlib
 import json
-import os
-import tempfile
 import time
-from collections.abc import Callable
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from pathlib import Path
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from .. import checked
-from ..errors import ParameterError
-from ..params import Parameters
-from ..signals import ReferenceSignal
-from .api import PAPER_STEP, _check_options, _resolve_plant
-from .arguments import real
-from .bdf2 import Bdf2, build
-from .cvodes import _crossing, integrate_cvodes
-from .events import (
+from ...errors import ParameterError
+from ...manifest import FunctionInfo, designs, function_info, param_vector
+from ...params import Parameters
+from ...signals import ReferenceSignal
+from ..continuous.assembly import Evaluator, Loop, assemble
+from ..continuous.cvodes import integrate_cvodes
+from ..events import (
     END_STOP_CLEARANCE,
     PRESSURE_MARGIN,
     Event,
-    absolute_tolerances,
-    check_inside,
-    stop_events,
+    crossing,
 )
-from .functions import FunctionInfo, designs, function_info, param_vector
-from .loop import Evaluator, Loop, assemble
-from .result import Run, SimulationResult, SolverStats
-from .scenario import SCENARIOS, Scenario, output_grid
-from .start import check_compatible, initial, integration_mask
+from ..prepared import PAPER_STEP, PreparedRun
+from ..result import Run, SimulationResult, SolverStats
+from ..scenario import SCENARIOS, Scenario, output_grid
+from ..start import check_compatible
+from .bdf2 import Bdf2, build
+from .cache import cache_dir, cached, jit_options
 
 __all__ = [
-    "CACHE_ENV",
     "COMPILED_MAX_STEPS",
     "DEFAULT_INTEGRATOR",
     "INTEGRATORS",
-    "JIT_FLAGS",
     "CompiledLoop",
-    "cache_dir",
+    "compile_continuous",
     "compiled_loop",
-    "simulate",
+    "run_compiled_continuous",
 ]
-
-CACHE_ENV = "NHM_SYM_CACHE"
-"""Environment variable naming the cache folder of compiled loops (default
-``~/.cache/nhm-sym/compiled``)."""
-
-JIT_FLAGS: tuple[str, ...] = ("-O2",)
-"""C compiler flags of the compiled loop: -O2, no -ffast-math (NaN checks must hold)."""
 
 COMPILED_MAX_STEPS = 1_000_000
 """Integrator steps per run: far above what a 3 s run of the complete system takes (the
@@ -96,18 +80,12 @@ DEFAULT_INTEGRATOR = "bdf2"
 CVODES on the complete system's loop (BENCHMARKS.md)."""
 
 
-def cache_dir() -> Path:
-    """Where compiled loops are kept: ``$NHM_SYM_CACHE`` or ``~/.cache/nhm-sym/compiled``."""
-    env = os.environ.get(CACHE_ENV)
-    return Path(env) if env else Path.home() / ".cache" / "nhm-sym" / "compiled"
-
-
 @dataclass(frozen=True)
 class CompiledLoop:
     """A closed loop compiled for one plant, design, reference and scenario.
 
     ``integrator``: over the grid from ``x0 / scale`` with ``[scale, pp, pc, mask]``, CVODES
-    (a ``casadi.Function``) or :class:`~nhm_sym.sim.bdf2.Bdf2`; ``method``: its name in
+    (a ``casadi.Function``) or :class:`~nhm_sym.sim.compiled.bdf2.Bdf2`; ``method``: its name in
     :data:`INTEGRATORS`; ``loop``: the assembled loop, its ``outputs`` compiled too;
     ``grid``: output times.
     """
@@ -123,43 +101,18 @@ class CompiledLoop:
     key: str
 
 
-def _jit_options(name: str) -> dict[str, Any]:
-    """CasADi's JIT through the system compiler, binary embedded in what is saved; no
-    clean-up on unload (the temporary folder it worked in is gone by then)."""
-    jit = {"flags": list(JIT_FLAGS), "verbose": False, "cleanup": False}
-    return {"jit": True, "compiler": "shell", "jit_name": name, "jit_temp_suffix": True,
-            "jit_serialize": "embed", "jit_cleanup": False, "jit_options": jit}  # fmt: skip
-
-
-def _cached(path: Path, build: Callable[[], ca.Function]) -> ca.Function:
-    """Load ``path``, or build it and save it there atomically (workers may race).
-
-    CasADi's JIT writes its C source (and, building, its binary) in the working folder
-    by relative path, also when it loads a saved function; both happen in a temporary
-    folder (the binary is embedded in the saved file). Done once per loop and process.
-    """
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=path.parent) as work, contextlib.chdir(work):
-        if path.exists():
-            return ca.Function.load(str(path))
-        f = build()
-        tmp = path.parent / f".{path.name}.{os.getpid()}.tmp"
-        f.save(str(tmp))
-    os.replace(tmp, path)
-    return f
-
-
 @lru_cache(maxsize=16)
 def compiled_loop(
     plant: str,
-    design: str | None,
+    design: str,
     reference: ReferenceSignal = PAPER_STEP,
     scenario: Scenario = SCENARIOS["ideal"],
     nominal: Parameters | None = None,
     gains: tuple[tuple[str, float], ...] = (),
     integrator: str = DEFAULT_INTEGRATOR,
 ) -> CompiledLoop:
-    """The compiled loop of ``plant`` under ``design`` (compiled once per machine, cached).
+    """The compiled loop of the emitted ``plant`` under ``design`` (compiled once per
+    machine, cached).
 
     ``nominal``: the controller's parameters (its virtual control's ``p`` is built in);
     ``gains``: design constants as ``(name, value)`` pairs; ``integrator``: one of
@@ -167,12 +120,8 @@ def compiled_loop(
     """
     if integrator not in INTEGRATORS:
         raise ParameterError(f"integrator = {integrator!r}: choose one of {INTEGRATORS}")
-    plant_fn = _resolve_plant(plant)
-    _check_options(design, scenario, reference)
     nominal = nominal or Parameters()
-    if design is None:
-        raise ParameterError("the compiled loop needs a design (open loop: nhm_sym.simulate)")
-    pinfo = function_info(plant_fn)
+    pinfo = function_info(plant)
     fns = designs()[design]
     cinfo = function_info(fns.controller)
     vinfo = function_info(fns.virtual) if fns.virtual else None
@@ -192,7 +141,7 @@ def compiled_loop(
     dae = {"x": xs, "t": t, "p": par, "ode": ode}
     ode_fn = ca.Function("ode", [t, xs, par], [ode])
     digest = hashlib.sha256()
-    for part in (ca.CasadiMeta.version(), repr(_jit_options("")), ode_fn.serialize(),
+    for part in (ca.CasadiMeta.version(), repr(jit_options("")), ode_fn.serialize(),
                  loop.outputs.serialize(), grid.tobytes().hex()):  # fmt: skip
         digest.update(str(part).encode())
     key = digest.hexdigest()[:20]
@@ -204,12 +153,12 @@ def compiled_loop(
     else:
         tag = hashlib.sha256(json.dumps(opts, sort_keys=True).encode()).hexdigest()[:8]
         cv = f"{name}_cvodes_{tag}"
-        integ = _cached(folder / f"{cv}.casadi", lambda: ca.integrator(
-            cv, "cvodes", dae, 0.0, grid[1:], {**opts, **_jit_options(cv)}))  # fmt: skip
+        integ = cached(folder / f"{cv}.casadi", lambda: ca.integrator(
+            cv, "cvodes", dae, 0.0, grid[1:], {**opts, **jit_options(cv)}))  # fmt: skip
     out = loop.outputs
     ins = out.sx_in()
-    outputs = _cached(folder / f"{name}_out.casadi", lambda: ca.Function(
-        f"{name}_out", ins, out.call(ins), _jit_options(f"{name}_out")))  # fmt: skip
+    outputs = cached(folder / f"{name}_out.casadi", lambda: ca.Function(
+        f"{name}_out", ins, out.call(ins), jit_options(f"{name}_out")))  # fmt: skip
     loop = replace(loop, outputs=outputs)
     return CompiledLoop(pinfo, cinfo, design, loop, integ, integrator, _Outputs(outputs, len(grid)),
                         grid, key)  # fmt: skip
@@ -271,7 +220,7 @@ def _locate(
     for k in np.nonzero(_margins(cl, actual, X))[0]:
         if k == 0:
             continue
-        hit = _crossing(events, cl.grid[k - 1], X[k - 1], cl.grid[k], X[k])
+        hit = crossing(events, cl.grid[k - 1], X[k - 1], cl.grid[k], X[k])
         if hit is not None:
             return int(k), hit
     return None
@@ -311,79 +260,42 @@ def _integrate(
     return Run(t, X, reason, stop, SolverStats(*counts, time.perf_counter() - start), failed)
 
 
-def simulate(
-    plant: str = "reduced_lugre",
-    design: str = "paper_reduced",
-    reference: ReferenceSignal = PAPER_STEP,
-    scenario: Scenario = SCENARIOS["ideal"],
-    *,
-    leakage: float = 0.0,
-    friction: float = 0.0,
-    adaptive: bool = True,
-    params: Parameters | None = None,
-    actual: Parameters | None = None,
-    x0: tuple[float, ...] | None = None,
-    label: str = "",
-    integrator: str = DEFAULT_INTEGRATOR,
-) -> SimulationResult:
-    """:func:`nhm_sym.sim.simulate` of ``design`` on ``plant``, compiled (see the module).
+def compile_continuous(prepared: PreparedRun, integrator: str = DEFAULT_INTEGRATOR
+                       ) -> CompiledLoop:  # fmt: skip
+    """Compile (or load from the cache) the loop :func:`run_compiled_continuous` runs for
+    ``prepared`` (and every run that differs from it only in the plant's parameters or
+    the start): a campaign's warm-up."""
+    p = prepared
+    if p.design is None:
+        raise ParameterError("the compiled loop needs a design (open loop: backend='python')")
+    gains = tuple(sorted((p.gains or {}).items()))
+    return compiled_loop(p.plant, p.design, p.reference, p.scenario, p.nominal, gains, integrator)
 
-    ``params``: the controller's nominal parameters (default Table II); ``actual``: the
-    plant's parameters (default ``params.perturbed(friction, leakage)``; if given,
-    ``friction`` and ``leakage`` must be 0: the deviations are in it). ``integrator``: one
-    of :data:`INTEGRATORS` (``scenario.method`` is the uncompiled simulator's, not used
-    here; ``scenario.rtol`` is). The emitted gains are used.
 
-    Raises
-    ------
-    ParameterError, ShapeError, DomainError, DesignError
-        On invalid arguments, before anything is integrated.
-    """
+def run_compiled_continuous(prepared: PreparedRun, integrator: str = DEFAULT_INTEGRATOR
+                            ) -> SimulationResult:  # fmt: skip
+    """Backend ``continuous-compiled``: the continuous loop of ``prepared``, compiled (see
+    the module), integrated by ``integrator`` (one of :data:`INTEGRATORS`;
+    ``scenario.method`` is the Python loop's, not used here; ``scenario.rtol`` is)."""
     started = time.perf_counter()
-    leakage = real("leakage", leakage, -1.0)
-    friction = real("friction", friction, -1.0)
-    nominal = params or Parameters()
-    if actual is not None and (leakage or friction):
-        raise ParameterError("give friction and leakage inside `actual`, not both")
-    if actual is not None and not isinstance(actual, Parameters):
-        raise ParameterError(f"actual must be a Parameters object, got {actual!r}")
-    actual = actual or nominal.perturbed(friction=friction, leakage=leakage)
-    cl = compiled_loop(plant, design, reference, scenario, nominal, integrator=integrator)
-    pinfo, cinfo, loop = cl.plant, cl.controller, cl.loop
-    assert cinfo is not None
-    pp = param_vector(pinfo, actual)
-    checked.check_params(
-        pinfo.name, pinfo.params.elements, pp, rules=checked.manifest_rules(pinfo.name)
-    )
-    info = designs()[design]
-    x_init, pc, d_init = initial(pinfo, cinfo, actual, nominal, reference.start, x0, None,
-                                 None, None, info.bounds, info.preload)  # fmt: skip
-    checked.check_params(
-        cinfo.name, cinfo.params.elements, pc, rules=checked.manifest_rules(cinfo.name)
-    )
-    X0 = np.concatenate([x_init, d_init])
-    mask = integration_mask(pinfo, loop, (), adaptive)
-    port = pinfo.inputs[0]
-    events = stop_events(port.elements, port.roles, dict(port.limits), actual, loop.names)
-    check_inside(events, x_init)
-    atol = absolute_tolerances(loop.names, loop.units, port.roles, X0, scenario.rtol)
-    fixed = [pp, pc, mask]
-    setup = time.perf_counter() - started
-    d0 = Evaluator(loop.rhs, fixed)(0.0, X0)
+    p, scenario = prepared, prepared.scenario
+    cl = compile_continuous(p, integrator)
+    X0 = p.X0
+    fixed = [p.pp, p.pc, p.mask]
+    events = list(p.events)
+    setup = p.setup_time + time.perf_counter() - started
+    d0 = Evaluator(cl.loop.rhs, fixed)(0.0, X0)
     if not np.all(np.isfinite(d0)):
-        bad = [f"d{n}" for n, v in zip(loop.names, d0, strict=True) if not np.isfinite(v)]
+        bad = [f"d{n}" for n, v in zip(cl.loop.names, d0, strict=True) if not np.isfinite(v)]
         why = f"non-finite value in {', '.join(bad)} at t = 0.0000 s"
         run = Run(np.array([0.0]), X0[None, :], why, 0.0, SolverStats(1, 0, 0, 0.0))
     else:
-        run = _integrate(cl, actual, fixed, X0, events, atol, scenario)
+        run = _integrate(cl, p.actual, fixed, X0, events, p.atol, scenario)
     run = Run(run.t, run.X, run.stop_reason, run.stop_time, replace(run.stats, setup_time=setup),
               run.failed)  # fmt: skip
-    return _collect(cl, run, pp, pc, {
-        "plant": pinfo.name, "design": design, "reference": repr(reference),
-        "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
-        "method": cl.method, "backend": "compiled", "rtol": scenario.rtol, "jacobian": True,
-        "frozen": [], "label": label, "compiled": cl.key,
-    })  # fmt: skip
+    meta = {**p.meta, "method": cl.method, "backend": "compiled", "jacobian": True,
+            "compiled": cl.key}  # fmt: skip
+    return _collect(cl, run, p.pp, p.pc, meta)
 
 
 def _collect(

@@ -20,7 +20,7 @@ impact rule without locating the impact inside the substep).
 Two implementations of the same update: :func:`ros2_interval` builds it as CasADi
 expressions (the compiled sampled loop, :mod:`nhm_sym.sim.sampled_function`);
 :class:`Ros2Plant` runs it in numpy with an LU factorization (the Python sampled loop,
-:mod:`nhm_sym.sim.sampled`). The tests hold them to rounding against each other.
+:mod:`nhm_sym.sim.sampled.loop`). The tests hold them to rounding against each other.
 """
 
 from __future__ import annotations
@@ -32,8 +32,8 @@ import casadi as ca
 import numpy as np
 from scipy.linalg import lu_factor, lu_solve
 
-from .functions import FunctionInfo, load_function
-from .spool_stop import project_spools, project_spools_sx, spool_indices
+from ...manifest import FunctionInfo, load_function
+from ..spool_stop import project_spools, project_spools_sx, spool_indices
 
 __all__ = ["GAMMA", "STIFF_CAP", "Ros2Plant", "ros2_interval", "substeps"]
 

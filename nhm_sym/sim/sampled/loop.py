@@ -2,14 +2,14 @@
 
 Per controller sample ``k`` at ``t_k = k / control_rate``:
 
-1. the sensors read the plant's true state (:class:`~nhm_sym.sim.sensors.SensorSpec`:
+1. the sensors read the plant's true state (:class:`~nhm_sym.sim.sampled.sensors.SensorSpec`:
    seeded noise, then quantization) and the controller's input vector is formed: a
    measured element as read, an unmeasured velocity as the scenario's ``velocity``
-   estimator makes it from the readings (:mod:`nhm_sym.sim.velocity`): by default the
+   estimator makes it from the readings (:mod:`nhm_sym.sim.sampled.velocity`): by default the
    **backward difference** of its measured (noisy, quantized) position,
    ``(y_k - y_{k-1}) / Ts`` (0 at the first sample), or that difference filtered, or the
    emitted model-based observer on the measured positions and pressures;
-2. the input vector goes through a :class:`~nhm_sym.sim.sensors.DelayLine` of ``delay``
+2. the input vector goes through a :class:`~nhm_sym.sim.sampled.sensors.DelayLine` of ``delay``
    samples (the first sample fills it);
 3. the emitted control law is evaluated once on it; its spool command is held over
    ``[t_k, t_{k+1})`` (zero-order hold) and its estimates are integrated per sample,
@@ -18,8 +18,8 @@ Per controller sample ``k`` at ``t_k = k / control_rate``:
    update: the projection's layer alone does not stop an Euler step);
 4. the plant is integrated over the interval by one CasADi CVODES integrator, created
    once and called per sample, on the state scaled by the per-state absolute tolerances
-   (as :mod:`nhm_sym.sim.cvodes`); or, with ``interval="ros2"``, by the fixed-step
-   Rosenbrock method of :mod:`nhm_sym.sim.rosenbrock` (what the campaigns run compiled).
+   (as :mod:`nhm_sym.sim.continuous.cvodes`); or, with ``interval="ros2"``, by the fixed-step
+   Rosenbrock method of :mod:`nhm_sym.sim.sampled.rosenbrock` (what the campaigns run compiled).
 
 A valve plant's hard stop (:class:`nhm_sym.plant.ValveStop`): the right-hand side clamps
 the spool's rates at the stop; the **impact rule** is applied here. When an interval
@@ -40,23 +40,22 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import casadi as ca
 import numpy as np
 
-from ..errors import DesignError
-from ..params import Parameters
-from ..signals import ReferenceSignal
-from .cvodes import _crossing
-from .events import Event
-from .functions import FunctionInfo, estimate_bound_indices, load_function
-from .result import SimulationResult, SolverStats
+from ...errors import DesignError
+from ...manifest import FunctionInfo, estimate_bound_indices, load_function
+from ...signals import ReferenceSignal
+from ..events import crossing
+from ..prepared import PreparedRun
+from ..result import ControllerSamples, SimulationResult, SolverStats
+from ..scenario import Scenario, progress_bar
+from ..spool_stop import STOP_REACHED_REL, project_spools, reached, spool_indices
+from .interval import held_input_cvodes
 from .rosenbrock import Ros2Plant
-from .scenario import Scenario, progress_bar
 from .sensors import Channel, DelayLine, NoiseSource, SensorSpec
-from .spool_stop import STOP_REACHED_REL, project_spools, reached, spool_indices
 from .velocity import estimator
 
 __all__ = [
@@ -64,10 +63,13 @@ __all__ = [
     "SAMPLED_MAX_STEPS",
     "STOP_REACHED_REL",
     "VELOCITY_OF",
-    "SampledRun",
+    "SpoolStops",
+    "collect_samples",
     "cvodes_options",
     "inputs_rule",
+    "law_inputs_rule",
     "run_sampled",
+    "sample_law",
     "sensors_for",
 ]
 
@@ -80,20 +82,6 @@ IMPACT_BISECTIONS = 40
 
 VELOCITY_OF: Mapping[str, str] = {"v": "x", "v1": "y1", "v2": "y2"}
 """Velocity state -> the position it is the rate of: what a velocity estimator reads."""
-
-
-@dataclass(frozen=True)
-class SampledRun:
-    """A sampled run: its result and, per sample, what the controller saw.
-
-    ``measured``: the sensors' readings at each sample (before the delay), columns
-    ``controller_inputs``; ``fed``: the controller's input vector (after the delay).
-    """
-
-    result: SimulationResult
-    controller_inputs: tuple[str, ...]
-    measured: np.ndarray
-    fed: np.ndarray
 
 
 def sensors_for(names: Sequence[str], units: Sequence[str], roles: Sequence[str],
@@ -126,14 +114,8 @@ class _Plant:
 
     def __init__(self, pinfo: FunctionInfo, mask: np.ndarray, scale: np.ndarray,
                  rtol: float) -> None:  # fmt: skip
-        fp = load_function(pinfo.name)
-        n, nu, npp = pinfo.inputs[0].size, pinfo.inputs[1].size, pinfo.params.size
-        xs, tau, par = ca.MX.sym("xs", n), ca.MX.sym("tau"), ca.MX.sym("par", nu + npp + 1)
-        u, pp, h = par[:nu], par[nu : nu + npp], par[nu + npp]
-        ode = h * ca.DM(mask) * fp(xs * ca.DM(scale), u, pp) / ca.DM(scale)
-        dae = {"x": xs, "t": tau, "p": par, "ode": ode}
-        self._F = ca.integrator("nhm_sampled_plant", "cvodes", dae, 0.0, [1.0],
-                                cvodes_options(rtol))  # fmt: skip
+        self._F = held_input_cvodes(pinfo, "nhm_sampled_plant", cvodes_options(rtol),
+                                    period=None, scale=scale, mask=mask)  # fmt: skip
         self._scale = scale
         self.calls = 0
 
@@ -145,7 +127,7 @@ class _Plant:
         return out
 
 
-class _Stops:
+class SpoolStops:
     """The spools' hard stops of a valve plant: the impact rule and the projection."""
 
     def __init__(self, names: Sequence[str], roles: Sequence[str], limit: float) -> None:
@@ -195,7 +177,7 @@ def _approach(plant: _Plant | Ros2Plant, x: np.ndarray, u: np.ndarray, pp: np.nd
     return lo, xe
 
 
-def _controller(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: ReferenceSignal,
+def sample_law(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: ReferenceSignal,
                 pv: np.ndarray) -> ca.Function:  # fmt: skip
     """``(t, xm, dhat, pc) -> (u, dhat', e, xd, r)``: one sample of the control law."""
     fc = load_function(cinfo.name)
@@ -227,22 +209,26 @@ def inputs_rule(inputs: Sequence[str], measured: Sequence[str],
     return out
 
 
-def _inputs_rule(cinfo: FunctionInfo, sensors: SensorSpec) -> list[tuple[str, str]]:
+def law_inputs_rule(cinfo: FunctionInfo, sensors: SensorSpec) -> list[tuple[str, str]]:
     """:func:`inputs_rule` of a law's state port under ``sensors``."""
     return inputs_rule(cinfo.inputs[0].elements, sensors.measured, cinfo.name)
 
 
-def run_sampled(
-    pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionInfo | None,
-    reference: ReferenceSignal, pv: np.ndarray, pp: np.ndarray, pc: np.ndarray,
-    x0: np.ndarray, d0: np.ndarray, mask: np.ndarray, events: list[Event], atol: np.ndarray,
-    scenario: Scenario, params: Parameters, meta: Mapping[str, object],
-) -> SampledRun:  # fmt: skip
-    """The sampled loop of the module docstring from ``x0``, ``d0`` over ``scenario.t_end``.
+def run_sampled(prepared: PreparedRun,
+                note: Mapping[str, object] | None = None) -> SimulationResult:  # fmt: skip
+    """Backend ``sampled-python``: the sampled loop of the module docstring over
+    ``scenario.t_end``; ``note`` is added to the result's ``meta``.
 
-    ``mask``: 1 per integrated plant state and estimate (the estimates' entries freeze
-    the adaptation); ``atol``: per plant state and estimate, the plant's scale CVODES.
+    ``prepared.mask``: 1 per integrated plant state and estimate (the estimates' entries
+    freeze the adaptation); ``prepared.atol``: per plant state and estimate, the plant's
+    scale in CVODES.
     """
+    p = prepared
+    pinfo, cinfo, vinfo, reference = p.pinfo, p.cinfo, p.vinfo, p.reference
+    assert cinfo is not None
+    pv, pp, pc, x0, d0, mask, atol = p.pv, p.pp, p.pc, p.x0, p.dhat0, p.mask, p.atol
+    events, scenario, params = list(p.events), p.scenario, p.actual
+    meta = {**p.meta, **(note or {})}
     started = time.perf_counter()
     assert scenario.control_rate is not None
     Ts = 1.0 / scenario.control_rate
@@ -252,10 +238,10 @@ def run_sampled(
     ros2 = scenario.interval == "ros2"
     plant: _Plant | Ros2Plant = (Ros2Plant(pinfo, mask[:n], atol[:n], scenario.fixed_step) if ros2
                                  else _Plant(pinfo, mask[:n], atol[:n], scenario.rtol))  # fmt: skip
-    stops = _Stops(xport.elements, xport.roles, params.xv_max)
-    ctrl = _controller(cinfo, vinfo, reference, pv)
+    stops = SpoolStops(xport.elements, xport.roles, params.xv_max)
+    ctrl = sample_law(cinfo, vinfo, reference, pv)
     sensors = sensors_for(xport.elements, xport.units, xport.roles, scenario)
-    rule = _inputs_rule(cinfo, sensors)
+    rule = law_inputs_rule(cinfo, sensors)
     velocity = estimator(scenario.velocity, pinfo, [n for how, n in rule if how == "diff"], Ts,
                          scenario.velocity_bandwidth, params)  # fmt: skip
     noise = NoiseSource(sensors)
@@ -274,7 +260,7 @@ def run_sampled(
         for k in range(n_samples + 1):
             t = k * Ts
             if ts:
-                hit = _crossing(events, ts[-1], rows["x"][-1], t, x)
+                hit = crossing(events, ts[-1], rows["x"][-1], t, x)
                 if hit is not None:
                     te, xe, what, failed = hit
                     ts.append(te)
@@ -306,7 +292,7 @@ def run_sampled(
             except RuntimeError as err:
                 # as close to the failure as CVODES gets: an event just before it is found
                 h, xe = _approach(plant, x, u, pp, Ts)
-                hit = _crossing(events, t, x, t + h, xe) if h > 0 else None
+                hit = crossing(events, t, x, t + h, xe) if h > 0 else None
                 if hit is not None:
                     te, xh, what, failed = hit
                     stop, reason = te, f"{what} at t = {te:.4f} s"
@@ -333,14 +319,16 @@ def run_sampled(
     wall = time.perf_counter() - started
     # integrator calls in the place of RHS evaluations: CVODES's own counts are not fetched
     stats = SolverStats(plant.calls, 0, 0, wall)
-    return _collect(pinfo, cinfo, vinfo, ts, rows, reason, stop, stats, meta, failed)
+    return collect_samples(pinfo, cinfo, vinfo, ts, rows, reason, stop, stats, meta, failed)
 
 
-def _collect(
+def collect_samples(
     pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionInfo | None, ts: list[float],
     rows: dict[str, list[np.ndarray]], reason: str | None, stop: float | None,
     stats: SolverStats, meta: Mapping[str, object], failed: bool,
-) -> SampledRun:  # fmt: skip
+) -> SimulationResult:  # fmt: skip
+    """The :class:`SimulationResult` of a sampled run's rows (a list a signal, a row a
+    sample), with what the controller saw (:class:`ControllerSamples`)."""
     xport = pinfo.inputs[0]
     est = cinfo.input("dhat")
     n_ref = cinfo.input("r").size
@@ -360,7 +348,8 @@ def _collect(
     def block(key: str, width: int) -> np.ndarray:
         return np.array(rows[key], dtype=float).reshape(len(ts), width)
 
-    result = SimulationResult(
+    inputs = cinfo.inputs[0].elements
+    return SimulationResult(
         t=np.array(ts, dtype=float),
         states=block("x", len(names["states"])),
         estimates=block("d", len(names["estimates"])),
@@ -375,6 +364,5 @@ def _collect(
         stats=stats,
         meta=dict(meta),
         failed=failed,
+        samples=ControllerSamples(inputs, block("m", len(inputs)), block("f", len(inputs))),
     )
-    inputs = cinfo.inputs[0].elements
-    return SampledRun(result, inputs, block("m", len(inputs)), block("f", len(inputs)))

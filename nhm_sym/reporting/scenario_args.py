@@ -2,7 +2,7 @@
 
 Pure argparse (no CasADi, no sympy), so ``nhm-sym --help`` stays fast: the options become
 a plain mapping of :class:`nhm_sym.sim.Scenario` fields that the run side applies
-(:func:`nhm_sym.sim.cases.simulate_report`).
+(:func:`nhm_sym.reporting.simulate.simulate_report`).
 """
 
 from __future__ import annotations

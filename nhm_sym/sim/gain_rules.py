@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from ..manifest import DesignInfo
 from ..params import Parameters
 from ..rig_gains import RigLimits, rig_gains
-from .functions import DesignInfo
 from .scenario import Scenario
 
 __all__ = ["limited_gains", "rig_limits", "ruled_gains"]

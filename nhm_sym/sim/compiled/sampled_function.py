@@ -1,9 +1,9 @@
 """The one CasADi function of a sampled (rig) run: one sample of the Python sampled loop
-(:mod:`nhm_sym.sim.sampled`) written as CasADi expressions and chained over the run by
+(:mod:`nhm_sym.sim.sampled.loop`) written as CasADi expressions and chained over the run by
 ``Function.mapaccum``; the plant's interval (CVODES, or ROS2 as CasADi expressions) and
 the sample's arithmetic compiled by CasADi's JIT and the whole function cached on disk
-(:mod:`nhm_sym.sim.compiled`'s cache).
-:mod:`nhm_sym.sim.compiled_sampled` calls it and reads the trajectory.
+(:mod:`nhm_sym.sim.compiled.cache`).
+:mod:`nhm_sym.sim.compiled.sampled` calls it and reads the trajectory.
 """
 
 from __future__ import annotations
@@ -16,13 +16,14 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from ..signals import ReferenceSignal
-from .compiled import _cached, _jit_options, cache_dir
-from .functions import FunctionInfo, estimate_bound_indices, load_function
-from .rosenbrock import ros2_interval, substeps
-from .sampled import _controller, _inputs_rule, cvodes_options, sensors_for
-from .scenario import Scenario
-from .spool_stop import spool_indices
+from ...manifest import FunctionInfo, estimate_bound_indices, load_function
+from ...signals import ReferenceSignal
+from ..sampled.interval import PARAMETER, held_input_cvodes
+from ..sampled.loop import cvodes_options, law_inputs_rule, sample_law, sensors_for
+from ..sampled.rosenbrock import ros2_interval, substeps
+from ..scenario import Scenario
+from ..spool_stop import spool_indices
+from .cache import cache_dir, cached, jit_options
 
 __all__ = ["CompiledSampled", "compiled_sampled"]
 
@@ -67,7 +68,7 @@ def _sample_fn(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: Refer
     xd, r, buf')``; ``rule``: per law input ``(0, j)`` reading ``j``, ``(1, j)`` its
     difference; ``buf``: the delay line, oldest first.
     """
-    ctrl = _controller(cinfo, vinfo, reference, pv)
+    ctrl = sample_law(cinfo, vinfo, reference, pv)
     nm, ni = len(measured), cinfo.inputs[0].size
     x, prev, w = ca.SX.sym("x", n), ca.SX.sym("prev", nm), ca.SX.sym("w", nm)
     buf, t, first = ca.SX.sym("buf", delay * ni), ca.SX.sym("t"), ca.SX.sym("first")
@@ -92,16 +93,8 @@ def _sample_fn(cinfo: FunctionInfo, vinfo: FunctionInfo | None, reference: Refer
 
 def _plant_integrator(pinfo: FunctionInfo, rtol: float, Ts: float, name: str) -> ca.Function:
     """CVODES over one interval, as the Python loop's: ``(x / scale, [u, pp, scale, mask])``."""
-    fp = load_function(pinfo.name)
-    n, nu, npp = pinfo.inputs[0].size, pinfo.inputs[1].size, pinfo.params.size
-    xs, tau = ca.MX.sym("xs", n), ca.MX.sym("tau")
-    par = ca.MX.sym("par", nu + npp + 2 * n)
-    u, pp = par[:nu], par[nu : nu + npp]
-    scale, mask = par[nu + npp : nu + npp + n], par[nu + npp + n :]
-    ode = Ts * mask * fp(xs * scale, u, pp) / scale
-    dae = {"x": xs, "t": tau, "p": par, "ode": ode}
-    return ca.integrator(name, "cvodes", dae, 0.0, [1.0],
-                         {**cvodes_options(rtol), **_jit_options(name)})  # fmt: skip
+    return held_input_cvodes(pinfo, name, {**cvodes_options(rtol), **jit_options(name)},
+                             period=Ts, scale=PARAMETER, mask=PARAMETER)  # fmt: skip
 
 
 def _plant_ros2(pinfo: FunctionInfo, Ts: float, fixed_step: float, name: str,
@@ -122,7 +115,7 @@ def _plant_ros2(pinfo: FunctionInfo, Ts: float, fixed_step: float, name: str,
         return mask * fp(z * scale, u, pp) / scale
 
     xf = ros2_interval(f, xs, Ts / k, k, scale, spools, limit)
-    opts = _jit_options(name) if jit else {}
+    opts = jit_options(name) if jit else {}
     return ca.Function(name, [xs, par], [xf], ["x0", "p"], ["xf"], opts)
 
 
@@ -181,7 +174,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
     measured = tuple(xport.elements.index(ch.name) for ch in chans)
     steps = tuple(ch.step for ch in chans)
     rule = [(0 if how == "read" else 1, sensors.measured.index(name))
-            for how, name in _inputs_rule(cinfo, sensors)]  # fmt: skip
+            for how, name in law_inputs_rule(cinfo, sensors)]  # fmt: skip
     args = (cinfo, vinfo, reference, np.array(pv), n, measured, steps, rule, scenario.delay, Ts,
             scenario.spool_limit)  # fmt: skip
     plain = _sample_fn(*args)
@@ -196,7 +189,7 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         repr(scenario.rtol),
         n_samples,
         repr(cvodes_options(scenario.rtol)),
-        repr(_jit_options("")),
+        repr(jit_options("")),
         repr(limits),
         scenario.interval,
         repr(scenario.fixed_step),
@@ -214,11 +207,11 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
 
     def build() -> ca.Function:
         sample = ca.Function(f"{name}_sample", plain.sx_in(), plain.call(plain.sx_in()),
-                             _jit_options(f"{name}_sample"))  # fmt: skip
+                             jit_options(f"{name}_sample"))  # fmt: skip
         plant = (_plant_ros2(pinfo, Ts, scenario.fixed_step, f"{name}_plant")
                  if scenario.interval == "ros2"
                  else _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant"))  # fmt: skip
         return _run_fn(sample, plant, sizes, Ts, n_samples, name, limits)
 
-    run = _cached(cache_dir() / f"{name}.casadi", build)
+    run = cached(cache_dir() / f"{name}.casadi", build)
     return CompiledSampled(run, measured, steps, n_samples, scenario.delay, key)

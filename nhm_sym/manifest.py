@@ -13,9 +13,9 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from .. import generated
-from ..errors import ParameterError
-from ..params import Parameters
+from . import generated
+from .errors import ParameterError
+from .params import Parameters
 
 __all__ = [
     "DesignInfo",

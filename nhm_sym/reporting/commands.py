@@ -1,7 +1,7 @@
 """The command line's subcommands: each one's handler and the implementation it calls.
 
 A handler turns parsed arguments (:mod:`nhm_sym.cli` builds the parser) into a call of
-its implementation, imported lazily by :func:`_load` when the subcommand runs, so that
+its implementation, imported lazily by :func:`load` when the subcommand runs, so that
 ``nhm-sym --help`` stays fast.
 
 The implementation contracts (see ``IMPLEMENTATIONS``) are:
@@ -12,18 +12,18 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.emit.generate.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``simulate``
-    ``nhm_sym.sim.simulate_report(plant, design, reference, scenario, *, leakage,
+    ``nhm_sym.reporting.simulate.simulate_report(plant, design, reference, scenario, *, leakage,
     friction, adaptive, gains, csv) -> Report``; its text is printed (the paper's three
     cases by default), then every file written; a failed run exits with ``RUN_FAILED``.
 ``figures``
     ``nhm_sym.plots.paper.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``sweep``
-    ``nhm_sym.experiments.sweep_report(out_dir: pathlib.Path, workers: int | None,
+    ``nhm_sym.reporting.sweep.sweep_report(out_dir: pathlib.Path, workers: int | None,
     figures: bool[, designs, points, scenario, t_end]) -> str``; the report (worst cases,
     targets or pass fractions, written files) is printed.
 ``campaign``
-    ``nhm_sym.experiments.campaign_table.campaign_report(out_dir, design, runs, seed, workers,
+    ``nhm_sym.reporting.campaign.campaign_report(out_dir, design, runs, seed, workers,
     scheduler, t_end, figures, scenario, interval) -> str``; the report (worst cases, the
     fraction meeting every target, written files) is printed.
 ``fmu``
@@ -31,7 +31,7 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     plants: list[str] | None, designs: list[str] | None, compiler: str)
     -> list[pathlib.Path]``; the FMUs' paths are printed, one a line.
 ``analyze``
-    ``nhm_sym.analysis.report.analyze_report(design, scenario, rate, delay, valve_bandwidth,
+    ``nhm_sym.reporting.analysis.analyze_report(design, scenario, rate, delay, valve_bandwidth,
     valve_damping, velocity_sensors, position, limits, bode) -> str`` (None: the scenario's
     setting); the table of poles,
     loop margins (and stability limits) of the linearised sampled loop is printed.
@@ -40,7 +40,8 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     table of every rig and ideal target, measured, and a verdict per design is printed.
 ``demo``
     ``generate`` into ``generated/``, the paper's three cases
-    with ``nhm_sym.sim.run_paper_cases``, their figures and CSVs with ``figures``
+    with ``nhm_sym.experiments.paper_cases.run_paper_cases``, their figures and CSVs with
+    ``figures``
     into ``figures/``; prints what each case did and where the files are.
 """
 
@@ -56,7 +57,15 @@ from typing import Any
 
 from . import scenario_args
 
-__all__ = ["IMPLEMENTATIONS", "PROG", "REFERENCE_FLAGS", "RUN_FAILED"]
+__all__ = [
+    "IMPLEMENTATIONS",
+    "PROG",
+    "REFERENCE_FLAGS",
+    "RUN_FAILED",
+    "UsageError",
+    "load",
+    "manifest_section",
+]
 
 PROG = "nhm-sym"
 
@@ -80,18 +89,18 @@ REFERENCE_FLAGS: dict[str, str] = {
 IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
     "derive": ("nhm_sym.report", "derive_table"),
     "generate": ("nhm_sym.emit.generate", "generate_all"),
-    "simulate": ("nhm_sym.sim", "simulate_report"),
+    "simulate": ("nhm_sym.reporting.simulate", "simulate_report"),
     "figures": ("nhm_sym.plots.paper", "write_figures"),
-    "sweep": ("nhm_sym.experiments", "sweep_report"),
-    "campaign": ("nhm_sym.experiments.campaign_table", "campaign_report"),
+    "sweep": ("nhm_sym.reporting.sweep", "sweep_report"),
+    "campaign": ("nhm_sym.reporting.campaign", "campaign_report"),
     "rig-table": ("nhm_sym.experiments.rigtable", "rig_table_report"),
     "fmu": ("nhm_sym.emit.fmu_build", "build_fmus"),
-    "analyze": ("nhm_sym.analysis.report", "analyze_report"),
+    "analyze": ("nhm_sym.reporting.analysis", "analyze_report"),
     "targets": ("nhm_sym.experiments.rig_targets", "targets_report"),
 }
 
 
-def _load(command: str) -> Callable[..., Any]:
+def load(command: str) -> Callable[..., Any]:
     """Import and return the function that implements ``command``.
 
     Parameters
@@ -110,7 +119,7 @@ def _load(command: str) -> Callable[..., Any]:
     return func
 
 
-def _manifest_section(section: str) -> dict[str, Any]:
+def manifest_section(section: str) -> dict[str, Any]:
     """A section of ``generated/manifest.json`` (the registry's plants or designs), for the
     help texts; empty before the first ``make generate``."""
     generated = importlib.import_module("nhm_sym.generated")
@@ -134,7 +143,7 @@ def _print_paths(paths: Sequence[pathlib.Path]) -> None:
         print(path)
 
 
-def _cmd_derive(args: argparse.Namespace) -> int:
+def cmd_derive(args: argparse.Namespace) -> int:
     """Run ``derive``: print the derivation table of ``args.design``.
 
     Parameters
@@ -148,12 +157,12 @@ def _cmd_derive(args: argparse.Namespace) -> int:
         Exit status.
     """
     design = str(args.design)
-    family = _manifest_section("designs").get(design, {}).get("family", design)
-    print(_load("derive")(str(family)))
+    family = manifest_section("designs").get(design, {}).get("family", design)
+    print(load("derive")(str(family)))
     return 0
 
 
-def _cmd_generate(args: argparse.Namespace) -> int:
+def cmd_generate(args: argparse.Namespace) -> int:
     """Run ``generate``: emit all code into ``args.out`` and list the files.
 
     Parameters
@@ -166,11 +175,11 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    _print_paths(_load("generate")(pathlib.Path(args.out)))
+    _print_paths(load("generate")(pathlib.Path(args.out)))
     return 0
 
 
-def _cmd_fmu(args: argparse.Namespace) -> int:
+def cmd_fmu(args: argparse.Namespace) -> int:
     """Run ``fmu``: build the plant and controller FMUs from ``args.generated`` into ``args.out``.
 
     Parameters
@@ -184,7 +193,7 @@ def _cmd_fmu(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    build = _load("fmu")
+    build = load("fmu")
     paths = build(pathlib.Path(args.generated), pathlib.Path(args.out), plants=args.plant,
                   designs=args.design, compiler=str(args.cc))  # fmt: skip
     _print_paths(paths)
@@ -205,12 +214,12 @@ def _gains(pairs: Sequence[str]) -> dict[str, float]:
     return out
 
 
-class _UsageError(Exception):
+class UsageError(Exception):
     """An option that cannot be honoured as given (exit status 2, like argparse's)."""
 
 
-def _usage(message: str) -> _UsageError:
-    return _UsageError(message)
+def _usage(message: str) -> UsageError:
+    return UsageError(message)
 
 
 def _refuse_ignored(args: argparse.Namespace) -> None:
@@ -229,7 +238,7 @@ def _refuse_ignored(args: argparse.Namespace) -> None:
         )
 
 
-def _cmd_simulate(args: argparse.Namespace) -> int:
+def cmd_simulate(args: argparse.Namespace) -> int:
     """Run ``simulate``: print the report and every file written; non-zero if a run failed.
 
     Parameters
@@ -246,9 +255,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     """
     _refuse_ignored(args)
     if args.sil is not None:
-        return _cmd_sil(args)
+        return cmd_sil(args)
     sim = importlib.import_module("nhm_sym.sim")
-    reference = sim.build_reference(
+    reference = importlib.import_module("nhm_sym.reporting.simulate").build_reference(
         args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
     )
     options = scenario_args.scenario_options(args)
@@ -256,7 +265,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         sim.SCENARIOS[options.pop("preset")], t_end=float(args.t_end), method=args.method,
         spool_limit=args.spool_limit, **options,
     )  # fmt: skip
-    report = _load("simulate")(
+    report = load("simulate")(
         plant=args.plant,
         design=None if args.design == "none" else args.design,
         reference=reference,
@@ -275,11 +284,11 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return RUN_FAILED if report.failures else 0
 
 
-def _cmd_sil(args: argparse.Namespace) -> int:
+def cmd_sil(args: argparse.Namespace) -> int:
     """``simulate --sil``: the design's C controller on the rig (a sampled scenario; the
     ``rig`` preset unless one is given), checked against its reference; 3 if it failed."""
     sim = importlib.import_module("nhm_sym.sim")
-    sil = importlib.import_module("nhm_sym.sim.sil")
+    sil = importlib.import_module("nhm_sym.reporting.sil")
     if args.design == "none" or args.reference != "step" or args.no_adapt:
         raise _usage("--sil runs a design's controller to a step (--reference step, adaptive)")
     options = scenario_args.scenario_options(args)
@@ -302,13 +311,13 @@ def _cmd_sil(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_rig_table(args: argparse.Namespace) -> int:
+def cmd_rig_table(args: argparse.Namespace) -> int:
     """Run ``rig-table``: every design under every rig effect; CSV and markdown into ``out``."""
-    print(_load("rig-table")(pathlib.Path(args.out)))
+    print(load("rig-table")(pathlib.Path(args.out)))
     return 0
 
 
-def _cmd_figures(args: argparse.Namespace) -> int:
+def cmd_figures(args: argparse.Namespace) -> int:
     """Run ``figures``: write the figures' data into ``args.out`` and list the files.
 
     Parameters
@@ -321,11 +330,11 @@ def _cmd_figures(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    _print_paths(_load("figures")(pathlib.Path(args.out)))
+    _print_paths(load("figures")(pathlib.Path(args.out)))
     return 0
 
 
-def _cmd_sweep(args: argparse.Namespace) -> int:
+def cmd_sweep(args: argparse.Namespace) -> int:
     """Run ``sweep``: the robustness grid of our designs, its CSV and figures, the targets.
 
     Parameters
@@ -350,7 +359,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
             chosen["t_end"] = float(args.t_end)
     elif args.t_end is not None:
         raise _usage("--t-end needs --scenario rig: the ideal grid's runs are 3 s (the targets')")
-    report = _load("sweep")(
+    report = load("sweep")(
         out_dir=pathlib.Path(args.out),
         workers=args.workers,
         figures=not args.no_figures,
@@ -360,7 +369,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_campaign(args: argparse.Namespace) -> int:
+def cmd_campaign(args: argparse.Namespace) -> int:
     """Run ``campaign``: Monte Carlo runs of a design on Dask, the table and figures.
 
     Parameters
@@ -375,7 +384,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    report = _load("campaign")(
+    report = load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
         t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
@@ -385,7 +394,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_demo(args: argparse.Namespace) -> int:
+def cmd_demo(args: argparse.Namespace) -> int:
     """Run ``demo``: generate, simulate the paper's case, write its figures, say where, and
     print the summary table of the paper's design and ours under ``ideal`` and ``rig``.
 
@@ -399,23 +408,22 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    written = _load("generate")(pathlib.Path("generated"))
+    written = load("generate")(pathlib.Path("generated"))
     print(f"demo: generated/ is up to date ({len(written)} files)")
-    simulation = importlib.import_module("nhm_sym.sim")
-    results = simulation.run_paper_cases()
+    results = importlib.import_module("nhm_sym.experiments.paper_cases").run_paper_cases()
     print("demo: the paper's design on the reduced LuGre plant, 10 mm step, three cases:")
     for r in results:
-        print(simulation.describe(r))
-    paths = _load("figures")(pathlib.Path("figures"), results)
+        print(importlib.import_module("nhm_sym.reporting.simulate").describe(r))
+    paths = load("figures")(pathlib.Path("figures"), results)
     print("demo: figures and CSVs written:")
     _print_paths(paths)
     print(importlib.import_module("nhm_sym.experiments.rigtable").demo_summary())
     return 0
 
 
-def _cmd_analyze(args: argparse.Namespace) -> int:
+def cmd_analyze(args: argparse.Namespace) -> int:
     """Run ``analyze``: the sampled loop linearised at its hold, poles, margins, limits."""
-    report = _load("analyze")(
+    report = load("analyze")(
         design=args.design,
         scenario=args.scenario,
         rate=args.rate,
@@ -431,7 +439,7 @@ def _cmd_analyze(args: argparse.Namespace) -> int:
     return 0
 
 
-def _cmd_targets(args: argparse.Namespace) -> int:
+def cmd_targets(args: argparse.Namespace) -> int:
     """Run ``targets``: each design against the rig targets under the scenario, and ideal's."""
     options = scenario_args.scenario_options(args)
     preset = options.pop("preset")
@@ -439,5 +447,5 @@ def _cmd_targets(args: argparse.Namespace) -> int:
     scenario = dataclasses.replace(sim.SCENARIOS[preset], **options)
     label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
     chosen = {"designs": tuple(args.design)} if args.design else {}
-    print(_load("targets")(scenario=scenario, label=label, **chosen))
+    print(load("targets")(scenario=scenario, label=label, **chosen))
     return 0

@@ -24,10 +24,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from .. import checked, generated
-from ..errors import DesignError
-from ..params import Parameters
-from .functions import FunctionInfo, function_info, load_function, manifest_entry, param_vector
+from ... import checked, generated
+from ...errors import DesignError
+from ...manifest import FunctionInfo, function_info, load_function, manifest_entry, param_vector
+from ...params import Parameters
 
 __all__ = [
     "DEFAULT_BANDWIDTH_RATIO",

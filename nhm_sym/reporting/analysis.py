@@ -6,11 +6,11 @@ import dataclasses
 import math
 import pathlib
 
+from ..analysis.limits import Limit, delay_limit, rate_limit, valve_limit
+from ..analysis.linear import Linear, hold_point, linearise, margins, poles, residual
+from ..analysis.loopmap import Sampling, build, sampling_of
 from ..errors import ParameterError
 from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
-from .limits import Limit, delay_limit, rate_limit, valve_limit
-from .linear import Linear, hold_point, linearise, margins, poles, residual
-from .loopmap import Sampling, build, sampling_of
 
 __all__ = ["DEFAULT_RATE", "FIXED_POINT_TOL", "analyze_hold", "analyze_report", "resolve_sampling"]
 

@@ -2,18 +2,16 @@
 
 from __future__ import annotations
 
-import math
 import time
-from collections.abc import Sequence
 
 import casadi as ca
 import numpy as np
 
-from .events import Event
-from .loop import Loop
-from .result import Run, SolverStats
-from .scenario import Scenario, progress_bar
-from .stall import StallWatch
+from ..events import Event, crossing
+from ..result import Run, SolverStats
+from ..scenario import Scenario, progress_bar
+from ..stall import StallWatch
+from .assembly import Loop
 
 __all__ = [
     "CVODES_BISECTIONS",
@@ -124,25 +122,6 @@ class Cvodes:
         return out
 
 
-def _crossing(
-    events: Sequence[Event], t_a: float, x_a: np.ndarray, t_b: float, x_b: np.ndarray
-) -> tuple[float, np.ndarray, str, bool] | None:
-    """The first event whose ``g`` turns ``<= 0`` at ``x_b``, located by linear interpolation.
-
-    The last element: whether the stop is a failure (a non-finite value)."""
-    for ev in events:
-        gb = ev.g(x_b)
-        if gb > 0:
-            continue
-        if not math.isfinite(gb) or not np.all(np.isfinite(x_b)):
-            return t_b, x_b, ev.describe(x_b), True
-        ga = ev.g(x_a)
-        w = ga / (ga - gb) if ga != gb else 1.0
-        xe = x_a + w * (x_b - x_a)
-        return t_a + w * (t_b - t_a), xe, ev.describe(xe), ev.failure
-    return None
-
-
 def integrate_cvodes(
     loop: Loop, fixed: list[np.ndarray], x0: np.ndarray, grid: np.ndarray,
     events: list[Event], atol: np.ndarray, scenario: Scenario,
@@ -166,7 +145,7 @@ def integrate_cvodes(
             n = min(CVODES_CHUNK, len(grid) - 1 - i)
             samples, failure = cv.run(Xs[-1], grid[i : i + n + 1])
             for tb, xb in samples:
-                hit = _crossing(events, ts[-1], Xs[-1], tb, xb)
+                hit = crossing(events, ts[-1], Xs[-1], tb, xb)
                 if hit is not None:
                     te, xe, what, failed = hit
                     ts.append(te)

@@ -16,11 +16,11 @@ import numpy as np
 import scipy.integrate
 import scipy.optimize
 
-from .events import Event
-from .loop import Evaluator, Loop
-from .result import Run, SolverStats
-from .scenario import Scenario, progress_bar
-from .stall import StallWatch
+from ..events import Event
+from ..result import Run, SolverStats
+from ..scenario import Scenario, progress_bar
+from ..stall import StallWatch
+from .assembly import Evaluator, Loop
 from .stickslip import StickSlip, bisect_right
 
 __all__ = [

@@ -3,11 +3,11 @@
 :func:`run_sil` closes the loop of a design on its plant at the scenario's control rate
 with the stateful C controller (:class:`nhm_sym.controller.Controller`, the generated
 ``<prefix>_step``) as the controller, under the rig's sensors, exactly as the sampled
-loop (:mod:`nhm_sym.sim.sampled`) feeds its law: per sample the sensors read the plant
-(:func:`~nhm_sym.sim.sampled.sensors_for`: seeded noise, quantization), an unmeasured
+loop (:mod:`nhm_sym.sim.sampled.loop`) feeds its law: per sample the sensors read the plant
+(:func:`~nhm_sym.sim.sampled.loop.sensors_for`: seeded noise, quantization), an unmeasured
 velocity is the backward difference of its measured position, the vector goes through
-the :class:`~nhm_sym.sim.sensors.DelayLine`, and the command is held over the sample
-while :class:`~nhm_sym.controller_ref.SampledPlant` (CVODES) integrates the plant.
+the :class:`~nhm_sym.sim.sampled.sensors.DelayLine`, and the command is held over the sample
+while :class:`~nhm_sym.controller_ref.HeldPlant` (CVODES) integrates the plant.
 
 At every sample the independent implementation of the same discrete update
 (:class:`~nhm_sym.controller_ref.ReferenceController`: the law's CasADi function, the
@@ -17,7 +17,7 @@ the run are in :attr:`SilRun.differences`. A sample the C refuses (a measurement
 its domain) is applied as the C's documented safe command and counted in
 :attr:`SilRun.refused`; the reference is not compared there.
 
-What differs from :func:`~nhm_sym.sim.sampled.run_sampled` (whose law is the continuous
+What differs from :func:`~nhm_sym.sim.sampled.loop.run_sampled` (whose law is the continuous
 law with a sampled analytic reference and Euler estimates): the controller is the C's
 own discrete update (its reference filter driven by the set point, the projection and
 the anti-windup); a stop (piston at its end stop, pressure at 0 or supply, a CVODES
@@ -36,21 +36,21 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import equilibrium
-from ..controller import DEFAULT_RATE, Controller, MeasurementError
-from ..controller_ref import ReferenceController, SampledPlant
-from ..errors import ParameterError
-from ..params import Parameters
-from ..rig_gains import RigLimits
-from .events import check_inside, stop_events
-from .functions import FunctionInfo, designs, function_info, plants
-from .result import SimulationResult, SolverStats
-from .ruled import rig_limits
-from .sampled import inputs_rule, sensors_for
-from .scenario import SCENARIOS, Scenario
-from .sensors import DelayLine, NoiseSource
+from . import equilibrium
+from .controller import DEFAULT_RATE, Controller, MeasurementError
+from .controller_ref import HeldPlant, ReferenceController
+from .errors import ParameterError
+from .manifest import FunctionInfo, designs, function_info, plants
+from .params import Parameters
+from .rig_gains import RigLimits
+from .sim.events import check_inside, stop_events
+from .sim.gain_rules import rig_limits
+from .sim.result import SimulationResult, SolverStats
+from .sim.sampled.loop import inputs_rule, sensors_for
+from .sim.sampled.sensors import DelayLine, NoiseSource
+from .sim.scenario import SCENARIOS, Scenario
 
-__all__ = ["SIL_SCENARIO", "SilRun", "run_sil", "sil_report"]
+__all__ = ["SIL_SCENARIO", "SilRun", "run_sil"]
 
 SIL_SCENARIO: Scenario = SCENARIOS["rig"]
 """The default: issue 11's rig (1 kHz, one sample of delay, noisy quantized positions,
@@ -167,7 +167,7 @@ def run_sil(
     cinfo = function_info(designs()[design].controller)
     xport = pinfo.inputs[0]
     x0 = tuple(float(v) for v in _start(design, plant_fn, actual, 0.0))
-    plant = SampledPlant(plant_fn, actual, dt, x0, nominal.xv_max)
+    plant = HeldPlant(plant_fn, actual, dt, x0, nominal.xv_max)
     events = stop_events(xport.elements, xport.roles, dict(xport.limits), actual, xport.elements)
     check_inside(events, plant.x)
     spools = _Spools(xport.elements, xport.roles, nominal.xv_max)
@@ -290,59 +290,3 @@ class _Loop:
             units=units, stop_reason=reason, stop_time=stop, stats=stats, meta=meta,
             failed=failed,
         )  # fmt: skip
-
-
-def sil_report(
-    design: str,
-    plant: str | None,
-    scenario: Scenario,
-    *,
-    setpoint: float = 0.01,
-    friction: float | None = None,
-    leakage: float | None = None,
-    gains: Mapping[str, float] | None = None,
-    rate: float = DEFAULT_RATE,
-    precision: str = "double",
-    csv: Path | None = None,
-) -> tuple[str, SilRun]:
-    """The text ``nhm-sym simulate --sil`` prints for one :func:`run_sil`, and the run.
-
-    ``plant``: a short plant name, which must be the design's own (its first; None takes
-    it); ``friction``/``leakage`` None: the targets' case. ``csv``: the run's signals
-    written there (:meth:`SimulationResult.to_csv`).
-    """
-    from ..experiments.metrics import rig_metrics  # the metrics are the experiments' own
-
-    if design not in designs():
-        raise ParameterError(f"design = {design!r}: known {list(designs())}")
-    own = designs()[design].plants[0]
-    if plant is not None and plant != own:
-        raise ParameterError(f"--sil runs {design} on its own plant {own!r}, not {plant!r}")
-    friction = 0.2 if friction is None else friction
-    leakage = 0.1 if leakage is None else leakage
-    run = run_sil(design, scenario, setpoint=setpoint, friction=friction, leakage=leakage,
-                  gains=gains, rate=rate, precision=precision)  # fmt: skip
-    r = run.result
-    m = rig_metrics(r, designs()[design].output)
-    s = m.step
-    diffs = ", ".join(f"{k} {v:.2g}" for k, v in run.differences.items())
-    lines = [
-        f"software in the loop: {design}'s C controller ({precision}) on {r.meta['plant']}, "
-        f"{scenario.control_rate:g} Hz, delay {scenario.delay}, valve "
-        f"{'yes' if scenario.valve else 'no'}, seed {scenario.seed}, to {setpoint * 1e3:g} mm "
-        f"(friction {friction:+g}, leakage {leakage:+g})",
-        "completed" if r.completed else f"stopped: {r.stop_reason}",
-        f"C vs the CasADi reference update, largest relative difference over {run.compared} "
-        f"samples: {diffs}; samples refused: {run.refused}",
-        f"final error {s.final_error * 1e3:.4g} mm, settling {s.settling:.3g} s, overshoot "
-        f"{s.overshoot * 100:.3g} %, max command {s.max_spool * 1e3:.3g} mm, pressures "
-        f"{s.min_pressure / 1e5:.3g} .. {s.peak_pressure / 1e5:.3g} bar",
-        f"last second: spool jitter {m.jitter_std * 1e6:.3g} um std, pressure ripple "
-        f"{m.ripple / 1e5:.3g} bar std, limit cycle "
-        + (f"yes ({m.cycle_frequency:.3g} Hz)" if m.limit_cycle else "no")
-        + f"; at the stroke {m.saturation:.3g} s",
-    ]
-    if csv is not None:
-        for path in r.to_csv(csv):
-            lines.append(f"wrote {path}")
-    return "\n".join(lines), run

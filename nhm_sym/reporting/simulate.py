@@ -1,4 +1,4 @@
-"""The paper's section IV cases, run and described, and the CLI's ``simulate`` text."""
+"""The CLI's ``simulate``: the reference it builds, the runs it makes, the text it prints."""
 
 from __future__ import annotations
 
@@ -8,50 +8,11 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ParameterError
+from ..experiments.paper_cases import run_paper_cases
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
-from .api import PAPER_STEP, simulate
-from .result import SimulationResult
-from .scenario import SCENARIOS, Scenario
+from ..sim import PAPER_STEP, SCENARIOS, Scenario, SimulationResult, simulate
 
-__all__ = [
-    "PAPER_CASES",
-    "REFERENCE_OPTIONS",
-    "Case",
-    "Report",
-    "build_reference",
-    "describe",
-    "run_paper_cases",
-    "simulate_report",
-]
-
-
-@dataclass(frozen=True)
-class Case:
-    """A named case: the plant's leakage off nominal by ``leakage``, adaptation on/off."""
-
-    label: str
-    leakage: float
-    adaptive: bool
-    friction: float = 0.0
-
-
-PAPER_CASES: tuple[Case, ...] = (
-    Case("leakage known", 0.0, True),
-    Case("+10 % leakage, adaptive", 0.10, True),
-    Case("+1 % leakage, non-adaptive", 0.01, False),
-)
-"""The three cases of the paper's Fig. 4 (section IV)."""
-
-
-def run_paper_cases(
-    scenario: Scenario = SCENARIOS["ideal"], reference: ReferenceSignal = PAPER_STEP, **kw: Any
-) -> tuple[SimulationResult, ...]:
-    """The paper's section IV: ``paper_reduced`` on the reduced LuGre plant, the three cases."""
-    return tuple(
-        simulate("reduced_lugre", "paper_reduced", reference, scenario, leakage=c.leakage,
-                 friction=c.friction, adaptive=c.adaptive, label=c.label, **kw)
-        for c in PAPER_CASES
-    )  # fmt: skip
+__all__ = ["REFERENCE_OPTIONS", "Report", "build_reference", "describe", "simulate_report"]
 
 
 def describe(result: SimulationResult) -> str:
@@ -96,10 +57,14 @@ _SIGNALS: dict[str, type[Any]] = {"step": StepSignal, "ramp": RampHoldSignal, "s
 def build_reference(kind: str, **options: float | None) -> ReferenceSignal:
     """A reference by name, options not given keeping the signal's defaults.
 
-    An option the reference does not take is refused, naming the ones it does.
+    An option the reference does not take is refused, naming the ones it does (a
+    ParameterError); a name no reference takes is a TypeError, as for any function.
     """
     if kind not in REFERENCE_OPTIONS:
         raise ParameterError(f"unknown reference {kind!r}; known: {list(REFERENCE_OPTIONS)}")
+    unknown = sorted(set(options) - {k for keys in REFERENCE_OPTIONS.values() for k in keys})
+    if unknown:
+        raise TypeError(f"build_reference() got unexpected keyword arguments {unknown}")
     given = {k: v for k, v in options.items() if v is not None}
     foreign = sorted(set(given) - set(REFERENCE_OPTIONS[kind]))
     if foreign:
@@ -140,9 +105,9 @@ def simulate_report(
 
     The three cases run when neither ``leakage`` nor ``friction`` is given on the paper's
     own plant and design; then ``adaptive=False`` is refused (the third case is already
-    the non-adaptive one). One run of a design under a sampled scenario runs compiled
-    (:func:`~nhm_sym.sim.simulate`'s ``compiled``). ``csv``: one CSV and its JSON record
-    per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
+    the non-adaptive one). Runs go through :func:`nhm_sym.sim.simulate` with its
+    ``backend="auto"`` (a sampled scenario's loop runs compiled). ``csv``: one CSV and its
+    JSON record per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
     """
     paper = leakage is None and friction is None
     paper = paper and plant == "reduced_lugre" and design == "paper_reduced"
@@ -156,8 +121,7 @@ def simulate_report(
     else:
         results = (
             simulate(plant, design, reference, scenario, leakage=leakage or 0.0,
-                     friction=friction or 0.0, adaptive=adaptive, gains=gains,
-                     compiled=scenario.sampled and design is not None),
+                     friction=friction or 0.0, adaptive=adaptive, gains=gains),
         )  # fmt: skip
     written: list[Path] = []
     if csv is not None:

@@ -13,8 +13,8 @@ from typing import Any
 import casadi as ca
 import numpy as np
 
-from ..signals import ReferenceSignal
-from .functions import FunctionInfo, load_function
+from ...manifest import FunctionInfo, load_function
+from ...signals import ReferenceSignal
 
 __all__ = ["Evaluator", "Loop", "assemble"]
 

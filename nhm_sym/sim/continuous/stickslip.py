@@ -29,7 +29,7 @@ from collections.abc import Callable, Sequence
 import casadi as ca
 import numpy as np
 
-from .loop import Evaluator
+from .assembly import Evaluator
 
 __all__ = ["JUMP_MIN", "PROBE_SPEED", "SWITCH_XTOL", "StickSlip", "bisect_right"]
 
