@@ -77,7 +77,7 @@ def _rig_single(t_end: float, reps: int) -> dict[str, Any]:
     plant = sim.designs()[RIG_DESIGN].plants[0]
     base = replace(sim.SCENARIOS["rig"], t_end=t_end, spool_limit=Parameters().xv_max,
                    progress=False)  # fmt: skip
-    ros2 = replace(base, interval="ros2")
+    ros2 = replace(base, interval_integrator="ros2")
     t0 = time.perf_counter()
     compile_sampled(sim.prepare(plant, RIG_DESIGN, STEP, ros2))
     first = time.perf_counter() - t0

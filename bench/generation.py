@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parents[1]
 _DERIVE = """
 import json, sys
 from dataclasses import asdict
-from nhm_sym.report import derive_rows
+from nhm_sym.derivation_report import derive_rows
 rows = derive_rows(sys.argv[1])
 json.dump({k: [asdict(r) for r in section] for k, section in rows.items()}, sys.stdout)
 """
@@ -77,7 +77,7 @@ def time_generate(out_dir: Path, names: Sequence[str] | None = None) -> dict[str
 
 
 def derivation() -> dict[str, Any]:
-    """``nhm_sym.report.derive_rows(family)`` of every design family, each in a fresh
+    """``nhm_sym.derivation_report.derive_rows(family)`` of every design family, each in a fresh
     process, plus its wall time (imports included)."""
     from nhm_sym.designs.registry import families
 

@@ -193,7 +193,7 @@ def run_sil(
         xm = np.array([reading[n] if how == "read" else (reading[n] - prev[n]) / dt
                        for how, n in rule])  # fmt: skip
         prev = reading
-        delay = DelayLine(scenario.delay, xm) if delay is None else delay
+        delay = DelayLine(scenario.delay_samples, xm) if delay is None else delay
         u = loop.sample(t, delay.push(xm), plant.x)
         if k == n_samples:
             break
@@ -203,10 +203,21 @@ def run_sil(
             stop, failed = t, True
             reason = f"cvodes failed after t = {t:.4f} s: {str(err).strip().splitlines()[-1]}"
             break
-    meta = {"plant": plant_fn, "design": design, "method": "sil", "precision": precision,
-            "setpoint": setpoint, "friction": friction, "leakage": leakage, "rate": rate,
-            "t_end": scenario.t_end, "control_rate": scenario.control_rate,
-            "delay": scenario.delay, "seed": scenario.seed, "valve": scenario.valve}  # fmt: skip
+    meta = {
+        "plant": plant_fn,
+        "design": design,
+        "method": "sil",
+        "precision": precision,
+        "setpoint": setpoint,
+        "friction": friction,
+        "leakage": leakage,
+        "rate": rate,
+        "t_end": scenario.t_end,
+        "control_rate": scenario.control_rate,
+        "delay_samples": scenario.delay_samples,
+        "seed": scenario.seed,
+        "valve": scenario.valve,
+    }
     stats = SolverStats(len(loop.t), 0, 0, time.perf_counter() - started)
     result = loop.result(pinfo, cinfo, reason, stop, stats, meta, failed)
     return SilRun(result, loop.differences(), loop.refused, loop.compared, precision)

@@ -303,7 +303,7 @@ def test_a_scenario_maps_onto_the_sampling_the_analysis_runs() -> None:
     p = Parameters()
     bare = dataclasses.replace(sim.SCENARIOS["rig"], valve_bandwidth=None, valve_damping=None)
     assert sampling_of(bare) == Sampling(1000.0, 1, p.f_v, p.zeta_v, velocity_sensors=False)
-    no_valve = dataclasses.replace(bare, valve=False, control_rate=2000.0, delay=0)
+    no_valve = dataclasses.replace(bare, valve=False, control_rate=2000.0, delay_samples=0)
     assert sampling_of(no_valve) == Sampling(2000.0, 0, None, velocity_sensors=False)
     with pytest.raises(ParameterError, match="control_rate"):
         sampling_of(sim.SCENARIOS["ideal"])

@@ -168,10 +168,10 @@ def test_campaign_choices_are_the_library_s() -> None:
 
     from nhm_sym.cli import build_parser
     from nhm_sym.sim.compiled.continuous import INTEGRATORS
-    from nhm_sym.sim.scenario import INTERVALS
+    from nhm_sym.sim.scenario import INTERVAL_INTEGRATORS
 
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     opts = {o.dest: o for o in sub.choices["campaign"]._actions}
     # the same names (the parser lists its default first)
     assert set(opts["integrator"].choices) == set(INTEGRATORS)
-    assert set(opts["interval"].choices) == set(INTERVALS)
+    assert set(opts["interval"].choices) == set(INTERVAL_INTEGRATORS)

@@ -61,7 +61,7 @@ def _same_end(a: sim.SimulationResult, b: sim.SimulationResult) -> None:
     assert (a.stop_reason is None) == (b.stop_reason is None)
     if a.stop_reason is not None:
         assert a.stop_reason.split(" at t =")[0] == b.stop_reason.split(" at t =")[0]
-        assert abs(a.t[-1] - b.t[-1]) < sim.DEFAULT_SAMPLE_TIME
+        assert abs(a.t[-1] - b.t[-1]) < sim.DEFAULT_OUTPUT_STEP
     assert a.t.shape == b.t.shape and np.array_equal(a.t[:-1], b.t[:-1])
 
 
@@ -103,7 +103,7 @@ def test_an_early_stop_is_located_like_the_reference(integrator: str) -> None:
     a = COMPILED("reduced_lugre", "paper_reduced", leakage=3.0, integrator=integrator)
     b = sim.simulate("reduced_lugre", "paper_reduced", leakage=3.0)
     assert a.stop_reason is not None and "end stop" in a.stop_reason
-    assert a.stop_time == pytest.approx(b.stop_time, abs=sim.DEFAULT_SAMPLE_TIME)
+    assert a.stop_time == pytest.approx(b.stop_time, abs=sim.DEFAULT_OUTPUT_STEP)
 
 
 def test_sampled_plant_parameters_reach_the_plant_only() -> None:

@@ -42,7 +42,7 @@ RIG = replace(sim.SCENARIOS["rig"], spool_limit=Parameters().xv_max, progress=Fa
 """The rig preset as the rig table and the campaign run it (the command's stroke)."""
 
 NO_VALVE_2K = sim.Scenario(
-    control_rate=2000.0, delay=0, position_noise=1e-6, position_step=1e-6,
+    control_rate=2000.0, delay_samples=0, position_noise=1e-6, position_resolution=1e-6,
     pressure_noise=2e4, velocity_sensors=False, spool_limit=Parameters().xv_max,
     progress=False,
 )  # fmt: skip
@@ -131,7 +131,7 @@ def test_a_spool_at_its_stop_is_the_python_loops_run() -> None:
 
 
 def test_delay_and_quantization_of_pressures() -> None:
-    sc = replace(NO_VALVE_2K, t_end=0.3, delay=2, pressure_step=0.01e5)
+    sc = replace(NO_VALVE_2K, t_end=0.3, delay_samples=2, pressure_resolution=0.01e5)
     a, b = _both("ours_reduced", sc)
     assert b.meta["backend"] == "compiled"
     assert np.allclose(
@@ -184,7 +184,7 @@ way moves it by that), the rest relative. Measured on the rig designs' target ca
 
 @pytest.mark.parametrize("design", ["ours_rig", "ours_rig_reduced"])
 def test_ros2_compiled_is_the_python_ros2_loop(design: str) -> None:
-    sc = replace(RIG, t_end=0.3, interval="ros2", position_step=0.0)
+    sc = replace(RIG, t_end=0.3, interval_integrator="ros2", position_resolution=0.0)
     a, b = _both(design, sc)
     assert b.meta["backend"] == "compiled" and a.meta["method"] == "sampled ros2"
     for name in SIGNALS[1:]:
@@ -194,10 +194,10 @@ def test_ros2_compiled_is_the_python_ros2_loop(design: str) -> None:
 
 
 def test_ros2_agrees_with_cvodes_on_every_signal() -> None:
-    sc = replace(RIG, position_noise=0.0, position_step=0.0, pressure_noise=0.0)
+    sc = replace(RIG, position_noise=0.0, position_resolution=0.0, pressure_noise=0.0)
     plant = sim.designs()["ours_rig"].plants[0]
     a = COMPILED(plant, "ours_rig", STEP, sc, **TARGET_CASE)
-    b = COMPILED(plant, "ours_rig", STEP, replace(sc, interval="ros2"), **TARGET_CASE)
+    b = COMPILED(plant, "ours_rig", STEP, replace(sc, interval_integrator="ros2"), **TARGET_CASE)
     assert a.completed and b.completed and b.meta["backend"] == "compiled"
     roles = dict(zip(a.names["states"], sim.function_info(a.meta["plant"]).inputs[0].roles,
                      strict=True))  # fmt: skip
@@ -213,7 +213,7 @@ def test_ros2_metrics_agree_with_cvodes_on_the_rig(design: str) -> None:
     from nhm_sym.experiments.runs import output_of
 
     plant = sim.designs()[design].plants[0]
-    runs = [COMPILED(plant, design, STEP, replace(RIG, interval=i),
+    runs = [COMPILED(plant, design, STEP, replace(RIG, interval_integrator=i),
                                 **TARGET_CASE) for i in ("cvodes", "ros2")]  # fmt: skip
     a, b = (rig_metrics(r, output_of(design), STEP) for r in runs)
     assert abs(a.step.final_error - b.step.final_error) <= ROS2_METRIC_TOL["final_error"]

@@ -32,11 +32,11 @@ import sympy as sp
 
 from nhm_sym import catalog
 from nhm_sym.backstep import ChainResult, Design
+from nhm_sym.derivation_report import cse_ops
 from nhm_sym.designs import paper
 from nhm_sym.emit.casadi import to_casadi
 from nhm_sym.params import Parameters
 from nhm_sym.plant import P, nhm_plant, reduced_plant, state_space
-from nhm_sym.report import cse_ops
 from nhm_sym.robust import ABS_SMOOTHING_BOUND
 from nhm_sym.symbols import Z
 from nhm_sym.testing.sampling import PRESSURE_MARGIN, STROKE_FRACTION, random_inputs

@@ -6,7 +6,7 @@ import pytest
 import sympy as sp
 
 from nhm_sym.cli import main
-from nhm_sym.report import cse_ops, derive_rows, derive_table
+from nhm_sym.derivation_report import cse_ops, derive_rows, derive_table
 
 
 @pytest.fixture(scope="module")

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from nhm_sym.experiments import rigtable
+from nhm_sym.experiments import rig_effects
 
 ROOT = Path(__file__).resolve().parents[1]
 CHECKED = (("ours_reduced", "ideal"), ("ours_reduced", "valve 150 Hz"), ("ours", "valve 80 Hz"))
@@ -32,7 +32,7 @@ thousandth of a bar, 10 nm of spool motion: what the printed rounding can hide n
 
 def _readme_rows() -> dict[tuple[str, str], dict[str, str]]:
     text = (ROOT / "README.md").read_text()
-    header = "| " + " | ".join(rigtable.COLUMNS) + " |"
+    header = "| " + " | ".join(rig_effects.COLUMNS) + " |"
     assert header in text, "the README's rig table is missing or has other columns"
     lines = text[text.index(header) :].splitlines()[2:]
     out = {}
@@ -40,7 +40,7 @@ def _readme_rows() -> dict[tuple[str, str], dict[str, str]]:
         if not line.startswith("|"):
             break
         cells = [c.strip() for c in line.strip("|").split("|")]
-        row = dict(zip(rigtable.COLUMNS, cells, strict=True))
+        row = dict(zip(rig_effects.COLUMNS, cells, strict=True))
         out[(row["design"], row["scenario"])] = row
     return out
 
@@ -55,40 +55,44 @@ def _close(column: str, a: str, b: str) -> bool:
 def test_readme_table_is_the_committed_csv() -> None:
     with (ROOT / "figures" / "rig_table.csv").open() as fh:
         rows = list(csv.reader(fh))
-    assert tuple(rows[0]) == rigtable.COLUMNS
+    assert tuple(rows[0]) == rig_effects.COLUMNS
     readme = _readme_rows()
     assert {(r[0], r[1]) for r in rows[1:]} == set(readme)
     for r in rows[1:]:
-        assert readme[(r[0], r[1])] == dict(zip(rigtable.COLUMNS, r, strict=True))
-    assert len(readme) == len(rigtable.RIG_DESIGNS) * len(rigtable.rig_rows())
+        assert readme[(r[0], r[1])] == dict(zip(rig_effects.COLUMNS, r, strict=True))
+    assert len(readme) == len(rig_effects.RIG_DESIGNS) * len(rig_effects.rig_rows())
 
 
 @pytest.mark.parametrize(("design", "row"), CHECKED)
 def test_readme_rows_recompute(design: str, row: str) -> None:
-    fresh = dict(zip(rigtable.COLUMNS, rigtable.row_cells(rigtable.run_row(design, row)),
+    fresh = dict(zip(rig_effects.COLUMNS, rig_effects.row_cells(rig_effects.run_row(design, row)),
                      strict=True))  # fmt: skip
     printed = _readme_rows()[(design, row)]
     bad = {
-        c: (printed[c], fresh[c]) for c in rigtable.COLUMNS if not _close(c, printed[c], fresh[c])
+        c: (printed[c], fresh[c])
+        for c in rig_effects.COLUMNS
+        if not _close(c, printed[c], fresh[c])
     }
     assert not bad, f"README row ({design}, {row}) drifted: {bad}"
 
 
 def test_write_table_writes_the_readme_cells(tmp_path: Path) -> None:
-    rows = rigtable.rig_table(designs=("ours_reduced",), rows=("ideal",))
-    csv_path, md_path = rigtable.write_table(rows, tmp_path)
+    rows = rig_effects.rig_table(designs=("ours_reduced",), rows=("ideal",))
+    csv_path, md_path = rig_effects.write_table(rows, tmp_path)
     with csv_path.open() as fh:
         written = list(csv.reader(fh))
-    assert tuple(written[0]) == rigtable.COLUMNS and len(written) == 2
-    assert md_path.read_text() == rigtable.table_markdown(rows)
+    assert tuple(written[0]) == rig_effects.COLUMNS and len(written) == 2
+    assert md_path.read_text() == rig_effects.table_markdown(rows)
     printed = _readme_rows()[("ours_reduced", "ideal")]
-    assert all(_close(c, printed[c], v) for c, v in zip(rigtable.COLUMNS, written[1], strict=True))
+    assert all(
+        _close(c, printed[c], v) for c, v in zip(rig_effects.COLUMNS, written[1], strict=True)
+    )
 
 
 def test_demo_summary_says_what_works() -> None:
-    text = rigtable.demo_summary()
+    text = rig_effects.demo_summary()
     lines = [ln for ln in text.splitlines() if ln.startswith("  ")]
-    assert len(lines) == len(rigtable.DEMO_RUNS)
+    assert len(lines) == len(rig_effects.DEMO_RUNS)
     assert "FAILS: piston y1 at its end stop" in lines[0]
     assert "works: settles in 0.53 s" in lines[1]
     assert "oscillates" in lines[2] or "does not settle" in lines[2]

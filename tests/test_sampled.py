@@ -78,7 +78,7 @@ def test_fast_valve_converges_to_the_plant_without_it(continuous: sim.Simulation
 
 @pytest.mark.parametrize("k", [0, 1, 3])
 def test_delay_shifts_the_controller_input_by_k_samples(k: int) -> None:
-    rig = replace(sim.SCENARIOS["rig"], t_end=0.05, delay=k, progress=False)
+    rig = replace(sim.SCENARIOS["rig"], t_end=0.05, delay_samples=k, progress=False)
     run = PYTHON(PLANT, DESIGN, STEP, rig)
     m, fed = run.samples.measured, run.samples.fed
     assert len(m) == 51 and run.completed

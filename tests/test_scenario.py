@@ -30,15 +30,15 @@ MEAN_TOL_SIGMAS = 5.0
 
 def test_ideal_is_the_continuous_loop() -> None:
     s = SCENARIOS["ideal"]
-    assert not s.sampled and not s.valve and s.delay == 0
+    assert not s.sampled and not s.valve and s.delay_samples == 0
     assert s == Scenario()
 
 
 def test_rig_preset_is_the_issue_rig() -> None:
     s = SCENARIOS["rig"]
-    assert s.control_rate == 1000.0 and s.delay == 1
+    assert s.control_rate == 1000.0 and s.delay_samples == 1
     assert (s.valve, s.valve_bandwidth, s.valve_damping) == (True, 80.0, 0.7)
-    assert (s.position_noise, s.position_step) == (1e-6, 1e-6)
+    assert (s.position_noise, s.position_resolution) == (1e-6, 1e-6)
     assert s.pressure_noise == pytest.approx(0.2 * BAR) and not s.velocity_sensors
 
 
@@ -47,18 +47,18 @@ def test_rig_preset_is_the_issue_rig() -> None:
     [
         ({"control_rate": -1.0}, "control_rate"),
         ({"control_rate": 1.0}, "fewer than 4 samples"),
-        ({"delay": 1}, "need a sampled controller"),
-        ({"control_rate": 1e3, "delay": -1}, "delay"),
-        ({"control_rate": 1e3, "delay": 1.5}, "delay"),
+        ({"delay_samples": 1}, "need a sampled controller"),
+        ({"control_rate": 1e3, "delay_samples": -1}, "delay_samples"),
+        ({"control_rate": 1e3, "delay_samples": 1.5}, "delay_samples"),
         ({"control_rate": 1e3, "position_noise": -1e-6}, "position_noise"),
-        ({"control_rate": 1e3, "pressure_step": math.nan}, "pressure_step"),
+        ({"control_rate": 1e3, "pressure_resolution": math.nan}, "pressure_resolution"),
         ({"velocity_sensors": False}, "need a sampled controller"),
         ({"control_rate": 1e3, "seed": -2}, "seed"),
         ({"valve_bandwidth": 80.0}, "need valve=True"),
         ({"valve": True, "valve_bandwidth": 0.0}, "valve_bandwidth"),
-        ({"control_rate": 1e3, "interval": "rk4"}, "interval"),
-        ({"interval": "ros2"}, "set control_rate"),
-        ({"control_rate": 1e3, "interval": "ros2", "fixed_step": 0.0}, "fixed_step"),
+        ({"control_rate": 1e3, "interval_integrator": "rk4"}, "interval_integrator"),
+        ({"interval_integrator": "ros2"}, "set control_rate"),
+        ({"control_rate": 1e3, "interval_integrator": "ros2", "fixed_step": 0.0}, "fixed_step"),
         ({"control_rate": 1e3, "fixed_step": math.inf}, "fixed_step"),
     ],
 )
@@ -100,7 +100,7 @@ def test_noise_statistics_as_configured() -> None:
 def test_quantization_is_exact() -> None:
     """Every position reading is an exact multiple of a power-of-two step."""
     step = 2.0**-20  # about 1 um, exactly representable, so are its multiples here
-    s = Scenario(control_rate=1e3, position_noise=1e-6, position_step=step)
+    s = Scenario(control_rate=1e3, position_noise=1e-6, position_resolution=step)
     port = sim.function_info("nhm_reduced_plant").inputs[0]
     spec = sensors_for(port.elements, port.units, port.roles, s)
     noise = NoiseSource(spec)
@@ -114,10 +114,10 @@ def test_quantization_is_exact() -> None:
 
 def test_cli_scenario_names_are_the_presets() -> None:
     from nhm_sym.reporting.scenario_args import INTERVAL_NAMES, SCENARIO_NAMES
-    from nhm_sym.sim.scenario import INTERVALS
+    from nhm_sym.sim.scenario import INTERVAL_INTEGRATORS
 
     assert set(SCENARIO_NAMES) == set(SCENARIOS)
-    assert INTERVAL_NAMES == INTERVALS
+    assert INTERVAL_NAMES == INTERVAL_INTEGRATORS
 
 
 def test_cli_simulate_rig_with_ros2(capsys: pytest.CaptureFixture[str]) -> None:
@@ -151,6 +151,6 @@ def test_cli_options_override_the_preset() -> None:
     opts = scenario_options(p.parse_args(["--scenario", "rig", "--no-noise", "--no-valve",
                                           "--sample-rate", "2000"]))  # fmt: skip
     s = replace(SCENARIOS[opts.pop("preset")], **opts)
-    assert s.control_rate == 2000.0 and s.delay == 1 and not s.valve
-    assert (s.position_noise, s.position_step, s.pressure_noise) == (0.0, 0.0, 0.0)
+    assert s.control_rate == 2000.0 and s.delay_samples == 1 and not s.valve
+    assert (s.position_noise, s.position_resolution, s.pressure_noise) == (0.0, 0.0, 0.0)
     assert not s.velocity_sensors

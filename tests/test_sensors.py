@@ -11,7 +11,7 @@ from nhm_sym.errors import DomainError, ParameterError, ShapeError
 from nhm_sym.plant import nhm_plant
 from nhm_sym.sim.sampled.sensors import (
     RIG_POSITION_NOISE,
-    RIG_POSITION_STEP,
+    RIG_POSITION_RESOLUTION,
     RIG_PRESSURE_NOISE,
     Channel,
     DelayLine,
@@ -133,7 +133,7 @@ def test_rig_sensors_measure_positions_and_pressures_only() -> None:
     spec = rig_sensors(plant.state_names, plant.state_units, seed=1)
     assert spec.measured == ("x", "y1", "y2", "p3", "p4", "p1", "p2")
     ch = {c.name: c for c in spec.channels}
-    assert (ch["y1"].noise_rms, ch["y1"].step) == (RIG_POSITION_NOISE, RIG_POSITION_STEP)
+    assert (ch["y1"].noise_rms, ch["y1"].step) == (RIG_POSITION_NOISE, RIG_POSITION_RESOLUTION)
     assert ch["p1"].noise_rms == RIG_PRESSURE_NOISE and ch["p1"].unit == "Pa"
     assert not ch["v1"].measured and not ch["xv1"].measured
 

@@ -79,7 +79,7 @@ def test_sensor_path_matches_a_loop_written_out(delay: int, build_dir: Path) -> 
     """Noise-free sensors, no velocity sensor, ``delay`` samples: the SIL's commands are
     those of the C fed, by hand, the ``delay``-old backward differences of the plant."""
     design, dt, t_end = "ours_reduced", 1e-3, 0.3
-    scenario = sim.Scenario(t_end=t_end, control_rate=1 / dt, delay=delay,
+    scenario = sim.Scenario(t_end=t_end, control_rate=1 / dt, delay_samples=delay,
                             velocity_sensors=False, progress=False)  # fmt: skip
     run = run_sil(design, scenario, build_dir=build_dir)
     actual = Parameters().perturbed(**experiments.TARGET_CASE)

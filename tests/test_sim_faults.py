@@ -58,7 +58,7 @@ def _assert_stopped(r: sim.SimulationResult, *words: str) -> None:
         assert len(block) == len(r.t), group
         assert np.all(np.isfinite(block)), f"{group}: the kept data must be finite"
     # the grid before the last sample is the regular output grid: nothing was dropped
-    assert np.allclose(np.diff(r.t[:-1]), sim.DEFAULT_SAMPLE_TIME)
+    assert np.allclose(np.diff(r.t[:-1]), sim.DEFAULT_OUTPUT_STEP)
 
 
 @pytest.mark.parametrize(("plant", "design"), [("reduced_lugre", "ours_reduced"),

@@ -415,7 +415,7 @@ def test_a_run_records_how_it_was_made() -> None:
     m = r.meta
     assert m["gains"] == {"L1": 60.0}, "L2 was given at its default: not a change"
     assert m["params"] == {"m1": 7.0}
-    assert m["spool_limit"] == 1e-3 and m["method"] == "Radau" and m["sample_time"] == 1e-3
+    assert m["spool_limit"] == 1e-3 and m["method"] == "Radau" and m["output_step"] == 1e-3
     assert "amplitude=0.005" in m["reference"]
     assert m["x0"] == [float(v) for v in r.states[0]] and m["dhat0"] == [0.0, 0.0]
     assert {"nhm_sym", "numpy", "scipy", "casadi", "generated sympy"} <= set(m["versions"])
@@ -477,7 +477,7 @@ def test_write_figures(tmp_path: Path) -> None:
         ({"spool": [0.0]}, ParameterError, "open loop"),
         ({"design": None, "spool": [2e-3]}, DomainError, "spool[0] (u1)"),
         ({"design": None, "dhat0": [0.0]}, ParameterError, "no design"),
-        ({"sample_time": 10.0}, ParameterError, "sample_time"),
+        ({"output_step": 10.0}, ParameterError, "output_step"),
     ],
 )
 def test_bad_input_raises_naming_it(kwargs: dict[str, object], error: type, words: str) -> None:

@@ -79,7 +79,7 @@ def test_block_sticks_breaks_away_and_stops_when_the_closed_form_says() -> None:
 
     loop = _block_loop()
     grid = np.linspace(0.0, 6.0, 60001)
-    sc = sim.Scenario(6.0, sample_time=1e-4, rtol=1e-8, progress=False)
+    sc = sim.Scenario(6.0, output_step=1e-4, rtol=1e-8, progress=False)
     run = integrate_scipy(loop, [np.zeros(0), np.zeros(0), np.ones(2)], np.zeros(2), grid,
                           [], np.full(2, 1e-12), sc, velocities=[1])  # fmt: skip
     assert run.stop_reason is None and not run.failed

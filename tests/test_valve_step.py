@@ -25,7 +25,7 @@ compounded over 300 held samples through the closed loop."""
 
 def test_harness_matches_the_simulator_sample_by_sample() -> None:
     run = vs.run_variant("one", 80.0, t_end=T_END, noise=False)
-    sc = replace(sim.SCENARIOS["rig"], t_end=T_END, position_noise=0.0, position_step=0.0,
+    sc = replace(sim.SCENARIOS["rig"], t_end=T_END, position_noise=0.0, position_resolution=0.0,
                  pressure_noise=0.0, progress=False)  # fmt: skip
     case = {"friction": TARGET_CASE["friction"], "leakage": TARGET_CASE["leakage"]}
     res = sim.simulate("reduced_lugre", "ours_rig_reduced", vs.STEP, sc, **case)

@@ -148,8 +148,8 @@ def test_observer_in_the_loop_tracks_the_true_velocity() -> None:
     """With exact sensors the observer's fed velocity follows the plant's (the loop feeds the
     estimate, not something else): within the converged tolerance of tests/test_observer.
     At 5 kHz, where the design holds without the valve (at 1 kHz it rings)."""
-    sc = replace(NO_VALVE, velocity="observer", position_noise=0.0, position_step=0.0,
-                 pressure_noise=0.0, delay=0, control_rate=5000.0)  # fmt: skip
+    sc = replace(NO_VALVE, velocity="observer", position_noise=0.0, position_resolution=0.0,
+                 pressure_noise=0.0, delay_samples=0, control_rate=5000.0)  # fmt: skip
     run = sim.simulate("reduced_lugre", "ours_reduced", STEP, sc, backend="python")
     assert run.completed, run.stop_reason
     j = list(run.samples.inputs).index("v1")

@@ -153,7 +153,7 @@ def sampling_of(scenario: Scenario, params: Parameters | None = None) -> Samplin
     if scenario.valve:
         bandwidth = scenario.valve_bandwidth if scenario.valve_bandwidth is not None else p.f_v
         damping = scenario.valve_damping if scenario.valve_damping is not None else p.zeta_v
-    base = Sampling(float(scenario.control_rate), scenario.delay, bandwidth,
+    base = Sampling(float(scenario.control_rate), scenario.delay_samples, bandwidth,
                     velocity_sensors=scenario.velocity_sensors)  # fmt: skip
     return base if damping is None else replace(base, valve_damping=damping)
 

@@ -107,7 +107,7 @@ class CampaignSpec:
     """How every run of a campaign is run: the run function's name and the run's length, s;
     ``scenario``: the base scenario of a ``rig_grid`` run (None: the ``rig`` preset);
     ``interval``: how a ``rig`` run integrates the plant between samples
-    (:data:`nhm_sym.sim.scenario.INTERVALS`; :data:`RIG_INTERVAL` by default);
+    (:data:`nhm_sym.sim.scenario.INTERVAL_INTEGRATORS`; :data:`RIG_INTERVAL` by default);
     ``integrator``: an ``ideal`` run's compiled integrator
     (:data:`nhm_sym.sim.compiled.continuous.INTEGRATORS`)."""
 
@@ -132,8 +132,14 @@ def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
     loop, or for ``rig`` the preset with the run's sensor noise seed and the spec's
     interval."""
     if spec.runner == "rig":
-        return replace(sim.SCENARIOS["rig"], t_end=spec.t_end, spool_limit=Parameters().xv_max,
-                       progress=False, seed=noise_seed, interval=spec.interval)  # fmt: skip
+        return replace(
+            sim.SCENARIOS["rig"],
+            t_end=spec.t_end,
+            spool_limit=Parameters().xv_max,
+            progress=False,
+            seed=noise_seed,
+            interval_integrator=spec.interval,
+        )
     return sim.Scenario(t_end=spec.t_end, spool_limit=Parameters().xv_max, progress=False)
 
 
@@ -379,9 +385,9 @@ def campaign(
     draws = draw(seed, runs, scenario)
     names = tuple(u.name for u in applicable(scenario))
     points = [Point(i, design, tuple(d.items())) for i, d in enumerate(draws)]
-    if interval not in sim.scenario.INTERVALS:
+    if interval not in sim.scenario.INTERVAL_INTEGRATORS:
         raise ParameterError(f"campaign: interval = {interval!r}; known: "
-                             f"{list(sim.scenario.INTERVALS)}")  # fmt: skip
+                             f"{list(sim.scenario.INTERVAL_INTEGRATORS)}")  # fmt: skip
     if integrator not in INTEGRATORS:
         raise ParameterError(f"campaign: integrator = {integrator!r}; known: "
                              f"{list(INTEGRATORS)}")  # fmt: skip

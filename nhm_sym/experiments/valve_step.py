@@ -102,12 +102,14 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
         raise ValueError(f"variant must be 'one' or 'two', got {variant!r}")
     scenario = sim.SCENARIOS["rig"]
     if not noise:
-        scenario = replace(scenario, position_noise=0.0, position_step=0.0, pressure_noise=0.0)
+        scenario = replace(
+            scenario, position_noise=0.0, position_resolution=0.0, pressure_noise=0.0
+        )
     scenario = replace(scenario, seed=seed, valve_bandwidth=valve_bandwidth, t_end=t_end)
     par = replace(Parameters(), f_v=valve_bandwidth)
     actual = par.perturbed(friction=TARGET_CASE["friction"], leakage=TARGET_CASE["leakage"])
     start = sim.simulate("reduced_lugre", "ours_rig_reduced", STEP, replace(
-        scenario, t_end=scenario.sample_time * 4, progress=False), friction=TARGET_CASE["friction"],
+        scenario, t_end=scenario.output_step * 4, progress=False), friction=TARGET_CASE["friction"],
         leakage=TARGET_CASE["leakage"])  # fmt: skip
     info = sim.function_info(PLANT)
     names = info.inputs[0].elements
@@ -125,7 +127,9 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
     ts, xs, us = np.zeros(n), np.zeros((n, len(names))), np.zeros(n)
     for k in range(n):
         reading = sensors.measure(plant.x, source)
-        delay = DelayLine(scenario.delay, reading) if delay is None else delay  # as the simulator
+        delay = (
+            DelayLine(scenario.delay_samples, reading) if delay is None else delay
+        )  # as the simulator
         fed = delay.push(reading)
         y, p1, p3 = (float(fed[i]) for i in pick)
         ref = tuple(float(v) for v in STEP.derivatives(k * dt, 3))

@@ -60,9 +60,12 @@ def conditions() -> dict[str, Scenario]:
     (the rig table's "sensor noise" row), so the estimators act in a loop that settles."""
     rig = SCENARIOS["rig"]
     no_valve = replace(rig, valve=False, valve_bandwidth=None, valve_damping=None)
-    return {"rig": rig, "rig, no valve": no_valve,
-            "rig, no valve, exact pressures": replace(no_valve, pressure_noise=0.0),
-            "rig sensors @ 5 kHz": replace(no_valve, control_rate=5000.0, delay=0)}  # fmt: skip
+    return {
+        "rig": rig,
+        "rig, no valve": no_valve,
+        "rig, no valve, exact pressures": replace(no_valve, pressure_noise=0.0),
+        "rig sensors @ 5 kHz": replace(no_valve, control_rate=5000.0, delay_samples=0),
+    }
 
 
 @dataclass(frozen=True)
@@ -160,7 +163,7 @@ def estimator_errors(design: str, pressure_noise: float,
     sensors with ``pressure_noise`` Pa RMS, at :data:`ESTIMATOR_RATE` (module docstring)."""
     plant = sim.designs()[design].plants[0]
     Ts = 1.0 / ESTIMATOR_RATE
-    sc = Scenario(t_end=T_END, sample_time=Ts, spool_limit=Parameters().xv_max, progress=False)
+    sc = Scenario(t_end=T_END, output_step=Ts, spool_limit=Parameters().xv_max, progress=False)
     r = sim.simulate(plant, design, STEP, sc, friction=TARGET_CASE["friction"],
                      leakage=TARGET_CASE["leakage"])  # fmt: skip
     info = sim.function_info(sim.plants()[plant])

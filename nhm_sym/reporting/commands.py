@@ -7,7 +7,7 @@ its implementation, imported lazily by :func:`load` when the subcommand runs, so
 The implementation contracts (see ``IMPLEMENTATIONS``) are:
 
 ``derive``
-    ``nhm_sym.report.derive_table(design: str) -> str``; the table is printed.
+    ``nhm_sym.derivation_report.derive_table(design: str) -> str``; the table is printed.
 ``generate``
     ``nhm_sym.emit.generate.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
@@ -87,13 +87,13 @@ REFERENCE_FLAGS: dict[str, str] = {
 
 #: Subcommand name -> (module, function) that implements it.
 IMPLEMENTATIONS: dict[str, tuple[str, str]] = {
-    "derive": ("nhm_sym.report", "derive_table"),
+    "derive": ("nhm_sym.derivation_report", "derive_table"),
     "generate": ("nhm_sym.emit.generate", "generate_all"),
     "simulate": ("nhm_sym.reporting.simulate", "simulate_report"),
     "figures": ("nhm_sym.plots.paper", "write_figures"),
     "sweep": ("nhm_sym.reporting.sweep", "sweep_report"),
     "campaign": ("nhm_sym.reporting.campaign", "campaign_report"),
-    "rig-table": ("nhm_sym.experiments.rigtable", "rig_table_report"),
+    "rig-table": ("nhm_sym.experiments.rig_effects", "rig_table_report"),
     "fmu": ("nhm_sym.emit.fmu_build", "build_fmus"),
     "analyze": ("nhm_sym.reporting.analysis", "analyze_report"),
     "targets": ("nhm_sym.experiments.rig_targets", "targets_report"),
@@ -417,7 +417,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     paths = load("figures")(pathlib.Path("figures"), results)
     print("demo: figures and CSVs written:")
     _print_paths(paths)
-    print(importlib.import_module("nhm_sym.experiments.rigtable").demo_summary())
+    print(importlib.import_module("nhm_sym.experiments.rig_effects").demo_summary())
     return 0
 
 

@@ -23,7 +23,8 @@ SCENARIO_NAMES: tuple[str, ...] = ("ideal", "rig")
 VELOCITY_NAMES: tuple[str, ...] = ("difference", "filtered", "observer")
 """The methods of :data:`nhm_sym.sim.scenario.VELOCITY_METHODS` (a test keeps them equal)."""
 INTERVAL_NAMES: tuple[str, ...] = ("cvodes", "ros2")
-"""The plant intervals of :data:`nhm_sym.sim.scenario.INTERVALS` (a test keeps them equal)."""
+"""The plant intervals of :data:`nhm_sym.sim.scenario.INTERVAL_INTEGRATORS` (a test keeps
+them equal)."""
 
 
 def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "ideal") -> None:
@@ -63,7 +64,7 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
     if args.sample_rate is not None:
         out["control_rate"] = args.sample_rate
     if args.delay_samples is not None:
-        out["delay"] = args.delay_samples
+        out["delay_samples"] = args.delay_samples
     if args.seed is not None:
         out["seed"] = args.seed
     if args.velocity is not None:
@@ -71,11 +72,12 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
     if args.velocity_bandwidth is not None:
         out["velocity_bandwidth"] = args.velocity_bandwidth
     if args.interval is not None:
-        out["interval"] = args.interval
+        out["interval_integrator"] = args.interval
     if args.fixed_step is not None:
         out["fixed_step"] = args.fixed_step
     if args.no_noise:
-        out.update(position_noise=0.0, position_step=0.0, pressure_noise=0.0, pressure_step=0.0)
+        out.update(position_noise=0.0, position_resolution=0.0, pressure_noise=0.0,
+                   pressure_resolution=0.0)  # fmt: skip
     if args.no_valve:
         out.update(valve=False, valve_bandwidth=None, valve_damping=None)
     elif args.valve_bandwidth is not None:

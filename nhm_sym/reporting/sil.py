@@ -49,7 +49,7 @@ def sil_report(
     diffs = ", ".join(f"{k} {v:.2g}" for k, v in run.differences.items())
     lines = [
         f"software in the loop: {design}'s C controller ({precision}) on {r.meta['plant']}, "
-        f"{scenario.control_rate:g} Hz, delay {scenario.delay}, valve "
+        f"{scenario.control_rate:g} Hz, delay {scenario.delay_samples}, valve "
         f"{'yes' if scenario.valve else 'no'}, seed {scenario.seed}, to {setpoint * 1e3:g} mm "
         f"(friction {friction:+g}, leakage {leakage:+g})",
         "completed" if r.completed else f"stopped: {r.stop_reason}",

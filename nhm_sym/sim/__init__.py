@@ -33,17 +33,17 @@ from .events import (
 )
 from .prepared import PAPER_STEP, PreparedRun, prepare
 from .result import ControllerSamples, SimulationResult, SolverStats, read_csv
-from .scenario import DEFAULT_SAMPLE_TIME, INTERVALS, METHODS, SCENARIOS, Scenario
+from .scenario import DEFAULT_OUTPUT_STEP, INTERVAL_INTEGRATORS, METHODS, SCENARIOS, Scenario
 
 __all__ = [
     "ATOL_BY_UNIT",
     "BACKENDS",
     "BRISTLE_ATOL",
     "DEFAULT_RTOL",
-    "DEFAULT_SAMPLE_TIME",
+    "DEFAULT_OUTPUT_STEP",
     "END_STOP_CLEARANCE",
     "ESTIMATE_ATOL_FLOOR",
-    "INTERVALS",
+    "INTERVAL_INTEGRATORS",
     "METHODS",
     "PAPER_STEP",
     "PRESSURE_MARGIN",

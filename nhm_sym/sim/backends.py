@@ -26,8 +26,8 @@ faster but another integrator's answer; ``integrator="bdf2"`` asks for it by nam
 ``integrator`` names how the plant is integrated: in the continuous Python loop one of
 :data:`~nhm_sym.sim.scenario.METHODS` (default ``scenario.method``), in the continuous
 compiled loop one of :data:`~nhm_sym.sim.compiled.continuous.INTEGRATORS` (default
-``"bdf2"``), in a sampled loop one of :data:`~nhm_sym.sim.scenario.INTERVALS` (default
-``scenario.interval``).
+``"bdf2"``), in a sampled loop one of :data:`~nhm_sym.sim.scenario.INTERVAL_INTEGRATORS` (default
+``scenario.interval_integrator``).
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ from .continuous.python import run_continuous
 from .prepared import PAPER_STEP, PreparedRun, prepare, with_integrator
 from .result import SimulationResult
 from .sampled.loop import run_sampled
-from .scenario import INTERVALS, METHODS, Scenario
+from .scenario import INTERVAL_INTEGRATORS, METHODS, Scenario
 
 __all__ = ["BACKENDS", "SAME_ANSWER_REL", "choose_backend", "run", "simulate"]
 
@@ -67,8 +67,8 @@ holds the sampled loops to it)."""
 _INTEGRATORS: Mapping[str, tuple[str, ...]] = {
     "continuous-python": METHODS,
     "continuous-compiled": INTEGRATORS,
-    "sampled-python": INTERVALS,
-    "sampled-compiled": INTERVALS,
+    "sampled-python": INTERVAL_INTEGRATORS,
+    "sampled-compiled": INTERVAL_INTEGRATORS,
 }
 
 
@@ -189,7 +189,9 @@ def choose_backend(prepared: PreparedRun, backend: str = "auto",
                                  "backend='python'")  # fmt: skip
     scenario = prepared.scenario
     default = {"continuous-python": scenario.method, "continuous-compiled": DEFAULT_INTEGRATOR}
-    chosen = integrator if integrator is not None else default.get(backend, scenario.interval)
+    chosen = (
+        integrator if integrator is not None else default.get(backend, scenario.interval_integrator)
+    )
     if chosen not in _INTEGRATORS[backend]:
         raise ParameterError(
             f"integrator = {chosen!r}: backend {backend!r} takes one of "
@@ -220,8 +222,8 @@ def run(prepared: PreparedRun, *, backend: str = "auto",
         if how != scenario.method:
             prepared = with_integrator(prepared, replace(scenario, method=how))
         return run_continuous(prepared)
-    if how != scenario.interval:
-        prepared = with_integrator(prepared, replace(scenario, interval=how))
+    if how != scenario.interval_integrator:
+        prepared = with_integrator(prepared, replace(scenario, interval_integrator=how))
     if chosen == "sampled-compiled":
         return run_compiled_sampled(prepared)
     return run_sampled(prepared)

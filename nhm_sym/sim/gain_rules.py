@@ -24,7 +24,7 @@ def rig_limits(scenario: Scenario, params: Parameters) -> RigLimits:
     valve = scenario.valve
     return RigLimits(
         sample_rate=scenario.control_rate,
-        delay=scenario.delay,
+        delay=scenario.delay_samples,
         valve_bandwidth=(scenario.valve_bandwidth or params.f_v) if valve else None,
         valve_damping=(scenario.valve_damping or params.zeta_v) if valve else params.zeta_v,
     )

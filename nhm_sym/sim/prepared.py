@@ -185,9 +185,10 @@ def prepare(
     meta = {
         "plant": plant_fn, "design": design, "reference": repr(reference),
         "t_end": scenario.t_end, "leakage": leakage, "friction": friction, "adaptive": adaptive,
-        "method": f"sampled {scenario.interval}" if scenario.sampled else scenario.method,
+        "method": (f"sampled {scenario.interval_integrator}" if scenario.sampled
+                   else scenario.method),
         "backend": "casadi", "rtol": scenario.rtol,
-        "jacobian": scenario.jacobian, "sample_time": scenario.sample_time,
+        "jacobian": scenario.jacobian, "output_step": scenario.output_step,
         "spool_limit": scenario.spool_limit, "frozen": list(frozen), "label": label,
         "params": changed_params(nominal), "gains": _changed_gains(cinfo, vinfo, gains),
         "x0": [float(v) for v in x_init], "dhat0": [float(v) for v in d_init],
@@ -216,7 +217,7 @@ def scenario_of(scenario: Scenario | str) -> Scenario:
 
 def with_integrator(prepared: PreparedRun, scenario: Scenario) -> PreparedRun:
     """``prepared`` under ``scenario`` (the same run with another integrator named in it)."""
-    meta = {**prepared.meta, "method": f"sampled {scenario.interval}" if scenario.sampled
+    meta = {**prepared.meta, "method": f"sampled {scenario.interval_integrator}" if scenario.sampled
             else scenario.method}  # fmt: skip
     if scenario.sampled or scenario.valve:
         meta.update(_rig_meta(scenario))
@@ -249,9 +250,9 @@ def _with_valve(params: Parameters, scenario: Scenario) -> Parameters:
 
 
 def _rig_meta(scenario: Scenario) -> dict[str, Any]:
-    keys = ("control_rate", "delay", "position_noise", "position_step", "pressure_noise",
-            "pressure_step", "velocity_sensors", "seed", "valve", "valve_bandwidth",
-            "valve_damping", "interval", "fixed_step")  # fmt: skip
+    keys = ("control_rate", "delay_samples", "position_noise", "position_resolution",
+            "pressure_noise", "pressure_resolution", "velocity_sensors", "seed", "valve",
+            "valve_bandwidth", "valve_damping", "interval_integrator", "fixed_step")  # fmt: skip
     return {k: getattr(scenario, k) for k in keys}
 
 

@@ -22,13 +22,13 @@ from .arguments import real
 from .events import DEFAULT_RTOL
 
 __all__ = [
-    "DEFAULT_SAMPLE_TIME",
+    "DEFAULT_OUTPUT_STEP",
     "FIXED_STEP",
-    "INTERVALS",
+    "INTERVAL_INTEGRATORS",
     "METHODS",
     "PROGRESS_DELAY",
     "RIG_POSITION_NOISE",
-    "RIG_POSITION_STEP",
+    "RIG_POSITION_RESOLUTION",
     "RIG_PRESSURE_NOISE",
     "RIG_CONTROL_RATE",
     "RIG_VALVE_BANDWIDTH",
@@ -43,7 +43,7 @@ __all__ = [
 METHODS: tuple[str, ...] = ("LSODA", "Radau", "BDF", "cvodes")
 """Integrators: the ``solve_ivp`` methods for stiff systems, and CasADi's CVODES."""
 
-DEFAULT_SAMPLE_TIME = 1e-3
+DEFAULT_OUTPUT_STEP = 1e-3
 """s. Output grid of the result: 1 kHz, 50 samples per 1/L = 50 ms of the paper's gains."""
 
 PROGRESS_DELAY = 1.0
@@ -59,18 +59,18 @@ RIG_VALVE_DAMPING = 0.7
 
 RIG_POSITION_NOISE = 1e-6
 """m RMS: an encoder or LVDT of about 1 um (issue 11's rig preset)."""
-RIG_POSITION_STEP = 1e-6
+RIG_POSITION_RESOLUTION = 1e-6
 """m: 1 um resolution of the same position sensors."""
 RIG_PRESSURE_NOISE = 0.2 * BAR
 """Pa RMS: a pressure transducer's noise, a few tenths of a percent of its full scale."""
 
 
 FIXED_STEP = 1.25e-4
-"""s: the longest ROS2 step of ``interval="ros2"`` (8 per sample at 1 kHz). Its error on
+"""s: the longest ROS2 step of ``interval_integrator="ros2"`` (8 per sample at 1 kHz). Its error on
 the rig designs' target case is far below the sensors' noise and resolution (the tests
 state the agreement with the CVODES interval it stands in for)."""
 
-INTERVALS: tuple[str, ...] = ("cvodes", "ros2")
+INTERVAL_INTEGRATORS: tuple[str, ...] = ("cvodes", "ros2")
 """How the sampled loop integrates the plant over a sample: CVODES (variable step, the
 per-state tolerances) or ROS2 (fixed step, :mod:`nhm_sym.sim.sampled.rosenbrock`)."""
 
@@ -82,7 +82,8 @@ VELOCITY_METHODS: tuple[str, ...] = ("difference", "filtered", "observer")
 class Scenario:
     """How the loop is run; every field is checked on construction.
 
-    ``t_end``: s, > 0. ``sample_time``: s, spacing of the output grid, <= ``t_end``.
+    ``t_end``: s, > 0. ``output_step``: s, spacing of the output grid (a continuous run's
+    samples, not a control period), <= ``t_end``.
     ``method``: one of :data:`METHODS`. ``rtol``: relative tolerance in (0, 1); the
     absolute ones are per state (:data:`nhm_sym.sim.events.ATOL_BY_UNIT`).
     ``jacobian``: give the implicit solvers the exact CasADi Jacobian (else they
@@ -93,10 +94,11 @@ class Scenario:
 
     The rig (a ``control_rate`` makes the loop sampled, :mod:`nhm_sym.sim.sampled.loop`):
     ``control_rate``: Hz, > 0, the controller's sample rate, its outputs held between
-    samples (zero-order hold); None is the continuous loop. ``delay``: samples >= 0 of
-    measurement/computation latency. ``position_noise``/``position_step``: m, the RMS of
+    samples (zero-order hold); None is the continuous loop. ``delay_samples``: controller
+    samples >= 0 of measurement/computation latency. ``position_noise``/
+    ``position_resolution``: m, the RMS of
     the white noise on every position reading (mass and pistons) and its quantization
-    step; ``pressure_noise``/``pressure_step``: Pa, the same for the chamber pressures.
+    step; ``pressure_noise``/``pressure_resolution``: Pa, the same for the chamber pressures.
     ``velocity_sensors``: False measures no velocity: the controller gets the backward
     difference of the measured position instead, or what ``velocity`` says: one of
     :data:`VELOCITY_METHODS`, ``"difference"`` (the default), ``"filtered"`` (that
@@ -104,11 +106,12 @@ class Scenario:
     model-based observer of bandwidth ``velocity_bandwidth`` Hz, on the measured positions
     and pressures; its update refuses ``2 pi bandwidth / rate >= 2``);
     ``velocity_bandwidth`` None is :func:`nhm_sym.sim.sampled.velocity.default_bandwidth` of the
-    rate. ``seed``: of the noise, >= 0. ``interval``: one of :data:`INTERVALS`, how the
+    rate. ``seed``: of the noise, >= 0. ``interval_integrator``: one of
+    :data:`INTERVAL_INTEGRATORS`, how the
     plant is integrated over a sample: ``"cvodes"`` at ``rtol`` (the default) or
     ``"ros2"``, the fixed-step Rosenbrock method with steps of at most ``fixed_step`` s
     (> 0; one step a sample if longer), the campaigns' fast loop. A sampled
-    run's output grid is its controller's samples (``sample_time`` is not used).
+    run's output grid is its controller's samples (``output_step`` is not used).
     ``valve``: the plant's spools are second-order lags of the commands with the hard stop
     (the ``*_valve`` plants), of ``valve_bandwidth`` Hz and ``valve_damping`` (None: the
     parameters' ``f_v``, ``zeta_v``); also in a continuous loop, where the stop is the
@@ -117,18 +120,18 @@ class Scenario:
     """
 
     t_end: float = 3.0
-    sample_time: float = DEFAULT_SAMPLE_TIME
+    output_step: float = DEFAULT_OUTPUT_STEP
     method: str = "LSODA"
     rtol: float = DEFAULT_RTOL
     jacobian: bool = True
     spool_limit: float | None = None
     progress: bool | None = None
     control_rate: float | None = None
-    delay: int = 0
+    delay_samples: int = 0
     position_noise: float = 0.0
-    position_step: float = 0.0
+    position_resolution: float = 0.0
     pressure_noise: float = 0.0
-    pressure_step: float = 0.0
+    pressure_resolution: float = 0.0
     velocity_sensors: bool = True
     seed: int = 0
     valve: bool = False
@@ -136,7 +139,7 @@ class Scenario:
     valve_damping: float | None = None
     velocity: str = "difference"
     velocity_bandwidth: float | None = None
-    interval: str = "cvodes"
+    interval_integrator: str = "cvodes"
     fixed_step: float = FIXED_STEP
 
     @property
@@ -151,10 +154,10 @@ class Scenario:
         rtol = real("rtol", self.rtol, 0.0)
         if not rtol < 1:
             raise ParameterError(f"rtol = {rtol!r} must be < 1")
-        sample_time = real("sample_time", self.sample_time, 0.0)
-        if sample_time > t_end:
+        output_step = real("output_step", self.output_step, 0.0)
+        if output_step > t_end:
             raise ParameterError(
-                f"sample_time = {sample_time!r} s is longer than t_end = {t_end!r} s"
+                f"output_step = {output_step!r} s is longer than t_end = {t_end!r} s"
             )
         if self.spool_limit is not None:
             real("spool_limit", self.spool_limit, 0.0)
@@ -168,17 +171,25 @@ class Scenario:
                     f"control_rate = {rate!r} Hz gives fewer than 4 samples in t_end = "
                     f"{self.t_end!r} s"
                 )
-        for name in ("delay", "seed"):
+        for name in ("delay_samples", "seed"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
                 raise ParameterError(f"{name} = {v!r} must be an integer >= 0")
-        for name in ("position_noise", "position_step", "pressure_noise", "pressure_step"):
+        for name in ("position_noise", "position_resolution", "pressure_noise",
+                     "pressure_resolution"):  # fmt: skip
             real(name, getattr(self, name), 0.0, lo_open=False)
-        rig = (self.delay, self.position_noise, self.position_step, self.pressure_noise,
-               self.pressure_step, not self.velocity_sensors)  # fmt: skip
+        rig = (
+            self.delay_samples,
+            self.position_noise,
+            self.position_resolution,
+            self.pressure_noise,
+            self.pressure_resolution,
+            not self.velocity_sensors,
+        )
         if self.control_rate is None and any(rig):
             raise ParameterError(
-                "delay, sensor noise, quantization and velocity_sensors=False need a sampled "
+                "delay_samples, sensor noise, quantization and velocity_sensors=False need a "
+                "sampled "
                 "controller: set control_rate (Hz)"
             )
         if self.valve_bandwidth is not None:
@@ -191,11 +202,14 @@ class Scenario:
         self._check_interval()
 
     def _check_interval(self) -> None:
-        if self.interval not in INTERVALS:
-            raise ParameterError(f"interval = {self.interval!r}; known: {list(INTERVALS)}")
+        if self.interval_integrator not in INTERVAL_INTEGRATORS:
+            raise ParameterError(f"interval_integrator = {self.interval_integrator!r}; known: "
+                                 f"{list(INTERVAL_INTEGRATORS)}")  # fmt: skip
         real("fixed_step", self.fixed_step, 0.0)
-        if self.interval == "ros2" and self.control_rate is None:
-            raise ParameterError("interval = 'ros2' integrates a sampled loop: set control_rate")
+        if self.interval_integrator == "ros2" and self.control_rate is None:
+            raise ParameterError(
+                "interval_integrator = 'ros2' integrates a sampled loop: set control_rate"
+            )
 
     def _check_velocity(self) -> None:
         if self.velocity not in VELOCITY_METHODS:
@@ -220,8 +234,8 @@ class Scenario:
 SCENARIOS: dict[str, Scenario] = {
     "ideal": Scenario(),
     "rig": Scenario(
-        control_rate=RIG_CONTROL_RATE, delay=1,
-        position_noise=RIG_POSITION_NOISE, position_step=RIG_POSITION_STEP,
+        control_rate=RIG_CONTROL_RATE, delay_samples=1,
+        position_noise=RIG_POSITION_NOISE, position_resolution=RIG_POSITION_RESOLUTION,
         pressure_noise=RIG_PRESSURE_NOISE, velocity_sensors=False,
         valve=True, valve_bandwidth=RIG_VALVE_BANDWIDTH, valve_damping=RIG_VALVE_DAMPING,
     ),
@@ -232,10 +246,10 @@ positions at 1 um RMS noise and 1 um resolution, pressures at 0.2 bar RMS, no ve
 sensor."""
 
 
-def output_grid(t_end: float, sample_time: float) -> np.ndarray:
+def output_grid(t_end: float, output_step: float) -> np.ndarray:
     """Output times ``0, dt, 2 dt, ...`` and ``t_end`` itself."""
-    n = int(math.floor(t_end / sample_time + 1e-9))
-    grid = np.linspace(0.0, n * sample_time, n + 1)
+    n = int(math.floor(t_end / output_step + 1e-9))
+    grid = np.linspace(0.0, n * output_step, n + 1)
     return grid if grid[-1] >= t_end else np.append(grid, t_end)
 
 

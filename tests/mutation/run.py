@@ -41,8 +41,9 @@ IGNORE = shutil.ignore_patterns(
 RUN_SIDE = (
     "nhm_sym/generated.py", "nhm_sym/checked.py", "nhm_sym/simulation.py", "nhm_sym/sim/",
     "nhm_sym/sweep.py", "nhm_sym/experiments/", "nhm_sym/plots/", "nhm_sym/figures.py",
-    "nhm_sym/report.py", "nhm_sym/cli.py", "nhm_sym/commands.py", "nhm_sym/reference_signals.py",
-    "nhm_sym/reference.py", "nhm_sym/sampling.py", "nhm_sym/testing/",
+    "nhm_sym/derivation_report.py", "nhm_sym/cli.py", "nhm_sym/reporting/",
+    "nhm_sym/reference_signals.py", "nhm_sym/reference.py", "nhm_sym/sampling.py",
+    "nhm_sym/testing/", "nhm_sym/manifest.py", "nhm_sym/sil.py",
 )  # fmt: skip
 """Files whose change cannot change ``generated/``: no regeneration after mutating them."""
 PACKAGE_LINKS = {"nhm_sym/_generated": "../generated", "nhm_sym/templates": "../templates"}

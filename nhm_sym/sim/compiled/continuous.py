@@ -128,7 +128,7 @@ def compiled_loop(
     check_compatible(design, cinfo, pinfo)
     pv = param_vector(vinfo, nominal, dict(gains)) if vinfo is not None else np.zeros(0)
     loop = assemble(pinfo, cinfo, vinfo, reference, pv, scenario.spool_limit)
-    grid = output_grid(scenario.t_end, scenario.sample_time)
+    grid = output_grid(scenario.t_end, scenario.output_step)
     nX, n_pp, n_pc = len(loop.names), pinfo.params.size, cinfo.params.size
     t, xs = ca.SX.sym("t"), ca.SX.sym("x", nX)
     par = ca.SX.sym("p", 2 * nX + n_pp + n_pc)

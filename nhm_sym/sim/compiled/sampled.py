@@ -21,7 +21,7 @@ another tolerance already moves its samples by the size of the signals within a 
 of a second. The cost is CVODES restarted at every sample, as in the Python loop; what is
 saved is Python between the samples.
 
-With ``interval="ros2"`` the plant's interval is the fixed-step Rosenbrock method of
+With ``interval_integrator="ros2"`` the plant's interval is the fixed-step Rosenbrock method of
 :mod:`nhm_sym.sim.sampled.rosenbrock` (the Python loop runs the same update in numpy): no
 restart, no step-size search, an order of magnitude cheaper, and what the campaigns run.
 It agrees with the CVODES loop in its metrics, not per sample (the tests state how far).
@@ -152,7 +152,7 @@ def run_compiled_sampled(prepared: PreparedRun) -> SimulationResult:
               cinfo.inputs[0].size, cinfo.inputs[0].size, nd]  # fmt: skip
     X, D, U, E, XD, Rr, M, F, DD = np.split(R, np.cumsum(widths)[:-1], axis=1)
     found = _first_event(events, pinfo, params, T, X)
-    special = _special(stops, X, U, DD, scenario.interval == "cvodes")
+    special = _special(stops, X, U, DD, scenario.interval_integrator == "cvodes")
     if special is not None and (found is None or special[0] <= found[0]):
         return fallback(special[1])
     if scenario.spool_limit is not None:

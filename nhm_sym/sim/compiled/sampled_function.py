@@ -175,8 +175,19 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
     steps = tuple(ch.step for ch in chans)
     rule = [(0 if how == "read" else 1, sensors.measured.index(name))
             for how, name in law_inputs_rule(cinfo, sensors)]  # fmt: skip
-    args = (cinfo, vinfo, reference, np.array(pv), n, measured, steps, rule, scenario.delay, Ts,
-            scenario.spool_limit)  # fmt: skip
+    args = (
+        cinfo,
+        vinfo,
+        reference,
+        np.array(pv),
+        n,
+        measured,
+        steps,
+        rule,
+        scenario.delay_samples,
+        Ts,
+        scenario.spool_limit,
+    )
     plain = _sample_fn(*args)
     fp = load_function(pinfo.name)
     limits = estimate_bound_indices(cinfo)
@@ -191,27 +202,32 @@ def compiled_sampled(pinfo: FunctionInfo, cinfo: FunctionInfo, vinfo: FunctionIn
         repr(cvodes_options(scenario.rtol)),
         repr(jit_options("")),
         repr(limits),
-        scenario.interval,
+        scenario.interval_integrator,
         repr(scenario.fixed_step),
         # ROS2's update is ours, not CVODES's: its expressions are part of the key
         _plant_ros2(pinfo, Ts, scenario.fixed_step, "key", jit=False).serialize()
-        if scenario.interval == "ros2"
+        if scenario.interval_integrator == "ros2"
         else "",
     )
     for part in parts:
         digest.update(str(part).encode())
     key = digest.hexdigest()[:20]
     name = f"nhm_rig_{key}"
-    sizes = (n, cinfo.input("dhat").size, len(measured), scenario.delay * cinfo.inputs[0].size,
-             pinfo.params.size)  # fmt: skip
+    sizes = (
+        n,
+        cinfo.input("dhat").size,
+        len(measured),
+        scenario.delay_samples * cinfo.inputs[0].size,
+        pinfo.params.size,
+    )
 
     def build() -> ca.Function:
         sample = ca.Function(f"{name}_sample", plain.sx_in(), plain.call(plain.sx_in()),
                              jit_options(f"{name}_sample"))  # fmt: skip
         plant = (_plant_ros2(pinfo, Ts, scenario.fixed_step, f"{name}_plant")
-                 if scenario.interval == "ros2"
+                 if scenario.interval_integrator == "ros2"
                  else _plant_integrator(pinfo, scenario.rtol, Ts, f"{name}_plant"))  # fmt: skip
         return _run_fn(sample, plant, sizes, Ts, n_samples, name, limits)
 
     run = cached(cache_dir() / f"{name}.casadi", build)
-    return CompiledSampled(run, measured, steps, n_samples, scenario.delay, key)
+    return CompiledSampled(run, measured, steps, n_samples, scenario.delay_samples, key)

@@ -129,7 +129,7 @@ def integrate_cvodes(
     """CVODES, ``CVODES_CHUNK`` output samples per call; events checked on the samples.
 
     Event times are located by linear interpolation between the two samples that
-    bracket the crossing (to within ``sample_time``; ``solve_ivp`` does better).
+    bracket the crossing (to within ``output_step``; ``solve_ivp`` does better).
     """
     start = time.perf_counter()
     cv = Cvodes(loop, fixed, atol, scenario.rtol)

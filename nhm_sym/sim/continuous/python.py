@@ -49,7 +49,7 @@ def run_continuous(prepared: PreparedRun) -> SimulationResult:
     loop = assemble(p.pinfo, p.cinfo, p.vinfo, p.reference, p.pv, scenario.spool_limit)
     X0 = p.X0
     fixed = [p.pp, p.pc, p.mask]
-    grid = output_grid(scenario.t_end, scenario.sample_time)
+    grid = output_grid(scenario.t_end, scenario.output_step)
     events = list(p.events)
     setup = p.setup_time + time.perf_counter() - started
     d0 = Evaluator(loop.rhs, fixed)(0.0, X0)

@@ -18,7 +18,8 @@ Per controller sample ``k`` at ``t_k = k / control_rate``:
    update: the projection's layer alone does not stop an Euler step);
 4. the plant is integrated over the interval by one CasADi CVODES integrator, created
    once and called per sample, on the state scaled by the per-state absolute tolerances
-   (as :mod:`nhm_sym.sim.continuous.cvodes`); or, with ``interval="ros2"``, by the fixed-step
+   (as :mod:`nhm_sym.sim.continuous.cvodes`); or, with ``interval_integrator="ros2"``, by the
+   fixed-step
    Rosenbrock method of :mod:`nhm_sym.sim.sampled.rosenbrock` (what the campaigns run compiled).
 
 A valve plant's hard stop (:class:`nhm_sym.plant.ValveStop`): the right-hand side clamps
@@ -90,9 +91,9 @@ def sensors_for(names: Sequence[str], units: Sequence[str], roles: Sequence[str]
     channels = []
     for n, u, role in zip(names, units, roles, strict=True):
         if role in ("position", "piston"):
-            channels.append(Channel(n, u, scenario.position_noise, scenario.position_step))
+            channels.append(Channel(n, u, scenario.position_noise, scenario.position_resolution))
         elif role == "pressure":
-            channels.append(Channel(n, u, scenario.pressure_noise, scenario.pressure_step))
+            channels.append(Channel(n, u, scenario.pressure_noise, scenario.pressure_resolution))
         elif role == "velocity":
             channels.append(Channel(n, u, measured=scenario.velocity_sensors))
         else:
@@ -235,7 +236,7 @@ def run_sampled(prepared: PreparedRun,
     n_samples = int(math.floor(scenario.t_end * scenario.control_rate + 1e-9))
     xport = pinfo.inputs[0]
     n = xport.size
-    ros2 = scenario.interval == "ros2"
+    ros2 = scenario.interval_integrator == "ros2"
     plant: _Plant | Ros2Plant = (Ros2Plant(pinfo, mask[:n], atol[:n], scenario.fixed_step) if ros2
                                  else _Plant(pinfo, mask[:n], atol[:n], scenario.rtol))  # fmt: skip
     stops = SpoolStops(xport.elements, xport.roles, params.xv_max)
@@ -272,7 +273,7 @@ def run_sampled(prepared: PreparedRun,
             reading = dict(zip(sensors.measured, sensors.measure(x, noise), strict=True))
             vel = velocity.step(reading)
             xm = np.array([reading[name] if how == "read" else vel[name] for how, name in rule])
-            delay = DelayLine(scenario.delay, xm) if delay is None else delay
+            delay = DelayLine(scenario.delay_samples, xm) if delay is None else delay
             fed = delay.push(xm)
             u, dd, e, xd, r = (np.asarray(v, dtype=float).ravel() for v in ctrl(t, fed, dhat, pc))
             if scenario.spool_limit is not None:  # the command's stroke, as the continuous loop

@@ -1,4 +1,5 @@
-"""ROS2, the fixed-step integrator of the sampled loop's plant intervals (``interval="ros2"``).
+"""ROS2, the fixed-step integrator of the sampled loop's plant intervals
+(``interval_integrator="ros2"``).
 
 The two-stage Rosenbrock method of Verwer, Spee, Blom and Hundsdorfer (SIAM J. Sci.
 Comput. 20(4), 1999), for ``x' = f(x)`` with the spool command held over the interval:

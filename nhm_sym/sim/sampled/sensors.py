@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import DomainError, ParameterError, ShapeError
-from ..scenario import RIG_POSITION_NOISE, RIG_POSITION_STEP, RIG_PRESSURE_NOISE
+from ..scenario import RIG_POSITION_NOISE, RIG_POSITION_RESOLUTION, RIG_PRESSURE_NOISE
 
 __all__ = [
     "Channel",
@@ -125,7 +125,7 @@ def rig_sensors(
     channels = []
     for name, unit in zip(state_names, state_units, strict=True):
         if name in ("x", "y1", "y2"):
-            channels.append(Channel(name, unit, RIG_POSITION_NOISE, RIG_POSITION_STEP))
+            channels.append(Channel(name, unit, RIG_POSITION_NOISE, RIG_POSITION_RESOLUTION))
         elif name in ("p1", "p2", "p3", "p4"):
             channels.append(Channel(name, unit, RIG_PRESSURE_NOISE))
         else:

@@ -54,13 +54,13 @@ reduced."""
 def rig_rows() -> dict[str, Scenario]:
     """Row label -> its scenario (before the table's common duration and stroke)."""
     rig = SCENARIOS["rig"]
-    noisy = replace(rig, delay=0, valve=False, valve_bandwidth=None, valve_damping=None,
+    noisy = replace(rig, delay_samples=0, valve=False, valve_bandwidth=None, valve_damping=None,
                     control_rate=EFFECT_RATE)  # fmt: skip
     rows: dict[str, Scenario] = {"ideal": SCENARIOS["ideal"]}
     for rate in (5000.0, 2000.0, 1000.0):
         rows[f"sampled {rate / 1e3:g} kHz"] = Scenario(control_rate=rate)
     rows[f"1-sample delay @ {EFFECT_RATE / 1e3:g} kHz"] = Scenario(
-        control_rate=EFFECT_RATE, delay=1
+        control_rate=EFFECT_RATE, delay_samples=1
     )
     rows[f"sensor noise @ {EFFECT_RATE / 1e3:g} kHz"] = noisy
     for fv in (300.0, 150.0, 80.0):
