@@ -31,20 +31,21 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from . import equilibrium
 from .controller import DEFAULT_RATE, Controller, MeasurementError
 from .controller_ref import HeldPlant, ReferenceController
 from .errors import ParameterError
-from .manifest import FunctionInfo, designs, function_info, plants
+from .manifest import FunctionInfo, designs
 from .params import Parameters
 from .rig_gains import RigLimits
+from .signals import StepSignal
 from .sim.events import check_inside, stop_events
 from .sim.gain_rules import rig_limits
+from .sim.prepared import prepare
 from .sim.result import SimulationResult, SolverStats
 from .sim.sampled.loop import inputs_rule, sensors_for
 from .sim.sampled.sensors import DelayLine, NoiseSource
@@ -86,26 +87,6 @@ def _relative(got: list[np.ndarray], want: list[np.ndarray]) -> float:
     # an element that is 0 throughout in the reference: its difference is its own scale
     scale = np.where(scale > 0, scale, 1.0)
     return float((diff / scale).max())
-
-
-def _plant_of(design: str, scenario: Scenario) -> str:
-    plant = plants()[designs()[design].plants[0]]
-    if scenario.valve:
-        plant += "_valve"
-        if plant not in plants().values():
-            raise ParameterError(f"scenario.valve: no servo-valve plant {plant!r} is emitted")
-    return plant
-
-
-def _start(design: str, plant: str, actual: Parameters, position: float) -> np.ndarray:
-    """The plant at rest at ``position``, with the design's internal preload built up."""
-    d = designs()[design]
-    info = function_info(d.controller)
-    preload = 0.0
-    if d.preload is not None:
-        preload = dict(zip(info.params.elements, info.defaults, strict=True))[d.preload]
-    hold = equilibrium.hold_equilibrium(plant, actual, position, preload=preload)
-    return np.array(hold.x, dtype=float)
 
 
 class _Spools:
@@ -156,18 +137,17 @@ def run_sil(
         raise ParameterError("run_sil needs a sampled scenario: set control_rate (Hz)")
     started = time.perf_counter()
     dt = 1.0 / scenario.control_rate
-    nominal = params or Parameters()
-    if scenario.valve_bandwidth is not None:
-        nominal = replace(nominal, f_v=scenario.valve_bandwidth)
-    if scenario.valve_damping is not None:
-        nominal = replace(nominal, zeta_v=scenario.valve_damping)
-    actual = nominal.perturbed(friction=friction, leakage=leakage)
-    plant_fn = _plant_of(design, scenario)
-    pinfo = function_info(plant_fn)
-    cinfo = function_info(designs()[design].controller)
+    if design not in designs():
+        raise ParameterError(f"design = {design!r}: known {list(designs())}")
+    # the run's setup is the simulator's: plant (its valve twin), parameters, start
+    prepared = prepare(designs()[design].plants[0], design, StepSignal(amplitude=setpoint),
+                       scenario, friction=friction, leakage=leakage, params=params,
+                       gains=gains)  # fmt: skip
+    nominal, actual, plant_fn = prepared.nominal, prepared.actual, prepared.plant
+    pinfo, cinfo = prepared.pinfo, prepared.cinfo
+    assert cinfo is not None
     xport = pinfo.inputs[0]
-    x0 = tuple(float(v) for v in _start(design, plant_fn, actual, 0.0))
-    plant = HeldPlant(plant_fn, actual, dt, x0, nominal.xv_max)
+    plant = HeldPlant(plant_fn, actual, dt, tuple(float(v) for v in prepared.x0), nominal.xv_max)
     events = stop_events(xport.elements, xport.roles, dict(xport.limits), actual, xport.elements)
     check_inside(events, plant.x)
     spools = _Spools(xport.elements, xport.roles, nominal.xv_max)
