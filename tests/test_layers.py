@@ -49,6 +49,11 @@ Each entry names modules or packages relative to ``nhm_sym`` (``""`` is the pack
 ``__init__``); a module is in the layer of its longest matching name. Within a layer the
 graph must still be acyclic."""
 
+BACKEND_RUNNERS = ("run_continuous", "run_sampled", "run_compiled_continuous",
+                   "run_compiled_sampled")  # fmt: skip
+"""The backends' entry functions: only the simulator's own modules call them, everyone else
+goes through ``nhm_sym.sim.simulate`` (``nhm_sym.sim.backends.run``)."""
+
 BUILD_LAYERS = ("base", "build")
 """Layers that derive and emit (sympy): they must not read generated/."""
 
@@ -176,6 +181,17 @@ def private_names(imports: Mapping[str, Mapping[str, Iterable[str]]]) -> list[st
     return sorted(bad)
 
 
+def backend_bypasses(imports: Mapping[str, Mapping[str, Iterable[str]]]) -> list[str]:
+    """Every module outside ``nhm_sym.sim`` that imports a backend's runner."""
+    bad = []
+    for m, taken in imports.items():
+        if m == "nhm_sym.sim" or m.startswith("nhm_sym.sim."):
+            continue
+        for source, names in taken.items():
+            bad += [f"{m} imports {n} from {source}" for n in names if n in BACKEND_RUNNERS]
+    return sorted(bad)
+
+
 def _package_imports() -> dict[str, dict[str, set[str]]]:
     mods = _modules()
     return {m: imports_of(p.read_text(), m, p.name == "__init__.py", mods) for m, p in mods.items()}
@@ -212,6 +228,13 @@ def test_no_private_name_crosses_a_module(
     package_imports: dict[str, dict[str, set[str]]],
 ) -> None:
     bad = private_names(package_imports)
+    assert not bad, "\n".join(bad)
+
+
+def test_loops_run_through_the_entry_point(
+    package_imports: dict[str, dict[str, set[str]]],
+) -> None:
+    bad = backend_bypasses(package_imports)
     assert not bad, "\n".join(bad)
 
 
@@ -263,6 +286,18 @@ def test_a_private_name_is_found() -> None:
     assert private_names({"nhm_sym.cli": taken}) == [
         "nhm_sym.cli imports _python_only from nhm_sym.sim.backends"
     ]
+
+
+def test_a_backend_bypass_is_found() -> None:
+    known = (*KNOWN, "nhm_sym.sim.sampled", "nhm_sym.sim.sampled.loop")
+    source = "from ..sim.sampled.loop import run_sampled, sensors_for\n"
+    taken = imports_of(source, "nhm_sym.experiments.runs", False, known)
+    assert backend_bypasses({"nhm_sym.experiments.runs": taken}) == [
+        "nhm_sym.experiments.runs imports run_sampled from nhm_sym.sim.sampled.loop"
+    ]
+    inside = imports_of("from ..sampled.loop import run_sampled\n", "nhm_sym.sim.compiled.sampled",
+                        False, known)  # fmt: skip
+    assert backend_bypasses({"nhm_sym.sim.compiled.sampled": inside}) == []
 
 
 def test_a_module_outside_the_layers_is_refused() -> None:
