@@ -36,6 +36,18 @@ from .reporting.commands import (
     manifest_section,
 )
 
+BACKEND_NAMES: tuple[str, ...] = (
+    "auto",
+    "python",
+    "compiled",
+    "continuous-python",
+    "continuous-compiled",
+    "sampled-python",
+    "sampled-compiled",
+)
+"""The choices of ``simulate --backend``: :data:`nhm_sym.sim.backends.BACKENDS`, written out
+so that ``--help`` imports no simulator (a test keeps them equal)."""
+
 __all__ = ["PROG", "RUN_FAILED", "build_parser", "main"]
 
 
@@ -134,6 +146,9 @@ def _add_simulate_options(p: argparse.ArgumentParser) -> None:
                    help="saturate the spool the plant sees at +-M m (the valve's stroke; "
                         "default: none, the paper's model)")  # fmt: skip
     p.add_argument("--method", default="LSODA", help="LSODA, Radau, BDF or cvodes")
+    p.add_argument("--backend", choices=BACKEND_NAMES, default="auto",
+                   help="which loop integrates the run (nhm_sym.sim.backends; default auto: "
+                        "the fastest that gives the Python loop's answer)")  # fmt: skip
     p.add_argument("--sil", nargs="?", const="double", choices=("double", "float"), default=None,
                    help="software in the loop: the design's compiled C controller (this real) "
                         "on its own plant under a sampled scenario (default: --scenario rig), "

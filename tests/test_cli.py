@@ -175,3 +175,21 @@ def test_campaign_choices_are_the_library_s() -> None:
     # the same names (the parser lists its default first)
     assert set(opts["integrator"].choices) == set(INTEGRATORS)
     assert set(opts["interval"].choices) == set(INTERVAL_INTEGRATORS)
+
+
+def test_simulate_backend_flag_chooses_the_loop(capsys: pytest.CaptureFixture[str]) -> None:
+    """``--backend compiled`` runs the compiled loop: its report is that run's, not LSODA's."""
+    import nhm_sym
+    from nhm_sym.cli import BACKEND_NAMES
+
+    assert BACKEND_NAMES == nhm_sym.sim.BACKENDS
+    argv = ["simulate", "--leakage", "0.1", "--t-end", "0.2", "--backend", "compiled"]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    scenario = nhm_sym.sim.Scenario(0.2)
+    want = nhm_sym.simulate("reduced_lugre", "paper_reduced", nhm_sym.StepSignal(0.01), scenario,
+                            leakage=0.1, backend="compiled")  # fmt: skip
+    assert want.meta["method"] == "bdf2" and ", bdf2\n" in out
+    assert (want.stop_reason or "reached t_end") in out
+    with pytest.raises(SystemExit):
+        main(["simulate", "--backend", "gpu"])

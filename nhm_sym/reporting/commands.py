@@ -12,9 +12,10 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.emit.generate.generate_all(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
 ``simulate``
-    ``nhm_sym.reporting.simulate.simulate_report(plant, design, reference, scenario, *, leakage,
-    friction, adaptive, gains, csv) -> Report``; its text is printed (the paper's three
-    cases by default), then every file written; a failed run exits with ``RUN_FAILED``.
+    ``nhm_sym.reporting.simulate.simulate_report(plant, design, reference, scenario, *,
+    leakage, friction, adaptive, gains, csv, backend) -> Report``; its text is printed (the
+    paper's three cases by default), then every file written; a failed run exits with
+    ``RUN_FAILED``.
 ``figures``
     ``nhm_sym.plots.paper.write_figures(out_dir: pathlib.Path) -> list[pathlib.Path]``;
     the written paths are printed, one a line.
@@ -245,7 +246,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     ----------
     args : argparse.Namespace
         Parsed arguments: ``plant``, ``design``, ``t_end``, ``reference`` and its options,
-        ``leakage``, ``friction``, ``no_adapt``, ``gain``, ``spool_limit``, ``method``, ``csv``.
+        ``leakage``, ``friction``, ``no_adapt``, ``gain``, ``spool_limit``, ``method``, ``csv``,
+        ``backend``.
 
     Returns
     -------
@@ -275,6 +277,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         adaptive=not args.no_adapt,
         gains=_gains(args.gain) or None,
         csv=None if args.csv is None else pathlib.Path(args.csv),
+        backend=args.backend,
     )
     print(report.text)
     for path in report.written:

@@ -100,13 +100,14 @@ def simulate_report(
     adaptive: bool = True,
     gains: Mapping[str, float] | None = None,
     csv: Path | None = None,
+    backend: str = "auto",
 ) -> Report:
     """The CLI's ``simulate``: the paper's three cases, or one run.
 
     The three cases run when neither ``leakage`` nor ``friction`` is given on the paper's
     own plant and design; then ``adaptive=False`` is refused (the third case is already
-    the non-adaptive one). Runs go through :func:`nhm_sym.sim.simulate` with its
-    ``backend="auto"`` (a sampled scenario's loop runs compiled). ``csv``: one CSV and its
+    the non-adaptive one). Runs go through :func:`nhm_sym.sim.simulate` with ``backend``
+    (default ``"auto"``: a sampled scenario's loop runs compiled). ``csv``: one CSV and its
     JSON record per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
     """
     paper = leakage is None and friction is None
@@ -117,11 +118,11 @@ def simulate_report(
             "per case (the third is non-adaptive)"
         )
     if paper:
-        results = run_paper_cases(scenario, reference=reference, gains=gains)
+        results = run_paper_cases(scenario, reference=reference, gains=gains, backend=backend)
     else:
         results = (
             simulate(plant, design, reference, scenario, leakage=leakage or 0.0,
-                     friction=friction or 0.0, adaptive=adaptive, gains=gains),
+                     friction=friction or 0.0, adaptive=adaptive, gains=gains, backend=backend),
         )  # fmt: skip
     written: list[Path] = []
     if csv is not None:
