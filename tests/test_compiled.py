@@ -142,3 +142,16 @@ def test_the_cache_is_reused(tmp_path: pytest.TempPathFactory) -> None:
         assert kept
         if isinstance(cl.integrator, Bdf2):
             assert cl.integrator.lib in kept
+
+
+def test_gains_reach_the_compiled_loop() -> None:
+    # a design constant given by name changes the compiled run as it changes the Python one
+    short = sim.Scenario(t_end=0.3, spool_limit=1e-3, progress=False)
+    kw = {"friction": 0.2, "leakage": 0.1}
+    plant = sim.designs()["ours_reduced"].plants[0]
+    base = COMPILED(plant, "ours_reduced", STEP, short, **kw)
+    a = COMPILED(plant, "ours_reduced", STEP, short, gains={"L1": 30.0}, **kw)
+    b = sim.simulate(plant, "ours_reduced", STEP, short, gains={"L1": 30.0}, **kw)
+    assert a.meta["gains"] == {"L1": 30.0} == b.meta["gains"]
+    assert max(_deviation(a, b).values()) < AGREEMENT
+    assert max(_deviation(base, b).values()) > AGREEMENT  # the gain made a difference
