@@ -2,7 +2,7 @@
 VENV ?= .venv
 PY = $(VENV)/bin/python
 
-.PHONY: setup demo test generate update-generated derive lint figures bench fmu mutants clean
+.PHONY: setup demo test docs generate update-generated derive lint figures bench fmu mutants clean
 
 # Create the venv if missing and install the package (editable) with dev tools;
 # redone whenever the packaging files change.
@@ -21,6 +21,11 @@ demo: setup
 TEST_WORKERS ?= 2
 test: setup
 	$(PY) -m pytest -q -rs -n $(TEST_WORKERS) --dist loadfile
+
+# The documentation (Sphinx + MyST; the API reference from the docstrings) into build/docs;
+# a warning fails it. tests/test_docs_build.py runs the same build into a temporary folder.
+docs: setup
+	$(PY) -m sphinx -W --keep-going -b html -c docs . build/docs
 
 generate: setup
 	$(PY) -m nhm_sym.cli generate --out generated
