@@ -16,8 +16,8 @@ moved or renamed appears without an edit here, and it writes no stub file into t
 from __future__ import annotations
 
 import importlib
-import re
 import pkgutil
+import re
 from typing import Any
 
 from docutils import nodes

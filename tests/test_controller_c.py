@@ -1,6 +1,6 @@
 """The generated controllers' C: warning-free with the strict flags (gcc, clang; double and
 float), no heap or static storage, every argument documented in the header, and the
-README's loop compiling as written and running."""
+loop of docs/generated-code.md compiling as written and running."""
 
 from __future__ import annotations
 
@@ -75,16 +75,17 @@ def test_header_documents_every_argument(design) -> None:
     assert f'#include "{law}.h"' in header
 
 
-def readme_loop() -> str:
-    text = (ROOT / "README.md").read_text()
+def page_loop() -> str:
+    """The complete loop of ``docs/generated-code.md``'s "C controller" section."""
+    text = (ROOT / "docs" / "generated-code.md").read_text()
     section = text.split("\n## C controller\n", 1)[1].split("\n## ", 1)[0]
     return section.split("```c\n", 1)[1].split("```", 1)[0]
 
 
 @pytest.mark.parametrize("compiler", COMPILERS)
-def test_readme_loop_compiles_and_runs(compiler, tmp_path) -> None:
+def test_page_loop_compiles_and_runs(compiler, tmp_path) -> None:
     src = tmp_path / "loop.c"
-    src.write_text(readme_loop())
+    src.write_text(page_loop())
     exe = tmp_path / "loop"
     _compile(compiler, [src, GEN / "nhm_ours_controller.c", GEN / "nhm_ctrl.c"], exe)
     proc = subprocess.run([str(exe)], capture_output=True, text=True, check=False, timeout=60)

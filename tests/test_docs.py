@@ -25,7 +25,9 @@ SOURCE_ROOTS: tuple[str, ...] = ("README.md", "nhm_sym", "tests", "bench", "temp
 """Where citations of ``docs/`` are looked for (the places the code and README cite from)."""
 
 PAGES: tuple[str, ...] = ("README.md", "model.md", "design.md", "errata.md", "ours.md",
-                          "verification.md", "ARCHITECTURE.md")  # fmt: skip
+                          "verification.md", "ARCHITECTURE.md", "paper-case.md",
+                          "ideal-designs.md", "rig-designs.md", "rig.md", "generated-code.md",
+                          "fmu.md")  # fmt: skip
 """The pages this test owns: each must exist, and their headings must be unique, so that
 no anchor of theirs depends on the order of repeated headings."""
 

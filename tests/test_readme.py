@@ -1,44 +1,76 @@
-"""The README's quick start: short, first, and its commands do what it says they do."""
+"""The README is a front door: short, the two commands first, every page linked, and its
+walkthrough's runs do what it says they do.
+
+The walkthrough's blocks also run in ``tests/test_doc_blocks.py`` (every block of every
+page, output matched as shown); here its claims in prose are checked: the ideal run tracks
+to under a micrometre, the rig run reaches its end, the paper's design loses the piston in
+all three cases within 0.3 s. Its seed-dependent rig figure: ``tests/test_seed_spread.py``.
+"""
 
 from __future__ import annotations
 
 import re
 import shlex
-from pathlib import Path
 
 import pytest
+from doc_pages import ROOT, blocks
 
 from nhm_sym.cli import main
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = ROOT / "README.md"
 
-QUICK_START_LINES = 20
-"""Non-blank lines the quick start may take (the issue's "20-line quick start")."""
+README_MAX_LINES = 250
+"""Lines the README may take: a front door read in minutes; reference material is on the
+pages of ``docs/``."""
+
+FIRST_COMMANDS = ("make demo", "make test")
+"""The two commands the README opens with."""
+
+LINKED_PAGES = sorted(
+    [*(ROOT / "docs").glob("*.md"), *(ROOT / "docs").glob("*.rst"), ROOT / "BENCHMARKS.md"]
+)
+"""Every page the README must link to (``docs/index.md`` is Sphinx's root, not a page)."""
 
 
-def quick_start() -> str:
+def walkthrough_commands() -> list[list[str]]:
+    """The ``nhm-sym`` commands of the README's console blocks, in order, as argv."""
+    out = []
+    for b in blocks(README):
+        if b.language != "console":
+            continue
+        joined = b.text.replace("\\\n", " ")
+        lines = [ln for ln in joined.splitlines() if ln.startswith("$ nhm-sym ")]
+        out += [shlex.split(ln[2:])[1:] for ln in lines]
+    return out
+
+
+def test_readme_is_short() -> None:
+    n = len(README.read_text("utf-8").splitlines())
+    assert n <= README_MAX_LINES, f"README.md is {n} lines, more than {README_MAX_LINES}"
+
+
+def test_readme_opens_with_the_two_commands() -> None:
+    lines = README.read_text("utf-8").splitlines()
+    assert lines[0] == "# nhm-sym"
+    first = blocks(README)[0]
+    assert first.line <= 4, "the commands are not at the very top"
+    commands = [ln.split("#")[0].strip() for ln in first.text.splitlines() if ln.strip()]
+    assert tuple(commands) == FIRST_COMMANDS
+
+
+def test_readme_links_every_page() -> None:
     text = README.read_text("utf-8")
-    sections = re.split(r"^## ", text, flags=re.MULTILINE)
-    assert sections[1].startswith("Quick start"), "the quick start is the first section"
-    return sections[1]
+    links = set(re.findall(r"\]\(([^)#\s]+)(?:#[^)\s]*)?\)", text))
+    missing = [str(p.relative_to(ROOT)) for p in LINKED_PAGES
+               if str(p.relative_to(ROOT)) not in links and p.name != "index.md"]  # fmt: skip
+    assert not missing, f"README.md links none of {missing}"
 
 
-def commands() -> list[list[str]]:
-    return [shlex.split(line.strip())[1:] for line in quick_start().splitlines()
-            if line.startswith("    nhm-sym ")]  # fmt: skip
-
-
-def test_quick_start_is_short_and_has_two_commands() -> None:
-    body = [line for line in quick_start().splitlines()[1:] if line.strip()]
-    assert len(body) <= QUICK_START_LINES
-    assert len(commands()) == 3
-
-
-def test_the_working_design_tracks_to_under_a_micrometre(
+def test_walkthrough_ideal_run_tracks_to_under_a_micrometre(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    argv = commands()[0]
-    assert "ours" in argv
+    argv = walkthrough_commands()[0]
+    assert "ours" in argv and "--scenario" not in argv
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert "reached t_end" in out
@@ -46,25 +78,18 @@ def test_the_working_design_tracks_to_under_a_micrometre(
     assert abs(e1) < 1e-6
 
 
-RIG_FINAL_ERROR = 10e-6
-"""m: issue 12's final-error target; the run's last sample is read (one noisy sample, so
-only the target, not the 0.5 s mean's micrometre, is asserted)."""
-
-
-def test_the_rig_design_holds_on_the_rig(capsys: pytest.CaptureFixture[str]) -> None:
-    argv = commands()[1]
+def test_walkthrough_rig_run_reaches_its_end(capsys: pytest.CaptureFixture[str]) -> None:
+    argv = walkthrough_commands()[1]
     assert "rig" in argv and "ours_rig" in argv
     assert main(argv) == 0
-    out = capsys.readouterr().out
-    assert "reached t_end" in out
-    e1 = float(re.search(r"final errors: e1 (\S+) m", out).group(1))  # type: ignore[union-attr]
-    assert abs(e1) < RIG_FINAL_ERROR
+    assert "reached t_end" in capsys.readouterr().out
 
 
-def test_the_papers_design_loses_the_piston_in_every_case(
+def test_walkthrough_papers_design_loses_the_piston_in_every_case(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    argv = commands()[2]
+    argv = walkthrough_commands()[2]
+    assert "--design" not in argv, "the paper's design is the default"
     assert main(argv) == 0, "an end stop is a result of the model, not a failed run"
     out = capsys.readouterr().out
     stops = [float(t) for t in re.findall(r"end stop .* at t = (\S+) s", out)]

@@ -1,11 +1,12 @@
-"""The numbers the README quotes are what the code computes now.
+"""The numbers the docs quote are what the code computes now.
 
-The README's tables are parsed, not copied: the paper's three cases (end-stop time,
+The tables are parsed, not copied, from the pages that hold them (:data:`PAPER_PAGE`,
+:data:`TARGETS_PAGE`): the paper's three cases (end-stop time,
 reference then, piston speed, peak spool, pressure ranges, final estimates), the
 adaptive/frozen stop times of its item 4, and the targets table of our designs (final
 error, settling, overshoot, peak error, spool, pressures, adaptation off). Each runs the
 simulation and checks every quoted value against it, so a change of the model, the laws
-or the simulator that moves a quoted number fails here until the README is updated.
+or the simulator that moves a quoted number fails here until the page is updated.
 The 30 s hold and the squeeze rows of the targets table are not run (33 s runs).
 """
 
@@ -21,18 +22,22 @@ import pytest
 import nhm_sym
 from nhm_sym import experiments as sweep
 
-README = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+PAPER_PAGE = DOCS / "paper-case.md"
+"""The paper's case: its three cases' table and item 4's stop times."""
+TARGETS_PAGE = DOCS / "ideal-designs.md"
+"""Our ideal-loop designs: the targets table of issue 5."""
 QUOTE_SLACK = 0.6
 """A quoted number is the simulation's value rounded to the digits shown, so it is within
 half a unit of its last digit; the extra tenth of a digit allows for the integrator's
-spread across platforms (LSODA at its default tolerances: the solvers the README compares
+spread across platforms (LSODA at its default tolerances: the solvers paper-case.md compares
 agree on the stop times to a tenth of the millisecond quoted)."""
 PAPER_CASES = {
     "leakage known": (0.0, True),
     "+10 %, adaptive": (0.10, True),
     "+1 %, non-adaptive": (0.01, False),
 }
-"""The README's case labels: (plant leakage off nominal, adaptation on)."""
+"""The paper table's case labels: (plant leakage off nominal, adaptation on)."""
 NUMBER = r"([-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?)"
 
 
@@ -45,25 +50,26 @@ def quoted(text: str) -> tuple[float, float]:
 
 
 def assert_quoted(what: str, text: str, value: float, scale: float = 1.0) -> None:
-    """``value / scale`` is the README's ``text`` to the digits it shows; a text ``< X`` is
+    """``value / scale`` is the page's ``text`` to the digits it shows; a text ``< X`` is
     a bound, quoted for a value at the integrator's noise level (our complete system's
     overshoot: some 30 nm on one CPU, none on another)."""
     if text.startswith("< "):
         bound = float(text[2:])
-        assert value / scale < bound, f"README {what}: {text}, computed {value / scale!r}"
+        assert value / scale < bound, f"docs: {what}: {text}, computed {value / scale!r}"
         return
     q, tol = quoted(text)
-    assert abs(value / scale - q) <= tol, f"README {what}: {text}, computed {value / scale!r}"
+    assert abs(value / scale - q) <= tol, f"docs: {what}: {text}, computed {value / scale!r}"
 
 
-def _table(header: str) -> list[list[str]]:
-    start = README.index(header)
+def _table(page: Path, header: str) -> list[list[str]]:
+    text = page.read_text("utf-8")
+    assert header in text, f"{page.name}: no table {header!r}"
     rows = []
-    for line in README[start:].splitlines()[2:]:
+    for line in text[text.index(header) :].splitlines()[2:]:
         if not line.startswith("|"):
             break
         rows.append([c.strip() for c in line.strip("|").split("|")])
-    assert rows, f"README table {header!r} is empty"
+    assert rows, f"{page.name}: table {header!r} is empty"
     return rows
 
 
@@ -74,7 +80,7 @@ def _paper_run(leakage: float, adaptive: bool) -> nhm_sym.SimulationResult:
                             adaptive=adaptive)  # fmt: skip
 
 
-PAPER_ROWS = _table("| case | ended | r then |")
+PAPER_ROWS = _table(PAPER_PAGE, "| case | ended | r then |")
 
 
 def test_paper_table_has_the_three_cases() -> None:
@@ -107,9 +113,9 @@ def test_adaptation_barely_moves_the_stop_times() -> None:
     """Item 4's pairs of stop times, adaptive / frozen, for the three leakages."""
     m = re.search(
         rf"\({NUMBER} / {NUMBER} s known, {NUMBER} / {NUMBER} s \+10 %,\s+{NUMBER} / {NUMBER} s "
-        r"\+1 %,\s+adaptive / frozen\)", README,
+        r"\+1 %,\s+adaptive / frozen\)", PAPER_PAGE.read_text("utf-8"),
     )  # fmt: skip
-    assert m, "README item 4's stop times not found"
+    assert m, "paper-case.md item 4's stop times not found"
     texts = m.groups()
     for k, leakage in enumerate((0.0, 0.10, 0.01)):
         for j, adaptive in enumerate((True, False)):
@@ -118,7 +124,7 @@ def test_adaptation_barely_moves_the_stop_times() -> None:
             assert_quoted(what, texts[2 * k + j], r.stop_time)  # type: ignore[arg-type]
 
 
-TARGET_ROWS = {r[0]: r[2:] for r in _table("| target | required | `ours_reduced` |")}
+TARGET_ROWS = {r[0]: r[2:] for r in _table(TARGETS_PAGE, "| target | required | `ours_reduced` |")}
 DESIGNS = ("ours_reduced", "ours")
 
 

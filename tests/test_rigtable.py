@@ -1,6 +1,6 @@
-"""The README's rig table is what ``nhm-sym rig-table`` computes (a few of its cheap rows).
+"""The rig table of ``docs/rig.md`` is what ``nhm-sym rig-table`` computes (a few cheap rows).
 
-The continuous rows (ideal, the valves) are rerun here and compared with the README's
+The continuous rows (ideal, the valves) are rerun here and compared with the page's
 cells and the committed ``figures/rig_table.csv``; the sampled rows cost minutes and are
 left to ``nhm-sym rig-table`` (the test of the sampled loop is ``tests/test_sampled.py``).
 """
@@ -16,6 +16,8 @@ import pytest
 from nhm_sym.experiments import rigtable
 
 ROOT = Path(__file__).resolve().parents[1]
+PAGE = ROOT / "docs" / "rig.md"
+"""The page that shows the rig table."""
 CHECKED = (("ours_reduced", "ideal"), ("ours_reduced", "valve 150 Hz"), ("ours", "valve 80 Hz"))
 """Rows rerun: cheap (continuous) and each showing a different verdict."""
 REL_TOL = 0.02
@@ -30,10 +32,10 @@ settling or saturation time (1 ms, doubled), 1 Hz of a spectral line (its bin), 
 thousandth of a bar, 10 nm of spool motion: what the printed rounding can hide near 0."""
 
 
-def _readme_rows() -> dict[tuple[str, str], dict[str, str]]:
-    text = (ROOT / "README.md").read_text()
+def _page_rows() -> dict[tuple[str, str], dict[str, str]]:
+    text = PAGE.read_text()
     header = "| " + " | ".join(rigtable.COLUMNS) + " |"
-    assert header in text, "the README's rig table is missing or has other columns"
+    assert header in text, "docs/rig.md's rig table is missing or has other columns"
     lines = text[text.index(header) :].splitlines()[2:]
     out = {}
     for line in lines:
@@ -52,36 +54,36 @@ def _close(column: str, a: str, b: str) -> bool:
     return math.isclose(x, y, rel_tol=REL_TOL, abs_tol=ABS_TOL[column])
 
 
-def test_readme_table_is_the_committed_csv() -> None:
+def test_page_table_is_the_committed_csv() -> None:
     with (ROOT / "figures" / "rig_table.csv").open() as fh:
         rows = list(csv.reader(fh))
     assert tuple(rows[0]) == rigtable.COLUMNS
-    readme = _readme_rows()
-    assert {(r[0], r[1]) for r in rows[1:]} == set(readme)
+    page = _page_rows()
+    assert {(r[0], r[1]) for r in rows[1:]} == set(page)
     for r in rows[1:]:
-        assert readme[(r[0], r[1])] == dict(zip(rigtable.COLUMNS, r, strict=True))
-    assert len(readme) == len(rigtable.RIG_DESIGNS) * len(rigtable.rig_rows())
+        assert page[(r[0], r[1])] == dict(zip(rigtable.COLUMNS, r, strict=True))
+    assert len(page) == len(rigtable.RIG_DESIGNS) * len(rigtable.rig_rows())
 
 
 @pytest.mark.parametrize(("design", "row"), CHECKED)
-def test_readme_rows_recompute(design: str, row: str) -> None:
+def test_page_rows_recompute(design: str, row: str) -> None:
     fresh = dict(zip(rigtable.COLUMNS, rigtable.row_cells(rigtable.run_row(design, row)),
                      strict=True))  # fmt: skip
-    printed = _readme_rows()[(design, row)]
+    printed = _page_rows()[(design, row)]
     bad = {
         c: (printed[c], fresh[c]) for c in rigtable.COLUMNS if not _close(c, printed[c], fresh[c])
     }
-    assert not bad, f"README row ({design}, {row}) drifted: {bad}"
+    assert not bad, f"docs/rig.md row ({design}, {row}) drifted: {bad}"
 
 
-def test_write_table_writes_the_readme_cells(tmp_path: Path) -> None:
+def test_write_table_writes_the_page_cells(tmp_path: Path) -> None:
     rows = rigtable.rig_table(designs=("ours_reduced",), rows=("ideal",))
     csv_path, md_path = rigtable.write_table(rows, tmp_path)
     with csv_path.open() as fh:
         written = list(csv.reader(fh))
     assert tuple(written[0]) == rigtable.COLUMNS and len(written) == 2
     assert md_path.read_text() == rigtable.table_markdown(rows)
-    printed = _readme_rows()[("ours_reduced", "ideal")]
+    printed = _page_rows()[("ours_reduced", "ideal")]
     assert all(_close(c, printed[c], v) for c, v in zip(rigtable.COLUMNS, written[1], strict=True))
 
 
