@@ -9,13 +9,16 @@ all three cases within 0.3 s. Its seed-dependent rig figure: ``tests/test_seed_s
 
 from __future__ import annotations
 
+import doctest
 import re
 import shlex
+import subprocess
 
 import pytest
 from doc_pages import ROOT, blocks
 
 from nhm_sym.cli import main
+from nhm_sym.experiments import rigtable
 
 README = ROOT / "README.md"
 
@@ -64,6 +67,34 @@ def test_readme_links_every_page() -> None:
     missing = [str(p.relative_to(ROOT)) for p in LINKED_PAGES
                if str(p.relative_to(ROOT)) not in links and p.name != "index.md"]  # fmt: skip
     assert not missing, f"README.md links none of {missing}"
+
+
+def demo_block() -> str:
+    """The README's expected output of ``make demo`` (its first ``text`` block)."""
+    block = next(b for b in blocks(README) if b.language == "text")
+    assert block.text.startswith("demo: "), "the first text block is not the demo's output"
+    return block.text
+
+
+def test_demo_output_counts_the_generated_files() -> None:
+    n = int(re.search(r"generated/ is up to date \((\d+) files\)", demo_block()).group(1))  # type: ignore[union-attr]
+    tracked = subprocess.run(["git", "ls-files", "generated"], cwd=ROOT, capture_output=True,
+                             text=True, check=True).stdout.split()  # fmt: skip
+    assert n == len(tracked)
+
+
+def test_demo_output_ends_with_the_demo_summary() -> None:
+    """The verdict lines shown are what the demo prints (``...`` as in a doctest)."""
+    shown = "\n".join(
+        ln
+        for ln in demo_block().splitlines()
+        if ln.startswith("  ")
+        and ":" in ln
+        and not ln.lstrip().startswith(("ended", "final", "pressures", "cost"))
+    )
+    printed = "\n".join(ln for ln in rigtable.demo_summary().splitlines() if ln.startswith("  "))
+    assert shown and doctest.OutputChecker().check_output(shown + "\n", printed + "\n",
+                                                          doctest.ELLIPSIS), printed  # fmt: skip
 
 
 def test_walkthrough_ideal_run_tracks_to_under_a_micrometre(
