@@ -340,7 +340,7 @@ def test_the_valve_is_the_emitted_valve_plant_at_the_samplings_bandwidth() -> No
 
 def test_cli_analyze_takes_the_rig_scenario(capsys) -> None:  # type: ignore[no-untyped-def]
     """``--scenario rig`` is the rig's explicit settings, and the reduced design's rig loop
-    (whose runs ring in a limit cycle, README's rig table) is reported unstable."""
+    (whose runs ring in a limit cycle, docs/rig.md's rig table) is reported unstable."""
     assert main(["analyze", "--design", "ours_reduced", "--scenario", "rig"]) == 0
     by_scenario = capsys.readouterr().out
     argv = ["analyze", "--design", "ours_reduced", "--rate", "1000", "--delay", "1",

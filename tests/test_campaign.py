@@ -131,7 +131,7 @@ def test_ideal_rows_carry_their_runs_oscillation_metrics_and_ours_holds() -> Non
         assert set(here) == set(cp.METRICS + cp.RIG_METRICS)
         assert same_row({k: row[k] for k in here}, here)
         checks = cp.target_checks(row, dict(x)["ps"], "ideal")
-        # settling aside, which no ideal run of the complete system meets (README)
+        # settling aside, which no ideal run of the complete system meets (docs/ideal-designs.md)
         assert row["completed"] and all(v for k, v in checks.items() if k != "settling")
         assert not HUNTING_BAND[0] < row["jitter_frequency"] < HUNTING_BAND[1]
         assert row["ripple"] < HUNTING_RIPPLE

@@ -53,7 +53,7 @@ LOOP_RTOL = 1e-5
 signal's largest magnitude over the run: the same C controller, so what differs is the plant
 FMU's fixed-step SDIRK2 (its default substep, second order) against CVODES at rtol 1e-8,
 fed back through the commands; the feedback damps it (tests/test_fmu.py bounds the open-loop
-error at 1e-4). The README gives the measured errors."""
+error at 1e-4). docs/fmu.md gives the measured errors."""
 
 
 @pytest.fixture(scope="module")

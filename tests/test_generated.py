@@ -73,7 +73,7 @@ def test_generation_ignores_hash_seed(rendered: dict[str, bytes], hash_seed_dige
 
 
 def test_module_and_loader_expose_every_function() -> None:
-    from generated import nhm_casadi  # the repo-root import the README documents
+    from generated import nhm_casadi  # the repo-root import docs/generated-code.md documents
     from nhm_sym import generated
 
     manifest = json.loads((GENERATED / "manifest.json").read_text())

@@ -346,7 +346,7 @@ def test_hydraulic_frequency_by_hand() -> None:
     p = Parameters()
     k_h = p.beta * p.A1 * (1 / p.y01 + p.phi1 / p.y01)  # A^2/V summed at mid-stroke
     assert hydraulic_frequency(p) == pytest.approx(np.sqrt(k_h / p.m1), rel=1e-12)
-    assert 2100 < hydraulic_frequency(p) < 2200  # 341 Hz, the README's number
+    assert 2100 < hydraulic_frequency(p) < 2200  # 341 Hz, docs/ideal-designs.md's number
     assert reduced.GAINS["L3"].value < hydraulic_frequency(p)
 
 

@@ -130,7 +130,7 @@ def test_registered_design_is_derived_emitted_verified_and_simulated(
     )  # fmt: skip
     assert set(sim.designs()) == {NAME} and set(sim.plants()) == {"reduced_lugre"}
     # 0.1 s: like the paper's law, taken literally, this one drives the piston into its
-    # end stop later on (the README's finding); what is checked here is the loop itself
+    # end stop later on (docs/paper-case.md's finding); what is checked here is the loop itself
     run = sim.simulate("reduced_lugre", NAME, StepSignal(0.01), sim.Scenario(0.1, progress=False))
     assert run.completed, run.stop_reason
     assert run.estimates.shape[1] == 1

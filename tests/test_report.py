@@ -29,7 +29,7 @@ def test_cse_never_grows_an_expression(paper_rows: dict) -> None:
             if r.ops is not None:
                 assert r.ops_cse <= r.ops, r.stage
     z9d_dot = next(r for r in paper_rows["paper"] if r.stage == "u1: z9d'")
-    # A first prototype measured 12,493 -> 600 (the README's derive table); a blow-up or
+    # A first prototype measured 12,493 -> 600 (docs/generated-code.md's derive table); a blow-up or
     # a lost term moves it far
     assert 10_000 < z9d_dot.ops < 16_000 and 400 < z9d_dot.ops_cse < 900
 

@@ -334,14 +334,14 @@ def test_other_references_run(reference: RampHoldSignal | SineSignal) -> None:
 
 
 def test_paper_case_runs_to_the_end_stop() -> None:
-    """The README's finding: the paper's design, taken literally, loses the piston."""
+    """docs/paper-case.md's finding: the paper's design, taken literally, loses the piston."""
     runs = sim.run_paper_cases(sim.Scenario(1.0))
     for r in runs:
         _assert_stopped(r, "end stop", "piston y1")
         # the piston is ~1 mm from its stop at +99 mm while the reference is still low
         assert r["y1"][-1] == pytest.approx(0.099, abs=1e-6)
         assert 0.002 < r["r_d0"][-1] < 0.008
-    # the order the README explains: +10 % leakage first, known, +1 % frozen last
+    # the order docs/paper-case.md explains: +10 % leakage first, known, +1 % frozen last
     known, leaky, frozen = (r.stop_time for r in runs)
     assert leaky < known < frozen  # type: ignore[operator]
 

@@ -1,6 +1,6 @@
 """The status precedence of freshly rendered C, for every combination of violations.
 
-The documented order (README, ``nhm_common.h``) is: non-finite input (1), then a
+The documented order (docs/generated-code.md, ``nhm_common.h``) is: non-finite input (1), then a
 non-physical parameter (4), then the physical domain (2), then a non-finite output (3);
 the first violated check sets the status and no output is written. Here C is rendered from
 the catalogue now (not read from ``generated/``), compiled strict, and called with each of
@@ -37,7 +37,7 @@ ORDER = ("nonfinite_input", "param", "domain", "nonfinite_output")
 EXPECTED = {
     "nonfinite_input": 1, "param": 4, "domain": 2, "nonfinite_output": 3,
 }  # fmt: skip
-"""The documented status value of each violation (README, nhm_common.h)."""
+"""The documented status value of each violation (docs/generated-code.md, nhm_common.h)."""
 SENTINEL = -777.25
 """Prefilled into outputs to see that nothing was written on error (exact in double)."""
 OVERFLOW_SPEED = 1e300

@@ -1,7 +1,7 @@
-"""The velocity comparison of the README: its error measure and what it claims.
+"""The velocity comparison of docs/rig.md: its error measure and what it claims.
 
 ``velocity_error_rms`` against a hand computation on a made-up run; the estimators-alone
-comparison keeps the ordering the README states (exact pressures: the observer beats
+comparison keeps the ordering docs/rig.md states (exact pressures: the observer beats
 both differences; the rig's 0.2 bar: the pressure noise, entering the observer's model
 as a force, makes it worse than both); a short in-loop row runs and measures.
 """
@@ -25,7 +25,7 @@ from nhm_sym.experiments.velocity_table import (
 from nhm_sym.sim.result import SimulationResult, SolverStats
 
 ADVANTAGE = 2.0
-"""The factor by which one estimator must beat another for the README's ordering to hold:
+"""The factor by which one estimator must beat another for docs/rig.md's ordering to hold:
 well inside the measured margins, so a seed or a solver change does not flip it."""
 
 
