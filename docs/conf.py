@@ -40,13 +40,13 @@ root_doc = "docs/index"
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 include_patterns = ["README.md", "BENCHMARKS.md", "docs/*.md", "docs/*.rst"]
 exclude_patterns = [".venv", "build", "dist", "generated", "tests", "bench", "figures",
-                    "templates", "nhm_sym", ".git"]  # fmt: skip
+                    "templates", "nhm_sym", ".git", ".mypy_cache", ".pytest_cache",
+                    ".ruff_cache", "*.egg-info"]  # fmt: skip
 """Folders Sphinx need not walk: nothing in them is a page (images are found by path)."""
 
 myst_heading_anchors = 6
 """Every heading gets GitHub's anchor, so ``page.md#section`` links resolve as on GitHub
 (``tests/test_docs.py`` checks them with GitHub's rules)."""
-myst_enable_extensions = ["dollarmath"]
 
 autodoc_default_options = {"members": True, "show-inheritance": True, "ignore-module-all": True}
 """Each object once, under the module that defines it: ``ignore-module-all`` leaves out the
