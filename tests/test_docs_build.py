@@ -1,15 +1,18 @@
 """``make docs`` builds: Sphinx with warnings as errors, into a temporary folder.
 
 The build is the Makefile's (``-W``, ``docs/conf.py``, the repository root as the source
-folder), written to ``tmp_path``; afterwards the work tree holds no file it did not hold
-before, so the test leaves nothing behind (its environment cache is in ``tmp_path`` too).
+folder), written to ``tmp_path`` with its environment cache; afterwards ``docs/`` holds no
+file it did not hold before, so the build leaves nothing behind.
 """
 
 from __future__ import annotations
 
+import pkgutil
 import subprocess
 import sys
 from pathlib import Path
+
+import nhm_sym
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -18,22 +21,17 @@ BUILD_TIMEOUT_S = 300
 so that a hung build fails instead of stalling the suite."""
 
 
-def untracked_and_ignored() -> set[str]:
-    """Every file git does not track, ignored ones included (a cache, a stub page)."""
-    out = subprocess.run(
-        ["git", "status", "--porcelain", "--ignored", "--untracked-files=all"],
-        cwd=ROOT, capture_output=True, text=True, check=True,
-    ).stdout  # fmt: skip
+def docs_folder() -> set[str]:
+    """Every file under ``docs/``, where Sphinx would write what it generates beside the
+    pages (autosummary's stubs); the rest of the tree is left out, since tests running in
+    parallel write their own ignored files there (``.hypothesis/``, ``build/``)."""
     return {
-        line[3:]
-        for line in out.splitlines()
-        if not line[3:].startswith((".venv/", ".pytest_cache/", ".mypy_cache/", ".ruff_cache/"))
-        and "__pycache__" not in line
+        str(p.relative_to(ROOT)) for p in (ROOT / "docs").rglob("*") if "__pycache__" not in p.parts
     }
 
 
 def test_sphinx_builds_without_a_warning(tmp_path: Path) -> None:
-    before = untracked_and_ignored()
+    before = docs_folder()
     out = tmp_path / "html"
     proc = subprocess.run(
         [sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html",
@@ -41,9 +39,12 @@ def test_sphinx_builds_without_a_warning(tmp_path: Path) -> None:
         cwd=ROOT, capture_output=True, text=True, timeout=BUILD_TIMEOUT_S, check=False,
     )  # fmt: skip
     assert proc.returncode == 0, f"sphinx-build -W failed:\n{proc.stderr}{proc.stdout}"
-    # the API reference names a module of every layer, generated from the docstrings
+    # the API reference documents every module of the package, found here independently
     api = (out / "docs" / "api.html").read_text("utf-8")
-    for module in ("nhm_sym.backstep", "nhm_sym.emit", "nhm_sym.sim", "nhm_sym.plots"):
-        assert f'id="module-{module}"' in api, f"{module} missing from the API reference"
+    modules = [m.name for m in pkgutil.walk_packages(nhm_sym.__path__, prefix="nhm_sym.")
+               if not m.name.startswith("nhm_sym._generated")]  # fmt: skip
+    assert len(modules) > 50, "the package walk found too few modules"
+    missing = [m for m in ["nhm_sym", *modules] if f'id="module-{m}"' not in api]
+    assert not missing, f"modules missing from the API reference: {missing}"
     assert (out / "README.html").is_file() and (out / "BENCHMARKS.html").is_file()
-    assert untracked_and_ignored() == before, "the build wrote into the work tree"
+    assert docs_folder() == before, "the build wrote into docs/"
