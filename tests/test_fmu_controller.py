@@ -280,6 +280,27 @@ def test_bad_measurement_is_discarded_state_untouched(
         assert np.array_equal(fmu.get(unames), ctl.step(y, 0.01)), f"sample {k}"
 
 
+MAX_DISCARDS = 8
+"""NHM_FMU_MAX_DISCARDS of the glue: discarded steps in a row, the next failure fmi2Error."""
+
+
+def test_a_sample_refused_for_ever_is_an_error_after_a_bounded_number_of_discards(
+    fmus: dict[str, Path], slave: Any
+) -> None:
+    """A master that retries a refused sample (FMPy's simulate_fmu does) cannot loop."""
+    fmu = slave(fmus[controller_names(generated.manifest())[LOOP_DESIGN]])
+    fmu.fmu.exitInitializationMode()
+    fmu.set(["y1"], [0.2])  # outside the stroke, |y1| < y01 = 0.1
+    for _ in range(MAX_DISCARDS):
+        with pytest.raises(FMICallException) as err:
+            fmu.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=DEFAULT_DT)
+        assert err.value.status == fmi2.fmi2Discard
+    with pytest.raises(FMICallException) as err:
+        fmu.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=DEFAULT_DT)
+    assert err.value.status == fmi2.fmi2Error
+    assert f"failed again after {MAX_DISCARDS} discarded steps in a row" in fmu.log[-1][1]
+
+
 def test_nan_measurement_is_refused_and_the_old_value_kept(
     fmus: dict[str, Path], slave: Any
 ) -> None:

@@ -16,6 +16,10 @@ Choices (the FMI names and numbers a user sees):
   substep of the Co-Simulation integrator.
 - Units are the manifest's unit strings, each defined by its SI base-unit exponents.
 - One FMU per plant with both interfaces (Model Exchange and Co-Simulation), one binary.
+- A plant whose manifest entry (``plants``) has Coulomb friction integrates its stick-slip as
+  Filippov's sliding mode, as the simulator does (``templates/fmu/plant.c.jinja``): every
+  state with the role ``velocity`` has a mode and, in Model Exchange, an event indicator
+  (its guard: > 0 while the mode holds), in the order of the states.
 """
 
 from __future__ import annotations
@@ -125,6 +129,10 @@ class FmuModel:
     law: str = ""  # the control law a controller's template calls (plants: unused)
     step_size: float = OUTPUT_STEP  # DefaultExperiment step size in s
     variable_step: bool = True  # canHandleVariableCommunicationStepSize
+    stop_time: float = STOP_TIME  # DefaultExperiment stop time in s
+    # A Coulomb plant's velocity states (0-based): each gets a stick-slip mode and, in Model
+    # Exchange, an event indicator. Empty: no stick-slip handling (smooth friction).
+    coulomb: tuple[int, ...] = ()
 
     @property
     def header(self) -> str:
@@ -264,6 +272,7 @@ def plant_model(manifest: Mapping[str, Any], name: str) -> FmuModel:
     if len(entry["inputs"]) != 2 or deriv["size"] != nx or len(hold["hold_state"]) != nx:
         raise GenerationError(f"{name}: not a plant x' = f(x, u, p) in the manifest")
     nominals = _nominals(entry, state)
+    coulomb = _coulomb_velocities(manifest, name, state)
     vs = _plant_variables(state, deriv, inputs, params, hold, nominals)
     names = [v.name for v in vs]
     if len(set(names)) != len(names):
@@ -286,7 +295,28 @@ def plant_model(manifest: Mapping[str, Any], name: str) -> FmuModel:
         domain=domain_checks(entry, offsets, params["elements"]),
         param_rules=param_rules(params),
         c_files=(f"{name}.c", f"{name}.h", "nhm_common.h"),
+        coulomb=coulomb,
+        instance_state=(
+            f"int slip[{len(coulomb)}]; /* stick-slip mode of each velocity */\n"
+            "    int slip_set; /* whether the modes are decided (after initialization) */"
+            if coulomb
+            else ""
+        ),
     )
+
+
+def _coulomb_velocities(
+    manifest: Mapping[str, Any], name: str, state: Mapping[str, Any]
+) -> tuple[int, ...]:
+    """The velocity states of ``name`` if the manifest gives it Coulomb friction, else ()."""
+    frictions = {p["function"]: p.get("friction") for p in manifest.get("plants", {}).values()}
+    if frictions.get(name) != "coulomb":
+        return ()
+    roles = state.get("roles") or []
+    velocities = tuple(i for i, r in enumerate(roles) if r == "velocity")
+    if not velocities:
+        raise GenerationError(f"{name}: Coulomb friction, but no state has the role 'velocity'")
+    return velocities
 
 
 def _guid(model: FmuModel, tools: str) -> str:
@@ -311,7 +341,7 @@ def _context(model: FmuModel, versions: Mapping[str, str]) -> dict[str, Any]:
         "guid": _guid(model, tools),
         "units": [{"name": u, "exponents": unit_exponents(u)} for u in units],
         "compiled_sources": [model.glue, *(f for f in model.c_files if f.endswith(".c"))],
-        "stop_time": STOP_TIME,
+        "event_indicators": len(model.coulomb),
         # A state output is the state itself: it depends on that state only. A calculated
         # output (a controller's) is left without dependencies: it depends on every input.
         "outputs": [

@@ -43,6 +43,7 @@ from .fmu import (
 __all__ = [
     "CONTROLLER_RATE",
     "DEFAULT_DT",
+    "DEFAULT_SAMPLES",
     "STEP_RTOL",
     "controller_model",
     "controller_names",
@@ -55,6 +56,12 @@ import the run side)."""
 
 DEFAULT_DT = 5.0e-4
 """s, default sample period: 2 kHz, the rate at which the current designs meet their targets."""
+
+DEFAULT_SAMPLES = 1000
+"""Samples of the DefaultExperiment (its stop time is this many ``dt``): FMPy's
+``simulate_fmu`` doubles its communication step until a run has at most 1000 of them, and a
+controller FMU refuses any step but ``dt``, so a longer default run would fail at the first
+step."""
 
 STEP_RTOL = 1.0e-9
 """How far a communication step may be from ``dt``, relative: rounding of a master's time
@@ -162,4 +169,5 @@ def controller_model(manifest: Mapping[str, Any], design: str) -> FmuModel:
         law=law_name,
         step_size=DEFAULT_DT,
         variable_step=False,
+        stop_time=DEFAULT_SAMPLES * DEFAULT_DT,
     )
