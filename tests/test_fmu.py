@@ -372,6 +372,15 @@ def test_cli_builds_a_valid_fmu_with_each_compiler(
     assert validate_fmu(str(path)) == []
 
 
+def test_cli_names_a_compiler_that_is_not_there(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["fmu", "--generated", str(GENERATED), "--out", str(tmp_path), "--cc",
+            "no-such-cc", "--plant", "nhm_reduced_plant"]  # fmt: skip
+    assert main(argv) == 1
+    assert "the C compiler 'no-such-cc' is not on PATH (--cc)" in capsys.readouterr().err
+
+
 def test_cli_names_an_unknown_plant(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     argv = ["fmu", "--generated", str(GENERATED), "--out", str(tmp_path), "--plant", "nhm_ctrl"]
     assert main(argv) == 1

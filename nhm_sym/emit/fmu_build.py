@@ -66,7 +66,10 @@ def _platform() -> tuple[str, str]:
 
 def _compile(sources: Sequence[Path], include: Path, output: Path, compiler: str) -> None:
     cmd = [compiler, *FMU_FLAGS, f"-I{include}", *map(str, sources), "-o", str(output), "-lm"]
-    proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, check=False)
+    except FileNotFoundError as exc:
+        raise GenerationError(f"the C compiler {compiler!r} is not on PATH (--cc)") from exc
     if proc.returncode != 0:
         raise GenerationError(f"{' '.join(cmd)} failed ({proc.returncode}):\n{proc.stderr}")
 
