@@ -386,8 +386,9 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
-    """Run ``demo``: generate, simulate the paper's case, write its figures, say where, and
-    print the summary table of the paper's design and ours under ``ideal`` and ``rig``.
+    """Run ``demo``: generate, simulate the paper's case, write its figures into
+    ``build/demo/`` (no tracked file), say where, and print the summary table of the
+    paper's design and ours under ``ideal`` and ``rig``.
 
     Parameters
     ----------
@@ -406,7 +407,10 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     print("demo: the paper's design on the reduced LuGre plant, 10 mm step, three cases:")
     for r in results:
         print(simulation.describe(r))
-    paths = _load("figures")(pathlib.Path("figures"), results)
+    # Into build/ (ignored by git), not figures/: the committed figures are regenerated on
+    # purpose (make figures); a CSV's last digits differ from one CPU or libm to another, so
+    # a demo writing them would leave a fresh clone dirty after its first command.
+    paths = _load("figures")(pathlib.Path("build") / "demo", results)
     print("demo: figures and CSVs written:")
     _print_paths(paths)
     print(importlib.import_module("nhm_sym.experiments.rigtable").demo_summary())
