@@ -425,7 +425,7 @@ def test_repr_is_short_and_plot_draws(tmp_path: Path, lsoda_short: sim.Simulatio
     text = repr(lsoda_short)
     assert len(text) < 200 and "nhm_reduced_plant_lugre" in text and "completed" in text
     fig = lsoda_short.plot(tmp_path / "r.png")
-    assert len(fig.axes) == 2 + len(set(lsoda_short.units["errors"]))
+    assert len(fig.axes) == 3 + len(set(lsoda_short.units["errors"]))  # with pressures
     assert np.std(imread(tmp_path / "r.png")[..., :3]) > 0.05
 
 

@@ -148,7 +148,7 @@ def campaign_report(
     if figures:
         from ..plots.campaign import plot_campaign  # plotting only when asked for
 
-        written += plot_campaign(rows, c.inputs, out_dir, stem.name)
+        written += plot_campaign(rows, c.inputs, out_dir, stem.name, c.scenario)
     met = sum(bool(r["meets_targets"]) for r in rows)
     checks = [target_checks(r, r.get("ps", Parameters().ps), scenario) for r in rows]
     each = ", ".join(f"{k} {sum(c[k] for c in checks) / len(rows):.1%}" for k in checks[0])

@@ -35,6 +35,12 @@ FIGURE_NAMES: tuple[str, ...] = (
 )
 """File names of Figs. 4-7, in order."""
 
+REFERENCE_WIDTH = 2.0
+"""Line width of Fig. 4's reference: wider than every run's but the thick case's."""
+
+REFERENCE_ZORDER = 5
+"""Fig. 4's reference is drawn over the runs (lines are at matplotlib's 2)."""
+
 DPI = 120
 """Resolution of the PNGs: 6.4 x 4 in at 120 dpi, readable in a README."""
 
@@ -83,7 +89,10 @@ def fig_position(results: Sequence[SimulationResult]) -> Figure:
     """Fig. 4: ``y1`` in each case, with the reference."""
     fig, (ax,) = _figure("Fig. 4: piston position y1, paper's design, reduced LuGre plant")
     longest = max(results, key=lambda r: r.t[-1])
-    ax.plot(longest.t, longest["r_d0"] * 1e3, color="k", lw=0.8, ls=":", label="reference")
+    # drawn over the runs, bold: beside runs that leave for the end stop it is the line a
+    # reader looks for first, and a thin dotted one under them was lost
+    ax.plot(longest.t, longest["r_d0"] * 1e3, color="k", lw=REFERENCE_WIDTH, ls="--",
+            zorder=REFERENCE_ZORDER, label="reference")  # fmt: skip
     for r in results:
         lw, ls, color = _STYLES.get(_label(r), (1.0, "-", "C3"))
         ax.plot(r.t, r["y1"] * 1e3, lw=lw, ls=ls, color=color, label=_label(r) + _stop_note(r))
