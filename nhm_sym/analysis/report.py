@@ -9,10 +9,26 @@ import pathlib
 from ..errors import ParameterError
 from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
 from .limits import Limit, delay_limit, rate_limit, valve_limit
-from .linear import Linear, hold_point, linearise, margins, poles, residual
+from .linear import (
+    UNIT_CIRCLE_TOL,
+    Linear,
+    Pole,
+    hold_point,
+    linearise,
+    margins,
+    poles,
+    residual,
+)
 from .loopmap import Sampling, build, sampling_of
 
-__all__ = ["DEFAULT_RATE", "FIXED_POINT_TOL", "analyze_hold", "analyze_report", "resolve_sampling"]
+__all__ = [
+    "DEFAULT_RATE",
+    "FIXED_POINT_TOL",
+    "ON_CIRCLE",
+    "analyze_hold",
+    "analyze_report",
+    "resolve_sampling",
+]
 
 DEFAULT_RATE = 1000.0
 """Hz, the sample rate analysed when neither a scenario nor a rate is given (the rig's)."""
@@ -29,20 +45,56 @@ def analyze_hold(design: str, sampling: Sampling, position: float = 0.0) -> Line
     return linearise(loop, hold_point(loop, position))
 
 
+ON_CIRCLE = 5e-7
+"""A pole whose ``|z|`` is within this of 1 prints as 1.000000 in the table (6 digits): it
+is marked and its distance to the circle given, since the digits shown cannot say."""
+
+
 def _pole_lines(lin: Linear, count: int) -> list[str]:
-    lines = ["  |z|        z                      f (Hz)    damping"]
+    """The ``count`` slowest-decaying poles (a conjugate pair or a repeated pole once), said
+    to be a subset when they are; each within :data:`ON_CIRCLE` of the circle marked."""
+    distinct: list[Pole] = []
     seen: set[tuple[float, float]] = set()
     for p in poles(lin):
         key = (round(p.z.real, 12), round(abs(p.z.imag), 12))
-        if key in seen:
-            continue
-        seen.add(key)
+        if key not in seen:
+            seen.add(key)
+            distinct.append(p)
+    shown = distinct[:count]
+    subset = (
+        f"the {len(shown)} slowest-decaying of {len(distinct)} distinct"
+        if len(shown) < len(distinct)
+        else f"all {len(distinct)} distinct"
+    )
+    lines = [
+        f"poles (continuous equivalent ln(z)/T): {subset} of the {len(lin.loop.names)} "
+        "eigenvalues (a conjugate pair or a repeated pole listed once):",
+        "  |z|        z                      f (Hz)    damping",
+    ]
+    near = False
+    for p in shown:
         z = f"{p.z.real:+.6f}{'+-' if p.z.imag else '  '}{abs(p.z.imag):.6f}j"
         f = "inf" if math.isinf(p.frequency) else f"{p.frequency:9.2f}"
-        lines.append(f"  {p.magnitude:.6f}   {z:<22} {f:>9}   {p.damping:+.3f}")
-        if len(lines) > count:
-            break
+        note = ""
+        if abs(p.magnitude - 1.0) <= ON_CIRCLE:
+            near = True
+            note = f"   |z| - 1 = {p.magnitude - 1.0:+.1e}"
+        lines.append(f"  {p.magnitude:.6f}   {z:<22} {f:>9}   {p.damping:+.3f}{note}")
+    if near:
+        lines.append(
+            "  a pole at |z| = 1.000000 is on the unit circle to the digits shown: a mode "
+            "that neither grows nor decays visibly (a LuGre bristle at rest, a position the "
+            "hold does not pin); the verdict counts |z| <= 1 + "
+            f"{UNIT_CIRCLE_TOL:g} as not unstable"
+        )
     return lines
+
+
+def _gain_margin(gain: float) -> str:
+    """A gain margin as the factor the loop gain may grow by, and in dB (the Bode plot's)."""
+    if not math.isfinite(gain) or gain <= 0:
+        return f"{gain:g}"
+    return f"{gain:.3g} ({20 * math.log10(gain):+.1f} dB)"
 
 
 def _limit_line(lim: Limit) -> str:
@@ -121,14 +173,14 @@ def analyze_report(
                 "estimates): the poles are the map's local linearisation, not an equilibrium's"
             ]
         ),
-        "poles (continuous equivalent ln(z)/T):",
         *_pole_lines(lin, count),
-        "loop margins (broken at each spool command, the others closed):",
-        "  command  gain margin  phase margin (deg)  stability margin  f_pc (Hz)  f_gc (Hz)",
+        "loop margins (broken at each spool command, the others closed; gain margin: the "
+        "factor the loop gain may grow by, and in dB):",
+        "  command  gain margin        phase margin (deg)  stability margin  f_pc (Hz)  f_gc (Hz)",
     ]
     for m in margins(lin):
         lines.append(
-            f"  {m.command:<8} {m.gain:11.3g}  {m.phase:18.2f}  {m.stability:16.3g}"
+            f"  {m.command:<8} {_gain_margin(m.gain):<17}  {m.phase:18.2f}  {m.stability:16.3g}"
             f"  {m.f_phase_crossover:9.2f}  {m.f_gain_crossover:9.2f}"
         )
     if limits:
