@@ -21,7 +21,13 @@ from nhm_sym.cli import main
 from nhm_sym.controller import DEFAULT_RATE, Controller, MeasurementError
 from nhm_sym.controller_ref import SampledPlant
 from nhm_sym.emit.fmu_build import build_fmus
-from nhm_sym.emit.fmu_controller import CONTROLLER_RATE, DEFAULT_DT, controller_names
+from nhm_sym.emit.fmu_controller import (
+    CONTROLLER_RATE,
+    DEFAULT_DT,
+    DEFAULT_SAMPLES,
+    controller_names,
+    default_dt,
+)
 from nhm_sym.params import Parameters
 from nhm_sym.rig_gains import RigLimits
 from nhm_sym.testing.fmi import LoggedInstance
@@ -112,6 +118,20 @@ def test_default_rate_is_the_controllers() -> None:
     assert CONTROLLER_RATE == DEFAULT_RATE
 
 
+def test_a_ruled_design_defaults_to_the_rate_its_gains_are_set_for(build_dir: Path) -> None:
+    """The rig designs' emitted gains are the rule's at the rig preset's 1 kHz: a Controller
+    at that rate on that rig has the same parameters, so that is the FMU's default dt."""
+    for design in DESIGNS:
+        dt = default_dt(generated.manifest(), design)
+        if not sim.designs()[design].family.endswith("rig"):
+            assert dt == DEFAULT_DT
+            continue
+        assert dt == RIG_DT
+        ctl = Controller(design, dt, y0=np.array(_starts(design)), build_dir=build_dir,
+                         rig=RigLimits(sample_rate=1.0 / dt))  # fmt: skip
+        assert np.array_equal(ctl.p, np.array(_law(design)["params"]["defaults"]))
+
+
 @pytest.mark.parametrize("design", DESIGNS)
 def test_fmpy_validation_is_clean(fmus: dict[str, Path], design: str) -> None:
     assert validate_fmu(str(fmus[controller_names(generated.manifest())[design]])) == []
@@ -122,7 +142,9 @@ def test_variables_follow_the_manifest(fmus: dict[str, Path], design: str) -> No
     md = fmpy.read_model_description(str(fmus[controller_names(generated.manifest())[design]]))
     assert md.coSimulation is not None and md.modelExchange is None
     assert md.coSimulation.canHandleVariableCommunicationStepSize is False
-    assert md.defaultExperiment.stepSize == str(DEFAULT_DT)
+    dt = default_dt(generated.manifest(), design)
+    assert md.defaultExperiment.stepSize == str(dt)
+    assert float(md.defaultExperiment.stopTime) == pytest.approx(DEFAULT_SAMPLES * dt)
     by_name = {v.name: v for v in md.modelVariables}
     law = _law(design)
     for port, causality in ((law["inputs"][0], "input"), (law["outputs"][0], "output"),

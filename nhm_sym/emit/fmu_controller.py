@@ -12,6 +12,9 @@ Choices (the FMI names and numbers a user sees):
   (``e1``, ...), both computed at a sample from its measurements, the reference and the
   estimates before the update; after initialization the command is 0 and the errors are the
   law's at the start.
+- The default ``dt``: the rig preset's sample period (``RigLimits().sample_rate``) for a design
+  whose gains the rig's gain rule sets (the manifest's ``gain_rule``): its emitted gains are
+  the rule's at that rate; :data:`DEFAULT_DT` for the others.
 - Parameters: every element of the law's parameter vector by name, with the manifest's
   unit (left out where the manifest gives none an SI unit, e.g. ``see Dhat``: it is then in
   the description) and default, plus ``dt`` [s] and ``rate`` [rad/s].
@@ -28,6 +31,7 @@ from collections.abc import Mapping, Sequence
 from typing import Any
 
 from ..errors import GenerationError
+from ..rig_gains import RigLimits
 from .fmu import (
     SET_ALWAYS,
     SET_INIT,
@@ -47,6 +51,7 @@ __all__ = [
     "STEP_RTOL",
     "controller_model",
     "controller_names",
+    "default_dt",
 ]
 
 CONTROLLER_RATE = 20.0
@@ -55,7 +60,8 @@ CONTROLLER_RATE = 20.0
 import the run side)."""
 
 DEFAULT_DT = 5.0e-4
-"""s, default sample period: 2 kHz, the rate at which the current designs meet their targets."""
+"""s, default sample period of a design with fixed gains: 2 kHz, the rate at which our ideal
+designs meet their targets."""
 
 DEFAULT_SAMPLES = 1000
 """Samples of the DefaultExperiment (its stop time is this many ``dt``): FMPy's
@@ -73,6 +79,16 @@ def controller_names(manifest: Mapping[str, Any]) -> dict[str, str]:
     designs = manifest.get("designs", {})
     return {d: str(v["stateful_controller"]) for d, v in designs.items()
             if v.get("stateful_controller")}  # fmt: skip
+
+
+def default_dt(manifest: Mapping[str, Any], design: str) -> float:
+    """s, the FMU's default sample period for ``design`` (see the module's choices)."""
+    if manifest["designs"][design].get("gain_rule"):
+        rate = RigLimits().sample_rate
+        if rate is None:
+            raise GenerationError(f"{design}: the rig preset has no sample rate for its gains")
+        return 1.0 / rate
+    return DEFAULT_DT
 
 
 def _start(
@@ -99,7 +115,7 @@ def _unit(unit: str) -> str:
 
 def _variables(
     y: Mapping[str, Any], start: Sequence[float], u: Mapping[str, Any],
-    e: Mapping[str, Any], params: Mapping[str, Any], output: str
+    e: Mapping[str, Any], params: Mapping[str, Any], output: str, dt: float
 ) -> list[FmuVariable]:  # fmt: skip
     """Measurements, setpoint, commands, errors, parameters, dt and rate, in r[] order."""
     vs: list[FmuVariable] = []
@@ -118,7 +134,7 @@ def _variables(
         fmu_unit = _unit(unit)
         text = f"parameter {el}" + ("" if fmu_unit else f" [{unit}]")
         add(el, "parameter", "fixed", "exact", float(d), fmu_unit, text, SET_INIT)
-    add("dt", "parameter", "fixed", "exact", DEFAULT_DT, "s",
+    add("dt", "parameter", "fixed", "exact", dt, "s",
         "sample period: every communication step must be this", SET_INIT)  # fmt: skip
     add("rate", "parameter", "fixed", "exact", CONTROLLER_RATE, "rad/s",
         "a of the reference filter (a/(s+a))^(n+1)", SET_INIT)  # fmt: skip
@@ -139,7 +155,8 @@ def controller_model(manifest: Mapping[str, Any], design: str) -> FmuModel:
             f"{law['name']}: not a law (u, dhat_dot, e) = f(state, r, dhat, p) in the manifest"
         )
     u, e = law["outputs"][0], law["outputs"][2]
-    vs = _variables(y, _start(manifest, spec, y["elements"]), u, e, params, spec["output"])
+    dt = default_dt(manifest, design)
+    vs = _variables(y, _start(manifest, spec, y["elements"]), u, e, params, spec["output"], dt)
     names = [v.name for v in vs]
     if len(set(names)) != len(names):
         raise GenerationError(f"{prefix}: FMU variable names collide: {sorted(names)}")
@@ -167,7 +184,7 @@ def controller_model(manifest: Mapping[str, Any], design: str) -> FmuModel:
         param_rules=param_rules(params),
         instance_state=f"{prefix}_t ctl; /* the C controller's state */",
         law=law_name,
-        step_size=DEFAULT_DT,
+        step_size=dt,
         variable_step=False,
-        stop_time=DEFAULT_SAMPLES * DEFAULT_DT,
+        stop_time=DEFAULT_SAMPLES * dt,
     )
