@@ -381,6 +381,15 @@ def test_cli_names_a_compiler_that_is_not_there(
     assert "the C compiler 'no-such-cc' is not on PATH (--cc)" in capsys.readouterr().err
 
 
+def test_cli_takes_a_plant_by_the_name_simulate_takes(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = ["fmu", "--generated", str(GENERATED), "--out", str(tmp_path), "--plant",
+            "reduced_lugre"]  # fmt: skip
+    assert main(argv) == 0
+    assert capsys.readouterr().out.split() == [str(tmp_path / "nhm_reduced_plant_lugre.fmu")]
+
+
 def test_cli_names_an_unknown_plant(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     argv = ["fmu", "--generated", str(GENERATED), "--out", str(tmp_path), "--plant", "nhm_ctrl"]
     assert main(argv) == 1

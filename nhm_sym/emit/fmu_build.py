@@ -130,13 +130,18 @@ def build_plant_fmus(
     names: Sequence[str] | None = None,
     compiler: str = "cc",
 ) -> list[Path]:
-    """An FMU of every plant the manifest under ``generated`` lists (or of ``names``)."""
+    """An FMU of every plant the manifest under ``generated`` lists (or of ``names``: each an
+    emitted function, ``nhm_plant_lugre``, or the plant's name as ``simulate`` takes it,
+    ``full_lugre``)."""
     manifest = _read_manifest(generated)
     known = plant_names(manifest)
-    chosen = list(known if names is None else names)
+    aliases = {a: str(p["function"]) for a, p in manifest.get("plants", {}).items()}
+    chosen = list(known if names is None else (aliases.get(n, n) for n in names))
     unknown = [n for n in chosen if n not in known]
     if unknown:
-        raise GenerationError(f"no plant {unknown} in the manifest; plants: {known}")
+        raise GenerationError(
+            f"no plant {unknown} in the manifest; plants: {known} (or {list(aliases)})"
+        )
     return [
         build_fmu(plant_model(manifest, n), manifest["versions"], generated / "c", out_dir,
                   compiler=compiler)
