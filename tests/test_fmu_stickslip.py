@@ -222,3 +222,26 @@ def test_a_successful_step_resets_the_count_of_discards(
         inst.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=COMM_STEP)
         t += COMM_STEP
     assert inst.fmu.getRealStatus(fmi2.fmi2LastSuccessfulTime) == pytest.approx(t)
+
+
+def test_reset_decides_the_modes_again(fmus: dict[str, Path], instance: Any) -> None:
+    """After fmi2Reset and a new initialization, the same steps as a fresh instance's."""
+    name = "nhm_reduced_plant"
+    states, _, _, _, _ = _plant(name)
+
+    def run(inst: LoggedInstance) -> list[float]:
+        inst.fmu.setReal([inst.vr["v1"]], [4e-3])  # coasts to a stop and sticks
+        inst.fmu.exitInitializationMode()
+        for k in range(20):
+            inst.fmu.doStep(
+                currentCommunicationPoint=k * COMM_STEP, communicationStepSize=COMM_STEP
+            )
+        return list(inst.fmu.getReal([inst.vr[n] for n in states]))
+
+    used = instance(fmus[name])
+    first = run(used)
+    assert first[states.index("v1")] == 0.0  # stuck
+    used.fmu.reset()
+    used.fmu.setupExperiment(startTime=0.0)
+    used.fmu.enterInitializationMode()
+    assert run(used) == first == run(instance(fmus[name]))

@@ -296,12 +296,10 @@ def plant_model(manifest: Mapping[str, Any], name: str) -> FmuModel:
         param_rules=param_rules(params),
         c_files=(f"{name}.c", f"{name}.h", "nhm_common.h"),
         coulomb=coulomb,
-        instance_state=(
-            f"int slip[{len(coulomb)}]; /* stick-slip mode of each velocity */\n"
-            "    int slip_set; /* whether the modes are decided (after initialization) */"
-            if coulomb
-            else ""
-        ),
+        # decided when initialization ends, used while running
+        instance_state=f"int slip[{len(coulomb)}]; /* stick-slip mode of each velocity */"
+        if coulomb
+        else "",
     )
 
 
