@@ -371,7 +371,15 @@ class Controller:
         except NhmError as err:
             what = f"{what}: {err}"
         else:
-            what = f"{what}: the law overflowed at these inputs"
+            try:
+                checked.evaluate(self.law, y, state, dhat, self.p)
+            except NhmError:
+                what = f"{what}: the law overflowed at these inputs"
+            else:  # in double; a float law may also overflow where the double one does not
+                what = (
+                    f"{what}: the update overflowed (the advanced reference or an estimate "
+                    f"is not finite in {self.precision}; the law is finite here in double)"
+                )
         if call == "step":
             return MeasurementError(what + "; state unchanged, safe command written", status,
                                     self._u.copy())  # fmt: skip
