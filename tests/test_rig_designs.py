@@ -148,18 +148,19 @@ def test_target_is_the_loop_with_the_estimate() -> None:
 
 @pytest.mark.parametrize("which", ["reduced", "full"])
 def test_lyapunov_identity(which: str) -> None:
-    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model, the estimate
-    inside its projection's interior, no uncertainty left (``Qbar`` = 0)."""
+    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model with the
+    design's own adaptation laws, the estimate inside its projection's interior, no
+    uncertainty left (``Qbar`` = 0)."""
     full = which == "full"
     d = _design(full, False)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
     field = rig.full_rig_field() if full else rig.reduced_rig_field()
     law = {u: ex for u, ex in zip(d.inputs, d.law, strict=True)}
     suffixes = ("M", "S") if full else ("1",)
-    raw = {}
-    for c, s in zip(d.chains, suffixes, strict=True):
-        est = sym(f"Qhat{s}")
-        raw[est] = G[f"gQ{s}"] * c.errors[0] - G[f"sQ{s}"] * est
+    # the design's own adaptation laws (projected; the points keep the estimates inside,
+    # where the projection passes the raw law; test_rig_independent_field checks the layer)
+    raw = dict(d.adaptation)
+    assert set(raw) == {sym(f"Qhat{s}") for s in suffixes}
     V = sp.Add(*(c.lyapunov for c in d.chains)).xreplace({c.spec.steps[0].robust.bound: 0
                                                           for c in d.chains})  # fmt: skip
     states = {s: f.xreplace(law) for s, f in field.items() if s != sym("sigma")}
