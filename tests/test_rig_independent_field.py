@@ -22,12 +22,14 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 import numpy as np
 import pytest
 
-from nhm_sym import generated
+from nhm_sym import generated, sim
+from nhm_sym.params import Parameters
 
 SEED = 4242
 N_POINTS = 200
@@ -39,6 +41,8 @@ those magnitudes, far below a wrong term (a leakage of 1e-11 m^3/(s Pa) at 10 ba
 rate by 7e-3 m/s, 1e13 epsilons of it)."""
 NEAR = 2e-3
 """m: the output's distance from its reference (and the squeeze's from its set point)."""
+GAIN_RTOL = 1e-12
+"""The rule is a few closed-form operations; a double root is found to its square root."""
 QBARS = (0.0, 0.01, -0.03)
 """m/s: no bias, a small one and one near the bound's inner edge (Qmax - Qlay = 0.045)."""
 
@@ -188,3 +192,35 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
     else:  # the projection only takes away: (Qhat - Qbar)(proj - raw) <= 0
         assert np.all((v_dot - want)[keep] <= slack)
         assert np.any((v_dot - want)[keep] < -slack), "the projection acted somewhere"
+
+
+def _hydraulic_frequency(p: Params, par: Parameters, i: int) -> float:
+    """``omega_h = sqrt(beta A^2 (1/V_pis + phi^2/V_rod)/m_i)`` at mid-stroke (docs/ours.md)."""
+    a, phi, y0, m = (
+        par.value(f"A{i}"),
+        par.value(f"phi{i}"),
+        par.value(f"y0{i}"),
+        par.value(f"m{i}"),
+    )
+    return math.sqrt(par.beta * a**2 * (1 / (a * y0) + phi**2 / (phi * a * y0)) / m)
+
+
+def test_emitted_gains_follow_the_documented_rule(rig: Rig) -> None:
+    """README, 'Our rig designs': at the ``rig`` preset each loop's gain is the smallest of
+    ``0.2 rad / T_d``, ``omega_h/20`` and (complete system) ``((d1 + d2)/m)/4``, with
+    ``T_d = (delay + 1/2)/f_s + 2 zeta_v/omega_v``; loop and estimate are the pair
+    ``s^2 + L s + g`` with a double root at ``-L/2``."""
+    sc = sim.SCENARIOS["rig"]
+    par = Parameters()
+    assert sc.control_rate and sc.valve_bandwidth and sc.valve_damping
+    dead = (sc.delay + 0.5) / sc.control_rate + 2 * sc.valve_damping / (
+        2 * math.pi * sc.valve_bandwidth)  # fmt: skip
+    limits = [0.2 / dead, min(_hydraulic_frequency(rig.p, par, i) for i in (1, 2)) / 20]
+    if rig.full:
+        limits.append((par.value("d1") + par.value("d2")) / par.value("m") / 4)
+    for s in rig.suffixes:
+        loop, g = rig.p[f"L{s}"], rig.p[f"gQ{s}"]
+        assert loop == pytest.approx(min(limits), rel=GAIN_RTOL), s
+        roots = np.roots([1.0, loop, g])
+        np.testing.assert_allclose(roots.real, [-loop / 2] * 2, rtol=GAIN_RTOL**0.5)
+        assert np.max(np.abs(roots.imag)) <= GAIN_RTOL**0.5 * loop
