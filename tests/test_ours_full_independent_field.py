@@ -12,10 +12,9 @@ Along that field, the reference ``r^(i)' = r^(i+1)`` and the estimates' laws, at
 in-domain points with the spools unclipped, CasADi AD of each emitted virtual control
 (``vd``, ``zetad``, ``F_Dd``, ``sigma_dotd``, ``F_Sd``) equals its emitted derivative.
 
-What this cannot see: no virtual control reads a pressure (the two last steps are the
-piston forces, solved for the spools), so the chamber rows enter only the law's last step;
-a wrong chamber row of cylinder 2 passes here (checked: a 1 % leakage error does), and is
-left to test_ours' error system along the engine's field.
+No virtual control reads a pressure (the two last steps are the piston forces, solved for
+the spools), so the chamber rows enter only the last steps: those are checked at the
+emitted spools against the closed loop the weights and couplings of docs/ours.md imply.
 """
 
 from __future__ import annotations
@@ -176,4 +175,29 @@ def test_virtual_derivatives_along_the_independent_field(loop: Loop) -> None:
     assert np.all(err <= bound), (
         f"{pairs[k][1]}' at point {j}: emitted {got[k, j]!r}, along the typed field "
         f"{ad[k, j]!r} ({err[k, j] / (EPS * max(scale[k, j], abs(ad[k, j]))):.0f} eps)"
+    )
+
+
+def test_last_steps_close_as_the_weights_say(loop: Loop) -> None:
+    """The two last errors at the emitted spools, along the typed field (pressure rows
+    included): with couplings 1 and weights ``w_k = w_(k-1)/W_k^2`` (docs/ours.md), each
+    cross term cancels only if ``e4' = -W4^2 e3 - L4 e4 - DhatM`` and
+    ``e7' = -W7^2 e6 - L7 e7 - DhatS`` (the leakage estimates' regressor is 1)."""
+    p = loop.p
+    errors = ("e1", "e2", "e3", "e4", "e5", "e6", "e7")
+    e = {n: loop.e[i] for i, n in enumerate(errors)}
+    rates, wants, scales = [], [], []
+    for last, prev, k, estimate in (("e4", "e3", 4, 1), ("e7", "e6", 7, 3)):
+        rate, scale = loop.rate_of(e[last])
+        terms = [-(p[f"W{k}"] ** 2) * e[prev], -p[f"L{k}"] * e[last], -loop.dhat[estimate]]
+        rates.append(rate)
+        wants.append(sum(terms))
+        scales.append(scale + sum(ca.fabs(t) for t in terms))
+    outs = [ca.vertcat(*rates), ca.vertcat(*wants), ca.vertcat(*scales)]
+    f = ca.Function("f", [loop.x, loop.r, loop.dhat], outs)
+    pts = _points(loop)
+    got, want, scale = (np.asarray(o) for o in f.map(pts[0].shape[1])(*pts))
+    err = np.abs(got - want)
+    assert np.all(err <= ROUNDING_ULPS * EPS * np.maximum(scale, np.abs(want))), (
+        f"worst {np.max(err / (EPS * np.maximum(scale, np.abs(want)))):.0f} eps"
     )
