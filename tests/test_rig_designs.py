@@ -181,7 +181,8 @@ def test_lyapunov_identity(which: str) -> None:
 @pytest.mark.parametrize(("which", "fn"), [("reduced", "nhm_rig_reduced_ctrl"),
                                            ("full", "nhm_rig_ctrl")])  # fmt: skip
 def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
-    """The emitted CasADi law against the lambdified (saturated) sympy law, both modes."""
+    """Every emitted output (``u``, ``dhat_dot``, ``e``) against the lambdified (saturated)
+    sympy design, both modes."""
     full = which == "full"
     d = _design(full, True)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
@@ -192,13 +193,20 @@ def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     est = d.estimates
     values = _params(G, gains)
     pv = sim.param_vector(info, Parameters())
-    lam = sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in d.law], "numpy")
+    # every output: the law, the design's own adaptation laws (estimate order), its errors
+    errors = [ex for _, ex in d.errors]
+    assert tuple(n for n, _ in d.errors) == tuple(info.output("e").elements)
+    outputs = (list(d.law), [d.adaptation[s] for s in est], errors)
+    lam = [sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in exprs], "numpy")
+           for exprs in outputs]  # fmt: skip
     for pt in _points(np.random.default_rng(3), full):
         xs = [pt.get(s, 0.0) for s in states]
         rs = [pt.get(s, 0.0) for s in r[:refs]]
         es = [pt[s] for s in est]
-        got = np.array(f(xs, rs, es, pv)[0]).ravel()
-        np.testing.assert_allclose(got, lam(xs, rs, es), rtol=LAW_RTOL, atol=1e-18)
+        for k, (port, want) in enumerate(zip(("u", "dhat_dot", "e"), lam, strict=True)):
+            got = np.array(f(xs, rs, es, pv)[k]).ravel()
+            np.testing.assert_allclose(got, np.array(want(xs, rs, es), dtype=float).ravel(),
+                                       rtol=LAW_RTOL, atol=1e-18, err_msg=port)  # fmt: skip
 
 
 # ----------------------------------------------------------------- the rig targets (issue 12)
