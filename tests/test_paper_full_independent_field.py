@@ -12,8 +12,8 @@ the terms the paper declares uncertain, the mass terms in the other cylinder's s
 u2). The estimates move by the smooth law ``Dhat_j' = e tanh(e/eps)/q_j`` at the step each
 sits on (``Dhat1, Dhat4`` on ``e2``, ``Dhat2`` on ``e4``, ``Dhat3`` on ``e9``, ``Dhat5`` on
 ``e6``, ``Dhat6`` on ``e10``). At seeded in-domain points, CasADi AD of each emitted virtual
-control along its chain's field equals the emitted derivative; and the last row of (31) in
-docs/design.md holds at the emitted ``u1`` (it reads the chamber rows and the valve).
+control along its chain's field equals the emitted derivative; and the error systems (31)
+and (46) of docs/design.md hold, row by row, at the emitted ``u``.
 """
 
 from __future__ import annotations
@@ -172,19 +172,37 @@ def test_virtual_derivatives_along_the_independent_fields(loop: Loop, points) ->
     _check("virtual derivatives", got, ad, scale)
 
 
-def test_pressure_row_of_31_at_the_emitted_law(loop: Loop, points) -> None:
-    """``e9' = -a25 e4 - L5 e9 - Dhat3 tanh(e9/eps_p)``, ``a25 = A1/m1``: the u1 chain's last
-    row, which reads cylinder 1's chamber rows and the valve at the emitted ``u1``.
-
-    The u2 chain's row (46), ``e10' = -a35 e6 - L9 e10 - Dhat6 tanh(e10/eps_p)``, closes
-    along this field to about 1e-9 of itself, some 1e5 epsilons of the rounding scale
-    computed here and far above what a one-ulp change of the inputs moves; that is not
-    asserted until it is explained (it is orders below any term of the model)."""
+def test_error_systems_31_and_46_at_the_emitted_law(loop: Loop, points) -> None:
+    """Every row of (31) and (46) as docs/design.md writes them, at the emitted ``u``, each
+    chain along its own field, with the Table III couplings docs/model.md defines:
+    ``a13 = k1/m``, ``a15 = k2/m`` (of ``z3``, ``z5`` in ``z2'``), ``a25 = A1/m1`` and
+    ``a35 = -A2/m2`` (of ``z9`` in ``z4'`` and ``z10`` in ``z6'``: cylinder 2's piston
+    force, ``-(A2 p2 - phi2 A2 p4)``, pushes the other way)."""
     p, e, d = loop.p, loop.e, loop.dhat
-    a25 = p["A1"] / p["m1"]
-    terms = (-a25 * e["e4"], -p["L5"] * e["e9"], -d[2] * ca.tanh(e["e9"] / p["eps_p"]))
-    rate, scale = loop.rate_of(e["e9"], "u1")
-    outs = [rate, sum(terms), scale + sum(ca.fabs(t) for t in terms)]
+
+    def s(err: str, eps: str) -> Any:
+        return ca.tanh(e[err] / p[eps])
+
+    a13, a15 = p["k1"] / p["m"], p["k2"] / p["m"]
+    a25, a35 = p["A1"] / p["m1"], -p["A2"] / p["m2"]
+    rows = {
+        ("e1", "u1"): (-p["L1"] * e["e1"], e["e2"]),
+        ("e2", "u1"): (-e["e1"], -p["L2"] * e["e2"], a13 * e["e3"], -d[0] * s("e2", "eps_vel")),
+        ("e3", "u1"): (-a13 * e["e2"], -p["L3"] * e["e3"], e["e4"]),
+        ("e4", "u1"): (-e["e3"], -p["L4"] * e["e4"], a25 * e["e9"], -d[1] * s("e4", "eps_vel")),
+        ("e9", "u1"): (-a25 * e["e4"], -p["L5"] * e["e9"], -d[2] * s("e9", "eps_p")),
+        ("e2", "u2"): (-e["e1"], -p["L6"] * e["e2"], a15 * e["e5"], -d[3] * s("e2", "eps_vel")),
+        ("e5", "u2"): (-a15 * e["e2"], -p["L7"] * e["e5"], e["e6"]),
+        ("e6", "u2"): (-e["e5"], -p["L8"] * e["e6"], a35 * e["e10"], -d[4] * s("e6", "eps_vel")),
+        ("e10", "u2"): (-a35 * e["e6"], -p["L9"] * e["e10"], -d[5] * s("e10", "eps_p")),
+    }
+    rates, wants, scales = [], [], []
+    for (err, chain), terms in rows.items():
+        rate, scale = loop.rate_of(e[err], chain)
+        rates.append(rate)
+        wants.append(sum(terms))
+        scales.append(scale + sum(ca.fabs(t) for t in terms))
+    outs = [ca.vertcat(*rates), ca.vertcat(*wants), ca.vertcat(*scales)]
     f = ca.Function("f", [loop.x, loop.r, loop.dhat], outs)
     got, want, sc = (np.asarray(o) for o in f.map(points[0].shape[1])(*points))
-    _check("pressure row of (31)", got, want, sc)
+    _check("error systems (31), (46)", got, want, sc)
