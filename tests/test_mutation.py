@@ -36,7 +36,36 @@ def test_the_issue_s_mutants_and_one_per_emitted_code_path_are_listed() -> None:
             "templates/c/function.c.jinja", "nhm_sym/emit/casadi.py", "nhm_sym/emit/c/printer.py",
             "nhm_sym/emit/c/lower.py", "nhm_sym/emit/generate.py",
             "nhm_sym/units.py"} <= files  # fmt: skip
-    assert len(MUTANTS) >= 13 and any(m.ci for m in MUTANTS)
+    assert len(MUTANTS) >= 13 + 2 * len(ADDED_SINCE_THE_LIST) and any(m.ci for m in MUTANTS)
+
+
+ADDED_SINCE_THE_LIST: dict[str, tuple[str, ...]] = {
+    "rig designs": ("nhm_sym/designs/ours/rig.py",),
+    "gain rule": ("nhm_sym/rig_gains.py",),
+    "controller template": ("templates/c/controller.c.jinja",),
+    "sampled loop": ("nhm_sym/sim/sampled.py",),
+    "interval integrators": ("nhm_sym/sim/rosenbrock.py",),
+    "sensors": ("nhm_sym/sim/sensors.py",),
+    "velocity estimation and observer": ("nhm_sym/sim/velocity.py", "nhm_sym/observer.py"),
+    "stick-slip": ("nhm_sym/sim/stickslip.py",),
+    "campaign and distributions": ("nhm_sym/experiments/campaign.py",
+                                   "nhm_sym/experiments/distributions.py"),
+    "FMU glue": ("templates/fmu/plant.c.jinja", "templates/fmu/controller.c.jinja"),
+}  # fmt: skip
+"""Issue 30: what was added after the list was first made, by area; each area has at least
+two mutants (the files move: a mutant's file is its area's current path)."""
+
+
+@pytest.mark.parametrize("area", list(ADDED_SINCE_THE_LIST))
+def test_every_area_added_since_has_two_mutants(area: str) -> None:
+    files = ADDED_SINCE_THE_LIST[area]
+    assert sum(m.file in files for m in MUTANTS) >= 2, area
+
+
+@pytest.mark.parametrize("m", MUTANTS, ids=[m.id for m in MUTANTS])
+def test_no_bench_test_is_a_killer(m: mutation.Mutant) -> None:
+    """A benchmark measures speed, not behaviour: it cannot be what kills a mutant."""
+    assert not any(k.startswith(("bench/", "tests/test_bench.py")) for k in m.killers), m.id
 
 
 @pytest.mark.parametrize("m", MUTANTS, ids=[m.id for m in MUTANTS])

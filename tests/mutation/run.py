@@ -73,6 +73,14 @@ class Outcome:
     status: str  # "killed", "survived", "not found", "error"
     by: str
     seconds: float
+    """The mutant's whole check: planting, regenerating, its killers."""
+    generate_seconds: float = 0.0
+    """Of that, regenerating ``generated/`` (0 for a run-side file)."""
+
+    @property
+    def kill_seconds(self) -> float:
+        """How long its killers ran until the first failure (or all passed): the kill time."""
+        return self.seconds - self.generate_seconds
 
 
 def load_mutants(path: Path = MUTANTS) -> list[Mutant]:
@@ -143,23 +151,26 @@ def run_one(copy: Path, pristine_generated: Path, m: Mutant, regenerate: bool) -
     path = copy / m.file
     original = path.read_text()
     path.write_text(original.replace(m.old, m.new))
+    generated_in = 0.0
     try:
         if regenerate and m.build_side:
             gen = subprocess.run(
                 [sys.executable, "-m", "nhm_sym.cli", "generate", "--out", "generated"],
                 cwd=copy, env=_env(copy), capture_output=True, text=True,
             )  # fmt: skip
+            generated_in = time.perf_counter() - start
             if gen.returncode != 0:
                 last = (gen.stderr.strip().splitlines() or ["?"])[-1]
                 return Outcome(m, "killed", f"make generate: {last[:120]}",
-                               time.perf_counter() - start)  # fmt: skip
+                               time.perf_counter() - start, generated_in)  # fmt: skip
         code, output = _pytest(copy, m.killers)
         seconds = time.perf_counter() - start
         if code == 0:
-            return Outcome(m, "survived", "-", seconds)
+            return Outcome(m, "survived", "-", seconds, generated_in)
         if code == 1:
-            return Outcome(m, "killed", _first_failure(output), seconds)
-        return Outcome(m, "error", f"pytest exit {code}: {output.strip()[-300:]}", seconds)
+            return Outcome(m, "killed", _first_failure(output), seconds, generated_in)
+        return Outcome(m, "error", f"pytest exit {code}: {output.strip()[-300:]}", seconds,
+                       generated_in)  # fmt: skip
     finally:
         path.write_text(original)
         if regenerate and m.build_side:
@@ -183,13 +194,16 @@ def write_report(outcomes: list[Outcome], total: float, path: Path = REPORT) -> 
         f"{len(outcomes)} mutants, {sum(o.status == 'killed' for o in outcomes)} killed; "
         f"run time {total:.0f} s.",
         "",
-        "| mutant | file | what it breaks | result | killed by | s |",
-        "|---|---|---|---|---|---|",
+        "Times in seconds: `generate`, regenerating `generated/` after a build-side mutation; "
+        "`kill`, its killer tests until the first failure (the kill time).",
+        "",
+        "| mutant | file | what it breaks | result | killed by | generate | kill |",
+        "|---|---|---|---|---|---|---|",
     ]
     for o in outcomes:
         by, why = o.by.replace("|", "\\|"), o.mutant.why.replace("|", "\\|")
         lines.append(f"| `{o.mutant.id}` | `{o.mutant.file}` | {why} | {o.status} | "
-                     f"`{by}` | {o.seconds:.0f} |")  # fmt: skip
+                     f"`{by}` | {o.generate_seconds:.0f} | {o.kill_seconds:.0f} |")  # fmt: skip
     path.write_text("\n".join(lines) + "\n")
 
 
@@ -229,7 +243,8 @@ def main(argv: list[str] | None = None) -> int:
         for m in mutants:
             o = run_one(copy, pristine, m, regenerate=not args.ci)
             outcomes.append(o)
-            print(f"{o.status.upper():9} {m.id:32} {o.by} ({o.seconds:.0f} s)", flush=True)
+            print(f"{o.status.upper():9} {m.id:32} {o.by} (generate {o.generate_seconds:.0f} s, "
+                  f"kill {o.kill_seconds:.0f} s)", flush=True)  # fmt: skip
     total = time.perf_counter() - start
     if not args.ci and not args.only:
         write_report(outcomes, total)
