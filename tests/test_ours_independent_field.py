@@ -79,7 +79,10 @@ def projected(rate: Any, theta: Any, bound: float, layer: float) -> Any:
 
 
 class Loop:
-    def __init__(self, bias: tuple[float, float]) -> None:
+    """The emitted law along the typed field; the estimates move by the documented laws,
+    or with ``emitted=True`` by the law's own ``dhat_dot`` output (the design's own)."""
+
+    def __init__(self, bias: tuple[float, float], emitted: bool = False) -> None:
         entry = generated.entry(LAW)
         self.pv = np.array(entry["params"]["defaults"])
         self.p = p = dict(zip(entry["params"]["elements"], self.pv, strict=True))
@@ -93,10 +96,10 @@ class Loop:
         self.xd = generated.load(VIRTUAL)(self.x, self.r, self.dhat, self.pv)
         self.f = design_field(self.x, self.r, u, p, bias)
         fhat, dhat = self.dhat[0], self.dhat[1]
-        self.dhat_dot = ca.vertcat(
+        self.dhat_dot = rate if emitted else ca.vertcat(
             projected(p["gF1"] * e[1] - p["sF1"] * fhat, fhat, p["Fmax1"], p["Flay1"]),
             projected(p["gD1"] * e[2] - p["sD1"] * dhat, dhat, p["Dmax1"], p["Dlay1"]),
-        )
+        )  # fmt: skip
         self.r_dot = ca.vertcat(self.r[1], self.r[2], self.r[3], 0)  # r''' never read: checked
 
     def rate_of(self, expr: Any) -> tuple[Any, Any]:
@@ -226,10 +229,12 @@ def _lyapunov(loop: Loop, bias: tuple[float, float]) -> tuple[Any, Any, Any]:
 
 
 @pytest.mark.parametrize("bias", BIASES)
-def test_lyapunov_identity_from_the_documented_adaptation(
+def test_lyapunov_identity_from_the_designs_own_adaptation(
     inside: list[np.ndarray], bias: tuple[float, float]
 ) -> None:
-    loop = Loop(bias)
+    """The estimates at the law's own ``dhat_dot`` (test_documented_laws holds it to the
+    documented laws): ``V'`` as the module says, inside the projections."""
+    loop = Loop(bias, emitted=True)
     got, sc, want = _eval(loop.function(list(_lyapunov(loop, bias))), inside)
     _assert_close(f"V' with bias {bias}", got, want, sc)
 
@@ -240,7 +245,7 @@ def test_projection_layer_only_lowers_v_dot(
 ) -> None:
     """In the layers the projection takes away: ``(theta - bar)(proj - raw) <= 0`` for a
     true value inside the inner bounds, so ``V'`` stays at or below the identity's value."""
-    loop = Loop(bias)
+    loop = Loop(bias, emitted=True)
     got, sc, want = _eval(loop.function(list(_lyapunov(loop, bias))), layer)
     slack = ROUNDING_ULPS * EPS * sc
     assert np.all(got - want <= slack)
