@@ -19,6 +19,21 @@ Each adaptive estimate is an integrator on its loop's error, so loop and estimat
 the pair ``s^2 + L s + g``; the rule sets ``g = L^2/4``: both modes at ``L/2``, damping 1,
 so no estimate mode is faster or less damped than the loop it sits in.
 
+What the loop cannot do, the reference does (:func:`reference_lead`): the rig's lags are
+known, so the law evaluates the reference where each signal actually is. The measurement
+it reads is ``delay`` samples old: the error is taken against the reference that old,
+``r(t - T_m)``, ``T_m = delay/f_s``. The spool it commands arrives through the hold (half a
+sample, ``h = 1/(2 f_s)``) and the valve's second-order lag: the velocity it asks is led by
+their inverse, ``(1 + 2 zeta_v s/omega_v + s^2/omega_v^2)(1 + h s + h^2 s^2/2)`` to second
+order, ``r1 -> r1 + T_v r2 + T_v2 r3``. Neither changes the loop: the feedback still sees
+the whole dead time, which is why the bandwidth above still counts the valve.
+
+At the range's limits (valve 10-150 Hz, 250 Hz-5 kHz, 1-5 samples): the dead time is
+longest at a 10 Hz valve, 250 Hz and 5 samples (44 ms, ``L`` = 4.5 1/s: the loop rejects
+disturbances only, the tracking is the lead's); at a 150 Hz valve and 5 kHz the oil column
+binds (``omega_h/20``); an instantaneous valve or a continuous controller drops its terms
+from the dead time and from the lead (``T_v = T_v2 = T_m = 0`` in the ideal loop).
+
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.
 """
@@ -38,6 +53,7 @@ __all__ = [
     "RigLimits",
     "hydraulic_frequency",
     "loop_bandwidth",
+    "reference_lead",
     "rig_gains",
 ]
 
@@ -119,8 +135,23 @@ def loop_bandwidth(limits: RigLimits, params: Parameters, mass: bool) -> float:
     return min(rates)
 
 
+def reference_lead(limits: RigLimits) -> dict[str, float]:
+    """What the law shifts the reference by (see the module): ``Tm`` (s), the measurement's
+    age; ``Tv`` (s) and ``Tv2`` (s^2), the lead of the commanded velocity through the hold
+    and the valve, the first two coefficients of the inverse of their lags."""
+    hold = 0.0 if limits.sample_rate is None else 0.5 / limits.sample_rate
+    age = 0.0 if limits.sample_rate is None else limits.delay / limits.sample_rate
+    a1 = a2 = 0.0
+    if limits.valve_bandwidth is not None:
+        w = 2 * math.pi * limits.valve_bandwidth
+        a1, a2 = 2 * limits.valve_damping / w, 1 / w**2
+    # (1 + a1 s + a2 s^2)(1 + hold s + hold^2 s^2 / 2), to second order in s
+    return {"Tm": age, "Tv": a1 + hold, "Tv2": a2 + a1 * hold + hold**2 / 2}
+
+
 def rig_gains(limits: RigLimits, params: Parameters | None = None,
               mass: bool = False) -> dict[str, float]:  # fmt: skip
-    """The loop gain ``L`` (1/s) and the adaptation gain ``g = L^2/4`` (1/s^2) of a rig design."""
+    """The loop gain ``L`` (1/s), the adaptation gain ``g = L^2/4`` (1/s^2) and the
+    reference's lead (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) of a rig design."""
     L = loop_bandwidth(limits, params or Parameters(), mass)
-    return {"L": L, "g": L**2 / 4}
+    return {"L": L, "g": L**2 / 4} | reference_lead(limits)

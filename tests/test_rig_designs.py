@@ -40,21 +40,36 @@ def _design(full: bool, saturated: bool) -> Design:
     return rig.ours_rig_design(saturated) if full else rig.ours_rig_reduced_design(saturated)
 
 
-def _params(G: dict[str, sp.Symbol], gains: dict) -> dict[sp.Symbol, float]:
+LEAD_GAINS = ("Tm", "Tv", "Tv2")
+"""The reference's shift past the rig's lags (tests/test_rig_lead.py): zero on the design
+model, whose identities are those of the lag-free loop."""
+
+
+def _params(G: dict[str, sp.Symbol], gains: dict, lead: bool = False) -> dict[sp.Symbol, float]:
+    """Table II, the nominal values and ``gains``; the lead gains zero unless ``lead``."""
     par = Parameters()
     out: dict[sp.Symbol, float] = {s: par.value(s.name) for s in P.values()}
     out |= {s: par.value(s.name) for s in NOMINAL.values()}
-    out |= {G[k]: g.value for k, g in gains.items()}
+    out |= {G[k]: g.value if lead or k not in LEAD_GAINS else 0.0 for k, g in gains.items()}
     return out
 
 
-def _points(rng: np.random.Generator, full: bool) -> list[dict[sp.Symbol, float]]:
-    """Inside the domain: pistons within +-50 mm, pressures within (5, 75) bar."""
+def _points(
+    rng: np.random.Generator, full: bool, lead: bool = False
+) -> list[dict[sp.Symbol, float]]:
+    """Inside the domain: pistons within +-50 mm, pressures within (5, 75) bar. ``lead``:
+    the reference's higher derivatives too, of the size a 20 rad/s filter gives a 10 mm
+    step (else zero: the design model's identities are those of the lag-free loop, and
+    the complete design's lead past its mass is a plant constant, not a gain)."""
     pts = []
     for _ in range(N_POINTS):
         pt = {y1: rng.uniform(-0.05, 0.05), p1: rng.uniform(5e5, 7.5e6),
               p3: rng.uniform(5e5, 7.5e6), r[0]: rng.uniform(-0.02, 0.02),
               r[1]: rng.uniform(-0.1, 0.1), sym("Qhat1"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+        pt |= {r[2]: 0.0, r[3]: 0.0, r[4]: 0.0}
+        if lead:
+            pt |= {r[2]: rng.uniform(-1.0, 1.0), r[3]: rng.uniform(-20.0, 20.0),
+                   r[4]: rng.uniform(-400.0, 400.0)}  # fmt: skip
         if full:
             pt |= {x: rng.uniform(-0.05, 0.05), y2: rng.uniform(-0.1, 0.0),
                    p2: rng.uniform(5e5, 7.5e6), p4: rng.uniform(5e5, 7.5e6),
@@ -140,9 +155,11 @@ def test_error_system_on_the_design_model(which: str) -> None:
 
 
 def test_target_is_the_loop_with_the_estimate() -> None:
-    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias)."""
+    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias), the
+    error against the reference as old as the measurement, ``r(t - Tm)`` to third order."""
     d = rig.ours_rig_reduced_design(saturated=False)
-    e = y1 - r[0]
+    age = rig.GR["Tm"]
+    e = y1 - (r[0] - age * r[1] + age**2 / 2 * r[2] - age**3 / 6 * r[3])
     assert sp.expand(d.chains[0].last_target - (-rig.GR["L1"] * e - sym("Qhat1"))) == 0
 
 
@@ -151,8 +168,9 @@ def test_lyapunov_identity(which: str) -> None:
     """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model, the estimate
     inside its projection's interior, no uncertainty left (``Qbar`` = 0)."""
     full = which == "full"
-    d = _design(full, False)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
+    # the lag-free loop's identity: the measurement's age zero before differentiating
+    d = _design(full, False).substitute({G[k]: sp.S.Zero for k in LEAD_GAINS})
     field = rig.full_rig_field() if full else rig.reduced_rig_field()
     law = {u: ex for u, ex in zip(d.inputs, d.law, strict=True)}
     suffixes = ("M", "S") if full else ("1",)
@@ -189,10 +207,10 @@ def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     states = nhm_plant().states if full else reduced_plant().states
     refs = info.inputs[1].size
     est = d.estimates
-    values = _params(G, gains)
+    values = _params(G, gains, lead=True)
     pv = sim.param_vector(info, Parameters())
     lam = sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in d.law], "numpy")
-    for pt in _points(np.random.default_rng(3), full):
+    for pt in _points(np.random.default_rng(3), full, lead=True):
         xs = [pt.get(s, 0.0) for s in states]
         rs = [pt.get(s, 0.0) for s in r[:refs]]
         es = [pt[s] for s in est]

@@ -12,16 +12,16 @@
  */
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 2053 operations (sympy count_ops) before cse, 227 after, 155 of them
+ * 2311 operations (sympy count_ops) before cse, 262 after, 169 of them
  * per call of nhm_rig_ctrl_eval (the rest, of parameters only, in nhm_rig_ctrl_hoist).
- * Parameter-only factors grouped before cse: yes (155 operations per call
- * grouped, 181 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (169 operations per call
+ * grouped, 171 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_ctrl.h"
 
 
 int nhm_rig_ctrl(
-    const real z[10], const real r[5], const real dhat[2], const real p[31],
+    const real z[10], const real r[5], const real dhat[2], const real p[35],
     real u[2], real dhat_dot[2], real e[2])
 {
     /* z: measured state */
@@ -36,43 +36,50 @@ int nhm_rig_ctrl(
     /* r: reference and its time derivatives r, r', ..., r^(n) */
     const real r_d0 = r[0]; /* [m] */
     const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+    const real r_d4 = r[4]; /* [m/s^4] */
 
     /* dhat: adaptive flow biases as piston velocities, signed, projected */
     const real QhatM = dhat[0]; /* [m/s] */
     const real QhatS = dhat[1]; /* [m/s] */
 
     /* p: parameters, SI; defaults in the header's initializer */
-    const real k1 = p[0]; /* [N/m] */
-    const real k2 = p[1]; /* [N/m] */
-    const real d1 = p[2]; /* [N s/m] */
-    const real d2 = p[3]; /* [N s/m] */
-    const real A1 = p[4]; /* [m^2] */
-    const real A2 = p[5]; /* [m^2] */
-    const real y01 = p[6]; /* [m] */
-    const real y02 = p[7]; /* [m] */
-    const real rho = p[8]; /* [kg/m^3] */
-    const real Cd = p[9]; /* [1] */
-    const real w = p[10]; /* [m] */
-    const real Cd1 = p[11]; /* [1] */
-    const real Ad1 = p[12]; /* [m^2] */
-    const real Cd2 = p[13]; /* [1] */
-    const real Ad2 = p[14]; /* [m^2] */
-    const real ps = p[15]; /* [Pa] */
-    const real xv_max = p[16]; /* [m] */
-    const real c01 = p[17]; /* [m^3/(s Pa)] */
-    const real c02 = p[18]; /* [m^3/(s Pa)] */
-    const real LM = p[19]; /* [1/s] */
-    const real gQM = p[20]; /* [1/s^2] */
-    const real sQM = p[21]; /* [1/s] */
-    const real QmaxM = p[22]; /* [m/s] */
-    const real QlayM = p[23]; /* [m/s] */
-    const real LS = p[24]; /* [1/s] */
-    const real gQS = p[25]; /* [1/s^2] */
-    const real sQS = p[26]; /* [1/s] */
-    const real QmaxS = p[27]; /* [m/s] */
-    const real QlayS = p[28]; /* [m/s] */
-    const real dp_reg = p[29]; /* [Pa] */
-    const real Fpre = p[30]; /* [N] */
+    const real m = p[0]; /* [kg] */
+    const real k1 = p[1]; /* [N/m] */
+    const real k2 = p[2]; /* [N/m] */
+    const real d1 = p[3]; /* [N s/m] */
+    const real d2 = p[4]; /* [N s/m] */
+    const real A1 = p[5]; /* [m^2] */
+    const real A2 = p[6]; /* [m^2] */
+    const real y01 = p[7]; /* [m] */
+    const real y02 = p[8]; /* [m] */
+    const real rho = p[9]; /* [kg/m^3] */
+    const real Cd = p[10]; /* [1] */
+    const real w = p[11]; /* [m] */
+    const real Cd1 = p[12]; /* [1] */
+    const real Ad1 = p[13]; /* [m^2] */
+    const real Cd2 = p[14]; /* [1] */
+    const real Ad2 = p[15]; /* [m^2] */
+    const real ps = p[16]; /* [Pa] */
+    const real xv_max = p[17]; /* [m] */
+    const real c01 = p[18]; /* [m^3/(s Pa)] */
+    const real c02 = p[19]; /* [m^3/(s Pa)] */
+    const real LM = p[20]; /* [1/s] */
+    const real gQM = p[21]; /* [1/s^2] */
+    const real sQM = p[22]; /* [1/s] */
+    const real QmaxM = p[23]; /* [m/s] */
+    const real QlayM = p[24]; /* [m/s] */
+    const real LS = p[25]; /* [1/s] */
+    const real gQS = p[26]; /* [1/s^2] */
+    const real sQS = p[27]; /* [1/s] */
+    const real QmaxS = p[28]; /* [m/s] */
+    const real QlayS = p[29]; /* [m/s] */
+    const real dp_reg = p[30]; /* [Pa] */
+    const real Fpre = p[31]; /* [N] */
+    const real Tm = p[32]; /* [s] */
+    const real Tv = p[33]; /* [s] */
+    const real Tv2 = p[34]; /* [s^2] */
 
     /* Checks, fast path, without a branch per element: the sum of every input element is
      * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
@@ -80,14 +87,14 @@ int nhm_rig_ctrl(
      * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
      * implies passing every check below; failing it, the checks below run one by one, in
      * order, and return the status of the first that fails. */
-    const real nhm_in = ((((((x + z[1]) + y1) + ((z[3] + y2) + z[5])) + (((p3 + p4) + p1) + ((p2 + r_d0) + r_d1))) +
-        ((((r[2] + r[3]) + r[4]) + ((QhatM + QhatS) + k1)) + (((k2 + d1) + d2) + ((A1 + A2) +
-        y01)))) + (((((y02 + rho) + Cd) + ((w + Cd1) + Ad1)) + (((Cd2 + Ad2) + ps) + ((xv_max + c01)
-        + c02))) + ((((LM + gQM) + sQM) + ((QmaxM + QlayM) + LS)) + (((gQS + sQS) + QmaxS) + ((QlayS
-        + dp_reg) + Fpre)))));
+    const real nhm_in = ((((((x + z[1]) + (y1 + z[3])) + ((y2 + z[5]) + p3)) + (((p4 + p1) + p2) + ((r_d0 + r_d1) +
+        r_d2))) + ((((r_d3 + r_d4) + (QhatM + QhatS)) + ((m + k1) + k2)) + (((d1 + d2) + A1) + ((A2
+        + y01) + y02)))) + (((((rho + Cd) + (w + Cd1)) + ((Ad1 + Cd2) + Ad2)) + (((ps + xv_max) +
+        c01) + ((c02 + LM) + gQM))) + ((((sQM + QmaxM) + (QlayM + LS)) + ((gQS + sQS) + QmaxS)) +
+        (((QlayS + dp_reg) + Fpre) + ((Tm + Tv) + Tv2)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), nhm_min2(d1, d2)),
-        nhm_min2(nhm_min2(A1, A2), y01)), nhm_min2(nhm_min2(nhm_min2(y02, rho), Cd),
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, d1)),
+        nhm_min2(nhm_min2(d2, A1), A2)), nhm_min2(nhm_min2(nhm_min2(y01, y02), nhm_min2(rho, Cd)),
         nhm_min2(nhm_min2(w, Cd1), Ad1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd2, Ad2),
         nhm_min2(ps, xv_max)), nhm_min2(nhm_min2(LM, QmaxM), QlayM)), nhm_min2(nhm_min2(nhm_min2(LS,
         QmaxS), QlayS), nhm_min2(nhm_min2(dp_reg, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
@@ -98,12 +105,13 @@ int nhm_rig_ctrl(
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
             !nhm_all_finite(dhat, 2) ||
-            !nhm_all_finite(p, 31)) {
+            !nhm_all_finite(p, 35)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
          * plausible-looking numbers or a division by zero; refused before anything is computed */
-        if (!(0 < k1) || /* k1 > 0 */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
             !(0 < k2) || /* k2 > 0 */
             !(0 < d1) || /* d1 > 0: the rig law moves the mass through the dampers: x' = (... + d1 y1' + d2 y2')/(d1 + d2) */
             !(0 < d2) || /* d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1 y1' + d2 y2')/(d1 + d2) */
@@ -185,31 +193,37 @@ int nhm_rig_ctrl(
     const real t36 = 1/(d1 + d2);
     const real t37 = k1*t36;
     const real t38 = k2*t36;
-    const real t40 = c01*d1/t10;
-    const real t41 = c02*t16;
+    const real t39 = c01*d1/t10;
+    const real t40 = c02*t16;
     const real t42 = d1*t26;
     const real t44 = d2*t31;
     const real t49 = 1/QlayM;
     const real t51 = 1/QlayS;
     const real t53 = -Fpre*(1/k2 + 1/k1);
-    const real t54 = -t41;
-    const real t55 = -t40;
-    const real t56 = -LM;
-    const real t57 = -t37;
-    const real t58 = -t38;
-    const real t59 = -t44;
-    const real t60 = -t42;
-    const real t61 = t18*t20;
-    const real t62 = t19*t22;
-    const real t63 = -t23;
-    const real t64 = -t24;
-    const real t65 = -LS;
-    const real t66 = -t22;
-    const real t67 = -t27;
-    const real t68 = -t32;
-    const real t69 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
-    const real t70 = -sQM;
-    const real t71 = -sQS;
+    const real t54 = -NHM_R(0.5)*(Tm*Tm);
+    const real t55 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t56 = -NHM_R(0.041666666666666664)*(Tm*Tm*Tm*Tm);
+    const real t57 = -t40;
+    const real t58 = -t39;
+    const real t59 = t36*(Tv*d1 + Tv*d2 + m);
+    const real t60 = t36*(Tv*m + Tv2*d1 + Tv2*d2);
+    const real t61 = Tv2*m*t36;
+    const real t62 = -LM;
+    const real t63 = -t37;
+    const real t64 = -t38;
+    const real t65 = -t44;
+    const real t66 = -t42;
+    const real t67 = t18*t20;
+    const real t68 = t19*t22;
+    const real t69 = -t23;
+    const real t70 = -t24;
+    const real t71 = -LS;
+    const real t72 = -t22;
+    const real t73 = -t27;
+    const real t74 = -t32;
+    const real t75 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
+    const real t76 = -sQM;
+    const real t77 = -sQS;
 
     /* common subexpressions */
     const real t1 = (p1*p1);
@@ -223,14 +237,14 @@ int nhm_rig_ctrl(
     const real t33 = t12 + t3;
     const real t34 = NHM_SQRT(NHM_SQRT(-2*p2*p4 + (p4*p4) + t33));
     const real t35 = 1/t34;
-    const real t39 = -r_d0 + x;
+    const real t41 = Tm*r_d1 - r_d0 + r_d2*t54 + r_d3*t55 + r_d4*t56 + x;
     const real t43 = 1/(t29*t8 + t29*t9);
     const real t45 = 1/(t14*t34 + t15*t34);
-    const real t46 = -QhatM + p1*t40 + p1*t42*t43 + p2*t45*t59 + p2*t54 + p3*t43*t60 + p3*t55 + p4*t41 + p4*t44*t45 + r_d1 + t37*x + t38*x + t39*t56 + t57*y1 + t58*y2;
-    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t67 + p3*t63 + p4*t35*t68 + p4*t64 + t25*t65 + t46*t66)/(t13*t61 + t13*t62);
-    const real t48 = t69*(t13*t19*t47 + t46)/t5;
-    const real t50 = QhatM*t70 + gQM*t39;
-    const real t52 = QhatS*t71 + gQS*t25;
+    const real t46 = -QhatM + p1*t39 + p1*t42*t43 + p2*t45*t65 + p2*t57 + p3*t43*t66 + p3*t58 + p4*t40 + p4*t44*t45 + r_d1 + r_d2*t59 + r_d3*t60 + r_d4*t61 + t37*x + t38*x + t41*t62 + t63*y1 + t64*y2;
+    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t73 + p3*t69 + p4*t35*t74 + p4*t70 + t25*t71 + t46*t72)/(t13*t67 + t13*t68);
+    const real t48 = t75*(t13*t19*t47 + t46)/t5;
+    const real t50 = QhatM*t76 + gQM*t41;
+    const real t52 = QhatS*t77 + gQS*t25;
 
     /* u: spool positions */
     const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t48) + t5*nhm_fmin(0, t48)/NHM_SQRT(NHM_SQRT(t28))));
@@ -241,7 +255,7 @@ int nhm_rig_ctrl(
     const real dQhatS = nhm_fmax(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(-QhatS + QmaxS))) + nhm_fmin(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(QhatS + QmaxS)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t39;
+    const real e1 = t41;
     const real e5 = t25;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
@@ -265,54 +279,60 @@ int nhm_rig_ctrl(
     return NHM_OK;
 }
 
-int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
+int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[35])
 {
-    const real k1 = p[0]; /* [N/m] */
-    const real k2 = p[1]; /* [N/m] */
-    const real d1 = p[2]; /* [N s/m] */
-    const real d2 = p[3]; /* [N s/m] */
-    const real A1 = p[4]; /* [m^2] */
-    const real A2 = p[5]; /* [m^2] */
-    const real y01 = p[6]; /* [m] */
-    const real y02 = p[7]; /* [m] */
-    const real rho = p[8]; /* [kg/m^3] */
-    const real Cd = p[9]; /* [1] */
-    const real w = p[10]; /* [m] */
-    const real Cd1 = p[11]; /* [1] */
-    const real Ad1 = p[12]; /* [m^2] */
-    const real Cd2 = p[13]; /* [1] */
-    const real Ad2 = p[14]; /* [m^2] */
-    const real ps = p[15]; /* [Pa] */
-    const real xv_max = p[16]; /* [m] */
-    const real c01 = p[17]; /* [m^3/(s Pa)] */
-    const real c02 = p[18]; /* [m^3/(s Pa)] */
-    const real LM = p[19]; /* [1/s] */
-    const real gQM = p[20]; /* [1/s^2] */
-    const real sQM = p[21]; /* [1/s] */
-    const real QmaxM = p[22]; /* [m/s] */
-    const real QlayM = p[23]; /* [m/s] */
-    const real LS = p[24]; /* [1/s] */
-    const real gQS = p[25]; /* [1/s^2] */
-    const real sQS = p[26]; /* [1/s] */
-    const real QmaxS = p[27]; /* [m/s] */
-    const real QlayS = p[28]; /* [m/s] */
-    const real dp_reg = p[29]; /* [Pa] */
-    const real Fpre = p[30]; /* [N] */
+    const real m = p[0]; /* [kg] */
+    const real k1 = p[1]; /* [N/m] */
+    const real k2 = p[2]; /* [N/m] */
+    const real d1 = p[3]; /* [N s/m] */
+    const real d2 = p[4]; /* [N s/m] */
+    const real A1 = p[5]; /* [m^2] */
+    const real A2 = p[6]; /* [m^2] */
+    const real y01 = p[7]; /* [m] */
+    const real y02 = p[8]; /* [m] */
+    const real rho = p[9]; /* [kg/m^3] */
+    const real Cd = p[10]; /* [1] */
+    const real w = p[11]; /* [m] */
+    const real Cd1 = p[12]; /* [1] */
+    const real Ad1 = p[13]; /* [m^2] */
+    const real Cd2 = p[14]; /* [1] */
+    const real Ad2 = p[15]; /* [m^2] */
+    const real ps = p[16]; /* [Pa] */
+    const real xv_max = p[17]; /* [m] */
+    const real c01 = p[18]; /* [m^3/(s Pa)] */
+    const real c02 = p[19]; /* [m^3/(s Pa)] */
+    const real LM = p[20]; /* [1/s] */
+    const real gQM = p[21]; /* [1/s^2] */
+    const real sQM = p[22]; /* [1/s] */
+    const real QmaxM = p[23]; /* [m/s] */
+    const real QlayM = p[24]; /* [m/s] */
+    const real LS = p[25]; /* [1/s] */
+    const real gQS = p[26]; /* [1/s^2] */
+    const real sQS = p[27]; /* [1/s] */
+    const real QmaxS = p[28]; /* [m/s] */
+    const real QlayS = p[29]; /* [m/s] */
+    const real dp_reg = p[30]; /* [Pa] */
+    const real Fpre = p[31]; /* [N] */
+    const real Tm = p[32]; /* [s] */
+    const real Tv = p[33]; /* [s] */
+    const real Tv2 = p[34]; /* [s^2] */
     int i;
     /* the checks of nhm_rig_ctrl on p, in its order: fast path, then one by one */
-    const real nhm_in = (((((k1 + k2) + (d1 + d2)) + ((A1 + A2) + (y01 + y02))) + (((rho + Cd) + (w + Cd1)) + ((Ad1
-        + Cd2) + (Ad2 + ps)))) + ((((xv_max + c01) + (c02 + LM)) + ((gQM + sQM) + (QmaxM + QlayM)))
-        + (((LS + gQS) + (sQS + QmaxS)) + ((QlayS + dp_reg) + Fpre))));
+    const real nhm_in = ((((((m + k1) + k2) + (d1 + d2)) + ((A1 + A2) + (y01 + y02))) + ((((rho + Cd) + w) + (Cd1 +
+        Ad1)) + ((Cd2 + Ad2) + (ps + xv_max)))) + (((((c01 + c02) + LM) + (gQM + sQM)) + ((QmaxM +
+        QlayM) + (LS + gQS))) + (((sQS + QmaxS) + (QlayS + dp_reg)) + ((Fpre + Tm) + (Tv + Tv2)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(k1, k2), d1), nhm_min2(nhm_min2(d2, A1), A2)),
-        nhm_min2(nhm_min2(nhm_min2(y01, y02), rho), nhm_min2(nhm_min2(Cd, w), Cd1))),
-        nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2), nhm_min2(nhm_min2(ps, xv_max), LM)),
-        nhm_min2(nhm_min2(nhm_min2(QmaxM, QlayM), LS), nhm_min2(nhm_min2(QmaxS, QlayS), dp_reg)))))
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(m, k1), nhm_min2(k2, d1)),
+        nhm_min2(nhm_min2(d2, A1), A2)), nhm_min2(nhm_min2(nhm_min2(y01, y02), rho),
+        nhm_min2(nhm_min2(Cd, w), Cd1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2),
+        nhm_min2(nhm_min2(ps, xv_max), LM)), nhm_min2(nhm_min2(nhm_min2(QmaxM, QlayM), LS),
+        nhm_min2(nhm_min2(QmaxS, QlayS), dp_reg)))))
         & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, c02), gQM), nhm_min2(nhm_min2(sQM, gQS), sQS)))))) {
-        if (!nhm_all_finite(p, 31)) {
+        if (!nhm_all_finite(p, 35)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
-        if (!(0 < k1) || /* k1 > 0 */
+        if (!(0 < m) || /* m > 0 */
+            !(0 < k1) || /* k1 > 0 */
             !(0 < k2) || /* k2 > 0 */
             !(0 < d1) || /* d1 > 0 */
             !(0 < d2) || /* d2 > 0 */
@@ -373,32 +393,38 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
     const real t36 = 1/(d1 + d2);
     const real t37 = k1*t36;
     const real t38 = k2*t36;
-    const real t40 = c01*d1/t10;
-    const real t41 = c02*t16;
+    const real t39 = c01*d1/t10;
+    const real t40 = c02*t16;
     const real t42 = d1*t26;
     const real t44 = d2*t31;
     const real t49 = 1/QlayM;
     const real t51 = 1/QlayS;
     const real t53 = -Fpre*(1/k2 + 1/k1);
-    const real t54 = -t41;
-    const real t55 = -t40;
-    const real t56 = -LM;
-    const real t57 = -t37;
-    const real t58 = -t38;
-    const real t59 = -t44;
-    const real t60 = -t42;
-    const real t61 = t18*t20;
-    const real t62 = t19*t22;
-    const real t63 = -t23;
-    const real t64 = -t24;
-    const real t65 = -LS;
-    const real t66 = -t22;
-    const real t67 = -t27;
-    const real t68 = -t32;
-    const real t69 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
-    const real t70 = -sQM;
-    const real t71 = -sQS;
-    for (i = 0; i < 31; ++i) {
+    const real t54 = -NHM_R(0.5)*(Tm*Tm);
+    const real t55 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t56 = -NHM_R(0.041666666666666664)*(Tm*Tm*Tm*Tm);
+    const real t57 = -t40;
+    const real t58 = -t39;
+    const real t59 = t36*(Tv*d1 + Tv*d2 + m);
+    const real t60 = t36*(Tv*m + Tv2*d1 + Tv2*d2);
+    const real t61 = Tv2*m*t36;
+    const real t62 = -LM;
+    const real t63 = -t37;
+    const real t64 = -t38;
+    const real t65 = -t44;
+    const real t66 = -t42;
+    const real t67 = t18*t20;
+    const real t68 = t19*t22;
+    const real t69 = -t23;
+    const real t70 = -t24;
+    const real t71 = -LS;
+    const real t72 = -t22;
+    const real t73 = -t27;
+    const real t74 = -t32;
+    const real t75 = (NHM_R(0.5))*t11*t6/(Cd*t7*w);
+    const real t76 = -sQM;
+    const real t77 = -sQS;
+    for (i = 0; i < 35; ++i) {
         h->p[i] = p[i];
     }
     h->c[0] = t0;
@@ -416,8 +442,8 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
     h->c[12] = t32;
     h->c[13] = t37;
     h->c[14] = t38;
-    h->c[15] = t40;
-    h->c[16] = t41;
+    h->c[15] = t39;
+    h->c[16] = t40;
     h->c[17] = t42;
     h->c[18] = t44;
     h->c[19] = t49;
@@ -441,6 +467,12 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31])
     h->c[37] = t69;
     h->c[38] = t70;
     h->c[39] = t71;
+    h->c[40] = t72;
+    h->c[41] = t73;
+    h->c[42] = t74;
+    h->c[43] = t75;
+    h->c[44] = t76;
+    h->c[45] = t77;
     return NHM_OK;
 }
 
@@ -458,14 +490,17 @@ int nhm_rig_ctrl_eval(
     const real p2 = z[9]; /* [Pa] */
     const real r_d0 = r[0]; /* [m] */
     const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
+    const real r_d4 = r[4]; /* [m/s^4] */
     const real QhatM = dhat[0]; /* [m/s] */
     const real QhatS = dhat[1]; /* [m/s] */
-    const real y01 = h->p[6]; /* [m] */
-    const real y02 = h->p[7]; /* [m] */
-    const real ps = h->p[15]; /* [Pa] */
+    const real y01 = h->p[7]; /* [m] */
+    const real y02 = h->p[8]; /* [m] */
+    const real ps = h->p[16]; /* [Pa] */
     /* the checks of nhm_rig_ctrl but those of p (done by nhm_rig_ctrl_hoist), in its order */
     const real nhm_in = (((((x + z[1]) + y1) + (z[3] + y2)) + ((z[5] + p3) + (p4 + p1))) + (((p2 + r_d0) + (r_d1 +
-        r[2])) + ((r[3] + r[4]) + (QhatM + QhatS))));
+        r_d2)) + ((r_d3 + r_d4) + (QhatM + QhatS))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(y01 - NHM_FABS(y1), y02 - NHM_FABS(y2)))
         & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
@@ -511,7 +546,11 @@ int nhm_rig_ctrl_eval(
     const real t33 = t12 + t3;
     const real t34 = NHM_SQRT(NHM_SQRT(-2*p2*p4 + (p4*p4) + t33));
     const real t35 = 1/t34;
-    const real t39 = -r_d0 + x;
+    const real Tm = h->p[32]; /* [s] */
+    const real t54 = h->c[22];
+    const real t55 = h->c[23];
+    const real t56 = h->c[24];
+    const real t41 = Tm*r_d1 - r_d0 + r_d2*t54 + r_d3*t55 + r_d4*t56 + x;
     const real t8 = h->c[4];
     const real t9 = h->c[5];
     const real t43 = 1/(t29*t8 + t29*t9);
@@ -520,57 +559,60 @@ int nhm_rig_ctrl_eval(
     const real t45 = 1/(t14*t34 + t15*t34);
     const real t37 = h->c[13];
     const real t38 = h->c[14];
-    const real t40 = h->c[15];
-    const real t41 = h->c[16];
+    const real t39 = h->c[15];
+    const real t40 = h->c[16];
     const real t42 = h->c[17];
     const real t44 = h->c[18];
-    const real t54 = h->c[22];
-    const real t55 = h->c[23];
-    const real t56 = h->c[24];
     const real t57 = h->c[25];
     const real t58 = h->c[26];
     const real t59 = h->c[27];
     const real t60 = h->c[28];
-    const real t46 = -QhatM + p1*t40 + p1*t42*t43 + p2*t45*t59 + p2*t54 + p3*t43*t60 + p3*t55 + p4*t41 + p4*t44*t45 + r_d1 + t37*x + t38*x + t39*t56 + t57*y1 + t58*y2;
-    const real t23 = h->c[9];
-    const real t24 = h->c[10];
-    const real t27 = h->c[11];
-    const real t32 = h->c[12];
     const real t61 = h->c[29];
     const real t62 = h->c[30];
     const real t63 = h->c[31];
     const real t64 = h->c[32];
     const real t65 = h->c[33];
     const real t66 = h->c[34];
+    const real t46 = -QhatM + p1*t39 + p1*t42*t43 + p2*t45*t65 + p2*t57 + p3*t43*t66 + p3*t58 + p4*t40 + p4*t44*t45 + r_d1 + r_d2*t59 + r_d3*t60 + r_d4*t61 + t37*x + t38*x + t41*t62 + t63*y1 + t64*y2;
+    const real t23 = h->c[9];
+    const real t24 = h->c[10];
+    const real t27 = h->c[11];
+    const real t32 = h->c[12];
     const real t67 = h->c[35];
     const real t68 = h->c[36];
-    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t67 + p3*t63 + p4*t35*t68 + p4*t64 + t25*t65 + t46*t66)/(t13*t61 + t13*t62);
-    const real t19 = h->c[8];
     const real t69 = h->c[37];
-    const real t48 = t69*(t13*t19*t47 + t46)/t5;
-    const real gQM = h->p[20]; /* [1/s^2] */
     const real t70 = h->c[38];
-    const real t50 = QhatM*t70 + gQM*t39;
-    const real gQS = h->p[25]; /* [1/s^2] */
     const real t71 = h->c[39];
-    const real t52 = QhatS*t71 + gQS*t25;
+    const real t72 = h->c[40];
+    const real t73 = h->c[41];
+    const real t74 = h->c[42];
+    const real t47 = (-QhatS + p1*t23 + p1*t27*t30 + p2*t24 + p2*t32*t35 + p3*t30*t73 + p3*t69 + p4*t35*t74 + p4*t70 + t25*t71 + t46*t72)/(t13*t67 + t13*t68);
+    const real t19 = h->c[8];
+    const real t75 = h->c[43];
+    const real t48 = t75*(t13*t19*t47 + t46)/t5;
+    const real gQM = h->p[21]; /* [1/s^2] */
+    const real t76 = h->c[44];
+    const real t50 = QhatM*t76 + gQM*t41;
+    const real gQS = h->p[26]; /* [1/s^2] */
+    const real t77 = h->c[45];
+    const real t52 = QhatS*t77 + gQS*t25;
 
     /* u: spool positions */
     const real t0 = h->c[0];
-    const real xv_max = h->p[16]; /* [m] */
+    const real xv_max = h->p[17]; /* [m] */
     const real u1 = nhm_fmax(t0, nhm_fmin(xv_max, nhm_fmax(0, t48) + t5*nhm_fmin(0, t48)/NHM_SQRT(NHM_SQRT(t28))));
     const real u2 = nhm_fmax(t0, nhm_fmin(xv_max, t13*nhm_fmin(0, t47)/NHM_SQRT(NHM_SQRT(t33)) + nhm_fmax(0, t47)));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real QmaxM = h->p[22]; /* [m/s] */
+    const real QmaxM = h->p[23]; /* [m/s] */
     const real t49 = h->c[19];
     const real dQhatM = nhm_fmax(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(-QhatM + QmaxM))) + nhm_fmin(0, t50)*nhm_fmin(1, nhm_fmax(0, t49*(QhatM + QmaxM)));
-    const real QmaxS = h->p[27]; /* [m/s] */
+    const real QmaxS = h->p[28]; /* [m/s] */
     const real t51 = h->c[20];
     const real dQhatS = nhm_fmax(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(-QhatS + QmaxS))) + nhm_fmin(0, t52)*nhm_fmin(1, nhm_fmax(0, t51*(QhatS + QmaxS)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t39;
+    const real e1 = t41;
     const real e5 = t25;
 
     /* defensive: outputs are written all together or not at all; the sum of those that

@@ -48,39 +48,43 @@ extern "C" {
 #define NHM_RIG_CTRL_DHAT_QhatM         0 /* [m/s] */
 #define NHM_RIG_CTRL_DHAT_QhatS         1 /* [m/s] */
 
-/* p[31]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_CTRL_P_SIZE 31
-#define NHM_RIG_CTRL_P_k1               0 /* [N/m] */
-#define NHM_RIG_CTRL_P_k2               1 /* [N/m] */
-#define NHM_RIG_CTRL_P_d1               2 /* [N s/m] */
-#define NHM_RIG_CTRL_P_d2               3 /* [N s/m] */
-#define NHM_RIG_CTRL_P_A1               4 /* [m^2] */
-#define NHM_RIG_CTRL_P_A2               5 /* [m^2] */
-#define NHM_RIG_CTRL_P_y01              6 /* [m] */
-#define NHM_RIG_CTRL_P_y02              7 /* [m] */
-#define NHM_RIG_CTRL_P_rho              8 /* [kg/m^3] */
-#define NHM_RIG_CTRL_P_Cd               9 /* [1] */
-#define NHM_RIG_CTRL_P_w               10 /* [m] */
-#define NHM_RIG_CTRL_P_Cd1             11 /* [1] */
-#define NHM_RIG_CTRL_P_Ad1             12 /* [m^2] */
-#define NHM_RIG_CTRL_P_Cd2             13 /* [1] */
-#define NHM_RIG_CTRL_P_Ad2             14 /* [m^2] */
-#define NHM_RIG_CTRL_P_ps              15 /* [Pa] */
-#define NHM_RIG_CTRL_P_xv_max          16 /* [m] */
-#define NHM_RIG_CTRL_P_c01             17 /* [m^3/(s Pa)] */
-#define NHM_RIG_CTRL_P_c02             18 /* [m^3/(s Pa)] */
-#define NHM_RIG_CTRL_P_LM              19 /* [1/s] */
-#define NHM_RIG_CTRL_P_gQM             20 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQM             21 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxM           22 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayM           23 /* [m/s] */
-#define NHM_RIG_CTRL_P_LS              24 /* [1/s] */
-#define NHM_RIG_CTRL_P_gQS             25 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQS             26 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxS           27 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayS           28 /* [m/s] */
-#define NHM_RIG_CTRL_P_dp_reg          29 /* [Pa] */
-#define NHM_RIG_CTRL_P_Fpre            30 /* [N] */
+/* p[35]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_CTRL_P_SIZE 35
+#define NHM_RIG_CTRL_P_m                0 /* [kg] */
+#define NHM_RIG_CTRL_P_k1               1 /* [N/m] */
+#define NHM_RIG_CTRL_P_k2               2 /* [N/m] */
+#define NHM_RIG_CTRL_P_d1               3 /* [N s/m] */
+#define NHM_RIG_CTRL_P_d2               4 /* [N s/m] */
+#define NHM_RIG_CTRL_P_A1               5 /* [m^2] */
+#define NHM_RIG_CTRL_P_A2               6 /* [m^2] */
+#define NHM_RIG_CTRL_P_y01              7 /* [m] */
+#define NHM_RIG_CTRL_P_y02              8 /* [m] */
+#define NHM_RIG_CTRL_P_rho              9 /* [kg/m^3] */
+#define NHM_RIG_CTRL_P_Cd              10 /* [1] */
+#define NHM_RIG_CTRL_P_w               11 /* [m] */
+#define NHM_RIG_CTRL_P_Cd1             12 /* [1] */
+#define NHM_RIG_CTRL_P_Ad1             13 /* [m^2] */
+#define NHM_RIG_CTRL_P_Cd2             14 /* [1] */
+#define NHM_RIG_CTRL_P_Ad2             15 /* [m^2] */
+#define NHM_RIG_CTRL_P_ps              16 /* [Pa] */
+#define NHM_RIG_CTRL_P_xv_max          17 /* [m] */
+#define NHM_RIG_CTRL_P_c01             18 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_c02             19 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_LM              20 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQM             21 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQM             22 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxM           23 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayM           24 /* [m/s] */
+#define NHM_RIG_CTRL_P_LS              25 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQS             26 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQS             27 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxS           28 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayS           29 /* [m/s] */
+#define NHM_RIG_CTRL_P_dp_reg          30 /* [Pa] */
+#define NHM_RIG_CTRL_P_Fpre            31 /* [N] */
+#define NHM_RIG_CTRL_P_Tm              32 /* [s] */
+#define NHM_RIG_CTRL_P_Tv              33 /* [s] */
+#define NHM_RIG_CTRL_P_Tv2             34 /* [s^2] */
 
 /* u[2]: spool positions */
 #define NHM_RIG_CTRL_U_SIZE 2
@@ -104,37 +108,41 @@ extern "C" {
  * that includes this one. */
 #define NHM_RIG_CTRL_P_DEFAULT \
     { \
-        1000.0, /* 0 k1 [N/m] */ \
-        1000.0, /* 1 k2 [N/m] */ \
-        1000.0, /* 2 d1 [N s/m] */ \
-        1000.0, /* 3 d2 [N s/m] */ \
-        0.00145, /* 4 A1 [m^2] */ \
-        0.00145, /* 5 A2 [m^2] */ \
-        0.1, /* 6 y01 [m] */ \
-        0.1, /* 7 y02 [m] */ \
-        900.0, /* 8 rho [kg/m^3] */ \
-        0.65, /* 9 Cd [1] */ \
-        0.007, /* 10 w [m] */ \
-        0.65, /* 11 Cd1 [1] */ \
-        5e-07, /* 12 Ad1 [m^2] */ \
-        0.65, /* 13 Cd2 [1] */ \
-        5e-07, /* 14 Ad2 [m^2] */ \
-        8000000.0, /* 15 ps [Pa] */ \
-        0.001, /* 16 xv_max [m] */ \
-        1e-11, /* 17 c01 [m^3/(s Pa)] */ \
-        1e-11, /* 18 c02 [m^3/(s Pa)] */ \
-        46.672142042058596, /* 19 LM [1/s] */ \
-        544.5722106985233, /* 20 gQM [1/s^2] */ \
-        0.01, /* 21 sQM [1/s] */ \
-        0.05, /* 22 QmaxM [m/s] */ \
-        0.005, /* 23 QlayM [m/s] */ \
-        46.672142042058596, /* 24 LS [1/s] */ \
-        544.5722106985233, /* 25 gQS [1/s^2] */ \
-        0.01, /* 26 sQS [1/s] */ \
-        0.05, /* 27 QmaxS [m/s] */ \
-        0.005, /* 28 QlayS [m/s] */ \
-        100000.0, /* 29 dp_reg [Pa] */ \
-        47.0, /* 30 Fpre [N] */ \
+        10.0, /* 0 m [kg] */ \
+        1000.0, /* 1 k1 [N/m] */ \
+        1000.0, /* 2 k2 [N/m] */ \
+        1000.0, /* 3 d1 [N s/m] */ \
+        1000.0, /* 4 d2 [N s/m] */ \
+        0.00145, /* 5 A1 [m^2] */ \
+        0.00145, /* 6 A2 [m^2] */ \
+        0.1, /* 7 y01 [m] */ \
+        0.1, /* 8 y02 [m] */ \
+        900.0, /* 9 rho [kg/m^3] */ \
+        0.65, /* 10 Cd [1] */ \
+        0.007, /* 11 w [m] */ \
+        0.65, /* 12 Cd1 [1] */ \
+        5e-07, /* 13 Ad1 [m^2] */ \
+        0.65, /* 14 Cd2 [1] */ \
+        5e-07, /* 15 Ad2 [m^2] */ \
+        8000000.0, /* 16 ps [Pa] */ \
+        0.001, /* 17 xv_max [m] */ \
+        1e-11, /* 18 c01 [m^3/(s Pa)] */ \
+        1e-11, /* 19 c02 [m^3/(s Pa)] */ \
+        46.672142042058596, /* 20 LM [1/s] */ \
+        544.5722106985233, /* 21 gQM [1/s^2] */ \
+        0.01, /* 22 sQM [1/s] */ \
+        0.05, /* 23 QmaxM [m/s] */ \
+        0.005, /* 24 QlayM [m/s] */ \
+        46.672142042058596, /* 25 LS [1/s] */ \
+        544.5722106985233, /* 26 gQS [1/s^2] */ \
+        0.01, /* 27 sQS [1/s] */ \
+        0.05, /* 28 QmaxS [m/s] */ \
+        0.005, /* 29 QlayS [m/s] */ \
+        100000.0, /* 30 dp_reg [Pa] */ \
+        47.0, /* 31 Fpre [N] */ \
+        0.001, /* 32 Tm [s] */ \
+        0.0032852115041081685, /* 33 Tv [s] */ \
+        5.475464488082904e-06, /* 34 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
@@ -151,10 +159,10 @@ extern "C" {
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
- *     k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0, rho > 0,
- *     Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0, c01 >= 0,
- *     c02 >= 0, LM > 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0, gQS >= 0,
- *     sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0
+ *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0,
+ *     rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0,
+ *     c01 >= 0, c02 >= 0, LM > 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0,
+ *     gQS >= 0, sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0
  *     (d1 > 0, d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1
  *     y1' + d2 y2')/(d1 + d2));
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
@@ -168,7 +176,7 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_ctrl(
-    const real z[10], const real r[5], const real dhat[2], const real p[31],
+    const real z[10], const real r[5], const real dhat[2], const real p[35],
     real u[2], real dhat_dot[2], real e[2]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
@@ -178,13 +186,13 @@ int nhm_rig_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_ctrl() returns for the other inputs. */
-#define NHM_RIG_CTRL_HOISTED_SIZE      40 /* constants the per-call part reads */
+#define NHM_RIG_CTRL_HOISTED_SIZE      46 /* constants the per-call part reads */
 typedef struct {
-    real p[31]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
-    real c[40]; /* the parameter-only subexpressions (at least one member: C99) */
+    real p[35]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
+    real c[46]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_ctrl_hoisted;
 
-int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[31]);
+int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[35]);
 
 int nhm_rig_ctrl_eval(
     const nhm_rig_ctrl_hoisted *h,

@@ -12,16 +12,16 @@
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 197 operations (sympy count_ops) before cse, 86 after, 56 of them
+ * 255 operations (sympy count_ops) before cse, 93 after, 64 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: no (56 operations per call
- * grouped, 56 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (66 operations per call
+ * grouped, 64 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
 
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[1], const real p[16],
+    const real x[4], const real r[4], const real dhat[1], const real p[19],
     real u[1], real dhat_dot[1], real e[1])
 {
     /* x: measured state */
@@ -32,6 +32,8 @@ int nhm_rig_reduced_ctrl(
     /* r: reference and its time derivatives r, r', ..., r^(n) */
     const real r_d0 = r[0]; /* [m] */
     const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
 
     /* dhat: adaptive flow biases as piston velocities, signed, projected */
     const real Qhat1 = dhat[0]; /* [m/s] */
@@ -53,6 +55,9 @@ int nhm_rig_reduced_ctrl(
     const real Qmax1 = p[13]; /* [m/s] */
     const real Qlay1 = p[14]; /* [m/s] */
     const real dp_reg = p[15]; /* [Pa] */
+    const real Tm = p[16]; /* [s] */
+    const real Tv = p[17]; /* [s] */
+    const real Tv2 = p[18]; /* [s^2] */
 
     /* Checks, fast path, without a branch per element: the sum of every input element is
      * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
@@ -60,9 +65,9 @@ int nhm_rig_reduced_ctrl(
      * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
      * implies passing every check below; failing it, the checks below run one by one, in
      * order, and return the status of the first that fails. */
-    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + r[2])) + (((r[3] + Qhat1) + A1) + ((y01 +
-        rho) + Cd))) + ((((w + Cd1) + Ad1) + ((ps + xv_max) + c01)) + (((L1 + gQ1) + sQ1) + ((Qmax1
-        + Qlay1) + dp_reg))));
+    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + r_d2)) + (((r_d3 + Qhat1) + (A1 + y01)) +
+        ((rho + Cd) + w))) + ((((Cd1 + Ad1) + (ps + xv_max)) + ((c01 + L1) + gQ1)) + (((sQ1 + Qmax1)
+        + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
         Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
@@ -73,7 +78,7 @@ int nhm_rig_reduced_ctrl(
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 1) ||
-            !nhm_all_finite(p, 16)) {
+            !nhm_all_finite(p, 19)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
@@ -112,36 +117,37 @@ int nhm_rig_reduced_ctrl(
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
-    const real t9 = 1/Qlay1;
-    const real t11 = (dp_reg*dp_reg);
-    const real t12 = (ps*ps);
-    const real t13 = -ps;
-    const real t14 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t15 = -L1;
-    const real t16 = c01*t5;
-    const real t17 = -c01*t5;
-    const real t18 = Ad1*Cd1*t0*t1*t5;
-    const real t19 = -Ad1*Cd1*t0*t1*t5;
-    const real t20 = -sQ1;
-    const real t21 = -xv_max;
+    const real t6 = c01*t5;
+    const real t10 = 1/Qlay1;
+    const real t12 = (dp_reg*dp_reg);
+    const real t13 = (ps*ps);
+    const real t14 = -ps;
+    const real t15 = -NHM_R(0.5)*(Tm*Tm);
+    const real t16 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t17 = Ad1*Cd1*t0*t1*t5;
+    const real t18 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t19 = -L1;
+    const real t20 = -t6;
+    const real t21 = -sQ1;
+    const real t22 = -xv_max;
 
     /* common subexpressions */
     const real t2 = 2*p1;
-    const real t3 = (p1*p1) + t11;
-    const real t4 = NHM_SQRT(NHM_SQRT(t12 + t13*t2 + t3));
-    const real t6 = -r_d0 + y1;
-    const real t7 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real t8 = t14*(-Qhat1 + p1*t16 + p1*t18*t7 + p3*t17 + p3*t19*t7 + r_d1 + t15*t6)/t4;
-    const real t10 = Qhat1*t20 + gQ1*t6;
+    const real t3 = (p1*p1) + t12;
+    const real t4 = NHM_SQRT(NHM_SQRT(t13 + t14*t2 + t3));
+    const real t7 = Tm*r_d1 - r_d0 + r_d2*t15 + r_d3*t16 + y1;
+    const real t8 = t17/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real t9 = t18*(-Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t6 + p1*t8 + p3*t20 - p3*t8 + r_d1 + t19*t7)/t4;
+    const real t11 = Qhat1*t21 + gQ1*t7;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, nhm_fmax(0, t8) + t4*nhm_fmin(0, t8)/NHM_SQRT(NHM_SQRT(t3))));
+    const real u1 = nhm_fmax(t22, nhm_fmin(xv_max, nhm_fmax(0, t9) + t4*nhm_fmin(0, t9)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(-Qhat1 + Qmax1))) + nhm_fmin(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(Qhat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t6;
+    const real e1 = t7;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not
@@ -158,7 +164,7 @@ int nhm_rig_reduced_ctrl(
     return NHM_OK;
 }
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16])
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19])
 {
     const real A1 = p[0]; /* [m^2] */
     const real y01 = p[1]; /* [m] */
@@ -176,16 +182,17 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]
     const real Qmax1 = p[13]; /* [m/s] */
     const real Qlay1 = p[14]; /* [m/s] */
     const real dp_reg = p[15]; /* [Pa] */
+    const real Tm = p[16]; /* [s] */
     int i;
     /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
-    const real nhm_in = ((((A1 + y01) + (rho + Cd)) + ((w + Cd1) + (Ad1 + ps))) + (((xv_max + c01) + (L1 + gQ1)) +
-        ((sQ1 + Qmax1) + (Qlay1 + dp_reg))));
+    const real nhm_in = (((((A1 + y01) + rho) + (Cd + w)) + (((Cd1 + Ad1) + ps) + (xv_max + c01))) + ((((L1 + gQ1) +
+        sQ1) + (Qmax1 + Qlay1)) + ((dp_reg + Tm) + (p[17] + p[18]))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
         Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), L1), nhm_min2(nhm_min2(Qmax1, Qlay1),
         dp_reg))))
         & (int)(0 <= nhm_min2(nhm_min2(c01, gQ1), sQ1))))) {
-        if (!nhm_all_finite(p, 16)) {
+        if (!nhm_all_finite(p, 19)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(0 < A1) || /* A1 > 0 */
@@ -210,23 +217,24 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
-    const real t9 = 1/Qlay1;
-    const real t11 = (dp_reg*dp_reg);
-    const real t12 = (ps*ps);
-    const real t13 = -ps;
-    const real t14 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t15 = -L1;
-    const real t16 = c01*t5;
-    const real t17 = -c01*t5;
-    const real t18 = Ad1*Cd1*t0*t1*t5;
-    const real t19 = -Ad1*Cd1*t0*t1*t5;
-    const real t20 = -sQ1;
-    const real t21 = -xv_max;
-    for (i = 0; i < 16; ++i) {
+    const real t6 = c01*t5;
+    const real t10 = 1/Qlay1;
+    const real t12 = (dp_reg*dp_reg);
+    const real t13 = (ps*ps);
+    const real t14 = -ps;
+    const real t15 = -NHM_R(0.5)*(Tm*Tm);
+    const real t16 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t17 = Ad1*Cd1*t0*t1*t5;
+    const real t18 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t19 = -L1;
+    const real t20 = -t6;
+    const real t21 = -sQ1;
+    const real t22 = -xv_max;
+    for (i = 0; i < 19; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t9;
-    h->c[1] = t11;
+    h->c[0] = t6;
+    h->c[1] = t10;
     h->c[2] = t12;
     h->c[3] = t13;
     h->c[4] = t14;
@@ -237,6 +245,7 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]
     h->c[9] = t19;
     h->c[10] = t20;
     h->c[11] = t21;
+    h->c[12] = t22;
     return NHM_OK;
 }
 
@@ -250,11 +259,13 @@ int nhm_rig_reduced_ctrl_eval(
     const real p1 = x[3]; /* [Pa] */
     const real r_d0 = r[0]; /* [m] */
     const real r_d1 = r[1]; /* [m/s^1] */
+    const real r_d2 = r[2]; /* [m/s^2] */
+    const real r_d3 = r[3]; /* [m/s^3] */
     const real Qhat1 = dhat[0]; /* [m/s] */
     const real y01 = h->p[1]; /* [m] */
     const real ps = h->p[7]; /* [Pa] */
     /* the checks of nhm_rig_reduced_ctrl but those of p (done by nhm_rig_reduced_ctrl_hoist), in its order */
-    const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r[2]) + (r[3] + Qhat1)));
+    const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r_d2) + (r_d3 + Qhat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < y01 - NHM_FABS(y1))
         & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
@@ -276,36 +287,40 @@ int nhm_rig_reduced_ctrl_eval(
 
     /* common subexpressions (each hoisted value read where first used) */
     const real t2 = 2*p1;
-    const real t11 = h->c[1];
-    const real t3 = (p1*p1) + t11;
     const real t12 = h->c[2];
+    const real t3 = (p1*p1) + t12;
     const real t13 = h->c[3];
-    const real t4 = NHM_SQRT(NHM_SQRT(t12 + t13*t2 + t3));
-    const real t6 = -r_d0 + y1;
-    const real t7 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
     const real t14 = h->c[4];
+    const real t4 = NHM_SQRT(NHM_SQRT(t13 + t14*t2 + t3));
+    const real Tm = h->p[16]; /* [s] */
     const real t15 = h->c[5];
     const real t16 = h->c[6];
+    const real t7 = Tm*r_d1 - r_d0 + r_d2*t15 + r_d3*t16 + y1;
     const real t17 = h->c[7];
+    const real t8 = t17/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real Tv = h->p[17]; /* [s] */
+    const real Tv2 = h->p[18]; /* [s^2] */
     const real t18 = h->c[8];
     const real t19 = h->c[9];
-    const real t8 = t14*(-Qhat1 + p1*t16 + p1*t18*t7 + p3*t17 + p3*t19*t7 + r_d1 + t15*t6)/t4;
-    const real gQ1 = h->p[11]; /* [1/s^2] */
     const real t20 = h->c[10];
-    const real t10 = Qhat1*t20 + gQ1*t6;
+    const real t6 = h->c[0];
+    const real t9 = t18*(-Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t6 + p1*t8 + p3*t20 - p3*t8 + r_d1 + t19*t7)/t4;
+    const real gQ1 = h->p[11]; /* [1/s^2] */
+    const real t21 = h->c[11];
+    const real t11 = Qhat1*t21 + gQ1*t7;
 
     /* u: spool positions */
-    const real t21 = h->c[11];
+    const real t22 = h->c[12];
     const real xv_max = h->p[8]; /* [m] */
-    const real u1 = nhm_fmax(t21, nhm_fmin(xv_max, nhm_fmax(0, t8) + t4*nhm_fmin(0, t8)/NHM_SQRT(NHM_SQRT(t3))));
+    const real u1 = nhm_fmax(t22, nhm_fmin(xv_max, nhm_fmax(0, t9) + t4*nhm_fmin(0, t9)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real Qmax1 = h->p[13]; /* [m/s] */
-    const real t9 = h->c[0];
-    const real dQhat1 = nhm_fmax(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(-Qhat1 + Qmax1))) + nhm_fmin(0, t10)*nhm_fmin(1, nhm_fmax(0, t9*(Qhat1 + Qmax1)));
+    const real t10 = h->c[1];
+    const real dQhat1 = nhm_fmax(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(-Qhat1 + Qmax1))) + nhm_fmin(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(Qhat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t6;
+    const real e1 = t7;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not

@@ -40,8 +40,8 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_DHAT_SIZE 1
 #define NHM_RIG_REDUCED_CTRL_DHAT_Qhat1  0 /* [m/s] */
 
-/* p[16]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_REDUCED_CTRL_P_SIZE 16
+/* p[19]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_REDUCED_CTRL_P_SIZE 19
 #define NHM_RIG_REDUCED_CTRL_P_A1       0 /* [m^2] */
 #define NHM_RIG_REDUCED_CTRL_P_y01      1 /* [m] */
 #define NHM_RIG_REDUCED_CTRL_P_rho      2 /* [kg/m^3] */
@@ -58,6 +58,9 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_P_Qmax1   13 /* [m/s] */
 #define NHM_RIG_REDUCED_CTRL_P_Qlay1   14 /* [m/s] */
 #define NHM_RIG_REDUCED_CTRL_P_dp_reg  15 /* [Pa] */
+#define NHM_RIG_REDUCED_CTRL_P_Tm      16 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv      17 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv2     18 /* [s^2] */
 
 /* u[1]: spool positions */
 #define NHM_RIG_REDUCED_CTRL_U_SIZE 1
@@ -94,6 +97,9 @@ extern "C" {
         0.05, /* 13 Qmax1 [m/s] */ \
         0.005, /* 14 Qlay1 [m/s] */ \
         100000.0, /* 15 dp_reg [Pa] */ \
+        0.001, /* 16 Tm [s] */ \
+        0.0032852115041081685, /* 17 Tv [s] */ \
+        5.475464488082904e-06, /* 18 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
@@ -120,7 +126,7 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[1], const real p[16],
+    const real x[4], const real r[4], const real dhat[1], const real p[19],
     real u[1], real dhat_dot[1], real e[1]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
@@ -130,13 +136,13 @@ int nhm_rig_reduced_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_reduced_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
-#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 12 /* constants the per-call part reads */
+#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 13 /* constants the per-call part reads */
 typedef struct {
-    real p[16]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
-    real c[12]; /* the parameter-only subexpressions (at least one member: C99) */
+    real p[19]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
+    real c[13]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[16]);
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19]);
 
 int nhm_rig_reduced_ctrl_eval(
     const nhm_rig_reduced_ctrl_hoisted *h,

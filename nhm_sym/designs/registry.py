@@ -222,7 +222,7 @@ register(DesignEntry(
     "y1", "nhm_rig_reduced_ctrl", None, _ours("reduced", ours_specs.rig_ctrl_spec), None,
     ours_rig.GAINS_REDUCED, ours_specs.ERROR_UNITS_RIG_REDUCED,
     estimate_units={"Qhat1": "m/s"}, estimate_bounds={"Qhat1": "Qmax1"}, signed_estimates=True,
-    gain_rule={"L1": "L", "gQ1": "g"},
+    gain_rule={"L1": "L", "gQ1": "g", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2"},
 ))  # fmt: skip
 register(DesignEntry(
     "ours_rig", "ours_rig", ours_rig.ours_rig_design, ("full_lugre", "full"), "x",
@@ -230,5 +230,6 @@ register(DesignEntry(
     ours_rig.GAINS_FULL, ours_specs.ERROR_UNITS_RIG_FULL,
     estimate_units={"QhatM": "m/s", "QhatS": "m/s"},
     estimate_bounds={"QhatM": "QmaxM", "QhatS": "QmaxS"}, signed_estimates=True, preload="Fpre",
-    gain_rule={"LM": "L", "gQM": "g", "LS": "L", "gQS": "g", "mass": "yes"},
+    gain_rule={"LM": "L", "gQM": "g", "LS": "L", "gQS": "g", "Tm": "Tm", "Tv": "Tv",
+               "Tv2": "Tv2", "mass": "yes"},
 ))  # fmt: skip

@@ -31,9 +31,21 @@ which the flow gain reads from the sensors.
   (set to the preload's, as :mod:`.full`), with the mass quasi-static behind its dampers
   too: ``x' = (k1 (y1 - x) + k2 (y2 - x) + d1 y1' + d2 y2') / (d1 + d2)``, solved from the
   plant's mass row with ``x'' = 0``.
+
+The lags the loop is kept below are known, so the reference is led past them
+(:func:`lead_reference`, the coefficients from :func:`nhm_sym.rig_gains.reference_lead`):
+the error is taken against the reference as old as the measurement, and the velocity the
+law asks is the reference's velocity led through the inverse of what lies between the
+command and the output: the hold and the valve (``Tv``, ``Tv2``) and, for the complete
+system, the mass behind its dampers (the ``x''`` the quasi-static mass leaves out,
+``1 + s m/(d1 + d2)``). Within a valve mode the law is affine in that velocity, so leading
+it leads the spool command by the same operator: the command is the valve's inverse of the
+spool the reference asks.
 """
 
 from __future__ import annotations
+
+import dataclasses
 
 import sympy as sp
 
@@ -54,6 +66,8 @@ __all__ = [
     "GF",
     "GR",
     "full_rig_field",
+    "lead_reference",
+    "mass_lag",
     "ours_rig_design",
     "ours_rig_reduced_design",
     "ours_rig_valve_step_design",
@@ -70,6 +84,15 @@ def _rule(mass: bool) -> dict[str, float]:
     return rig_gains(RIG, Parameters(), mass=mass)
 
 
+def _lead() -> dict[str, Gain]:
+    g = _rule(False)
+    return {
+        "Tm": Gain(g["Tm"], "s", "gain rule: the measurement's age, delay / rate"),
+        "Tv": Gain(g["Tv"], "s", "gain rule: lead past the valve and the hold, first order"),
+        "Tv2": Gain(g["Tv2"], "s^2", "gain rule: lead past the valve and the hold, second order"),
+    }
+
+
 def _common(prefix: str, mass: bool) -> dict[str, Gain]:
     g = _rule(mass)
     return {
@@ -84,14 +107,14 @@ def _common(prefix: str, mass: bool) -> dict[str, Gain]:
 DP_REG = Gain(1e5, "Pa", "pressure roots' slopes bounded below 1 bar: 5x the rig's pressure noise")
 
 
-GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG}
+GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG} | _lead()
 """Constants of ``ours_rig_reduced``, each with its reason (README, 'Our rig designs')."""
 
 GAINS_FULL: dict[str, Gain] = _common("M", mass=True) | _common("S", mass=True) | {
     "dp_reg": DP_REG,
     "Fpre": Gain(preload_force(Parameters()), "N",
                  "internal preload, as the full design's: squeeze set point 94 mm"),
-}  # fmt: skip
+} | _lead()  # fmt: skip
 """Constants of ``ours_rig``: motion (``M``) and squeeze (``S``) loops, the preload."""
 
 GR = gain_symbols(GAINS_REDUCED)
@@ -153,6 +176,27 @@ def full_rig_field() -> dict[sp.Symbol, sp.Expr]:
     return {x: mass, sym("sigma"): piston[v1] - piston[v2]}
 
 
+def lead_reference(d: Design, ref: tuple[sp.Symbol, ...], G: dict[str, sp.Symbol],
+                   lag: sp.Expr = sp.S.Zero) -> Design:  # fmt: skip
+    """``d`` with the reference shifted to where the rig's signals are (see the module).
+
+    In everything: ``r0 -> r(t - Tm)``, the reference as old as the measurement, by its
+    Taylor series through the last derivative in ``ref``. In the law alone, the velocity
+    it asks: ``r1 -> P(d/dt) r1`` with ``P(s) = (1 + Tv s + Tv2 s^2)(1 + lag s)`` (``lag``
+    the output's own first-order lag behind the pistons, s), truncated at the last
+    derivative in ``ref``. With ``Tm = Tv = Tv2 = lag = 0`` it is ``d``.
+    """
+    n = len(ref) - 1
+    age = G["Tm"]
+    old = sum((-age) ** k / sp.factorial(k) * ref[k] for k in range(n + 1))
+    s = sp.Symbol("s")
+    poly = sp.Poly(sp.expand((1 + G["Tv"] * s + G["Tv2"] * s**2) * (1 + lag * s)), s)
+    led = sum(poly.coeff_monomial(s**k) * ref[1 + k] for k in range(n))
+    law = tuple(u.xreplace({ref[0]: old, ref[1]: led}) for u in d.law)
+    shifted = d.substitute({ref[0]: old})
+    return dataclasses.replace(shifted, law=law)
+
+
 def _bias(name: str, suffix: str, G: dict[str, sp.Symbol]) -> Robust:
     # the gradient law is w e phi / q with w = 1, phi = 1: q = 1/gQ makes it Qhat' = gQ e
     return bias(name, 1 / G[f"gQ{suffix}"], sp.S.One, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
@@ -174,6 +218,7 @@ def ours_rig_reduced_design(saturated: bool = True) -> Design:
         reference=tuple(sym(f"r{i}") for i in range(4)),
     )
     d = derive("ours_rig_reduced", [chain], (U[0],), modes=VALVE_MODES[:1])
+    d = lead_reference(d, chain.reference, GR)
     return saturate(d, P["xv_max"]) if saturated else d
 
 
@@ -209,7 +254,13 @@ def ours_rig_design(saturated: bool = True) -> Design:
     rep: dict[sp.Basic, sp.Basic] = {sigma: y1 - y2, sq_ref[0]: squeeze_setpoint(),
                                      sq_ref[1]: sp.S.Zero}  # fmt: skip
     d = d.substitute(rep)
+    d = lead_reference(d, ref, GF, mass_lag())
     return saturate(d, P["xv_max"]) if saturated else d
+
+
+def mass_lag() -> sp.Expr:
+    """s, ``m/(d1 + d2)``: the mass behind its dampers, the lag the quasi-static mass drops."""
+    return P["m"] / (P["d1"] + P["d2"])
 
 
 VALVE_STEP_GAINS: dict[str, Gain] = {

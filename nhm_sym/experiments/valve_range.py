@@ -1,0 +1,378 @@
+"""The rig designs over the valve range (issue 26): slow valves, PLC rates, fieldbus delay.
+
+The range is a box: valve bandwidth 10-150 Hz (damping 0.5-0.9), sample rate 250 Hz-5 kHz,
+1-5 samples of delay. A *corner* here is one point of it (valve, damping, rate, delay), one
+reference (a step through the reference filter, or a sine) and one plant case (Coulomb
+friction and leakage off nominal); :func:`run_corner` runs a design there on the rig's
+sensors (the ``rig`` preset's noise and resolution, no velocity sensor), the gain rule
+applied to the corner as every run applies it, and :func:`corner_metrics` reads the
+issue's targets off the run:
+
+- steps: peak ``|y - r|`` <= :data:`PEAK_ERROR`, 2 % settling within :data:`SETTLING`,
+  final error (mean over the last :data:`~.rig_targets.FINAL_WINDOW`) <= 10 um;
+- sines: RMS ``|y - r|`` over the last :data:`SINE_WINDOW` <= :data:`SINE_RMS_ERROR`;
+- both: spool jitter <= 10 um, every chamber inside (1 bar, ps - 1 bar), no limit cycle.
+
+On a step the jitter and the limit cycle are the rig targets' own (:func:`~.metrics.rig_metrics`).
+On a sine the spool and the error move with the reference by design, periodically; what the
+targets read there is what does not repeat from one period to the next: the difference of
+each signal and itself one period earlier, over the last second, divided by ``sqrt(2)``
+(the difference of two independent draws of a noise has twice its variance). The spool's
+jitter is that difference's RMS sample step and standard deviation; a limit cycle is one
+in the error's difference (a cycle locked to the reference's period is its forced response,
+which the RMS error target measures).
+
+The linear targets (gain margin >= :data:`GAIN_MARGIN`, phase margin >= :data:`PHASE_MARGIN`)
+are read by :func:`corner_margins` off the sampled loop linearised at the hold
+(:mod:`nhm_sym.analysis`) with the gains the rule gives at that point, as a run takes them.
+
+Only the public simulation API is used (:func:`nhm_sym.sim.simulate`, compiled).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from .. import sim
+from ..analysis.linear import hold_point, linearise, margins, spectral_radius
+from ..analysis.loopmap import Sampling, build
+from ..errors import ParameterError
+from ..params import Parameters
+from ..rig_gains import RigLimits
+from ..signals import ReferenceSignal, SineSignal, StepSignal
+from ..sim.ruled import limited_gains
+from ..sim.scenario import SCENARIOS
+from . import oscillation
+from .metrics import LIMIT_CYCLE_THRESHOLD, SETTLING_BAND, rig_metrics
+from .rig_targets import FINAL_WINDOW, RIG_FINAL_ERROR, RIG_JITTER, RIG_PEAK_ERROR, final_error_mean
+from .runs import output_of
+from .targets import PRESSURE_CLEARANCE
+
+__all__ = [
+    "CASES",
+    "CORNER_DELAYS",
+    "CORNER_RATES",
+    "CORNER_VALVES",
+    "Corner",
+    "GAIN_MARGIN",
+    "LinearCorner",
+    "PHASE_MARGIN",
+    "corner_margins",
+    "CornerMetrics",
+    "PEAK_ERROR",
+    "REFERENCES",
+    "SETTLING",
+    "SINE_RMS_ERROR",
+    "SINE_WINDOW",
+    "T_END",
+    "checks",
+    "corner_metrics",
+    "corners",
+    "markdown",
+    "measure",
+    "run_corner",
+]
+
+PEAK_ERROR = RIG_PEAK_ERROR
+"""m, issue 26 (as issue 12): the largest ``|y - r|`` of a step run."""
+SETTLING = 0.6
+"""s, issue 26: a step settles into its 2 % band within 0.6 s (reference filter as it is)."""
+SINE_RMS_ERROR = 50e-6
+"""m, issue 26: RMS ``|y - r|`` of a sine run over its last :data:`SINE_WINDOW`."""
+SINE_WINDOW = 2.0
+"""s, issue 26: the sine's error is read over its last 2 s (the start's transient left out)."""
+T_END = 3.0
+"""s, every corner's run: the step's targets run (issue 12), and the sine's 2 s window after
+one second of start."""
+
+GAIN_MARGIN = 2.0
+"""issue 26: every loop's gain margin at the hold, at every point of the range."""
+PHASE_MARGIN = 30.0
+"""deg, issue 26: every loop's phase margin at the hold, at every point of the range."""
+
+CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
+"""Hz: the range's two ends and a proportional valve between (the issue's measured 20 Hz
+and the grid's lowest 60 Hz lie between them)."""
+CORNER_RATES: tuple[float, ...] = (250.0, 1000.0, 5000.0)
+"""Hz: a PLC's task, the rig preset's, the grid's fastest."""
+CORNER_DELAYS: tuple[int, ...] = (1, 5)
+"""samples: the rig preset's and the range's most."""
+
+REFERENCES: dict[str, ReferenceSignal] = {
+    "step 10 mm": StepSignal(amplitude=0.01, rate=20.0),
+    "sine 5 mm 2 Hz": SineSignal(amplitude=0.005, frequency=2.0),
+}
+"""The references of the corner table: the rig targets' step, the issue's fastest sine."""
+
+CASES: dict[str, tuple[float, float]] = {
+    "target": (0.2, 0.1),
+    "low friction": (-0.2, 0.5),
+}
+"""Plant cases (Coulomb friction, leakage off nominal): the rig targets' case, and the
+robust grid's corner with the least friction and the most leakage, where the reduced
+design's chamber sagged lowest."""
+
+
+@dataclass(frozen=True)
+class Corner:
+    """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
+    reference of :data:`REFERENCES` and a plant case of :data:`CASES`."""
+
+    valve: float
+    rate: float
+    delay: int
+    reference: str
+    case: str = "target"
+    damping: float = 0.7
+
+    def __post_init__(self) -> None:
+        for name in ("valve", "rate", "damping"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"corner: {name} = {v!r} must be a finite number > 0")
+        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
+            raise ParameterError(f"corner: delay = {self.delay!r} must be an integer >= 0")
+        if self.reference not in REFERENCES:
+            raise ParameterError(
+                f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
+            )
+        if self.case not in CASES:
+            raise ParameterError(f"corner: case = {self.case!r}; known: {list(CASES)}")
+
+    @property
+    def is_step(self) -> bool:
+        """Whether the reference is a step (else a sine)."""
+        return isinstance(REFERENCES[self.reference], StepSignal)
+
+
+def corners(
+    valves: Sequence[float] = CORNER_VALVES,
+    rates: Sequence[float] = CORNER_RATES,
+    delays: Sequence[int] = CORNER_DELAYS,
+    references: Sequence[str] = tuple(REFERENCES),
+    cases: Sequence[str] = ("target",),
+    damping: float = 0.7,
+) -> list[Corner]:
+    """Every combination, valve slowest first."""
+    return [
+        Corner(v, r, d, ref, c, damping)
+        for v, r, d, ref, c in itertools.product(valves, rates, delays, references, cases)
+    ]
+
+
+@dataclass(frozen=True)
+class CornerMetrics:
+    """What one run at one corner did, SI units (m, s, Pa).
+
+    ``peak_error``, ``settling``, ``final_error``: steps (NaN on a sine); ``rms_error``:
+    sines (NaN on a step). ``settling`` is ``inf`` if the output never stayed in the band.
+    """
+
+    design: str
+    corner: Corner
+    peak_error: float
+    settling: float
+    final_error: float
+    rms_error: float
+    jitter_step: float
+    jitter_std: float
+    min_pressure: float
+    peak_pressure: float
+    limit_cycle: bool
+    completed: bool
+
+
+def run_corner(
+    design: str, corner: Corner, params: Parameters | None = None
+) -> sim.SimulationResult:
+    """``design`` on its first plant at ``corner``: the rig preset's sensors at the corner's
+    rate, delay and valve, the command limited to the stroke, ``T_END`` s, compiled."""
+    params = params or Parameters()
+    if design not in sim.designs():
+        raise ParameterError(
+            f"valve range: unknown design {design!r}; known: {list(sim.designs())}"
+        )
+    scenario = replace(
+        SCENARIOS["rig"], t_end=T_END, spool_limit=params.xv_max, progress=False,
+        control_rate=corner.rate, delay=corner.delay, valve_bandwidth=corner.valve,
+        valve_damping=corner.damping,
+    )  # fmt: skip
+    friction, leakage = CASES[corner.case]
+    return sim.simulate(sim.designs()[design].plants[0], design, REFERENCES[corner.reference],
+                        scenario, friction=friction, leakage=leakage, params=params,
+                        compiled=True)  # fmt: skip
+
+
+def _uniform_head(result: sim.SimulationResult) -> int:
+    t = result.t
+    dt = t[1] - t[0]
+    bad = np.nonzero(np.abs(np.diff(t) - dt) > oscillation.UNIFORM_REL * dt)[0]
+    return len(t) if len(bad) == 0 else int(bad[0]) + 1
+
+
+def _sine_oscillation(
+    result: sim.SimulationResult, output: str, frequency: float, rate: float
+) -> tuple[float, float, bool]:
+    """Spool jitter (RMS step, std) and limit cycle of what does not repeat period to period."""
+    n = _uniform_head(result)
+    period = rate / frequency
+    lag = round(period)
+    if abs(period - lag) > 1e-9 * period:
+        raise ParameterError(f"valve range: a sine of {frequency:g} Hz is not a whole number of "
+                             f"samples at {rate:g} Hz")  # fmt: skip
+    window = round(oscillation.WINDOW * rate)
+    if n < window + lag + 1:
+        raise ParameterError(f"valve range: the run holds {n} samples; its sine needs "
+                             f"{window + lag + 1}")  # fmt: skip
+    t = result.t[:n]
+    states = result.names["states"]
+    spools: list[str] = [s for s in ("xv1", "xv2") if s in states]
+    spools = spools or list(result.names["inputs"])
+
+    def repeat(x: np.ndarray) -> np.ndarray:
+        # the last window + one sample of x less x one period earlier, per sqrt(2)
+        x = x[:n]
+        return np.asarray((x[n - window - 1 :] - x[n - window - 1 - lag : n - lag]) / math.sqrt(2))
+
+    worst_step, worst_std = 0.0, 0.0
+    for s in spools:
+        d = repeat(result[s])
+        worst_step = max(worst_step, float(np.sqrt(np.mean(np.diff(d) ** 2))))
+        worst_std = max(worst_std, float(np.std(d[1:])))
+    err = repeat(result[output] - result["r_d0"])[1:]
+    cycle = oscillation.limit_cycle(t[n - window :], err, LIMIT_CYCLE_THRESHOLD)
+    return worst_step, worst_std, cycle.present
+
+
+def corner_metrics(
+    design: str, corner: Corner, result: sim.SimulationResult, params: Parameters | None = None
+) -> CornerMetrics:
+    """The targets' figures of one run at ``corner`` (see the module's docstring)."""
+    params = params or Parameters()
+    out = output_of(design)
+    ref = REFERENCES[corner.reference]
+    pressures = [n for n, u in zip(result.names["states"], result.units["states"], strict=True)
+                 if u == "Pa"]  # fmt: skip
+    p = np.vstack([result[n] for n in pressures])
+    err = result[out] - result["r_d0"]
+    nan = math.nan
+    if not result.completed:
+        return CornerMetrics(design, corner, math.inf, math.inf, math.inf, math.inf, nan, nan,
+                             float(np.min(p)), float(np.max(p)), False, False)  # fmt: skip
+    if isinstance(ref, StepSignal):
+        rm = rig_metrics(result, out, ref, params)
+        target = ref.initial + ref.amplitude
+        outside = np.nonzero(np.abs(result[out] - target) > SETTLING_BAND * abs(ref.amplitude))[0]
+        settling = (float(result.t[outside[-1] + 1]) if len(outside) else 0.0) if (
+            not len(outside) or outside[-1] < len(result.t) - 1) else math.inf  # fmt: skip
+        return CornerMetrics(
+            design, corner, float(np.max(np.abs(err))), settling,
+            final_error_mean(result, out, FINAL_WINDOW), nan, rm.jitter_step, rm.jitter_std,
+            float(np.min(p)), float(np.max(p)), rm.limit_cycle, True,
+        )  # fmt: skip
+    assert isinstance(ref, SineSignal)
+    keep = result.t >= result.t[-1] - SINE_WINDOW * (1 + 1e-9)
+    rms = float(np.sqrt(np.mean(err[keep] ** 2)))
+    jstep, jstd, cycle = _sine_oscillation(result, out, ref.frequency, corner.rate)
+    return CornerMetrics(design, corner, nan, nan, nan, rms, jstep, jstd, float(np.min(p)),
+                         float(np.max(p)), cycle, True)  # fmt: skip
+
+
+def checks(m: CornerMetrics, params: Parameters | None = None) -> dict[str, bool]:
+    """Each target of the issue for one corner's run (only those its reference has)."""
+    ps = (params or Parameters()).ps
+    out = {
+        "jitter": m.completed and m.jitter_step <= RIG_JITTER and m.jitter_std <= RIG_JITTER,
+        "pressures": m.completed and PRESSURE_CLEARANCE < m.min_pressure
+        and m.peak_pressure < ps - PRESSURE_CLEARANCE,
+        "no limit cycle": m.completed and not m.limit_cycle,
+    }  # fmt: skip
+    if m.corner.is_step:
+        out |= {
+            "peak error": m.peak_error <= PEAK_ERROR,
+            "settling": m.settling <= SETTLING,
+            "final error": m.final_error <= RIG_FINAL_ERROR,
+        }
+    else:
+        out["rms error"] = m.rms_error <= SINE_RMS_ERROR
+    return out
+
+
+def measure(
+    designs: Iterable[str], points: Iterable[Corner], params: Parameters | None = None
+) -> list[CornerMetrics]:
+    """:func:`corner_metrics` of every design at every corner (designs outermost)."""
+    pts = list(points)
+    return [corner_metrics(d, c, run_corner(d, c, params), params) for d in designs for c in pts]
+
+
+def _cell(m: CornerMetrics) -> str:
+    def f(v: float, scale: float, unit: str) -> str:
+        return f"{v * scale:.3g} {unit}" if math.isfinite(v) else "inf"
+
+    ok = checks(m)
+    bad = [k for k, v in ok.items() if not v]
+    if m.corner.is_step:
+        head = (f"peak {f(m.peak_error, 1e3, 'mm')}, settle {f(m.settling, 1, 's')}, "
+                f"final {f(m.final_error, 1e6, 'um')}")  # fmt: skip
+    else:
+        head = f"rms {f(m.rms_error, 1e6, 'um')}"
+    tail = (f"jitter {m.jitter_step * 1e6:.2g}/{m.jitter_std * 1e6:.2g} um, "
+            f"p {m.min_pressure / 1e5:.2f}..{m.peak_pressure / 1e5:.1f} bar"
+            + (", limit cycle" if m.limit_cycle else ""))  # fmt: skip
+    verdict = "all met" if not bad else "MISSES " + ", ".join(bad)
+    return f"{head}; {tail}; {verdict}"
+
+
+def markdown(rows: Sequence[CornerMetrics]) -> str:
+    """One line per design and corner: every target's figure and which are missed."""
+    lines = ["| design | valve Hz (zeta) | rate Hz | delay | reference | case | figures |",
+             "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for m in rows:
+        c = m.corner
+        lines.append(f"| {m.design} | {c.valve:g} ({c.damping:g}) | {c.rate:g} | {c.delay} | "
+                     f"{c.reference} | {c.case} | {_cell(m)} |")  # fmt: skip
+    return "\n".join(lines) + "\n"
+
+
+@dataclass(frozen=True)
+class LinearCorner:
+    """The sampled loop at the hold of one point of the range: spectral radius, the least
+    gain margin and phase margin (deg) over the loops, the rule's loop gain there (1/s)."""
+
+    design: str
+    valve: float
+    damping: float
+    rate: float
+    delay: int
+    radius: float
+    gain_margin: float
+    phase_margin: float
+    loop_gain: float
+
+    @property
+    def met(self) -> bool:
+        """Stable with both margins."""
+        return (self.radius < 1.0 and self.gain_margin >= GAIN_MARGIN
+                and self.phase_margin >= PHASE_MARGIN)  # fmt: skip
+
+
+def corner_margins(design: str, valve: float, damping: float, rate: float, delay: int,
+                   params: Parameters | None = None) -> LinearCorner:  # fmt: skip
+    """:class:`LinearCorner` of ``design`` at a point of the range, the rule's gains applied
+    (velocities by backward difference, as on the rig; the law does not read them)."""
+    params = params or Parameters()
+    info = sim.designs()[design]
+    gains = limited_gains(info, RigLimits(rate, delay, valve, damping), params, None) or {}
+    sampling = Sampling(rate, delay, valve, damping, velocity_sensors=False)
+    lin = linearise(loop := build(design, sampling, gains=gains), hold_point(loop))
+    ms = margins(lin)
+    gain_key = next(k for k, v in info.gain_rule.items() if v == "L")
+    return LinearCorner(design, valve, damping, rate, delay, spectral_radius(lin),
+                        min(m.gain for m in ms), min(m.phase for m in ms),
+                        float(gains[gain_key]))  # fmt: skip
