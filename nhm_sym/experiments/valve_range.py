@@ -57,6 +57,7 @@ __all__ = [
     "CASES",
     "CORNER_DELAYS",
     "CORNER_RATES",
+    "CORNER_REFERENCES",
     "CORNER_VALVES",
     "Corner",
     "GAIN_MARGIN",
@@ -106,8 +107,13 @@ CORNER_DELAYS: tuple[int, ...] = (1, 5)
 REFERENCES: dict[str, ReferenceSignal] = {
     "step 10 mm": StepSignal(amplitude=0.01, rate=20.0),
     "sine 5 mm 2 Hz": SineSignal(amplitude=0.005, frequency=2.0),
+    "step 1 mm": StepSignal(amplitude=0.001, rate=20.0),
+    "step 30 mm": StepSignal(amplitude=0.03, rate=20.0),
 }
-"""The references of the corner table: the rig targets' step, the issue's fastest sine."""
+"""The references: the rig targets' step, the issue's fastest sine, and the ends of the
+issue's step range (1-30 mm), all through today's reference filter (20 rad/s)."""
+CORNER_REFERENCES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz")
+"""The references of the corner table (the step range's ends are spot checks)."""
 
 CASES: dict[str, tuple[float, float]] = {
     "target": (0.2, 0.1),
@@ -154,7 +160,7 @@ def corners(
     valves: Sequence[float] = CORNER_VALVES,
     rates: Sequence[float] = CORNER_RATES,
     delays: Sequence[int] = CORNER_DELAYS,
-    references: Sequence[str] = tuple(REFERENCES),
+    references: Sequence[str] = CORNER_REFERENCES,
     cases: Sequence[str] = ("target",),
     damping: float = 0.7,
 ) -> list[Corner]:
@@ -216,13 +222,14 @@ def _uniform_head(result: sim.SimulationResult) -> int:
 
 
 def _sine_oscillation(
-    result: sim.SimulationResult, output: str, frequency: float, rate: float
+    result: sim.SimulationResult, output: str, frequency: float
 ) -> tuple[float, float, bool]:
     """Spool jitter (RMS step, std) and limit cycle of what does not repeat period to period."""
     n = _uniform_head(result)
+    rate = 1.0 / float(result.t[1] - result.t[0])
     period = rate / frequency
     lag = round(period)
-    if abs(period - lag) > 1e-9 * period:
+    if abs(period - lag) > 1e-6 * period:
         raise ParameterError(f"valve range: a sine of {frequency:g} Hz is not a whole number of "
                              f"samples at {rate:g} Hz")  # fmt: skip
     window = round(oscillation.WINDOW * rate)
@@ -278,7 +285,7 @@ def corner_metrics(
     assert isinstance(ref, SineSignal)
     keep = result.t >= result.t[-1] - SINE_WINDOW * (1 + 1e-9)
     rms = float(np.sqrt(np.mean(err[keep] ** 2)))
-    jstep, jstd, cycle = _sine_oscillation(result, out, ref.frequency, corner.rate)
+    jstep, jstd, cycle = _sine_oscillation(result, out, ref.frequency)
     return CornerMetrics(design, corner, nan, nan, nan, rms, jstep, jstd, float(np.min(p)),
                          float(np.max(p)), cycle, True)  # fmt: skip
 
