@@ -28,11 +28,12 @@ their inverse, ``(1 + 2 zeta_v s/omega_v + s^2/omega_v^2)(1 + h s + h^2 s^2/2)``
 order, ``r1 -> r1 + T_v r2 + T_v2 r3``. Neither changes the loop: the feedback still sees
 the whole dead time, which is why the bandwidth above still counts the valve.
 
-At the range's limits (valve 10-150 Hz, 250 Hz-5 kHz, 1-5 samples): the dead time is
-longest at a 10 Hz valve, 250 Hz and 5 samples (44 ms, ``L`` = 4.5 1/s: the loop rejects
-disturbances only, the tracking is the lead's); at a 150 Hz valve and 5 kHz the oil column
-binds (``omega_h/20``); an instantaneous valve or a continuous controller drops its terms
-from the dead time and from the lead (``T_v = T_v2 = T_m = 0`` in the ideal loop).
+At the range's limits (valve 10-150 Hz of damping 0.5-0.9, 250 Hz-5 kHz, 1-5 samples): the
+dead time is longest at a 10 Hz valve of damping 0.9, 250 Hz and 5 samples (51 ms, ``L`` =
+3.9 1/s: the loop rejects disturbances only, the tracking is the lead's); at a 150 Hz valve
+and 5 kHz the oil column binds (``omega_h/20``), and for the complete system the mass
+(50 1/s) wherever the dead time is below 4 ms; an instantaneous valve or a continuous controller drops
+its terms from the dead time and from the lead (``T_v = T_v2 = T_m = 0`` in the ideal loop).
 
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.
