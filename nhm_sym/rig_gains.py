@@ -32,8 +32,9 @@ At the range's limits (valve 10-150 Hz of damping 0.5-0.9, 250 Hz-5 kHz, 1-5 sam
 dead time is longest at a 10 Hz valve of damping 0.9, 250 Hz and 5 samples (51 ms, ``L`` =
 3.9 1/s: the loop rejects disturbances only, the tracking is the lead's); at a 150 Hz valve
 and 5 kHz the oil column binds (``omega_h/20``), and for the complete system the mass
-(50 1/s) wherever the dead time is below 4 ms; an instantaneous valve or a continuous controller drops
-its terms from the dead time and from the lead (``T_v = T_v2 = T_m = 0`` in the ideal loop).
+(50 1/s) wherever the dead time is below 4 ms; an instantaneous valve or a continuous
+controller drops its terms from the dead time and from the lead (``T_v = T_v2 = T_m = 0``
+in the ideal loop).
 
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.

@@ -118,3 +118,18 @@ def test_margins_at_the_rig_preset_are_the_analysis_of_the_emitted_law() -> None
     assert got.gain_margin == pytest.approx(min(m.gain for m in ms), rel=1e-9)
     assert got.phase_margin == pytest.approx(min(m.phase for m in ms), rel=1e-9)
     assert got.met
+
+
+@pytest.mark.parametrize("design", ["ours_rig_reduced", "ours_rig"])
+@pytest.mark.parametrize(
+    ("valve", "damping", "rate", "delay"),
+    [(10.0, 0.9, 250.0, 5), (10.0, 0.5, 5000.0, 1), (20.0, 0.5, 5000.0, 1),
+     (150.0, 0.5, 5000.0, 3), (150.0, 0.5, 500.0, 1)],
+)  # fmt: skip
+def test_the_rule_keeps_the_margins_at_the_ends_of_the_range(
+    design: str, valve: float, damping: float, rate: float, delay: int
+) -> None:
+    """The slowest point, and where docs/valve_range.md found the least margins."""
+    m = vr.corner_margins(design, valve, damping, rate, delay)
+    assert m.radius < 1.0
+    assert m.gain_margin >= vr.GAIN_MARGIN and m.phase_margin >= vr.PHASE_MARGIN
