@@ -40,21 +40,36 @@ def _design(full: bool, saturated: bool) -> Design:
     return rig.ours_rig_design(saturated) if full else rig.ours_rig_reduced_design(saturated)
 
 
-def _params(G: dict[str, sp.Symbol], gains: dict) -> dict[sp.Symbol, float]:
+LEAD_GAINS = ("Tm", "Tv", "Tv2")
+"""The reference's shift past the rig's lags (tests/test_rig_lead.py): zero on the design
+model, whose identities are those of the lag-free loop."""
+
+
+def _params(G: dict[str, sp.Symbol], gains: dict, lead: bool = False) -> dict[sp.Symbol, float]:
+    """Table II, the nominal values and ``gains``; the lead gains zero unless ``lead``."""
     par = Parameters()
     out: dict[sp.Symbol, float] = {s: par.value(s.name) for s in P.values()}
     out |= {s: par.value(s.name) for s in NOMINAL.values()}
-    out |= {G[k]: g.value for k, g in gains.items()}
+    out |= {G[k]: g.value if lead or k not in LEAD_GAINS else 0.0 for k, g in gains.items()}
     return out
 
 
-def _points(rng: np.random.Generator, full: bool) -> list[dict[sp.Symbol, float]]:
-    """Inside the domain: pistons within +-50 mm, pressures within (5, 75) bar."""
+def _points(
+    rng: np.random.Generator, full: bool, lead: bool = False
+) -> list[dict[sp.Symbol, float]]:
+    """Inside the domain: pistons within +-50 mm, pressures within (5, 75) bar. ``lead``:
+    the reference's higher derivatives too, of the size a 20 rad/s filter gives a 10 mm
+    step (else zero: the design model's identities are those of the lag-free loop, and
+    the complete design's lead past its mass is a plant constant, not a gain)."""
     pts = []
     for _ in range(N_POINTS):
         pt = {y1: rng.uniform(-0.05, 0.05), p1: rng.uniform(5e5, 7.5e6),
               p3: rng.uniform(5e5, 7.5e6), r[0]: rng.uniform(-0.02, 0.02),
               r[1]: rng.uniform(-0.1, 0.1), sym("Qhat1"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+        pt |= {r[2]: 0.0, r[3]: 0.0, r[4]: 0.0}
+        if lead:
+            pt |= {r[2]: rng.uniform(-1.0, 1.0), r[3]: rng.uniform(-20.0, 20.0),
+                   r[4]: rng.uniform(-400.0, 400.0)}  # fmt: skip
         if full:
             pt |= {x: rng.uniform(-0.05, 0.05), y2: rng.uniform(-0.1, 0.0),
                    p2: rng.uniform(5e5, 7.5e6), p4: rng.uniform(5e5, 7.5e6),
@@ -140,26 +155,30 @@ def test_error_system_on_the_design_model(which: str) -> None:
 
 
 def test_target_is_the_loop_with_the_estimate() -> None:
-    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias)."""
+    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias), the
+    error against the reference as old as the measurement, ``r(t - Tm)`` to third order."""
     d = rig.ours_rig_reduced_design(saturated=False)
-    e = y1 - r[0]
+    age = rig.GR["Tm"]
+    e = y1 - (r[0] - age * r[1] + age**2 / 2 * r[2] - age**3 / 6 * r[3])
     assert sp.expand(d.chains[0].last_target - (-rig.GR["L1"] * e - sym("Qhat1"))) == 0
 
 
 @pytest.mark.parametrize("which", ["reduced", "full"])
 def test_lyapunov_identity(which: str) -> None:
-    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model, the estimate
-    inside its projection's interior, no uncertainty left (``Qbar`` = 0)."""
+    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model with the
+    design's own adaptation laws, the estimate inside its projection's interior, no
+    uncertainty left (``Qbar`` = 0)."""
     full = which == "full"
-    d = _design(full, False)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
+    # the lag-free loop's identity: the measurement's age zero before differentiating
+    d = _design(full, False).substitute({G[k]: sp.S.Zero for k in LEAD_GAINS})
     field = rig.full_rig_field() if full else rig.reduced_rig_field()
     law = {u: ex for u, ex in zip(d.inputs, d.law, strict=True)}
     suffixes = ("M", "S") if full else ("1",)
-    raw = {}
-    for c, s in zip(d.chains, suffixes, strict=True):
-        est = sym(f"Qhat{s}")
-        raw[est] = G[f"gQ{s}"] * c.errors[0] - G[f"sQ{s}"] * est
+    # the design's own adaptation laws (projected; the points keep the estimates inside,
+    # where the projection passes the raw law; test_rig_independent_field checks the layer)
+    raw = dict(d.adaptation)
+    assert set(raw) == {sym(f"Qhat{s}") for s in suffixes}
     V = sp.Add(*(c.lyapunov for c in d.chains)).xreplace({c.spec.steps[0].robust.bound: 0
                                                           for c in d.chains})  # fmt: skip
     states = {s: f.xreplace(law) for s, f in field.items() if s != sym("sigma")}
@@ -180,7 +199,8 @@ def test_lyapunov_identity(which: str) -> None:
 @pytest.mark.parametrize(("which", "fn"), [("reduced", "nhm_rig_reduced_ctrl"),
                                            ("full", "nhm_rig_ctrl")])  # fmt: skip
 def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
-    """The emitted CasADi law against the lambdified (saturated) sympy law, both modes."""
+    """Every emitted output (``u``, ``dhat_dot``, ``e``) against the lambdified (saturated)
+    sympy design, both modes."""
     full = which == "full"
     d = _design(full, True)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
@@ -189,15 +209,22 @@ def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     states = nhm_plant().states if full else reduced_plant().states
     refs = info.inputs[1].size
     est = d.estimates
-    values = _params(G, gains)
+    values = _params(G, gains, lead=True)
     pv = sim.param_vector(info, Parameters())
-    lam = sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in d.law], "numpy")
-    for pt in _points(np.random.default_rng(3), full):
+    # every output: the law, the design's own adaptation laws (estimate order), its errors
+    errors = [ex for _, ex in d.errors]
+    assert tuple(n for n, _ in d.errors) == tuple(info.output("e").elements)
+    outputs = (list(d.law), [d.adaptation[s] for s in est], errors)
+    lam = [sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in exprs], "numpy")
+           for exprs in outputs]  # fmt: skip
+    for pt in _points(np.random.default_rng(3), full, lead=True):
         xs = [pt.get(s, 0.0) for s in states]
         rs = [pt.get(s, 0.0) for s in r[:refs]]
         es = [pt[s] for s in est]
-        got = np.array(f(xs, rs, es, pv)[0]).ravel()
-        np.testing.assert_allclose(got, lam(xs, rs, es), rtol=LAW_RTOL, atol=1e-18)
+        for k, (port, want) in enumerate(zip(("u", "dhat_dot", "e"), lam, strict=True)):
+            got = np.array(f(xs, rs, es, pv)[k]).ravel()
+            np.testing.assert_allclose(got, np.array(want(xs, rs, es), dtype=float).ravel(),
+                                       rtol=LAW_RTOL, atol=1e-18, err_msg=port)  # fmt: skip
 
 
 # ----------------------------------------------------------------- the rig targets (issue 12)

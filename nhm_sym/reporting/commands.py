@@ -398,8 +398,9 @@ def cmd_campaign(args: argparse.Namespace) -> int:
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
-    """Run ``demo``: generate, simulate the paper's case, write its figures, say where, and
-    print the summary table of the paper's design and ours under ``ideal`` and ``rig``.
+    """Run ``demo``: generate, simulate the paper's case, write its figures into
+    ``build/demo/`` (no tracked file), say where, and print the summary table of the
+    paper's design and ours under ``ideal`` and ``rig``.
 
     Parameters
     ----------
@@ -417,7 +418,10 @@ def cmd_demo(args: argparse.Namespace) -> int:
     print("demo: the paper's design on the reduced LuGre plant, 10 mm step, three cases:")
     for r in results:
         print(importlib.import_module("nhm_sym.reporting.simulate").describe(r))
-    paths = load("figures")(pathlib.Path("figures"), results)
+    # Into build/ (ignored by git), not figures/: the committed figures are regenerated on
+    # purpose (make figures); a CSV's last digits differ from one CPU or libm to another, so
+    # a demo writing them would leave a fresh clone dirty after its first command.
+    paths = load("figures")(pathlib.Path("build") / "demo", results)
     print("demo: figures and CSVs written:")
     _print_paths(paths)
     print(importlib.import_module("nhm_sym.experiments.rig_effects").demo_summary())
