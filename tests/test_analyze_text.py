@@ -8,9 +8,9 @@ import re
 
 import numpy as np
 import pytest
-from nhm_sym.analysis.report import ON_CIRCLE, analyze_hold, analyze_report, resolve_sampling
 
 from nhm_sym.analysis.linear import UNIT_CIRCLE_TOL, margins
+from nhm_sym.reporting.analysis import ON_CIRCLE, analyze_hold, analyze_report, resolve_sampling
 
 DESIGN, RATE = "ours", 2000.0
 """Our full design at 2 kHz: a loop with more distinct poles than the default count, and a

@@ -28,7 +28,6 @@ from nhm_sym.experiments import distributions as dist
 from nhm_sym.experiments.metrics import rig_metrics
 from nhm_sym.experiments.runs import STEP, output_of
 from nhm_sym.params import Parameters
-from nhm_sym.sim import compiled_sampled
 
 SHORT = 0.2
 """s per run: 200 samples of the rig's 1 kHz loop, the step a third of its way; every
@@ -66,9 +65,9 @@ def recomputed(design: str, inputs: Mapping[str, float], t_end: float) -> dict[s
     actual = replace(Parameters(), **recorded)
     scenario = replace(sim.SCENARIOS["rig"], t_end=t_end, spool_limit=Parameters().xv_max,
                        progress=False, seed=int(inputs["noise_seed"]),
-                       interval=cp.RIG_INTERVAL)  # fmt: skip
+                       interval_integrator=cp.RIG_INTERVAL)  # fmt: skip
     plant = sim.designs()[design].plants[0]
-    r = compiled_sampled.simulate(plant, design, STEP, scenario, actual=actual)
+    r = sim.simulate(plant, design, STEP, scenario, actual=actual, backend="sampled-compiled")
     m = rig_metrics(r, output_of(design), STEP)
     row = {**asdict(m.step), **{k: v for k, v in asdict(m).items() if k != "step"}}
     return {k: math.nan if v is None else v for k, v in row.items()}

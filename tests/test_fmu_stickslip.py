@@ -1,7 +1,7 @@
 """Stick-slip in the Coulomb plants' FMUs (issue 28), against the simulator's sliding mode.
 
 The reference is independent of the FMU's C glue: ``nhm_sym.sim`` runs the same plant open
-loop with its own stepper and its own stick-slip treatment (``nhm_sym.sim.stickslip``, in
+loop with its own stepper and its own stick-slip treatment (``nhm_sym.sim.continuous.stickslip``, in
 Python), one run per communication step with the spool held, as the FMU sees it.
 """
 
@@ -79,7 +79,7 @@ def _reference_zoh(name: str, x0: np.ndarray, spools: np.ndarray) -> np.ndarray:
     states, roles, _, _, _ = _plant(name)
     velocities = [i for i, r in enumerate(roles) if r == "velocity"]
     xs = [x0]
-    sc = sim.Scenario(COMM_STEP, sample_time=COMM_STEP, progress=False, rtol=RTOL)
+    sc = sim.Scenario(COMM_STEP, output_step=COMM_STEP, progress=False, rtol=RTOL)
     for k in range(spools.shape[1] - 1):
         x = xs[-1].copy()
         x[velocities] = np.where(np.abs(x[velocities]) <= AT_REST, 0.0, x[velocities])
@@ -144,7 +144,7 @@ def test_model_exchange_sticks_and_slips_as_the_simulator(
     if "v2" in states:
         x0[states.index("v2")] = -v1
     spool = u0 + offset
-    sc = sim.Scenario(T_END, sample_time=COMM_STEP, progress=False, rtol=RTOL)
+    sc = sim.Scenario(T_END, output_step=COMM_STEP, progress=False, rtol=RTOL)
     run = sim.simulate(SIM_NAME[name], None, scenario=sc, x0=list(x0), spool=list(spool))
     assert run.stop_reason is None and run.stats.switches >= 1
     ref = np.array([run[n] for n in states])

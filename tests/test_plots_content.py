@@ -20,10 +20,11 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from nhm_sym import sim
 from nhm_sym.experiments.campaign import target_checks
 from nhm_sym.experiments.campaign_table import WORST
+from nhm_sym.experiments.paper_cases import run_paper_cases
 from nhm_sym.params import Parameters
 from nhm_sym.plots.campaign import PLOT_DISPLAY, judged_limits, metrics_figure
 from nhm_sym.plots.paper import REFERENCE_WIDTH, fig_position
-from nhm_sym.plots.result import POSITION_ROLES
+from nhm_sym.plots.result import POSITION_ROLES, plot_result
 from nhm_sym.signals import StepSignal
 
 SHORT = 0.05
@@ -64,7 +65,7 @@ def test_result_plot_has_positions_pressures_errors_inputs(
     which: str, request: pytest.FixtureRequest
 ) -> None:
     r: sim.SimulationResult = request.getfixturevalue(which)
-    fig = r.plot()
+    fig = plot_result(r)
     roles = _roles(r)
     units = dict(zip(r.names["states"], r.units["states"], strict=True))
     positions = [n for n in r.names["states"] if roles[n] in POSITION_ROLES]
@@ -97,17 +98,17 @@ def test_result_plot_has_positions_pressures_errors_inputs(
 def test_result_plot_title_names_design_plant_scenario_and_deviations(
     rig_run: sim.SimulationResult, ideal_run: sim.SimulationResult
 ) -> None:
-    rig = " ".join(rig_run.plot()._suptitle.get_text().split())
+    rig = " ".join(plot_result(rig_run)._suptitle.get_text().split())
     assert rig.startswith("ours_rig_reduced on nhm_reduced_plant_lugre_valve, scenario rig")
     assert "seed 0" in rig and "friction +20 %" in rig and "leakage +10 %" in rig
-    ideal = " ".join(ideal_run.plot()._suptitle.get_text().split())
+    ideal = " ".join(plot_result(ideal_run)._suptitle.get_text().split())
     assert ideal == "ours on nhm_plant_lugre, scenario ideal"
 
 
 def test_a_scenario_that_is_no_preset_is_called_custom() -> None:
-    sc = dataclasses.replace(sim.SCENARIOS["rig"], t_end=SHORT, delay=0)
+    sc = dataclasses.replace(sim.SCENARIOS["rig"], t_end=SHORT, delay_samples=0)
     r = sim.simulate("reduced_lugre", "ours_rig_reduced", StepSignal(0.01), sc)
-    assert "scenario custom (1000 Hz)" in r.plot()._suptitle.get_text()
+    assert "scenario custom (1000 Hz)" in plot_result(r)._suptitle.get_text()
 
 
 # ---- the campaign's metrics figure ---------------------------------------------------------
@@ -187,7 +188,7 @@ def test_a_drawn_supply_pressure_leaves_the_peak_pressure_line_out() -> None:
 
 
 def test_fig4_draws_the_reference_over_the_runs() -> None:
-    results = sim.run_paper_cases(sim.Scenario(0.3, progress=False))
+    results = run_paper_cases(sim.Scenario(0.3, progress=False))
     fig = fig_position(results)
     (ax,) = fig.axes
     ref = next(line for line in ax.get_lines() if line.get_label() == "reference")

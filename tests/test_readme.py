@@ -18,7 +18,7 @@ import pytest
 from doc_pages import ROOT, blocks
 
 from nhm_sym.cli import main
-from nhm_sym.experiments import rigtable
+from nhm_sym.experiments import rig_effects
 
 README = ROOT / "README.md"
 
@@ -92,7 +92,7 @@ def test_demo_output_ends_with_the_demo_summary() -> None:
         and ":" in ln
         and not ln.lstrip().startswith(("ended", "final", "pressures", "cost"))
     )
-    printed = "\n".join(ln for ln in rigtable.demo_summary().splitlines() if ln.startswith("  "))
+    printed = "\n".join(ln for ln in rig_effects.demo_summary().splitlines() if ln.startswith("  "))
     assert shown and doctest.OutputChecker().check_output(shown + "\n", printed + "\n",
                                                           doctest.ELLIPSIS), printed  # fmt: skip
 

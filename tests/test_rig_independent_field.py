@@ -213,7 +213,7 @@ def test_emitted_gains_follow_the_documented_rule(rig: Rig) -> None:
     sc = sim.SCENARIOS["rig"]
     par = Parameters()
     assert sc.control_rate and sc.valve_bandwidth and sc.valve_damping
-    dead = (sc.delay + 0.5) / sc.control_rate + 2 * sc.valve_damping / (
+    dead = (sc.delay_samples + 0.5) / sc.control_rate + 2 * sc.valve_damping / (
         2 * math.pi * sc.valve_bandwidth)  # fmt: skip
     limits = [0.2 / dead, min(_hydraulic_frequency(rig.p, par, i) for i in (1, 2)) / 20]
     if rig.full:

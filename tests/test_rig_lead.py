@@ -153,11 +153,11 @@ def test_the_rule_leads_by_the_inverse_of_the_lags() -> None:
 
 def test_a_run_takes_the_lead_of_its_rig() -> None:
     """The simulator's rule hands a run the lead of its scenario, as the loop gain."""
-    from nhm_sym.sim.ruled import ruled_gains
+    from nhm_sym.sim.gain_rules import ruled_gains
 
     par = Parameters()
     slow = sim.SCENARIOS["rig"].__class__(**{**sim.SCENARIOS["rig"].__dict__,
-                                             "control_rate": 250.0, "delay": 5,
+                                             "control_rate": 250.0, "delay_samples": 5,
                                              "valve_bandwidth": 10.0})  # fmt: skip
     for design in ("ours_rig_reduced", "ours_rig"):
         got = ruled_gains(sim.designs()[design], slow, par, None)

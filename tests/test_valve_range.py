@@ -108,10 +108,9 @@ def test_a_sine_off_the_sample_grid_is_refused() -> None:
 def test_margins_at_the_rig_preset_are_the_analysis_of_the_emitted_law() -> None:
     """At the preset's rig the rule's gains are the emitted defaults: the corner's margins
     are those ``nhm-sym analyze`` reports for the emitted law there."""
-    from nhm_sym.analysis.report import analyze_hold
-
     from nhm_sym.analysis.linear import margins
     from nhm_sym.analysis.loopmap import Sampling
+    from nhm_sym.reporting.analysis import analyze_hold
 
     got = vr.corner_margins("ours_rig_reduced", 80.0, 0.7, 1000.0, 1)
     lin = analyze_hold("ours_rig_reduced", Sampling(1000.0, 1, 80.0, 0.7, velocity_sensors=False))

@@ -98,9 +98,9 @@ int nhm_rig_ctrl(
         nhm_min2(nhm_min2(w, Cd1), Ad1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Cd2, Ad2),
         nhm_min2(ps, xv_max)), nhm_min2(nhm_min2(LM, QmaxM), QlayM)), nhm_min2(nhm_min2(nhm_min2(LS,
         QmaxS), QlayS), nhm_min2(nhm_min2(dp_reg, y01 - NHM_FABS(y1)), y02 - NHM_FABS(y2))))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, c02), nhm_min2(gQM, sQM)), nhm_min2(nhm_min2(gQS, sQS),
-        nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1, p2)), ps - nhm_max2(nhm_max2(p3, p4),
-        nhm_max2(p1, p2))))))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(c01, c02), gQM), nhm_min2(nhm_min2(sQM, gQS), sQS)),
+        nhm_min2(nhm_min2(nhm_min2(Tm, Tv), Tv2), nhm_min2(nhm_min2(nhm_min2(p3, p4), nhm_min2(p1,
+        p2)), ps - nhm_max2(nhm_max2(p3, p4), nhm_max2(p1, p2))))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(z, 10) ||
             !nhm_all_finite(r, 5) ||
@@ -140,7 +140,10 @@ int nhm_rig_ctrl(
             !(0 <= sQS) || /* sQS >= 0 */
             !(0 < QmaxS) || /* QmaxS > 0 */
             !(0 < QlayS) || /* QlayS > 0 */
-            !(0 < dp_reg)) { /* dp_reg > 0 */
+            !(0 < dp_reg) || /* dp_reg > 0 */
+            !(0 <= Tm) || /* Tm >= 0 */
+            !(0 <= Tv) || /* Tv >= 0 */
+            !(0 <= Tv2)) { /* Tv2 >= 0 */
             return NHM_ERR_PARAM;
         }
         /* physical domain: outside it the model is not defined */
@@ -327,7 +330,8 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[35])
         nhm_min2(nhm_min2(Cd, w), Cd1))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(Ad1, Cd2), Ad2),
         nhm_min2(nhm_min2(ps, xv_max), LM)), nhm_min2(nhm_min2(nhm_min2(QmaxM, QlayM), LS),
         nhm_min2(nhm_min2(QmaxS, QlayS), dp_reg)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, c02), gQM), nhm_min2(nhm_min2(sQM, gQS), sQS)))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(c01, c02), gQM), nhm_min2(sQM, gQS)),
+        nhm_min2(nhm_min2(sQS, Tm), nhm_min2(Tv, Tv2))))))) {
         if (!nhm_all_finite(p, 35)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
@@ -361,7 +365,10 @@ int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[35])
             !(0 <= sQS) || /* sQS >= 0 */
             !(0 < QmaxS) || /* QmaxS > 0 */
             !(0 < QlayS) || /* QlayS > 0 */
-            !(0 < dp_reg)) { /* dp_reg > 0 */
+            !(0 < dp_reg) || /* dp_reg > 0 */
+            !(0 <= Tm) || /* Tm >= 0 */
+            !(0 <= Tv) || /* Tv >= 0 */
+            !(0 <= Tv2)) { /* Tv2 >= 0 */
             return NHM_ERR_PARAM;
         }
     }

@@ -162,7 +162,7 @@ extern "C" {
  *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0,
  *     rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0,
  *     c01 >= 0, c02 >= 0, LM > 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0,
- *     gQS >= 0, sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0
+ *     gQS >= 0, sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0
  *     (d1 > 0, d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1
  *     y1' + d2 y2')/(d1 + d2));
  * NHM_ERR_DOMAIN if a state is outside the physical domain:

@@ -72,8 +72,8 @@ int nhm_rig_reduced_ctrl(
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
         Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
         nhm_min2(nhm_min2(Qlay1, dp_reg), y01 - NHM_FABS(y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), sQ1), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
-        p1))))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), nhm_min2(sQ1, Tm)), nhm_min2(nhm_min2(Tv, Tv2),
+        nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
@@ -98,7 +98,10 @@ int nhm_rig_reduced_ctrl(
             !(0 <= sQ1) || /* sQ1 >= 0 */
             !(0 < Qmax1) || /* Qmax1 > 0 */
             !(0 < Qlay1) || /* Qlay1 > 0 */
-            !(0 < dp_reg)) { /* dp_reg > 0 */
+            !(0 < dp_reg) || /* dp_reg > 0 */
+            !(0 <= Tm) || /* Tm >= 0 */
+            !(0 <= Tv) || /* Tv >= 0 */
+            !(0 <= Tv2)) { /* Tv2 >= 0 */
             return NHM_ERR_PARAM;
         }
         /* physical domain: outside it the model is not defined */
@@ -183,15 +186,17 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19]
     const real Qlay1 = p[14]; /* [m/s] */
     const real dp_reg = p[15]; /* [Pa] */
     const real Tm = p[16]; /* [s] */
+    const real Tv = p[17]; /* [s] */
+    const real Tv2 = p[18]; /* [s^2] */
     int i;
     /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
     const real nhm_in = (((((A1 + y01) + rho) + (Cd + w)) + (((Cd1 + Ad1) + ps) + (xv_max + c01))) + ((((L1 + gQ1) +
-        sQ1) + (Qmax1 + Qlay1)) + ((dp_reg + Tm) + (p[17] + p[18]))));
+        sQ1) + (Qmax1 + Qlay1)) + ((dp_reg + Tm) + (Tv + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
         Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), L1), nhm_min2(nhm_min2(Qmax1, Qlay1),
         dp_reg))))
-        & (int)(0 <= nhm_min2(nhm_min2(c01, gQ1), sQ1))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), sQ1), nhm_min2(nhm_min2(Tm, Tv), Tv2)))))) {
         if (!nhm_all_finite(p, 19)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
@@ -210,7 +215,10 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19]
             !(0 <= sQ1) || /* sQ1 >= 0 */
             !(0 < Qmax1) || /* Qmax1 > 0 */
             !(0 < Qlay1) || /* Qlay1 > 0 */
-            !(0 < dp_reg)) { /* dp_reg > 0 */
+            !(0 < dp_reg) || /* dp_reg > 0 */
+            !(0 <= Tm) || /* Tm >= 0 */
+            !(0 <= Tv) || /* Tv >= 0 */
+            !(0 <= Tv2)) { /* Tv2 >= 0 */
             return NHM_ERR_PARAM;
         }
     }

@@ -117,7 +117,8 @@ extern "C" {
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
  *     A1 > 0, y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, ps > 0, xv_max > 0,
- *     c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0, dp_reg > 0;
+ *     c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0, dp_reg > 0, Tm >= 0,
+ *     Tv >= 0, Tv2 >= 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];

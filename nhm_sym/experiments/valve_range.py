@@ -45,7 +45,7 @@ from ..errors import ParameterError
 from ..params import Parameters
 from ..rig_gains import RigLimits
 from ..signals import ReferenceSignal, SineSignal, StepSignal
-from ..sim.ruled import limited_gains
+from ..sim.gain_rules import limited_gains
 from ..sim.scenario import SCENARIOS
 from . import oscillation
 from .metrics import LIMIT_CYCLE_THRESHOLD, SETTLING_BAND, rig_metrics
@@ -205,13 +205,13 @@ def run_corner(
         )
     scenario = replace(
         SCENARIOS["rig"], t_end=T_END, spool_limit=params.xv_max, progress=False,
-        control_rate=corner.rate, delay=corner.delay, valve_bandwidth=corner.valve,
+        control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
         valve_damping=corner.damping,
     )  # fmt: skip
     friction, leakage = CASES[corner.case]
     return sim.simulate(sim.designs()[design].plants[0], design, REFERENCES[corner.reference],
                         scenario, friction=friction, leakage=leakage, params=params,
-                        compiled=True)  # fmt: skip
+                        backend="compiled")  # fmt: skip
 
 
 def _uniform_head(result: sim.SimulationResult) -> int:
