@@ -7,6 +7,10 @@ the gain tables' stated laws (``Fhat1' = gF1 e2`` ...), in numpy, at seeded in-d
 
 - ``e``: each error the step's state minus its desired value, the desired values read from
   the emitted virtual controls (the first, ``y - r``, and the rig designs' errors by hand);
+  the rig designs take theirs against the reference as old as the measurement,
+  ``r(t - Tm)`` by its Taylor series through the last derivative the law reads
+  (docs/valve_range.md, "What the designs do about the valve"), and against ``r`` itself
+  with the lead's gains zeroed;
 - ``dhat_dot``: the smooth paper law ``Dhat' = e tanh(e/eps)/q`` (unit weights), or our
   gradient law with sigma-modification, ``theta' = g e - s theta``, projected onto
   ``[-max, max]``: within ``layer`` of a bound the outward part of the rate is scaled
@@ -19,6 +23,7 @@ the gain tables' stated laws (``Fhat1' = gF1 e2`` ...), in numpy, at seeded in-d
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -124,6 +129,12 @@ def _piston_forces(z: Point, p: Mapping[str, float]) -> tuple[float, float]:
     return f1, f2
 
 
+def measured_reference(r: list[float], p: Mapping[str, float]) -> float:
+    """``r(t - Tm) = sum_k (-Tm)^k r^(k)/k!`` over the derivatives the law reads: the rig
+    designs' reference as old as the measurement (docs/valve_range.md)."""
+    return sum((-p["Tm"]) ** k / math.factorial(k) * r_k for k, r_k in enumerate(r))
+
+
 def documented_errors(name: str, z: Point, r: list[float], xd: Point, p: Mapping[str, float]):
     """Each error as the docs define it: the step's state minus its desired value."""
     if name in ("nhm_paper_reduced_ctrl", "nhm_reduced_ctrl"):
@@ -143,9 +154,9 @@ def documented_errors(name: str, z: Point, r: list[float], xd: Point, p: Mapping
                 "e4": f_d - xd["F_Dd"], "e5": z["y1"] - z["y2"] - sigma_r,
                 "e6": z["v1"] - z["v2"] - xd["sigma_dotd"], "e7": f_s - xd["F_Sd"]}  # fmt: skip
     if name == "nhm_rig_reduced_ctrl":
-        return {"e1": z["y1"] - r[0]}
-    if name == "nhm_rig_ctrl":
-        return {"e1": z["x"] - r[0], "e5": z["y1"] - z["y2"] - sigma_r}
+        return {"e1": z["y1"] - measured_reference(r, p)}
+    if name == "nhm_rig_ctrl":  # the squeeze's set point is constant: nothing to age
+        return {"e1": z["x"] - measured_reference(r, p), "e5": z["y1"] - z["y2"] - sigma_r}
     raise AssertionError(f"no documented errors for {name}")
 
 
@@ -161,21 +172,32 @@ VIRTUAL = {
 
 STATE_RANGES = {"m": 0.05, "m/s": 0.1, "Pa": (5e5, 7.5e6)}
 """Positions within +-50 mm (half the stroke), velocities +-0.1 m/s, pressures (5, 75) bar."""
+REFERENCE_SPANS = (0.02, 0.1, 1.0, 20.0, 400.0, 8000.0)
+"""``r`` within +-20 mm, then its derivatives (m/s, m/s^2, ...) of the size the 20 rad/s
+reference filter gives a 10 mm step: the rig designs' ``r(t - Tm)`` reads every one, its
+last term (``Tm^4/24 r''''``, 2e-11 m at 1 ms) a thousand times the errors' tolerance."""
+NO_LEAD = {"Tm": 0.0, "Tv": 0.0, "Tv2": 0.0}
+"""The rig designs' lead gains zeroed, as the gain rule gives them in the ideal loop."""
 
 
 class Emitted:
     """An emitted law (and its virtual controls) with its default parameters, by name."""
 
-    def __init__(self, name: str) -> None:
+    def __init__(self, name: str, overrides: Mapping[str, float] | None = None) -> None:
         self.name = name
         self.entry = generated.entry(name)
         self.f = generated.load(name)
         self.params = dict(zip(self.entry["params"]["elements"],
                                self.entry["params"]["defaults"], strict=True))  # fmt: skip
-        self.pv = np.array(self.entry["params"]["defaults"])
+        unknown = sorted(set(overrides or {}) - set(self.params))
+        assert not unknown, f"{name} has no parameters {unknown}"
+        self.params |= dict(overrides or {})
+        self.pv = np.array([self.params[k] for k in self.entry["params"]["elements"]])
         ports = self.entry["inputs"]
         self.states, self.refs, self.estimates = (tuple(pt["elements"]) for pt in ports)
         self.units = tuple(ports[0]["units"])
+        errors = self.entry["outputs"][2]
+        self.error_units = dict(zip(errors["elements"], errors["units"], strict=True))
         self.virtual = generated.load(VIRTUAL[name]) if name in VIRTUAL else None
         self.virtual_names = (tuple(generated.entry(VIRTUAL[name])["outputs"][0]["elements"])
                               if name in VIRTUAL else ())  # fmt: skip
@@ -185,7 +207,8 @@ class Emitted:
         for unit in self.units:
             span = STATE_RANGES[unit]
             z.append(rng.uniform(*span) if isinstance(span, tuple) else rng.uniform(-span, span))
-        r = [rng.uniform(-0.02, 0.02)] + [rng.uniform(-0.1, 0.1) for _ in self.refs[1:]]
+        assert len(self.refs) <= len(REFERENCE_SPANS), f"{self.name}: {self.refs}"
+        r = [rng.uniform(-span, span) for span in REFERENCE_SPANS[: len(self.refs)]]
         return np.array(z), np.array(r), estimates
 
     def __call__(self, z, r, dhat) -> dict[str, dict[str, float]]:
@@ -241,8 +264,7 @@ def test_every_estimate_and_error_is_documented(emitted: Emitted) -> None:
     assert {law.error for law in laws} <= set(errors)
 
 
-def test_errors_as_documented(emitted: Emitted) -> None:
-    rng = np.random.default_rng([SEED, list(DOCUMENTED).index(emitted.name)])
+def assert_errors_as_documented(emitted: Emitted, rng: np.random.Generator) -> None:
     for _, dhat in estimate_regions(emitted, rng)[:N_POINTS]:
         z, r, _ = emitted.point(rng, dhat)
         out = emitted(z, r, dhat)
@@ -250,8 +272,26 @@ def test_errors_as_documented(emitted: Emitted) -> None:
         want = documented_errors(emitted.name, zp, list(r), out["xd"], emitted.params)
         assert set(want) == set(out["e"])
         for k, w in want.items():
-            scale = abs(w) + max(abs(v) for v in zp.values())
+            # the states of the error's own unit (a position error is not rounded at the
+            # size of a pressure); all of them where no state has it (nhm_ctrl's e3, e4)
+            same = [abs(zp[s]) for s, unit in zip(emitted.states, emitted.units, strict=True)
+                    if unit == emitted.error_units[k]]  # fmt: skip
+            scale = abs(w) + max(same or [abs(v) for v in zp.values()])
             assert _close(out["e"][k], w, scale), (emitted.name, k, out["e"][k], w)
+
+
+def test_errors_as_documented(emitted: Emitted) -> None:
+    rng = np.random.default_rng([SEED, list(DOCUMENTED).index(emitted.name)])
+    assert_errors_as_documented(emitted, rng)
+
+
+@pytest.mark.parametrize("name", ["nhm_rig_reduced_ctrl", "nhm_rig_ctrl"])
+def test_rig_errors_without_the_lead_are_against_the_reference_itself(name: str) -> None:
+    """With ``Tm = Tv = Tv2 = 0`` the documented ``r(t - Tm)`` is ``r``: the emitted error
+    follows the gain, not a value folded in at generation."""
+    emitted = Emitted(name, NO_LEAD)
+    assert measured_reference([0.01, 0.1, 1.0], emitted.params) == 0.01
+    assert_errors_as_documented(emitted, np.random.default_rng([SEED + 2, len(name)]))
 
 
 def test_adaptation_laws_as_documented_inside_in_the_layer_and_on_the_bound(
