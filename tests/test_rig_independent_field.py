@@ -10,14 +10,26 @@ and, for the complete system, the mass quasi-static behind its dampers,
 ``x' = (k1 (y1 - x) + k2 (y2 - x) + d1 y1' + d2 y2')/(d1 + d2)``. A constant flow bias
 ``Qbar`` (a velocity) is added to each output's rate: the uncertainty ``Qhat`` estimates.
 
-At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
-``dhat_dot``:
+The reference's lead as docs/valve_range.md writes it ("What the designs do about the
+valve"): the tracking error is taken against the reference as old as the measurement,
+``r_m = r(t - Tm) = sum_k (-Tm)^k r^(k)/k!`` through the last derivative the law reads, and
+the velocity the law asks is the reference's led past the hold and the valve (and, for the
+complete system, the mass behind its dampers, ``Tx = m/(d1 + d2)``):
+``r_led = r' + Tv r'' + Tv2 r'''`` (reduced),
+``r_led = r' + (Tv + Tx) r'' + (Tv2 + Tv Tx) r''' + Tv2 Tx r''''`` (complete).
 
-- the error system the docs state: ``e' = -L e - Qhat + Qbar`` for each output;
+At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
+``dhat_dot``, at the emitted lead and with its gains zeroed:
+
+- the errors: ``e = y - r_m`` for the mass position, ``y1 - y2 - sigma_r`` for the squeeze;
+- the closed loop the law makes of that field: ``y' = r_led - L e - Qhat + Qbar`` for each
+  output (``sigma' = -L e - Qhat + Qbar``: its set point is constant);
 - the Lyapunov function ``V = sum e^2/2 + sum (Qhat - Qbar)^2/(2 gQ)`` along that field and
-  the emitted adaptation: ``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` with the
-  estimates inside their projections, and ``V'`` no larger than that in the layer and on
-  the bound, for ``|Qbar| <= Qmax - Qlay`` (the projection's Lyapunov property).
+  the emitted adaptation: ``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ + e (r_led - r_m')``
+  with the estimates inside their projections (the last term the lead's feedforward beyond
+  the aged reference's own rate, which the lags it leads past take up on a rig, none on
+  the reduced design with the lead zeroed), and ``V'`` no larger than that in the layer and
+  on the bound, for ``|Qbar| <= Qmax - Qlay`` (the projection's Lyapunov property).
 """
 
 from __future__ import annotations
@@ -45,6 +57,11 @@ GAIN_RTOL = 1e-12
 """The rule is a few closed-form operations; a double root is found to its square root."""
 QBARS = (0.0, 0.01, -0.03)
 """m/s: no bias, a small one and one near the bound's inner edge (Qmax - Qlay = 0.045)."""
+REFERENCE_SPANS = (0.1, 1.0, 20.0, 400.0, 8000.0)
+"""The reference's derivatives (m/s, m/s^2, ...) of the size the 20 rad/s reference filter
+gives a 10 mm step, one more than the complete law reads (the aged reference's rate)."""
+NO_LEAD = {"Tm": 0.0, "Tv": 0.0, "Tv2": 0.0}
+"""The lead's gains zeroed, as the gain rule gives them in the ideal loop."""
 
 Params = Mapping[str, float]
 
@@ -75,12 +92,36 @@ def piston_velocity(i: int, u: np.ndarray, p_pis: np.ndarray, p_rod: np.ndarray,
     return (1.0 if i == 1 else -1.0) * q_net / p[f"A{i}"]
 
 
+def measured_reference(r: np.ndarray, p: Params) -> np.ndarray:
+    """``r(t - Tm)`` by its Taylor series over the rows of ``r`` (r, r', r'', ...)."""
+    return sum((-p["Tm"]) ** k / math.factorial(k) * r[k] for k in range(len(r)))
+
+
+def measured_reference_rate(r: np.ndarray, r_next: np.ndarray, p: Params) -> np.ndarray:
+    """The rate of :func:`measured_reference`: each term's next derivative, ``r_next`` the
+    one after the last row of ``r`` (the reference has it; the law does not read it)."""
+    higher = [*r[1:], r_next]
+    return sum((-p["Tm"]) ** k / math.factorial(k) * higher[k] for k in range(len(r)))
+
+
+def led_velocity(r: np.ndarray, p: Params, full: bool) -> np.ndarray:
+    """The velocity the law asks, as docs/valve_range.md writes it."""
+    if not full:
+        return r[1] + p["Tv"] * r[2] + p["Tv2"] * r[3]
+    lag = p["m"] / (p["d1"] + p["d2"])
+    return (r[1] + (p["Tv"] + lag) * r[2] + (p["Tv2"] + p["Tv"] * lag) * r[3]
+            + p["Tv2"] * lag * r[4])  # fmt: skip
+
+
 class Rig:
-    def __init__(self, name: str) -> None:
+    def __init__(self, name: str, lead: bool = True) -> None:
         entry = generated.entry(name)
+        self.name = name
         self.f = generated.load(name)
-        self.pv = np.array(entry["params"]["defaults"])
-        self.p = dict(zip(entry["params"]["elements"], self.pv, strict=True))
+        self.p = dict(zip(entry["params"]["elements"], entry["params"]["defaults"], strict=True))
+        if not lead:
+            self.p |= NO_LEAD
+        self.pv = np.array([self.p[k] for k in entry["params"]["elements"]])
         self.states = tuple(entry["inputs"][0]["elements"])
         self.n_ref = len(entry["inputs"][1]["elements"])
         self.full = name == "nhm_rig_ctrl"
@@ -103,8 +144,9 @@ class Rig:
         for k in self.states:
             s.setdefault(k, rng.uniform(-0.1, 0.1, n))  # velocities: the law reads none
         z = np.array([s[k] for k in self.states])
-        r = np.vstack([out + near()] +
-                      [rng.uniform(-0.1, 0.1, n) for _ in range(self.n_ref - 1)])  # fmt: skip
+        assert self.n_ref <= len(REFERENCE_SPANS), self.name
+        spans = REFERENCE_SPANS[: self.n_ref]  # r' .. and the one after the law's last
+        r = np.vstack([out + near()] + [rng.uniform(-span, span, n) for span in spans])
         dhat = []
         for s in self.suffixes:
             bound, layer = self.p[f"Qmax{s}"], self.p[f"Qlay{s}"]
@@ -113,8 +155,26 @@ class Rig:
             dhat.append(rng.choice([-1.0, 1.0], n) * rng.uniform(lo, hi, n))
         return z, r, np.array(dhat)
 
+    def reference_rates(self, r: np.ndarray) -> tuple[list, list]:
+        """Per output: the velocity the law asks (docs) and the rate of the reference its
+        error is taken against; the squeeze's set point is constant (both zero)."""
+        refs, r_next = r[: self.n_ref], r[self.n_ref]
+        zero = np.zeros_like(r[0])
+        led = [led_velocity(refs, self.p, self.full), zero]
+        aged = [measured_reference_rate(refs, r_next, self.p), zero]
+        return led[: len(self.suffixes)], aged[: len(self.suffixes)]
+
+    def errors(self, z: np.ndarray, r: np.ndarray) -> list:
+        """``y - r(t - Tm)`` for the mass position, ``y1 - y2 - sigma_r`` for the squeeze."""
+        s = dict(zip(self.states, z, strict=True))
+        aged = measured_reference(r[: self.n_ref], self.p)
+        if not self.full:
+            return [s["y1"] - aged]
+        sigma_r = self.p["Fpre"] * (1 / self.p["k1"] + 1 / self.p["k2"])
+        return [s["x"] - aged, s["y1"] - s["y2"] - sigma_r]
+
     def __call__(self, z, r, dhat):
-        u, rate, e = self.f.map(z.shape[1])(z, r, dhat, self.pv)
+        u, rate, e = self.f.map(z.shape[1])(z, r[: self.n_ref], dhat, self.pv)
         return np.array(u), np.array(rate), np.array(e)
 
     def rates(self, z: np.ndarray, u: np.ndarray, qbar: float) -> tuple[list, list]:
@@ -133,19 +193,38 @@ class Rig:
         return [x_dot + qbar, v1 - v2 + qbar], [x_scale + abs(qbar), np.abs(v1) + np.abs(v2)]
 
 
-@pytest.fixture(scope="module", params=["nhm_rig_reduced_ctrl", "nhm_rig_ctrl"])
+RIGS = {"reduced": ("nhm_rig_reduced_ctrl", True), "complete": ("nhm_rig_ctrl", True),
+        "reduced-no-lead": ("nhm_rig_reduced_ctrl", False),
+        "complete-no-lead": ("nhm_rig_ctrl", False)}  # fmt: skip
+"""Each design at its emitted lead and with the lead's gains zeroed."""
+
+
+@pytest.fixture(scope="module", params=list(RIGS.values()), ids=list(RIGS))
 def rig(request: pytest.FixtureRequest) -> Rig:
-    return Rig(request.param)
+    return Rig(*request.param)
 
 
 def _unclipped(rig: Rig, u: np.ndarray) -> np.ndarray:
     return np.all(np.abs(u) < rig.p["xv_max"], axis=0)
 
 
+def test_errors_against_the_aged_reference(rig: Rig) -> None:
+    """The emitted errors are the docs' ``y - r(t - Tm)`` (and the squeeze's), to rounding
+    of the positions' size."""
+    z, r, dhat = rig.points(np.random.default_rng([SEED + 2, rig.full, rig.p["Tm"] > 0]),
+                            "inside")  # fmt: skip
+    _, _, e = rig(z, r, dhat)
+    eps = np.finfo(float).eps
+    positions = np.array([z[rig.states.index(k)] for k in ("x", "y1", "y2") if k in rig.states])
+    for k, want in enumerate(rig.errors(z, r)):
+        scale = np.abs(want) + np.max(np.abs(positions), axis=0) + np.abs(r[0])
+        assert np.all(np.abs(e[k] - want) <= ROUNDING_ULPS * eps * scale), rig.suffixes[k]
+
+
 @pytest.mark.parametrize("qbar", QBARS)
 def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None:
-    """``e' = -L e - Qhat + Qbar``, the reference's rate ``r'`` for the mass position and
-    none for the squeeze (its set point is constant); both valve modes."""
+    """``y' = r_led - L e - Qhat + Qbar``, ``r_led`` the velocity the law asks for the mass
+    position and none for the squeeze (its set point is constant); both valve modes."""
     rng = np.random.default_rng([SEED, rig.full, QBARS.index(qbar)])
     z, r, dhat = rig.points(rng, "inside")
     u, _, e = rig(z, r, dhat)
@@ -153,7 +232,7 @@ def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None
     assert keep.sum() >= N_POINTS // 4, "too few unclipped points"
     assert (u[:, keep] > 0).any() and (u[:, keep] < 0).any(), "both valve modes"
     rates, scales = rig.rates(z, u, qbar)
-    ref_rates = [r[1], np.zeros_like(r[1])]
+    ref_rates, _ = rig.reference_rates(r)
     eps = np.finfo(float).eps
     for k, s in enumerate(rig.suffixes):
         got = rates[k] - ref_rates[k]
@@ -168,24 +247,26 @@ def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None
 @pytest.mark.parametrize("region", ["inside", "layer", "bound"])
 @pytest.mark.parametrize("qbar", QBARS)
 def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str) -> None:
-    """V' from the emitted law and the emitted adaptation, along the typed field: the
-    identity inside the projection, the inequality in its layer and on its bound."""
+    """V' from the emitted law and the emitted adaptation, along the typed field, the error
+    against the aged reference: the identity inside the projection, the inequality in its
+    layer and on its bound."""
     rng = np.random.default_rng([SEED + 1, rig.full, QBARS.index(qbar), len(region)])
     z, r, dhat = rig.points(rng, region)
     u, dhat_dot, e = rig(z, r, dhat)
     keep = _unclipped(rig, u)
     rates, scales = rig.rates(z, u, qbar)
-    ref_rates = [r[1], np.zeros_like(r[1])]
+    led, aged_rates = rig.reference_rates(r)
     eps = np.finfo(float).eps
     v_dot, want, scale = 0.0, 0.0, 0.0
     for k, s in enumerate(rig.suffixes):
         g, sig = rig.p[f"gQ{s}"], rig.p[f"sQ{s}"]
-        e_dot = rates[k] - ref_rates[k]
+        e_dot = rates[k] - aged_rates[k]  # it cancels against want's: a check of y' - r_led
         terms = [e[k] * e_dot, (dhat[k] - qbar) * dhat_dot[k] / g]
         v_dot = v_dot + sum(terms)
         want = want - rig.p[f"L{s}"] * e[k] ** 2 - sig * dhat[k] * (dhat[k] - qbar) / g
-        scale = scale + np.abs(e[k]) * (scales[k] + np.abs(ref_rates[k])) + np.abs(terms[1])
-        scale = scale + rig.p[f"L{s}"] * e[k] ** 2 + np.abs(e[k] * dhat[k])
+        want = want + e[k] * (led[k] - aged_rates[k])
+        scale = scale + np.abs(e[k]) * (scales[k] + np.abs(aged_rates[k]) + np.abs(led[k]))
+        scale = scale + np.abs(terms[1]) + rig.p[f"L{s}"] * e[k] ** 2 + np.abs(e[k] * dhat[k])
     slack = (ROUNDING_ULPS * eps * scale)[keep]
     if region == "inside":
         assert np.all(np.abs(v_dot - want)[keep] <= slack)
