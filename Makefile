@@ -2,7 +2,8 @@
 VENV ?= .venv
 PY = $(VENV)/bin/python
 
-.PHONY: setup demo test generate update-generated derive lint figures bench fmu mutants clean
+.PHONY: setup demo test generate update-generated derive lint figures bench fmu mutants clean \
+	embedded embedded-report
 
 # Create the venv if missing and install the package (editable) with dev tools;
 # redone whenever the packaging files change.
@@ -43,6 +44,17 @@ bench: setup
 # (Co-Simulation) in the manifest: build/fmu/<name>.fmu.
 fmu: setup
 	$(PY) -m nhm_sym.cli fmu --generated generated --out build/fmu
+
+# Every generated stateful controller cross-compiled for the Cortex-M4F (float) and the
+# Cortex-M7 (double), as processor-in-the-loop images for QEMU, and the host harnesses they
+# are compared with: build/embedded/ (embedded/Makefile; docs/embedded.md).
+embedded:
+	$(MAKE) -C embedded BUILD=$(CURDIR)/build/embedded
+
+# Runs every image in QEMU over its rig trace and prints the size and instruction table
+# (docs/embedded.md, BENCHMARKS.md).
+embedded-report: setup embedded
+	$(PY) -m embedded.report --build build/embedded
 
 # Plant each mutation of tests/mutation/mutants.toml in a temporary copy, regenerate, run its
 # killer tests; fails if one survives. Rewrites tests/mutation/REPORT.md.
