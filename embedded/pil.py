@@ -4,11 +4,12 @@ Targets (:data:`TARGETS`): ``m4f``, the Cortex-M4F of QEMU's ``mps2-an386`` in f
 ``m7``, the Cortex-M7 of ``mps2-an500`` with its double-precision FPU, in double. Each
 target's result is compared with the host build of the same ``real``.
 
-Instructions are counted with QEMU's ``-icount``: the virtual clock advances
-``2**ICOUNT_SHIFT`` ns per instruction executed, and SysTick counts that clock, so the
-ticks over a step are its instructions times a constant. The harness measures the
-constant on a block of 1000 nops and the cost of the two reads on an empty span;
-:func:`instructions` converts.
+Instructions are counted with QEMU's ``-icount`` (Debian's QEMU ships no TCG plugin such
+as libinsn): the virtual clock advances ``2**ICOUNT_SHIFT`` ns per instruction executed,
+and SysTick counts that clock, so the ticks over a step are its instructions times
+:data:`TICKS_PER_INSTRUCTION`. The harness also counts an empty span (what the second
+read adds) and a block of 1000 nops (which checks the constant);
+:meth:`Result.instructions` converts.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ __all__ = [
     "EMBEDDED",
     "ICOUNT_SHIFT",
     "QEMU_TIMEOUT",
+    "SYSTICK_HZ",
+    "TICKS_PER_INSTRUCTION",
     "TARGETS",
     "Result",
     "Target",
@@ -42,6 +45,11 @@ ROOT = EMBEDDED.parent
 ICOUNT_SHIFT = 10
 """2**10 ns of virtual time per instruction: SysTick's 25 MHz clock then counts 25.6 ticks
 per instruction, so a count is exact to well under one instruction."""
+SYSTICK_HZ = 25e6
+"""SysTick's clock on QEMU's MPS2 boards: the 25 MHz system clock."""
+TICKS_PER_INSTRUCTION = 2**ICOUNT_SHIFT * SYSTICK_HZ / 1e9
+"""25.6: the ticks one instruction advances SysTick by under -icount (the harness's
+calibration on 1000 nops is checked against it)."""
 QEMU_TIMEOUT = 120.0
 """s: a run takes about a second; the bound only stops a hung emulator."""
 BUILD_TIMEOUT = 600.0
@@ -106,10 +114,10 @@ class Result:
     ref: np.ndarray
 
     def instructions(self) -> np.ndarray:
-        """Instructions of each step: the ticks less the empty span's, over ticks per
-        instruction, rounded."""
-        per = (self.cal_nops - self.cal_empty) / self.nops
-        counts: np.ndarray = np.rint((self.ticks.astype(float) - self.cal_empty) / per)
+        """Instructions of each step, the call and return included: its ticks less those
+        of the empty span (the second read), over :data:`TICKS_PER_INSTRUCTION`, rounded."""
+        span = self.ticks.astype(float) - self.cal_empty
+        counts: np.ndarray = np.rint(span / TICKS_PER_INSTRUCTION)
         return counts.astype(int)
 
 

@@ -40,9 +40,6 @@ calls differ (newlib's expf, tanhf, exp, tanh against glibc's, each within about
 the true value). One such ulp in a smoothed sign reaches a command through a gain of
 order one relative to the command's scale, and a command sums a few of them: a few units.
 Measured: 1.3 (the paper design, float); 0 elsewhere."""
-TICKS_PER_INSTRUCTION = 2**pil.ICOUNT_SHIFT * 25e6 / 1e9
-"""SysTick runs on the MPS2 boards' 25 MHz system clock, and -icount shift=10 advances the
-virtual clock 1024 ns per instruction."""
 RIG_GOALS = {"instructions": 5000, "stack": 1024, "flash": 16 * 1024}
 """Issue 29's goals for the complete rig controller on the M4F in float."""
 RIG = "ours_rig"
@@ -117,10 +114,10 @@ def test_counter_counts_instructions(
     runs: dict[tuple[str, str], tuple[pil.Result, pil.Result]],
 ) -> None:
     for (design, target), (got, _) in runs.items():
-        nops = (got.cal_nops - got.cal_empty) / TICKS_PER_INSTRUCTION
+        nops = (got.cal_nops - got.cal_empty) / pil.TICKS_PER_INSTRUCTION
         # the 1000 nops and the one or two instructions the second read adds
         assert 1000 <= round(nops) <= 1003, (design, target, nops)
-        assert got.cal_empty / TICKS_PER_INSTRUCTION < 3, (design, target)
+        assert got.cal_empty / pil.TICKS_PER_INSTRUCTION < 3, (design, target)
 
 
 @pytest.mark.parametrize("design,target", CASES)

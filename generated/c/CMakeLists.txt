@@ -12,6 +12,10 @@
 #   find_package(nhm_sym REQUIRED)                         # with CMAKE_PREFIX_PATH=<prefix>
 #   target_link_libraries(app PRIVATE nhm_sym::nhm_sym)    # static; or nhm_sym::shared
 # or add_subdirectory(<this folder>) instead of find_package. Include "nhm_<function>.h".
+#
+# For a Cortex-M: -DCMAKE_TOOLCHAIN_FILE=toolchain-cortex-m4f.cmake (float) or
+# toolchain-cortex-m7.cmake (double), beside this file; a target without shared libraries
+# gets the static one only.
 cmake_minimum_required(VERSION 3.16)
 project(nhm_sym VERSION 0.1.0 LANGUAGES C)
 
@@ -78,7 +82,13 @@ set(NHM_SYM_HEADERS
 
 include(GNUInstallDirs)
 
-foreach(kind IN ITEMS static shared)
+get_property(NHM_SYM_SHARED_OK GLOBAL PROPERTY TARGET_SUPPORTS_SHARED_LIBS)
+set(NHM_SYM_KINDS static)
+if(NHM_SYM_SHARED_OK)
+    list(APPEND NHM_SYM_KINDS shared)
+endif()
+
+foreach(kind IN LISTS NHM_SYM_KINDS)
     string(TOUPPER "${kind}" KIND)
     add_library(nhm_sym_${kind} ${KIND} ${NHM_SYM_SOURCES})
     add_library(nhm_sym::${kind} ALIAS nhm_sym_${kind})
@@ -88,7 +98,7 @@ foreach(kind IN ITEMS static shared)
         C_STANDARD 99
         C_STANDARD_REQUIRED ON
         C_EXTENSIONS OFF
-        POSITION_INDEPENDENT_CODE ON
+        POSITION_INDEPENDENT_CODE ${NHM_SYM_SHARED_OK}
         VERSION ${PROJECT_VERSION}
         SOVERSION ${PROJECT_VERSION_MAJOR}
         PUBLIC_HEADER "${NHM_SYM_HEADERS}")
@@ -109,7 +119,8 @@ foreach(kind IN ITEMS static shared)
 endforeach()
 add_library(nhm_sym::nhm_sym ALIAS nhm_sym_static)
 
-install(TARGETS nhm_sym_static nhm_sym_shared
+list(TRANSFORM NHM_SYM_KINDS PREPEND nhm_sym_ OUTPUT_VARIABLE NHM_SYM_TARGETS)
+install(TARGETS ${NHM_SYM_TARGETS}
     EXPORT nhm_symTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
