@@ -51,10 +51,10 @@ fmu: setup
 embedded:
 	$(MAKE) -C embedded BUILD=$(CURDIR)/build/embedded
 
-# Runs every image in QEMU over its rig trace and prints the size and instruction table
-# (docs/embedded.md, BENCHMARKS.md).
+# Runs every image in QEMU over its rig trace, prints the size and instruction table and
+# puts it into docs/embedded.md and BENCHMARKS.md.
 embedded-report: setup embedded
-	$(PY) -m embedded.report --build build/embedded
+	$(PY) -m embedded.report --build build/embedded --pages
 
 # Plant each mutation of tests/mutation/mutants.toml in a temporary copy, regenerate, run its
 # killer tests; fails if one survives. Rewrites tests/mutation/REPORT.md.

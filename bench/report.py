@@ -7,6 +7,7 @@ so ``bench/run.py --render`` rebuilds the Markdown without timing anything.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 from . import hoisting
@@ -421,5 +422,16 @@ def markdown(data: dict[str, Any]) -> str:
         "### C files (our generator; CasADi's CodeGenerator of the same function alongside)",
         "",
         *_c_files(gen),
+        "",
+        *_embedded(),
     ]
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _embedded() -> list[str]:
+    """The microcontroller section, carried over from docs/embedded.md (measured by
+    ``make embedded-report``, which tests/test_embedded.py holds to a fresh run)."""
+    from embedded.report import benchmarks_section
+
+    doc = Path(__file__).resolve().parent.parent / "docs" / "embedded.md"
+    return benchmarks_section(doc.read_text()) if doc.is_file() else []

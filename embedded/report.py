@@ -20,7 +20,22 @@ from nhm_sym.controller import controllers
 
 from . import measure, pil, trace
 
-__all__ = ["CPI", "Row", "main", "measure_all", "rounding_units", "tables"]
+__all__ = [
+    "CPI",
+    "Row",
+    "BENCHMARKS_HEADING",
+    "benchmarks_section",
+    "block",
+    "main",
+    "measure_all",
+    "pil_table",
+    "rounding_units",
+    "row_of",
+    "sizes_table",
+    "tables",
+    "toolchain",
+    "write_pages",
+]
 
 CPI: dict[str, tuple[float, float]] = {"m4f": (1.0, 2.0), "m7": (0.5, 2.0)}
 """Cycles per instruction a load is quoted with: the M4 issues one instruction a cycle at
@@ -59,32 +74,38 @@ def rounding_units(got: np.ndarray, want: np.ndarray) -> float:
     return float((np.abs(got.astype(float) - want.astype(float)) / (eps * scale)).max())
 
 
+def row_of(design: str, target: str, got: pil.Result, want: pil.Result, tr: trace.Trace,
+           build: Path) -> Row:  # fmt: skip
+    """One controller's row on one target, from its runs in QEMU (``got``) and on the host."""
+    prefix = controllers()[design]
+    law = sim.designs()[design].controller
+    graph = measure.call_graph(build / target / f"{prefix}.elf")
+    bound, _ = measure.stack_bound(graph, f"{prefix}_step")
+    kept = measure.flash(build / target / f"{prefix}.map", (prefix, law))
+    insn = got.instructions()
+    valid = tr.valid
+    units = {k: rounding_units(getattr(got, k), getattr(want, k)) for k in ("u", "dhat", "ref")}
+    return Row(
+        design, prefix, target, kept["code"], kept["libm"], got.state_bytes, bound,
+        int(got.stack.max()), got.init_stack, int(insn[valid].min()),
+        int(np.median(insn[valid])), int(insn[valid].max()), int(insn[~valid].max()),
+        measure.divsqrt_on(graph, f"{prefix}_step"),
+        bool(np.array_equal(got.status, want.status)), units,
+    )  # fmt: skip
+
+
 def measure_all(build: Path, work: Path) -> list[Row]:
+    """Build, run every controller on every target and on the host, and size it."""
     pil.build(build)
     families = {n: trace.family_rows(n) for n in trace.FAMILY_DESIGN}
     rows = []
     for design, prefix in controllers().items():
         law = sim.designs()[design].controller
         tr = trace.trace_for(design, families[sim.function_info(law).inputs[0].size])
-        valid = tr.valid
         for name, target in pil.TARGETS.items():
             got = pil.run_target(name, prefix, tr, build, work / f"{design}-{name}")
             want = pil.run_host(target.real, prefix, tr, build, work / f"{design}-{name}-host")
-            graph = measure.call_graph(build / name / f"{prefix}.elf")
-            bound, _ = measure.stack_bound(graph, f"{prefix}_step")
-            kept = measure.flash(build / name / f"{prefix}.map", (prefix, law))
-            insn = got.instructions()
-            units = {
-                k: rounding_units(getattr(got, k), getattr(want, k)) for k in ("u", "dhat", "ref")
-            }
-            rows.append(Row(
-                design, prefix, name, kept["code"], kept["libm"], got.state_bytes, bound,
-                int(got.stack.max()), got.init_stack, int(insn[valid].min()),
-                int(np.median(insn[valid])), int(insn[valid].max()), int(insn[~valid].max()),
-                measure.divsqrt_on(graph, f"{prefix}_step"),
-                bool(np.array_equal(got.status, want.status)),
-                units,
-            ))  # fmt: skip
+            rows.append(row_of(design, name, got, want, tr, build))
     return rows
 
 
@@ -100,10 +121,17 @@ def _version(cmd: list[str]) -> str:
     return out.splitlines()[0] if out else "?"
 
 
-def tables(rows: list[Row]) -> str:
+def toolchain() -> str:
+    """The line naming the cross compiler and the emulator the table was measured with."""
+    gcc = _version(["arm-none-eabi-gcc", "--version"])
+    qemu = _version(["qemu-system-arm", "--version"])
+    return f"Toolchain: {gcc}; {qemu}."
+
+
+def sizes_table(rows: list[Row]) -> str:
+    """The toolchain line and the size and instruction table, in Markdown."""
     lines = [
-        f"Toolchain: {_version(['arm-none-eabi-gcc', '--version'])}; "
-        f"{_version(['qemu-system-arm', '--version'])}.",
+        toolchain(),
         "",
         "| controller | target | flash: code + libm (B) | RAM: state (B) | stack of a step: "
         "bound / measured (B) | instructions per step: min / median / max (refused) | "
@@ -119,8 +147,12 @@ def tables(rows: list[Row]) -> str:
             f"{r.insn_min:,} / {r.insn_median:,} / {r.insn_max:,} ({r.insn_refused:,}) | "
             f"{r.divsqrt} | {_load(r)} |"
         )
-    lines += [
-        "",
+    return "\n".join(lines) + "\n"
+
+
+def pil_table(rows: list[Row]) -> str:
+    """The PIL comparison's worst differences per controller and target, in Markdown."""
+    lines = [
         "| controller | target | statuses identical | u | dhat | ref (rounding units) |",
         "| --- | --- | --- | --- | --- | --- |",
     ]
@@ -132,16 +164,79 @@ def tables(rows: list[Row]) -> str:
     return "\n".join(lines) + "\n"
 
 
+def tables(rows: list[Row]) -> str:
+    """Both tables, as docs/embedded.md and BENCHMARKS.md quote them."""
+    return sizes_table(rows) + "\n" + pil_table(rows)
+
+
+def block(text: str, name: str) -> str:
+    """What a page holds between ``<!-- embedded-NAME -->`` and ``<!-- /embedded-NAME -->``."""
+    head, tail = f"<!-- embedded-{name} -->\n", f"<!-- /embedded-{name} -->"
+    if head not in text or tail not in text:
+        raise ValueError(f"no {head.strip()} ... {tail} block")
+    return text.split(head, 1)[1].split(tail, 1)[0]
+
+
+BENCHMARKS_HEADING = "## On a microcontroller: Cortex-M4F and M7 in QEMU (issue 29)"
+
+
+def benchmarks_section(doc: str) -> list[str]:
+    """The section of BENCHMARKS.md: the tables docs/embedded.md quotes (``doc``, its text),
+    which tests/test_embedded.py holds to a fresh run; ``make bench`` writes it from there."""
+    return [
+        BENCHMARKS_HEADING,
+        "",
+        "Measured by `make embedded-report` (`embedded/report.py`), not by `make bench`: "
+        "instructions counted in the emulator (QEMU `-icount`), sizes from the linked images; "
+        "the method and the goals are in docs/embedded.md.",
+        "",
+        "<!-- embedded-sizes -->",
+        *block(doc, "sizes").rstrip("\n").split("\n"),
+        "<!-- /embedded-sizes -->",
+        "",
+        "Processor in the loop, the worst difference from the host build of the same real "
+        "type over the rig trace (rounding units: eps times the element's largest magnitude):",
+        "",
+        "<!-- embedded-pil -->",
+        *block(doc, "pil").rstrip("\n").split("\n"),
+        "<!-- /embedded-pil -->",
+        "",
+    ]
+
+
+def write_pages(rows: list[Row], doc: Path, benchmarks: Path) -> None:
+    """Put this run's tables into ``doc`` (its blocks) and ``benchmarks`` (its section)."""
+    text = doc.read_text()
+    for name, table in (("sizes", sizes_table(rows)), ("pil", pil_table(rows))):
+        text = text.replace(block(text, name), table)
+    doc.write_text(text)
+    bench = benchmarks.read_text()
+    section = "\n".join(benchmarks_section(text))
+    if BENCHMARKS_HEADING in bench:
+        head, rest = bench.split(BENCHMARKS_HEADING, 1)
+        tail = rest.split("\n## ", 1)[1] if "\n## " in rest else ""
+        bench = head + section + ("\n## " + tail if tail else "")
+    else:
+        bench = bench.rstrip("\n") + "\n\n" + section
+    benchmarks.write_text(bench.rstrip("\n") + "\n")
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--build", type=Path, default=Path("build/embedded"))
     ap.add_argument("--out", type=Path, default=None, help="also write the tables here")
+    ap.add_argument("--pages", action="store_true",
+                    help="put the tables into docs/embedded.md and BENCHMARKS.md")  # fmt: skip
     args = ap.parse_args(argv)
     with tempfile.TemporaryDirectory() as tmp:
-        text = tables(measure_all(args.build.resolve(), Path(tmp)))
+        rows = measure_all(args.build.resolve(), Path(tmp))
+    text = tables(rows)
     print(text, end="")
     if args.out is not None:
         args.out.write_text(text)
+    if args.pages:
+        root = Path(__file__).resolve().parent.parent
+        write_pages(rows, root / "docs" / "embedded.md", root / "BENCHMARKS.md")
     return 0
 
 

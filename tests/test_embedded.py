@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from embedded import measure, pil, trace
+from embedded import measure, pil, report, trace
 from nhm_sym import Controller, sim
 from nhm_sym.controller import MeasurementError, controllers
 
@@ -247,3 +247,21 @@ def test_rig_controller_meets_the_goals(runs: dict, traces: dict[str, trace.Trac
     assert bound <= RIG_GOALS["stack"]
     kept = measure.flash(BUILD / "m4f" / f"{prefix}.map", (prefix, _law(RIG)))
     assert 0 < kept["code"] and kept["code"] + kept["libm"] <= RIG_GOALS["flash"]
+
+
+@pytest.mark.parametrize("page", ["docs/embedded.md", "BENCHMARKS.md"])
+def test_quoted_tables_are_this_run(
+    page: str, runs: dict, traces: dict[str, trace.Trace], built: Path
+) -> None:
+    """The tables the pages quote are what this run measures (make embedded-report prints
+    them); with another cross compiler or emulator the numbers may differ, and the test
+    says so instead."""
+    text = (ROOT / page).read_text()
+    sizes = report.block(text, "sizes")
+    if sizes.splitlines()[0] != report.toolchain():
+        pytest.skip(f"{page} was measured with {sizes.splitlines()[0]!r}, not this toolchain")
+    rows = [report.row_of(d, t, *runs[(d, t)], traces[d], built) for d, t in CASES]
+    assert sizes == report.sizes_table(rows), f"{page}: rerun make embedded-report"
+    assert report.block(text, "pil") == report.pil_table(rows), (
+        f"{page}: rerun make embedded-report"
+    )
