@@ -1,7 +1,11 @@
 """cppcheck's MISRA C:2012 addon over the generated C that runs on the target, per rule.
 
-Scope: every stateful controller and the law it calls (with ``nhm_common.h`` and their
-headers, which they include), in the float configuration the M4F runs (``-DNHM_REAL_FLOAT``;
+Scope (:func:`scope`): every stateful controller and the law it calls (with
+``nhm_common.h`` and their headers, which they include), except the laws of the complete
+machine's ``ours`` and ``paper`` designs (``nhm_ctrl.c``, ``nhm_paper_ctrl.c``): cppcheck
+takes minutes of CPU on each of those two long files, too long for ``make test``; their
+controllers are in, and ``python -m embedded.misra --all`` checks all twelve files. In the
+float configuration the M4F runs (``-DNHM_REAL_FLOAT``;
 the double one differs only in the literals' suffix and the libm names), with the GNU
 compiler's macros (``-D__GNUC__``: the branch-hint macro's definition), and without
 cppcheck's value-flow passes (``--performance-valueflow-max-time=0``: they take most of its
@@ -23,7 +27,8 @@ from pathlib import Path
 from nhm_sym import sim
 from nhm_sym.controller import controllers
 
-__all__ = ["CPPCHECK_TIMEOUT", "Finding", "deviation_table", "findings", "scope"]
+__all__ = ["CPPCHECK_TIMEOUT", "LONG_LAWS", "Finding", "deviation_table", "findings", "main",
+           "per_rule", "scope"]  # fmt: skip
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
@@ -36,12 +41,16 @@ Finding = tuple[str, int, str]
 """(file name, line, rule)."""
 
 
-def scope() -> list[Path]:
-    """The controllers' and their laws' .c files."""
+LONG_LAWS: tuple[str, ...] = ("nhm_ctrl", "nhm_paper_ctrl")
+"""Laws left out of the default scope for cppcheck's time on them."""
+
+
+def scope(every: bool = False) -> list[Path]:
+    """The controllers' and their laws' .c files; without ``every``, less :data:`LONG_LAWS`."""
     files = []
     for design, prefix in controllers().items():
         files += [GEN / f"{prefix}.c", GEN / f"{sim.designs()[design].controller}.c"]
-    return sorted(set(files))
+    return sorted({f for f in files if every or f.stem not in LONG_LAWS})
 
 
 def findings(build_dir: Path, files: list[Path] | None = None) -> list[Finding]:
@@ -81,3 +90,24 @@ def deviation_table(doc: Path) -> dict[str, int]:
         if m:
             table[m["rule"]] = int(m["count"])
     return table
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Print the findings per rule (``--all``: the twelve files, the long laws too)."""
+    import argparse
+    import tempfile
+
+    ap = argparse.ArgumentParser(description="cppcheck's MISRA addon over the target's C")
+    ap.add_argument("--all", action="store_true", help="the long laws too (minutes of CPU)")
+    args = ap.parse_args(argv)
+    with tempfile.TemporaryDirectory() as tmp:
+        found = findings(Path(tmp), scope(every=args.all))
+    for rule, count in sorted(
+        per_rule(found).items(), key=lambda rc: [int(x) for x in rc[0].split(".")]
+    ):
+        print(f"{rule}\t{count}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
