@@ -40,11 +40,11 @@ all: $(foreach t,$(TARGETS),$(foreach c,$(CONTROLLERS),$(BUILD)/$(t)/$(c).elf)) 
 
 # $(1): target. Generated sources, the runtime and the harness, per target.
 define target_rules
-$(BUILD)/$(1)/obj/%.o: $(GEN)/%.c $(wildcard $(GEN)/*.h) | $(BUILD)/$(1)/obj
+$(BUILD)/$(1)/obj/%.o: $(GEN)/%.c $(wildcard $(GEN)/*.h) Makefile | $(BUILD)/$(1)/obj
 	$(CROSS)gcc $(WARN) $(ARCH_$(1)) $(REAL_$(1)) -ffunction-sections -fdata-sections \
 	    -fstack-usage -fcallgraph-info=su -I$(GEN) -c $$< -o $$@
 
-$(BUILD)/$(1)/obj/rt_%.o: %.c pil.h semihost.h | $(BUILD)/$(1)/obj
+$(BUILD)/$(1)/obj/rt_%.o: %.c pil.h semihost.h Makefile | $(BUILD)/$(1)/obj
 	$(CROSS)gcc $(WARN) $(ARCH_$(1)) $(REAL_$(1)) -ffunction-sections -fdata-sections \
 	    -fstack-usage -c $$< -o $$@
 
@@ -54,13 +54,13 @@ endef
 
 # $(1): target, $(2): controller.
 define image_rules
-$(BUILD)/$(1)/obj/harness_$(2).o: $(HARNESS) $(wildcard $(GEN)/*.h) | $(BUILD)/$(1)/obj
+$(BUILD)/$(1)/obj/harness_$(2).o: $(HARNESS) $(wildcard $(GEN)/*.h) Makefile | $(BUILD)/$(1)/obj
 	$(CROSS)gcc $(WARN) $(ARCH_$(1)) $(REAL_$(1)) -ffunction-sections -fdata-sections \
 	    -fstack-usage -I$(GEN) $(call pil_defs,$(2)) -c harness.c -o $$@
 
 $(BUILD)/$(1)/$(2).elf: $(BUILD)/$(1)/obj/harness_$(2).o $(BUILD)/$(1)/obj/$(2).o \
         $(BUILD)/$(1)/obj/$(call law_of,$(2)).o \
-        $(foreach r,$(TARGET_RUNTIME),$(BUILD)/$(1)/obj/rt_$(r).o) cortex-m.ld
+        $(foreach r,$(TARGET_RUNTIME),$(BUILD)/$(1)/obj/rt_$(r).o) cortex-m.ld Makefile
 	$(CROSS)gcc $(ARCH_$(1)) -nostartfiles -specs=nano.specs -specs=nosys.specs \
 	    -T cortex-m.ld -Wl,--gc-sections -Wl,-Map=$(BUILD)/$(1)/$(2).map \
 	    $$(filter %.o,$$^) -lm -o $$@
@@ -69,7 +69,7 @@ endef
 # $(1): real type, $(2): controller. The host build the emulator's results are compared to.
 define host_rules
 $(BUILD)/host-$(1)/$(2): $(HARNESS) pil_host.c $(GEN)/$(2).c $(GEN)/$(call law_of,$(2)).c \
-        $(wildcard $(GEN)/*.h)
+        $(wildcard $(GEN)/*.h) Makefile
 	mkdir -p $(BUILD)/host-$(1)
 	$(HOSTCC) $(WARN) $(REAL_$(1)) -I$(GEN) $(call pil_defs,$(2)) harness.c pil_host.c \
 	    $(GEN)/$(2).c $(GEN)/$(call law_of,$(2)).c -lm -o $$@
