@@ -260,8 +260,29 @@ def test_quoted_tables_are_this_run(
     sizes = report.block(text, "sizes")
     if sizes.splitlines()[0] != report.toolchain():
         pytest.skip(f"{page} was measured with {sizes.splitlines()[0]!r}, not this toolchain")
-    rows = [report.row_of(d, t, *runs[(d, t)], traces[d], built) for d, t in CASES]
+    rows = [report.row_of(d, t, runs[(d, t)][0], runs[(d, t)][1], traces[d], built)
+            for d, t in CASES]  # fmt: skip
     assert sizes == report.sizes_table(rows), f"{page}: rerun make embedded-report"
     assert report.block(text, "pil") == report.pil_table(rows), (
         f"{page}: rerun make embedded-report"
     )
+
+
+def test_tolerance_catches_fused_arithmetic(
+    runs: dict, traces: dict[str, trace.Trace], tmp_path: Path
+) -> None:
+    """The bound has teeth: the rig controller built for the M4F with -ffp-contract=fast
+    (gcc's default outside strict ISO C: a*b+c fused into one rounding) leaves it, though
+    every operation is still float and the statuses still agree."""
+    prefix = controllers()[RIG]
+    arch = "-mthumb -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffp-contract=fast"
+    elf = tmp_path / "m4f" / f"{prefix}.elf"
+    proc = subprocess.run(["make", "-C", str(pil.EMBEDDED), f"BUILD={tmp_path}",
+                           f"ARCH_m4f={arch}", str(elf)], capture_output=True, text=True,
+                          check=False, timeout=pil.BUILD_TIMEOUT)  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    fused = pil.run_target("m4f", prefix, traces[RIG], tmp_path, tmp_path / "run")
+    _, want = runs[(RIG, "m4f")]
+    np.testing.assert_array_equal(fused.status, want.status)
+    worst = max(report.rounding_units(getattr(fused, k), getattr(want, k)) for k in ("u", "dhat"))
+    assert worst > COMMAND_ROUNDING_UNITS, worst
