@@ -9,9 +9,10 @@ figures and a fixed seed: positions with their RMS noise, quantized to their ste
 pressures with their RMS noise; velocities, which the rig does not measure, as the backward
 difference of the measured positions. Each row is (y, setpoint).
 
-Every controller of the family is fed the same rows: for the rig design this is its own
-closed loop; the other designs of the family see a rig trajectory they did not drive
-(the paper's designs do not complete 3 s on this rig, so their own loop would be short).
+Every controller of the family is fed the same rows: the trajectory of the rig design's
+own closed loop read with fresh sensor noise (not the very samples the SIL fed it); the
+other designs of the family see a rig trajectory they did not drive (the paper's designs
+do not complete 3 s on this rig, so their own loop would be short).
 
 Bad samples, as tests/test_controller_faults.py sends them, are inserted between valid
 rows at :data:`FAULT_START` and every :data:`FAULT_EVERY` rows after it: every element
