@@ -17,12 +17,12 @@ from nhm_sym import sim
 from nhm_sym.analysis import limits
 from nhm_sym.analysis import linear as la
 from nhm_sym.analysis.loopmap import Sampling, build, sampling_of
-from nhm_sym.analysis.report import resolve_sampling
 from nhm_sym.cli import main
 from nhm_sym.errors import DomainError, ParameterError
+from nhm_sym.manifest import function_info, load_function, param_vector
 from nhm_sym.params import Parameters
+from nhm_sym.reporting.analysis import resolve_sampling
 from nhm_sym.signals import StepSignal
-from nhm_sym.sim.functions import function_info, load_function, param_vector
 
 FD_REL_STEP = 1e-5
 """Central-difference step per state, as a fraction of its scale (the map works near
@@ -303,7 +303,7 @@ def test_a_scenario_maps_onto_the_sampling_the_analysis_runs() -> None:
     p = Parameters()
     bare = dataclasses.replace(sim.SCENARIOS["rig"], valve_bandwidth=None, valve_damping=None)
     assert sampling_of(bare) == Sampling(1000.0, 1, p.f_v, p.zeta_v, velocity_sensors=False)
-    no_valve = dataclasses.replace(bare, valve=False, control_rate=2000.0, delay=0)
+    no_valve = dataclasses.replace(bare, valve=False, control_rate=2000.0, delay_samples=0)
     assert sampling_of(no_valve) == Sampling(2000.0, 0, None, velocity_sensors=False)
     with pytest.raises(ParameterError, match="control_rate"):
         sampling_of(sim.SCENARIOS["ideal"])
@@ -340,7 +340,7 @@ def test_the_valve_is_the_emitted_valve_plant_at_the_samplings_bandwidth() -> No
 
 def test_cli_analyze_takes_the_rig_scenario(capsys) -> None:  # type: ignore[no-untyped-def]
     """``--scenario rig`` is the rig's explicit settings, and the reduced design's rig loop
-    (whose runs ring in a limit cycle, README's rig table) is reported unstable."""
+    (whose runs ring in a limit cycle, docs/rig.md's rig table) is reported unstable."""
     assert main(["analyze", "--design", "ours_reduced", "--scenario", "rig"]) == 0
     by_scenario = capsys.readouterr().out
     argv = ["analyze", "--design", "ours_reduced", "--rate", "1000", "--delay", "1",

@@ -7,8 +7,8 @@ import pathlib
 import numpy as np
 import pytest
 
-from nhm_sym import commands
 from nhm_sym.cli import RUN_FAILED, main
+from nhm_sym.reporting import commands
 
 
 def test_help_exits_zero(capsys: pytest.CaptureFixture[str]) -> None:
@@ -115,7 +115,7 @@ def test_derive_takes_a_design_name_and_derives_its_family(
         asked.append(family)
         return ""
 
-    monkeypatch.setattr(commands, "_load", lambda command: derive)
+    monkeypatch.setattr(commands, "load", lambda command: derive)
     assert main(["derive", "--design", "ours_reduced"]) == 0
     assert main(["derive", "--design", "paper"]) == 0
     assert asked == ["ours", "paper"]
@@ -167,11 +167,29 @@ def test_campaign_choices_are_the_library_s() -> None:
     import argparse
 
     from nhm_sym.cli import build_parser
-    from nhm_sym.sim.compiled import INTEGRATORS
-    from nhm_sym.sim.scenario import INTERVALS
+    from nhm_sym.sim.compiled.continuous import INTEGRATORS
+    from nhm_sym.sim.scenario import INTERVAL_INTEGRATORS
 
     sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
     opts = {o.dest: o for o in sub.choices["campaign"]._actions}
     # the same names (the parser lists its default first)
     assert set(opts["integrator"].choices) == set(INTEGRATORS)
-    assert set(opts["interval"].choices) == set(INTERVALS)
+    assert set(opts["interval"].choices) == set(INTERVAL_INTEGRATORS)
+
+
+def test_simulate_backend_flag_chooses_the_loop(capsys: pytest.CaptureFixture[str]) -> None:
+    """``--backend compiled`` runs the compiled loop: its report is that run's, not LSODA's."""
+    import nhm_sym
+    from nhm_sym.cli import BACKEND_NAMES
+
+    assert BACKEND_NAMES == nhm_sym.sim.BACKENDS
+    argv = ["simulate", "--leakage", "0.1", "--t-end", "0.2", "--backend", "compiled"]
+    assert main(argv) == 0
+    out = capsys.readouterr().out
+    scenario = nhm_sym.sim.Scenario(0.2)
+    want = nhm_sym.simulate("reduced_lugre", "paper_reduced", nhm_sym.StepSignal(0.01), scenario,
+                            leakage=0.1, backend="compiled")  # fmt: skip
+    assert want.meta["method"] == "bdf2" and ", bdf2\n" in out
+    assert (want.stop_reason or "reached t_end") in out
+    with pytest.raises(SystemExit):
+        main(["simulate", "--backend", "gpu"])

@@ -19,9 +19,15 @@ from fmpy.validation import validate_fmu
 from nhm_sym import equilibrium, experiments, generated, sim
 from nhm_sym.cli import main
 from nhm_sym.controller import DEFAULT_RATE, Controller, MeasurementError
-from nhm_sym.controller_ref import SampledPlant
+from nhm_sym.controller_ref import HeldPlant
 from nhm_sym.emit.fmu_build import build_fmus
-from nhm_sym.emit.fmu_controller import CONTROLLER_RATE, DEFAULT_DT, controller_names
+from nhm_sym.emit.fmu_controller import (
+    CONTROLLER_RATE,
+    DEFAULT_DT,
+    DEFAULT_SAMPLES,
+    controller_names,
+    default_dt,
+)
 from nhm_sym.params import Parameters
 from nhm_sym.rig_gains import RigLimits
 from nhm_sym.testing.fmi import LoggedInstance
@@ -49,11 +55,11 @@ ERROR_RTOL = 1e-9
 inputs: rounding, amplified by the cancellations in the virtual controls."""
 
 LOOP_RTOL = 1e-5
-"""Closed loop of the two FMUs against nhm_sym.Controller + SampledPlant, relative to each
+"""Closed loop of the two FMUs against nhm_sym.Controller + HeldPlant, relative to each
 signal's largest magnitude over the run: the same C controller, so what differs is the plant
 FMU's fixed-step SDIRK2 (its default substep, second order) against CVODES at rtol 1e-8,
 fed back through the commands; the feedback damps it (tests/test_fmu.py bounds the open-loop
-error at 1e-4). The README gives the measured errors."""
+error at 1e-4). docs/fmu.md gives the measured errors."""
 
 
 @pytest.fixture(scope="module")
@@ -112,6 +118,20 @@ def test_default_rate_is_the_controllers() -> None:
     assert CONTROLLER_RATE == DEFAULT_RATE
 
 
+def test_a_ruled_design_defaults_to_the_rate_its_gains_are_set_for(build_dir: Path) -> None:
+    """The rig designs' emitted gains are the rule's at the rig preset's 1 kHz: a Controller
+    at that rate on that rig has the same parameters, so that is the FMU's default dt."""
+    for design in DESIGNS:
+        dt = default_dt(generated.manifest(), design)
+        if not sim.designs()[design].family.endswith("rig"):
+            assert dt == DEFAULT_DT
+            continue
+        assert dt == RIG_DT
+        ctl = Controller(design, dt, y0=np.array(_starts(design)), build_dir=build_dir,
+                         rig=RigLimits(sample_rate=1.0 / dt))  # fmt: skip
+        assert np.array_equal(ctl.p, np.array(_law(design)["params"]["defaults"]))
+
+
 @pytest.mark.parametrize("design", DESIGNS)
 def test_fmpy_validation_is_clean(fmus: dict[str, Path], design: str) -> None:
     assert validate_fmu(str(fmus[controller_names(generated.manifest())[design]])) == []
@@ -122,7 +142,9 @@ def test_variables_follow_the_manifest(fmus: dict[str, Path], design: str) -> No
     md = fmpy.read_model_description(str(fmus[controller_names(generated.manifest())[design]]))
     assert md.coSimulation is not None and md.modelExchange is None
     assert md.coSimulation.canHandleVariableCommunicationStepSize is False
-    assert md.defaultExperiment.stepSize == str(DEFAULT_DT)
+    dt = default_dt(generated.manifest(), design)
+    assert md.defaultExperiment.stepSize == str(dt)
+    assert float(md.defaultExperiment.stopTime) == pytest.approx(DEFAULT_SAMPLES * dt)
     by_name = {v.name: v for v in md.modelVariables}
     law = _law(design)
     for port, causality in ((law["inputs"][0], "input"), (law["outputs"][0], "output"),
@@ -201,7 +223,7 @@ def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndar
               steps: int, setpoint: float, design: str = LOOP_DESIGN, dt: float = DT,
               valve: bool = False) -> tuple[np.ndarray, np.ndarray]:  # fmt: skip
     """The two FMUs, coupled by a Gauss-Seidel master: controller first (u from y(t)), then
-    the plant over [t, t + dt] with u held, as SampledPlant does."""
+    the plant over [t, t + dt] with u held, as HeldPlant does."""
     plant_name = _plant_of(design, valve)
     info = sim.function_info(plant_name)
     states, unames = list(info.inputs[0].elements), list(info.input("u").elements)
@@ -235,7 +257,7 @@ def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
     steps = int(round(LOOP_T / dt))
     ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint, design, dt, valve)
     names, _, _ = _names(design)
-    plant = SampledPlant(plant_name, actual, dt, x0, Parameters().xv_max)
+    plant = HeldPlant(plant_name, actual, dt, x0, Parameters().xv_max)
     ctl = Controller(design, dt, y0=plant.measure(names), rate=experiments.STEP.rate,
                      build_dir=build_dir)  # fmt: skip
     ys_ref, us_ref = [], []
@@ -278,6 +300,27 @@ def test_bad_measurement_is_discarded_state_untouched(
             continue
         fmu.fmu.doStep(currentCommunicationPoint=k * DT, communicationStepSize=DT)
         assert np.array_equal(fmu.get(unames), ctl.step(y, 0.01)), f"sample {k}"
+
+
+MAX_DISCARDS = 8
+"""NHM_FMU_MAX_DISCARDS of the glue: discarded steps in a row, the next failure fmi2Error."""
+
+
+def test_a_sample_refused_for_ever_is_an_error_after_a_bounded_number_of_discards(
+    fmus: dict[str, Path], slave: Any
+) -> None:
+    """A master that retries a refused sample (FMPy's simulate_fmu does) cannot loop."""
+    fmu = slave(fmus[controller_names(generated.manifest())[LOOP_DESIGN]])
+    fmu.fmu.exitInitializationMode()
+    fmu.set(["y1"], [0.2])  # outside the stroke, |y1| < y01 = 0.1
+    for _ in range(MAX_DISCARDS):
+        with pytest.raises(FMICallException) as err:
+            fmu.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=DEFAULT_DT)
+        assert err.value.status == fmi2.fmi2Discard
+    with pytest.raises(FMICallException) as err:
+        fmu.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=DEFAULT_DT)
+    assert err.value.status == fmi2.fmi2Error
+    assert f"failed again after {MAX_DISCARDS} discarded steps in a row" in fmu.log[-1][1]
 
 
 def test_nan_measurement_is_refused_and_the_old_value_kept(

@@ -16,10 +16,13 @@ import pytest
 
 from nhm_sym import catalog, equilibrium, generated, sim
 from nhm_sym.errors import DesignError, DomainError, ParameterError, ShapeError
+from nhm_sym.experiments.paper_cases import PAPER_CASES, run_paper_cases
 from nhm_sym.params import Parameters
+from nhm_sym.plots import plot_result
+from nhm_sym.reporting.simulate import simulate_report
 from nhm_sym.signals import RampHoldSignal, SineSignal, StepSignal
-from nhm_sym.sim import loop as loop_module
-from nhm_sym.sim import scipy_stepper
+from nhm_sym.sim.continuous import assembly as loop_module
+from nhm_sym.sim.continuous import scipy_stepper
 from nhm_sym.testing.lambdified import lambdify_spec
 from nhm_sym.testing.sampling import random_inputs
 
@@ -334,14 +337,14 @@ def test_other_references_run(reference: RampHoldSignal | SineSignal) -> None:
 
 
 def test_paper_case_runs_to_the_end_stop() -> None:
-    """The README's finding: the paper's design, taken literally, loses the piston."""
-    runs = sim.run_paper_cases(sim.Scenario(1.0))
+    """docs/paper-case.md's finding: the paper's design, taken literally, loses the piston."""
+    runs = run_paper_cases(sim.Scenario(1.0))
     for r in runs:
         _assert_stopped(r, "end stop", "piston y1")
         # the piston is ~1 mm from its stop at +99 mm while the reference is still low
         assert r["y1"][-1] == pytest.approx(0.099, abs=1e-6)
         assert 0.002 < r["r_d0"][-1] < 0.008
-    # the order the README explains: +10 % leakage first, known, +1 % frozen last
+    # the order docs/paper-case.md explains: +10 % leakage first, known, +1 % frozen last
     known, leaky, frozen = (r.stop_time for r in runs)
     assert leaky < known < frozen  # type: ignore[operator]
 
@@ -412,7 +415,7 @@ def test_a_run_records_how_it_was_made() -> None:
     m = r.meta
     assert m["gains"] == {"L1": 60.0}, "L2 was given at its default: not a change"
     assert m["params"] == {"m1": 7.0}
-    assert m["spool_limit"] == 1e-3 and m["method"] == "Radau" and m["sample_time"] == 1e-3
+    assert m["spool_limit"] == 1e-3 and m["method"] == "Radau" and m["output_step"] == 1e-3
     assert "amplitude=0.005" in m["reference"]
     assert m["x0"] == [float(v) for v in r.states[0]] and m["dhat0"] == [0.0, 0.0]
     assert {"nhm_sym", "numpy", "scipy", "casadi", "generated sympy"} <= set(m["versions"])
@@ -424,8 +427,9 @@ def test_repr_is_short_and_plot_draws(tmp_path: Path, lsoda_short: sim.Simulatio
 
     text = repr(lsoda_short)
     assert len(text) < 200 and "nhm_reduced_plant_lugre" in text and "completed" in text
-    fig = lsoda_short.plot(tmp_path / "r.png")
-    assert len(fig.axes) == 2 + len(set(lsoda_short.units["errors"]))
+
+    fig = plot_result(lsoda_short, tmp_path / "r.png")
+    assert len(fig.axes) == 3 + len(set(lsoda_short.units["errors"]))  # with pressures
     assert np.std(imread(tmp_path / "r.png")[..., :3]) > 0.05
 
 
@@ -438,7 +442,7 @@ def test_write_figures(tmp_path: Path) -> None:
 
     from nhm_sym.plots.paper import FIGURE_NAMES, write_figures
 
-    results = sim.run_paper_cases(sim.Scenario(0.05))
+    results = run_paper_cases(sim.Scenario(0.05))
     paths = write_figures(tmp_path / "figs", results)
     assert [p.name for p in paths[:4]] == list(FIGURE_NAMES)
     for p in paths[:4]:
@@ -474,7 +478,7 @@ def test_write_figures(tmp_path: Path) -> None:
         ({"spool": [0.0]}, ParameterError, "open loop"),
         ({"design": None, "spool": [2e-3]}, DomainError, "spool[0] (u1)"),
         ({"design": None, "dhat0": [0.0]}, ParameterError, "no design"),
-        ({"sample_time": 10.0}, ParameterError, "sample_time"),
+        ({"output_step": 10.0}, ParameterError, "output_step"),
     ],
 )
 def test_bad_input_raises_naming_it(kwargs: dict[str, object], error: type, words: str) -> None:
@@ -487,10 +491,10 @@ def test_bad_input_raises_naming_it(kwargs: dict[str, object], error: type, word
 
 
 def test_report_describes_each_case() -> None:
-    report = sim.simulate_report(scenario=sim.Scenario(0.3, progress=False))
+    report = simulate_report(scenario=sim.Scenario(0.3, progress=False))
     assert report.failures == () and report.written == ()
     text = report.text
-    for c in sim.PAPER_CASES:
+    for c in PAPER_CASES:
         assert c.label in text
     assert text.count("end stop") == 3
 

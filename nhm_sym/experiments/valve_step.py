@@ -5,9 +5,10 @@ keeps its loop below the valve's bandwidth by the gain rule. The alternative the
 names, the spool as a further step with a first-order valve model whose state the
 controller integrates itself (:func:`~nhm_sym.designs.ours.rig.ours_rig_valve_step_design`),
 is not emitted (the sampled loop has no slot for a controller's own model states), so it
-is run here in a loop of its own: the rig's sensors (:class:`~nhm_sym.sim.sensors.NoiseSource`,
-the same seeded streams as the simulator's), one sample of delay, the command held over
-each sample, the valve plant integrated by CVODES (:class:`~nhm_sym.controller_ref.SampledPlant`),
+is run here in a loop of its own: the rig's sensors
+(:class:`~nhm_sym.sim.sampled.sensors.NoiseSource`, the same seeded streams as the
+simulator's), one sample of delay, the command held over each sample, the valve plant
+integrated by CVODES (:class:`~nhm_sym.controller_ref.HeldPlant`),
 the estimate by forward Euler as the simulator does, and the controller's valve model
 exactly (``xv += (1 - exp(-wm Ts)) (uc - xv)``). Both designs' laws are the sympy
 expressions through ``lambdify``, so the one-step design run here is also an independent
@@ -24,13 +25,13 @@ import numpy as np
 import sympy as sp
 
 from .. import sim
-from ..controller_ref import SampledPlant
+from ..controller_ref import HeldPlant
 from ..designs.ours import rig
 from ..params import Parameters
 from ..plant import P
 from ..signals import StepSignal
-from ..sim.sampled import sensors_for
-from ..sim.sensors import DelayLine, NoiseSource
+from ..sim.sampled.loop import sensors_for
+from ..sim.sampled.sensors import DelayLine, NoiseSource
 from ..symbols import NOMINAL, Z, sym
 from . import oscillation
 from .runs import TARGET_CASE
@@ -101,19 +102,21 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
         raise ValueError(f"variant must be 'one' or 'two', got {variant!r}")
     scenario = sim.SCENARIOS["rig"]
     if not noise:
-        scenario = replace(scenario, position_noise=0.0, position_step=0.0, pressure_noise=0.0)
+        scenario = replace(
+            scenario, position_noise=0.0, position_resolution=0.0, pressure_noise=0.0
+        )
     scenario = replace(scenario, seed=seed, valve_bandwidth=valve_bandwidth, t_end=t_end)
     par = replace(Parameters(), f_v=valve_bandwidth)
     actual = par.perturbed(friction=TARGET_CASE["friction"], leakage=TARGET_CASE["leakage"])
     start = sim.simulate("reduced_lugre", "ours_rig_reduced", STEP, replace(
-        scenario, t_end=scenario.sample_time * 4, progress=False), friction=TARGET_CASE["friction"],
+        scenario, t_end=scenario.output_step * 4, progress=False), friction=TARGET_CASE["friction"],
         leakage=TARGET_CASE["leakage"])  # fmt: skip
     info = sim.function_info(PLANT)
     names = info.inputs[0].elements
     sensors = sensors_for(names, info.inputs[0].units, info.inputs[0].roles, scenario)
     source = NoiseSource(sensors)
     dt = 1.0 / float(scenario.control_rate or 1.0)
-    plant = SampledPlant(PLANT, actual, dt, start.states[0], par.xv_max)
+    plant = HeldPlant(PLANT, actual, dt, start.states[0], par.xv_max)
     measured = sensors.measured
     pick = [measured.index(n) for n in ("y1", "p1", "p3")]
     delay: DelayLine | None = None
@@ -124,7 +127,9 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
     ts, xs, us = np.zeros(n), np.zeros((n, len(names))), np.zeros(n)
     for k in range(n):
         reading = sensors.measure(plant.x, source)
-        delay = DelayLine(scenario.delay, reading) if delay is None else delay  # as the simulator
+        delay = (
+            DelayLine(scenario.delay_samples, reading) if delay is None else delay
+        )  # as the simulator
         fed = delay.push(reading)
         y, p1, p3 = (float(fed[i]) for i in pick)
         ref = tuple(float(v) for v in STEP.derivatives(k * dt, 3))

@@ -1,0 +1,200 @@
+"""The text ``nhm-sym analyze`` prints: the slowest poles, each loop's margins, the limits."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import pathlib
+
+from ..analysis.limits import Limit, delay_limit, rate_limit, valve_limit
+from ..analysis.linear import (
+    UNIT_CIRCLE_TOL,
+    Linear,
+    Pole,
+    hold_point,
+    linearise,
+    margins,
+    poles,
+    residual,
+)
+from ..analysis.loopmap import Sampling, build, sampling_of
+from ..errors import ParameterError
+from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
+
+__all__ = [
+    "DEFAULT_RATE",
+    "FIXED_POINT_TOL",
+    "ON_CIRCLE",
+    "analyze_hold",
+    "analyze_report",
+    "resolve_sampling",
+]
+
+DEFAULT_RATE = 1000.0
+"""Hz, the sample rate analysed when neither a scenario nor a rate is given (the rig's)."""
+
+FIXED_POINT_TOL = 1e-6
+"""Largest scaled one-sample drift at which the hold counts as an equilibrium of the loop
+(the hold solver's own residual is far below; a law that does not hold the plant there
+moves it by percents of a state's scale per sample)."""
+
+
+def analyze_hold(design: str, sampling: Sampling, position: float = 0.0) -> Linear:
+    """The sampled loop of ``design`` linearised at its hold at ``position`` (m)."""
+    loop = build(design, sampling)
+    return linearise(loop, hold_point(loop, position))
+
+
+ON_CIRCLE = 5e-7
+"""A pole whose ``|z|`` is within this of 1 prints as 1.000000 in the table (6 digits): it
+is marked and its distance to the circle given, since the digits shown cannot say."""
+
+
+def _pole_lines(lin: Linear, count: int) -> list[str]:
+    """The ``count`` slowest-decaying poles (a conjugate pair or a repeated pole once), said
+    to be a subset when they are; each within :data:`ON_CIRCLE` of the circle marked."""
+    distinct: list[Pole] = []
+    seen: set[tuple[float, float]] = set()
+    for p in poles(lin):
+        key = (round(p.z.real, 12), round(abs(p.z.imag), 12))
+        if key not in seen:
+            seen.add(key)
+            distinct.append(p)
+    shown = distinct[:count]
+    subset = (
+        f"the {len(shown)} slowest-decaying of {len(distinct)} distinct"
+        if len(shown) < len(distinct)
+        else f"all {len(distinct)} distinct"
+    )
+    lines = [
+        f"poles (continuous equivalent ln(z)/T): {subset} of the {len(lin.loop.names)} "
+        "eigenvalues (a conjugate pair or a repeated pole listed once):",
+        "  |z|        z                      f (Hz)    damping",
+    ]
+    near = False
+    for p in shown:
+        z = f"{p.z.real:+.6f}{'+-' if p.z.imag else '  '}{abs(p.z.imag):.6f}j"
+        f = "inf" if math.isinf(p.frequency) else f"{p.frequency:9.2f}"
+        note = ""
+        if abs(p.magnitude - 1.0) <= ON_CIRCLE:
+            near = True
+            note = f"   |z| - 1 = {p.magnitude - 1.0:+.1e}"
+        lines.append(f"  {p.magnitude:.6f}   {z:<22} {f:>9}   {p.damping:+.3f}{note}")
+    if near:
+        lines.append(
+            "  a pole at |z| = 1.000000 is on the unit circle to the digits shown: a mode "
+            "that neither grows nor decays visibly (a LuGre bristle at rest, a position the "
+            "hold does not pin); the verdict counts |z| <= 1 + "
+            f"{UNIT_CIRCLE_TOL:g} as not unstable"
+        )
+    return lines
+
+
+def _gain_margin(gain: float) -> str:
+    """A gain margin as the factor the loop gain may grow by, and in dB (the Bode plot's)."""
+    if not math.isfinite(gain) or gain <= 0:
+        return f"{gain:g}"
+    return f"{gain:.3g} ({20 * math.log10(gain):+.1f} dB)"
+
+
+def _limit_line(lim: Limit) -> str:
+    value = "none in range" if lim.value is None else f"{lim.value:g} {lim.unit}"
+    return f"  {lim.note}: {value} (bracket {lim.bracket})"
+
+
+def resolve_sampling(
+    scenario: str | None = None,
+    rate: float | None = None,
+    delay: int | None = None,
+    valve_bandwidth: float | None = None,
+    valve_damping: float | None = None,
+    velocity_sensors: bool | None = None,
+) -> Sampling:
+    """The sampling the report analyses: the preset ``scenario`` through
+    :func:`~.loopmap.sampling_of` (None: :data:`DEFAULT_RATE`, no delay, no valve,
+    velocities measured), each setting given here replacing the scenario's (a continuous
+    preset, ``ideal``, needs the ``rate``)."""
+    if scenario is None:
+        base = Sampling(DEFAULT_RATE)
+    elif scenario not in SCENARIOS:
+        raise ParameterError(f"analyze: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
+    else:
+        preset = SCENARIOS[scenario]
+        if rate is not None and not preset.sampled:  # a continuous preset, sampled at rate
+            preset = dataclasses.replace(preset, control_rate=rate)
+        base = sampling_of(preset)
+    return dataclasses.replace(
+        base,
+        rate=base.rate if rate is None else rate,
+        delay=base.delay if delay is None else delay,
+        valve_bandwidth=base.valve_bandwidth if valve_bandwidth is None else valve_bandwidth,
+        valve_damping=base.valve_damping if valve_damping is None else valve_damping,
+        velocity_sensors=base.velocity_sensors if velocity_sensors is None else velocity_sensors,
+    )
+
+
+def analyze_report(
+    design: str,
+    rate: float | None = None,
+    delay: int | None = None,
+    valve_bandwidth: float | None = None,
+    valve_damping: float | None = None,
+    velocity_sensors: bool | None = None,
+    position: float = 0.0,
+    count: int = 8,
+    limits: bool = False,
+    bode: pathlib.Path | None = None,
+    scenario: str | None = None,
+) -> str:
+    """The poles (the ``count`` slowest-decaying, conjugates once), each loop's margins and,
+    with ``limits``, the stability limits in rate, delay and valve bandwidth; ``bode``: a
+    PNG of each loop's Bode plot written there. The sampling: :func:`resolve_sampling`."""
+    s = resolve_sampling(scenario, rate, delay, valve_bandwidth, valve_damping, velocity_sensors)
+    rate, delay, valve_damping = s.rate, s.delay, s.valve_damping
+    lin = analyze_hold(design, s, position)
+    valve = (
+        "none"
+        if s.valve_bandwidth is None
+        else f"{s.valve_bandwidth:g} Hz, damping {s.valve_damping:g} ({lin.loop.plant_function})"
+    )
+    res = float(abs(residual(lin.loop, lin.point)).max())
+    where = "" if scenario is None else f" (scenario {scenario})"
+    lines = [
+        f"design {design} on {lin.loop.plant}{where}, {rate:g} Hz, delay {delay} sample(s), "
+        f"valve {valve}, velocity "
+        f"{'measured' if s.velocity_sensors else 'by backward difference'}",
+        f"{lin.point.label}: {len(lin.loop.names)} states, fixed-point residual {res:.1e} "
+        f"(scaled), {'STABLE' if lin.stable else 'UNSTABLE'}",
+        *(
+            []
+            if res <= FIXED_POINT_TOL
+            else [
+                "  NOT a fixed point of the loop (the law does not hold this state with these "
+                "estimates): the poles are the map's local linearisation, not an equilibrium's"
+            ]
+        ),
+        *_pole_lines(lin, count),
+        "loop margins (broken at each spool command, the others closed; gain margin: the "
+        "factor the loop gain may grow by, and in dB):",
+        "  command  gain margin        phase margin (deg)  stability margin  f_pc (Hz)  f_gc (Hz)",
+    ]
+    for m in margins(lin):
+        lines.append(
+            f"  {m.command:<8} {_gain_margin(m.gain):<17}  {m.phase:18.2f}  {m.stability:16.3g}"
+            f"  {m.f_phase_crossover:9.2f}  {m.f_gain_crossover:9.2f}"
+        )
+    if limits:
+        lines.append("stability limits (the others as above; valve limit with the valve on):")
+        lines.append(_limit_line(rate_limit(design, s)))
+        lines.append(_limit_line(delay_limit(design, s)))
+        base = (
+            s
+            if s.valve_bandwidth is not None
+            else dataclasses.replace(s, valve_bandwidth=RIG_VALVE_BANDWIDTH)
+        )
+        lines.append(_limit_line(valve_limit(design, base)))
+    if bode is not None:
+        from ..plots.analysis import write_bode
+
+        lines.append(f"Bode plot: {write_bode(lin, bode)}")
+    return "\n".join(lines)
