@@ -2,7 +2,7 @@
 
 Per plant family (the full machine's 10 measured states, the reduced machine's 4) one
 software-in-the-loop run of the rig design on the rig scenario
-(:func:`nhm_sym.sim.sil.run_sil`, issue 11's rig: 1 kHz, one sample of delay, the 80 Hz
+(:func:`nhm_sym.sil.run_sil`, issue 11's rig: 1 kHz, one sample of delay, the 80 Hz
 servo valve, 3 s from rest to the 10 mm set point) gives the plant's state at each sample.
 Those states are read through the scenario's own sensor model, redone here with its stated
 figures and a fixed seed: positions with their RMS noise, quantized to their step;
@@ -30,8 +30,8 @@ from pathlib import Path
 import numpy as np
 
 from nhm_sym import Controller, Parameters
+from nhm_sym.sil import run_sil
 from nhm_sym.sim import SCENARIOS, designs, function_info
-from nhm_sym.sim.sil import run_sil
 
 __all__ = [
     "FAMILY_DESIGN",
@@ -112,7 +112,7 @@ def family_rows(n_y: int) -> tuple[tuple[str, ...], tuple[str, ...], np.ndarray]
     for i, unit in enumerate(port.units):
         if unit == "m":
             noisy = states[:, i] + rng.normal(0.0, sc.position_noise, len(states))
-            y[:, i] = np.round(noisy / sc.position_step) * sc.position_step
+            y[:, i] = np.round(noisy / sc.position_resolution) * sc.position_resolution
         elif unit == "Pa":
             y[:, i] = states[:, i] + rng.normal(0.0, sc.pressure_noise, len(states))
     for i, (name, unit) in enumerate(zip(port.elements, port.units, strict=True)):

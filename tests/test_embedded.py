@@ -39,7 +39,8 @@ gcc's -ffp-contract=off), so every +, -, *, / and sqrt gives the same bits; only
 calls differ (newlib's expf, tanhf, exp, tanh against glibc's, each within about an ulp of
 the true value). One such ulp in a smoothed sign reaches a command through a gain of
 order one relative to the command's scale, and a command sums a few of them: a few units.
-Measured: 1.3 (the paper design, float); 0 elsewhere."""
+Measured: at most 1.2 (the float laws calling tanhf and expf); 0 in double and for the rig
+designs, whose laws call only sqrt."""
 RIG_GOALS = {"instructions": 5000, "stack": 1024, "flash": 16 * 1024}
 """Issue 29's goals for the complete rig controller on the M4F in float."""
 RIG = "ours_rig"
@@ -92,7 +93,7 @@ def test_traces_are_rig_runs_with_faults(traces: dict[str, trace.Trace]) -> None
         info = sim.function_info(_law(design)).inputs[0]
         for i, unit in enumerate(info.units):
             if unit == "m":  # read through the 1 um position sensors
-                steps = valid[:, i] / sim.SCENARIOS["rig"].position_step
+                steps = valid[:, i] / sim.SCENARIOS["rig"].position_resolution
                 np.testing.assert_allclose(steps, np.rint(steps), atol=1e-6)
         # the pistons move: the trace is the step, not a hold
         out = info.elements.index("x" if "x" in info.elements else "y1")
