@@ -2,7 +2,7 @@
 VENV ?= .venv
 PY = $(VENV)/bin/python
 
-.PHONY: setup demo test docs generate update-generated derive lint figures bench fmu mutants clean
+.PHONY: setup demo test docs generate update-generated derive lint figures sweep campaign rig-table bench fmu mutants clean
 
 # Create the venv if missing and install the package (editable) with dev tools;
 # redone whenever the packaging files change.
@@ -13,8 +13,9 @@ $(VENV)/.installed: pyproject.toml setup.py
 
 setup: $(VENV)/.installed
 
+# Into build/demo (ignored by git): a fresh clone stays clean.
 demo: setup
-	$(PY) -m nhm_sym.cli demo
+	$(PY) -m nhm_sym.cli demo --out build/demo
 
 # The suite over TEST_WORKERS processes (pytest-xdist), a test file per worker at a time:
 # a file's module fixtures are then built once.
@@ -38,8 +39,19 @@ derive: setup
 lint: setup
 	$(PY) -m ruff check nhm_sym tests && $(PY) -m ruff format --check nhm_sym tests && $(PY) -m mypy nhm_sym
 
+# The committed figures and tables, refreshed on purpose (the commands' own --out defaults
+# are under build/, so that no run overwrites a committed file by accident).
 figures: setup
 	$(PY) -m nhm_sym.cli figures --out figures
+
+sweep: setup
+	$(PY) -m nhm_sym.cli sweep --out figures
+
+campaign: setup
+	$(PY) -m nhm_sym.cli campaign --out figures
+
+rig-table: setup
+	$(PY) -m nhm_sym.cli rig-table --out figures
 
 bench: setup
 	$(PY) bench/run.py

@@ -6,12 +6,15 @@ This module only builds the parser and dispatches to the subcommands' handlers
 
 Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
 ``nhm-sym: error: <message>``), 2 on a usage error (including an option that what was
-asked for would ignore), 3 (``RUN_FAILED``) when a simulated run failed.
+asked for would ignore), 3 (``RUN_FAILED``) when a simulated run failed, 4
+(``TARGETS_MISSED``) when ``simulate --check-targets`` ran a run that missed a target or
+ended at an end stop.
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib.metadata
 import sys
 from collections.abc import Callable
 from typing import Any
@@ -21,6 +24,7 @@ from .reporting.commands import (
     PROG,
     REFERENCE_FLAGS,
     RUN_FAILED,
+    TARGETS_MISSED,
     UsageError,
     cmd_analyze,
     cmd_campaign,
@@ -48,7 +52,31 @@ BACKEND_NAMES: tuple[str, ...] = (
 """The choices of ``simulate --backend``: :data:`nhm_sym.sim.backends.BACKENDS`, written out
 so that ``--help`` imports no simulator (a test keeps them equal)."""
 
-__all__ = ["PROG", "RUN_FAILED", "build_parser", "main"]
+__all__ = ["PROG", "RUN_FAILED", "TARGETS_MISSED", "DefaultsFormatter", "build_parser", "main"]
+
+
+class DefaultsFormatter(argparse.HelpFormatter):
+    """Help that shows each option's default, appended as ``(default: ...)``, unless the
+    help already says it (``default`` in it) or there is none to show: an option left out
+    (None: its help says what then happens), a flag off, an empty list, a suppressed one."""
+
+    def _get_help_string(self, action: argparse.Action) -> str | None:
+        text = action.help or ""
+        default = action.default
+        unshown = (
+            default is None or default is False or default == [] or default is argparse.SUPPRESS
+        )
+        if "default" in text or not action.option_strings or unshown:
+            return text
+        return f"{text} (default: %(default)s)"
+
+
+def version() -> str:
+    """The installed distribution's version (``nhm-sym --version``)."""
+    try:
+        return importlib.metadata.version("nhm-sym")
+    except importlib.metadata.PackageNotFoundError:
+        return "unknown (not installed)"
 
 
 def _add_targets(sub: Any) -> None:
@@ -67,36 +95,39 @@ def _add_analyze(sub: Any) -> None:
     p = sub.add_parser("analyze", help="linearise the sampled loop: poles, margins, limits")
     p.add_argument(
         "--design",
-        default="ours_reduced",
-        help=f"{', '.join(manifest_section('designs'))} (default: ours_reduced)",
+        default="ours_rig_reduced",
+        help=f"{', '.join(manifest_section('designs'))} (default: ours_rig_reduced, the rig "
+        "design of one cylinder)",
     )
-    p.add_argument("--scenario", choices=scenario_args.SCENARIO_NAMES, default=None,
+    p.add_argument("--scenario", choices=(*scenario_args.SCENARIO_NAMES, "none"), default="rig",
                    help="analyse a sampled preset's loop (rig: its rate, delay, valve and "
-                        "differenced velocities); the options below override it")  # fmt: skip
-    p.add_argument("--rate", type=float, default=None,
+                        "differenced velocities; none: 1000 Hz, no delay, no valve, measured "
+                        "velocities); the options below override it (default: rig)")  # fmt: skip
+    p.add_argument("--rate", type=scenario_args.positive, default=None,
                    help="sample rate, Hz (default: the scenario's, else 1000)")  # fmt: skip
-    p.add_argument("--delay", type=int, default=None,
+    p.add_argument("--delay", type=scenario_args.count, default=None,
                    help="delay in samples (default: the scenario's, else 0)")  # fmt: skip
     p.add_argument(
         "--valve-bandwidth",
-        type=float,
+        type=scenario_args.positive,
         default=None,
         help="servo-valve bandwidth, Hz (default: the scenario's, else no valve)",
     )
-    p.add_argument("--valve-damping", type=float, default=None,
+    p.add_argument("--valve-damping", type=scenario_args.positive, default=None,
                    help="valve damping (default: the scenario's, else 0.7)")  # fmt: skip
     p.add_argument(
         "--differenced-velocity",
         action="store_true",
         help="velocities from a backward difference of the positions",
     )
-    p.add_argument("--position", type=float, default=0.0, help="hold position, m (default 0)")
+    p.add_argument("--position", type=float, default=0.0, help="hold position, m")
     p.add_argument(
         "--limits",
         action="store_true",
         help="also the stability limits in rate, delay and valve bandwidth",
     )
-    p.add_argument("--bode", metavar="PNG", default=None, help="write each loop's Bode plot")
+    p.add_argument("--bode", metavar="PNG", default=None,
+                   help="write each loop's Bode plot there (default: no plot)")  # fmt: skip
     p.set_defaults(handler=cmd_analyze)
 
 
@@ -123,39 +154,52 @@ def _add_simulate_options(p: argparse.ArgumentParser) -> None:
     """The options of ``simulate``: what is run, the reference, the uncertainty, how."""
     p.add_argument("--plant", default="reduced_lugre", help=_plants_help())
     p.add_argument("--design", default="paper_reduced", help=_designs_help())
-    p.add_argument("--t-end", type=float, default=3.0, help="simulated time, s (default: 3)")
+    p.add_argument("--t-end", type=scenario_args.positive, default=3.0, help="simulated time, s")
     p.add_argument("--reference", choices=("step", "ramp", "sine"), default="step",
                    help="the reference: a filtered step, a ramp then hold, a sine (default: "
                         "step; options below, each for the references that take it)")  # fmt: skip
     ref = p.add_argument_group("reference options (default: the signal's own)")
     for flag, what in REFERENCE_FLAGS.items():
-        ref.add_argument(f"--{flag}", type=float, default=None, help=what)
+        ref.add_argument(f"--{flag}", type=float, default=None,
+                         help=f"{what} (default: the signal's own, nhm_sym.signals)")  # fmt: skip
     p.add_argument("--leakage", type=float, default=None,
                    help="one run with the plant's leakage c_i off nominal by this fraction "
-                        "(0.1 is +10 %%)")  # fmt: skip
+                        "(0.1 is +10 %%; default: nominal, the paper's three cases)")  # fmt: skip
     p.add_argument("--friction", type=float, default=None,
                    help="one run with the plant's Coulomb friction C_i off nominal by this "
-                        "fraction")  # fmt: skip
+                        "fraction (default: nominal)")  # fmt: skip
     p.add_argument("--no-adapt", action="store_true",
                    help="freeze the adaptive estimates (needs --leakage or --friction for the "
                         "paper's own case)")  # fmt: skip
     p.add_argument("--gain", action="append", default=[], metavar="NAME=VALUE",
                    help="a design constant (repeatable), e.g. --gain L1=60; names are checked "
-                        "against the design's")  # fmt: skip
-    p.add_argument("--spool-limit", type=float, default=None, metavar="M",
+                        "against the design's (default: the emitted, or the scenario's gain "
+                        "rule's)")  # fmt: skip
+    p.add_argument("--spool-limit", type=scenario_args.positive, default=None, metavar="M",
                    help="saturate the spool the plant sees at +-M m (the valve's stroke; "
                         "default: none, the paper's model)")  # fmt: skip
-    p.add_argument("--method", default="LSODA", help="LSODA, Radau, BDF or cvodes")
+    p.add_argument(
+        "--method",
+        default="LSODA",
+        help="the continuous loop's integrator: LSODA, Radau, BDF or cvodes",
+    )
     p.add_argument("--backend", choices=BACKEND_NAMES, default="auto",
                    help="which loop integrates the run (nhm_sym.sim.backends; default auto: "
                         "the fastest that gives the Python loop's answer)")  # fmt: skip
     p.add_argument("--sil", nargs="?", const="double", choices=("double", "float"), default=None,
                    help="software in the loop: the design's compiled C controller (this real) "
                         "on its own plant under a sampled scenario (default: --scenario rig), "
-                        "checked sample by sample against its CasADi reference")  # fmt: skip
+                        "checked sample by sample against its CasADi reference; friction "
+                        "+20 %% and leakage +10 %% unless given (the targets' case); default: "
+                        "off, double when given bare")  # fmt: skip
     p.add_argument("--csv", metavar="FILE", default=None,
                    help="write every signal to FILE (the paper's three cases: FILE's stem "
-                        "with _1, _2, _3); every path written is printed")  # fmt: skip
+                        "with _1, _2, _3) and how it was run, gains in force included, to "
+                        "FILE's .json; every path written is printed (default: none)")  # fmt: skip
+    p.add_argument("--check-targets", action="store_true",
+                   help="exit with status 4 (TARGETS_MISSED) if a run misses a target it is "
+                        "judged by (a step: the rig's step targets if sampled, else the ideal "
+                        "loop's) or ends before t_end at an end stop")  # fmt: skip
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -172,7 +216,9 @@ def build_parser() -> argparse.ArgumentParser:
             "Symbolic adaptive backstepping for electrohydraulic machines: derive, "
             "generate CasADi and C99 code, simulate."
         ),
+        formatter_class=DefaultsFormatter,
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
     p = sub.add_parser("derive", help="derive a design and print its table")
@@ -197,17 +243,20 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(handler=cmd_simulate)
 
     p = sub.add_parser("rig-table", help="every design under each rig effect: CSV and markdown")
-    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.add_argument("--out", metavar="DIR", default="build/rig-table",
+                   help="output directory (make rig-table refreshes figures/)")  # fmt: skip
     p.set_defaults(handler=cmd_rig_table)
 
     p = sub.add_parser("figures", help="write the figures' data into DIR")
-    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.add_argument("--out", metavar="DIR", default="build/figures",
+                   help="output directory (make figures refreshes figures/)")  # fmt: skip
     p.set_defaults(handler=cmd_figures)
 
     p = sub.add_parser(
         "sweep", help="robustness grid of our designs (friction x leakage), CSV and figures"
     )
-    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.add_argument("--out", metavar="DIR", default="build/sweep",
+                   help="output directory (make sweep refreshes figures/)")  # fmt: skip
     p.add_argument(
         "--points",
         type=int,
@@ -242,18 +291,23 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "campaign", help="Monte Carlo runs over every uncertain input on Dask: table, figures"
     )
-    p.add_argument("--out", metavar="DIR", default="figures", help="output directory")
+    p.add_argument("--out", metavar="DIR", default="build/campaign",
+                   help="output directory (make campaign refreshes figures/)")  # fmt: skip
     p.add_argument("--design", default="ours", help="design (run on its first plant)")
-    p.add_argument("--runs", type=int, default=100, help="closed loops to run")
-    p.add_argument("--seed", type=int, default=0, help="campaign seed (same seed, same table)")
-    p.add_argument("--workers", type=int, default=None, help="local Dask workers (the cores)")
+    p.add_argument("--runs", type=scenario_args.count, default=100, help="closed loops to run")
+    p.add_argument("--seed", type=scenario_args.count, default=0,
+                   help="campaign seed (same seed, same table)")  # fmt: skip
+    p.add_argument("--workers", type=int, default=None,
+                   help="local Dask workers (default: the cores)")  # fmt: skip
     p.add_argument(
         "--scheduler",
         metavar="ADDRESS",
         default=None,
-        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster",
+        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster "
+        "(default: a local cluster)",
     )
-    p.add_argument("--t-end", type=float, default=3.0, help="s, length of each run")
+    p.add_argument("--t-end", type=scenario_args.positive, default=3.0,
+                   help="s, length of each run")  # fmt: skip
     p.add_argument("--scenario", choices=("ideal", "rig"), default="ideal",
                    help="ideal: the continuous loop; rig: the sampled rig preset (compiled), "
                         "the valve bandwidth and the noise seed drawn too")  # fmt: skip
@@ -270,11 +324,22 @@ def build_parser() -> argparse.ArgumentParser:
         "fmu", help="build FMI 2.0 FMUs of the plants (ME + CS) and the controllers (CS) into DIR"
     )
     p.add_argument("--out", metavar="DIR", default="build/fmu", help="output directory")
-    p.add_argument("--generated", metavar="DIR", default="generated", help="generated code")
-    p.add_argument("--plant", action="append", default=None, help="one plant (repeatable)")
     p.add_argument(
-        "--design", action="append", default=None, help="one design's controller (repeatable)"
+        "--generated",
+        metavar="DIR",
+        default=None,
+        help="generated code (default: the package's, nhm_sym._generated)",
     )
+    p.add_argument(
+        "--plant",
+        action="append",
+        default=None,
+        help="one plant (repeatable; the names simulate takes, or the emitted "
+        "function's; default: every plant, unless --design is given)",
+    )
+    p.add_argument("--design", action="append", default=None,
+                   help="one design's controller (repeatable; default: every design's, "
+                        "unless --plant is given)")  # fmt: skip
     p.add_argument("--cc", default="cc", help="C compiler (default: cc)")
     p.set_defaults(handler=cmd_fmu)
 
@@ -284,8 +349,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"
     )
+    p.add_argument("--out", metavar="DIR", default=None,
+                   help="where the generated code and the figures go (default: a new "
+                        "temporary folder, printed; make demo: build/demo)")  # fmt: skip
     p.set_defaults(handler=cmd_demo)
 
+    for subparser in sub.choices.values():
+        subparser.formatter_class = DefaultsFormatter
     return parser
 
 

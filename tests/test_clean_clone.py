@@ -50,13 +50,13 @@ def test_the_demo_leaves_a_fresh_clone_clean(copy: Path) -> None:
     """Clean by git, and no tracked file rewritten: on this machine a rewritten figure's
     bytes may come out the same, on another CPU its CSV's last digits do not."""
     before = _mtimes(copy)
-    # run from the copy: `python -m` puts it first on sys.path, so its nhm_sym runs
-    proc = subprocess.run([sys.executable, "-m", "nhm_sym.cli", "demo"], cwd=copy,
-                          capture_output=True, text=True, timeout=DEMO_WALL_LIMIT,
+    # run from the copy as make demo runs it: `python -m` puts the copy first on sys.path
+    argv = [sys.executable, "-m", "nhm_sym.cli", "demo", "--out", "build/demo"]
+    proc = subprocess.run(argv, cwd=copy, capture_output=True, text=True, timeout=DEMO_WALL_LIMIT,
                           check=False)  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-2000:]
-    assert "build/demo/fig4_position.png" in proc.stdout
-    assert (copy / "build" / "demo" / "fig4_position.png").is_file()
+    assert "build/demo/figures/fig4_position.png" in proc.stdout
+    assert (copy / "build" / "demo" / "figures" / "fig4_position.png").is_file()
     assert _git(copy, "status", "--porcelain", "--untracked-files=all") == ""
     after = _mtimes(copy)
     assert [rel for rel in before if after[rel] != before[rel]] == []

@@ -91,9 +91,10 @@ def test_the_paper_cases_print_each_csv_they_write(
 def test_a_failed_run_exits_non_zero_naming_cause_time_and_state(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
-    """A 1e300 m step overflows the law at once: the solver fails, the CLI says so."""
+    """A gain of 1e300 makes the loop too stiff for any step: the solver fails at once, the
+    CLI says so (a reference outside the stroke is refused before the run instead)."""
     code, _, err = _run(capsys, "simulate", "--plant", "reduced_lugre", "--design",
-                        "ours_reduced", "--amplitude", "1e300", "--t-end", "0.01")  # fmt: skip
+                        "ours_reduced", "--gain", "L1=1e300", "--t-end", "0.01")  # fmt: skip
     assert code == RUN_FAILED
     assert "run failed" in err and "t = 0.0000 s" in err and "state: y1 = 0 m" in err
 
@@ -139,7 +140,10 @@ def test_simulate_reports_the_run_and_writes_its_signals(
     want = nhm_sym.simulate("reduced_lugre", "paper_reduced", nhm_sym.StepSignal(0.01),
                             nhm_sym.sim.Scenario(0.5), leakage=leakage, adaptive=adapt)  # fmt: skip
     assert want.stop_reason and want.stop_reason in out
-    assert f"leakage {leakage:+.0%}, adaptive {adapt}" in out
+    assert (
+        f"off nominal: leakage {leakage * 100:+.3g} %" + ("" if adapt else "; adaptation off")
+        in out
+    )
     back = read_csv(csv)  # the CSV round trip is exact (test_simulation)
     assert back.stop_time == want.stop_time and np.array_equal(back.t, want.t)
     assert np.array_equal(back.states, want.states)
@@ -189,7 +193,7 @@ def test_simulate_backend_flag_chooses_the_loop(capsys: pytest.CaptureFixture[st
     scenario = nhm_sym.sim.Scenario(0.2)
     want = nhm_sym.simulate("reduced_lugre", "paper_reduced", nhm_sym.StepSignal(0.01), scenario,
                             leakage=0.1, backend="compiled")  # fmt: skip
-    assert want.meta["method"] == "bdf2" and ", bdf2\n" in out
+    assert want.meta["method"] == "bdf2" and ", bdf2, backend compiled\n" in out
     assert (want.stop_reason or "reached t_end") in out
     with pytest.raises(SystemExit):
         main(["simulate", "--backend", "gpu"])

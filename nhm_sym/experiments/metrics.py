@@ -19,6 +19,7 @@ __all__ = [
     "SETTLING_BAND",
     "RigMetrics",
     "StepMetrics",
+    "peak_tracking_error",
     "rig_metrics",
     "step_metrics",
 ]
@@ -43,6 +44,11 @@ class StepMetrics:
     min_pressure: float
     max_spool: float
     completed: bool
+
+
+def peak_tracking_error(result: sim.SimulationResult, output: str) -> float:
+    """m, the largest ``|y - r|`` of the tracked ``output`` over the run (any reference)."""
+    return float(np.max(np.abs(result[output] - result["r_d0"])))
 
 
 def step_metrics(result: sim.SimulationResult, output: str, step: StepSignal = STEP) -> StepMetrics:
@@ -77,7 +83,7 @@ def step_metrics(result: sim.SimulationResult, output: str, step: StepSignal = S
         final_error=float(abs(dev[-1])) if completed else math.inf,
         settling=settling,
         overshoot=overshoot,
-        peak_error=float(np.max(np.abs(y - result["r_d0"]))),
+        peak_error=peak_tracking_error(result, output),
         peak_pressure=float(np.max(p)),
         min_pressure=float(np.min(p)),
         max_spool=float(np.max(np.abs(result.inputs))),
@@ -97,7 +103,9 @@ class RigMetrics:
     tracked output above :data:`LIMIT_CYCLE_THRESHOLD`, ``cycle_frequency`` its line.
     ``saturation``: s the command spends at the stroke ``xv_max`` over the whole run. The
     oscillation fields are NaN/None/False for a run that stopped early (no last second
-    of a running loop to read).
+    of a running loop to read). ``command_jitter_step``/``command_jitter_std``: the same
+    jitter of the controller's command itself (the worst command; the spool's above is
+    the command's without a valve).
     """
 
     step: StepMetrics
@@ -108,6 +116,8 @@ class RigMetrics:
     limit_cycle: bool
     cycle_frequency: float | None
     saturation: float
+    command_jitter_step: float = math.nan
+    command_jitter_std: float = math.nan
 
 
 def _uniform(t: np.ndarray) -> int:
@@ -141,8 +151,11 @@ def rig_metrics(
     if not result.completed or n < 4:
         return RigMetrics(sm, math.nan, math.nan, None, math.nan, False, None, saturation)
     jit = max((oscillation.spool_jitter(t, result[s][:n]) for s in spools), key=lambda j: j.std)
+    cmd = max((oscillation.spool_jitter(t, commands[:, i]) for i in range(commands.shape[1])),
+              key=lambda j: j.std)  # fmt: skip
     pressures = [nm for nm, u in zip(states, result.units["states"], strict=True) if u == "Pa"]
     ripple = max(oscillation.pressure_ripple(t, result[p][:n]).std for p in pressures)
     cycle = oscillation.limit_cycle(t, result[output][:n], LIMIT_CYCLE_THRESHOLD)
     return RigMetrics(sm, jit.rms_step, jit.std, jit.frequency, ripple, cycle.present,
-                      cycle.frequency if cycle.present else None, saturation)  # fmt: skip
+                      cycle.frequency if cycle.present else None, saturation, cmd.rms_step,
+                      cmd.std)  # fmt: skip

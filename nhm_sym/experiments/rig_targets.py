@@ -26,9 +26,10 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
+from ..signals import StepSignal
 from ..sim.result import GROUPS
 from ..sim.scenario import SCENARIOS, Scenario
-from .metrics import rig_metrics, step_metrics
+from .metrics import StepMetrics, rig_metrics, step_metrics
 from .runs import STEP, T_END, TARGET_CASE, output_of
 from .targets import HOLD, PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, estimate_bounds
 
@@ -50,8 +51,11 @@ __all__ = [
     "head",
     "measure_rig_targets",
     "point_metrics",
+    "ideal_targets",
     "rig_run",
+    "run_targets",
     "step_checks",
+    "step_targets",
     "targets_markdown",
     "targets_report",
 ]
@@ -152,10 +156,14 @@ def final_error_mean(result: sim.SimulationResult, output: str, window: float) -
 
 
 def point_metrics(
-    result: sim.SimulationResult, output: str, params: Parameters | None = None
+    result: sim.SimulationResult,
+    output: str,
+    params: Parameters | None = None,
+    step: StepSignal = STEP,
 ) -> RigPointMetrics:
-    """The metrics the step targets read, of one run (the 3 s step)."""
-    rm = rig_metrics(result, output, STEP, params)
+    """The metrics the step targets read, of one run (the 3 s step; ``step``: its
+    reference, default the targets' 10 mm step)."""
+    rm = rig_metrics(result, output, step, params)
     s = rm.step
     return RigPointMetrics(
         final_error=final_error_mean(result, output, FINAL_WINDOW),
@@ -231,18 +239,31 @@ def evaluate(
     params = params or Parameters()
     out, ps = output_of(design), params.ps
     m = point_metrics(head(long_run, t_end), out, params)
-    ok = step_checks(m, ps)
     bounds = estimate_bounds(design)
     hold = float(long_run.meta.get("t_end", long_run.t[-1])) - t_end
     excursion = estimate_excursion(long_run, bounds, t_end)
     drift = _drift(long_run, bounds, DRIFT_WINDOW)
     held = long_run.completed and excursion <= 1.0 and drift <= RIG_DRIFT_FRACTION
     ideal = step_metrics(ideal_run, out, STEP)
-    lo, hi = PRESSURE_CLEARANCE / 1e5, (ps - PRESSURE_CLEARANCE) / 1e5
     est = f"up to {excursion:.3g} of the bound, drift {drift:.3g} of it" + (
         "" if long_run.completed else f" (stopped: {long_run.stop_reason})"
     )
     rows = (
+        *step_targets(m, scenario, ps),
+        Target("estimates", f"estimates over a {hold:g} s hold", scenario,
+               f"inside the bound, drift <= {RIG_DRIFT_FRACTION:.0%} of it in the last "
+               f"{DRIFT_WINDOW:g} s", drift, est, held),
+        *ideal_targets(ideal),
+    )  # fmt: skip
+    return RigTargets(design, scenario, rows)
+
+
+def step_targets(m: RigPointMetrics, scenario: str, ps: float) -> tuple[Target, ...]:
+    """The rig's step targets of one sampled run's metrics (``scenario``: its label;
+    ``ps``: the supply pressure, Pa): final and peak error, spool jitter, pressures."""
+    ok = step_checks(m, ps)
+    lo, hi = PRESSURE_CLEARANCE / 1e5, (ps - PRESSURE_CLEARANCE) / 1e5
+    return (
         Target("final_error", "final error, mean over the last 0.5 s", scenario, "<= 10 um",
                m.final_error, _um(m.final_error), ok["final_error"]),
         Target("peak_error", "peak tracking error", scenario, "<= 0.3 mm", m.peak_error,
@@ -253,16 +274,36 @@ def evaluate(
                m.jitter_std, _um(m.jitter_std), ok["jitter_std"]),
         Target("pressures", "pressures", scenario, f"inside ({lo:g}, {hi:g}) bar", m.min_pressure,
                f"{m.min_pressure / 1e5:.3f} .. {m.peak_pressure / 1e5:.2f} bar", ok["pressures"]),
-        Target("estimates", f"estimates over a {hold:g} s hold", scenario,
-               f"inside the bound, drift <= {RIG_DRIFT_FRACTION:.0%} of it in the last "
-               f"{DRIFT_WINDOW:g} s", drift, est, held),
+    )  # fmt: skip
+
+
+def ideal_targets(ideal: StepMetrics) -> tuple[Target, ...]:
+    """The ideal loop's targets of one continuous run's step metrics: issue 5's final
+    error (at ``t_end``) and overshoot."""
+    return (
         Target("ideal_final_error", "final error", "ideal", "<= 10 um", ideal.final_error,
                _um(ideal.final_error), ideal.final_error <= TARGET_FINAL_ERROR),
         Target("ideal_overshoot", "overshoot", "ideal", "<= 2 %", ideal.overshoot,
                f"{ideal.overshoot * 100:.3g} %",
                ideal.completed and ideal.overshoot <= TARGET_OVERSHOOT),
     )  # fmt: skip
-    return RigTargets(design, scenario, rows)
+
+
+def run_targets(
+    result: sim.SimulationResult,
+    output: str,
+    step: StepSignal = STEP,
+    params: Parameters | None = None,
+    scenario: str = "rig",
+) -> tuple[Target, ...]:
+    """The targets one step run can be judged by, measured: a sampled run (one with a
+    ``control_rate`` in its ``meta``) by the rig's step targets (:func:`step_targets`,
+    ``scenario`` its label), a continuous one by the ideal loop's (:func:`ideal_targets`).
+    The estimates' hold needs a run of its own (:func:`measure_rig_targets`)."""
+    params = params or Parameters()
+    if result.meta.get("control_rate") is not None:
+        return step_targets(point_metrics(result, output, params, step), scenario, params.ps)
+    return ideal_targets(step_metrics(result, output, step))
 
 
 def rig_run(

@@ -40,10 +40,10 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     ``nhm_sym.experiments.rig_targets.targets_report(designs, scenario, label) -> str``; the
     table of every rig and ideal target, measured, and a verdict per design is printed.
 ``demo``
-    ``generate`` into ``generated/``, the paper's three cases
-    with ``nhm_sym.experiments.paper_cases.run_paper_cases``, their figures and CSVs with
-    ``figures``
-    into ``figures/``; prints what each case did and where the files are.
+    ``generate`` into ``OUT/generated`` (compared with the package's), the paper's three
+    cases with ``nhm_sym.experiments.paper_cases.run_paper_cases``, their figures and CSVs
+    with ``figures`` into ``OUT/figures`` (``--out``, default a new temporary folder: nothing
+    in the working directory); prints what each case did and where the files are.
 """
 
 from __future__ import annotations
@@ -51,6 +51,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import importlib
+import importlib.resources
 import pathlib
 import sys
 from collections.abc import Callable, Sequence
@@ -63,7 +64,9 @@ __all__ = [
     "PROG",
     "REFERENCE_FLAGS",
     "RUN_FAILED",
+    "TARGETS_MISSED",
     "UsageError",
+    "packaged_generated",
     "load",
     "manifest_section",
 ]
@@ -73,6 +76,12 @@ PROG = "nhm-sym"
 RUN_FAILED = 3
 """Exit status of a ``simulate`` whose run failed (the solver failed or stalled, or a value
 stopped being finite); a run that reaches a physical limit (an end stop) is a result."""
+
+TARGETS_MISSED = 4
+"""Exit status of a ``simulate --check-targets`` whose run missed a target it is judged by
+(a step run: the rig's step targets if sampled, else the ideal loop's) or ended before
+``t_end`` at a physical limit (an end stop, a pressure bound); each miss is printed to
+stderr. A failed run exits with :data:`RUN_FAILED` instead."""
 
 #: ``simulate``'s reference options (the signals' fields) -> help.
 REFERENCE_FLAGS: dict[str, str] = {
@@ -130,6 +139,15 @@ def manifest_section(section: str) -> dict[str, Any]:
     except errors.GenerationError:  # no manifest yet: the help still prints
         return {}
     return data
+
+
+def packaged_generated() -> pathlib.Path:
+    """The generated code the package ships (``nhm_sym._generated``): the checkout's
+    ``generated/`` in an editable install, the wheel's copy otherwise."""
+    root = importlib.resources.files("nhm_sym._generated")
+    if not isinstance(root, pathlib.Path):  # a zipped install: no folder to compile from
+        raise UsageError("the packaged generated code is not a folder: give --generated DIR")
+    return root
 
 
 def _print_paths(paths: Sequence[pathlib.Path]) -> None:
@@ -195,7 +213,8 @@ def cmd_fmu(args: argparse.Namespace) -> int:
         Exit status.
     """
     build = load("fmu")
-    paths = build(pathlib.Path(args.generated), pathlib.Path(args.out), plants=args.plant,
+    generated = packaged_generated() if args.generated is None else pathlib.Path(args.generated)
+    paths = build(generated, pathlib.Path(args.out), plants=args.plant,
                   designs=args.design, compiler=str(args.cc))  # fmt: skip
     _print_paths(paths)
     return 0
@@ -259,14 +278,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if args.sil is not None:
         return cmd_sil(args)
     sim = importlib.import_module("nhm_sym.sim")
-    reference = importlib.import_module("nhm_sym.reporting.simulate").build_reference(
+    simulate = importlib.import_module("nhm_sym.reporting.simulate")
+    reference = simulate.build_reference(
         args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
     )
-    options = scenario_args.scenario_options(args)
-    scenario = dataclasses.replace(
-        sim.SCENARIOS[options.pop("preset")], t_end=float(args.t_end), method=args.method,
-        spool_limit=args.spool_limit, **options,
-    )  # fmt: skip
+    _refuse_outside_stroke(reference, float(args.t_end), args)
+    if args.check_targets and args.reference != "step":
+        raise _usage(f"--check-targets judges a step (the targets'), not --reference "
+                     f"{args.reference}")  # fmt: skip
+    preset = str(args.scenario)
+    options = _scenario_options(args, sim.SCENARIOS[preset].sampled)
+    options.pop("preset")
+    scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
+                         spool_limit=args.spool_limit, **options)  # fmt: skip
     report = load("simulate")(
         plant=args.plant,
         design=None if args.design == "none" else args.design,
@@ -278,13 +302,64 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         gains=_gains(args.gain) or None,
         csv=None if args.csv is None else pathlib.Path(args.csv),
         backend=args.backend,
+        preset=preset,
     )
     print(report.text)
     for path in report.written:
         print(f"wrote {path}")
     for why in report.failures:
         print(f"{PROG}: run failed: {why}", file=sys.stderr)
-    return RUN_FAILED if report.failures else 0
+    if report.failures:
+        return RUN_FAILED
+    return _targets_status(args.check_targets, report.missed)
+
+
+def _targets_status(check: bool, missed: Sequence[str]) -> int:
+    """``TARGETS_MISSED`` (each miss printed) if ``check`` and anything was missed, else 0."""
+    if not check:
+        return 0
+    for why in missed:
+        print(f"{PROG}: target missed: {why}", file=sys.stderr)
+    return TARGETS_MISSED if missed else 0
+
+
+def _scenario_options(args: argparse.Namespace, sampled: bool) -> dict[str, Any]:
+    try:
+        return scenario_args.scenario_options(args, sampled)
+    except ValueError as exc:
+        raise _usage(str(exc)) from None
+
+
+def _scenario(base: Any, **fields: Any) -> Any:
+    """``base`` with ``fields``; a field the Scenario refuses is named by its flag."""
+    errors = importlib.import_module("nhm_sym.errors")
+    try:
+        return dataclasses.replace(base, **fields)
+    except errors.ParameterError as exc:
+        message = str(exc)
+        flags = {**scenario_args.FLAGS, "t_end": "--t-end", "spool_limit": "--spool-limit",
+                 "method": "--method"}  # fmt: skip
+        for field, flag in flags.items():
+            if field in fields:
+                message = message.replace(f"{field} =", f"{flag} =")
+        raise _usage(message) from None
+
+
+def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespace) -> None:
+    """A reference that leaves the stroke (less the end-stop clearance) is refused before
+    the run, naming the reference flags given and their values."""
+    sim = importlib.import_module("nhm_sym.sim")
+    params = importlib.import_module("nhm_sym.params").Parameters()
+    limit = min(params.y01, params.y02) - sim.END_STOP_CLEARANCE
+    peak = importlib.import_module("nhm_sym.reporting.simulate").reference_peak(reference, t_end)
+    if peak > limit:
+        given = [f"--{k} {getattr(args, k):g}" for k in ("amplitude", "initial", "offset")
+                 if getattr(args, k) is not None]  # fmt: skip
+        raise _usage(
+            f"{' '.join(given) or '--reference ' + args.reference}: the reference reaches "
+            f"{peak:g} m, outside the stroke +-{min(params.y01, params.y02):g} m (the run "
+            f"stops {sim.END_STOP_CLEARANCE * 1e3:g} mm before an end stop, at +-{limit:g} m)"
+        )
 
 
 def cmd_sil(args: argparse.Namespace) -> int:
@@ -294,16 +369,17 @@ def cmd_sil(args: argparse.Namespace) -> int:
     sil = importlib.import_module("nhm_sym.reporting.sil")
     if args.design == "none" or args.reference != "step" or args.no_adapt:
         raise _usage("--sil runs a design's controller to a step (--reference step, adaptive)")
-    options = scenario_args.scenario_options(args)
+    options = _scenario_options(args, True)
     preset = options.pop("preset")
     base = sim.SCENARIOS["rig" if preset == "ideal" and "control_rate" not in options else preset]
-    scenario = dataclasses.replace(base, t_end=float(args.t_end), **options)
+    scenario = _scenario(base, t_end=float(args.t_end), **options)
     kwargs = {"rate": args.rate} if args.rate is not None else {}
     # the default plant stands for the design's own (the SIL runs on no other)
     plant = None if args.plant == "reduced_lugre" else args.plant
+    setpoint = (args.initial or 0.0) + (0.01 if args.amplitude is None else args.amplitude)
     text, run = sil.sil_report(
         args.design, plant, scenario,
-        setpoint=(args.initial or 0.0) + (0.01 if args.amplitude is None else args.amplitude),
+        setpoint=setpoint,
         friction=args.friction, leakage=args.leakage, gains=_gains(args.gain) or None,
         precision=args.sil, csv=None if args.csv is None else pathlib.Path(args.csv), **kwargs,
     )  # fmt: skip
@@ -311,7 +387,12 @@ def cmd_sil(args: argparse.Namespace) -> int:
     if run.result.failed:
         print(f"{PROG}: run failed: {run.result.stop_reason}", file=sys.stderr)
         return RUN_FAILED
-    return 0
+    simulate = importlib.import_module("nhm_sym.reporting.simulate")
+    step = importlib.import_module("nhm_sym.signals").StepSignal(
+        amplitude=setpoint, **({"rate": args.rate} if args.rate is not None else {})
+    )
+    missed = simulate.misses(run.result, simulate.judged_targets(run.result, step))
+    return _targets_status(args.check_targets, [f"{args.design}: {m}" for m in missed])
 
 
 def cmd_rig_table(args: argparse.Namespace) -> int:
@@ -355,8 +436,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     if args.points is not None:
         chosen["points"] = int(args.points)
     if args.scenario != "ideal":
-        if args.no_figures:
-            raise _usage("--no-figures: the rig grid (--scenario rig) draws no figures")
+        # the rig grid draws no figures: --no-figures asks for what it does anyway
         chosen["scenario"] = args.scenario
         if args.t_end is not None:
             chosen["t_end"] = float(args.t_end)
@@ -399,40 +479,59 @@ def cmd_campaign(args: argparse.Namespace) -> int:
 
 def cmd_demo(args: argparse.Namespace) -> int:
     """Run ``demo``: generate, simulate the paper's case, write its figures into
-    ``build/demo/`` (no tracked file), say where, and print the summary table of the
-    paper's design and ours under ``ideal`` and ``rig``.
+    ``args.out`` (default a new temporary folder; ``make demo``: ``build/demo``), say
+    where, and print the summary table of the paper's design and ours under ``ideal`` and
+    ``rig``.
 
     Parameters
     ----------
     args : argparse.Namespace
-        Parsed arguments (none used).
+        Parsed arguments, with ``out`` (None: a temporary folder).
 
     Returns
     -------
     int
         Exit status.
     """
-    written = load("generate")(pathlib.Path("generated"))
-    print(f"demo: generated/ is up to date ({len(written)} files)")
+    out = _demo_out(args.out)
+    written = load("generate")(out / "generated")
+    shipped = packaged_generated()
+    same = sum(
+        1 for path in written if _same_file(path, shipped / path.relative_to(out / "generated"))
+    )
+    print(f"demo: generated the code into {out / 'generated'} ({len(written)} files, "
+          f"{same} byte for byte the package's)")  # fmt: skip
     results = importlib.import_module("nhm_sym.experiments.paper_cases").run_paper_cases()
     print("demo: the paper's design on the reduced LuGre plant, 10 mm step, three cases:")
     for r in results:
-        print(importlib.import_module("nhm_sym.reporting.simulate").describe(r))
-    # Into build/ (ignored by git), not figures/: the committed figures are regenerated on
-    # purpose (make figures); a CSV's last digits differ from one CPU or libm to another, so
-    # a demo writing them would leave a fresh clone dirty after its first command.
-    paths = load("figures")(pathlib.Path("build") / "demo", results)
+        print(importlib.import_module("nhm_sym.reporting.simulate").describe(r, preset="ideal"))
+    # Into OUT, never figures/: the committed figures are regenerated on purpose (make
+    # figures); a CSV's last digits differ from one CPU or libm to another, so a demo
+    # writing them would leave a fresh clone dirty after its first command.
+    paths = load("figures")(out / "figures", results)
     print("demo: figures and CSVs written:")
     _print_paths(paths)
     print(importlib.import_module("nhm_sym.experiments.rig_effects").demo_summary())
     return 0
 
 
+def _same_file(a: pathlib.Path, b: pathlib.Path) -> bool:
+    return b.is_file() and a.read_bytes() == b.read_bytes()
+
+
+def _demo_out(given: str | None) -> pathlib.Path:
+    """Where ``demo`` writes: the folder given, else a new temporary folder (nothing in
+    the working directory that the user did not name)."""
+    if given is not None:
+        return pathlib.Path(given)
+    return pathlib.Path(importlib.import_module("tempfile").mkdtemp(prefix="nhm-sym-demo-"))
+
+
 def cmd_analyze(args: argparse.Namespace) -> int:
     """Run ``analyze``: the sampled loop linearised at its hold, poles, margins, limits."""
     report = load("analyze")(
         design=args.design,
-        scenario=args.scenario,
+        scenario=None if args.scenario == "none" else args.scenario,
         rate=args.rate,
         delay=args.delay,
         valve_bandwidth=args.valve_bandwidth,
@@ -448,10 +547,10 @@ def cmd_analyze(args: argparse.Namespace) -> int:
 
 def cmd_targets(args: argparse.Namespace) -> int:
     """Run ``targets``: each design against the rig targets under the scenario, and ideal's."""
-    options = scenario_args.scenario_options(args)
-    preset = options.pop("preset")
     sim = importlib.import_module("nhm_sym.sim")
-    scenario = dataclasses.replace(sim.SCENARIOS[preset], **options)
+    options = _scenario_options(args, sim.SCENARIOS[str(args.scenario)].sampled)
+    preset = options.pop("preset")
+    scenario = _scenario(sim.SCENARIOS[preset], **options)
     label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
     chosen = {"designs": tuple(args.design)} if args.design else {}
     print(load("targets")(scenario=scenario, label=label, **chosen))

@@ -12,6 +12,9 @@ from typing import Any
 
 __all__ = [
     "INTERVAL_NAMES",
+    "SAMPLED_ONLY",
+    "count",
+    "positive",
     "SCENARIO_NAMES",
     "VELOCITY_NAMES",
     "add_scenario_arguments",
@@ -27,39 +30,90 @@ INTERVAL_NAMES: tuple[str, ...] = ("cvodes", "ros2")
 them equal)."""
 
 
+def positive(text: str) -> float:
+    """An argparse type: a finite number > 0 (argparse names the flag in its error)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"{text} must be a finite number > 0")
+    return value
+
+
+def count(text: str) -> int:
+    """An argparse type: a whole number >= 0."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a whole number") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text} must be a whole number >= 0")
+    return value
+
+
+SAMPLED_ONLY: tuple[str, ...] = ("delay_samples", "seed", "velocity", "velocity_bandwidth",
+                                 "fixed_step")  # fmt: skip
+"""The overrides that only a sampled loop reads: refused, naming the flag, under a
+continuous preset without ``--sample-rate``."""
+
+
 def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "ideal") -> None:
     """``--scenario`` (preset ``default`` unless given) and the rig overrides on ``parser``."""
     g = parser.add_argument_group("rig scenario")
     g.add_argument("--scenario", choices=SCENARIO_NAMES, default=default,
                    help="ideal: the paper's continuous loop; rig: 1 kHz, 1 sample delay, "
                         f"80 Hz valve, sensor noise (default: {default})")  # fmt: skip
-    g.add_argument("--sample-rate", type=float, default=None, metavar="HZ",
-                   help="controller sample rate with zero-order hold")  # fmt: skip
-    g.add_argument("--delay-samples", type=int, default=None, metavar="N",
-                   help="measurement delay in controller samples")  # fmt: skip
-    g.add_argument("--valve-bandwidth", type=float, default=None, metavar="HZ",
-                   help="servo valve: a 2nd-order lag of this bandwidth, damping 0.7")  # fmt: skip
+    g.add_argument("--sample-rate", type=positive, default=None, metavar="HZ",
+                   help="controller sample rate with zero-order hold (default: the "
+                        "scenario's; ideal: continuous)")  # fmt: skip
+    g.add_argument(
+        "--delay-samples",
+        type=count,
+        default=None,
+        metavar="N",
+        help="measurement delay in controller samples (default: the scenario's)",
+    )
+    g.add_argument("--valve-bandwidth", type=positive, default=None, metavar="HZ",
+                   help="servo valve: a 2nd-order lag of this bandwidth, damping 0.7 "
+                        "(default: the scenario's; ideal: no valve)")  # fmt: skip
     g.add_argument("--no-valve", action="store_true", help="spool follows its command instantly")
     g.add_argument("--no-noise", action="store_true",
                    help="exact sensors (no noise, no quantization; velocities still differenced "
                         "if not measured)")  # fmt: skip
-    g.add_argument("--seed", type=int, default=None, help="seed of the sensor noise")
+    g.add_argument("--seed", type=count, default=None,
+                   help="seed of the sensor noise (default: the scenario's)")  # fmt: skip
     g.add_argument("--velocity", choices=VELOCITY_NAMES, default=None,
                    help="an unmeasured velocity: backward difference of the position (default), "
                         "that difference filtered, or the model-based observer on positions "
                         "and pressures")  # fmt: skip
-    g.add_argument("--velocity-bandwidth", type=float, default=None, metavar="HZ",
+    g.add_argument("--velocity-bandwidth", type=positive, default=None, metavar="HZ",
                    help="corner of the filter / bandwidth of the observer (default: 5 %% of "
                         "the sample rate)")  # fmt: skip
     g.add_argument("--interval", choices=INTERVAL_NAMES, default=None,
                    help="how the plant is integrated between samples: cvodes (variable "
                         "step, the default) or ros2 (fixed-step Rosenbrock, faster)")  # fmt: skip
-    g.add_argument("--fixed-step", type=float, default=None, metavar="S",
+    g.add_argument("--fixed-step", type=positive, default=None, metavar="S",
                    help="longest ros2 step, s (default: sim.scenario.FIXED_STEP)")  # fmt: skip
 
 
-def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
-    """``{"preset": name, field: value, ...}``: the overrides the arguments set."""
+FLAGS: dict[str, str] = {
+    "control_rate": "--sample-rate", "delay_samples": "--delay-samples", "seed": "--seed",
+    "velocity": "--velocity", "velocity_bandwidth": "--velocity-bandwidth",
+    "interval_integrator": "--interval", "fixed_step": "--fixed-step",
+    "valve_bandwidth": "--valve-bandwidth",
+}  # fmt: skip
+"""Each scenario field the options set, by the flag that sets it."""
+
+
+def scenario_options(args: argparse.Namespace, sampled: bool | None = None) -> dict[str, Any]:
+    """``{"preset": name, field: value, ...}``: the overrides the arguments set.
+
+    ``sampled``: whether the preset's loop is sampled (``--sample-rate`` makes any loop
+    sampled). If it is not, an override only a sampled loop reads is refused with a
+    ``ValueError`` naming its flag. ``--velocity`` estimates velocities that are not
+    measured, so it also sets ``velocity_sensors=False``.
+    """
     out: dict[str, Any] = {"preset": args.scenario}
     if args.sample_rate is not None:
         out["control_rate"] = args.sample_rate
@@ -68,7 +122,7 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
     if args.seed is not None:
         out["seed"] = args.seed
     if args.velocity is not None:
-        out["velocity"] = args.velocity
+        out.update(velocity=args.velocity, velocity_sensors=False)
     if args.velocity_bandwidth is not None:
         out["velocity_bandwidth"] = args.velocity_bandwidth
     if args.interval is not None:
@@ -82,4 +136,12 @@ def scenario_options(args: argparse.Namespace) -> dict[str, Any]:
         out.update(valve=False, valve_bandwidth=None, valve_damping=None)
     elif args.valve_bandwidth is not None:
         out.update(valve=True, valve_bandwidth=args.valve_bandwidth)
+    continuous = sampled is False and "control_rate" not in out
+    needs = [FLAGS[k] for k in SAMPLED_ONLY if k in out]
+    needs += ["--interval ros2"] if out.get("interval_integrator") == "ros2" else []
+    if continuous and needs:
+        raise ValueError(
+            f"{', '.join(needs)}: only a sampled loop reads {'it' if len(needs) == 1 else 'them'}; "
+            f"--scenario {args.scenario} is continuous: add --scenario rig or --sample-rate HZ"
+        )
     return out

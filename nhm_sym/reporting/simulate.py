@@ -2,34 +2,194 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..errors import ParameterError
+from ..experiments.metrics import SETTLING_BAND, peak_tracking_error, rig_metrics, step_metrics
 from ..experiments.paper_cases import run_paper_cases
+from ..experiments.rig_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
+from ..experiments.runs import STEP
+from ..manifest import designs
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
 from ..sim import PAPER_STEP, SCENARIOS, Scenario, SimulationResult, simulate
 
-__all__ = ["REFERENCE_OPTIONS", "Report", "build_reference", "describe", "simulate_report"]
+__all__ = [
+    "REFERENCE_OPTIONS",
+    "SCENARIO_FLAGS",
+    "Report",
+    "build_reference",
+    "describe",
+    "deviations",
+    "judged_targets",
+    "reference_peak",
+    "misses",
+    "rig_line",
+    "simulate_report",
+    "targets_line",
+    "tracking_line",
+]
 
 
-def describe(result: SimulationResult) -> str:
-    """A few lines on what a run did: how it ended, errors, pressures, cost."""
-    s = result.summary()
+SCENARIO_FLAGS: dict[str, str] = {
+    "t_end": "t_end", "method": "method", "spool_limit": "spool limit",
+    "control_rate": "sample rate", "delay_samples": "delay samples",
+    "position_noise": "position noise", "position_resolution": "position resolution",
+    "pressure_noise": "pressure noise", "pressure_resolution": "pressure resolution",
+    "velocity_sensors": "velocity sensors", "seed": "noise seed", "valve": "valve",
+    "valve_bandwidth": "valve bandwidth", "valve_damping": "valve damping",
+    "interval_integrator": "interval integrator", "fixed_step": "fixed step",
+}  # fmt: skip
+"""The scenario settings a run's header compares with its preset, and how it names them."""
+
+
+def _pct(v: float) -> str:
+    return f"{v * 100:+.3g} %"
+
+
+def deviations(result: SimulationResult, preset: str | None = None) -> list[str]:
+    """Everything about a run that is off nominal, in words: the plant's friction and
+    leakage, adaptation off, the law's parameters off Table II, the design constants off
+    their emitted defaults (the caller's or the scenario's gain rule), and each scenario
+    setting that differs from the preset ``preset`` (default: ``rig`` for a sampled run,
+    else ``ideal``)."""
     m = result.meta
+    out: list[str] = []
+    if m.get("friction"):
+        out.append(f"friction {_pct(float(m['friction']))}")
+    if m.get("leakage"):
+        out.append(f"leakage {_pct(float(m['leakage']))}")
+    if m.get("design") is not None and m.get("adaptive") is False:
+        out.append("adaptation off")
+    valve = bool(m.get("valve"))
+    params = {k: v for k, v in dict(m.get("params") or {}).items()
+              if not (valve and k in ("f_v", "zeta_v"))}  # fmt: skip
+    if params:
+        out.append("law's parameters " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
+    if m.get("gains"):
+        out.append("gains " + ", ".join(f"{k}={v:.4g}" for k, v in dict(m["gains"]).items()))
+    name = preset or ("rig" if m.get("control_rate") is not None else "ideal")
+    base = SCENARIOS.get(name)
+    # a sampled run's meta names its interval integrator as its method; the rig settings
+    # are in a run's meta only when it is sampled or has a valve (prepare's _rig_meta)
+    keys = [k for k in SCENARIO_FLAGS if k != "t_end" and k in m]
+    keys = [k for k in keys if not (k == "method" and m.get("control_rate") is not None)]
+    keys = [k for k in keys if k in ("method", "spool_limit") or "control_rate" in m]
+    if base is not None:
+        changed = [
+            f"{SCENARIO_FLAGS[k]} {m[k]!r} (preset {getattr(base, k)!r})"
+            for k in keys
+            if m[k] != getattr(base, k)
+        ]
+        if changed:
+            out.append(f"scenario {name} with " + ", ".join(changed))
+    return out
+
+
+def _um(v: float) -> str:
+    """A length in um, or mm from 1 mm up; a dash for a run that stopped."""
+    if not math.isfinite(v):
+        return "- (run stopped)"
+    return f"{v * 1e3:.3g} mm" if abs(v) >= 1e-3 else f"{v * 1e6:.3g} um"
+
+
+def tracking_line(result: SimulationResult, reference: ReferenceSignal | None) -> str | None:
+    """The tracking metrics by the docs' definitions: the final error (mean ``|y - r|``
+    over the last :data:`FINAL_WINDOW`), the peak error; for a step, the 2 % settling time
+    and the overshoot. None for the open loop."""
+    design = result.meta.get("design")
+    if design is None:
+        return None
+    out = designs()[str(design)].output
+    parts = [
+        f"final error {_um(final_error_mean(result, out, FINAL_WINDOW))} "
+        f"(mean |{out} - r| over the last {FINAL_WINDOW:g} s)",
+        f"peak error {_um(peak_tracking_error(result, out))}",
+    ]
+    if isinstance(reference, StepSignal) and reference.amplitude != 0:
+        sm = step_metrics(result, out, reference)
+        settle = f"{sm.settling:.3g} s" if math.isfinite(sm.settling) else "never"
+        parts += [f"{SETTLING_BAND:.0%} settling {settle}", f"overshoot {sm.overshoot * 100:.3g} %"]
+    return f"  tracking: {', '.join(parts)}"
+
+
+def rig_line(result: SimulationResult, reference: ReferenceSignal | None) -> str | None:
+    """A sampled run's rig metrics over its last second: command and spool jitter, the
+    limit-cycle verdict and frequency, the pressure range. None for a continuous run."""
+    design = result.meta.get("design")
+    if result.meta.get("control_rate") is None or design is None:
+        return None
+    out = designs()[str(design)].output
+    step = reference if isinstance(reference, StepSignal) else STEP
+    rm = rig_metrics(result, out, step)
+    if not result.completed:
+        return "  rig metrics: - (the run stopped: no last second of a running loop)"
+    cycle = (f"yes, {rm.cycle_frequency:.3g} Hz" if rm.cycle_frequency is not None else "yes"
+             ) if rm.limit_cycle else "no"  # fmt: skip
+    return (
+        f"  rig, last 1 s: command jitter {_um(rm.command_jitter_step)} RMS step, "
+        f"{_um(rm.command_jitter_std)} std; spool jitter {_um(rm.jitter_step)} RMS step, "
+        f"{_um(rm.jitter_std)} std; limit cycle {cycle}; pressure ripple "
+        f"{rm.ripple / 1e5:.3g} bar std"
+    )
+
+
+def judged_targets(
+    result: SimulationResult, reference: ReferenceSignal | None
+) -> tuple[Target, ...]:
+    """The targets a step run is judged by (:func:`~nhm_sym.experiments.rig_targets.run_targets`);
+    none for another reference or the open loop."""
+    design = result.meta.get("design")
+    if design is None or not isinstance(reference, StepSignal) or reference.amplitude == 0:
+        return ()
+    return run_targets(result, designs()[str(design)].output, reference)
+
+
+def misses(result: SimulationResult, targets: Sequence[Target]) -> list[str]:
+    """What a ``--check-targets`` run fails on: each target missed, and a run that ended
+    before ``t_end`` (an end stop, a pressure bound)."""
+    out = [] if result.completed else [f"stopped early: {result.stop_reason}"]
+    return out + [f"{t.name} {t.shown} (needs {t.required})" for t in targets if not t.met]
+
+
+def targets_line(targets: Sequence[Target]) -> str | None:
+    """The verdict against the targets, one line; None if no target judges the run."""
+    if not targets:
+        return None
+    where = targets[0].scenario
+    missed = [f"{t.name} {t.shown} (needs {t.required})" for t in targets if not t.met]
+    if not missed:
+        return f"  targets ({where}): meets all {len(targets)}"
+    return f"  targets ({where}): misses {len(missed)} of {len(targets)}: " + "; ".join(missed)
+
+
+def describe(
+    result: SimulationResult,
+    reference: ReferenceSignal | None = PAPER_STEP,
+    preset: str | None = None,
+) -> str:
+    """A few lines on what a run did: what was run and what of it is off nominal
+    (:func:`deviations`), how it ended, the tracking metrics, the rig metrics of a sampled
+    run, the verdict against the targets, the pressures and the cost. ``reference``: the
+    run's (the tracking metrics of a step include settling and overshoot)."""
+    m = result.meta
+    off = deviations(result, preset)
     lines = [
         f"{m.get('label') or m.get('design')}: plant {m.get('plant')}, design {m.get('design')}, "
-        f"leakage {m.get('leakage', 0):+.0%}, adaptive {m.get('adaptive')}, {m.get('method')}",
+        f"{m.get('method')}, backend {m.get('backend')}",
+        f"  off nominal: {'; '.join(off) if off else 'nothing (the nominal plant and preset)'}",
         f"  ended: {result.stop_reason or 'reached t_end = ' + str(m.get('t_end')) + ' s'}",
     ]
-    errs = ", ".join(
-        f"{n} {s[f'{n}_final']:.4g} {u}"
-        for n, u in zip(result.names["errors"], result.units["errors"], strict=True)
-    )
-    if errs:
-        lines.append(f"  final errors: {errs}")
+    for line in (tracking_line(result, reference), rig_line(result, reference),
+                 targets_line(judged_targets(result, reference))):  # fmt: skip
+        if line is not None:
+            lines.append(line)
+    s = result.summary()
     press = ", ".join(
         f"{n} {s[f'{n}_min'] / 1e5:.2f}..{s[f'{n}_max'] / 1e5:.2f} bar"  # type: ignore[operator]
         for n, u in zip(result.names["states"], result.units["states"], strict=True)
@@ -42,6 +202,25 @@ def describe(result: SimulationResult) -> str:
         f"{st.jacobian_evaluations} Jacobians, {st.lu_decompositions} LU"
     )
     return "\n".join(lines)
+
+
+REFERENCE_SAMPLES = 2001
+"""Points at which :func:`reference_peak` evaluates a reference over the run: a step's
+filter and a sine of up to some hundred hertz over seconds are resolved (a peak
+between two points is missed by at most the signal's change over one interval)."""
+
+
+def reference_peak(reference: ReferenceSignal, t_end: float) -> float:
+    """m, the largest ``|r(t)|`` of ``reference`` over ``[0, t_end]``; ``inf`` if it
+    overflows (a reference no stroke holds)."""
+    t = np.linspace(0.0, float(t_end), REFERENCE_SAMPLES)
+    try:
+        with np.errstate(over="raise", invalid="raise"):
+            values = np.asarray(reference.derivatives(t, 0), dtype=float)[0]
+    except (OverflowError, FloatingPointError):
+        return math.inf
+    peak = float(np.max(np.abs(values)))
+    return peak if math.isfinite(peak) else math.inf
 
 
 REFERENCE_OPTIONS: dict[str, tuple[str, ...]] = {
@@ -81,12 +260,15 @@ class Report:
     """What the CLI's ``simulate`` did: its text, the files it wrote, the runs that failed.
 
     ``failures``: the stop reason of each run that failed (solver failure, stall,
-    non-finite value); the CLI exits non-zero if there is any.
+    non-finite value); the CLI exits non-zero if there is any. ``missed``: per run that
+    missed a target or stopped early (:func:`misses`), ``"<label>: <what>"``; the CLI's
+    ``--check-targets`` exits non-zero if there is any.
     """
 
     text: str
     written: tuple[Path, ...]
     failures: tuple[str, ...]
+    missed: tuple[str, ...] = ()
 
 
 def simulate_report(
@@ -101,6 +283,7 @@ def simulate_report(
     gains: Mapping[str, float] | None = None,
     csv: Path | None = None,
     backend: str = "auto",
+    preset: str | None = None,
 ) -> Report:
     """The CLI's ``simulate``: the paper's three cases, or one run.
 
@@ -109,6 +292,7 @@ def simulate_report(
     the non-adaptive one). Runs go through :func:`nhm_sym.sim.simulate` with ``backend``
     (default ``"auto"``: a sampled scenario's loop runs compiled). ``csv``: one CSV and its
     JSON record per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
+    ``preset``: the preset ``scenario`` was made from, whose settings the header compares.
     """
     paper = leakage is None and friction is None
     paper = paper and plant == "reduced_lugre" and design == "paper_reduced"
@@ -130,4 +314,10 @@ def simulate_report(
             path = csv if len(results) == 1 else csv.with_name(f"{csv.stem}_{i + 1}{csv.suffix}")
             written.extend(r.to_csv(path))
     failures = tuple(r.stop_reason or "" for r in results if r.failed)
-    return Report("\n".join(describe(r) for r in results), tuple(written), failures)
+    missed = tuple(
+        f"{r.meta.get('label') or r.meta.get('design')}: {why}"
+        for r in results
+        for why in misses(r, judged_targets(r, reference))
+    )
+    text = "\n".join(describe(r, reference, preset) for r in results)
+    return Report(text, tuple(written), failures, missed)

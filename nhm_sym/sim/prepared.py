@@ -37,7 +37,7 @@ from .gain_rules import ruled_gains
 from .scenario import SCENARIOS, Scenario
 from .start import check_compatible, initial, integration_mask
 
-__all__ = ["PAPER_STEP", "PreparedRun", "changed_params", "prepare", "versions"]
+__all__ = ["PAPER_STEP", "PreparedRun", "changed_params", "gains_in_force", "prepare", "versions"]
 
 PAPER_STEP = StepSignal(amplitude=0.01)
 """The paper's reference: a 10 mm step (section IV), through (a/(s+a))^4 with a = 20 rad/s."""
@@ -191,6 +191,7 @@ def prepare(
         "jacobian": scenario.jacobian, "output_step": scenario.output_step,
         "spool_limit": scenario.spool_limit, "frozen": list(frozen), "label": label,
         "params": changed_params(nominal), "gains": _changed_gains(cinfo, vinfo, gains),
+        "gains_in_force": gains_in_force(((vinfo, pv), (cinfo, pc))),
         "x0": [float(v) for v in x_init], "dhat0": [float(v) for v in d_init],
         "spool": None if spool is None else [float(v) for v in spool],
         "seed": None, "versions": versions(),
@@ -264,6 +265,21 @@ def changed_params(params: Parameters) -> dict[str, Any]:
         value = getattr(params, f.name)
         if value != getattr(default, f.name):
             out[f.name] = list(value) if isinstance(value, tuple) else value
+    return out
+
+
+def gains_in_force(
+    parts: Sequence[tuple[FunctionInfo | None, np.ndarray]],
+) -> dict[str, float]:
+    """Every design constant the run's law uses, by name, as the parameter vectors hold
+    them (the emitted default, the scenario's gain rule or the caller's value): each
+    ``(info, p)`` a function's (the virtual control, the controller) and its ``p``."""
+    physical = Parameters.units()
+    out: dict[str, float] = {}
+    for info, p in parts:
+        if info is not None:
+            out.update((n, float(v)) for n, v in zip(info.params.elements, p, strict=True)
+                       if n not in physical)  # fmt: skip
     return out
 
 
