@@ -90,6 +90,12 @@ def _add_targets(sub: Any) -> None:
     p.set_defaults(handler=cmd_targets)
 
 
+ANALYZE_SAMPLING: tuple[str, ...] = ("--rate", "--delay", "--valve-bandwidth",
+                                     "--valve-damping", "--differenced-velocity")  # fmt: skip
+"""``analyze``'s sampling options: given without ``--scenario``, they set the sampling from
+``none`` (the plain default), as they did before the rig became the default."""
+
+
 def _add_analyze(sub: Any) -> None:
     """The ``analyze`` subcommand's options."""
     p = sub.add_parser("analyze", help="linearise the sampled loop: poles, margins, limits")
@@ -99,10 +105,11 @@ def _add_analyze(sub: Any) -> None:
         help=f"{', '.join(manifest_section('designs'))} (default: ours_rig_reduced, the rig "
         "design of one cylinder)",
     )
-    p.add_argument("--scenario", choices=(*scenario_args.SCENARIO_NAMES, "none"), default="rig",
+    p.add_argument("--scenario", choices=(*scenario_args.SCENARIO_NAMES, "none"), default=None,
                    help="analyse a sampled preset's loop (rig: its rate, delay, valve and "
                         "differenced velocities; none: 1000 Hz, no delay, no valve, measured "
-                        "velocities); the options below override it (default: rig)")  # fmt: skip
+                        "velocities); the options below override it (default: rig if none of "
+                        f"{', '.join(ANALYZE_SAMPLING)} is given, else none)")  # fmt: skip
     p.add_argument("--rate", type=scenario_args.positive, default=None,
                    help="sample rate, Hz (default: the scenario's, else 1000)")  # fmt: skip
     p.add_argument("--delay", type=scenario_args.count, default=None,

@@ -351,8 +351,9 @@ def test_cli_analyze_takes_the_rig_scenario(capsys) -> None:  # type: ignore[no-
     assert "(scenario rig)" in by_scenario and "nhm_reduced_plant_lugre_valve" in by_scenario
     assert by_scenario.replace(" (scenario rig)", "") == explicit
     assert "UNSTABLE" in by_scenario
-    assert main(["analyze", "--design", "ours_reduced", "--scenario", "ideal"]) == 1
-    assert "control_rate" in capsys.readouterr().err
+    assert main(["analyze", "--design", "ours_reduced", "--scenario", "ideal"]) == 2
+    err = capsys.readouterr().err
+    assert "--scenario ideal is continuous: give --rate" in err and "control_rate" not in err
 
 
 def test_run_point_of_a_valve_run_reads_its_spools() -> None:

@@ -188,6 +188,23 @@ def test_bare_analyze_analyses_a_rig_design_on_the_rig_and_says_so(
     assert "STABLE" in head[1] and "UNSTABLE" not in head[1]
 
 
+def test_analyze_sampling_options_without_a_scenario_start_from_none(
+    monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
+    seen: list[Any] = []
+
+    def fake(**kwargs: Any) -> str:
+        seen.append(kwargs["scenario"])
+        return ""
+
+    monkeypatch.setattr(commands, "load", lambda name: fake)
+    for argv in (["analyze"], ["analyze", "--rate", "2000"], ["analyze", "--scenario", "none"],
+                 ["analyze", "--scenario", "rig", "--delay", "0"],
+                 ["analyze", "--differenced-velocity"]):  # fmt: skip
+        assert cli.main(argv) == 0
+    assert seen == ["rig", None, None, "rig", None]
+
+
 # --- item 2: what every run says ---------------------------------------------------------
 
 
@@ -238,13 +255,25 @@ def test_a_run_s_summary_gives_the_docs_metrics(capsys: pytest.CaptureFixture[st
     shown = re.search(r"final error (\S+) um \(mean \|y1 - r\| over the last 0.5 s\)", out)
     assert shown is not None and float(shown.group(1)) == pytest.approx(mean * 1e6, rel=5e-3)
     assert re.search(r"command jitter \S+ um RMS step, \S+ um std; spool jitter", out)
-    assert "limit cycle " in out and "targets (rig): " in out
+    assert (
+        "limit cycle " in out
+        and "targets (rig, on a 1.5 s run: the targets are set for 3 s)" in out
+    )
     assert "settling" in out and "overshoot" in out
 
 
-def test_sil_says_its_default_deviations_plainly() -> None:
+def test_sil_says_its_default_deviations_plainly(capsys: pytest.CaptureFixture[str]) -> None:
     helptext = _collapsed(SUBCOMMANDS["simulate"].format_help())
     assert "friction +20 % and leakage +10 % unless given" in helptext
+    argv = ["simulate", "--design", "ours_reduced", "--sil", "--t-end", "0.05"]
+    assert cli.main(argv) == 0
+    out = capsys.readouterr().out
+    assert ("off nominal: friction +20 %, leakage +10 %; friction and leakage not given: the "
+            "targets' case") in out  # fmt: skip
+    assert cli.main([*argv, "--friction", "0"]) == 0
+    out = capsys.readouterr().out
+    assert "off nominal: friction +0 %, leakage +10 %; leakage not given: the targets' case" in out
+    assert "tracking: final error" in out and "rig, last 1 s: command jitter" in out
 
 
 @pytest.mark.parametrize(

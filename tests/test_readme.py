@@ -77,7 +77,9 @@ def demo_block() -> str:
 
 
 def test_demo_output_counts_the_generated_files() -> None:
-    n = int(re.search(r"generated/ is up to date \((\d+) files\)", demo_block()).group(1))  # type: ignore[union-attr]
+    found = re.search(r"generated the code into \S+ \((\d+) files, (\d+) byte", demo_block())
+    assert found is not None and found.group(1) == found.group(2)
+    n = int(found.group(1))
     tracked = subprocess.run(["git", "ls-files", "generated"], cwd=ROOT, capture_output=True,
                              text=True, check=True).stdout.split()  # fmt: skip
     assert n == len(tracked)
@@ -90,7 +92,9 @@ def test_demo_output_ends_with_the_demo_summary() -> None:
         for ln in demo_block().splitlines()
         if ln.startswith("  ")
         and ":" in ln
-        and not ln.lstrip().startswith(("ended", "final", "pressures", "cost"))
+        and not ln.lstrip().startswith(
+            ("off nominal", "ended", "tracking", "rig, last", "targets", "pressures", "cost")
+        )
     )
     printed = "\n".join(ln for ln in rigtable.demo_summary().splitlines() if ln.startswith("  "))
     assert shown and doctest.OutputChecker().check_output(shown + "\n", printed + "\n",
@@ -105,8 +109,8 @@ def test_walkthrough_ideal_run_tracks_to_under_a_micrometre(
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert "reached t_end" in out
-    e1 = float(re.search(r"final errors: e1 (\S+) m", out).group(1))  # type: ignore[union-attr]
-    assert abs(e1) < 1e-6
+    final = re.search(r"tracking: final error (\S+) um \(mean \|x - r\| over the last", out)
+    assert final is not None and float(final.group(1)) < 1.0
 
 
 def test_walkthrough_rig_run_reaches_its_end(capsys: pytest.CaptureFixture[str]) -> None:

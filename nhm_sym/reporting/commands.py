@@ -529,9 +529,16 @@ def _demo_out(given: str | None) -> pathlib.Path:
 
 def cmd_analyze(args: argparse.Namespace) -> int:
     """Run ``analyze``: the sampled loop linearised at its hold, poles, margins, limits."""
+    given = (args.rate, args.delay, args.valve_bandwidth, args.valve_damping)
+    explicit = any(v is not None for v in given) or args.differenced_velocity
+    scenario = args.scenario or ("none" if explicit else "rig")
+    sim = importlib.import_module("nhm_sym.sim")
+    if scenario != "none" and not sim.SCENARIOS[scenario].sampled and args.rate is None:
+        raise _usage(f"--scenario {scenario} is continuous: give --rate HZ to analyse it "
+                     "sampled")  # fmt: skip
     report = load("analyze")(
         design=args.design,
-        scenario=None if args.scenario == "none" else args.scenario,
+        scenario=None if scenario == "none" else scenario,
         rate=args.rate,
         delay=args.delay,
         valve_bandwidth=args.valve_bandwidth,

@@ -9,8 +9,10 @@ from ..controller import DEFAULT_RATE
 from ..errors import ParameterError
 from ..experiments.metrics import rig_metrics
 from ..manifest import designs
+from ..signals import StepSignal
 from ..sil import SilRun, run_sil
 from ..sim import Scenario
+from .simulate import judged_targets, rig_line, targets_line, tracking_line
 
 __all__ = ["sil_report"]
 
@@ -36,6 +38,7 @@ def sil_report(
     """
     if design not in designs():
         raise ParameterError(f"design = {design!r}: known {list(designs())}")
+    given = [k for k, v in (("friction", friction), ("leakage", leakage)) if v is not None]
     own = designs()[design].plants[0]
     if plant is not None and plant != own:
         raise ParameterError(f"--sil runs {design} on its own plant {own!r}, not {plant!r}")
@@ -44,25 +47,24 @@ def sil_report(
     run = run_sil(design, scenario, setpoint=setpoint, friction=friction, leakage=leakage,
                   gains=gains, rate=rate, precision=precision)  # fmt: skip
     r = run.result
-    m = rig_metrics(r, designs()[design].output)
+    step = StepSignal(amplitude=setpoint, rate=rate)
+    m = rig_metrics(r, designs()[design].output, step)
     s = m.step
     diffs = ", ".join(f"{k} {v:.2g}" for k, v in run.differences.items())
+    unasked = " and ".join(k for k in ("friction", "leakage") if k not in given)
+    why = f"; {unasked} not given: the targets' case" if unasked else ""
     lines = [
         f"software in the loop: {design}'s C controller ({precision}) on {r.meta['plant']}, "
         f"{scenario.control_rate:g} Hz, delay {scenario.delay_samples}, valve "
-        f"{'yes' if scenario.valve else 'no'}, seed {scenario.seed}, to {setpoint * 1e3:g} mm "
-        f"(friction {friction:+g}, leakage {leakage:+g})",
+        f"{'yes' if scenario.valve else 'no'}, seed {scenario.seed}, to {setpoint * 1e3:g} mm",
+        f"  off nominal: friction {friction * 100:+.3g} %, leakage {leakage * 100:+.3g} %{why}",
         "completed" if r.completed else f"stopped: {r.stop_reason}",
         f"C vs the CasADi reference update, largest relative difference over {run.compared} "
         f"samples: {diffs}; samples refused: {run.refused}",
-        f"final error {s.final_error * 1e3:.4g} mm, settling {s.settling:.3g} s, overshoot "
-        f"{s.overshoot * 100:.3g} %, max command {s.max_spool * 1e3:.3g} mm, pressures "
-        f"{s.min_pressure / 1e5:.3g} .. {s.peak_pressure / 1e5:.3g} bar",
-        f"last second: spool jitter {m.jitter_std * 1e6:.3g} um std, pressure ripple "
-        f"{m.ripple / 1e5:.3g} bar std, limit cycle "
-        + (f"yes ({m.cycle_frequency:.3g} Hz)" if m.limit_cycle else "no")
-        + f"; at the stroke {m.saturation:.3g} s",
+        f"max command {s.max_spool * 1e3:.3g} mm, at the stroke {m.saturation:.3g} s",
     ]
+    verdict = targets_line(judged_targets(r, step), scenario.t_end)
+    lines += [x for x in (tracking_line(r, step), rig_line(r, step), verdict) if x is not None]
     if csv is not None:
         for path in r.to_csv(csv):
             lines.append(f"wrote {path}")

@@ -14,7 +14,7 @@ from ..errors import ParameterError
 from ..experiments.metrics import SETTLING_BAND, peak_tracking_error, rig_metrics, step_metrics
 from ..experiments.paper_cases import run_paper_cases
 from ..experiments.rig_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
-from ..experiments.runs import STEP
+from ..experiments.runs import STEP, T_END
 from ..manifest import designs
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
 from ..sim import PAPER_STEP, SCENARIOS, Scenario, SimulationResult, simulate
@@ -157,11 +157,14 @@ def misses(result: SimulationResult, targets: Sequence[Target]) -> list[str]:
     return out + [f"{t.name} {t.shown} (needs {t.required})" for t in targets if not t.met]
 
 
-def targets_line(targets: Sequence[Target]) -> str | None:
-    """The verdict against the targets, one line; None if no target judges the run."""
+def targets_line(targets: Sequence[Target], t_end: float = T_END) -> str | None:
+    """The verdict against the targets, one line; None if no target judges the run.
+    ``t_end``: the run's, s; shorter than the targets' runs (:data:`T_END`), it says so."""
     if not targets:
         return None
     where = targets[0].scenario
+    if t_end < T_END:
+        where += f", on a {t_end:g} s run: the targets are set for {T_END:g} s"
     missed = [f"{t.name} {t.shown} (needs {t.required})" for t in targets if not t.met]
     if not missed:
         return f"  targets ({where}): meets all {len(targets)}"
@@ -185,8 +188,8 @@ def describe(
         f"  off nominal: {'; '.join(off) if off else 'nothing (the nominal plant and preset)'}",
         f"  ended: {result.stop_reason or 'reached t_end = ' + str(m.get('t_end')) + ' s'}",
     ]
-    for line in (tracking_line(result, reference), rig_line(result, reference),
-                 targets_line(judged_targets(result, reference))):  # fmt: skip
+    verdict = targets_line(judged_targets(result, reference), float(m.get("t_end", T_END)))
+    for line in (tracking_line(result, reference), rig_line(result, reference), verdict):
         if line is not None:
             lines.append(line)
     s = result.summary()
