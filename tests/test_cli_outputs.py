@@ -112,6 +112,42 @@ def test_errors_name_the_flags_not_the_fields(
     assert flag in err and internal not in err, err
 
 
+@pytest.mark.parametrize(
+    ("argv", "named"),
+    [
+        (["--plant", "foo"], "--plant foo: unknown plant 'foo'"),
+        (["--design", "foo"], "--design foo: unknown design 'foo'"),
+        (["--design", "ours_reduced", "--plant", "reduced_lugre", "--gain", "X=1"],
+         "--gain: nhm_"),
+        (["--leakage", "-2"], "--leakage: leakage = -2.0 must be > -1.0"),
+        (["--method", "foo"], "--method foo: unknown method 'foo'"),
+    ],
+)  # fmt: skip
+def test_run_side_errors_start_with_the_flag_that_caused_them(
+    argv: list[str], named: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    assert cli.main(["simulate", "--t-end", "0.1", *argv]) in (1, 2)
+    assert f"{cli.PROG}: error: {named}" in capsys.readouterr().err
+
+
+def test_fmu_takes_every_plant_name_simulate_takes(
+    monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """Each short name (``full_lugre``) and each emitted name resolves to the plant
+    ``simulate`` runs for it (the FMU build itself is tests/test_fmu.py's)."""
+    from nhm_sym.emit import fmu_build
+
+    built: list[str] = []
+    monkeypatch.setattr(fmu_build, "build_fmu",
+                        lambda model, *_, **__: built.append(model.name) or tmp_path)  # fmt: skip
+    generated = commands.packaged_generated()
+    for short, emitted in sim.plants().items():
+        for name in (short, emitted):
+            built.clear()
+            fmu_build.build_plant_fmus(generated, tmp_path, names=[name])
+            assert built == [emitted], name
+
+
 def test_velocity_estimation_means_the_velocities_are_not_measured() -> None:
     args = cli.build_parser().parse_args(["simulate", "--scenario", "rig", "--velocity",
                                           "filtered"])  # fmt: skip

@@ -49,12 +49,13 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import importlib
 import importlib.resources
 import pathlib
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from . import scenario_args
@@ -291,7 +292,57 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     options.pop("preset")
     scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
                          spool_limit=args.spool_limit, **options)  # fmt: skip
-    report = load("simulate")(
+    with _named_by_flag(args):
+        report = _simulate(args, reference, scenario, preset)
+    print(report.text)
+    for path in report.written:
+        print(f"wrote {path}")
+    for why in report.failures:
+        print(f"{PROG}: run failed: {why}", file=sys.stderr)
+    if report.failures:
+        return RUN_FAILED
+    return _targets_status(args.check_targets, report.missed)
+
+
+RUN_ERRORS_BY_FLAG: tuple[tuple[str, str, str], ...] = (
+    ("unknown plant", "--plant", "plant"),
+    ("unknown design constant", "--gain", ""),
+    ("unknown design", "--design", "design"),
+    ("unknown method", "--method", "method"),
+    ("leakage =", "--leakage", ""),
+    ("friction =", "--friction", ""),
+)
+"""How a run-side error is named by the flag it came from: ``(start of the message, flag,
+the argument whose value is shown after the flag, or "" for none)``; a message is matched
+after the emitted function's name it may start with (``nhm_reduced_virtual: ...``)."""
+
+
+@contextlib.contextmanager
+def _named_by_flag(args: argparse.Namespace) -> Iterator[None]:
+    """Re-raise a run-side ParameterError that one flag caused with that flag in front."""
+    errors = importlib.import_module("nhm_sym.errors")
+    try:
+        yield
+    except (errors.ParameterError, errors.DesignError) as exc:
+        named = _by_flag(str(exc), args)
+        if named is None:
+            raise
+        raise type(exc)(named) from None
+
+
+def _by_flag(message: str, args: argparse.Namespace) -> str | None:
+    """``message`` with the flag that caused it in front (:data:`RUN_ERRORS_BY_FLAG`), or
+    None if no flag did."""
+    bare = message.split(": ", 1)[1] if message.startswith("nhm_") else message
+    for start, flag, dest in RUN_ERRORS_BY_FLAG:
+        if bare.startswith(start):
+            shown = f" {getattr(args, dest)}" if dest else ""
+            return f"{flag}{shown}: {message}"
+    return None
+
+
+def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str) -> Any:
+    return load("simulate")(
         plant=args.plant,
         design=None if args.design == "none" else args.design,
         reference=reference,
@@ -304,14 +355,6 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         backend=args.backend,
         preset=preset,
     )
-    print(report.text)
-    for path in report.written:
-        print(f"wrote {path}")
-    for why in report.failures:
-        print(f"{PROG}: run failed: {why}", file=sys.stderr)
-    if report.failures:
-        return RUN_FAILED
-    return _targets_status(args.check_targets, report.missed)
 
 
 def _targets_status(check: bool, missed: Sequence[str]) -> int:
@@ -342,6 +385,8 @@ def _scenario(base: Any, **fields: Any) -> Any:
         for field, flag in flags.items():
             if field in fields:
                 message = message.replace(f"{field} =", f"{flag} =")
+        if message.startswith("unknown method"):
+            message = f"--method {fields.get('method')}: {message}"
         raise _usage(message) from None
 
 
