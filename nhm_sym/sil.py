@@ -197,6 +197,10 @@ def run_sil(
         "delay_samples": scenario.delay_samples,
         "seed": scenario.seed,
         "valve": scenario.valve,
+        # the C controller applies the same rule to the same gains (Controller's
+        # limited_gains at this rig's limits), so the prepared run's record is its
+        "gains": prepared.meta["gains"],
+        "gains_in_force": prepared.meta["gains_in_force"],
     }
     stats = SolverStats(len(loop.t), 0, 0, time.perf_counter() - started)
     result = loop.result(pinfo, cinfo, reason, stop, stats, meta, failed)

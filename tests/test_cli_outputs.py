@@ -254,8 +254,9 @@ def _gains_in_force(path: Path) -> dict[str, float]:
 def test_every_run_s_json_records_the_gains_in_force_whatever_the_backend(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    """Both backends record the same design constants, every one of them: the emitted
-    defaults (the rule's at the rig preset) except the one given."""
+    """Both backends and the software-in-the-loop run record the same design constants,
+    every one of them: the emitted defaults (the rule's at the rig preset) except the one
+    given."""
     design = "ours_rig_reduced"
     info = function_info(designs()[design].controller)
     physical = Parameters.units()
@@ -271,9 +272,24 @@ def test_every_run_s_json_records_the_gains_in_force_whatever_the_backend(
                 "--csv", str(csv)]  # fmt: skip
         assert cli.main(argv) == 0
         recorded[backend] = _gains_in_force(csv)
-    assert recorded["python"] == recorded["compiled"]
+    csv = tmp_path / "sil.csv"
+    argv = ["simulate", "--design", design, "--sil", "--t-end", "0.05", "--gain",
+            f"{name}={given!r}", "--csv", str(csv)]  # fmt: skip
+    assert cli.main(argv) == 0
+    recorded["sil"] = _gains_in_force(csv)
+    assert recorded["python"] == recorded["compiled"] == recorded["sil"]
     assert recorded["python"] == {**emitted, name: given}
     assert f"gains {name}=" in capsys.readouterr().out
+    # at another sample rate the design's gain rule sets other gains: recorded alike
+    for backend in ("python", "compiled"):
+        csv = tmp_path / f"{backend}_2k.csv"
+        argv = ["simulate", "--scenario", "rig", "--sample-rate", "2000", "--plant",
+                "reduced_lugre", "--design", design, "--t-end", "0.2", "--backend", backend,
+                "--csv", str(csv)]  # fmt: skip
+        assert cli.main(argv) == 0
+        recorded[backend] = _gains_in_force(csv)
+    assert recorded["python"] == recorded["compiled"] != emitted
+    assert set(recorded["python"]) == set(emitted)
 
 
 def test_a_run_s_summary_gives_the_docs_metrics(capsys: pytest.CaptureFixture[str]) -> None:
