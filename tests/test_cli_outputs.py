@@ -279,7 +279,9 @@ def test_every_run_s_json_records_the_gains_in_force_whatever_the_backend(
     recorded["sil"] = _gains_in_force(csv)
     assert recorded["python"] == recorded["compiled"] == recorded["sil"]
     assert recorded["python"] == {**emitted, name: given}
-    assert f"gains {name}=" in capsys.readouterr().out
+    assert f"gains off the emitted defaults (--gain, the gain rule) {name}=" in (
+        capsys.readouterr().out
+    )
     # at another sample rate the design's gain rule sets other gains: recorded alike
     for backend in ("python", "compiled"):
         csv = tmp_path / f"{backend}_2k.csv"
@@ -312,6 +314,24 @@ def test_a_run_s_summary_gives_the_docs_metrics(capsys: pytest.CaptureFixture[st
         and "targets (rig, on a 1.5 s run: the targets are set for 3 s)" in out
     )
     assert "settling" in out and "overshoot" in out
+
+
+def test_the_header_lists_every_deviation_from_nominal(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    argv = ["simulate", "--scenario", "rig", "--sample-rate", "2000", "--no-noise",
+            "--plant", "reduced_lugre", "--design", "ours_rig_reduced", "--t-end", "0.3",
+            "--spool-limit", "1e-3", "--leakage", "0.1", "--friction", "-0.2"]  # fmt: skip
+    assert cli.main(argv) == 0
+    off = next(ln for ln in capsys.readouterr().out.splitlines() if "off nominal" in ln)
+    rig = sim.SCENARIOS["rig"]
+    for said in ("friction -20 %", "leakage +10 %", "gains off the emitted defaults",
+                 "scenario rig with spool limit 0.001 (preset None)",
+                 "sample rate 2000.0 (preset 1000.0)",
+                 f"position noise 0.0 (preset {rig.position_noise!r})",
+                 f"pressure noise 0.0 (preset {rig.pressure_noise!r})"):  # fmt: skip
+        assert said in off, (said, off)
+    assert "delay samples" not in off and "valve bandwidth" not in off  # not changed
 
 
 def test_sil_says_its_default_deviations_plainly(capsys: pytest.CaptureFixture[str]) -> None:

@@ -72,7 +72,8 @@ def deviations(result: SimulationResult, preset: str | None = None) -> list[str]
     if params:
         out.append("law's parameters " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
     if m.get("gains"):
-        out.append("gains " + ", ".join(f"{k}={v:.4g}" for k, v in dict(m["gains"]).items()))
+        shown = ", ".join(f"{k}={v:.4g}" for k, v in dict(m["gains"]).items())
+        out.append(f"gains off the emitted defaults (--gain, the gain rule) {shown}")
     name = preset or ("rig" if m.get("control_rate") is not None else "ideal")
     base = SCENARIOS.get(name)
     # a sampled run's meta names its interval integrator as its method; the rig settings
