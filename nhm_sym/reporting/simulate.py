@@ -121,15 +121,15 @@ def tracking_line(result: SimulationResult, reference: ReferenceSignal | None) -
 
 def rig_line(result: SimulationResult, reference: ReferenceSignal | None) -> str | None:
     """A sampled run's rig metrics over its last second: command and spool jitter, the
-    limit-cycle verdict and frequency, the pressure range. None for a continuous run."""
+    limit-cycle verdict and frequency, the pressure ripple (the pressures' ranges over the
+    run are :func:`describe`'s line of every run). None for a continuous run."""
     design = result.meta.get("design")
     if result.meta.get("control_rate") is None or design is None:
         return None
-    out = designs()[str(design)].output
-    step = reference if isinstance(reference, StepSignal) else STEP
-    rm = rig_metrics(result, out, step)
     if not result.completed:
-        return "  rig metrics: - (the run stopped: no last second of a running loop)"
+        return "  rig, last 1 s: - (the run stopped: no last second of a running loop)"
+    out = designs()[str(design)].output
+    rm = rig_metrics(result, out, reference if isinstance(reference, StepSignal) else STEP)
     cycle = (f"yes, {rm.cycle_frequency:.3g} Hz" if rm.cycle_frequency is not None else "yes"
              ) if rm.limit_cycle else "no"  # fmt: skip
     return (
