@@ -69,6 +69,8 @@ def test_version_prints_the_distribution_s(capsys: pytest.CaptureFixture[str]) -
         (["simulate", "--initial", "0.05", "--amplitude", "0.06"], ["--amplitude 0.06",
                                                                      "--initial 0.05"]),
         (["simulate", "--reference", "sine", "--offset", "0.095"], ["--offset 0.095"]),
+        (["simulate", "--design", "ours_reduced", "--sil", "--amplitude", "0.2"],
+         ["--amplitude 0.2"]),
     ],
 )  # fmt: skip
 def test_a_reference_that_leaves_the_stroke_is_refused_before_the_run(

@@ -422,6 +422,8 @@ def cmd_sil(args: argparse.Namespace) -> int:
     # the default plant stands for the design's own (the SIL runs on no other)
     plant = None if args.plant == "reduced_lugre" else args.plant
     setpoint = (args.initial or 0.0) + (0.01 if args.amplitude is None else args.amplitude)
+    signals = importlib.import_module("nhm_sym.signals")
+    _refuse_outside_stroke(signals.StepSignal(amplitude=setpoint), float(args.t_end), args)
     text, run = sil.sil_report(
         args.design, plant, scenario,
         setpoint=setpoint,
