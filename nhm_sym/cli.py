@@ -22,6 +22,7 @@ from typing import Any
 from .reporting import scenario_args
 from .reporting.commands import (
     PROG,
+    REFERENCE_DEFAULTS,
     REFERENCE_FLAGS,
     RUN_FAILED,
     TARGETS_MISSED,
@@ -168,7 +169,7 @@ def _add_simulate_options(p: argparse.ArgumentParser) -> None:
     ref = p.add_argument_group("reference options (default: the signal's own)")
     for flag, what in REFERENCE_FLAGS.items():
         ref.add_argument(f"--{flag}", type=float, default=None,
-                         help=f"{what} (default: the signal's own, nhm_sym.signals)")  # fmt: skip
+                         help=f"{what} (default: {REFERENCE_DEFAULTS[flag]})")  # fmt: skip
     p.add_argument("--leakage", type=float, default=None,
                    help="one run with the plant's leakage c_i off nominal by this fraction "
                         "(0.1 is +10 %%; default: nominal, the paper's three cases)")  # fmt: skip

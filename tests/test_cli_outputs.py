@@ -55,6 +55,17 @@ def test_every_subcommand_help_shows_every_default(
             assert f"{text} (default: {action.default})" in shown, (command, action.dest)
 
 
+def test_the_reference_defaults_shown_are_the_signals() -> None:
+    from nhm_sym.reporting.simulate import REFERENCE_OPTIONS, build_reference
+
+    for kind, options in REFERENCE_OPTIONS.items():
+        signal = build_reference(kind)
+        for option in options:
+            shown = commands.REFERENCE_DEFAULTS[option].split("; ")
+            text = next((t for t in shown if kind in t), shown[0]) if len(shown) > 1 else shown[0]
+            assert text.split()[-1] == f"{getattr(signal, option):g}", (kind, option, text)
+
+
 def test_version_prints_the_distribution_s(capsys: pytest.CaptureFixture[str]) -> None:
     with pytest.raises(SystemExit) as exc:
         cli.main(["--version"])

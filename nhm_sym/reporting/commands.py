@@ -63,6 +63,7 @@ from . import scenario_args
 __all__ = [
     "IMPLEMENTATIONS",
     "PROG",
+    "REFERENCE_DEFAULTS",
     "REFERENCE_FLAGS",
     "RUN_FAILED",
     "TARGETS_MISSED",
@@ -94,6 +95,19 @@ REFERENCE_FLAGS: dict[str, str] = {
     "frequency": "sine: frequency, Hz",
     "phase": "sine: phase, rad",
     "offset": "sine: offset, m",
+}
+
+#: ``simulate``'s reference options -> their defaults, the signals' own (written out so
+#: that ``--help`` imports no signal; a test keeps them equal to the signals' fields).
+REFERENCE_DEFAULTS: dict[str, str] = {
+    "amplitude": "step, ramp 0.01; sine 0.005",
+    "rate": "20",
+    "delay": "0",
+    "initial": "0",
+    "duration": "0.5",
+    "frequency": "1",
+    "phase": "0",
+    "offset": "0",
 }
 
 #: Subcommand name -> (module, function) that implements it.
