@@ -68,7 +68,7 @@ HYDRAULIC_SEPARATION = 20.0
 """A loop at most a twentieth of the hydraulic natural frequency: there the oil column's
 compliance moves the flow-to-velocity gain by about ``(L/omega_h)^2`` = 0.25 %. At a tenth,
 the reduced design's ideal loop (where this limit binds) came near its 2 % overshoot target
-(README, 'Our rig designs')."""
+(docs/rig-designs.md)."""
 
 MASS_SEPARATION = 4.0
 """A loop at most a quarter of the mass's damper pole ``(d1 + d2)/m``: the phase the

@@ -5,8 +5,8 @@ spool``: the pressure step cancels the oil column's stiffness term ``beta A v / 
 ``p'``, a feedback of the piston velocity that acts at the hydraulic natural frequency
 (2143 rad/s). Sampled at 1 kHz (Nyquist 3142 rad/s), held, delayed and passed through an
 80 Hz valve, that cancellation arrives with more than half a turn of phase and feeds the
-hydraulic mode instead of cancelling it: no choice of the chain's gains fixes it (README,
-"On a rig").
+hydraulic mode instead of cancelling it: no choice of the chain's gains fixes it
+(docs/rig-designs.md).
 
 What the rig designs do instead. Below the hydraulic frequency a chamber is rigid: setting
 ``p_pis' = 0`` in its flow continuity (eq. 1) gives the piston velocity the valve's flow
@@ -108,7 +108,7 @@ DP_REG = Gain(1e5, "Pa", "pressure roots' slopes bounded below 1 bar: 5x the rig
 
 
 GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG} | _lead()
-"""Constants of ``ours_rig_reduced``, each with its reason (README, 'Our rig designs')."""
+"""Constants of ``ours_rig_reduced``, each with its reason (docs/rig-designs.md)."""
 
 GAINS_FULL: dict[str, Gain] = _common("M", mass=True) | _common("S", mass=True) | {
     "dp_reg": DP_REG,
@@ -279,7 +279,7 @@ def ours_rig_valve_step_design() -> Design:
     spool, the valve's mode is blended on the sign of the desired velocity
     ``psi = r' - L1 e1`` (``tanh(psi/eps_q)``), as :mod:`.common` does for friction; the
     pressures are frozen in the design model (no rate), as in the one-step design. Derived
-    for the comparison in the README ('Our rig designs'); the one-step design is what ships.
+    for the comparison in docs/rig-designs.md; the one-step design is what ships.
     """
     _, _, y1, *_ = Z
     *_, p1, _ = Z
