@@ -135,7 +135,8 @@ GAINS: dict[str, Gain] = {
     "DmaxM": Gain(5e7, "m/s^4", "bound of DhatM: +-50 % leakage at 80 bar in both cylinders"),
     "DmaxS": Gain(5e5, "m/s^3", "bound of DhatS: +-50 % leakage at 80 bar in both cylinders"),
 }
-"""Default constants of our full design, each with its reason (docs/ideal-designs.md#gains-and-their-reasons)."""
+"""Default constants of our full design, each with its reason
+(docs/ideal-designs.md#gains-and-their-reasons)."""
 
 G = gain_symbols(GAINS)
 

@@ -59,7 +59,8 @@ GAINS: dict[str, Gain] = {
     "Dmax1": Gain(1e9, "Pa/s", "projection bound of Dhat1: +-50 % leakage at 80 bar is 7e8 Pa/s"),
     "Dlay1": Gain(1e8, "Pa/s", "projection layer of Dhat1: 10 % of the bound"),
 }
-"""Default constants of our reduced design, each with its reason (docs/ideal-designs.md#gains-and-their-reasons).
+"""Default constants of our reduced design, each with its reason
+(docs/ideal-designs.md#gains-and-their-reasons).
 
 ``K = m1 (W2^2 + L1 L2 + W3^2 L1/L3)`` is the loop's static stiffness against a force on
 the piston (the steady state of the error system with a constant disturbance in the
