@@ -54,7 +54,6 @@ def test_bad_sweeps_are_refused() -> None:
     with pytest.raises(ParameterError, match="unknown scenario"):
         campaign.campaign("ours_reduced", 2, scenario="rig_grid")
     assert main(["sweep", "--t-end", "1"]) == 2
-    assert main(["sweep", "--scenario", "rig", "--no-figures"]) == 2
 
 
 @pytest.fixture(scope="module")

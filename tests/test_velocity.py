@@ -71,7 +71,9 @@ def test_cli_options() -> None:
     args = parser.parse_args(["--scenario", "rig", "--velocity", "observer",
                               "--velocity-bandwidth", "40"])  # fmt: skip
     opts = scenario_args.scenario_options(args)
-    assert opts == {"preset": "rig", "velocity": "observer", "velocity_bandwidth": 40.0}
+    # a velocity estimator implies the velocities are not measured
+    assert opts == {"preset": "rig", "velocity": "observer", "velocity_bandwidth": 40.0,
+                    "velocity_sensors": False}  # fmt: skip
     sc = replace(sim.SCENARIOS[opts.pop("preset")], **opts)
     assert (sc.velocity, sc.velocity_bandwidth) == ("observer", 40.0)
 
