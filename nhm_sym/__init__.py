@@ -30,6 +30,7 @@ from .errors import (
 from .generated import load
 from .params import Parameters
 from .plant import Plant, nhm_plant, reduced_plant, state_space
+from .rig import Rig, load_rig
 from .robust import Robust
 from .signals import RampHoldSignal, SineSignal, StepSignal
 from .sim import SimulationResult, simulate
@@ -47,6 +48,7 @@ __all__ = [
     "Parameters",
     "Plant",
     "RampHoldSignal",
+    "Rig",
     "Robust",
     "ShapeError",
     "SineSignal",
@@ -60,6 +62,7 @@ __all__ = [
     "function_specs",
     "hold_equilibrium",
     "load",
+    "load_rig",
     "nhm_plant",
     "paper_design",
     "paper_reduced_design",

@@ -1,0 +1,104 @@
+"""The rig file: the examples load, a file round-trips, and every error names file, line, key."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import nhm_sym
+from nhm_sym.params import Parameters
+from nhm_sym.rig import (
+    INTERVAL_STDS,
+    PARAM_KEYS,
+    RigFileError,
+    dump_rig,
+    load_rig,
+    param_key,
+    parse_rig,
+)
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def test_paper_rig_is_table_ii_and_the_rig_preset() -> None:
+    rig = nhm_sym.load_rig(EXAMPLES / "paper_rig.toml")
+    assert rig.params == Parameters()
+    scenario = rig.scenario(1.0)
+    preset = nhm_sym.sim.SCENARIOS["rig"]
+    names = (
+        "control_rate",
+        "delay",
+        "position_noise",
+        "position_step",
+        "pressure_noise",
+        "pressure_step",
+        "velocity_sensors",
+        "valve_bandwidth",
+        "valve_damping",
+    )
+    for name in names:
+        assert getattr(scenario, name) == getattr(preset, name), name
+    assert len(rig.digest) == 64 and rig.source is not None
+
+
+def test_compact_rig_sets_what_it_says_and_leaves_the_rest_nominal() -> None:
+    rig = load_rig(EXAMPLES / "compact_rig.toml")
+    p = rig.params
+    assert (p.A1, p.m, p.ps, p.f_v, p.zeta_v, p.xv_max) == (8e-4, 4.0, 1.2e7, 30.0, 0.8, 8e-4)
+    nominal = Parameters()
+    assert (p.k1, p.rho, p.sigma0) == (nominal.k1, nominal.rho, nominal.sigma0)
+    # a range becomes the law's interval as it is
+    assert p.C1_range == (20.0, 40.0)
+    assert rig.sensor_sigma("pressure") == pytest.approx((3e4**2 + 1e3**2 / 12) ** 0.5)
+
+
+def test_std_becomes_the_interval_at_two_sigma() -> None:
+    rig = parse_rig(b"[parameters]\nC1_N = 50.0\n[uncertainty]\nC1_N = { std = 4.0 }\n")
+    assert rig.params.C1_range == (50.0 - INTERVAL_STDS * 4.0, 50.0 + INTERVAL_STDS * 4.0)
+
+
+@pytest.mark.parametrize("name", ["compact_rig.toml", "paper_rig.toml"])
+def test_dump_reads_back_the_same_rig(name: str) -> None:
+    rig = load_rig(EXAMPLES / name)
+    back = parse_rig(dump_rig(rig, ["a comment"]).encode())
+    for field in ("params", "offsets", "uncertainty", "unknown", "rate_Hz", "delay_samples",
+                  "position_noise_m", "pressure_resolution_Pa", "velocity_sensors", "plant",
+                  "name"):  # fmt: skip
+        assert getattr(back, field) == getattr(rig, field), field
+
+
+def test_every_parameter_key_carries_its_unit() -> None:
+    assert param_key("beta") == "beta_Pa" and param_key("c1") == "c1_m3_per_s_Pa"
+    assert param_key("phi1") == "phi1"  # dimensionless: no suffix
+    assert set(PARAM_KEYS) >= {"m_kg", "A1_m2", "ps_Pa", "C1_N", "D1_N_s_per_m"}
+
+
+BAD: list[tuple[bytes, str]] = [
+    (b"[rig]\nname = 'x'\n\n[parameters]\nbeta = 1e9\n", "f.toml:5: [parameters] beta: unknown"),
+    (b"[parameters]\nf_v_Hz = 30.0\n", "set it as [valve] bandwidth_Hz"),
+    (b"[valve]\n# c\ndamping = -1\n", "f.toml:3: [valve] damping: = -1 must be > 0"),
+    (b"[parameters]\nphi1 = 2.0\n", "f.toml:2: [parameters] phi1: parameter 'phi1' = 2.0"),
+    (b"[sensors]\nposition_noise_m = 'x'\n", "f.toml:2: [sensors] position_noise_m: = 'x' must"),
+    (b"[rig]\nplant = 'foo'\n", "f.toml:2: [rig] plant: = 'foo' is not one of"),
+    (b"[sampling]\ndelay_samples = 1.5\n", "f.toml:2: [sampling] delay_samples: = 1.5 must be an"),
+    (b"[uncertainty]\nbeta_Pa = { std = -1 }\n", "f.toml:2: [uncertainty.beta_Pa] std: = -1"),
+    (b"[uncertainty]\nC1_N = { range = [60, 40] }\n", "f.toml:2: [uncertainty.C1_N] range"),
+    (b"[uncertainty]\nC1_N = { range = [60, 70] }\n", "does not contain the rig's value 50.0"),
+    (b"[uncertainty]\nbeta = { std = 1 }\n", "f.toml:2: [uncertainty] beta: is not a quantity"),
+    (b"[identify]\nunknown = ['beta']\n", "f.toml:2: [identify] unknown: entry 0 = 'beta'"),
+    (b"[nonsense]\nx = 1\n", "f.toml:1: [nonsense]: unknown table"),
+    (b"[parameters\n", "f.toml: not valid TOML"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("text", "message"), BAD, ids=[m[:40] for _, m in BAD])
+def test_a_bad_file_names_file_line_key_and_value(text: bytes, message: str) -> None:
+    with pytest.raises(RigFileError) as info:
+        parse_rig(text, "f.toml")
+    assert message in str(info.value)
+
+
+def test_a_missing_file_is_named(tmp_path: Path) -> None:
+    with pytest.raises(RigFileError, match="nope.toml: cannot read"):
+        load_rig(tmp_path / "nope.toml")
