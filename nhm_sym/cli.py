@@ -35,6 +35,7 @@ from .commands import (
     _manifest_section,
     _UsageError,
 )
+from .rig_commands import add_rig_commands
 
 __all__ = ["PROG", "RUN_FAILED", "build_parser", "main"]
 
@@ -265,6 +266,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     _add_analyze(sub)
     _add_targets(sub)
+    add_rig_commands(sub)
 
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"

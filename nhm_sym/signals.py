@@ -38,7 +38,7 @@ import numpy as np
 
 from .errors import ParameterError
 
-__all__ = ["RampHoldSignal", "ReferenceSignal", "SineSignal", "StepSignal"]
+__all__ = ["RampHoldSignal", "ReferenceSignal", "SineSignal", "StepSequence", "StepSignal"]
 
 
 @dataclass(frozen=True)
@@ -274,7 +274,65 @@ class SineSignal:
         return ca.vertcat(*self._eval(t, n, _CASADI))
 
 
-ReferenceSignal = StepSignal | RampHoldSignal | SineSignal
+@dataclass(frozen=True)
+class StepSequence:
+    """A sequence of filtered steps: ``r`` moves to ``levels[i]`` at ``times[i]`` (s), m.
+
+    Each move is a :class:`StepSignal` of the difference to the level before, with the same
+    filter ``(a/(s+a))^N`` of ``rate``, so every derivative up to ``r^(n)`` is continuous and
+    ``r`` settles on each level after a few ``1/rate``. ``initial``: ``r`` before the first.
+    An experiment that a rig's controller plays (``nhm-sym excite``).
+    """
+
+    times: tuple[float, ...]
+    levels: tuple[float, ...]
+    rate: float = 20.0
+    initial: float = 0.0
+    order: int | None = None
+
+    def __post_init__(self) -> None:
+        times = tuple(float(v) for v in self.times)
+        levels = tuple(float(v) for v in self.levels)
+        if len(times) != len(levels) or not times:
+            raise ParameterError("StepSequence: times and levels must be non-empty and of one "
+                                 f"length, got {len(times)} and {len(levels)}")  # fmt: skip
+        if any(b <= a for a, b in zip(times, times[1:], strict=False)) or times[0] < 0:
+            raise ParameterError(f"StepSequence: times = {times} must increase from >= 0")
+        object.__setattr__(self, "times", times)
+        object.__setattr__(self, "levels", levels)
+        for level in levels:
+            _finite("StepSequence", "level", level)
+        _check_filtered("StepSequence", 0.0, self.rate, 0.0, self.initial, self.order)
+
+    @property
+    def start(self) -> float:
+        """``r(0)``, m (a first step at ``t = 0`` has not moved yet)."""
+        return float(self.initial)
+
+    def steps(self) -> list[StepSignal]:
+        """The moves as steps (the first carries ``initial``)."""
+        out, before = [], self.initial
+        for i, (t, level) in enumerate(zip(self.times, self.levels, strict=True)):
+            out.append(StepSignal(level - before, self.rate, t, self.initial if i == 0 else 0.0,
+                                  self.order))  # fmt: skip
+            before = level
+        return out
+
+    def _eval(self, t: Any, n: int, ops: _Ops) -> list[Any]:
+        _check_order("StepSequence", n)
+        parts = [s._eval(t, n, ops) for s in self.steps()]
+        return [sum(p[j] for p in parts) for j in range(n + 1)]
+
+    def derivatives(self, t: float | np.ndarray, n: int) -> np.ndarray:
+        """``[r, r', ..., r^(n)]`` at ``t``: shape ``(n+1,)``, or ``(n+1, len(t))`` for an array."""
+        return _stack(self._eval(_time(t), n, _NUMPY), t)
+
+    def casadi(self, t: Any, n: int) -> Any:
+        """The same as a CasADi column ``(n+1, 1)`` in the symbol ``t``."""
+        return ca.vertcat(*self._eval(t, n, _CASADI))
+
+
+ReferenceSignal = StepSignal | RampHoldSignal | SineSignal | StepSequence
 """Any of the reference signals."""
 
 

@@ -19,7 +19,7 @@ from typing import Any
 
 from ..errors import ParameterError
 from ..params import Parameters
-from ..sim.scenario import SCENARIOS, Scenario
+from ..sim import SCENARIOS, Scenario
 from .schema import ELSEWHERE, OFFSET_CHANNELS, PLANTS, TABLES, Key, offset_key, param_key
 
 __all__ = [

@@ -33,7 +33,7 @@ import numpy as np
 from .. import checked, generated
 from ..errors import DesignError, ParameterError
 from ..params import Parameters
-from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
+from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSequence, StepSignal
 from .arguments import real
 from .cvodes import integrate_cvodes
 from .events import absolute_tolerances, check_inside, stop_events
@@ -389,7 +389,7 @@ def _check_options(design: str | None, scenario: Any, reference: Any) -> None:
         raise DesignError(f"unknown design {design!r}; known: {sorted(known)}")
     if not isinstance(scenario, Scenario):
         raise ParameterError(f"scenario must be a Scenario, got {scenario!r}")
-    if not isinstance(reference, (StepSignal, RampHoldSignal, SineSignal)):
+    if not isinstance(reference, (StepSignal, RampHoldSignal, SineSignal, StepSequence)):
         raise ParameterError(
             f"reference must be a StepSignal, RampHoldSignal or SineSignal, got {reference!r}"
         )

@@ -1,0 +1,361 @@
+"""Grey-box estimation of a rig's unknowns from its log: multiple shooting, IPOPT, Gauss-Newton.
+
+The log's samples are cut into segments of :data:`SEGMENT_SAMPLES`; the state at the start
+of each segment is a decision variable, and the model (:mod:`nhm_sym.identify.model`) runs
+from it through the segment under the logged commands. The objective is half the sum of
+squares of the readings' residuals, each divided by its sensor's standard deviation, plus a
+weak prior (the rig file's uncertainty widened :data:`PRIOR_WIDEN` times) that only keeps an
+unknown the log says nothing about where the rig file had it; the constraints join each
+segment's end to the next one's start. CasADi's ``nlpsol`` with IPOPT solves it, given the
+Gauss-Newton Hessian ``J^T J`` of the residuals (the least-squares structure: no second
+derivatives of the model, and a Hessian that is positive semidefinite by construction).
+
+Multiple shooting is chosen over single shooting because the pistons integrate flow: a
+parameter error makes a free run drift without bound over a 10 s log, while a segment only
+drifts over its own length, so the fit starts near the data and stays there.
+
+The statistics are those of the linearised problem at the optimum: the Fisher information
+of the unknowns (with the initial state as nuisance) from the segments' sensitivities
+chained along the log, scaled by the residuals' a posteriori variance factor when the fit
+is worse than the noise; standard errors and correlations from its inverse.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import casadi as ca
+import numpy as np
+
+from ..errors import NhmError
+from .log import Log
+from .model import RigModel
+
+__all__ = [
+    "CORRELATION_LIMIT",
+    "IDENTIFIED_FRACTION",
+    "MAX_ITERATIONS",
+    "PRIOR_WIDEN",
+    "SEGMENT_SAMPLES",
+    "WHITENESS_LAGS",
+    "Estimate",
+    "IdentifyError",
+    "estimate",
+    "information",
+    "segment_functions",
+]
+
+SEGMENT_SAMPLES = 20
+"""Samples per shooting segment: short enough that a segment's drift under a parameter
+error stays near the noise, long enough that the NLP stays small (10 000 samples: 500
+segments)."""
+
+PRIOR_WIDEN = 10.0
+"""The prior is the rig file's uncertainty widened this many times: 1/100 of its
+information, so it moves a well-determined estimate by far less than its standard error."""
+
+MAX_ITERATIONS = 100
+"""IPOPT iterations before identify gives up with an error (it takes a few tens)."""
+
+IDENTIFIED_FRACTION = 0.5
+"""An unknown is identified if its standard error is at most this fraction of what the rig
+file knew of it (its uncertainty's standard deviation, or the model's scale without one):
+a log that does not halve the uncertainty has not identified it."""
+
+CORRELATION_LIMIT = 0.95
+"""Two unknowns whose estimates correlate above this are not identified apart."""
+
+BLIND_RATIO = 1e-10
+"""A direction of the unknowns whose information is below this fraction of the largest is
+one the log holds no information along (double precision leaves about 1e-16 of noise)."""
+
+BLIND_COMPONENT = 1e-6
+"""An unknown with a component above this along such a direction is not determined."""
+
+WHITENESS_LAGS = 20
+"""Lags of the residuals' autocorrelation the whiteness test looks at."""
+
+WHITENESS_Z = 1.96
+"""A lag's autocorrelation is significant beyond ``WHITENESS_Z / sqrt(N)`` (95 %)."""
+
+
+class IdentifyError(NhmError):
+    """Identification could not give an estimate (no convergence, a degenerate log)."""
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """What a log says of the unknowns.
+
+    ``theta``, ``std_error``: SI, by ``unknown`` (a standard error of ``inf``: the log holds
+    no information on it); ``correlation``: of the estimates; ``identified``: per unknown;
+    ``why``: for each unidentified one, the reason in words. ``nrmse``: per channel, the RMS
+    of the residual over the RMS of the reading's variation; ``whiteness``: per channel,
+    the largest autocorrelation of the residual over lags 1..:data:`WHITENESS_LAGS`, and
+    ``whiteness_bound`` the 95 % bound of a white sequence. ``t``, ``readings``,
+    ``predicted``: the aligned data and the model's readings (for the figure).
+    """
+
+    unknown: tuple[str, ...]
+    units: tuple[str, ...]
+    theta: np.ndarray
+    std_error: np.ndarray
+    prior_sigma: np.ndarray
+    correlation: np.ndarray
+    identified: tuple[bool, ...]
+    why: dict[str, str]
+    channels: tuple[str, ...]
+    nrmse: dict[str, float]
+    whiteness: dict[str, float]
+    whiteness_bound: float
+    variance_factor: float
+    t: np.ndarray = field(repr=False)
+    readings: np.ndarray = field(repr=False)
+    predicted: np.ndarray = field(repr=False)
+    iterations: int = 0
+    seconds: float = 0.0
+    samples: int = 0
+
+    def table(self) -> list[dict[str, object]]:
+        """One row per unknown: key, unit, estimate, standard error, identified, why."""
+        return [
+            {"key": k, "unit": u, "estimate": float(v), "std_error": float(s),
+             "identified": ok, "why": self.why.get(k, "")}
+            for k, u, v, s, ok in zip(self.unknown, self.units, self.theta, self.std_error,
+                                      self.identified, strict=True)
+        ]  # fmt: skip
+
+
+def segment_functions(model: RigModel, samples: int) -> ca.Function:
+    """``(x0, U, Y, q) -> (R, x_end)`` over one segment of ``samples``: the scaled residuals
+    ``(reading_model - Y) / sigma`` per channel and sample, and the state after the segment."""
+    nx, nu, ny = len(model.states), len(model.inputs), len(model.measured)
+    nq = len(model.unknown)
+    x0 = ca.MX.sym("x0", nx)
+    U = ca.MX.sym("U", nu, samples)
+    Y = ca.MX.sym("Y", ny, samples)
+    q = ca.MX.sym("q", nq)
+    acc = model.step.mapaccum("rig_steps", samples)
+    Xn = acc(x0, U, q)
+    X = ca.horzcat(x0, Xn[:, :-1])
+    out = model.output.map(samples)(X, q)
+    R = (out - Y) / ca.DM(np.tile(model.sigma[:, None], (1, samples)))
+    return ca.Function("rig_segment", [x0, U, Y, q], [R, Xn[:, -1]],
+                       ["x0", "U", "Y", "q"], ["R", "x_end"])  # fmt: skip
+
+
+def _aligned(model: RigModel, log: Log, samples: int) -> tuple[np.ndarray, np.ndarray,
+                                                               np.ndarray, int]:  # fmt: skip
+    """Commands and readings paired as the rig applied them: row ``j + delay``'s readings are
+    the state at sample ``j``, which row ``j``'s command drives; cut to whole segments."""
+    d = model.rig.delay_samples
+    order = [log.channels.index(m) for m in model.measured]
+    U = log.commands[: log.t.size - d]
+    Y = log.readings[d:, order]
+    t = log.t[: log.t.size - d]
+    n_seg = U.shape[0] // samples
+    if n_seg < 2:
+        raise IdentifyError(f"{log.source}: {U.shape[0]} samples after the delay: identify "
+                            f"needs at least {2 * samples} (2 segments of {samples})")  # fmt: skip
+    n = n_seg * samples
+    return t[:n], U[:n], Y[:n], n_seg
+
+
+def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray,
+                    samples: int, n_seg: int) -> np.ndarray:  # fmt: skip
+    """A start for every segment's state from the readings: positions and pressures as read
+    (offsets the rig file knows removed), velocities by a smoothed difference, the spools at
+    their command, bristles and spool rates zero. Scaled."""
+    nx = len(model.states)
+    X = np.zeros((nx, n_seg))
+    idx = np.arange(n_seg) * samples
+    dt = t[1] - t[0]
+    offsets = model.rig.offsets
+    width = 5  # samples each side of the smoothed difference: 1 um noise over 10 ms
+    for i, (name, role) in enumerate(zip(model.states, model.roles, strict=True)):
+        if name in model.measured:
+            y = Y[:, model.measured.index(name)] - offsets.get(name, 0.0)
+            X[i] = y[idx]
+        elif role == "velocity":
+            pos = {"v": "x", "v1": "y1", "v2": "y2"}.get(name)
+            if pos in model.measured:
+                y = Y[:, model.measured.index(pos)]
+                hi = np.minimum(idx + width, len(y) - 1)
+                lo = np.maximum(idx - width, 0)
+                X[i] = (y[hi] - y[lo]) / ((hi - lo) * dt)
+        elif role == "spool":
+            k = int(name.removeprefix("xv")) - 1
+            X[i] = U[idx, k]
+    scaled: np.ndarray = X / model.x_scale[:, None]
+    return scaled
+
+
+def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
+             max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
+    """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`."""
+    started = time.perf_counter()
+    t, U, Y, n_seg = _aligned(model, log, samples)
+    nx, nq = len(model.states), len(model.unknown)
+    seg = segment_functions(model, samples).expand()
+    F = seg.map(n_seg)
+    Xs = ca.MX.sym("X", nx, n_seg)
+    q = ca.MX.sym("q", nq)
+    Ud = ca.DM(U.T)
+    Yd = ca.DM(Y.T)
+    R, Xend = F(Xs, Ud, Yd, q)
+    w = ca.vertcat(ca.vec(Xs), q)
+    r = ca.vertcat(ca.vec(R), q / PRIOR_WIDEN)
+    g = ca.vec(Xend[:, :-1] - Xs[:, 1:])
+    J = ca.jacobian(r, w)
+    lam_f, lam_g, p = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", g.numel()), ca.MX.sym("p", 0)
+    hess = ca.Function("gauss_newton", [w, p, lam_f, lam_g], [lam_f * ca.triu(J.T @ J)],
+                       ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])  # fmt: skip
+    opts: dict[str, Any] = {"hess_lag": hess, "print_time": False,
+            "ipopt": {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
+                      "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}}  # fmt: skip
+    nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
+    solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
+    X0 = _initial_states(model, t, U, Y, samples, n_seg)
+    lower_q = np.where(np.isfinite(model.theta_lower),
+                       (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
+    lbw = np.concatenate([np.full(nx * n_seg, -np.inf), lower_q])
+    sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=np.inf,
+                 lbg=0.0, ubg=0.0)  # fmt: skip
+    stats = solver.stats()
+    status = str(stats["return_status"])
+    if status not in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
+        raise IdentifyError(f"{log.source}: IPOPT did not converge ({status}) after "
+                            f"{stats['iter_count']} iterations; no estimate")  # fmt: skip
+    wopt = np.asarray(sol["x"]).ravel()
+    Xopt = wopt[: nx * n_seg].reshape(n_seg, nx).T
+    qopt = wopt[nx * n_seg :]
+    Ropt = np.asarray(F(Xopt, Ud, Yd, qopt)[0])
+    residual = Ropt.T * model.sigma  # SI, one row per sample
+    predicted = Y + residual
+    info = information(model, seg, Xopt, U, Y, qopt, samples)
+    dof = max(Ropt.size - nq - nx, 1)
+    factor = max(1.0, float(np.sum(Ropt**2)) / dof)
+    return _summarise(model, info, factor, qopt, t, Y, predicted, residual,
+                      int(stats["iter_count"]), time.perf_counter() - started)  # fmt: skip
+
+
+def information(model: RigModel, seg: ca.Function, X: np.ndarray, U: np.ndarray,
+                Y: np.ndarray, q: np.ndarray, samples: int) -> np.ndarray:  # fmt: skip
+    """Fisher information of ``(x0, q)`` (scaled) from the log: the segments' sensitivities
+    chained from the first state (``X`` continuous), ``sum S^T S`` over the scaled residuals."""
+    nx, nq = len(model.states), len(model.unknown)
+    n_seg = X.shape[1]
+    xin = seg.mx_in()
+    R, x_end = seg(*xin)
+    z = ca.vertcat(xin[0], xin[3])
+    jac = ca.Function("rig_segment_jac", xin, [ca.jacobian(ca.vec(R), z), ca.jacobian(x_end, z)])
+    JR, JX = jac.map(n_seg)(X, ca.DM(U.T), ca.DM(Y.T), q)
+    JR, JX = np.asarray(JR), np.asarray(JX)
+    info = np.zeros((nx + nq, nx + nq))
+    phi = np.zeros((nx, nx + nq))
+    phi[:, :nx] = np.eye(nx)
+    lift = np.zeros((nq, nx + nq))
+    lift[:, nx:] = np.eye(nq)
+    for j in range(n_seg):
+        a = JR[:, j * (nx + nq) : (j + 1) * (nx + nq)]
+        b = JX[:, j * (nx + nq) : (j + 1) * (nx + nq)]
+        S = a[:, :nx] @ phi + a[:, nx:] @ lift
+        info += S.T @ S
+        phi = b[:, :nx] @ phi + b[:, nx:] @ lift
+    return info
+
+
+def parameter_covariance(info: np.ndarray, nx: int) -> tuple[np.ndarray, np.ndarray]:
+    """Covariance of the unknowns (scaled) with the initial state as nuisance, and the
+    directions the log holds no information along (columns; empty if none).
+
+    The inverse of the Schur complement ``I_qq - I_qx I_xx^+ I_xq`` on the directions with
+    information; an unknown with a part along a direction without any is ``inf``.
+    """
+    Ixx, Ixq, Iqq = info[:nx, :nx], info[:nx, nx:], info[nx:, nx:]
+    schur = Iqq - Ixq.T @ np.linalg.pinv(Ixx, rcond=1e-12, hermitian=True) @ Ixq
+    schur = 0.5 * (schur + schur.T)
+    vals, vecs = np.linalg.eigh(schur)
+    floor = BLIND_RATIO * max(float(vals.max()), 1e-300)
+    seen = vals > floor
+    cov = (vecs[:, seen] / vals[seen]) @ vecs[:, seen].T
+    blind = vecs[:, ~seen]
+    along = np.abs(blind).max(axis=1) > BLIND_COMPONENT if blind.size else np.zeros(len(vals), bool)
+    cov[along, :] = np.inf
+    cov[:, along] = np.inf
+    return cov, blind
+
+
+def _summarise(model: RigModel, info: np.ndarray, factor: float, q: np.ndarray, t: np.ndarray,
+               Y: np.ndarray, predicted: np.ndarray, residual: np.ndarray, iterations: int,
+               seconds: float) -> Estimate:  # fmt: skip
+    nx = len(model.states)
+    cov, blind = parameter_covariance(info, nx)
+    cov = cov * factor
+    se_q = np.sqrt(np.where(np.isfinite(np.diag(cov)), np.diag(cov), np.inf))
+    se = se_q * model.theta_scale
+    with np.errstate(invalid="ignore", divide="ignore"):
+        corr = cov / np.outer(se_q, se_q)
+    corr = np.where(np.isfinite(corr), corr, np.nan)
+    np.fill_diagonal(corr, 1.0)
+    why: dict[str, str] = {}
+    keys = model.unknown
+    for i, k in enumerate(keys):
+        if not math.isfinite(se[i]):
+            along = [
+                keys[j]
+                for j in range(len(keys))
+                if j != i
+                and blind.size
+                and np.any(
+                    (np.abs(blind[i]) > BLIND_COMPONENT) & (np.abs(blind[j]) > BLIND_COMPONENT)
+                )
+            ]
+            why[k] = (f"the log determines only a combination of it with {', '.join(along)}"
+                      if along else "the log holds no information on it")  # fmt: skip
+        elif se_q[i] > IDENTIFIED_FRACTION:
+            why[k] = (f"its standard error {se[i]:.3g} is more than {IDENTIFIED_FRACTION:g} of "
+                      f"its prior uncertainty {model.theta_scale[i]:.3g}")  # fmt: skip
+        partners = [
+            keys[j]
+            for j in range(len(keys))
+            if j != i and np.isfinite(corr[i, j]) and abs(corr[i, j]) > CORRELATION_LIMIT
+        ]
+        if partners:
+            text = (f"its estimate correlates above {CORRELATION_LIMIT:g} with "
+                    f"{', '.join(partners)}: only a combination is determined")  # fmt: skip
+            why[k] = f"{why[k]}; {text}" if k in why else text
+    nrmse, white = {}, {}
+    n = residual.shape[0]
+    for c, name in enumerate(model.measured):
+        spread = float(np.std(Y[:, c]))
+        nrmse[name] = (
+            float(np.sqrt(np.mean(residual[:, c] ** 2)) / spread) if spread > 0 else (math.inf)
+        )
+        white[name] = _max_autocorrelation(residual[:, c])
+    units = tuple(_unit(model, k) for k in keys)
+    return Estimate(
+        unknown=keys, units=units, theta=model.theta(q), std_error=se,
+        prior_sigma=model.theta_scale.copy(), correlation=corr,
+        identified=tuple(k not in why for k in keys), why=why, channels=model.measured,
+        nrmse=nrmse, whiteness=white, whiteness_bound=WHITENESS_Z / math.sqrt(n),
+        variance_factor=factor, t=t, readings=Y, predicted=predicted, iterations=iterations,
+        seconds=seconds, samples=n,
+    )  # fmt: skip
+
+
+def _max_autocorrelation(e: np.ndarray) -> float:
+    e = e - e.mean()
+    d = float(e @ e)
+    if d == 0:
+        return 0.0
+    return max(abs(float(e[:-k] @ e[k:]) / d) for k in range(1, WHITENESS_LAGS + 1))
+
+
+def _unit(model: RigModel, key: str) -> str:
+    from ..rig import quantities
+
+    return quantities()[key].unit

@@ -1,0 +1,92 @@
+"""The rig file's subcommands: ``identify`` (a log to a rig file) and ``excite`` (an experiment).
+
+:func:`add_rig_commands` registers them on the command line's subparsers; each handler
+returns the exit status (errors are the package's ``NhmError``, printed by the CLI).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from .errors import ParameterError
+
+__all__ = ["add_rig_commands", "cmd_excite", "cmd_identify", "parse_column_map"]
+
+
+def parse_column_map(pairs: list[str]) -> dict[str, str]:
+    """``["p1_Pa=PA", ...]`` -> ``{"p1_Pa": "PA"}``; a malformed pair is an error naming it."""
+    out: dict[str, str] = {}
+    for pair in pairs:
+        name, sep, column = pair.partition("=")
+        if not sep or not name.strip() or not column.strip():
+            raise ParameterError(f"--column {pair!r}: expected LAYOUT_NAME=YOUR_COLUMN, "
+                                 "e.g. p1_Pa=PressureA")  # fmt: skip
+        out[name.strip()] = column.strip()
+    return out
+
+
+def cmd_identify(args: argparse.Namespace) -> int:
+    """Run ``identify``: estimate the rig file's unknowns from the log, write the new rig file."""
+    from .identify.run import identify_log, plot_fit, report, summary, write_outputs
+    from .rig import load_rig
+
+    rig = load_rig(args.rig)
+    ident = identify_log(args.log, rig, parse_column_map(args.column))
+    print(report(ident))
+    write_outputs(ident, args.out)
+    figure = Path(args.figure) if args.figure else Path(args.out).with_suffix(".png")
+    plot_fit(ident, figure)
+    data = summary(ident)
+    json_path = Path(args.out).with_suffix(".json")
+    json_path.write_text(json.dumps(data, indent=2, allow_nan=True) + "\n")
+    print(f"\nwrote {args.out}, {figure}, {json_path}")
+    return 0
+
+
+def cmd_excite(args: argparse.Namespace) -> int:
+    """Run ``excite``: design an experiment for the rig, write it, compare it with steps."""
+    from .identify.experiment import design_experiment, experiment_report, write_experiment
+    from .rig import load_rig
+
+    rig = load_rig(args.rig)
+    result = design_experiment(rig, length_s=args.length, candidates=args.candidates,
+                               seed=args.seed)  # fmt: skip
+    write_experiment(result, args.out)
+    print(experiment_report(result))
+    print(f"\nwrote {args.out}")
+    return 0
+
+
+def add_rig_commands(sub: Any) -> None:
+    """Register ``identify`` and ``excite`` on ``sub`` (an argparse subparsers object)."""
+    p = sub.add_parser("identify", help="estimate a rig's unknowns from its log: a new rig file")
+    p.add_argument("log", metavar="LOG.csv", help="the rig's log (docs/your_rig.md#the-log)")
+    p.add_argument("--rig", metavar="FILE", required=True, help="the rig file")
+    p.add_argument("--out", metavar="FILE", required=True,
+                   help="the identified rig file to write (also FILE.png, FILE.json)")  # fmt: skip
+    p.add_argument("--column", metavar="NAME=COL", action="append", default=[],
+                   help="the log's column for a layout column, e.g. p1_Pa=PressureA "
+                        "(repeatable)")  # fmt: skip
+    p.add_argument(
+        "--figure",
+        metavar="PNG",
+        default=None,
+        help="measured vs model per channel (default: the --out file as .png)",
+    )
+    p.set_defaults(handler=cmd_identify)
+
+    p = sub.add_parser("excite", help="an experiment for the rig: a reference CSV to play")
+    p.add_argument("--rig", metavar="FILE", required=True, help="the rig file")
+    p.add_argument("--out", metavar="CSV", default="experiment.csv", help="the experiment")
+    p.add_argument("--length", type=float, default=10.0, help="s, the experiment's length")
+    p.add_argument(
+        "--candidates",
+        type=int,
+        default=4,
+        help="random step sequences compared (each one simulated run)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of the candidates and the noise")
+    p.set_defaults(handler=cmd_excite)

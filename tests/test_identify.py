@@ -1,0 +1,230 @@
+"""identify against a known truth: logs of the product's own sampled rig loop, off nominal.
+
+The truth is the paper's rig, one cylinder (``reduced_lugre``), with its bulk modulus
+-25 %, Coulomb friction +30 %, leakage +40 %, a 70 Hz valve and a 0.3 bar offset on the
+p1 sensor; the log is the sampled loop's (1 kHz, one sample of delay, the rig's noise and
+quantization, the valve) playing a step sequence of several sizes, logged as a rig logs.
+``Cd`` and ``w`` are unknowns too: the flow only sees their product, so the log cannot
+identify them apart and identify must say so.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from nhm_sym.cli import main
+from nhm_sym.identify.log import LogError, read_log
+from nhm_sym.identify.model import rig_model
+from nhm_sym.identify.run import identify_log, log_channels
+from nhm_sym.identify.synthetic import rig_log, simulate_log
+from nhm_sym.rig import dump_rig, load_rig
+from nhm_sym.signals import StepSequence
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+UNKNOWN = ("beta_Pa", "C1_N", "D1_N_s_per_m", "c1_m3_per_s_Pa", "bandwidth_Hz", "damping",
+           "Cd", "w_m", "p1_offset_Pa", "p3_offset_Pa")  # fmt: skip
+
+REFERENCE = StepSequence((0.1, 0.45, 0.75, 1.1, 1.4, 1.7), (0.012, -0.004, 0.02, 0.0, -0.01,
+                                                            0.006))  # fmt: skip
+"""Moves of several sizes (several speeds) and holds: what excite's designs look like."""
+
+LOG_S = 2.0
+"""s: a short log, so the test is fast; the statistics say what it determines."""
+
+CHECK_Z = 3.0
+"""The truth must lie within this many standard errors of an identified estimate: the
+written range is 1.96 (95 %); 3 keeps a correct estimator's false failures below 0.3 % a
+parameter with one fixed noise seed, and still catches an estimate off by a few errors."""
+
+RELATIVE_TOLERANCE = {
+    "beta_Pa": 0.05,
+    "C1_N": 0.05,
+    "c1_m3_per_s_Pa": 0.05,
+    "D1_N_s_per_m": 0.15,
+    "bandwidth_Hz": 0.05,
+    "damping": 0.05,
+}
+"""An identified physical parameter within this fraction of the truth. 5 % where the law or
+its gain rule reads the value: far inside the law's friction and leakage intervals (+-20 %,
++-50 %), and 5 % in the bulk modulus or the valve moves the gain rule's limits by 2.5-5 %.
+15 % for the viscous friction: the law does not read it, its force is a tenth of the
+Coulomb level's at this experiment's speeds, and a 2 s log pins it to a few percent only."""
+
+OFFSET_TOLERANCE = 5.0e3
+"""Pa (0.05 bar): an identified offset within a quarter of the pressure sensors' noise."""
+
+
+def _truth_rigs() -> tuple:
+    paper = load_rig(EXAMPLES / "paper_rig.toml")
+    rig = replace(paper, plant="reduced_lugre", unknown=UNKNOWN)
+    p = rig.params
+    truth = rig.with_values({"beta_Pa": 0.75 * p.beta, "C1_N": 1.3 * p.C1,
+                             "c1_m3_per_s_Pa": 1.4 * p.c1, "bandwidth_Hz": 70.0,
+                             "p1_offset_Pa": 0.3e5})  # fmt: skip
+    return rig, truth
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """The whole command line once: rig file and log in, rig file, figure and JSON out."""
+    tmp = tmp_path_factory.mktemp("identify")
+    rig, truth = _truth_rigs()
+    rig_file, log_file, out = tmp / "rig.toml", tmp / "log.csv", tmp / "identified.toml"
+    rig_file.write_text(dump_rig(rig))
+    rig_log(truth, REFERENCE, LOG_S, seed=3, path=log_file, interval="cvodes")
+    status = main(["identify", str(log_file), "--rig", str(rig_file), "--out", str(out)])
+    summary = json.loads(out.with_suffix(".json").read_text())
+    rows = {r["key"]: r for r in summary["unknowns"]}
+    return {"status": status, "rows": rows, "summary": summary, "truth": truth, "out": out,
+            "rig": load_rig(rig_file), "log": log_file}  # fmt: skip
+
+
+def test_identify_writes_a_rig_file_figure_and_summary(run: dict) -> None:
+    assert run["status"] == 0
+    assert run["out"].with_suffix(".png").stat().st_size > 10_000
+    back = load_rig(run["out"])
+    for key, row in run["rows"].items():
+        if row["identified"]:
+            assert back.value(key) == pytest.approx(row["estimate"], rel=1e-12)
+            lo, hi = back.uncertainty[key].range
+            assert lo <= row["estimate"] <= hi
+            assert hi - row["estimate"] == pytest.approx(1.96 * row["std_error"], rel=1e-9)
+        else:  # not identified: kept as the rig file had it
+            assert back.value(key) == run["rig"].value(key)
+            assert back.uncertainty.get(key) == run["rig"].uncertainty.get(key)
+
+
+def test_what_the_experiment_determines_is_identified(run: dict) -> None:
+    rows = run["rows"]
+    for key in ("beta_Pa", "C1_N", "D1_N_s_per_m", "c1_m3_per_s_Pa", "p1_offset_Pa",
+                "p3_offset_Pa"):  # fmt: skip
+        assert rows[key]["identified"], (key, rows[key]["why"])
+
+
+def test_identified_estimates_hold_the_truth(run: dict) -> None:
+    truth = run["truth"]
+    for key, row in run["rows"].items():
+        if not row["identified"]:
+            continue
+        true, est, se = truth.value(key), row["estimate"], row["std_error"]
+        assert abs(est - true) <= CHECK_Z * se, (key, true, est, se)
+        if key.endswith("_offset_Pa"):
+            assert abs(est - true) <= OFFSET_TOLERANCE, (key, true, est)
+        else:
+            assert abs(est - true) <= RELATIVE_TOLERANCE[key] * abs(true), (key, true, est)
+
+
+def test_what_the_log_cannot_tell_apart_is_reported_not_estimated(run: dict) -> None:
+    rows = run["rows"]
+    for key in ("Cd", "w_m"):  # the flow sees Cd w only
+        assert not rows[key]["identified"]
+        other = "w_m" if key == "Cd" else "Cd"
+        assert f"the log determines only a combination of it with {other}" in rows[key]["why"]
+    corr = np.array(run["summary"]["correlation"], dtype=float)
+    keys = list(rows)
+    for k, row in rows.items():  # an identified one has no partner above the limit
+        if row["identified"]:
+            others = [abs(c) for n, c in zip(keys, corr[keys.index(k)], strict=True)
+                      if n != k and np.isfinite(c)]  # fmt: skip
+            assert max(others) <= 0.95, k
+
+
+def test_fit_and_residuals_are_at_the_noise(run: dict) -> None:
+    s = run["summary"]
+    assert s["variance_factor"] < 1.5  # residuals at the sensors' noise, not model error
+    for c, v in s["nrmse"].items():
+        assert v < 0.05, c
+
+
+def test_replay_matches_the_loop_over_a_segment() -> None:
+    """The estimator's RK4 over 20 samples from the loop's true state, with the truth's
+    parameters, stays within a tenth of each sensor's noise of the loop's CVODES."""
+    rig, truth = _truth_rigs()
+    log, states = simulate_log(truth, REFERENCE, 1.0, seed=0, interval="cvodes")
+    model = rig_model(truth, ())
+    worst = np.zeros(len(model.measured))
+    for k in range(0, 900, 97):
+        x = states[k] / model.x_scale
+        for j in range(20):
+            x = np.asarray(model.step(x, log.commands[k + j], [])).ravel()
+        y = np.asarray(model.output(x, [])).ravel()
+        true = np.array([states[k + 20, model.states.index(m)] for m in model.measured])
+        true = true + np.array([truth.offsets.get(m, 0.0) for m in model.measured])
+        worst = np.maximum(worst, np.abs(y - true) / model.sigma)
+    assert np.all(worst < 0.1), dict(zip(model.measured, worst, strict=True))
+
+
+def _faulty(run: dict, tmp_path: Path, change) -> Path:
+    rig = run["rig"]
+    model = rig_model(rig)
+    channels = [(n, u) for n, u, _ in log_channels(model)]
+    t, cols = read_log(run["log"], model.inputs, channels)
+    header = ["time_s", *cols]
+    data = np.column_stack([t, *cols.values()])
+    data, header = change(data, header)
+    path = tmp_path / "faulty.csv"
+    with path.open("w") as fh:
+        fh.write(",".join(header) + "\n")
+        for row in data:
+            fh.write(",".join(repr(float(v)) for v in row) + "\n")
+    return path
+
+
+def _stuck(data: np.ndarray, header: list) -> tuple:
+    j = header.index("p1_Pa")
+    data[300:420, j] = data[300, j]
+    return data, header
+
+
+def _dropped(data: np.ndarray, header: list) -> tuple:
+    return np.delete(data, np.s_[500:560], axis=0), header
+
+
+def _bar(data: np.ndarray, header: list) -> tuple:
+    data[:, header.index("p3_Pa")] /= 1e5
+    return data, header
+
+
+def _mm(data: np.ndarray, header: list) -> tuple:
+    data[:, header.index("y1_m")] *= 1e3
+    return data, header
+
+
+FAULTS = [
+    (_stuck, "column 'p1_Pa' holds"),
+    (_dropped, "60 samples missing"),
+    (_bar, "is it in bar, not Pa?"),
+    (_mm, "column 'y1_m' = "),
+]
+
+
+@pytest.mark.parametrize(("change", "message"), FAULTS, ids=[f.__name__ for f, _ in FAULTS])
+def test_a_gross_fault_gets_an_error_not_an_estimate(run: dict, tmp_path: Path, change,
+                                                      message: str) -> None:  # fmt: skip
+    path = _faulty(run, tmp_path, change)
+    with pytest.raises(LogError) as info:
+        identify_log(path, run["rig"])
+    assert message in str(info.value)
+    assert str(path) in str(info.value)
+
+
+def test_column_map_reads_a_users_own_names(run: dict, tmp_path: Path) -> None:
+    def rename(data: np.ndarray, header: list) -> tuple:
+        return data, ["t" if h == "time_s" else h.upper() for h in header]
+
+    path = _faulty(run, tmp_path, rename)
+    model = rig_model(run["rig"])
+    channels = [(n, u) for n, u, _ in log_channels(model)]
+    names = ["time_s", "uc1_m", *(f"{n}_{u}" for n, u in channels)]
+    mapping = {n: ("t" if n == "time_s" else n.upper()) for n in names}
+    t, cols = read_log(path, model.inputs, channels, mapping)
+    t0, cols0 = read_log(run["log"], model.inputs, channels)
+    assert np.array_equal(t, t0) and all(np.array_equal(cols[k], cols0[k]) for k in cols0)
+    with pytest.raises(LogError, match="no column 'P1_PA' .mapped from 'p1_Pa'"):
+        read_log(run["log"], model.inputs, channels, {"p1_Pa": "P1_PA"})
