@@ -7,7 +7,7 @@ a design takes seconds), so callers that need one function derive only its desig
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from functools import cache, partial
 
 from .backstep import Design
@@ -17,7 +17,14 @@ from .errors import GenerationError
 from .observer import OBSERVERS, observer_function_spec
 from .params import Parameters
 
-__all__ = ["FUNCTION_NAMES", "design", "function_names", "function_spec", "function_specs"]
+__all__ = [
+    "FUNCTION_NAMES",
+    "design",
+    "function_names",
+    "function_spec",
+    "function_specs",
+    "function_specs_at",
+]
 
 
 @cache
@@ -76,3 +83,14 @@ def function_spec(name: str) -> FunctionSpec:
 def function_specs() -> list[FunctionSpec]:
     """Every emitted function's spec."""
     return [function_spec(n) for n in function_names()]
+
+
+def function_specs_at(params: Parameters, names: Sequence[str] | None = None) -> list[FunctionSpec]:
+    """The specs of ``names`` (default every function) with ``params`` as the physical
+    parameters' defaults (a rig's bundle); the designs are derived once, as for the defaults."""
+    specs = _specs(params)
+    wanted = function_names() if names is None else tuple(names)
+    unknown = [n for n in wanted if n not in specs]
+    if unknown:
+        raise GenerationError(f"unknown function(s) {unknown}; known: {list(specs)}")
+    return [specs[n]() for n in wanted]

@@ -13,7 +13,14 @@ from typing import Any
 
 from .errors import ParameterError
 
-__all__ = ["add_rig_commands", "cmd_excite", "cmd_identify", "parse_column_map"]
+__all__ = [
+    "add_rig_commands",
+    "cmd_excite",
+    "cmd_generate_rig",
+    "cmd_identify",
+    "extend_generate",
+    "parse_column_map",
+]
 
 
 def parse_column_map(pairs: list[str]) -> dict[str, str]:
@@ -60,8 +67,64 @@ def cmd_excite(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_generate_rig(args: argparse.Namespace) -> int:
+    """Run ``generate --rig``: the rig's bundle (code, CMake library, FMUs) into ``args.out``."""
+    from .emit.bundle import RigBundle
+    from .emit.fmu_build import build_fmus
+    from .emit.generate import generate_all
+    from .rig import load_rig
+    from .rig_gains import RigLimits
+
+    out = Path(args.out)
+    committed = Path(__file__).resolve().parents[1] / "generated"
+    if out.resolve() == committed.resolve():
+        raise ParameterError(f"--out {args.out}: generated/ is the paper's rig, committed byte "
+                             "for byte; write a rig's bundle into another directory")  # fmt: skip
+    rig = load_rig(args.rig)
+    p = rig.params
+    limits = RigLimits(rig.rate_Hz, rig.delay_samples, p.f_v, p.zeta_v)
+    bundle = RigBundle(p, limits, str(args.rig), rig.digest, rig.name, dict(rig.offsets))
+    paths = generate_all(out, bundle=bundle)
+    if not args.no_fmu:
+        paths += build_fmus(out, out / "fmu", compiler=args.cc)
+    for path in paths:
+        print(path)
+    gains = bundle.gains()
+    print(f"rig {rig.name} (sha256 {rig.digest[:16]}): gains "
+          + "; ".join(f"{d}: " + ", ".join(f"{k} = {v:.6g}" for k, v in g.items())
+                      for d, g in gains.items()))  # fmt: skip
+    return 0
+
+
+def extend_generate(sub: Any) -> None:
+    """``--rig FILE`` (with ``--no-fmu``, ``--cc``) on the ``generate`` subcommand: with it,
+    the rig's bundle; without, ``generate`` as it was."""
+    parser = sub.choices["generate"]
+    plain = parser.get_default("handler")
+    parser.add_argument(
+        "--rig",
+        metavar="FILE",
+        default=None,
+        help="a rig file: write that rig's bundle (its parameters and rule "
+        "gains as defaults, the CMake library, the FMUs in DIR/fmu)",
+    )
+    parser.add_argument("--no-fmu", action="store_true", help="--rig: no FMUs")
+    parser.add_argument("--cc", default="cc", help="--rig: the FMUs' C compiler")
+
+    def handler(args: argparse.Namespace) -> int:
+        if args.rig is None:
+            if args.no_fmu or args.cc != "cc":
+                raise ParameterError("--no-fmu and --cc go with --rig")
+            return int(plain(args))
+        return cmd_generate_rig(args)
+
+    parser.set_defaults(handler=handler)
+
+
 def add_rig_commands(sub: Any) -> None:
-    """Register ``identify`` and ``excite`` on ``sub`` (an argparse subparsers object)."""
+    """Register ``identify`` and ``excite`` on ``sub`` (an argparse subparsers object), and
+    ``--rig`` on ``generate``."""
+    extend_generate(sub)
     p = sub.add_parser("identify", help="estimate a rig's unknowns from its log: a new rig file")
     p.add_argument("log", metavar="LOG.csv", help="the rig's log (docs/your_rig.md#the-log)")
     p.add_argument("--rig", metavar="FILE", required=True, help="the rig file")

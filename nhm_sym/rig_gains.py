@@ -26,6 +26,7 @@ the ``rig`` preset, and the simulator applies it to the scenario a user runs.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from .errors import ParameterError
@@ -39,6 +40,7 @@ __all__ = [
     "hydraulic_frequency",
     "loop_bandwidth",
     "rig_gains",
+    "rule_gains",
 ]
 
 PHASE_BUDGET = 0.2
@@ -124,3 +126,11 @@ def rig_gains(limits: RigLimits, params: Parameters | None = None,
     """The loop gain ``L`` (1/s) and the adaptation gain ``g = L^2/4`` (1/s^2) of a rig design."""
     L = loop_bandwidth(limits, params or Parameters(), mass)
     return {"L": L, "g": L**2 / 4}
+
+
+def rule_gains(gain_rule: Mapping[str, str], limits: RigLimits,
+               params: Parameters | None = None) -> dict[str, float]:  # fmt: skip
+    """A design's gains from the rule: ``gain_rule`` maps each gain to the rule's output it
+    takes (``"L"``, ``"g"``), and ``"mass": "yes"`` applies the complete system's limit."""
+    rule = rig_gains(limits, params, mass=gain_rule.get("mass") == "yes")
+    return {k: rule[v] for k, v in gain_rule.items() if k != "mass"}

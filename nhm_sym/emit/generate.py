@@ -23,6 +23,7 @@ from ..designs import registry
 from ..hold import solve_hold
 from ..params import Parameters
 from ..rules import param_rules
+from .bundle import RigBundle
 from .c import render_c
 from .c.controller import controller_prefix, render_controllers
 from .casadi import casadi_function
@@ -56,8 +57,10 @@ def _port(port: Port) -> dict[str, Any]:
     return out
 
 
-def manifest(specs: Sequence[FunctionSpec]) -> dict[str, Any]:
-    """The manifest: what every emitted function takes and returns, with units and defaults."""
+def manifest(specs: Sequence[FunctionSpec], params: Parameters | None = None) -> dict[str, Any]:
+    """The manifest: what every emitted function takes and returns, with units and defaults;
+    the plants' hold states at ``params`` (default Table II's)."""
+    params = params or Parameters()
     functions = []
     plants = {}
     for s in specs:
@@ -81,7 +84,7 @@ def manifest(specs: Sequence[FunctionSpec]) -> dict[str, Any]:
         functions.append(entry)
         if s.source.startswith("plant"):
             eq = solve_hold(casadi_function(s), s.inputs[0].elements, s.inputs[1].size,
-                            s.params.elements, Parameters(), 0.0, 0.0, s.name)  # fmt: skip
+                            s.params.elements, params, 0.0, 0.0, s.name)  # fmt: skip
             plants[s.name] = {"hold_state": _portable(eq.x), "hold_input": _portable(eq.u)}
     return {
         "banner": BANNER.format(generator=versions()["generator"], source="nhm_sym.catalog"),
@@ -191,12 +194,18 @@ def _readme(banner: str, stamp: str, names: Sequence[str], controllers: Sequence
     )
 
 
-def render_all(names: Sequence[str] | None = None) -> dict[str, bytes]:
+def render_all(names: Sequence[str] | None = None,
+               bundle: RigBundle | None = None) -> dict[str, bytes]:  # fmt: skip
     """Every file of ``generated/`` as ``{relative path: content}``, written nowhere yet.
 
-    ``names``: the functions to emit, default every function of the registry.
+    ``names``: the functions to emit, default every function of the registry. ``bundle``: a
+    rig's bundle instead (:mod:`nhm_sym.emit.bundle`): its parameters and gains as defaults,
+    and a ``rig`` section in the manifest; None is ``generated/`` itself.
     """
-    specs = [function_spec(n) for n in (function_names() if names is None else names)]
+    if bundle is None:
+        specs = [function_spec(n) for n in (function_names() if names is None else names)]
+    else:
+        specs = bundle.specs(names)
     v = versions()
     files: dict[str, bytes] = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -217,17 +226,22 @@ def render_all(names: Sequence[str] | None = None) -> dict[str, bytes]:
     files["nhm_casadi.py"] = _module([s.name for s in specs], f"{banner}\n({stamp})").encode()
     files["__init__.py"] = f'"""{banner}"""\n'.encode()
     files["README.md"] = _readme(banner, stamp, [s.name for s in specs], stateful).encode()
-    files["manifest.json"] = (json.dumps(manifest(specs), indent=2) + "\n").encode()
+    data = manifest(specs, None if bundle is None else bundle.params)
+    if bundle is not None:
+        data["rig"] = bundle.record(specs)
+    files["manifest.json"] = (json.dumps(data, indent=2) + "\n").encode()
     return dict(sorted(files.items()))
 
 
-def generate_all(out_dir: Path, names: Sequence[str] | None = None) -> list[Path]:
+def generate_all(out_dir: Path, names: Sequence[str] | None = None,
+                 bundle: RigBundle | None = None) -> list[Path]:  # fmt: skip
     """Write every generated file under ``out_dir`` and delete stale ones; returns the paths.
 
-    ``names``: the functions to emit, default every function of the registry.
+    ``names``: the functions to emit, default every function of the registry; ``bundle``:
+    a rig's bundle (:func:`render_all`).
     """
     out_dir = Path(out_dir)
-    files = render_all(names)
+    files = render_all(names, bundle)
     written = []
     for rel, content in files.items():
         path = out_dir / rel

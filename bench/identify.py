@@ -1,0 +1,166 @@
+"""Identification on the complete system: speed, recovery of a known truth, designed experiment.
+
+Run as ``.venv/bin/python bench/identify.py`` (minutes; ``--quick`` for a smoke run). Writes
+``bench/identify_results.json`` and ``bench/IDENTIFY.md``. Nothing is asserted here: the
+tests (``tests/test_identify.py``, ``tests/test_experiment.py``) check correctness on short
+logs; this measures what a user's 10 s log costs and gives.
+
+- **speed**: a 10 s log at 1 kHz of the complete system (``full_lugre``: 16 states, 13
+  unknowns) identified, wall and CPU seconds of the process (the machine is shared: CPU time
+  is what one core spends);
+- **recovery**: for the two example rigs, a truth off nominal (bulk modulus -25 %, Coulomb
+  friction +30 %, leakage +40 %, the valve's bandwidth -12.5 %, i.e. 70 Hz on the paper's
+  80 Hz valve, and a 0.3 bar offset on the p1 sensor), logged by the product's sampled rig
+  loop playing the rig's designed experiment, over several noise seeds: the estimate and
+  standard error of the first seed, and over the seeds the median and worst of
+  ``|estimate - truth| / std error``;
+- **experiment**: expected standard errors (before the experiment, rig file's model) of the
+  designed experiment and of the plain step sequence, and those identify achieves on the
+  truth's logs of each.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+if str(ROOT) not in sys.path:  # run as a script
+    sys.path.insert(0, str(ROOT))
+
+from nhm_sym.identify.experiment import design_experiment, step_sequence  # noqa: E402
+from nhm_sym.identify.model import rig_model  # noqa: E402
+from nhm_sym.identify.run import identify  # noqa: E402
+from nhm_sym.identify.synthetic import rig_log  # noqa: E402
+from nhm_sym.rig import Rig, load_rig  # noqa: E402
+
+RESULTS = ROOT / "bench" / "identify_results.json"
+MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
+RIGS = ("paper_rig.toml", "compact_rig.toml")
+SEEDS = (1, 2, 3)
+LENGTH_S = 10.0
+SPEED_LIMIT_S = 60.0
+"""The issue's limit: a 10 s log of the complete system in at most 60 s on one core."""
+
+
+def truth_of(rig: Rig) -> Rig:
+    """The bench's truth: the rig off nominal as the module docstring says."""
+    p = rig.params
+    return rig.with_values({
+        "beta_Pa": 0.75 * p.beta, "C1_N": 1.3 * p.C1, "C2_N": 1.3 * p.C2,
+        "c1_m3_per_s_Pa": 1.4 * p.c1, "c2_m3_per_s_Pa": 1.4 * p.c2,
+        "bandwidth_Hz": 0.875 * p.f_v, "p1_offset_Pa": 0.3e5,
+    })  # fmt: skip
+
+
+def timed_identify(rig: Rig, truth: Rig, reference: Any, seed: int) -> tuple[Any, float, float]:
+    log = rig_log(truth, reference, LENGTH_S, seed=seed, interval="cvodes")
+    wall, cpu = time.perf_counter(), time.process_time()
+    ident = identify(rig_model(rig), log)
+    return ident, time.perf_counter() - wall, time.process_time() - cpu
+
+
+def bench_rig(name: str, seeds: tuple[int, ...], candidates: int) -> dict[str, Any]:
+    rig = load_rig(ROOT / "examples" / name)
+    truth = truth_of(rig)
+    plan = design_experiment(rig, LENGTH_S, candidates=candidates, seed=0)
+    runs = []
+    for seed in seeds:
+        ident, wall, cpu = timed_identify(rig, truth, plan.designed.reference, seed)
+        est = ident.estimate
+        runs.append({"seed": seed, "wall_s": wall, "cpu_s": cpu, "iterations": est.iterations,
+                     "theta": est.theta.tolist(), "se": est.std_error.tolist(),
+                     "identified": list(est.identified), "why": est.why,
+                     "nrmse": est.nrmse, "variance_factor": est.variance_factor})  # fmt: skip
+    steps_ident, _, _ = timed_identify(rig, truth, step_sequence(LENGTH_S), seeds[0])
+    keys = list(plan.unknown)
+    return {
+        "rig": name, "unknown": keys, "units": list(plan.units),
+        "truth": [truth.value(k) for k in keys], "nominal": [rig.value(k) for k in keys],
+        "runs": runs,
+        "expected_designed": plan.designed.std_error.tolist(),
+        "expected_steps": plan.steps.std_error.tolist(),
+        "expected_identified_designed": list(plan.designed.identified),
+        "expected_identified_steps": list(plan.steps.identified),
+        "achieved_steps": steps_ident.estimate.std_error.tolist(),
+        "achieved_identified_steps": list(steps_ident.estimate.identified),
+        "reference": {"times": list(plan.designed.reference.times),
+                      "levels": list(plan.designed.reference.levels)},
+    }  # fmt: skip
+
+
+def _g(v: float) -> str:
+    return "inf" if not np.isfinite(v) else f"{v:.4g}"
+
+
+def markdown(results: list[dict[str, Any]]) -> str:
+    out = ["# Identification benchmark", "",
+           "Written by `bench/identify.py`; do not edit, rerun. Complete system "
+           f"(`full_lugre`, 13 unknowns), {LENGTH_S:g} s logs at the rig's 1 kHz from the "
+           "product's sampled rig loop (CVODES between samples), the truth off nominal "
+           "(bench/identify.py says how).", ""]  # fmt: skip
+    for r in results:
+        first = r["runs"][0]
+        walls = [run["wall_s"] for run in r["runs"]]
+        cpus = [run["cpu_s"] for run in r["runs"]]
+        verdict = "met" if max(cpus) <= SPEED_LIMIT_S else "**missed**"
+        out += [f"## {r['rig']}", "",
+                f"Speed over {len(cpus)} seeds: CPU {np.median(cpus):.1f} s median, "
+                f"{max(cpus):.1f} s worst (limit {SPEED_LIMIT_S:g} s: {verdict}); wall "
+                f"{np.median(walls):.1f} s median on the shared machine; IPOPT iterations "
+                f"{[run['iterations'] for run in r['runs']]}.", "",
+                "| unknown | truth | estimate (seed 1) | std error | |est - truth|/se median, "
+                "worst | identified |", "| :--- | ---: | ---: | ---: | ---: | :--- |"]  # fmt: skip
+        for i, k in enumerate(r["unknown"]):
+            z = [abs(run["theta"][i] - r["truth"][i]) / run["se"][i] for run in r["runs"]
+                 if run["identified"][i]]  # fmt: skip
+            zs = f"{np.median(z):.2f}, {max(z):.2f}" if z else "-"
+            ok = first["identified"][i]
+            est = _g(first["theta"][i]) if ok else "(not identified)"
+            why = "yes" if ok else first["why"].get(k, "no")
+            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(first['se'][i])} | {zs} | "
+                       f"{why} |")  # fmt: skip
+        out += ["", "Designed experiment vs plain step sequence: standard errors expected "
+                    "(rig file's model, before the experiment) and achieved (identify on the "
+                    "truth's log, seed 1).", "",
+                "| unknown | expected, designed | achieved, designed | expected, steps | "
+                "achieved, steps |", "| :--- | ---: | ---: | ---: | ---: |"]  # fmt: skip
+        for i, k in enumerate(r["unknown"]):
+
+            def cell(v: float, ok: bool) -> str:
+                return _g(v) + ("" if ok else " *")
+
+            out.append(
+                f"| {k} | {cell(r['expected_designed'][i], r['expected_identified_designed'][i])} | "  # noqa: E501
+                f"{cell(first['se'][i], first['identified'][i])} | "
+                f"{cell(r['expected_steps'][i], r['expected_identified_steps'][i])} | "
+                f"{cell(r['achieved_steps'][i], r['achieved_identified_steps'][i])} |"
+            )
+        out += ["", "`*`: not identified (standard error above half the prior's, or a "
+                    "correlation above 0.95).", ""]  # fmt: skip
+    return "\n".join(out)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="one rig, one seed, one candidate")
+    args = parser.parse_args()
+    rigs = RIGS[:1] if args.quick else RIGS
+    seeds = SEEDS[:1] if args.quick else SEEDS
+    results = [bench_rig(name, seeds, 1 if args.quick else 4) for name in rigs]
+    if args.quick:
+        print(markdown(results))
+        return
+    RESULTS.write_text(json.dumps(results, indent=2) + "\n")
+    MARKDOWN.write_text(markdown(results))
+    print(MARKDOWN.read_text())
+
+
+if __name__ == "__main__":
+    main()
