@@ -55,6 +55,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from . import scenario_args
+from .rig_commands import physical_gain_refusal
 
 __all__ = ["IMPLEMENTATIONS", "PROG", "REFERENCE_FLAGS", "RUN_FAILED"]
 
@@ -202,6 +203,9 @@ def _gains(pairs: Sequence[str]) -> dict[str, float]:
             out[name.strip()] = float(value)
         except ValueError:
             raise _usage(f"--gain {pair!r}: {value!r} is not a number") from None
+        refusal = physical_gain_refusal(name.strip())
+        if refusal:
+            raise _usage(f"--gain {pair!r}: {refusal}")
     return out
 
 

@@ -19,8 +19,32 @@ __all__ = [
     "cmd_generate_rig",
     "cmd_identify",
     "extend_generate",
+    "physical_gain_refusal",
     "parse_column_map",
 ]
+
+
+def physical_gain_refusal(name: str) -> str | None:
+    """Why ``--gain NAME=...`` is refused for a physical parameter (None for a design constant).
+
+    A gain changes the law's ``p`` only; a physical parameter must reach the plant and the
+    law together, which a rig file does.
+    """
+    from .params import Parameters
+    from .rig.schema import ELSEWHERE, PARAM_KEYS
+
+    if name not in Parameters.units():
+        return None
+    where = next((f"[parameters] {k}" for k, key in PARAM_KEYS.items() if key.parameter == name),
+                 ELSEWHERE.get(name))  # fmt: skip
+    if where is None:  # an interval's midpoint or half-width (C01, dc1, ...)
+        where = f"[uncertainty] of {name[0]}{name[-1]} (its interval)"
+    return (
+        f"{name} is a physical parameter, not a design constant: a --gain would change "
+        f"the law's copy only while the plant keeps its own. Set it in a rig file "
+        f"({where}; docs/your_rig.md), whose params reach plant and law together "
+        "(nhm_sym.simulate(..., params=nhm_sym.load_rig(FILE).params))"
+    )
 
 
 def parse_column_map(pairs: list[str]) -> dict[str, str]:

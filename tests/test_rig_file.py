@@ -102,3 +102,15 @@ def test_a_bad_file_names_file_line_key_and_value(text: bytes, message: str) -> 
 def test_a_missing_file_is_named(tmp_path: Path) -> None:
     with pytest.raises(RigFileError, match="nope.toml: cannot read"):
         load_rig(tmp_path / "nope.toml")
+
+
+@pytest.mark.parametrize(("gain", "where"), [("ps=100e5", "[parameters] ps_Pa"),
+                                             ("f_v=60", "[valve] bandwidth_Hz"),
+                                             ("C01=40", "[uncertainty] of C1")])  # fmt: skip
+def test_gain_refuses_a_physical_parameter(gain: str, where: str,
+                                           capsys: pytest.CaptureFixture) -> None:  # fmt: skip
+    from nhm_sym.cli import main
+
+    assert main(["simulate", "--design", "ours_reduced", "--gain", gain, "--t-end", "0.1"]) == 2
+    err = capsys.readouterr().err
+    assert "is a physical parameter, not a design constant" in err and where in err
