@@ -45,6 +45,21 @@ MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
 RIGS = ("paper_rig.toml", "compact_rig.toml")
 SEEDS = (1, 2, 3)
 LENGTH_S = 10.0
+TOLERANCE = {
+    "beta_Pa": 0.05,
+    "C1_N": 0.05,
+    "C2_N": 0.05,
+    "c1_m3_per_s_Pa": 0.05,
+    "c2_m3_per_s_Pa": 0.05,
+    "bandwidth_Hz": 0.05,
+    "damping": 0.05,
+    "D1_N_s_per_m": 0.15,
+    "D2_N_s_per_m": 0.15,
+}
+"""The tests' tolerances (tests/test_identify.py says why): a fraction of the truth; an
+offset within 5e3 Pa (0.05 bar)."""
+OFFSET_TOLERANCE = 5.0e3
+
 SPEED_LIMIT_S = 60.0
 """The issue's limit: a 10 s log of the complete system in at most 60 s on one core."""
 
@@ -115,17 +130,28 @@ def markdown(results: list[dict[str, Any]]) -> str:
                 f"{max(cpus):.1f} s worst (limit {SPEED_LIMIT_S:g} s: {verdict}); wall "
                 f"{np.median(walls):.1f} s median on the shared machine; IPOPT iterations "
                 f"{[run['iterations'] for run in r['runs']]}.", "",
-                "| unknown | truth | estimate (seed 1) | std error | |est - truth|/se median, "
-                "worst | identified |", "| :--- | ---: | ---: | ---: | ---: | :--- |"]  # fmt: skip
+                "| unknown | truth | estimate (seed 1) | std error | tolerance | "
+                "|est - truth|/se median, worst | within 3 se and tolerance, all seeds | "
+                "identified |",
+                "| :--- | ---: | ---: | ---: | ---: | ---: | :--- | :--- |"]  # fmt: skip
         for i, k in enumerate(r["unknown"]):
             z = [abs(run["theta"][i] - r["truth"][i]) / run["se"][i] for run in r["runs"]
                  if run["identified"][i]]  # fmt: skip
             zs = f"{np.median(z):.2f}, {max(z):.2f}" if z else "-"
+            tol = (
+                OFFSET_TOLERANCE
+                if k.endswith("_offset_Pa")
+                else TOLERANCE.get(k, 0.05) * abs(r["truth"][i])
+            )
+            errors = [(abs(run["theta"][i] - r["truth"][i]), run["se"][i]) for run in r["runs"]
+                      if run["identified"][i]]  # fmt: skip
+            inside = [err <= tol and err <= 3 * se for err, se in errors]
+            within = ("yes" if all(inside) else "**no**") if inside else "-"
             ok = first["identified"][i]
             est = _g(first["theta"][i]) if ok else "(not identified)"
             why = "yes" if ok else first["why"].get(k, "no")
-            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(first['se'][i])} | {zs} | "
-                       f"{why} |")  # fmt: skip
+            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(first['se'][i])} | "
+                       f"{_g(tol)} | {zs} | {within} | {why} |")  # fmt: skip
         out += ["", "Designed experiment vs plain step sequence: standard errors expected "
                     "(rig file's model, before the experiment) and achieved (identify on the "
                     "truth's log, seed 1).", "",

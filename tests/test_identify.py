@@ -228,3 +228,16 @@ def test_column_map_reads_a_users_own_names(run: dict, tmp_path: Path) -> None:
     assert np.array_equal(t, t0) and all(np.array_equal(cols[k], cols0[k]) for k in cols0)
     with pytest.raises(LogError, match="no column 'P1_PA' .mapped from 'p1_Pa'"):
         read_log(run["log"], model.inputs, channels, {"p1_Pa": "P1_PA"})
+
+
+def test_no_convergence_is_an_error_not_an_estimate(run: dict) -> None:
+    from nhm_sym.identify.estimate import IdentifyError, estimate
+    from nhm_sym.identify.log import check_log
+
+    rig = run["rig"]
+    model = rig_model(rig)
+    channels = log_channels(model)
+    t, cols = read_log(run["log"], model.inputs, [(n, u) for n, u, _ in channels])
+    log = check_log(t, cols, rig, model.inputs, channels, "log.csv")
+    with pytest.raises(IdentifyError, match=r"log.csv: IPOPT did not converge .* after 1 "):
+        estimate(model, log, max_iterations=1)
