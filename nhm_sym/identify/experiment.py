@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import ParameterError, SimulationError
 from ..rig import Rig
 from ..signals import StepSequence
 from .estimate import (
@@ -145,10 +145,8 @@ def expected(rig: Rig, reference: StepSequence, length_s: float,
     expected standard errors of the rig file's unknowns from the simulated log."""
     try:
         log, states = simulate_log(rig, reference, length_s, seed)
-    except Exception as err:  # a run that stops (an end stop, cavitation) is out of bounds
-        if "stopped" in str(err):
-            return None
-        raise
+    except SimulationError:  # a run that stops (an end stop, cavitation) is out of bounds
+        return None
     model = rig_model(rig)
     roles = model.roles
     p = rig.params

@@ -20,7 +20,7 @@ from typing import Any
 from ..errors import ParameterError
 from ..params import Parameters
 from ..sim import SCENARIOS, Scenario
-from .schema import ELSEWHERE, OFFSET_CHANNELS, PLANTS, TABLES, Key, offset_key, param_key
+from .schema import ELSEWHERE, OFFSET_CHANNELS, TABLES, Key, offset_key, param_key
 
 __all__ = [
     "INTERVAL_STDS",
@@ -368,8 +368,6 @@ def _rig_kwargs(values: Mapping[str, Any]) -> dict[str, Any]:
                 if isinstance(v, (int, float)) and name.endswith(("_Hz", "_m", "_Pa"))
                 else v
             )
-    if out.get("plant", "full_lugre") not in PLANTS:  # pragma: no cover - checked by choices
-        raise ParameterError(f"plant {out['plant']!r} not in {PLANTS}")
     return out
 
 
