@@ -44,6 +44,9 @@ RESULTS = ROOT / "bench" / "identify_results.json"
 MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
 RIGS = ("paper_rig.toml", "compact_rig.toml")
 SEEDS = (1, 2, 3)
+INTERVAL = "ros2"
+"""The truth loop's plant between samples: the fixed-step ROS2 the campaigns run (its error
+is far below the sensors' noise, scenario.FIXED_STEP); the tests use CVODES on short logs."""
 LENGTH_S = 10.0
 TOLERANCE = {
     "beta_Pa": 0.05,
@@ -75,7 +78,7 @@ def truth_of(rig: Rig) -> Rig:
 
 
 def timed_identify(rig: Rig, truth: Rig, reference: Any, seed: int) -> tuple[Any, float, float]:
-    log = rig_log(truth, reference, LENGTH_S, seed=seed, interval="cvodes")
+    log = rig_log(truth, reference, LENGTH_S, seed=seed, interval=INTERVAL)
     wall, cpu = time.perf_counter(), time.process_time()
     ident = identify(rig_model(rig), log)
     return ident, time.perf_counter() - wall, time.process_time() - cpu
@@ -118,7 +121,7 @@ def markdown(results: list[dict[str, Any]]) -> str:
     out = ["# Identification benchmark", "",
            "Written by `bench/identify.py`; do not edit, rerun. Complete system "
            f"(`full_lugre`, 13 unknowns), {LENGTH_S:g} s logs at the rig's 1 kHz from the "
-           "product's sampled rig loop (CVODES between samples), the truth off nominal "
+           f"product's sampled rig loop ({INTERVAL} between samples), the truth off nominal "
            "(bench/identify.py says how).", ""]  # fmt: skip
     for r in results:
         first = r["runs"][0]
@@ -179,13 +182,13 @@ def main() -> None:
     args = parser.parse_args()
     rigs = RIGS[:1] if args.quick else RIGS
     seeds = SEEDS[:1] if args.quick else SEEDS
-    results = [bench_rig(name, seeds, 1 if args.quick else 4) for name in rigs]
-    if args.quick:
-        print(markdown(results))
-        return
-    RESULTS.write_text(json.dumps(results, indent=2) + "\n")
-    MARKDOWN.write_text(markdown(results))
-    print(MARKDOWN.read_text())
+    results = []
+    for name in rigs:  # written after each rig: a long run keeps what it has
+        results.append(bench_rig(name, seeds, 1 if args.quick else 4))
+        if not args.quick:
+            RESULTS.write_text(json.dumps(results, indent=2) + "\n")
+            MARKDOWN.write_text(markdown(results))
+        print(markdown(results[-1:]), flush=True)
 
 
 if __name__ == "__main__":

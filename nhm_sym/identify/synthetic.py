@@ -6,8 +6,9 @@ and returns what the controller read and wrote each sample, in the layout of
 :mod:`nhm_sym.identify.log`: the commands, and the readings the controller computed them
 from (the loop's delay line output) plus the truth's pressure offsets. The loop's law runs
 with the truth's parameters too (the simulator takes one parameter set; for identification
-only the logged commands matter, not how the law chose them); the offsets are the logger's,
-so the loop's own controller reads without them.
+only the logged commands matter, not how the law chose them), and its preload is the rig's
+(:func:`rig_preload`); the offsets are the logger's, so the loop's own controller reads
+without them.
 """
 
 from __future__ import annotations
@@ -24,11 +25,22 @@ from .log import Log, write_log
 from .model import rig_model
 from .run import log_channels
 
-__all__ = ["RIG_DESIGNS", "rig_log", "simulate_log"]
+__all__ = ["RIG_DESIGNS", "rig_log", "rig_preload", "simulate_log"]
 
 RIG_DESIGNS: dict[str, str] = {"full_lugre": "ours_rig", "reduced_lugre": "ours_rig_reduced",
                                "full": "ours_rig", "reduced": "ours_rig_reduced"}  # fmt: skip
 """The rig design of each plant: the law a rig's log is made (and an experiment played) with."""
+
+
+def rig_preload(rig: Rig) -> dict[str, float] | None:
+    """The rig design's internal preload at the rig's parameters (what ``generate --rig``
+    puts in the rig's bundle), or None for a design without one. The emitted default is the
+    paper's rig's, whose squeeze would take most of a shorter rig's stroke."""
+    from ..designs.ours.full import preload_force
+    from ..sim import designs
+
+    name = designs()[RIG_DESIGNS[rig.plant]].preload
+    return None if name is None else {name: preload_force(rig.params)}
 
 
 def simulate_log(truth: Rig, reference: ReferenceSignal, t_end: float, seed: int = 0,
@@ -37,7 +49,7 @@ def simulate_log(truth: Rig, reference: ReferenceSignal, t_end: float, seed: int
     and the plant's true states at its samples. A run that stops early is an error."""
     run = simulate_sampled(truth.plant, RIG_DESIGNS[truth.plant], reference,
                            truth.scenario(t_end, seed=seed, interval=interval),
-                           params=truth.params)  # fmt: skip
+                           params=truth.params, gains=rig_preload(truth))  # fmt: skip
     if run.result.stop_reason is not None:
         raise SimulationError(f"the rig's run stopped: {run.result.stop_reason}")
     model = rig_model(truth, ())
