@@ -31,6 +31,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import NhmError
+from ..rig import quantities
 from .log import Log
 from .model import RigModel
 
@@ -356,6 +357,4 @@ def _max_autocorrelation(e: np.ndarray) -> float:
 
 
 def _unit(model: RigModel, key: str) -> str:
-    from ..rig import quantities
-
     return quantities()[key].unit

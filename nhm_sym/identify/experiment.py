@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ParameterError, SimulationError
-from ..rig import Rig
+from ..rig import Rig, quantities
 from ..signals import StepSequence
 from .estimate import (
     CORRELATION_LIMIT,
@@ -221,8 +221,6 @@ def design_experiment(rig: Rig, length_s: float = 10.0, candidates: int = 4,
 
 
 def _units(keys: Sequence[str]) -> list[str]:
-    from ..rig import quantities
-
     q = quantities()
     return [q[k].unit for k in keys]
 
