@@ -241,3 +241,20 @@ def test_no_convergence_is_an_error_not_an_estimate(run: dict) -> None:
     log = check_log(t, cols, rig, model.inputs, channels, "log.csv")
     with pytest.raises(IdentifyError, match=r"log.csv: IPOPT did not converge .* after 1 "):
         estimate(model, log, max_iterations=1)
+
+
+END_ERROR_M = 5e-6
+"""m: the rig design's final error on the identified rig after a 10 mm step (its rig
+target is well under this; a wrong parameter set in the file, a pressure in bar say, would
+not hold a micrometre scale)."""
+
+
+def test_the_identified_rig_file_runs_the_rig_design(run: dict) -> None:
+    import nhm_sym
+
+    rig = nhm_sym.load_rig(run["out"])
+    result = nhm_sym.simulate("reduced_lugre", "ours_rig_reduced", nhm_sym.StepSignal(0.01),
+                              rig.scenario(1.5), params=rig.params)  # fmt: skip
+    assert result.stop_reason is None
+    assert abs(result.states[-1, 0] - 0.01) < END_ERROR_M
+    assert result.meta["params"]["beta"] == rig.params.beta  # the run used the file's values
