@@ -37,6 +37,7 @@ from .estimate import (
     parameter_covariance,
     segment_functions,
 )
+from .log import Log
 from .model import rig_model
 from .synthetic import simulate_log
 
@@ -54,8 +55,10 @@ __all__ = [
     "write_experiment",
 ]
 
-STROKE_USE = 0.5
-"""The pistons stay within this fraction of their half stroke (clear of the end stops)."""
+STROKE_USE = 0.8
+"""The pistons stay within this fraction of their half stroke: clear of the end stops by a
+fifth of it (the complete system's pistons already sit off the mass by their preload's
+squeeze, about half the paper's half stroke)."""
 
 PRESSURE_MARGIN = 0.005
 """Chamber pressures stay this fraction of the supply away from 0 and the supply (clear of
@@ -139,26 +142,33 @@ def _scaled(ref: StepSequence, factor: float) -> StepSequence:
     return StepSequence(ref.times, tuple(v * factor for v in ref.levels), ref.rate)
 
 
-def expected(rig: Rig, reference: StepSequence, length_s: float,
-             seed: int = 0) -> Design | None:  # fmt: skip
-    """Run ``reference`` on the rig file's model; None if it leaves its bounds, else the
-    expected standard errors of the rig file's unknowns from the simulated log."""
+def _run_inside(rig: Rig, reference: StepSequence, length_s: float,
+                seed: int) -> tuple[Log, np.ndarray, dict[str, float]] | str:  # fmt: skip
+    """The run of ``reference`` on the rig file's model and its peaks, or why it is out of
+    its bounds."""
     try:
         log, states = simulate_log(rig, reference, length_s, seed)
-    except SimulationError:  # a run that stops (an end stop, cavitation) is out of bounds
-        return None
-    model = rig_model(rig)
-    roles = model.roles
+    except SimulationError as err:  # a run that stops (an end stop, cavitation) is out
+        return str(err)
+    model = rig_model(rig, ())
     p = rig.params
     strokes = {"y1": p.y01, "y2": p.y02}
     use = max(float(np.max(np.abs(states[:, model.states.index(n)]))) / s
               for n, s in strokes.items() if n in model.states)  # fmt: skip
-    pressures = states[:, [i for i, r in enumerate(roles) if r == "pressure"]]
+    pressures = states[:, [i for i, r in enumerate(model.roles) if r == "pressure"]]
     margin = float(min(pressures.min(), p.ps - pressures.max())) / p.ps
     command = float(np.max(np.abs(log.commands))) / p.xv_max
-    peaks = {"stroke_use": use, "pressure_margin": margin, "command_use": command}
     if use > STROKE_USE or margin < PRESSURE_MARGIN or command > COMMAND_USE:
-        return None
+        return (f"piston use {use:.0%} of half stroke (<= {STROKE_USE:.0%}), pressure margin "
+                f"{margin:.1%} of supply (>= {PRESSURE_MARGIN:.1%}), command use "
+                f"{command:.0%} of spool stroke (<= {COMMAND_USE:.0%})")  # fmt: skip
+    return log, states, {"stroke_use": use, "pressure_margin": margin, "command_use": command}
+
+
+def _design(rig: Rig, reference: StepSequence, log: Log, states: np.ndarray,
+            peaks: dict[str, float]) -> Design:  # fmt: skip
+    """The expected standard errors of the rig file's unknowns from a simulated log."""
+    model = rig_model(rig)
     d = rig.delay_samples
     M = SEGMENT_SAMPLES
     n_seg = (log.t.size - d) // M
@@ -182,6 +192,14 @@ def expected(rig: Rig, reference: StepSequence, length_s: float,
     return Design(reference, se_q * model.theta_scale, tuple(ok), peaks)
 
 
+def expected(rig: Rig, reference: StepSequence, length_s: float,
+             seed: int = 0) -> Design | None:  # fmt: skip
+    """Run ``reference`` on the rig file's model; None if it leaves its bounds, else the
+    expected standard errors of the rig file's unknowns from the simulated log."""
+    got = _run_inside(rig, reference, length_s, seed)
+    return None if isinstance(got, str) else _design(rig, reference, *got)
+
+
 def design_experiment(rig: Rig, length_s: float = 10.0, candidates: int = 4,
                       seed: int = 0) -> ExperimentResult:  # fmt: skip
     """The best of ``candidates`` random step sequences that keep inside the bounds, and the
@@ -197,24 +215,30 @@ def design_experiment(rig: Rig, length_s: float = 10.0, candidates: int = 4,
     rng = np.random.default_rng(seed)
     best: Design | None = None
     tried = 0
+    miss = ""
     for _ in range(candidates):
         ref = _candidate(rng, length_s, stroke)
+        got: Design | None = None
         for _ in range(MAX_SHRINKS):
             tried += 1
-            got = expected(rig, ref, length_s, seed)
-            if got is not None:
+            run = _run_inside(rig, ref, length_s, seed)
+            if not isinstance(run, str):
+                got = _design(rig, ref, *run)
                 break
+            miss = run
             ref = _scaled(ref, SHRINK)
         if got is not None and (best is None or got.score(model.theta_scale) > best.score(
                 model.theta_scale)):  # fmt: skip
             best = got
     if best is None:
         raise ParameterError(f"no candidate experiment of {candidates} kept inside the bounds "
-                             f"after {MAX_SHRINKS} shrinks each; try a longer --length or "
-                             "more --candidates")  # fmt: skip
-    steps = expected(rig, step_sequence(length_s), length_s, seed)
-    if steps is None:
-        raise ParameterError("the plain step sequence leaves the bounds on this rig")
+                             f"after {MAX_SHRINKS} shrinks each (the last: {miss}); try a "
+                             "longer --length or more --candidates")  # fmt: skip
+    plain = step_sequence(length_s)
+    run = _run_inside(rig, plain, length_s, seed)
+    if isinstance(run, str):
+        raise ParameterError(f"the plain step sequence leaves the bounds on this rig: {run}")
+    steps = _design(rig, plain, *run)
     units = tuple(_units(model.unknown))
     return ExperimentResult(rig, model.unknown, units, model.theta_scale, length_s, best, steps,
                             tried)  # fmt: skip
