@@ -214,9 +214,12 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     lam_f, lam_g, p = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", g.numel()), ca.MX.sym("p", 0)
     hess = ca.Function("gauss_newton", [w, p, lam_f, lam_g], [lam_f * ca.triu(J.T @ J)],
                        ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])  # fmt: skip
-    opts: dict[str, Any] = {"hess_lag": hess, "print_time": False,
-            "ipopt": {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
-                      "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}}  # fmt: skip
+    # a trial step into a negative pressure evaluates to NaN: IPOPT backtracks from it, and
+    # CasADi's warning about it would be noise to the user
+    ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
+             "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}  # fmt: skip
+    opts: dict[str, Any] = {"hess_lag": hess, "print_time": False, "show_eval_warnings": False,
+                            "ipopt": ipopt}  # fmt: skip
     nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
     solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
     X0 = _initial_states(model, t, U, Y, samples, n_seg)
