@@ -43,7 +43,7 @@ from nhm_sym.rig import Rig, load_rig  # noqa: E402
 RESULTS = ROOT / "bench" / "identify_results.json"
 MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
 RIGS = ("paper_rig.toml", "compact_rig.toml")
-SEEDS = (1, 2, 3)
+SEEDS = (1, 2)
 INTERVAL = "ros2"
 """The truth loop's plant between samples: the fixed-step ROS2 the campaigns run (its error
 is far below the sensors' noise, scenario.FIXED_STEP); the tests use CVODES on short logs."""
@@ -184,7 +184,7 @@ def main() -> None:
     seeds = SEEDS[:1] if args.quick else SEEDS
     results = []
     for name in rigs:  # written after each rig: a long run keeps what it has
-        results.append(bench_rig(name, seeds, 1 if args.quick else 4))
+        results.append(bench_rig(name, seeds, 1 if args.quick else 2))
         if not args.quick:
             RESULTS.write_text(json.dumps(results, indent=2) + "\n")
             MARKDOWN.write_text(markdown(results))

@@ -194,6 +194,24 @@ def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray
     return scaled
 
 
+def _state_bounds(model: RigModel) -> tuple[np.ndarray, np.ndarray]:
+    """Scaled bounds of every segment's starting state: pressures in ``[0, ps]``, pistons
+    inside their stroke, spools inside theirs (IPOPT keeps its iterates strictly inside, so no
+    trial state takes the square root of a negative pressure difference)."""
+    p = model.rig.params
+    lo = np.full(len(model.states), -np.inf)
+    hi = np.full(len(model.states), np.inf)
+    for i, (name, role) in enumerate(zip(model.states, model.roles, strict=True)):
+        if role == "pressure":
+            lo[i], hi[i] = 0.0, p.ps
+        elif role == "piston":
+            stroke = p.y01 if name == "y1" else p.y02
+            lo[i], hi[i] = -stroke, stroke
+        elif role == "spool":
+            lo[i], hi[i] = -p.xv_max, p.xv_max
+    return lo / model.x_scale, hi / model.x_scale
+
+
 def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
              max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
     """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`."""
@@ -225,8 +243,11 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     X0 = _initial_states(model, t, U, Y, samples, n_seg)
     lower_q = np.where(np.isfinite(model.theta_lower),
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
-    lbw = np.concatenate([np.full(nx * n_seg, -np.inf), lower_q])
-    sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=np.inf,
+    lo_x, hi_x = _state_bounds(model)
+    X0 = np.clip(X0, lo_x[:, None] * 0.999, hi_x[:, None] * 0.999)
+    lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
+    ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
+    sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=ubw,
                  lbg=0.0, ubg=0.0)  # fmt: skip
     stats = solver.stats()
     status = str(stats["return_status"])
