@@ -40,6 +40,7 @@ from .reporting.commands import (
     cmd_targets,
     manifest_section,
 )
+from .reporting.rig import add_rig_commands
 
 BACKEND_NAMES: tuple[str, ...] = (
     "auto",
@@ -353,6 +354,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     _add_analyze(sub)
     _add_targets(sub)
+    add_rig_commands(sub)
 
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"

@@ -30,7 +30,7 @@ from .. import checked, generated
 from ..errors import DesignError, ParameterError
 from ..manifest import DesignInfo, FunctionInfo, designs, function_info, param_vector, plants
 from ..params import Parameters
-from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
+from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSequence, StepSignal
 from .arguments import real
 from .events import Event, absolute_tolerances, check_inside, stop_events
 from .gain_rules import ruled_gains
@@ -341,7 +341,8 @@ def _check_options(design: str | None, scenario: Any, reference: Any) -> None:
         raise DesignError(f"unknown design {design!r}; known: {sorted(known)}")
     if not isinstance(scenario, Scenario):
         raise ParameterError(f"scenario must be a Scenario, got {scenario!r}")
-    if not isinstance(reference, (StepSignal, RampHoldSignal, SineSignal)):
+    if not isinstance(reference, (StepSignal, RampHoldSignal, SineSignal, StepSequence)):
         raise ParameterError(
-            f"reference must be a StepSignal, RampHoldSignal or SineSignal, got {reference!r}"
+            f"reference must be a StepSignal, RampHoldSignal, SineSignal or StepSequence, "
+            f"got {reference!r}"
         )
