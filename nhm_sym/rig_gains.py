@@ -164,6 +164,7 @@ def rig_gains(limits: RigLimits, params: Parameters | None = None,
 def rule_gains(gain_rule: Mapping[str, str], limits: RigLimits,
                params: Parameters | None = None) -> dict[str, float]:  # fmt: skip
     """A design's gains from the rule: ``gain_rule`` maps each gain to the rule's output it
-    takes (``"L"``, ``"g"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and ``"mass": "yes"`` applies the complete system's limit."""
+    takes (``"L"``, ``"g"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and ``"mass": "yes"``
+    applies the complete system's limit."""
     rule = rig_gains(limits, params, mass=gain_rule.get("mass") == "yes")
     return {k: rule[v] for k, v in gain_rule.items() if k != "mass"}

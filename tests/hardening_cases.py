@@ -42,7 +42,8 @@ NONFINITE_VALUES = (math.nan, math.inf, -math.inf)
 # The brief's rules for the design constants, written out here independently of
 # nhm_sym.checked.param_rule (which the C is generated from): gains, adaptation gains,
 # smoothing widths, weights, projection bounds and layers > 0; nominal friction and
-# leakage, adaptation and leak rates, the reference's lead >= 0. A test checks the two agree on every name.
+# leakage, adaptation and leak rates, the reference's lead >= 0. A test checks the two
+# agree on every name.
 _DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "Dmax", "Dlay",
                              "Qmax", "Qlay", "dp_")  # fmt: skip
 _DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "gQ", "sF", "sD", "sQ")

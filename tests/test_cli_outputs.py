@@ -47,6 +47,8 @@ def test_every_subcommand_help_shows_every_default(
             continue
         if action.default is False:  # a flag: off unless given
             continue
+        if action.required:  # never absent, so it has no default to show
+            continue
         text = _collapsed(action.help or "")
         if "default" in text:
             assert text.replace("%%", "%") in shown, (command, action.option_strings)

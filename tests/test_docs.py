@@ -27,7 +27,7 @@ SOURCE_ROOTS: tuple[str, ...] = ("README.md", "nhm_sym", "tests", "bench", "temp
 PAGES: tuple[str, ...] = ("README.md", "model.md", "design.md", "errata.md", "ours.md",
                           "verification.md", "ARCHITECTURE.md", "paper-case.md",
                           "ideal-designs.md", "rig-designs.md", "valve_range.md", "rig.md",
-                          "generated-code.md", "fmu.md", "embedded.md")  # fmt: skip
+                          "generated-code.md", "fmu.md", "embedded.md", "your_rig.md")  # fmt: skip
 """The pages this test owns: each must exist, and their headings must be unique, so that
 no anchor of theirs depends on the order of repeated headings."""
 

@@ -28,11 +28,11 @@ def test_paper_rig_is_table_ii_and_the_rig_preset() -> None:
     preset = nhm_sym.sim.SCENARIOS["rig"]
     names = (
         "control_rate",
-        "delay",
+        "delay_samples",
         "position_noise",
-        "position_step",
+        "position_resolution",
         "pressure_noise",
-        "pressure_step",
+        "pressure_resolution",
         "velocity_sensors",
         "valve_bandwidth",
         "valve_damping",

@@ -1,7 +1,7 @@
 """Logs of a known truth: the product's own sampled rig loop, logged as a rig logs.
 
 :func:`rig_log` runs a design on the rig ``truth`` describes (its parameters, valve,
-sampling, sensors' noise and quantization, delay) by :func:`nhm_sym.sim.simulate_sampled`
+sampling, sensors' noise and quantization, delay) by :func:`nhm_sym.sim.simulate`
 and returns what the controller read and wrote each sample, in the layout of
 :mod:`nhm_sym.identify.log`: the commands, and the readings the controller computed them
 from (the loop's delay line output) plus the truth's pressure offsets. The loop's law runs
@@ -18,9 +18,10 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import SimulationError
+from ..manifest import designs
 from ..rig import Rig
 from ..signals import ReferenceSignal
-from ..sim import simulate_sampled
+from ..sim import simulate
 from .log import Log, write_log
 from .model import rig_model
 from .run import log_channels
@@ -37,7 +38,6 @@ def rig_preload(rig: Rig) -> dict[str, float] | None:
     puts in the rig's bundle), or None for a design without one. The emitted default is the
     paper's rig's, whose squeeze would take most of a shorter rig's stroke."""
     from ..designs.ours.full import preload_force
-    from ..sim import designs
 
     name = designs()[RIG_DESIGNS[rig.plant]].preload
     return None if name is None else {name: preload_force(rig.params)}
@@ -47,19 +47,20 @@ def simulate_log(truth: Rig, reference: ReferenceSignal, t_end: float, seed: int
                  interval: str = "ros2") -> tuple[Log, np.ndarray]:  # fmt: skip
     """The log of ``truth``'s rig playing ``reference`` for ``t_end`` s (noise seed ``seed``),
     and the plant's true states at its samples. A run that stops early is an error."""
-    run = simulate_sampled(truth.plant, RIG_DESIGNS[truth.plant], reference,
-                           truth.scenario(t_end, seed=seed, interval=interval),
-                           params=truth.params, gains=rig_preload(truth))  # fmt: skip
-    if run.result.stop_reason is not None:
-        raise SimulationError(f"the rig's run stopped: {run.result.stop_reason}")
+    run = simulate(truth.plant, RIG_DESIGNS[truth.plant], reference,
+                   truth.scenario(t_end, seed=seed, interval=interval),
+                   params=truth.params, gains=rig_preload(truth))  # fmt: skip
+    if run.stop_reason is not None:
+        raise SimulationError(f"the rig's run stopped: {run.stop_reason}")
+    assert run.samples is not None  # a rig scenario is sampled
     model = rig_model(truth, ())
-    names = list(run.controller_inputs)
-    readings = run.fed[:, [names.index(m) for m in model.measured]].copy()
+    names = list(run.samples.inputs)
+    readings = run.samples.fed[:, [names.index(m) for m in model.measured]].copy()
     for j, m in enumerate(model.measured):
         readings[:, j] += truth.offsets.get(m, 0.0)
-    log = Log(run.result.t, run.result.inputs, readings, model.inputs, model.measured,
+    log = Log(run.t, run.inputs, readings, model.inputs, model.measured,
               "<simulated log>")  # fmt: skip
-    return log, run.result.states
+    return log, run.states
 
 
 def rig_log(truth: Rig, reference: ReferenceSignal, t_end: float, seed: int = 0,

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -61,7 +62,8 @@ def parse_column_map(pairs: list[str]) -> dict[str, str]:
 
 def cmd_identify(args: argparse.Namespace) -> int:
     """Run ``identify``: estimate the rig file's unknowns from the log, write the new rig file."""
-    from ..identify.run import identify_log, plot_fit, report, summary, write_outputs
+    from ..identify.run import identify_log, report, summary, write_outputs
+    from ..plots.identify import plot_fit
     from ..rig import load_rig
 
     rig = load_rig(args.rig)
@@ -100,8 +102,10 @@ def cmd_generate_rig(args: argparse.Namespace) -> int:
     from ..rig_gains import RigLimits
 
     out = Path(args.out)
-    committed = Path(__file__).resolve().parents[1] / "generated"
-    if out.resolve() == committed.resolve():
+    # the checkout's generated/ and the folder the loader reads (an installed wheel's copy)
+    committed = {(Path(__file__).resolve().parents[2] / "generated").resolve(),
+                 Path(str(resources.files("nhm_sym._generated"))).resolve()}  # fmt: skip
+    if out.resolve() in committed:
         raise ParameterError(f"--out {args.out}: generated/ is the paper's rig, committed byte "
                              "for byte; write a rig's bundle into another directory")  # fmt: skip
     rig = load_rig(args.rig)
@@ -156,7 +160,7 @@ def add_rig_commands(sub: Any) -> None:
                    help="the identified rig file to write (also FILE.png, FILE.json)")  # fmt: skip
     p.add_argument("--column", metavar="NAME=COL", action="append", default=[],
                    help="the log's column for a layout column, e.g. p1_Pa=PressureA "
-                        "(repeatable)")  # fmt: skip
+                        "(repeatable; default: the layout's own names)")  # fmt: skip
     p.add_argument(
         "--figure",
         metavar="PNG",

@@ -19,7 +19,7 @@ from typing import Any
 
 from ..errors import ParameterError
 from ..params import Parameters
-from ..sim import SCENARIOS, Scenario
+from ..sim.scenario import SCENARIOS, Scenario
 from .schema import ELSEWHERE, OFFSET_CHANNELS, TABLES, Key, offset_key, param_key
 
 __all__ = [
@@ -107,11 +107,11 @@ class Rig:
     plant: str = "full_lugre"
     params: Parameters = field(default_factory=Parameters)
     rate_Hz: float = float(_RIG.control_rate or 1000.0)
-    delay_samples: int = _RIG.delay
+    delay_samples: int = _RIG.delay_samples
     position_noise_m: float = _RIG.position_noise
-    position_resolution_m: float = _RIG.position_step
+    position_resolution_m: float = _RIG.position_resolution
     pressure_noise_Pa: float = _RIG.pressure_noise
-    pressure_resolution_Pa: float = _RIG.pressure_step
+    pressure_resolution_Pa: float = _RIG.pressure_resolution
     velocity_sensors: bool = _RIG.velocity_sensors
     offsets: Mapping[str, float] = field(
         default_factory=lambda: dict.fromkeys(OFFSET_CHANNELS, 0.0)
@@ -150,12 +150,14 @@ class Rig:
     def scenario(self, t_end: float, seed: int = 0, interval: str = "cvodes") -> Scenario:
         """The sampled loop of this rig: its rate, delay, sensors and valve, for ``t_end`` s."""
         return replace(
-            _RIG, t_end=t_end, control_rate=self.rate_Hz, delay=self.delay_samples,
-            position_noise=self.position_noise_m, position_step=self.position_resolution_m,
-            pressure_noise=self.pressure_noise_Pa, pressure_step=self.pressure_resolution_Pa,
+            _RIG, t_end=t_end, control_rate=self.rate_Hz, delay_samples=self.delay_samples,
+            position_noise=self.position_noise_m,
+            position_resolution=self.position_resolution_m,
+            pressure_noise=self.pressure_noise_Pa,
+            pressure_resolution=self.pressure_resolution_Pa,
             velocity_sensors=self.velocity_sensors, seed=seed,
             valve_bandwidth=self.params.f_v, valve_damping=self.params.zeta_v,
-            spool_limit=self.params.xv_max, interval=interval,
+            spool_limit=self.params.xv_max, interval_integrator=interval,
         )  # fmt: skip
 
     def sensor_sigma(self, kind: str) -> float:
