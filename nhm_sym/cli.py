@@ -89,6 +89,7 @@ def _add_targets(sub: Any) -> None:
                    help="a design (repeatable; default: the rig targets' designs, "
                         "nhm_sym.experiments.rig_targets.TARGET_DESIGNS)")  # fmt: skip
     scenario_args.add_scenario_arguments(p, default="rig")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_targets)
 
 
@@ -249,6 +250,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("simulate", help="closed-loop simulation (default: the paper's three cases)")
     _add_simulate_options(p)
     scenario_args.add_scenario_arguments(p)
+    scenario_args.add_rig_arguments(p)
     p.set_defaults(handler=cmd_simulate)
 
     p = sub.add_parser("rig-table", help="every design under each rig effect: CSV and markdown")
@@ -327,6 +329,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
                         "(default, fast) or CVODES")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_campaign)
 
     p = sub.add_parser(

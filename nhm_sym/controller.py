@@ -34,6 +34,7 @@ import numpy as np
 from . import checked, equilibrium, generated, manifest
 from .errors import DomainError, GenerationError, NhmError, ParameterError, ShapeError
 from .params import Parameters
+from .rig import Rig
 from .rig_gains import RigLimits
 from .sim.gain_rules import limited_gains
 
@@ -52,6 +53,10 @@ __all__ = [
 
 DEFAULT_RATE = 20.0
 """rad/s, ``a`` of the reference filter: the paper's step (``nhm_sym.experiments.STEP``)."""
+
+SAMPLE_PERIOD_REL = 1e-9
+"""How far ``dt`` may be from a rig's ``1/rate_Hz``, relative: the rounding of a period
+written as a decimal, nothing a different rate could hide in."""
 
 BUILD_FLAGS: tuple[str, ...] = ("-std=c99", "-O2", "-fPIC")
 """What the on-demand build passes (warnings are the tests' business, not the user's)."""
@@ -218,9 +223,11 @@ def _view(field: Any, shape: tuple[int, ...] | None = None) -> np.ndarray:
     return arr
 
 
-def default_start(design: str, params: Parameters | None = None) -> np.ndarray:
+def default_start(design: str, params: Parameters | None = None,
+                  gains: Mapping[str, float] | None = None) -> np.ndarray:  # fmt: skip
     """The law's state where the simulator starts ``design``: the hold at 0 (the preloaded
-    hold for a law with an internal preload ``Fpre``), on the law's own plant."""
+    hold for a law with an internal preload ``Fpre``, the emitted one unless ``gains`` sets
+    it), on the law's own plant."""
     info = manifest.function_info(_law(design))
     d = manifest.designs()[design]
     functions = [manifest.plants()[p] for p in d.plants]
@@ -229,6 +236,7 @@ def default_start(design: str, params: Parameters | None = None) -> np.ndarray:
     if not fits:
         raise GenerationError(f"{d.controller}: no plant of design {design!r} has its state vector")
     defaults = dict(zip(info.params.elements, info.defaults, strict=True))
+    defaults.update(gains or {})
     preload = defaults[d.preload] if d.preload is not None else 0.0
     hold = equilibrium.hold_equilibrium(fits[0], params or Parameters(), 0.0, preload=preload)
     return np.array(hold.x, dtype=float)
@@ -249,9 +257,12 @@ class Controller:
     gains : mapping, optional
         Design constants by name; the rest keep the emitted defaults, or for a design with
         a gain rule (our rig designs), the rule's for ``rig``.
-    rig : RigLimits, optional
+    rig : RigLimits or Rig, optional
         The rig a design with a gain rule is sized for (:mod:`nhm_sym.rig_gains`); default
         this ``dt``, one sample of delay and the valve of ``params`` (``f_v``, ``zeta_v``).
+        A :class:`~nhm_sym.rig.Rig` (:func:`nhm_sym.load_rig`) gives its rate, delay and
+        valve, its physical parameters as ``params`` (so not with them; ``dt`` must be its
+        sample period) and its internal preload under ``gains``: the law of that rig's bundle.
     rate : float
         rad/s, ``a`` of the reference filter ``(a/(s+a))^(n+1)``.
     y0 : sequence, optional
@@ -275,7 +286,7 @@ class Controller:
         params: Parameters | None = None,
         *,
         gains: Mapping[str, float] | None = None,
-        rig: RigLimits | None = None,
+        rig: RigLimits | Rig | None = None,
         rate: float = DEFAULT_RATE,
         y0: Sequence[float] | np.ndarray | None = None,
         precision: str = "double",
@@ -292,6 +303,8 @@ class Controller:
             if not (np.isfinite(value) and value > 0):
                 raise ParameterError(f"{self.prefix}: {name} = {value!r} must be finite and > 0")
         self.dt, self.rate = float(dt), float(rate)
+        if isinstance(rig, Rig):
+            params, gains, rig = self._on_rig(rig, params, gains)
         self._params = params
         self.info = manifest.function_info(self.law)
         nominal = params or Parameters()
@@ -307,13 +320,27 @@ class Controller:
         path = build_library(design, precision, compiler=compiler, directory=build_dir)
         self._lib = ctypes.CDLL(str(path))
         self._bind(creal)
-        start = default_start(design, params) if y0 is None else y0
+        start = default_start(design, params, gains) if y0 is None else y0
         y = self._measurement(start, "y0")
         p, y_real = self._real(self.p), self._real(y)
         status = self._init(ctypes.byref(self._struct), self._ptr(p), creal(self.dt),
                             creal(self.rate), self._ptr(y_real))  # fmt: skip
         if status != 0:
             raise self._diagnose(status, y, "init")
+
+    def _on_rig(self, rig: Rig, params: Parameters | None, gains: Mapping[str, float] | None,
+                ) -> tuple[Parameters, dict[str, float], RigLimits]:  # fmt: skip
+        """The law's parameters, gains and limits on ``rig``; refuses what contradicts it."""
+        if params is not None:
+            raise ParameterError(f"{self.prefix}: give rig or params, not both: the rig's "
+                                 "parameters are the law's")  # fmt: skip
+        period = 1.0 / rig.rate_Hz
+        if abs(self.dt - period) > SAMPLE_PERIOD_REL * period:
+            raise ParameterError(f"{self.prefix}: dt = {self.dt!r} s is not the rig's sample "
+                                 f"period 1/{rig.rate_Hz:g} Hz = {period!r} s")  # fmt: skip
+        p = rig.params
+        limits = RigLimits(rig.rate_Hz, rig.delay_samples, p.f_v, p.zeta_v)
+        return p, {**rig.preload_gains(self.design), **dict(gains or {})}, limits
 
     def _bind(self, creal: Any) -> None:
         size = getattr(self._lib, f"{self.prefix}_size")

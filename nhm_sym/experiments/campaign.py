@@ -40,10 +40,11 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig import Rig
 from ..sim.compiled.continuous import DEFAULT_INTEGRATOR, INTEGRATORS, compile_continuous
 from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
-from .distributions import applicable, draw, plant_parameters
+from .distributions import applicable, draw, plant_parameters, rig_distributions
 from .metrics import RigMetrics, StepMetrics, rig_metrics, step_metrics
 from .rig_targets import (
     RIG_FINAL_ERROR,
@@ -109,13 +110,15 @@ class CampaignSpec:
     ``interval``: how a ``rig`` run integrates the plant between samples
     (:data:`nhm_sym.sim.scenario.INTERVAL_INTEGRATORS`; :data:`RIG_INTERVAL` by default);
     ``integrator``: an ``ideal`` run's compiled integrator
-    (:data:`nhm_sym.sim.compiled.continuous.INTEGRATORS`)."""
+    (:data:`nhm_sym.sim.compiled.continuous.INTEGRATORS`); ``rig``: the rig file a ``rig``
+    run is on (None: the paper's rig, the ``rig`` preset)."""
 
     runner: str = "ideal"
     t_end: float = T_END
     scenario: Scenario | None = None
     interval: str = RIG_INTERVAL
     integrator: str = DEFAULT_INTEGRATOR
+    rig: Rig | None = None
 
 
 @dataclass(frozen=True)
@@ -132,7 +135,7 @@ def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
     loop, or for ``rig`` the preset with the run's sensor noise seed and the spec's
     interval."""
     if spec.runner == "rig":
-        return replace(
+        scenario = replace(
             sim.SCENARIOS["rig"],
             t_end=spec.t_end,
             spool_limit=Parameters().xv_max,
@@ -140,6 +143,7 @@ def scenario_of(spec: CampaignSpec, noise_seed: int = 0) -> sim.Scenario:
             seed=noise_seed,
             interval_integrator=spec.interval,
         )
+        return scenario if spec.rig is None else spec.rig.over(scenario)
     return sim.Scenario(t_end=spec.t_end, spool_limit=Parameters().xv_max, progress=False)
 
 
@@ -163,10 +167,12 @@ def _run_ideal(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
 
 def _run_rig(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
     x = dict(point.inputs)
-    actual = plant_parameters(x)  # the drawn valve bandwidth included; the seed is no parameter
+    # the drawn valve bandwidth included; the seed is no parameter
+    actual = plant_parameters(x, None if spec.rig is None else spec.rig.params)
     plant = sim.designs()[point.design].plants[0]
     scenario = scenario_of(spec, int(x["noise_seed"]))
-    r = sim.simulate(plant, point.design, STEP, scenario, actual=actual, backend="compiled")
+    r = sim.simulate(plant, point.design, STEP, scenario, actual=actual, backend="compiled",
+                     rig=spec.rig)  # fmt: skip
     return _oscillating(rig_metrics(r, output_of(point.design), STEP)), r.stop_reason
 
 
@@ -337,7 +343,8 @@ def meets_targets(row: Mapping[str, Any], ps: float, scenario: str) -> bool:
 
 @dataclass(frozen=True)
 class Campaign:
-    """A campaign's table (one row a run: inputs, seed, metrics, causes) and its cost."""
+    """A campaign's table (one row a run: inputs, seed, metrics, causes) and its cost;
+    ``rig``: the rig file's record (:meth:`nhm_sym.rig.Rig.record`) of a campaign on one."""
 
     design: str
     seed: int
@@ -346,6 +353,7 @@ class Campaign:
     wall_time: float
     workers: int | None
     scenario: str = "ideal"
+    rig: Mapping[str, Any] | None = None
 
     @property
     def columns(self) -> tuple[str, ...]:
@@ -368,6 +376,7 @@ def campaign(
     chunk_fn: ChunkFn = run_chunk,
     interval: str = RIG_INTERVAL,
     integrator: str = DEFAULT_INTEGRATOR,
+    rig: Rig | None = None,
 ) -> Campaign:
     """``runs`` closed loops of ``design`` on its first plant, every uncertain input drawn.
 
@@ -375,15 +384,26 @@ def campaign(
     preset, compiled; the valve bandwidth and the noise seed drawn too; ``interval``: its
     plant interval, ``"ros2"`` or ``"cvodes"``; ``integrator``: the ideal loop's,
     ``"bdf2"`` or ``"cvodes"``). Same ``seed``, same table, whatever ``workers``.
+
+    ``rig`` (:func:`nhm_sym.load_rig`, ``scenario="rig"`` only): the runs are on that rig
+    (its sampling, sensors and valve; the law keeps its parameters) and draw its
+    ``[uncertainty]`` instead of the paper's rig's (:func:`rig_distributions`); the targets
+    are judged at its supply.
     """
     if design not in sim.designs():
         raise ParameterError(f"campaign: unknown design {design!r}; known: {list(sim.designs())}")
     if scenario not in CAMPAIGN_SCENARIOS:
         known = list(CAMPAIGN_SCENARIOS)
         raise ParameterError(f"campaign: unknown scenario {scenario!r}; known: {known}")
+    if rig is not None and not isinstance(rig, Rig):
+        raise ParameterError(f"campaign: rig must be a Rig (nhm_sym.load_rig), got {rig!r}")
+    if rig is not None and scenario != "rig":
+        raise ParameterError(f"campaign: a rig file is a sampled rig; scenario = {scenario!r} "
+                             "must be 'rig' with it")  # fmt: skip
     started = time.perf_counter()
-    draws = draw(seed, runs, scenario)
-    names = tuple(u.name for u in applicable(scenario))
+    table_of = None if rig is None else rig_distributions(rig)
+    draws = draw(seed, runs, scenario) if table_of is None else draw(seed, runs, scenario, table_of)
+    names = tuple(u.name for u in (applicable(scenario) if table_of is None else table_of))
     points = [Point(i, design, tuple(d.items())) for i, d in enumerate(draws)]
     if interval not in sim.scenario.INTERVAL_INTEGRATORS:
         raise ParameterError(f"campaign: interval = {interval!r}; known: "
@@ -391,10 +411,14 @@ def campaign(
     if integrator not in INTEGRATORS:
         raise ParameterError(f"campaign: integrator = {integrator!r}; known: "
                              f"{list(INTEGRATORS)}")  # fmt: skip
-    spec = CampaignSpec(scenario, t_end, interval=interval, integrator=integrator)
+    spec = CampaignSpec(scenario, t_end, interval=interval, integrator=integrator, rig=rig)
     # compiled once here, loaded by the workers from the cache (a remote one compiles its own)
     plant = sim.designs()[design].plants[0]
-    prepared = sim.prepare(plant, design, STEP, scenario_of(spec))
+    if rig is None:
+        prepared = sim.prepare(plant, design, STEP, scenario_of(spec))
+    else:
+        params, on, gains = sim.on_rig(rig, design, scenario_of(spec), None, None)
+        prepared = sim.prepare(plant, design, STEP, on, params=params, gains=gains)
     if scenario == "rig":
         compile_sampled(prepared)
     else:
@@ -402,8 +426,10 @@ def campaign(
     rows = run_points(points, spec, workers=workers, scheduler=scheduler, chunk=chunk,
                       progress=progress, chunk_fn=chunk_fn)  # fmt: skip
     table = []
+    nominal_ps = Parameters().ps if rig is None else rig.params.ps
     for r, d in zip(rows, draws, strict=True):
-        ps = d.get("ps", Parameters().ps)
+        ps = d.get("ps", nominal_ps)
         table.append({**r, "seed": seed, "meets_targets": meets_targets(r, ps, scenario)})
     wall = time.perf_counter() - started
-    return Campaign(design, seed, names, tuple(table), wall, workers, scenario)
+    return Campaign(design, seed, names, tuple(table), wall, workers, scenario,
+                    None if rig is None else rig.record())  # fmt: skip

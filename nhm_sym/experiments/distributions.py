@@ -19,6 +19,8 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig import Rig
+from ..rig import quantities as rig_quantities
 
 __all__ = [
     "DISTRIBUTIONS",
@@ -27,6 +29,7 @@ __all__ = [
     "applicable",
     "draw",
     "plant_parameters",
+    "rig_distributions",
 ]
 
 KINDS: tuple[str, ...] = ("uniform", "seed")
@@ -118,3 +121,21 @@ def plant_parameters(inputs: Mapping[str, float], nominal: Parameters | None = N
     fields = Parameters.units()
     physical: dict[str, Any] = {k: float(v) for k, v in inputs.items() if k in fields}
     return replace(nominal, **physical)
+
+
+def rig_distributions(rig: Rig) -> tuple[Uncertain, ...]:
+    """What a campaign on ``rig`` draws: every physical parameter its ``[uncertainty]``
+    gives, uniform over its interval (a range as given, a standard deviation as the value
+    -+ :data:`~nhm_sym.rig.INTERVAL_STDS` of them, cut at 0), and the sensors' noise seed.
+    The sensors' offsets are not drawn: the loop's sensors have none."""
+    out = []
+    for key, unc in rig.uncertainty.items():
+        q = rig_quantities()[key]
+        if q.parameter is None:
+            continue
+        lo, hi = unc.interval(rig.params.value(q.parameter))
+        out.append(Uncertain(q.parameter, "uniform", max(lo, 0.0), hi,
+                             f"{key} over the interval of {rig.source or rig.name}'s "
+                             "[uncertainty]", ("rig",)))  # fmt: skip
+    out.append(next(u for u in DISTRIBUTIONS if u.name == "noise_seed"))
+    return tuple(out)

@@ -26,6 +26,7 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig import Rig
 from ..signals import StepSignal
 from ..sim.result import GROUPS
 from ..sim.scenario import SCENARIOS, Scenario
@@ -312,14 +313,25 @@ def rig_run(
     t_end: float,
     friction: float = TARGET_CASE["friction"],
     leakage: float = TARGET_CASE["leakage"],
+    rig: Rig | None = None,
 ) -> sim.SimulationResult:
     """One run of ``design`` on its first plant under ``scenario`` for ``t_end`` s: the
     plant's Coulomb friction and leakage off nominal by ``friction``, ``leakage`` (default
     the targets' case), the 10 mm step, the command limited to the stroke, the design's
-    default start; compiled (the Python loop's run, or the same update for ROS2)."""
-    sc = replace(scenario, t_end=t_end, spool_limit=Parameters().xv_max, progress=False)
-    return sim.simulate(sim.designs()[design].plants[0], design, STEP, sc, friction=friction,
-                        leakage=leakage, backend="compiled")  # fmt: skip
+    default start; compiled (the Python loop's run, or the same update for ROS2).
+
+    ``rig``: on that rig file's rig: a sampled ``scenario`` becomes its loop
+    (``simulate(rig=...)``); a continuous one keeps the ideal loop with the rig's
+    parameters and preload."""
+    plant = sim.designs()[design].plants[0]
+    xv_max = Parameters().xv_max if rig is None else rig.params.xv_max
+    sc = replace(scenario, t_end=t_end, spool_limit=xv_max, progress=False)
+    if rig is not None and not sc.sampled:
+        return sim.simulate(plant, design, STEP, sc, friction=friction, leakage=leakage,
+                            backend="compiled", params=rig.params,
+                            gains=rig.preload_gains(design) or None)  # fmt: skip
+    return sim.simulate(plant, design, STEP, sc, friction=friction, leakage=leakage,
+                        backend="compiled", rig=rig)  # fmt: skip
 
 
 def measure_rig_targets(
@@ -329,9 +341,11 @@ def measure_rig_targets(
     t_end: float = T_END,
     hold: float = HOLD,
     label: str | None = None,
+    rig: Rig | None = None,
 ) -> RigTargets:
     """Run ``design`` under ``scenario`` (a preset name or a :class:`Scenario`) for
-    ``t_end + hold`` s and under ``ideal`` for ``t_end`` s, and :func:`evaluate` them.
+    ``t_end + hold`` s and under ``ideal`` for ``t_end`` s, and :func:`evaluate` them;
+    ``rig``: both on that rig file's rig (:func:`rig_run`), judged at its supply.
 
     Raises
     ------
@@ -351,9 +365,10 @@ def measure_rig_targets(
         raise ParameterError(f"targets: t_end = {t_end!r} s must be >= 1 s (the jitter's window)")
     if not (isinstance(hold, (int, float)) and hold >= DRIFT_WINDOW):
         raise ParameterError(f"targets: hold = {hold!r} s must be >= {DRIFT_WINDOW:g} s")
-    long_run = rig_run(design, scenario, t_end + hold)
-    ideal_run = rig_run(design, SCENARIOS["ideal"], t_end)
-    return evaluate(design, label or "scenario", long_run, ideal_run, t_end)
+    long_run = rig_run(design, scenario, t_end + hold, rig=rig)
+    ideal_run = rig_run(design, SCENARIOS["ideal"], t_end, rig=rig)
+    params = None if rig is None else rig.params
+    return evaluate(design, label or "scenario", long_run, ideal_run, t_end, params)
 
 
 def targets_markdown(results: Sequence[RigTargets]) -> str:
@@ -372,9 +387,11 @@ def targets_report(
     designs: Sequence[str] = TARGET_DESIGNS,
     scenario: Scenario | str = "rig",
     label: str | None = None,
+    rig: Rig | None = None,
 ) -> str:
-    """The CLI's ``targets``: every target of each design, measured, and a verdict line each."""
-    results = [measure_rig_targets(d, scenario, label=label) for d in designs]
+    """The CLI's ``targets``: every target of each design, measured, and a verdict line each
+    (``rig``: on that rig file's rig, :func:`measure_rig_targets`)."""
+    results = [measure_rig_targets(d, scenario, label=label, rig=rig) for d in designs]
     lines = [targets_markdown(results).rstrip("\n")]
     for r in results:
         missed = [t.name for t in r.targets if not t.met]

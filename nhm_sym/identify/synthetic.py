@@ -18,7 +18,6 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import SimulationError
-from ..manifest import designs
 from ..rig import Rig
 from ..signals import ReferenceSignal
 from ..sim import simulate
@@ -34,13 +33,9 @@ RIG_DESIGNS: dict[str, str] = {"full_lugre": "ours_rig", "reduced_lugre": "ours_
 
 
 def rig_preload(rig: Rig) -> dict[str, float] | None:
-    """The rig design's internal preload at the rig's parameters (what ``generate --rig``
-    puts in the rig's bundle), or None for a design without one. The emitted default is the
-    paper's rig's, whose squeeze would take most of a shorter rig's stroke."""
-    from ..designs.ours.full import preload_force
-
-    name = designs()[RIG_DESIGNS[rig.plant]].preload
-    return None if name is None else {name: preload_force(rig.params)}
+    """The rig design's internal preload at the rig's parameters (:meth:`Rig.preload_gains`),
+    or None for a design without one."""
+    return rig.preload_gains(RIG_DESIGNS[rig.plant]) or None
 
 
 def simulate_log(truth: Rig, reference: ReferenceSignal, t_end: float, seed: int = 0,

@@ -310,6 +310,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     options.pop("preset")
     scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
                          spool_limit=args.spool_limit, **options)  # fmt: skip
+    if args.rig is not None:
+        preset = "rig"  # the header compares the rig file's loop with the rig preset
     with _named_by_flag(args):
         report = _simulate(args, reference, scenario, preset)
     print(report.text)
@@ -359,8 +361,19 @@ def _by_flag(message: str, args: argparse.Namespace) -> str | None:
     return None
 
 
+def _rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
+    """``--rig`` and ``--param`` read (:func:`scenario_args.rig_options`)."""
+    try:
+        return scenario_args.rig_options(args)
+    except ValueError as exc:
+        raise _usage(str(exc)) from None
+
+
 def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str) -> Any:
+    rig, params = _rig_options(args)
     return load("simulate")(
+        rig=rig,
+        params=params,
         plant=args.plant,
         design=None if args.design == "none" else args.design,
         reference=reference,
@@ -532,11 +545,13 @@ def cmd_campaign(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
+    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario rig with it
     report = load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
-        t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
-        interval=args.interval, integrator=args.integrator,
+        t_end=float(args.t_end), figures=not args.no_figures,
+        scenario="rig" if rig is not None else args.scenario,
+        interval=args.interval, integrator=args.integrator, rig=rig,
     )  # fmt: skip
     print(report)
     return 0
@@ -625,5 +640,8 @@ def cmd_targets(args: argparse.Namespace) -> int:
     scenario = _scenario(sim.SCENARIOS[preset], **options)
     label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
     chosen = {"designs": tuple(args.design)} if args.design else {}
-    print(load("targets")(scenario=scenario, label=label, **chosen))
+    rig, _ = _rig_options(args)
+    if rig is not None:
+        label = f"rig file {rig.name}" + label.removeprefix(preset)
+    print(load("targets")(scenario=scenario, label=label, rig=rig, **chosen))
     return 0

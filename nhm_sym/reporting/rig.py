@@ -42,9 +42,9 @@ def physical_gain_refusal(name: str) -> str | None:
         where = f"[uncertainty] of {name[0]}{name[-1]} (its interval)"
     return (
         f"{name} is a physical parameter, not a design constant: a --gain would change "
-        f"the law's copy only while the plant keeps its own. Set it in a rig file "
-        f"({where}; docs/your_rig.md), whose params reach plant and law together "
-        "(nhm_sym.simulate(..., params=nhm_sym.load_rig(FILE).params))"
+        f"the law's copy only while the plant keeps its own. Set it with --param "
+        f"{name}=VALUE or in a rig file (--rig FILE; {where}; docs/your_rig.md), which reach "
+        "plant and law together (nhm_sym.simulate(..., rig=nhm_sym.load_rig(FILE)))"
     )
 
 

@@ -8,16 +8,20 @@ a plain mapping of :class:`nhm_sym.sim.Scenario` fields that the run side applie
 from __future__ import annotations
 
 import argparse
+import math
 from typing import Any
 
 __all__ = [
     "INTERVAL_NAMES",
+    "RIG_SETS",
     "SAMPLED_ONLY",
     "count",
     "positive",
     "SCENARIO_NAMES",
     "VELOCITY_NAMES",
+    "add_rig_arguments",
     "add_scenario_arguments",
+    "rig_options",
     "scenario_options",
 ]
 
@@ -145,3 +149,66 @@ def scenario_options(args: argparse.Namespace, sampled: bool | None = None) -> d
             f"--scenario {args.scenario} is continuous: add --scenario rig or --sample-rate HZ"
         )
     return out
+
+
+RIG_SETS: dict[str, tuple[str, str]] = {
+    "sample_rate": ("--sample-rate", "[sampling] rate_Hz"),
+    "delay_samples": ("--delay-samples", "[sampling] delay_samples"),
+    "valve_bandwidth": ("--valve-bandwidth", "[valve] bandwidth_Hz"),
+    "no_valve": ("--no-valve", "[valve]"),
+    "no_noise": ("--no-noise", "[sensors]"),
+}
+"""The scenario options a rig file sets itself (argparse dest -> the flag, the file's key):
+with ``--rig`` they are refused, not silently overridden by the file."""
+
+
+def add_rig_arguments(parser: argparse.ArgumentParser, params: bool = True) -> None:
+    """``--rig FILE`` (and with ``params``, ``--param NAME=VALUE``) on ``parser``: the one
+    way every command is told which rig it runs on (:func:`rig_options` reads them)."""
+    g = parser.add_argument_group("rig file")
+    g.add_argument("--rig", metavar="FILE", default=None,
+                   help="a rig file (docs/your_rig.md): its physical parameters reach the "
+                        "plant and the law together, its rate, delay, sensors and valve make "
+                        "the loop (default: the paper's rig, Table II)")  # fmt: skip
+    if params:
+        g.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
+                       help="a physical parameter by its Parameters name, SI (ps=1.2e7), for "
+                            "the plant and the law together, over the rig file's "
+                            "(repeatable; default: none)")  # fmt: skip
+
+
+def rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
+    """``(rig, params)`` from :func:`add_rig_arguments`' options: the rig file read
+    (:func:`nhm_sym.load_rig`) with every ``--param`` over it, or without ``--rig`` the
+    ``--param`` values over Table II as a ``Parameters`` (None, None: neither given). A bad
+    pair is a ``ValueError`` naming it; a bad file or parameter the package's error."""
+    if args.rig is not None:
+        for dest, (flag, key) in RIG_SETS.items():
+            if getattr(args, dest, None) not in (None, False):
+                raise ValueError(f"{flag}: the rig file {args.rig} sets it ({key}); change it "
+                                 "there, or drop --rig")  # fmt: skip
+    pairs: dict[str, float] = {}
+    for pair in getattr(args, "param", None) or ():
+        name, sep, value = pair.partition("=")
+        try:
+            number = float(value)
+        except ValueError:
+            number = math.nan
+        if not sep or not name.strip() or not math.isfinite(number):
+            raise ValueError(f"--param {pair!r}: expected NAME=VALUE with a number, e.g. "
+                             "--param ps=1.2e7")  # fmt: skip
+        pairs[name.strip()] = number
+    from ..errors import ParameterError
+    from ..params import Parameters
+    from ..rig import Rig, load_rig
+
+    rig = None if args.rig is None else load_rig(args.rig)
+    if not pairs:
+        return rig, None
+    try:  # names and values checked as a rig file's would be
+        with_pairs = (rig or Rig()).with_params(pairs)
+    except ParameterError as exc:
+        raise ValueError(f"--param {' '.join(args.param)}: {exc}") from None
+    if rig is not None:
+        return with_pairs, None
+    return None, Parameters().replace(**{k: with_pairs.params.value(k) for k in pairs})

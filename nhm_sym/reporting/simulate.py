@@ -16,6 +16,8 @@ from ..experiments.paper_cases import run_paper_cases
 from ..experiments.rig_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
 from ..experiments.runs import STEP, T_END
 from ..manifest import designs
+from ..params import Parameters
+from ..rig import Rig
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
 from ..sim import PAPER_STEP, SCENARIOS, Scenario, SimulationResult, simulate
 
@@ -52,6 +54,13 @@ def _pct(v: float) -> str:
     return f"{v * 100:+.3g} %"
 
 
+def _number(value: Any) -> str:
+    """A parameter as the header shows it: a number, or an interval ``[lower, upper]``."""
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(f"{float(v):g}" for v in value) + "]"
+    return f"{float(value):g}"
+
+
 def deviations(result: SimulationResult, preset: str | None = None) -> list[str]:
     """Everything about a run that is off nominal, in words: the plant's friction and
     leakage, adaptation off, the law's parameters off Table II, the design constants off
@@ -70,7 +79,7 @@ def deviations(result: SimulationResult, preset: str | None = None) -> list[str]
     params = {k: v for k, v in dict(m.get("params") or {}).items()
               if not (valve and k in ("f_v", "zeta_v"))}  # fmt: skip
     if params:
-        out.append("law's parameters " + ", ".join(f"{k}={v:g}" for k, v in params.items()))
+        out.append("law's parameters " + ", ".join(f"{k}={_number(v)}" for k, v in params.items()))
     if m.get("gains"):
         shown = ", ".join(f"{k}={v:.4g}" for k, v in dict(m["gains"]).items())
         out.append(f"gains off the emitted defaults (--gain, the gain rule) {shown}")
@@ -148,7 +157,16 @@ def judged_targets(
     design = result.meta.get("design")
     if design is None or not isinstance(reference, StepSignal) or reference.amplitude == 0:
         return ()
-    return run_targets(result, designs()[str(design)].output, reference)
+    return run_targets(result, designs()[str(design)].output, reference, run_params(result))
+
+
+def run_params(result: SimulationResult) -> Parameters:
+    """The law's parameters a run records (its rig file's, or those off Table II), so that
+    its targets are judged at its own supply and strokes."""
+    m = result.meta
+    changed = {**dict(m.get("params") or {}), **dict((m.get("rig") or {}).get("params") or {})}
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in changed.items()}
+    return Parameters().replace(**values)
 
 
 def misses(result: SimulationResult, targets: Sequence[Target]) -> list[str]:
@@ -288,6 +306,8 @@ def simulate_report(
     csv: Path | None = None,
     backend: str = "auto",
     preset: str | None = None,
+    rig: Rig | None = None,
+    params: Parameters | None = None,
 ) -> Report:
     """The CLI's ``simulate``: the paper's three cases, or one run.
 
@@ -297,8 +317,10 @@ def simulate_report(
     (default ``"auto"``: a sampled scenario's loop runs compiled). ``csv``: one CSV and its
     JSON record per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
     ``preset``: the preset ``scenario`` was made from, whose settings the header compares.
+    ``rig`` (a rig file's :class:`~nhm_sym.rig.Rig`) or ``params``: one run on that rig,
+    or with those physical parameters for the plant and the law together.
     """
-    paper = leakage is None and friction is None
+    paper = leakage is None and friction is None and rig is None and params is None
     paper = paper and plant == "reduced_lugre" and design == "paper_reduced"
     if paper and not adaptive:
         raise ParameterError(
@@ -310,7 +332,8 @@ def simulate_report(
     else:
         results = (
             simulate(plant, design, reference, scenario, leakage=leakage or 0.0,
-                     friction=friction or 0.0, adaptive=adaptive, gains=gains, backend=backend),
+                     friction=friction or 0.0, adaptive=adaptive, gains=gains, backend=backend,
+                     rig=rig, params=params),
         )  # fmt: skip
     written: list[Path] = []
     if csv is not None:

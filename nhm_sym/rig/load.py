@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import ParameterError
-from ..params import Parameters
+from ..params import SCALAR_NAMES, Parameters
 from ..sim.scenario import SCENARIOS, Scenario
 from .schema import ELSEWHERE, OFFSET_CHANNELS, TABLES, Key, offset_key, param_key
 
@@ -149,16 +149,56 @@ class Rig:
 
     def scenario(self, t_end: float, seed: int = 0, interval: str = "cvodes") -> Scenario:
         """The sampled loop of this rig: its rate, delay, sensors and valve, for ``t_end`` s."""
+        return self.over(replace(_RIG, t_end=t_end, seed=seed, interval_integrator=interval))
+
+    def over(self, scenario: Scenario) -> Scenario:
+        """``scenario`` on this rig: the rig's rate, delay, sensors, valve and spool stroke
+        laid over it; the duration, output grid, noise seed, velocity estimator and how the
+        loop is integrated stay ``scenario``'s. A continuous scenario becomes the rig's
+        sampled loop: a rig file always names its controller's rate."""
         return replace(
-            _RIG, t_end=t_end, control_rate=self.rate_Hz, delay_samples=self.delay_samples,
+            scenario, control_rate=self.rate_Hz, delay_samples=self.delay_samples,
             position_noise=self.position_noise_m,
             position_resolution=self.position_resolution_m,
             pressure_noise=self.pressure_noise_Pa,
             pressure_resolution=self.pressure_resolution_Pa,
-            velocity_sensors=self.velocity_sensors, seed=seed,
+            velocity_sensors=self.velocity_sensors, valve=True,
             valve_bandwidth=self.params.f_v, valve_damping=self.params.zeta_v,
-            spool_limit=self.params.xv_max, interval_integrator=interval,
+            spool_limit=self.params.xv_max,
         )  # fmt: skip
+
+    def with_params(self, values: Mapping[str, float]) -> Rig:
+        """A copy with physical parameters set by their :class:`Parameters` names
+        (``{"ps": 1e7}``; what ``--param NAME=VALUE`` sets), checked again."""
+        by_parameter = {q.parameter: k for k, q in quantities().items() if q.parameter}
+        unknown = [n for n in values if n not in by_parameter]
+        if unknown:
+            raise ParameterError(f"unknown physical parameter(s) {unknown}; known: "
+                                 f"{sorted(by_parameter)}")  # fmt: skip
+        return self.with_values({by_parameter[n]: float(v) for n, v in values.items()})
+
+    def preload_gains(self, design: str) -> dict[str, float]:
+        """The internal preload of ``design`` at this rig's parameters (what ``generate
+        --rig`` puts in the rig's bundle), by its gain name; empty for a design without
+        one. The emitted default is the paper's rig's, whose squeeze would take most of a
+        shorter rig's stroke."""
+        from ..designs.ours.full import preload_force
+        from ..manifest import designs
+
+        info = designs().get(design)  # an unknown design is the run's error to name
+        name = None if info is None else info.preload
+        return {} if name is None else {name: preload_force(self.params)}
+
+    def record(self) -> dict[str, Any]:
+        """What a run's JSON records of the rig: the file and its SHA-256, every physical
+        parameter in force (SI), the sensors' offsets, the rate and delay."""
+        return {
+            "name": self.name, "plant": self.plant, "source": self.source,
+            "sha256": self.digest,
+            "params": {n: self.params.value(n) for n in SCALAR_NAMES},
+            "offsets_Pa": dict(self.offsets), "rate_Hz": self.rate_Hz,
+            "delay_samples": self.delay_samples,
+        }  # fmt: skip
 
     def sensor_sigma(self, kind: str) -> float:
         """The standard deviation of a reading's error: noise and quantization (step/sqrt 12)."""

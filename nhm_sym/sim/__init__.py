@@ -22,7 +22,7 @@ from ..manifest import (
     param_vector,
     plants,
 )
-from .backends import BACKENDS, SAME_ANSWER_REL, choose_backend, run, simulate
+from .backends import BACKENDS, SAME_ANSWER_REL, choose_backend, on_rig, run, simulate
 from .events import (
     ATOL_BY_UNIT,
     BRISTLE_ATOL,
@@ -36,6 +36,7 @@ from .result import ControllerSamples, SimulationResult, SolverStats, read_csv
 from .scenario import DEFAULT_OUTPUT_STEP, INTERVAL_INTEGRATORS, METHODS, SCENARIOS, Scenario
 
 __all__ = [
+    "on_rig",
     "ATOL_BY_UNIT",
     "BACKENDS",
     "BRISTLE_ATOL",

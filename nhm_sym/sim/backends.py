@@ -34,6 +34,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
+from typing import TYPE_CHECKING
 
 from ..errors import ParameterError
 from ..params import Parameters
@@ -41,12 +42,15 @@ from ..signals import ReferenceSignal
 from .compiled.continuous import DEFAULT_INTEGRATOR, INTEGRATORS, run_compiled_continuous
 from .compiled.sampled import run_compiled_sampled
 from .continuous.python import run_continuous
-from .prepared import PAPER_STEP, PreparedRun, prepare, with_integrator
+from .prepared import PAPER_STEP, PreparedRun, prepare, scenario_of, with_integrator
 from .result import SimulationResult
 from .sampled.loop import run_sampled
 from .scenario import INTERVAL_INTEGRATORS, METHODS, Scenario
 
-__all__ = ["BACKENDS", "SAME_ANSWER_REL", "choose_backend", "run", "simulate"]
+if TYPE_CHECKING:  # nhm_sym.rig reads sim.scenario, so it is imported when a rig is given
+    from ..rig import Rig
+
+__all__ = ["BACKENDS", "SAME_ANSWER_REL", "choose_backend", "on_rig", "run", "simulate"]
 
 BACKENDS: tuple[str, ...] = (
     "auto",
@@ -91,6 +95,7 @@ def simulate(
     spool: Sequence[float] | None = None,
     frozen: Sequence[str] = (),
     label: str = "",
+    rig: Rig | None = None,
 ) -> SimulationResult:
     """Simulate ``plant`` under ``design`` tracking ``reference`` as ``scenario`` says.
 
@@ -140,6 +145,12 @@ def simulate(
         Plant states whose derivatives are set to zero (held at ``x0``). Python loops only.
     label : str
         Stored in ``meta``.
+    rig : Rig, optional
+        The rig the run is on (:func:`nhm_sym.load_rig`): its physical parameters are the
+        law's and the plant's (so not with ``params``; ``actual`` may still set a plant off
+        them), its rate, delay, sensors and valve are laid over ``scenario``
+        (:meth:`Rig.over`), a design's internal preload is the rig's under ``gains``, and
+        ``meta["rig"]`` records the file, its SHA-256 and every parameter in force.
 
     Returns
     -------
@@ -154,10 +165,32 @@ def simulate(
     TypeError
         On an unknown keyword option.
     """
+    if rig is not None:
+        params, scenario, gains = on_rig(rig, design, scenario, params, gains)
     prepared = prepare(plant, design, reference, scenario, leakage=leakage, friction=friction,
                        adaptive=adaptive, params=params, actual=actual, gains=gains, x0=x0,
                        dhat0=dhat0, spool=spool, frozen=frozen, label=label)  # fmt: skip
+    if rig is not None:
+        prepared = replace(prepared, meta={**prepared.meta, "rig": rig.record()})
     return run(prepared, backend=backend, integrator=integrator)
+
+
+def on_rig(rig: Rig, design: str | None, scenario: Scenario | str, params: Parameters | None,
+           gains: Mapping[str, float] | None,
+           ) -> tuple[Parameters, Scenario, dict[str, float] | None]:  # fmt: skip
+    """What a run on ``rig`` takes: the rig's parameters (for the law and the plant), the
+    rig laid over ``scenario``, and ``gains`` over the rig's preload of ``design``."""
+    from ..rig import Rig
+
+    if not isinstance(rig, Rig):
+        raise ParameterError(f"rig must be a Rig (nhm_sym.load_rig), got {rig!r}")
+    if params is not None:
+        raise ParameterError("give rig or params, not both: the rig's parameters are the "
+                             "law's and the plant's (Rig.with_params sets some)")  # fmt: skip
+    ruled = None
+    if design is not None:
+        ruled = {**rig.preload_gains(design), **dict(gains or {})}
+    return rig.params, rig.over(scenario_of(scenario)), ruled or None
 
 
 def choose_backend(prepared: PreparedRun, backend: str = "auto",
