@@ -138,6 +138,7 @@ def _add_analyze(sub: Any) -> None:
     )
     p.add_argument("--bode", metavar="PNG", default=None,
                    help="write each loop's Bode plot there (default: no plot)")  # fmt: skip
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_analyze)
 
 

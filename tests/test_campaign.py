@@ -124,6 +124,8 @@ def test_ideal_rows_carry_their_runs_oscillation_metrics_and_ours_holds() -> Non
                          actual=dist.plant_parameters(dict(x)))  # fmt: skip
         m = rig_metrics(r, output_of("ours"), STEP)
         here = {**asdict(m.step), "jitter_step": m.jitter_step, "jitter_std": m.jitter_std,
+                "command_jitter_step": m.command_jitter_step,
+                "command_jitter_std": m.command_jitter_std,
                 "jitter_frequency": m.jitter_frequency, "ripple": m.ripple,
                 "limit_cycle": m.limit_cycle, "cycle_frequency": m.cycle_frequency,
                 "saturation": m.saturation}  # fmt: skip

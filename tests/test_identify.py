@@ -60,7 +60,7 @@ OFFSET_TOLERANCE = 5.0e3
 """Pa (0.05 bar): an identified offset within a quarter of the pressure sensors' noise."""
 
 
-def _truth_rigs() -> tuple:
+def truth_rigs() -> tuple:
     paper = load_rig(EXAMPLES / "paper_rig.toml")
     rig = replace(paper, plant="reduced_lugre", unknown=UNKNOWN)
     p = rig.params
@@ -74,7 +74,7 @@ def _truth_rigs() -> tuple:
 def run(tmp_path_factory: pytest.TempPathFactory) -> dict:
     """The whole command line once: rig file and log in, rig file, figure and JSON out."""
     tmp = tmp_path_factory.mktemp("identify")
-    rig, truth = _truth_rigs()
+    rig, truth = truth_rigs()
     rig_file, log_file, out = tmp / "rig.toml", tmp / "log.csv", tmp / "identified.toml"
     rig_file.write_text(dump_rig(rig))
     rig_log(truth, REFERENCE, LOG_S, seed=3, path=log_file, interval="cvodes")
@@ -145,7 +145,7 @@ def test_fit_and_residuals_are_at_the_noise(run: dict) -> None:
 def test_replay_matches_the_loop_over_a_segment() -> None:
     """The estimator's RK4 over 20 samples from the loop's true state, with the truth's
     parameters, stays within a tenth of each sensor's noise of the loop's CVODES."""
-    rig, truth = _truth_rigs()
+    rig, truth = truth_rigs()
     log, states = simulate_log(truth, REFERENCE, 1.0, seed=0, interval="cvodes")
     model = rig_model(truth, ())
     worst = np.zeros(len(model.measured))

@@ -174,3 +174,18 @@ def test_controller_on_a_rig_has_the_bundles_law(compact: nhm_sym.Rig) -> None:
         assert value == p.value(name), name
     with pytest.raises(nhm_sym.ParameterError, match="sample period"):
         nhm_sym.Controller("ours_rig", 2e-3, rig=compact)
+
+
+def test_analyze_takes_a_rig_file(capsys: pytest.CaptureFixture) -> None:
+    """The paper's rig file is the rig preset: the same analysis line for line (the header
+    aside); the compact rig's is its own."""
+    args = ["analyze", "--design", "ours_rig_reduced"]
+    outputs = []
+    for extra in ([], ["--rig", str(EXAMPLES / "paper_rig.toml")], ["--rig", str(COMPACT)]):
+        assert main(args + extra) == 0
+        outputs.append(capsys.readouterr().out.splitlines())
+    preset, paper, compact = outputs
+    assert paper[1:] == preset[1:] and "rig file paper" in paper[0]
+    assert "30 Hz, damping 0.8" in compact[0] and compact[2:] != preset[2:]
+    assert main(args + ["--rig", str(COMPACT), "--rate", "500"]) == 2
+    assert "the rig file sets the sampling" in capsys.readouterr().err

@@ -11,6 +11,7 @@ transfer ``L_i`` with the other loops closed, as a discrete ``control.StateSpace
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import casadi as ca
@@ -119,9 +120,11 @@ def hold_point(
     position: float = 0.0,
     actual: Parameters | None = None,
     nominal: Parameters | None = None,
+    gains: Mapping[str, float] | None = None,
 ) -> Point:
-    """The hold point: the plant at its hold equilibrium (the design's preload carried),
-    estimates zero, valves at the hold spool, the sensor history at the hold reading."""
+    """The hold point: the plant at its hold equilibrium (the design's preload carried: the
+    emitted one unless ``gains`` sets it), estimates zero, valves at the hold spool, the
+    sensor history at the hold reading."""
     nominal = nominal or Parameters()
     actual = actual or nominal
     d = designs()[loop.design]
@@ -129,7 +132,8 @@ def hold_point(
     preload = 0.0
     if d.preload is not None:
         cinfo = function_info(d.controller)
-        preload = float(param_vector(cinfo, nominal)[cinfo.params.elements.index(d.preload)])
+        pc = param_vector(cinfo, nominal, gains)
+        preload = float(pc[cinfo.params.elements.index(d.preload)])
     h = equilibrium.hold_equilibrium(pname, actual, position, preload=preload)
     x = list(h.x)
     if loop.sampling.valve_bandwidth is not None:

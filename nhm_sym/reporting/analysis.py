@@ -19,6 +19,10 @@ from ..analysis.linear import (
 )
 from ..analysis.loopmap import Sampling, build, sampling_of
 from ..errors import ParameterError
+from ..manifest import designs
+from ..rig import Rig
+from ..rig_gains import RigLimits
+from ..sim.gain_rules import limited_gains
 from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
 
 __all__ = [
@@ -39,10 +43,19 @@ FIXED_POINT_TOL = 1e-6
 moves it by percents of a state's scale per sample)."""
 
 
-def analyze_hold(design: str, sampling: Sampling, position: float = 0.0) -> Linear:
-    """The sampled loop of ``design`` linearised at its hold at ``position`` (m)."""
-    loop = build(design, sampling)
-    return linearise(loop, hold_point(loop, position))
+def analyze_hold(design: str, sampling: Sampling, position: float = 0.0,
+                 rig: Rig | None = None) -> Linear:  # fmt: skip
+    """The sampled loop of ``design`` linearised at its hold at ``position`` (m); ``rig``: on
+    that rig file's rig, its parameters for the plant and the law, the gain rule at its
+    sampling and its preload."""
+    if rig is None:
+        loop = build(design, sampling)
+        return linearise(loop, hold_point(loop, position))
+    limits = RigLimits(sampling.rate, sampling.delay, sampling.valve_bandwidth,
+                       sampling.valve_damping)  # fmt: skip
+    gains = limited_gains(designs()[design], limits, rig.params, rig.preload_gains(design))
+    loop = build(design, sampling, nominal=rig.params, gains=gains)
+    return linearise(loop, hold_point(loop, position, nominal=rig.params, gains=gains))
 
 
 ON_CIRCLE = 5e-7
@@ -145,13 +158,27 @@ def analyze_report(
     limits: bool = False,
     bode: pathlib.Path | None = None,
     scenario: str | None = None,
+    rig: Rig | None = None,
 ) -> str:
     """The poles (the ``count`` slowest-decaying, conjugates once), each loop's margins and,
     with ``limits``, the stability limits in rate, delay and valve bandwidth; ``bode``: a
-    PNG of each loop's Bode plot written there. The sampling: :func:`resolve_sampling`."""
-    s = resolve_sampling(scenario, rate, delay, valve_bandwidth, valve_damping, velocity_sensors)
+    PNG of each loop's Bode plot written there. The sampling: :func:`resolve_sampling`, or
+    ``rig``'s (a rig file's: its rate, delay, valve and velocity sensors, its parameters and
+    the gain rule there; the sampling options are then refused, the file sets them)."""
+    if rig is None:
+        s = resolve_sampling(scenario, rate, delay, valve_bandwidth, valve_damping,
+                             velocity_sensors)  # fmt: skip
+    else:
+        given = {"rate": rate, "delay": delay, "valve_bandwidth": valve_bandwidth,
+                 "valve_damping": valve_damping, "velocity_sensors": velocity_sensors}  # fmt: skip
+        clash = [k for k, v in given.items() if v is not None]
+        if clash:
+            raise ParameterError(f"analyze: {', '.join(clash)}: the rig file {rig.source} "
+                                 "sets the sampling; change it there")  # fmt: skip
+        s = sampling_of(rig.scenario(1.0), rig.params)
+        scenario = f"rig file {rig.name}"
     rate, delay, valve_damping = s.rate, s.delay, s.valve_damping
-    lin = analyze_hold(design, s, position)
+    lin = analyze_hold(design, s, position, rig)
     valve = (
         "none"
         if s.valve_bandwidth is None

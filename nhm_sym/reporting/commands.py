@@ -616,9 +616,14 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     if scenario != "none" and not sim.SCENARIOS[scenario].sampled and args.rate is None:
         raise _usage(f"--scenario {scenario} is continuous: give --rate HZ to analyse it "
                      "sampled")  # fmt: skip
+    rig, _ = _rig_options(args)
+    if rig is not None and (args.scenario is not None or explicit):
+        raise _usage("--rig: the rig file sets the sampling; drop --scenario, --rate, --delay, "
+                     "--valve-bandwidth, --valve-damping and --differenced-velocity")  # fmt: skip
     report = load("analyze")(
+        rig=rig,
         design=args.design,
-        scenario=None if scenario == "none" else scenario,
+        scenario=None if scenario == "none" or rig is not None else scenario,
         rate=args.rate,
         delay=args.delay,
         valve_bandwidth=args.valve_bandwidth,
