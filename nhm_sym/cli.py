@@ -354,6 +354,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="one design's controller (repeatable; default: every design's, "
                         "unless --plant is given)")  # fmt: skip
     p.add_argument("--cc", default="cc", help="C compiler (default: cc)")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_fmu)
 
     _add_analyze(sub)

@@ -189,3 +189,23 @@ def test_analyze_takes_a_rig_file(capsys: pytest.CaptureFixture) -> None:
     assert "30 Hz, damping 0.8" in compact[0] and compact[2:] != preset[2:]
     assert main(args + ["--rig", str(COMPACT), "--rate", "500"]) == 2
     assert "the rig file sets the sampling" in capsys.readouterr().err
+
+
+def test_fmu_takes_a_rig_file(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    """The FMU of a rig file is built from its bundle: its parameters' start values are the
+    file's."""
+    import xml.etree.ElementTree as ET
+    import zipfile
+
+    assert main(["fmu", "--rig", str(COMPACT), "--plant", "reduced_lugre", "--out",
+                 str(tmp_path)]) == 0  # fmt: skip
+    assert "FMUs from the bundle" in capsys.readouterr().out
+    with zipfile.ZipFile(tmp_path / "nhm_reduced_plant_lugre.fmu") as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    start = {v.get("name"): float(v[0].get("start", "nan"))
+             for v in root.iter("ScalarVariable") if v.get("causality") == "parameter"}  # fmt: skip
+    assert start["ps"] == 1.2e7 and start["A1"] == 8e-4
+    manifest = json.loads((tmp_path / "generated" / "manifest.json").read_text())
+    assert manifest["rig"]["sha256"] == load_rig(COMPACT).digest
+    assert main(["fmu", "--rig", str(COMPACT), "--generated", "generated", "--out",
+                 str(tmp_path)]) == 1  # fmt: skip

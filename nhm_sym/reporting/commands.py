@@ -59,7 +59,7 @@ from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from . import scenario_args
-from .rig import physical_gain_refusal
+from .rig import cmd_fmu_rig, physical_gain_refusal
 
 __all__ = [
     "IMPLEMENTATIONS",
@@ -228,6 +228,8 @@ def cmd_fmu(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
+    if args.rig is not None:
+        return cmd_fmu_rig(args)
     build = load("fmu")
     generated = packaged_generated() if args.generated is None else pathlib.Path(args.generated)
     paths = build(generated, pathlib.Path(args.out), plants=args.plant,

@@ -17,11 +17,13 @@ from ..errors import ParameterError
 __all__ = [
     "add_rig_commands",
     "cmd_excite",
+    "cmd_fmu_rig",
     "cmd_generate_rig",
     "cmd_identify",
     "extend_generate",
     "physical_gain_refusal",
     "parse_column_map",
+    "rig_bundle",
 ]
 
 
@@ -95,11 +97,9 @@ def cmd_excite(args: argparse.Namespace) -> int:
 
 def cmd_generate_rig(args: argparse.Namespace) -> int:
     """Run ``generate --rig``: the rig's bundle (code, CMake library, FMUs) into ``args.out``."""
-    from ..emit.bundle import RigBundle
     from ..emit.fmu_build import build_fmus
     from ..emit.generate import generate_all
     from ..rig import load_rig
-    from ..rig_gains import RigLimits
 
     out = Path(args.out)
     # the checkout's generated/ and the folder the loader reads (an installed wheel's copy)
@@ -109,9 +109,7 @@ def cmd_generate_rig(args: argparse.Namespace) -> int:
         raise ParameterError(f"--out {args.out}: generated/ is the paper's rig, committed byte "
                              "for byte; write a rig's bundle into another directory")  # fmt: skip
     rig = load_rig(args.rig)
-    p = rig.params
-    limits = RigLimits(rig.rate_Hz, rig.delay_samples, p.f_v, p.zeta_v)
-    bundle = RigBundle(p, limits, str(args.rig), rig.digest, rig.name, dict(rig.offsets))
+    bundle = rig_bundle(rig)
     paths = generate_all(out, bundle=bundle)
     if not args.no_fmu:
         paths += build_fmus(out, out / "fmu", compiler=args.cc)
@@ -121,6 +119,38 @@ def cmd_generate_rig(args: argparse.Namespace) -> int:
     print(f"rig {rig.name} (sha256 {rig.digest[:16]}): gains "
           + "; ".join(f"{d}: " + ", ".join(f"{k} = {v:.6g}" for k, v in g.items())
                       for d, g in gains.items()))  # fmt: skip
+    return 0
+
+
+def rig_bundle(rig: Any) -> Any:
+    """The :class:`~nhm_sym.emit.bundle.RigBundle` of a rig file's :class:`~nhm_sym.rig.Rig`:
+    its parameters, its limits (rate, delay, valve) and the file that said so."""
+    from ..emit.bundle import RigBundle
+    from ..rig_gains import RigLimits
+
+    p = rig.params
+    limits = RigLimits(rig.rate_Hz, rig.delay_samples, p.f_v, p.zeta_v)
+    return RigBundle(p, limits, str(rig.source), rig.digest, rig.name, dict(rig.offsets))
+
+
+def cmd_fmu_rig(args: argparse.Namespace) -> int:
+    """Run ``fmu --rig``: the rig's bundle into ``OUT/generated``, then the FMUs built from it
+    into ``OUT`` (their defaults the rig's)."""
+    from ..emit.fmu_build import build_fmus
+    from ..emit.generate import generate_all
+    from ..rig import load_rig
+
+    if args.generated is not None:
+        raise ParameterError("--generated and --rig: the FMUs of a rig file are built from "
+                             "its own bundle; give one of them")  # fmt: skip
+    rig = load_rig(args.rig)
+    out = Path(args.out)
+    source = out / "generated"
+    paths = generate_all(source, bundle=rig_bundle(rig))
+    paths = build_fmus(source, out, plants=args.plant, designs=args.design, compiler=args.cc)
+    for path in paths:
+        print(path)
+    print(f"rig {rig.name} (sha256 {rig.digest[:16]}): FMUs from the bundle in {source}")
     return 0
 
 
