@@ -14,10 +14,17 @@ import json
 from dataclasses import replace
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 import pytest
 
 from nhm_sym.cli import main
+from nhm_sym.identify.estimate import (
+    SEGMENT_SAMPLES,
+    IdentifyError,
+    finite_starts,
+    segment_functions,
+)
 from nhm_sym.identify.log import LogError, read_log
 from nhm_sym.identify.model import rig_model
 from nhm_sym.identify.run import identify_log, log_channels
@@ -258,3 +265,32 @@ def test_the_identified_rig_file_runs_the_rig_design(run: dict) -> None:
     assert result.stop_reason is None
     assert abs(result.states[-1, 0] - 0.01) < END_ERROR_M
     assert result.meta["params"]["beta"] == rig.params.beta  # the run used the file's values
+
+
+def test_a_start_the_model_cannot_run_from_is_replaced_by_the_segment_before() -> None:
+    """A segment started where the model leaves its domain (a chamber below zero: the
+    flow's square root is NaN, and IPOPT would stop before its first iteration) starts
+    where the segment before ends; a first segment with nothing before it is an error."""
+    rig, truth = truth_rigs()
+    log, states = simulate_log(truth, REFERENCE, 1.0, seed=0, interval="cvodes")
+    model = rig_model(truth, ())
+    n = SEGMENT_SAMPLES
+    n_seg = (len(log.t) - 1) // n
+    F = segment_functions(model, n).expand().map(n_seg)
+    U, Y = ca.DM(log.commands[: n_seg * n].T), ca.DM(log.readings[: n_seg * n].T)
+    X0 = (states[: n_seg * n : n] / model.x_scale).T.copy()
+    chambers = [i for i, role in enumerate(model.roles) if role == "pressure"]
+    broken = list(range(5, n_seg, 7))
+    for k in broken:
+        X0[chambers, k] = -1e5 / model.x_scale[chambers]
+    assert not np.isfinite(np.asarray(F(X0, U, Y, [])[0])).all()  # the starts do break it
+    unbounded = np.full(len(model.states), np.inf)
+    X = finite_starts(F, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log")
+    R, end = (np.asarray(v) for v in F(X, U, Y, []))
+    assert np.isfinite(R).all()
+    np.testing.assert_array_equal(np.delete(X, broken, axis=1), np.delete(X0, broken, axis=1))
+    for k in broken:
+        np.testing.assert_array_equal(X[:, k], end[:, k - 1])
+    X0[chambers, 0] = -1e5 / model.x_scale[chambers]
+    with pytest.raises(IdentifyError, match=r"t = 0\.000 s leaves its domain"):
+        finite_starts(F, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log")

@@ -46,6 +46,7 @@ __all__ = [
     "IdentifyError",
     "estimate",
     "information",
+    "finite_starts",
     "segment_functions",
 ]
 
@@ -194,6 +195,40 @@ def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray
     return scaled
 
 
+START_PASSES = 5
+"""Passes of :func:`finite_starts` before a start the model cannot run from is an error."""
+
+
+def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
+                   lo: np.ndarray, hi: np.ndarray, t0: np.ndarray, source: str,
+                   ) -> np.ndarray:  # fmt: skip
+    """Segment starts the model runs from without leaving its domain.
+
+    A start read off the sensors has no spool rates and noisy low pressures; run from it,
+    a segment can take a chamber below zero within its samples (the flow's square root is
+    then NaN, and IPOPT stops before its first iteration). Such a segment starts instead
+    where the previous one ends (the model run from its own start): the state the
+    continuity constraints ask for anyway. Bounded passes, then an error naming the time.
+    """
+    X = X0.copy()
+    q = np.zeros(nq)
+    for _ in range(START_PASSES):
+        R, Xend = (np.asarray(v) for v in F(X, U, Y, q))
+        samples = R.shape[1] // X.shape[1]
+        ok_r = np.isfinite(R).reshape(R.shape[0], X.shape[1], samples).all(axis=(0, 2))
+        bad = np.flatnonzero(~(ok_r & np.isfinite(Xend).all(axis=0)))
+        if bad.size == 0:
+            return X
+        for k in bad:
+            if k == 0 or not np.isfinite(Xend[:, k - 1]).all():
+                raise IdentifyError(f"{source}: the model run from the readings at t = "
+                                    f"{t0[k]:.3f} s leaves its domain (a chamber below "
+                                    "zero): no start for the estimator; no estimate")  # fmt: skip
+            X[:, k] = np.clip(Xend[:, k - 1], lo, hi)
+    raise IdentifyError(f"{source}: no segment starts the model runs from after "
+                        f"{START_PASSES} passes; no estimate")  # fmt: skip
+
+
 def _state_bounds(model: RigModel) -> tuple[np.ndarray, np.ndarray]:
     """Scaled bounds of every segment's starting state: pressures in ``[0, ps]``, pistons
     inside their stroke, spools inside theirs (IPOPT keeps its iterates strictly inside, so no
@@ -245,6 +280,7 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
     lo_x, hi_x = _state_bounds(model)
     X0 = np.clip(X0, lo_x[:, None] * 0.999, hi_x[:, None] * 0.999)
+    X0 = finite_starts(F, X0, Ud, Yd, nq, lo_x * 0.999, hi_x * 0.999, t[::samples], log.source)
     lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
     ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
     sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=ubw,
