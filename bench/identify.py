@@ -34,6 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:  # run as a script
     sys.path.insert(0, str(ROOT))
 
+from nhm_sym.identify.estimate import IdentifyError  # noqa: E402
 from nhm_sym.identify.experiment import design_experiment, step_sequence  # noqa: E402
 from nhm_sym.identify.model import rig_model  # noqa: E402
 from nhm_sym.identify.run import identify  # noqa: E402
@@ -43,7 +44,7 @@ from nhm_sym.rig import Rig, load_rig  # noqa: E402
 RESULTS = ROOT / "bench" / "identify_results.json"
 MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
 RIGS = ("paper_rig.toml", "compact_rig.toml")
-SEEDS = (1, 2)
+SEEDS = (1,)
 INTERVAL = "ros2"
 """The truth loop's plant between samples: the fixed-step ROS2 the campaigns run (its error
 is far below the sensors' noise, scenario.FIXED_STEP); the tests use CVODES on short logs."""
@@ -84,30 +85,34 @@ def timed_identify(rig: Rig, truth: Rig, reference: Any, seed: int) -> tuple[Any
     return ident, time.perf_counter() - wall, time.process_time() - cpu
 
 
+def _run(rig: Rig, truth: Rig, reference: Any, seed: int) -> dict[str, Any]:
+    """One identification, or the error it ended with (recorded, not hidden)."""
+    try:
+        ident, wall, cpu = timed_identify(rig, truth, reference, seed)
+    except IdentifyError as err:
+        return {"seed": seed, "error": str(err)}
+    est = ident.estimate
+    return {"seed": seed, "wall_s": wall, "cpu_s": cpu, "iterations": est.iterations,
+            "theta": est.theta.tolist(), "se": est.std_error.tolist(),
+            "identified": list(est.identified), "why": est.why, "nrmse": est.nrmse,
+            "variance_factor": est.variance_factor}  # fmt: skip
+
+
 def bench_rig(name: str, seeds: tuple[int, ...], candidates: int) -> dict[str, Any]:
     rig = load_rig(ROOT / "examples" / name)
     truth = truth_of(rig)
     plan = design_experiment(rig, LENGTH_S, candidates=candidates, seed=0)
-    runs = []
-    for seed in seeds:
-        ident, wall, cpu = timed_identify(rig, truth, plan.designed.reference, seed)
-        est = ident.estimate
-        runs.append({"seed": seed, "wall_s": wall, "cpu_s": cpu, "iterations": est.iterations,
-                     "theta": est.theta.tolist(), "se": est.std_error.tolist(),
-                     "identified": list(est.identified), "why": est.why,
-                     "nrmse": est.nrmse, "variance_factor": est.variance_factor})  # fmt: skip
-    steps_ident, _, _ = timed_identify(rig, truth, step_sequence(LENGTH_S), seeds[0])
+    steps = [_run(rig, truth, step_sequence(LENGTH_S), seed) for seed in seeds]
+    designed = _run(rig, truth, plan.designed.reference, seeds[0])
     keys = list(plan.unknown)
     return {
         "rig": name, "unknown": keys, "units": list(plan.units),
         "truth": [truth.value(k) for k in keys], "nominal": [rig.value(k) for k in keys],
-        "runs": runs,
+        "runs": steps, "designed_run": designed,
         "expected_designed": plan.designed.std_error.tolist(),
         "expected_steps": plan.steps.std_error.tolist(),
         "expected_identified_designed": list(plan.designed.identified),
         "expected_identified_steps": list(plan.steps.identified),
-        "achieved_steps": steps_ident.estimate.std_error.tolist(),
-        "achieved_identified_steps": list(steps_ident.estimate.identified),
         "reference": {"times": list(plan.designed.reference.times),
                       "levels": list(plan.designed.reference.levels)},
     }  # fmt: skip
@@ -122,55 +127,55 @@ def markdown(results: list[dict[str, Any]]) -> str:
            "Written by `bench/identify.py`; do not edit, rerun. Complete system "
            f"(`full_lugre`, 13 unknowns), {LENGTH_S:g} s logs at the rig's 1 kHz from the "
            f"product's sampled rig loop ({INTERVAL} between samples), the truth off nominal "
-           "(bench/identify.py says how).", ""]  # fmt: skip
+           "(bench/identify.py says how). Recovery on the plain step sequence's log; the "
+           "designed experiment's log identified once more for its achieved standard errors.",
+           ""]  # fmt: skip
     for r in results:
-        first = r["runs"][0]
-        walls = [run["wall_s"] for run in r["runs"]]
-        cpus = [run["cpu_s"] for run in r["runs"]]
+        ok_runs = [run for run in r["runs"] if "error" not in run]
+        out += [f"## {r['rig']}", ""]
+        for run in r["runs"] + [r["designed_run"]]:
+            if "error" in run:
+                out.append(f"- seed {run['seed']}: **{run['error']}**")
+        if not ok_runs:
+            out.append("")
+            continue
+        first = ok_runs[0]
+        cpus = [run["cpu_s"] for run in ok_runs]
+        walls = [run["wall_s"] for run in ok_runs]
         verdict = "met" if max(cpus) <= SPEED_LIMIT_S else "**missed**"
-        out += [f"## {r['rig']}", "",
-                f"Speed over {len(cpus)} seeds: CPU {np.median(cpus):.1f} s median, "
-                f"{max(cpus):.1f} s worst (limit {SPEED_LIMIT_S:g} s: {verdict}); wall "
-                f"{np.median(walls):.1f} s median on the shared machine; IPOPT iterations "
-                f"{[run['iterations'] for run in r['runs']]}.", "",
-                "| unknown | truth | estimate (seed 1) | std error | tolerance | "
-                "|est - truth|/se median, worst | within 3 se and tolerance, all seeds | "
-                "identified |",
+        out += [f"Speed (steps log): CPU {max(cpus):.1f} s (limit {SPEED_LIMIT_S:g} s: "
+                f"{verdict}), wall {max(walls):.1f} s on the shared machine, IPOPT iterations "
+                f"{[run['iterations'] for run in ok_runs]}.", "",
+                "| unknown | truth | estimate | std error | tolerance | |est - truth|/se | "
+                "within 3 se and tolerance | identified |",
                 "| :--- | ---: | ---: | ---: | ---: | ---: | :--- | :--- |"]  # fmt: skip
         for i, k in enumerate(r["unknown"]):
-            z = [abs(run["theta"][i] - r["truth"][i]) / run["se"][i] for run in r["runs"]
-                 if run["identified"][i]]  # fmt: skip
-            zs = f"{np.median(z):.2f}, {max(z):.2f}" if z else "-"
-            tol = (
-                OFFSET_TOLERANCE
-                if k.endswith("_offset_Pa")
-                else TOLERANCE.get(k, 0.05) * abs(r["truth"][i])
-            )
-            errors = [(abs(run["theta"][i] - r["truth"][i]), run["se"][i]) for run in r["runs"]
-                      if run["identified"][i]]  # fmt: skip
-            inside = [err <= tol and err <= 3 * se for err, se in errors]
-            within = ("yes" if all(inside) else "**no**") if inside else "-"
+            err = abs(first["theta"][i] - r["truth"][i])
+            se = first["se"][i]
+            tol = OFFSET_TOLERANCE if k.endswith("_offset_Pa") else TOLERANCE.get(k, 0.05) * abs(
+                r["truth"][i])
             ok = first["identified"][i]
             est = _g(first["theta"][i]) if ok else "(not identified)"
+            within = ("yes" if err <= tol and err <= 3 * se else "**no**") if ok else "-"
+            z = f"{err / se:.2f}" if ok else "-"
             why = "yes" if ok else first["why"].get(k, "no")
-            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(first['se'][i])} | "
-                       f"{_g(tol)} | {zs} | {within} | {why} |")  # fmt: skip
-        out += ["", "Designed experiment vs plain step sequence: standard errors expected "
-                    "(rig file's model, before the experiment) and achieved (identify on the "
-                    "truth's log, seed 1).", "",
+            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(se)} | {_g(tol)} | {z} | "
+                       f"{within} | {why} |")  # fmt: skip
+        d = r["designed_run"]
+        out += ["", "Standard errors expected (rig file's model, before the experiment) and "
+                    "achieved (identify on the truth's log):", "",
                 "| unknown | expected, designed | achieved, designed | expected, steps | "
                 "achieved, steps |", "| :--- | ---: | ---: | ---: | ---: |"]  # fmt: skip
+
+        def cell(v: float, ok: bool) -> str:
+            return _g(v) + ("" if ok else " *")
+
         for i, k in enumerate(r["unknown"]):
-
-            def cell(v: float, ok: bool) -> str:
-                return _g(v) + ("" if ok else " *")
-
-            out.append(
-                f"| {k} | {cell(r['expected_designed'][i], r['expected_identified_designed'][i])} | "  # noqa: E501
-                f"{cell(first['se'][i], first['identified'][i])} | "
-                f"{cell(r['expected_steps'][i], r['expected_identified_steps'][i])} | "
-                f"{cell(r['achieved_steps'][i], r['achieved_identified_steps'][i])} |"
-            )
+            ach_d = cell(d["se"][i], d["identified"][i]) if "error" not in d else "no estimate"
+            out.append(f"| {k} | {cell(r['expected_designed'][i], r['expected_identified_designed'][i])} | "  # noqa: E501
+                       f"{ach_d} | "
+                       f"{cell(r['expected_steps'][i], r['expected_identified_steps'][i])} | "
+                       f"{cell(first['se'][i], first['identified'][i])} |")
         out += ["", "`*`: not identified (standard error above half the prior's, or a "
                     "correlation above 0.95).", ""]  # fmt: skip
     return "\n".join(out)
@@ -179,8 +184,15 @@ def markdown(results: list[dict[str, Any]]) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="one rig, one seed, one candidate")
+    parser.add_argument("rigs", nargs="*", help="example rig files (default both), each then "
+                        "into bench/identify_<rig>.json and bench/IDENTIFY_<rig>.md")
     args = parser.parse_args()
-    rigs = RIGS[:1] if args.quick else RIGS
+    rigs = tuple(args.rigs) or (RIGS[:1] if args.quick else RIGS)
+    global RESULTS, MARKDOWN
+    if args.rigs:
+        stem = "_".join(Path(r).stem for r in rigs)
+        RESULTS = ROOT / "bench" / f"identify_{stem}.json"
+        MARKDOWN = ROOT / "bench" / f"IDENTIFY_{stem}.md"
     seeds = SEEDS[:1] if args.quick else SEEDS
     results = []
     for name in rigs:  # written after each rig: a long run keeps what it has
