@@ -69,6 +69,10 @@ a log that does not halve the uncertainty has not identified it."""
 CORRELATION_LIMIT = 0.95
 """Two unknowns whose estimates correlate above this are not identified apart."""
 
+START_INSIDE = 1e-3
+"""A segment's first guess is kept this fraction of its bound's span inside it (a reading at
+0 Pa or at the supply, from noise, would start the flow's square root at its kink)."""
+
 BLIND_RATIO = 1e-10
 """A direction of the unknowns whose information is below this fraction of the largest is
 one the log holds no information along (double precision leaves about 1e-16 of noise)."""
@@ -244,7 +248,9 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     lower_q = np.where(np.isfinite(model.theta_lower),
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
     lo_x, hi_x = _state_bounds(model)
-    X0 = np.clip(X0, lo_x[:, None] * 0.999, hi_x[:, None] * 0.999)
+    # strictly inside: a flow's square root has no derivative at a pressure difference of 0
+    span = np.where(np.isfinite(hi_x - lo_x), hi_x - lo_x, 0.0)
+    X0 = np.clip(X0, (lo_x + START_INSIDE * span)[:, None], (hi_x - START_INSIDE * span)[:, None])
     lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
     ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
     sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=ubw,
