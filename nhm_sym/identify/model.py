@@ -42,11 +42,6 @@ hundred Hz, ``omega_h h`` about 0.5 at this step, well inside RK4's stability an
 local error far below the sensors' noise); the tests measure the replay's error against
 the sampled loop's CVODES."""
 
-PRESSURE_CLAMP = 1e-4
-"""Fraction of the supply the model's pressures are kept inside their domain by (8 mbar on
-the paper's rig: far below the sensors' noise, far above where a square root's slope
-overflows)."""
-
 RELATIVE_SCALE = 0.2
 """An unknown without an uncertainty in the rig file is scaled by this fraction of its value."""
 
@@ -187,12 +182,12 @@ def _functions(rig: Rig, entry: dict, keys: Sequence[str], theta0: np.ndarray,
     ps = pv[pnames.index("ps")]
 
     def rhs(z: ca.SX) -> ca.SX:
-        # the plant sees its pressures clamped inside [0, ps] by PRESSURE_CLAMP of ps: outside,
-        # its flows' square roots are NaN (at the bounds, their slopes infinite), and an RK4
-        # stage from a first guess may step there; well inside (a converged fit) no change
+        # the plant sees its pressures clamped to [0, ps]: outside, its flows' square roots
+        # are NaN, and an RK4 stage from a first guess may step there; inside (every
+        # converged fit) nothing changes
         x = [z[i] * S[i] for i in range(nx)]
         for i in pressures:
-            x[i] = ca.fmin(ca.fmax(x[i], PRESSURE_CLAMP * ps), (1 - PRESSURE_CLAMP) * ps)
+            x[i] = ca.fmin(ca.fmax(x[i], 0.0), ps)
         return f(ca.vertcat(*x), u, pv) / S
 
     z = xs
