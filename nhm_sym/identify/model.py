@@ -178,17 +178,8 @@ def _functions(rig: Rig, entry: dict, keys: Sequence[str], theta0: np.ndarray,
     n_sub = substeps(rig.rate_Hz)
     h = 1.0 / (rig.rate_Hz * n_sub)
 
-    pressures = [i for i, r in enumerate(entry["inputs"][0]["roles"]) if r == "pressure"]
-    ps = pv[pnames.index("ps")]
-
     def rhs(z: ca.SX) -> ca.SX:
-        # the plant sees its pressures clamped to [0, ps]: outside, its flows' square roots
-        # are NaN, and an RK4 stage from a first guess may step there; inside (every
-        # converged fit) nothing changes
-        x = [z[i] * S[i] for i in range(nx)]
-        for i in pressures:
-            x[i] = ca.fmin(ca.fmax(x[i], 0.0), ps)
-        return f(ca.vertcat(*x), u, pv) / S
+        return f(z * S, u, pv) / S
 
     z = xs
     for _ in range(n_sub):
