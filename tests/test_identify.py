@@ -280,7 +280,7 @@ def test_a_start_the_model_cannot_run_from_is_replaced_by_the_segment_before() -
     U, Y = ca.DM(log.commands[: n_seg * n].T), ca.DM(log.readings[: n_seg * n].T)
     X0 = (states[: n_seg * n : n] / model.x_scale).T.copy()
     chambers = [i for i, role in enumerate(model.roles) if role == "pressure"]
-    broken = list(range(5, n_seg, 7))
+    broken = sorted({*range(5, n_seg, 7), 6, 7})  # 5, 6, 7: a run of three
     for k in broken:
         X0[chambers, k] = -1e5 / model.x_scale[chambers]
     assert not np.isfinite(np.asarray(F(X0, U, Y, [])[0])).all()  # the starts do break it

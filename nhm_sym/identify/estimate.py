@@ -195,8 +195,9 @@ def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray
     return scaled
 
 
-START_PASSES = 5
-"""Passes of :func:`finite_starts` before a start the model cannot run from is an error."""
+START_PASSES = 50
+"""Passes of :func:`finite_starts` (each mends the first segment of every run of bad ones)
+before the starts are an error: one model evaluation a pass, bounded."""
 
 
 def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
@@ -219,12 +220,18 @@ def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
         bad = np.flatnonzero(~(ok_r & np.isfinite(Xend).all(axis=0)))
         if bad.size == 0:
             return X
-        for k in bad:
-            if k == 0 or not np.isfinite(Xend[:, k - 1]).all():
-                raise IdentifyError(f"{source}: the model run from the readings at t = "
-                                    f"{t0[k]:.3f} s leaves its domain (a chamber below "
-                                    "zero): no start for the estimator; no estimate")  # fmt: skip
-            X[:, k] = np.clip(Xend[:, k - 1], lo, hi)
+        # a run of bad segments is mended from its first one on, one a pass
+        fixable = [k for k in bad if k > 0 and k - 1 not in bad]
+        moved = False
+        for k in fixable:
+            start = np.clip(Xend[:, k - 1], lo, hi)
+            moved = moved or not np.array_equal(start, X[:, k])
+            X[:, k] = start
+        if not moved:
+            raise IdentifyError(f"{source}: the model run from the readings at t = "
+                                f"{t0[bad[0]]:.3f} s leaves its domain (a chamber below "
+                                "zero), and from the segment before too: no start for the "
+                                "estimator; no estimate")  # fmt: skip
     raise IdentifyError(f"{source}: no segment starts the model runs from after "
                         f"{START_PASSES} passes; no estimate")  # fmt: skip
 
