@@ -40,6 +40,7 @@ from .reporting.commands import (
     cmd_targets,
     manifest_section,
 )
+from .reporting.rig import add_rig_commands
 
 BACKEND_NAMES: tuple[str, ...] = (
     "auto",
@@ -88,6 +89,7 @@ def _add_targets(sub: Any) -> None:
                    help="a design (repeatable; default: the rig targets' designs, "
                         "nhm_sym.experiments.rig_targets.TARGET_DESIGNS)")  # fmt: skip
     scenario_args.add_scenario_arguments(p, default="rig")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_targets)
 
 
@@ -136,6 +138,7 @@ def _add_analyze(sub: Any) -> None:
     )
     p.add_argument("--bode", metavar="PNG", default=None,
                    help="write each loop's Bode plot there (default: no plot)")  # fmt: skip
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_analyze)
 
 
@@ -248,6 +251,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("simulate", help="closed-loop simulation (default: the paper's three cases)")
     _add_simulate_options(p)
     scenario_args.add_scenario_arguments(p)
+    scenario_args.add_rig_arguments(p)
     p.set_defaults(handler=cmd_simulate)
 
     p = sub.add_parser("rig-table", help="every design under each rig effect: CSV and markdown")
@@ -326,6 +330,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
                         "(default, fast) or CVODES")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_campaign)
 
     p = sub.add_parser(
@@ -349,10 +354,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="one design's controller (repeatable; default: every design's, "
                         "unless --plant is given)")  # fmt: skip
     p.add_argument("--cc", default="cc", help="C compiler (default: cc)")
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_fmu)
 
     _add_analyze(sub)
     _add_targets(sub)
+    add_rig_commands(sub)
 
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"

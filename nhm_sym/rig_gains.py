@@ -43,6 +43,7 @@ the ``rig`` preset, and the simulator applies it to the scenario a user runs.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from .errors import ParameterError
@@ -57,6 +58,7 @@ __all__ = [
     "loop_bandwidth",
     "reference_lead",
     "rig_gains",
+    "rule_gains",
 ]
 
 PHASE_BUDGET = 0.2
@@ -157,3 +159,12 @@ def rig_gains(limits: RigLimits, params: Parameters | None = None,
     reference's lead (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) of a rig design."""
     L = loop_bandwidth(limits, params or Parameters(), mass)
     return {"L": L, "g": L**2 / 4} | reference_lead(limits)
+
+
+def rule_gains(gain_rule: Mapping[str, str], limits: RigLimits,
+               params: Parameters | None = None) -> dict[str, float]:  # fmt: skip
+    """A design's gains from the rule: ``gain_rule`` maps each gain to the rule's output it
+    takes (``"L"``, ``"g"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and ``"mass": "yes"``
+    applies the complete system's limit."""
+    rule = rig_gains(limits, params, mass=gain_rule.get("mass") == "yes")
+    return {k: rule[v] for k, v in gain_rule.items() if k != "mass"}

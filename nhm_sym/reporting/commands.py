@@ -59,6 +59,7 @@ from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from . import scenario_args
+from .rig import cmd_fmu_rig, physical_gain_refusal
 
 __all__ = [
     "IMPLEMENTATIONS",
@@ -227,6 +228,8 @@ def cmd_fmu(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
+    if args.rig is not None:
+        return cmd_fmu_rig(args)
     build = load("fmu")
     generated = packaged_generated() if args.generated is None else pathlib.Path(args.generated)
     paths = build(generated, pathlib.Path(args.out), plants=args.plant,
@@ -246,6 +249,9 @@ def _gains(pairs: Sequence[str]) -> dict[str, float]:
             out[name.strip()] = float(value)
         except ValueError:
             raise _usage(f"--gain {pair!r}: {value!r} is not a number") from None
+        refusal = physical_gain_refusal(name.strip())
+        if refusal:
+            raise _usage(f"--gain {pair!r}: {refusal}")
     return out
 
 
@@ -306,6 +312,8 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     options.pop("preset")
     scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
                          spool_limit=args.spool_limit, **options)  # fmt: skip
+    if args.rig is not None:
+        preset = "rig"  # the header compares the rig file's loop with the rig preset
     with _named_by_flag(args):
         report = _simulate(args, reference, scenario, preset)
     print(report.text)
@@ -355,8 +363,19 @@ def _by_flag(message: str, args: argparse.Namespace) -> str | None:
     return None
 
 
+def _rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
+    """``--rig`` and ``--param`` read (:func:`scenario_args.rig_options`)."""
+    try:
+        return scenario_args.rig_options(args)
+    except ValueError as exc:
+        raise _usage(str(exc)) from None
+
+
 def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str) -> Any:
+    rig, params = _rig_options(args)
     return load("simulate")(
+        rig=rig,
+        params=params,
         plant=args.plant,
         design=None if args.design == "none" else args.design,
         reference=reference,
@@ -528,11 +547,13 @@ def cmd_campaign(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
+    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario rig with it
     report = load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
-        t_end=float(args.t_end), figures=not args.no_figures, scenario=args.scenario,
-        interval=args.interval, integrator=args.integrator,
+        t_end=float(args.t_end), figures=not args.no_figures,
+        scenario="rig" if rig is not None else args.scenario,
+        interval=args.interval, integrator=args.integrator, rig=rig,
     )  # fmt: skip
     print(report)
     return 0
@@ -597,9 +618,14 @@ def cmd_analyze(args: argparse.Namespace) -> int:
     if scenario != "none" and not sim.SCENARIOS[scenario].sampled and args.rate is None:
         raise _usage(f"--scenario {scenario} is continuous: give --rate HZ to analyse it "
                      "sampled")  # fmt: skip
+    rig, _ = _rig_options(args)
+    if rig is not None and (args.scenario is not None or explicit):
+        raise _usage("--rig: the rig file sets the sampling; drop --scenario, --rate, --delay, "
+                     "--valve-bandwidth, --valve-damping and --differenced-velocity")  # fmt: skip
     report = load("analyze")(
+        rig=rig,
         design=args.design,
-        scenario=None if scenario == "none" else scenario,
+        scenario=None if scenario == "none" or rig is not None else scenario,
         rate=args.rate,
         delay=args.delay,
         valve_bandwidth=args.valve_bandwidth,
@@ -621,5 +647,8 @@ def cmd_targets(args: argparse.Namespace) -> int:
     scenario = _scenario(sim.SCENARIOS[preset], **options)
     label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
     chosen = {"designs": tuple(args.design)} if args.design else {}
-    print(load("targets")(scenario=scenario, label=label, **chosen))
+    rig, _ = _rig_options(args)
+    if rig is not None:
+        label = f"rig file {rig.name}" + label.removeprefix(preset)
+    print(load("targets")(scenario=scenario, label=label, rig=rig, **chosen))
     return 0
