@@ -48,12 +48,14 @@ FUZZ = settings(
 )
 STROKE = 0.99
 """Pistons drawn in |y| <= 0.99 y0: closer to the end stops than sampling's 0.9."""
-RTOL = 1e-12
+RTOL = 5e-11
 """C against CasADi, relative to max(|CasADi|, ZERO_FLOOR * the element's scale). Both
 evaluate the same expressions in different forms (cse, cosh(a)**-2 for 1 - tanh(a)**2,
 which CasADi evaluates cancelling), so CasADi's rounding sets the difference; the bound is
-a margin over the worst of these examples that still covers pistons nearer the end stops
-than the seeded points (the C's accuracy in rounding scales is test_c's check)."""
+a margin of about 3 over the worst example met so far: the paper's complete law with every
+chamber at mid-supply and the mass moving, where the two forms differ by 1.7e-11 (met when
+the suite's files ran in another order on two workers). The C's accuracy in rounding
+scales is test_c's check."""
 ZERO_FLOOR = 0.1
 """The scale of an output element is its largest magnitude over N_SCALE sampling points."""
 N_SCALE = 200
