@@ -300,18 +300,19 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         return cmd_sil(args)
     sim = importlib.import_module("nhm_sym.sim")
     simulate = importlib.import_module("nhm_sym.reporting.simulate")
-    reference = simulate.build_reference(
-        args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
-    )
-    _refuse_outside_stroke(reference, float(args.t_end), args)
-    if args.check_targets and args.reference != "step":
-        raise _usage(f"--check-targets judges a step (the targets'), not --reference "
-                     f"{args.reference}")  # fmt: skip
     preset = str(args.scenario)
     options = _scenario_options(args, sim.SCENARIOS[preset].sampled)
     options.pop("preset")
     scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
                          spool_limit=args.spool_limit, **options)  # fmt: skip
+    reference = simulate.build_reference(
+        args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
+    )
+    _refuse_overflowing(reference, float(args.t_end), args)
+    _refuse_outside_stroke(reference, float(args.t_end), args)
+    if args.check_targets and args.reference != "step":
+        raise _usage(f"--check-targets judges a step (the targets'), not --reference "
+                     f"{args.reference}")  # fmt: skip
     if args.rig is not None:
         preset = "rig"  # the header compares the rig file's loop with the rig preset
     with _named_by_flag(args):
@@ -421,6 +422,25 @@ def _scenario(base: Any, **fields: Any) -> Any:
         if message.startswith("unknown method"):
             message = f"--method {fields.get('method')}: {message}"
         raise _usage(message) from None
+
+
+def _refuse_overflowing(reference: Any, t_end: float, args: argparse.Namespace) -> None:
+    """A reference whose derivatives (as many as the design's law reads) overflow a double
+    is refused before the run, naming the reference flags given and their values."""
+    simulate = importlib.import_module("nhm_sym.reporting.simulate")
+    design = None if args.design == "none" else str(args.design)
+    with _named_by_flag(args):  # an unknown design is named by its flag
+        order = simulate.reference_order(design)
+    k = simulate.reference_overflow(reference, t_end, order)
+    if k is not None:
+        given = [f"--{f} {getattr(args, f):g}" for f in REFERENCE_FLAGS
+                 if getattr(args, f) is not None]  # fmt: skip
+        raise _usage(
+            f"{' '.join(given) or '--reference ' + args.reference}: the reference's "
+            f"{'value' if k == 0 else f'derivative of order {k}'} overflows a double over the "
+            f"run (the law reads derivatives up to order {order}): no reference a loop can "
+            "follow"
+        )
 
 
 def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespace) -> None:

@@ -10,12 +10,12 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import DesignError, ParameterError
 from ..experiments.metrics import SETTLING_BAND, peak_tracking_error, rig_metrics, step_metrics
 from ..experiments.paper_cases import run_paper_cases
 from ..experiments.rig_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
 from ..experiments.runs import STEP, T_END
-from ..manifest import designs
+from ..manifest import designs, function_info
 from ..params import Parameters
 from ..rig import Rig
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
@@ -31,6 +31,8 @@ __all__ = [
     "judged_targets",
     "reference_peak",
     "misses",
+    "reference_order",
+    "reference_overflow",
     "rig_line",
     "simulate_report",
     "targets_line",
@@ -243,6 +245,36 @@ def reference_peak(reference: ReferenceSignal, t_end: float) -> float:
         return math.inf
     peak = float(np.max(np.abs(values)))
     return peak if math.isfinite(peak) else math.inf
+
+
+def reference_order(design: str | None) -> int:
+    """The highest derivative of the reference that ``design``'s law reads (its ``r`` port
+    holds the reference and its derivatives); 0 in open loop (None)."""
+    if design is None:
+        return 0
+    known = designs()
+    if design not in known:
+        raise DesignError(f"unknown design {design!r}; known: {sorted(known)}")
+    info = known[design]
+    ports = [function_info(f).input("r").size for f in (info.controller, info.virtual) if f]
+    return max(ports) - 1
+
+
+def reference_overflow(reference: ReferenceSignal, t_end: float, order: int) -> int | None:
+    """The lowest derivative order up to ``order`` whose values over ``[0, t_end]`` (at
+    :data:`REFERENCE_SAMPLES` points) are not finite doubles, or None if none overflows: a
+    filter rate or a frequency so large that ``rate^k`` leaves the doubles is no reference a
+    law can follow."""
+    t = np.linspace(0.0, float(t_end), REFERENCE_SAMPLES)
+    for k in range(order + 1):
+        try:
+            with np.errstate(over="raise", invalid="raise"):
+                values = np.asarray(reference.derivatives(t, k), dtype=float)[k]
+        except (OverflowError, FloatingPointError):
+            return k
+        if not np.all(np.isfinite(values)):
+            return k
+    return None
 
 
 REFERENCE_OPTIONS: dict[str, tuple[str, ...]] = {

@@ -25,6 +25,8 @@ __all__ = [
     "DEFAULT_OUTPUT_STEP",
     "FIXED_STEP",
     "INTERVAL_INTEGRATORS",
+    "MAX_STEPS",
+    "MAX_VALVE_BANDWIDTH",
     "METHODS",
     "PROGRESS_DELAY",
     "RIG_POSITION_NOISE",
@@ -73,6 +75,18 @@ state the agreement with the CVODES interval it stands in for)."""
 INTERVAL_INTEGRATORS: tuple[str, ...] = ("cvodes", "ros2")
 """How the sampled loop integrates the plant over a sample: CVODES (variable step, the
 per-state tolerances) or ROS2 (fixed step, :mod:`nhm_sym.sim.sampled.rosenbrock`)."""
+
+MAX_STEPS = 10**7
+"""The most steps a run takes: output points of a continuous run, controller samples of a
+sampled one, and ROS2 steps of its plant. A run's result holds some thirty float64 a row,
+so 10^7 rows are gigabytes and hours of stepping; far past them CasADi's step count (a C
+int) and numpy's arrays overflow. A finite but absurd rate, duration or step is refused
+by this bound, naming the field, instead of failing deep in the loop."""
+
+MAX_VALVE_BANDWIDTH = 1e6
+"""Hz: the fastest valve a scenario takes, a thousand times the fastest servo valves
+(some kilohertz). A spool that follows its command at once is ``valve=False``; far past
+this bound the valve's stiffness ``(2 pi f)^2`` overflows a double."""
 
 VELOCITY_METHODS: tuple[str, ...] = ("difference", "filtered", "observer")
 """How a sampled controller gets an unmeasured velocity (:mod:`nhm_sym.sim.sampled.velocity`)."""
@@ -161,6 +175,11 @@ class Scenario:
             )
         if self.spool_limit is not None:
             real("spool_limit", self.spool_limit, 0.0)
+        if self.control_rate is None and t_end / output_step > MAX_STEPS:
+            raise ParameterError(
+                f"t_end = {t_end!r} s at output_step = {output_step!r} s is more than "
+                f"{MAX_STEPS:.0e} output points (sim.scenario.MAX_STEPS)"
+            )
         self._check_rig()
 
     def _check_rig(self) -> None:
@@ -171,10 +190,22 @@ class Scenario:
                     f"control_rate = {rate!r} Hz gives fewer than 4 samples in t_end = "
                     f"{self.t_end!r} s"
                 )
+            if rate * self.t_end > MAX_STEPS:
+                raise ParameterError(
+                    f"control_rate = {rate!r} Hz gives more than {MAX_STEPS:.0e} samples in "
+                    f"t_end = {self.t_end!r} s (sim.scenario.MAX_STEPS)"
+                )
         for name in ("delay_samples", "seed"):
             v = getattr(self, name)
             if isinstance(v, bool) or not isinstance(v, int) or v < 0:
                 raise ParameterError(f"{name} = {v!r} must be an integer >= 0")
+        if self.control_rate is not None and self.delay_samples > self.control_rate * self.t_end:
+            raise ParameterError(
+                f"delay_samples = {self.delay_samples!r} is more than the run's "
+                f"{self.control_rate * self.t_end:g} samples (control_rate = "
+                f"{self.control_rate!r} Hz, t_end = {self.t_end!r} s): no measurement would "
+                "reach the controller"
+            )
         for name in ("position_noise", "position_resolution", "pressure_noise",
                      "pressure_resolution"):  # fmt: skip
             real(name, getattr(self, name), 0.0, lo_open=False)
@@ -193,7 +224,13 @@ class Scenario:
                 "controller: set control_rate (Hz)"
             )
         if self.valve_bandwidth is not None:
-            real("valve_bandwidth", self.valve_bandwidth, 0.0)
+            bandwidth = real("valve_bandwidth", self.valve_bandwidth, 0.0)
+            if bandwidth > MAX_VALVE_BANDWIDTH:
+                raise ParameterError(
+                    f"valve_bandwidth = {bandwidth!r} Hz is above {MAX_VALVE_BANDWIDTH:g} Hz "
+                    "(sim.scenario.MAX_VALVE_BANDWIDTH): no valve is that fast; an instant "
+                    "spool is valve=False"
+                )
         if self.valve_damping is not None:
             real("valve_damping", self.valve_damping, 0.0)
         if not self.valve and (self.valve_bandwidth, self.valve_damping) != (None, None):
@@ -205,11 +242,19 @@ class Scenario:
         if self.interval_integrator not in INTERVAL_INTEGRATORS:
             raise ParameterError(f"interval_integrator = {self.interval_integrator!r}; known: "
                                  f"{list(INTERVAL_INTEGRATORS)}")  # fmt: skip
-        real("fixed_step", self.fixed_step, 0.0)
+        step = real("fixed_step", self.fixed_step, 0.0)
         if self.interval_integrator == "ros2" and self.control_rate is None:
             raise ParameterError(
                 "interval_integrator = 'ros2' integrates a sampled loop: set control_rate"
             )
+        if self.interval_integrator == "ros2":
+            # one step a sample at least (a step longer than the sample is cut to it)
+            steps = self.t_end * max(1.0 / step, float(self.control_rate or 0.0))
+            if steps > MAX_STEPS:
+                raise ParameterError(
+                    f"fixed_step = {step!r} s makes more than {MAX_STEPS:.0e} ROS2 steps in "
+                    f"t_end = {self.t_end!r} s (sim.scenario.MAX_STEPS)"
+                )
 
     def _check_velocity(self) -> None:
         if self.velocity not in VELOCITY_METHODS:

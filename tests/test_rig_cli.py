@@ -1,0 +1,79 @@
+"""The command line on a rig file and at its edges: absurd but finite values refused by
+their flag, the stroke checked against the rig's, every parameter in force recorded, what
+``--rig`` does with ``--scenario``, ``sweep --rig`` and ``analyze``'s gains and fixed point."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from nhm_sym import cli, sim
+from nhm_sym.errors import ParameterError
+from nhm_sym.reporting.simulate import reference_order, reference_overflow
+from nhm_sym.signals import SineSignal, StepSignal
+from nhm_sym.sim.scenario import MAX_STEPS, MAX_VALVE_BANDWIDTH, SCENARIOS
+
+
+def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    code = cli.main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+# --- absurd but finite values: refused by their flag, before the run ----------------------
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["--sample-rate", "1e300"], "--sample-rate = 1e+300 Hz gives more than 1e+07 samples"),
+        (["--t-end", "1e300"], "--t-end = 1e+300 s at output_step = 0.001 s is more than"),
+        (["--scenario", "rig", "--design", "ours_rig_reduced", "--interval", "ros2",
+          "--fixed-step", "1e-300"], "--fixed-step = 1e-300 s makes more than 1e+07 ROS2"),
+        (["--design", "ours_rig_reduced", "--valve-bandwidth", "1e300"],
+         "--valve-bandwidth = 1e+300 Hz is above 1e+06 Hz"),
+        (["--scenario", "rig", "--design", "ours_rig_reduced", "--delay-samples", "10000"],
+         "--delay-samples = 10000 is more than the run's 3000 samples"),
+        (["--rate", "1e300"], "--rate 1e+300: the reference's derivative of order 2 overflows"),
+        (["--reference", "sine", "--frequency", "1e300"],
+         "--frequency 1e+300: the reference's derivative of order 2 overflows"),
+    ],
+)  # fmt: skip
+def test_an_absurd_finite_value_is_refused_naming_its_flag_and_value(
+    capsys: pytest.CaptureFixture[str], argv: list[str], words: str
+) -> None:
+    code, out, err = _run(capsys, "simulate", *argv)
+    assert code == 2, (out, err)
+    assert words in err
+    assert "Traceback" not in err
+
+
+def test_the_step_bound_is_the_count_of_samples_and_points() -> None:
+    """Just inside the bound a scenario is made; one sample or point more is refused."""
+    t_end = 2.0
+    inside = dataclasses.replace(SCENARIOS["rig"], t_end=t_end, control_rate=MAX_STEPS / t_end)
+    assert inside.control_rate is not None and inside.control_rate * inside.t_end == MAX_STEPS
+    with pytest.raises(ParameterError, match="control_rate = .* more than"):
+        dataclasses.replace(inside, control_rate=(MAX_STEPS + 1) / t_end)
+    sim.Scenario(t_end=t_end, output_step=t_end / MAX_STEPS)
+    with pytest.raises(ParameterError, match="output points"):
+        sim.Scenario(t_end=t_end, output_step=t_end / (MAX_STEPS + 1))
+    dataclasses.replace(SCENARIOS["rig"], valve_bandwidth=MAX_VALVE_BANDWIDTH)
+    with pytest.raises(ParameterError, match="valve_bandwidth"):
+        dataclasses.replace(SCENARIOS["rig"], valve_bandwidth=MAX_VALVE_BANDWIDTH * 1.01)
+
+
+def test_the_reference_bound_is_where_a_derivative_the_law_reads_leaves_the_doubles() -> None:
+    """The step's k-th derivative scales as rate^k: 1e102^3 is a double, 1e103^3 is not;
+    the open loop reads the value only, the rig design the derivatives up to its port's."""
+    order = reference_order("paper_reduced")
+    assert order == 3
+    assert reference_order(None) == 0
+    assert reference_overflow(StepSignal(amplitude=0.01, rate=1e102), 3.0, order) is None
+    assert reference_overflow(StepSignal(amplitude=0.01, rate=1e103), 3.0, order) == 3
+    assert reference_overflow(StepSignal(amplitude=0.01, rate=1e103), 3.0, 2) is None
+    # a sine's k-th derivative scales as (2 pi f)^k
+    assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e160), 3.0, 2) == 2
+    assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e110), 3.0, 3) == 3
+    assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e100), 3.0, 3) is None
