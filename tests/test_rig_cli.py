@@ -5,12 +5,15 @@ their flag, the stroke checked against the rig's, every parameter in force recor
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 
 import pytest
 
 from nhm_sym import cli, sim
 from nhm_sym.errors import ParameterError
-from nhm_sym.reporting.simulate import reference_order, reference_overflow
+from nhm_sym.params import Parameters
+from nhm_sym.reporting.simulate import reference_order, reference_overflow, simulate_report
+from nhm_sym.rig import load_rig
 from nhm_sym.signals import SineSignal, StepSignal
 from nhm_sym.sim.scenario import MAX_STEPS, MAX_VALVE_BANDWIDTH, SCENARIOS
 
@@ -77,3 +80,36 @@ def test_the_reference_bound_is_where_a_derivative_the_law_reads_leaves_the_doub
     assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e160), 3.0, 2) == 2
     assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e110), 3.0, 3) == 3
     assert reference_overflow(SineSignal(amplitude=0.005, frequency=1e100), 3.0, 3) is None
+
+
+# --- the stroke a reference is checked against is the rig's -----------------------------
+
+COMPACT = Path(__file__).resolve().parents[1] / "examples" / "compact_rig.toml"
+
+
+def test_a_reference_inside_table_ii_but_outside_the_rig_s_stroke_is_refused(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The compact rig's pistons have 80 mm half strokes, Table II's 100 mm: a 90 mm step
+    fits the paper's rig and not this one."""
+    rig = load_rig(COMPACT)
+    assert rig.params.y01 == rig.params.y02 == 0.08 < Parameters().y01
+    code, _, err = _run(capsys, "simulate", "--rig", str(COMPACT), "--design",
+                        "ours_rig_reduced", "--amplitude", "0.09")  # fmt: skip
+    assert code == 2
+    assert "--amplitude 0.09: the reference reaches 0.09 m" in err
+    assert f"the rig file {COMPACT}'s stroke ([strokes] y01_m, y02_m) +-0.08 m" in err
+    with pytest.raises(ParameterError, match=r"outside the stroke \+-0.08 m .*compact_rig"):
+        simulate_report("reduced_lugre", "ours_rig_reduced", StepSignal(amplitude=0.09),
+                        SCENARIOS["rig"], rig=rig)  # fmt: skip
+    # a --param stroke is the run's stroke too
+    code, _, err = _run(capsys, "simulate", "--param", "y01=0.05", "--design",
+                        "ours_rig_reduced", "--amplitude", "0.06")  # fmt: skip
+    assert code == 2 and "outside the stroke +-0.05 m" in err
+
+
+def test_a_reference_inside_the_rig_s_stroke_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, err = _run(capsys, "simulate", "--rig", str(COMPACT), "--design",
+                          "ours_rig_reduced", "--amplitude", "0.07", "--t-end", "0.05")  # fmt: skip
+    assert code == 0, err
+    assert "ours_rig_reduced: plant" in out

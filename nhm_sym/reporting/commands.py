@@ -308,15 +308,16 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     reference = simulate.build_reference(
         args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
     )
+    rig, params = _rig_options(args)
     _refuse_overflowing(reference, float(args.t_end), args)
-    _refuse_outside_stroke(reference, float(args.t_end), args)
+    _refuse_outside_stroke(reference, float(args.t_end), args, rig, params)
     if args.check_targets and args.reference != "step":
         raise _usage(f"--check-targets judges a step (the targets'), not --reference "
                      f"{args.reference}")  # fmt: skip
     if args.rig is not None:
         preset = "rig"  # the header compares the rig file's loop with the rig preset
     with _named_by_flag(args):
-        report = _simulate(args, reference, scenario, preset)
+        report = _simulate(args, reference, scenario, preset, rig, params)
     print(report.text)
     for path in report.written:
         print(f"wrote {path}")
@@ -372,8 +373,8 @@ def _rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
         raise _usage(str(exc)) from None
 
 
-def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str) -> Any:
-    rig, params = _rig_options(args)
+def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str,
+              rig: Any, params: Any) -> Any:  # fmt: skip
     return load("simulate")(
         rig=rig,
         params=params,
@@ -443,21 +444,24 @@ def _refuse_overflowing(reference: Any, t_end: float, args: argparse.Namespace) 
         )
 
 
-def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespace) -> None:
+def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespace,
+                           rig: Any = None, params: Any = None) -> None:  # fmt: skip
     """A reference that leaves the stroke (less the end-stop clearance) is refused before
-    the run, naming the reference flags given and their values."""
-    sim = importlib.import_module("nhm_sym.sim")
-    params = importlib.import_module("nhm_sym.params").Parameters()
-    limit = min(params.y01, params.y02) - sim.END_STOP_CLEARANCE
-    peak = importlib.import_module("nhm_sym.reporting.simulate").reference_peak(reference, t_end)
-    if peak > limit:
+    the run, naming the reference flags given and their values; the stroke is the rig
+    file's (``rig``), the ``--param`` values' (``params``) or Table II's."""
+    simulate = importlib.import_module("nhm_sym.reporting.simulate")
+    if rig is not None:
+        params = rig.params
+    elif params is None:
+        params = importlib.import_module("nhm_sym.params").Parameters()
+    refusal = simulate.stroke_refusal(reference, t_end, params)
+    if refusal is not None:
         given = [f"--{k} {getattr(args, k):g}" for k in ("amplitude", "initial", "offset")
                  if getattr(args, k) is not None]  # fmt: skip
-        raise _usage(
-            f"{' '.join(given) or '--reference ' + args.reference}: the reference reaches "
-            f"{peak:g} m, outside the stroke +-{min(params.y01, params.y02):g} m (the run "
-            f"stops {sim.END_STOP_CLEARANCE * 1e3:g} mm before an end stop, at +-{limit:g} m)"
-        )
+        if rig is not None:
+            where = f"the rig file {args.rig}'s stroke ([strokes] y01_m, y02_m)"
+            refusal = refusal.replace("the stroke", where, 1)
+        raise _usage(f"{' '.join(given) or '--reference ' + args.reference}: {refusal}")
 
 
 def cmd_sil(args: argparse.Namespace) -> int:

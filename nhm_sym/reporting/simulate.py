@@ -19,7 +19,14 @@ from ..manifest import designs, function_info
 from ..params import Parameters
 from ..rig import Rig
 from ..signals import RampHoldSignal, ReferenceSignal, SineSignal, StepSignal
-from ..sim import PAPER_STEP, SCENARIOS, Scenario, SimulationResult, simulate
+from ..sim import (
+    END_STOP_CLEARANCE,
+    PAPER_STEP,
+    SCENARIOS,
+    Scenario,
+    SimulationResult,
+    simulate,
+)
 
 __all__ = [
     "REFERENCE_OPTIONS",
@@ -35,6 +42,7 @@ __all__ = [
     "reference_overflow",
     "rig_line",
     "simulate_report",
+    "stroke_refusal",
     "targets_line",
     "tracking_line",
 ]
@@ -277,6 +285,21 @@ def reference_overflow(reference: ReferenceSignal, t_end: float, order: int) -> 
     return None
 
 
+def stroke_refusal(reference: ReferenceSignal, t_end: float, params: Parameters) -> str | None:
+    """Why ``reference`` cannot run on a rig of ``params`` (its strokes ``y01``, ``y02``):
+    it reaches past the stroke less the end-stop clearance over ``[0, t_end]``; None if it
+    stays inside."""
+    stroke = min(params.y01, params.y02)
+    limit = stroke - END_STOP_CLEARANCE
+    peak = reference_peak(reference, t_end)
+    if peak <= limit:
+        return None
+    return (
+        f"the reference reaches {peak:g} m, outside the stroke +-{stroke:g} m (the run "
+        f"stops {END_STOP_CLEARANCE * 1e3:g} mm before an end stop, at +-{limit:g} m)"
+    )
+
+
 REFERENCE_OPTIONS: dict[str, tuple[str, ...]] = {
     "step": ("amplitude", "rate", "delay", "initial"),
     "ramp": ("amplitude", "duration", "rate", "delay", "initial"),
@@ -350,8 +373,15 @@ def simulate_report(
     JSON record per run, each path in :attr:`Report.written` (three cases: ``<stem>_1.csv``...).
     ``preset``: the preset ``scenario`` was made from, whose settings the header compares.
     ``rig`` (a rig file's :class:`~nhm_sym.rig.Rig`) or ``params``: one run on that rig,
-    or with those physical parameters for the plant and the law together.
+    or with those physical parameters for the plant and the law together. A reference that
+    leaves the run's stroke (the rig's, ``params``' or Table II's) is refused
+    (:func:`stroke_refusal`), a ParameterError, before anything runs.
     """
+    run_params = rig.params if isinstance(rig, Rig) else params or Parameters()
+    refusal = stroke_refusal(reference, scenario.t_end, run_params)
+    if refusal is not None:
+        whose = f" (the rig file {rig.source}'s strokes)" if isinstance(rig, Rig) else ""
+        raise ParameterError(f"reference {reference!r}: {refusal}{whose}")
     paper = leakage is None and friction is None and rig is None and params is None
     paper = paper and plant == "reduced_lugre" and design == "paper_reduced"
     if paper and not adaptive:
