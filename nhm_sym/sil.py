@@ -201,6 +201,8 @@ def run_sil(
         # limited_gains at this rig's limits), so the prepared run's record is its
         "gains": prepared.meta["gains"],
         "gains_in_force": prepared.meta["gains_in_force"],
+        "params_in_force": prepared.meta["params_in_force"],
+        "plant_params_in_force": prepared.meta["plant_params_in_force"],
     }
     stats = SolverStats(len(loop.t), 0, 0, time.perf_counter() - started)
     result = loop.result(pinfo, cinfo, reason, stop, stats, meta, failed)

@@ -5,7 +5,9 @@ their flag, the stroke checked against the rig's, every parameter in force recor
 from __future__ import annotations
 
 import dataclasses
+import json
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -113,3 +115,44 @@ def test_a_reference_inside_the_rig_s_stroke_runs(capsys: pytest.CaptureFixture[
                           "ours_rig_reduced", "--amplitude", "0.07", "--t-end", "0.05")  # fmt: skip
     assert code == 0, err
     assert "ours_rig_reduced: plant" in out
+
+
+# --- every parameter in force in the run's JSON -------------------------------------------
+
+
+def _meta(csv: Path) -> dict[str, Any]:
+    meta: dict[str, Any] = json.loads(csv.with_suffix(".json").read_text())["meta"]
+    return meta
+
+
+def _every_parameter(params: Parameters) -> dict[str, Any]:
+    """The record expected, written out from the dataclass independently of the package's."""
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(Parameters):
+        v = getattr(params, f.name)
+        out[f.name] = list(v) if isinstance(v, tuple) else v
+    return out
+
+
+@pytest.mark.parametrize("with_rig", [False, True])
+def test_a_run_s_json_records_every_parameter_in_force_with_or_without_a_rig_file(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str], with_rig: bool
+) -> None:
+    """``--param`` alone, and over a rig file: the law's and the plant's parameters, every
+    one of them (not only those off Table II), and the gains in force as before."""
+    csv = tmp_path / "run.csv"
+    rig_args = ["--rig", str(COMPACT)] if with_rig else []
+    code, _, err = _run(capsys, "simulate", *rig_args, "--param", "ps=1.1e7", "--design",
+                        "ours_rig_reduced", "--scenario", "rig", "--t-end", "0.05",
+                        "--leakage", "0.2", "--csv", str(csv))  # fmt: skip
+    assert code == 0, err
+    meta = _meta(csv)
+    base = load_rig(COMPACT).params if with_rig else Parameters()
+    # the rig scenario's valve is in force (the rig file's own, or the preset's 80 Hz, 0.7)
+    valve = (base.f_v, base.zeta_v) if with_rig else (80.0, 0.7)
+    law = dataclasses.replace(base, ps=1.1e7, f_v=valve[0], zeta_v=valve[1])
+    assert len(meta["params_in_force"]) == len(dataclasses.fields(Parameters))
+    assert meta["params_in_force"] == _every_parameter(law)
+    assert meta["plant_params_in_force"] == _every_parameter(law.perturbed(leakage=0.2))
+    assert meta["plant_params_in_force"]["c1"] == pytest.approx(1.2 * law.c1, rel=1e-15)
+    assert set(meta["gains_in_force"]) >= {"L1", "gQ1", "Tm", "Tv", "Tv2"}

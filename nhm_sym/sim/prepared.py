@@ -37,7 +37,15 @@ from .gain_rules import ruled_gains
 from .scenario import SCENARIOS, Scenario
 from .start import check_compatible, initial, integration_mask
 
-__all__ = ["PAPER_STEP", "PreparedRun", "changed_params", "gains_in_force", "prepare", "versions"]
+__all__ = [
+    "PAPER_STEP",
+    "PreparedRun",
+    "changed_params",
+    "gains_in_force",
+    "params_in_force",
+    "prepare",
+    "versions",
+]
 
 PAPER_STEP = StepSignal(amplitude=0.01)
 """The paper's reference: a 10 mm step (section IV), through (a/(s+a))^4 with a = 20 rad/s."""
@@ -190,7 +198,9 @@ def prepare(
         "backend": "casadi", "rtol": scenario.rtol,
         "jacobian": scenario.jacobian, "output_step": scenario.output_step,
         "spool_limit": scenario.spool_limit, "frozen": list(frozen), "label": label,
-        "params": changed_params(nominal), "gains": _changed_gains(cinfo, vinfo, gains),
+        "params": changed_params(nominal), "params_in_force": params_in_force(nominal),
+        "plant_params_in_force": params_in_force(actual),
+        "gains": _changed_gains(cinfo, vinfo, gains),
         "gains_in_force": gains_in_force(((vinfo, pv), (cinfo, pc))),
         "x0": [float(v) for v in x_init], "dhat0": [float(v) for v in d_init],
         "spool": None if spool is None else [float(v) for v in spool],
@@ -265,6 +275,17 @@ def changed_params(params: Parameters) -> dict[str, Any]:
         value = getattr(params, f.name)
         if value != getattr(default, f.name):
             out[f.name] = list(value) if isinstance(value, tuple) else value
+    return out
+
+
+def params_in_force(params: Parameters) -> dict[str, Any]:
+    """Every physical parameter of ``params`` by name, SI: each scalar, and each interval
+    of Assumption 1 as ``[lower, upper]`` (what a run's JSON records of the law's and the
+    plant's parameters, whether Table II's, a ``--param``'s or a rig file's)."""
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(Parameters):
+        value = getattr(params, f.name)
+        out[f.name] = [float(v) for v in value] if isinstance(value, tuple) else float(value)
     return out
 
 
