@@ -321,14 +321,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--t-end", type=scenario_args.positive, default=3.0,
                    help="s, length of each run")  # fmt: skip
     p.add_argument("--scenario", choices=("ideal", "rig"), default="ideal",
+                   action=scenario_args.ScenarioChoice,
                    help="ideal: the continuous loop; rig: the sampled rig preset (compiled), "
-                        "the valve bandwidth and the noise seed drawn too")  # fmt: skip
+                        "the valve bandwidth and the noise seed drawn too; with --rig FILE "
+                        "the rig file's sampled rig (ideal is refused with it)")  # fmt: skip
     p.add_argument("--interval", choices=("ros2", "cvodes"), default="ros2",
                    help="rig: the plant between samples by fixed-step ROS2 (default, fast) "
                         "or CVODES")  # fmt: skip
-    p.add_argument("--integrator", choices=("bdf2", "cvodes"), default="bdf2",
+    p.add_argument("--integrator", choices=("bdf2", "cvodes"), default=None,
                    help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
-                        "(default, fast) or CVODES")  # fmt: skip
+                        "(default, fast) or CVODES; refused with a rig campaign")  # fmt: skip
     p.add_argument("--no-figures", action="store_true", help="only the table")
     scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_campaign)

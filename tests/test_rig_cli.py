@@ -14,6 +14,7 @@ import pytest
 from nhm_sym import cli, sim
 from nhm_sym.errors import ParameterError
 from nhm_sym.params import Parameters
+from nhm_sym.reporting import commands
 from nhm_sym.reporting.simulate import reference_order, reference_overflow, simulate_report
 from nhm_sym.rig import load_rig
 from nhm_sym.signals import SineSignal, StepSignal
@@ -156,3 +157,51 @@ def test_a_run_s_json_records_every_parameter_in_force_with_or_without_a_rig_fil
     assert meta["plant_params_in_force"] == _every_parameter(law.perturbed(leakage=0.2))
     assert meta["plant_params_in_force"]["c1"] == pytest.approx(1.2 * law.c1, rel=1e-15)
     assert set(meta["gains_in_force"]) >= {"L1", "gQ1", "Tm", "Tv", "Tv2"}
+
+
+# --- --rig and --scenario: a rig file is a sampled rig ------------------------------------
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["campaign", "--scenario", "ideal"],
+        ["simulate", "--scenario", "ideal", "--design", "ours_rig_reduced"],
+        ["targets", "--scenario", "ideal"],
+    ],
+)
+def test_every_command_refuses_scenario_ideal_with_a_rig_file_naming_both(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, argv: list[str]
+) -> None:
+    monkeypatch.setattr(commands, "load", lambda name: pytest.fail(f"{name} ran"))
+    code, _, err = _run(capsys, *argv, "--rig", str(COMPACT))
+    assert code == 2
+    assert f"--scenario ideal and --rig {COMPACT}: a rig file describes a sampled rig" in err
+
+
+@pytest.mark.parametrize("scenario", [[], ["--scenario", "rig"]])
+def test_a_campaign_on_a_rig_file_runs_its_sampled_rig(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, scenario: list[str]
+) -> None:
+    """Left out or ``rig``, the scenario is the rig file's loop; ``--integrator`` (the ideal
+    loop's) is refused with it, as it would be ignored."""
+    seen: list[dict[str, Any]] = []
+
+    def fake(**kwargs: Any) -> str:
+        seen.append(kwargs)
+        return ""
+
+    monkeypatch.setattr(commands, "load", lambda name: fake)
+    assert _run(capsys, "campaign", "--rig", str(COMPACT), *scenario)[0] == 0
+    assert seen[0]["scenario"] == "rig" and seen[0]["rig"].name == "compact"
+    code, _, err = _run(capsys, "campaign", "--rig", str(COMPACT), "--integrator", "cvodes")
+    assert code == 2 and "--integrator cvodes: the ideal loop's integrator" in err
+    assert _run(capsys, "campaign")[0] == 0  # without a rig file: ideal, as before
+    assert seen[-1]["scenario"] == "ideal" and seen[-1]["rig"] is None
+
+
+def test_software_in_the_loop_refuses_a_rig_file(capsys: pytest.CaptureFixture[str]) -> None:
+    """``--sil`` compiles the packaged C of the paper's rig: a rig file would be ignored."""
+    for extra in (["--rig", str(COMPACT)], ["--param", "ps=1e7"]):
+        code, _, err = _run(capsys, "simulate", "--design", "ours_rig_reduced", "--sil", *extra)
+        assert code == 2 and "--sil and --rig/--param" in err

@@ -296,6 +296,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
         printed to stderr with its cause, time and state).
     """
     _refuse_ignored(args)
+    if args.sil is not None and (args.rig is not None or args.param):
+        raise _usage("--sil and --rig/--param: the software-in-the-loop run compiles the "
+                     "packaged C (the paper's rig); a rig file's C is its bundle, nhm-sym "
+                     "generate --rig FILE")  # fmt: skip
     if args.sil is not None:
         return cmd_sil(args)
     sim = importlib.import_module("nhm_sym.sim")
@@ -571,13 +575,17 @@ def cmd_campaign(args: argparse.Namespace) -> int:
     int
         Exit status.
     """
-    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario rig with it
+    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario ideal is refused
+    scenario = "rig" if rig is not None else args.scenario
+    if scenario == "rig" and args.integrator is not None:
+        raise _usage(f"--integrator {args.integrator}: the ideal loop's integrator; a rig "
+                     "campaign integrates the plant between samples by --interval")  # fmt: skip
+    integrator = {} if args.integrator is None else {"integrator": args.integrator}
     report = load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
-        t_end=float(args.t_end), figures=not args.no_figures,
-        scenario="rig" if rig is not None else args.scenario,
-        interval=args.interval, integrator=args.integrator, rig=rig,
+        t_end=float(args.t_end), figures=not args.no_figures, scenario=scenario,
+        interval=args.interval, rig=rig, **integrator,
     )  # fmt: skip
     print(report)
     return 0

@@ -15,6 +15,7 @@ __all__ = [
     "INTERVAL_NAMES",
     "RIG_SETS",
     "SAMPLED_ONLY",
+    "ScenarioChoice",
     "count",
     "positive",
     "SCENARIO_NAMES",
@@ -62,10 +63,21 @@ SAMPLED_ONLY: tuple[str, ...] = ("delay_samples", "seed", "velocity", "velocity_
 continuous preset without ``--sample-rate``."""
 
 
+class ScenarioChoice(argparse.Action):
+    """``--scenario NAME`` that also records it was given (``scenario_given``): with a rig
+    file, a scenario left at its default is the rig file's loop, one given other than
+    ``rig`` is refused (:func:`rig_options`) instead of silently laid under the file's."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:  # fmt: skip
+        setattr(namespace, self.dest, values)
+        namespace.scenario_given = True
+
+
 def add_scenario_arguments(parser: argparse.ArgumentParser, default: str = "ideal") -> None:
     """``--scenario`` (preset ``default`` unless given) and the rig overrides on ``parser``."""
     g = parser.add_argument_group("rig scenario")
-    g.add_argument("--scenario", choices=SCENARIO_NAMES, default=default,
+    g.add_argument("--scenario", choices=SCENARIO_NAMES, default=default, action=ScenarioChoice,
                    help="ideal: the paper's continuous loop; rig: 1 kHz, 1 sample delay, "
                         f"80 Hz valve, sensor noise (default: {default})")  # fmt: skip
     g.add_argument("--sample-rate", type=positive, default=None, metavar="HZ",
@@ -183,6 +195,13 @@ def rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
     ``--param`` values over Table II as a ``Parameters`` (None, None: neither given). A bad
     pair is a ``ValueError`` naming it; a bad file or parameter the package's error."""
     if args.rig is not None:
+        given = getattr(args, "scenario_given", False)
+        if given and args.scenario not in (None, "rig"):
+            raise ValueError(
+                f"--scenario {args.scenario} and --rig {args.rig}: a rig file describes a "
+                "sampled rig (its rate, delay, sensors and valve make the loop); drop "
+                f"--scenario {args.scenario}, or --rig"
+            )
         for dest, (flag, key) in RIG_SETS.items():
             if getattr(args, dest, None) not in (None, False):
                 raise ValueError(f"{flag}: the rig file {args.rig} sets it ({key}); change it "
