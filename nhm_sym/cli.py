@@ -279,15 +279,20 @@ def build_parser() -> argparse.ArgumentParser:
         "--scenario",
         choices=("ideal", "rig"),
         default="ideal",
+        action=scenario_args.ScenarioChoice,
         help="ideal: friction x leakage in the continuous loop; rig: also valve "
         "bandwidth 60-150 Hz and sample rate 1-5 kHz under the rig preset, "
-        "into rig_sweep.csv and rig_sweep.md (default: ideal)",
+        "into rig_sweep.csv and rig_sweep.md; with --rig FILE the file's rate, delay and "
+        "valve, and its [uncertainty] swept: friction (C1, C2) x leakage (c1, c2) over "
+        "their intervals, every other uncertain parameter one at a time at each end, "
+        "targets at its supply, into rig_sweep_<name>.csv, .md (default: ideal; with "
+        "--rig, rig)",
     )
     p.add_argument(
         "--t-end",
         type=float,
         default=None,
-        help="s, each rig run's length (--scenario rig only; default 3)",
+        help="s, each rig run's length (--scenario rig or --rig only; default 3)",
     )
     p.add_argument("--workers", type=int, default=None, help="processes (default: the cores)")
     p.add_argument(
@@ -298,6 +303,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="a design to sweep (repeatable; the names simulate takes; "
                         "default: ours_reduced and ours, with comparison figures and "
                         "targets)")  # fmt: skip
+    scenario_args.add_rig_arguments(p, params=False)
     p.set_defaults(handler=cmd_sweep)
 
     p = sub.add_parser(

@@ -6,18 +6,24 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import tomllib
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 from nhm_sym import cli, sim
 from nhm_sym.errors import ParameterError
+from nhm_sym.experiments.campaign import CampaignSpec, Point, run_chunk
+from nhm_sym.experiments.rig_sweep import rig_file_points
+from nhm_sym.manifest import param_vector
 from nhm_sym.params import Parameters
 from nhm_sym.reporting import commands
 from nhm_sym.reporting.simulate import reference_order, reference_overflow, simulate_report
 from nhm_sym.rig import load_rig
 from nhm_sym.signals import SineSignal, StepSignal
+from nhm_sym.sim import backends as sim_backends
 from nhm_sym.sim.scenario import MAX_STEPS, MAX_VALVE_BANDWIDTH, SCENARIOS
 
 
@@ -168,6 +174,7 @@ def test_a_run_s_json_records_every_parameter_in_force_with_or_without_a_rig_fil
         ["campaign", "--scenario", "ideal"],
         ["simulate", "--scenario", "ideal", "--design", "ours_rig_reduced"],
         ["targets", "--scenario", "ideal"],
+        ["sweep", "--scenario", "ideal"],
     ],
 )
 def test_every_command_refuses_scenario_ideal_with_a_rig_file_naming_both(
@@ -205,3 +212,107 @@ def test_software_in_the_loop_refuses_a_rig_file(capsys: pytest.CaptureFixture[s
     for extra in (["--rig", str(COMPACT)], ["--param", "ps=1e7"]):
         code, _, err = _run(capsys, "simulate", "--design", "ours_rig_reduced", "--sil", *extra)
         assert code == 2 and "--sil and --rig/--param" in err
+
+
+# --- sweep --rig: the file's [uncertainty] swept on the file's loop -----------------------
+
+FILE_KEYS = {"C1_N": "C1", "C2_N": "C2", "c1_m3_per_s_Pa": "c1", "c2_m3_per_s_Pa": "c2",
+             "beta_Pa": "beta", "D1_N_s_per_m": "D1", "D2_N_s_per_m": "D2",
+             "bandwidth_Hz": "f_v", "damping": "zeta_v"}  # fmt: skip
+"""The compact rig file's uncertain physical keys and the parameter each sets (its sensor
+offsets are no plant parameter, so no axis)."""
+COVERAGE = 2.0
+"""Standard deviations each side of a value that make its interval (the rig file's
+documented rule for a ``{ std = ... }``)."""
+
+
+def _file_intervals() -> dict[str, tuple[float, float]]:
+    """Each uncertain parameter's interval, read off the TOML here, not by the package."""
+    doc = tomllib.loads(COMPACT.read_text())
+    values = {**doc["parameters"], **{"bandwidth_Hz": doc["valve"]["bandwidth_Hz"],
+                                      "damping": doc["valve"]["damping"]}}  # fmt: skip
+    out = {}
+    for key, name in FILE_KEYS.items():
+        spec = doc["uncertainty"][key]
+        if "range" in spec:
+            out[name] = (float(spec["range"][0]), float(spec["range"][1]))
+        else:
+            v, sd = float(values[key]), float(spec["std"])
+            out[name] = (max(v - COVERAGE * sd, 0.0), v + COVERAGE * sd)
+    return out
+
+
+def test_a_rig_file_sweep_runs_the_file_s_plant_off_by_the_point_and_the_file_s_law(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Every run of ``sweep --rig``: the plant's parameter vector is the file's with the
+    point's values, element by element; the law's is the file's; the loop is the file's
+    rate, delay and valve. The points: friction x leakage at the intervals' ends, then every
+    other uncertain parameter alone at each end."""
+    rig = load_rig(COMPACT)
+    iv = _file_intervals()
+    points = rig_file_points(rig, 2)
+    ends = [{n: iv[n][i] for n in names} for names in (("C1", "C2"), ("c1", "c2"))
+            for i in (0, 1)]  # fmt: skip
+    grid = [{**f, **lk} for f in ends[:2] for lk in ends[2:]]
+    alone = [{n: iv[n][i]} for n in ("beta", "D1", "D2", "f_v", "zeta_v") for i in (0, 1)]
+    assert [x for _, x in points] == grid + alone
+    prepared: list[sim.PreparedRun] = []
+
+    class CapturedError(Exception):
+        pass
+
+    def capture(p: sim.PreparedRun, **_: Any) -> None:
+        prepared.append(p)
+        raise CapturedError  # nothing integrated: the run is what was prepared
+
+    monkeypatch.setattr(sim_backends, "run", capture)
+    spec = CampaignSpec("rig_file_grid", 0.5, rig=rig)
+    pts = [Point(i, "ours_rig_reduced", tuple(x.items())) for i, (_, x) in enumerate(points)]
+    rows = run_chunk(spec, pts)
+    assert [r["error"] for r in rows] == ["CapturedError: "] * len(points)
+    law = rig.params  # the file's, its valve included
+    for p, (_, x) in zip(prepared, points, strict=True):
+        changes: dict[str, Any] = dict(x)
+        plant = dataclasses.replace(rig.params, **changes)
+        assert p.actual == plant
+        np.testing.assert_array_equal(p.pp, param_vector(p.pinfo, plant))
+        assert p.nominal == law
+        physical = Parameters.units()
+        assert p.cinfo is not None
+        for name, v in zip(p.cinfo.params.elements, p.pc, strict=True):
+            if name in physical and name in {f.name for f in dataclasses.fields(Parameters)}:
+                assert v == law.value(name), name
+        sc = p.scenario
+        assert (sc.control_rate, sc.delay_samples) == (rig.rate_Hz, rig.delay_samples)
+        assert (sc.valve_bandwidth, sc.valve_damping) == (30.0, 0.8)
+        assert sc.spool_limit == 8.0e-4 and sc.t_end == 0.5
+
+
+def test_sweep_takes_a_rig_file(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch, tmp_path: Path
+) -> None:
+    """The CLI hands the rig file to the sweep as the rig scenario; the sweep's report and
+    files say what was swept, at the file's loop and supply."""
+    seen: list[dict[str, Any]] = []
+
+    def fake(**kwargs: Any) -> str:
+        seen.append(kwargs)
+        return ""
+
+    monkeypatch.setattr(commands, "load", lambda name: fake)
+    assert _run(capsys, "sweep", "--rig", str(COMPACT), "--t-end", "2")[0] == 0
+    assert seen[0]["scenario"] == "rig" and seen[0]["rig"].name == "compact"
+    assert seen[0]["t_end"] == 2.0
+    monkeypatch.undo()
+    code, out, err = _run(capsys, "sweep", "--rig", str(COMPACT), "--points", "2", "--design",
+                          "ours_rig_reduced", "--t-end", "0.3", "--workers", "1", "--out",
+                          str(tmp_path))  # fmt: skip
+    assert code == 0, err
+    assert "14 runs, friction (C1, C2) x leakage (c1, c2) over its [uncertainty]" in out
+    assert "beta, D1, D2, f_v, zeta_v one at a time at each end" in out
+    assert "at its 1000 Hz, 1 sample(s) of delay, 30 Hz valve" in out
+    assert "step targets at its supply 120 bar" in out
+    rows = (tmp_path / "rig_sweep_compact.csv").read_text().splitlines()
+    assert len(rows) == 1 + 14
+    assert rows[0].startswith("design,point,C1,C2,c1,c2,beta,D1,D2,f_v,zeta_v,final_error")

@@ -19,9 +19,11 @@ parameters), ``rig`` (the compiled sampled loop, backend ``sampled-compiled``, u
 ``rig`` preset with
 the drawn plant parameters, valve bandwidth and noise seed); the rows of both add
 :data:`RIG_METRICS` to the step metrics. ``sweep`` (the sweep's relative friction and
-leakage deviations through :func:`~nhm_sym.experiments.runs.run_step`) and ``rig_grid``
+leakage deviations through :func:`~nhm_sym.experiments.runs.run_step`), ``rig_grid``
 (the rig grid of :mod:`~nhm_sym.experiments.rig_sweep`: friction, leakage, valve bandwidth
-and sample rate under the spec's scenario, measured by the rig targets' metrics).
+and sample rate under the spec's scenario, measured by the rig targets' metrics) and
+``rig_file_grid`` (the grid of a rig file, ``sweep --rig``: the plant's parameters the
+point sets over the file's, on the file's loop, measured alike).
 """
 
 from __future__ import annotations
@@ -73,6 +75,7 @@ __all__ = [
     "metric_columns",
     "run_chunk",
     "target_checks",
+    "rig_file_scenario",
     "run_points",
     "scenario_of",
 ]
@@ -198,18 +201,39 @@ def _run_rig_grid(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None
     return asdict(point_metrics(r, output_of(point.design))), r.stop_reason
 
 
+def rig_file_scenario(spec: CampaignSpec) -> sim.Scenario:
+    """The loop of a ``rig_file_grid`` run before its rig file is laid over it: the spec's
+    base scenario (default the ``rig`` preset; the file sets the rate, delay, sensors and
+    valve) for the spec's length, quiet, the spool limited to the file's stroke."""
+    assert spec.rig is not None
+    base = spec.scenario or SCENARIOS["rig"]
+    return replace(base, t_end=spec.t_end, spool_limit=spec.rig.params.xv_max, progress=False)
+
+
+def _run_rig_file_grid(point: Point, spec: CampaignSpec) -> tuple[Metrics, str | None]:
+    if spec.rig is None:
+        raise ParameterError("campaign: runner 'rig_file_grid' needs the spec's rig file")
+    # the plant: the file's parameters with the point's; the law keeps the file's
+    actual = plant_parameters(dict(point.inputs), spec.rig.params)
+    plant = sim.designs()[point.design].plants[0]
+    r = sim.simulate(plant, point.design, STEP, rig_file_scenario(spec), actual=actual,
+                     backend="compiled", rig=spec.rig)  # fmt: skip
+    return asdict(point_metrics(r, output_of(point.design), actual)), r.stop_reason
+
+
 RUNNERS: dict[str, Callable[[Point, CampaignSpec], tuple[Metrics, str | None]]] = {
     "ideal": _run_ideal,
     "rig": _run_rig,
     "sweep": _run_sweep,
     "rig_grid": _run_rig_grid,
+    "rig_file_grid": _run_rig_file_grid,
 }
 """Run function by name: a point and the spec to the metric columns and the stop reason."""
 
 
 def metric_columns(runner: str) -> tuple[str, ...]:
     """The metric columns of a campaign run by ``runner``."""
-    if runner == "rig_grid":
+    if runner in ("rig_grid", "rig_file_grid"):
         return tuple(f.name for f in fields(RigPointMetrics))
     return METRICS + RIG_METRICS if runner in CAMPAIGN_SCENARIOS else METRICS
 

@@ -13,11 +13,22 @@ targets' case. The grid runs on the campaign engine (runner ``rig_grid``).
 
 The report: per design, the worst case of each metric with the point it happened at,
 and the fraction of points meeting each target and all of them; CSV and markdown.
+
+On a rig file (``nhm-sym sweep --rig FILE``, :func:`rig_file_sweep`) the sample rate, the
+delay and the valve are the file's, so they are not axes. What the file does not know is
+its ``[uncertainty]``, and that is what is swept, over the intervals a campaign on the file
+draws from (:func:`~.distributions.rig_distributions`): a grid of friction (``C1``,
+``C2`` together, each the same fraction along its interval) by leakage (``c1``, ``c2``
+alike), :data:`RIG_DEFAULT_POINTS` points per axis, and every other uncertain physical
+parameter one at a time at each end of its interval, the rest at the file's values
+(:func:`rig_file_points`). A point sets the plant's parameters; the law keeps the file's
+(Assumption 1), the targets are judged at the run's supply.
 """
 
 from __future__ import annotations
 
 import csv
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
@@ -28,8 +39,11 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError, SimulationError
 from ..params import Parameters
+from ..rig import Rig
+from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
-from .campaign import CampaignSpec, Point, run_points
+from .campaign import CampaignSpec, Point, rig_file_scenario, run_points
+from .distributions import rig_distributions
 from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
@@ -38,16 +52,22 @@ __all__ = [
     "AXES",
     "CONTROL_RATES",
     "RIG_DEFAULT_POINTS",
+    "RIG_FILE_GRID",
+    "RigFilePoint",
     "RigGridPoint",
     "VALVE_BANDWIDTHS",
     "WORST",
     "pass_fractions",
     "read_rig_csv",
+    "rig_file_markdown",
+    "rig_file_points",
+    "rig_file_sweep",
     "rig_grid",
     "rig_sweep",
     "rig_sweep_markdown",
     "worst_cases",
     "write_rig_csv",
+    "write_rig_file_csv",
 ]
 
 VALVE_BANDWIDTHS = (60.0, 150.0)
@@ -236,4 +256,136 @@ def rig_sweep_markdown(results: Sequence[RigGridPoint], designs: Sequence[str]) 
         n = sum(r.design == d for r in results)
         cells = [f"{v:.0%}" for v in pass_fractions(results, d).values()]
         lines.append(f"| {d} | {n} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+RIG_FILE_GRID: tuple[tuple[str, tuple[str, ...]], ...] = (
+    ("friction", ("C1", "C2")),
+    ("leakage", ("c1", "c2")),
+)
+"""The two axes of a rig file's grid and the parameters each moves together; an axis the
+file is certain of (no ``[uncertainty]`` of its parameters) is its value alone."""
+
+
+@dataclass(frozen=True)
+class RigFilePoint:
+    """One point of a rig file's sweep: the design, what the point is (``label``), the
+    plant's parameters it sets over the file's (name, SI value) and what the run did."""
+
+    design: str
+    label: str
+    inputs: tuple[tuple[str, float], ...]
+    metrics: RigPointMetrics
+    stop_reason: str
+    meets_targets: bool
+
+
+def rig_file_points(
+    rig: Rig, points: int = RIG_DEFAULT_POINTS
+) -> list[tuple[str, dict[str, float]]]:
+    """``(label, {parameter: value})`` of every point of ``rig``'s sweep (see the module):
+    the friction-by-leakage grid, ``points`` evenly spaced fractions of each interval
+    (ends included), then each other uncertain physical parameter at the low and the high
+    end of its interval."""
+    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
+        raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
+    intervals = {u.name: (u.low, u.high) for u in rig_distributions(rig) if u.kind == "uniform"}
+    axes: list[list[dict[str, float]]] = []
+    for _, names in RIG_FILE_GRID:
+        moved = [n for n in names if n in intervals]
+        fractions = np.linspace(0.0, 1.0, points) if moved else np.zeros(1)
+        axes.append([{n: float(intervals[n][0] + f * (intervals[n][1] - intervals[n][0]))
+                      for n in moved} for f in fractions])  # fmt: skip
+    out: list[tuple[str, dict[str, float]]] = []
+    for combination in itertools.product(*axes):
+        x = {k: v for part in combination for k, v in part.items()}
+        out.append((", ".join(f"{k} {v:.4g}" for k, v in x.items()) or "the file's values", x))
+    gridded = {n for _, names in RIG_FILE_GRID for n in names}
+    for name, (lo, hi) in intervals.items():
+        if name not in gridded:
+            out += [(f"{name} {lo:.4g} (low end)", {name: lo}),
+                    (f"{name} {hi:.4g} (high end)", {name: hi})]  # fmt: skip
+    return out
+
+
+def rig_file_sweep(
+    rig: Rig,
+    designs: Sequence[str] = GRID_DESIGNS,
+    points: int = RIG_DEFAULT_POINTS,
+    t_end: float = T_END,
+    workers: int | None = None,
+    scheduler: str | None = None,
+) -> list[RigFilePoint]:
+    """Every design over :func:`rig_file_points` on ``rig``'s loop, on the campaign engine
+    (runner ``rig_file_grid``); a run that raises is an error here."""
+    if not isinstance(rig, Rig):
+        raise ParameterError(f"rig sweep: rig must be a Rig (nhm_sym.load_rig), got {rig!r}")
+    for d in designs:
+        if d not in sim.designs():
+            raise ParameterError(f"rig sweep: unknown design {d!r}; known: {list(sim.designs())}")
+    grid = rig_file_points(rig, points)
+    todo = [(d, label, x) for d in designs for label, x in grid]
+    pts = [Point(i, d, tuple(x.items())) for i, (d, _, x) in enumerate(todo)]
+    spec = CampaignSpec("rig_file_grid", t_end, rig=rig)
+    for d in designs:  # compiled once here, loaded by the workers from the cache
+        params, on, gains = sim.on_rig(rig, d, rig_file_scenario(spec), None, None)
+        compile_sampled(sim.prepare(sim.designs()[d].plants[0], d, sim.PAPER_STEP, on,
+                                    params=params, gains=gains))  # fmt: skip
+    rows = run_points(pts, spec, workers=workers, scheduler=scheduler, chunk=1, progress=False)
+    bad = [r for r in rows if r["error"]]
+    if bad:
+        raise SimulationError(f"rig sweep: run {bad[0]['run']} failed: {bad[0]['error']}")
+    out = []
+    for r, (d, label, x) in zip(rows, todo, strict=True):
+        m = RigPointMetrics(**{f.name: r[f.name] for f in fields(RigPointMetrics)})
+        ps = x.get("ps", rig.params.ps)
+        out.append(RigFilePoint(d, label, tuple(x.items()), m, str(r["stop_reason"]),
+                                all(step_checks(m, ps).values())))  # fmt: skip
+    return out
+
+
+def write_rig_file_csv(results: Sequence[RigFilePoint], path: Path) -> Path:
+    """A rig file's sweep, one row per point: the design, the point, every parameter any
+    point sets (empty where the point keeps the file's), the metrics (SI)."""
+    names = list(dict.fromkeys(k for r in results for k, _ in r.inputs))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["design", "point", *names, *METRIC_NAMES, "stop_reason", "meets_targets"])
+        for r in results:
+            x = dict(r.inputs)
+            row: list[object] = [r.design, r.label, *(repr(x[n]) if n in x else "" for n in names)]
+            row += [repr(v) if isinstance(v, float) else v
+                    for v in (getattr(r.metrics, n) for n in METRIC_NAMES)]  # fmt: skip
+            w.writerow([*row, r.stop_reason, r.meets_targets])
+    return path
+
+
+def _worst_point(pts: Sequence[RigFilePoint], metric: str, end: str) -> RigFilePoint:
+    return max(pts, key=lambda r: _key(getattr(r.metrics, metric), end))
+
+
+def rig_file_markdown(results: Sequence[RigFilePoint], designs: Sequence[str], ps: float) -> str:
+    """Per design: the worst case of each metric and at which point, and the fraction of
+    points meeting each step target (``ps``: the file's supply, Pa, unless a point sets it)."""
+    lines = ["| design | metric | worst | at |", "|---|---|---|---|"]
+    fractions: dict[str, dict[str, float]] = {}
+    for d in designs:
+        pts = [r for r in results if r.design == d]
+        if not pts:
+            raise ParameterError(f"rig sweep: no results for design {d!r}")
+        for metric, end in WORST:
+            p = _worst_point(pts, metric, end)
+            value = _fmt_value(metric, getattr(p.metrics, metric))
+            lines.append(f"| {d} | {metric} | {value} | {p.label} |")
+        checks = [step_checks(r.metrics, dict(r.inputs).get("ps", ps)) for r in pts]
+        fractions[d] = {k: sum(c[k] for c in checks) / len(pts) for k in checks[0]}
+        fractions[d]["all"] = sum(r.meets_targets for r in pts) / len(pts)
+    keys = list(next(iter(fractions.values())))
+    lines += ["", "| design | points | " + " | ".join(keys) + " |",
+              "|---|---|" + "---|" * len(keys)]  # fmt: skip
+    for d in designs:
+        n = sum(r.design == d for r in results)
+        lines.append(f"| {d} | {n} | " + " | ".join(f"{v:.0%}" for v in fractions[d].values())
+                     + " |")  # fmt: skip
     return "\n".join(lines) + "\n"

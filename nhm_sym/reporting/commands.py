@@ -21,8 +21,8 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
     the written paths are printed, one a line.
 ``sweep``
     ``nhm_sym.reporting.sweep.sweep_report(out_dir: pathlib.Path, workers: int | None,
-    figures: bool[, designs, points, scenario, t_end]) -> str``; the report (worst cases,
-    targets or pass fractions, written files) is printed.
+    figures: bool[, designs, points, scenario, t_end, rig]) -> str``; the report (worst
+    cases, targets or pass fractions, written files) is printed.
 ``campaign``
     ``nhm_sym.reporting.campaign.campaign_report(out_dir, design, runs, seed, workers,
     scheduler, t_end, figures, scenario, interval) -> str``; the report (worst cases, the
@@ -543,6 +543,10 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     chosen: dict[str, Any] = {"designs": tuple(args.design)} if args.design else {}
     if args.points is not None:
         chosen["points"] = int(args.points)
+    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario ideal is refused
+    if rig is not None:
+        chosen["rig"] = rig
+        args.scenario = "rig"
     if args.scenario != "ideal":
         # the rig grid draws no figures: --no-figures asks for what it does anyway
         chosen["scenario"] = args.scenario

@@ -9,10 +9,15 @@ from ..errors import ParameterError
 from ..experiments.rig_sweep import (
     CONTROL_RATES,
     RIG_DEFAULT_POINTS,
+    RIG_FILE_GRID,
     VALVE_BANDWIDTHS,
+    rig_file_markdown,
+    rig_file_points,
+    rig_file_sweep,
     rig_sweep,
     rig_sweep_markdown,
     write_rig_csv,
+    write_rig_file_csv,
 )
 from ..experiments.rig_targets import GRID_DESIGNS
 from ..experiments.runs import OURS, T_END
@@ -28,9 +33,10 @@ from ..experiments.sweep import (
 from ..experiments.targets import measure_targets
 from ..plots.comparison import comparison_figures
 from ..plots.sweep import plot_sweep
+from ..rig import Rig
 from ..sim.scenario import SCENARIOS, Scenario
 
-__all__ = ["rig_sweep_report", "sweep_report"]
+__all__ = ["rig_file_sweep_report", "rig_sweep_report", "sweep_report"]
 
 
 def _fmt_point(p: SweepPoint) -> str:
@@ -45,6 +51,7 @@ def sweep_report(
     designs: Sequence[str] | None = None,
     scenario: str = "ideal",
     t_end: float = T_END,
+    rig: Rig | None = None,
 ) -> str:
     """The CLI's ``sweep``: the grid to CSV and a figure, the comparison figures, the targets.
 
@@ -55,8 +62,17 @@ def sweep_report(
     fixed at 3 s) or a sampled preset (``rig``): the rig grid of
     :func:`rig_sweep_report` over friction, leakage, valve and sample rate
     (default: the rig targets' designs, its own default points per axis), runs of
-    ``t_end`` s, into ``rig_sweep.{csv,md}``.
+    ``t_end`` s, into ``rig_sweep.{csv,md}``. ``rig``: the grid of that rig file
+    (:func:`rig_file_sweep_report`; ``scenario`` must then be ``rig``).
     """
+    if rig is not None:
+        if scenario != "rig":
+            raise ParameterError(f"sweep: a rig file is a sampled rig; scenario = {scenario!r} "
+                                 "must be 'rig' with it")  # fmt: skip
+        return rig_file_sweep_report(
+            rig, out_dir, RIG_DEFAULT_POINTS if points is None else points, workers,
+            GRID_DESIGNS if designs is None else designs, t_end,
+        )  # fmt: skip
     if scenario != "ideal":
         if scenario not in SCENARIOS:
             raise ParameterError(f"sweep: unknown scenario {scenario!r}; known: {list(SCENARIOS)}")
@@ -115,4 +131,39 @@ def rig_sweep_report(
             f"+-{LEAKAGE_SPAN:.0%} x valve {VALVE_BANDWIDTHS[0]:g}-{VALVE_BANDWIDTHS[1]:g} Hz x "
             f"{CONTROL_RATES[0] / 1e3:g}-{CONTROL_RATES[1] / 1e3:g} kHz, {points} points each, "
             f"{t_end:g} s; step targets per point (the 30 s hold: nhm-sym targets)")  # fmt: skip
+    return f"{head}\n{md}\nwrote {csv_path}\nwrote {md_path}"
+
+
+def rig_file_sweep_report(
+    rig: Rig,
+    out_dir: Path = Path("figures"),
+    points: int = RIG_DEFAULT_POINTS,
+    workers: int | None = None,
+    designs: Sequence[str] = GRID_DESIGNS,
+    t_end: float = T_END,
+) -> str:
+    """The CLI's ``sweep --rig FILE``: the rig file's grid
+    (:func:`~nhm_sym.experiments.rig_sweep.rig_file_sweep`) into
+    ``rig_sweep_<rig name>.csv`` and ``.md``."""
+    designs = tuple(designs)
+    results = rig_file_sweep(rig, designs, points, t_end, workers)
+    md = rig_file_markdown(results, designs, rig.params.ps)
+    stem = f"rig_sweep_{rig.name}"
+    csv_path = write_rig_file_csv(results, out_dir / f"{stem}.csv")
+    md_path = out_dir / f"{stem}.md"
+    md_path.write_text(md)
+    grid = {n for _, names in RIG_FILE_GRID for n in names}
+    swept = dict.fromkeys(k for _, x in rig_file_points(rig, points) for k in x)
+    moved = {axis: ", ".join(n for n in names if n in swept) for axis, names in RIG_FILE_GRID}
+    axes = " x ".join(f"{axis} ({names or 'certain: the file value'})"
+                      for axis, names in moved.items())  # fmt: skip
+    others = [n for n in swept if n not in grid]
+    head = (
+        f"rig sweep on the rig file {rig.source} ({rig.name}, sha256 {rig.digest[:16]}): "
+        f"{len(results)} runs, {axes} over its [uncertainty], {points} points each"
+        + (f"; {', '.join(others)} one at a time at each end" if others else "")
+        + f"; at its {rig.rate_Hz:g} Hz, {rig.delay_samples} sample(s) of delay, "
+        f"{rig.params.f_v:g} Hz valve; {t_end:g} s; step targets at its supply "
+        f"{rig.params.ps / 1e5:g} bar"
+    )
     return f"{head}\n{md}\nwrote {csv_path}\nwrote {md_path}"
