@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
@@ -14,16 +15,22 @@ import numpy as np
 import pytest
 
 from nhm_sym import cli, sim
+from nhm_sym.analysis.linear import FIXED_POINT_TOL, hold_point, margins
+from nhm_sym.analysis.loopmap import Sampling, build, sampling_of
+from nhm_sym.equilibrium import hold_equilibrium
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments.campaign import CampaignSpec, Point, run_chunk
 from nhm_sym.experiments.rig_sweep import rig_file_points
-from nhm_sym.manifest import param_vector
+from nhm_sym.experiments.valve_range import corner_margins
+from nhm_sym.manifest import designs, function_info, param_vector, plants
 from nhm_sym.params import Parameters
 from nhm_sym.reporting import commands
+from nhm_sym.reporting.analysis import analysis_gains, analyze_hold
 from nhm_sym.reporting.simulate import reference_order, reference_overflow, simulate_report
 from nhm_sym.rig import load_rig
 from nhm_sym.signals import SineSignal, StepSignal
 from nhm_sym.sim import backends as sim_backends
+from nhm_sym.sim.gain_rules import ruled_gains
 from nhm_sym.sim.scenario import MAX_STEPS, MAX_VALVE_BANDWIDTH, SCENARIOS
 
 
@@ -316,3 +323,87 @@ def test_sweep_takes_a_rig_file(
     rows = (tmp_path / "rig_sweep_compact.csv").read_text().splitlines()
     assert len(rows) == 1 + 14
     assert rows[0].startswith("design,point,C1,C2,c1,c2,beta,D1,D2,f_v,zeta_v,final_error")
+
+
+# --- analyze: the gain rule's gains at its point, at the loop's fixed point ---------------
+
+OFF_PRESET = Sampling(500.0, 2, 30.0, 0.6, velocity_sensors=False)
+"""A PLC-like point off the rig preset: the rule's gains differ from the emitted ones."""
+SETTLED_TOL = 1e-9
+"""Scaled drift per sample a settled point may keep (Newton stops at 1e-11; the map's
+integration rounds near 1e-12)."""
+
+
+def _printed_gains(out: str) -> dict[str, float]:
+    line = next(t for t in out.splitlines() if t.startswith("gains: "))
+    return {k: float(v) for k, v in re.findall(r"(\w+) = ([-+.\deE]+)", line)}
+
+
+def test_analyze_linearises_with_the_gain_rule_s_gains_at_its_point(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The gains analyze prints and uses are ``ruled_gains`` at the scenario of its point
+    (what every run's prepare applies), not the emitted defaults; its margins are
+    ``corner_margins``' at the same point."""
+    design = "ours_rig_reduced"
+    info = designs()[design]
+    scenario = sim.Scenario(t_end=1.0, control_rate=500.0, delay_samples=2,
+                            velocity_sensors=False, valve=True, valve_bandwidth=30.0,
+                            valve_damping=0.6)  # fmt: skip
+    ruled = ruled_gains(info, scenario, Parameters(), None)
+    assert ruled is not None
+    emitted = dict(zip(function_info(info.controller).params.elements,
+                       function_info(info.controller).defaults, strict=True))  # fmt: skip
+    assert all(ruled[k] != emitted[k] for k in ("L1", "Tm", "Tv", "Tv2"))
+    assert analysis_gains(design, OFF_PRESET) == ruled
+    code, out, err = _run(capsys, "analyze", "--design", design, "--rate", "500", "--delay",
+                          "2", "--valve-bandwidth", "30", "--valve-damping", "0.6",
+                          "--differenced-velocity")  # fmt: skip
+    assert code == 0, err
+    printed = _printed_gains(out)
+    assert set(printed) == set(ruled)
+    for k, v in ruled.items():
+        assert printed[k] == pytest.approx(v, rel=1e-5), k  # printed to 6 digits
+    corner = corner_margins(design, 30.0, 0.6, 500.0, 2)
+    ms = margins(analyze_hold(design, OFF_PRESET))
+    assert min(m.gain for m in ms) == pytest.approx(corner.gain_margin, rel=1e-9)
+    assert min(m.phase for m in ms) == pytest.approx(corner.phase_margin, rel=1e-9)
+    row = next(t for t in out.splitlines() if t.strip().startswith("u1 "))
+    assert f"{corner.gain_margin:.3g} (" in row and f"{corner.phase_margin:.2f}" in row
+
+
+def test_bare_analyze_linearises_at_the_loop_s_fixed_point(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """The hold with zero estimates is not a fixed point of the rig design's loop: its law
+    inverts a regularised valve and holds the plant with its flow bias ``Qhat1``. The
+    point analyze linearises at is the fixed point: the map leaves it where it is over many
+    samples, the plant at its hold, the law commanding the plant's own hold spool."""
+    code, out, err = _run(capsys, "analyze")
+    assert code == 0, err
+    assert "NOT a fixed point" not in out
+    assert re.search(r"the law holds the plant there with Qhat1 = [-+.\deE]+ m/s", out)
+    residual_shown = float(re.search(r"fixed-point residual (\S+) \(scaled\)", out)[1])  # type: ignore[index]
+    assert residual_shown <= FIXED_POINT_TOL
+    s = sampling_of(SCENARIOS["rig"])
+    loop = build("ours_rig_reduced", s)
+    settled = hold_point(loop)
+    zero = dataclasses.replace(settled, s=settled.s.copy())
+    at = loop.names.index("Qhat1")
+    zero.s[at] = 0.0
+    assert settled.s[at] != 0.0
+
+    def drift(p: Any, samples: int) -> float:
+        x = p.s.copy()
+        w = np.zeros(len(loop.commands))
+        for _ in range(samples):
+            x = np.array(loop.step(x, w, p.r)).ravel()
+        return float(np.max(np.abs((x - p.s) / loop.scale)))
+
+    assert drift(settled, 200) <= SETTLED_TOL
+    assert drift(zero, 200) > 1e3 * SETTLED_TOL  # a real drift, not a wrong check
+    hold = hold_equilibrium(plants()["reduced_lugre"], Parameters(), 0.0)
+    y1 = loop.names.index("y1")
+    assert abs(settled.s[y1]) < 1e-8  # m: the hold, to the forgetting's offset
+    u = float(np.array(loop.law(settled.s, settled.r)).ravel()[0])
+    assert u == pytest.approx(float(hold.u[0]), rel=1e-8)

@@ -10,10 +10,11 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from ..errors import DomainError
+from ..params import Parameters
 from .linear import hold_point, linearise
 from .loopmap import Sampling, build
 
@@ -36,10 +37,16 @@ class Limit:
     note: str
 
 
-def is_stable(design: str, sampling: Sampling) -> bool:
-    """Whether the linearised sampled loop of ``design`` at its hold point is stable."""
-    loop = build(design, sampling)
-    return linearise(loop, hold_point(loop)).stable
+Gains = Mapping[str, float] | None
+
+
+def is_stable(design: str, sampling: Sampling, gains: Gains = None,
+              nominal: Parameters | None = None) -> bool:  # fmt: skip
+    """Whether the linearised sampled loop of ``design`` at its hold point is stable;
+    ``gains``, ``nominal``: the law's constants and parameters (default the emitted and
+    Table II), for the plant too."""
+    loop = build(design, sampling, nominal=nominal, gains=gains)
+    return linearise(loop, hold_point(loop, nominal=nominal, gains=gains)).stable
 
 
 def _lowest_stable(
@@ -61,27 +68,37 @@ def _lowest_stable(
     return hi, lo
 
 
-def rate_limit(design: str, base: Sampling, lo: float = 100.0, hi: float = 50000.0) -> Limit:
-    """The lowest sample rate (Hz) in ``[lo, hi]`` at which the loop is stable."""
-    ok, bad = _lowest_stable(lambda f: is_stable(design, dataclasses.replace(base, rate=f)), lo, hi)
+def rate_limit(design: str, base: Sampling, lo: float = 100.0, hi: float = 50000.0,
+               gains: Gains = None, nominal: Parameters | None = None) -> Limit:  # fmt: skip
+    """The lowest sample rate (Hz) in ``[lo, hi]`` at which the loop is stable (the law's
+    ``gains`` and ``nominal`` kept, :func:`is_stable`)."""
+
+    def stable(f: float) -> bool:
+        return is_stable(design, dataclasses.replace(base, rate=f), gains, nominal)
+
+    ok, bad = _lowest_stable(stable, lo, hi)
     return Limit("sample rate", "Hz", ok, (ok, bad), "lowest stable rate")
 
 
-def valve_limit(design: str, base: Sampling, lo: float = 5.0, hi: float = 5000.0) -> Limit:
-    """The lowest valve bandwidth (Hz) in ``[lo, hi]`` at which the loop is stable."""
+def valve_limit(design: str, base: Sampling, lo: float = 5.0, hi: float = 5000.0,
+                gains: Gains = None, nominal: Parameters | None = None) -> Limit:  # fmt: skip
+    """The lowest valve bandwidth (Hz) in ``[lo, hi]`` at which the loop is stable (the
+    law's ``gains`` and ``nominal`` kept)."""
 
     def stable(fv: float) -> bool:
-        return is_stable(design, dataclasses.replace(base, valve_bandwidth=fv))
+        return is_stable(design, dataclasses.replace(base, valve_bandwidth=fv), gains, nominal)
 
     ok, bad = _lowest_stable(stable, lo, hi)
     return Limit("valve bandwidth", "Hz", ok, (ok, bad), "lowest stable valve bandwidth")
 
 
-def delay_limit(design: str, base: Sampling, most: int = 8) -> Limit:
-    """The longest delay (samples, at most ``most``) with every shorter one stable."""
+def delay_limit(design: str, base: Sampling, most: int = 8, gains: Gains = None,
+                nominal: Parameters | None = None) -> Limit:  # fmt: skip
+    """The longest delay (samples, at most ``most``) with every shorter one stable (the
+    law's ``gains`` and ``nominal`` kept)."""
     last: int | None = None
     for d in range(most + 1):
-        if not is_stable(design, dataclasses.replace(base, delay=d)):
+        if not is_stable(design, dataclasses.replace(base, delay=d), gains, nominal):
             return Limit("delay", "samples", last, (last, d), "longest stable delay")
         last = d
     return Limit("delay", "samples", last, (last, None), f"stable up to the {most} tried")

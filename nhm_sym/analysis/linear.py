@@ -2,7 +2,8 @@
 
 A point is the map's state and the reference there (:class:`Point`): the hold point
 (:func:`hold_point`, the plant's hold equilibrium, the valves at the held spool, the
-sensor history full of the same reading) or a time of a run (:func:`run_point`). The
+sensor history full of the same reading, then settled onto the loop's fixed point by
+:func:`settle`) or a time of a run (:func:`run_point`). The
 linear model (:class:`Linear`) is the Jacobian of the one-step map, ``A`` of the closed
 loop and ``B`` of the commands; breaking the loop at spool command ``i`` gives the loop
 transfer ``L_i`` with the other loops closed, as a discrete ``control.StateSpace``.
@@ -27,6 +28,7 @@ from ..sim.result import SimulationResult
 from .loopmap import SampledLoop
 
 __all__ = [
+    "FIXED_POINT_TOL",
     "MARGIN_F_LOW",
     "MARGIN_POINTS",
     "UNIT_CIRCLE_TOL",
@@ -46,12 +48,31 @@ __all__ = [
     "margins",
     "poles",
     "run_point",
+    "settle",
 ]
 
 UNIT_CIRCLE_TOL = 1e-7
 """A pole with ``|z| <= 1 + UNIT_CIRCLE_TOL`` counts as not unstable: the loops have
 structurally marginal modes (a LuGre bristle at rest, a position the hold does not pin),
 which the eigenvalue solver places at ``1`` within rounding of the map's Jacobian."""
+
+FIXED_POINT_TOL = 1e-6
+"""Largest scaled one-sample drift at which a point counts as a fixed point of the loop
+(Newton's settled point is far below; a law that does not hold the plant there moves it by
+percents of a state's scale per sample)."""
+
+SETTLE_TOL = 1e-11
+"""Scaled one-sample drift at which :func:`settle` stops: near the rounding of the map's
+integration (CVODES at :data:`~.loopmap.INTEGRATOR_TOL` on scaled states)."""
+
+SETTLE_STEPS = 8
+"""Newton steps :func:`settle` takes at most: from the hold it converges quadratically, in
+two or three, where the loop has a fixed point near it."""
+
+SETTLE_RCOND = 1e-9
+"""Singular values of the scaled ``A - I`` below this fraction of the largest are not
+inverted by a Newton step (least squares): directions the map leaves at rest (a bristle at
+rest, a position the hold does not pin) are not moved along."""
 
 MARGIN_F_LOW = 0.1
 """Hz, the low end of the margin grid: below the reference filter and every loop's
@@ -124,7 +145,8 @@ def hold_point(
 ) -> Point:
     """The hold point: the plant at its hold equilibrium (the design's preload carried: the
     emitted one unless ``gains`` sets it), estimates zero, valves at the hold spool, the
-    sensor history at the hold reading."""
+    sensor history at the hold reading; then :func:`settle`'d onto the loop's fixed point
+    there (the estimates at what the law holds the plant with)."""
     nominal = nominal or Parameters()
     actual = actual or nominal
     d = designs()[loop.design]
@@ -141,11 +163,48 @@ def hold_point(
             x += [u, 0.0]
     r = np.zeros(loop.n_reference)
     r[0] = position
-    return Point(
+    start = Point(
         _with_history(loop, np.array(x), np.zeros(loop.n_estimates)),
         r,
         f"hold at {position * 1e3:g} mm",
     )
+    return settle(loop, start)
+
+
+def settle(loop: SampledLoop, point: Point) -> Point:
+    """The loop's fixed point next to ``point`` (same reference), by Newton on the scaled
+    one-step drift ``(step(s) - s) / scale`` with least-squares steps (:data:`SETTLE_RCOND`):
+    at most :data:`SETTLE_STEPS` steps, stopping at :data:`SETTLE_TOL`. ``point`` itself if
+    it is one already, or if Newton does not reach :data:`FIXED_POINT_TOL` inside the
+    plant's domain (a loop with no equilibrium near it: the caller's residual says so).
+
+    Why: a law with integral action holds the plant with its estimates where the model it
+    inverts leaves a bias (the rig designs' regularised valve roots, the flow ``Qhat``
+    takes up), so the hold with zero estimates drifts; its poles would be the map's local
+    linearisation, not an equilibrium's.
+    """
+    drift = float(np.max(np.abs(residual(loop, point))))
+    if drift <= SETTLE_TOL:
+        return point
+    s = point.s.copy()
+    eye = np.eye(len(s))
+    for _ in range(SETTLE_STEPS):
+        current = Point(s, point.r, point.label)
+        A = linearise(loop, current).A
+        scaled = (A - eye) / loop.scale[:, None] * loop.scale[None, :]
+        f = residual(loop, current)
+        dz = np.linalg.lstsq(scaled, -f, rcond=SETTLE_RCOND)[0]
+        candidate = s + dz * loop.scale
+        try:
+            new = float(np.max(np.abs(residual(loop, Point(candidate, point.r, point.label)))))
+        except (DomainError, SimulationError):  # Newton left the plant's domain
+            return point
+        if not new < drift:
+            break
+        s, drift = candidate, new
+        if drift <= SETTLE_TOL:
+            break
+    return Point(s, point.r, point.label) if drift <= FIXED_POINT_TOL else point
 
 
 def run_point(loop: SampledLoop, run: SimulationResult, t: float) -> Point:

@@ -5,9 +5,11 @@ from __future__ import annotations
 import dataclasses
 import math
 import pathlib
+from collections.abc import Mapping
 
 from ..analysis.limits import Limit, delay_limit, rate_limit, valve_limit
 from ..analysis.linear import (
+    FIXED_POINT_TOL,
     UNIT_CIRCLE_TOL,
     Linear,
     Pole,
@@ -20,42 +22,59 @@ from ..analysis.linear import (
 from ..analysis.loopmap import Sampling, build, sampling_of
 from ..errors import ParameterError
 from ..manifest import designs
+from ..params import Parameters
 from ..rig import Rig
-from ..rig_gains import RigLimits
-from ..sim.gain_rules import limited_gains
-from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS
+from ..sim.gain_rules import ruled_gains
+from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS, Scenario
 
 __all__ = [
     "DEFAULT_RATE",
     "FIXED_POINT_TOL",
     "ON_CIRCLE",
+    "analysis_gains",
     "analyze_hold",
     "analyze_report",
     "resolve_sampling",
+    "sampled_scenario",
 ]
 
 DEFAULT_RATE = 1000.0
 """Hz, the sample rate analysed when neither a scenario nor a rate is given (the rig's)."""
 
-FIXED_POINT_TOL = 1e-6
-"""Largest scaled one-sample drift at which the hold counts as an equilibrium of the loop
-(the hold solver's own residual is far below; a law that does not hold the plant there
-moves it by percents of a state's scale per sample)."""
+
+def sampled_scenario(sampling: Sampling) -> Scenario:
+    """The sampled :class:`Scenario` a :class:`Sampling` is (the inverse of
+    :func:`~nhm_sym.analysis.loopmap.sampling_of` for what the gain rule reads: rate, delay,
+    valve), a few samples long (the analysis runs none)."""
+    valve = sampling.valve_bandwidth is not None
+    return Scenario(
+        t_end=(sampling.delay + 4) / sampling.rate, control_rate=sampling.rate,
+        delay_samples=sampling.delay, velocity_sensors=sampling.velocity_sensors,
+        valve=valve, valve_bandwidth=sampling.valve_bandwidth,
+        valve_damping=sampling.valve_damping if valve else None,
+    )  # fmt: skip
+
+
+def analysis_gains(design: str, sampling: Sampling,
+                   rig: Rig | None = None) -> Mapping[str, float] | None:  # fmt: skip
+    """The design constants ``analyze`` linearises with: what every run of ``design`` at
+    this sampling takes, the gain rule applied by :func:`nhm_sym.sim.gain_rules.ruled_gains`
+    as :func:`nhm_sym.sim.prepare` applies it (None: the emitted defaults, a design without
+    a rule); ``rig``: at its parameters, over its preload (:func:`nhm_sym.sim.on_rig`'s)."""
+    params = Parameters() if rig is None else rig.params
+    preload = {} if rig is None else rig.preload_gains(design)
+    return ruled_gains(designs()[design], sampled_scenario(sampling), params, preload or None)
 
 
 def analyze_hold(design: str, sampling: Sampling, position: float = 0.0,
                  rig: Rig | None = None) -> Linear:  # fmt: skip
-    """The sampled loop of ``design`` linearised at its hold at ``position`` (m); ``rig``: on
-    that rig file's rig, its parameters for the plant and the law, the gain rule at its
-    sampling and its preload."""
-    if rig is None:
-        loop = build(design, sampling)
-        return linearise(loop, hold_point(loop, position))
-    limits = RigLimits(sampling.rate, sampling.delay, sampling.valve_bandwidth,
-                       sampling.valve_damping)  # fmt: skip
-    gains = limited_gains(designs()[design], limits, rig.params, rig.preload_gains(design))
-    loop = build(design, sampling, nominal=rig.params, gains=gains)
-    return linearise(loop, hold_point(loop, position, nominal=rig.params, gains=gains))
+    """The sampled loop of ``design`` linearised at its hold at ``position`` (m), settled onto
+    the loop's fixed point there, with :func:`analysis_gains`; ``rig``: on that rig file's
+    rig, its parameters for the plant and the law."""
+    gains = analysis_gains(design, sampling, rig)
+    nominal = None if rig is None else rig.params
+    loop = build(design, sampling, nominal=nominal, gains=gains)
+    return linearise(loop, hold_point(loop, position, nominal=nominal, gains=gains))
 
 
 ON_CIRCLE = 5e-7
@@ -101,6 +120,40 @@ def _pole_lines(lin: Linear, count: int) -> list[str]:
             f"{UNIT_CIRCLE_TOL:g} as not unstable"
         )
     return lines
+
+
+def _gains_line(design: str, gains: Mapping[str, float] | None) -> str:
+    """Which design constants the analysis used (those the rule or the rig set; the rest
+    are the emitted defaults)."""
+    if not gains:
+        return "gains: the emitted defaults (the design has no gain rule)"
+    rule = designs()[design].gain_rule
+    ruled = ", ".join(f"{k} = {v:.6g}" for k, v in gains.items() if k in rule)
+    rest = ", ".join(f"{k} = {v:.6g}" for k, v in gains.items() if k not in rule)
+    parts = [f"the gain rule at this sampling (nhm_sym.sim.gain_rules, as every run's): {ruled}"
+             if ruled else "", f"the rig's preload {rest}" if rest else ""]  # fmt: skip
+    return "gains: " + "; ".join(p for p in parts if p) + "; the rest the emitted defaults"
+
+
+def _settled_lines(lin: Linear, res: float) -> list[str]:
+    """What the linearisation point is: the loop's fixed point (and the estimates it holds
+    the plant with, if any are not zero), or a point that is not one."""
+    if res > FIXED_POINT_TOL:
+        return [
+            "  NOT a fixed point of the loop: from the hold with zero estimates Newton found no "
+            "equilibrium near it (the law does not hold this state): the poles are the map's "
+            "local linearisation, not an equilibrium's"
+        ]
+    loop = lin.loop
+    n_x = len(loop.names) - loop.n_estimates - len(loop.sensed) * loop.sampling.history
+    at = slice(n_x, n_x + loop.n_estimates)
+    held = [(n, float(v), u) for n, v, u in zip(loop.names[at], lin.point.s[at], loop.units[at],
+                                               strict=True) if v != 0.0]  # fmt: skip
+    if not held:
+        return []
+    shown = ", ".join(f"{n} = {v:.4g} {u}".rstrip() for n, v, u in held)
+    return [f"  the loop's fixed point: the law holds the plant there with {shown} (its "
+            "integral action on the bias of the model it inverts)"]  # fmt: skip
 
 
 def _gain_margin(gain: float) -> str:
@@ -178,6 +231,7 @@ def analyze_report(
         s = sampling_of(rig.scenario(1.0), rig.params)
         scenario = f"rig file {rig.name}"
     rate, delay, valve_damping = s.rate, s.delay, s.valve_damping
+    gains = analysis_gains(design, s, rig)
     lin = analyze_hold(design, s, position, rig)
     valve = (
         "none"
@@ -192,14 +246,8 @@ def analyze_report(
         f"{'measured' if s.velocity_sensors else 'by backward difference'}",
         f"{lin.point.label}: {len(lin.loop.names)} states, fixed-point residual {res:.1e} "
         f"(scaled), {'STABLE' if lin.stable else 'UNSTABLE'}",
-        *(
-            []
-            if res <= FIXED_POINT_TOL
-            else [
-                "  NOT a fixed point of the loop (the law does not hold this state with these "
-                "estimates): the poles are the map's local linearisation, not an equilibrium's"
-            ]
-        ),
+        *_settled_lines(lin, res),
+        _gains_line(design, gains),
         *_pole_lines(lin, count),
         "loop margins (broken at each spool command, the others closed; gain margin: the "
         "factor the loop gain may grow by, and in dB):",
@@ -211,15 +259,17 @@ def analyze_report(
             f"  {m.f_phase_crossover:9.2f}  {m.f_gain_crossover:9.2f}"
         )
     if limits:
-        lines.append("stability limits (the others as above; valve limit with the valve on):")
-        lines.append(_limit_line(rate_limit(design, s)))
-        lines.append(_limit_line(delay_limit(design, s)))
+        nominal = None if rig is None else rig.params
+        lines.append("stability limits (the others as above, the gains kept; valve limit "
+                     "with the valve on):")  # fmt: skip
+        lines.append(_limit_line(rate_limit(design, s, gains=gains, nominal=nominal)))
+        lines.append(_limit_line(delay_limit(design, s, gains=gains, nominal=nominal)))
         base = (
             s
             if s.valve_bandwidth is not None
             else dataclasses.replace(s, valve_bandwidth=RIG_VALVE_BANDWIDTH)
         )
-        lines.append(_limit_line(valve_limit(design, base)))
+        lines.append(_limit_line(valve_limit(design, base, gains=gains, nominal=nominal)))
     if bode is not None:
         from ..plots.analysis import write_bode
 
