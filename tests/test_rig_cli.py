@@ -57,13 +57,40 @@ def _run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]
         (["--rate", "1e300"], "--rate 1e+300: the reference's derivative of order 2 overflows"),
         (["--reference", "sine", "--frequency", "1e300"],
          "--frequency 1e+300: the reference's derivative of order 2 overflows"),
+        (["--spool-limit", "1e-300"], "--spool-limit = 1e-300 m is below the 1e-09 m"),
+        (["--leakage", "1e300"], "--leakage 1e+300: nhm_reduced_plant_lugre: the plant is not"),
     ],
 )  # fmt: skip
 def test_an_absurd_finite_value_is_refused_naming_its_flag_and_value(
     capsys: pytest.CaptureFixture[str], argv: list[str], words: str
 ) -> None:
     code, out, err = _run(capsys, "simulate", *argv)
-    assert code == 2, (out, err)
+    assert code in (1, 2), (out, err)  # a usage error, or the package's naming the flag
+    assert words in err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["campaign", "--runs", "1000000000000"], "runs = 1000000000000 is more than 1e+06"),
+        (["campaign", "--t-end", "1e300"], "--t-end = 1e+300 s at output_step = 0.001 s"),
+        (["campaign", "--rig", str(Path(__file__).resolve().parents[1] / "examples"
+                                   / "compact_rig.toml"), "--t-end", "1e300"],
+         "more than 1e+07 samples in --t-end = 1e+300 s"),
+        (["sweep", "--points", "100000"], "points = 100000 makes 1e+10 runs a design"),
+        (["sweep", "--scenario", "rig", "--points", "100"], "points = 100 makes 1e+08 runs"),
+        (["sweep", "--scenario", "rig", "--t-end", "1e300"], "samples in --t-end = 1e+300 s"),
+        (["analyze", "--rate", "1e300"], "rate = 1e+300 Hz (--rate) is above 1e+06 Hz"),
+        (["analyze", "--delay", "1000000000"], "delay = 1000000000 samples (--delay) is more"),
+        (["analyze", "--valve-bandwidth", "1e300"], "valve bandwidth = 1e+300 Hz (--valve-band"),
+    ],
+)  # fmt: skip
+def test_every_command_refuses_an_absurd_finite_value_before_it_runs(
+    capsys: pytest.CaptureFixture[str], argv: list[str], words: str
+) -> None:
+    code, out, err = _run(capsys, *argv)
+    assert code in (1, 2), (out, err)
     assert words in err
     assert "Traceback" not in err
 

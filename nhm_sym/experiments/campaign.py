@@ -62,6 +62,7 @@ from .targets import PRESSURE_CLEARANCE, TARGET_FINAL_ERROR, TARGET_OVERSHOOT, T
 __all__ = [
     "CAMPAIGN_SCENARIOS",
     "DEFAULT_CHUNK",
+    "MAX_RUNS",
     "METRICS",
     "RIG_INTERVAL",
     "RIG_METRICS",
@@ -83,6 +84,12 @@ __all__ = [
 RIG_INTERVAL = "ros2"
 """A ``rig`` campaign's plant interval: the fixed-step ROS2, an order of magnitude cheaper
 than CVODES restarted per sample and within the tolerances its tests state of it."""
+
+MAX_RUNS = 10**6
+"""The most runs a campaign or a grid takes: a table of a million rows of some forty
+columns is gigabytes in memory, and at a few runs per second per core a day of a
+machine's cores. A finite but absurd ``runs`` or ``points`` is refused, naming it, before
+anything is drawn or built."""
 
 DEFAULT_CHUNK = 20
 """Runs per Dask task: a few tenths of a second of work each for the ideal loop, long
@@ -300,6 +307,9 @@ def run_points(
 
     if spec.runner not in RUNNERS:
         raise ParameterError(f"campaign: unknown runner {spec.runner!r}; known: {list(RUNNERS)}")
+    if len(points) > MAX_RUNS:
+        raise ParameterError(f"campaign: {len(points)} runs is more than {MAX_RUNS:.0e} "
+                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
     if isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1:
         raise ParameterError(f"campaign: chunk = {chunk!r} must be an integer >= 1")
     n = _workers(workers)
@@ -424,6 +434,9 @@ def campaign(
     if rig is not None and scenario != "rig":
         raise ParameterError(f"campaign: a rig file is a sampled rig; scenario = {scenario!r} "
                              "must be 'rig' with it")  # fmt: skip
+    if not isinstance(runs, bool) and isinstance(runs, int) and runs > MAX_RUNS:
+        raise ParameterError(f"campaign: runs = {runs!r} is more than {MAX_RUNS:.0e} "
+                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
     started = time.perf_counter()
     table_of = None if rig is None else rig_distributions(rig)
     draws = draw(seed, runs, scenario) if table_of is None else draw(seed, runs, scenario, table_of)

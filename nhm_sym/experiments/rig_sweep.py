@@ -42,7 +42,7 @@ from ..params import Parameters
 from ..rig import Rig
 from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
-from .campaign import CampaignSpec, Point, rig_file_scenario, run_points
+from .campaign import MAX_RUNS, CampaignSpec, Point, rig_file_scenario, run_points
 from .distributions import rig_distributions
 from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
@@ -110,6 +110,10 @@ def rig_grid(points: int = RIG_DEFAULT_POINTS) -> list[tuple[float, float, float
     ``points`` evenly spaced values each, ends included."""
     if isinstance(points, bool) or not isinstance(points, int) or points < 2:
         raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
+    if points ** len(AXES) > MAX_RUNS:
+        raise ParameterError(f"rig sweep: points = {points!r} makes {points ** len(AXES):.3g} "
+                             f"runs a design, more than {MAX_RUNS:.0e} "
+                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
     fr = np.linspace(-FRICTION_SPAN, FRICTION_SPAN, points)
     lk = np.linspace(-LEAKAGE_SPAN, LEAKAGE_SPAN, points)
     fv = np.linspace(*VALVE_BANDWIDTHS, points)
@@ -289,6 +293,10 @@ def rig_file_points(
     end of its interval."""
     if isinstance(points, bool) or not isinstance(points, int) or points < 2:
         raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
+    if points ** len(RIG_FILE_GRID) > MAX_RUNS:
+        raise ParameterError(f"rig sweep: points = {points!r} makes "
+                             f"{points ** len(RIG_FILE_GRID):.3g} runs a design, more than "
+                             f"{MAX_RUNS:.0e} (experiments.campaign.MAX_RUNS)")  # fmt: skip
     intervals = {u.name: (u.low, u.high) for u in rig_distributions(rig) if u.kind == "uniform"}
     axes: list[list[dict[str, float]]] = []
     for _, names in RIG_FILE_GRID:

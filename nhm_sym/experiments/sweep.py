@@ -19,7 +19,7 @@ import numpy as np
 
 from .. import sim
 from ..errors import ParameterError, SimulationError
-from .campaign import METRICS, CampaignSpec, Point, run_points
+from .campaign import MAX_RUNS, METRICS, CampaignSpec, Point, run_points
 from .runs import OURS, T_END
 
 __all__ = [
@@ -64,6 +64,10 @@ def grid(points: int = DEFAULT_POINTS) -> list[tuple[float, float]]:
     """``(friction, leakage)`` over both intervals, ``points`` values each, ends included."""
     if isinstance(points, bool) or not isinstance(points, int) or points < 2:
         raise ParameterError(f"sweep: points = {points!r} must be an integer >= 2")
+    if points**2 > MAX_RUNS:
+        raise ParameterError(f"sweep: points = {points!r} makes {points**2:.3g} runs a "
+                             f"design, more than {MAX_RUNS:.0e} "
+                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
     fr = np.linspace(-FRICTION_SPAN, FRICTION_SPAN, points)
     lk = np.linspace(-LEAKAGE_SPAN, LEAKAGE_SPAN, points)
     return [(float(f), float(c)) for f in fr for c in lk]

@@ -25,15 +25,18 @@ from ..manifest import designs
 from ..params import Parameters
 from ..rig import Rig
 from ..sim.gain_rules import ruled_gains
-from ..sim.scenario import RIG_VALVE_BANDWIDTH, SCENARIOS, Scenario
+from ..sim.scenario import MAX_VALVE_BANDWIDTH, RIG_VALVE_BANDWIDTH, SCENARIOS, Scenario
 
 __all__ = [
     "DEFAULT_RATE",
+    "MAX_ANALYSIS_DELAY",
+    "MAX_ANALYSIS_RATE",
     "FIXED_POINT_TOL",
     "ON_CIRCLE",
     "analysis_gains",
     "analyze_hold",
     "analyze_report",
+    "check_sampling",
     "resolve_sampling",
     "sampled_scenario",
 ]
@@ -42,13 +45,44 @@ DEFAULT_RATE = 1000.0
 """Hz, the sample rate analysed when neither a scenario nor a rate is given (the rig's)."""
 
 
+MAX_ANALYSIS_RATE = 1e6
+"""Hz: the fastest sampling analysed. A pole of the loop's slowest modes (a few hertz)
+moves ``|z|`` by ``2 pi f T`` a sample: far above this rate it comes within
+:data:`~nhm_sym.analysis.linear.UNIT_CIRCLE_TOL` of the circle and the verdict cannot tell
+a decaying mode from a marginal one."""
+
+MAX_ANALYSIS_DELAY = 100
+"""Samples: the longest delay analysed. The one-step map carries every delayed sample's
+readings as states, so its dense Jacobian grows with the square of the delay and its
+eigenvalues with the cube; a fieldbus delays a few samples."""
+
+
+def check_sampling(sampling: Sampling) -> None:
+    """A sampling the analysis can judge, or a ParameterError naming the setting, its value
+    and its flag: a rate up to :data:`MAX_ANALYSIS_RATE`, a delay up to
+    :data:`MAX_ANALYSIS_DELAY`, a valve up to the simulator's
+    :data:`~nhm_sym.sim.scenario.MAX_VALVE_BANDWIDTH`."""
+    if sampling.rate > MAX_ANALYSIS_RATE:
+        raise ParameterError(f"analyze: rate = {sampling.rate:g} Hz (--rate) is above "
+                             f"{MAX_ANALYSIS_RATE:g} Hz (MAX_ANALYSIS_RATE): its poles are "
+                             "within rounding of z = 1")  # fmt: skip
+    if sampling.delay > MAX_ANALYSIS_DELAY:
+        raise ParameterError(f"analyze: delay = {sampling.delay} samples (--delay) is more than "
+                             f"{MAX_ANALYSIS_DELAY} (MAX_ANALYSIS_DELAY)")  # fmt: skip
+    fv = sampling.valve_bandwidth
+    if fv is not None and fv > MAX_VALVE_BANDWIDTH:
+        raise ParameterError(f"analyze: valve bandwidth = {fv:g} Hz (--valve-bandwidth) is "
+                             f"above {MAX_VALVE_BANDWIDTH:g} Hz (MAX_VALVE_BANDWIDTH)")  # fmt: skip
+
+
 def sampled_scenario(sampling: Sampling) -> Scenario:
     """The sampled :class:`Scenario` a :class:`Sampling` is (the inverse of
     :func:`~nhm_sym.analysis.loopmap.sampling_of` for what the gain rule reads: rate, delay,
     valve), a few samples long (the analysis runs none)."""
     valve = sampling.valve_bandwidth is not None
+    t_end = (sampling.delay + 4) / sampling.rate
     return Scenario(
-        t_end=(sampling.delay + 4) / sampling.rate, control_rate=sampling.rate,
+        t_end=t_end, output_step=t_end, control_rate=sampling.rate,
         delay_samples=sampling.delay, velocity_sensors=sampling.velocity_sensors,
         valve=valve, valve_bandwidth=sampling.valve_bandwidth,
         valve_damping=sampling.valve_damping if valve else None,
@@ -230,6 +264,7 @@ def analyze_report(
                                  "sets the sampling; change it there")  # fmt: skip
         s = sampling_of(rig.scenario(1.0), rig.params)
         scenario = f"rig file {rig.name}"
+    check_sampling(s)
     rate, delay, valve_damping = s.rate, s.delay, s.valve_damping
     gains = analysis_gains(design, s, rig)
     lin = analyze_hold(design, s, position, rig)

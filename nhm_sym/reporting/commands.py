@@ -351,7 +351,7 @@ def _named_by_flag(args: argparse.Namespace) -> Iterator[None]:
     errors = importlib.import_module("nhm_sym.errors")
     try:
         yield
-    except (errors.ParameterError, errors.DesignError) as exc:
+    except (errors.ParameterError, errors.DesignError, errors.DomainError) as exc:
         named = _by_flag(str(exc), args)
         if named is None:
             raise
@@ -362,6 +362,11 @@ def _by_flag(message: str, args: argparse.Namespace) -> str | None:
     """``message`` with the flag that caused it in front (:data:`RUN_ERRORS_BY_FLAG`), or
     None if no flag did."""
     bare = message.split(": ", 1)[1] if message.startswith("nhm_") else message
+    if bare.startswith("the plant is not finite at rest"):  # the physical values given did it
+        given = [f"--{k} {getattr(args, k):g}" for k in ("leakage", "friction")
+                 if getattr(args, k, None) is not None]  # fmt: skip
+        given += [f"--param {p}" for p in getattr(args, "param", None) or ()]
+        return f"{' '.join(given)}: {message}" if given else None
     for start, flag, dest in RUN_ERRORS_BY_FLAG:
         if bare.startswith(start):
             shown = f" {getattr(args, dest)}" if dest else ""
@@ -552,6 +557,7 @@ def cmd_sweep(args: argparse.Namespace) -> int:
         chosen["scenario"] = args.scenario
         if args.t_end is not None:
             chosen["t_end"] = float(args.t_end)
+            _check_t_end(float(args.t_end), args.scenario, rig)
     elif args.t_end is not None:
         raise _usage("--t-end needs --scenario rig: the ideal grid's runs are 3 s (the targets')")
     report = load("sweep")(
@@ -562,6 +568,14 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     )
     print(report)
     return 0
+
+
+def _check_t_end(t_end: float, preset: str, rig: Any) -> None:
+    """``--t-end`` checked as each run's scenario will check it (a sampled one's samples
+    counted at its rate, the rig file's if given), refused by its flag before any run."""
+    sim = importlib.import_module("nhm_sym.sim")
+    base = sim.SCENARIOS[preset]
+    _scenario(base if rig is None else rig.over(base), t_end=t_end)
 
 
 def cmd_campaign(args: argparse.Namespace) -> int:
@@ -585,6 +599,7 @@ def cmd_campaign(args: argparse.Namespace) -> int:
         raise _usage(f"--integrator {args.integrator}: the ideal loop's integrator; a rig "
                      "campaign integrates the plant between samples by --interval")  # fmt: skip
     integrator = {} if args.integrator is None else {"integrator": args.integrator}
+    _check_t_end(float(args.t_end), scenario, rig)
     report = load("campaign")(
         out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
         seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,

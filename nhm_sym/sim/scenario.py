@@ -19,7 +19,7 @@ from tqdm import tqdm
 from ..errors import ParameterError
 from ..units import BAR
 from .arguments import real
-from .events import DEFAULT_RTOL
+from .events import ATOL_BY_UNIT, DEFAULT_RTOL
 
 __all__ = [
     "DEFAULT_OUTPUT_STEP",
@@ -174,7 +174,13 @@ class Scenario:
                 f"output_step = {output_step!r} s is longer than t_end = {t_end!r} s"
             )
         if self.spool_limit is not None:
-            real("spool_limit", self.spool_limit, 0.0)
+            limit = real("spool_limit", self.spool_limit, 0.0)
+            if limit < ATOL_BY_UNIT["m"]:
+                raise ParameterError(
+                    f"spool_limit = {limit!r} m is below the {ATOL_BY_UNIT['m']:g} m a length "
+                    "is resolved to (sim.events.ATOL_BY_UNIT): a closed valve to the "
+                    "integrator, which crawls on it"
+                )
         if self.control_rate is None and t_end / output_step > MAX_STEPS:
             raise ParameterError(
                 f"t_end = {t_end!r} s at output_step = {output_step!r} s is more than "
