@@ -130,7 +130,9 @@ def simulate(
     actual : Parameters, optional
         The plant's own parameters, apart from the law's (default
         ``params.perturbed(friction, leakage)``; if given, ``friction`` and ``leakage``
-        must be 0: the deviations are in it).
+        must be 0: the deviations are in it). Given whole, its valve too: the scenario's
+        valve bandwidth and damping reach the law's ``params``, not these (a campaign draws
+        the plant's valve apart from the law's); a caller who moves the valve puts it here.
     gains : mapping, optional
         Design constants by name (``{"L1": 10.0}``); the rest keep the emitted defaults,
         or, for a design with a gain rule, the rule's for ``scenario``.
