@@ -8,7 +8,7 @@ Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
 ``nhm-sym: error: <message>``), 2 on a usage error (including an option that what was
 asked for would ignore), 3 (``RUN_FAILED``) when a simulated run failed, 4
 (``TARGETS_MISSED``) when ``simulate --check-targets`` ran a run that missed a target or
-ended at an end stop.
+ended at an end stop, or ``range --check-targets`` a run or a point that missed one.
 """
 
 from __future__ import annotations
@@ -41,6 +41,7 @@ from .reporting.commands import (
     manifest_section,
 )
 from .reporting.rig import add_rig_commands
+from .reporting.valve_range import add_range_command
 
 BACKEND_NAMES: tuple[str, ...] = (
     "auto",
@@ -360,6 +361,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_analyze(sub)
     _add_targets(sub)
     add_rig_commands(sub)
+    add_range_command(sub)
 
     p = sub.add_parser(
         "demo", help="generate, simulate the paper's case, write its figures, ideal vs rig summary"

@@ -13,6 +13,11 @@ issue's targets off the run:
 - sines: RMS ``|y - r|`` over the last :data:`SINE_WINDOW` <= :data:`SINE_RMS_ERROR`;
 - both: spool jitter <= 10 um, every chamber inside (1 bar, ps - 1 bar), no limit cycle.
 
+A corner's plant is a named case of :data:`CASES` (Coulomb friction and leakage off
+nominal) or, for a point inside the box, a :class:`PlantCase` of its own (friction,
+leakage, bulk modulus and moving masses off nominal); the controller keeps the nominal
+values. Each run draws the sensors' noise from the scenario's ``seed``.
+
 On a step the jitter and the limit cycle are the rig targets' own (:func:`~.metrics.rig_metrics`).
 On a sine the spool and the error move with the reference by design, periodically; what the
 targets read there is what does not repeat from one period to the next: the difference of
@@ -56,6 +61,7 @@ from .targets import PRESSURE_CLEARANCE
 __all__ = [
     "CASES",
     "CORNER_DELAYS",
+    "PlantCase",
     "CORNER_RATES",
     "CORNER_REFERENCES",
     "CORNER_VALVES",
@@ -76,6 +82,7 @@ __all__ = [
     "corners",
     "markdown",
     "measure",
+    "measure_one",
     "run_corner",
 ]
 
@@ -118,16 +125,47 @@ CORNER_REFERENCES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz")
 CASES: dict[str, tuple[float, float]] = {
     "target": (0.2, 0.1),
     "low friction": (-0.2, 0.5),
+    "nominal": (0.0, 0.0),
+    "high friction": (0.2, -0.5),
 }
-"""Plant cases (Coulomb friction, leakage off nominal): the rig targets' case, and the
-robust grid's corner with the least friction and the most leakage, where the reduced
-design's chamber sagged lowest."""
+"""Plant cases (Coulomb friction, leakage off nominal): the rig targets' case; the robust
+grid's corner with the least friction and the most leakage, where the reduced design's
+chamber sagged lowest; the nominal plant (the law's own model); and the grid's opposite
+corner, the most friction and the least leakage (the leakage bias of the other sign)."""
+
+
+@dataclass(frozen=True)
+class PlantCase:
+    """The plant off nominal, relative deviations: Coulomb friction ``C_i``, leakage
+    ``c_i``, bulk modulus ``beta`` and the moving masses (``m``, ``m1``, ``m2`` together:
+    the reduced plant moves ``m1`` alone), 0.1 is +10 %; the controller keeps the nominal
+    values."""
+
+    friction: float = 0.0
+    leakage: float = 0.0
+    beta: float = 0.0
+    mass: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("friction", "leakage", "beta", "mass"):
+            v = getattr(self, name)
+            # a relative deviation of a positive physical quantity: above -100 %
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > -1.0):
+                raise ParameterError(f"plant case: {name} = {v!r} must be a finite number > -1")
+
+    def actual(self, params: Parameters | None = None) -> Parameters:
+        """The plant's parameters: ``params`` (default Table II) with these deviations."""
+        p = (params or Parameters()).perturbed(self.friction, self.leakage)
+        scale = 1 + self.mass
+        return p.replace(beta=p.beta * (1 + self.beta), m=p.m * scale, m1=p.m1 * scale,
+                         m2=p.m2 * scale)  # fmt: skip
 
 
 @dataclass(frozen=True)
 class Corner:
     """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
-    reference of :data:`REFERENCES` and a plant case of :data:`CASES`."""
+    reference of :data:`REFERENCES` and a plant case of :data:`CASES`; or, with ``plant``
+    given, that plant and ``case`` its label (not a name of :data:`CASES`)."""
 
     valve: float
     rate: float
@@ -135,6 +173,7 @@ class Corner:
     reference: str
     case: str = "target"
     damping: float = 0.7
+    plant: PlantCase | None = None
 
     def __post_init__(self) -> None:
         for name in ("valve", "rate", "damping"):
@@ -147,8 +186,21 @@ class Corner:
             raise ParameterError(
                 f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
             )
-        if self.case not in CASES:
+        if self.plant is None and self.case not in CASES:
             raise ParameterError(f"corner: case = {self.case!r}; known: {list(CASES)}")
+        if self.plant is not None:
+            if not isinstance(self.plant, PlantCase):
+                raise ParameterError(f"corner: plant = {self.plant!r} must be a PlantCase")
+            if self.case in CASES or not self.case:
+                raise ParameterError(
+                    f"corner: case = {self.case!r} with a plant of its own must be a label "
+                    f"of it, not empty or one of {list(CASES)}"
+                )
+
+    @property
+    def plant_case(self) -> PlantCase:
+        """The plant's deviations: ``plant``, or the named case's friction and leakage."""
+        return self.plant if self.plant is not None else PlantCase(*CASES[self.case])
 
     @property
     def is_step(self) -> bool:
@@ -191,13 +243,15 @@ class CornerMetrics:
     peak_pressure: float
     limit_cycle: bool
     completed: bool
+    seed: int = 0
 
 
 def run_corner(
-    design: str, corner: Corner, params: Parameters | None = None
+    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0
 ) -> sim.SimulationResult:
     """``design`` on its first plant at ``corner``: the rig preset's sensors at the corner's
-    rate, delay and valve, the command limited to the stroke, ``T_END`` s, compiled."""
+    rate, delay and valve (their noise drawn from ``seed``), the command limited to the
+    stroke, ``T_END`` s, compiled."""
     params = params or Parameters()
     if design not in sim.designs():
         raise ParameterError(
@@ -206,11 +260,10 @@ def run_corner(
     scenario = replace(
         SCENARIOS["rig"], t_end=T_END, spool_limit=params.xv_max, progress=False,
         control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
-        valve_damping=corner.damping,
+        valve_damping=corner.damping, seed=seed,
     )  # fmt: skip
-    friction, leakage = CASES[corner.case]
     return sim.simulate(sim.designs()[design].plants[0], design, REFERENCES[corner.reference],
-                        scenario, friction=friction, leakage=leakage, params=params,
+                        scenario, actual=corner.plant_case.actual(params), params=params,
                         backend="compiled")  # fmt: skip
 
 
@@ -257,9 +310,14 @@ def _sine_oscillation(
 
 
 def corner_metrics(
-    design: str, corner: Corner, result: sim.SimulationResult, params: Parameters | None = None
+    design: str,
+    corner: Corner,
+    result: sim.SimulationResult,
+    params: Parameters | None = None,
+    seed: int = 0,
 ) -> CornerMetrics:
-    """The targets' figures of one run at ``corner`` (see the module's docstring)."""
+    """The targets' figures of one run at ``corner`` (see the module's docstring); ``seed``:
+    the run's noise seed, recorded."""
     params = params or Parameters()
     out = output_of(design)
     ref = REFERENCES[corner.reference]
@@ -270,7 +328,7 @@ def corner_metrics(
     nan = math.nan
     if not result.completed:
         return CornerMetrics(design, corner, math.inf, math.inf, math.inf, math.inf, nan, nan,
-                             float(np.min(p)), float(np.max(p)), False, False)  # fmt: skip
+                             float(np.min(p)), float(np.max(p)), False, False, seed)  # fmt: skip
     if isinstance(ref, StepSignal):
         rm = rig_metrics(result, out, ref, params)
         target = ref.initial + ref.amplitude
@@ -280,14 +338,14 @@ def corner_metrics(
         return CornerMetrics(
             design, corner, float(np.max(np.abs(err))), settling,
             final_error_mean(result, out, FINAL_WINDOW), nan, rm.jitter_step, rm.jitter_std,
-            float(np.min(p)), float(np.max(p)), rm.limit_cycle, True,
+            float(np.min(p)), float(np.max(p)), rm.limit_cycle, True, seed,
         )  # fmt: skip
     assert isinstance(ref, SineSignal)
     keep = result.t >= result.t[-1] - SINE_WINDOW * (1 + 1e-9)
     rms = float(np.sqrt(np.mean(err[keep] ** 2)))
     jstep, jstd, cycle = _sine_oscillation(result, out, ref.frequency)
     return CornerMetrics(design, corner, nan, nan, nan, rms, jstep, jstd, float(np.min(p)),
-                         float(np.max(p)), cycle, True)  # fmt: skip
+                         float(np.max(p)), cycle, True, seed)  # fmt: skip
 
 
 def checks(m: CornerMetrics, params: Parameters | None = None) -> dict[str, bool]:
@@ -310,12 +368,23 @@ def checks(m: CornerMetrics, params: Parameters | None = None) -> dict[str, bool
     return out
 
 
+def measure_one(
+    design: str, corner: Corner, seed: int = 0, params: Parameters | None = None
+) -> CornerMetrics:
+    """:func:`corner_metrics` of one run of ``design`` at ``corner``, noise from ``seed``."""
+    return corner_metrics(design, corner, run_corner(design, corner, params, seed), params, seed)
+
+
 def measure(
-    designs: Iterable[str], points: Iterable[Corner], params: Parameters | None = None
+    designs: Iterable[str],
+    points: Iterable[Corner],
+    params: Parameters | None = None,
+    seeds: Sequence[int] = (0,),
 ) -> list[CornerMetrics]:
-    """:func:`corner_metrics` of every design at every corner (designs outermost)."""
+    """:func:`corner_metrics` of every design at every corner with every noise seed
+    (designs outermost, seeds innermost)."""
     pts = list(points)
-    return [corner_metrics(d, c, run_corner(d, c, params), params) for d in designs for c in pts]
+    return [measure_one(d, c, s, params) for d in designs for c in pts for s in seeds]
 
 
 def _cell(m: CornerMetrics) -> str:

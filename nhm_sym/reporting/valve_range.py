@@ -1,0 +1,398 @@
+"""The CLI's ``range``: the rig designs over the valve, rate and delay range (issue 26).
+
+``range`` is a command of its own rather than ``targets --range``: ``targets`` measures
+designs at one scenario (the rig preset, or what its options make of it), ``range`` runs a
+grid of scenarios, plant cases, references and noise seeds and reduces it to worst cases,
+with files of its own like ``sweep``. :func:`add_range_command` registers it on the command
+line's subparsers; :func:`cmd_range` runs it:
+
+- the corners: every combination of the chosen designs, valves, dampings, rates, delays,
+  references and plant cases, each with every chosen noise seed (``--seed``), on the rig
+  preset's sensors (:mod:`nhm_sym.experiments.valve_range`);
+- ``--interior N``: N nonlinear runs at seeded points inside the box
+  (:func:`~nhm_sym.experiments.valve_box.interior_corners`), with the same seeds;
+- ``--margins``: the linear check at the box's vertices (each chosen sampling axis' least
+  and greatest value, times the plant box's 16 vertices and the nominal plant) and at
+  ``--margin-points`` seeded interior points (:mod:`nhm_sym.experiments.valve_box`).
+
+Into ``--out``: ``range.csv`` (one row a run), ``range.md`` (the summary and one line per
+point), with ``--margins`` ``range_margins.csv``, and ``range.json`` (the command line and
+what it chose). Printed: per design and target the worst point, its worst and median over
+the seeds and the signal; the least margins and where. With ``--check-targets`` the exit
+status is :data:`~nhm_sym.reporting.commands.TARGETS_MISSED` when a run misses a target or
+a point misses a margin, each miss printed to stderr.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from . import scenario_args
+from .commands import PROG, TARGETS_MISSED, UsageError, manifest_section
+
+__all__ = [
+    "CASE_NAMES",
+    "DEFAULT_DAMPINGS",
+    "DEFAULT_DELAYS",
+    "DEFAULT_INTERIOR",
+    "DEFAULT_MARGIN_POINTS",
+    "DEFAULT_RATES",
+    "DEFAULT_SEEDS",
+    "DEFAULT_VALVES",
+    "REFERENCE_NAMES",
+    "add_range_command",
+    "cmd_range",
+    "range_report",
+]
+
+DEFAULT_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
+"""Hz: the range's ends and a proportional valve between
+(:data:`~nhm_sym.experiments.valve_range.CORNER_VALVES`)."""
+DEFAULT_DAMPINGS: tuple[float, ...] = (0.5, 0.9)
+"""The valve damping range's ends (issue 26)."""
+DEFAULT_RATES: tuple[float, ...] = (250.0, 1000.0, 5000.0)
+"""Hz: a PLC's task, the rig preset's, the grid's fastest."""
+DEFAULT_DELAYS: tuple[int, ...] = (1, 5)
+"""Samples: the rig preset's and the range's most."""
+DEFAULT_SEEDS: tuple[int, ...] = (0, 1, 2)
+"""Noise seeds per point: three give a median and a worst of every noise-driven figure."""
+DEFAULT_INTERIOR = 8
+"""Nonlinear runs inside the box per design (each with every seed)."""
+DEFAULT_MARGIN_POINTS = 32
+"""Linearised points inside the box per design, besides its vertices."""
+
+
+def _design_names() -> list[str]:
+    """The designs with a gain rule (the rig designs): the only ones a range applies to."""
+    return [n for n, d in manifest_section("designs").items() if d.get("gain_rule")]
+
+
+REFERENCE_NAMES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz", "step 1 mm", "step 30 mm")
+"""The choices of ``--reference``: :data:`nhm_sym.experiments.valve_range.REFERENCES`' names,
+written out so that ``--help`` imports no simulator (a test keeps them equal)."""
+CASE_NAMES: tuple[str, ...] = ("target", "low friction", "nominal", "high friction")
+"""The choices of ``--case``: :data:`nhm_sym.experiments.valve_range.CASES`' names (ditto)."""
+
+
+def add_range_command(sub: Any) -> None:
+    """Register ``range`` on ``sub`` (an argparse subparsers object)."""
+    references, cases = REFERENCE_NAMES, CASE_NAMES
+    p = sub.add_parser(
+        "range",
+        help="the rig designs over the valve, rate and delay range: "
+        "worst case per target, CSV and markdown",
+    )
+    p.add_argument("--out", metavar="DIR", default="build/range", help="output directory")
+    p.add_argument(
+        "--design",
+        action="append",
+        default=None,
+        choices=_design_names() or None,
+        help="a design (repeatable; default: every design with a gain rule, the rig designs)",
+    )
+    axes = p.add_argument_group("the range (each repeatable; a run at every combination)")
+    axes.add_argument(
+        "--valve",
+        metavar="HZ",
+        action="append",
+        type=scenario_args.positive,
+        default=None,
+        help="valve bandwidth, Hz (default: 10, 30, 150)",
+    )
+    axes.add_argument(
+        "--damping",
+        action="append",
+        type=scenario_args.positive,
+        default=None,
+        help="valve damping (default: 0.5, 0.9)",
+    )
+    axes.add_argument(
+        "--rate",
+        metavar="HZ",
+        action="append",
+        type=scenario_args.positive,
+        default=None,
+        help="sample rate, Hz (default: 250, 1000, 5000)",
+    )
+    axes.add_argument(
+        "--delay",
+        metavar="SAMPLES",
+        action="append",
+        type=scenario_args.count,
+        default=None,
+        help="delay, samples (default: 1, 5)",
+    )
+    axes.add_argument(
+        "--reference",
+        action="append",
+        choices=references,
+        default=None,
+        help=f"a reference (default: all: {', '.join(references)})",
+    )
+    axes.add_argument(
+        "--case",
+        action="append",
+        choices=cases,
+        default=None,
+        help="a plant case, Coulomb friction and leakage off nominal (default: "
+        f"all: {', '.join(cases)})",
+    )
+    axes.add_argument(
+        "--seed",
+        action="append",
+        type=scenario_args.count,
+        default=None,
+        help="a noise seed, every run once with each (default: 0, 1, 2)",
+    )
+    box = p.add_argument_group("inside the box")
+    box.add_argument(
+        "--interior",
+        metavar="N",
+        type=scenario_args.count,
+        default=DEFAULT_INTERIOR,
+        help="nonlinear runs per design at seeded points inside the box (valve "
+        "10-150 Hz, damping 0.5-0.9, 250-5000 Hz, 1-5 samples, friction "
+        "+-20 %%, leakage +-50 %%, bulk modulus +-20 %%, masses +-10 %%), a "
+        "reference of --reference drawn for each, every --seed (default: "
+        f"{DEFAULT_INTERIOR})",
+    )
+    box.add_argument(
+        "--box-seed",
+        type=scenario_args.count,
+        default=0,
+        help="the seed that draws the interior points",
+    )
+    box.add_argument(
+        "--margins",
+        action="store_true",
+        help="also the linear check (gain margin >= 2, phase margin >= 30 deg) "
+        "at the box's vertices (each chosen axis' least and greatest value "
+        "x the plant box's 16 vertices and the nominal plant) and at "
+        "--margin-points interior points; into range_margins.csv",
+    )
+    box.add_argument(
+        "--margin-points",
+        metavar="N",
+        type=scenario_args.count,
+        default=None,
+        help="--margins: linearised points per design inside the box (default: "
+        f"{DEFAULT_MARGIN_POINTS})",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="processes (default: the cores; 1: in this process)",
+    )
+    p.add_argument(
+        "--check-targets",
+        action="store_true",
+        help=f"exit with status {TARGETS_MISSED} (TARGETS_MISSED) if a run misses a "
+        "target or a point a margin, each miss printed to stderr; without it "
+        "the tables are written and the status is 0 whatever they say",
+    )
+    p.set_defaults(handler=cmd_range)
+
+
+def _chosen(given: Sequence[Any] | None, default: Sequence[Any]) -> tuple[Any, ...]:
+    """The values given, once each in the order given, else the default."""
+    return tuple(dict.fromkeys(given)) if given else tuple(default)
+
+
+def _refuse(
+    args: argparse.Namespace, rates: Sequence[float], references: Sequence[str], workers: int | None
+) -> None:
+    """What a run would refuse midway, refused now naming the flag and the value."""
+    from ..experiments.valve_range import REFERENCES, T_END
+    from ..signals import SineSignal
+
+    if workers is not None and workers < 1:
+        raise UsageError(f"--workers {workers}: must be a whole number >= 1")
+    for rate in rates:
+        if rate * T_END < 4:
+            raise UsageError(f"--rate {rate:g}: fewer than 4 samples in a {T_END:g} s run")
+        for name in references:
+            ref = REFERENCES[name]
+            if isinstance(ref, SineSignal):
+                period = rate / ref.frequency
+                if abs(period - round(period)) > 1e-9 * period:
+                    raise UsageError(
+                        f"--rate {rate:g}: the {name} needs a whole number of "
+                        f"samples a period ({period:g} at {rate:g} Hz)"
+                    )
+    if args.margin_points is not None and not args.margins:
+        raise UsageError(f"--margin-points {args.margin_points}: goes with --margins")
+
+
+def _margin_points(
+    valves: Sequence[float],
+    dampings: Sequence[float],
+    rates: Sequence[float],
+    delays: Sequence[int],
+    n: int,
+    seed: int,
+) -> list[Any]:
+    from ..experiments.valve_box import BoxPoint, interior_points, plant_vertices
+    from ..experiments.valve_range import PlantCase
+
+    def ends(axis: Sequence[float]) -> list[float]:
+        return sorted({min(axis), max(axis)})
+
+    plants = [PlantCase(), *plant_vertices()]
+    out = [
+        BoxPoint(v, z, r, d, pc)
+        for v in ends(valves)
+        for z in ends(dampings)
+        for r in ends(rates)
+        for d in sorted({min(delays), max(delays)})
+        for pc in plants
+    ]
+    return out + interior_points(n, seed)
+
+
+def range_report(
+    out_dir: Path,
+    designs: Sequence[str],
+    corners: Sequence[Any],
+    seeds: Sequence[int],
+    margin_points: Sequence[Any],
+    workers: int | None,
+    command: Sequence[str],
+) -> tuple[str, list[str], list[Path]]:
+    """Run the corners (every seed) and the margins, write the files; the printed text,
+    the misses (one line each) and the paths written. ``command``: the arguments that
+    reproduce the run (recorded in ``range.md`` and ``range.json``)."""
+    from ..experiments import valve_range_table as vt
+
+    rows = vt.run_corners(designs, corners, seeds, workers)
+    margins = vt.run_margins(designs, margin_points, workers) if margin_points else []
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [vt.write_runs_csv(rows, out_dir / "range.csv")]
+    if margins:
+        written.append(vt.write_margins_csv(margins, out_dir / "range_margins.csv"))
+    line = " ".join([PROG, *command])
+    md = (
+        f"Written by `{line}`.\n\n"
+        + vt.summary_markdown(rows, margins, designs)
+        + "\n"
+        + vt.points_markdown(rows)
+    )
+    (out_dir / "range.md").write_text(md)
+    written.append(out_dir / "range.md")
+    meta = {
+        "command": line,
+        "designs": list(designs),
+        "seeds": list(seeds),
+        "runs": len(rows),
+        "points": len(vt.by_point(rows)),
+        "margin_points": len(margins),
+    }
+    (out_dir / "range.json").write_text(json.dumps(meta, indent=2) + "\n")
+    written.append(out_dir / "range.json")
+
+    points = vt.by_point(rows)
+    lines = [
+        f"range: {len(points)} points x {len(seeds)} seeds ({', '.join(map(str, seeds))}) "
+        f"= {len(rows)} runs, {len(margins)} linearised points"
+    ]
+    missed: list[str] = []
+    for d in designs:
+        mine = [p for p in points if p.design == d]
+        lines.append(
+            f"{d}: {sum(p.met for p in mine)} of {len(mine)} points meet every target "
+            "with every seed"
+        )
+        for w in vt.worst_cases(points, d):
+            lines.append(
+                f"  worst {w.target.name}: {_fmt(w.worst, w.target)} (median over "
+                f"{len(w.point.runs)} seeds {_fmt(w.median, w.target)}; "
+                f"{w.target.signal}) at {vt.describe(w.point.corner)}"
+            )
+        cycles = [p for p in mine if any(m.limit_cycle for m in p.runs)]
+        lines.append(f"  limit cycles: {len(cycles)} points")
+        least = vt.least_margins(margins, d)
+        if least:
+            g, ph = least["gain margin"], least["phase margin"]
+            mm = [m for m in margins if m.design == d]
+            lines.append(
+                f"  margins: {sum(m.met for m in mm)} of {len(mm)} points stable with both margins"
+            )
+            lines.append(f"  least gain margin: {g.gain_margin:.3g} at {vt.describe_box(g.point)}")
+            lines.append(
+                f"  least phase margin: {ph.phase_margin:.3g} deg at {vt.describe_box(ph.point)}"
+            )
+        missed += [
+            f"{d} at {vt.describe(p.corner)}: {', '.join(p.missed)}" for p in mine if not p.met
+        ]
+        missed += [
+            f"{d} at {vt.describe_box(m.point)}: margins (gain {m.gain_margin:.3g}, "
+            f"phase {m.phase_margin:.3g} deg, radius {m.radius:.9f})"
+            for m in margins
+            if m.design == d and not m.met
+        ]
+    lines += [f"wrote {p}" for p in written]
+    return "\n".join(lines), missed, written
+
+
+def _quoted(text: str) -> str:
+    """A value as a shell word (the references' names have spaces)."""
+    return f"'{text}'" if " " in text else text
+
+
+def _fmt(v: float, t: Any) -> str:
+    return f"{v * t.scale:.3g} {t.unit}" if math.isfinite(v) else "never (inf)"
+
+
+def cmd_range(args: argparse.Namespace) -> int:
+    """Run ``range``; ``TARGETS_MISSED`` with ``--check-targets`` if anything was missed."""
+    from ..experiments.valve_box import interior_corners
+    from ..experiments.valve_range import corners
+
+    designs = _chosen(args.design, _design_names())
+    valves = _chosen(args.valve, DEFAULT_VALVES)
+    dampings = _chosen(args.damping, DEFAULT_DAMPINGS)
+    rates = _chosen(args.rate, DEFAULT_RATES)
+    delays = _chosen(args.delay, DEFAULT_DELAYS)
+    references = _chosen(args.reference, REFERENCE_NAMES)
+    cases = _chosen(args.case, CASE_NAMES)
+    seeds = _chosen(args.seed, DEFAULT_SEEDS)
+    _refuse(args, rates, references, args.workers)
+    points = [c for z in dampings for c in corners(valves, rates, delays, references, cases, z)]
+    points += interior_corners(args.interior, args.box_seed, references)
+    n_margin = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
+    margin_points = (
+        _margin_points(valves, dampings, rates, delays, n_margin, args.box_seed)
+        if args.margins
+        else []
+    )
+    command = ["range", "--out", str(args.out)]
+    for flag, values in (
+        ("--design", designs),
+        ("--valve", valves),
+        ("--damping", dampings),
+        ("--rate", rates),
+        ("--delay", delays),
+        ("--reference", references),
+        ("--case", cases),
+        ("--seed", seeds),
+    ):
+        for v in values:
+            command += [flag, f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
+    command += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
+    if args.margins:
+        command += ["--margins", "--margin-points", str(n_margin)]
+    text, missed, _ = range_report(
+        Path(args.out), designs, points, seeds, margin_points, args.workers, command
+    )
+    print(text)
+    if not args.check_targets:
+        return 0
+    for why in missed:
+        print(f"{PROG}: target missed: {why}", file=sys.stderr)
+    return TARGETS_MISSED if missed else 0
