@@ -2,7 +2,7 @@
 VENV ?= .venv
 PY = $(VENV)/bin/python
 
-.PHONY: setup demo test docs generate update-generated derive lint figures sweep campaign rig-table \
+.PHONY: setup demo test docs generate update-generated derive lint figures sweep campaign rig-table range range-docs \
 	bench fmu mutants clean embedded embedded-report
 
 # Create the venv if missing and install the package (editable) with dev tools;
@@ -53,6 +53,15 @@ campaign: setup
 
 rig-table: setup
 	$(PY) -m nhm_sym.cli rig-table --out figures
+
+# Issue 26's range, every default point with the margins (docs/valve_range.md says how long);
+# range-docs pastes its tables into docs/valve_range.md and the README (tests/test_range_docs.py).
+range: setup
+	$(PY) -m nhm_sym.cli range --out figures --margins
+
+range-docs: setup
+	$(PY) -c "from pathlib import Path; from nhm_sym.reporting.valve_range import paste_docs; \
+	paste_docs(Path('figures'), [Path('docs/valve_range.md'), Path('README.md')])"
 
 bench: setup
 	$(PY) bench/run.py

@@ -33,6 +33,7 @@ import numpy as np
 from .. import sim
 from ..analysis.linear import (
     UNIT_CIRCLE_TOL,
+    Linear,
     Point,
     hold_point,
     linearise,
@@ -42,6 +43,7 @@ from ..analysis.linear import (
 )
 from ..analysis.loopmap import SampledLoop, Sampling, build
 from ..errors import ParameterError, SimulationError
+from ..manifest import function_info
 from ..params import Parameters
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
@@ -50,6 +52,7 @@ from .valve_range import GAIN_MARGIN, PHASE_MARGIN, REFERENCES, Corner, PlantCas
 
 __all__ = [
     "BETA_SPAN",
+    "BRISTLE_STEP",
     "BoxMargins",
     "BoxPoint",
     "DAMPINGS",
@@ -59,6 +62,7 @@ __all__ = [
     "MASS_SPAN",
     "PLANT_SPANS",
     "RATES",
+    "RATE_ROLES",
     "SINE_PERIOD_RATE_STEP",
     "VALVES",
     "box_margins",
@@ -145,25 +149,64 @@ class BoxMargins:
         )
 
 
-def fixed_point(loop: SampledLoop, start: Point) -> Point:
-    """The fixed point of ``loop``'s one-step map nearest ``start``: Newton's method on
-    ``step(s) - s``, each step the least-squares one (the loops have structurally marginal
-    modes, a bristle at rest, where ``A - I`` is singular). A SimulationError if the
-    residual is not below :data:`FIXED_POINT_TOL` after :data:`FIXED_POINT_ITERATIONS`."""
+def _roles(loop: SampledLoop, roles: tuple[str, ...]) -> np.ndarray:
+    """Indices of the loop's plant states (the integrated plant's, spools included) of
+    these roles."""
+    port = function_info(loop.plant_function).inputs[0]
+    return np.array([i for i, r in enumerate(port.roles) if r in roles], dtype=int)
+
+
+RATE_ROLES = ("velocity", "spool_rate")
+"""The rates a rest holds at zero."""
+BRISTLE_STEP = 0.01
+"""Relative: the other rest :func:`box_margins` takes when the plant's sensitivities fail at
+the first (the bristles' deflection moved by 1 % and held, the rest solved again)."""
+
+
+def fixed_point(loop: SampledLoop, start: Point, held: Sequence[int] = ()) -> Point:
+    """The rest of ``loop`` nearest ``start``: the fixed point of its one-step map with every
+    rate (pistons, mass, spools) at zero and the states ``held`` at ``start``'s values, by
+    Newton's method on ``step(s) - s``, each step the least-squares one (the loops have
+    structurally marginal modes, a bristle at rest, where ``A - I`` is singular). The rates
+    stay exactly zero: at 1e-13 m/s the friction's ``|v|`` flips sign within a sample and the
+    plant's sensitivities fail to integrate. A SimulationError if the residual is not below
+    :data:`FIXED_POINT_TOL` after :data:`FIXED_POINT_ITERATIONS` steps."""
     s = np.array(start.s, dtype=float)
-    scale = loop.scale
+    rates = _roles(loop, RATE_ROLES)
+    s[rates] = 0.0
+    free = np.setdiff1d(np.arange(len(s)), np.r_[rates, np.asarray(held, dtype=int)])
+    worst = math.inf
     for _ in range(FIXED_POINT_ITERATIONS):
         point = Point(s, start.r, start.label)
         f = residual(loop, point)
-        if float(np.max(np.abs(f))) < FIXED_POINT_TOL:
+        worst = float(np.max(np.abs(f)))
+        if worst < FIXED_POINT_TOL:
             return Point(s, start.r, f"{start.label}, at rest")
-        jac = (linearise(loop, point).A - np.eye(len(s))) / scale[:, None]
-        s = s + np.linalg.lstsq(jac, -f, rcond=None)[0]
+        jac = (linearise(loop, point).A - np.eye(len(s))) / loop.scale[:, None]
+        s = s.copy()
+        s[free] += np.linalg.lstsq(jac[:, free], -f, rcond=None)[0]
     raise SimulationError(
-        f"{loop.design} at {start.label}: no fixed point within "
-        f"{FIXED_POINT_ITERATIONS} Newton steps (residual "
-        f"{float(np.max(np.abs(f))):.3g})"
+        f"{loop.design} at {start.label}: no rest within {FIXED_POINT_ITERATIONS} Newton "
+        f"steps (residual {worst:.3g})"
     )
+
+
+def _linearised_rest(loop: SampledLoop, start: Point) -> tuple[Point, Linear]:
+    """The rest nearest ``start`` and the loop linearised there. At rest the bristles hold
+    whatever deflection they have (a family of rests); where CVODES' sensitivities fail at
+    the first one found, the bristles are moved by :data:`BRISTLE_STEP` of it and held, and
+    the rest solved again (a SimulationError if that fails too)."""
+    rest = fixed_point(loop, start)
+    try:
+        return rest, linearise(loop, rest)
+    except SimulationError:
+        bristles = _roles(loop, ("bristle",))
+        moved = rest.s.copy()
+        moved[bristles] *= 1 + BRISTLE_STEP
+        other = fixed_point(
+            loop, Point(moved, rest.r, start.label), held=[int(i) for i in bristles]
+        )
+        return other, linearise(loop, other)
 
 
 def box_margins(design: str, point: BoxPoint, params: Parameters | None = None) -> BoxMargins:
@@ -182,8 +225,7 @@ def box_margins(design: str, point: BoxPoint, params: Parameters | None = None) 
     sampling = Sampling(point.rate, point.delay, point.valve, point.damping, velocity_sensors=False)
     actual = point.plant.actual(params)
     loop = build(design, sampling, actual=actual, nominal=params, gains=gains)
-    rest = fixed_point(loop, hold_point(loop, actual=actual, nominal=params, gains=gains))
-    lin = linearise(loop, rest)
+    rest, lin = _linearised_rest(loop, hold_point(loop, actual=actual, nominal=params, gains=gains))
     ms = margins(lin)
     gain_key = next(k for k, v in info.gain_rule.items() if v == "L")
     n = len(loop.names) - loop.sampling.history * len(loop.sensed)

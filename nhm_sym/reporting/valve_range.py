@@ -46,8 +46,16 @@ __all__ = [
     "DEFAULT_SEEDS",
     "DEFAULT_VALVES",
     "REFERENCE_NAMES",
+    "BLOCKS",
     "add_range_command",
+    "block_begin",
+    "block_end",
+    "blocks",
+    "blocks_of",
     "cmd_range",
+    "command_line",
+    "paste_docs",
+    "pasted",
     "range_report",
 ]
 
@@ -277,10 +285,9 @@ def range_report(
     if margins:
         written.append(vt.write_margins_csv(margins, out_dir / "range_margins.csv"))
     line = " ".join([PROG, *command])
+    parts = blocks_of(rows, margins, designs, line)
     md = (
-        f"Written by `{line}`.\n\n"
-        + vt.summary_markdown(rows, margins, designs)
-        + "\n"
+        f"{parts['summary']}\n## The README's table\n\n{parts['readme']}\n## Every point\n\n"
         + vt.points_markdown(rows)
     )
     (out_dir / "range.md").write_text(md)
@@ -349,6 +356,101 @@ def _fmt(v: float, t: Any) -> str:
     return f"{v * t.scale:.3g} {t.unit}" if math.isfinite(v) else "never (inf)"
 
 
+def command_line(args: argparse.Namespace) -> list[str]:
+    """The arguments of ``range`` that reproduce ``args``' run, every choice spelled out
+    (the defaults too: a later default does not change what the line ran); ``--workers``
+    and ``--check-targets`` left out (they change how it runs, not what it finds)."""
+    choices = (
+        ("--design", _chosen(args.design, _design_names())),
+        ("--valve", _chosen(args.valve, DEFAULT_VALVES)),
+        ("--damping", _chosen(args.damping, DEFAULT_DAMPINGS)),
+        ("--rate", _chosen(args.rate, DEFAULT_RATES)),
+        ("--delay", _chosen(args.delay, DEFAULT_DELAYS)),
+        ("--reference", _chosen(args.reference, REFERENCE_NAMES)),
+        ("--case", _chosen(args.case, CASE_NAMES)),
+        ("--seed", _chosen(args.seed, DEFAULT_SEEDS)),
+    )
+    words = ["range", "--out", str(args.out)]
+    for flag, values in choices:
+        for v in values:
+            words += [flag, f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
+    words += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
+    if args.margins:
+        n = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
+        words += ["--margins", "--margin-points", str(n)]
+    return words
+
+
+BLOCKS: tuple[str, ...] = ("summary", "readme")
+"""The tables the docs paste from a ``range`` run's files: ``summary`` (docs/valve_range.md:
+every target's worst point, the margins) and ``readme`` (the README's rig section)."""
+
+
+def block_begin(name: str) -> str:
+    """The line before a pasted block (:func:`paste_docs` finds it)."""
+    return f"<!-- range {name}: from the files of `make range` (make range-docs pastes it) -->"
+
+
+def block_end(name: str) -> str:
+    """The line after a pasted block."""
+    return f"<!-- range {name} end -->"
+
+
+def blocks_of(
+    rows: Sequence[Any], margins: Sequence[Any], designs: Sequence[str], line: str
+) -> dict[str, str]:
+    """Each block of :data:`BLOCKS` for these runs and margins, headed by the command line."""
+    from ..experiments import valve_range_table as vt
+
+    head = f"Written by `{line}`.\n\n"
+    return {
+        "summary": head + vt.summary_markdown(rows, margins, designs),
+        "readme": head + vt.readme_markdown(rows, margins, designs),
+    }
+
+
+def blocks(out_dir: Path) -> dict[str, str]:
+    """The blocks of the ``range`` run whose files are in ``out_dir``, from its CSVs alone."""
+    from ..experiments import valve_range_table as vt
+
+    meta = json.loads((out_dir / "range.json").read_text())
+    rows = vt.read_runs_csv(out_dir / "range.csv")
+    path = out_dir / "range_margins.csv"
+    margins = vt.read_margins_csv(path) if meta["margin_points"] else []
+    if meta["margin_points"] and len(margins) != meta["margin_points"]:
+        raise UsageError(f"{path}: {len(margins)} points, range.json says {meta['margin_points']}")
+    return blocks_of(rows, margins, meta["designs"], meta["command"])
+
+
+def pasted(text: str, name: str, where: str) -> str:
+    """The block ``name`` of a page's ``text`` (between its marker lines)."""
+    begin, end = block_begin(name) + "\n", "\n" + block_end(name)
+    if text.count(begin) != 1 or text.count(end) != 1:
+        raise UsageError(f"{where}: needs one {begin.strip()!r} and one {end.strip()!r} line")
+    start = text.index(begin) + len(begin)
+    return text[start : text.index(end, start) + 1]
+
+
+def paste_docs(out_dir: Path, pages: Sequence[Path]) -> list[Path]:
+    """Replace each page's blocks (those it has markers for) with :func:`blocks` of
+    ``out_dir``; a page with none is an error (nothing is written then)."""
+    fresh = blocks(out_dir)
+    new = {}
+    for page in pages:
+        text = page.read_text()
+        names = [n for n in BLOCKS if block_begin(n) in text]
+        if not names:
+            raise UsageError(f"{page}: no range block ({', '.join(BLOCKS)})")
+        for n in names:
+            old = pasted(text, n, str(page))
+            head = text.index(block_begin(n) + "\n") + len(block_begin(n)) + 1
+            text = text[:head] + fresh[n] + text[head + len(old) :]
+        new[page] = text
+    for page, text in new.items():
+        page.write_text(text)
+    return list(new)
+
+
 def cmd_range(args: argparse.Namespace) -> int:
     """Run ``range``; ``TARGETS_MISSED`` with ``--check-targets`` if anything was missed."""
     from ..experiments.valve_box import interior_corners
@@ -371,22 +473,7 @@ def cmd_range(args: argparse.Namespace) -> int:
         if args.margins
         else []
     )
-    command = ["range", "--out", str(args.out)]
-    for flag, values in (
-        ("--design", designs),
-        ("--valve", valves),
-        ("--damping", dampings),
-        ("--rate", rates),
-        ("--delay", delays),
-        ("--reference", references),
-        ("--case", cases),
-        ("--seed", seeds),
-    ):
-        for v in values:
-            command += [flag, f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
-    command += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
-    if args.margins:
-        command += ["--margins", "--margin-points", str(n_margin)]
+    command = command_line(args)
     text, missed, _ = range_report(
         Path(args.out), designs, points, seeds, margin_points, args.workers, command
     )
