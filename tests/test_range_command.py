@@ -67,7 +67,7 @@ def _worst_lines(out: str, design: str) -> dict[str, tuple[float, str, float, st
     """``{target: (worst, unit, median, where)}`` from the printed block of ``design``."""
     block = out.split(f"{design}: ", 1)[1]
     found = {}
-    pattern = (r"^  worst (.+?): (\S+) (\w+) \(median over \d+ seeds (\S+) \w+; .*?\) at (.+)$")
+    pattern = r"^  worst (.+?): (\S+) (\w+) \(median over \d+ seeds (\S+) \w+; .*?\) at (.+)$"
     for m in re.finditer(pattern, block, re.M):
         found[m.group(1)] = (float(m.group(2)), m.group(3), float(m.group(4)), m.group(5))
     return found
@@ -278,8 +278,56 @@ def test_off_nominal_margins_are_the_analysis_at_the_run_s_rest() -> None:
 
 
 def test_the_margins_csv_reads_back(tmp_path: Path) -> None:
-    m = vb.box_margins("ours_rig_reduced", vb.BoxPoint(80.0, 0.7, 1000.0, 1,
-                                                       vr.PlantCase(0.2, -0.5, 0.2, -0.1)))  # fmt: skip
+    point = vb.BoxPoint(80.0, 0.7, 1000.0, 1, vr.PlantCase(0.2, -0.5, 0.2, -0.1))
+    m = vb.box_margins("ours_rig_reduced", point)
     path = vt.write_margins_csv([m], tmp_path / "m.csv")
     assert vt.read_margins_csv(path) == [m]
     assert m.met and np.isfinite(m.gain_margin)
+
+
+def test_the_docs_blocks_paste_from_the_files(tiny: tuple[Path, str, int], tmp_path: Path) -> None:
+    """``make range-docs``: a page's marked block becomes the run's table (read back from
+    its CSV), the rest of the page untouched; a page without a block is refused unwritten."""
+    out, _, _ = tiny
+    fresh = rv.blocks(out)
+    md = (out / "range.md").read_text()
+    assert md.startswith(fresh["summary"]) and fresh["readme"] in md
+    page = tmp_path / "page.md"
+    before, after = "# A page\n\ntext before\n", "\ntext after\n"
+    page.write_text(f"{before}{rv.block_begin('summary')}\nold table\n"
+                    f"{rv.block_end('summary')}{after}")  # fmt: skip
+    rv.paste_docs(out, [page])
+    text = page.read_text()
+    assert rv.pasted(text, "summary", "page") == fresh["summary"]
+    assert text.startswith(before) and text.endswith(after)
+    rv.paste_docs(out, [page])
+    assert page.read_text() == text  # pasting again changes nothing
+    bare = tmp_path / "bare.md"
+    bare.write_text("no block\n")
+    with pytest.raises(commands.UsageError, match="no range block"):
+        rv.paste_docs(out, [page, bare])
+    assert bare.read_text() == "no block\n"
+
+
+def test_a_rest_where_the_sensitivities_fail_takes_the_next_of_its_family() -> None:
+    """At this vertex the first rest Newton's method finds cannot be linearised (CVODES'
+    sensitivities fail over the 4 ms sample: the friction's ``|v|`` at ``v = 0``); the
+    margins come from the rest with the bristle moved by 1 %, a rest as good: its estimate
+    is the first's to the family's spread, every rate of both exactly zero."""
+    plant = vr.PlantCase(0.2, 0.5, 0.2, -0.1)
+    point = vb.BoxPoint(150.0, 0.9, 250.0, 5, plant)
+    got = vb.box_margins("ours_rig_reduced", point)
+    assert got.met
+    from nhm_sym.analysis.linear import hold_point
+    from nhm_sym.rig_gains import RigLimits
+    from nhm_sym.sim.gain_rules import limited_gains
+
+    gains = limited_gains(sim.designs()["ours_rig_reduced"], RigLimits(250.0, 5, 150.0, 0.9),
+                          Parameters(), None)  # fmt: skip
+    loop = build("ours_rig_reduced", Sampling(250.0, 5, 150.0, 0.9, velocity_sensors=False),
+                 actual=plant.actual(), gains=gains)  # fmt: skip
+    first = vb.fixed_point(loop, hold_point(loop, actual=plant.actual(), gains=gains))
+    rates = [loop.names.index(n) for n in ("v1", "dxv1")]
+    assert all(first.s[i] == 0.0 for i in rates)
+    assert float(np.max(np.abs(residual(loop, first)))) < vb.FIXED_POINT_TOL
+    assert got.estimates[0] == pytest.approx(first.s[loop.names.index("Qhat1")], rel=REST_REL)
