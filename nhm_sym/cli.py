@@ -1,5 +1,5 @@
 """Command-line interface: ``nhm-sym derive | generate | simulate | figures | sweep |
-campaign | rig-table | fmu | analyze | targets | demo``.
+campaign | rig-table | fmu | analyze | targets | range | demo``.
 
 This module only builds the parser and dispatches to the subcommands' handlers
 (:mod:`nhm_sym.reporting.commands`, which says what each one calls).
