@@ -331,3 +331,28 @@ def test_a_rest_where_the_sensitivities_fail_takes_the_next_of_its_family() -> N
     assert all(first.s[i] == 0.0 for i in rates)
     assert float(np.max(np.abs(residual(loop, first)))) < vb.FIXED_POINT_TOL
     assert got.estimates[0] == pytest.approx(first.s[loop.names.index("Qhat1")], rel=REST_REL)
+
+
+def test_workers_give_the_rows_one_process_gives() -> None:
+    """The runs spread over two spawned processes come back in order, each the run one
+    process makes (same seed, same figures)."""
+    corner = vr.Corner(30.0, 250.0, 1, "sine 5 mm 2 Hz", "nominal", 0.5)
+    one = vt.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=1)
+    two = vt.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=2)
+    assert [m.seed for m in two] == [0, 1]
+    assert [repr(m) for m in two] == [repr(m) for m in one]  # repr: NaN equals NaN
+
+
+def test_a_corner_s_plant_has_the_corner_s_valve() -> None:
+    """A corner's run gives ``simulate`` its plant whole (``actual``); the corner's valve must
+    be in it, as ``simulate`` puts the scenario's into the law's parameters: the run is the
+    one ``simulate`` makes from the friction and leakage alone."""
+    corner = vr.Corner(30.0, 250.0, 1, "step 10 mm", "low friction")
+    got = vr.run_corner("ours_rig_reduced", corner)
+    p = Parameters()
+    scenario = replace(sim.SCENARIOS["rig"], t_end=vr.T_END, spool_limit=p.xv_max,
+                       progress=False, control_rate=250.0, delay_samples=1,
+                       valve_bandwidth=30.0, valve_damping=0.7)  # fmt: skip
+    want = sim.simulate("reduced_lugre", "ours_rig_reduced", vr.REFERENCES["step 10 mm"],
+                        scenario, friction=-0.2, leakage=0.5, backend="compiled")  # fmt: skip
+    assert np.array_equal(got.states, want.states)

@@ -4,9 +4,9 @@
 ``range.json``, ``range.md``) and ``make range-docs`` pastes its tables into
 docs/valve_range.md and the README between marker lines. Here: each pasted block is what
 the committed CSVs give (:func:`nhm_sym.reporting.valve_range.blocks`), the command line
-they record is what ``make range`` runs, and a few of the CSV's cheapest rows, the worst
-points of some target, recompute (a change of the designs or the simulator that moves them
-fails here until ``make range`` is rerun).
+they record reproduces them, and a few of the CSV's cheapest rows, the worst points of
+some target, recompute (a change of the designs or the simulator that moves them fails
+here until the recorded line is rerun).
 """
 
 from __future__ import annotations
@@ -51,22 +51,21 @@ def test_the_pasted_blocks_are_the_committed_csvs() -> None:
             )
 
 
-def _make_line() -> list[str]:
-    text = (ROOT / "Makefile").read_text()
-    m = re.search(r"^range: setup\n\t\$\(PY\) -m nhm_sym\.cli (.+)$", text, re.M)
-    assert m, "Makefile: no range target"
-    return shlex.split(m.group(1))
-
-
-def test_the_recorded_command_line_is_make_range_s() -> None:
+def test_the_recorded_command_line_reruns_itself() -> None:
+    """The line the tables say wrote them (``Written by``, range.json) is a ``range`` line
+    into ``figures/`` that, parsed, spells itself out again: one command reproduces them.
+    ``make range`` runs the default range (``--out figures --margins``)."""
     import json
 
     meta = json.loads((FIGURES / "range.json").read_text())
-    args = cli.build_parser().parse_args(_make_line())
-    assert meta["command"] == " ".join(["nhm-sym", *rv.command_line(args)])
-    # and that line, parsed again, is itself
-    again = cli.build_parser().parse_args(shlex.split(meta["command"])[1:])
-    assert rv.command_line(again) == rv.command_line(args)
+    words = shlex.split(meta["command"])
+    assert words[:4] == ["nhm-sym", "range", "--out", "figures"]
+    args = cli.build_parser().parse_args(words[1:])
+    assert " ".join(["nhm-sym", *rv.command_line(args)]) == meta["command"]
+    make = (ROOT / "Makefile").read_text()
+    assert re.search(
+        r"^range: setup\n\t\$\(PY\) -m nhm_sym\.cli range --out figures --margins$", make, re.M
+    ), "Makefile: make range is not the default range into figures/"
 
 
 def _rows() -> list[dict[str, str]]:

@@ -262,8 +262,11 @@ def run_corner(
         control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
         valve_damping=corner.damping, seed=seed,
     )  # fmt: skip
+    # a given plant is given whole: the corner's valve is put into it (simulate puts the
+    # scenario's valve into the law's parameters only)
+    valve = replace(params, f_v=corner.valve, zeta_v=corner.damping)
     return sim.simulate(sim.designs()[design].plants[0], design, REFERENCES[corner.reference],
-                        scenario, actual=corner.plant_case.actual(params), params=params,
+                        scenario, actual=corner.plant_case.actual(valve), params=params,
                         backend="compiled")  # fmt: skip
 
 

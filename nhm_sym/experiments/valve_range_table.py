@@ -37,6 +37,7 @@ from .valve_range import CASES, Corner, CornerMetrics, PlantCase, checks, measur
 
 __all__ = [
     "MARGIN_COLUMNS",
+    "POOL_CHUNK",
     "RUN_COLUMNS",
     "TARGETS",
     "PointRuns",
@@ -60,6 +61,11 @@ __all__ = [
 
 T = TypeVar("T")
 R = TypeVar("R")
+
+POOL_CHUNK = 16
+"""Tasks a worker takes at a time, at most: the tasks come in the range's order, a run at
+5 kHz costs twenty at 250 Hz, so long chunks of one rate would leave a worker alone at the
+end; a task's own cost (a tenth of a second and up) is long against handing it out."""
 
 
 @dataclass(frozen=True)
@@ -225,7 +231,7 @@ def _pool_map(
     # spawned, not forked: a forked child would inherit this process' CasADi and threads
     context = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(max_workers=min(n, len(args)), mp_context=context) as pool:
-        chunk = max(1, len(args) // (4 * n))
+        chunk = max(1, min(POOL_CHUNK, len(args) // (4 * n)))
         return list(pool.map(fn, *zip(*args, strict=True), chunksize=chunk))
 
 

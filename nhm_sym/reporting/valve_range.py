@@ -29,6 +29,7 @@ import argparse
 import json
 import math
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -278,8 +279,11 @@ def range_report(
     reproduce the run (recorded in ``range.md`` and ``range.json``)."""
     from ..experiments import valve_range_table as vt
 
+    started = time.perf_counter()
     rows = vt.run_corners(designs, corners, seeds, workers)
+    runs_s = time.perf_counter() - started
     margins = vt.run_margins(designs, margin_points, workers) if margin_points else []
+    margins_s = time.perf_counter() - started - runs_s
     out_dir.mkdir(parents=True, exist_ok=True)
     written = [vt.write_runs_csv(rows, out_dir / "range.csv")]
     if margins:
@@ -306,7 +310,8 @@ def range_report(
     points = vt.by_point(rows)
     lines = [
         f"range: {len(points)} points x {len(seeds)} seeds ({', '.join(map(str, seeds))}) "
-        f"= {len(rows)} runs, {len(margins)} linearised points"
+        f"= {len(rows)} runs in {runs_s:.0f} s, {len(margins)} linearised points in "
+        f"{margins_s:.0f} s (wall clock)"
     ]
     missed: list[str] = []
     for d in designs:
