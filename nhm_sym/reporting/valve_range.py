@@ -404,13 +404,14 @@ def block_end(name: str) -> str:
 def blocks_of(
     rows: Sequence[Any], margins: Sequence[Any], designs: Sequence[str], line: str
 ) -> dict[str, str]:
-    """Each block of :data:`BLOCKS` for these runs and margins, headed by the command line."""
+    """Each block of :data:`BLOCKS` for these runs and margins; the summary headed by the
+    command line that made them."""
     from ..experiments import valve_range_table as vt
 
-    head = f"Written by `{line}`.\n\n"
+    # the README's is its table alone (the README is kept short); the page names the line
     return {
-        "summary": head + vt.summary_markdown(rows, margins, designs),
-        "readme": head + vt.readme_markdown(rows, margins, designs),
+        "summary": f"Written by `{line}`.\n\n" + vt.summary_markdown(rows, margins, designs),
+        "readme": vt.readme_markdown(rows, margins, designs),
     }
 
 
@@ -427,13 +428,22 @@ def blocks(out_dir: Path) -> dict[str, str]:
     return blocks_of(rows, margins, meta["designs"], meta["command"])
 
 
+def _span(text: str, name: str, where: str) -> tuple[int, int]:
+    """Where the block ``name`` of a page's ``text`` starts and ends (its marker lines
+    around it, each once, the end's at the start of a line after the begin's)."""
+    begin, end = block_begin(name) + "\n", block_end(name)
+    if text.count(begin) != 1 or text.count(end) != 1:
+        raise UsageError(f"{where}: needs one {begin.strip()!r} and one {end!r} line")
+    start, stop = text.index(begin) + len(begin), text.index(end)
+    if stop < start or (stop > start and text[stop - 1] != "\n"):
+        raise UsageError(f"{where}: the {end!r} line must follow its block, on a line of its own")
+    return start, stop
+
+
 def pasted(text: str, name: str, where: str) -> str:
     """The block ``name`` of a page's ``text`` (between its marker lines)."""
-    begin, end = block_begin(name) + "\n", "\n" + block_end(name)
-    if text.count(begin) != 1 or text.count(end) != 1:
-        raise UsageError(f"{where}: needs one {begin.strip()!r} and one {end.strip()!r} line")
-    start = text.index(begin) + len(begin)
-    return text[start : text.index(end, start) + 1]
+    start, stop = _span(text, name, where)
+    return text[start:stop]
 
 
 def paste_docs(out_dir: Path, pages: Sequence[Path]) -> list[Path]:
@@ -447,9 +457,8 @@ def paste_docs(out_dir: Path, pages: Sequence[Path]) -> list[Path]:
         if not names:
             raise UsageError(f"{page}: no range block ({', '.join(BLOCKS)})")
         for n in names:
-            old = pasted(text, n, str(page))
-            head = text.index(block_begin(n) + "\n") + len(block_begin(n)) + 1
-            text = text[:head] + fresh[n] + text[head + len(old) :]
+            start, stop = _span(text, n, str(page))
+            text = text[:start] + fresh[n] + text[stop:]
         new[page] = text
     for page, text in new.items():
         page.write_text(text)
