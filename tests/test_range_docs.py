@@ -43,6 +43,8 @@ the band's edge that moves by a rounding moves it by a sample."""
 
 def test_the_pasted_blocks_are_the_committed_csvs() -> None:
     fresh = rv.blocks(FIGURES)
+    rows = vt.read_runs_csv(FIGURES / "range.csv")
+    assert (FIGURES / "range.md").read_text() == rv.range_markdown(fresh, rows)
     for page, names in PAGES.items():
         text = page.read_text()
         for name in names:

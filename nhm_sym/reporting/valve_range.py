@@ -57,6 +57,7 @@ __all__ = [
     "command_line",
     "paste_docs",
     "pasted",
+    "range_markdown",
     "range_report",
 ]
 
@@ -290,10 +291,7 @@ def range_report(
         written.append(vt.write_margins_csv(margins, out_dir / "range_margins.csv"))
     line = " ".join([PROG, *command])
     parts = blocks_of(rows, margins, designs, line)
-    md = (
-        f"{parts['summary']}\n## The README's table\n\n{parts['readme']}\n## Every point\n\n"
-        + vt.points_markdown(rows)
-    )
+    md = range_markdown(parts, rows)
     (out_dir / "range.md").write_text(md)
     written.append(out_dir / "range.md")
     meta = {
@@ -413,6 +411,16 @@ def blocks_of(
         "summary": f"Written by `{line}`.\n\n" + vt.summary_markdown(rows, margins, designs),
         "readme": vt.readme_markdown(rows, margins, designs),
     }
+
+
+def range_markdown(parts: dict[str, str], rows: Sequence[Any]) -> str:
+    """``range.md``: the blocks of :func:`blocks_of`, then one line per point."""
+    from ..experiments import valve_range_table as vt
+
+    return (
+        f"{parts['summary']}\n## The README's table\n\n{parts['readme']}\n"
+        f"## Every point\n\n{vt.points_markdown(rows)}"
+    )
 
 
 def blocks(out_dir: Path) -> dict[str, str]:
