@@ -1,9 +1,11 @@
 """identify against a known truth: logs of the product's own sampled rig loop, off nominal.
 
-The truth is the paper's rig, one cylinder (``reduced_lugre``), with its bulk modulus
--25 %, Coulomb friction +30 %, leakage +40 %, a 70 Hz valve and a 0.3 bar offset on the
-p1 sensor; the log is the sampled loop's (1 kHz, one sample of delay, the rig's noise and
-quantization, the valve) playing a step sequence of several sizes, logged as a rig logs.
+The truth is each example rig, one cylinder (``reduced_lugre``), with its bulk modulus
+-25 %, Coulomb friction +30 %, leakage +40 %, its valve's bandwidth -12.5 % (70 Hz on the
+paper rig's 80 Hz servo valve, 26.25 Hz on the compact rig's 30 Hz proportional one) and a
+0.3 bar offset on the p1 sensor; the log is the sampled loop's (1 kHz, one sample of delay,
+the rig's noise and quantization, the valve) playing a step sequence of several sizes (on
+the compact rig the start of the experiment excite designs for it), logged as a rig logs.
 ``Cd`` and ``w`` are unknowns too: the flow only sees their product, so the log cannot
 identify them apart and identify must say so.
 """
@@ -20,9 +22,12 @@ import pytest
 
 from nhm_sym.cli import main
 from nhm_sym.identify.estimate import (
+    CARRIED_ROLES,
     SEGMENT_SAMPLES,
     IdentifyError,
+    carried_starts,
     finite_starts,
+    initial_states,
     segment_functions,
 )
 from nhm_sym.identify.log import LogError, read_log
@@ -40,6 +45,13 @@ UNKNOWN = ("beta_Pa", "C1_N", "D1_N_s_per_m", "c1_m3_per_s_Pa", "bandwidth_Hz", 
 REFERENCE = StepSequence((0.1, 0.45, 0.75, 1.1, 1.4, 1.7), (0.012, -0.004, 0.02, 0.0, -0.01,
                                                             0.006))  # fmt: skip
 """Moves of several sizes (several speeds) and holds: what excite's designs look like."""
+
+COMPACT_EXPERIMENT = StepSequence((0.1, 0.379, 0.679, 1.298), (0.0163, -0.0093, 0.0124, 0.0),
+                                rate=20.0)  # fmt: skip
+"""The start of the experiment excite designs for the compact rig: REFERENCE's moves leave its
+viscous friction and leakage correlated above the limit there, these separate them; and they
+bring a cylinder's two chamber pressures together (the bypass orifice's stiff mode), which
+REFERENCE's do not."""
 
 LOG_S = 2.0
 """s: a short log, so the test is fast; the statistics say what it determines."""
@@ -67,24 +79,32 @@ OFFSET_TOLERANCE = 5.0e3
 """Pa (0.05 bar): an identified offset within a quarter of the pressure sensors' noise."""
 
 
-def truth_rigs() -> tuple:
-    paper = load_rig(EXAMPLES / "paper_rig.toml")
-    rig = replace(paper, plant="reduced_lugre", unknown=UNKNOWN)
+RIGS = {"paper_rig.toml": REFERENCE, "compact_rig.toml": COMPACT_EXPERIMENT}
+"""The two example rigs and the experiment each is logged playing: 14.5 cm^2 against 8 cm^2
+cylinders, 80 bar against 120 bar, an 80 Hz servo valve against a 30 Hz proportional one."""
+
+VALVE_FACTOR = 0.875
+"""The truth's valve bandwidth over the rig file's (-12.5 %: 70 Hz on the paper rig)."""
+
+
+def truth_rigs(name: str = "paper_rig.toml", plant: str = "reduced_lugre") -> tuple:
+    base = load_rig(EXAMPLES / name)
+    rig = replace(base, plant=plant, unknown=UNKNOWN if plant == "reduced_lugre" else base.unknown)
     p = rig.params
     truth = rig.with_values({"beta_Pa": 0.75 * p.beta, "C1_N": 1.3 * p.C1,
-                             "c1_m3_per_s_Pa": 1.4 * p.c1, "bandwidth_Hz": 70.0,
+                             "c1_m3_per_s_Pa": 1.4 * p.c1, "bandwidth_Hz": VALVE_FACTOR * p.f_v,
                              "p1_offset_Pa": 0.3e5})  # fmt: skip
     return rig, truth
 
 
-@pytest.fixture(scope="module")
-def run(tmp_path_factory: pytest.TempPathFactory) -> dict:
-    """The whole command line once: rig file and log in, rig file, figure and JSON out."""
+@pytest.fixture(scope="module", params=list(RIGS))
+def run(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> dict:
+    """The whole command line once per rig: rig file and log in, rig file, figure and JSON out."""
     tmp = tmp_path_factory.mktemp("identify")
-    rig, truth = truth_rigs()
+    rig, truth = truth_rigs(request.param)
     rig_file, log_file, out = tmp / "rig.toml", tmp / "log.csv", tmp / "identified.toml"
     rig_file.write_text(dump_rig(rig))
-    rig_log(truth, REFERENCE, LOG_S, seed=3, path=log_file, interval="cvodes")
+    rig_log(truth, RIGS[request.param], LOG_S, seed=3, path=log_file, interval="cvodes")
     status = main(["identify", str(log_file), "--rig", str(rig_file), "--out", str(out)])
     summary = json.loads(out.with_suffix(".json").read_text())
     rows = {r["key"]: r for r in summary["unknowns"]}
@@ -149,14 +169,25 @@ def test_fit_and_residuals_are_at_the_noise(run: dict) -> None:
         assert v < 0.05, c
 
 
-def test_replay_matches_the_loop_over_a_segment() -> None:
+REPLAY_FRACTION = 0.1
+"""The model's replay over a segment stays within this fraction of each sensor's noise of the
+loop: its error then adds a hundredth of the noise's variance, and over a 10 s log biases no
+estimate by more than a fraction of its standard error."""
+
+
+@pytest.mark.parametrize(("name", "plant"), [("paper_rig.toml", "reduced_lugre"),
+                                             ("paper_rig.toml", "full_lugre"),
+                                             ("compact_rig.toml", "full_lugre")])  # fmt: skip
+def test_replay_matches_the_loop_over_a_segment(name: str, plant: str) -> None:
     """The estimator's RK4 over 20 samples from the loop's true state, with the truth's
-    parameters, stays within a tenth of each sensor's noise of the loop's CVODES."""
-    rig, truth = truth_rigs()
-    log, states = simulate_log(truth, REFERENCE, 1.0, seed=0, interval="cvodes")
+    parameters, stays within :data:`REPLAY_FRACTION` of each sensor's noise of the loop's
+    CVODES, on the complete system too: its holds bring a cylinder's two pressures together,
+    where the bypass orifice's mode is stiffest (:data:`nhm_sym.identify.model.MAX_STEP`)."""
+    rig, truth = truth_rigs(name, plant)
+    log, states = simulate_log(truth, COMPACT_EXPERIMENT, LOG_S, seed=0, interval="cvodes")
     model = rig_model(truth, ())
     worst = np.zeros(len(model.measured))
-    for k in range(0, 900, 97):
+    for k in range(0, len(log.t) - 21, 20):
         x = states[k] / model.x_scale
         for j in range(20):
             x = np.asarray(model.step(x, log.commands[k + j], [])).ravel()
@@ -164,7 +195,7 @@ def test_replay_matches_the_loop_over_a_segment() -> None:
         true = np.array([states[k + 20, model.states.index(m)] for m in model.measured])
         true = true + np.array([truth.offsets.get(m, 0.0) for m in model.measured])
         worst = np.maximum(worst, np.abs(y - true) / model.sigma)
-    assert np.all(worst < 0.1), dict(zip(model.measured, worst, strict=True))
+    assert np.all(worst < REPLAY_FRACTION), dict(zip(model.measured, worst, strict=True))
 
 
 def _faulty(run: dict, tmp_path: Path, change) -> Path:
@@ -237,17 +268,16 @@ def test_column_map_reads_a_users_own_names(run: dict, tmp_path: Path) -> None:
         read_log(run["log"], model.inputs, channels, {"p1_Pa": "P1_PA"})
 
 
-def test_no_convergence_is_an_error_not_an_estimate(run: dict) -> None:
+def test_no_convergence_is_an_error_not_an_estimate() -> None:
+    """One IPOPT iteration a solve cannot converge: an error naming the log, no estimate (a
+    short log of its own: the outcome does not depend on the log, only the cost does)."""
     from nhm_sym.identify.estimate import IdentifyError, estimate
-    from nhm_sym.identify.log import check_log
 
-    rig = run["rig"]
-    model = rig_model(rig)
-    channels = log_channels(model)
-    t, cols = read_log(run["log"], model.inputs, [(n, u) for n, u, _ in channels])
-    log = check_log(t, cols, rig, model.inputs, channels, "log.csv")
+    rig, truth = truth_rigs()
+    log = rig_log(truth, REFERENCE, 0.5, seed=3, interval="cvodes")
+    log = replace(log, source="log.csv")
     with pytest.raises(IdentifyError, match=r"log.csv: IPOPT did not converge .* after 1 "):
-        estimate(model, log, max_iterations=1)
+        estimate(rig_model(rig), log, max_iterations=1)
 
 
 END_ERROR_M = 5e-6
@@ -294,3 +324,34 @@ def test_a_start_the_model_cannot_run_from_is_replaced_by_the_segment_before() -
     X0[chambers, 0] = -1e5 / model.x_scale[chambers]
     with pytest.raises(IdentifyError, match=r"t = 0\.000 s leaves its domain"):
         finite_starts(F, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log")
+
+
+CARRIED_GAIN = 5.0
+"""Carried along the log, the unread states' start errors shrink at least this many times
+against the guess read off the sensors (bristles at rest, spools at their command), the
+model at the truth's parameters: the bristles then carry the friction force, and a slow
+valve's spool its lag."""
+
+
+def test_unread_states_start_where_the_model_carries_them() -> None:
+    """On the compact rig's complete system (its 30 Hz valve lags its commands by several
+    samples), each segment's bristles and spools start where the run of the segment before
+    ends: closer to the loop's true states than the guess from the readings, every kind."""
+    rig, truth = truth_rigs("compact_rig.toml", "full_lugre")
+    log, states = simulate_log(truth, COMPACT_EXPERIMENT, LOG_S, seed=0, interval="cvodes")
+    model = rig_model(truth, ())
+    n = SEGMENT_SAMPLES
+    n_seg = (len(log.t) - 1) // n
+    U, Y = log.commands[: n_seg * n], log.readings[1 : n_seg * n + 1]
+    guess = initial_states(model, log.t[: n_seg * n], U, Y, n, n_seg)
+    seg = segment_functions(model, n).expand()
+    unbounded = np.full(len(model.states), np.inf)
+    carried = carried_starts(seg, model, guess, U, Y, -unbounded, unbounded)
+    true = (states[: n_seg * n : n] / model.x_scale).T
+    for role in CARRIED_ROLES:
+        rows = [i for i, r in enumerate(model.roles) if r == role]
+        before = np.sqrt(np.mean((guess[rows] - true[rows]) ** 2))
+        after = np.sqrt(np.mean((carried[rows] - true[rows]) ** 2))
+        assert after * CARRIED_GAIN < before, (role, before, after)
+    read = [i for i, r in enumerate(model.roles) if r not in CARRIED_ROLES]
+    np.testing.assert_array_equal(carried[read], guess[read])  # the read states stay as read

@@ -14,6 +14,11 @@ Multiple shooting is chosen over single shooting because the pistons integrate f
 parameter error makes a free run drift without bound over a 10 s log, while a segment only
 drifts over its own length, so the fit starts near the data and stays there.
 
+The start: each segment's read states from the readings, its unread ones (bristles, spools)
+carried along the log by the model (:func:`carried_starts`), the unknowns at the rig file's
+values. From there IPOPT solves twice (:func:`estimate` says why): with the positions'
+weights relaxed, then the fit itself from that optimum.
+
 The statistics are those of the linearised problem at the optimum: the Fisher information
 of the unknowns (with the initial state as nuisance) from the segments' sensitivities
 chained along the log, scaled by the residuals' a posteriori variance factor when the fit
@@ -24,7 +29,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import casadi as ca
@@ -36,6 +41,7 @@ from .log import Log
 from .model import RigModel
 
 __all__ = [
+    "CARRIED_ROLES",
     "CORRELATION_LIMIT",
     "IDENTIFIED_FRACTION",
     "MAX_ITERATIONS",
@@ -46,7 +52,9 @@ __all__ = [
     "IdentifyError",
     "estimate",
     "information",
+    "carried_starts",
     "finite_starts",
+    "initial_states",
     "segment_functions",
 ]
 
@@ -60,7 +68,13 @@ PRIOR_WIDEN = 10.0
 information, so it moves a well-determined estimate by far less than its standard error."""
 
 MAX_ITERATIONS = 100
-"""IPOPT iterations before identify gives up with an error (it takes a few tens)."""
+"""IPOPT iterations of each of identify's two solves before it gives up with an error (each
+takes a few tens at most)."""
+
+POSITION_RELAX = 30.0
+"""The first solve weighs the position readings as if their noise were this many times the
+sensors': from the rig file's values their residuals are hundreds of their noise, and so
+relaxed they weigh about as the pressures' do, and the problem is nearly linear there."""
 
 IDENTIFIED_FRACTION = 0.5
 """An unknown is identified if its standard error is at most this fraction of what the rig
@@ -124,6 +138,10 @@ class Estimate:
     iterations: int = 0
     seconds: float = 0.0
     samples: int = 0
+    timings: dict[str, float] = field(default_factory=dict)
+    """CPU seconds by stage: ``setup`` (the NLP built, the starts), IPOPT's ``nlp_*``
+    evaluations (``nlp_jac_g``, ``nlp_hess_l``, ...) and its own ``ipopt`` (the rest of its
+    ``t_proc_total``: the linear algebra), and ``statistics`` (information matrix, summary)."""
 
     def table(self) -> list[dict[str, object]]:
         """One row per unknown: key, unit, estimate, standard error, identified, why."""
@@ -170,7 +188,7 @@ def _aligned(model: RigModel, log: Log, samples: int) -> tuple[np.ndarray, np.nd
     return t[:n], U[:n], Y[:n], n_seg
 
 
-def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray,
+def initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray,
                     samples: int, n_seg: int) -> np.ndarray:  # fmt: skip
     """A start for every segment's state from the readings: positions and pressures as read
     (offsets the rig file knows removed), velocities by a smoothed difference, the spools at
@@ -197,6 +215,36 @@ def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray
             X[i] = U[idx, k]
     scaled: np.ndarray = X / model.x_scale[:, None]
     return scaled
+
+
+CARRIED_ROLES: tuple[str, ...] = ("bristle", "spool", "spool_rate")
+"""The states no sensor reads and no difference of readings estimates: a segment starts them
+where the model run from the segment before ends (:func:`carried_starts`)."""
+
+
+def carried_starts(seg: ca.Function, model: RigModel, X0: np.ndarray, U: np.ndarray,
+                   Y: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:  # fmt: skip
+    """Starts whose unread states (:data:`CARRIED_ROLES`) are the model's own, carried along.
+
+    Read off the sensors, a start knows positions, pressures and (by differences) velocities,
+    but not the bristles (their deflection carries the whole friction force: zero is off by
+    the Coulomb level) nor the spools (a slow valve lags its command by several samples).
+    Both forget their start within a segment or two (the spool its lag's time constant, the
+    bristle the piston's friction transient), so one pass along the log, each segment's unread
+    states taken from the run of the one before (the read ones kept from the readings), puts
+    them near the truth, and the first iterate near the data. A run that leaves the domain
+    (a NaN) carries nothing: the start keeps its guess.
+    """
+    carried = [i for i, r in enumerate(model.roles) if r in CARRIED_ROLES]
+    X = X0.copy()
+    samples = U.shape[0] // X.shape[1]
+    q = np.zeros(len(model.unknown))
+    for k in range(1, X.shape[1]):
+        a, b = (k - 1) * samples, k * samples
+        end = np.asarray(seg(X[:, k - 1], U[a:b].T, Y[a:b].T, q)[1]).ravel()
+        if np.all(np.isfinite(end)):
+            X[carried, k] = np.clip(end[carried], lo[carried], hi[carried])
+    return X
 
 
 START_PASSES = 50
@@ -258,18 +306,25 @@ def _state_bounds(model: RigModel) -> tuple[np.ndarray, np.ndarray]:
     return lo / model.x_scale, hi / model.x_scale
 
 
-def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
-             max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
-    """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`."""
-    started = time.perf_counter()
-    t, U, Y, n_seg = _aligned(model, log, samples)
+@dataclass
+class _Fit:
+    """One IPOPT solve of the multiple-shooting problem: its optimum and its statistics."""
+
+    X: np.ndarray
+    q: np.ndarray
+    status: str
+    iterations: int
+    timings: dict[str, float]
+
+
+def _solve(model: RigModel, seg: ca.Function, n_seg: int, Ud: ca.DM, Yd: ca.DM,
+           start: tuple[np.ndarray, np.ndarray], bounds: tuple[np.ndarray, np.ndarray],
+           max_iterations: int) -> _Fit:  # fmt: skip
+    """IPOPT on the problem of the module docstring, from ``start`` (scaled ``X``, ``q``)."""
     nx, nq = len(model.states), len(model.unknown)
-    seg = segment_functions(model, samples).expand()
     F = seg.map(n_seg)
     Xs = ca.MX.sym("X", nx, n_seg)
     q = ca.MX.sym("q", nq)
-    Ud = ca.DM(U.T)
-    Yd = ca.DM(Y.T)
     R, Xend = F(Xs, Ud, Yd, q)
     w = ca.vertcat(ca.vec(Xs), q)
     r = ca.vertcat(ca.vec(R), q / PRIOR_WIDEN)
@@ -286,35 +341,86 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
                             "ipopt": ipopt}  # fmt: skip
     nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
     solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
-    X0 = _initial_states(model, t, U, Y, samples, n_seg)
     lower_q = np.where(np.isfinite(model.theta_lower),
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
+    lo_x, hi_x = bounds
+    lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
+    ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
+    cpu = time.process_time()
+    sol = solver(x0=np.concatenate([start[0].T.ravel(), start[1]]), lbx=lbw, ubx=ubw,
+                 lbg=0.0, ubg=0.0)  # fmt: skip
+    spent = time.process_time() - cpu
+    stats = solver.stats()
+    timings = {k.removeprefix("t_proc_"): float(v) for k, v in stats.items()
+               if k.startswith("t_proc_nlp_") and float(v) > 0}  # fmt: skip
+    timings["ipopt"] = max(spent - sum(timings.values()), 0.0)
+    wopt = np.asarray(sol["x"]).ravel()
+    return _Fit(wopt[: nx * n_seg].reshape(n_seg, nx).T, wopt[nx * n_seg :],
+                str(stats["return_status"]), int(stats["iter_count"]), timings)  # fmt: skip
+
+
+CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+"""IPOPT's statuses of a solve that converged."""
+
+
+def relaxed(model: RigModel) -> RigModel:
+    """``model`` with its position channels' weights relaxed :data:`POSITION_RELAX` times."""
+    roles = [model.roles[model.states.index(m)] for m in model.measured]
+    widen = np.array([1.0 if r == "pressure" else POSITION_RELAX for r in roles])
+    return replace(model, sigma=model.sigma * widen)
+
+
+def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
+             max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
+    """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`.
+
+    Two solves: first with the positions' weights relaxed (:func:`relaxed`), from the rig
+    file's values; then the fit itself from that optimum. From the rig file's values the
+    position residuals are hundreds of their sensors' noise (a friction level off by a
+    third moves a piston by far more than a micrometre within a segment), and IPOPT's steps
+    from there, ruled by the most nonlinear channels, stall; the relaxed problem is close to
+    linear there and lands where the fit itself converges in few steps.
+    """
+    started, cpu_started = time.perf_counter(), time.process_time()
+    t, U, Y, n_seg = _aligned(model, log, samples)
+    nx, nq = len(model.states), len(model.unknown)
+    seg = segment_functions(model, samples).expand()
+    F = seg.map(n_seg)
+    Ud = ca.DM(U.T)
+    Yd = ca.DM(Y.T)
+    X0 = initial_states(model, t, U, Y, samples, n_seg)
     lo_x, hi_x = _state_bounds(model)
     # strictly inside: a flow's square root has no derivative at a pressure difference of 0
     span = np.where(np.isfinite(hi_x - lo_x), hi_x - lo_x, 0.0)
     lo_in, hi_in = lo_x + START_INSIDE * span, hi_x - START_INSIDE * span
     X0 = np.clip(X0, lo_in[:, None], hi_in[:, None])
+    X0 = carried_starts(seg, model, X0, U, Y, lo_in, hi_in)
     X0 = finite_starts(F, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
-    lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
-    ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
-    sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=ubw,
-                 lbg=0.0, ubg=0.0)  # fmt: skip
-    stats = solver.stats()
-    status = str(stats["return_status"])
-    if status not in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
-        raise IdentifyError(f"{log.source}: IPOPT did not converge ({status}) after "
-                            f"{stats['iter_count']} iterations; no estimate")  # fmt: skip
-    wopt = np.asarray(sol["x"]).ravel()
-    Xopt = wopt[: nx * n_seg].reshape(n_seg, nx).T
-    qopt = wopt[nx * n_seg :]
+    timings = {"setup": time.process_time() - cpu_started}
+    cpu = time.process_time()
+    seg_relaxed = segment_functions(relaxed(model), samples).expand()
+    first = _solve(model, seg_relaxed, n_seg, Ud, Yd, (X0, np.zeros(nq)), (lo_x, hi_x),
+                   max_iterations)  # fmt: skip
+    # the relaxed optimum is the start if it converged; else the fit starts where it began
+    start = (first.X, first.q) if first.status in CONVERGED else (X0, np.zeros(nq))
+    timings["relaxed_solve"] = time.process_time() - cpu
+    fit = _solve(model, seg, n_seg, Ud, Yd, start, (lo_x, hi_x), max_iterations)
+    timings.update(fit.timings)
+    if fit.status not in CONVERGED:
+        raise IdentifyError(f"{log.source}: IPOPT did not converge ({fit.status}) after "
+                            f"{fit.iterations} iterations; no estimate")  # fmt: skip
+    cpu_stats = time.process_time()
+    Xopt, qopt = fit.X, fit.q
     Ropt = np.asarray(F(Xopt, Ud, Yd, qopt)[0])
     residual = Ropt.T * model.sigma  # SI, one row per sample
     predicted = Y + residual
     info = information(model, seg, Xopt, U, Y, qopt, samples)
     dof = max(Ropt.size - nq - nx, 1)
     factor = max(1.0, float(np.sum(Ropt**2)) / dof)
-    return _summarise(model, info, factor, qopt, t, Y, predicted, residual,
-                      int(stats["iter_count"]), time.perf_counter() - started)  # fmt: skip
+    est = _summarise(model, info, factor, qopt, t, Y, predicted, residual,
+                     first.iterations + fit.iterations, time.perf_counter() - started)  # fmt: skip
+    timings["statistics"] = time.process_time() - cpu_stats
+    return replace(est, timings=timings)
 
 
 def information(model: RigModel, seg: ca.Function, X: np.ndarray, U: np.ndarray,

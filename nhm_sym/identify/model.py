@@ -4,8 +4,9 @@ Between two samples the command the log holds is applied as the rig applied it: 
 (zero-order hold) over the interval, and the readings of a row are those of ``delay``
 samples earlier (docs/your_rig.md#the-log). The plant is the emitted ``*_valve`` function
 of the rig's plant (spool as a second-order lag of its command), integrated by classical
-RK4 with :func:`substeps` steps a sample, on a state scaled to order one. A reading is the
-state's position or pressure plus, for a pressure, its sensor's offset.
+RK4 with :func:`substeps` steps a sample (:data:`MAX_STEP` says why that many), on a
+state scaled to order one. A reading is the state's position or pressure plus, for a
+pressure, its sensor's offset.
 
 The unknowns are scaled too: ``theta = theta0 + scale * q`` with ``scale`` the rig file's
 standard deviation of that quantity (or :data:`RELATIVE_SCALE` of its value), so ``q`` is
@@ -36,11 +37,18 @@ __all__ = [
     "substeps",
 ]
 
-MAX_STEP = 5e-4
-"""s: the longest RK4 step. The fastest mode of the plants is the oil column's (a few
-hundred Hz, ``omega_h h`` about 0.5 at this step, well inside RK4's stability and with a
-local error far below the sensors' noise); the tests measure the replay's error against
-the sampled loop's CVODES."""
+MAX_STEP = 1.25e-4
+"""s: the longest RK4 step. The stiffest mode of the plants is not the oil column's but the
+bypass orifice's (``q5 = Cd1 Ad1 sqrt(2/rho) ssqrt(p1 - p3)``): its eigenvalue grows as
+``beta (1/V1 + 1/V3) dq5/d(p1 - p3)``, i.e. as ``1/sqrt|p1 - p3|``, without bound as the two
+chambers' pressures meet, which they do wherever a rig design holds a piston with both
+chambers near its regulated low pressure. RK4 is stable on the real axis to
+``h |lambda| <= 2.785``; past it, the step chatters about ``p1 = p3``, the replayed pistons
+drift off the loop's by a sizeable part of a position sensor's noise, and the chatter's
+derivatives mislead the estimator (a 0.5 ms step made the compact rig's log not converge and
+every standard error too small). At this step the chatter is confined to pressure differences
+far below the sensors' resolution; tests/test_identify.py measures the replay's error against
+the sampled loop's CVODES on both example rigs (well under a tenth of each sensor's noise)."""
 
 RELATIVE_SCALE = 0.2
 """An unknown without an uncertainty in the rig file is scaled by this fraction of its value."""
