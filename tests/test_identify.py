@@ -355,3 +355,41 @@ def test_unread_states_start_where_the_model_carries_them() -> None:
         assert after * CARRIED_GAIN < before, (role, before, after)
     read = [i for i, r in enumerate(model.roles) if r not in CARRIED_ROLES]
     np.testing.assert_array_equal(carried[read], guess[read])  # the read states stay as read
+
+
+DERIVATIVE_RTOL = 1e-12
+"""The callbacks' derivatives against CasADi's own, relative to the largest entry: the same
+sums in another order (double precision's rounding), far from any missing or misplaced term."""
+
+
+def test_the_nlp_derivatives_are_casadis_own() -> None:
+    """IPOPT's gradient, constraints' Jacobian and Gauss-Newton Hessian, assembled from one
+    sensitivity evaluation (nhm_sym/identify/oracle.py), equal CasADi's symbolic derivatives
+    of the same problem at an iterate off the optimum, channel weights unequal."""
+    from nhm_sym.identify.estimate import PRIOR_WIDEN
+    from nhm_sym.identify.oracle import NlpDerivatives, Sensitivities, segment_sensitivities
+
+    rig, truth = truth_rigs("compact_rig.toml")
+    log, states = simulate_log(truth, COMPACT_EXPERIMENT, 0.3, seed=0, interval="cvodes")
+    model = rig_model(rig)
+    n, nx, nq = SEGMENT_SAMPLES, len(model.states), len(model.unknown)
+    n_seg = (len(log.t) - 1) // n
+    U, Y = ca.DM(log.commands[: n_seg * n].T), ca.DM(log.readings[1 : n_seg * n + 1].T)
+    seg = segment_functions(model, n).expand()
+    weight = np.linspace(0.2, 1.0, len(model.measured))
+    Xs, q = ca.MX.sym("X", nx, n_seg), ca.MX.sym("q", nq)
+    R, Xend = seg.map(n_seg)(Xs, U, Y, q)
+    r = ca.vertcat(ca.vec(R * ca.repmat(ca.DM(weight), 1, R.shape[1])), q / PRIOR_WIDEN)
+    w, g = ca.vertcat(ca.vec(Xs), q), ca.vec(Xend[:, :-1] - Xs[:, 1:])
+    J = ca.jacobian(r, w)
+    own = ca.Function("own", [w], [0.5 * ca.sumsqr(r), ca.gradient(0.5 * ca.sumsqr(r), w), g,
+                                   ca.jacobian(g, w), ca.triu(J.T @ J)])  # fmt: skip
+    X0 = (states[: n_seg * n : n] / model.x_scale).T
+    w0 = np.concatenate([X0.T.ravel(), np.random.default_rng(0).normal(0.0, 0.3, nq)])
+    sens = Sensitivities(segment_sensitivities(seg), n_seg, U, Y, nx)
+    cb = NlpDerivatives(sens, weight, n, PRIOR_WIDEN).setup(nq)
+    mine = [*cb["grad_f"](w0, []), *cb["jac_g"](w0, []),
+            2.0 * cb["hess_lag"](w0, [], 0.5, np.zeros(nx * (n_seg - 1)))]  # fmt: skip
+    for name, a, b in zip(("f", "grad_f", "g", "jac_g", "hess"), mine, own(w0), strict=True):
+        a, b = np.asarray(ca.densify(a)), np.asarray(ca.densify(b))  # mine: whole blocks
+        assert np.max(np.abs(a - b)) <= DERIVATIVE_RTOL * np.max(np.abs(b)), name

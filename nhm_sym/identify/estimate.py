@@ -8,7 +8,10 @@ weak prior (the rig file's uncertainty widened :data:`PRIOR_WIDEN` times) that o
 unknown the log says nothing about where the rig file had it; the constraints join each
 segment's end to the next one's start. CasADi's ``nlpsol`` with IPOPT solves it, given the
 Gauss-Newton Hessian ``J^T J`` of the residuals (the least-squares structure: no second
-derivatives of the model, and a Hessian that is positive semidefinite by construction).
+derivatives of the model, and a Hessian that is positive semidefinite by construction). The
+gradient, the constraints' Jacobian and that Hessian all come from one evaluation of the
+segments' sensitivities per iterate (:mod:`nhm_sym.identify.oracle`), which the statistics
+at the optimum read too.
 
 Multiple shooting is chosen over single shooting because the pistons integrate flow: a
 parameter error makes a free run drift without bound over a 10 s log, while a segment only
@@ -39,6 +42,7 @@ from ..errors import NhmError
 from ..rig import quantities
 from .log import Log
 from .model import RigModel
+from .oracle import NlpDerivatives, Sensitivities, segment_sensitivities
 
 __all__ = [
     "CARRIED_ROLES",
@@ -53,6 +57,7 @@ __all__ = [
     "estimate",
     "information",
     "carried_starts",
+    "chained_information",
     "finite_starts",
     "initial_states",
     "segment_functions",
@@ -317,28 +322,26 @@ class _Fit:
     timings: dict[str, float]
 
 
-def _solve(model: RigModel, seg: ca.Function, n_seg: int, Ud: ca.DM, Yd: ca.DM,
-           start: tuple[np.ndarray, np.ndarray], bounds: tuple[np.ndarray, np.ndarray],
-           max_iterations: int) -> _Fit:  # fmt: skip
-    """IPOPT on the problem of the module docstring, from ``start`` (scaled ``X``, ``q``)."""
+def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Yd: ca.DM,
+           weight: np.ndarray, start: tuple[np.ndarray, np.ndarray],
+           bounds: tuple[np.ndarray, np.ndarray], max_iterations: int) -> _Fit:  # fmt: skip
+    """IPOPT on the problem of the module docstring, the residuals of each channel weighed
+    by ``weight``, from ``start`` (scaled ``X``, ``q``); its derivatives from ``derivs``."""
     nx, nq = len(model.states), len(model.unknown)
-    F = seg.map(n_seg)
+    n_seg = derivs.n
     Xs = ca.MX.sym("X", nx, n_seg)
     q = ca.MX.sym("q", nq)
     R, Xend = F(Xs, Ud, Yd, q)
+    R = R * ca.repmat(ca.DM(weight), 1, R.shape[1])
     w = ca.vertcat(ca.vec(Xs), q)
     r = ca.vertcat(ca.vec(R), q / PRIOR_WIDEN)
     g = ca.vec(Xend[:, :-1] - Xs[:, 1:])
-    J = ca.jacobian(r, w)
-    lam_f, lam_g, p = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", g.numel()), ca.MX.sym("p", 0)
-    hess = ca.Function("gauss_newton", [w, p, lam_f, lam_g], [lam_f * ca.triu(J.T @ J)],
-                       ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])  # fmt: skip
     # a trial step into a negative pressure evaluates to NaN: IPOPT backtracks from it, and
     # CasADi's warning about it would be noise to the user
     ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
              "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}  # fmt: skip
-    opts: dict[str, Any] = {"hess_lag": hess, "print_time": False, "show_eval_warnings": False,
-                            "ipopt": ipopt}  # fmt: skip
+    opts: dict[str, Any] = {"print_time": False, "show_eval_warnings": False, "ipopt": ipopt,
+                            **derivs.setup(nq)}  # fmt: skip
     nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
     solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
     lower_q = np.where(np.isfinite(model.theta_lower),
@@ -363,11 +366,11 @@ CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 """IPOPT's statuses of a solve that converged."""
 
 
-def relaxed(model: RigModel) -> RigModel:
-    """``model`` with its position channels' weights relaxed :data:`POSITION_RELAX` times."""
+def relaxed_weight(model: RigModel) -> np.ndarray:
+    """Per channel, the first solve's weight: the positions' :data:`POSITION_RELAX` times
+    less (their noise taken as that many times the sensors'), the pressures' as they are."""
     roles = [model.roles[model.states.index(m)] for m in model.measured]
-    widen = np.array([1.0 if r == "pressure" else POSITION_RELAX for r in roles])
-    return replace(model, sigma=model.sigma * widen)
+    return np.array([1.0 if r == "pressure" else 1.0 / POSITION_RELAX for r in roles])
 
 
 def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
@@ -396,25 +399,29 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     X0 = np.clip(X0, lo_in[:, None], hi_in[:, None])
     X0 = carried_starts(seg, model, X0, U, Y, lo_in, hi_in)
     X0 = finite_starts(F, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
+    sens = Sensitivities(segment_sensitivities(seg), n_seg, Ud, Yd, nx)
     timings = {"setup": time.process_time() - cpu_started}
     cpu = time.process_time()
-    seg_relaxed = segment_functions(relaxed(model), samples).expand()
-    first = _solve(model, seg_relaxed, n_seg, Ud, Yd, (X0, np.zeros(nq)), (lo_x, hi_x),
+    first = _solve(model, F, NlpDerivatives(sens, relaxed_weight(model), samples, PRIOR_WIDEN),
+                   Ud, Yd, relaxed_weight(model), (X0, np.zeros(nq)), (lo_x, hi_x),
                    max_iterations)  # fmt: skip
     # the relaxed optimum is the start if it converged; else the fit starts where it began
     start = (first.X, first.q) if first.status in CONVERGED else (X0, np.zeros(nq))
     timings["relaxed_solve"] = time.process_time() - cpu
-    fit = _solve(model, seg, n_seg, Ud, Yd, start, (lo_x, hi_x), max_iterations)
+    ones = np.ones(len(model.measured))
+    fit = _solve(model, F, NlpDerivatives(sens, ones, samples, PRIOR_WIDEN), Ud, Yd, ones,
+                 start, (lo_x, hi_x), max_iterations)  # fmt: skip
     timings.update(fit.timings)
     if fit.status not in CONVERGED:
         raise IdentifyError(f"{log.source}: IPOPT did not converge ({fit.status}) after "
                             f"{fit.iterations} iterations; no estimate")  # fmt: skip
     cpu_stats = time.process_time()
     Xopt, qopt = fit.X, fit.q
+    JR, JX = sens.at(np.concatenate([Xopt.T.ravel(), qopt]))[4:]
     Ropt = np.asarray(F(Xopt, Ud, Yd, qopt)[0])
     residual = Ropt.T * model.sigma  # SI, one row per sample
     predicted = Y + residual
-    info = information(model, seg, Xopt, U, Y, qopt, samples)
+    info = chained_information(JR, JX, nx, nq)
     dof = max(Ropt.size - nq - nx, 1)
     factor = max(1.0, float(np.sum(Ropt**2)) / dof)
     est = _summarise(model, info, factor, qopt, t, Y, predicted, residual,
@@ -435,14 +442,22 @@ def information(model: RigModel, seg: ca.Function, X: np.ndarray, U: np.ndarray,
     jac = ca.Function("rig_segment_jac", xin, [ca.jacobian(ca.vec(R), z), ca.jacobian(x_end, z)])
     JR, JX = jac.map(n_seg)(X, ca.DM(U.T), ca.DM(Y.T), q)
     JR, JX = np.asarray(JR), np.asarray(JX)
+    nz = nx + nq
+    JR = JR.reshape(JR.shape[0], n_seg, nz).transpose(1, 0, 2)
+    JX = JX.reshape(nx, n_seg, nz).transpose(1, 0, 2)
+    return chained_information(JR, JX, nx, nq)
+
+
+def chained_information(JR: np.ndarray, JX: np.ndarray, nx: int, nq: int) -> np.ndarray:
+    """Fisher information of ``(x0, q)`` from each segment's Jacobians ``JR[j]``, ``JX[j]``
+    (of its scaled residuals and end state, against its start and ``q``) chained from the
+    first state along continuous segments."""
     info = np.zeros((nx + nq, nx + nq))
     phi = np.zeros((nx, nx + nq))
     phi[:, :nx] = np.eye(nx)
     lift = np.zeros((nq, nx + nq))
     lift[:, nx:] = np.eye(nq)
-    for j in range(n_seg):
-        a = JR[:, j * (nx + nq) : (j + 1) * (nx + nq)]
-        b = JX[:, j * (nx + nq) : (j + 1) * (nx + nq)]
+    for a, b in zip(JR, JX, strict=True):
         S = a[:, :nx] @ phi + a[:, nx:] @ lift
         info += S.T @ S
         phi = b[:, :nx] @ phi + b[:, nx:] @ lift
