@@ -393,3 +393,30 @@ def test_the_nlp_derivatives_are_casadis_own() -> None:
     for name, a, b in zip(("f", "grad_f", "g", "jac_g", "hess"), mine, own(w0), strict=True):
         a, b = np.asarray(ca.densify(a)), np.asarray(ca.densify(b))  # mine: whole blocks
         assert np.max(np.abs(a - b)) <= DERIVATIVE_RTOL * np.max(np.abs(b)), name
+
+
+def test_a_start_without_a_derivative_is_replaced_by_the_segment_before() -> None:
+    """Quantized sensors can read a cylinder's two chambers alike: the bypass orifice's
+    signed square root then has no derivative at the start (IPOPT would stop at once on a
+    NaN). Checked on the sensitivities too, such a segment starts where the one before ends."""
+    from nhm_sym.identify.oracle import Sensitivities, segment_sensitivities
+
+    rig, truth = truth_rigs("compact_rig.toml", "full_lugre")
+    log, states = simulate_log(truth, COMPACT_EXPERIMENT, 0.3, seed=0, interval="cvodes")
+    model = rig_model(truth, ())
+    n = SEGMENT_SAMPLES
+    n_seg = (len(log.t) - 1) // n
+    U, Y = ca.DM(log.commands[: n_seg * n].T), ca.DM(log.readings[1 : n_seg * n + 1].T)
+    X0 = (states[: n_seg * n : n] / model.x_scale).T.copy()
+    p1, p3 = model.states.index("p1"), model.states.index("p3")
+    X0[p3, 4] = X0[p1, 4] * model.x_scale[p1] / model.x_scale[p3]  # read alike
+    sens = Sensitivities(segment_sensitivities(segment_functions(model, n).expand()), n_seg,
+                         U, Y, len(model.states))  # fmt: skip
+    outs = [np.asarray(v) for v in sens.mapped(X0, U, Y, [])]
+    assert np.isfinite(outs[0]).all() and not np.isfinite(outs[2]).all()  # values, no slope
+    unbounded = np.full(len(model.states), np.inf)
+    X = finite_starts(sens.mapped, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log")
+    ends = np.asarray(sens.mapped(X, U, Y, [])[1])
+    np.testing.assert_array_equal(X[:, 4], ends[:, 3])
+    np.testing.assert_array_equal(np.delete(X, 4, axis=1), np.delete(X0, 4, axis=1))
+    assert all(np.isfinite(np.asarray(v)).all() for v in sens.mapped(X, U, Y, []))

@@ -260,21 +260,30 @@ before the starts are an error: one model evaluation a pass, bounded."""
 def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
                    lo: np.ndarray, hi: np.ndarray, t0: np.ndarray, source: str,
                    ) -> np.ndarray:  # fmt: skip
-    """Segment starts the model runs from without leaving its domain.
+    """Segment starts the model runs from without leaving its domain, and differentiably.
 
     A start read off the sensors has no spool rates and noisy low pressures; run from it,
     a segment can take a chamber below zero within its samples (the flow's square root is
-    then NaN, and IPOPT stops before its first iteration). Such a segment starts instead
-    where the previous one ends (the model run from its own start): the state the
-    continuity constraints ask for anyway. Bounded passes, then an error naming the time.
+    then NaN, and IPOPT stops before its first iteration). Quantized pressure sensors can
+    also read a cylinder's two chambers alike, and the bypass orifice's signed square root
+    has no derivative at a difference of exactly zero. Such a segment starts instead where
+    the previous one ends (the model run from its own start): the state the continuity
+    constraints ask for anyway. ``F`` maps ``(X, U, Y, q)`` to outputs whose columns are
+    segment by segment (residuals and end states, and with
+    :class:`~nhm_sym.identify.oracle.Sensitivities`' function their Jacobians too); a
+    segment is bad if any of its entries is not finite. Bounded passes, then an error
+    naming the time.
     """
     X = X0.copy()
     q = np.zeros(nq)
+    n_seg = X.shape[1]
     for _ in range(START_PASSES):
-        R, Xend = (np.asarray(v) for v in F(X, U, Y, q))
-        samples = R.shape[1] // X.shape[1]
-        ok_r = np.isfinite(R).reshape(R.shape[0], X.shape[1], samples).all(axis=(0, 2))
-        bad = np.flatnonzero(~(ok_r & np.isfinite(Xend).all(axis=0)))
+        outs = [np.asarray(v) for v in F(X, U, Y, q)]
+        Xend = outs[1]
+        ok = np.ones(n_seg, dtype=bool)
+        for o in outs:
+            ok &= np.isfinite(o).reshape(o.shape[0], n_seg, -1).all(axis=(0, 2))
+        bad = np.flatnonzero(~ok)
         if bad.size == 0:
             return X
         # a run of bad segments is mended from its first one on, one a pass
@@ -287,8 +296,8 @@ def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
         if not moved:
             raise IdentifyError(f"{source}: the model run from the readings at t = "
                                 f"{t0[bad[0]]:.3f} s leaves its domain (a chamber below "
-                                "zero), and from the segment before too: no start for the "
-                                "estimator; no estimate")  # fmt: skip
+                                "zero) or has no derivative there, and from the segment "
+                                "before too: no start for the estimator; no estimate")  # fmt: skip
     raise IdentifyError(f"{source}: no segment starts the model runs from after "
                         f"{START_PASSES} passes; no estimate")  # fmt: skip
 
@@ -398,8 +407,8 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     lo_in, hi_in = lo_x + START_INSIDE * span, hi_x - START_INSIDE * span
     X0 = np.clip(X0, lo_in[:, None], hi_in[:, None])
     X0 = carried_starts(seg, model, X0, U, Y, lo_in, hi_in)
-    X0 = finite_starts(F, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
     sens = Sensitivities(segment_sensitivities(seg), n_seg, Ud, Yd, nx)
+    X0 = finite_starts(sens.mapped, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
     timings = {"setup": time.process_time() - cpu_started}
     cpu = time.process_time()
     first = _solve(model, F, NlpDerivatives(sens, relaxed_weight(model), samples, PRIOR_WIDEN),
