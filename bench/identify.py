@@ -1,22 +1,25 @@
 """Identification on the complete system: speed, recovery of a known truth, designed experiment.
 
-Run as ``.venv/bin/python bench/identify.py`` (minutes; ``--quick`` for a smoke run). Writes
-``bench/identify_results.json`` and ``bench/IDENTIFY.md``. Nothing is asserted here: the
-tests (``tests/test_identify.py``, ``tests/test_experiment.py``) check correctness on short
-logs; this measures what a user's 10 s log costs and gives.
+Run as ``.venv/bin/python bench/identify.py`` (tens of minutes; ``--quick`` for a smoke run
+on one rig and one seed, nothing written). ``bench/identify.py RIG`` runs one example rig
+into ``bench/identify_<rig>.json`` (two rigs can run in two processes);
+``bench/identify.py --markdown`` writes ``bench/IDENTIFY.md`` from the JSON files of both.
+Nothing is asserted here: the tests (``tests/test_identify.py``, ``tests/test_experiment.py``)
+check correctness on short logs; this measures what a user's 10 s log costs and gives.
 
-- **speed**: a 10 s log at 1 kHz of the complete system (``full_lugre``: 16 states, 13
-  unknowns) identified, wall and CPU seconds of the process (the machine is shared: CPU time
-  is what one core spends);
 - **recovery**: for the two example rigs, a truth off nominal (bulk modulus -25 %, Coulomb
   friction +30 %, leakage +40 %, the valve's bandwidth -12.5 %, i.e. 70 Hz on the paper's
-  80 Hz valve, and a 0.3 bar offset on the p1 sensor), logged by the product's sampled rig
-  loop playing the rig's designed experiment, over several noise seeds: the estimate and
-  standard error of the first seed, and over the seeds the median and worst of
-  ``|estimate - truth| / std error``;
+  80 Hz valve and 26.25 Hz on the compact rig's 30 Hz one, and a 0.3 bar offset on the p1
+  sensor), logged by the product's sampled rig loop playing the rig's designed experiment
+  (``excite``), over :data:`SEEDS` noise seeds: the estimate and standard error of the first
+  seed, and over the seeds the median and worst of ``|estimate - truth| / std error``;
+- **speed**: CPU seconds (``time.process_time``: the machine is shared, wall time is not
+  one core's) of each of those identifications, median and worst, and where they go
+  (IPOPT's evaluations of the model and its derivatives, its own linear algebra, the
+  statistics afterwards);
 - **experiment**: expected standard errors (before the experiment, rig file's model) of the
   designed experiment and of the plain step sequence, and those identify achieves on the
-  truth's logs of each.
+  truth's logs of each (first seed).
 """
 
 from __future__ import annotations
@@ -41,13 +44,14 @@ from nhm_sym.identify.run import identify  # noqa: E402
 from nhm_sym.identify.synthetic import rig_log  # noqa: E402
 from nhm_sym.rig import Rig, load_rig  # noqa: E402
 
-RESULTS = ROOT / "bench" / "identify_results.json"
 MARKDOWN = ROOT / "bench" / "IDENTIFY.md"
 RIGS = ("paper_rig.toml", "compact_rig.toml")
-SEEDS = (1,)
-INTERVAL = "ros2"
-"""The truth loop's plant between samples: the fixed-step ROS2 the campaigns run (its error
-is far below the sensors' noise, scenario.FIXED_STEP); the tests use CVODES on short logs."""
+SEEDS = (1, 2, 3)
+INTERVAL = "cvodes"
+"""The truth loop's plant between samples: CVODES at its tight tolerances. Not the campaigns'
+fixed-step ROS2: its error is far below the sensors' noise but not below the standard errors
+of a 10 s log (a few thousandths of the noise), so against it a correct estimator would
+look biased."""
 LENGTH_S = 10.0
 TOLERANCE = {
     "beta_Pa": 0.05,
@@ -95,20 +99,21 @@ def _run(rig: Rig, truth: Rig, reference: Any, seed: int) -> dict[str, Any]:
     return {"seed": seed, "wall_s": wall, "cpu_s": cpu, "iterations": est.iterations,
             "theta": est.theta.tolist(), "se": est.std_error.tolist(),
             "identified": list(est.identified), "why": est.why, "nrmse": est.nrmse,
-            "variance_factor": est.variance_factor}  # fmt: skip
+            "whiteness": est.whiteness, "variance_factor": est.variance_factor,
+            "timings": est.timings}  # fmt: skip
 
 
 def bench_rig(name: str, seeds: tuple[int, ...], candidates: int) -> dict[str, Any]:
     rig = load_rig(ROOT / "examples" / name)
     truth = truth_of(rig)
     plan = design_experiment(rig, LENGTH_S, candidates=candidates, seed=0)
-    steps = [_run(rig, truth, step_sequence(LENGTH_S), seed) for seed in seeds]
-    designed = _run(rig, truth, plan.designed.reference, seeds[0])
+    designed = [_run(rig, truth, plan.designed.reference, seed) for seed in seeds]
+    steps = _run(rig, truth, step_sequence(LENGTH_S), seeds[0])
     keys = list(plan.unknown)
     return {
         "rig": name, "unknown": keys, "units": list(plan.units),
         "truth": [truth.value(k) for k in keys], "nominal": [rig.value(k) for k in keys],
-        "runs": steps, "designed_run": designed,
+        "runs": designed, "steps_run": steps,
         "expected_designed": plan.designed.std_error.tolist(),
         "expected_steps": plan.steps.std_error.tolist(),
         "expected_identified_designed": list(plan.designed.identified),
@@ -116,6 +121,11 @@ def bench_rig(name: str, seeds: tuple[int, ...], candidates: int) -> dict[str, A
         "reference": {"times": list(plan.designed.reference.times),
                       "levels": list(plan.designed.reference.levels)},
     }  # fmt: skip
+
+
+def tolerance_of(key: str, truth: float) -> float:
+    """The tests' tolerance of an identified estimate (tests/test_identify.py says why)."""
+    return OFFSET_TOLERANCE if key.endswith("_offset_Pa") else TOLERANCE[key] * abs(truth)
 
 
 def _g(v: float) -> str:
@@ -127,43 +137,58 @@ def markdown(results: list[dict[str, Any]]) -> str:
            "Written by `bench/identify.py`; do not edit, rerun. Complete system "
            f"(`full_lugre`, 13 unknowns), {LENGTH_S:g} s logs at the rig's 1 kHz from the "
            f"product's sampled rig loop ({INTERVAL} between samples), the truth off nominal "
-           "(bench/identify.py says how). Recovery on the plain step sequence's log; the "
-           "designed experiment's log identified once more for its achieved standard errors.",
-           ""]  # fmt: skip
+           "(bench/identify.py says how). Recovery on the designed experiment's log over "
+           f"{len(SEEDS)} noise seeds; the plain step sequence's log identified once more "
+           "for its achieved standard errors. CPU time by `time.process_time` (the machine "
+           "is shared with other work: wall time is not one core's).", ""]  # fmt: skip
     for r in results:
         ok_runs = [run for run in r["runs"] if "error" not in run]
         out += [f"## {r['rig']}", ""]
-        for run in r["runs"] + [r["designed_run"]]:
+        for run in r["runs"] + [r["steps_run"]]:
             if "error" in run:
                 out.append(f"- seed {run['seed']}: **{run['error']}**")
+        if len(ok_runs) < len(r["runs"]) or "error" in r["steps_run"]:
+            out.append("")
         if not ok_runs:
             out.append("")
             continue
         first = ok_runs[0]
         cpus = [run["cpu_s"] for run in ok_runs]
-        walls = [run["wall_s"] for run in ok_runs]
         verdict = "met" if max(cpus) <= SPEED_LIMIT_S else "**missed**"
-        out += [f"Speed (steps log): CPU {max(cpus):.1f} s (limit {SPEED_LIMIT_S:g} s: "
-                f"{verdict}), wall {max(walls):.1f} s on the shared machine, IPOPT iterations "
-                f"{[run['iterations'] for run in ok_runs]}.", "",
-                "| unknown | truth | estimate | std error | tolerance | |est - truth|/se | "
-                "within 3 se and tolerance | identified |",
+        stages: dict[str, list[float]] = {}
+        for run in ok_runs:
+            for k, v in run["timings"].items():
+                stages.setdefault(k, []).append(v)
+        where = ", ".join(f"{k} {np.median(v):.1f} s" for k, v in sorted(
+            stages.items(), key=lambda kv: -float(np.median(kv[1]))))  # fmt: skip
+        out += [f"Speed over {len(ok_runs)} seeds: CPU {np.median(cpus):.1f} s median, "
+                f"{max(cpus):.1f} s worst (limit {SPEED_LIMIT_S:g} s: {verdict}); IPOPT "
+                f"iterations {[run['iterations'] for run in ok_runs]}; where the CPU goes "
+                f"(median): {where}.", "",
+                "| unknown | truth | estimate (seed 1) | std error | tolerance | "
+                "\\|est - truth\\|/se median, worst | within 3 se and tolerance, all seeds | "
+                "identified |",
                 "| :--- | ---: | ---: | ---: | ---: | ---: | :--- | :--- |"]  # fmt: skip
         for i, k in enumerate(r["unknown"]):
-            err = abs(first["theta"][i] - r["truth"][i])
-            se = first["se"][i]
-            tol = OFFSET_TOLERANCE if k.endswith("_offset_Pa") else TOLERANCE.get(k, 0.05) * abs(
-                r["truth"][i])
-            ok = first["identified"][i]
-            est = _g(first["theta"][i]) if ok else "(not identified)"
-            within = ("yes" if err <= tol and err <= 3 * se else "**no**") if ok else "-"
-            z = f"{err / se:.2f}" if ok else "-"
-            why = "yes" if ok else first["why"].get(k, "no")
-            out.append(f"| {k} | {_g(r['truth'][i])} | {est} | {_g(se)} | {_g(tol)} | {z} | "
-                       f"{within} | {why} |")  # fmt: skip
-        d = r["designed_run"]
-        out += ["", "Standard errors expected (rig file's model, before the experiment) and "
-                    "achieved (identify on the truth's log):", "",
+            truth = r["truth"][i]
+            tol = tolerance_of(k, truth)
+            ok = all(run["identified"][i] for run in ok_runs)
+            zs = [abs(run["theta"][i] - truth) / run["se"][i] for run in ok_runs]
+            errs = [abs(run["theta"][i] - truth) for run in ok_runs]
+            est = _g(first["theta"][i]) if first["identified"][i] else "(not identified)"
+            if ok:
+                z = f"{np.median(zs):.2f}, {max(zs):.2f}"
+                within = "yes" if max(zs) <= 3 and max(errs) <= tol else "**no**"
+                why = "yes"
+            else:
+                z, within = "-", "-"
+                why = next((run["why"][k] for run in ok_runs if k in run["why"]), "no")
+            out.append(f"| {k} | {_g(truth)} | {est} | {_g(first['se'][i])} | {_g(tol)} | "
+                       f"{z} | {within} | {why} |")  # fmt: skip
+        s_run = r["steps_run"]
+        out += ["", "Designed experiment vs plain step sequence: standard errors expected "
+                    "(rig file's model, before the experiment) and achieved (identify on the "
+                    "truth's log, seed 1).", "",
                 "| unknown | expected, designed | achieved, designed | expected, steps | "
                 "achieved, steps |", "| :--- | ---: | ---: | ---: | ---: |"]  # fmt: skip
 
@@ -171,36 +196,41 @@ def markdown(results: list[dict[str, Any]]) -> str:
             return _g(v) + ("" if ok else " *")
 
         for i, k in enumerate(r["unknown"]):
-            ach_d = cell(d["se"][i], d["identified"][i]) if "error" not in d else "no estimate"
-            out.append(f"| {k} | {cell(r['expected_designed'][i], r['expected_identified_designed'][i])} | "  # noqa: E501
-                       f"{ach_d} | "
-                       f"{cell(r['expected_steps'][i], r['expected_identified_steps'][i])} | "
-                       f"{cell(first['se'][i], first['identified'][i])} |")
+            ach_s = (cell(s_run["se"][i], s_run["identified"][i]) if "error" not in s_run
+                     else "no estimate")  # fmt: skip
+            exp_d = cell(r["expected_designed"][i], r["expected_identified_designed"][i])
+            exp_s = cell(r["expected_steps"][i], r["expected_identified_steps"][i])
+            out.append(f"| {k} | {exp_d} | {cell(first['se'][i], first['identified'][i])} | "
+                       f"{exp_s} | {ach_s} |")  # fmt: skip
         out += ["", "`*`: not identified (standard error above half the prior's, or a "
                     "correlation above 0.95).", ""]  # fmt: skip
     return "\n".join(out)
 
 
+def _json(name: str) -> Path:
+    return ROOT / "bench" / f"identify_{Path(name).stem}.json"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="one rig, one seed, one candidate")
-    parser.add_argument("rigs", nargs="*", help="example rig files (default both), each then "
-                        "into bench/identify_<rig>.json and bench/IDENTIFY_<rig>.md")
+    parser.add_argument("--quick", action="store_true",
+                        help="one rig, one seed, one candidate; nothing written")  # fmt: skip
+    parser.add_argument("--markdown", action="store_true",
+                        help="only write bench/IDENTIFY.md from the rigs' JSON files")  # fmt: skip
+    parser.add_argument("rigs", nargs="*", help="example rig files (default both), each "
+                        "into bench/identify_<rig>.json")  # fmt: skip
     args = parser.parse_args()
-    rigs = tuple(args.rigs) or (RIGS[:1] if args.quick else RIGS)
-    global RESULTS, MARKDOWN
-    if args.rigs:
-        stem = "_".join(Path(r).stem for r in rigs)
-        RESULTS = ROOT / "bench" / f"identify_{stem}.json"
-        MARKDOWN = ROOT / "bench" / f"IDENTIFY_{stem}.md"
-    seeds = SEEDS[:1] if args.quick else SEEDS
-    results = []
-    for name in rigs:  # written after each rig: a long run keeps what it has
-        results.append(bench_rig(name, seeds, 1 if args.quick else 2))
-        if not args.quick:
-            RESULTS.write_text(json.dumps(results, indent=2) + "\n")
-            MARKDOWN.write_text(markdown(results))
-        print(markdown(results[-1:]), flush=True)
+    if not args.markdown:
+        rigs = tuple(args.rigs) or (RIGS[:1] if args.quick else RIGS)
+        for name in rigs:  # written after each rig: a long run keeps what it has
+            result = bench_rig(name, SEEDS[:1] if args.quick else SEEDS, 1 if args.quick else 2)
+            if not args.quick:
+                _json(name).write_text(json.dumps(result, indent=2) + "\n")
+            print(markdown([result]), flush=True)
+        if args.quick or args.rigs:
+            return
+    results = [json.loads(_json(n).read_text()) for n in RIGS if _json(n).exists()]
+    MARKDOWN.write_text(markdown(results))
 
 
 if __name__ == "__main__":
