@@ -8,11 +8,19 @@ weak prior (the rig file's uncertainty widened :data:`PRIOR_WIDEN` times) that o
 unknown the log says nothing about where the rig file had it; the constraints join each
 segment's end to the next one's start. CasADi's ``nlpsol`` with IPOPT solves it, given the
 Gauss-Newton Hessian ``J^T J`` of the residuals (the least-squares structure: no second
-derivatives of the model, and a Hessian that is positive semidefinite by construction).
+derivatives of the model, and a Hessian that is positive semidefinite by construction). The
+gradient, the constraints' Jacobian and that Hessian all come from one evaluation of the
+segments' sensitivities per iterate (:mod:`nhm_sym.identify.oracle`), which the statistics
+at the optimum read too.
 
 Multiple shooting is chosen over single shooting because the pistons integrate flow: a
 parameter error makes a free run drift without bound over a 10 s log, while a segment only
 drifts over its own length, so the fit starts near the data and stays there.
+
+The start: each segment's read states from the readings, its unread ones (bristles, spools)
+carried along the log by the model (:func:`carried_starts`), the unknowns at the rig file's
+values. From there IPOPT solves twice (:func:`estimate` says why): with the positions'
+weights relaxed, then the fit itself from that optimum.
 
 The statistics are those of the linearised problem at the optimum: the Fisher information
 of the unknowns (with the initial state as nuisance) from the segments' sensitivities
@@ -24,7 +32,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import casadi as ca
@@ -34,8 +42,10 @@ from ..errors import NhmError
 from ..rig import quantities
 from .log import Log
 from .model import RigModel
+from .oracle import NlpDerivatives, Sensitivities, segment_sensitivities
 
 __all__ = [
+    "CARRIED_ROLES",
     "CORRELATION_LIMIT",
     "IDENTIFIED_FRACTION",
     "MAX_ITERATIONS",
@@ -46,7 +56,10 @@ __all__ = [
     "IdentifyError",
     "estimate",
     "information",
+    "carried_starts",
+    "chained_information",
     "finite_starts",
+    "initial_states",
     "segment_functions",
 ]
 
@@ -60,7 +73,13 @@ PRIOR_WIDEN = 10.0
 information, so it moves a well-determined estimate by far less than its standard error."""
 
 MAX_ITERATIONS = 100
-"""IPOPT iterations before identify gives up with an error (it takes a few tens)."""
+"""IPOPT iterations of each of identify's two solves before it gives up with an error (each
+takes a few tens at most)."""
+
+POSITION_RELAX = 30.0
+"""The first solve weighs the position readings as if their noise were this many times the
+sensors': from the rig file's values their residuals are hundreds of their noise, and so
+relaxed they weigh about as the pressures' do, and the problem is nearly linear there."""
 
 IDENTIFIED_FRACTION = 0.5
 """An unknown is identified if its standard error is at most this fraction of what the rig
@@ -124,6 +143,10 @@ class Estimate:
     iterations: int = 0
     seconds: float = 0.0
     samples: int = 0
+    timings: dict[str, float] = field(default_factory=dict)
+    """CPU seconds by stage: ``setup`` (the NLP built, the starts), IPOPT's ``nlp_*``
+    evaluations (``nlp_jac_g``, ``nlp_hess_l``, ...) and its own ``ipopt`` (the rest of its
+    ``t_proc_total``: the linear algebra), and ``statistics`` (information matrix, summary)."""
 
     def table(self) -> list[dict[str, object]]:
         """One row per unknown: key, unit, estimate, standard error, identified, why."""
@@ -170,7 +193,7 @@ def _aligned(model: RigModel, log: Log, samples: int) -> tuple[np.ndarray, np.nd
     return t[:n], U[:n], Y[:n], n_seg
 
 
-def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray,
+def initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray,
                     samples: int, n_seg: int) -> np.ndarray:  # fmt: skip
     """A start for every segment's state from the readings: positions and pressures as read
     (offsets the rig file knows removed), velocities by a smoothed difference, the spools at
@@ -199,6 +222,36 @@ def _initial_states(model: RigModel, t: np.ndarray, U: np.ndarray, Y: np.ndarray
     return scaled
 
 
+CARRIED_ROLES: tuple[str, ...] = ("bristle", "spool", "spool_rate")
+"""The states no sensor reads and no difference of readings estimates: a segment starts them
+where the model run from the segment before ends (:func:`carried_starts`)."""
+
+
+def carried_starts(seg: ca.Function, model: RigModel, X0: np.ndarray, U: np.ndarray,
+                   Y: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:  # fmt: skip
+    """Starts whose unread states (:data:`CARRIED_ROLES`) are the model's own, carried along.
+
+    Read off the sensors, a start knows positions, pressures and (by differences) velocities,
+    but not the bristles (their deflection carries the whole friction force: zero is off by
+    the Coulomb level) nor the spools (a slow valve lags its command by several samples).
+    Both forget their start within a segment or two (the spool its lag's time constant, the
+    bristle the piston's friction transient), so one pass along the log, each segment's unread
+    states taken from the run of the one before (the read ones kept from the readings), puts
+    them near the truth, and the first iterate near the data. A run that leaves the domain
+    (a NaN) carries nothing: the start keeps its guess.
+    """
+    carried = [i for i, r in enumerate(model.roles) if r in CARRIED_ROLES]
+    X = X0.copy()
+    samples = U.shape[0] // X.shape[1]
+    q = np.zeros(len(model.unknown))
+    for k in range(1, X.shape[1]):
+        a, b = (k - 1) * samples, k * samples
+        end = np.asarray(seg(X[:, k - 1], U[a:b].T, Y[a:b].T, q)[1]).ravel()
+        if np.all(np.isfinite(end)):
+            X[carried, k] = np.clip(end[carried], lo[carried], hi[carried])
+    return X
+
+
 START_PASSES = 50
 """Passes of :func:`finite_starts` (each mends the first segment of every run of bad ones)
 before the starts are an error: one model evaluation a pass, bounded."""
@@ -207,21 +260,30 @@ before the starts are an error: one model evaluation a pass, bounded."""
 def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
                    lo: np.ndarray, hi: np.ndarray, t0: np.ndarray, source: str,
                    ) -> np.ndarray:  # fmt: skip
-    """Segment starts the model runs from without leaving its domain.
+    """Segment starts the model runs from without leaving its domain, and differentiably.
 
     A start read off the sensors has no spool rates and noisy low pressures; run from it,
     a segment can take a chamber below zero within its samples (the flow's square root is
-    then NaN, and IPOPT stops before its first iteration). Such a segment starts instead
-    where the previous one ends (the model run from its own start): the state the
-    continuity constraints ask for anyway. Bounded passes, then an error naming the time.
+    then NaN, and IPOPT stops before its first iteration). Quantized pressure sensors can
+    also read a cylinder's two chambers alike, and the bypass orifice's signed square root
+    has no derivative at a difference of exactly zero. Such a segment starts instead where
+    the previous one ends (the model run from its own start): the state the continuity
+    constraints ask for anyway. ``F`` maps ``(X, U, Y, q)`` to outputs whose columns are
+    segment by segment (residuals and end states, and with
+    :class:`~nhm_sym.identify.oracle.Sensitivities`' function their Jacobians too); a
+    segment is bad if any of its entries is not finite. Bounded passes, then an error
+    naming the time.
     """
     X = X0.copy()
     q = np.zeros(nq)
+    n_seg = X.shape[1]
     for _ in range(START_PASSES):
-        R, Xend = (np.asarray(v) for v in F(X, U, Y, q))
-        samples = R.shape[1] // X.shape[1]
-        ok_r = np.isfinite(R).reshape(R.shape[0], X.shape[1], samples).all(axis=(0, 2))
-        bad = np.flatnonzero(~(ok_r & np.isfinite(Xend).all(axis=0)))
+        outs = [np.asarray(v) for v in F(X, U, Y, q)]
+        Xend = outs[1]
+        ok = np.ones(n_seg, dtype=bool)
+        for o in outs:
+            ok &= np.isfinite(o).reshape(o.shape[0], n_seg, -1).all(axis=(0, 2))
+        bad = np.flatnonzero(~ok)
         if bad.size == 0:
             return X
         # a run of bad segments is mended from its first one on, one a pass
@@ -234,8 +296,8 @@ def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
         if not moved:
             raise IdentifyError(f"{source}: the model run from the readings at t = "
                                 f"{t0[bad[0]]:.3f} s leaves its domain (a chamber below "
-                                "zero), and from the segment before too: no start for the "
-                                "estimator; no estimate")  # fmt: skip
+                                "zero) or has no derivative there, and from the segment "
+                                "before too: no start for the estimator; no estimate")  # fmt: skip
     raise IdentifyError(f"{source}: no segment starts the model runs from after "
                         f"{START_PASSES} passes; no estimate")  # fmt: skip
 
@@ -258,63 +320,123 @@ def _state_bounds(model: RigModel) -> tuple[np.ndarray, np.ndarray]:
     return lo / model.x_scale, hi / model.x_scale
 
 
-def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
-             max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
-    """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`."""
-    started = time.perf_counter()
-    t, U, Y, n_seg = _aligned(model, log, samples)
+@dataclass
+class _Fit:
+    """One IPOPT solve of the multiple-shooting problem: its optimum and its statistics."""
+
+    X: np.ndarray
+    q: np.ndarray
+    status: str
+    iterations: int
+    timings: dict[str, float]
+
+
+def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Yd: ca.DM,
+           weight: np.ndarray, start: tuple[np.ndarray, np.ndarray],
+           bounds: tuple[np.ndarray, np.ndarray], max_iterations: int) -> _Fit:  # fmt: skip
+    """IPOPT on the problem of the module docstring, the residuals of each channel weighed
+    by ``weight``, from ``start`` (scaled ``X``, ``q``); its derivatives from ``derivs``."""
     nx, nq = len(model.states), len(model.unknown)
-    seg = segment_functions(model, samples).expand()
-    F = seg.map(n_seg)
+    n_seg = derivs.n
     Xs = ca.MX.sym("X", nx, n_seg)
     q = ca.MX.sym("q", nq)
-    Ud = ca.DM(U.T)
-    Yd = ca.DM(Y.T)
     R, Xend = F(Xs, Ud, Yd, q)
+    R = R * ca.repmat(ca.DM(weight), 1, R.shape[1])
     w = ca.vertcat(ca.vec(Xs), q)
     r = ca.vertcat(ca.vec(R), q / PRIOR_WIDEN)
     g = ca.vec(Xend[:, :-1] - Xs[:, 1:])
-    J = ca.jacobian(r, w)
-    lam_f, lam_g, p = ca.MX.sym("lam_f"), ca.MX.sym("lam_g", g.numel()), ca.MX.sym("p", 0)
-    hess = ca.Function("gauss_newton", [w, p, lam_f, lam_g], [lam_f * ca.triu(J.T @ J)],
-                       ["x", "p", "lam_f", "lam_g"], ["triu_hess_gamma_x_x"])  # fmt: skip
     # a trial step into a negative pressure evaluates to NaN: IPOPT backtracks from it, and
     # CasADi's warning about it would be noise to the user
     ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
              "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}  # fmt: skip
-    opts: dict[str, Any] = {"hess_lag": hess, "print_time": False, "show_eval_warnings": False,
-                            "ipopt": ipopt}  # fmt: skip
+    opts: dict[str, Any] = {"print_time": False, "show_eval_warnings": False, "ipopt": ipopt,
+                            **derivs.setup(nq)}  # fmt: skip
     nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
     solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
-    X0 = _initial_states(model, t, U, Y, samples, n_seg)
     lower_q = np.where(np.isfinite(model.theta_lower),
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
+    lo_x, hi_x = bounds
+    lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
+    ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
+    cpu = time.process_time()
+    sol = solver(x0=np.concatenate([start[0].T.ravel(), start[1]]), lbx=lbw, ubx=ubw,
+                 lbg=0.0, ubg=0.0)  # fmt: skip
+    spent = time.process_time() - cpu
+    stats = solver.stats()
+    timings = {k.removeprefix("t_proc_"): float(v) for k, v in stats.items()
+               if k.startswith("t_proc_nlp_") and float(v) > 0}  # fmt: skip
+    timings["ipopt"] = max(spent - sum(timings.values()), 0.0)
+    wopt = np.asarray(sol["x"]).ravel()
+    return _Fit(wopt[: nx * n_seg].reshape(n_seg, nx).T, wopt[nx * n_seg :],
+                str(stats["return_status"]), int(stats["iter_count"]), timings)  # fmt: skip
+
+
+CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+"""IPOPT's statuses of a solve that converged."""
+
+
+def relaxed_weight(model: RigModel) -> np.ndarray:
+    """Per channel, the first solve's weight: the positions' :data:`POSITION_RELAX` times
+    less (their noise taken as that many times the sensors'), the pressures' as they are."""
+    roles = [model.roles[model.states.index(m)] for m in model.measured]
+    return np.array([1.0 if r == "pressure" else 1.0 / POSITION_RELAX for r in roles])
+
+
+def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
+             max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
+    """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`.
+
+    Two solves: first with the positions' weights relaxed (:func:`relaxed`), from the rig
+    file's values; then the fit itself from that optimum. From the rig file's values the
+    position residuals are hundreds of their sensors' noise (a friction level off by a
+    third moves a piston by far more than a micrometre within a segment), and IPOPT's steps
+    from there, ruled by the most nonlinear channels, stall; the relaxed problem is close to
+    linear there and lands where the fit itself converges in few steps.
+    """
+    started, cpu_started = time.perf_counter(), time.process_time()
+    t, U, Y, n_seg = _aligned(model, log, samples)
+    nx, nq = len(model.states), len(model.unknown)
+    seg = segment_functions(model, samples).expand()
+    F = seg.map(n_seg)
+    Ud = ca.DM(U.T)
+    Yd = ca.DM(Y.T)
+    X0 = initial_states(model, t, U, Y, samples, n_seg)
     lo_x, hi_x = _state_bounds(model)
     # strictly inside: a flow's square root has no derivative at a pressure difference of 0
     span = np.where(np.isfinite(hi_x - lo_x), hi_x - lo_x, 0.0)
     lo_in, hi_in = lo_x + START_INSIDE * span, hi_x - START_INSIDE * span
     X0 = np.clip(X0, lo_in[:, None], hi_in[:, None])
-    X0 = finite_starts(F, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
-    lbw = np.concatenate([np.tile(lo_x, n_seg), lower_q])
-    ubw = np.concatenate([np.tile(hi_x, n_seg), np.full(nq, np.inf)])
-    sol = solver(x0=np.concatenate([X0.T.ravel(), np.zeros(nq)]), lbx=lbw, ubx=ubw,
-                 lbg=0.0, ubg=0.0)  # fmt: skip
-    stats = solver.stats()
-    status = str(stats["return_status"])
-    if status not in ("Solve_Succeeded", "Solved_To_Acceptable_Level"):
-        raise IdentifyError(f"{log.source}: IPOPT did not converge ({status}) after "
-                            f"{stats['iter_count']} iterations; no estimate")  # fmt: skip
-    wopt = np.asarray(sol["x"]).ravel()
-    Xopt = wopt[: nx * n_seg].reshape(n_seg, nx).T
-    qopt = wopt[nx * n_seg :]
+    X0 = carried_starts(seg, model, X0, U, Y, lo_in, hi_in)
+    sens = Sensitivities(segment_sensitivities(seg), n_seg, Ud, Yd, nx)
+    X0 = finite_starts(sens.mapped, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
+    timings = {"setup": time.process_time() - cpu_started}
+    cpu = time.process_time()
+    first = _solve(model, F, NlpDerivatives(sens, relaxed_weight(model), samples, PRIOR_WIDEN),
+                   Ud, Yd, relaxed_weight(model), (X0, np.zeros(nq)), (lo_x, hi_x),
+                   max_iterations)  # fmt: skip
+    # the relaxed optimum is the start if it converged; else the fit starts where it began
+    start = (first.X, first.q) if first.status in CONVERGED else (X0, np.zeros(nq))
+    timings["relaxed_solve"] = time.process_time() - cpu
+    ones = np.ones(len(model.measured))
+    fit = _solve(model, F, NlpDerivatives(sens, ones, samples, PRIOR_WIDEN), Ud, Yd, ones,
+                 start, (lo_x, hi_x), max_iterations)  # fmt: skip
+    timings.update(fit.timings)
+    if fit.status not in CONVERGED:
+        raise IdentifyError(f"{log.source}: IPOPT did not converge ({fit.status}) after "
+                            f"{fit.iterations} iterations; no estimate")  # fmt: skip
+    cpu_stats = time.process_time()
+    Xopt, qopt = fit.X, fit.q
+    JR, JX = sens.at(np.concatenate([Xopt.T.ravel(), qopt]))[4:]
     Ropt = np.asarray(F(Xopt, Ud, Yd, qopt)[0])
     residual = Ropt.T * model.sigma  # SI, one row per sample
     predicted = Y + residual
-    info = information(model, seg, Xopt, U, Y, qopt, samples)
+    info = chained_information(JR, JX, nx, nq)
     dof = max(Ropt.size - nq - nx, 1)
     factor = max(1.0, float(np.sum(Ropt**2)) / dof)
-    return _summarise(model, info, factor, qopt, t, Y, predicted, residual,
-                      int(stats["iter_count"]), time.perf_counter() - started)  # fmt: skip
+    est = _summarise(model, info, factor, qopt, t, Y, predicted, residual,
+                     first.iterations + fit.iterations, time.perf_counter() - started)  # fmt: skip
+    timings["statistics"] = time.process_time() - cpu_stats
+    return replace(est, timings=timings)
 
 
 def information(model: RigModel, seg: ca.Function, X: np.ndarray, U: np.ndarray,
@@ -329,14 +451,22 @@ def information(model: RigModel, seg: ca.Function, X: np.ndarray, U: np.ndarray,
     jac = ca.Function("rig_segment_jac", xin, [ca.jacobian(ca.vec(R), z), ca.jacobian(x_end, z)])
     JR, JX = jac.map(n_seg)(X, ca.DM(U.T), ca.DM(Y.T), q)
     JR, JX = np.asarray(JR), np.asarray(JX)
+    nz = nx + nq
+    JR = JR.reshape(JR.shape[0], n_seg, nz).transpose(1, 0, 2)
+    JX = JX.reshape(nx, n_seg, nz).transpose(1, 0, 2)
+    return chained_information(JR, JX, nx, nq)
+
+
+def chained_information(JR: np.ndarray, JX: np.ndarray, nx: int, nq: int) -> np.ndarray:
+    """Fisher information of ``(x0, q)`` from each segment's Jacobians ``JR[j]``, ``JX[j]``
+    (of its scaled residuals and end state, against its start and ``q``) chained from the
+    first state along continuous segments."""
     info = np.zeros((nx + nq, nx + nq))
     phi = np.zeros((nx, nx + nq))
     phi[:, :nx] = np.eye(nx)
     lift = np.zeros((nq, nx + nq))
     lift[:, nx:] = np.eye(nq)
-    for j in range(n_seg):
-        a = JR[:, j * (nx + nq) : (j + 1) * (nx + nq)]
-        b = JX[:, j * (nx + nq) : (j + 1) * (nx + nq)]
+    for a, b in zip(JR, JX, strict=True):
         S = a[:, :nx] @ phi + a[:, nx:] @ lift
         info += S.T @ S
         phi = b[:, :nx] @ phi + b[:, nx:] @ lift
