@@ -17,6 +17,7 @@ import sympy as sp
 from nhm_sym import generated
 from nhm_sym.catalog import design as derive_design
 from nhm_sym.catalog import function_spec
+from nhm_sym.designs.ours.rig import leakage_estimates
 from nhm_sym.emit.c.controller import controller_design
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -128,6 +129,7 @@ def test_adapter_bounds_are_the_derived_projections(design) -> None:
     d = derive_design(design)
     robust = {s.robust.estimate.name: s.robust for ch in d.chains for s in ch.spec.steps
               if s.robust is not None}  # fmt: skip
+    robust |= {r.estimate.name: r for r in leakage_estimates(design)}  # beside a chain's bias
     macro = c.law.name.upper()
     for est, lo, hi in zip(c.estimates, c.lower, c.upper, strict=True):
         proj = robust[est].projection

@@ -49,8 +49,9 @@ class Law:
     """One estimate's documented law.
 
     ``kind``: ``"smooth"``, ``Dhat' = e tanh(e/eps)/q`` with ``q = gain``; ``"gradient"``,
-    ``theta' = gain e - sigma theta``, projected onto ``[-bound, bound]`` with layer
-    ``layer`` (a parameter name, or ``(name, factor)`` for ``factor * name``).
+    ``theta' = gain e phi - sigma theta``, projected onto ``[-bound, bound]`` with layer
+    ``layer`` (a parameter name, or ``(name, factor)`` for ``factor * name``); ``phi`` is 1,
+    or the :data:`REGRESSORS` entry ``regressor`` names.
     """
 
     estimate: str
@@ -61,6 +62,32 @@ class Law:
     sigma: str | None = None
     bound: str | None = None
     layer: str | tuple[str, float] | None = None
+    regressor: str | None = None
+
+
+def _leakage_shape(i: int, z: Mapping[str, float], p: Mapping[str, float], force: float) -> float:
+    # docs/valve_range.md: s_i (p_rod - p_pis - dp_hold)/(ps/3), dp_hold the piston's at rest
+    p_pis, p_rod = (z["p1"], z["p3"]) if i == 1 else (z["p2"], z["p4"])
+    a, phi = p[f"A{i}"], p[f"phi{i}"]
+    hold = (p["ps"] * (1 - phi) - 2 * force / a) / (1 + phi)
+    return (1.0 if i == 1 else -1.0) * (p_rod - p_pis - hold) / (p["ps"] / 3)
+
+
+def _mass_shape(z: Mapping[str, float], p: Mapping[str, float]) -> float:
+    phi1, phi2 = (_leakage_shape(i, z, p, p["Fpre"]) for i in (1, 2))
+    return (p["d1"] * phi1 + p["d2"] * phi2) / (p["d1"] + p["d2"])
+
+
+def _squeeze_shape(z: Mapping[str, float], p: Mapping[str, float]) -> float:
+    return _leakage_shape(1, z, p, p["Fpre"]) - _leakage_shape(2, z, p, p["Fpre"])
+
+
+REGRESSORS = {
+    "leakage 1": lambda z, p: _leakage_shape(1, z, p, 0.0),
+    "leakage, mass": _mass_shape,
+    "leakage, squeeze": _squeeze_shape,
+}
+"""The rig designs' leakage estimates' regressors, as docs/valve_range.md writes them."""
 
 
 def _layer(law: Law, p: Mapping[str, float]) -> float:
@@ -98,21 +125,59 @@ DOCUMENTED: dict[str, tuple[Law, ...]] = {
     # docs/ours.md, "The rig designs"; rig.py: Qhat' = gQ e, projected, sigma-modified
     "nhm_rig_reduced_ctrl": (
         Law("Qhat1", "e1", "gradient", "gQ1", sigma="sQ1", bound="Qmax1", layer="Qlay1"),
+        Law(
+            "Chat1",
+            "e1",
+            "gradient",
+            "gQ1",
+            sigma="sQ1",
+            bound="Qmax1",
+            layer="Qlay1",
+            regressor="leakage 1",
+        ),
     ),
     "nhm_rig_ctrl": (
         Law("QhatM", "e1", "gradient", "gQM", sigma="sQM", bound="QmaxM", layer="QlayM"),
+        Law(
+            "ChatM",
+            "e1",
+            "gradient",
+            "gQM",
+            sigma="sQM",
+            bound="QmaxM",
+            layer="QlayM",
+            regressor="leakage, mass",
+        ),
         Law("QhatS", "e5", "gradient", "gQS", sigma="sQS", bound="QmaxS", layer="QlayS"),
+        Law(
+            "ChatS",
+            "e5",
+            "gradient",
+            "gQS",
+            sigma="sQS",
+            bound="QmaxS",
+            layer="QlayS",
+            regressor="leakage, squeeze",
+        ),
     ),
 }
 
 
-def documented_rate(law: Law, e: float, theta: float, p: Mapping[str, float]) -> float:
-    """The law of ``law`` at error ``e`` and estimate ``theta``, typed from the docs."""
+def regressor(law: Law, z: Mapping[str, float], p: Mapping[str, float]) -> float:
+    """``phi`` of a gradient law at the states ``z``: 1, or its :data:`REGRESSORS` entry."""
+    return 1.0 if law.regressor is None else float(REGRESSORS[law.regressor](z, p))
+
+
+def documented_rate(law: Law, e: float, theta: float, p: Mapping[str, float],
+                    z: Mapping[str, float] | None = None) -> float:  # fmt: skip
+    """The law of ``law`` at error ``e``, estimate ``theta`` and states ``z``, typed from the
+    docs."""
     if law.kind == "smooth":
         assert law.eps is not None
         return e * np.tanh(e / p[law.eps]) / p[law.gain]
     assert law.kind == "gradient" and law.bound is not None
-    rate = p[law.gain] * e - (p[law.sigma] * theta if law.sigma else 0.0)
+    phi = regressor(law, z or {}, p)
+    rate = p[law.gain] * e * phi - (p[law.sigma] * theta if law.sigma else 0.0)
     bound, layer = p[law.bound], _layer(law, p)
     if rate > 0:  # outwards through the upper bound: scaled to zero at it
         return rate * min(1.0, max(0.0, (bound - theta) / layer))
@@ -302,11 +367,13 @@ def test_adaptation_laws_as_documented_inside_in_the_layer_and_on_the_bound(
     for region, dhat in estimate_regions(emitted, rng):
         z, r, _ = emitted.point(rng, dhat)
         out = emitted(z, r, dhat)
+        zp = dict(zip(emitted.states, z, strict=True))
         for law, theta in zip(DOCUMENTED[emitted.name], dhat, strict=True):
             e = out["e"][law.error]
-            want = documented_rate(law, e, float(theta), emitted.params)
+            want = documented_rate(law, e, float(theta), emitted.params, zp)
             got = out["dhat_dot"][f"d{law.estimate}"]
-            terms = abs(emitted.params[law.gain] * e) + abs(theta) * (
+            phi = regressor(law, zp, emitted.params) if law.kind == "gradient" else 1.0
+            terms = abs(emitted.params[law.gain] * e * phi) + abs(theta) * (
                 emitted.params[law.sigma] if law.sigma else 0.0
             ) if law.kind == "gradient" else abs(want)  # fmt: skip
             assert _close(got, want, terms), (emitted.name, law.estimate, region, got, want)

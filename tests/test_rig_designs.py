@@ -65,7 +65,8 @@ def _points(
     for _ in range(N_POINTS):
         pt = {y1: rng.uniform(-0.05, 0.05), p1: rng.uniform(5e5, 7.5e6),
               p3: rng.uniform(5e5, 7.5e6), r[0]: rng.uniform(-0.02, 0.02),
-              r[1]: rng.uniform(-0.1, 0.1), sym("Qhat1"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+              r[1]: rng.uniform(-0.1, 0.1), sym("Qhat1"): rng.uniform(-0.02, 0.02),
+              sym("Chat1"): rng.uniform(-0.02, 0.02)}  # fmt: skip
         pt |= {r[2]: 0.0, r[3]: 0.0, r[4]: 0.0}
         if lead:
             pt |= {r[2]: rng.uniform(-1.0, 1.0), r[3]: rng.uniform(-20.0, 20.0),
@@ -74,7 +75,9 @@ def _points(
             pt |= {x: rng.uniform(-0.05, 0.05), y2: rng.uniform(-0.1, 0.0),
                    p2: rng.uniform(5e5, 7.5e6), p4: rng.uniform(5e5, 7.5e6),
                    sym("QhatM"): rng.uniform(-0.02, 0.02),
-                   sym("QhatS"): rng.uniform(-0.02, 0.02)}  # fmt: skip
+                   sym("QhatS"): rng.uniform(-0.02, 0.02),
+                   sym("ChatM"): rng.uniform(-0.02, 0.02),
+                   sym("ChatS"): rng.uniform(-0.02, 0.02)}  # fmt: skip
         pts.append(pt)
     return pts
 
@@ -139,7 +142,8 @@ def _closed(d: Design, field: dict, G: dict, gains: dict) -> Callable[[dict], tu
 
 @pytest.mark.parametrize("which", ["reduced", "full"])
 def test_error_system_on_the_design_model(which: str) -> None:
-    """With the raw law in the design field: ``e' = -L e - Qhat`` for every chain, both modes."""
+    """With the raw law in the design field: ``e' = -L e - Qhat - Chat phi`` for every chain,
+    both modes."""
     full = which == "full"
     d = _design(full, False)
     field = rig.full_rig_field() if full else rig.reduced_rig_field()
@@ -155,19 +159,24 @@ def test_error_system_on_the_design_model(which: str) -> None:
 
 
 def test_target_is_the_loop_with_the_estimate() -> None:
-    """The engine's step target is ``-L e - Qhat`` (so ``Qhat`` cancels a flow bias), the
-    error against the reference as old as the measurement, ``r(t - Tm)`` to third order."""
+    """The step target is ``-L e - Qhat - Chat phi`` (so ``Qhat`` cancels a flow bias and
+    ``Chat`` a leakage deviation, ``phi = (p3 - p1 - dp_hold)/(ps/3)`` with the rest's
+    ``dp_hold = ps (1 - phi1)/(1 + phi1)``), the error against the reference as old as the
+    measurement, ``r(t - Tm)`` to third order."""
     d = rig.ours_rig_reduced_design(saturated=False)
     age = rig.GR["Tm"]
     e = y1 - (r[0] - age * r[1] + age**2 / 2 * r[2] - age**3 / 6 * r[3])
-    assert sp.expand(d.chains[0].last_target - (-rig.GR["L1"] * e - sym("Qhat1"))) == 0
+    hold = P["ps"] * (1 - P["phi1"]) / (1 + P["phi1"])
+    shape = (p3 - p1 - hold) / (P["ps"] / 3)
+    want = -rig.GR["L1"] * e - sym("Qhat1") - sym("Chat1") * shape
+    assert sp.simplify(d.chains[0].last_target - want) == 0
 
 
 @pytest.mark.parametrize("which", ["reduced", "full"])
 def test_lyapunov_identity(which: str) -> None:
-    """``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ`` on the design model with the
-    design's own adaptation laws, the estimate inside its projection's interior, no
-    uncertainty left (``Qbar`` = 0)."""
+    """``V' = -sum L e^2 - sum sQ (Qhat^2 + Chat^2)/gQ`` on the design model with the
+    design's own adaptation laws, the estimates inside their projections' interior, no
+    uncertainty left (``Qbar = Cbar = 0``)."""
     full = which == "full"
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
     # the lag-free loop's identity: the measurement's age zero before differentiating
@@ -178,16 +187,18 @@ def test_lyapunov_identity(which: str) -> None:
     # the design's own adaptation laws (projected; the points keep the estimates inside,
     # where the projection passes the raw law; test_rig_independent_field checks the layer)
     raw = dict(d.adaptation)
-    assert set(raw) == {sym(f"Qhat{s}") for s in suffixes}
-    V = sp.Add(*(c.lyapunov for c in d.chains)).xreplace({c.spec.steps[0].robust.bound: 0
-                                                          for c in d.chains})  # fmt: skip
+    assert set(raw) == {sym(f"{q}hat{s}") for s in suffixes for q in "QC"}
+    V = sp.Add(*(c.lyapunov for c in d.chains)).xreplace(
+        {sym(f"{q}bar{s}"): 0 for s in suffixes for q in "QC"}
+    )
     states = {s: f.xreplace(law) for s, f in field.items() if s != sym("sigma")}
     if full:
         states[y1] = field[sym("sigma")].xreplace(law)  # sigma = y1 - y2 with y2 held
     ref = list(r) if full else list(r[:4])
     Vdot = total_derivative(V, states, ref, raw)
     want = sp.Add(*(
-        -G[f"L{s}"] * c.errors[0] ** 2 - G[f"sQ{s}"] * sym(f"Qhat{s}") ** 2 / G[f"gQ{s}"]
+        -G[f"L{s}"] * c.errors[0] ** 2
+        - G[f"sQ{s}"] * (sym(f"Qhat{s}") ** 2 + sym(f"Chat{s}") ** 2) / G[f"gQ{s}"]
         for c, s in zip(d.chains, suffixes, strict=True)
     ))  # fmt: skip
     f = _numeric([Vdot, want], _params(G, gains))

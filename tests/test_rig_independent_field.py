@@ -7,8 +7,14 @@ gives with ``p' = 0`` (eq. 1: valve flow in both modes, minus bypass and nominal
 over the area; cylinder 2 mounted the other way round), the pressures' roots with their
 slopes bounded (``sqrt(d) -> (d^2 + dp_reg^2)^(1/4)``, ``ssqrt(d) -> d (d^2 + dp_reg^2)^(-1/4)``)
 and, for the complete system, the mass quasi-static behind its dampers,
-``x' = (k1 (y1 - x) + k2 (y2 - x) + d1 y1' + d2 y2')/(d1 + d2)``. A constant flow bias
-``Qbar`` (a velocity) is added to each output's rate: the uncertainty ``Qhat`` estimates.
+``x' = (k1 (y1 - x) + k2 (y2 - x) + d1 y1' + d2 y2')/(d1 + d2)``. The uncertainty the
+estimates take up is added to each output's rate: a constant flow bias ``Qbar`` (a
+velocity, ``Qhat``'s) and a leakage deviation ``Cbar phi`` (``Chat``'s), ``phi`` the
+leakage's shape as docs/valve_range.md writes it: per piston
+``phi_i = s_i (p_rod_i - p_pis_i - dp_hold)/(ps/3)``, ``dp_hold = (ps (1 - phi) - 2 F/A)/(1 + phi)``
+(``F`` the preload, zero on the reduced design; ``s_2 = -1``, cylinder 2 mounted the other
+way), read by the mass as ``(d1 phi_1 + d2 phi_2)/(d1 + d2)`` and by the squeeze as
+``phi_1 - phi_2``.
 
 The reference's lead as docs/valve_range.md writes it ("What the designs do about the
 valve"): the tracking error is taken against the reference as old as the measurement,
@@ -22,10 +28,11 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
 ``dhat_dot``, at the emitted lead and with its gains zeroed:
 
 - the errors: ``e = y - r_m`` for the mass position, ``y1 - y2 - sigma_r`` for the squeeze;
-- the closed loop the law makes of that field: ``y' = r_led - L e - Qhat + Qbar`` for each
-  output (``sigma' = -L e - Qhat + Qbar``: its set point is constant);
-- the Lyapunov function ``V = sum e^2/2 + sum (Qhat - Qbar)^2/(2 gQ)`` along that field and
-  the emitted adaptation: ``V' = -sum L e^2 - sum sQ Qhat (Qhat - Qbar)/gQ + e (r_led - r_m')``
+- the closed loop the law makes of that field: ``y' = r_led - L e - Qhat - Chat phi + Qbar
+  + Cbar phi`` for each output (the squeeze without ``r_led``: its set point is constant);
+- the Lyapunov function ``V = sum e^2/2 + sum ((Qhat - Qbar)^2 + (Chat - Cbar)^2)/(2 gQ)``
+  along that field and the emitted adaptation: ``V' = -sum L e^2 - sum sQ (Qhat (Qhat -
+  Qbar) + Chat (Chat - Cbar))/gQ + e (r_led - r_m')``
   with the estimates inside their projections (the last term the lead's feedforward beyond
   the aged reference's own rate, which the lags it leads past take up on a rig, none on
   the reduced design with the lead zeroed), and ``V'`` no larger than that in the layer and
@@ -57,6 +64,9 @@ GAIN_RTOL = 1e-12
 """The rule is a few closed-form operations; a double root is found to its square root."""
 QBARS = (0.0, 0.01, -0.03)
 """m/s: no bias, a small one and one near the bound's inner edge (Qmax - Qlay = 0.045)."""
+CBAR_PER_QBAR = -0.5
+"""The leakage deviation tried with each ``Qbar``: of the other sign, half its size (a
+velocity at ``phi = 1``), so that a law swapping the two estimates' terms is caught."""
 REFERENCE_SPANS = (0.1, 1.0, 20.0, 400.0, 8000.0)
 """The reference's derivatives (m/s, m/s^2, ...) of the size the 20 rad/s reference filter
 gives a 10 mm step, one more than the complete law reads (the aged reference's rate)."""
@@ -90,6 +100,14 @@ def piston_velocity(i: int, u: np.ndarray, p_pis: np.ndarray, p_rod: np.ndarray,
     q_bypass = p[f"Cd{i}"] * p[f"Ad{i}"] * np.sqrt(2 / p["rho"]) * signed_root(dp, p)
     q_net = q_valve - q_bypass - p[f"c0{i}"] * dp
     return (1.0 if i == 1 else -1.0) * q_net / p[f"A{i}"]
+
+
+def leakage_shape(i: int, p_pis: np.ndarray, p_rod: np.ndarray, p: Params,
+                  force: float = 0.0) -> np.ndarray:  # fmt: skip
+    """``s_i (p_rod - p_pis - dp_hold)/(ps/3)``, ``dp_hold`` the rest's (see the module)."""
+    a, phi = p[f"A{i}"], p[f"phi{i}"]
+    hold = (p["ps"] * (1 - phi) - 2 * force / a) / (1 + phi)
+    return (1.0 if i == 1 else -1.0) * (p_rod - p_pis - hold) / (p["ps"] / 3)
 
 
 def measured_reference(r: np.ndarray, p: Params) -> np.ndarray:
@@ -152,8 +170,19 @@ class Rig:
             bound, layer = self.p[f"Qmax{s}"], self.p[f"Qlay{s}"]
             lo, hi = {"inside": (0.0, bound - layer), "layer": (bound - layer, bound),
                       "bound": (bound, bound)}[region]  # fmt: skip
-            dhat.append(rng.choice([-1.0, 1.0], n) * rng.uniform(lo, hi, n))
+            for _ in ("Qhat", "Chat"):
+                dhat.append(rng.choice([-1.0, 1.0], n) * rng.uniform(lo, hi, n))
         return z, r, np.array(dhat)
+
+    def shapes(self, z: np.ndarray) -> list:
+        """Per output: the leakage's shape ``phi`` its ``Chat`` multiplies (see the module)."""
+        s = dict(zip(self.states, z, strict=True))
+        p = self.p
+        if not self.full:
+            return [leakage_shape(1, s["p1"], s["p3"], p)]
+        phi1 = leakage_shape(1, s["p1"], s["p3"], p, p["Fpre"])
+        phi2 = leakage_shape(2, s["p2"], s["p4"], p, p["Fpre"])
+        return [(p["d1"] * phi1 + p["d2"] * phi2) / (p["d1"] + p["d2"]), phi1 - phi2]
 
     def reference_rates(self, r: np.ndarray) -> tuple[list, list]:
         """Per output: the velocity the law asks (docs) and the rate of the reference its
@@ -178,19 +207,24 @@ class Rig:
         return np.array(u), np.array(rate), np.array(e)
 
     def rates(self, z: np.ndarray, u: np.ndarray, qbar: float) -> tuple[list, list]:
-        """The outputs' rates on the quasi-static field plus ``qbar``, and their scales."""
+        """The outputs' rates on the quasi-static field plus the uncertainty (``qbar`` and
+        the leakage deviation ``CBAR_PER_QBAR qbar`` along its shape), and their scales."""
         s = dict(zip(self.states, z, strict=True))
         p = self.p
+        bias = [qbar + CBAR_PER_QBAR * qbar * phi for phi in self.shapes(z)]
         if not self.full:
             v1 = piston_velocity(1, u[0], s["p1"], s["p3"], p)
-            return [v1 + qbar], [np.abs(v1) + abs(qbar)]
+            return [v1 + bias[0]], [np.abs(v1) + np.abs(bias[0])]
         v1 = piston_velocity(1, u[0], s["p1"], s["p3"], p)
         v2 = piston_velocity(2, u[1], s["p2"], s["p4"], p)
         terms = [p["k1"] * (s["y1"] - s["x"]), p["k2"] * (s["y2"] - s["x"]),
                  p["d1"] * v1, p["d2"] * v2]  # fmt: skip
         x_dot = sum(terms) / (p["d1"] + p["d2"])
         x_scale = sum(np.abs(t) for t in terms) / (p["d1"] + p["d2"])
-        return [x_dot + qbar, v1 - v2 + qbar], [x_scale + abs(qbar), np.abs(v1) + np.abs(v2)]
+        return [x_dot + bias[0], v1 - v2 + bias[1]], [
+            x_scale + np.abs(bias[0]),
+            np.abs(v1) + np.abs(v2) + np.abs(bias[1]),
+        ]
 
 
 RIGS = {"reduced": ("nhm_rig_reduced_ctrl", True), "complete": ("nhm_rig_ctrl", True),
@@ -223,8 +257,9 @@ def test_errors_against_the_aged_reference(rig: Rig) -> None:
 
 @pytest.mark.parametrize("qbar", QBARS)
 def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None:
-    """``y' = r_led - L e - Qhat + Qbar``, ``r_led`` the velocity the law asks for the mass
-    position and none for the squeeze (its set point is constant); both valve modes."""
+    """``y' = r_led - L e - Qhat - Chat phi + Qbar + Cbar phi``, ``r_led`` the velocity the
+    law asks for the mass position and none for the squeeze (its set point is constant);
+    both valve modes."""
     rng = np.random.default_rng([SEED, rig.full, QBARS.index(qbar)])
     z, r, dhat = rig.points(rng, "inside")
     u, _, e = rig(z, r, dhat)
@@ -233,11 +268,14 @@ def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None
     assert (u[:, keep] > 0).any() and (u[:, keep] < 0).any(), "both valve modes"
     rates, scales = rig.rates(z, u, qbar)
     ref_rates, _ = rig.reference_rates(r)
+    shapes = rig.shapes(z)
     eps = np.finfo(float).eps
     for k, s in enumerate(rig.suffixes):
         got = rates[k] - ref_rates[k]
-        want = -rig.p[f"L{s}"] * e[k] - dhat[k] + qbar
-        scale = scales[k] + np.abs(ref_rates[k]) + np.abs(rig.p[f"L{s}"] * e[k]) + np.abs(dhat[k])
+        qhat, chat = dhat[2 * k] * 1.0, dhat[2 * k + 1] * shapes[k]
+        want = -rig.p[f"L{s}"] * e[k] - qhat - chat + qbar + CBAR_PER_QBAR * qbar * shapes[k]
+        scale = (scales[k] + np.abs(ref_rates[k]) + np.abs(rig.p[f"L{s}"] * e[k])
+                 + np.abs(qhat) + np.abs(chat))  # fmt: skip
         err = np.abs(got - want)[keep]
         assert np.all(err <= ROUNDING_ULPS * eps * scale[keep]), (
             f"chain {s}: worst {np.max(err / (eps * scale[keep])):.0f} eps of the scale"
@@ -256,21 +294,27 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
     keep = _unclipped(rig, u)
     rates, scales = rig.rates(z, u, qbar)
     led, aged_rates = rig.reference_rates(r)
+    shapes = rig.shapes(z)
     eps = np.finfo(float).eps
     v_dot, want, scale = 0.0, 0.0, 0.0
     for k, s in enumerate(rig.suffixes):
         g, sig = rig.p[f"gQ{s}"], rig.p[f"sQ{s}"]
         e_dot = rates[k] - aged_rates[k]  # it cancels against want's: a check of y' - r_led
-        terms = [e[k] * e_dot, (dhat[k] - qbar) * dhat_dot[k] / g]
-        v_dot = v_dot + sum(terms)
-        want = want - rig.p[f"L{s}"] * e[k] ** 2 - sig * dhat[k] * (dhat[k] - qbar) / g
+        truth = (qbar, CBAR_PER_QBAR * qbar)
+        est = (dhat[2 * k], dhat[2 * k + 1])
+        est_dot = (dhat_dot[2 * k], dhat_dot[2 * k + 1])
+        adapt = [(th - tr) * th_dot / g for th, tr, th_dot in zip(est, truth, est_dot, strict=True)]
+        v_dot = v_dot + e[k] * e_dot + sum(adapt)
+        want = want - rig.p[f"L{s}"] * e[k] ** 2
+        want = want - sum(sig * th * (th - tr) / g for th, tr in zip(est, truth, strict=True))
         want = want + e[k] * (led[k] - aged_rates[k])
         scale = scale + np.abs(e[k]) * (scales[k] + np.abs(aged_rates[k]) + np.abs(led[k]))
-        scale = scale + np.abs(terms[1]) + rig.p[f"L{s}"] * e[k] ** 2 + np.abs(e[k] * dhat[k])
+        scale = scale + sum(np.abs(a) for a in adapt) + rig.p[f"L{s}"] * e[k] ** 2
+        scale = scale + np.abs(e[k]) * (np.abs(est[0]) + np.abs(est[1] * shapes[k]))
     slack = (ROUNDING_ULPS * eps * scale)[keep]
     if region == "inside":
         assert np.all(np.abs(v_dot - want)[keep] <= slack)
-    else:  # the projection only takes away: (Qhat - Qbar)(proj - raw) <= 0
+    else:  # the projection only takes away: (theta - theta_bar)(proj - raw) <= 0
         assert np.all((v_dot - want)[keep] <= slack)
         assert np.any((v_dot - want)[keep] < -slack), "the projection acted somewhere"
 

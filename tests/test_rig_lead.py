@@ -56,7 +56,7 @@ def test_the_valve_makes_the_lag_free_spool_of_the_led_command(direction: float)
     w = 2 * math.pi * fv
     d = rig.ours_rig_reduced_design(saturated=False)
     G, gains = rig.GR, rig.GAINS_REDUCED
-    held = {p1: 2.0e6, p3: 3.5e6, sym("Qhat1"): 1e-3}
+    held = {p1: 2.0e6, p3: 3.5e6, sym("Qhat1"): 1e-3, sym("Chat1"): 5e-4}
     led = d.law[0].xreplace(_values(G, gains, Tm=0.0, Tv=2 * zv / w, Tv2=1 / w**2) | held)
     plain = d.law[0].xreplace(_values(G, gains, Tm=0.0, Tv=0.0, Tv2=0.0) | held)
     args = (y1, *r[:4])
@@ -117,7 +117,7 @@ def test_the_complete_design_leads_past_its_mass_and_valve() -> None:
     want = {2: tv + tau, 3: tv2 + tv * tau, 4: tv2 * tau}
     xs = [0.0, 0.0, 0.047, 0.0, -0.047, 0.0, 2e6, 2e6, 3e6, 3e6]
     base = np.array([0.0, 0.03, 0.2, -2.0, 10.0])
-    est = [1e-3, -1e-3]
+    est = [1e-3, 4e-4, -1e-3, -2e-4]
 
     def u(rr: np.ndarray) -> np.ndarray:
         return np.asarray(np.array(f(xs, rr, est, pv)[0]).ravel(), dtype=float)
@@ -180,3 +180,97 @@ def test_a_proportional_valve_at_a_plc_rate_meets_the_peak_error(design: str, va
     m = vr.corner_metrics(design, c, vr.run_corner(design, c))
     assert m.completed and m.peak_error <= ISSUE_PEAK
     assert vr.checks(m)["jitter"] and vr.checks(m)["final error"]
+
+
+# --------------------------------------------- the leakage estimates (issue 26, item B)
+
+ROUNDING_REL = 1e-12
+"""Relative: the law with and without the leakage estimate at rest differs by the rounding
+of a term that is zero there (its regressor, a difference of two pressures' ratios)."""
+
+LEARN_REL = 0.2
+"""Relative to the true deviation: the estimates are sigma-modified and the run's other
+deviations (LuGre friction, the valve's lag, compression) load them too."""
+
+
+def _emitted(name: str) -> tuple:
+    info = sim.function_info(name)
+    return info, generated.load(name), sim.param_vector(info, Parameters())
+
+
+@pytest.mark.parametrize("name", ["nhm_rig_reduced_ctrl", "nhm_rig_ctrl"])
+def test_the_leakage_estimate_is_silent_at_rest(name: str) -> None:
+    """At the plant's own hold equilibrium (solved numerically from the plant, the complete
+    system at its emitted preload), the emitted law and the estimates' rates do not read the
+    leakage estimates: their regressor vanishes at rest, so the loop's linearisation there,
+    and its margins, are the single-estimate loop's."""
+    from nhm_sym.equilibrium import hold_equilibrium
+
+    info, f, pv = _emitted(name)
+    names = list(info.params.elements)
+    full = name == "nhm_rig_ctrl"
+    preload = float(pv[names.index("Fpre")]) if full else 0.0
+    plant = "nhm_plant" if full else "nhm_reduced_plant"
+    x = list(hold_equilibrium(plant, Parameters(), 0.0, preload=preload).x)
+    estimates = list(info.inputs[2].elements)
+    rr = [0.001, 0.0, 0.0, 0.0, 0.0][: info.inputs[1].size]  # an error, so the rates act
+    base = [1e-3 if n.startswith("Q") else 0.0 for n in estimates]
+    leak = [v if n.startswith("Q") else 0.02 for n, v in zip(estimates, base, strict=True)]
+    u0, rate0, _ = (np.array(a, dtype=float).ravel() for a in f(x, rr, base, pv))
+    u1, rate1, _ = (np.array(a, dtype=float).ravel() for a in f(x, rr, leak, pv))
+    np.testing.assert_allclose(u1, u0, rtol=ROUNDING_REL, atol=1e-18)
+    for k, n in enumerate(estimates):
+        sigma = pv[names.index("sQ" + n[-1])]
+        if n.startswith("C"):  # only the sigma-modification: -sQ Chat
+            assert rate1[k] == pytest.approx(-sigma * 0.02, rel=1e-9)
+            assert rate0[k] == pytest.approx(0.0, abs=1e-18)
+        else:
+            assert rate1[k] == pytest.approx(rate0[k], rel=ROUNDING_REL)
+
+
+def _true_leakage(preload: float) -> tuple[float, float]:
+    """m/s: the grid's +50 % leakage (``0.5 c01``) as a piston velocity, split as the estimates
+    hold it: ``0.5 c01 (p_rod - p_pis)/A1`` is ``0.5 c01 dp_hold/A1`` at rest (the bias's part)
+    plus ``0.5 c01 (ps/3)/A1`` per unit of the regressor (the leakage estimate's)."""
+    par = Parameters()
+    hold = (par.ps * (1 - par.phi1) - 2 * preload / par.A1) / (1 + par.phi1)
+    return 0.5 * par.c01 * hold / par.A1, 0.5 * par.c01 * (par.ps / 3) / par.A1
+
+
+def test_the_leakage_estimates_learn_the_leakage() -> None:
+    """On the low-friction, high-leakage grid corner (leakage +50 %), a 150 Hz valve, 1 kHz,
+    the 5 mm, 2 Hz sine: the reduced design's ``Qhat1`` takes the leakage at rest and
+    ``Chat1`` its change with the pressures (:func:`_true_leakage`); the complete system's
+    mass reads the two pistons' leakage at rest with opposite signs (``QhatM`` near zero) and
+    ``ChatM`` takes its change. The squeeze's two estimates are not told apart on a sine: its
+    regressor ``phi_1 - phi_2`` is the same in both directions of travel, so only their sum
+    along it is identified (not tested)."""
+    for design in ("ours_rig_reduced", "ours_rig"):
+        c = vr.Corner(150.0, 1000.0, 1, "sine 5 mm 2 Hz", "low friction")
+        res = vr.run_corner(design, c)
+        last = res.t >= res.t[-1] - 1.0
+        mean = {n: float(np.mean(res[n][last])) for n in res.names["estimates"]}
+        if design == "ours_rig_reduced":
+            rest, shape = _true_leakage(0.0)
+            assert mean["Qhat1"] == pytest.approx(rest, rel=LEARN_REL), mean
+            assert mean["Chat1"] == pytest.approx(shape, rel=LEARN_REL), mean
+        else:
+            info, _, pv = _emitted("nhm_rig_ctrl")
+            rest, shape = _true_leakage(float(pv[list(info.params.elements).index("Fpre")]))
+            assert mean["ChatM"] == pytest.approx(shape, rel=LEARN_REL), mean
+            assert abs(mean["QhatM"]) <= LEARN_REL * rest, mean
+
+
+SINE_RMS = 50e-6
+"""m, the issue's RMS error target on the sines."""
+
+
+@pytest.mark.parametrize("design", ["ours_rig_reduced", "ours_rig"])
+def test_a_30_hz_valve_tracks_the_sine_at_the_high_leakage_corner(design: str) -> None:
+    """30 Hz, 1 kHz, one sample, the 5 mm, 2 Hz sine on the grid's low-friction, high-leakage
+    corner: 214 um (reduced) and 222 um (complete) of RMS error with the flow bias alone
+    (docs/valve_range.md); inside 50 um with the leakage estimate."""
+    c = vr.Corner(30.0, 1000.0, 1, "sine 5 mm 2 Hz", "low friction")
+    m = vr.corner_metrics(design, c, vr.run_corner(design, c))
+    assert m.completed and m.rms_error <= SINE_RMS
+    assert vr.checks(m)["jitter"] and vr.checks(m)["pressures"]

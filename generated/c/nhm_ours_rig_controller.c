@@ -70,13 +70,13 @@ static void nhm_ours_rig_controller_transition(real rate, real dt, real phi[25])
  * law at that point (p was checked by its hoist), ctl untouched unless the law accepts it. */
 static int nhm_ours_rig_controller_start(nhm_ours_rig_controller_t *ctl, const real y0[10])
 {
-    real ref[5], dhat[2], u[2], rate[2], e[2];
+    real ref[5], dhat[4], u[2], rate[4], e[2];
     int i, status;
     for (i = 0; i < 5; ++i) {
         ref[i] = NHM_R(0.0);
     }
     ref[0] = y0[0];
-    for (i = 0; i < 2; ++i) {
+    for (i = 0; i < 4; ++i) {
         dhat[i] = NHM_R(0.0);
     }
     status = nhm_rig_ctrl_eval(&ctl->h, y0, ref, dhat, u, rate, e);
@@ -86,7 +86,7 @@ static int nhm_ours_rig_controller_start(nhm_ours_rig_controller_t *ctl, const r
     for (i = 0; i < 5; ++i) {
         ctl->ref[i] = ref[i];
     }
-    for (i = 0; i < 2; ++i) {
+    for (i = 0; i < 4; ++i) {
         ctl->dhat[i] = dhat[i];
     }
     for (i = 0; i < 2; ++i) {
@@ -96,7 +96,7 @@ static int nhm_ours_rig_controller_start(nhm_ours_rig_controller_t *ctl, const r
 }
 
 int nhm_ours_rig_controller_init(
-    nhm_ours_rig_controller_t *ctl, const real p[35], real dt, real rate, const real y0[10])
+    nhm_ours_rig_controller_t *ctl, const real p[37], real dt, real rate, const real y0[10])
 {
     nhm_ours_rig_controller_t next;
     int i, status;
@@ -115,8 +115,12 @@ int nhm_ours_rig_controller_init(
     nhm_ours_rig_controller_transition(rate, dt, next.phi);
     next.lower[0] = -p[NHM_RIG_CTRL_P_QmaxM]; /* QhatM */
     next.upper[0] = p[NHM_RIG_CTRL_P_QmaxM];
-    next.lower[1] = -p[NHM_RIG_CTRL_P_QmaxS]; /* QhatS */
-    next.upper[1] = p[NHM_RIG_CTRL_P_QmaxS];
+    next.lower[1] = -p[NHM_RIG_CTRL_P_QmaxM]; /* ChatM */
+    next.upper[1] = p[NHM_RIG_CTRL_P_QmaxM];
+    next.lower[2] = -p[NHM_RIG_CTRL_P_QmaxS]; /* QhatS */
+    next.upper[2] = p[NHM_RIG_CTRL_P_QmaxS];
+    next.lower[3] = -p[NHM_RIG_CTRL_P_QmaxS]; /* ChatS */
+    next.upper[3] = p[NHM_RIG_CTRL_P_QmaxS];
     next.dt = dt;
     next.rate = rate;
     next.u_max = p[NHM_RIG_CTRL_P_xv_max];
@@ -149,7 +153,7 @@ static void nhm_ours_rig_controller_safe(real u[2])
 int nhm_ours_rig_controller_step(
     nhm_ours_rig_controller_t *ctl, const real y[10], real setpoint, real u[2])
 {
-    real cmd[2], rate[2], e[2], dhat[2], dev[5], ref[5];
+    real cmd[2], rate[4], e[2], dhat[4], dev[5], ref[5];
     real check = NHM_R(0.0);
     int i, j, status, saturated = 0;
     if (!(setpoint - setpoint == 0)) {
@@ -164,7 +168,7 @@ int nhm_ours_rig_controller_step(
     for (i = 0; i < 2; ++i) {
         saturated |= NHM_FABS(cmd[i]) >= ctl->u_max;
     }
-    for (i = 0; i < 2; ++i) {
+    for (i = 0; i < 4; ++i) {
         real d = saturated ? ctl->dhat[i] : ctl->dhat[i] + ctl->dt * rate[i];
         d = d < ctl->lower[i] ? ctl->lower[i] : d;
         dhat[i] = d > ctl->upper[i] ? ctl->upper[i] : d;
@@ -191,7 +195,7 @@ int nhm_ours_rig_controller_step(
         nhm_ours_rig_controller_safe(u);
         return NHM_ERR_NONFINITE_OUTPUT;
     }
-    for (i = 0; i < 2; ++i) {
+    for (i = 0; i < 4; ++i) {
         ctl->dhat[i] = dhat[i];
     }
     for (i = 0; i < 5; ++i) {

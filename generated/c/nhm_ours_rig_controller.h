@@ -51,7 +51,9 @@ extern "C" {
  * rate integrated over the sample and the projection applied after the update, so an
  * estimate never leaves its bounds:
  *   QhatM    [m/s] in [-QmaxM, QmaxM]
+ *   ChatM    [m/s] in [-QmaxM, QmaxM]
  *   QhatS    [m/s] in [-QmaxS, QmaxS]
+ *   ChatS    [m/s] in [-QmaxS, QmaxS]
  * Anti-windup, conditional integration: on a sample where a spool command is at the
  * stroke limit (|u_i| >= xv_max), the law no longer responds to the estimates, so
  * integrating them would only wind them up: all estimates are held for that sample.
@@ -68,21 +70,21 @@ extern "C" {
 #define NHM_OURS_RIG_CONTROLLER_Y_SIZE 10
 #define NHM_OURS_RIG_CONTROLLER_U_SIZE 2
 #define NHM_OURS_RIG_CONTROLLER_REF_SIZE 5
-#define NHM_OURS_RIG_CONTROLLER_DHAT_SIZE 2
-#define NHM_OURS_RIG_CONTROLLER_P_SIZE 35
+#define NHM_OURS_RIG_CONTROLLER_DHAT_SIZE 4
+#define NHM_OURS_RIG_CONTROLLER_P_SIZE 37
 #define NHM_OURS_RIG_CONTROLLER_OUTPUT 0 /* y[0] (x) tracks the setpoint */
 
 /* The controller's state; the caller owns it. Every member is real or, h, a struct of
  * reals (no padding), in this order; read them freely, write them only through the functions below. */
 typedef struct {
     real phi[25];       /* the reference filter's transition over dt, row-major 5x5 */
-    real lower[2];      /* lower bound of each estimate, layout NHM_RIG_CTRL_DHAT_* */
-    real upper[2];      /* upper bound of each estimate */
+    real lower[4];      /* lower bound of each estimate, layout NHM_RIG_CTRL_DHAT_* */
+    real upper[4];      /* upper bound of each estimate */
     real dt;            /* s, the sample period */
     real rate;          /* rad/s, a of the reference filter */
     real u_max;         /* m, the stroke limit of the anti-windup rule (+inf: none) */
     real ref[5];        /* r, r', ..., r^(4) at the current sample (m, m/s, ...) */
-    real dhat[2];       /* the adaptive estimates, layout NHM_RIG_CTRL_DHAT_* */
+    real dhat[4];       /* the adaptive estimates, layout NHM_RIG_CTRL_DHAT_* */
     real u[2];          /* m, the last command a successful step wrote (0 after init) */
     nhm_rig_ctrl_hoisted h; /* the validated p (h.p, layout NHM_RIG_CTRL_P_*) and the law's
                              * parameter-only subexpressions, from nhm_rig_ctrl_hoist() */
@@ -96,7 +98,7 @@ typedef struct {
  * p): NHM_ERR_NONFINITE_INPUT, NHM_ERR_PARAM (p breaks a rule of the law's header),
  * NHM_ERR_DOMAIN or NHM_ERR_NONFINITE_OUTPUT. */
 int nhm_ours_rig_controller_init(
-    nhm_ours_rig_controller_t *ctl, const real p[35], real dt, real rate, const real y0[10]);
+    nhm_ours_rig_controller_t *ctl, const real p[37], real dt, real rate, const real y0[10]);
 
 /* Back to rest at y0, keeping p, dt and rate: as init, without revalidating them.
  * On a nonzero status (y0 bad, as for init) the struct is untouched. */

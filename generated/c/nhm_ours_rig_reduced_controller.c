@@ -68,13 +68,13 @@ static void nhm_ours_rig_reduced_controller_transition(real rate, real dt, real 
  * law at that point (p was checked by its hoist), ctl untouched unless the law accepts it. */
 static int nhm_ours_rig_reduced_controller_start(nhm_ours_rig_reduced_controller_t *ctl, const real y0[4])
 {
-    real ref[4], dhat[1], u[1], rate[1], e[1];
+    real ref[4], dhat[2], u[1], rate[2], e[1];
     int i, status;
     for (i = 0; i < 4; ++i) {
         ref[i] = NHM_R(0.0);
     }
     ref[0] = y0[0];
-    for (i = 0; i < 1; ++i) {
+    for (i = 0; i < 2; ++i) {
         dhat[i] = NHM_R(0.0);
     }
     status = nhm_rig_reduced_ctrl_eval(&ctl->h, y0, ref, dhat, u, rate, e);
@@ -84,7 +84,7 @@ static int nhm_ours_rig_reduced_controller_start(nhm_ours_rig_reduced_controller
     for (i = 0; i < 4; ++i) {
         ctl->ref[i] = ref[i];
     }
-    for (i = 0; i < 1; ++i) {
+    for (i = 0; i < 2; ++i) {
         ctl->dhat[i] = dhat[i];
     }
     for (i = 0; i < 1; ++i) {
@@ -94,7 +94,7 @@ static int nhm_ours_rig_reduced_controller_start(nhm_ours_rig_reduced_controller
 }
 
 int nhm_ours_rig_reduced_controller_init(
-    nhm_ours_rig_reduced_controller_t *ctl, const real p[19], real dt, real rate, const real y0[4])
+    nhm_ours_rig_reduced_controller_t *ctl, const real p[20], real dt, real rate, const real y0[4])
 {
     nhm_ours_rig_reduced_controller_t next;
     int i, status;
@@ -113,6 +113,8 @@ int nhm_ours_rig_reduced_controller_init(
     nhm_ours_rig_reduced_controller_transition(rate, dt, next.phi);
     next.lower[0] = -p[NHM_RIG_REDUCED_CTRL_P_Qmax1]; /* Qhat1 */
     next.upper[0] = p[NHM_RIG_REDUCED_CTRL_P_Qmax1];
+    next.lower[1] = -p[NHM_RIG_REDUCED_CTRL_P_Qmax1]; /* Chat1 */
+    next.upper[1] = p[NHM_RIG_REDUCED_CTRL_P_Qmax1];
     next.dt = dt;
     next.rate = rate;
     next.u_max = p[NHM_RIG_REDUCED_CTRL_P_xv_max];
@@ -145,7 +147,7 @@ static void nhm_ours_rig_reduced_controller_safe(real u[1])
 int nhm_ours_rig_reduced_controller_step(
     nhm_ours_rig_reduced_controller_t *ctl, const real y[4], real setpoint, real u[1])
 {
-    real cmd[1], rate[1], e[1], dhat[1], dev[4], ref[4];
+    real cmd[1], rate[2], e[1], dhat[2], dev[4], ref[4];
     real check = NHM_R(0.0);
     int i, j, status, saturated = 0;
     if (!(setpoint - setpoint == 0)) {
@@ -160,7 +162,7 @@ int nhm_ours_rig_reduced_controller_step(
     for (i = 0; i < 1; ++i) {
         saturated |= NHM_FABS(cmd[i]) >= ctl->u_max;
     }
-    for (i = 0; i < 1; ++i) {
+    for (i = 0; i < 2; ++i) {
         real d = saturated ? ctl->dhat[i] : ctl->dhat[i] + ctl->dt * rate[i];
         d = d < ctl->lower[i] ? ctl->lower[i] : d;
         dhat[i] = d > ctl->upper[i] ? ctl->upper[i] : d;
@@ -187,7 +189,7 @@ int nhm_ours_rig_reduced_controller_step(
         nhm_ours_rig_reduced_controller_safe(u);
         return NHM_ERR_NONFINITE_OUTPUT;
     }
-    for (i = 0; i < 1; ++i) {
+    for (i = 0; i < 2; ++i) {
         ctl->dhat[i] = dhat[i];
     }
     for (i = 0; i < 4; ++i) {

@@ -51,6 +51,7 @@ extern "C" {
  * rate integrated over the sample and the projection applied after the update, so an
  * estimate never leaves its bounds:
  *   Qhat1    [m/s] in [-Qmax1, Qmax1]
+ *   Chat1    [m/s] in [-Qmax1, Qmax1]
  * Anti-windup, conditional integration: on a sample where a spool command is at the
  * stroke limit (|u_i| >= xv_max), the law no longer responds to the estimates, so
  * integrating them would only wind them up: all estimates are held for that sample.
@@ -67,21 +68,21 @@ extern "C" {
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_Y_SIZE 4
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_U_SIZE 1
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_REF_SIZE 4
-#define NHM_OURS_RIG_REDUCED_CONTROLLER_DHAT_SIZE 1
-#define NHM_OURS_RIG_REDUCED_CONTROLLER_P_SIZE 19
+#define NHM_OURS_RIG_REDUCED_CONTROLLER_DHAT_SIZE 2
+#define NHM_OURS_RIG_REDUCED_CONTROLLER_P_SIZE 20
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_OUTPUT 0 /* y[0] (y1) tracks the setpoint */
 
 /* The controller's state; the caller owns it. Every member is real or, h, a struct of
  * reals (no padding), in this order; read them freely, write them only through the functions below. */
 typedef struct {
     real phi[16];       /* the reference filter's transition over dt, row-major 4x4 */
-    real lower[1];      /* lower bound of each estimate, layout NHM_RIG_REDUCED_CTRL_DHAT_* */
-    real upper[1];      /* upper bound of each estimate */
+    real lower[2];      /* lower bound of each estimate, layout NHM_RIG_REDUCED_CTRL_DHAT_* */
+    real upper[2];      /* upper bound of each estimate */
     real dt;            /* s, the sample period */
     real rate;          /* rad/s, a of the reference filter */
     real u_max;         /* m, the stroke limit of the anti-windup rule (+inf: none) */
     real ref[4];        /* r, r', ..., r^(3) at the current sample (m, m/s, ...) */
-    real dhat[1];       /* the adaptive estimates, layout NHM_RIG_REDUCED_CTRL_DHAT_* */
+    real dhat[2];       /* the adaptive estimates, layout NHM_RIG_REDUCED_CTRL_DHAT_* */
     real u[1];          /* m, the last command a successful step wrote (0 after init) */
     nhm_rig_reduced_ctrl_hoisted h; /* the validated p (h.p, layout NHM_RIG_REDUCED_CTRL_P_*) and the law's
                              * parameter-only subexpressions, from nhm_rig_reduced_ctrl_hoist() */
@@ -95,7 +96,7 @@ typedef struct {
  * p): NHM_ERR_NONFINITE_INPUT, NHM_ERR_PARAM (p breaks a rule of the law's header),
  * NHM_ERR_DOMAIN or NHM_ERR_NONFINITE_OUTPUT. */
 int nhm_ours_rig_reduced_controller_init(
-    nhm_ours_rig_reduced_controller_t *ctl, const real p[19], real dt, real rate, const real y0[4]);
+    nhm_ours_rig_reduced_controller_t *ctl, const real p[20], real dt, real rate, const real y0[4]);
 
 /* Back to rest at y0, keeping p, dt and rate: as init, without revalidating them.
  * On a nonzero status (y0 bad, as for init) the struct is untouched. */

@@ -43,13 +43,15 @@ extern "C" {
 #define NHM_RIG_CTRL_R_r_d3             3 /* [m/s^3] */
 #define NHM_RIG_CTRL_R_r_d4             4 /* [m/s^4] */
 
-/* dhat[2]: adaptive flow biases as piston velocities, signed, projected */
-#define NHM_RIG_CTRL_DHAT_SIZE 2
+/* dhat[4]: adaptive flow biases as piston velocities, signed, projected */
+#define NHM_RIG_CTRL_DHAT_SIZE 4
 #define NHM_RIG_CTRL_DHAT_QhatM         0 /* [m/s] */
-#define NHM_RIG_CTRL_DHAT_QhatS         1 /* [m/s] */
+#define NHM_RIG_CTRL_DHAT_ChatM         1 /* [m/s] */
+#define NHM_RIG_CTRL_DHAT_QhatS         2 /* [m/s] */
+#define NHM_RIG_CTRL_DHAT_ChatS         3 /* [m/s] */
 
-/* p[35]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_CTRL_P_SIZE 35
+/* p[37]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_CTRL_P_SIZE 37
 #define NHM_RIG_CTRL_P_m                0 /* [kg] */
 #define NHM_RIG_CTRL_P_k1               1 /* [N/m] */
 #define NHM_RIG_CTRL_P_k2               2 /* [N/m] */
@@ -57,44 +59,48 @@ extern "C" {
 #define NHM_RIG_CTRL_P_d2               4 /* [N s/m] */
 #define NHM_RIG_CTRL_P_A1               5 /* [m^2] */
 #define NHM_RIG_CTRL_P_A2               6 /* [m^2] */
-#define NHM_RIG_CTRL_P_y01              7 /* [m] */
-#define NHM_RIG_CTRL_P_y02              8 /* [m] */
-#define NHM_RIG_CTRL_P_rho              9 /* [kg/m^3] */
-#define NHM_RIG_CTRL_P_Cd              10 /* [1] */
-#define NHM_RIG_CTRL_P_w               11 /* [m] */
-#define NHM_RIG_CTRL_P_Cd1             12 /* [1] */
-#define NHM_RIG_CTRL_P_Ad1             13 /* [m^2] */
-#define NHM_RIG_CTRL_P_Cd2             14 /* [1] */
-#define NHM_RIG_CTRL_P_Ad2             15 /* [m^2] */
-#define NHM_RIG_CTRL_P_ps              16 /* [Pa] */
-#define NHM_RIG_CTRL_P_xv_max          17 /* [m] */
-#define NHM_RIG_CTRL_P_c01             18 /* [m^3/(s Pa)] */
-#define NHM_RIG_CTRL_P_c02             19 /* [m^3/(s Pa)] */
-#define NHM_RIG_CTRL_P_LM              20 /* [1/s] */
-#define NHM_RIG_CTRL_P_gQM             21 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQM             22 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxM           23 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayM           24 /* [m/s] */
-#define NHM_RIG_CTRL_P_LS              25 /* [1/s] */
-#define NHM_RIG_CTRL_P_gQS             26 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQS             27 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxS           28 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayS           29 /* [m/s] */
-#define NHM_RIG_CTRL_P_dp_reg          30 /* [Pa] */
-#define NHM_RIG_CTRL_P_Fpre            31 /* [N] */
-#define NHM_RIG_CTRL_P_Tm              32 /* [s] */
-#define NHM_RIG_CTRL_P_Tv              33 /* [s] */
-#define NHM_RIG_CTRL_P_Tv2             34 /* [s^2] */
+#define NHM_RIG_CTRL_P_phi1             7 /* [1] */
+#define NHM_RIG_CTRL_P_phi2             8 /* [1] */
+#define NHM_RIG_CTRL_P_y01              9 /* [m] */
+#define NHM_RIG_CTRL_P_y02             10 /* [m] */
+#define NHM_RIG_CTRL_P_rho             11 /* [kg/m^3] */
+#define NHM_RIG_CTRL_P_Cd              12 /* [1] */
+#define NHM_RIG_CTRL_P_w               13 /* [m] */
+#define NHM_RIG_CTRL_P_Cd1             14 /* [1] */
+#define NHM_RIG_CTRL_P_Ad1             15 /* [m^2] */
+#define NHM_RIG_CTRL_P_Cd2             16 /* [1] */
+#define NHM_RIG_CTRL_P_Ad2             17 /* [m^2] */
+#define NHM_RIG_CTRL_P_ps              18 /* [Pa] */
+#define NHM_RIG_CTRL_P_xv_max          19 /* [m] */
+#define NHM_RIG_CTRL_P_c01             20 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_c02             21 /* [m^3/(s Pa)] */
+#define NHM_RIG_CTRL_P_LM              22 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQM             23 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQM             24 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxM           25 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayM           26 /* [m/s] */
+#define NHM_RIG_CTRL_P_LS              27 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQS             28 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQS             29 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxS           30 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayS           31 /* [m/s] */
+#define NHM_RIG_CTRL_P_dp_reg          32 /* [Pa] */
+#define NHM_RIG_CTRL_P_Fpre            33 /* [N] */
+#define NHM_RIG_CTRL_P_Tm              34 /* [s] */
+#define NHM_RIG_CTRL_P_Tv              35 /* [s] */
+#define NHM_RIG_CTRL_P_Tv2             36 /* [s^2] */
 
 /* u[2]: spool positions */
 #define NHM_RIG_CTRL_U_SIZE 2
 #define NHM_RIG_CTRL_U_u1               0 /* [m] */
 #define NHM_RIG_CTRL_U_u2               1 /* [m] */
 
-/* dhat_dot[2]: adaptation laws dDhat/dt */
-#define NHM_RIG_CTRL_DHAT_DOT_SIZE 2
+/* dhat_dot[4]: adaptation laws dDhat/dt */
+#define NHM_RIG_CTRL_DHAT_DOT_SIZE 4
 #define NHM_RIG_CTRL_DHAT_DOT_dQhatM    0 /* [m/s^2] */
-#define NHM_RIG_CTRL_DHAT_DOT_dQhatS    1 /* [m/s^2] */
+#define NHM_RIG_CTRL_DHAT_DOT_dChatM    1 /* [m/s^2] */
+#define NHM_RIG_CTRL_DHAT_DOT_dQhatS    2 /* [m/s^2] */
+#define NHM_RIG_CTRL_DHAT_DOT_dChatS    3 /* [m/s^2] */
 
 /* e[2]: tracking and virtual-control errors */
 #define NHM_RIG_CTRL_E_SIZE 2
@@ -115,34 +121,36 @@ extern "C" {
         1000.0, /* 4 d2 [N s/m] */ \
         0.00145, /* 5 A1 [m^2] */ \
         0.00145, /* 6 A2 [m^2] */ \
-        0.1, /* 7 y01 [m] */ \
-        0.1, /* 8 y02 [m] */ \
-        900.0, /* 9 rho [kg/m^3] */ \
-        0.65, /* 10 Cd [1] */ \
-        0.007, /* 11 w [m] */ \
-        0.65, /* 12 Cd1 [1] */ \
-        5e-07, /* 13 Ad1 [m^2] */ \
-        0.65, /* 14 Cd2 [1] */ \
-        5e-07, /* 15 Ad2 [m^2] */ \
-        8000000.0, /* 16 ps [Pa] */ \
-        0.001, /* 17 xv_max [m] */ \
-        1e-11, /* 18 c01 [m^3/(s Pa)] */ \
-        1e-11, /* 19 c02 [m^3/(s Pa)] */ \
-        46.672142042058596, /* 20 LM [1/s] */ \
-        544.5722106985233, /* 21 gQM [1/s^2] */ \
-        0.01, /* 22 sQM [1/s] */ \
-        0.05, /* 23 QmaxM [m/s] */ \
-        0.005, /* 24 QlayM [m/s] */ \
-        46.672142042058596, /* 25 LS [1/s] */ \
-        544.5722106985233, /* 26 gQS [1/s^2] */ \
-        0.01, /* 27 sQS [1/s] */ \
-        0.05, /* 28 QmaxS [m/s] */ \
-        0.005, /* 29 QlayS [m/s] */ \
-        100000.0, /* 30 dp_reg [Pa] */ \
-        47.0, /* 31 Fpre [N] */ \
-        0.001, /* 32 Tm [s] */ \
-        0.0032852115041081685, /* 33 Tv [s] */ \
-        5.475464488082904e-06, /* 34 Tv2 [s^2] */ \
+        0.5, /* 7 phi1 [1] */ \
+        0.5, /* 8 phi2 [1] */ \
+        0.1, /* 9 y01 [m] */ \
+        0.1, /* 10 y02 [m] */ \
+        900.0, /* 11 rho [kg/m^3] */ \
+        0.65, /* 12 Cd [1] */ \
+        0.007, /* 13 w [m] */ \
+        0.65, /* 14 Cd1 [1] */ \
+        5e-07, /* 15 Ad1 [m^2] */ \
+        0.65, /* 16 Cd2 [1] */ \
+        5e-07, /* 17 Ad2 [m^2] */ \
+        8000000.0, /* 18 ps [Pa] */ \
+        0.001, /* 19 xv_max [m] */ \
+        1e-11, /* 20 c01 [m^3/(s Pa)] */ \
+        1e-11, /* 21 c02 [m^3/(s Pa)] */ \
+        46.672142042058596, /* 22 LM [1/s] */ \
+        544.5722106985233, /* 23 gQM [1/s^2] */ \
+        0.01, /* 24 sQM [1/s] */ \
+        0.05, /* 25 QmaxM [m/s] */ \
+        0.005, /* 26 QlayM [m/s] */ \
+        46.672142042058596, /* 27 LS [1/s] */ \
+        544.5722106985233, /* 28 gQS [1/s^2] */ \
+        0.01, /* 29 sQS [1/s] */ \
+        0.05, /* 30 QmaxS [m/s] */ \
+        0.005, /* 31 QlayS [m/s] */ \
+        100000.0, /* 32 dp_reg [Pa] */ \
+        47.0, /* 33 Fpre [N] */ \
+        0.001, /* 34 Tm [s] */ \
+        0.0032852115041081685, /* 35 Tv [s] */ \
+        5.475464488082904e-06, /* 36 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
@@ -159,10 +167,11 @@ extern "C" {
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
- *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, y01 > 0, y02 > 0,
- *     rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0,
- *     c01 >= 0, c02 >= 0, LM > 0, gQM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0,
- *     gQS >= 0, sQS >= 0, QmaxS > 0, QlayS > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0
+ *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, phi1 in (0, 1],
+ *     phi2 in (0, 1], y01 > 0, y02 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0,
+ *     Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0, c01 >= 0, c02 >= 0, LM > 0, gQM >= 0,
+ *     sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0, gQS >= 0, sQS >= 0, QmaxS > 0,
+ *     QlayS > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0
  *     (d1 > 0, d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1
  *     y1' + d2 y2')/(d1 + d2));
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
@@ -176,8 +185,8 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_ctrl(
-    const real z[10], const real r[5], const real dhat[2], const real p[35],
-    real u[2], real dhat_dot[2], real e[2]);
+    const real z[10], const real r[5], const real dhat[4], const real p[37],
+    real u[2], real dhat_dot[4], real e[2]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
  * nhm_rig_ctrl_hoist() checks p once, as nhm_rig_ctrl() does, and computes every subexpression
@@ -186,18 +195,18 @@ int nhm_rig_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_ctrl() returns for the other inputs. */
-#define NHM_RIG_CTRL_HOISTED_SIZE      46 /* constants the per-call part reads */
+#define NHM_RIG_CTRL_HOISTED_SIZE      56 /* constants the per-call part reads */
 typedef struct {
-    real p[35]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
-    real c[46]; /* the parameter-only subexpressions (at least one member: C99) */
+    real p[37]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
+    real c[56]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_ctrl_hoisted;
 
-int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[35]);
+int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[37]);
 
 int nhm_rig_ctrl_eval(
     const nhm_rig_ctrl_hoisted *h,
-    const real z[10], const real r[5], const real dhat[2],
-    real u[2], real dhat_dot[2], real e[2]);
+    const real z[10], const real r[5], const real dhat[4],
+    real u[2], real dhat_dot[4], real e[2]);
 
 #ifdef __cplusplus
 }

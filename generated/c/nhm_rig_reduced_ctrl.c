@@ -12,17 +12,17 @@
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 255 operations (sympy count_ops) before cse, 93 after, 64 of them
+ * 334 operations (sympy count_ops) before cse, 135 after, 88 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: no (66 operations per call
- * grouped, 64 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (88 operations per call
+ * grouped, 88 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
 
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[1], const real p[19],
-    real u[1], real dhat_dot[1], real e[1])
+    const real x[4], const real r[4], const real dhat[2], const real p[20],
+    real u[1], real dhat_dot[2], real e[1])
 {
     /* x: measured state */
     const real y1 = x[0]; /* [m] */
@@ -37,27 +37,29 @@ int nhm_rig_reduced_ctrl(
 
     /* dhat: adaptive flow biases as piston velocities, signed, projected */
     const real Qhat1 = dhat[0]; /* [m/s] */
+    const real Chat1 = dhat[1]; /* [m/s] */
 
     /* p: parameters, SI; defaults in the header's initializer */
     const real A1 = p[0]; /* [m^2] */
-    const real y01 = p[1]; /* [m] */
-    const real rho = p[2]; /* [kg/m^3] */
-    const real Cd = p[3]; /* [1] */
-    const real w = p[4]; /* [m] */
-    const real Cd1 = p[5]; /* [1] */
-    const real Ad1 = p[6]; /* [m^2] */
-    const real ps = p[7]; /* [Pa] */
-    const real xv_max = p[8]; /* [m] */
-    const real c01 = p[9]; /* [m^3/(s Pa)] */
-    const real L1 = p[10]; /* [1/s] */
-    const real gQ1 = p[11]; /* [1/s^2] */
-    const real sQ1 = p[12]; /* [1/s] */
-    const real Qmax1 = p[13]; /* [m/s] */
-    const real Qlay1 = p[14]; /* [m/s] */
-    const real dp_reg = p[15]; /* [Pa] */
-    const real Tm = p[16]; /* [s] */
-    const real Tv = p[17]; /* [s] */
-    const real Tv2 = p[18]; /* [s^2] */
+    const real phi1 = p[1]; /* [1] */
+    const real y01 = p[2]; /* [m] */
+    const real rho = p[3]; /* [kg/m^3] */
+    const real Cd = p[4]; /* [1] */
+    const real w = p[5]; /* [m] */
+    const real Cd1 = p[6]; /* [1] */
+    const real Ad1 = p[7]; /* [m^2] */
+    const real ps = p[8]; /* [Pa] */
+    const real xv_max = p[9]; /* [m] */
+    const real c01 = p[10]; /* [m^3/(s Pa)] */
+    const real L1 = p[11]; /* [1/s] */
+    const real gQ1 = p[12]; /* [1/s^2] */
+    const real sQ1 = p[13]; /* [1/s] */
+    const real Qmax1 = p[14]; /* [m/s] */
+    const real Qlay1 = p[15]; /* [m/s] */
+    const real dp_reg = p[16]; /* [Pa] */
+    const real Tm = p[17]; /* [s] */
+    const real Tv = p[18]; /* [s] */
+    const real Tv2 = p[19]; /* [s^2] */
 
     /* Checks, fast path, without a branch per element: the sum of every input element is
      * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
@@ -65,25 +67,26 @@ int nhm_rig_reduced_ctrl(
      * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
      * implies passing every check below; failing it, the checks below run one by one, in
      * order, and return the status of the first that fails. */
-    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + r_d2)) + (((r_d3 + Qhat1) + (A1 + y01)) +
-        ((rho + Cd) + w))) + ((((Cd1 + Ad1) + (ps + xv_max)) + ((c01 + L1) + gQ1)) + (((sQ1 + Qmax1)
-        + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
+    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + (r_d2 + r_d3))) + (((Qhat1 + Chat1) + (A1 +
+        phi1)) + ((y01 + rho) + Cd))) + ((((w + Cd1) + (Ad1 + ps)) + ((xv_max + c01) + (L1 + gQ1)))
+        + (((sQ1 + Qmax1) + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
-        Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
+        w), nhm_min2(Cd1, Ad1))), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
         nhm_min2(nhm_min2(Qlay1, dp_reg), y01 - NHM_FABS(y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), nhm_min2(sQ1, Tm)), nhm_min2(nhm_min2(Tv, Tv2),
-        nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), gQ1), nhm_min2(sQ1, Tm)),
+        nhm_min2(nhm_min2(Tv, Tv2), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
-            !nhm_all_finite(dhat, 1) ||
-            !nhm_all_finite(p, 19)) {
+            !nhm_all_finite(dhat, 2) ||
+            !nhm_all_finite(p, 20)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
          * plausible-looking numbers or a division by zero; refused before anything is computed */
         if (!(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
             !(0 < y01) || /* y01 > 0 */
             !(0 < rho) || /* rho > 0 */
             !(0 < Cd) || /* Cd > 0 */
@@ -120,87 +123,102 @@ int nhm_rig_reduced_ctrl(
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
-    const real t6 = c01*t5;
-    const real t10 = 1/Qlay1;
-    const real t12 = (dp_reg*dp_reg);
-    const real t13 = (ps*ps);
-    const real t14 = -ps;
-    const real t15 = -NHM_R(0.5)*(Tm*Tm);
-    const real t16 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t17 = Ad1*Cd1*t0*t1*t5;
-    const real t18 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t19 = -L1;
-    const real t20 = -t6;
-    const real t21 = -sQ1;
-    const real t22 = -xv_max;
+    const real t7 = 1/ps;
+    const real t11 = 1/Qlay1;
+    const real t13 = -Qmax1;
+    const real t15 = (dp_reg*dp_reg);
+    const real t16 = (ps*ps);
+    const real t17 = -ps;
+    const real t18 = -NHM_R(0.5)*(Tm*Tm);
+    const real t19 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t20 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t21 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t22 = -L1;
+    const real t23 = c01*t5;
+    const real t24 = -c01*t5;
+    const real t25 = -3*t7;
+    const real t26 = Ad1*Cd1*t0*t1*t5;
+    const real t27 = -Ad1*Cd1*t0*t1*t5;
+    const real t28 = -sQ1;
+    const real t29 = 3*gQ1*t7;
+    const real t30 = -xv_max;
+    const real t31 = -t13;
 
     /* common subexpressions */
     const real t2 = 2*p1;
-    const real t3 = (p1*p1) + t12;
-    const real t4 = NHM_SQRT(NHM_SQRT(t13 + t14*t2 + t3));
-    const real t7 = Tm*r_d1 - r_d0 + r_d2*t15 + r_d3*t16 + y1;
-    const real t8 = t17/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real t9 = t18*(-Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t6 + p1*t8 + p3*t20 - p3*t8 + r_d1 + t19*t7)/t4;
-    const real t11 = Qhat1*t21 + gQ1*t7;
+    const real t3 = (p1*p1) + t15;
+    const real t4 = NHM_SQRT(NHM_SQRT(t16 + t17*t2 + t3));
+    const real t6 = Tm*r_d1 - r_d0 + r_d2*t18 + r_d3*t19 + y1;
+    const real t8 = -p1 + p3 + t20;
+    const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real t10 = t21*(Chat1*t25*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t23 + p1*t26*t9 + p3*t24 + p3*t27*t9 + r_d1 + t22*t6)/t4;
+    const real t12 = Qhat1*t28 + gQ1*t6;
+    const real t14 = Chat1*t28 + t29*t6*t8;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t22, nhm_fmin(xv_max, nhm_fmax(0, t9) + t4*nhm_fmin(0, t9)/NHM_SQRT(NHM_SQRT(t3))));
+    const real u1 = nhm_fmax(t30, nhm_fmin(xv_max, nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(-Qhat1 + Qmax1))) + nhm_fmin(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(Qhat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(-Qhat1 + t31))) + nhm_fmin(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(-Chat1 + t31))) + nhm_fmin(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t7;
+    const real e1 = t6;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not
      * (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((u1 + dQhat1) + e1);
+    const real nhm_out = ((u1 + dQhat1) + (dChat1 + e1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dQhat1) ||
+        !isfinite(dChat1) ||
         !isfinite(e1))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;
     dhat_dot[0] = dQhat1;
+    dhat_dot[1] = dChat1;
     e[0] = e1;
     return NHM_OK;
 }
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19])
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20])
 {
     const real A1 = p[0]; /* [m^2] */
-    const real y01 = p[1]; /* [m] */
-    const real rho = p[2]; /* [kg/m^3] */
-    const real Cd = p[3]; /* [1] */
-    const real w = p[4]; /* [m] */
-    const real Cd1 = p[5]; /* [1] */
-    const real Ad1 = p[6]; /* [m^2] */
-    const real ps = p[7]; /* [Pa] */
-    const real xv_max = p[8]; /* [m] */
-    const real c01 = p[9]; /* [m^3/(s Pa)] */
-    const real L1 = p[10]; /* [1/s] */
-    const real gQ1 = p[11]; /* [1/s^2] */
-    const real sQ1 = p[12]; /* [1/s] */
-    const real Qmax1 = p[13]; /* [m/s] */
-    const real Qlay1 = p[14]; /* [m/s] */
-    const real dp_reg = p[15]; /* [Pa] */
-    const real Tm = p[16]; /* [s] */
-    const real Tv = p[17]; /* [s] */
-    const real Tv2 = p[18]; /* [s^2] */
+    const real phi1 = p[1]; /* [1] */
+    const real y01 = p[2]; /* [m] */
+    const real rho = p[3]; /* [kg/m^3] */
+    const real Cd = p[4]; /* [1] */
+    const real w = p[5]; /* [m] */
+    const real Cd1 = p[6]; /* [1] */
+    const real Ad1 = p[7]; /* [m^2] */
+    const real ps = p[8]; /* [Pa] */
+    const real xv_max = p[9]; /* [m] */
+    const real c01 = p[10]; /* [m^3/(s Pa)] */
+    const real L1 = p[11]; /* [1/s] */
+    const real gQ1 = p[12]; /* [1/s^2] */
+    const real sQ1 = p[13]; /* [1/s] */
+    const real Qmax1 = p[14]; /* [m/s] */
+    const real Qlay1 = p[15]; /* [m/s] */
+    const real dp_reg = p[16]; /* [Pa] */
+    const real Tm = p[17]; /* [s] */
+    const real Tv = p[18]; /* [s] */
+    const real Tv2 = p[19]; /* [s^2] */
     int i;
     /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
-    const real nhm_in = (((((A1 + y01) + rho) + (Cd + w)) + (((Cd1 + Ad1) + ps) + (xv_max + c01))) + ((((L1 + gQ1) +
-        sQ1) + (Qmax1 + Qlay1)) + ((dp_reg + Tm) + (Tv + Tv2))));
+    const real nhm_in = (((((A1 + phi1) + y01) + (rho + Cd)) + (((w + Cd1) + Ad1) + (ps + xv_max))) + ((((c01 + L1)
+        + gQ1) + (sQ1 + Qmax1)) + (((Qlay1 + dp_reg) + Tm) + (Tv + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, y01), nhm_min2(rho, Cd)), nhm_min2(nhm_min2(w, Cd1),
-        Ad1)), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), L1), nhm_min2(nhm_min2(Qmax1, Qlay1),
-        dp_reg))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(c01, gQ1), sQ1), nhm_min2(nhm_min2(Tm, Tv), Tv2)))))) {
-        if (!nhm_all_finite(p, 19)) {
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
+        w), Cd1)), nhm_min2(nhm_min2(nhm_min2(Ad1, ps), nhm_min2(xv_max, L1)),
+        nhm_min2(nhm_min2(Qmax1, Qlay1), dp_reg))))
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), nhm_min2(gQ1, sQ1)), nhm_min2(nhm_min2(Tm, Tv),
+        Tv2)))))) {
+        if (!nhm_all_finite(p, 20)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(0 < A1) || /* A1 > 0 */
+            !(0 < phi1 && phi1 <= 1) || /* phi1 in (0, 1] */
             !(0 < y01) || /* y01 > 0 */
             !(0 < rho) || /* rho > 0 */
             !(0 < Cd) || /* Cd > 0 */
@@ -225,42 +243,54 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19]
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
-    const real t6 = c01*t5;
-    const real t10 = 1/Qlay1;
-    const real t12 = (dp_reg*dp_reg);
-    const real t13 = (ps*ps);
-    const real t14 = -ps;
-    const real t15 = -NHM_R(0.5)*(Tm*Tm);
-    const real t16 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t17 = Ad1*Cd1*t0*t1*t5;
-    const real t18 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t19 = -L1;
-    const real t20 = -t6;
-    const real t21 = -sQ1;
-    const real t22 = -xv_max;
-    for (i = 0; i < 19; ++i) {
+    const real t7 = 1/ps;
+    const real t11 = 1/Qlay1;
+    const real t13 = -Qmax1;
+    const real t15 = (dp_reg*dp_reg);
+    const real t16 = (ps*ps);
+    const real t17 = -ps;
+    const real t18 = -NHM_R(0.5)*(Tm*Tm);
+    const real t19 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t20 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t21 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t22 = -L1;
+    const real t23 = c01*t5;
+    const real t24 = -c01*t5;
+    const real t25 = -3*t7;
+    const real t26 = Ad1*Cd1*t0*t1*t5;
+    const real t27 = -Ad1*Cd1*t0*t1*t5;
+    const real t28 = -sQ1;
+    const real t29 = 3*gQ1*t7;
+    const real t30 = -xv_max;
+    const real t31 = -t13;
+    for (i = 0; i < 20; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t6;
-    h->c[1] = t10;
-    h->c[2] = t12;
-    h->c[3] = t13;
-    h->c[4] = t14;
-    h->c[5] = t15;
-    h->c[6] = t16;
-    h->c[7] = t17;
-    h->c[8] = t18;
-    h->c[9] = t19;
-    h->c[10] = t20;
-    h->c[11] = t21;
-    h->c[12] = t22;
+    h->c[0] = t11;
+    h->c[1] = t15;
+    h->c[2] = t16;
+    h->c[3] = t17;
+    h->c[4] = t18;
+    h->c[5] = t19;
+    h->c[6] = t20;
+    h->c[7] = t21;
+    h->c[8] = t22;
+    h->c[9] = t23;
+    h->c[10] = t24;
+    h->c[11] = t25;
+    h->c[12] = t26;
+    h->c[13] = t27;
+    h->c[14] = t28;
+    h->c[15] = t29;
+    h->c[16] = t30;
+    h->c[17] = t31;
     return NHM_OK;
 }
 
 int nhm_rig_reduced_ctrl_eval(
     const nhm_rig_reduced_ctrl_hoisted *h,
-    const real x[4], const real r[4], const real dhat[1],
-    real u[1], real dhat_dot[1], real e[1])
+    const real x[4], const real r[4], const real dhat[2],
+    real u[1], real dhat_dot[2], real e[1])
 {
     const real y1 = x[0]; /* [m] */
     const real p3 = x[2]; /* [Pa] */
@@ -270,16 +300,17 @@ int nhm_rig_reduced_ctrl_eval(
     const real r_d2 = r[2]; /* [m/s^2] */
     const real r_d3 = r[3]; /* [m/s^3] */
     const real Qhat1 = dhat[0]; /* [m/s] */
-    const real y01 = h->p[1]; /* [m] */
-    const real ps = h->p[7]; /* [Pa] */
+    const real Chat1 = dhat[1]; /* [m/s] */
+    const real y01 = h->p[2]; /* [m] */
+    const real ps = h->p[8]; /* [Pa] */
     /* the checks of nhm_rig_reduced_ctrl but those of p (done by nhm_rig_reduced_ctrl_hoist), in its order */
-    const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r_d2) + (r_d3 + Qhat1)));
+    const real nhm_in = ((((y1 + x[1]) + p3) + (p1 + r_d0)) + (((r_d1 + r_d2) + r_d3) + (Qhat1 + Chat1)));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < y01 - NHM_FABS(y1))
         & (int)(0 <= nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))) {
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
-            !nhm_all_finite(dhat, 1)) {
+            !nhm_all_finite(dhat, 2)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(-y01 < y1 && y1 < y01)) { /* piston 1 inside its stroke (|y1| < y01) */
@@ -295,52 +326,62 @@ int nhm_rig_reduced_ctrl_eval(
 
     /* common subexpressions (each hoisted value read where first used) */
     const real t2 = 2*p1;
-    const real t12 = h->c[2];
-    const real t3 = (p1*p1) + t12;
-    const real t13 = h->c[3];
-    const real t14 = h->c[4];
-    const real t4 = NHM_SQRT(NHM_SQRT(t13 + t14*t2 + t3));
-    const real Tm = h->p[16]; /* [s] */
-    const real t15 = h->c[5];
-    const real t16 = h->c[6];
-    const real t7 = Tm*r_d1 - r_d0 + r_d2*t15 + r_d3*t16 + y1;
-    const real t17 = h->c[7];
-    const real t8 = t17/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real Tv = h->p[17]; /* [s] */
-    const real Tv2 = h->p[18]; /* [s^2] */
-    const real t18 = h->c[8];
-    const real t19 = h->c[9];
-    const real t20 = h->c[10];
-    const real t6 = h->c[0];
-    const real t9 = t18*(-Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t6 + p1*t8 + p3*t20 - p3*t8 + r_d1 + t19*t7)/t4;
-    const real gQ1 = h->p[11]; /* [1/s^2] */
-    const real t21 = h->c[11];
-    const real t11 = Qhat1*t21 + gQ1*t7;
+    const real t15 = h->c[1];
+    const real t3 = (p1*p1) + t15;
+    const real t16 = h->c[2];
+    const real t17 = h->c[3];
+    const real t4 = NHM_SQRT(NHM_SQRT(t16 + t17*t2 + t3));
+    const real Tm = h->p[17]; /* [s] */
+    const real t18 = h->c[4];
+    const real t19 = h->c[5];
+    const real t6 = Tm*r_d1 - r_d0 + r_d2*t18 + r_d3*t19 + y1;
+    const real t20 = h->c[6];
+    const real t8 = -p1 + p3 + t20;
+    const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real Tv = h->p[18]; /* [s] */
+    const real Tv2 = h->p[19]; /* [s^2] */
+    const real t21 = h->c[7];
+    const real t22 = h->c[8];
+    const real t23 = h->c[9];
+    const real t24 = h->c[10];
+    const real t25 = h->c[11];
+    const real t26 = h->c[12];
+    const real t27 = h->c[13];
+    const real t10 = t21*(Chat1*t25*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t23 + p1*t26*t9 + p3*t24 + p3*t27*t9 + r_d1 + t22*t6)/t4;
+    const real gQ1 = h->p[12]; /* [1/s^2] */
+    const real t28 = h->c[14];
+    const real t12 = Qhat1*t28 + gQ1*t6;
+    const real t29 = h->c[15];
+    const real t14 = Chat1*t28 + t29*t6*t8;
 
     /* u: spool positions */
-    const real t22 = h->c[12];
-    const real xv_max = h->p[8]; /* [m] */
-    const real u1 = nhm_fmax(t22, nhm_fmin(xv_max, nhm_fmax(0, t9) + t4*nhm_fmin(0, t9)/NHM_SQRT(NHM_SQRT(t3))));
+    const real t30 = h->c[16];
+    const real xv_max = h->p[9]; /* [m] */
+    const real u1 = nhm_fmax(t30, nhm_fmin(xv_max, nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real Qmax1 = h->p[13]; /* [m/s] */
-    const real t10 = h->c[1];
-    const real dQhat1 = nhm_fmax(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(-Qhat1 + Qmax1))) + nhm_fmin(0, t11)*nhm_fmin(1, nhm_fmax(0, t10*(Qhat1 + Qmax1)));
+    const real Qmax1 = h->p[14]; /* [m/s] */
+    const real t11 = h->c[0];
+    const real t31 = h->c[17];
+    const real dQhat1 = nhm_fmax(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(-Qhat1 + t31))) + nhm_fmin(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(-Chat1 + t31))) + nhm_fmin(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t7;
+    const real e1 = t6;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not
      * (or it overflows: then the per-element test decides) */
-    const real nhm_out = ((u1 + dQhat1) + e1);
+    const real nhm_out = ((u1 + dQhat1) + (dChat1 + e1));
     if (NHM_UNLIKELY(!(nhm_out - nhm_out == 0)) && (!isfinite(u1) ||
         !isfinite(dQhat1) ||
+        !isfinite(dChat1) ||
         !isfinite(e1))) {
         return NHM_ERR_NONFINITE_OUTPUT;
     }
     u[0] = u1;
     dhat_dot[0] = dQhat1;
+    dhat_dot[1] = dChat1;
     e[0] = e1;
     return NHM_OK;
 }

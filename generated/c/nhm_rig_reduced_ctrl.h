@@ -36,39 +36,42 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_R_r_d2     2 /* [m/s^2] */
 #define NHM_RIG_REDUCED_CTRL_R_r_d3     3 /* [m/s^3] */
 
-/* dhat[1]: adaptive flow biases as piston velocities, signed, projected */
-#define NHM_RIG_REDUCED_CTRL_DHAT_SIZE 1
+/* dhat[2]: adaptive flow biases as piston velocities, signed, projected */
+#define NHM_RIG_REDUCED_CTRL_DHAT_SIZE 2
 #define NHM_RIG_REDUCED_CTRL_DHAT_Qhat1  0 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_DHAT_Chat1  1 /* [m/s] */
 
-/* p[19]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_REDUCED_CTRL_P_SIZE 19
+/* p[20]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_REDUCED_CTRL_P_SIZE 20
 #define NHM_RIG_REDUCED_CTRL_P_A1       0 /* [m^2] */
-#define NHM_RIG_REDUCED_CTRL_P_y01      1 /* [m] */
-#define NHM_RIG_REDUCED_CTRL_P_rho      2 /* [kg/m^3] */
-#define NHM_RIG_REDUCED_CTRL_P_Cd       3 /* [1] */
-#define NHM_RIG_REDUCED_CTRL_P_w        4 /* [m] */
-#define NHM_RIG_REDUCED_CTRL_P_Cd1      5 /* [1] */
-#define NHM_RIG_REDUCED_CTRL_P_Ad1      6 /* [m^2] */
-#define NHM_RIG_REDUCED_CTRL_P_ps       7 /* [Pa] */
-#define NHM_RIG_REDUCED_CTRL_P_xv_max   8 /* [m] */
-#define NHM_RIG_REDUCED_CTRL_P_c01      9 /* [m^3/(s Pa)] */
-#define NHM_RIG_REDUCED_CTRL_P_L1      10 /* [1/s] */
-#define NHM_RIG_REDUCED_CTRL_P_gQ1     11 /* [1/s^2] */
-#define NHM_RIG_REDUCED_CTRL_P_sQ1     12 /* [1/s] */
-#define NHM_RIG_REDUCED_CTRL_P_Qmax1   13 /* [m/s] */
-#define NHM_RIG_REDUCED_CTRL_P_Qlay1   14 /* [m/s] */
-#define NHM_RIG_REDUCED_CTRL_P_dp_reg  15 /* [Pa] */
-#define NHM_RIG_REDUCED_CTRL_P_Tm      16 /* [s] */
-#define NHM_RIG_REDUCED_CTRL_P_Tv      17 /* [s] */
-#define NHM_RIG_REDUCED_CTRL_P_Tv2     18 /* [s^2] */
+#define NHM_RIG_REDUCED_CTRL_P_phi1     1 /* [1] */
+#define NHM_RIG_REDUCED_CTRL_P_y01      2 /* [m] */
+#define NHM_RIG_REDUCED_CTRL_P_rho      3 /* [kg/m^3] */
+#define NHM_RIG_REDUCED_CTRL_P_Cd       4 /* [1] */
+#define NHM_RIG_REDUCED_CTRL_P_w        5 /* [m] */
+#define NHM_RIG_REDUCED_CTRL_P_Cd1      6 /* [1] */
+#define NHM_RIG_REDUCED_CTRL_P_Ad1      7 /* [m^2] */
+#define NHM_RIG_REDUCED_CTRL_P_ps       8 /* [Pa] */
+#define NHM_RIG_REDUCED_CTRL_P_xv_max   9 /* [m] */
+#define NHM_RIG_REDUCED_CTRL_P_c01     10 /* [m^3/(s Pa)] */
+#define NHM_RIG_REDUCED_CTRL_P_L1      11 /* [1/s] */
+#define NHM_RIG_REDUCED_CTRL_P_gQ1     12 /* [1/s^2] */
+#define NHM_RIG_REDUCED_CTRL_P_sQ1     13 /* [1/s] */
+#define NHM_RIG_REDUCED_CTRL_P_Qmax1   14 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_P_Qlay1   15 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_P_dp_reg  16 /* [Pa] */
+#define NHM_RIG_REDUCED_CTRL_P_Tm      17 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv      18 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv2     19 /* [s^2] */
 
 /* u[1]: spool positions */
 #define NHM_RIG_REDUCED_CTRL_U_SIZE 1
 #define NHM_RIG_REDUCED_CTRL_U_u1       0 /* [m] */
 
-/* dhat_dot[1]: adaptation laws dDhat/dt */
-#define NHM_RIG_REDUCED_CTRL_DHAT_DOT_SIZE 1
+/* dhat_dot[2]: adaptation laws dDhat/dt */
+#define NHM_RIG_REDUCED_CTRL_DHAT_DOT_SIZE 2
 #define NHM_RIG_REDUCED_CTRL_DHAT_DOT_dQhat1  0 /* [m/s^2] */
+#define NHM_RIG_REDUCED_CTRL_DHAT_DOT_dChat1  1 /* [m/s^2] */
 
 /* e[1]: tracking and virtual-control errors */
 #define NHM_RIG_REDUCED_CTRL_E_SIZE 1
@@ -82,24 +85,25 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_P_DEFAULT \
     { \
         0.00145, /* 0 A1 [m^2] */ \
-        0.1, /* 1 y01 [m] */ \
-        900.0, /* 2 rho [kg/m^3] */ \
-        0.65, /* 3 Cd [1] */ \
-        0.007, /* 4 w [m] */ \
-        0.65, /* 5 Cd1 [1] */ \
-        5e-07, /* 6 Ad1 [m^2] */ \
-        8000000.0, /* 7 ps [Pa] */ \
-        0.001, /* 8 xv_max [m] */ \
-        1e-11, /* 9 c01 [m^3/(s Pa)] */ \
-        46.672142042058596, /* 10 L1 [1/s] */ \
-        544.5722106985233, /* 11 gQ1 [1/s^2] */ \
-        0.01, /* 12 sQ1 [1/s] */ \
-        0.05, /* 13 Qmax1 [m/s] */ \
-        0.005, /* 14 Qlay1 [m/s] */ \
-        100000.0, /* 15 dp_reg [Pa] */ \
-        0.001, /* 16 Tm [s] */ \
-        0.0032852115041081685, /* 17 Tv [s] */ \
-        5.475464488082904e-06, /* 18 Tv2 [s^2] */ \
+        0.5, /* 1 phi1 [1] */ \
+        0.1, /* 2 y01 [m] */ \
+        900.0, /* 3 rho [kg/m^3] */ \
+        0.65, /* 4 Cd [1] */ \
+        0.007, /* 5 w [m] */ \
+        0.65, /* 6 Cd1 [1] */ \
+        5e-07, /* 7 Ad1 [m^2] */ \
+        8000000.0, /* 8 ps [Pa] */ \
+        0.001, /* 9 xv_max [m] */ \
+        1e-11, /* 10 c01 [m^3/(s Pa)] */ \
+        46.672142042058596, /* 11 L1 [1/s] */ \
+        544.5722106985233, /* 12 gQ1 [1/s^2] */ \
+        0.01, /* 13 sQ1 [1/s] */ \
+        0.05, /* 14 Qmax1 [m/s] */ \
+        0.005, /* 15 Qlay1 [m/s] */ \
+        100000.0, /* 16 dp_reg [Pa] */ \
+        0.001, /* 17 Tm [s] */ \
+        0.0032852115041081685, /* 18 Tv [s] */ \
+        5.475464488082904e-06, /* 19 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
@@ -116,9 +120,9 @@ extern "C" {
  * Returns NHM_OK (0) and writes every output, or, writing none:
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
- *     A1 > 0, y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0, ps > 0, xv_max > 0,
- *     c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0, dp_reg > 0, Tm >= 0,
- *     Tv >= 0, Tv2 >= 0;
+ *     A1 > 0, phi1 in (0, 1], y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0,
+ *     ps > 0, xv_max > 0, c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0,
+ *     dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];
@@ -127,8 +131,8 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[1], const real p[19],
-    real u[1], real dhat_dot[1], real e[1]);
+    const real x[4], const real r[4], const real dhat[2], const real p[20],
+    real u[1], real dhat_dot[2], real e[1]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
  * nhm_rig_reduced_ctrl_hoist() checks p once, as nhm_rig_reduced_ctrl() does, and computes every subexpression
@@ -137,18 +141,18 @@ int nhm_rig_reduced_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_reduced_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
-#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 13 /* constants the per-call part reads */
+#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 18 /* constants the per-call part reads */
 typedef struct {
-    real p[19]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
-    real c[13]; /* the parameter-only subexpressions (at least one member: C99) */
+    real p[20]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
+    real c[18]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[19]);
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20]);
 
 int nhm_rig_reduced_ctrl_eval(
     const nhm_rig_reduced_ctrl_hoisted *h,
-    const real x[4], const real r[4], const real dhat[1],
-    real u[1], real dhat_dot[1], real e[1]);
+    const real x[4], const real r[4], const real dhat[2],
+    real u[1], real dhat_dot[2], real e[1]);
 
 #ifdef __cplusplus
 }

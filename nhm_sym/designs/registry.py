@@ -221,15 +221,17 @@ register(DesignEntry(
     "ours_rig_reduced", "ours_rig", ours_rig.ours_rig_reduced_design, ("reduced_lugre", "reduced"),
     "y1", "nhm_rig_reduced_ctrl", None, _ours("reduced", ours_specs.rig_ctrl_spec), None,
     ours_rig.GAINS_REDUCED, ours_specs.ERROR_UNITS_RIG_REDUCED,
-    estimate_units={"Qhat1": "m/s"}, estimate_bounds={"Qhat1": "Qmax1"}, signed_estimates=True,
+    estimate_units={"Qhat1": "m/s", "Chat1": "m/s"},
+    estimate_bounds={"Qhat1": "Qmax1", "Chat1": "Qmax1"}, signed_estimates=True,
     gain_rule={"L1": "L", "gQ1": "g", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2"},
 ))  # fmt: skip
 register(DesignEntry(
     "ours_rig", "ours_rig", ours_rig.ours_rig_design, ("full_lugre", "full"), "x",
     "nhm_rig_ctrl", None, _ours("full", ours_specs.rig_ctrl_spec), None,
     ours_rig.GAINS_FULL, ours_specs.ERROR_UNITS_RIG_FULL,
-    estimate_units={"QhatM": "m/s", "QhatS": "m/s"},
-    estimate_bounds={"QhatM": "QmaxM", "QhatS": "QmaxS"}, signed_estimates=True, preload="Fpre",
+    estimate_units={"QhatM": "m/s", "ChatM": "m/s", "QhatS": "m/s", "ChatS": "m/s"},
+    estimate_bounds={"QhatM": "QmaxM", "ChatM": "QmaxM", "QhatS": "QmaxS", "ChatS": "QmaxS"},
+    signed_estimates=True, preload="Fpre",
     gain_rule={"LM": "L", "gQM": "g", "LS": "L", "gQS": "g", "Tm": "Tm", "Tv": "Tv",
                "Tv2": "Tv2", "mass": "yes"},
 ))  # fmt: skip

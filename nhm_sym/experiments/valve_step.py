@@ -77,20 +77,24 @@ def _values(extra: dict[str, float]) -> dict[sp.Symbol, float]:
     return out | {sym(k): v for k, v in extra.items()}
 
 
-def _laws(variant: str, spool_gain: float | None) -> tuple[Callable[..., float], ...]:
-    """``(law, Qhat')`` of ``variant`` as numpy functions of ``(y1, p1, p3, r, Qhat[, xv])``."""
+def _laws(
+    variant: str, spool_gain: float | None
+) -> tuple[Callable[..., float], tuple[Callable[..., float], ...]]:
+    """``(law, estimates' rates)`` of ``variant`` as numpy functions of
+    ``(y1, p1, p3, r, *estimates[, xv])``."""
     _, _, y1, _, _, _, p3, _, p1, _ = Z
     r = tuple(sym(f"r{i}") for i in range(4))
-    q = sym("Qhat1")
-    args: tuple[sp.Basic | tuple[sp.Symbol, ...], ...] = (y1, p1, p3, r, q)
     if variant == "one":
         d, values = rig.ours_rig_reduced_design(saturated=False), _values({})
+        args: tuple[sp.Basic | tuple[sp.Symbol, ...], ...] = (y1, p1, p3, r, *d.estimates)
     else:
-        d, args = rig.ours_rig_valve_step_design(), (*args, sym("xv1"))
+        d = rig.ours_rig_valve_step_design()
+        args = (y1, p1, p3, r, *d.estimates, sym("xv1"))
         values = _values({} if spool_gain is None else {"L2": spool_gain})
     law = sp.lambdify(args, d.law[0].xreplace(values), "math")
-    rate = sp.lambdify(args, d.adaptation[q].xreplace(values), "math")
-    return law, rate
+    rates = tuple(sp.lambdify(args, d.adaptation[q].xreplace(values), "math")
+                  for q in d.estimates)  # fmt: skip
+    return law, rates
 
 
 def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float | None = None,
@@ -120,9 +124,9 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
     measured = sensors.measured
     pick = [measured.index(n) for n in ("y1", "p1", "p3")]
     delay: DelayLine | None = None
-    law, rate = _laws(variant, spool_gain)
+    law, rates = _laws(variant, spool_gain)
     wm = rig.VALVE_STEP_GAINS["wm"].value
-    q, xv = 0.0, float(plant.x[names.index("xv1")])
+    q, xv = [0.0] * len(rates), float(plant.x[names.index("xv1")])
     n = int(round(t_end / dt))
     ts, xs, us = np.zeros(n), np.zeros((n, len(names))), np.zeros(n)
     for k in range(n):
@@ -133,11 +137,10 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
         fed = delay.push(reading)
         y, p1, p3 = (float(fed[i]) for i in pick)
         ref = tuple(float(v) for v in STEP.derivatives(k * dt, 3))
-        args: Sequence[float | tuple[float, ...]] = (y, p1, p3, ref, q) + (
-            (xv,) if variant == "two" else ()
-        )
+        tail: tuple[float, ...] = (*q, xv) if variant == "two" else tuple(q)
+        args: tuple[float | tuple[float, ...], ...] = (y, p1, p3, ref, *tail)
         u = min(par.xv_max, max(-par.xv_max, law(*args)))
-        q += dt * rate(*args)
+        q = [qk + dt * rate(*args) for qk, rate in zip(q, rates, strict=True)]
         xv += (1.0 - math.exp(-wm * dt)) * (u - xv)
         plant.advance(np.array([u]))
         ts[k], xs[k], us[k] = (k + 1) * dt, plant.x, u

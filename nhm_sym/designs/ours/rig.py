@@ -26,6 +26,18 @@ stiction while the pressure builds: whatever keeps the output from following the
 the law asks, the estimate takes up. Friction enters only through the pressure it needs,
 which the flow gain reads from the sensors.
 
+Beside it, a leakage estimate ``Chat`` (m/s) on the leakage's own shape
+(:func:`leakage_shape`): a deviation of the leakage coefficient moves a piston by
+``dc (p_rod - p_pis)/A``, and the chambers' pressure difference swings between a few bar
+(extending) and twice its rest value (retracting) on every move, so a constant ``Qhat``
+cannot hold it: at a slow loop's pace it is a flow bias that changes sign with the
+direction of travel. The regressor is that difference less the rest's
+(:func:`hold_pressure_drop`), in thirds of the supply: it vanishes at rest, where ``Qhat``
+alone acts, so the loop at the hold (its linearisation and margins) is the single-estimate
+loop's, and ``Chat`` learns only from what the pressures do in a move. Its law is
+``Qhat``'s gradient on that regressor, ``Chat' = gQ e phi``, projected and sigma-modified
+as ``Qhat``.
+
 - reduced (``ours_rig_reduced``): ``y1`` through valve 1;
 - complete (``ours_rig``): the mass position ``x`` and the squeeze ``sigma = y1 - y2``
   (set to the preload's, as :mod:`.full`), with the mass quasi-static behind its dampers
@@ -54,7 +66,7 @@ from ...errors import DesignError
 from ...params import Parameters
 from ...plant import P, nhm_plant, reduced_plant
 from ...rig_gains import RigLimits, rig_gains
-from ...robust import Robust
+from ...robust import Robust, adaptation_law
 from ...symbols import NOMINAL, SignedSqrt, U, Z, sym
 from ..gains import Gain, gain_symbols
 from .common import VALVE_MODES, bias, saturate
@@ -65,14 +77,19 @@ __all__ = [
     "GAINS_REDUCED",
     "GF",
     "GR",
+    "LEAKAGE_SCALE",
     "full_rig_field",
+    "hold_pressure_drop",
     "lead_reference",
+    "leakage_estimates",
+    "leakage_shape",
     "mass_lag",
     "ours_rig_design",
     "ours_rig_reduced_design",
     "ours_rig_valve_step_design",
     "quasi_static_velocity",
     "reduced_rig_field",
+    "with_leakage_estimate",
 ]
 
 RIG = RigLimits()
@@ -203,11 +220,82 @@ def _bias(name: str, suffix: str, G: dict[str, sp.Symbol]) -> Robust:
                 G[f"sQ{suffix}"])  # fmt: skip
 
 
-def ours_rig_reduced_design(saturated: bool = True) -> Design:
-    """``nhm_rig_reduced_ctrl``: one step ``y1 -> u1``, error ``e1`` (m), estimate ``Qhat1``.
+def hold_pressure_drop(i: int, force: sp.Expr = sp.S.Zero) -> sp.Expr:
+    """Pa: ``p_rod - p_pis`` of cylinder ``i`` at rest, its piston pushing ``force`` (N).
 
-    Closed loop on the design model: ``e1' = -L1 e1 - Qhat1 + Q1`` with ``Qhat1' = gQ1 e1``
-    (projected, sigma-modified), ``Q1`` the flow error as a velocity.
+    At rest the valve feeds only what crosses the piston (bypass and leakage, from the rod
+    side to the piston side, out to tank), the same flow through both metering edges:
+    ``p_pis = ps - p_rod``; with ``A (p_pis - phi p_rod) = force``,
+    ``p_rod - p_pis = (ps (1 - phi) - 2 force/A)/(1 + phi)``.
+    """
+    A, phi = P[f"A{i}"], P[f"phi{i}"]
+    return (P["ps"] * (1 - phi) - 2 * force / A) / (1 + phi)
+
+
+LEAKAGE_SCALE = sp.Rational(1, 3)
+"""Of the supply pressure: the unit of the leakage estimates' regressor, the rest's pressure
+difference at Table II's area ratio (``ps (1 - phi)/(1 + phi)`` at ``phi = 1/2``). A
+multiple of ``ps`` (positive by the law's parameter checks), not the rest's own difference,
+which vanishes for ``phi = 1`` and a preload's ``2 F/A = ps (1 - phi)``."""
+
+
+def leakage_shape(i: int, force: sp.Expr = sp.S.Zero) -> sp.Expr:
+    """1: how a leakage deviation moves piston ``i`` beyond what it does at rest:
+    ``(p_rod - p_pis - dp_hold)/(ps/3)`` (:func:`hold_pressure_drop`, :data:`LEAKAGE_SCALE`),
+    signed as the piston moves (cylinder 2 is mounted the other way)."""
+    p_rod, p_pis = (Z[6], Z[8]) if i == 1 else (Z[7], Z[9])
+    s = 1 if i == 1 else -1
+    return s * (p_rod - p_pis - hold_pressure_drop(i, force)) / (LEAKAGE_SCALE * P["ps"])
+
+
+def leakage_estimates(design: str) -> tuple[Robust, ...]:
+    """The leakage estimates of a rig design (``"ours_rig_reduced"``: ``Chat1`` on piston 1;
+    ``"ours_rig"``: ``ChatM`` on the pistons' shapes as the mass reads them,
+    ``(d1 phi1 + d2 phi2)/(d1 + d2)``, and ``ChatS`` as the squeeze does, ``phi1 - phi2``, at
+    the preload's rest); none for another design."""
+    if design == "ours_rig_reduced":
+        return (_leakage("Chat1", "1", GR, leakage_shape(1)),)
+    if design == "ours_rig":
+        shape1, shape2 = leakage_shape(1, GF["Fpre"]), leakage_shape(2, GF["Fpre"])
+        d1, d2 = P["d1"], P["d2"]
+        return (_leakage("ChatM", "M", GF, (d1 * shape1 + d2 * shape2) / (d1 + d2)),
+                _leakage("ChatS", "S", GF, shape1 - shape2))  # fmt: skip
+    return ()
+
+
+def _leakage(name: str, suffix: str, G: dict[str, sp.Symbol], phi: sp.Expr) -> Robust:
+    # the same gradient law as the bias's, on the leakage's shape: Chat' = gQ e phi
+    return bias(name, 1 / G[f"gQ{suffix}"], phi, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
+                G[f"sQ{suffix}"])  # fmt: skip
+
+
+def with_leakage_estimate(d: Design, qhat: sp.Symbol, leak: Robust) -> Design:
+    """``d`` with a second flow estimate beside ``qhat`` (see the module): where ``qhat`` enters
+    the law, ``qhat + Chat phi``; ``Chat``'s law the gradient ``e phi`` of ``qhat``'s chain."""
+    k = next(i for i, c in enumerate(d.chains) if qhat in c.adaptation)
+    chain = d.chains[k]
+    step = next(i for i, s in enumerate(chain.spec.steps)
+                if s.robust is not None and s.robust.estimate == qhat)  # fmt: skip
+    e = chain.errors[step]
+    term = {qhat: qhat + leak.estimate * leak.regressor}
+    adaptation = dict(chain.adaptation) | {
+        leak.estimate: adaptation_law(leak, e, sp.S.One, "smooth")
+    }
+    lyapunov = chain.lyapunov + leak.adaptation_gain * (leak.estimate - leak.bound) ** 2 / 2
+    new = dataclasses.replace(chain, adaptation=adaptation, lyapunov=lyapunov,
+                              last_target=chain.last_target.xreplace(term))  # fmt: skip
+    chains = d.chains[:k] + (new,) + d.chains[k + 1 :]
+    law = tuple(u.xreplace(term) for u in d.law)
+    return dataclasses.replace(d, chains=chains, law=law)
+
+
+def ours_rig_reduced_design(saturated: bool = True) -> Design:
+    """``nhm_rig_reduced_ctrl``: one step ``y1 -> u1``, error ``e1`` (m), estimates ``Qhat1``
+    and ``Chat1`` (m/s).
+
+    Closed loop on the design model: ``e1' = -L1 e1 - Qhat1 - Chat1 phi1 + Q1`` with
+    ``Qhat1' = gQ1 e1``, ``Chat1' = gQ1 e1 phi1`` (projected, sigma-modified), ``Q1`` the flow
+    error as a velocity, ``phi1`` :func:`leakage_shape`.
     """
     _, _, y1, *_ = Z
     chain = ChainSpec(
@@ -218,6 +306,8 @@ def ours_rig_reduced_design(saturated: bool = True) -> Design:
         reference=tuple(sym(f"r{i}") for i in range(4)),
     )
     d = derive("ours_rig_reduced", [chain], (U[0],), modes=VALVE_MODES[:1])
+    (leak,) = leakage_estimates("ours_rig_reduced")
+    d = with_leakage_estimate(d, sym("Qhat1"), leak)
     d = lead_reference(d, chain.reference, GR)
     return saturate(d, P["xv_max"]) if saturated else d
 
@@ -231,8 +321,11 @@ def ours_rig_design(saturated: bool = True) -> Design:
     """``nhm_rig_ctrl``: motion ``x -> (u1, u2)`` and squeeze ``sigma -> (u1, u2)``, one step each.
 
     Errors ``e1`` (m, the mass) and ``e5`` (m, the squeeze, named as in :mod:`.full`),
-    estimates ``QhatM``, ``QhatS`` (m/s). ``B`` mixes the two valves' flows: the motion row
-    reads ``d_i/(d1 + d2)`` of each piston's velocity, the squeeze row their difference.
+    estimates ``QhatM``, ``QhatS`` (m/s) and the leakage estimates ``ChatM``, ``ChatS`` on the
+    pistons' leakage shapes as each output reads them (the mass ``(d1 phi1 + d2 phi2)/(d1 +
+    d2)``, the squeeze ``phi1 - phi2``), at the preload's rest. ``B`` mixes the two valves'
+    flows: the motion row reads ``d_i/(d1 + d2)`` of each piston's velocity, the squeeze row
+    their difference.
     """
     x, *_ = Z
     sigma = sym("sigma")
@@ -254,6 +347,9 @@ def ours_rig_design(saturated: bool = True) -> Design:
     rep: dict[sp.Basic, sp.Basic] = {sigma: y1 - y2, sq_ref[0]: squeeze_setpoint(),
                                      sq_ref[1]: sp.S.Zero}  # fmt: skip
     d = d.substitute(rep)
+    leak_mass, leak_squeeze = leakage_estimates("ours_rig")
+    d = with_leakage_estimate(d, sym("QhatM"), leak_mass)
+    d = with_leakage_estimate(d, sym("QhatS"), leak_squeeze)
     d = lead_reference(d, ref, GF, mass_lag())
     return saturate(d, P["xv_max"]) if saturated else d
 
