@@ -17,7 +17,9 @@ faster than the slowest of three limits, each of which the rule turns into a rat
 
 Each adaptive estimate is an integrator on its loop's error, so loop and estimate form
 the pair ``s^2 + L s + g``; the rule sets ``g = L^2/4``: both modes at ``L/2``, damping 1,
-so no estimate mode is faster or less damped than the loop it sits in.
+so no estimate mode is faster or less damped than the loop it sits in. The rig designs'
+leakage estimates take the same ``g``: their regressor vanishes at the hold, where the pair
+is placed, so the rule has nothing to add for them at any point of the range.
 
 What the loop cannot do, the reference does (:func:`reference_lead`): the rig's lags are
 known, so the law evaluates the reference where each signal actually is. The measurement
