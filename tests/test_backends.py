@@ -38,7 +38,7 @@ def test_auto_picks_by_the_scenario() -> None:
 
 
 def test_auto_keeps_the_python_loop_for_what_only_it_runs() -> None:
-    assert sim.choose_backend(_rig(dhat0=(0.0, 0.0)))[0] == "sampled-python"
+    assert sim.choose_backend(_rig(dhat0=(0.0,) * 4))[0] == "sampled-python"
     assert sim.choose_backend(_rig(frozen=("y1",)))[0] == "sampled-python"
     filtered = sim.prepare(PLANT, "ours_rig", sim.PAPER_STEP, replace(RIG, velocity="filtered"))
     assert sim.choose_backend(filtered)[0] == "sampled-python"

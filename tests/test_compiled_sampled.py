@@ -237,7 +237,7 @@ def test_auto_runs_the_compiled_loop() -> None:
         <= AGREEMENT_REL
     )
     with pytest.raises(ParameterError, match="dhat0"):
-        sim.simulate(plant, "ours_rig", STEP, sc, backend="compiled", dhat0=(0.0, 0.0))
+        sim.simulate(plant, "ours_rig", STEP, sc, backend="compiled", dhat0=(0.0,) * 4)
     # the compiled sampled loop differences the positions; another estimator is refused
     with pytest.raises(ParameterError, match="velocity"):
         sim.simulate(plant, "ours_rig", STEP, replace(sc, velocity="filtered"), backend="compiled")
