@@ -17,9 +17,20 @@ faster than the slowest of three limits, each of which the rule turns into a rat
 
 Each adaptive estimate is an integrator on its loop's error, so loop and estimate form
 the pair ``s^2 + L s + g``; the rule sets ``g = L^2/4``: both modes at ``L/2``, damping 1,
-so no estimate mode is faster or less damped than the loop it sits in. The rig designs'
-leakage estimates take the same ``g``: their regressor vanishes at the hold, where the pair
-is placed, so the rule has nothing to add for them at any point of the range.
+so no estimate mode is faster or less damped than the loop it sits in.
+
+The rig designs' leakage estimates (``Chat``) take their own gain ``g_C = w(L) g``. A leakage
+deviation the constant ``Qhat`` cannot hold (it changes with the direction of travel) is a
+flow bias ``b`` that the loop alone rejects to an error of about ``b/L``; the estimate is
+needed only where that error is too large, i.e. where ``1/L`` is large, and where the loop
+rejects it alone the estimate only adds an integral action on the move's own transient
+(it learns from the step's error, which is not leakage). So ``w`` is a smoothstep in the
+rejection error's scale ``1/L``: ``w = 1`` for ``L <=`` :data:`LEAKAGE_FULL_BELOW`, ``w = 0``
+for ``L >=`` :data:`LEAKAGE_OFF_ABOVE`, and between them, with
+``s = (1/L - 1/L_off)/(1/L_full - 1/L_off)``, ``w = s^2 (3 - 2 s)`` (continuous with its
+slope at both ends, so a point moving through the range sees no jump in any gain). The
+estimate's regressor vanishes at the hold, where the pair above is placed, so ``g_C`` moves
+nothing of the linearisation there.
 
 What the loop cannot do, the reference does (:func:`reference_lead`): the rig's lags are
 known, so the law evaluates the reference where each signal actually is. The measurement
@@ -32,11 +43,14 @@ the whole dead time, which is why the bandwidth above still counts the valve.
 
 At the range's limits (valve 10-150 Hz of damping 0.5-0.9, 250 Hz-5 kHz, 1-5 samples): the
 dead time is longest at a 10 Hz valve of damping 0.9, 250 Hz and 5 samples (51 ms, ``L`` =
-3.9 1/s: the loop rejects disturbances only, the tracking is the lead's); at a 150 Hz valve
-and 5 kHz the oil column binds (``omega_h/20``), and for the complete system the mass
+3.9 1/s: the loop rejects disturbances only, the tracking is the lead's; ``g_C = g``); at a
+150 Hz valve and 5 kHz the oil column binds (``omega_h/20``), and for the complete system the mass
 (50 1/s) wherever the dead time is below 4 ms; an instantaneous valve or a continuous
 controller drops its terms from the dead time and from the lead (``T_v = T_v2 = T_m = 0``
-in the ideal loop).
+in the ideal loop). ``g_C`` is ``g`` at every valve of 30 Hz or slower at up to 1 kHz and zero
+at every servo valve of 60 Hz or faster from 1 kHz with one sample (the rig preset, 80 Hz at
+1 kHz: ``L`` = 46.7 1/s; its robust grid's slowest loop, 60 Hz at 1 kHz: 38.4 1/s) and in the
+ideal loop (the oil column's ``L`` = 107 1/s, the mass's 50 1/s).
 
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.
@@ -53,10 +67,13 @@ from .params import Parameters
 
 __all__ = [
     "HYDRAULIC_SEPARATION",
+    "LEAKAGE_FULL_BELOW",
+    "LEAKAGE_OFF_ABOVE",
     "MASS_SEPARATION",
     "PHASE_BUDGET",
     "RigLimits",
     "hydraulic_frequency",
+    "leakage_weight",
     "loop_bandwidth",
     "reference_lead",
     "rig_gains",
@@ -78,6 +95,30 @@ MASS_SEPARATION = 4.0
 """A loop at most a quarter of the mass's damper pole ``(d1 + d2)/m``: the phase the
 neglected lag takes, ``atan(1/4)`` = 14 deg at the loop's bandwidth, is the delay budget's
 size again."""
+
+
+LEAKAGE_OFF_ABOVE = 36.0
+"""1/s: at and above this loop gain the leakage estimates' gain is zero. Below the robust
+grid's slowest loop (60 Hz valve, 1 kHz, one sample: 38.4 1/s), whose every point met every
+step target with the flow bias alone: there ``b/L`` is within the targets and the estimate
+would only learn from the step's transient (docs/valve_range.md)."""
+
+LEAKAGE_FULL_BELOW = 24.0
+"""1/s: at and below this loop gain the leakage estimates take the full ``g``. Above the
+30 Hz valve's loop at 1 kHz (22.4 1/s), where the flow bias alone left 4x the sines' RMS
+target on the high-leakage corner (``b/L`` with ``L`` half the grid's)."""
+
+
+def leakage_weight(L: float) -> float:
+    """``w(L)`` in [0, 1], the leakage estimates' share of ``g`` (see the module): a
+    smoothstep in ``1/L`` from 1 at :data:`LEAKAGE_FULL_BELOW` to 0 at
+    :data:`LEAKAGE_OFF_ABOVE`."""
+    if L <= LEAKAGE_FULL_BELOW:
+        return 1.0
+    if L >= LEAKAGE_OFF_ABOVE:
+        return 0.0
+    s = (1 / L - 1 / LEAKAGE_OFF_ABOVE) / (1 / LEAKAGE_FULL_BELOW - 1 / LEAKAGE_OFF_ABOVE)
+    return s * s * (3 - 2 * s)
 
 
 @dataclass(frozen=True)
@@ -157,16 +198,18 @@ def reference_lead(limits: RigLimits) -> dict[str, float]:
 
 def rig_gains(limits: RigLimits, params: Parameters | None = None,
               mass: bool = False) -> dict[str, float]:  # fmt: skip
-    """The loop gain ``L`` (1/s), the adaptation gain ``g = L^2/4`` (1/s^2) and the
-    reference's lead (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) of a rig design."""
+    """The loop gain ``L`` (1/s), the adaptation gain ``g = L^2/4`` (1/s^2), the leakage
+    estimates' gain ``gC = w(L) g`` (1/s^2, :func:`leakage_weight`) and the reference's lead
+    (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) of a rig design."""
     L = loop_bandwidth(limits, params or Parameters(), mass)
-    return {"L": L, "g": L**2 / 4} | reference_lead(limits)
+    g = L**2 / 4
+    return {"L": L, "g": g, "gC": leakage_weight(L) * g} | reference_lead(limits)
 
 
 def rule_gains(gain_rule: Mapping[str, str], limits: RigLimits,
                params: Parameters | None = None) -> dict[str, float]:  # fmt: skip
     """A design's gains from the rule: ``gain_rule`` maps each gain to the rule's output it
-    takes (``"L"``, ``"g"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and ``"mass": "yes"``
-    applies the complete system's limit."""
+    takes (``"L"``, ``"g"``, ``"gC"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and
+    ``"mass": "yes"`` applies the complete system's limit."""
     rule = rig_gains(limits, params, mass=gain_rule.get("mass") == "yes")
     return {k: rule[v] for k, v in gain_rule.items() if k != "mass"}

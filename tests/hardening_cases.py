@@ -46,7 +46,7 @@ NONFINITE_VALUES = (math.nan, math.inf, -math.inf)
 # agree on every name.
 _DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "Dmax", "Dlay",
                              "Qmax", "Qlay", "dp_")  # fmt: skip
-_DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "gQ", "sF", "sD", "sQ")
+_DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "gQ", "gC", "sF", "sD", "sQ")
 _DESIGN_NONNEGATIVE_NAMES = ("Tm", "Tv", "Tv2")  # the rig laws' reference lead (s, s^2)
 
 

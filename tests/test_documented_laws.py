@@ -122,14 +122,15 @@ DOCUMENTED: dict[str, tuple[Law, ...]] = {
         Law("FhatS", "e6", "gradient", "gFS", sigma="sF", bound="Fmax", layer="Flay"),
         Law("DhatS", "e7", "gradient", "gDS", sigma="sD", bound="DmaxS", layer=("DmaxS", 0.1)),
     ),
-    # docs/ours.md, "The rig designs"; rig.py: Qhat' = gQ e, projected, sigma-modified
+    # docs/ours.md, "The rig designs"; rig.py: Qhat' = gQ e, Chat' = gC e phi, projected,
+    # sigma-modified
     "nhm_rig_reduced_ctrl": (
         Law("Qhat1", "e1", "gradient", "gQ1", sigma="sQ1", bound="Qmax1", layer="Qlay1"),
         Law(
             "Chat1",
             "e1",
             "gradient",
-            "gQ1",
+            "gC1",
             sigma="sQ1",
             bound="Qmax1",
             layer="Qlay1",
@@ -142,7 +143,7 @@ DOCUMENTED: dict[str, tuple[Law, ...]] = {
             "ChatM",
             "e1",
             "gradient",
-            "gQM",
+            "gCM",
             sigma="sQM",
             bound="QmaxM",
             layer="QlayM",
@@ -153,7 +154,7 @@ DOCUMENTED: dict[str, tuple[Law, ...]] = {
             "ChatS",
             "e5",
             "gradient",
-            "gQS",
+            "gCS",
             sigma="sQS",
             bound="QmaxS",
             layer="QlayS",
@@ -316,9 +317,20 @@ def _close(got: float, want: float, scale: float) -> bool:
     return abs(got - want) <= RTOL * abs(want) + ATOL_ULPS * np.finfo(float).eps * scale
 
 
+LEAKAGE_GAINS_TRIED = {"nhm_rig_reduced_ctrl": ("1",), "nhm_rig_ctrl": ("M", "S")}
+"""The rig laws' leakage gains ``gC`` are zero at the rig preset (the gain rule: the loop
+rejects the leakage there), which would hide their gradient term; the laws are checked with
+``gC`` at half the chain's ``gQ``, so that a law reading ``gQ`` for ``Chat`` is caught."""
+
+
+def _leakage_gains_tried(name: str) -> dict[str, float]:
+    defaults = Emitted(name).params
+    return {f"gC{s}": 0.5 * defaults[f"gQ{s}"] for s in LEAKAGE_GAINS_TRIED.get(name, ())}
+
+
 @pytest.fixture(scope="module", params=list(DOCUMENTED))
 def emitted(request: pytest.FixtureRequest) -> Emitted:
-    return Emitted(request.param)
+    return Emitted(request.param, _leakage_gains_tried(request.param))
 
 
 def test_every_estimate_and_error_is_documented(emitted: Emitted) -> None:

@@ -45,12 +45,20 @@ LEAD_GAINS = ("Tm", "Tv", "Tv2")
 model, whose identities are those of the lag-free loop."""
 
 
+LEAKAGE_GAIN_PER_GQ = 0.5
+"""The leakage estimates' gain ``gC`` tried, of the chain's ``gQ``: the rule's is zero at the
+rig preset, where ``V`` would divide by it; half of ``gQ`` tells the two gains apart."""
+
+
 def _params(G: dict[str, sp.Symbol], gains: dict, lead: bool = False) -> dict[sp.Symbol, float]:
     """Table II, the nominal values and ``gains``; the lead gains zero unless ``lead``."""
     par = Parameters()
     out: dict[sp.Symbol, float] = {s: par.value(s.name) for s in P.values()}
     out |= {s: par.value(s.name) for s in NOMINAL.values()}
     out |= {G[k]: g.value if lead or k not in LEAD_GAINS else 0.0 for k, g in gains.items()}
+    # the leakage gains (zero at the rig preset, where Chat stays put) at a share of gQ
+    out |= {G[k]: LEAKAGE_GAIN_PER_GQ * gains["gQ" + k[2:]].value
+            for k in gains if k.startswith("gC")}  # fmt: skip
     return out
 
 
@@ -174,7 +182,7 @@ def test_target_is_the_loop_with_the_estimate() -> None:
 
 @pytest.mark.parametrize("which", ["reduced", "full"])
 def test_lyapunov_identity(which: str) -> None:
-    """``V' = -sum L e^2 - sum sQ (Qhat^2 + Chat^2)/gQ`` on the design model with the
+    """``V' = -sum L e^2 - sum sQ (Qhat^2/gQ + Chat^2/gC)`` on the design model with the
     design's own adaptation laws, the estimates inside their projections' interior, no
     uncertainty left (``Qbar = Cbar = 0``)."""
     full = which == "full"
@@ -198,7 +206,7 @@ def test_lyapunov_identity(which: str) -> None:
     Vdot = total_derivative(V, states, ref, raw)
     want = sp.Add(*(
         -G[f"L{s}"] * c.errors[0] ** 2
-        - G[f"sQ{s}"] * (sym(f"Qhat{s}") ** 2 + sym(f"Chat{s}") ** 2) / G[f"gQ{s}"]
+        - G[f"sQ{s}"] * (sym(f"Qhat{s}") ** 2 / G[f"gQ{s}"] + sym(f"Chat{s}") ** 2 / G[f"gC{s}"])
         for c, s in zip(d.chains, suffixes, strict=True)
     ))  # fmt: skip
     f = _numeric([Vdot, want], _params(G, gains))
@@ -222,6 +230,9 @@ def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     est = d.estimates
     values = _params(G, gains, lead=True)
     pv = sim.param_vector(info, Parameters())
+    names = list(info.params.elements)
+    for k in (k for k in gains if k.startswith("gC")):  # the same leakage gain on both sides
+        pv[names.index(k)] = values[G[k]]
     # every output: the law, the design's own adaptation laws (estimate order), its errors
     errors = [ex for _, ex in d.errors]
     assert tuple(n for n, _ in d.errors) == tuple(info.output("e").elements)

@@ -13,6 +13,8 @@ from nhm_sym.errors import ParameterError
 from nhm_sym.params import Parameters
 from nhm_sym.rig_gains import (
     HYDRAULIC_SEPARATION,
+    LEAKAGE_FULL_BELOW,
+    LEAKAGE_OFF_ABOVE,
     MASS_SEPARATION,
     PHASE_BUDGET,
     RigLimits,
@@ -106,3 +108,78 @@ def test_the_run_records_the_ruled_gains() -> None:
 def test_the_rule_defaults_are_the_rig_preset() -> None:
     """The build side's RigLimits() (the emitted defaults' rig) is the simulator's rig preset."""
     assert rig_limits(sim.SCENARIOS["rig"], Parameters()) == RigLimits()
+
+
+# ------------------------------------------- the leakage estimates' gain (issue 26, item 4)
+
+
+def _leakage_gain(L: float) -> float:
+    """1/s^2: the documented rule typed apart: ``L^2/4`` times a smoothstep in ``1/L``, 1 at
+    and below ``L_full``, 0 at and above ``L_off``."""
+    lo, hi = 1 / LEAKAGE_OFF_ABOVE, 1 / LEAKAGE_FULL_BELOW
+    s = min(1.0, max(0.0, (1 / L - lo) / (hi - lo)))
+    return (3 * s**2 - 2 * s**3) * L**2 / 4
+
+
+def _dead_time_loop(rate: float, delay: int, valve: float) -> float:
+    """1/s: the phase budget over ``(delay + 1/2)/rate + 2 zeta/omega_v`` at damping 0.7
+    (the dead time binds at every point used below, below the oil column and the mass)."""
+    return PHASE_BUDGET / ((delay + 0.5) / rate + 2 * 0.7 / (2 * math.pi * valve))
+
+
+@pytest.mark.parametrize(
+    ("rate", "delay", "valve", "weight"),
+    [(1000.0, 1, 80.0, 0.0),  # the rig preset: L = 46.7 1/s, the loop rejects the leakage
+     (1000.0, 1, 60.0, 0.0),  # the robust grid's slowest loop, 38.4 1/s
+     (1000.0, 1, 30.0, 1.0),  # a proportional valve: 22.4 1/s, the full gain
+     (250.0, 5, 10.0, 1.0),  # the range's slowest corner, 4.5 1/s
+     (5000.0, 1, 30.0, None)],  # 25.9 1/s: inside the transition
+)  # fmt: skip
+def test_the_leakage_gain_follows_its_rule(rate: float, delay: int, valve: float,
+                                           weight: float | None) -> None:  # fmt: skip
+    """``gC`` at a point against the rule written out (:func:`_leakage_gain`), through the
+    gains a run takes (``ruled_gains``) for both designs; at the ends, the weight itself."""
+    L = _dead_time_loop(rate, delay, valve)
+    assert L < min(hydraulic_frequency(Parameters(), i) for i in (1, 2)) / HYDRAULIC_SEPARATION
+    want = _leakage_gain(L)
+    if weight is not None:
+        assert want == pytest.approx(weight * L**2 / 4, rel=REL, abs=0.0)
+    else:
+        assert 0.05 * L**2 / 4 < want < 0.95 * L**2 / 4, "a point inside the transition"
+    sc = replace(sim.SCENARIOS["rig"], control_rate=rate, delay_samples=delay,
+                 valve_bandwidth=valve)  # fmt: skip
+    for design, names in (("ours_rig_reduced", ("gC1",)), ("ours_rig", ("gCM", "gCS"))):
+        got = ruled_gains(sim.designs()[design], sc, Parameters(), None)
+        assert got is not None
+        for n in names:
+            assert got[n] == pytest.approx(want, rel=REL, abs=1e-12), (design, n)
+    assert rig_gains(RigLimits(rate, delay, valve))["gC"] == pytest.approx(want, rel=REL, abs=0)
+
+
+def test_the_leakage_gain_is_zero_in_the_ideal_loop() -> None:
+    """No valve, a continuous controller: the oil column (107 1/s) or the mass (50 1/s) binds,
+    both above ``L_off``: the ideal loop runs without the leakage estimate, as before it."""
+    ideal = RigLimits(sample_rate=None, delay=0, valve_bandwidth=None)
+    for mass in (False, True):
+        assert rig_gains(ideal, Parameters(), mass=mass)["gC"] == 0.0
+
+
+def test_with_the_leakage_gain_zero_the_estimate_does_not_move() -> None:
+    """The rig preset (where the rule sets ``gC`` to zero), the 10 mm step: every leakage
+    estimate stays at its initial value, zero, on every sample, while the flow biases move;
+    the same run with ``gC`` at the full ``g`` moves them (so the check can fail)."""
+    sc = replace(sim.SCENARIOS["rig"], t_end=0.3, progress=False)
+    for design, plant in (("ours_rig_reduced", "reduced_lugre"), ("ours_rig", "full_lugre")):
+        rule = ruled_gains(sim.designs()[design], sc, Parameters(), None)
+        assert rule is not None
+        res = sim.simulate(plant, design, scenario=sc)
+        names = res.names["estimates"]
+        leak = [n for n in names if n.startswith("C")]
+        assert leak and all(rule["gC" + n[-1]] == 0.0 for n in leak)
+        for n in leak:
+            assert np.all(res[n] == 0.0), n
+        assert all(np.ptp(res[n]) > 0 for n in names if n.startswith("Q"))
+        g = {"gC" + n[-1]: rule["gQ" + n[-1]] for n in leak}
+        moved = sim.simulate(plant, design, scenario=sc, gains=g)
+        for n in leak:
+            assert np.ptp(moved[n]) > 0, n

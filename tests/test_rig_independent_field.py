@@ -30,9 +30,10 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
 - the errors: ``e = y - r_m`` for the mass position, ``y1 - y2 - sigma_r`` for the squeeze;
 - the closed loop the law makes of that field: ``y' = r_led - L e - Qhat - Chat phi + Qbar
   + Cbar phi`` for each output (the squeeze without ``r_led``: its set point is constant);
-- the Lyapunov function ``V = sum e^2/2 + sum ((Qhat - Qbar)^2 + (Chat - Cbar)^2)/(2 gQ)``
+- the Lyapunov function ``V = sum e^2/2 + sum ((Qhat - Qbar)^2/gQ + (Chat - Cbar)^2/gC)/2``
   along that field and the emitted adaptation: ``V' = -sum L e^2 - sum sQ (Qhat (Qhat -
-  Qbar) + Chat (Chat - Cbar))/gQ + e (r_led - r_m')``
+  Qbar)/gQ + Chat (Chat - Cbar)/gC) + e (r_led - r_m')`` (``gC`` > 0 tried: the rule's is zero
+  at the rig preset, where ``Chat`` stays put and leaves ``V``)
   with the estimates inside their projections (the last term the lead's feedforward beyond
   the aged reference's own rate, which the lags it leads past take up on a rig, none on
   the reduced design with the lead zeroed), and ``V'`` no larger than that in the layer and
@@ -72,6 +73,9 @@ REFERENCE_SPANS = (0.1, 1.0, 20.0, 400.0, 8000.0)
 gives a 10 mm step, one more than the complete law reads (the aged reference's rate)."""
 NO_LEAD = {"Tm": 0.0, "Tv": 0.0, "Tv2": 0.0}
 """The lead's gains zeroed, as the gain rule gives them in the ideal loop."""
+LEAKAGE_GAIN_PER_GQ = 0.5
+"""The leakage estimates' gain ``gC`` tried, of the chain's ``gQ``: the rule's is zero at the
+rig preset, which would hide the term; half of ``gQ`` catches a law reading ``gQ`` for it."""
 
 Params = Mapping[str, float]
 
@@ -139,6 +143,8 @@ class Rig:
         self.p = dict(zip(entry["params"]["elements"], entry["params"]["defaults"], strict=True))
         if not lead:
             self.p |= NO_LEAD
+        self.suffixes = ("M", "S") if name == "nhm_rig_ctrl" else ("1",)
+        self.p |= {f"gC{s}": LEAKAGE_GAIN_PER_GQ * self.p[f"gQ{s}"] for s in self.suffixes}
         self.pv = np.array([self.p[k] for k in entry["params"]["elements"]])
         self.states = tuple(entry["inputs"][0]["elements"])
         self.n_ref = len(entry["inputs"][1]["elements"])
@@ -298,15 +304,17 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
     eps = np.finfo(float).eps
     v_dot, want, scale = 0.0, 0.0, 0.0
     for k, s in enumerate(rig.suffixes):
-        g, sig = rig.p[f"gQ{s}"], rig.p[f"sQ{s}"]
+        gs, sig = (rig.p[f"gQ{s}"], rig.p[f"gC{s}"]), rig.p[f"sQ{s}"]
         e_dot = rates[k] - aged_rates[k]  # it cancels against want's: a check of y' - r_led
         truth = (qbar, CBAR_PER_QBAR * qbar)
         est = (dhat[2 * k], dhat[2 * k + 1])
         est_dot = (dhat_dot[2 * k], dhat_dot[2 * k + 1])
-        adapt = [(th - tr) * th_dot / g for th, tr, th_dot in zip(est, truth, est_dot, strict=True)]
+        adapt = [(th - tr) * th_dot / g
+                 for th, tr, th_dot, g in zip(est, truth, est_dot, gs, strict=True)]  # fmt: skip
         v_dot = v_dot + e[k] * e_dot + sum(adapt)
         want = want - rig.p[f"L{s}"] * e[k] ** 2
-        want = want - sum(sig * th * (th - tr) / g for th, tr in zip(est, truth, strict=True))
+        want = want - sum(sig * th * (th - tr) / g
+                          for th, tr, g in zip(est, truth, gs, strict=True))  # fmt: skip
         want = want + e[k] * (led[k] - aged_rates[k])
         scale = scale + np.abs(e[k]) * (scales[k] + np.abs(aged_rates[k]) + np.abs(led[k]))
         scale = scale + sum(np.abs(a) for a in adapt) + rig.p[f"L{s}"] * e[k] ** 2

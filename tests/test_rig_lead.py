@@ -208,6 +208,8 @@ def test_the_leakage_estimate_is_silent_at_rest(name: str) -> None:
 
     info, f, pv = _emitted(name)
     names = list(info.params.elements)
+    for k in (k for k in names if k.startswith("gC")):  # zero at the preset: tried at gQ
+        pv[names.index(k)] = pv[names.index("gQ" + k[2:])]
     full = name == "nhm_rig_ctrl"
     preload = float(pv[names.index("Fpre")]) if full else 0.0
     plant = "nhm_plant" if full else "nhm_reduced_plant"
@@ -238,15 +240,16 @@ def _true_leakage(preload: float) -> tuple[float, float]:
 
 
 def test_the_leakage_estimates_learn_the_leakage() -> None:
-    """On the low-friction, high-leakage grid corner (leakage +50 %), a 150 Hz valve, 1 kHz,
-    the 5 mm, 2 Hz sine: the reduced design's ``Qhat1`` takes the leakage at rest and
-    ``Chat1`` its change with the pressures (:func:`_true_leakage`); the complete system's
-    mass reads the two pistons' leakage at rest with opposite signs (``QhatM`` near zero) and
-    ``ChatM`` takes its change. The squeeze's two estimates are not told apart on a sine: its
-    regressor ``phi_1 - phi_2`` is the same in both directions of travel, so only their sum
-    along it is identified (not tested)."""
+    """On the low-friction, high-leakage grid corner (leakage +50 %), a 30 Hz valve, 1 kHz
+    (where the gain rule gives the leakage estimates the full ``g``: the loop alone is too
+    slow to reject the leakage), the 5 mm, 2 Hz sine: the reduced design's ``Qhat1`` takes
+    the leakage at rest and ``Chat1`` its change with the pressures (:func:`_true_leakage`);
+    the complete system's mass reads the two pistons' leakage at rest with opposite signs
+    (``QhatM`` near zero) and ``ChatM`` takes its change. The squeeze's two estimates are not
+    told apart on a sine: its regressor ``phi_1 - phi_2`` is the same in both directions of
+    travel, so only their sum along it is identified (not tested)."""
     for design in ("ours_rig_reduced", "ours_rig"):
-        c = vr.Corner(150.0, 1000.0, 1, "sine 5 mm 2 Hz", "low friction")
+        c = vr.Corner(30.0, 1000.0, 1, "sine 5 mm 2 Hz", "low friction")
         res = vr.run_corner(design, c)
         last = res.t >= res.t[-1] - 1.0
         mean = {n: float(np.mean(res[n][last])) for n in res.names["estimates"]}

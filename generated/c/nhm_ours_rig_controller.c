@@ -96,7 +96,7 @@ static int nhm_ours_rig_controller_start(nhm_ours_rig_controller_t *ctl, const r
 }
 
 int nhm_ours_rig_controller_init(
-    nhm_ours_rig_controller_t *ctl, const real p[37], real dt, real rate, const real y0[10])
+    nhm_ours_rig_controller_t *ctl, const real p[39], real dt, real rate, const real y0[10])
 {
     nhm_ours_rig_controller_t next;
     int i, status;

@@ -71,7 +71,7 @@ extern "C" {
 #define NHM_OURS_RIG_CONTROLLER_U_SIZE 2
 #define NHM_OURS_RIG_CONTROLLER_REF_SIZE 5
 #define NHM_OURS_RIG_CONTROLLER_DHAT_SIZE 4
-#define NHM_OURS_RIG_CONTROLLER_P_SIZE 37
+#define NHM_OURS_RIG_CONTROLLER_P_SIZE 39
 #define NHM_OURS_RIG_CONTROLLER_OUTPUT 0 /* y[0] (x) tracks the setpoint */
 
 /* The controller's state; the caller owns it. Every member is real or, h, a struct of
@@ -98,7 +98,7 @@ typedef struct {
  * p): NHM_ERR_NONFINITE_INPUT, NHM_ERR_PARAM (p breaks a rule of the law's header),
  * NHM_ERR_DOMAIN or NHM_ERR_NONFINITE_OUTPUT. */
 int nhm_ours_rig_controller_init(
-    nhm_ours_rig_controller_t *ctl, const real p[37], real dt, real rate, const real y0[10]);
+    nhm_ours_rig_controller_t *ctl, const real p[39], real dt, real rate, const real y0[10]);
 
 /* Back to rest at y0, keeping p, dt and rate: as init, without revalidating them.
  * On a nonzero status (y0 bad, as for init) the struct is untouched. */

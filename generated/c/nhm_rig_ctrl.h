@@ -50,8 +50,8 @@ extern "C" {
 #define NHM_RIG_CTRL_DHAT_QhatS         2 /* [m/s] */
 #define NHM_RIG_CTRL_DHAT_ChatS         3 /* [m/s] */
 
-/* p[37]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_CTRL_P_SIZE 37
+/* p[39]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_CTRL_P_SIZE 39
 #define NHM_RIG_CTRL_P_m                0 /* [kg] */
 #define NHM_RIG_CTRL_P_k1               1 /* [N/m] */
 #define NHM_RIG_CTRL_P_k2               2 /* [N/m] */
@@ -76,19 +76,21 @@ extern "C" {
 #define NHM_RIG_CTRL_P_c02             21 /* [m^3/(s Pa)] */
 #define NHM_RIG_CTRL_P_LM              22 /* [1/s] */
 #define NHM_RIG_CTRL_P_gQM             23 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQM             24 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxM           25 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayM           26 /* [m/s] */
-#define NHM_RIG_CTRL_P_LS              27 /* [1/s] */
-#define NHM_RIG_CTRL_P_gQS             28 /* [1/s^2] */
-#define NHM_RIG_CTRL_P_sQS             29 /* [1/s] */
-#define NHM_RIG_CTRL_P_QmaxS           30 /* [m/s] */
-#define NHM_RIG_CTRL_P_QlayS           31 /* [m/s] */
-#define NHM_RIG_CTRL_P_dp_reg          32 /* [Pa] */
-#define NHM_RIG_CTRL_P_Fpre            33 /* [N] */
-#define NHM_RIG_CTRL_P_Tm              34 /* [s] */
-#define NHM_RIG_CTRL_P_Tv              35 /* [s] */
-#define NHM_RIG_CTRL_P_Tv2             36 /* [s^2] */
+#define NHM_RIG_CTRL_P_gCM             24 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQM             25 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxM           26 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayM           27 /* [m/s] */
+#define NHM_RIG_CTRL_P_LS              28 /* [1/s] */
+#define NHM_RIG_CTRL_P_gQS             29 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_gCS             30 /* [1/s^2] */
+#define NHM_RIG_CTRL_P_sQS             31 /* [1/s] */
+#define NHM_RIG_CTRL_P_QmaxS           32 /* [m/s] */
+#define NHM_RIG_CTRL_P_QlayS           33 /* [m/s] */
+#define NHM_RIG_CTRL_P_dp_reg          34 /* [Pa] */
+#define NHM_RIG_CTRL_P_Fpre            35 /* [N] */
+#define NHM_RIG_CTRL_P_Tm              36 /* [s] */
+#define NHM_RIG_CTRL_P_Tv              37 /* [s] */
+#define NHM_RIG_CTRL_P_Tv2             38 /* [s^2] */
 
 /* u[2]: spool positions */
 #define NHM_RIG_CTRL_U_SIZE 2
@@ -138,19 +140,21 @@ extern "C" {
         1e-11, /* 21 c02 [m^3/(s Pa)] */ \
         46.672142042058596, /* 22 LM [1/s] */ \
         544.5722106985233, /* 23 gQM [1/s^2] */ \
-        0.01, /* 24 sQM [1/s] */ \
-        0.05, /* 25 QmaxM [m/s] */ \
-        0.005, /* 26 QlayM [m/s] */ \
-        46.672142042058596, /* 27 LS [1/s] */ \
-        544.5722106985233, /* 28 gQS [1/s^2] */ \
-        0.01, /* 29 sQS [1/s] */ \
-        0.05, /* 30 QmaxS [m/s] */ \
-        0.005, /* 31 QlayS [m/s] */ \
-        100000.0, /* 32 dp_reg [Pa] */ \
-        47.0, /* 33 Fpre [N] */ \
-        0.001, /* 34 Tm [s] */ \
-        0.0032852115041081685, /* 35 Tv [s] */ \
-        5.475464488082904e-06, /* 36 Tv2 [s^2] */ \
+        0.0, /* 24 gCM [1/s^2] */ \
+        0.01, /* 25 sQM [1/s] */ \
+        0.05, /* 26 QmaxM [m/s] */ \
+        0.005, /* 27 QlayM [m/s] */ \
+        46.672142042058596, /* 28 LS [1/s] */ \
+        544.5722106985233, /* 29 gQS [1/s^2] */ \
+        0.0, /* 30 gCS [1/s^2] */ \
+        0.01, /* 31 sQS [1/s] */ \
+        0.05, /* 32 QmaxS [m/s] */ \
+        0.005, /* 33 QlayS [m/s] */ \
+        100000.0, /* 34 dp_reg [Pa] */ \
+        47.0, /* 35 Fpre [N] */ \
+        0.001, /* 36 Tm [s] */ \
+        0.0032852115041081685, /* 37 Tv [s] */ \
+        5.475464488082904e-06, /* 38 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_ctrl: Control law of our full rig design: spool inputs (saturated), adaptation, errors.
@@ -170,8 +174,8 @@ extern "C" {
  *     m > 0, k1 > 0, k2 > 0, d1 > 0, d2 > 0, A1 > 0, A2 > 0, phi1 in (0, 1],
  *     phi2 in (0, 1], y01 > 0, y02 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0,
  *     Cd2 > 0, Ad2 > 0, ps > 0, xv_max > 0, c01 >= 0, c02 >= 0, LM > 0, gQM >= 0,
- *     sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0, gQS >= 0, sQS >= 0, QmaxS > 0,
- *     QlayS > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0
+ *     gCM >= 0, sQM >= 0, QmaxM > 0, QlayM > 0, LS > 0, gQS >= 0, gCS >= 0, sQS >= 0,
+ *     QmaxS > 0, QlayS > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0
  *     (d1 > 0, d2 > 0: the rig law moves the mass through the dampers: x' = (... + d1
  *     y1' + d2 y2')/(d1 + d2));
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
@@ -185,7 +189,7 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_ctrl(
-    const real z[10], const real r[5], const real dhat[4], const real p[37],
+    const real z[10], const real r[5], const real dhat[4], const real p[39],
     real u[2], real dhat_dot[4], real e[2]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
@@ -197,11 +201,11 @@ int nhm_rig_ctrl(
  * that hoist accepted, returns what nhm_rig_ctrl() returns for the other inputs. */
 #define NHM_RIG_CTRL_HOISTED_SIZE      56 /* constants the per-call part reads */
 typedef struct {
-    real p[37]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
+    real p[39]; /* the checked parameter vector, layout NHM_RIG_CTRL_P_* */
     real c[56]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_ctrl_hoisted;
 
-int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[37]);
+int nhm_rig_ctrl_hoist(nhm_rig_ctrl_hoisted *h, const real p[39]);
 
 int nhm_rig_ctrl_eval(
     const nhm_rig_ctrl_hoisted *h,

@@ -21,7 +21,7 @@
 
 
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[2], const real p[20],
+    const real x[4], const real r[4], const real dhat[2], const real p[21],
     real u[1], real dhat_dot[2], real e[1])
 {
     /* x: measured state */
@@ -53,13 +53,14 @@ int nhm_rig_reduced_ctrl(
     const real c01 = p[10]; /* [m^3/(s Pa)] */
     const real L1 = p[11]; /* [1/s] */
     const real gQ1 = p[12]; /* [1/s^2] */
-    const real sQ1 = p[13]; /* [1/s] */
-    const real Qmax1 = p[14]; /* [m/s] */
-    const real Qlay1 = p[15]; /* [m/s] */
-    const real dp_reg = p[16]; /* [Pa] */
-    const real Tm = p[17]; /* [s] */
-    const real Tv = p[18]; /* [s] */
-    const real Tv2 = p[19]; /* [s^2] */
+    const real gC1 = p[13]; /* [1/s^2] */
+    const real sQ1 = p[14]; /* [1/s] */
+    const real Qmax1 = p[15]; /* [m/s] */
+    const real Qlay1 = p[16]; /* [m/s] */
+    const real dp_reg = p[17]; /* [Pa] */
+    const real Tm = p[18]; /* [s] */
+    const real Tv = p[19]; /* [s] */
+    const real Tv2 = p[20]; /* [s^2] */
 
     /* Checks, fast path, without a branch per element: the sum of every input element is
      * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
@@ -68,19 +69,20 @@ int nhm_rig_reduced_ctrl(
      * implies passing every check below; failing it, the checks below run one by one, in
      * order, and return the status of the first that fails. */
     const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + (r_d2 + r_d3))) + (((Qhat1 + Chat1) + (A1 +
-        phi1)) + ((y01 + rho) + Cd))) + ((((w + Cd1) + (Ad1 + ps)) + ((xv_max + c01) + (L1 + gQ1)))
-        + (((sQ1 + Qmax1) + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
+        phi1)) + ((y01 + rho) + (Cd + w)))) + ((((Cd1 + Ad1) + (ps + xv_max)) + ((c01 + L1) + (gQ1 +
+        gC1))) + (((sQ1 + Qmax1) + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
         w), nhm_min2(Cd1, Ad1))), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
         nhm_min2(nhm_min2(Qlay1, dp_reg), y01 - NHM_FABS(y1)))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), gQ1), nhm_min2(sQ1, Tm)),
-        nhm_min2(nhm_min2(Tv, Tv2), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3, p1)))))))) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), gQ1), nhm_min2(gC1, sQ1)),
+        nhm_min2(nhm_min2(nhm_min2(Tm, Tv), Tv2), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
+        p1)))))))) {
         /* NaN or Inf anywhere would propagate silently into the outputs */
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 2) ||
-            !nhm_all_finite(p, 20)) {
+            !nhm_all_finite(p, 21)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
@@ -98,6 +100,7 @@ int nhm_rig_reduced_ctrl(
             !(0 <= c01) || /* c01 >= 0 */
             !(0 < L1) || /* L1 > 0 */
             !(0 <= gQ1) || /* gQ1 >= 0 */
+            !(0 <= gC1) || /* gC1 >= 0 */
             !(0 <= sQ1) || /* sQ1 >= 0 */
             !(0 < Qmax1) || /* Qmax1 > 0 */
             !(0 < Qlay1) || /* Qlay1 > 0 */
@@ -140,7 +143,7 @@ int nhm_rig_reduced_ctrl(
     const real t26 = Ad1*Cd1*t0*t1*t5;
     const real t27 = -Ad1*Cd1*t0*t1*t5;
     const real t28 = -sQ1;
-    const real t29 = 3*gQ1*t7;
+    const real t29 = 3*gC1*t7;
     const real t30 = -xv_max;
     const real t31 = -t13;
 
@@ -182,7 +185,7 @@ int nhm_rig_reduced_ctrl(
     return NHM_OK;
 }
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20])
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21])
 {
     const real A1 = p[0]; /* [m^2] */
     const real phi1 = p[1]; /* [1] */
@@ -197,24 +200,25 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20]
     const real c01 = p[10]; /* [m^3/(s Pa)] */
     const real L1 = p[11]; /* [1/s] */
     const real gQ1 = p[12]; /* [1/s^2] */
-    const real sQ1 = p[13]; /* [1/s] */
-    const real Qmax1 = p[14]; /* [m/s] */
-    const real Qlay1 = p[15]; /* [m/s] */
-    const real dp_reg = p[16]; /* [Pa] */
-    const real Tm = p[17]; /* [s] */
-    const real Tv = p[18]; /* [s] */
-    const real Tv2 = p[19]; /* [s^2] */
+    const real gC1 = p[13]; /* [1/s^2] */
+    const real sQ1 = p[14]; /* [1/s] */
+    const real Qmax1 = p[15]; /* [m/s] */
+    const real Qlay1 = p[16]; /* [m/s] */
+    const real dp_reg = p[17]; /* [Pa] */
+    const real Tm = p[18]; /* [s] */
+    const real Tv = p[19]; /* [s] */
+    const real Tv2 = p[20]; /* [s^2] */
     int i;
     /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
-    const real nhm_in = (((((A1 + phi1) + y01) + (rho + Cd)) + (((w + Cd1) + Ad1) + (ps + xv_max))) + ((((c01 + L1)
-        + gQ1) + (sQ1 + Qmax1)) + (((Qlay1 + dp_reg) + Tm) + (Tv + Tv2))));
+    const real nhm_in = (((((A1 + phi1) + y01) + ((rho + Cd) + w)) + (((Cd1 + Ad1) + ps) + (xv_max + c01))) + ((((L1
+        + gQ1) + gC1) + (sQ1 + Qmax1)) + (((Qlay1 + dp_reg) + Tm) + (Tv + Tv2))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
         & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
         w), Cd1)), nhm_min2(nhm_min2(nhm_min2(Ad1, ps), nhm_min2(xv_max, L1)),
         nhm_min2(nhm_min2(Qmax1, Qlay1), dp_reg))))
-        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), nhm_min2(gQ1, sQ1)), nhm_min2(nhm_min2(Tm, Tv),
-        Tv2)))))) {
-        if (!nhm_all_finite(p, 20)) {
+        & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), nhm_min2(gQ1, gC1)), nhm_min2(nhm_min2(sQ1, Tm),
+        nhm_min2(Tv, Tv2))))))) {
+        if (!nhm_all_finite(p, 21)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(0 < A1) || /* A1 > 0 */
@@ -230,6 +234,7 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20]
             !(0 <= c01) || /* c01 >= 0 */
             !(0 < L1) || /* L1 > 0 */
             !(0 <= gQ1) || /* gQ1 >= 0 */
+            !(0 <= gC1) || /* gC1 >= 0 */
             !(0 <= sQ1) || /* sQ1 >= 0 */
             !(0 < Qmax1) || /* Qmax1 > 0 */
             !(0 < Qlay1) || /* Qlay1 > 0 */
@@ -260,10 +265,10 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20]
     const real t26 = Ad1*Cd1*t0*t1*t5;
     const real t27 = -Ad1*Cd1*t0*t1*t5;
     const real t28 = -sQ1;
-    const real t29 = 3*gQ1*t7;
+    const real t29 = 3*gC1*t7;
     const real t30 = -xv_max;
     const real t31 = -t13;
-    for (i = 0; i < 20; ++i) {
+    for (i = 0; i < 21; ++i) {
         h->p[i] = p[i];
     }
     h->c[0] = t11;
@@ -331,15 +336,15 @@ int nhm_rig_reduced_ctrl_eval(
     const real t16 = h->c[2];
     const real t17 = h->c[3];
     const real t4 = NHM_SQRT(NHM_SQRT(t16 + t17*t2 + t3));
-    const real Tm = h->p[17]; /* [s] */
+    const real Tm = h->p[18]; /* [s] */
     const real t18 = h->c[4];
     const real t19 = h->c[5];
     const real t6 = Tm*r_d1 - r_d0 + r_d2*t18 + r_d3*t19 + y1;
     const real t20 = h->c[6];
     const real t8 = -p1 + p3 + t20;
     const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real Tv = h->p[18]; /* [s] */
-    const real Tv2 = h->p[19]; /* [s^2] */
+    const real Tv = h->p[19]; /* [s] */
+    const real Tv2 = h->p[20]; /* [s^2] */
     const real t21 = h->c[7];
     const real t22 = h->c[8];
     const real t23 = h->c[9];
@@ -360,7 +365,7 @@ int nhm_rig_reduced_ctrl_eval(
     const real u1 = nhm_fmax(t30, nhm_fmin(xv_max, nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real Qmax1 = h->p[14]; /* [m/s] */
+    const real Qmax1 = h->p[15]; /* [m/s] */
     const real t11 = h->c[0];
     const real t31 = h->c[17];
     const real dQhat1 = nhm_fmax(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(-Qhat1 + t31))) + nhm_fmin(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(Qhat1 + Qmax1)));

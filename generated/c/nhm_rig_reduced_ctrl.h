@@ -41,8 +41,8 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_DHAT_Qhat1  0 /* [m/s] */
 #define NHM_RIG_REDUCED_CTRL_DHAT_Chat1  1 /* [m/s] */
 
-/* p[20]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_REDUCED_CTRL_P_SIZE 20
+/* p[21]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_REDUCED_CTRL_P_SIZE 21
 #define NHM_RIG_REDUCED_CTRL_P_A1       0 /* [m^2] */
 #define NHM_RIG_REDUCED_CTRL_P_phi1     1 /* [1] */
 #define NHM_RIG_REDUCED_CTRL_P_y01      2 /* [m] */
@@ -56,13 +56,14 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_P_c01     10 /* [m^3/(s Pa)] */
 #define NHM_RIG_REDUCED_CTRL_P_L1      11 /* [1/s] */
 #define NHM_RIG_REDUCED_CTRL_P_gQ1     12 /* [1/s^2] */
-#define NHM_RIG_REDUCED_CTRL_P_sQ1     13 /* [1/s] */
-#define NHM_RIG_REDUCED_CTRL_P_Qmax1   14 /* [m/s] */
-#define NHM_RIG_REDUCED_CTRL_P_Qlay1   15 /* [m/s] */
-#define NHM_RIG_REDUCED_CTRL_P_dp_reg  16 /* [Pa] */
-#define NHM_RIG_REDUCED_CTRL_P_Tm      17 /* [s] */
-#define NHM_RIG_REDUCED_CTRL_P_Tv      18 /* [s] */
-#define NHM_RIG_REDUCED_CTRL_P_Tv2     19 /* [s^2] */
+#define NHM_RIG_REDUCED_CTRL_P_gC1     13 /* [1/s^2] */
+#define NHM_RIG_REDUCED_CTRL_P_sQ1     14 /* [1/s] */
+#define NHM_RIG_REDUCED_CTRL_P_Qmax1   15 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_P_Qlay1   16 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_P_dp_reg  17 /* [Pa] */
+#define NHM_RIG_REDUCED_CTRL_P_Tm      18 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv      19 /* [s] */
+#define NHM_RIG_REDUCED_CTRL_P_Tv2     20 /* [s^2] */
 
 /* u[1]: spool positions */
 #define NHM_RIG_REDUCED_CTRL_U_SIZE 1
@@ -97,13 +98,14 @@ extern "C" {
         1e-11, /* 10 c01 [m^3/(s Pa)] */ \
         46.672142042058596, /* 11 L1 [1/s] */ \
         544.5722106985233, /* 12 gQ1 [1/s^2] */ \
-        0.01, /* 13 sQ1 [1/s] */ \
-        0.05, /* 14 Qmax1 [m/s] */ \
-        0.005, /* 15 Qlay1 [m/s] */ \
-        100000.0, /* 16 dp_reg [Pa] */ \
-        0.001, /* 17 Tm [s] */ \
-        0.0032852115041081685, /* 18 Tv [s] */ \
-        5.475464488082904e-06, /* 19 Tv2 [s^2] */ \
+        0.0, /* 13 gC1 [1/s^2] */ \
+        0.01, /* 14 sQ1 [1/s] */ \
+        0.05, /* 15 Qmax1 [m/s] */ \
+        0.005, /* 16 Qlay1 [m/s] */ \
+        100000.0, /* 17 dp_reg [Pa] */ \
+        0.001, /* 18 Tm [s] */ \
+        0.0032852115041081685, /* 19 Tv [s] */ \
+        5.475464488082904e-06, /* 20 Tv2 [s^2] */ \
     }
 
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
@@ -121,8 +123,8 @@ extern "C" {
  * NHM_ERR_NONFINITE_INPUT if any input element is NaN or +-Inf;
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
  *     A1 > 0, phi1 in (0, 1], y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0,
- *     ps > 0, xv_max > 0, c01 >= 0, L1 > 0, gQ1 >= 0, sQ1 >= 0, Qmax1 > 0, Qlay1 > 0,
- *     dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0;
+ *     ps > 0, xv_max > 0, c01 >= 0, L1 > 0, gQ1 >= 0, gC1 >= 0, sQ1 >= 0, Qmax1 > 0,
+ *     Qlay1 > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];
@@ -131,7 +133,7 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[2], const real p[20],
+    const real x[4], const real r[4], const real dhat[2], const real p[21],
     real u[1], real dhat_dot[2], real e[1]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
@@ -143,11 +145,11 @@ int nhm_rig_reduced_ctrl(
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
 #define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 18 /* constants the per-call part reads */
 typedef struct {
-    real p[20]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
+    real p[21]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
     real c[18]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[20]);
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21]);
 
 int nhm_rig_reduced_ctrl_eval(
     const nhm_rig_reduced_ctrl_hoisted *h,

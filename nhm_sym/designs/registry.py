@@ -223,7 +223,7 @@ register(DesignEntry(
     ours_rig.GAINS_REDUCED, ours_specs.ERROR_UNITS_RIG_REDUCED,
     estimate_units={"Qhat1": "m/s", "Chat1": "m/s"},
     estimate_bounds={"Qhat1": "Qmax1", "Chat1": "Qmax1"}, signed_estimates=True,
-    gain_rule={"L1": "L", "gQ1": "g", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2"},
+    gain_rule={"L1": "L", "gQ1": "g", "gC1": "gC", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2"},
 ))  # fmt: skip
 register(DesignEntry(
     "ours_rig", "ours_rig", ours_rig.ours_rig_design, ("full_lugre", "full"), "x",
@@ -232,6 +232,6 @@ register(DesignEntry(
     estimate_units={"QhatM": "m/s", "ChatM": "m/s", "QhatS": "m/s", "ChatS": "m/s"},
     estimate_bounds={"QhatM": "QmaxM", "ChatM": "QmaxM", "QhatS": "QmaxS", "ChatS": "QmaxS"},
     signed_estimates=True, preload="Fpre",
-    gain_rule={"LM": "L", "gQM": "g", "LS": "L", "gQS": "g", "Tm": "Tm", "Tv": "Tv",
-               "Tv2": "Tv2", "mass": "yes"},
+    gain_rule={"LM": "L", "gQM": "g", "gCM": "gC", "LS": "L", "gQS": "g", "gCS": "gC",
+               "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2", "mass": "yes"},
 ))  # fmt: skip

@@ -35,8 +35,10 @@ direction of travel. The regressor is that difference less the rest's
 (:func:`hold_pressure_drop`), in thirds of the supply: it vanishes at rest, where ``Qhat``
 alone acts, so the loop at the hold (its linearisation and margins) is the single-estimate
 loop's, and ``Chat`` learns only from what the pressures do in a move. Its law is
-``Qhat``'s gradient on that regressor, ``Chat' = gQ e phi``, projected and sigma-modified
-as ``Qhat``.
+``Qhat``'s gradient on that regressor at its own gain, ``Chat' = gC e phi``, projected and
+sigma-modified as ``Qhat``; the gain rule sets ``gC`` (:func:`nhm_sym.rig_gains.leakage_weight`):
+``gQ`` where the loop is too slow to reject a leakage bias, zero where it rejects it alone
+(the rig preset), so there ``Chat`` stays at its initial value.
 
 - reduced (``ours_rig_reduced``): ``y1`` through valve 1;
 - complete (``ours_rig``): the mass position ``x`` and the squeeze ``sigma = y1 - y2``
@@ -115,6 +117,9 @@ def _common(prefix: str, mass: bool) -> dict[str, Gain]:
     return {
         f"L{prefix}": Gain(g["L"], "1/s", "gain rule (nhm_sym.rig_gains) at the rig preset"),
         f"gQ{prefix}": Gain(g["g"], "1/s^2", "gain rule: L^2/4, loop and estimate at L/2"),
+        f"gC{prefix}": Gain(
+            g["gC"], "1/s^2", "gain rule: w(L) L^2/4, zero where the loop rejects the leakage"
+        ),
         f"sQ{prefix}": Gain(0.01, "1/s", "forgets in 100 s; leaves sQ Qmax/g < 0.3 um of error"),
         f"Qmax{prefix}": Gain(0.05, "m/s", "bound of Qhat: +-50 % leakage at 80 bar is 0.028 m/s"),
         f"Qlay{prefix}": Gain(0.005, "m/s", "projection layer of Qhat: 10 % of the bound"),
@@ -264,8 +269,8 @@ def leakage_estimates(design: str) -> tuple[Robust, ...]:
 
 
 def _leakage(name: str, suffix: str, G: dict[str, sp.Symbol], phi: sp.Expr) -> Robust:
-    # the same gradient law as the bias's, on the leakage's shape: Chat' = gQ e phi
-    return bias(name, 1 / G[f"gQ{suffix}"], phi, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
+    # the bias's gradient law on the leakage's shape, at its own gain: Chat' = gC e phi
+    return bias(name, 1 / G[f"gC{suffix}"], phi, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
                 G[f"sQ{suffix}"])  # fmt: skip
 
 
@@ -294,7 +299,7 @@ def ours_rig_reduced_design(saturated: bool = True) -> Design:
     and ``Chat1`` (m/s).
 
     Closed loop on the design model: ``e1' = -L1 e1 - Qhat1 - Chat1 phi1 + Q1`` with
-    ``Qhat1' = gQ1 e1``, ``Chat1' = gQ1 e1 phi1`` (projected, sigma-modified), ``Q1`` the flow
+    ``Qhat1' = gQ1 e1``, ``Chat1' = gC1 e1 phi1`` (projected, sigma-modified), ``Q1`` the flow
     error as a velocity, ``phi1`` :func:`leakage_shape`.
     """
     _, _, y1, *_ = Z
