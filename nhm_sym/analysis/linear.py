@@ -177,6 +177,8 @@ def settle(loop: SampledLoop, point: Point) -> Point:
     at most :data:`SETTLE_STEPS` steps, stopping at :data:`SETTLE_TOL`. ``point`` itself if
     it is one already, or if Newton does not reach :data:`FIXED_POINT_TOL` inside the
     plant's domain (a loop with no equilibrium near it: the caller's residual says so).
+    Newton stops where the plant's sensitivities cannot be integrated (the friction's
+    ``|v|`` at a rate within rounding of zero), keeping the last point it reached.
 
     Why: a law with integral action holds the plant with its estimates where the model it
     inverts leaves a bias (the rig designs' regularised valve roots, the flow ``Qhat``
@@ -190,7 +192,10 @@ def settle(loop: SampledLoop, point: Point) -> Point:
     eye = np.eye(len(s))
     for _ in range(SETTLE_STEPS):
         current = Point(s, point.r, point.label)
-        A = linearise(loop, current).A
+        try:
+            A = linearise(loop, current).A
+        except SimulationError:  # the sensitivities fail here (a rate within rounding of 0)
+            break
         scaled = (A - eye) / loop.scale[:, None] * loop.scale[None, :]
         f = residual(loop, current)
         dz = np.linalg.lstsq(scaled, -f, rcond=SETTLE_RCOND)[0]
