@@ -410,13 +410,33 @@ def test_a_start_without_a_derivative_is_replaced_by_the_segment_before() -> Non
     X0 = (states[: n_seg * n : n] / model.x_scale).T.copy()
     p1, p3 = model.states.index("p1"), model.states.index("p3")
     X0[p3, 4] = X0[p1, 4] * model.x_scale[p1] / model.x_scale[p3]  # read alike
-    sens = Sensitivities(segment_sensitivities(segment_functions(model, n).expand()), n_seg,
-                         U, Y, len(model.states))  # fmt: skip
+    sens_fn = segment_sensitivities(segment_functions(model, n).expand())
+    sens = Sensitivities(sens_fn, n_seg, U, Y, len(model.states))
     outs = [np.asarray(v) for v in sens.mapped(X0, U, Y, [])]
     assert np.isfinite(outs[0]).all() and not np.isfinite(outs[2]).all()  # values, no slope
     unbounded = np.full(len(model.states), np.inf)
-    X = finite_starts(sens.mapped, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log")
+    seen: list[tuple[np.ndarray, list[np.ndarray]]] = []
+    X = finite_starts(sens.mapped, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log",
+                      lambda X_, outs_: seen.append((X_, outs_)))  # fmt: skip
     ends = np.asarray(sens.mapped(X, U, Y, [])[1])
     np.testing.assert_array_equal(X[:, 4], ends[:, 3])
     np.testing.assert_array_equal(np.delete(X, 4, axis=1), np.delete(X0, 4, axis=1))
     assert all(np.isfinite(np.asarray(v)).all() for v in sens.mapped(X, U, Y, []))
+    # run again on the mended segment only: the same starts and the same outputs
+    seen_one: list[tuple[np.ndarray, list[np.ndarray]]] = []
+    X_one = finite_starts(sens.mapped, X0, U, Y, 0, -unbounded, unbounded, log.t[::n], "log",
+                          lambda X_, outs_: seen_one.append((X_, outs_)),
+                          segment=sens_fn)  # fmt: skip
+    np.testing.assert_array_equal(X_one, X)
+    for one, full in zip(seen_one[0][1], seen[0][1], strict=True):
+        np.testing.assert_array_equal(one, full)
+    # the start check's evaluation, kept, is what the sensitivities evaluate there afresh,
+    # and is read from the cache (the mapped function is not called again)
+    assert len(seen) == 1
+    np.testing.assert_array_equal(seen[0][0], X)
+    w = X.T.ravel()
+    fresh = Sensitivities(sens_fn, n_seg, U, Y, len(model.states)).at(w)
+    sens.store(w, seen[0][1])
+    sens.mapped = None  # type: ignore[assignment]
+    for kept, new in zip(sens.at(w.copy()), fresh, strict=True):
+        np.testing.assert_array_equal(kept, new)

@@ -20,7 +20,9 @@ drifts over its own length, so the fit starts near the data and stays there.
 The start: each segment's read states from the readings, its unread ones (bristles, spools)
 carried along the log by the model (:func:`carried_starts`), the unknowns at the rig file's
 values. From there IPOPT solves twice (:func:`estimate` says why): with the positions'
-weights relaxed, then the fit itself from that optimum.
+weights relaxed on the log's first stretch, a few iterations at a loose tolerance, then the
+fit itself on the whole log from there. Each segment's sensitivities are evaluated once per
+iterate and no more: the start check's evaluation is the first iterate's.
 
 The statistics are those of the linearised problem at the optimum: the Fisher information
 of the unknowns (with the initial state as nuisance) from the segments' sensitivities
@@ -32,6 +34,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -73,8 +76,36 @@ PRIOR_WIDEN = 10.0
 information, so it moves a well-determined estimate by far less than its standard error."""
 
 MAX_ITERATIONS = 100
-"""IPOPT iterations of each of identify's two solves before it gives up with an error (each
-takes a few tens at most)."""
+"""IPOPT iterations of the fit before it gives up with an error (it takes a few tens at
+most)."""
+
+RELAXED_FRACTION = 0.25
+"""The relaxed first solve fits this fraction of the log's segments (its first stretch):
+the unknowns it hands on only need to be in the fit's basin, and a stretch of the designed
+experiment holds enough of it for that at this fraction of the cost per iteration."""
+
+RELAXED_ITERATIONS = 6
+"""IPOPT iterations of the relaxed first solve at most: it only has to bring the fit into
+the basin where IPOPT takes full steps, not to converge; its last iterate is the fit's start
+whether it converged or not."""
+
+RELAXED_TOL = 1e-3
+"""IPOPT's tolerance of the relaxed first solve: loose for the same reason (the fit, at its
+own tolerance, decides the estimate)."""
+
+FIT_TOL = 1e-8
+"""IPOPT's tolerance of the fit (its scaled optimality error)."""
+
+SETTLED_SE = 0.01
+"""The fit also stops (IPOPT's acceptable level) once an iteration changes the objective by
+less than a step of this many standard errors would: a Gauss-Newton step of ``d`` standard
+errors lowers the objective by about ``d^2 / 2``, so the estimates have settled far inside
+their uncertainty and the iterations that would drive the optimality error down to
+:data:`FIT_TOL` move them by less still."""
+
+SETTLED_CONSTRAINT = 1e-6
+"""The continuity constraints' largest violation (scaled states) the acceptable stop allows:
+a millionth of a state's scale, far below the sensors' noise."""
 
 POSITION_RELAX = 30.0
 """The first solve weighs the position readings as if their noise were this many times the
@@ -228,7 +259,8 @@ where the model run from the segment before ends (:func:`carried_starts`)."""
 
 
 def carried_starts(seg: ca.Function, model: RigModel, X0: np.ndarray, U: np.ndarray,
-                   Y: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:  # fmt: skip
+                   Y: np.ndarray, lo: np.ndarray, hi: np.ndarray, q: np.ndarray | None = None,
+                   since: int = 1) -> np.ndarray:  # fmt: skip
     """Starts whose unread states (:data:`CARRIED_ROLES`) are the model's own, carried along.
 
     Read off the sensors, a start knows positions, pressures and (by differences) velocities,
@@ -238,18 +270,25 @@ def carried_starts(seg: ca.Function, model: RigModel, X0: np.ndarray, U: np.ndar
     bristle the piston's friction transient), so one pass along the log, each segment's unread
     states taken from the run of the one before (the read ones kept from the readings), puts
     them near the truth, and the first iterate near the data. A run that leaves the domain
-    (a NaN) carries nothing: the start keeps its guess.
+    (a NaN) carries nothing: the start keeps its guess. The model runs at the unknowns ``q``
+    (scaled; the rig file's values if None), and segments before ``since`` keep their starts.
     """
     carried = [i for i, r in enumerate(model.roles) if r in CARRIED_ROLES]
     X = X0.copy()
     samples = U.shape[0] // X.shape[1]
-    q = np.zeros(len(model.unknown))
-    for k in range(1, X.shape[1]):
+    q = np.zeros(len(model.unknown)) if q is None else np.asarray(q, dtype=float)
+    for k in range(max(since, 1), X.shape[1]):
         a, b = (k - 1) * samples, k * samples
         end = np.asarray(seg(X[:, k - 1], U[a:b].T, Y[a:b].T, q)[1]).ravel()
         if np.all(np.isfinite(end)):
             X[carried, k] = np.clip(end[carried], lo[carried], hi[carried])
     return X
+
+
+START_PUSH = 0.5 * START_INSIDE
+"""IPOPT's ``bound_push`` and ``bound_frac``: the start is moved off a bound by at most this
+fraction of the bound's span (or of its size beyond one), less than :data:`START_INSIDE`,
+so IPOPT leaves the estimator's starts where they are."""
 
 
 START_PASSES = 50
@@ -259,6 +298,8 @@ before the starts are an error: one model evaluation a pass, bounded."""
 
 def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
                    lo: np.ndarray, hi: np.ndarray, t0: np.ndarray, source: str,
+                   seen: Callable[[np.ndarray, list[np.ndarray]], None] | None = None,
+                   q: np.ndarray | None = None, segment: ca.Function | None = None,
                    ) -> np.ndarray:  # fmt: skip
     """Segment starts the model runs from without leaving its domain, and differentiably.
 
@@ -272,26 +313,40 @@ def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
     segment by segment (residuals and end states, and with
     :class:`~nhm_sym.identify.oracle.Sensitivities`' function their Jacobians too); a
     segment is bad if any of its entries is not finite. Bounded passes, then an error
-    naming the time.
+    naming the time. The model runs at the unknowns ``q`` (scaled; the rig file's values if
+    None). ``seen``, if given, is handed the starts returned and ``F``'s outputs there, so a
+    caller can keep that evaluation instead of repeating it. ``segment``, if given, is ``F``
+    unmapped (one segment): a pass after the first then runs only the segments it mended
+    (the others' starts, hence their outputs, are unchanged).
     """
     X = X0.copy()
-    q = np.zeros(nq)
+    q = np.zeros(nq) if q is None else np.asarray(q, dtype=float)
     n_seg = X.shape[1]
+    outs: list[np.ndarray] = []
+    mended: list[int] = []
     for _ in range(START_PASSES):
-        outs = [np.asarray(v) for v in F(X, U, Y, q)]
+        if segment is None or not outs:
+            outs = [np.asarray(v) for v in F(X, U, Y, q)]
+        else:
+            _rerun(segment, outs, X, np.asarray(U), np.asarray(Y), q, mended)
         Xend = outs[1]
         ok = np.ones(n_seg, dtype=bool)
         for o in outs:
             ok &= np.isfinite(o).reshape(o.shape[0], n_seg, -1).all(axis=(0, 2))
         bad = np.flatnonzero(~ok)
         if bad.size == 0:
+            if seen is not None:
+                seen(X, outs)
             return X
         # a run of bad segments is mended from its first one on, one a pass
         fixable = [k for k in bad if k > 0 and k - 1 not in bad]
         moved = False
+        mended = []
         for k in fixable:
             start = np.clip(Xend[:, k - 1], lo, hi)
-            moved = moved or not np.array_equal(start, X[:, k])
+            if not np.array_equal(start, X[:, k]):
+                moved = True
+                mended.append(int(k))
             X[:, k] = start
         if not moved:
             raise IdentifyError(f"{source}: the model run from the readings at t = "
@@ -300,6 +355,19 @@ def finite_starts(F: ca.Function, X0: np.ndarray, U: ca.DM, Y: ca.DM, nq: int,
                                 "before too: no start for the estimator; no estimate")  # fmt: skip
     raise IdentifyError(f"{source}: no segment starts the model runs from after "
                         f"{START_PASSES} passes; no estimate")  # fmt: skip
+
+
+def _rerun(segment: ca.Function, outs: list[np.ndarray], X: np.ndarray, U: np.ndarray,
+           Y: np.ndarray, q: np.ndarray, which: list[int]) -> None:  # fmt: skip
+    """Overwrite, in the mapped outputs ``outs``, the columns of the segments ``which``
+    with ``segment`` run from their starts in ``X``."""
+    n_seg, samples = X.shape[1], U.shape[1] // X.shape[1]
+    cols = np.concatenate([np.arange(k * samples, (k + 1) * samples) for k in which])
+    new = segment.map(len(which))(X[:, which], U[:, cols], Y[:, cols], q)
+    for o, v in zip(outs, new, strict=True):
+        width = o.shape[1] // n_seg
+        at = np.concatenate([np.arange(k * width, (k + 1) * width) for k in which])
+        o[:, at] = np.asarray(v)
 
 
 def _state_bounds(model: RigModel) -> tuple[np.ndarray, np.ndarray]:
@@ -333,9 +401,15 @@ class _Fit:
 
 def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Yd: ca.DM,
            weight: np.ndarray, start: tuple[np.ndarray, np.ndarray],
-           bounds: tuple[np.ndarray, np.ndarray], max_iterations: int) -> _Fit:  # fmt: skip
+           bounds: tuple[np.ndarray, np.ndarray], max_iterations: int,
+           tolerance: float = FIT_TOL) -> _Fit:  # fmt: skip
     """IPOPT on the problem of the module docstring, the residuals of each channel weighed
-    by ``weight``, from ``start`` (scaled ``X``, ``q``); its derivatives from ``derivs``."""
+    by ``weight``, from ``start`` (scaled ``X``, ``q``); its derivatives from ``derivs``.
+
+    IPOPT's push of the start off its bounds is kept below :data:`START_INSIDE`: a start the
+    estimator chose inside them is then IPOPT's first iterate as it is, and the segments'
+    sensitivities already evaluated there (the start check's, the relaxed solve's last) are
+    read from :class:`~nhm_sym.identify.oracle.Sensitivities`' cache, not evaluated again."""
     nx, nq = len(model.states), len(model.unknown)
     n_seg = derivs.n
     Xs = ca.MX.sym("X", nx, n_seg)
@@ -347,8 +421,14 @@ def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Y
     g = ca.vec(Xend[:, :-1] - Xs[:, 1:])
     # a trial step into a negative pressure evaluates to NaN: IPOPT backtracks from it, and
     # CasADi's warning about it would be noise to the user
-    ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": 1e-8,
-             "acceptable_tol": 1e-5, "mu_strategy": "adaptive"}  # fmt: skip
+    # the objective at the optimum is about half the number of residuals (each at its noise):
+    # the relative change that a step of SETTLED_SE standard errors makes there
+    settled = SETTLED_SE**2 / max(float(R.numel()), 1.0)
+    ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": tolerance,
+             "acceptable_tol": max(1e-5, tolerance), "acceptable_iter": 1,
+             "acceptable_obj_change_tol": settled,
+             "acceptable_constr_viol_tol": SETTLED_CONSTRAINT, "mu_strategy": "adaptive",
+             "bound_push": START_PUSH, "bound_frac": START_PUSH}  # fmt: skip
     opts: dict[str, Any] = {"print_time": False, "show_eval_warnings": False, "ipopt": ipopt,
                             **derivs.setup(nq)}  # fmt: skip
     nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
@@ -386,12 +466,17 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
              max_iterations: int = MAX_ITERATIONS) -> Estimate:  # fmt: skip
     """Fit ``model``'s unknowns to ``log`` (the module docstring); an :class:`Estimate`.
 
-    Two solves: first with the positions' weights relaxed (:func:`relaxed`), from the rig
-    file's values; then the fit itself from that optimum. From the rig file's values the
+    Two solves: first with the positions' weights relaxed (:func:`relaxed_weight`), from the
+    rig file's values; then the fit itself from there. From the rig file's values the
     position residuals are hundreds of their sensors' noise (a friction level off by a
     third moves a piston by far more than a micrometre within a segment), and IPOPT's steps
     from there, ruled by the most nonlinear channels, stall; the relaxed problem is close to
-    linear there and lands where the fit itself converges in few steps.
+    linear there and lands where the fit itself converges in few steps. The relaxed solve
+    only has to land there, so it runs on the log's first stretch
+    (:data:`RELAXED_FRACTION`) for at most :data:`RELAXED_ITERATIONS` at
+    :data:`RELAXED_TOL`; the rest of the log's unread states are then carried on at its
+    unknowns. The fit stops at :data:`FIT_TOL`, or once its estimates have settled
+    (:data:`SETTLED_SE`).
     """
     started, cpu_started = time.perf_counter(), time.process_time()
     t, U, Y, n_seg = _aligned(model, log, samples)
@@ -407,16 +492,48 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     lo_in, hi_in = lo_x + START_INSIDE * span, hi_x - START_INSIDE * span
     X0 = np.clip(X0, lo_in[:, None], hi_in[:, None])
     X0 = carried_starts(seg, model, X0, U, Y, lo_in, hi_in)
-    sens = Sensitivities(segment_sensitivities(seg), n_seg, Ud, Yd, nx)
-    X0 = finite_starts(sens.mapped, X0, Ud, Yd, nq, lo_in, hi_in, t[::samples], log.source)
+    sens_fn = segment_sensitivities(seg)
+    q0 = np.zeros(nq)
+
+    def keeper(sens: Sensitivities, q: np.ndarray) -> Callable[[np.ndarray, list[np.ndarray]],
+                                                                None]:  # fmt: skip
+        def keep(X: np.ndarray, outs: list[np.ndarray]) -> None:  # the first iterate's
+            sens.store(np.concatenate([X.T.ravel(), q]), outs)
+
+        return keep
+
+    # the relaxed solve on the log's first stretch (RELAXED_FRACTION), from the rig file's
+    # values; the start check's sensitivities are its first iterate's
+    n_sub = min(n_seg, max(2, math.ceil(RELAXED_FRACTION * n_seg)))
+    m = n_sub * samples
+    U_sub, Y_sub = ca.DM(U[:m].T), ca.DM(Y[:m].T)
+    sens_sub = Sensitivities(sens_fn, n_sub, U_sub, Y_sub, nx)
+    X_sub = finite_starts(sens_sub.mapped, X0[:, :n_sub], U_sub, Y_sub, nq, lo_in, hi_in,
+                          t[:m:samples], log.source, keeper(sens_sub, q0),
+                          segment=sens_fn)  # fmt: skip
     timings = {"setup": time.process_time() - cpu_started}
     cpu = time.process_time()
-    first = _solve(model, F, NlpDerivatives(sens, relaxed_weight(model), samples, PRIOR_WIDEN),
-                   Ud, Yd, relaxed_weight(model), (X0, np.zeros(nq)), (lo_x, hi_x),
-                   max_iterations)  # fmt: skip
-    # the relaxed optimum is the start if it converged; else the fit starts where it began
-    start = (first.X, first.q) if first.status in CONVERGED else (X0, np.zeros(nq))
+    weight = relaxed_weight(model)
+    first = _solve(model, seg.map(n_sub), NlpDerivatives(sens_sub, weight, samples, PRIOR_WIDEN),
+                   U_sub, Y_sub, weight, (X_sub, q0), (lo_x, hi_x),
+                   min(max_iterations, RELAXED_ITERATIONS), RELAXED_TOL)  # fmt: skip
     timings["relaxed_solve"] = time.process_time() - cpu
+    cpu = time.process_time()
+    # its last iterate starts the fit unless IPOPT failed there (a NaN, a restoration that
+    # failed): the stretch's states as solved, the unknowns', and the rest of the log's
+    # unread states carried on by the model at those unknowns
+    usable = first.status in (*CONVERGED, "Maximum_Iterations_Exceeded")
+    usable = usable and bool(np.all(np.isfinite(first.X)) and np.all(np.isfinite(first.q)))
+    q_start = first.q if usable else q0
+    X_start = X0.copy()
+    if usable:
+        X_start[:, :n_sub] = np.clip(first.X, lo_x[:, None], hi_x[:, None])
+        X_start = carried_starts(seg, model, X_start, U, Y, lo_in, hi_in, q_start, n_sub)
+    sens = Sensitivities(sens_fn, n_seg, Ud, Yd, nx)
+    X_start = finite_starts(sens.mapped, X_start, Ud, Yd, nq, lo_in, hi_in, t[::samples],
+                            log.source, keeper(sens, q_start), q_start, sens_fn)  # fmt: skip
+    start = (X_start, q_start)
+    timings["fit_start"] = time.process_time() - cpu
     ones = np.ones(len(model.measured))
     fit = _solve(model, F, NlpDerivatives(sens, ones, samples, PRIOR_WIDEN), Ud, Yd, ones,
                  start, (lo_x, hi_x), max_iterations)  # fmt: skip

@@ -49,19 +49,27 @@ class Sensitivities:
     def at(self, w: np.ndarray) -> tuple[np.ndarray, ...]:
         """``(X, q, R, Xend, JR, JX)`` at the iterate ``w = [vec(X), q]``."""
         w = np.asarray(w, dtype=float).ravel()
-        key = w.tobytes()
-        if key != self.key:
-            nx, n = self.nx, self.n_seg
-            X = w[: nx * n].reshape(n, nx).T
-            q = w[nx * n :]
-            R, Xend, JR, JX = (np.asarray(v) for v in self.mapped(X, self.U, self.Y, q))
-            nz = nx + q.size
-            rows = R.shape[0] * R.shape[1] // n
-            R = R.reshape(R.shape[0], n, -1).transpose(1, 2, 0).reshape(n, rows)
-            JR = JR.reshape(rows, n, nz).transpose(1, 0, 2)
-            JX = JX.reshape(nx, n, nz).transpose(1, 0, 2)
-            self.key, self.value = key, (X, q, R, Xend.T, JR, JX)
+        if w.tobytes() != self.key:
+            X, q = self._split(w)
+            self.store(w, [np.asarray(v) for v in self.mapped(X, self.U, self.Y, q)])
         return self.value
+
+    def store(self, w: np.ndarray, outs: list[np.ndarray]) -> None:
+        """Cache ``outs``, the mapped function's ``(R, x_end, JR, JX)`` evaluated at the
+        iterate ``w`` elsewhere (the start check's), as :meth:`at` would have."""
+        w = np.asarray(w, dtype=float).ravel()
+        X, q = self._split(w)
+        R, Xend, JR, JX = (np.asarray(v) for v in outs)
+        nx, n, nz = self.nx, self.n_seg, self.nx + q.size
+        rows = R.shape[0] * R.shape[1] // n
+        R = R.reshape(R.shape[0], n, -1).transpose(1, 2, 0).reshape(n, rows)
+        JR = JR.reshape(rows, n, nz).transpose(1, 0, 2)
+        JX = JX.reshape(nx, n, nz).transpose(1, 0, 2)
+        self.key, self.value = w.tobytes(), (X, q, R, Xend.T, JR, JX)
+
+    def _split(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        nx, n = self.nx, self.n_seg
+        return w[: nx * n].reshape(n, nx).T, w[nx * n :]
 
 
 class NlpDerivatives:
