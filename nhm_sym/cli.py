@@ -2,7 +2,7 @@
 campaign | rig-table | fmu | analyze | targets | range | demo``.
 
 This module only builds the parser and dispatches to the subcommands' handlers
-(:mod:`nhm_sym.reporting.commands`, which says what each one calls).
+(:mod:`nhm_sym.reporting.commands`, which says what each one calls, and the modules it names).
 
 Exit status: 0 on success, 1 on an ``nhm_sym.errors.NhmError`` (printed as
 ``nhm-sym: error: <message>``), 2 on a usage error (including an option that what was
@@ -27,20 +27,17 @@ from .reporting.commands import (
     RUN_FAILED,
     TARGETS_MISSED,
     UsageError,
-    cmd_analyze,
-    cmd_campaign,
     cmd_demo,
     cmd_derive,
     cmd_figures,
     cmd_fmu,
     cmd_generate,
     cmd_rig_table,
-    cmd_simulate,
-    cmd_sweep,
-    cmd_targets,
     manifest_section,
 )
 from .reporting.rig import add_rig_commands
+from .reporting.simulate_command import cmd_simulate
+from .reporting.study_commands import cmd_analyze, cmd_campaign, cmd_sweep, cmd_targets
 from .reporting.valve_range import add_range_command
 
 BACKEND_NAMES: tuple[str, ...] = (

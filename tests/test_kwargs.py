@@ -21,6 +21,7 @@ import pytest
 import nhm_sym
 from nhm_sym import sim
 from nhm_sym.experiments.paper_cases import run_paper_cases
+from nhm_sym.reporting.commands import replaced_scenario
 from nhm_sym.reporting.simulate import build_reference
 
 UNKNOWN = {"nhm_unknown_option": 1.0}
@@ -31,6 +32,9 @@ FORWARDING: dict[str, Callable[[], Any]] = {
         sim.Scenario(t_end=0.01, progress=False), **UNKNOWN
     ),
     "nhm_sym.reporting.simulate.build_reference": lambda: build_reference("step", **UNKNOWN),
+    "nhm_sym.reporting.commands.replaced_scenario": lambda: replaced_scenario(
+        sim.Scenario(), **UNKNOWN
+    ),
 }
 """Public callables that take ``**kwargs`` (and pass them on), with a call that gives them
 an unknown option."""

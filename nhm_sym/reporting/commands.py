@@ -1,8 +1,13 @@
-"""The command line's subcommands: each one's handler and the implementation it calls.
+"""The command line's subcommands: what every handler shares, and the build side's handlers.
 
 A handler turns parsed arguments (:mod:`nhm_sym.cli` builds the parser) into a call of
 its implementation, imported lazily by :func:`load` when the subcommand runs, so that
-``nhm-sym --help`` stays fast.
+``nhm-sym --help`` stays fast. This module holds the implementations' table, the exit
+statuses, the option adapters every run-side handler uses (a rig file, a scenario's
+overrides, ``--t-end``) and the handlers of ``derive``, ``generate``, ``fmu``, ``figures``,
+``rig-table`` and ``demo``; ``simulate`` is :mod:`nhm_sym.reporting.simulate_command`'s,
+``sweep``, ``campaign``, ``analyze`` and ``targets`` are
+:mod:`nhm_sym.reporting.study_commands`'.
 
 The implementation contracts (see ``IMPLEMENTATIONS``) are:
 
@@ -49,17 +54,16 @@ The implementation contracts (see ``IMPLEMENTATIONS``) are:
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 import importlib
 import importlib.resources
 import pathlib
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from . import scenario_args
-from .rig import cmd_fmu_rig, physical_gain_refusal
+from .rig import cmd_fmu_rig
 
 __all__ = [
     "IMPLEMENTATIONS",
@@ -69,9 +73,14 @@ __all__ = [
     "RUN_FAILED",
     "TARGETS_MISSED",
     "UsageError",
-    "packaged_generated",
+    "check_t_end",
     "load",
     "manifest_section",
+    "packaged_generated",
+    "replaced_scenario",
+    "rig_from_args",
+    "scenario_options_from_args",
+    "targets_status",
 ]
 
 PROG = "nhm-sym"
@@ -238,170 +247,19 @@ def cmd_fmu(args: argparse.Namespace) -> int:
     return 0
 
 
-def _gains(pairs: Sequence[str]) -> dict[str, float]:
-    """``NAME=VALUE`` pairs as a mapping; the names are checked by the run (by the design)."""
-    out: dict[str, float] = {}
-    for pair in pairs:
-        name, sep, value = pair.partition("=")
-        if not sep or not name:
-            raise _usage(f"--gain {pair!r}: expected NAME=VALUE, e.g. --gain L1=60")
-        try:
-            out[name.strip()] = float(value)
-        except ValueError:
-            raise _usage(f"--gain {pair!r}: {value!r} is not a number") from None
-        refusal = physical_gain_refusal(name.strip())
-        if refusal:
-            raise _usage(f"--gain {pair!r}: {refusal}")
-    return out
-
-
 class UsageError(Exception):
     """An option that cannot be honoured as given (exit status 2, like argparse's)."""
 
 
-def _usage(message: str) -> UsageError:
-    return UsageError(message)
-
-
-def _refuse_ignored(args: argparse.Namespace) -> None:
-    """Options that would be ignored by what was asked for are refused, naming why."""
-    open_loop = args.design == "none"
-    if open_loop and args.gain:
-        raise _usage("--gain needs a design: the open loop (--design none) has no gains")
-    if open_loop and args.no_adapt:
-        raise _usage("--no-adapt needs a design: the open loop (--design none) adapts nothing")
-    one_run = args.leakage is not None or args.friction is not None
-    paper = args.plant == "reduced_lugre" and args.design == "paper_reduced"
-    if args.no_adapt and paper and not one_run:
-        raise _usage(
-            "--no-adapt needs --leakage or --friction: without them the paper's three cases "
-            "run, each with its own adaptation (the third is non-adaptive)"
-        )
-
-
-def cmd_simulate(args: argparse.Namespace) -> int:
-    """Run ``simulate``: print the report and every file written; non-zero if a run failed.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        Parsed arguments: ``plant``, ``design``, ``t_end``, ``reference`` and its options,
-        ``leakage``, ``friction``, ``no_adapt``, ``gain``, ``spool_limit``, ``method``, ``csv``,
-        ``backend``.
-
-    Returns
-    -------
-    int
-        0, or 3 if a run failed (solver failure, stall, non-finite value: each is
-        printed to stderr with its cause, time and state).
-    """
-    _refuse_ignored(args)
-    if args.sil is not None and (args.rig is not None or args.param):
-        raise _usage("--sil and --rig/--param: the software-in-the-loop run compiles the "
-                     "packaged C (the paper's rig); a rig file's C is its bundle, nhm-sym "
-                     "generate --rig FILE")  # fmt: skip
-    if args.sil is not None:
-        return cmd_sil(args)
-    sim = importlib.import_module("nhm_sym.sim")
-    simulate = importlib.import_module("nhm_sym.reporting.simulate")
-    preset = str(args.scenario)
-    options = _scenario_options(args, sim.SCENARIOS[preset].sampled)
-    options.pop("preset")
-    scenario = _scenario(sim.SCENARIOS[preset], t_end=float(args.t_end), method=args.method,
-                         spool_limit=args.spool_limit, **options)  # fmt: skip
-    reference = simulate.build_reference(
-        args.reference, **{k: getattr(args, k) for k in REFERENCE_FLAGS}
-    )
-    rig, params = _rig_options(args)
-    _refuse_overflowing(reference, float(args.t_end), args)
-    _refuse_outside_stroke(reference, float(args.t_end), args, rig, params)
-    if args.check_targets and args.reference != "step":
-        raise _usage(f"--check-targets judges a step (the targets'), not --reference "
-                     f"{args.reference}")  # fmt: skip
-    if args.rig is not None:
-        preset = "rig"  # the header compares the rig file's loop with the rig preset
-    with _named_by_flag(args):
-        report = _simulate(args, reference, scenario, preset, rig, params)
-    print(report.text)
-    for path in report.written:
-        print(f"wrote {path}")
-    for why in report.failures:
-        print(f"{PROG}: run failed: {why}", file=sys.stderr)
-    if report.failures:
-        return RUN_FAILED
-    return _targets_status(args.check_targets, report.missed)
-
-
-RUN_ERRORS_BY_FLAG: tuple[tuple[str, str, str], ...] = (
-    ("unknown plant", "--plant", "plant"),
-    ("unknown design constant", "--gain", ""),
-    ("unknown design", "--design", "design"),
-    ("unknown method", "--method", "method"),
-    ("leakage =", "--leakage", ""),
-    ("friction =", "--friction", ""),
-)
-"""How a run-side error is named by the flag it came from: ``(start of the message, flag,
-the argument whose value is shown after the flag, or "" for none)``; a message is matched
-after the emitted function's name it may start with (``nhm_reduced_virtual: ...``)."""
-
-
-@contextlib.contextmanager
-def _named_by_flag(args: argparse.Namespace) -> Iterator[None]:
-    """Re-raise a run-side ParameterError that one flag caused with that flag in front."""
-    errors = importlib.import_module("nhm_sym.errors")
-    try:
-        yield
-    except (errors.ParameterError, errors.DesignError, errors.DomainError) as exc:
-        named = _by_flag(str(exc), args)
-        if named is None:
-            raise
-        raise type(exc)(named) from None
-
-
-def _by_flag(message: str, args: argparse.Namespace) -> str | None:
-    """``message`` with the flag that caused it in front (:data:`RUN_ERRORS_BY_FLAG`), or
-    None if no flag did."""
-    bare = message.split(": ", 1)[1] if message.startswith("nhm_") else message
-    if bare.startswith("the plant is not finite at rest"):  # the physical values given did it
-        given = [f"--{k} {getattr(args, k):g}" for k in ("leakage", "friction")
-                 if getattr(args, k, None) is not None]  # fmt: skip
-        given += [f"--param {p}" for p in getattr(args, "param", None) or ()]
-        return f"{' '.join(given)}: {message}" if given else None
-    for start, flag, dest in RUN_ERRORS_BY_FLAG:
-        if bare.startswith(start):
-            shown = f" {getattr(args, dest)}" if dest else ""
-            return f"{flag}{shown}: {message}"
-    return None
-
-
-def _rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
+def rig_from_args(args: argparse.Namespace) -> tuple[Any, Any]:
     """``--rig`` and ``--param`` read (:func:`scenario_args.rig_options`)."""
     try:
         return scenario_args.rig_options(args)
     except ValueError as exc:
-        raise _usage(str(exc)) from None
+        raise UsageError(str(exc)) from None
 
 
-def _simulate(args: argparse.Namespace, reference: Any, scenario: Any, preset: str,
-              rig: Any, params: Any) -> Any:  # fmt: skip
-    return load("simulate")(
-        rig=rig,
-        params=params,
-        plant=args.plant,
-        design=None if args.design == "none" else args.design,
-        reference=reference,
-        scenario=scenario,
-        leakage=args.leakage,
-        friction=args.friction,
-        adaptive=not args.no_adapt,
-        gains=_gains(args.gain) or None,
-        csv=None if args.csv is None else pathlib.Path(args.csv),
-        backend=args.backend,
-        preset=preset,
-    )
-
-
-def _targets_status(check: bool, missed: Sequence[str]) -> int:
+def targets_status(check: bool, missed: Sequence[str]) -> int:
     """``TARGETS_MISSED`` (each miss printed) if ``check`` and anything was missed, else 0."""
     if not check:
         return 0
@@ -410,14 +268,14 @@ def _targets_status(check: bool, missed: Sequence[str]) -> int:
     return TARGETS_MISSED if missed else 0
 
 
-def _scenario_options(args: argparse.Namespace, sampled: bool) -> dict[str, Any]:
+def scenario_options_from_args(args: argparse.Namespace, sampled: bool) -> dict[str, Any]:
     try:
         return scenario_args.scenario_options(args, sampled)
     except ValueError as exc:
-        raise _usage(str(exc)) from None
+        raise UsageError(str(exc)) from None
 
 
-def _scenario(base: Any, **fields: Any) -> Any:
+def replaced_scenario(base: Any, **fields: Any) -> Any:
     """``base`` with ``fields``; a field the Scenario refuses is named by its flag."""
     errors = importlib.import_module("nhm_sym.errors")
     try:
@@ -431,81 +289,15 @@ def _scenario(base: Any, **fields: Any) -> Any:
                 message = message.replace(f"{field} =", f"{flag} =")
         if message.startswith("unknown method"):
             message = f"--method {fields.get('method')}: {message}"
-        raise _usage(message) from None
+        raise UsageError(message) from None
 
 
-def _refuse_overflowing(reference: Any, t_end: float, args: argparse.Namespace) -> None:
-    """A reference whose derivatives (as many as the design's law reads) overflow a double
-    is refused before the run, naming the reference flags given and their values."""
-    simulate = importlib.import_module("nhm_sym.reporting.simulate")
-    design = None if args.design == "none" else str(args.design)
-    with _named_by_flag(args):  # an unknown design is named by its flag
-        order = simulate.reference_order(design)
-    k = simulate.reference_overflow(reference, t_end, order)
-    if k is not None:
-        given = [f"--{f} {getattr(args, f):g}" for f in REFERENCE_FLAGS
-                 if getattr(args, f) is not None]  # fmt: skip
-        raise _usage(
-            f"{' '.join(given) or '--reference ' + args.reference}: the reference's "
-            f"{'value' if k == 0 else f'derivative of order {k}'} overflows a double over the "
-            f"run (the law reads derivatives up to order {order}): no reference a loop can "
-            "follow"
-        )
-
-
-def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespace,
-                           rig: Any = None, params: Any = None) -> None:  # fmt: skip
-    """A reference that leaves the stroke (less the end-stop clearance) is refused before
-    the run, naming the reference flags given and their values; the stroke is the rig
-    file's (``rig``), the ``--param`` values' (``params``) or Table II's."""
-    simulate = importlib.import_module("nhm_sym.reporting.simulate")
-    if rig is not None:
-        params = rig.params
-    elif params is None:
-        params = importlib.import_module("nhm_sym.params").Parameters()
-    refusal = simulate.stroke_refusal(reference, t_end, params)
-    if refusal is not None:
-        given = [f"--{k} {getattr(args, k):g}" for k in ("amplitude", "initial", "offset")
-                 if getattr(args, k) is not None]  # fmt: skip
-        if rig is not None:
-            where = f"the rig file {args.rig}'s stroke ([strokes] y01_m, y02_m)"
-            refusal = refusal.replace("the stroke", where, 1)
-        raise _usage(f"{' '.join(given) or '--reference ' + args.reference}: {refusal}")
-
-
-def cmd_sil(args: argparse.Namespace) -> int:
-    """``simulate --sil``: the design's C controller on the rig (a sampled scenario; the
-    ``rig`` preset unless one is given), checked against its reference; 3 if it failed."""
+def check_t_end(t_end: float, preset: str, rig: Any) -> None:
+    """``--t-end`` checked as each run's scenario will check it (a sampled one's samples
+    counted at its rate, the rig file's if given), refused by its flag before any run."""
     sim = importlib.import_module("nhm_sym.sim")
-    sil = importlib.import_module("nhm_sym.reporting.sil")
-    if args.design == "none" or args.reference != "step" or args.no_adapt:
-        raise _usage("--sil runs a design's controller to a step (--reference step, adaptive)")
-    options = _scenario_options(args, True)
-    preset = options.pop("preset")
-    base = sim.SCENARIOS["rig" if preset == "ideal" and "control_rate" not in options else preset]
-    scenario = _scenario(base, t_end=float(args.t_end), **options)
-    kwargs = {"rate": args.rate} if args.rate is not None else {}
-    # the default plant stands for the design's own (the SIL runs on no other)
-    plant = None if args.plant == "reduced_lugre" else args.plant
-    setpoint = (args.initial or 0.0) + (0.01 if args.amplitude is None else args.amplitude)
-    signals = importlib.import_module("nhm_sym.signals")
-    _refuse_outside_stroke(signals.StepSignal(amplitude=setpoint), float(args.t_end), args)
-    text, run = sil.sil_report(
-        args.design, plant, scenario,
-        setpoint=setpoint,
-        friction=args.friction, leakage=args.leakage, gains=_gains(args.gain) or None,
-        precision=args.sil, csv=None if args.csv is None else pathlib.Path(args.csv), **kwargs,
-    )  # fmt: skip
-    print(text)
-    if run.result.failed:
-        print(f"{PROG}: run failed: {run.result.stop_reason}", file=sys.stderr)
-        return RUN_FAILED
-    simulate = importlib.import_module("nhm_sym.reporting.simulate")
-    step = importlib.import_module("nhm_sym.signals").StepSignal(
-        amplitude=setpoint, **({"rate": args.rate} if args.rate is not None else {})
-    )
-    missed = simulate.misses(run.result, simulate.judged_targets(run.result, step))
-    return _targets_status(args.check_targets, [f"{args.design}: {m}" for m in missed])
+    base = sim.SCENARIOS[preset]
+    replaced_scenario(base if rig is None else rig.over(base), t_end=t_end)
 
 
 def cmd_rig_table(args: argparse.Namespace) -> int:
@@ -528,85 +320,6 @@ def cmd_figures(args: argparse.Namespace) -> int:
         Exit status.
     """
     _print_paths(load("figures")(pathlib.Path(args.out)))
-    return 0
-
-
-def cmd_sweep(args: argparse.Namespace) -> int:
-    """Run ``sweep``: the robustness grid of our designs, its CSV and figures, the targets.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        Parsed arguments, with ``out``, ``points``, ``workers``, ``no_figures``, ``design``,
-        ``scenario``, ``t_end``.
-
-    Returns
-    -------
-    int
-        Exit status.
-    """
-    chosen: dict[str, Any] = {"designs": tuple(args.design)} if args.design else {}
-    if args.points is not None:
-        chosen["points"] = int(args.points)
-    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario ideal is refused
-    if rig is not None:
-        chosen["rig"] = rig
-        args.scenario = "rig"
-    if args.scenario != "ideal":
-        # the rig grid draws no figures: --no-figures asks for what it does anyway
-        chosen["scenario"] = args.scenario
-        if args.t_end is not None:
-            chosen["t_end"] = float(args.t_end)
-            _check_t_end(float(args.t_end), args.scenario, rig)
-    elif args.t_end is not None:
-        raise _usage("--t-end needs --scenario rig: the ideal grid's runs are 3 s (the targets')")
-    report = load("sweep")(
-        out_dir=pathlib.Path(args.out),
-        workers=args.workers,
-        figures=not args.no_figures,
-        **chosen,
-    )
-    print(report)
-    return 0
-
-
-def _check_t_end(t_end: float, preset: str, rig: Any) -> None:
-    """``--t-end`` checked as each run's scenario will check it (a sampled one's samples
-    counted at its rate, the rig file's if given), refused by its flag before any run."""
-    sim = importlib.import_module("nhm_sym.sim")
-    base = sim.SCENARIOS[preset]
-    _scenario(base if rig is None else rig.over(base), t_end=t_end)
-
-
-def cmd_campaign(args: argparse.Namespace) -> int:
-    """Run ``campaign``: Monte Carlo runs of a design on Dask, the table and figures.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        Parsed arguments: ``out``, ``design``, ``runs``, ``seed``, ``workers``,
-        ``scheduler``, ``t_end``, ``scenario``, ``interval``, ``integrator``,
-        ``no_figures``.
-
-    Returns
-    -------
-    int
-        Exit status.
-    """
-    rig, _ = _rig_options(args)  # a rig file is a sampled rig: --scenario ideal is refused
-    scenario = "rig" if rig is not None else args.scenario
-    if scenario == "rig" and args.integrator is not None:
-        raise _usage(f"--integrator {args.integrator}: the ideal loop's integrator; a rig "
-                     "campaign integrates the plant between samples by --interval")  # fmt: skip
-    integrator = {} if args.integrator is None else {"integrator": args.integrator}
-    _check_t_end(float(args.t_end), scenario, rig)
-    report = load("campaign")(
-        out_dir=pathlib.Path(args.out), design=args.design, runs=int(args.runs),
-        seed=int(args.seed), workers=args.workers, scheduler=args.scheduler,
-        t_end=float(args.t_end), figures=not args.no_figures, scenario=scenario,
-        interval=args.interval, rig=rig, **integrator,
-    )  # fmt: skip
-    print(report)
     return 0
 
 
@@ -658,48 +371,3 @@ def _demo_out(given: str | None) -> pathlib.Path:
     if given is not None:
         return pathlib.Path(given)
     return pathlib.Path(importlib.import_module("tempfile").mkdtemp(prefix="nhm-sym-demo-"))
-
-
-def cmd_analyze(args: argparse.Namespace) -> int:
-    """Run ``analyze``: the sampled loop linearised at its hold, poles, margins, limits."""
-    given = (args.rate, args.delay, args.valve_bandwidth, args.valve_damping)
-    explicit = any(v is not None for v in given) or args.differenced_velocity
-    scenario = args.scenario or ("none" if explicit else "rig")
-    sim = importlib.import_module("nhm_sym.sim")
-    if scenario != "none" and not sim.SCENARIOS[scenario].sampled and args.rate is None:
-        raise _usage(f"--scenario {scenario} is continuous: give --rate HZ to analyse it "
-                     "sampled")  # fmt: skip
-    rig, _ = _rig_options(args)
-    if rig is not None and (args.scenario is not None or explicit):
-        raise _usage("--rig: the rig file sets the sampling; drop --scenario, --rate, --delay, "
-                     "--valve-bandwidth, --valve-damping and --differenced-velocity")  # fmt: skip
-    report = load("analyze")(
-        rig=rig,
-        design=args.design,
-        scenario=None if scenario == "none" or rig is not None else scenario,
-        rate=args.rate,
-        delay=args.delay,
-        valve_bandwidth=args.valve_bandwidth,
-        valve_damping=args.valve_damping,
-        velocity_sensors=False if args.differenced_velocity else None,
-        position=float(args.position),
-        limits=bool(args.limits),
-        bode=None if args.bode is None else pathlib.Path(args.bode),
-    )
-    print(report)
-    return 0
-
-
-def cmd_targets(args: argparse.Namespace) -> int:
-    """Run ``targets``: each design against the rig targets under the scenario, and ideal's."""
-    sim = importlib.import_module("nhm_sym.sim")
-    options = _scenario_options(args, sim.SCENARIOS[str(args.scenario)].sampled)
-    preset = options.pop("preset")
-    scenario = _scenario(sim.SCENARIOS[preset], **options)
-    label = preset + (f" ({', '.join(f'{k}={v}' for k, v in options.items())})" if options else "")
-    chosen = {"designs": tuple(args.design)} if args.design else {}
-    rig, _ = _rig_options(args)
-    if rig is not None:
-        label = f"rig file {rig.name}" + label.removeprefix(preset)
-    print(load("targets")(scenario=scenario, label=label, rig=rig, **chosen))
-    return 0
