@@ -1,7 +1,7 @@
 """The valve range as a box (issue 26): the linear check off nominal and points inside it.
 
-The range's corners (:mod:`nhm_sym.experiments.valve_range`) are its ends; the issue asks the box between them
-too: a slow valve, a low rate and delay combined with a plant off nominal. A
+The range's corners (:mod:`nhm_sym.experiments.valve_range`) are its ends; the issue asks
+the box between them too: a slow valve, a low rate and delay combined with a plant off nominal. A
 :class:`BoxPoint` is the sampling (valve Hz and damping, rate Hz, delay samples) and a
 :class:`~.valve_range.PlantCase` (friction, leakage, bulk modulus, moving masses off
 nominal, the controller nominal). :func:`box_margins` reads every loop's gain and phase
