@@ -1,8 +1,9 @@
 """The valve range in bulk (issue 26): its runs in parallel, on disk, and their worst cases.
 
 ``nhm-sym range`` runs the designs at the range's corners
-(:mod:`nhm_sym.experiments.valve_range`) with several noise seeds each, and at seeded points inside the box (:mod:`.valve_box`), and with
-``--margins`` reads the linear margins at the box's vertices and inside it. This module runs
+(:mod:`nhm_sym.experiments.valve_range`) with several noise seeds each, and at seeded
+points inside the box (:mod:`.valve_box`), and with ``--margins`` reads the linear margins
+at the box's vertices and inside it. This module runs
 them (:func:`run_corners`, :func:`run_margins`: one process a worker, or in this process),
 writes and reads their tables (one CSV row per run, one per linearised point, floats as
 ``repr``: read back exactly) and reduces them:
