@@ -26,11 +26,12 @@ a point misses a margin, each miss printed to stderr.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -38,6 +39,7 @@ from . import scenario_args
 from .commands import PROG, TARGETS_MISSED, UsageError, manifest_section
 
 __all__ = [
+    "AXES",
     "CASE_NAMES",
     "DEFAULT_DAMPINGS",
     "DEFAULT_DELAYS",
@@ -47,12 +49,14 @@ __all__ = [
     "DEFAULT_SEEDS",
     "DEFAULT_VALVES",
     "REFERENCE_NAMES",
+    "Axis",
     "BLOCKS",
     "add_range_command",
     "block_begin",
     "block_end",
     "blocks",
     "blocks_of",
+    "chosen_axes",
     "cmd_range",
     "command_line",
     "paste_docs",
@@ -90,9 +94,52 @@ CASE_NAMES: tuple[str, ...] = ("target", "low friction", "nominal", "high fricti
 """The choices of ``--case``: :data:`nhm_sym.experiments.valve_range.CASES`' names (ditto)."""
 
 
+@dataclasses.dataclass(frozen=True)
+class Axis:
+    """One axis of the range on the command line: a repeatable flag whose values, given or
+    the default, each make a run at every combination with the other axes'."""
+
+    dest: str
+    """The parsed arguments' attribute (the flag is ``--dest``)."""
+    default: tuple[Any, ...]
+    """The values taken when the flag is not given (its help says them)."""
+    help: str
+    """What a value is, with its unit; the help adds the default."""
+    type: Callable[[str], Any] | None = None
+    """The value's parser (None: a choice of ``default``, every one of them the default)."""
+    metavar: str | None = None
+
+    @property
+    def flag(self) -> str:
+        return f"--{self.dest}"
+
+    def default_text(self) -> str:
+        shown = ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in self.default)
+        return f"all: {shown}" if self.type is None else shown
+
+
+AXES: tuple[Axis, ...] = (
+    Axis("valve", DEFAULT_VALVES, "valve bandwidth, Hz", scenario_args.positive, "HZ"),
+    Axis("damping", DEFAULT_DAMPINGS, "valve damping", scenario_args.positive),
+    Axis("rate", DEFAULT_RATES, "sample rate, Hz", scenario_args.positive, "HZ"),
+    Axis("delay", DEFAULT_DELAYS, "delay, samples", scenario_args.count, "SAMPLES"),
+    Axis("reference", REFERENCE_NAMES, "a reference"),
+    Axis("case", CASE_NAMES, "a plant case, Coulomb friction and leakage off nominal"),
+    Axis("seed", DEFAULT_SEEDS, "a noise seed, every run once with each", scenario_args.count),
+)
+"""The range's axes in the order ``range.json``'s command line spells them."""
+
+
+def chosen_axes(args: argparse.Namespace) -> dict[str, tuple[Any, ...]]:
+    """Each axis' values (:data:`AXES`), by ``dest``: the ones given, once each in the order
+    given, else its default; ``design`` first, the designs with a gain rule by default."""
+    out = {"design": _chosen(args.design, _design_names())}
+    out.update((a.dest, _chosen(getattr(args, a.dest), a.default)) for a in AXES)
+    return out
+
+
 def add_range_command(sub: Any) -> None:
     """Register ``range`` on ``sub`` (an argparse subparsers object)."""
-    references, cases = REFERENCE_NAMES, CASE_NAMES
     p = sub.add_parser(
         "range",
         help="the rig designs over the valve, rate and delay range: "
@@ -107,59 +154,16 @@ def add_range_command(sub: Any) -> None:
         help="a design (repeatable; default: every design with a gain rule, the rig designs)",
     )
     axes = p.add_argument_group("the range (each repeatable; a run at every combination)")
-    axes.add_argument(
-        "--valve",
-        metavar="HZ",
-        action="append",
-        type=scenario_args.positive,
-        default=None,
-        help="valve bandwidth, Hz (default: 10, 30, 150)",
-    )
-    axes.add_argument(
-        "--damping",
-        action="append",
-        type=scenario_args.positive,
-        default=None,
-        help="valve damping (default: 0.5, 0.9)",
-    )
-    axes.add_argument(
-        "--rate",
-        metavar="HZ",
-        action="append",
-        type=scenario_args.positive,
-        default=None,
-        help="sample rate, Hz (default: 250, 1000, 5000)",
-    )
-    axes.add_argument(
-        "--delay",
-        metavar="SAMPLES",
-        action="append",
-        type=scenario_args.count,
-        default=None,
-        help="delay, samples (default: 1, 5)",
-    )
-    axes.add_argument(
-        "--reference",
-        action="append",
-        choices=references,
-        default=None,
-        help=f"a reference (default: all: {', '.join(references)})",
-    )
-    axes.add_argument(
-        "--case",
-        action="append",
-        choices=cases,
-        default=None,
-        help="a plant case, Coulomb friction and leakage off nominal (default: "
-        f"all: {', '.join(cases)})",
-    )
-    axes.add_argument(
-        "--seed",
-        action="append",
-        type=scenario_args.count,
-        default=None,
-        help="a noise seed, every run once with each (default: 0, 1, 2)",
-    )
+    for axis in AXES:
+        typed = {"type": axis.type} if axis.type is not None else {"choices": axis.default}
+        axes.add_argument(
+            axis.flag,
+            action="append",
+            default=None,
+            metavar=axis.metavar,
+            help=f"{axis.help} (default: {axis.default_text()})",
+            **typed,
+        )
     box = p.add_argument_group("inside the box")
     box.add_argument(
         "--interior",
@@ -363,20 +367,10 @@ def command_line(args: argparse.Namespace) -> list[str]:
     """The arguments of ``range`` that reproduce ``args``' run, every choice spelled out
     (the defaults too: a later default does not change what the line ran); ``--workers``
     and ``--check-targets`` left out (they change how it runs, not what it finds)."""
-    choices = (
-        ("--design", _chosen(args.design, _design_names())),
-        ("--valve", _chosen(args.valve, DEFAULT_VALVES)),
-        ("--damping", _chosen(args.damping, DEFAULT_DAMPINGS)),
-        ("--rate", _chosen(args.rate, DEFAULT_RATES)),
-        ("--delay", _chosen(args.delay, DEFAULT_DELAYS)),
-        ("--reference", _chosen(args.reference, REFERENCE_NAMES)),
-        ("--case", _chosen(args.case, CASE_NAMES)),
-        ("--seed", _chosen(args.seed, DEFAULT_SEEDS)),
-    )
     words = ["range", "--out", str(args.out)]
-    for flag, values in choices:
+    for dest, values in chosen_axes(args).items():
         for v in values:
-            words += [flag, f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
+            words += [f"--{dest}", f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
     words += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
     if args.margins:
         n = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
@@ -478,14 +472,10 @@ def cmd_range(args: argparse.Namespace) -> int:
     from ..experiments.valve_box import interior_corners
     from ..experiments.valve_range import corners
 
-    designs = _chosen(args.design, _design_names())
-    valves = _chosen(args.valve, DEFAULT_VALVES)
-    dampings = _chosen(args.damping, DEFAULT_DAMPINGS)
-    rates = _chosen(args.rate, DEFAULT_RATES)
-    delays = _chosen(args.delay, DEFAULT_DELAYS)
-    references = _chosen(args.reference, REFERENCE_NAMES)
-    cases = _chosen(args.case, CASE_NAMES)
-    seeds = _chosen(args.seed, DEFAULT_SEEDS)
+    axes = chosen_axes(args)
+    designs, valves, dampings = axes["design"], axes["valve"], axes["damping"]
+    rates, delays, references = axes["rate"], axes["delay"], axes["reference"]
+    cases, seeds = axes["case"], axes["seed"]
     _refuse(args, rates, references, args.workers)
     points = [c for z in dampings for c in corners(valves, rates, delays, references, cases, z)]
     points += interior_corners(args.interior, args.box_seed, references)
