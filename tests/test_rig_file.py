@@ -114,3 +114,40 @@ def test_gain_refuses_a_physical_parameter(gain: str, where: str,
     assert main(["simulate", "--design", "ours_reduced", "--gain", gain, "--t-end", "0.1"]) == 2
     err = capsys.readouterr().err
     assert "is a physical parameter, not a design constant" in err and where in err
+
+
+OFF_PRESET_RIG = b"""[valve]
+bandwidth_Hz = 45.0
+damping = 0.6
+stroke_m = 9.0e-4
+
+[sampling]
+rate_Hz = 500.0
+delay_samples = 3
+
+[sensors]
+position_noise_m = 3.0e-6
+position_resolution_m = 2.0e-6
+pressure_noise_Pa = 4.0e4
+pressure_resolution_Pa = 2.0e3
+velocity_sensors = true
+"""
+"""A rig file whose every sampling, sensor and valve value differs from the rig preset's."""
+
+
+def test_every_sampling_sensor_and_valve_value_reaches_the_loop() -> None:
+    from nhm_sym.sim import SCENARIOS
+
+    preset = SCENARIOS["rig"]
+    scenario = parse_rig(OFF_PRESET_RIG).over(preset)
+    expected = {  # the file's values as typed above, by the Scenario field each sets
+        "valve_bandwidth": 45.0, "valve_damping": 0.6, "spool_limit": 9.0e-4,
+        "control_rate": 500.0, "delay_samples": 3,
+        "position_noise": 3.0e-6, "position_resolution": 2.0e-6,
+        "pressure_noise": 4.0e4, "pressure_resolution": 2.0e3, "velocity_sensors": True,
+    }  # fmt: skip
+    for field, value in expected.items():
+        assert getattr(preset, field) != value, f"the preset already has {field} = {value}"
+        assert getattr(scenario, field) == value, field
+    # what stays the scenario's (a rig file does not say how long a run is)
+    assert (scenario.t_end, scenario.seed) == (preset.t_end, preset.seed)
