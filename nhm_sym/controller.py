@@ -2,9 +2,9 @@
 
 The C (``generated/c/nhm_<design>_controller.c`` and the law it calls) is compiled on
 first use with the system compiler into a shared library, cached under a hash of its
-sources, the compiler and the flags, and called through ctypes. The struct is allocated
-by Python and its members are exposed as read-only numpy views, so what Python reads is
-what the C holds::
+sources, the compiler and the flags (:mod:`nhm_sym.controller_library`), and called through
+ctypes. The struct is allocated by Python and its members are exposed as read-only numpy
+views, so what Python reads is what the C holds::
 
     ctl = Controller("ours_reduced", dt=5e-4)
     u = ctl.step(y, setpoint=0.01)      # y: the law's state vector
@@ -18,20 +18,25 @@ state untouched and written the safe command, which the error carries (``command
 from __future__ import annotations
 
 import ctypes
-import hashlib
-import os
-import shutil
-import subprocess
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from . import checked, equilibrium, generated, manifest
+from .controller_library import (
+    BUILD_FLAGS,
+    PRECISIONS,
+    build_library,
+    cache_dir,
+    controller_law,
+    controller_prefix,
+    controllers,
+    hoisted_count,
+    struct_fields,
+)
 from .errors import DomainError, GenerationError, NhmError, ParameterError, ShapeError
 from .params import Parameters
 from .rig import Rig
@@ -58,15 +63,6 @@ SAMPLE_PERIOD_REL = 1e-9
 """How far ``dt`` may be from a rig's ``1/rate_Hz``, relative: the rounding of a period
 written as a decimal, nothing a different rate could hide in."""
 
-BUILD_FLAGS: tuple[str, ...] = ("-std=c99", "-O2", "-fPIC")
-"""What the on-demand build passes (warnings are the tests' business, not the user's)."""
-
-PRECISIONS: Mapping[str, tuple[Any, Any, tuple[str, ...]]] = {
-    "double": (ctypes.c_double, np.float64, ()),
-    "float": (ctypes.c_float, np.float32, ("-DNHM_REAL_FLOAT",)),
-}
-"""ctypes type, numpy dtype and defines of each ``real``."""
-
 STATUS_NAMES: Mapping[int, str] = {
     0: "NHM_OK",
     1: "NHM_ERR_NONFINITE_INPUT",
@@ -87,112 +83,6 @@ class MeasurementError(DomainError):
         super().__init__(message)
         self.status = status
         self.command = command
-
-
-def cache_dir() -> Path:
-    """Where built libraries go: ``$NHM_SYM_CACHE``, else ``$XDG_CACHE_HOME/nhm-sym``, else
-    ``~/.cache/nhm-sym``."""
-    if os.environ.get("NHM_SYM_CACHE"):
-        return Path(os.environ["NHM_SYM_CACHE"])
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "nhm-sym"
-
-
-def controllers() -> dict[str, str]:
-    """Design -> prefix of its generated controller (``<prefix>_init/_step/_reset``), from
-    the manifest's ``designs`` section, in registry order."""
-    designs = generated.manifest().get("designs", {})
-    return {n: str(d["stateful_controller"]) for n, d in designs.items()
-            if d.get("stateful_controller")}  # fmt: skip
-
-
-def _prefix(design: str) -> str:
-    known = controllers()
-    if design not in known:
-        raise ParameterError(f"design = {design!r} has no controller; known: {list(known)}")
-    return known[design]
-
-
-def _law(design: str) -> str:
-    _prefix(design)
-    return manifest.designs()[design].controller
-
-
-def _sources(design: str) -> dict[str, bytes]:
-    root = resources.files("nhm_sym._generated") / "c"
-    prefix, law = _prefix(design), _law(design)
-    names = ["nhm_common.h", f"{law}.h", f"{law}.c", f"{prefix}.h", f"{prefix}.c"]
-    out = {}
-    for n in names:
-        path = root / n
-        if not path.is_file():
-            raise GenerationError(f"generated/c/{n} is missing: run `make generate`")
-        out[n] = path.read_bytes()
-    return out
-
-
-def _compiler_id(compiler: str) -> bytes:
-    exe = shutil.which(compiler)
-    if exe is None:
-        raise GenerationError(f"no C compiler {compiler!r} on PATH to build the controller")
-    proc = subprocess.run([exe, "--version"], capture_output=True, check=False)
-    return exe.encode() + b"\0" + proc.stdout
-
-
-def build_library(
-    design: str, precision: str = "double", *, compiler: str = "cc", directory: Path | None = None
-) -> Path:
-    """The shared library of ``design``'s controller, built unless cached; its path.
-
-    The file name holds a sha256 of the sources, the compiler (path and ``--version``),
-    the flags and the precision, so a changed source or compiler builds anew.
-    """
-    if precision not in PRECISIONS:
-        raise ParameterError(f"precision = {precision!r} must be one of {list(PRECISIONS)}")
-    sources = _sources(design)
-    flags = (*BUILD_FLAGS, *PRECISIONS[precision][2])
-    h = hashlib.sha256(_compiler_id(compiler) + b"\0" + " ".join(flags).encode())
-    for name, text in sorted(sources.items()):
-        h.update(name.encode() + b"\0" + text + b"\0")
-    root = Path(directory) if directory is not None else cache_dir()
-    target = root / f"{_prefix(design)}-{precision}-{h.hexdigest()[:16]}.so"
-    if target.is_file():
-        return target
-    root.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(dir=root) as tmp:
-        for name, text in sources.items():
-            (Path(tmp) / name).write_bytes(text)
-        cfiles = sorted(n for n in sources if n.endswith(".c"))
-        cmd = [compiler, *flags, "-shared", "-o", "lib.so", *cfiles, "-lm"]
-        proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, check=False)
-        if proc.returncode != 0:
-            raise GenerationError(f"{' '.join(cmd)} failed:\n{proc.stdout}{proc.stderr}")
-        os.replace(Path(tmp) / "lib.so", target)  # atomic: a parallel build loses nothing
-    return target
-
-
-def struct_fields(design: str, creal: Any, constants: int) -> list[tuple[str, Any]]:
-    """The C struct's members in order, as ctypes fields (the header's typedef), the law's
-    hoisted struct last as ``p`` and ``c`` (``constants`` reals: at least 1, as in C)."""
-    info = manifest.function_info(_law(design))
-    n_ref = info.input("r").size
-    n_d = info.input("dhat").size
-    return [
-        ("phi", creal * (n_ref * n_ref)), ("lower", creal * n_d), ("upper", creal * n_d),
-        ("dt", creal), ("rate", creal), ("u_max", creal), ("ref", creal * n_ref),
-        ("dhat", creal * n_d), ("u", creal * info.output("u").size),
-        ("p", creal * info.params.size), ("c", creal * max(constants, 1)),
-    ]  # fmt: skip
-
-
-def _constants(design: str, creal: Any, size: int) -> int:
-    """How many hoisted constants the C struct of ``size`` bytes holds: every member is a
-    ``real``, the hoisted ones last, so the rest of the bytes are theirs."""
-    fixed = sum(ctypes.sizeof(t) for _, t in struct_fields(design, creal, 1)[:-1])
-    count, rest = divmod(size - fixed, ctypes.sizeof(creal))
-    if rest or count < 1:
-        raise GenerationError(f"{_prefix(design)}_t is {size} bytes: not the header's layout")
-    return count
 
 
 @dataclass(frozen=True)
@@ -228,7 +118,7 @@ def default_start(design: str, params: Parameters | None = None,
     """The law's state where the simulator starts ``design``: the hold at 0 (the preloaded
     hold for a law with an internal preload ``Fpre``, the emitted one unless ``gains`` sets
     it), on the law's own plant."""
-    info = manifest.function_info(_law(design))
+    info = manifest.function_info(controller_law(design))
     d = manifest.designs()[design]
     functions = [manifest.plants()[p] for p in d.plants]
     states = info.inputs[0].elements
@@ -294,8 +184,8 @@ class Controller:
         build_dir: Path | None = None,
     ) -> None:
         self.design = design
-        self.law = _law(design)
-        self.prefix = _prefix(design)
+        self.law = controller_law(design)
+        self.prefix = controller_prefix(design)
         self.precision = precision
         for name, value in (("dt", dt), ("rate", rate)):
             if isinstance(value, bool) or not isinstance(value, (int, float)):
@@ -345,7 +235,7 @@ class Controller:
     def _bind(self, creal: Any) -> None:
         size = getattr(self._lib, f"{self.prefix}_size")
         size.restype, size.argtypes = ctypes.c_size_t, []
-        fields = struct_fields(self.design, creal, _constants(self.design, creal, size()))
+        fields = struct_fields(self.design, creal, hoisted_count(self.design, creal, size()))
         self._type = type(f"{self.prefix}_t", (ctypes.Structure,), {"_fields_": fields})
         if size() != ctypes.sizeof(self._type):
             raise GenerationError(

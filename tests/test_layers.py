@@ -37,7 +37,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("sim.sampled", ("sim.sampled",)),
     ("sim.compiled", ("sim.compiled",)),
     ("sim", ("sim.backends", "sim")),
-    ("controller", ("controller", "controller_ref", "sil")),
+    ("controller", ("controller", "controller_library", "controller_ref", "sil")),
     ("analysis", ("analysis",)),
     ("identify", ("identify",)),
     ("experiments", ("experiments",)),
