@@ -23,12 +23,17 @@ __all__ = ["NlpDerivatives", "Sensitivities", "segment_sensitivities"]
 
 def segment_sensitivities(seg: ca.Function) -> ca.Function:
     """``(x0, U, Y, q) -> (R, x_end, JR, JX)``: a segment function's outputs and their
-    Jacobians with respect to ``(x0, q)`` (``JR`` of ``vec(R)``), from one SX expression."""
+    Jacobians with respect to ``(x0, q)`` (``JR`` of ``vec(R)``), from one SX expression.
+
+    One Jacobian of the residuals and the end state stacked, split afterwards: the end
+    state is the last sample's state, which the residuals' forward sweep carries already;
+    two Jacobians would each sweep the whole segment in every direction."""
     xin = seg.sx_in()
     R, x_end = seg(*xin)
     z = ca.vertcat(xin[0], xin[3])
-    return ca.Function("rig_segment_sens", xin,
-                       [R, x_end, ca.jacobian(ca.vec(R), z), ca.jacobian(x_end, z)],
+    rows = R.numel()
+    J = ca.jacobian(ca.vertcat(ca.vec(R), x_end), z)
+    return ca.Function("rig_segment_sens", xin, [R, x_end, J[:rows, :], J[rows:, :]],
                        ["x0", "U", "Y", "q"], ["R", "x_end", "JR", "JX"])  # fmt: skip
 
 
