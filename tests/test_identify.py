@@ -365,7 +365,9 @@ sums in another order (double precision's rounding), far from any missing or mis
 def test_the_nlp_derivatives_are_casadis_own() -> None:
     """IPOPT's gradient, constraints' Jacobian and Gauss-Newton Hessian, assembled from one
     sensitivity evaluation (nhm_sym/identify/oracle.py), equal CasADi's symbolic derivatives
-    of the same problem at an iterate off the optimum, channel weights unequal."""
+    of the same problem at an iterate off the optimum, channel weights unequal; so do the
+    objective and the constraints the callbacks give IPOPT, with and without sensitivities
+    cached there."""
     from nhm_sym.identify.estimate import PRIOR_WIDEN
     from nhm_sym.identify.oracle import NlpDerivatives, Sensitivities, segment_sensitivities
 
@@ -386,11 +388,19 @@ def test_the_nlp_derivatives_are_casadis_own() -> None:
                                    ca.jacobian(g, w), ca.triu(J.T @ J)])  # fmt: skip
     X0 = (states[: n_seg * n : n] / model.x_scale).T
     w0 = np.concatenate([X0.T.ravel(), np.random.default_rng(0).normal(0.0, 0.3, nq)])
-    sens = Sensitivities(segment_sensitivities(seg), n_seg, U, Y, nx)
-    cb = NlpDerivatives(sens, weight, n, PRIOR_WIDEN).setup(nq)
+    sens = Sensitivities(segment_sensitivities(seg), n_seg, U, Y, nx, seg)
+    derivs = NlpDerivatives(sens, weight, n, PRIOR_WIDEN)
+    cb = derivs.setup(nq)
+    nlp = derivs.problem()
+    values = ca.Function("values", [nlp["x"]], [nlp["f"], nlp["g"]])
+    # the objective and constraints first: from the segment function alone (no sensitivities
+    # cached at w0 yet), then as IPOPT's derivatives give them (from the sensitivities)
+    f_alone, g_alone = values(w0)
     mine = [*cb["grad_f"](w0, []), *cb["jac_g"](w0, []),
             2.0 * cb["hess_lag"](w0, [], 0.5, np.zeros(nx * (n_seg - 1)))]  # fmt: skip
-    for name, a, b in zip(("f", "grad_f", "g", "jac_g", "hess"), mine, own(w0), strict=True):
+    ref = own(w0)
+    names = ("f", "grad_f", "g", "jac_g", "hess", "f alone", "g alone")
+    for name, a, b in zip(names, [*mine, f_alone, g_alone], [*ref, ref[0], ref[2]], strict=True):
         a, b = np.asarray(ca.densify(a)), np.asarray(ca.densify(b))  # mine: whole blocks
         assert np.max(np.abs(a - b)) <= DERIVATIVE_RTOL * np.max(np.abs(b)), name
 

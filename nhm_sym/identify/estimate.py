@@ -399,12 +399,12 @@ class _Fit:
     timings: dict[str, float]
 
 
-def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Yd: ca.DM,
-           weight: np.ndarray, start: tuple[np.ndarray, np.ndarray],
+def _solve(model: RigModel, derivs: NlpDerivatives, start: tuple[np.ndarray, np.ndarray],
            bounds: tuple[np.ndarray, np.ndarray], max_iterations: int,
            tolerance: float = FIT_TOL) -> _Fit:  # fmt: skip
     """IPOPT on the problem of the module docstring, the residuals of each channel weighed
-    by ``weight``, from ``start`` (scaled ``X``, ``q``); its derivatives from ``derivs``.
+    as ``derivs`` weighs them, from ``start`` (scaled ``X``, ``q``); the objective, the
+    constraints and their derivatives all from ``derivs``.
 
     IPOPT's push of the start off its bounds is kept below :data:`START_INSIDE`: a start the
     estimator chose inside them is then IPOPT's first iterate as it is, and the segments'
@@ -412,26 +412,22 @@ def _solve(model: RigModel, F: ca.Function, derivs: NlpDerivatives, Ud: ca.DM, Y
     read from :class:`~nhm_sym.identify.oracle.Sensitivities`' cache, not evaluated again."""
     nx, nq = len(model.states), len(model.unknown)
     n_seg = derivs.n
-    Xs = ca.MX.sym("X", nx, n_seg)
-    q = ca.MX.sym("q", nq)
-    R, Xend = F(Xs, Ud, Yd, q)
-    R = R * ca.repmat(ca.DM(weight), 1, R.shape[1])
-    w = ca.vertcat(ca.vec(Xs), q)
-    r = ca.vertcat(ca.vec(R), q / PRIOR_WIDEN)
-    g = ca.vec(Xend[:, :-1] - Xs[:, 1:])
     # a trial step into a negative pressure evaluates to NaN: IPOPT backtracks from it, and
     # CasADi's warning about it would be noise to the user
     # the objective at the optimum is about half the number of residuals (each at its noise):
     # the relative change that a step of SETTLED_SE standard errors makes there
-    settled = SETTLED_SE**2 / max(float(R.numel()), 1.0)
+    settled = SETTLED_SE**2 / max(float(derivs.residuals), 1.0)
     ipopt = {"print_level": 0, "sb": "yes", "max_iter": max_iterations, "tol": tolerance,
              "acceptable_tol": max(1e-5, tolerance), "acceptable_iter": 1,
              "acceptable_obj_change_tol": settled,
              "acceptable_constr_viol_tol": SETTLED_CONSTRAINT, "mu_strategy": "adaptive",
              "bound_push": START_PUSH, "bound_frac": START_PUSH}  # fmt: skip
+    # the objective and constraints are callbacks without derivatives of their own: CasADi's
+    # Lagrangian gradient (only for multipliers the estimator does not read) is not built
     opts: dict[str, Any] = {"print_time": False, "show_eval_warnings": False, "ipopt": ipopt,
+                            "calc_lam_p": False, "no_nlp_grad": True,
                             **derivs.setup(nq)}  # fmt: skip
-    nlp: dict[str, Any] = {"x": w, "f": 0.5 * ca.sumsqr(r), "g": g}
+    nlp = derivs.problem()
     solver = ca.nlpsol("rig_identify", "ipopt", nlp, opts)
     lower_q = np.where(np.isfinite(model.theta_lower),
                        (model.theta_lower - model.theta0) / model.theta_scale, -np.inf)  # fmt: skip
@@ -507,16 +503,16 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     n_sub = min(n_seg, max(2, math.ceil(RELAXED_FRACTION * n_seg)))
     m = n_sub * samples
     U_sub, Y_sub = ca.DM(U[:m].T), ca.DM(Y[:m].T)
-    sens_sub = Sensitivities(sens_fn, n_sub, U_sub, Y_sub, nx)
+    sens_sub = Sensitivities(sens_fn, n_sub, U_sub, Y_sub, nx, seg)
     X_sub = finite_starts(sens_sub.mapped, X0[:, :n_sub], U_sub, Y_sub, nq, lo_in, hi_in,
                           t[:m:samples], log.source, keeper(sens_sub, q0),
                           segment=sens_fn)  # fmt: skip
     timings = {"setup": time.process_time() - cpu_started}
     cpu = time.process_time()
     weight = relaxed_weight(model)
-    first = _solve(model, seg.map(n_sub), NlpDerivatives(sens_sub, weight, samples, PRIOR_WIDEN),
-                   U_sub, Y_sub, weight, (X_sub, q0), (lo_x, hi_x),
-                   min(max_iterations, RELAXED_ITERATIONS), RELAXED_TOL)  # fmt: skip
+    first = _solve(model, NlpDerivatives(sens_sub, weight, samples, PRIOR_WIDEN),
+                   (X_sub, q0), (lo_x, hi_x), min(max_iterations, RELAXED_ITERATIONS),
+                   RELAXED_TOL)  # fmt: skip
     timings["relaxed_solve"] = time.process_time() - cpu
     cpu = time.process_time()
     # its last iterate starts the fit unless IPOPT failed there (a NaN, a restoration that
@@ -529,14 +525,14 @@ def estimate(model: RigModel, log: Log, samples: int = SEGMENT_SAMPLES,
     if usable:
         X_start[:, :n_sub] = np.clip(first.X, lo_x[:, None], hi_x[:, None])
         X_start = carried_starts(seg, model, X_start, U, Y, lo_in, hi_in, q_start, n_sub)
-    sens = Sensitivities(sens_fn, n_seg, Ud, Yd, nx)
+    sens = Sensitivities(sens_fn, n_seg, Ud, Yd, nx, seg)
     X_start = finite_starts(sens.mapped, X_start, Ud, Yd, nq, lo_in, hi_in, t[::samples],
                             log.source, keeper(sens, q_start), q_start, sens_fn)  # fmt: skip
     start = (X_start, q_start)
     timings["fit_start"] = time.process_time() - cpu
     ones = np.ones(len(model.measured))
-    fit = _solve(model, F, NlpDerivatives(sens, ones, samples, PRIOR_WIDEN), Ud, Yd, ones,
-                 start, (lo_x, hi_x), max_iterations)  # fmt: skip
+    fit = _solve(model, NlpDerivatives(sens, ones, samples, PRIOR_WIDEN), start, (lo_x, hi_x),
+                 max_iterations)  # fmt: skip
     timings.update(fit.timings)
     if fit.status not in CONVERGED:
         raise IdentifyError(f"{log.source}: IPOPT did not converge ({fit.status}) after "

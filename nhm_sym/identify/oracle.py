@@ -43,13 +43,36 @@ class Sensitivities:
     ``R``: (segments, channels x samples) scaled residuals, column-major per segment as
     ``vec`` orders them; ``Xend``: (segments, states); ``JR``: (segments, rows, states +
     unknowns); ``JX``: (segments, states, states + unknowns).
+
+    ``segment``, if given, is the segment function itself (``(x0, U, Y, q) -> (R, x_end)``):
+    :meth:`values_at` then evaluates only it at a point the cache does not hold (IPOPT's
+    objective and constraints at a trial point, which it may reject), cached by that point
+    too, so the objective and the constraints share one evaluation.
     """
 
-    def __init__(self, sens: ca.Function, n_seg: int, U: ca.DM, Y: ca.DM, nx: int) -> None:
+    def __init__(self, sens: ca.Function, n_seg: int, U: ca.DM, Y: ca.DM, nx: int,
+                 segment: ca.Function | None = None) -> None:  # fmt: skip
         self.mapped = sens.map(n_seg)
+        self.values = None if segment is None else segment.map(n_seg)
         self.n_seg, self.nx, self.U, self.Y = n_seg, nx, U, Y
         self.key: bytes = b""
         self.value: tuple[np.ndarray, ...] = ()
+        self.values_key: bytes = b""
+        self.values_value: tuple[np.ndarray, ...] = ()
+
+    def values_at(self, w: np.ndarray) -> tuple[np.ndarray, ...]:
+        """``(X, q, R, Xend)`` at the iterate ``w``, laid out as :meth:`at`'s: from the
+        sensitivities if they are cached there, else from the segment function alone."""
+        w = np.asarray(w, dtype=float).ravel()
+        key = w.tobytes()
+        if key == self.key or self.values is None:
+            return self.at(w)[:4]
+        if key != self.values_key:
+            X, q = self._split(w)
+            R, Xend = (np.asarray(v) for v in self.values(X, self.U, self.Y, q))
+            self.values_key = key
+            self.values_value = (X, q, self._rows(R), Xend.T)
+        return self.values_value
 
     def at(self, w: np.ndarray) -> tuple[np.ndarray, ...]:
         """``(X, q, R, Xend, JR, JX)`` at the iterate ``w = [vec(X), q]``."""
@@ -66,11 +89,18 @@ class Sensitivities:
         X, q = self._split(w)
         R, Xend, JR, JX = (np.asarray(v) for v in outs)
         nx, n, nz = self.nx, self.n_seg, self.nx + q.size
-        rows = R.shape[0] * R.shape[1] // n
-        R = R.reshape(R.shape[0], n, -1).transpose(1, 2, 0).reshape(n, rows)
-        JR = JR.reshape(rows, n, nz).transpose(1, 0, 2)
+        R = self._rows(R)
+        JR = JR.reshape(R.shape[1], n, nz).transpose(1, 0, 2)
         JX = JX.reshape(nx, n, nz).transpose(1, 0, 2)
         self.key, self.value = w.tobytes(), (X, q, R, Xend.T, JR, JX)
+
+    def _rows(self, R: np.ndarray) -> np.ndarray:
+        """The mapped residuals (channels, segments x samples) as (segments, rows), each
+        segment's in ``vec`` order."""
+        n = self.n_seg
+        rows = R.shape[0] * R.shape[1] // n
+        out: np.ndarray = R.reshape(R.shape[0], n, -1).transpose(1, 2, 0).reshape(n, rows)
+        return out
 
     def _split(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         nx, n = self.nx, self.n_seg
@@ -81,7 +111,9 @@ class NlpDerivatives:
     """Objective, gradient, constraints' Jacobian and Gauss-Newton Hessian of the problem
     ``min 1/2 sum (weight R)^2 + 1/2 |q / prior_widen|^2, X_end,j = X_j+1``, as CasADi
     callbacks IPOPT calls (``grad_f``, ``jac_g``, ``hess_lag``), all from one
-    :class:`Sensitivities` evaluation per iterate. ``weight``: per channel."""
+    :class:`Sensitivities` evaluation per iterate. ``weight``: per channel. The objective and
+    the constraints themselves (:meth:`problem`) are callbacks on
+    :meth:`Sensitivities.values_at` too: one evaluation of the segments for both."""
 
     def __init__(self, sens: Sensitivities, weight: np.ndarray, samples: int,
                  prior_widen: float) -> None:  # fmt: skip
@@ -90,6 +122,8 @@ class NlpDerivatives:
         self.prior = 1.0 / prior_widen**2
         nx, n = sens.nx, sens.n_seg
         self.nx, self.n = nx, n
+        self.residuals = n * self.row_weight.size
+        """The problem's residuals (channels x samples x segments), the prior's not counted."""
         self._callbacks: list[Any] = []
         self.nw = 0
 
@@ -134,8 +168,28 @@ class NlpDerivatives:
                          [ca.Sparsity.dense(nw, 1), ca.Sparsity.dense(0, 1),
                           ca.Sparsity.dense(1, 1), ca.Sparsity.dense(ng, 1)],
                          [self.hess_sp], self._hess)  # fmt: skip
-        self._callbacks = [grad, jac, hess]
+        f = _Callback("rig_f", self, ["x"], ["f"], [ca.Sparsity.dense(nw, 1)],
+                      [ca.Sparsity.dense(1, 1)], self._f)  # fmt: skip
+        g = _Callback("rig_g", self, ["x"], ["g"], [ca.Sparsity.dense(nw, 1)],
+                      [ca.Sparsity.dense(ng, 1)], self._g)  # fmt: skip
+        self._callbacks = [grad, jac, hess, f, g]
         return {"grad_f": grad, "jac_g": jac, "hess_lag": hess}
+
+    def problem(self) -> dict[str, ca.MX]:
+        """``nlpsol``'s problem (``x``, ``f``, ``g``) on the objective and constraints'
+        callbacks; after :meth:`setup`."""
+        w = ca.MX.sym("w", self.nw)
+        f, g = self._callbacks[3:]
+        return {"x": w, "f": f(w), "g": g(w)}
+
+    def _f(self, args: list[np.ndarray]) -> list[Any]:
+        _, q, R, _ = self.sens.values_at(args[0])
+        R = R * self.row_weight
+        return [ca.DM(0.5 * float(np.sum(R**2)) + 0.5 * self.prior * float(q @ q))]
+
+    def _g(self, args: list[np.ndarray]) -> list[Any]:
+        X, _, _, Xend = self.sens.values_at(args[0])
+        return [ca.DM((Xend[:-1] - X[:, 1:].T).ravel())]
 
     def _weighted(self, w: np.ndarray) -> tuple[np.ndarray, ...]:
         X, q, R, Xend, JR, JX = self.sens.at(w)
