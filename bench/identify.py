@@ -37,7 +37,7 @@ ROOT = Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:  # run as a script
     sys.path.insert(0, str(ROOT))
 
-from nhm_sym.identify.estimate import IdentifyError  # noqa: E402
+from nhm_sym.errors import IdentifyError  # noqa: E402
 from nhm_sym.identify.experiment import design_experiment, step_sequence  # noqa: E402
 from nhm_sym.identify.model import rig_model  # noqa: E402
 from nhm_sym.identify.run import identify  # noqa: E402

@@ -33,3 +33,7 @@ class GenerationError(NhmError):
 
 class SimulationError(NhmError):
     """A simulation stopped early: an end stop, cavitation or a non-finite value."""
+
+
+class IdentifyError(NhmError):
+    """Identification could not give an estimate (no convergence, a degenerate log)."""

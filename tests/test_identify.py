@@ -21,18 +21,12 @@ import numpy as np
 import pytest
 
 from nhm_sym.cli import main
-from nhm_sym.identify.estimate import (
-    CARRIED_ROLES,
-    SEGMENT_SAMPLES,
-    IdentifyError,
-    carried_starts,
-    finite_starts,
-    initial_states,
-    segment_functions,
-)
+from nhm_sym.errors import IdentifyError
+from nhm_sym.identify.estimate import SEGMENT_SAMPLES, segment_functions
 from nhm_sym.identify.log import LogError, read_log
 from nhm_sym.identify.model import rig_model
 from nhm_sym.identify.run import identify_log, log_channels
+from nhm_sym.identify.starts import CARRIED_ROLES, carried_starts, finite_starts, initial_states
 from nhm_sym.identify.synthetic import rig_log, simulate_log
 from nhm_sym.rig import dump_rig, load_rig
 from nhm_sym.signals import StepSequence
@@ -271,7 +265,7 @@ def test_column_map_reads_a_users_own_names(run: dict, tmp_path: Path) -> None:
 def test_no_convergence_is_an_error_not_an_estimate() -> None:
     """One IPOPT iteration a solve cannot converge: an error naming the log, no estimate (a
     short log of its own: the outcome does not depend on the log, only the cost does)."""
-    from nhm_sym.identify.estimate import IdentifyError, estimate
+    from nhm_sym.identify.estimate import estimate
 
     rig, truth = truth_rigs()
     log = rig_log(truth, REFERENCE, 0.5, seed=3, interval="cvodes")

@@ -29,16 +29,10 @@ import numpy as np
 from ..errors import ParameterError, SimulationError
 from ..rig import Rig, quantities
 from ..signals import StepSequence
-from .estimate import (
-    CORRELATION_LIMIT,
-    IDENTIFIED_FRACTION,
-    SEGMENT_SAMPLES,
-    information,
-    parameter_covariance,
-    segment_functions,
-)
+from .estimate import SEGMENT_SAMPLES, segment_functions
 from .log import Log
 from .model import rig_model
+from .statistics import CORRELATION_LIMIT, IDENTIFIED_FRACTION, information, parameter_covariance
 from .synthetic import simulate_log
 
 __all__ = [

@@ -18,9 +18,10 @@ from typing import Any
 import numpy as np
 
 from ..rig import Rig, Uncertainty, dump_rig
-from .estimate import CORRELATION_LIMIT, Estimate, estimate
+from .estimate import estimate
 from .log import Log, check_log, read_log
 from .model import RigModel, rig_model
+from .statistics import CORRELATION_LIMIT, Estimate
 
 __all__ = [
     "CONFIDENCE_Z",
