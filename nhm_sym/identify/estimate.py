@@ -78,10 +78,12 @@ MAX_ITERATIONS = 100
 """IPOPT iterations of the fit before it gives up with an error (it takes a few tens at
 most)."""
 
-RELAXED_FRACTION = 0.25
+RELAXED_FRACTION = 0.125
 """The relaxed first solve fits this fraction of the log's segments (its first stretch):
 the unknowns it hands on only need to be in the fit's basin, and a stretch of the designed
-experiment holds enough of it for that at this fraction of the cost per iteration."""
+experiment holds enough of it for that at this fraction of the cost per iteration (from an
+eighth of the example rigs' designed logs the fit took as many iterations as from a
+quarter, and converged to the same estimates)."""
 
 RELAXED_ITERATIONS = 6
 """IPOPT iterations of the relaxed first solve at most: it only has to bring the fit into
