@@ -7,8 +7,10 @@ segment's start and the unknowns. CasADi's own derivative functions would comput
 Jacobians once for the constraints and again for the Hessian; here one mapped CasADi
 function computes them once per iterate (:class:`Sensitivities`, cached by the iterate),
 and the three derivatives are assembled from them in NumPy (:class:`NlpDerivatives`). The
-residual weights are an argument, so the relaxed first solve and the fit share the one
-function, and the statistics afterwards read the same sensitivities at the optimum.
+objective and the constraints at a trial point (which IPOPT asks for separately, and may
+reject) share one evaluation of the segments alone. The residual weights are an argument,
+so the relaxed first solve and the fit share the one function, and the statistics
+afterwards read the same sensitivities at the optimum.
 """
 
 from __future__ import annotations

@@ -90,9 +90,13 @@ class Estimate:
     seconds: float = 0.0
     samples: int = 0
     timings: dict[str, float] = field(default_factory=dict)
-    """CPU seconds by stage: ``setup`` (the NLP built, the starts), IPOPT's ``nlp_*``
-    evaluations (``nlp_jac_g``, ``nlp_hess_l``, ...) and its own ``ipopt`` (the rest of its
-    ``t_proc_total``: the linear algebra), and ``statistics`` (information matrix, summary)."""
+    """CPU seconds by stage: ``setup`` (the sensitivities' function built, the relaxed
+    solve's starts), ``relaxed_solve`` (the whole relaxed first solve), ``fit_start`` (the
+    fit's starts carried on and checked: the fit's first iterate), the fit's IPOPT ``nlp_*``
+    evaluations (``nlp_jac_g``, ``nlp_hess_l``, ...; ``nlp_f`` and ``nlp_g`` share one
+    evaluation of the segments, counted in whichever IPOPT asks for first) and its own
+    ``ipopt`` (the rest of its ``t_proc_total``: the linear algebra), and ``statistics``
+    (information matrix, summary)."""
 
     def table(self) -> list[dict[str, object]]:
         """One row per unknown: key, unit, estimate, standard error, identified, why."""
