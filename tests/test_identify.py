@@ -21,18 +21,12 @@ import numpy as np
 import pytest
 
 from nhm_sym.cli import main
-from nhm_sym.identify.estimate import (
-    CARRIED_ROLES,
-    SEGMENT_SAMPLES,
-    IdentifyError,
-    carried_starts,
-    finite_starts,
-    initial_states,
-    segment_functions,
-)
+from nhm_sym.errors import IdentifyError
+from nhm_sym.identify.estimate import SEGMENT_SAMPLES, segment_functions
 from nhm_sym.identify.log import LogError, read_log
 from nhm_sym.identify.model import rig_model
 from nhm_sym.identify.run import identify_log, log_channels
+from nhm_sym.identify.starts import CARRIED_ROLES, carried_starts, finite_starts, initial_states
 from nhm_sym.identify.synthetic import rig_log, simulate_log
 from nhm_sym.rig import dump_rig, load_rig
 from nhm_sym.signals import StepSequence
@@ -271,7 +265,7 @@ def test_column_map_reads_a_users_own_names(run: dict, tmp_path: Path) -> None:
 def test_no_convergence_is_an_error_not_an_estimate() -> None:
     """One IPOPT iteration a solve cannot converge: an error naming the log, no estimate (a
     short log of its own: the outcome does not depend on the log, only the cost does)."""
-    from nhm_sym.identify.estimate import IdentifyError, estimate
+    from nhm_sym.identify.estimate import estimate
 
     rig, truth = truth_rigs()
     log = rig_log(truth, REFERENCE, 0.5, seed=3, interval="cvodes")
@@ -365,7 +359,9 @@ sums in another order (double precision's rounding), far from any missing or mis
 def test_the_nlp_derivatives_are_casadis_own() -> None:
     """IPOPT's gradient, constraints' Jacobian and Gauss-Newton Hessian, assembled from one
     sensitivity evaluation (nhm_sym/identify/oracle.py), equal CasADi's symbolic derivatives
-    of the same problem at an iterate off the optimum, channel weights unequal."""
+    of the same problem at an iterate off the optimum, channel weights unequal; so do the
+    objective and the constraints the callbacks give IPOPT, with and without sensitivities
+    cached there."""
     from nhm_sym.identify.estimate import PRIOR_WIDEN
     from nhm_sym.identify.oracle import NlpDerivatives, Sensitivities, segment_sensitivities
 
@@ -386,11 +382,19 @@ def test_the_nlp_derivatives_are_casadis_own() -> None:
                                    ca.jacobian(g, w), ca.triu(J.T @ J)])  # fmt: skip
     X0 = (states[: n_seg * n : n] / model.x_scale).T
     w0 = np.concatenate([X0.T.ravel(), np.random.default_rng(0).normal(0.0, 0.3, nq)])
-    sens = Sensitivities(segment_sensitivities(seg), n_seg, U, Y, nx)
-    cb = NlpDerivatives(sens, weight, n, PRIOR_WIDEN).setup(nq)
+    sens = Sensitivities(segment_sensitivities(seg), n_seg, U, Y, nx, seg)
+    derivs = NlpDerivatives(sens, weight, n, PRIOR_WIDEN)
+    cb = derivs.setup(nq)
+    nlp = derivs.problem()
+    values = ca.Function("values", [nlp["x"]], [nlp["f"], nlp["g"]])
+    # the objective and constraints first: from the segment function alone (no sensitivities
+    # cached at w0 yet), then as IPOPT's derivatives give them (from the sensitivities)
+    f_alone, g_alone = values(w0)
     mine = [*cb["grad_f"](w0, []), *cb["jac_g"](w0, []),
             2.0 * cb["hess_lag"](w0, [], 0.5, np.zeros(nx * (n_seg - 1)))]  # fmt: skip
-    for name, a, b in zip(("f", "grad_f", "g", "jac_g", "hess"), mine, own(w0), strict=True):
+    ref = own(w0)
+    names = ("f", "grad_f", "g", "jac_g", "hess", "f alone", "g alone")
+    for name, a, b in zip(names, [*mine, f_alone, g_alone], [*ref, ref[0], ref[2]], strict=True):
         a, b = np.asarray(ca.densify(a)), np.asarray(ca.densify(b))  # mine: whole blocks
         assert np.max(np.abs(a - b)) <= DERIVATIVE_RTOL * np.max(np.abs(b)), name
 
