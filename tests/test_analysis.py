@@ -204,7 +204,55 @@ def test_gain_margin_is_where_the_closed_loop_goes_unstable() -> None:
         return float(np.max(np.abs(np.linalg.eigvals(A + (g - 1) * B[:, [0]] @ K[[0], :]))))
 
     assert 1.0 < gm < 10.0
-    assert rho(0.97 * gm) <= 1 + la.UNIT_CIRCLE_TOL < rho(1.03 * gm)
+    assert rho(0.97 * gm) <= 1 + la.matrix_radius_tolerance(A) < rho(1.03 * gm)
+
+
+def _similar(seed: int, top: float) -> np.ndarray:
+    """A seeded 40-state matrix with the known eigenvalue ``top`` and 39 inside |z| < 0.9,
+    ``S diag S^-1`` with a non-orthogonal ``S`` (the modes' condition numbers above 1, as a
+    loop's are): its computed eigenvalues carry the rounding of forming and reducing it."""
+    rng = np.random.default_rng(seed)
+    n = 40
+    s = np.eye(n) + 0.3 * rng.normal(size=(n, n))
+    return s @ np.diag(np.r_[top, rng.uniform(-0.9, 0.9, n - 1)]) @ np.linalg.inv(s)
+
+
+def test_a_pole_on_the_circle_is_rounding_and_one_just_outside_is_unstable() -> None:
+    """A mode exactly on the unit circle (a LuGre bristle at rest) computes a few ulps either
+    side of 1; a strict ``radius < 1`` called it unstable (the range's 2 kHz points). The
+    tolerance (``n eps ||A||`` for an exact matrix) takes it, and a mode just inside
+    (1 - 1e-9), and still reports a mode that grows by 1e-9 a sample unstable."""
+    above = 0
+    for seed in range(20):
+        on = float(np.max(np.abs(np.linalg.eigvals(_similar(seed, 1.0)))))
+        above += on > 1.0
+        assert on <= 1.0 + la.matrix_radius_tolerance(_similar(seed, 1.0))
+        inside = _similar(seed, 1.0 - 1e-9)
+        assert float(np.max(np.abs(np.linalg.eigvals(inside)))) <= (
+            1.0 + la.matrix_radius_tolerance(inside)
+        )
+        outside = _similar(seed, 1.0 + 1e-9)
+        assert float(np.max(np.abs(np.linalg.eigvals(outside)))) > (
+            1.0 + la.matrix_radius_tolerance(outside)
+        )
+    assert above >= 1  # the strict check's failure, reproduced
+    with pytest.raises(DomainError, match="square"):
+        la.matrix_radius_tolerance(np.zeros((2, 3)))
+    with pytest.raises(DomainError, match="accuracy"):
+        la.matrix_radius_tolerance(np.eye(2), -1.0)
+
+
+def test_a_loop_is_stable_up_to_the_rounding_of_its_own_matrix() -> None:
+    """``Linear.stable`` on a real loop: its ``A`` scaled to put its outermost pole on the
+    circle is stable, scaled to put it 1e-9 outside is not (scaling ``A`` scales every
+    pole)."""
+    lin = la.linearise(*(lambda lp: (lp, la.hold_point(lp)))(build("ours_reduced", Sampling(1e4))))
+    rho = la.spectral_radius(lin)
+    assert lin.stable
+    assert 0.0 < la.radius_tolerance(lin) < 1e-10
+    assert abs(rho - 1.0) <= la.radius_tolerance(lin)  # its bristle at rest, on the circle
+    assert dataclasses.replace(lin, A=lin.A / rho).stable
+    assert not dataclasses.replace(lin, A=lin.A * (1.0 + 1e-9) / rho).stable
 
 
 def test_poles_continuous_equivalent() -> None:

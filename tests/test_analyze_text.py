@@ -9,7 +9,7 @@ import re
 import numpy as np
 import pytest
 
-from nhm_sym.analysis.linear import UNIT_CIRCLE_TOL, margins
+from nhm_sym.analysis.linear import margins, radius_tolerance
 from nhm_sym.reporting.analysis import ON_CIRCLE, analyze_hold, analyze_report, resolve_sampling
 
 DESIGN, RATE = "ours", 2000.0
@@ -73,7 +73,11 @@ def test_a_pole_on_the_unit_circle_is_marked_and_explained(lin) -> None:  # type
         assert abs(printed - (abs(z) - 1.0)) <= EIG_ROUNDING
     unmarked = [line for line in lines if "|z| - 1" not in line]
     assert all(not line.startswith("  1.000000") for line in unmarked)
-    assert f"counts |z| <= 1 + {UNIT_CIRCLE_TOL:g} as not unstable" in text
+    tol = radius_tolerance(lin)
+    assert (
+        f"counts |z| <= 1 + {tol:.1e} (the Jacobian's and the eigenvalues' rounding) as "
+        "not unstable"
+    ) in " ".join(text.split())
 
 
 def test_gain_margin_is_given_as_a_factor_and_in_db(lin) -> None:  # type: ignore[no-untyped-def]

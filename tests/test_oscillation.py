@@ -6,12 +6,19 @@ import math
 
 import numpy as np
 import pytest
+import scipy.signal
 
 from nhm_sym.errors import DomainError, ParameterError, ShapeError
 from nhm_sym.experiments.oscillation import (
+    LINE_CONTRAST,
+    MIN_PERIODS,
+    PEAK_FRACTION,
+    SUSTAIN_RATIO,
+    WINDOW,
     dominant_frequency,
     last_window,
     limit_cycle,
+    line_contrast,
     pressure_ripple,
     spool_jitter,
     time_in_saturation,
@@ -32,6 +39,17 @@ DETREND_TOL = 1e-5
 in 1 / (2 pi f window) in the slope, second order in the standard deviation)."""
 SIGMAS = 5.0
 """Statistical tests: this many standard errors (seeded)."""
+NOISY_FREQ_TOL = 0.5
+"""Hz: half a bin of the one-second window: noise inside a line's band moves its
+interpolated peak by a fraction of a bin."""
+NOISE_CONTRAST_MARGIN = 0.5
+"""The largest line contrast of the seeded noise bands below is held to this fraction of
+:data:`LINE_CONTRAST`: the threshold sits clear of the noise, not at its last draw."""
+SLOW_LOOPS = (10.0, 17.5, 25.0)
+"""rad/s: the slow corners' loop gains ``L`` (the gain rule's 4.5-25 1/s at the range's slow
+valves and rates, where the noise-made cycles were flagged), the noise filters' poles."""
+NOISE_SEEDS = range(60)
+"""Seeds of each noise band: enough that the one-second rule alone flags dozens of them."""
 
 
 def _sine(f: float, a: float) -> np.ndarray:
@@ -113,6 +131,72 @@ def test_limit_cycle_rejects_what_is_not_one() -> None:
     assert limit_cycle(T, rng.normal(0, 20e-6, T.size), 5e-6).peak_fraction < 0.1
 
 
+def _band(seed: int, omega: float, damping: float | None, difference: bool) -> np.ndarray:
+    """Seeded white noise through a slow second-order filter at 1 kHz, 3 um RMS over the
+    last second: ``omega^2 / (s^2 + 2 damping omega s + omega^2)``, or with ``damping``
+    None the rig rule's closed loop from sensor noise to output, ``(L s + g) / (s^2 + L s
+    + g)``, ``g = L^2 / 4``; ``difference``: less itself half a second earlier over sqrt(2),
+    as a 2 Hz sine's error is read (a comb with teeth at 1, 3, 5 ... Hz)."""
+    if damping is None:
+        num, den = [omega, omega**2 / 4], [1.0, omega, omega**2 / 4]
+    else:
+        num, den = [omega**2], [1.0, 2 * damping * omega, omega**2]
+    b, a = scipy.signal.bilinear(num, den, FS)
+    x = scipy.signal.lfilter(b, a, np.random.default_rng(seed).normal(0.0, 1.0, 4000))[1000:]
+    if difference:
+        lag = round(FS / 2)
+        x = np.r_[np.zeros(lag), (x[lag:] - x[:-lag]) / math.sqrt(2)]
+    return np.asarray(3e-6 * x / np.std(x[-1000:]))
+
+
+def test_noise_a_slow_loop_filters_is_no_limit_cycle() -> None:
+    """A slow loop's response to its sensors' noise, a band of a few hertz, passes in one
+    second for a spectral line; the line test over the longer window tells it from one."""
+    line_like = 0
+    worst = 0.0
+    for omega in SLOW_LOOPS:
+        for damping in (0.5, 0.7, 1.0, None):
+            for difference in (False, True):
+                for seed in NOISE_SEEDS:
+                    lc = limit_cycle(T, _band(seed, omega, damping, difference), 1e-6)
+                    assert not lc.present, (omega, damping, difference, seed, lc)
+                    assert lc.frequency is not None
+                    if (lc.amplitude > 1e-6 and lc.peak_fraction >= PEAK_FRACTION
+                            and lc.frequency * WINDOW >= MIN_PERIODS
+                            and lc.sustain >= SUSTAIN_RATIO):  # fmt: skip
+                        line_like += 1  # the one-second rule alone called it a cycle
+                        worst = max(worst, lc.contrast)
+    assert line_like >= 100  # the test has teeth: the line test is what rejects them
+    assert worst < NOISE_CONTRAST_MARGIN * LINE_CONTRAST
+
+
+@pytest.mark.parametrize(("f", "amplitude"), [(37.0, 20e-6), (4.0, 20e-6), (101.5, 5e-6)])
+def test_a_sine_in_noise_is_still_a_limit_cycle(f: float, amplitude: float) -> None:
+    """A sustained sine on top of a slow loop's noise band (3 um RMS): above the band
+    (37, 101.5 Hz) and inside it (4 Hz, the band's own frequencies)."""
+    for seed in range(10):
+        noise = _band(seed, 20.0, None, False)
+        lc = limit_cycle(T, amplitude * np.sin(2 * math.pi * f * T + 0.3) + noise, 1e-6)
+        assert lc.present and lc.frequency == pytest.approx(f, abs=NOISY_FREQ_TOL), (seed, lc)
+        assert lc.contrast >= LINE_CONTRAST
+
+
+def test_line_contrast_of_a_tone_and_of_white_noise() -> None:
+    """A tone's lobe against its sidelobes (the Hann window's, 31 dB down at the ring's
+    near edge and falling): a hundred times the threshold and more; white noise against
+    itself: about 1 at a bin drawn at random (the lobe's five bins against five of the
+    same spectrum), averaged over seeds and bins."""
+    assert line_contrast(T, _sine(47.3, 1e-6), 47.3) > 100 * LINE_CONTRAST
+    rng = np.random.default_rng(7)
+    draws = [line_contrast(T, rng.normal(0.0, 1e-6, T.size), f) for f in (50.0, 150.0, 300.0)
+             for _ in range(100)]  # fmt: skip
+    # the ring's mean over 16 bins against the lobe's 5: the ratio's mean is near 1, its
+    # spread a few tenths; SIGMAS standard errors of 300 draws of a spread of 1
+    assert abs(float(np.mean(draws)) - 1.0) < SIGMAS / math.sqrt(len(draws))
+    with pytest.raises(ParameterError, match="line frequency"):
+        line_contrast(T, T, 0.0)
+
+
 def test_time_in_saturation() -> None:
     limit = 1e-3
     u = np.zeros(T.size)
@@ -137,5 +221,7 @@ def test_bad_input_is_named() -> None:
         limit_cycle(T, T, threshold=0.0)
     with pytest.raises(ParameterError, match="window"):
         last_window(T, T, window=-1.0)
+    with pytest.raises(ParameterError, match="line window"):
+        limit_cycle(T, T, threshold=1.0, line_window=math.nan)
     with pytest.raises(ParameterError, match="limit"):
         time_in_saturation(T, T, limit=math.inf)

@@ -131,5 +131,15 @@ def test_the_rule_keeps_the_margins_at_the_ends_of_the_range(
 ) -> None:
     """The slowest point, and where docs/valve_range.md found the least margins."""
     m = vr.corner_margins(design, valve, damping, rate, delay)
-    assert m.radius < 1.0
+    assert m.radius <= 1.0 + m.radius_tol
     assert m.gain_margin >= vr.GAIN_MARGIN and m.phase_margin >= vr.PHASE_MARGIN
+
+
+@pytest.mark.parametrize("design", ["ours_rig_reduced", "ours_rig"])
+def test_a_bristle_on_the_circle_does_not_fail_the_margins(design: str) -> None:
+    """At 2 kHz the loops' outermost pole is the LuGre bristle at rest, on the unit circle,
+    which the eigenvalue solver puts a few ulps either side of 1 (docs/valve_range.md): the
+    point meets its margins within the radius' rounding tolerance."""
+    m = vr.corner_margins(design, 60.0, 0.5, 2000.0, 3)
+    assert abs(m.radius - 1.0) <= m.radius_tol
+    assert m.met

@@ -25,13 +25,13 @@ from ..manifest import designs, function_info, param_vector, plants
 from ..params import Parameters
 from ..sim.arguments import vector
 from ..sim.result import SimulationResult
-from .loopmap import SampledLoop
+from .loopmap import INTEGRATOR_TOL, SampledLoop
 
 __all__ = [
     "FIXED_POINT_TOL",
     "MARGIN_F_LOW",
     "MARGIN_POINTS",
-    "UNIT_CIRCLE_TOL",
+    "RADIUS_ROUNDING",
     "broken_loop",
     "check_point",
     "loop_margins",
@@ -47,14 +47,24 @@ __all__ = [
     "loop_transfer",
     "margins",
     "poles",
+    "matrix_radius_tolerance",
+    "radius_tolerance",
     "run_point",
     "settle",
 ]
 
-UNIT_CIRCLE_TOL = 1e-7
-"""A pole with ``|z| <= 1 + UNIT_CIRCLE_TOL`` counts as not unstable: the loops have
-structurally marginal modes (a LuGre bristle at rest, a position the hold does not pin),
-which the eigenvalue solver places at ``1`` within rounding of the map's Jacobian."""
+RADIUS_ROUNDING = 1.0
+"""Multiple of ``(n eps + d) ||A||_2`` (``n`` states, the scaled ``A``, ``d`` the relative
+accuracy of its entries) by which a computed pole's modulus may exceed 1 and still count as
+not unstable (:func:`radius_tolerance`). The loops have structurally marginal modes (a
+LuGre bristle at rest, a position the hold does not pin), exactly on the unit circle, which
+the computation places at 1 within its errors, on either side. The computed poles are the
+exact ones of ``A + E``: ``E`` holds the Jacobian's own error (CVODES' sensitivities at
+:data:`~.loopmap.INTEGRATOR_TOL` on the scaled states, ``d``) and the QR algorithm's
+backward error (a modest multiple of ``eps ||A||_2`` growing with ``n``; ``n`` is the usual
+bound), and moves a pole of condition number ``c`` by at most ``c ||E||_2``. A mode on the
+circle of modest ``c`` lands within the tolerance, while a pole that grows by ``1e-9`` a
+sample lies beyond it unless ``||A||_2`` is in the hundreds."""
 
 FIXED_POINT_TOL = 1e-6
 """Largest scaled one-sample drift at which a point counts as a fixed point of the loop
@@ -105,7 +115,8 @@ class Linear:
 
     @property
     def stable(self) -> bool:
-        return spectral_radius(self) <= 1.0 + UNIT_CIRCLE_TOL
+        """No pole outside the unit circle by more than rounding (:func:`radius_tolerance`)."""
+        return spectral_radius(self) <= 1.0 + radius_tolerance(self)
 
 
 @dataclass(frozen=True)
@@ -310,7 +321,30 @@ def _scaled(lin: Linear) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 
 def spectral_radius(lin: Linear) -> float:
+    """The largest pole modulus, computed on the scaled ``A`` (as computed: a pole on the
+    unit circle may come out a few hundred ulps either side of 1, :func:`radius_tolerance`)."""
     return float(np.max(np.abs(np.linalg.eigvals(_scaled(lin)[0]))))
+
+
+def matrix_radius_tolerance(a: np.ndarray, accuracy: float = 0.0) -> float:
+    """:data:`RADIUS_ROUNDING` ``* (n eps + accuracy) ||a||_2`` of a square matrix ``a`` whose
+    entries carry a relative error ``accuracy`` (>= 0; 0: exact, only the eigenvalue
+    solver's rounding): how far above 1 the computed modulus of a pole on the unit circle
+    may come."""
+    m = np.asarray(a, dtype=float)
+    if m.ndim != 2 or m.shape[0] != m.shape[1] or m.shape[0] == 0:
+        raise DomainError(f"radius tolerance: need a square matrix, got shape {m.shape}")
+    if not (math.isfinite(accuracy) and accuracy >= 0):
+        raise DomainError(f"radius tolerance: accuracy = {accuracy!r} must be >= 0")
+    size = m.shape[0] * np.finfo(float).eps + accuracy
+    return float(RADIUS_ROUNDING * size * np.linalg.norm(m, 2))
+
+
+def radius_tolerance(lin: Linear) -> float:
+    """:func:`matrix_radius_tolerance` of the scaled ``A`` whose poles :func:`spectral_radius`
+    reads, its entries CVODES' sensitivities (:data:`~.loopmap.INTEGRATOR_TOL`): a loop is
+    stable if its radius is at most ``1`` plus this."""
+    return matrix_radius_tolerance(_scaled(lin)[0], INTEGRATOR_TOL)
 
 
 def poles(lin: Linear) -> list[Pole]:

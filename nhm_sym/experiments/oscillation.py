@@ -8,6 +8,17 @@ are read the same way. Everything but the saturation time looks at the **last wi
 Spectra are Hann-windowed periodograms of the linearly detrended window; the dominant
 frequency is the highest bin above DC, refined by a parabola through the logarithm of
 the peak bin and its neighbours (a fraction of a bin, ``1 / window`` Hz).
+
+A limit cycle is told from a loop's filtered response to noise by the line's sharpness
+(:func:`limit_cycle`): a self-sustained oscillation is a deterministic line, whose power a
+periodogram concentrates into its main lobe however long the record, so that against the
+continuum around it the line's contrast grows with the record's length; noise through the
+loop is a band whose periodogram, bin by bin, is a random draw about a smooth spectrum, so
+that the continuum next to the band's highest bin holds about as much power as the bin's
+own lobe, whatever the record's length. A slow loop's noise band of a few hertz passes in a
+one-second window for a line (its five-bin lobe holds most of the power); the line test
+reads the longer :data:`LINE_WINDOW`, where the band spreads over its width and a line does
+not.
 """
 
 from __future__ import annotations
@@ -24,8 +35,12 @@ __all__ = [
     "LimitCycle",
     "Ripple",
     "dominant_frequency",
+    "LINE_CONTRAST",
+    "LINE_RING",
+    "LINE_WINDOW",
     "last_window",
     "limit_cycle",
+    "line_contrast",
     "pressure_ripple",
     "spool_jitter",
     "time_in_saturation",
@@ -47,6 +62,26 @@ SUSTAIN_RATIO = 0.5
 fraction of the first half's (a decaying transient loses more)."""
 MIN_PERIODS = 3
 """A limit cycle completes at least this many periods in the window (slower is drift)."""
+LINE_WINDOW = 2.0
+"""s: the record the line test reads (the end of the run, the whole run if shorter, never
+less than the window the other tests read). Twice the window: a line's lobe is half as wide
+in hertz, a noise band's continuum the same, and a 3 s run keeps its first second for the
+step's or the sine's start."""
+LINE_RING = (3, 10)
+"""Bins, on either side of a line's peak bin, of the continuum it is compared with: from
+just outside the Hann main lobe (+-2 bins, :data:`PEAK_BINS`; a tone's first sidelobe is
+31 dB down) to 10 bins, 5 Hz at :data:`LINE_WINDOW`, local enough that a spectrum falling
+with frequency (a loop's noise band) is compared with its own level there."""
+LINE_CONTRAST = 30.0
+"""A limit cycle's line holds at least this many times the power that the continuum around
+it (the mean over :data:`LINE_RING`) puts into as many bins as the line's lobe. Noise has a
+contrast about 1 at a bin drawn at random and a few at its highest; seeded noise through
+second-order filters of a slow loop's bandwidth (10-25 rad/s, damping 0.5-1, also less
+itself half a second earlier, as a sine's error is read) stays below half of it
+(tests/test_oscillation.py), and the rig table's weakest genuine cycle (a friction cycle
+with harmonics and the rig's noise on it) has about three times it. What it cannot tell: a
+cycle inside the noise's own band whose power is less than this many times the noise's
+there."""
 STILL_REL = 1e-12
 """A window whose detrended residual is within this fraction of its largest value is still:
 what is left is the rounding of the line fit (thousands of ulp-sized terms), not motion."""
@@ -160,13 +195,39 @@ def pressure_ripple(t: np.ndarray, p: np.ndarray, window: float = WINDOW) -> Rip
     return Ripple(float(np.ptp(ps)), float(np.std(ps)))
 
 
+def line_contrast(
+    t: np.ndarray, x: np.ndarray, frequency: float, line_window: float = LINE_WINDOW
+) -> float:
+    """The sharpness of the line at ``frequency`` (Hz) over the last ``line_window``: the
+    power within ``+-PEAK_BINS`` of its peak bin (the highest of the three bins nearest
+    ``frequency``) over ``2 PEAK_BINS + 1`` times the mean power of the bins
+    :data:`LINE_RING` away on either side (those above DC and below Nyquist). ``inf`` where
+    that continuum is empty or holds no power (a pure tone's sidelobes rounded to zero)."""
+    if not (math.isfinite(frequency) and frequency > 0):
+        raise ParameterError(f"line frequency = {frequency!r} Hz must be > 0")
+    _, xs, dt = last_window(t, x, line_window)
+    freqs, power = _periodogram(xs, dt)
+    centre = round(frequency / float(freqs[1]))
+    lo, hi = max(1, centre - 1), min(power.size - 1, centre + 1)
+    if lo > hi:
+        return math.inf
+    k = lo + int(np.argmax(power[lo : hi + 1]))
+    lobe = float(np.sum(power[max(1, k - PEAK_BINS) : k + PEAK_BINS + 1]))
+    near, far = LINE_RING
+    ring = [j for j in (*range(k - far, k - near + 1), *range(k + near, k + far + 1))
+            if 1 <= j < power.size]  # fmt: skip
+    continuum = float(np.mean(power[ring])) * (2 * PEAK_BINS + 1) if ring else 0.0
+    return lobe / continuum if continuum > 0 else math.inf
+
+
 @dataclass(frozen=True)
 class LimitCycle:
     """The verdict of :func:`limit_cycle` and what it rests on.
 
     ``amplitude`` is the detrended window's standard deviation (signal units),
     ``peak_fraction`` the fundamental's share of its power, ``sustain`` the second half's
-    standard deviation over the first half's, ``frequency`` the dominant line in Hz.
+    standard deviation over the first half's, ``frequency`` the dominant line in Hz,
+    ``contrast`` its :func:`line_contrast` over the line window (NaN where there is no line).
     """
 
     present: bool
@@ -174,10 +235,15 @@ class LimitCycle:
     amplitude: float
     peak_fraction: float
     sustain: float
+    contrast: float = math.nan
 
 
 def limit_cycle(
-    t: np.ndarray, x: np.ndarray, threshold: float, window: float = WINDOW
+    t: np.ndarray,
+    x: np.ndarray,
+    threshold: float,
+    window: float = WINDOW,
+    line_window: float = LINE_WINDOW,
 ) -> LimitCycle:
     """Whether the last window holds a sustained periodic oscillation above ``threshold``.
 
@@ -185,10 +251,15 @@ def limit_cycle(
     (2) a spectral line: the ``+-PEAK_BINS`` around the highest bin hold at least
     ``PEAK_FRACTION`` of the power; (3) at least ``MIN_PERIODS`` periods in the window;
     (4) sustained: the second half's standard deviation is at least ``SUSTAIN_RATIO`` of
-    the first half's. Noise fails (2), a decaying transient (4), a drift (3).
+    the first half's; (5) a line, not a band: over the last ``line_window`` (at least
+    ``window``) its :func:`line_contrast` is at least :data:`LINE_CONTRAST`. White noise
+    fails (2), a decaying transient (4), a drift (3), noise a loop filters into a narrow
+    band (a slow loop's response to its sensors' noise) (5).
     """
     if not (math.isfinite(threshold) and threshold > 0):
         raise ParameterError(f"limit-cycle threshold = {threshold!r} must be > 0")
+    if not (math.isfinite(line_window) and line_window > 0):
+        raise ParameterError(f"limit-cycle line window = {line_window!r} s must be > 0")
     ts, xs, dt = last_window(t, x, window)
     freqs, power = _periodogram(xs, dt)
     resid = _detrend(xs)
@@ -208,7 +279,9 @@ def limit_cycle(
         and f * span >= MIN_PERIODS
         and sustain >= SUSTAIN_RATIO
     )
-    return LimitCycle(bool(present), f, amplitude, fraction, sustain)
+    contrast = line_contrast(t, x, f, max(line_window, window)) if f > 0 else math.nan
+    present = present and contrast >= LINE_CONTRAST
+    return LimitCycle(bool(present), f, amplitude, fraction, sustain, contrast)
 
 
 def time_in_saturation(t: np.ndarray, u: np.ndarray, limit: float) -> float:

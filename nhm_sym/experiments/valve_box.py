@@ -1,7 +1,7 @@
 """The valve range as a box (issue 26): the linear check off nominal and points inside it.
 
-The range's corners (:mod:`nhm_sym.experiments.valve_range`) are its ends; the issue asks the box between them
-too: a slow valve, a low rate and delay combined with a plant off nominal. A
+The range's corners (:mod:`nhm_sym.experiments.valve_range`) are its ends; the issue asks
+the box between them too: a slow valve, a low rate and delay combined with a plant off nominal. A
 :class:`BoxPoint` is the sampling (valve Hz and damping, rate Hz, delay samples) and a
 :class:`~.valve_range.PlantCase` (friction, leakage, bulk modulus, moving masses off
 nominal, the controller nominal). :func:`box_margins` reads every loop's gain and phase
@@ -32,12 +32,12 @@ import numpy as np
 
 from .. import sim
 from ..analysis.linear import (
-    UNIT_CIRCLE_TOL,
     Linear,
     Point,
     hold_point,
     linearise,
     margins,
+    radius_tolerance,
     residual,
     spectral_radius,
 )
@@ -128,7 +128,8 @@ class BoxPoint:
 @dataclass(frozen=True)
 class BoxMargins:
     """The sampled loop at rest at one box point: spectral radius, the least gain margin and
-    phase margin (deg) over the loops, the rule's loop gain (1/s), the estimates there."""
+    phase margin (deg) over the loops, the rule's loop gain (1/s), the estimates there, and
+    how far above 1 rounding may carry the radius of a pole on the unit circle."""
 
     design: str
     point: BoxPoint
@@ -137,13 +138,15 @@ class BoxMargins:
     phase_margin: float
     loop_gain: float
     estimates: tuple[float, ...]
+    radius_tol: float
 
     @property
     def met(self) -> bool:
         """Stable with both margins (a structurally marginal mode, a bristle at rest, sits on
-        the unit circle within the analysis' :data:`~nhm_sym.analysis.linear.UNIT_CIRCLE_TOL`)."""
+        the unit circle within rounding, ``radius_tol``:
+        :func:`~nhm_sym.analysis.linear.radius_tolerance`)."""
         return (
-            self.radius <= 1.0 + UNIT_CIRCLE_TOL
+            self.radius <= 1.0 + self.radius_tol
             and self.gain_margin >= GAIN_MARGIN
             and self.phase_margin >= PHASE_MARGIN
         )
@@ -238,6 +241,7 @@ def box_margins(design: str, point: BoxPoint, params: Parameters | None = None) 
         min(m.phase for m in ms),
         float(gains[gain_key]),
         estimates,
+        radius_tolerance(lin),
     )
 
 

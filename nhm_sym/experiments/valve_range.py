@@ -25,7 +25,8 @@ each signal and itself one period earlier, over the last second, divided by ``sq
 (the difference of two independent draws of a noise has twice its variance). The spool's
 jitter is that difference's RMS sample step and standard deviation; a limit cycle is one
 in the error's difference (a cycle locked to the reference's period is its forced response,
-which the RMS error target measures).
+which the RMS error target measures), the difference taken over the last
+:data:`~.oscillation.LINE_WINDOW` for the cycle's line test.
 
 The linear targets (gain margin >= :data:`GAIN_MARGIN`, phase margin >= :data:`PHASE_MARGIN`)
 are read by :func:`corner_margins` off the sampled loop linearised at the hold
@@ -44,7 +45,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import sim
-from ..analysis.linear import hold_point, linearise, margins, spectral_radius
+from ..analysis.linear import hold_point, linearise, margins, radius_tolerance, spectral_radius
 from ..analysis.loopmap import Sampling, build
 from ..errors import ParameterError
 from ..params import Parameters
@@ -289,26 +290,27 @@ def _sine_oscillation(
         raise ParameterError(f"valve range: a sine of {frequency:g} Hz is not a whole number of "
                              f"samples at {rate:g} Hz")  # fmt: skip
     window = round(oscillation.WINDOW * rate)
-    if n < window + lag + 1:
+    line = max(window, round(oscillation.LINE_WINDOW * rate))  # the limit cycle's line test
+    if n < line + lag + 1:
         raise ParameterError(f"valve range: the run holds {n} samples; its sine needs "
-                             f"{window + lag + 1}")  # fmt: skip
+                             f"{line + lag + 1}")  # fmt: skip
     t = result.t[:n]
     states = result.names["states"]
     spools: list[str] = [s for s in ("xv1", "xv2") if s in states]
     spools = spools or list(result.names["inputs"])
 
-    def repeat(x: np.ndarray) -> np.ndarray:
-        # the last window + one sample of x less x one period earlier, per sqrt(2)
+    def repeat(x: np.ndarray, span: int = window) -> np.ndarray:
+        # the last span + one sample of x less x one period earlier, per sqrt(2)
         x = x[:n]
-        return np.asarray((x[n - window - 1 :] - x[n - window - 1 - lag : n - lag]) / math.sqrt(2))
+        return np.asarray((x[n - span - 1 :] - x[n - span - 1 - lag : n - lag]) / math.sqrt(2))
 
     worst_step, worst_std = 0.0, 0.0
     for s in spools:
         d = repeat(result[s])
         worst_step = max(worst_step, float(np.sqrt(np.mean(np.diff(d) ** 2))))
         worst_std = max(worst_std, float(np.std(d[1:])))
-    err = repeat(result[output] - result["r_d0"])[1:]
-    cycle = oscillation.limit_cycle(t[n - window :], err, LIMIT_CYCLE_THRESHOLD)
+    err = repeat(result[output] - result["r_d0"], line)[1:]
+    cycle = oscillation.limit_cycle(t[n - line :], err, LIMIT_CYCLE_THRESHOLD)
     return worst_step, worst_std, cycle.present
 
 
@@ -422,7 +424,9 @@ def markdown(rows: Sequence[CornerMetrics]) -> str:
 @dataclass(frozen=True)
 class LinearCorner:
     """The sampled loop at the hold of one point of the range: spectral radius, the least
-    gain margin and phase margin (deg) over the loops, the rule's loop gain there (1/s)."""
+    gain margin and phase margin (deg) over the loops, the rule's loop gain there (1/s),
+    and how far above 1 rounding may carry the radius of a pole on the unit circle
+    (:func:`~nhm_sym.analysis.linear.radius_tolerance`)."""
 
     design: str
     valve: float
@@ -433,11 +437,12 @@ class LinearCorner:
     gain_margin: float
     phase_margin: float
     loop_gain: float
+    radius_tol: float
 
     @property
     def met(self) -> bool:
-        """Stable with both margins."""
-        return (self.radius < 1.0 and self.gain_margin >= GAIN_MARGIN
+        """Stable (no pole outside the circle by more than rounding) with both margins."""
+        return (self.radius <= 1.0 + self.radius_tol and self.gain_margin >= GAIN_MARGIN
                 and self.phase_margin >= PHASE_MARGIN)  # fmt: skip
 
 
@@ -454,4 +459,4 @@ def corner_margins(design: str, valve: float, damping: float, rate: float, delay
     gain_key = next(k for k, v in info.gain_rule.items() if v == "L")
     return LinearCorner(design, valve, damping, rate, delay, spectral_radius(lin),
                         min(m.gain for m in ms), min(m.phase for m in ms),
-                        float(gains[gain_key]))  # fmt: skip
+                        float(gains[gain_key]), radius_tolerance(lin))  # fmt: skip

@@ -1,8 +1,9 @@
 """The valve range in bulk (issue 26): its runs in parallel, on disk, and their worst cases.
 
-``nhm-sym range`` runs the designs at the range's corners (:mod:`nhm_sym.experiments.valve_range`) with several
-noise seeds each, and at seeded points inside the box (:mod:`.valve_box`), and with
-``--margins`` reads the linear margins at the box's vertices and inside it. This module runs
+``nhm-sym range`` runs the designs at the range's corners
+(:mod:`nhm_sym.experiments.valve_range`) with several noise seeds each, and at seeded points
+inside the box (:mod:`.valve_box`), and with ``--margins`` reads the linear margins at the
+box's vertices and inside it. This module runs
 them (:func:`run_corners`, :func:`run_margins`: one process a worker, or in this process),
 writes and reads their tables (one CSV row per run, one per linearised point, floats as
 ``repr``: read back exactly) and reduces them:
@@ -208,13 +209,15 @@ MARGIN_COLUMNS: tuple[str, ...] = (
     "delay",
     *_PLANT_FIELDS,
     "radius",
+    "radius_tol",
     "gain_margin",
     "phase_margin",
     "loop_gain",
     "estimates",
     "met",
 )
-"""The margins' CSV: the point, spectral radius, least gain margin (1), least phase margin
+"""The margins' CSV: the point, spectral radius and its rounding tolerance (a pole on the
+unit circle computes within it of 1), least gain margin (1), least phase margin
 (deg), the rule's loop gain (1/s), the estimates at rest (``;``-separated, SI), the verdict."""
 
 
@@ -350,6 +353,7 @@ def write_margins_csv(rows: Iterable[BoxMargins], path: Path) -> Path:
                     p.delay,
                     *(_number(getattr(p.plant, f)) for f in _PLANT_FIELDS),
                     _number(m.radius),
+                    _number(m.radius_tol),
                     _number(m.gain_margin),
                     _number(m.phase_margin),
                     _number(m.loop_gain),
@@ -385,6 +389,7 @@ def read_margins_csv(path: Path) -> list[BoxMargins]:
                     float(r["phase_margin"]),
                     float(r["loop_gain"]),
                     est,
+                    float(r["radius_tol"]),
                 )
             )
     return out

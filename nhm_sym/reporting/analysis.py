@@ -10,13 +10,13 @@ from collections.abc import Mapping
 from ..analysis.limits import Limit, delay_limit, rate_limit, valve_limit
 from ..analysis.linear import (
     FIXED_POINT_TOL,
-    UNIT_CIRCLE_TOL,
     Linear,
     Pole,
     hold_point,
     linearise,
     margins,
     poles,
+    radius_tolerance,
     residual,
 )
 from ..analysis.loopmap import Sampling, build, sampling_of
@@ -47,9 +47,9 @@ DEFAULT_RATE = 1000.0
 
 MAX_ANALYSIS_RATE = 1e6
 """Hz: the fastest sampling analysed. A pole of the loop's slowest modes (a few hertz)
-moves ``|z|`` by ``2 pi f T`` a sample: far above this rate it comes within
-:data:`~nhm_sym.analysis.linear.UNIT_CIRCLE_TOL` of the circle and the verdict cannot tell
-a decaying mode from a marginal one."""
+moves ``|z|`` by ``2 pi f T`` a sample: far above this rate it comes within the rounding
+of the circle (:func:`~nhm_sym.analysis.linear.radius_tolerance`) and the verdict cannot
+tell a decaying mode from a marginal one."""
 
 MAX_ANALYSIS_DELAY = 100
 """Samples: the longest delay analysed. The one-step map carries every delayed sample's
@@ -151,7 +151,8 @@ def _pole_lines(lin: Linear, count: int) -> list[str]:
             "  a pole at |z| = 1.000000 is on the unit circle to the digits shown: a mode "
             "that neither grows nor decays visibly (a LuGre bristle at rest, a position the "
             "hold does not pin); the verdict counts |z| <= 1 + "
-            f"{UNIT_CIRCLE_TOL:g} as not unstable"
+            f"{radius_tolerance(lin):.1e} (the Jacobian's and the eigenvalues' rounding) as not "
+            "unstable"
         )
     return lines
 
