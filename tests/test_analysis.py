@@ -415,3 +415,30 @@ def test_run_point_of_a_valve_run_reads_its_spools() -> None:
     for n in ("xv1", "dxv1"):
         assert point.s[loop.names.index(n)] == pytest.approx(run[n][j], rel=1e-12, abs=0.0)
     assert run["dxv1"][j] != 0.0
+
+
+def test_newton_rest_holds_what_it_is_told_and_lands_on_a_fixed_point() -> None:
+    """The one Newton both rests use: off the nominal plant the hold drifts (the estimates
+    take up the leakage); with the rates held at zero, Newton lands where the map's own
+    residual is below the tolerance, the held states exactly where they were; no step
+    allowed leaves the start as it is."""
+    from nhm_sym.experiments.valve_range import PlantCase
+
+    actual = PlantCase(0.2, 0.5, 0.2, -0.1).actual()  # friction, leakage, beta, mass off
+    loop = build("ours_rig_reduced", Sampling(1000.0, 1, 80.0, 0.7, velocity_sensors=False),
+                 actual=actual)  # fmt: skip
+    start = la.hold_point(loop, actual=actual)
+    rates = [loop.names.index(n) for n in ("v1", "dxv1")]
+    s = start.s.copy()
+    s[rates] = 0.0
+    moved = la.Point(s + 1e-3 * loop.scale * (np.arange(len(s)) % 3 == 0), start.r, "moved")
+    moved.s[rates] = 0.0
+    before = float(np.max(np.abs(la.residual(loop, moved))))
+    rest = la.newton_rest(loop, moved, rates, tol=1e-10, max_steps=30, rcond=None, descent=False)
+    assert before > 1e-6 and rest.failure is None and rest.steps >= 1
+    assert float(np.max(np.abs(la.residual(loop, rest.point)))) == rest.drift <= 1e-10
+    assert all(rest.point.s[i] == 0.0 for i in rates)
+    idle = la.newton_rest(loop, moved, rates, max_steps=0)
+    assert idle.steps == 0 and np.array_equal(idle.point.s, moved.s) and idle.drift == before
+    with pytest.raises(DomainError, match="max_steps"):
+        la.newton_rest(loop, moved, max_steps=-1)

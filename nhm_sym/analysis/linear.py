@@ -12,7 +12,7 @@ transfer ``L_i`` with the other loops closed, as a discrete ``control.StateSpace
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import casadi as ca
@@ -42,10 +42,12 @@ __all__ = [
     "Margins",
     "Point",
     "Pole",
+    "Rest",
     "hold_point",
     "linearise",
     "loop_transfer",
     "margins",
+    "newton_rest",
     "poles",
     "matrix_radius_tolerance",
     "radius_tolerance",
@@ -182,45 +184,88 @@ def hold_point(
     return settle(loop, start)
 
 
+@dataclass(frozen=True)
+class Rest:
+    """What :func:`newton_rest` reached: the last accepted ``point``, its largest scaled
+    one-sample ``drift``, the Newton ``steps`` taken, and ``failure``: why it stopped before
+    the tolerance (the plant's sensitivities could not be integrated there, or, with
+    ``left_domain``, a step left the plant's domain), None if it did not stop for a
+    failure."""
+
+    point: Point
+    drift: float
+    steps: int
+    failure: str | None = None
+    left_domain: bool = False
+
+
+def newton_rest(
+    loop: SampledLoop,
+    start: Point,
+    fixed: Sequence[int] = (),
+    tol: float = SETTLE_TOL,
+    max_steps: int = SETTLE_STEPS,
+    rcond: float | None = SETTLE_RCOND,
+    descent: bool = True,
+) -> Rest:
+    """The fixed point of ``loop``'s one-step map next to ``start`` (same reference), by
+    Newton's method on the scaled one-step drift ``(step(s) - s) / scale``, the states
+    ``fixed`` (indices) held at ``start``'s values: each step the least-squares one on the
+    scaled states (``rcond``: singular values of the scaled ``A - I`` below this fraction of
+    the largest are not inverted, None: numpy's machine-precision cut; the loops have
+    structurally marginal modes, a bristle at rest, where ``A - I`` is singular). At most
+    ``max_steps`` steps, stopping at a drift ``<= tol``; with ``descent``, a step that does
+    not lower the drift is not taken and Newton stops there. Newton also stops, with the
+    reason in :attr:`Rest.failure`, where the plant's sensitivities cannot be integrated
+    (the friction's ``|v|`` at a rate within rounding of zero) or a step leaves the plant's
+    domain; the callers say what that means (:func:`settle`, the valve box's
+    ``fixed_point``)."""
+    if not (isinstance(max_steps, int) and max_steps >= 0):
+        raise DomainError(f"newton rest: max_steps = {max_steps!r} must be an integer >= 0")
+    s = np.array(start.s, dtype=float)
+    free = np.setdiff1d(np.arange(len(s)), np.asarray(fixed, dtype=int))
+    eye = np.eye(len(s))
+    drift = float(np.max(np.abs(residual(loop, start))))
+    steps = 0
+    while drift > tol and steps < max_steps:
+        current = Point(s, start.r, start.label)
+        try:
+            A = linearise(loop, current).A
+        except SimulationError as err:  # the sensitivities fail here
+            return Rest(current, drift, steps, str(err))
+        scaled = (A - eye) / loop.scale[:, None] * loop.scale[None, :]
+        f = residual(loop, current)
+        candidate = s.copy()
+        candidate[free] += np.linalg.lstsq(scaled[:, free], -f, rcond=rcond)[0] * loop.scale[free]
+        try:
+            new = float(np.max(np.abs(residual(loop, Point(candidate, start.r, start.label)))))
+        except (DomainError, SimulationError) as err:  # Newton left the plant's domain
+            return Rest(current, drift, steps, f"a Newton step left the plant's domain: {err}",
+                        left_domain=True)  # fmt: skip
+        if descent and not new < drift:
+            break
+        s, drift, steps = candidate, new, steps + 1
+    return Rest(Point(s, start.r, start.label), drift, steps)
+
+
 def settle(loop: SampledLoop, point: Point) -> Point:
-    """The loop's fixed point next to ``point`` (same reference), by Newton on the scaled
-    one-step drift ``(step(s) - s) / scale`` with least-squares steps (:data:`SETTLE_RCOND`):
-    at most :data:`SETTLE_STEPS` steps, stopping at :data:`SETTLE_TOL`. ``point`` itself if
-    it is one already, or if Newton does not reach :data:`FIXED_POINT_TOL` inside the
-    plant's domain (a loop with no equilibrium near it: the caller's residual says so).
-    Newton stops where the plant's sensitivities cannot be integrated (the friction's
-    ``|v|`` at a rate within rounding of zero), keeping the last point it reached.
+    """The loop's fixed point next to ``point`` (same reference): :func:`newton_rest` with
+    least-squares steps (:data:`SETTLE_RCOND`), descending, at most :data:`SETTLE_STEPS`
+    steps, stopping at :data:`SETTLE_TOL`. ``point`` itself if it is one already, if Newton
+    does not reach :data:`FIXED_POINT_TOL`, or if a step leaves the plant's domain (a loop
+    with no equilibrium near it: the caller's residual says so). Where the plant's
+    sensitivities cannot be integrated (the friction's ``|v|`` at a rate within rounding of
+    zero) Newton stops at the last point it reached.
 
     Why: a law with integral action holds the plant with its estimates where the model it
     inverts leaves a bias (the rig designs' regularised valve roots, the flow ``Qhat``
     takes up), so the hold with zero estimates drifts; its poles would be the map's local
     linearisation, not an equilibrium's.
     """
-    drift = float(np.max(np.abs(residual(loop, point))))
-    if drift <= SETTLE_TOL:
+    rest = newton_rest(loop, point)
+    if rest.steps == 0 or rest.left_domain or rest.drift > FIXED_POINT_TOL:
         return point
-    s = point.s.copy()
-    eye = np.eye(len(s))
-    for _ in range(SETTLE_STEPS):
-        current = Point(s, point.r, point.label)
-        try:
-            A = linearise(loop, current).A
-        except SimulationError:  # the sensitivities fail here (a rate within rounding of 0)
-            break
-        scaled = (A - eye) / loop.scale[:, None] * loop.scale[None, :]
-        f = residual(loop, current)
-        dz = np.linalg.lstsq(scaled, -f, rcond=SETTLE_RCOND)[0]
-        candidate = s + dz * loop.scale
-        try:
-            new = float(np.max(np.abs(residual(loop, Point(candidate, point.r, point.label)))))
-        except (DomainError, SimulationError):  # Newton left the plant's domain
-            return point
-        if not new < drift:
-            break
-        s, drift = candidate, new
-        if drift <= SETTLE_TOL:
-            break
-    return Point(s, point.r, point.label) if drift <= FIXED_POINT_TOL else point
+    return rest.point
 
 
 def run_point(loop: SampledLoop, run: SimulationResult, t: float) -> Point:

@@ -37,8 +37,8 @@ from ..analysis.linear import (
     hold_point,
     linearise,
     margins,
+    newton_rest,
     radius_tolerance,
-    residual,
     spectral_radius,
 )
 from ..analysis.loopmap import SampledLoop, Sampling, build
@@ -169,29 +169,26 @@ the first (the bristles' deflection moved by 1 % and held, the rest solved again
 def fixed_point(loop: SampledLoop, start: Point, held: Sequence[int] = ()) -> Point:
     """The rest of ``loop`` nearest ``start``: the fixed point of its one-step map with every
     rate (pistons, mass, spools) at zero and the states ``held`` at ``start``'s values, by
-    Newton's method on ``step(s) - s``, each step the least-squares one (the loops have
-    structurally marginal modes, a bristle at rest, where ``A - I`` is singular). The rates
+    the analysis' Newton (:func:`~nhm_sym.analysis.linear.newton_rest`: least-squares steps
+    at numpy's machine-precision cut, the loops have structurally marginal modes, a bristle
+    at rest, where ``A - I`` is singular; every step taken, descending or not). The rates
     stay exactly zero: at 1e-13 m/s the friction's ``|v|`` flips sign within a sample and the
-    plant's sensitivities fail to integrate. A SimulationError if the residual is not below
-    :data:`FIXED_POINT_TOL` after :data:`FIXED_POINT_ITERATIONS` steps."""
+    plant's sensitivities fail to integrate. A SimulationError if the residual is not at most
+    :data:`FIXED_POINT_TOL` after :data:`FIXED_POINT_ITERATIONS` steps, or Newton stopped
+    (the sensitivities failed, a step left the plant's domain)."""
     s = np.array(start.s, dtype=float)
     rates = _roles(loop, RATE_ROLES)
     s[rates] = 0.0
-    free = np.setdiff1d(np.arange(len(s)), np.r_[rates, np.asarray(held, dtype=int)])
-    worst = math.inf
-    for _ in range(FIXED_POINT_ITERATIONS):
-        point = Point(s, start.r, start.label)
-        f = residual(loop, point)
-        worst = float(np.max(np.abs(f)))
-        if worst < FIXED_POINT_TOL:
-            return Point(s, start.r, f"{start.label}, at rest")
-        jac = (linearise(loop, point).A - np.eye(len(s))) / loop.scale[:, None]
-        s = s.copy()
-        s[free] += np.linalg.lstsq(jac[:, free], -f, rcond=None)[0]
-    raise SimulationError(
-        f"{loop.design} at {start.label}: no rest within {FIXED_POINT_ITERATIONS} Newton "
-        f"steps (residual {worst:.3g})"
-    )
+    fixed = [int(i) for i in np.r_[rates, np.asarray(held, dtype=int)]]
+    rest = newton_rest(loop, Point(s, start.r, start.label), fixed, tol=FIXED_POINT_TOL,
+                       max_steps=FIXED_POINT_ITERATIONS, rcond=None, descent=False)  # fmt: skip
+    if rest.failure is not None or rest.drift > FIXED_POINT_TOL:
+        why = f": {rest.failure}" if rest.failure else ""
+        raise SimulationError(
+            f"{loop.design} at {start.label}: no rest within {FIXED_POINT_ITERATIONS} Newton "
+            f"steps (residual {rest.drift:.3g}){why}"
+        )
+    return Point(rest.point.s, start.r, f"{start.label}, at rest")
 
 
 def _linearised_rest(loop: SampledLoop, start: Point) -> tuple[Point, Linear]:
