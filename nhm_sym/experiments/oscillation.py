@@ -78,10 +78,10 @@ it (the mean over :data:`LINE_RING`) puts into as many bins as the line's lobe. 
 contrast about 1 at a bin drawn at random and a few at its highest; seeded noise through
 second-order filters of a slow loop's bandwidth (10-25 rad/s, damping 0.5-1, also less
 itself half a second earlier, as a sine's error is read) stays below half of it
-(tests/test_oscillation.py), and the rig table's weakest genuine cycle (a friction cycle
-with harmonics and the rig's noise on it) has about three times it. What it cannot tell: a
-cycle inside the noise's own band whose power is less than this many times the noise's
-there."""
+(tests/test_oscillation.py), and the rig table's genuine cycles, the weakest a friction
+cycle with harmonics and the rig's noise on it, stay above it
+(tests/test_limit_cycle_truths.py). What it cannot tell: a cycle inside the noise's own band
+whose power is less than this many times the noise's there."""
 STILL_REL = 1e-12
 """A window whose detrended residual is within this fraction of its largest value is still:
 what is left is the rounding of the line fit (thousands of ulp-sized terms), not motion."""
