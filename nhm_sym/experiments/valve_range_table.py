@@ -209,13 +209,15 @@ MARGIN_COLUMNS: tuple[str, ...] = (
     "delay",
     *_PLANT_FIELDS,
     "radius",
+    "radius_tol",
     "gain_margin",
     "phase_margin",
     "loop_gain",
     "estimates",
     "met",
 )
-"""The margins' CSV: the point, spectral radius, least gain margin (1), least phase margin
+"""The margins' CSV: the point, spectral radius and its rounding tolerance (a pole on the
+unit circle computes within it of 1), least gain margin (1), least phase margin
 (deg), the rule's loop gain (1/s), the estimates at rest (``;``-separated, SI), the verdict."""
 
 
@@ -351,6 +353,7 @@ def write_margins_csv(rows: Iterable[BoxMargins], path: Path) -> Path:
                     p.delay,
                     *(_number(getattr(p.plant, f)) for f in _PLANT_FIELDS),
                     _number(m.radius),
+                    _number(m.radius_tol),
                     _number(m.gain_margin),
                     _number(m.phase_margin),
                     _number(m.loop_gain),
@@ -386,6 +389,7 @@ def read_margins_csv(path: Path) -> list[BoxMargins]:
                     float(r["phase_margin"]),
                     float(r["loop_gain"]),
                     est,
+                    float(r["radius_tol"]),
                 )
             )
     return out
