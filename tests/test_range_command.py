@@ -23,7 +23,7 @@ from nhm_sym.analysis.linear import linearise, margins, residual, run_point
 from nhm_sym.analysis.loopmap import Sampling, build
 from nhm_sym.experiments import valve_box as vb
 from nhm_sym.experiments import valve_range as vr
-from nhm_sym.experiments import valve_range_table as vt
+from nhm_sym.experiments import valve_range_runs as vr_runs
 from nhm_sym.params import Parameters
 from nhm_sym.reporting import commands
 from nhm_sym.reporting import valve_range as rv
@@ -156,8 +156,8 @@ def test_a_row_is_its_run_and_the_seed_is_the_noise_s(tiny: tuple[Path, str, int
 
 def test_the_csv_reads_back_as_written(tiny: tuple[Path, str, int], tmp_path: Path) -> None:
     out, _, _ = tiny
-    rows = vt.read_runs_csv(out / "range.csv")
-    again = vt.write_runs_csv(rows, tmp_path / "again.csv")
+    rows = vr_runs.read_runs_csv(out / "range.csv")
+    again = vr_runs.write_runs_csv(rows, tmp_path / "again.csv")
     assert again.read_text() == (out / "range.csv").read_text()
 
 
@@ -280,8 +280,8 @@ def test_off_nominal_margins_are_the_analysis_at_the_run_s_rest() -> None:
 def test_the_margins_csv_reads_back(tmp_path: Path) -> None:
     point = vb.BoxPoint(80.0, 0.7, 1000.0, 1, vr.PlantCase(0.2, -0.5, 0.2, -0.1))
     m = vb.box_margins("ours_rig_reduced", point)
-    path = vt.write_margins_csv([m], tmp_path / "m.csv")
-    assert vt.read_margins_csv(path) == [m]
+    path = vr_runs.write_margins_csv([m], tmp_path / "m.csv")
+    assert vr_runs.read_margins_csv(path) == [m]
     assert m.met and np.isfinite(m.gain_margin)
 
 
@@ -337,8 +337,8 @@ def test_workers_give_the_rows_one_process_gives() -> None:
     """The runs spread over two spawned processes come back in order, each the run one
     process makes (same seed, same figures)."""
     corner = vr.Corner(30.0, 250.0, 1, "sine 5 mm 2 Hz", "nominal", 0.5)
-    one = vt.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=1)
-    two = vt.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=2)
+    one = vr_runs.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=1)
+    two = vr_runs.run_corners(["ours_rig_reduced"], [corner], (0, 1), workers=2)
     assert [m.seed for m in two] == [0, 1]
     assert [repr(m) for m in two] == [repr(m) for m in one]  # repr: NaN equals NaN
 

@@ -21,6 +21,7 @@ import pytest
 
 from nhm_sym import cli
 from nhm_sym.experiments import valve_range as vr
+from nhm_sym.experiments import valve_range_runs as vr_runs
 from nhm_sym.experiments import valve_range_table as vt
 from nhm_sym.reporting import valve_range as rv
 
@@ -43,7 +44,7 @@ the band's edge that moves by a rounding moves it by a sample."""
 
 def test_the_pasted_blocks_are_the_committed_csvs() -> None:
     fresh = rv.blocks(FIGURES)
-    rows = vt.read_runs_csv(FIGURES / "range.csv")
+    rows = vr_runs.read_runs_csv(FIGURES / "range.csv")
     assert (FIGURES / "range.md").read_text() == rv.range_markdown(fresh, rows)
     for page, names in PAGES.items():
         text = page.read_text()
@@ -78,7 +79,7 @@ def _rows() -> list[dict[str, str]]:
 def _rerun_rows() -> list[dict[str, str]]:
     """The CSV's rows at :data:`RERUN_RATE` where a printed worst case sits (one seed
     each), named cases only (an interior point's rate is drawn)."""
-    runs = vt.read_runs_csv(FIGURES / "range.csv")
+    runs = vr_runs.read_runs_csv(FIGURES / "range.csv")
     points = vt.by_point(runs)
     picked: list[tuple[str, vr.Corner]] = []
     for design in dict.fromkeys(p.design for p in points):

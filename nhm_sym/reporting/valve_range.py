@@ -282,17 +282,18 @@ def range_report(
     """Run the corners (every seed) and the margins, write the files; the printed text,
     the misses (one line each) and the paths written. ``command``: the arguments that
     reproduce the run (recorded in ``range.md`` and ``range.json``)."""
+    from ..experiments import valve_range_runs as vr_runs
     from ..experiments import valve_range_table as vt
 
     started = time.perf_counter()
-    rows = vt.run_corners(designs, corners, seeds, workers)
+    rows = vr_runs.run_corners(designs, corners, seeds, workers)
     runs_s = time.perf_counter() - started
-    margins = vt.run_margins(designs, margin_points, workers) if margin_points else []
+    margins = vr_runs.run_margins(designs, margin_points, workers) if margin_points else []
     margins_s = time.perf_counter() - started - runs_s
     out_dir.mkdir(parents=True, exist_ok=True)
-    written = [vt.write_runs_csv(rows, out_dir / "range.csv")]
+    written = [vr_runs.write_runs_csv(rows, out_dir / "range.csv")]
     if margins:
-        written.append(vt.write_margins_csv(margins, out_dir / "range_margins.csv"))
+        written.append(vr_runs.write_margins_csv(margins, out_dir / "range_margins.csv"))
     line = " ".join([PROG, *command])
     parts = blocks_of(rows, margins, designs, line)
     md = range_markdown(parts, rows)
@@ -419,12 +420,12 @@ def range_markdown(parts: dict[str, str], rows: Sequence[Any]) -> str:
 
 def blocks(out_dir: Path) -> dict[str, str]:
     """The blocks of the ``range`` run whose files are in ``out_dir``, from its CSVs alone."""
-    from ..experiments import valve_range_table as vt
+    from ..experiments import valve_range_runs as vr_runs
 
     meta = json.loads((out_dir / "range.json").read_text())
-    rows = vt.read_runs_csv(out_dir / "range.csv")
+    rows = vr_runs.read_runs_csv(out_dir / "range.csv")
     path = out_dir / "range_margins.csv"
-    margins = vt.read_margins_csv(path) if meta["margin_points"] else []
+    margins = vr_runs.read_margins_csv(path) if meta["margin_points"] else []
     if meta["margin_points"] and len(margins) != meta["margin_points"]:
         raise UsageError(f"{path}: {len(margins)} points, range.json says {meta['margin_points']}")
     return blocks_of(rows, margins, meta["designs"], meta["command"])
