@@ -60,7 +60,7 @@ range: setup
 	$(PY) -m nhm_sym.cli range --out figures --margins
 
 range-docs: setup
-	$(PY) -c "from pathlib import Path; from nhm_sym.reporting.valve_range import paste_docs; \
+	$(PY) -c "from pathlib import Path; from nhm_sym.reporting.range_docs import paste_docs; \
 	paste_docs(Path('figures'), [Path('docs/valve_range.md'), Path('README.md')])"
 
 bench: setup

@@ -25,7 +25,7 @@ from nhm_sym.experiments import valve_box as vb
 from nhm_sym.experiments import valve_range as vr
 from nhm_sym.experiments import valve_range_runs as vr_runs
 from nhm_sym.params import Parameters
-from nhm_sym.reporting import commands
+from nhm_sym.reporting import commands, range_docs
 from nhm_sym.reporting import valve_range as rv
 from nhm_sym.signals import StepSignal
 
@@ -289,23 +289,23 @@ def test_the_docs_blocks_paste_from_the_files(tiny: tuple[Path, str, int], tmp_p
     """``make range-docs``: a page's marked block becomes the run's table (read back from
     its CSV), the rest of the page untouched; a page without a block is refused unwritten."""
     out, _, _ = tiny
-    fresh = rv.blocks(out)
+    fresh = range_docs.blocks(out)
     md = (out / "range.md").read_text()
     assert md.startswith(fresh["summary"]) and fresh["readme"] in md
     page = tmp_path / "page.md"
     before, after = "# A page\n\ntext before\n", "\ntext after\n"
-    page.write_text(f"{before}{rv.block_begin('summary')}\nold table\n"
-                    f"{rv.block_end('summary')}{after}")  # fmt: skip
-    rv.paste_docs(out, [page])
+    page.write_text(f"{before}{range_docs.block_begin('summary')}\nold table\n"
+                    f"{range_docs.block_end('summary')}{after}")  # fmt: skip
+    range_docs.paste_docs(out, [page])
     text = page.read_text()
-    assert rv.pasted(text, "summary", "page") == fresh["summary"]
+    assert range_docs.pasted(text, "summary", "page") == fresh["summary"]
     assert text.startswith(before) and text.endswith(after)
-    rv.paste_docs(out, [page])
+    range_docs.paste_docs(out, [page])
     assert page.read_text() == text  # pasting again changes nothing
     bare = tmp_path / "bare.md"
     bare.write_text("no block\n")
     with pytest.raises(commands.UsageError, match="no range block"):
-        rv.paste_docs(out, [page, bare])
+        range_docs.paste_docs(out, [page, bare])
     assert bare.read_text() == "no block\n"
 
 

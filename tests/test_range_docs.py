@@ -23,6 +23,7 @@ from nhm_sym import cli
 from nhm_sym.experiments import valve_range as vr
 from nhm_sym.experiments import valve_range_runs as vr_runs
 from nhm_sym.experiments import valve_range_table as vt
+from nhm_sym.reporting import range_docs
 from nhm_sym.reporting import valve_range as rv
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,13 +44,13 @@ the band's edge that moves by a rounding moves it by a sample."""
 
 
 def test_the_pasted_blocks_are_the_committed_csvs() -> None:
-    fresh = rv.blocks(FIGURES)
+    fresh = range_docs.blocks(FIGURES)
     rows = vr_runs.read_runs_csv(FIGURES / "range.csv")
-    assert (FIGURES / "range.md").read_text() == rv.range_markdown(fresh, rows)
+    assert (FIGURES / "range.md").read_text() == range_docs.range_markdown(fresh, rows)
     for page, names in PAGES.items():
         text = page.read_text()
         for name in names:
-            assert rv.pasted(text, name, str(page)) == fresh[name], (
+            assert range_docs.pasted(text, name, str(page)) == fresh[name], (
                 f"{page.name}: the range {name} block is not figures/'s: run make range-docs"
             )
 
