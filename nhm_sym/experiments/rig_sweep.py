@@ -30,9 +30,10 @@ from __future__ import annotations
 import csv
 import itertools
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -105,15 +106,47 @@ def _point(
     return RigGridPoint(design, friction, leakage, valve_bandwidth, control_rate, m, stop, met)
 
 
+def _check_points(points: int, axes: int) -> None:
+    """``points`` per axis of a grid of ``axes`` axes: an integer >= 2, and at most
+    :data:`~.campaign.MAX_RUNS` runs a design."""
+    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
+        raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
+    if points**axes > MAX_RUNS:
+        raise ParameterError(f"rig sweep: points = {points!r} makes {points**axes:.3g} "
+                             f"runs a design, more than {MAX_RUNS:.0e} "
+                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
+
+
+def _check_designs(designs: Sequence[str]) -> None:
+    for d in designs:
+        if d not in sim.designs():
+            raise ParameterError(f"rig sweep: unknown design {d!r}; known: {list(sim.designs())}")
+
+
+def _run_grid(pts: Sequence[Point], spec: CampaignSpec, workers: int | None,
+              scheduler: str | None) -> list[dict[str, Any]]:  # fmt: skip
+    """The grid's rows on the campaign engine, one point a task; a run that raised is an
+    error here (a stopped run is a row: ``completed`` false)."""
+    rows = run_points(pts, spec, workers=workers, scheduler=scheduler, chunk=1, progress=False)
+    bad = [r for r in rows if r["error"]]
+    if bad:
+        raise SimulationError(f"rig sweep: run {bad[0]['run']} failed: {bad[0]['error']}")
+    return rows
+
+
+def _metrics_of(row: Mapping[str, Any]) -> RigPointMetrics:
+    return RigPointMetrics(**{f.name: row[f.name] for f in fields(RigPointMetrics)})
+
+
+def _metric_cells(m: RigPointMetrics) -> list[object]:
+    """The metrics' CSV cells, floats as ``repr`` (read back exactly)."""
+    return [repr(v) if isinstance(v, float) else v for v in (getattr(m, n) for n in METRIC_NAMES)]
+
+
 def rig_grid(points: int = RIG_DEFAULT_POINTS) -> list[tuple[float, float, float, float]]:
     """``(friction, leakage, valve_bandwidth, control_rate)`` over the four intervals,
     ``points`` evenly spaced values each, ends included."""
-    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
-        raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
-    if points ** len(AXES) > MAX_RUNS:
-        raise ParameterError(f"rig sweep: points = {points!r} makes {points ** len(AXES):.3g} "
-                             f"runs a design, more than {MAX_RUNS:.0e} "
-                             "(experiments.campaign.MAX_RUNS)")  # fmt: skip
+    _check_points(points, len(AXES))
     fr = np.linspace(-FRICTION_SPAN, FRICTION_SPAN, points)
     lk = np.linspace(-LEAKAGE_SPAN, LEAKAGE_SPAN, points)
     fv = np.linspace(*VALVE_BANDWIDTHS, points)
@@ -134,24 +167,18 @@ def rig_sweep(
 
     A run that raises is an error here (a stopped run is a row: ``completed`` false).
     """
-    for d in designs:
-        if d not in sim.designs():
-            raise ParameterError(f"rig sweep: unknown design {d!r}; known: {list(sim.designs())}")
+    _check_designs(designs)
     if not isinstance(scenario, Scenario) or not scenario.sampled:
         raise ParameterError(
             f"rig sweep: needs a sampled Scenario (control_rate), got {scenario!r}"
         )
     todo = [(d, g) for d in designs for g in rig_grid(points)]
     pts = [Point(i, d, tuple(zip(AXES, g, strict=True))) for i, (d, g) in enumerate(todo)]
-    rows = run_points(pts, CampaignSpec("rig_grid", t_end, scenario), workers=workers,
-                      scheduler=scheduler, chunk=1, progress=False)  # fmt: skip
-    bad = [r for r in rows if r["error"]]
-    if bad:
-        raise SimulationError(f"rig sweep: run {bad[0]['run']} failed: {bad[0]['error']}")
+    rows = _run_grid(pts, CampaignSpec("rig_grid", t_end, scenario), workers, scheduler)
     ps = Parameters().ps
     out = []
     for r in rows:
-        m = RigPointMetrics(**{f.name: r[f.name] for f in fields(RigPointMetrics)})
+        m = _metrics_of(r)
         out.append(_point(r["design"], [float(r[a]) for a in AXES], m, str(r["stop_reason"]),
                           all(step_checks(m, ps).values())))  # fmt: skip
     return out
@@ -170,8 +197,7 @@ def write_rig_csv(results: Sequence[RigGridPoint], path: Path) -> Path:
         w.writerow(COLUMNS)
         for r in results:
             row: list[object] = [r.design, *(getattr(r, a) for a in AXES)]
-            row += [repr(v) if isinstance(v, float) else v
-                    for v in (getattr(r.metrics, n) for n in METRIC_NAMES)]  # fmt: skip
+            row += _metric_cells(r.metrics)
             w.writerow([*row, r.stop_reason, r.meets_targets])
     return path
 
@@ -291,12 +317,7 @@ def rig_file_points(
     the friction-by-leakage grid, ``points`` evenly spaced fractions of each interval
     (ends included), then each other uncertain physical parameter at the low and the high
     end of its interval."""
-    if isinstance(points, bool) or not isinstance(points, int) or points < 2:
-        raise ParameterError(f"rig sweep: points = {points!r} must be an integer >= 2")
-    if points ** len(RIG_FILE_GRID) > MAX_RUNS:
-        raise ParameterError(f"rig sweep: points = {points!r} makes "
-                             f"{points ** len(RIG_FILE_GRID):.3g} runs a design, more than "
-                             f"{MAX_RUNS:.0e} (experiments.campaign.MAX_RUNS)")  # fmt: skip
+    _check_points(points, len(RIG_FILE_GRID))
     intervals = {u.name: (u.low, u.high) for u in rig_distributions(rig) if u.kind == "uniform"}
     axes: list[list[dict[str, float]]] = []
     for _, names in RIG_FILE_GRID:
@@ -328,9 +349,7 @@ def rig_file_sweep(
     (runner ``rig_file_grid``); a run that raises is an error here."""
     if not isinstance(rig, Rig):
         raise ParameterError(f"rig sweep: rig must be a Rig (nhm_sym.load_rig), got {rig!r}")
-    for d in designs:
-        if d not in sim.designs():
-            raise ParameterError(f"rig sweep: unknown design {d!r}; known: {list(sim.designs())}")
+    _check_designs(designs)
     grid = rig_file_points(rig, points)
     todo = [(d, label, x) for d in designs for label, x in grid]
     pts = [Point(i, d, tuple(x.items())) for i, (d, _, x) in enumerate(todo)]
@@ -339,13 +358,10 @@ def rig_file_sweep(
         params, on, gains = sim.on_rig(rig, d, rig_file_scenario(spec), None, None)
         compile_sampled(sim.prepare(sim.designs()[d].plants[0], d, sim.PAPER_STEP, on,
                                     params=params, gains=gains))  # fmt: skip
-    rows = run_points(pts, spec, workers=workers, scheduler=scheduler, chunk=1, progress=False)
-    bad = [r for r in rows if r["error"]]
-    if bad:
-        raise SimulationError(f"rig sweep: run {bad[0]['run']} failed: {bad[0]['error']}")
+    rows = _run_grid(pts, spec, workers, scheduler)
     out = []
     for r, (d, label, x) in zip(rows, todo, strict=True):
-        m = RigPointMetrics(**{f.name: r[f.name] for f in fields(RigPointMetrics)})
+        m = _metrics_of(r)
         ps = x.get("ps", rig.params.ps)
         out.append(RigFilePoint(d, label, tuple(x.items()), m, str(r["stop_reason"]),
                                 all(step_checks(m, ps).values())))  # fmt: skip
@@ -363,8 +379,7 @@ def write_rig_file_csv(results: Sequence[RigFilePoint], path: Path) -> Path:
         for r in results:
             x = dict(r.inputs)
             row: list[object] = [r.design, r.label, *(repr(x[n]) if n in x else "" for n in names)]
-            row += [repr(v) if isinstance(v, float) else v
-                    for v in (getattr(r.metrics, n) for n in METRIC_NAMES)]  # fmt: skip
+            row += _metric_cells(r.metrics)
             w.writerow([*row, r.stop_reason, r.meets_targets])
     return path
 
