@@ -225,7 +225,8 @@ def newton_rest(
     s = np.array(start.s, dtype=float)
     free = np.setdiff1d(np.arange(len(s)), np.asarray(fixed, dtype=int))
     eye = np.eye(len(s))
-    drift = float(np.max(np.abs(residual(loop, start))))
+    f = residual(loop, start)  # the drift at s, carried from step to step
+    drift = float(np.max(np.abs(f)))
     steps = 0
     while drift > tol and steps < max_steps:
         current = Point(s, start.r, start.label)
@@ -234,17 +235,17 @@ def newton_rest(
         except SimulationError as err:  # the sensitivities fail here
             return Rest(current, drift, steps, str(err))
         scaled = (A - eye) / loop.scale[:, None] * loop.scale[None, :]
-        f = residual(loop, current)
         candidate = s.copy()
         candidate[free] += np.linalg.lstsq(scaled[:, free], -f, rcond=rcond)[0] * loop.scale[free]
         try:
-            new = float(np.max(np.abs(residual(loop, Point(candidate, start.r, start.label)))))
+            f_new = residual(loop, Point(candidate, start.r, start.label))
         except (DomainError, SimulationError) as err:  # Newton left the plant's domain
             return Rest(current, drift, steps, f"a Newton step left the plant's domain: {err}",
                         left_domain=True)  # fmt: skip
+        new = float(np.max(np.abs(f_new)))
         if descent and not new < drift:
             break
-        s, drift, steps = candidate, new, steps + 1
+        s, f, drift, steps = candidate, f_new, new, steps + 1
     return Rest(Point(s, start.r, start.label), drift, steps)
 
 
