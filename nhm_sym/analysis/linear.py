@@ -53,6 +53,7 @@ __all__ = [
     "radius_tolerance",
     "run_point",
     "settle",
+    "within_unit_circle",
 ]
 
 RADIUS_ROUNDING = 1.0
@@ -118,7 +119,7 @@ class Linear:
     @property
     def stable(self) -> bool:
         """No pole outside the unit circle by more than rounding (:func:`radius_tolerance`)."""
-        return spectral_radius(self) <= 1.0 + radius_tolerance(self)
+        return within_unit_circle(spectral_radius(self), radius_tolerance(self))
 
 
 @dataclass(frozen=True)
@@ -384,6 +385,12 @@ def matrix_radius_tolerance(a: np.ndarray, accuracy: float = 0.0) -> float:
         raise DomainError(f"radius tolerance: accuracy = {accuracy!r} must be >= 0")
     size = m.shape[0] * np.finfo(float).eps + accuracy
     return float(RADIUS_ROUNDING * size * np.linalg.norm(m, 2))
+
+
+def within_unit_circle(radius: float, tol: float) -> bool:
+    """Whether a computed spectral radius counts as stable: at most ``1`` plus its rounding
+    ``tol`` (:func:`radius_tolerance`); the one place the criterion is written."""
+    return radius <= 1.0 + tol
 
 
 def radius_tolerance(lin: Linear) -> float:

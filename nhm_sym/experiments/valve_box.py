@@ -48,7 +48,7 @@ from ..params import Parameters
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
-from .valve_range import GAIN_MARGIN, PHASE_MARGIN, REFERENCES, Corner, PlantCase
+from .valve_range import REFERENCES, Corner, PlantCase, margins_met
 
 __all__ = [
     "BETA_SPAN",
@@ -145,11 +145,7 @@ class BoxMargins:
         """Stable with both margins (a structurally marginal mode, a bristle at rest, sits on
         the unit circle within rounding, ``radius_tol``:
         :func:`~nhm_sym.analysis.linear.radius_tolerance`)."""
-        return (
-            self.radius <= 1.0 + self.radius_tol
-            and self.gain_margin >= GAIN_MARGIN
-            and self.phase_margin >= PHASE_MARGIN
-        )
+        return margins_met(self.radius, self.radius_tol, self.gain_margin, self.phase_margin)
 
 
 def _roles(loop: SampledLoop, roles: tuple[str, ...]) -> np.ndarray:

@@ -45,7 +45,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import sim
-from ..analysis.linear import hold_point, linearise, margins, radius_tolerance, spectral_radius
+from ..analysis.linear import (
+    hold_point,
+    linearise,
+    margins,
+    radius_tolerance,
+    spectral_radius,
+    within_unit_circle,
+)
 from ..analysis.loopmap import Sampling, build
 from ..errors import ParameterError
 from ..params import Parameters
@@ -68,6 +75,7 @@ __all__ = [
     "CORNER_VALVES",
     "Corner",
     "GAIN_MARGIN",
+    "margins_met",
     "LinearCorner",
     "PHASE_MARGIN",
     "corner_margins",
@@ -103,6 +111,15 @@ GAIN_MARGIN = 2.0
 """issue 26: every loop's gain margin at the hold, at every point of the range."""
 PHASE_MARGIN = 30.0
 """deg, issue 26: every loop's phase margin at the hold, at every point of the range."""
+
+
+def margins_met(radius: float, radius_tol: float, gain_margin: float, phase_margin: float) -> bool:
+    """A linearised point's verdict: stable up to rounding (``radius_tol``:
+    :func:`~nhm_sym.analysis.linear.radius_tolerance`) with :data:`GAIN_MARGIN` and
+    :data:`PHASE_MARGIN` (deg) on every loop."""
+    return (within_unit_circle(radius, radius_tol) and gain_margin >= GAIN_MARGIN
+            and phase_margin >= PHASE_MARGIN)  # fmt: skip
+
 
 CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
 """Hz: the range's two ends and a proportional valve between (the issue's measured 20 Hz
@@ -442,8 +459,7 @@ class LinearCorner:
     @property
     def met(self) -> bool:
         """Stable (no pole outside the circle by more than rounding) with both margins."""
-        return (self.radius <= 1.0 + self.radius_tol and self.gain_margin >= GAIN_MARGIN
-                and self.phase_margin >= PHASE_MARGIN)  # fmt: skip
+        return margins_met(self.radius, self.radius_tol, self.gain_margin, self.phase_margin)
 
 
 def corner_margins(design: str, valve: float, damping: float, rate: float, delay: int,
