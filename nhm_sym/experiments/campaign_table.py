@@ -14,6 +14,7 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from .campaign import Campaign
+from .csv_table import cell, write_rows
 
 __all__ = [
     "DISPLAY",
@@ -53,13 +54,7 @@ def write_table(c: Campaign, path: Path) -> Path:
         out = path.with_suffix(".parquet")
         pq.write_table(pa.Table.from_pylist([{k: r[k] for k in cols} for r in c.rows]), out)
         return out
-    out = path.with_suffix(".csv")
-    with out.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(cols)
-        for r in c.rows:
-            w.writerow([repr(r[k]) if isinstance(r[k], float) else r[k] for k in cols])
-    return out
+    return write_rows(path.with_suffix(".csv"), cols, ([cell(r[k]) for k in cols] for r in c.rows))
 
 
 def read_table(path: Path) -> list[dict[str, Any]]:

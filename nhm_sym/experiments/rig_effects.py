@@ -12,7 +12,6 @@ need a sampled controller other than the sampling itself (delay, noise) are run 
 
 from __future__ import annotations
 
-import csv
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -21,6 +20,7 @@ from pathlib import Path
 from .. import sim
 from ..params import Parameters
 from ..sim.scenario import SCENARIOS, Scenario
+from .csv_table import write_rows
 from .metrics import RigMetrics, rig_metrics
 from .runs import STEP, T_END, TARGET_CASE, output_of
 
@@ -138,10 +138,7 @@ def write_table(rows: Sequence[RigRow], out: str | Path) -> tuple[Path, Path]:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     csv_path, md_path = out / "rig_table.csv", out / "rig_table.md"
-    with csv_path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(COLUMNS)
-        w.writerows(row_cells(r) for r in rows)
+    write_rows(csv_path, COLUMNS, (row_cells(r) for r in rows))
     md_path.write_text(table_markdown(rows))
     return csv_path, md_path
 

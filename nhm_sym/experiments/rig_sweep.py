@@ -44,6 +44,7 @@ from ..rig import Rig
 from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
 from .campaign import MAX_RUNS, CampaignSpec, Point, rig_file_scenario, run_points
+from .csv_table import cell, write_rows
 from .distributions import rig_distributions
 from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
@@ -140,7 +141,7 @@ def _metrics_of(row: Mapping[str, Any]) -> RigPointMetrics:
 
 def _metric_cells(m: RigPointMetrics) -> list[object]:
     """The metrics' CSV cells, floats as ``repr`` (read back exactly)."""
-    return [repr(v) if isinstance(v, float) else v for v in (getattr(m, n) for n in METRIC_NAMES)]
+    return [cell(getattr(m, n)) for n in METRIC_NAMES]
 
 
 def rig_grid(points: int = RIG_DEFAULT_POINTS) -> list[tuple[float, float, float, float]]:
@@ -191,15 +192,9 @@ COLUMNS: tuple[str, ...] = ("design", *AXES, *METRIC_NAMES, "stop_reason", "meet
 
 def write_rig_csv(results: Sequence[RigGridPoint], path: Path) -> Path:
     """The grid's table, one row per point (floats as ``repr``, read back exactly)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(COLUMNS)
-        for r in results:
-            row: list[object] = [r.design, *(getattr(r, a) for a in AXES)]
-            row += _metric_cells(r.metrics)
-            w.writerow([*row, r.stop_reason, r.meets_targets])
-    return path
+    rows = ([r.design, *(getattr(r, a) for a in AXES), *_metric_cells(r.metrics), r.stop_reason,
+             r.meets_targets] for r in results)  # fmt: skip
+    return write_rows(path, COLUMNS, rows)
 
 
 def read_rig_csv(path: Path) -> list[RigGridPoint]:
@@ -372,16 +367,14 @@ def write_rig_file_csv(results: Sequence[RigFilePoint], path: Path) -> Path:
     """A rig file's sweep, one row per point: the design, the point, every parameter any
     point sets (empty where the point keeps the file's), the metrics (SI)."""
     names = list(dict.fromkeys(k for r in results for k, _ in r.inputs))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(["design", "point", *names, *METRIC_NAMES, "stop_reason", "meets_targets"])
-        for r in results:
-            x = dict(r.inputs)
-            row: list[object] = [r.design, r.label, *(repr(x[n]) if n in x else "" for n in names)]
-            row += _metric_cells(r.metrics)
-            w.writerow([*row, r.stop_reason, r.meets_targets])
-    return path
+    header = ["design", "point", *names, *METRIC_NAMES, "stop_reason", "meets_targets"]
+
+    def cells(r: RigFilePoint) -> list[object]:
+        x = dict(r.inputs)
+        return [r.design, r.label, *(repr(x[n]) if n in x else "" for n in names),
+                *_metric_cells(r.metrics), r.stop_reason, r.meets_targets]  # fmt: skip
+
+    return write_rows(path, header, (cells(r) for r in results))
 
 
 def _worst_point(pts: Sequence[RigFilePoint], metric: str, end: str) -> RigFilePoint:

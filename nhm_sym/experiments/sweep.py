@@ -20,6 +20,7 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError, SimulationError
 from .campaign import MAX_RUNS, METRICS, CampaignSpec, Point, run_points
+from .csv_table import cell, write_rows
 from .runs import OURS, T_END
 
 __all__ = [
@@ -105,15 +106,8 @@ def sweep(
 
 def write_csv(results: Sequence[SweepPoint], path: Path) -> Path:
     """The table, one row per grid point, SI units (``settling = inf`` if never settled)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
     names = [f.name for f in fields(SweepPoint)]
-    with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(names)
-        for r in results:
-            w.writerow([repr(getattr(r, n)) if isinstance(getattr(r, n), float) else getattr(r, n)
-                        for n in names])  # fmt: skip
-    return path
+    return write_rows(path, names, ([cell(getattr(r, n)) for n in names] for r in results))
 
 
 def read_csv(path: Path) -> list[SweepPoint]:

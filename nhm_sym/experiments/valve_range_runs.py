@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from ..errors import ParameterError
+from .csv_table import write_rows
 from .valve_box import BoxMargins, BoxPoint, box_margins
 from .valve_range import CASES, Corner, CornerMetrics, PlantCase, checks, measure_one
 
@@ -135,32 +136,28 @@ def _number(v: float) -> str:
 
 def write_runs_csv(rows: Iterable[CornerMetrics], path: Path) -> Path:
     """One row a run (:data:`RUN_COLUMNS`)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(RUN_COLUMNS)
-        for m in rows:
-            c, pc = m.corner, m.corner.plant_case
-            ok = checks(m)
-            w.writerow(
-                [
-                    m.design,
-                    _number(c.valve),
-                    _number(c.damping),
-                    _number(c.rate),
-                    c.delay,
-                    c.reference,
-                    c.case,
-                    *(_number(getattr(pc, f)) for f in _PLANT_FIELDS),
-                    m.seed,
-                    *(_number(getattr(m, f)) for f in _METRIC_FIELDS),
-                    m.limit_cycle,
-                    m.completed,
-                    all(ok.values()),
-                    ";".join(k for k, v in ok.items() if not v),
-                ]
-            )
-    return path
+
+    def cells(m: CornerMetrics) -> list[object]:
+        c, pc = m.corner, m.corner.plant_case
+        ok = checks(m)
+        return [
+            m.design,
+            _number(c.valve),
+            _number(c.damping),
+            _number(c.rate),
+            c.delay,
+            c.reference,
+            c.case,
+            *(_number(getattr(pc, f)) for f in _PLANT_FIELDS),
+            m.seed,
+            *(_number(getattr(m, f)) for f in _METRIC_FIELDS),
+            m.limit_cycle,
+            m.completed,
+            all(ok.values()),
+            ";".join(k for k, v in ok.items() if not v),
+        ]
+
+    return write_rows(path, RUN_COLUMNS, (cells(m) for m in rows))
 
 
 def _bool(text: str, where: str) -> bool:
@@ -209,30 +206,26 @@ def read_runs_csv(path: Path) -> list[CornerMetrics]:
 
 def write_margins_csv(rows: Iterable[BoxMargins], path: Path) -> Path:
     """One row a linearised point (:data:`MARGIN_COLUMNS`)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
-        w.writerow(MARGIN_COLUMNS)
-        for m in rows:
-            p = m.point
-            w.writerow(
-                [
-                    m.design,
-                    _number(p.valve),
-                    _number(p.damping),
-                    _number(p.rate),
-                    p.delay,
-                    *(_number(getattr(p.plant, f)) for f in _PLANT_FIELDS),
-                    _number(m.radius),
-                    _number(m.radius_tol),
-                    _number(m.gain_margin),
-                    _number(m.phase_margin),
-                    _number(m.loop_gain),
-                    ";".join(_number(e) for e in m.estimates),
-                    m.met,
-                ]
-            )
-    return path
+
+    def cells(m: BoxMargins) -> list[object]:
+        p = m.point
+        return [
+            m.design,
+            _number(p.valve),
+            _number(p.damping),
+            _number(p.rate),
+            p.delay,
+            *(_number(getattr(p.plant, f)) for f in _PLANT_FIELDS),
+            _number(m.radius),
+            _number(m.radius_tol),
+            _number(m.gain_margin),
+            _number(m.phase_margin),
+            _number(m.loop_gain),
+            ";".join(_number(e) for e in m.estimates),
+            m.met,
+        ]
+
+    return write_rows(path, MARGIN_COLUMNS, (cells(m) for m in rows))
 
 
 def read_margins_csv(path: Path) -> list[BoxMargins]:
