@@ -68,6 +68,7 @@ DESIGN_RULES: tuple[tuple[str, Rule], ...] = (
     (r"[A-Z](max|lay)\w*", _POSITIVE),  # projection bounds and layers (layers divide)
     (r"dp_\w+", _POSITIVE),  # pressure regularisations: their square is what keeps a root finite
     (r"Tm|Tv2?", _NONNEGATIVE),  # the reference's lead (s, s^2): a negative one lags it more
+    (r"[pvu]_guard", _POSITIVE),  # the pressure guard: thresholds divide, the opening is a size
 )
 """Rules of the design constants, by full-match pattern of the name. A constant matching
 none (a set point or a preload, of either sign) may take any finite value."""

@@ -42,12 +42,15 @@ NONFINITE_VALUES = (math.nan, math.inf, -math.inf)
 # The brief's rules for the design constants, written out here independently of
 # nhm_sym.checked.param_rule (which the C is generated from): gains, adaptation gains,
 # smoothing widths, weights, projection bounds and layers > 0; nominal friction and
-# leakage, adaptation and leak rates, the reference's lead >= 0. A test checks the two
+# leakage, adaptation and leak rates, the reference's lead >= 0; the pressure guard's
+# thresholds and opening > 0. A test checks the two
 # agree on every name.
 _DESIGN_POSITIVE_PREFIXES = ("L", "q", "eps", "W", "w_", "k_", "Fmax", "Flay", "Dmax", "Dlay",
                              "Qmax", "Qlay", "dp_")  # fmt: skip
 _DESIGN_NONNEGATIVE_PREFIXES = ("C0", "c0", "dC", "dc", "gF", "gD", "gQ", "gC", "sF", "sD", "sQ")
 _DESIGN_NONNEGATIVE_NAMES = ("Tm", "Tv", "Tv2")  # the rig laws' reference lead (s, s^2)
+# the reduced rig law's pressure guard: its thresholds divide, its opening is a size
+_DESIGN_POSITIVE_NAMES = ("p_guard", "v_guard", "u_guard")
 
 
 def expected_rule(name: str, lugre: bool, source: str) -> tuple[float, bool, float | None] | None:
@@ -75,7 +78,7 @@ def expected_rule(name: str, lugre: bool, source: str) -> tuple[float, bool, flo
         return (MIN_RATIO[name], False, None)
     if name in _DESIGN_NONNEGATIVE_NAMES or name.startswith(_DESIGN_NONNEGATIVE_PREFIXES):
         return (0.0, False, None)
-    if name.startswith(_DESIGN_POSITIVE_PREFIXES):
+    if name in _DESIGN_POSITIVE_NAMES or name.startswith(_DESIGN_POSITIVE_PREFIXES):
         return (0.0, True, None)
     return None
 

@@ -373,9 +373,11 @@ def test_sil_says_its_default_deviations_plainly(capsys: pytest.CaptureFixture[s
         # our ideal design meets the ideal loop's targets
         (["simulate", "--plant", "reduced_lugre", "--design", "ours_reduced",
           "--check-targets"], 0, None),
-        # our rig design on the nominal rig, unlimited spool: a pressure dips under 1 bar
+        # our rig design on the rig with a 10 Hz proportional valve: its peak error misses
+        # (docs/valve_range.md: the valve's lag at the move's end)
         (["simulate", "--scenario", "rig", "--plant", "reduced_lugre", "--design",
-          "ours_rig_reduced", "--check-targets"], commands.TARGETS_MISSED, "pressures"),
+          "ours_rig_reduced", "--valve-bandwidth", "10", "--check-targets"],
+         commands.TARGETS_MISSED, "peak tracking error"),
     ],
 )  # fmt: skip
 def test_check_targets_exit_status_both_ways(

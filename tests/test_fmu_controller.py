@@ -20,6 +20,7 @@ from nhm_sym import equilibrium, experiments, generated, sim
 from nhm_sym.cli import main
 from nhm_sym.controller import DEFAULT_RATE, Controller, MeasurementError
 from nhm_sym.controller_ref import HeldPlant
+from nhm_sym.emit.fmu import SOLVER_STEP, STEP_NAME
 from nhm_sym.emit.fmu_build import build_fmus
 from nhm_sym.emit.fmu_controller import (
     CONTROLLER_RATE,
@@ -44,6 +45,14 @@ DT = 5e-4
 RIG_DT = 1e-3
 """s, 1 kHz: the rig's sample rate, the one our rig designs' gains are set for."""
 
+GUARDED = ("ours_rig_reduced",)
+"""Designs whose command can open the spool by a step: the reduced rig design's pressure
+guard turns it to the rod side's opening at once (docs/valve_range.md)."""
+GUARDED_SUBSTEP = 0.25
+"""Of the plant FMU's default substep, for a guarded design on a plant without a valve: the
+guard's step reaches the chambers unfiltered and excites the hydraulic mode, where SDIRK2's
+second-order error at the default substep reaches the loop's tolerance; a quarter of it
+takes a sixteenth of that error."""
 LOOP_T = 0.5
 """s, length of the closed loop: the step's rise (a = 20 rad/s) and the adaptation's start."""
 
@@ -231,6 +240,8 @@ def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndar
     plant = slave(fmus[plant_name])
     plant.set(list(info.params.elements), sim.param_vector(info, actual))
     plant.set(states, x0)
+    if not valve and design in GUARDED:
+        plant.set([STEP_NAME], [SOLVER_STEP * GUARDED_SUBSTEP])
     plant.fmu.exitInitializationMode()
     ctl = slave(fmus[controller_names(generated.manifest())[design]])
     ctl.set(["dt", "rate", *names], [dt, experiments.STEP.rate, *plant.get(names)])

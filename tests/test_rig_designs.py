@@ -37,7 +37,11 @@ r = tuple(sym(f"r{i}") for i in range(5))
 
 @cache
 def _design(full: bool, saturated: bool) -> Design:
-    return rig.ours_rig_design(saturated) if full else rig.ours_rig_reduced_design(saturated)
+    """The law without the reduced design's pressure guard: the design model's identities
+    are the chain's (test_rig_independent_field checks the guard on the emitted law)."""
+    if full:
+        return rig.ours_rig_design(saturated)
+    return rig.ours_rig_reduced_design(saturated, guarded=False)
 
 
 LEAD_GAINS = ("Tm", "Tv", "Tv2")
@@ -219,9 +223,11 @@ def test_lyapunov_identity(which: str) -> None:
                                            ("full", "nhm_rig_ctrl")])  # fmt: skip
 def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     """Every emitted output (``u``, ``dhat_dot``, ``e``) against the lambdified (saturated)
-    sympy design, both modes."""
+    sympy design as it ships (the reduced one with its pressure guard), both modes; every
+    third point of the reduced design's about the guard's thresholds (a chamber at 0.5-10 bar,
+    the reference creeping), where the guard is on, in its blend or off."""
     full = which == "full"
-    d = _design(full, True)
+    d = rig.ours_rig_design(True) if full else rig.ours_rig_reduced_design(True)
     G, gains = (rig.GF, rig.GAINS_FULL) if full else (rig.GR, rig.GAINS_REDUCED)
     info = sim.function_info(fn)
     f = generated.load(fn)
@@ -239,7 +245,12 @@ def test_emitted_law_equals_sympy(which: str, fn: str) -> None:
     outputs = (list(d.law), [d.adaptation[s] for s in est], errors)
     lam = [sp.lambdify((states, r[:refs], est), [ex.xreplace(values) for ex in exprs], "numpy")
            for exprs in outputs]  # fmt: skip
-    for pt in _points(np.random.default_rng(3), full, lead=True):
+    guard_rng = np.random.default_rng(13)
+    v_guard = rig.GAINS_REDUCED["v_guard"].value
+    for k, pt in enumerate(_points(np.random.default_rng(3), full, lead=True)):
+        if not full and k % 3 == 0:
+            pt |= {p1: guard_rng.uniform(0.5e5, 10e5), p3: guard_rng.uniform(0.5e5, 10e5),
+                   r[1]: guard_rng.uniform(-2 * v_guard, 2 * v_guard)}  # fmt: skip
         xs = [pt.get(s, 0.0) for s in states]
         rs = [pt.get(s, 0.0) for s in r[:refs]]
         es = [pt[s] for s in est]

@@ -37,7 +37,11 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
   with the estimates inside their projections (the last term the lead's feedforward beyond
   the aged reference's own rate, which the lags it leads past take up on a rig, none on
   the reduced design with the lead zeroed), and ``V'`` no larger than that in the layer and
-  on the bound, for ``|Qbar| <= Qmax - Qlay`` (the projection's Lyapunov property).
+  on the bound, for ``|Qbar| <= Qmax - Qlay`` (the projection's Lyapunov property);
+- the reduced design's pressure guard as docs/valve_range.md writes it: the command
+  ``u - (1 + sgn u)/2 max(0, u - c)``, ``c = max(u_guard m/blend, -u_guard)``,
+  ``m = max((min(p1, p3) - p_guard)/p_guard, (|r'| - v_guard)/v_guard)``, against the law
+  with the guard's thresholds out of reach; the two checks above where it leaves the law.
 """
 
 from __future__ import annotations
@@ -76,6 +80,12 @@ NO_LEAD = {"Tm": 0.0, "Tv": 0.0, "Tv2": 0.0}
 LEAKAGE_GAIN_PER_GQ = 0.5
 """The leakage estimates' gain ``gC`` tried, of the chain's ``gQ``: the rule's is zero at the
 rig preset, which would hide the term; half of ``gQ`` catches a law reading ``gQ`` for it."""
+GUARD_BLEND = 0.05
+"""Of the guard's thresholds: the margin over which its ceiling rises from ``-u_guard`` to
+``+u_guard`` (docs/valve_range.md)."""
+OUT_OF_REACH = 1e-9
+"""Pa and m/s: the guard's thresholds set where no chamber and no reference gets (a margin of
+1e14 and more), which leaves the law without the guard."""
 
 Params = Mapping[str, float]
 
@@ -208,9 +218,32 @@ class Rig:
         sigma_r = self.p["Fpre"] * (1 / self.p["k1"] + 1 / self.p["k2"])
         return [s["x"] - aged, s["y1"] - s["y2"] - sigma_r]
 
-    def __call__(self, z, r, dhat):
-        u, rate, e = self.f.map(z.shape[1])(z, r[: self.n_ref], dhat, self.pv)
+    def __call__(self, z, r, dhat, p: Params | None = None):
+        pv = self.pv if p is None else np.array([p[k] for k in self.p])
+        u, rate, e = self.f.map(z.shape[1])(z, r[: self.n_ref], dhat, pv)
         return np.array(u), np.array(rate), np.array(e)
+
+    def guard_ceiling(self, z: np.ndarray, r: np.ndarray) -> np.ndarray:
+        """m: the reduced design's pressure guard's ceiling on the command (the module's
+        docstring); no ceiling on the complete system."""
+        if self.full:
+            return np.full(z.shape[1], np.inf)
+        s, p = dict(zip(self.states, z, strict=True)), self.p
+        margin = np.maximum((np.minimum(s["p1"], s["p3"]) - p["p_guard"]) / p["p_guard"],
+                            (np.abs(r[1]) - p["v_guard"]) / p["v_guard"])  # fmt: skip
+        return np.maximum(p["u_guard"] / GUARD_BLEND * margin, -p["u_guard"])
+
+    def without_guard(self) -> Params:
+        """The parameters with the guard's thresholds out of reach: the law without it."""
+        return (
+            self.p | {"p_guard": OUT_OF_REACH, "v_guard": OUT_OF_REACH} if not self.full else self.p
+        )
+
+    def unguarded(self, z: np.ndarray, r: np.ndarray, dhat: np.ndarray) -> np.ndarray:
+        """Where the guard leaves the law's command as it is: the law's own command (without
+        the guard) to the rod side, or to the piston side below the ceiling."""
+        u_law, _, _ = self(z, r, dhat, self.without_guard())
+        return np.all((u_law <= 0) | (u_law < self.guard_ceiling(z, r)), axis=0)
 
     def rates(self, z: np.ndarray, u: np.ndarray, qbar: float) -> tuple[list, list]:
         """The outputs' rates on the quasi-static field plus the uncertainty (``qbar`` and
@@ -269,8 +302,8 @@ def test_error_system_along_the_independent_field(rig: Rig, qbar: float) -> None
     rng = np.random.default_rng([SEED, rig.full, QBARS.index(qbar)])
     z, r, dhat = rig.points(rng, "inside")
     u, _, e = rig(z, r, dhat)
-    keep = _unclipped(rig, u)
-    assert keep.sum() >= N_POINTS // 4, "too few unclipped points"
+    keep = _unclipped(rig, u) & rig.unguarded(z, r, dhat)
+    assert keep.sum() >= N_POINTS // 4, "too few unclipped, unguarded points"
     assert (u[:, keep] > 0).any() and (u[:, keep] < 0).any(), "both valve modes"
     rates, scales = rig.rates(z, u, qbar)
     ref_rates, _ = rig.reference_rates(r)
@@ -297,7 +330,7 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
     rng = np.random.default_rng([SEED + 1, rig.full, QBARS.index(qbar), len(region)])
     z, r, dhat = rig.points(rng, region)
     u, dhat_dot, e = rig(z, r, dhat)
-    keep = _unclipped(rig, u)
+    keep = _unclipped(rig, u) & rig.unguarded(z, r, dhat)
     rates, scales = rig.rates(z, u, qbar)
     led, aged_rates = rig.reference_rates(r)
     shapes = rig.shapes(z)
@@ -325,6 +358,43 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
     else:  # the projection only takes away: (theta - theta_bar)(proj - raw) <= 0
         assert np.all((v_dot - want)[keep] <= slack)
         assert np.any((v_dot - want)[keep] < -slack), "the projection acted somewhere"
+
+
+def test_pressure_guard_against_the_typed_rule() -> None:
+    """The reduced design's command is the guard's ``u - (1 + sgn u)/2 max(0, u - c)`` of the
+    law without it (its thresholds out of reach), clipped to the stroke, at points where the
+    guard is on, in its blend and off: low and rest-level pressures, creeping and moving
+    references, both valve modes."""
+    rig = Rig("nhm_rig_reduced_ctrl", True)
+    rng = np.random.default_rng([SEED + 3])
+    z, r, dhat = rig.points(rng, "inside")
+    n, p = z.shape[1], rig.p
+    low = rng.random(n) < 0.5  # half the points with a chamber about the guard's threshold
+    for name in ("p1", "p3"):
+        i = rig.states.index(name)
+        z[i, low] = rng.uniform(0.5e5, 2 * p["p_guard"], low.sum())
+    creep = rng.random(n) < 0.5
+    r[1, creep] = rng.uniform(-2 * p["v_guard"], 2 * p["v_guard"], creep.sum())
+    u, _, _ = rig(z, r, dhat)
+    u_law, _, _ = rig(z, r, dhat, rig.without_guard())
+    c = rig.guard_ceiling(z, r)
+    want = u_law[0] - (1 + np.sign(u_law[0])) / 2 * np.maximum(0.0, u_law[0] - c)
+    want = np.clip(want, -p["xv_max"], p["xv_max"])
+    eps = np.finfo(float).eps
+    scale = np.abs(u_law[0]) + np.abs(c) + p["u_guard"]
+    assert np.all(np.abs(u[0] - want) <= ROUNDING_ULPS * eps * scale)
+    full = (u_law[0] > 0) & (c == -p["u_guard"])
+    blend = (u_law[0] > 0) & (c > -p["u_guard"]) & (c < u_law[0])
+    untouched = (u_law[0] > 0) & (c >= u_law[0])
+    assert full.sum() >= 5 and blend.sum() >= 2 and untouched.sum() >= 5, (
+        full.sum(),
+        blend.sum(),
+        untouched.sum(),
+    )
+    assert np.all(np.abs(u[0, full] + p["u_guard"]) <= ROUNDING_ULPS * eps * scale[full])
+    assert np.all(u[0, u_law[0] <= 0] == u_law[0, u_law[0] <= 0]), (
+        "the rod side's mode is the law's"
+    )
 
 
 def _hydraulic_frequency(p: Params, par: Parameters, i: int) -> float:

@@ -94,7 +94,7 @@ static int nhm_ours_rig_reduced_controller_start(nhm_ours_rig_reduced_controller
 }
 
 int nhm_ours_rig_reduced_controller_init(
-    nhm_ours_rig_reduced_controller_t *ctl, const real p[21], real dt, real rate, const real y0[4])
+    nhm_ours_rig_reduced_controller_t *ctl, const real p[24], real dt, real rate, const real y0[4])
 {
     nhm_ours_rig_reduced_controller_t next;
     int i, status;

@@ -69,7 +69,7 @@ extern "C" {
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_U_SIZE 1
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_REF_SIZE 4
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_DHAT_SIZE 2
-#define NHM_OURS_RIG_REDUCED_CONTROLLER_P_SIZE 21
+#define NHM_OURS_RIG_REDUCED_CONTROLLER_P_SIZE 24
 #define NHM_OURS_RIG_REDUCED_CONTROLLER_OUTPUT 0 /* y[0] (y1) tracks the setpoint */
 
 /* The controller's state; the caller owns it. Every member is real or, h, a struct of
@@ -96,7 +96,7 @@ typedef struct {
  * p): NHM_ERR_NONFINITE_INPUT, NHM_ERR_PARAM (p breaks a rule of the law's header),
  * NHM_ERR_DOMAIN or NHM_ERR_NONFINITE_OUTPUT. */
 int nhm_ours_rig_reduced_controller_init(
-    nhm_ours_rig_reduced_controller_t *ctl, const real p[21], real dt, real rate, const real y0[4]);
+    nhm_ours_rig_reduced_controller_t *ctl, const real p[24], real dt, real rate, const real y0[4]);
 
 /* Back to rest at y0, keeping p, dt and rate: as init, without revalidating them.
  * On a nonzero status (y0 bad, as for init) the struct is untouched. */

@@ -12,16 +12,16 @@
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 334 operations (sympy count_ops) before cse, 135 after, 88 of them
+ * 793 operations (sympy count_ops) before cse, 158 after, 105 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: no (88 operations per call
- * grouped, 88 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (105 operations per call
+ * grouped, 105 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
 
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[2], const real p[21],
+    const real x[4], const real r[4], const real dhat[2], const real p[24],
     real u[1], real dhat_dot[2], real e[1])
 {
     /* x: measured state */
@@ -61,6 +61,9 @@ int nhm_rig_reduced_ctrl(
     const real Tm = p[18]; /* [s] */
     const real Tv = p[19]; /* [s] */
     const real Tv2 = p[20]; /* [s^2] */
+    const real p_guard = p[21]; /* [Pa] */
+    const real v_guard = p[22]; /* [m/s] */
+    const real u_guard = p[23]; /* [m] */
 
     /* Checks, fast path, without a branch per element: the sum of every input element is
      * finite unless one is NaN or +-Inf (or the sum overflows: a false alarm), and every
@@ -68,13 +71,15 @@ int nhm_rig_reduced_ctrl(
      * the minimum of the strict ones must be > 0 and that of the others >= 0. Passing it
      * implies passing every check below; failing it, the checks below run one by one, in
      * order, and return the status of the first that fails. */
-    const real nhm_in = (((((y1 + x[1]) + (p3 + p1)) + ((r_d0 + r_d1) + (r_d2 + r_d3))) + (((Qhat1 + Chat1) + (A1 +
-        phi1)) + ((y01 + rho) + (Cd + w)))) + ((((Cd1 + Ad1) + (ps + xv_max)) + ((c01 + L1) + (gQ1 +
-        gC1))) + (((sQ1 + Qmax1) + (Qlay1 + dp_reg)) + ((Tm + Tv) + Tv2))));
+    const real nhm_in = ((((((y1 + x[1]) + p3) + (p1 + r_d0)) + ((r_d1 + r_d2) + (r_d3 + Qhat1))) + (((Chat1 + A1) +
+        (phi1 + y01)) + ((rho + Cd) + (w + Cd1)))) + (((((Ad1 + ps) + xv_max) + (c01 + L1)) + ((gQ1
+        + gC1) + (sQ1 + Qmax1))) + (((Qlay1 + dp_reg) + (Tm + Tv)) + ((Tv2 + p_guard) + (v_guard +
+        u_guard)))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
-        w), nhm_min2(Cd1, Ad1))), nhm_min2(nhm_min2(nhm_min2(ps, xv_max), nhm_min2(L1, Qmax1)),
-        nhm_min2(nhm_min2(Qlay1, dp_reg), y01 - NHM_FABS(y1)))))
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), y01), nhm_min2(rho, Cd)),
+        nhm_min2(nhm_min2(w, Cd1), nhm_min2(Ad1, ps))), nhm_min2(nhm_min2(nhm_min2(nhm_min2(xv_max,
+        L1), Qmax1), nhm_min2(Qlay1, dp_reg)), nhm_min2(nhm_min2(p_guard, v_guard),
+        nhm_min2(u_guard, y01 - NHM_FABS(y1))))))
         & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), gQ1), nhm_min2(gC1, sQ1)),
         nhm_min2(nhm_min2(nhm_min2(Tm, Tv), Tv2), nhm_min2(nhm_min2(p3, p1), ps - nhm_max2(p3,
         p1)))))))) {
@@ -82,7 +87,7 @@ int nhm_rig_reduced_ctrl(
         if (!nhm_all_finite(x, 4) ||
             !nhm_all_finite(r, 4) ||
             !nhm_all_finite(dhat, 2) ||
-            !nhm_all_finite(p, 21)) {
+            !nhm_all_finite(p, 24)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         /* parameters: a non-physical value (a zero mass, a negative leakage, ...) would give
@@ -107,7 +112,10 @@ int nhm_rig_reduced_ctrl(
             !(0 < dp_reg) || /* dp_reg > 0 */
             !(0 <= Tm) || /* Tm >= 0 */
             !(0 <= Tv) || /* Tv >= 0 */
-            !(0 <= Tv2)) { /* Tv2 >= 0 */
+            !(0 <= Tv2) || /* Tv2 >= 0 */
+            !(0 < p_guard) || /* p_guard > 0 */
+            !(0 < v_guard) || /* v_guard > 0 */
+            !(0 < u_guard)) { /* u_guard > 0 */
             return NHM_ERR_PARAM;
         }
         /* physical domain: outside it the model is not defined */
@@ -127,43 +135,50 @@ int nhm_rig_reduced_ctrl(
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
     const real t7 = 1/ps;
-    const real t11 = 1/Qlay1;
-    const real t13 = -Qmax1;
-    const real t15 = (dp_reg*dp_reg);
-    const real t16 = (ps*ps);
-    const real t17 = -ps;
-    const real t18 = -NHM_R(0.5)*(Tm*Tm);
-    const real t19 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t20 = -ps*(1 - phi1)/(phi1 + 1);
-    const real t21 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t22 = -L1;
-    const real t23 = c01*t5;
-    const real t24 = -c01*t5;
-    const real t25 = -3*t7;
-    const real t26 = Ad1*Cd1*t0*t1*t5;
-    const real t27 = -Ad1*Cd1*t0*t1*t5;
-    const real t28 = -sQ1;
-    const real t29 = 3*gC1*t7;
-    const real t30 = -xv_max;
-    const real t31 = -t13;
+    const real t12 = 1/Qlay1;
+    const real t14 = -Qmax1;
+    const real t16 = (dp_reg*dp_reg);
+    const real t17 = (ps*ps);
+    const real t18 = -ps;
+    const real t19 = -NHM_R(0.5)*(Tm*Tm);
+    const real t20 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t21 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t22 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t23 = -L1;
+    const real t24 = c01*t5;
+    const real t25 = -c01*t5;
+    const real t26 = -3*t7;
+    const real t27 = Ad1*Cd1*t0*t1*t5;
+    const real t28 = -Ad1*Cd1*t0*t1*t5;
+    const real t29 = -sQ1;
+    const real t30 = 3*gC1*t7;
+    const real t31 = -xv_max;
+    const real t32 = -u_guard;
+    const real t33 = 20*u_guard;
+    const real t34 = 1/v_guard;
+    const real t35 = -v_guard;
+    const real t36 = 1/p_guard;
+    const real t37 = -p_guard;
+    const real t38 = -t14;
 
     /* common subexpressions */
     const real t2 = 2*p1;
-    const real t3 = (p1*p1) + t15;
-    const real t4 = NHM_SQRT(NHM_SQRT(t16 + t17*t2 + t3));
-    const real t6 = Tm*r_d1 - r_d0 + r_d2*t18 + r_d3*t19 + y1;
-    const real t8 = -p1 + p3 + t20;
+    const real t3 = (p1*p1) + t16;
+    const real t4 = NHM_SQRT(NHM_SQRT(t17 + t18*t2 + t3));
+    const real t6 = Tm*r_d1 - r_d0 + r_d2*t19 + r_d3*t20 + y1;
+    const real t8 = -p1 + p3 + t21;
     const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real t10 = t21*(Chat1*t25*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t23 + p1*t26*t9 + p3*t24 + p3*t27*t9 + r_d1 + t22*t6)/t4;
-    const real t12 = Qhat1*t28 + gQ1*t6;
-    const real t14 = Chat1*t28 + t29*t6*t8;
+    const real t10 = t22*(Chat1*t26*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t24 + p1*t27*t9 + p3*t25 + p3*t28*t9 + r_d1 + t23*t6)/t4;
+    const real t11 = nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3));
+    const real t13 = Qhat1*t29 + gQ1*t6;
+    const real t15 = Chat1*t29 + t30*t6*t8;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t30, nhm_fmin(xv_max, nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3))));
+    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - ((NHM_R(0.5))*nhm_sign(t11) + NHM_R(0.5))*nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(-Qhat1 + t31))) + nhm_fmin(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(-Chat1 + t31))) + nhm_fmin(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(Chat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t38))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t38))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t6;
@@ -185,7 +200,7 @@ int nhm_rig_reduced_ctrl(
     return NHM_OK;
 }
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21])
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24])
 {
     const real A1 = p[0]; /* [m^2] */
     const real phi1 = p[1]; /* [1] */
@@ -208,17 +223,21 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21]
     const real Tm = p[18]; /* [s] */
     const real Tv = p[19]; /* [s] */
     const real Tv2 = p[20]; /* [s^2] */
+    const real p_guard = p[21]; /* [Pa] */
+    const real v_guard = p[22]; /* [m/s] */
+    const real u_guard = p[23]; /* [m] */
     int i;
     /* the checks of nhm_rig_reduced_ctrl on p, in its order: fast path, then one by one */
-    const real nhm_in = (((((A1 + phi1) + y01) + ((rho + Cd) + w)) + (((Cd1 + Ad1) + ps) + (xv_max + c01))) + ((((L1
-        + gQ1) + gC1) + (sQ1 + Qmax1)) + (((Qlay1 + dp_reg) + Tm) + (Tv + Tv2))));
+    const real nhm_in = (((((A1 + phi1) + y01) + ((rho + Cd) + w)) + (((Cd1 + Ad1) + ps) + ((xv_max + c01) + L1))) +
+        ((((gQ1 + gC1) + sQ1) + ((Qmax1 + Qlay1) + dp_reg)) + (((Tm + Tv) + Tv2) + ((p_guard +
+        v_guard) + u_guard))));
     if (NHM_UNLIKELY(!((int)(nhm_in - nhm_in == 0)
-        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), nhm_min2(y01, rho)), nhm_min2(nhm_min2(Cd,
-        w), Cd1)), nhm_min2(nhm_min2(nhm_min2(Ad1, ps), nhm_min2(xv_max, L1)),
-        nhm_min2(nhm_min2(Qmax1, Qlay1), dp_reg))))
+        & (int)(0 < nhm_min2(nhm_min2(nhm_min2(nhm_min2(nhm_min2(A1, phi1), y01), nhm_min2(rho, Cd)),
+        nhm_min2(nhm_min2(w, Cd1), nhm_min2(Ad1, ps))), nhm_min2(nhm_min2(nhm_min2(xv_max, L1),
+        nhm_min2(Qmax1, Qlay1)), nhm_min2(nhm_min2(dp_reg, p_guard), nhm_min2(v_guard, u_guard)))))
         & (int)(0 <= nhm_min2(nhm_min2(nhm_min2(1 - phi1, c01), nhm_min2(gQ1, gC1)), nhm_min2(nhm_min2(sQ1, Tm),
         nhm_min2(Tv, Tv2))))))) {
-        if (!nhm_all_finite(p, 21)) {
+        if (!nhm_all_finite(p, 24)) {
             return NHM_ERR_NONFINITE_INPUT;
         }
         if (!(0 < A1) || /* A1 > 0 */
@@ -241,7 +260,10 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21]
             !(0 < dp_reg) || /* dp_reg > 0 */
             !(0 <= Tm) || /* Tm >= 0 */
             !(0 <= Tv) || /* Tv >= 0 */
-            !(0 <= Tv2)) { /* Tv2 >= 0 */
+            !(0 <= Tv2) || /* Tv2 >= 0 */
+            !(0 < p_guard) || /* p_guard > 0 */
+            !(0 < v_guard) || /* v_guard > 0 */
+            !(0 < u_guard)) { /* u_guard > 0 */
             return NHM_ERR_PARAM;
         }
     }
@@ -249,46 +271,58 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21]
     const real t1 = NHM_SQRT(1/rho);
     const real t5 = 1/A1;
     const real t7 = 1/ps;
-    const real t11 = 1/Qlay1;
-    const real t13 = -Qmax1;
-    const real t15 = (dp_reg*dp_reg);
-    const real t16 = (ps*ps);
-    const real t17 = -ps;
-    const real t18 = -NHM_R(0.5)*(Tm*Tm);
-    const real t19 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t20 = -ps*(1 - phi1)/(phi1 + 1);
-    const real t21 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t22 = -L1;
-    const real t23 = c01*t5;
-    const real t24 = -c01*t5;
-    const real t25 = -3*t7;
-    const real t26 = Ad1*Cd1*t0*t1*t5;
-    const real t27 = -Ad1*Cd1*t0*t1*t5;
-    const real t28 = -sQ1;
-    const real t29 = 3*gC1*t7;
-    const real t30 = -xv_max;
-    const real t31 = -t13;
-    for (i = 0; i < 21; ++i) {
+    const real t12 = 1/Qlay1;
+    const real t14 = -Qmax1;
+    const real t16 = (dp_reg*dp_reg);
+    const real t17 = (ps*ps);
+    const real t18 = -ps;
+    const real t19 = -NHM_R(0.5)*(Tm*Tm);
+    const real t20 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t21 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t22 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t23 = -L1;
+    const real t24 = c01*t5;
+    const real t25 = -c01*t5;
+    const real t26 = -3*t7;
+    const real t27 = Ad1*Cd1*t0*t1*t5;
+    const real t28 = -Ad1*Cd1*t0*t1*t5;
+    const real t29 = -sQ1;
+    const real t30 = 3*gC1*t7;
+    const real t31 = -xv_max;
+    const real t32 = -u_guard;
+    const real t33 = 20*u_guard;
+    const real t34 = 1/v_guard;
+    const real t35 = -v_guard;
+    const real t36 = 1/p_guard;
+    const real t37 = -p_guard;
+    const real t38 = -t14;
+    for (i = 0; i < 24; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t11;
-    h->c[1] = t15;
-    h->c[2] = t16;
-    h->c[3] = t17;
-    h->c[4] = t18;
-    h->c[5] = t19;
-    h->c[6] = t20;
-    h->c[7] = t21;
-    h->c[8] = t22;
-    h->c[9] = t23;
-    h->c[10] = t24;
-    h->c[11] = t25;
-    h->c[12] = t26;
-    h->c[13] = t27;
-    h->c[14] = t28;
-    h->c[15] = t29;
-    h->c[16] = t30;
-    h->c[17] = t31;
+    h->c[0] = t12;
+    h->c[1] = t16;
+    h->c[2] = t17;
+    h->c[3] = t18;
+    h->c[4] = t19;
+    h->c[5] = t20;
+    h->c[6] = t21;
+    h->c[7] = t22;
+    h->c[8] = t23;
+    h->c[9] = t24;
+    h->c[10] = t25;
+    h->c[11] = t26;
+    h->c[12] = t27;
+    h->c[13] = t28;
+    h->c[14] = t29;
+    h->c[15] = t30;
+    h->c[16] = t31;
+    h->c[17] = t32;
+    h->c[18] = t33;
+    h->c[19] = t34;
+    h->c[20] = t35;
+    h->c[21] = t36;
+    h->c[22] = t37;
+    h->c[23] = t38;
     return NHM_OK;
 }
 
@@ -331,45 +365,52 @@ int nhm_rig_reduced_ctrl_eval(
 
     /* common subexpressions (each hoisted value read where first used) */
     const real t2 = 2*p1;
-    const real t15 = h->c[1];
-    const real t3 = (p1*p1) + t15;
-    const real t16 = h->c[2];
-    const real t17 = h->c[3];
-    const real t4 = NHM_SQRT(NHM_SQRT(t16 + t17*t2 + t3));
+    const real t16 = h->c[1];
+    const real t3 = (p1*p1) + t16;
+    const real t17 = h->c[2];
+    const real t18 = h->c[3];
+    const real t4 = NHM_SQRT(NHM_SQRT(t17 + t18*t2 + t3));
     const real Tm = h->p[18]; /* [s] */
-    const real t18 = h->c[4];
-    const real t19 = h->c[5];
-    const real t6 = Tm*r_d1 - r_d0 + r_d2*t18 + r_d3*t19 + y1;
-    const real t20 = h->c[6];
-    const real t8 = -p1 + p3 + t20;
+    const real t19 = h->c[4];
+    const real t20 = h->c[5];
+    const real t6 = Tm*r_d1 - r_d0 + r_d2*t19 + r_d3*t20 + y1;
+    const real t21 = h->c[6];
+    const real t8 = -p1 + p3 + t21;
     const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
     const real Tv = h->p[19]; /* [s] */
     const real Tv2 = h->p[20]; /* [s^2] */
-    const real t21 = h->c[7];
-    const real t22 = h->c[8];
-    const real t23 = h->c[9];
-    const real t24 = h->c[10];
-    const real t25 = h->c[11];
-    const real t26 = h->c[12];
-    const real t27 = h->c[13];
-    const real t10 = t21*(Chat1*t25*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t23 + p1*t26*t9 + p3*t24 + p3*t27*t9 + r_d1 + t22*t6)/t4;
+    const real t22 = h->c[7];
+    const real t23 = h->c[8];
+    const real t24 = h->c[9];
+    const real t25 = h->c[10];
+    const real t26 = h->c[11];
+    const real t27 = h->c[12];
+    const real t28 = h->c[13];
+    const real t10 = t22*(Chat1*t26*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t24 + p1*t27*t9 + p3*t25 + p3*t28*t9 + r_d1 + t23*t6)/t4;
+    const real t11 = nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3));
     const real gQ1 = h->p[12]; /* [1/s^2] */
-    const real t28 = h->c[14];
-    const real t12 = Qhat1*t28 + gQ1*t6;
-    const real t29 = h->c[15];
-    const real t14 = Chat1*t28 + t29*t6*t8;
+    const real t29 = h->c[14];
+    const real t13 = Qhat1*t29 + gQ1*t6;
+    const real t30 = h->c[15];
+    const real t15 = Chat1*t29 + t30*t6*t8;
 
     /* u: spool positions */
-    const real t30 = h->c[16];
+    const real t31 = h->c[16];
+    const real t32 = h->c[17];
+    const real t33 = h->c[18];
+    const real t34 = h->c[19];
+    const real t35 = h->c[20];
+    const real t36 = h->c[21];
+    const real t37 = h->c[22];
     const real xv_max = h->p[9]; /* [m] */
-    const real u1 = nhm_fmax(t30, nhm_fmin(xv_max, nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3))));
+    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - ((NHM_R(0.5))*nhm_sign(t11) + NHM_R(0.5))*nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real Qmax1 = h->p[15]; /* [m/s] */
-    const real t11 = h->c[0];
-    const real t31 = h->c[17];
-    const real dQhat1 = nhm_fmax(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(-Qhat1 + t31))) + nhm_fmin(0, t12)*nhm_fmin(1, nhm_fmax(0, t11*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(-Chat1 + t31))) + nhm_fmin(0, t14)*nhm_fmin(1, nhm_fmax(0, t11*(Chat1 + Qmax1)));
+    const real t12 = h->c[0];
+    const real t38 = h->c[23];
+    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t38))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t38))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t6;

@@ -41,8 +41,8 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_DHAT_Qhat1  0 /* [m/s] */
 #define NHM_RIG_REDUCED_CTRL_DHAT_Chat1  1 /* [m/s] */
 
-/* p[21]: parameters, SI; defaults in the header's initializer */
-#define NHM_RIG_REDUCED_CTRL_P_SIZE 21
+/* p[24]: parameters, SI; defaults in the header's initializer */
+#define NHM_RIG_REDUCED_CTRL_P_SIZE 24
 #define NHM_RIG_REDUCED_CTRL_P_A1       0 /* [m^2] */
 #define NHM_RIG_REDUCED_CTRL_P_phi1     1 /* [1] */
 #define NHM_RIG_REDUCED_CTRL_P_y01      2 /* [m] */
@@ -64,6 +64,9 @@ extern "C" {
 #define NHM_RIG_REDUCED_CTRL_P_Tm      18 /* [s] */
 #define NHM_RIG_REDUCED_CTRL_P_Tv      19 /* [s] */
 #define NHM_RIG_REDUCED_CTRL_P_Tv2     20 /* [s^2] */
+#define NHM_RIG_REDUCED_CTRL_P_p_guard 21 /* [Pa] */
+#define NHM_RIG_REDUCED_CTRL_P_v_guard 22 /* [m/s] */
+#define NHM_RIG_REDUCED_CTRL_P_u_guard 23 /* [m] */
 
 /* u[1]: spool positions */
 #define NHM_RIG_REDUCED_CTRL_U_SIZE 1
@@ -106,6 +109,9 @@ extern "C" {
         0.001, /* 18 Tm [s] */ \
         0.0032852115041081685, /* 19 Tv [s] */ \
         5.475464488082904e-06, /* 20 Tv2 [s^2] */ \
+        500000.0, /* 21 p_guard [Pa] */ \
+        0.007, /* 22 v_guard [m/s] */ \
+        4.5e-05, /* 23 u_guard [m] */ \
     }
 
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
@@ -124,7 +130,8 @@ extern "C" {
  * NHM_ERR_PARAM if a parameter is non-physical, checked before anything else is:
  *     A1 > 0, phi1 in (0, 1], y01 > 0, rho > 0, Cd > 0, w > 0, Cd1 > 0, Ad1 > 0,
  *     ps > 0, xv_max > 0, c01 >= 0, L1 > 0, gQ1 >= 0, gC1 >= 0, sQ1 >= 0, Qmax1 > 0,
- *     Qlay1 > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0;
+ *     Qlay1 > 0, dp_reg > 0, Tm >= 0, Tv >= 0, Tv2 >= 0, p_guard > 0, v_guard > 0,
+ *     u_guard > 0;
  * NHM_ERR_DOMAIN if a state is outside the physical domain:
  *     piston 1 inside its stroke (|y1| < y01);
  *     pressure p3 in [0, ps];
@@ -133,7 +140,7 @@ extern "C" {
  * The first check that fails, in this order, sets the status.
  * Reentrant: no heap, no global or static state. */
 int nhm_rig_reduced_ctrl(
-    const real x[4], const real r[4], const real dhat[2], const real p[21],
+    const real x[4], const real r[4], const real dhat[2], const real p[24],
     real u[1], real dhat_dot[2], real e[1]);
 
 /* The same function in two parts, for a caller that keeps p fixed over many calls:
@@ -143,13 +150,13 @@ int nhm_rig_reduced_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_reduced_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
-#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 18 /* constants the per-call part reads */
+#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 24 /* constants the per-call part reads */
 typedef struct {
-    real p[21]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
-    real c[18]; /* the parameter-only subexpressions (at least one member: C99) */
+    real p[24]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
+    real c[24]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
-int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[21]);
+int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24]);
 
 int nhm_rig_reduced_ctrl_eval(
     const nhm_rig_reduced_ctrl_hoisted *h,

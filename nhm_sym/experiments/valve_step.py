@@ -85,7 +85,9 @@ def _laws(
     _, _, y1, _, _, _, p3, _, p1, _ = Z
     r = tuple(sym(f"r{i}") for i in range(4))
     if variant == "one":
-        d, values = rig.ours_rig_reduced_design(saturated=False), _values({})
+        # the chains compared, without the one-step design's pressure guard (which the
+        # valve-step design has no counterpart of)
+        d, values = rig.ours_rig_reduced_design(saturated=False, guarded=False), _values({})
         args: tuple[sp.Basic | tuple[sp.Symbol, ...], ...] = (y1, p1, p3, r, *d.estimates)
     else:
         d = rig.ours_rig_valve_step_design()

@@ -73,6 +73,7 @@ from ...symbols import NOMINAL, SignedSqrt, U, Z, sym
 from ..gains import Gain, gain_symbols
 from .common import VALVE_MODES, bias, saturate
 from .full import preload_force
+from .pressure_guard import GUARD_GAINS, with_pressure_guard
 
 __all__ = [
     "GAINS_FULL",
@@ -129,7 +130,9 @@ def _common(prefix: str, mass: bool) -> dict[str, Gain]:
 DP_REG = Gain(1e5, "Pa", "pressure roots' slopes bounded below 1 bar: 5x the rig's pressure noise")
 
 
-GAINS_REDUCED: dict[str, Gain] = _common("1", mass=False) | {"dp_reg": DP_REG} | _lead()
+GAINS_REDUCED: dict[str, Gain] = (
+    _common("1", mass=False) | {"dp_reg": DP_REG} | _lead() | GUARD_GAINS
+)
 """Constants of ``ours_rig_reduced``, each with its reason (docs/rig-designs.md)."""
 
 GAINS_FULL: dict[str, Gain] = _common("M", mass=True) | _common("S", mass=True) | {
@@ -294,13 +297,15 @@ def with_leakage_estimate(d: Design, qhat: sp.Symbol, leak: Robust) -> Design:
     return dataclasses.replace(d, chains=chains, law=law)
 
 
-def ours_rig_reduced_design(saturated: bool = True) -> Design:
+def ours_rig_reduced_design(saturated: bool = True, guarded: bool = True) -> Design:
     """``nhm_rig_reduced_ctrl``: one step ``y1 -> u1``, error ``e1`` (m), estimates ``Qhat1``
     and ``Chat1`` (m/s).
 
     Closed loop on the design model: ``e1' = -L1 e1 - Qhat1 - Chat1 phi1 + Q1`` with
     ``Qhat1' = gQ1 e1``, ``Chat1' = gC1 e1 phi1`` (projected, sigma-modified), ``Q1`` the flow
-    error as a velocity, ``phi1`` :func:`leakage_shape`.
+    error as a velocity, ``phi1`` :func:`leakage_shape`. The spool command carries the
+    pressure guard (:mod:`.pressure_guard`): the rod side's mode before both chambers empty
+    (``guarded=False``: the law without it, whose error system the lines above are).
     """
     _, _, y1, *_ = Z
     chain = ChainSpec(
@@ -314,6 +319,8 @@ def ours_rig_reduced_design(saturated: bool = True) -> Design:
     (leak,) = leakage_estimates("ours_rig_reduced")
     d = with_leakage_estimate(d, sym("Qhat1"), leak)
     d = lead_reference(d, chain.reference, GR)
+    if guarded:
+        d = with_pressure_guard(d, chain.reference[1])
     return saturate(d, P["xv_max"]) if saturated else d
 
 
