@@ -27,8 +27,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "nhm_sym"
 # fmt: off
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
     ("base", ("errors", "units", "params", "symbols", "signals", "rules", "hold", "rig_gains")),
-    ("build", ("plant", "robust", "chain", "input_modes", "backstep", "observer", "designs",
-               "emit", "catalog", "derivation_report", "testing")),
+    ("build", ("plant_laws", "plant", "robust", "chain", "input_modes", "backstep", "observer",
+               "designs", "emit", "catalog", "derivation_report", "testing")),
     ("manifest", ("generated", "manifest", "checked", "equilibrium")),
     ("sim.base", ("sim.arguments", "sim.scenario", "sim.events", "sim.result", "sim.spool_stop",
                   "sim.stall", "sim.start", "sim.gain_rules", "sim.prepared")),

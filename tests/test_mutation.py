@@ -32,7 +32,7 @@ CI_TIMEOUT = 600
 
 def test_the_issue_s_mutants_and_one_per_emitted_code_path_are_listed() -> None:
     files = {m.file for m in MUTANTS}
-    assert {"nhm_sym/emit/spec.py", "nhm_sym/plant.py", "nhm_sym/backstep.py",
+    assert {"nhm_sym/emit/spec.py", "nhm_sym/plant_laws.py", "nhm_sym/backstep.py",
             "templates/c/function.c.jinja", "nhm_sym/emit/casadi.py", "nhm_sym/emit/c/printer.py",
             "nhm_sym/emit/c/lower.py", "nhm_sym/emit/generate.py",
             "nhm_sym/units.py"} <= files  # fmt: skip
