@@ -14,7 +14,7 @@ import scipy.integrate
 import scipy.linalg
 
 from nhm_sym import sim
-from nhm_sym.analysis import limits
+from nhm_sym.analysis import jacobian, limits
 from nhm_sym.analysis import linear as la
 from nhm_sym.analysis.loopmap import Sampling, build, sampling_of
 from nhm_sym.cli import main
@@ -83,7 +83,7 @@ def test_linearisation_matches_central_differences_of_the_one_step_map(design: s
     s = hold.s + 0.01 * loop.scale * rng.standard_normal(len(loop.scale))
     point = la.Point(s, hold.r + np.r_[0.0005, 0.01, np.zeros(len(hold.r) - 2)], "off hold")
     lin = la.linearise(loop, point)
-    A_s, B_s, _ = la._scaled(lin)
+    A_s, B_s, _ = jacobian._scaled(lin)
     A_fd, B_fd = _scaled_fd(loop, point)
     assert np.max(np.abs(A_s - A_fd)) < FD_TOL * max(1.0, np.max(np.abs(A_s)))
     assert np.max(np.abs(B_s - B_fd)) < FD_TOL * max(1.0, np.max(np.abs(B_s)))
@@ -154,7 +154,7 @@ def test_full_design_at_5khz_no_delay_is_stable_and_the_map_settles() -> None:
     point = la.hold_point(loop)
     lin = la.linearise(loop, point)
     assert lin.stable
-    A_s = la._scaled(lin)[0]
+    A_s = jacobian._scaled(lin)[0]
     s = point.s.copy()
     s[0] += 1e-9
     dl = (s - point.s) / loop.scale
@@ -198,7 +198,7 @@ def test_loop_margins_of_a_textbook_loop() -> None:
 def test_gain_margin_is_where_the_closed_loop_goes_unstable() -> None:
     lin = la.linearise(*(lambda lp: (lp, la.hold_point(lp)))(build("ours_reduced", Sampling(1e4))))
     gm = la.margins(lin)[0].gain
-    A, B, K = la._scaled(lin)
+    A, B, K = jacobian._scaled(lin)
 
     def rho(g: float) -> float:
         return float(np.max(np.abs(np.linalg.eigvals(A + (g - 1) * B[:, [0]] @ K[[0], :]))))

@@ -144,7 +144,7 @@ class BoxMargins:
     def met(self) -> bool:
         """Stable with both margins (a structurally marginal mode, a bristle at rest, sits on
         the unit circle within rounding, ``radius_tol``:
-        :func:`~nhm_sym.analysis.linear.radius_tolerance`)."""
+        :func:`~nhm_sym.analysis.jacobian.radius_tolerance`)."""
         return margins_met(self.radius, self.radius_tol, self.gain_margin, self.phase_margin)
 
 

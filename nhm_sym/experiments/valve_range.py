@@ -115,7 +115,7 @@ PHASE_MARGIN = 30.0
 
 def margins_met(radius: float, radius_tol: float, gain_margin: float, phase_margin: float) -> bool:
     """A linearised point's verdict: stable up to rounding (``radius_tol``:
-    :func:`~nhm_sym.analysis.linear.radius_tolerance`) with :data:`GAIN_MARGIN` and
+    :func:`~nhm_sym.analysis.jacobian.radius_tolerance`) with :data:`GAIN_MARGIN` and
     :data:`PHASE_MARGIN` (deg) on every loop."""
     return (within_unit_circle(radius, radius_tol) and gain_margin >= GAIN_MARGIN
             and phase_margin >= PHASE_MARGIN)  # fmt: skip
@@ -443,7 +443,7 @@ class LinearCorner:
     """The sampled loop at the hold of one point of the range: spectral radius, the least
     gain margin and phase margin (deg) over the loops, the rule's loop gain there (1/s),
     and how far above 1 rounding may carry the radius of a pole on the unit circle
-    (:func:`~nhm_sym.analysis.linear.radius_tolerance`)."""
+    (:func:`~nhm_sym.analysis.jacobian.radius_tolerance`)."""
 
     design: str
     valve: float

@@ -48,7 +48,7 @@ DEFAULT_RATE = 1000.0
 MAX_ANALYSIS_RATE = 1e6
 """Hz: the fastest sampling analysed. A pole of the loop's slowest modes (a few hertz)
 moves ``|z|`` by ``2 pi f T`` a sample: far above this rate it comes within the rounding
-of the circle (:func:`~nhm_sym.analysis.linear.radius_tolerance`) and the verdict cannot
+of the circle (:func:`~nhm_sym.analysis.jacobian.radius_tolerance`) and the verdict cannot
 tell a decaying mode from a marginal one."""
 
 MAX_ANALYSIS_DELAY = 100
