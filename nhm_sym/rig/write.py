@@ -1,4 +1,4 @@
-"""Write a :class:`~nhm_sym.rig.load.Rig` as a rig file that :func:`load_rig` reads back.
+"""Write a :class:`~nhm_sym.rig.description.Rig` as a rig file that :func:`load_rig` reads back.
 
 Every parameter the rig sets (its ``given`` keys) is written with its unit in its key, the
 sampling and sensors in full, the uncertainty and the unknowns; what is not written stays
