@@ -18,6 +18,7 @@ from nhm_sym import sim
 from nhm_sym.cli import main
 from nhm_sym.errors import ParameterError
 from nhm_sym.experiments import campaign as cp
+from nhm_sym.experiments import campaign_engine
 from nhm_sym.experiments import campaign_table as ct
 from nhm_sym.experiments import distributions as dist
 from nhm_sym.experiments.metrics import rig_metrics
@@ -195,7 +196,7 @@ def test_local_workers_start_in_the_campaigns_environment(
     # would inherit them whatever the cluster was told: start without them
     for k in cp.WORKER_ENVIRON:
         monkeypatch.delenv(k, raising=False)
-    client, cluster = cp._client(1, None)
+    client, cluster = campaign_engine._client(1, None)
     try:
         keys = (*cp.WORKER_ENVIRON, "MALLOC_TRIM_THRESHOLD_")
         seen = list(client.run(_environ, keys).values())

@@ -49,6 +49,8 @@ ADDED_SINCE_THE_LIST: dict[str, tuple[str, ...]] = {
     "velocity estimation and observer": ("nhm_sym/sim/sampled/velocity.py", "nhm_sym/observer.py"),
     "stick-slip": ("nhm_sym/sim/continuous/stickslip.py",),
     "campaign and distributions": ("nhm_sym/experiments/campaign.py",
+                                   "nhm_sym/experiments/campaign_runs.py",
+                                   "nhm_sym/experiments/campaign_engine.py",
                                    "nhm_sym/experiments/distributions.py"),
     "FMU glue": ("templates/fmu/plant.c.jinja", "templates/fmu/controller.c.jinja"),
 }  # fmt: skip

@@ -3,9 +3,9 @@
 Our reduced and full designs run on the LuGre plants over a grid of the plant's Coulomb
 friction (+-20 %) and leakage (+-50 %) off the controllers' nominal values, a 10 mm
 filtered step for 3 s, in parallel over the available cores on the campaign engine
-(:func:`~nhm_sym.experiments.campaign.run_points`: the grid is a campaign with a fixed
-design of experiments, on a Dask cluster); the table goes to CSV, the figures
-are :mod:`nhm_sym.plots`'s, the targets :mod:`~nhm_sym.experiments.targets`'.
+(:func:`~nhm_sym.experiments.campaign_engine.run_points`: the grid is a campaign with a
+fixed design of experiments, on a Dask cluster); the table goes to CSV, the figures are
+:mod:`nhm_sym.plots`'s, the targets :mod:`~nhm_sym.experiments.targets`'.
 """
 
 from __future__ import annotations
