@@ -32,7 +32,7 @@ CI_TIMEOUT = 600
 
 def test_the_issue_s_mutants_and_one_per_emitted_code_path_are_listed() -> None:
     files = {m.file for m in MUTANTS}
-    assert {"nhm_sym/emit/spec.py", "nhm_sym/plant.py", "nhm_sym/backstep.py",
+    assert {"nhm_sym/emit/spec.py", "nhm_sym/plant_laws.py", "nhm_sym/backstep.py",
             "templates/c/function.c.jinja", "nhm_sym/emit/casadi.py", "nhm_sym/emit/c/printer.py",
             "nhm_sym/emit/c/lower.py", "nhm_sym/emit/generate.py",
             "nhm_sym/units.py"} <= files  # fmt: skip
@@ -49,6 +49,8 @@ ADDED_SINCE_THE_LIST: dict[str, tuple[str, ...]] = {
     "velocity estimation and observer": ("nhm_sym/sim/sampled/velocity.py", "nhm_sym/observer.py"),
     "stick-slip": ("nhm_sym/sim/continuous/stickslip.py",),
     "campaign and distributions": ("nhm_sym/experiments/campaign.py",
+                                   "nhm_sym/experiments/campaign_runs.py",
+                                   "nhm_sym/experiments/campaign_engine.py",
                                    "nhm_sym/experiments/distributions.py"),
     "FMU glue": ("templates/fmu/plant.c.jinja", "templates/fmu/controller.c.jinja"),
 }  # fmt: skip
