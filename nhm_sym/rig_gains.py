@@ -52,6 +52,14 @@ at every servo valve of 60 Hz or faster from 1 kHz with one sample (the rig pres
 1 kHz: ``L`` = 46.7 1/s; its robust grid's slowest loop, 60 Hz at 1 kHz: 38.4 1/s) and in the
 ideal loop (the oil column's ``L`` = 107 1/s, the mass's 50 1/s).
 
+The reduced design's pressure guard (``nhm_sym.designs.ours.pressure_guard``) takes its creep
+threshold from the rule too (:func:`guard_speed`): the guard must open the rod side before
+both chambers have emptied, and its opening reaches the spool a dead time late, so the slower
+the rig the earlier in the reference's tail it must act: ``v_guard =``
+:data:`GUARD_SPEED` ``max(1, sqrt(T_d/T_d,preset))``, the rig preset's threshold and, on a
+slower rig, faster by the square root of the dead times' ratio (18.6 mm/s at a 10 Hz valve
+of damping 0.9 at 1 kHz, 24 mm/s at 250 Hz and 5 samples).
+
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.
 """
@@ -66,12 +74,14 @@ from .errors import ParameterError
 from .params import Parameters
 
 __all__ = [
+    "GUARD_SPEED",
     "HYDRAULIC_SEPARATION",
     "LEAKAGE_FULL_BELOW",
     "LEAKAGE_OFF_ABOVE",
     "MASS_SEPARATION",
     "PHASE_BUDGET",
     "RigLimits",
+    "guard_speed",
     "hydraulic_frequency",
     "leakage_weight",
     "loop_bandwidth",
@@ -182,6 +192,23 @@ def loop_bandwidth(limits: RigLimits, params: Parameters, mass: bool) -> float:
     return min(rates)
 
 
+GUARD_SPEED = 7e-3
+"""m/s: the pressure guard's creep threshold at the rig preset (80 Hz, 1 kHz, one sample):
+the tail of a 10 mm step's last half millimetre; a faster one stops the piston earlier and
+costs the preset's peak error, a slower one lets the chambers sink below 1 bar at a 30 Hz
+valve (docs/valve_range.md, the pressure guard)."""
+
+
+def guard_speed(limits: RigLimits) -> float:
+    """m/s: the pressure guard's creep threshold on ``limits`` (see the module):
+    :data:`GUARD_SPEED` times ``max(1, sqrt(T_d/T_d,preset))``, the dead times
+    :meth:`RigLimits.dead_time` of ``limits`` and of the rig preset (``RigLimits()``). The
+    square root was chosen on the 10 Hz valve's corners, where a threshold of 12 mm/s left
+    the low-friction step's chambers at 0.95-1.03 bar and 20 mm/s at 1.14-1.26 bar."""
+    ratio = limits.dead_time() / RigLimits().dead_time()
+    return GUARD_SPEED * max(1.0, math.sqrt(ratio))
+
+
 def reference_lead(limits: RigLimits) -> dict[str, float]:
     """What the law shifts the reference by (see the module): ``Tm`` (s), the measurement's
     age; ``Tv`` (s) and ``Tv2`` (s^2), the lead of the commanded velocity through the hold
@@ -199,17 +226,20 @@ def reference_lead(limits: RigLimits) -> dict[str, float]:
 def rig_gains(limits: RigLimits, params: Parameters | None = None,
               mass: bool = False) -> dict[str, float]:  # fmt: skip
     """The loop gain ``L`` (1/s), the adaptation gain ``g = L^2/4`` (1/s^2), the leakage
-    estimates' gain ``gC = w(L) g`` (1/s^2, :func:`leakage_weight`) and the reference's lead
-    (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) of a rig design."""
+    estimates' gain ``gC = w(L) g`` (1/s^2, :func:`leakage_weight`), the reference's lead
+    (:func:`reference_lead`: ``Tm``, ``Tv``, ``Tv2``) and the pressure guard's creep
+    threshold ``v_guard`` (m/s, :func:`guard_speed`) of a rig design."""
     L = loop_bandwidth(limits, params or Parameters(), mass)
     g = L**2 / 4
-    return {"L": L, "g": g, "gC": leakage_weight(L) * g} | reference_lead(limits)
+    return ({"L": L, "g": g, "gC": leakage_weight(L) * g} | reference_lead(limits)
+            | {"v_guard": guard_speed(limits)})  # fmt: skip
 
 
 def rule_gains(gain_rule: Mapping[str, str], limits: RigLimits,
                params: Parameters | None = None) -> dict[str, float]:  # fmt: skip
     """A design's gains from the rule: ``gain_rule`` maps each gain to the rule's output it
-    takes (``"L"``, ``"g"``, ``"gC"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``), and
+    takes (``"L"``, ``"g"``, ``"gC"``, the lead's ``"Tm"``, ``"Tv"``, ``"Tv2"``, the guard's
+    ``"v_guard"``), and
     ``"mass": "yes"`` applies the complete system's limit."""
     rule = rig_gains(limits, params, mass=gain_rule.get("mass") == "yes")
     return {k: rule[v] for k, v in gain_rule.items() if k != "mass"}

@@ -12,6 +12,7 @@ from nhm_sym import generated, sim
 from nhm_sym.errors import ParameterError
 from nhm_sym.params import Parameters
 from nhm_sym.rig_gains import (
+    GUARD_SPEED,
     HYDRAULIC_SEPARATION,
     LEAKAGE_FULL_BELOW,
     LEAKAGE_OFF_ABOVE,
@@ -183,3 +184,39 @@ def test_with_the_leakage_gain_zero_the_estimate_does_not_move() -> None:
         moved = sim.simulate(plant, design, scenario=sc, gains=g)
         for n in leak:
             assert np.ptp(moved[n]) > 0, n
+
+
+# ------------------------------------ the pressure guard's creep threshold (issue 26, item 2)
+
+
+def _dead_time(rate: float | None, delay: int, valve: float | None, zeta: float) -> float:
+    """s: ``(delay + 1/2)/rate + 2 zeta/omega_v``, typed apart; a continuous controller and an
+    instantaneous spool drop their terms."""
+    t = 0.0 if rate is None else (delay + 0.5) / rate
+    return t if valve is None else t + 2 * zeta / (2 * math.pi * valve)
+
+
+@pytest.mark.parametrize(
+    ("rate", "delay", "valve", "zeta"),
+    [(1000.0, 1, 80.0, 0.7),  # the rig preset: GUARD_SPEED itself
+     (1000.0, 1, 10.0, 0.9),  # a proportional valve: the square root of 7.0 of dead time
+     (250.0, 5, 10.0, 0.9),  # the range's slowest corner
+     (1000.0, 1, 30.0, 0.5),
+     (5000.0, 1, 150.0, 0.5),  # faster than the preset: never below its threshold
+     (None, 0, None, 0.7)],  # the ideal loop
+)  # fmt: skip
+def test_the_guard_speed_follows_its_rule(rate: float | None, delay: int, valve: float | None,
+                                         zeta: float) -> None:  # fmt: skip
+    """``v_guard = GUARD_SPEED max(1, sqrt(T_d/T_d,preset))``, and the reduced design's run
+    takes it for its scenario (the complete design has no guard)."""
+    limits = RigLimits(rate, delay, valve, zeta)
+    ratio = _dead_time(rate, delay, valve, zeta) / _dead_time(1000.0, 1, 80.0, 0.7)
+    want = GUARD_SPEED * max(1.0, math.sqrt(ratio))
+    assert rig_gains(limits)["v_guard"] == pytest.approx(want, rel=REL)
+    sc = (sim.SCENARIOS["ideal"] if rate is None
+          else replace(sim.SCENARIOS["rig"], control_rate=rate, delay_samples=delay,
+                       valve_bandwidth=valve, valve_damping=zeta))  # fmt: skip
+    got = ruled_gains(sim.designs()["ours_rig_reduced"], sc, Parameters(), None)
+    assert got is not None and got["v_guard"] == pytest.approx(want, rel=REL)
+    full = ruled_gains(sim.designs()["ours_rig"], sc, Parameters(), None)
+    assert full is not None and "v_guard" not in full

@@ -223,7 +223,8 @@ register(DesignEntry(
     ours_rig.GAINS_REDUCED, ours_specs.ERROR_UNITS_RIG_REDUCED,
     estimate_units={"Qhat1": "m/s", "Chat1": "m/s"},
     estimate_bounds={"Qhat1": "Qmax1", "Chat1": "Qmax1"}, signed_estimates=True,
-    gain_rule={"L1": "L", "gQ1": "g", "gC1": "gC", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2"},
+    gain_rule={"L1": "L", "gQ1": "g", "gC1": "gC", "Tm": "Tm", "Tv": "Tv", "Tv2": "Tv2",
+               "v_guard": "v_guard"},
 ))  # fmt: skip
 register(DesignEntry(
     "ours_rig", "ours_rig", ours_rig.ours_rig_design, ("full_lugre", "full"), "x",

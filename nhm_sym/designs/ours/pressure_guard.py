@@ -29,6 +29,7 @@ import dataclasses
 import sympy as sp
 
 from ...backstep import Design
+from ...rig_gains import RigLimits, guard_speed
 from ...symbols import Z
 from ..gains import Gain, gain_symbols
 
@@ -37,12 +38,14 @@ __all__ = ["GUARD_BLEND", "GUARD_GAINS", "guard_ceiling", "with_pressure_guard"]
 GUARD_GAINS: dict[str, Gain] = {
     "p_guard": Gain(5e5, "Pa", "pressure guard: a chamber below 5 bar in the creep (rest 26/53)"),
     "v_guard": Gain(
-        7e-3, "m/s", "pressure guard: the creep at a move's end (a 10 mm step's last 0.5 mm)"
+        guard_speed(RigLimits()), "m/s", "gain rule: the guard's creep, sooner on slower rigs"
     ),
     "u_guard": Gain(45e-6, "m", "pressure guard: rod-side opening, a quarter of the rest's spool"),
 }
 """Constants of the pressure guard (docs/valve_range.md#the-reduced-designs-pressure-guard),
-each with its reason; chosen on the valve range's steps and the rig preset."""
+each with its reason; chosen on the valve range's steps and the rig preset. ``v_guard`` is the
+gain rule's (:func:`nhm_sym.rig_gains.guard_speed`) at the rig preset, and every run on
+another rig takes the rule's value there."""
 
 GUARD_BLEND = sp.Rational(1, 20)
 """Of the thresholds: the guard's ceiling on the command rises from ``-u_guard`` to
