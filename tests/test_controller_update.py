@@ -23,6 +23,7 @@ import math
 import os
 import shutil
 import subprocess
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -319,6 +320,21 @@ def build_fault_harness(design: str, precision: str, directory: Path) -> Path:
     return exe
 
 
+@pytest.fixture(scope="module")
+def fault_harness(tmp_path_factory: pytest.TempPathFactory) -> Callable[[str, str], Path]:
+    """``(design, precision) -> harness``, built once each: the overflow tests below run
+    the same harness as the fault tests (a sanitized build of the law takes seconds)."""
+    built: dict[tuple[str, str], Path] = {}
+
+    def get(design: str, precision: str) -> Path:
+        if (design, precision) not in built:
+            folder = tmp_path_factory.mktemp(f"harness_{design}_{precision}")
+            built[design, precision] = build_fault_harness(design, precision, folder)
+        return built[design, precision]
+
+    return get
+
+
 def run_fault_harness(exe: Path, path: Path, header: Controller, y0, ops: list[str]) -> list[int]:
     """The statuses of every sample the harness's controller got; asserts no violation."""
     head = " ".join(_number(v) for v in (*header.p, header.dt, header.rate, *y0))
@@ -334,15 +350,21 @@ def run_fault_harness(exe: Path, path: Path, header: Controller, y0, ops: list[s
 @pytest.mark.skipif(not shutil.which("gcc"), reason="gcc not installed")
 @pytest.mark.parametrize("precision", list(REALS))
 @pytest.mark.parametrize("design", list(controllers()))
-def test_update_faults_in_c(design: str, precision: str, tmp_path: Path) -> None:
+def test_update_faults_in_c(
+    design: str,
+    precision: str,
+    tmp_path: Path,
+    build_dir: Path,
+    fault_harness: Callable[[str, str], Path],
+) -> None:
     """The cases above in C: huge setpoints refused by the update (their prediction taken
     from the warmed state, as above), bad samples by the law, the estimates put on their
     bounds (the paper's lower bound 0; ours both) and the huge setpoints refused there too;
     after each refusal the struct's bytes are unchanged (memcmp) and the next valid samples
     equal the twin's, bit for bit."""
-    exe = build_fault_harness(design, precision, tmp_path)
+    exe = fault_harness(design, precision)
     y0 = default_start(design)
-    mirror = warmed(design, precision, tmp_path / "py")
+    mirror = warmed(design, precision, build_dir)
     big = [s for s in (realmax(precision), -realmax(precision))
            if verdict(prediction(mirror, y0, s), precision) == "overflow"]  # fmt: skip
     assert len(big) == 2, "+-the real's maximum must overflow the reference's update"
@@ -373,12 +395,18 @@ def test_update_faults_in_c(design: str, precision: str, tmp_path: Path) -> None
 @pytest.mark.skipif(not shutil.which("gcc"), reason="gcc not installed")
 @pytest.mark.parametrize("precision", list(REALS))
 @pytest.mark.parametrize("design", PAPER)
-def test_unbounded_estimate_overflow_in_c(design: str, precision: str, tmp_path: Path) -> None:
+def test_unbounded_estimate_overflow_in_c(
+    design: str,
+    precision: str,
+    tmp_path: Path,
+    build_dir: Path,
+    fault_harness: Callable[[str, str], Path],
+) -> None:
     """The long sample of test_unbounded_estimate_overflow_refused_by_the_update in C."""
-    exe = build_fault_harness(design, precision, tmp_path)
+    exe = fault_harness(design, precision)
     y0 = default_start(design)
     off = y0.copy()
     off[0] += 1e-3
-    ctl = overflowing_estimate(design, precision, tmp_path / "py", y0, off)
+    ctl = overflowing_estimate(design, precision, build_dir, y0, off)
     ops = [f"B {NONFINITE_OUTPUT} {_sample(off, y0[0])}", f"W 1 {_sample(y0, y0[0])}"]
     assert run_fault_harness(exe, tmp_path / "cases.txt", ctl, y0, ops) == [NONFINITE_OUTPUT, 0]
