@@ -111,13 +111,24 @@ def test_build_files_list_every_function_and_are_committed() -> None:
     assert committed == set(names)
 
 
+@pytest.fixture(scope="module")
+def cmake_prefix(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The library configured, built and installed by CMake once: the install holds both
+    targets, and each consumer below links one of them."""
+    tmp = tmp_path_factory.mktemp("cmake")
+    src = _copy_bundle(tmp)
+    prefix = tmp / "prefix"
+    _run(["cmake", "-S", str(src), "-B", "build", "-DCMAKE_BUILD_TYPE=Release"], tmp)
+    _run(["cmake", "--build", "build", "-j", "2"], tmp)
+    _run(["cmake", "--install", "build", "--prefix", str(prefix)], tmp)
+    return prefix
+
+
 @pytest.mark.parametrize("kind", ["nhm_sym::nhm_sym", "nhm_sym::shared"])
-def test_cmake_build_install_and_find_package(tmp_path: Path, kind: str) -> None:
-    src = _copy_bundle(tmp_path)
-    prefix = tmp_path / "prefix"
-    _run(["cmake", "-S", str(src), "-B", "build", "-DCMAKE_BUILD_TYPE=Release"], tmp_path)
-    _run(["cmake", "--build", "build", "-j", "2"], tmp_path)
-    _run(["cmake", "--install", "build", "--prefix", str(prefix)], tmp_path)
+def test_cmake_build_install_and_find_package(
+    tmp_path: Path, kind: str, cmake_prefix: Path
+) -> None:
+    prefix = cmake_prefix
     lib = prefix / "lib"
     assert (lib / "libnhm_sym.a").is_file() and (lib / "libnhm_sym.so").exists()
     assert (lib / "cmake" / "nhm_sym" / "nhm_symConfig.cmake").is_file()
