@@ -12,6 +12,7 @@ The README's "Your rig" section shows these commands.
 
 from __future__ import annotations
 
+import csv
 import json
 
 import pytest
@@ -19,7 +20,7 @@ from test_identify import LOG_S, REFERENCE, truth_rigs
 
 import nhm_sym
 from nhm_sym.cli import main
-from nhm_sym.experiments.campaign import campaign as run_campaign
+from nhm_sym.experiments.campaign_table import read_table
 from nhm_sym.identify.synthetic import rig_log
 from nhm_sym.rig import dump_rig, load_rig
 
@@ -85,9 +86,13 @@ def test_the_campaign_draws_the_identified_ranges_and_gives_a_verdict(path: dict
     table = next((path["tmp"] / "campaign").glob(f"{name}.*"))  # Parquet or CSV
     assert table.stat().st_size > 0
     lo, hi = ident.uncertainty["beta_Pa"].range
-    campaign = run_campaign(
-        DESIGN, runs=RUNS, seed=0, scenario="rig", t_end=CAMPAIGN_S, workers=1,
-        progress=False, rig=ident)  # fmt: skip
-    assert all(lo <= r["beta"] <= hi for r in campaign.rows)
-    assert all(not r["error"] for r in campaign.rows)
-    assert all(isinstance(r["meets_targets"], bool) for r in campaign.rows)
+    # the command's own rows, as it wrote them (running the campaign again here would only
+    # repeat the same seeded runs)
+    rows = read_table(table)
+    assert sorted(r["run"] for r in rows) == list(range(RUNS))
+    assert all(lo <= r["beta"] <= hi for r in rows)
+    assert all(not r["error"] for r in rows)
+    assert all(isinstance(r["meets_targets"], bool) for r in rows)
+    if table.suffix == ".csv":  # read_table takes any text but "True" for False
+        with table.open(newline="") as fh:
+            assert all(r["meets_targets"] in ("True", "False") for r in csv.DictReader(fh))
