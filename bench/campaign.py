@@ -183,7 +183,9 @@ def measure(quick: bool) -> dict[str, Any]:
     n = 8 if quick else SCALING_RUNS
     out["scaling"] = [_campaign(n, w, t_end) for w in (1, 2)]
     out["heap"] = _heap_ab(4 if quick else HEAP_RUNS, t_end, 1 if quick else 2)
-    out["big"] = _campaign(16 if quick else BIG_RUNS, 2, t_end)
+    # the smoke run's big row would run the two-worker scaling row's code again (only more
+    # runs): that row stands for it, as the rig's one campaign stands for its rows below
+    out["big"] = dict(out["scaling"][1]) if quick else _campaign(BIG_RUNS, 2, t_end)
     out["rig_single"] = _rig_single(t_end, 2 if quick else 5)
     if quick:  # one small rig campaign stands for every row: the smoke run stays short
         out["rig_scaling"] = [_campaign(4, 2, t_end, "rig")]
