@@ -4,13 +4,17 @@ table's count, so a new finding fails here."""
 
 from __future__ import annotations
 
+import fcntl
 import glob
+import hashlib
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
 
 from embedded import misra
+from nhm_sym.controller_library import cache_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "embedded.md"
@@ -30,9 +34,29 @@ def _addon_missing() -> str | None:
 pytestmark = pytest.mark.skipif(_addon_missing() is not None, reason=_addon_missing() or "")
 
 
+def cppcheck_folder() -> Path:
+    """cppcheck's build folder, kept between runs as the compiled loops are: cppcheck
+    analyses again every file whose preprocessed code (its headers included) changed and
+    reads the others' findings back, so the findings are a fresh run's. One folder per
+    cppcheck version, addon source, checker module (its options) and checkout, so that no
+    other cppcheck's, addon's, option set's or tree's analysis is read back."""
+    exe = shutil.which("cppcheck")
+    assert exe is not None
+    version = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
+    addon = Path(next(p for g in ADDON_GLOBS for p in sorted(glob.glob(g)))).parent
+    key = hashlib.sha256(version.stdout.encode() + str(misra.GEN.resolve()).encode())
+    for source in [*sorted(addon.glob("*.py")), Path(misra.__file__)]:
+        key.update(source.name.encode() + b"\0" + source.read_bytes())
+    return cache_dir() / "cppcheck" / key.hexdigest()[:16]
+
+
 @pytest.fixture(scope="module")
-def findings(tmp_path_factory: pytest.TempPathFactory) -> list[misra.Finding]:
-    return misra.findings(tmp_path_factory.mktemp("cppcheck"))
+def findings() -> list[misra.Finding]:
+    folder = cppcheck_folder()
+    folder.mkdir(parents=True, exist_ok=True)
+    with (folder / "lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # another run on this folder finishes first
+        return misra.findings(folder / "build")
 
 
 def test_findings_are_the_deviation_table(findings: list[misra.Finding]) -> None:
