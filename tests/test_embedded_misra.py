@@ -14,7 +14,6 @@ from pathlib import Path
 import pytest
 
 from embedded import misra
-from nhm_sym.controller_library import cache_dir
 
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "embedded.md"
@@ -35,19 +34,19 @@ pytestmark = pytest.mark.skipif(_addon_missing() is not None, reason=_addon_miss
 
 
 def cppcheck_folder() -> Path:
-    """cppcheck's build folder, kept between runs as the compiled loops are: cppcheck
-    analyses again every file whose preprocessed code (its headers included) changed and
-    reads the others' findings back, so the findings are a fresh run's. One folder per
-    cppcheck version, addon source, checker module (its options) and checkout, so that no
-    other cppcheck's, addon's, option set's or tree's analysis is read back."""
+    """cppcheck's build folder, kept between runs under build/ as the target images are
+    (build/embedded): cppcheck analyses again every file whose preprocessed code (its
+    headers included) changed and reads the others' findings back, so the findings are a
+    fresh run's. One folder per cppcheck version, addon source and checker module (its
+    options), so that no other cppcheck's, addon's or option set's analysis is read back."""
     exe = shutil.which("cppcheck")
     assert exe is not None
     version = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
     addon = Path(next(p for g in ADDON_GLOBS for p in sorted(glob.glob(g)))).parent
-    key = hashlib.sha256(version.stdout.encode() + str(misra.GEN.resolve()).encode())
+    key = hashlib.sha256(version.stdout.encode())
     for source in [*sorted(addon.glob("*.py")), Path(misra.__file__)]:
         key.update(source.name.encode() + b"\0" + source.read_bytes())
-    return cache_dir() / "cppcheck" / key.hexdigest()[:16]
+    return ROOT / "build" / "cppcheck" / key.hexdigest()[:16]
 
 
 @pytest.fixture(scope="module")
