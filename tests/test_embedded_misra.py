@@ -4,8 +4,11 @@ table's count, so a new finding fails here."""
 
 from __future__ import annotations
 
+import fcntl
 import glob
+import hashlib
 import shutil
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -30,9 +33,29 @@ def _addon_missing() -> str | None:
 pytestmark = pytest.mark.skipif(_addon_missing() is not None, reason=_addon_missing() or "")
 
 
+def cppcheck_folder() -> Path:
+    """cppcheck's build folder, kept between runs under build/ as the target images are
+    (build/embedded): cppcheck analyses again every file whose preprocessed code (its
+    headers included) changed and reads the others' findings back, so the findings are a
+    fresh run's. One folder per cppcheck version, addon source and checker module (its
+    options), so that no other cppcheck's, addon's or option set's analysis is read back."""
+    exe = shutil.which("cppcheck")
+    assert exe is not None
+    version = subprocess.run([exe, "--version"], capture_output=True, text=True, check=True)
+    addon = Path(next(p for g in ADDON_GLOBS for p in sorted(glob.glob(g)))).parent
+    key = hashlib.sha256(version.stdout.encode())
+    for source in [*sorted(addon.glob("*.py")), Path(misra.__file__)]:
+        key.update(source.name.encode() + b"\0" + source.read_bytes())
+    return ROOT / "build" / "cppcheck" / key.hexdigest()[:16]
+
+
 @pytest.fixture(scope="module")
-def findings(tmp_path_factory: pytest.TempPathFactory) -> list[misra.Finding]:
-    return misra.findings(tmp_path_factory.mktemp("cppcheck"))
+def findings() -> list[misra.Finding]:
+    folder = cppcheck_folder()
+    folder.mkdir(parents=True, exist_ok=True)
+    with (folder / "lock").open("w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)  # another run on this folder finishes first
+        return misra.findings(folder / "build")
 
 
 def test_findings_are_the_deviation_table(findings: list[misra.Finding]) -> None:
