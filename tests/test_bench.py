@@ -26,7 +26,7 @@ from nhm_sym.catalog import function_spec  # noqa: E402
 from nhm_sym.errors import ShapeError  # noqa: E402
 
 SMOKE_TIMEOUT = 300
-"""s. The quick run takes ~15 s here; the bound only stops a hung compiler or pool."""
+"""s. The quick run takes under a minute here; the bound only stops a hung compiler or pool."""
 
 
 @pytest.fixture(scope="module")
