@@ -39,7 +39,8 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
   the reduced design with the lead zeroed), and ``V'`` no larger than that in the layer and
   on the bound, for ``|Qbar| <= Qmax - Qlay`` (the projection's Lyapunov property);
 - the reduced design's pressure guard as docs/valve_range.md writes it: the command
-  ``u - (1 + sgn u)/2 max(0, u - c)``, ``c = max(u_guard m/blend, -u_guard)``,
+  ``u - s max(0, u - c)``, ``s = min(max(u/(u_guard/4), 0), 1)``,
+  ``c = max(u_guard m/blend, -u_guard)``,
   ``m = max((min(p1, p3) - p_guard)/p_guard, (|r'| - v_guard)/v_guard)``, against the law
   with the guard's thresholds out of reach; the two checks above where it leaves the law.
 """
@@ -83,6 +84,9 @@ rig preset, which would hide the term; half of ``gQ`` catches a law reading ``gQ
 GUARD_BLEND = 0.05
 """Of the guard's thresholds: the margin over which its ceiling rises from ``-u_guard`` to
 ``+u_guard`` (docs/valve_range.md)."""
+GUARD_RAMP = 0.25
+"""Of ``u_guard``: the law's own command to the piston side over which the guard's share rises
+from none to all (docs/valve_range.md)."""
 OUT_OF_REACH = 1e-9
 """Pa and m/s: the guard's thresholds set where no chamber and no reference gets (a margin of
 1e14 and more), which leaves the law without the guard."""
@@ -361,10 +365,10 @@ def test_lyapunov_along_the_independent_field(rig: Rig, qbar: float, region: str
 
 
 def test_pressure_guard_against_the_typed_rule() -> None:
-    """The reduced design's command is the guard's ``u - (1 + sgn u)/2 max(0, u - c)`` of the
-    law without it (its thresholds out of reach), clipped to the stroke, at points where the
-    guard is on, in its blend and off: low and rest-level pressures, creeping and moving
-    references, both valve modes."""
+    """The reduced design's command is the guard's ``u - s max(0, u - c)`` of the law without
+    it (its thresholds out of reach), clipped to the stroke, at points where the guard is on,
+    in its blend and off: low and rest-level pressures, creeping and moving references, both
+    valve modes."""
     rig = Rig("nhm_rig_reduced_ctrl", True)
     rng = np.random.default_rng([SEED + 3])
     z, r, dhat = rig.points(rng, "inside")
@@ -378,12 +382,13 @@ def test_pressure_guard_against_the_typed_rule() -> None:
     u, _, _ = rig(z, r, dhat)
     u_law, _, _ = rig(z, r, dhat, rig.without_guard())
     c = rig.guard_ceiling(z, r)
-    want = u_law[0] - (1 + np.sign(u_law[0])) / 2 * np.maximum(0.0, u_law[0] - c)
+    share = np.clip(u_law[0] / (GUARD_RAMP * p["u_guard"]), 0.0, 1.0)
+    want = u_law[0] - share * np.maximum(0.0, u_law[0] - c)
     want = np.clip(want, -p["xv_max"], p["xv_max"])
     eps = np.finfo(float).eps
     scale = np.abs(u_law[0]) + np.abs(c) + p["u_guard"]
     assert np.all(np.abs(u[0] - want) <= ROUNDING_ULPS * eps * scale)
-    full = (u_law[0] > 0) & (c == -p["u_guard"])
+    full = (u_law[0] >= GUARD_RAMP * p["u_guard"]) & (c == -p["u_guard"])
     blend = (u_law[0] > 0) & (c > -p["u_guard"]) & (c < u_law[0])
     untouched = (u_law[0] > 0) & (c >= u_law[0])
     assert full.sum() >= 5 and blend.sum() >= 2 and untouched.sum() >= 5, (

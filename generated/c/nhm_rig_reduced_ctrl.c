@@ -12,10 +12,10 @@
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 793 operations (sympy count_ops) before cse, 158 after, 105 of them
+ * 794 operations (sympy count_ops) before cse, 158 after, 104 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: no (105 operations per call
- * grouped, 105 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: no (104 operations per call
+ * grouped, 104 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
@@ -159,7 +159,8 @@ int nhm_rig_reduced_ctrl(
     const real t35 = -v_guard;
     const real t36 = 1/p_guard;
     const real t37 = -p_guard;
-    const real t38 = -t14;
+    const real t38 = 4/u_guard;
+    const real t39 = -t14;
 
     /* common subexpressions */
     const real t2 = 2*p1;
@@ -174,11 +175,11 @@ int nhm_rig_reduced_ctrl(
     const real t15 = Chat1*t29 + t30*t6*t8;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - ((NHM_R(0.5))*nhm_sign(t11) + NHM_R(0.5))*nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))));
+    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t11*t38))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t38))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t38))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t39))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t39))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t6;
@@ -295,7 +296,8 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24]
     const real t35 = -v_guard;
     const real t36 = 1/p_guard;
     const real t37 = -p_guard;
-    const real t38 = -t14;
+    const real t38 = 4/u_guard;
+    const real t39 = -t14;
     for (i = 0; i < 24; ++i) {
         h->p[i] = p[i];
     }
@@ -323,6 +325,7 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24]
     h->c[21] = t36;
     h->c[22] = t37;
     h->c[23] = t38;
+    h->c[24] = t39;
     return NHM_OK;
 }
 
@@ -402,15 +405,16 @@ int nhm_rig_reduced_ctrl_eval(
     const real t35 = h->c[20];
     const real t36 = h->c[21];
     const real t37 = h->c[22];
+    const real t38 = h->c[23];
     const real xv_max = h->p[9]; /* [m] */
-    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - ((NHM_R(0.5))*nhm_sign(t11) + NHM_R(0.5))*nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))));
+    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t11*t38))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real Qmax1 = h->p[15]; /* [m/s] */
     const real t12 = h->c[0];
-    const real t38 = h->c[23];
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t38))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t38))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
+    const real t39 = h->c[24];
+    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t39))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t39))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
     const real e1 = t6;

@@ -150,10 +150,10 @@ int nhm_rig_reduced_ctrl(
  * same order), and so do their statuses: hoist returns NHM_ERR_NONFINITE_INPUT or
  * NHM_ERR_PARAM as nhm_rig_reduced_ctrl() would for that p, writing nothing into h; eval, with an h
  * that hoist accepted, returns what nhm_rig_reduced_ctrl() returns for the other inputs. */
-#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 24 /* constants the per-call part reads */
+#define NHM_RIG_REDUCED_CTRL_HOISTED_SIZE 25 /* constants the per-call part reads */
 typedef struct {
     real p[24]; /* the checked parameter vector, layout NHM_RIG_REDUCED_CTRL_P_* */
-    real c[24]; /* the parameter-only subexpressions (at least one member: C99) */
+    real c[25]; /* the parameter-only subexpressions (at least one member: C99) */
 } nhm_rig_reduced_ctrl_hoisted;
 
 int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24]);

@@ -11,10 +11,11 @@ rod side's mode, where they jump back to their rest levels and kick the piston f
 The guard turns to the rod side's mode early instead: while the law asks the piston side's
 mode (``u > 0``), the reference creeps (``|r'| < v_guard``) and a chamber has sunk below
 ``p_guard``, the command is the rod side's opening ``-u_guard`` (blended over the last 5 % of
-either threshold, :data:`GUARD_BLEND`). The rod side then fills, its
-pressure raises the cross flow ``q_x`` that carries the piston forward, and once ``q_x``
-exceeds what the asked velocity needs the law's own solution is the rod side's mode and the
-guard lets go. It needs no state of its own: the reference's tail only slows, so its
+either threshold, :data:`GUARD_BLEND`, and over the first quarter of ``u_guard`` of the
+law's own command, :data:`GUARD_RAMP`, so that the command stays continuous). The rod side
+then fills, its pressure raises the cross flow ``q_x`` that carries the piston forward, and
+once ``q_x`` exceeds what the asked velocity needs the law's own solution is the rod side's
+mode and the guard lets go. It needs no state of its own: the reference's tail only slows, so its
 velocity condition holds from where it first does, and the law's own sign ends it.
 
 The guard acts only in the piston side's mode, below ``p_guard`` and in the creep: at the hold
@@ -33,7 +34,7 @@ from ...rig_gains import RigLimits, guard_speed
 from ...symbols import Z
 from ..gains import Gain, gain_symbols
 
-__all__ = ["GUARD_BLEND", "GUARD_GAINS", "guard_ceiling", "with_pressure_guard"]
+__all__ = ["GUARD_BLEND", "GUARD_GAINS", "GUARD_RAMP", "guard_ceiling", "with_pressure_guard"]
 
 GUARD_GAINS: dict[str, Gain] = {
     "p_guard": Gain(5e5, "Pa", "pressure guard: a chamber below 5 bar in the creep (rest 26/53)"),
@@ -54,6 +55,13 @@ speed) crosses its last and first 5 %, so that a pressure at ``p_guard`` does no
 whole opening of the spool on one sample's noise, and the continuous loop's integrator
 meets no jump in the conditions' own variables."""
 
+GUARD_RAMP = sp.Rational(1, 4)
+"""Of ``u_guard``: the command to the piston side over which the guard's share rises from
+none (a command to the rod side, the law's own) to all of it. A step there (the guard taking
+a command of ``0+`` to ``-u_guard`` at once) made the continuous loop on the Coulomb plant
+slide along ``u = 0``, switching at every integrator step, until the run stalled; the ramp
+keeps the command continuous in the law's own."""
+
 _G = gain_symbols(GUARD_GAINS)
 
 
@@ -70,9 +78,11 @@ def with_pressure_guard(d: Design, r_velocity: sp.Symbol) -> Design:
     """``d`` (one input, valve 1, the reduced plant) with the guard of the module on its
     spool: a command to the piston side (``u > 0``) is held below :func:`guard_ceiling`
     (so ``-u_guard`` where the guard is on), a command to the rod side is the law's own:
-    ``u - (1 + sgn u)/2 max(0, u - ceiling)``."""
+    ``u - s max(0, u - ceiling)``, ``s = min(max(u/(GUARD_RAMP u_guard), 0), 1)`` the
+    guard's share (:data:`GUARD_RAMP`)."""
     (u,) = d.law
     p_rod, p_pis = Z[6], Z[8]
     ceiling = guard_ceiling(p_pis, p_rod, r_velocity)
-    guarded = u - (1 + sp.sign(u)) / 2 * sp.Max(0, u - ceiling)
+    share = sp.Min(sp.Max(u / (GUARD_RAMP * _G["u_guard"]), 0), 1)
+    guarded = u - share * sp.Max(0, u - ceiling)
     return dataclasses.replace(d, law=(guarded,))
