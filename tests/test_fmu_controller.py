@@ -20,7 +20,6 @@ from nhm_sym import equilibrium, experiments, generated, sim
 from nhm_sym.cli import main
 from nhm_sym.controller import DEFAULT_RATE, Controller, MeasurementError
 from nhm_sym.controller_ref import HeldPlant
-from nhm_sym.emit.fmu import SOLVER_STEP, STEP_NAME
 from nhm_sym.emit.fmu_build import build_fmus
 from nhm_sym.emit.fmu_controller import (
     CONTROLLER_RATE,
@@ -46,13 +45,13 @@ RIG_DT = 1e-3
 """s, 1 kHz: the rig's sample rate, the one our rig designs' gains are set for."""
 
 GUARDED = ("ours_rig_reduced",)
-"""Designs whose command can open the spool by a step: the reduced rig design's pressure
-guard turns it to the rod side's opening at once (docs/valve_range.md)."""
-GUARDED_SUBSTEP = 0.25
-"""Of the plant FMU's default substep, for a guarded design on a plant without a valve: the
-guard's step reaches the chambers unfiltered and excites the hydraulic mode, where SDIRK2's
-second-order error at the default substep reaches the loop's tolerance; a quarter of it
-takes a sixteenth of that error."""
+"""Designs with the reduced rig design's pressure guard (docs/valve_range.md)."""
+GUARD_OFF = {"p_guard": 1e-9}
+"""Pa: the guard's pressure threshold out of any chamber's reach, for a guarded design on a
+plant without a valve. There the guard's opening reaches the chambers unfiltered, and the
+two loops, the same C controller on two plant integrators, part by 1.7e-2 of the velocity's
+range (measured) instead of the integrators' 1e-6: the comparison would test the loop's
+sensitivity, not the FMU. The loop with the valve keeps the guard."""
 LOOP_T = 0.5
 """s, length of the closed loop: the step's rise (a = 20 rad/s) and the adaptation's start."""
 
@@ -240,11 +239,11 @@ def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndar
     plant = slave(fmus[plant_name])
     plant.set(list(info.params.elements), sim.param_vector(info, actual))
     plant.set(states, x0)
-    if not valve and design in GUARDED:
-        plant.set([STEP_NAME], [SOLVER_STEP * GUARDED_SUBSTEP])
     plant.fmu.exitInitializationMode()
     ctl = slave(fmus[controller_names(generated.manifest())[design]])
     ctl.set(["dt", "rate", *names], [dt, experiments.STEP.rate, *plant.get(names)])
+    if not valve and design in GUARDED:
+        ctl.set(list(GUARD_OFF), list(GUARD_OFF.values()))
     ctl.fmu.exitInitializationMode()
     ys, us = [], []
     for k in range(steps):
@@ -269,8 +268,9 @@ def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
     ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint, design, dt, valve)
     names, _, _ = _names(design)
     plant = HeldPlant(plant_name, actual, dt, x0, Parameters().xv_max)
+    guard = GUARD_OFF if not valve and design in GUARDED else None
     ctl = Controller(design, dt, y0=plant.measure(names), rate=experiments.STEP.rate,
-                     build_dir=build_dir)  # fmt: skip
+                     gains=guard, build_dir=build_dir)  # fmt: skip
     ys_ref, us_ref = [], []
     for _ in range(steps):
         ys_ref.append(plant.measure(names))
