@@ -3,7 +3,6 @@ and the inputs that drive them (rank correlation)."""
 
 from __future__ import annotations
 
-import csv
 import importlib.util
 import math
 from collections.abc import Mapping, Sequence
@@ -14,7 +13,7 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from .campaign import Campaign
-from .csv_table import cell, write_rows
+from .csv_table import cell, read_rows, write_rows
 
 __all__ = [
     "DISPLAY",
@@ -64,19 +63,18 @@ def read_table(path: Path) -> list[dict[str, Any]]:
 
         return list(pq.read_table(path).to_pylist())
     rows = []
-    with path.open(newline="") as fh:
-        for raw in csv.DictReader(fh):
-            row: dict[str, Any] = {}
-            for k, v in raw.items():
-                if k in _TEXT:
-                    row[k] = v
-                elif k in _BOOL:
-                    row[k] = v == "True"
-                elif k in ("run", "seed"):
-                    row[k] = int(v)
-                else:
-                    row[k] = float(v)
-            rows.append(row)
+    for _, raw in read_rows(path):
+        row: dict[str, Any] = {}
+        for k, v in raw.items():
+            if k in _TEXT:
+                row[k] = v
+            elif k in _BOOL:
+                row[k] = v == "True"
+            elif k in ("run", "seed"):
+                row[k] = int(v)
+            else:
+                row[k] = float(v)
+        rows.append(row)
     return rows
 
 

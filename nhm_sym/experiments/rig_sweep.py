@@ -27,7 +27,6 @@ parameter one at a time at each end of its interval, the rest at the file's valu
 
 from __future__ import annotations
 
-import csv
 import itertools
 import math
 from collections.abc import Mapping, Sequence
@@ -44,7 +43,7 @@ from ..rig import Rig
 from ..sim.compiled.sampled import compile_sampled
 from ..sim.scenario import SCENARIOS, Scenario
 from .campaign import MAX_RUNS, CampaignSpec, Point, rig_file_scenario, run_points
-from .csv_table import cell, write_rows
+from .csv_table import cell, read_rows, write_rows
 from .distributions import rig_distributions
 from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
@@ -200,12 +199,11 @@ def write_rig_csv(results: Sequence[RigGridPoint], path: Path) -> Path:
 def read_rig_csv(path: Path) -> list[RigGridPoint]:
     """A table written by :func:`write_rig_csv`."""
     out = []
-    with path.open(newline="") as fh:
-        for row in csv.DictReader(fh):
-            m = RigPointMetrics(**{n: (row[n] == "True") if n == "completed" else float(row[n])
-                                   for n in METRIC_NAMES})  # type: ignore[arg-type]  # fmt: skip
-            out.append(_point(row["design"], [float(row[a]) for a in AXES], m,
-                              row["stop_reason"], row["meets_targets"] == "True"))  # fmt: skip
+    for _, row in read_rows(path):
+        m = RigPointMetrics(**{n: (row[n] == "True") if n == "completed" else float(row[n])
+                               for n in METRIC_NAMES})  # type: ignore[arg-type]  # fmt: skip
+        out.append(_point(row["design"], [float(row[a]) for a in AXES], m,
+                          row["stop_reason"], row["meets_targets"] == "True"))  # fmt: skip
     return out
 
 

@@ -10,7 +10,6 @@ fixed design of experiments, on a Dask cluster); the table goes to CSV, the figu
 
 from __future__ import annotations
 
-import csv
 from collections.abc import Sequence
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -20,7 +19,7 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError, SimulationError
 from .campaign import MAX_RUNS, METRICS, CampaignSpec, Point, run_points
-from .csv_table import cell, write_rows
+from .csv_table import cell, read_rows, write_rows
 from .runs import OURS, T_END
 
 __all__ = [
@@ -113,14 +112,13 @@ def write_csv(results: Sequence[SweepPoint], path: Path) -> Path:
 def read_csv(path: Path) -> list[SweepPoint]:
     """Read a table written by :func:`write_csv`."""
     out = []
-    with path.open(newline="") as fh:
-        for row in csv.DictReader(fh):
-            kw: dict[str, object] = {}
-            for f in fields(SweepPoint):
-                v = row[f.name]
-                kw[f.name] = v if f.name == "design" else (v == "True" if f.name == "completed"
-                                                           else float(v))  # fmt: skip
-            out.append(SweepPoint(**kw))  # type: ignore[arg-type]
+    for _, row in read_rows(path):
+        kw: dict[str, object] = {}
+        for f in fields(SweepPoint):
+            v = row[f.name]
+            kw[f.name] = v if f.name == "design" else (v == "True" if f.name == "completed"
+                                                       else float(v))  # fmt: skip
+        out.append(SweepPoint(**kw))  # type: ignore[arg-type]
     return out
 
 

@@ -9,7 +9,6 @@ the docs paste are :mod:`nhm_sym.experiments.valve_range_table`'s.
 
 from __future__ import annotations
 
-import csv
 import multiprocessing
 import os
 from collections.abc import Callable, Iterable, Sequence
@@ -19,7 +18,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from ..errors import ParameterError
-from .csv_table import write_rows
+from .csv_table import read_rows, write_rows
 from .valve_box import BoxMargins, BoxPoint, box_margins
 from .valve_range import CASES, Corner, CornerMetrics, PlantCase, checks, measure_one
 
@@ -168,39 +167,35 @@ def _bool(text: str, where: str) -> bool:
 
 def read_runs_csv(path: Path) -> list[CornerMetrics]:
     """The runs of :func:`write_runs_csv`, as written (a named case's plant from its name)."""
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        if tuple(reader.fieldnames or ()) != RUN_COLUMNS:
-            raise ParameterError(f"{path}: columns {reader.fieldnames}, expected {RUN_COLUMNS}")
-        out = []
-        for i, r in enumerate(reader, start=2):
-            where = f"{path} line {i}"
-            plant = PlantCase(*(float(r[f]) for f in _PLANT_FIELDS))
-            named = r["case"] in CASES
-            corner = Corner(
-                float(r["valve"]),
-                float(r["rate"]),
-                int(r["delay"]),
-                r["reference"],
-                r["case"],
-                float(r["damping"]),
-                None if named else plant,
+    out = []
+    for i, r in read_rows(path, RUN_COLUMNS):
+        where = f"{path} line {i}"
+        plant = PlantCase(*(float(r[f]) for f in _PLANT_FIELDS))
+        named = r["case"] in CASES
+        corner = Corner(
+            float(r["valve"]),
+            float(r["rate"]),
+            int(r["delay"]),
+            r["reference"],
+            r["case"],
+            float(r["damping"]),
+            None if named else plant,
+        )
+        if named and corner.plant_case != plant:
+            raise ParameterError(
+                f"{where}: case {r['case']!r} is {corner.plant_case}, the row says {plant}"
             )
-            if named and corner.plant_case != plant:
-                raise ParameterError(
-                    f"{where}: case {r['case']!r} is {corner.plant_case}, the row says {plant}"
-                )
-            figures = {f: float(r[f]) for f in _METRIC_FIELDS}
-            out.append(
-                CornerMetrics(
-                    design=r["design"],
-                    corner=corner,
-                    **figures,
-                    limit_cycle=_bool(r["limit_cycle"], where),
-                    completed=_bool(r["completed"], where),
-                    seed=int(r["seed"]),
-                )
+        figures = {f: float(r[f]) for f in _METRIC_FIELDS}
+        out.append(
+            CornerMetrics(
+                design=r["design"],
+                corner=corner,
+                **figures,
+                limit_cycle=_bool(r["limit_cycle"], where),
+                completed=_bool(r["completed"], where),
+                seed=int(r["seed"]),
             )
+        )
     return out
 
 
@@ -230,30 +225,26 @@ def write_margins_csv(rows: Iterable[BoxMargins], path: Path) -> Path:
 
 def read_margins_csv(path: Path) -> list[BoxMargins]:
     """The points of :func:`write_margins_csv`, as written."""
-    with path.open(newline="") as fh:
-        reader = csv.DictReader(fh)
-        if tuple(reader.fieldnames or ()) != MARGIN_COLUMNS:
-            raise ParameterError(f"{path}: columns {reader.fieldnames}, expected {MARGIN_COLUMNS}")
-        out = []
-        for r in reader:
-            point = BoxPoint(
-                float(r["valve"]),
-                float(r["damping"]),
-                float(r["rate"]),
-                int(r["delay"]),
-                PlantCase(*(float(r[f]) for f in _PLANT_FIELDS)),
+    out = []
+    for _, r in read_rows(path, MARGIN_COLUMNS):
+        point = BoxPoint(
+            float(r["valve"]),
+            float(r["damping"]),
+            float(r["rate"]),
+            int(r["delay"]),
+            PlantCase(*(float(r[f]) for f in _PLANT_FIELDS)),
+        )
+        est = tuple(float(e) for e in r["estimates"].split(";") if e)
+        out.append(
+            BoxMargins(
+                r["design"],
+                point,
+                float(r["radius"]),
+                float(r["gain_margin"]),
+                float(r["phase_margin"]),
+                float(r["loop_gain"]),
+                est,
+                float(r["radius_tol"]),
             )
-            est = tuple(float(e) for e in r["estimates"].split(";") if e)
-            out.append(
-                BoxMargins(
-                    r["design"],
-                    point,
-                    float(r["radius"]),
-                    float(r["gain_margin"]),
-                    float(r["phase_margin"]),
-                    float(r["loop_gain"]),
-                    est,
-                    float(r["radius_tol"]),
-                )
-            )
+        )
     return out
