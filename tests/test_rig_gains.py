@@ -122,10 +122,17 @@ def _leakage_gain(L: float) -> float:
     return (3 * s**2 - 2 * s**3) * L**2 / 4
 
 
+def _dead_time(rate: float | None, delay: int, valve: float | None, zeta: float) -> float:
+    """s: ``(delay + 1/2)/rate + 2 zeta/omega_v``, typed apart; a continuous controller and an
+    instantaneous spool drop their terms."""
+    t = 0.0 if rate is None else (delay + 0.5) / rate
+    return t if valve is None else t + 2 * zeta / (2 * math.pi * valve)
+
+
 def _dead_time_loop(rate: float, delay: int, valve: float) -> float:
-    """1/s: the phase budget over ``(delay + 1/2)/rate + 2 zeta/omega_v`` at damping 0.7
-    (the dead time binds at every point used below, below the oil column and the mass)."""
-    return PHASE_BUDGET / ((delay + 0.5) / rate + 2 * 0.7 / (2 * math.pi * valve))
+    """1/s: the phase budget over the dead time at damping 0.7 (the dead time binds at every
+    point used below, below the oil column and the mass)."""
+    return PHASE_BUDGET / _dead_time(rate, delay, valve, 0.7)
 
 
 @pytest.mark.parametrize(
@@ -187,13 +194,6 @@ def test_with_the_leakage_gain_zero_the_estimate_does_not_move() -> None:
 
 
 # ------------------------------------ the pressure guard's creep threshold (issue 26, item 2)
-
-
-def _dead_time(rate: float | None, delay: int, valve: float | None, zeta: float) -> float:
-    """s: ``(delay + 1/2)/rate + 2 zeta/omega_v``, typed apart; a continuous controller and an
-    instantaneous spool drop their terms."""
-    t = 0.0 if rate is None else (delay + 0.5) / rate
-    return t if valve is None else t + 2 * zeta / (2 * math.pi * valve)
 
 
 @pytest.mark.parametrize(
