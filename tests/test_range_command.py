@@ -21,6 +21,7 @@ import pytest
 from nhm_sym import cli, sim
 from nhm_sym.analysis.linear import linearise, margins, residual, run_point
 from nhm_sym.analysis.loopmap import Sampling, build
+from nhm_sym.errors import ParameterError
 from nhm_sym.experiments import valve_box as vb
 from nhm_sym.experiments import valve_range as vr
 from nhm_sym.experiments import valve_range_runs as vr_runs
@@ -283,6 +284,17 @@ def test_the_margins_csv_reads_back(tmp_path: Path) -> None:
     path = vr_runs.write_margins_csv([m], tmp_path / "m.csv")
     assert vr_runs.read_margins_csv(path) == [m]
     assert m.met and np.isfinite(m.gain_margin)
+
+
+def test_a_table_of_other_columns_is_refused_naming_the_file(tmp_path: Path) -> None:
+    """Each reader names the file, the columns it found and the ones it expects."""
+    for reader, columns in ((vr_runs.read_runs_csv, vr_runs.RUN_COLUMNS),
+                            (vr_runs.read_margins_csv, vr_runs.MARGIN_COLUMNS)):  # fmt: skip
+        path = tmp_path / "wrong.csv"
+        path.write_text(",".join(columns[:-1]) + "\n")
+        with pytest.raises(ParameterError, match=re.escape(f"{path}: columns")) as err:
+            reader(path)
+        assert repr(columns) in str(err.value)
 
 
 def test_the_docs_blocks_paste_from_the_files(tiny: tuple[Path, str, int], tmp_path: Path) -> None:
