@@ -3,7 +3,7 @@
 The range's corners (:mod:`nhm_sym.experiments.valve_range`) are its ends; the issue asks
 the box between them too: a slow valve, a low rate and delay combined with a plant off nominal. A
 :class:`BoxPoint` is the sampling (valve Hz and damping, rate Hz, delay samples) and a
-:class:`~.valve_range.PlantCase` (friction, leakage, bulk modulus, moving masses off
+:class:`~.valve_range_corners.PlantCase` (friction, leakage, bulk modulus, moving masses off
 nominal, the controller nominal). :func:`box_margins` reads every loop's gain and phase
 margin there off the sampled loop linearised (:mod:`nhm_sym.analysis`) with the gain
 rule's gains at that point, as a run takes them.
@@ -48,7 +48,8 @@ from ..params import Parameters
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
-from .valve_range import REFERENCES, Corner, PlantCase, margins_met
+from .valve_range_corners import REFERENCES, Corner, PlantCase
+from .valve_range_margins import margins_met
 
 __all__ = [
     "BETA_SPAN",

@@ -13,10 +13,11 @@ issue's targets off the run:
 - sines: RMS ``|y - r|`` over the last :data:`SINE_WINDOW` <= :data:`SINE_RMS_ERROR`;
 - both: spool jitter <= 10 um, every chamber inside (1 bar, ps - 1 bar), no limit cycle.
 
-A corner's plant is a named case of :data:`CASES` (Coulomb friction and leakage off
-nominal) or, for a point inside the box, a :class:`PlantCase` of its own (friction,
-leakage, bulk modulus and moving masses off nominal); the controller keeps the nominal
-values. Each run draws the sensors' noise from the scenario's ``seed``.
+A corner's plant is a named case of :data:`~.valve_range_corners.CASES` (Coulomb friction
+and leakage off nominal) or, for a point inside the box, a
+:class:`~.valve_range_corners.PlantCase` of its own (friction, leakage, bulk modulus and
+moving masses off nominal); the controller keeps the nominal values. Each run draws the
+sensors' noise from the scenario's ``seed``.
 
 On a step the jitter and the limit cycle are the rig targets' own (:func:`~.metrics.rig_metrics`).
 On a sine the spool and the error move with the reference by design, periodically; what the
@@ -28,8 +29,9 @@ in the error's difference (a cycle locked to the reference's period is its force
 which the RMS error target measures), the difference taken over the last
 :data:`~.oscillation.LINE_WINDOW` for the cycle's line test.
 
-The linear targets (gain margin >= :data:`GAIN_MARGIN`, phase margin >= :data:`PHASE_MARGIN`)
-are read by :func:`corner_margins` off the sampled loop linearised at the hold
+The linear targets (gain margin >= :data:`~.valve_range_margins.GAIN_MARGIN`, phase
+margin >= :data:`~.valve_range_margins.PHASE_MARGIN`) are read by
+:func:`~.valve_range_margins.corner_margins` off the sampled loop linearised at the hold
 (:mod:`nhm_sym.analysis`) with the gains the rule gives at that point, as a run takes them.
 
 Only the public simulation API is used (:func:`nhm_sym.sim.simulate`, compiled).
@@ -37,7 +39,6 @@ Only the public simulation API is used (:func:`nhm_sym.sim.simulate`, compiled).
 
 from __future__ import annotations
 
-import itertools
 import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
@@ -45,26 +46,33 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .. import sim
-from ..analysis.linear import (
-    hold_point,
-    linearise,
-    margins,
-    radius_tolerance,
-    spectral_radius,
-    within_unit_circle,
-)
-from ..analysis.loopmap import Sampling, build
 from ..errors import ParameterError
 from ..params import Parameters
-from ..rig_gains import RigLimits
-from ..signals import ReferenceSignal, SineSignal, StepSignal
-from ..sim.gain_rules import limited_gains
+from ..signals import SineSignal, StepSignal
 from ..sim.scenario import SCENARIOS
 from . import oscillation
 from .metrics import LIMIT_CYCLE_THRESHOLD, SETTLING_BAND, rig_metrics
 from .rig_targets import FINAL_WINDOW, RIG_FINAL_ERROR, RIG_JITTER, RIG_PEAK_ERROR, final_error_mean
 from .runs import output_of
 from .targets import PRESSURE_CLEARANCE
+from .valve_range_corners import (
+    CASES,
+    CORNER_DELAYS,
+    CORNER_RATES,
+    CORNER_REFERENCES,
+    CORNER_VALVES,
+    REFERENCES,
+    Corner,
+    PlantCase,
+    corners,
+)
+from .valve_range_margins import (
+    GAIN_MARGIN,
+    PHASE_MARGIN,
+    LinearCorner,
+    corner_margins,
+    margins_met,
+)
 
 __all__ = [
     "CASES",
@@ -106,139 +114,6 @@ SINE_WINDOW = 2.0
 T_END = 3.0
 """s, every corner's run: the step's targets run (issue 12), and the sine's 2 s window after
 one second of start."""
-
-GAIN_MARGIN = 2.0
-"""issue 26: every loop's gain margin at the hold, at every point of the range."""
-PHASE_MARGIN = 30.0
-"""deg, issue 26: every loop's phase margin at the hold, at every point of the range."""
-
-
-def margins_met(radius: float, radius_tol: float, gain_margin: float, phase_margin: float) -> bool:
-    """A linearised point's verdict: stable up to rounding (``radius_tol``:
-    :func:`~nhm_sym.analysis.jacobian.radius_tolerance`) with :data:`GAIN_MARGIN` and
-    :data:`PHASE_MARGIN` (deg) on every loop."""
-    return (within_unit_circle(radius, radius_tol) and gain_margin >= GAIN_MARGIN
-            and phase_margin >= PHASE_MARGIN)  # fmt: skip
-
-
-CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
-"""Hz: the range's two ends and a proportional valve between (the issue's measured 20 Hz
-and the grid's lowest 60 Hz lie between them)."""
-CORNER_RATES: tuple[float, ...] = (250.0, 1000.0, 5000.0)
-"""Hz: a PLC's task, the rig preset's, the grid's fastest."""
-CORNER_DELAYS: tuple[int, ...] = (1, 5)
-"""samples: the rig preset's and the range's most."""
-
-REFERENCES: dict[str, ReferenceSignal] = {
-    "step 10 mm": StepSignal(amplitude=0.01, rate=20.0),
-    "sine 5 mm 2 Hz": SineSignal(amplitude=0.005, frequency=2.0),
-    "step 1 mm": StepSignal(amplitude=0.001, rate=20.0),
-    "step 30 mm": StepSignal(amplitude=0.03, rate=20.0),
-}
-"""The references: the rig targets' step, the issue's fastest sine, and the ends of the
-issue's step range (1-30 mm), all through today's reference filter (20 rad/s)."""
-CORNER_REFERENCES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz")
-"""The references of the corner table (the step range's ends are spot checks)."""
-
-CASES: dict[str, tuple[float, float]] = {
-    "target": (0.2, 0.1),
-    "low friction": (-0.2, 0.5),
-    "nominal": (0.0, 0.0),
-    "high friction": (0.2, -0.5),
-}
-"""Plant cases (Coulomb friction, leakage off nominal): the rig targets' case; the robust
-grid's corner with the least friction and the most leakage, where the reduced design's
-chamber sagged lowest; the nominal plant (the law's own model); and the grid's opposite
-corner, the most friction and the least leakage (the leakage bias of the other sign)."""
-
-
-@dataclass(frozen=True)
-class PlantCase:
-    """The plant off nominal, relative deviations: Coulomb friction ``C_i``, leakage
-    ``c_i``, bulk modulus ``beta`` and the moving masses (``m``, ``m1``, ``m2`` together:
-    the reduced plant moves ``m1`` alone), 0.1 is +10 %; the controller keeps the nominal
-    values."""
-
-    friction: float = 0.0
-    leakage: float = 0.0
-    beta: float = 0.0
-    mass: float = 0.0
-
-    def __post_init__(self) -> None:
-        for name in ("friction", "leakage", "beta", "mass"):
-            v = getattr(self, name)
-            # a relative deviation of a positive physical quantity: above -100 %
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > -1.0):
-                raise ParameterError(f"plant case: {name} = {v!r} must be a finite number > -1")
-
-    def actual(self, params: Parameters | None = None) -> Parameters:
-        """The plant's parameters: ``params`` (default Table II) with these deviations."""
-        p = (params or Parameters()).perturbed(self.friction, self.leakage)
-        scale = 1 + self.mass
-        return p.replace(beta=p.beta * (1 + self.beta), m=p.m * scale, m1=p.m1 * scale,
-                         m2=p.m2 * scale)  # fmt: skip
-
-
-@dataclass(frozen=True)
-class Corner:
-    """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
-    reference of :data:`REFERENCES` and a plant case of :data:`CASES`; or, with ``plant``
-    given, that plant and ``case`` its label (not a name of :data:`CASES`)."""
-
-    valve: float
-    rate: float
-    delay: int
-    reference: str
-    case: str = "target"
-    damping: float = 0.7
-    plant: PlantCase | None = None
-
-    def __post_init__(self) -> None:
-        for name in ("valve", "rate", "damping"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"corner: {name} = {v!r} must be a finite number > 0")
-        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
-            raise ParameterError(f"corner: delay = {self.delay!r} must be an integer >= 0")
-        if self.reference not in REFERENCES:
-            raise ParameterError(
-                f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
-            )
-        if self.plant is None and self.case not in CASES:
-            raise ParameterError(f"corner: case = {self.case!r}; known: {list(CASES)}")
-        if self.plant is not None:
-            if not isinstance(self.plant, PlantCase):
-                raise ParameterError(f"corner: plant = {self.plant!r} must be a PlantCase")
-            if self.case in CASES or not self.case:
-                raise ParameterError(
-                    f"corner: case = {self.case!r} with a plant of its own must be a label "
-                    f"of it, not empty or one of {list(CASES)}"
-                )
-
-    @property
-    def plant_case(self) -> PlantCase:
-        """The plant's deviations: ``plant``, or the named case's friction and leakage."""
-        return self.plant if self.plant is not None else PlantCase(*CASES[self.case])
-
-    @property
-    def is_step(self) -> bool:
-        """Whether the reference is a step (else a sine)."""
-        return isinstance(REFERENCES[self.reference], StepSignal)
-
-
-def corners(
-    valves: Sequence[float] = CORNER_VALVES,
-    rates: Sequence[float] = CORNER_RATES,
-    delays: Sequence[int] = CORNER_DELAYS,
-    references: Sequence[str] = CORNER_REFERENCES,
-    cases: Sequence[str] = ("target",),
-    damping: float = 0.7,
-) -> list[Corner]:
-    """Every combination, valve slowest first."""
-    return [
-        Corner(v, r, d, ref, c, damping)
-        for v, r, d, ref, c in itertools.product(valves, rates, delays, references, cases)
-    ]
 
 
 @dataclass(frozen=True)
@@ -436,43 +311,3 @@ def markdown(rows: Sequence[CornerMetrics]) -> str:
         lines.append(f"| {m.design} | {c.valve:g} ({c.damping:g}) | {c.rate:g} | {c.delay} | "
                      f"{c.reference} | {c.case} | {_cell(m)} |")  # fmt: skip
     return "\n".join(lines) + "\n"
-
-
-@dataclass(frozen=True)
-class LinearCorner:
-    """The sampled loop at the hold of one point of the range: spectral radius, the least
-    gain margin and phase margin (deg) over the loops, the rule's loop gain there (1/s),
-    and how far above 1 rounding may carry the radius of a pole on the unit circle
-    (:func:`~nhm_sym.analysis.jacobian.radius_tolerance`)."""
-
-    design: str
-    valve: float
-    damping: float
-    rate: float
-    delay: int
-    radius: float
-    gain_margin: float
-    phase_margin: float
-    loop_gain: float
-    radius_tol: float
-
-    @property
-    def met(self) -> bool:
-        """Stable (no pole outside the circle by more than rounding) with both margins."""
-        return margins_met(self.radius, self.radius_tol, self.gain_margin, self.phase_margin)
-
-
-def corner_margins(design: str, valve: float, damping: float, rate: float, delay: int,
-                   params: Parameters | None = None) -> LinearCorner:  # fmt: skip
-    """:class:`LinearCorner` of ``design`` at a point of the range, the rule's gains applied
-    (velocities by backward difference, as on the rig; the law does not read them)."""
-    params = params or Parameters()
-    info = sim.designs()[design]
-    gains = limited_gains(info, RigLimits(rate, delay, valve, damping), params, None) or {}
-    sampling = Sampling(rate, delay, valve, damping, velocity_sensors=False)
-    lin = linearise(loop := build(design, sampling, gains=gains), hold_point(loop))
-    ms = margins(lin)
-    gain_key = next(k for k, v in info.gain_rule.items() if v == "L")
-    return LinearCorner(design, valve, damping, rate, delay, spectral_radius(lin),
-                        min(m.gain for m in ms), min(m.phase for m in ms),
-                        float(gains[gain_key]), radius_tolerance(lin))  # fmt: skip

@@ -60,7 +60,7 @@ __all__ = [
 
 DEFAULT_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
 """Hz: the range's ends and a proportional valve between
-(:data:`~nhm_sym.experiments.valve_range.CORNER_VALVES`)."""
+(:data:`~nhm_sym.experiments.valve_range_corners.CORNER_VALVES`)."""
 DEFAULT_DAMPINGS: tuple[float, ...] = (0.5, 0.9)
 """The valve damping range's ends (issue 26)."""
 DEFAULT_RATES: tuple[float, ...] = (250.0, 1000.0, 5000.0)
@@ -81,10 +81,11 @@ def _design_names() -> list[str]:
 
 
 REFERENCE_NAMES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz", "step 1 mm", "step 30 mm")
-"""The choices of ``--reference``: :data:`nhm_sym.experiments.valve_range.REFERENCES`' names,
-written out so that ``--help`` imports no simulator (a test keeps them equal)."""
+"""The choices of ``--reference``: :data:`nhm_sym.experiments.valve_range_corners.REFERENCES`'
+names, written out so that ``--help`` imports no simulator (a test keeps them equal)."""
 CASE_NAMES: tuple[str, ...] = ("target", "low friction", "nominal", "high friction")
-"""The choices of ``--case``: :data:`nhm_sym.experiments.valve_range.CASES`' names (ditto)."""
+"""The choices of ``--case``: :data:`nhm_sym.experiments.valve_range_corners.CASES`' names
+(ditto)."""
 
 
 @dataclasses.dataclass(frozen=True)

@@ -1,0 +1,150 @@
+"""The valve range's points (issue 26): what a corner is, its references and plant cases.
+
+A :class:`Corner` is one point of the range (valve, damping, rate, delay), one reference of
+:data:`REFERENCES` and one plant case: a named case of :data:`CASES` (Coulomb friction and
+leakage off nominal) or a :class:`PlantCase` of its own (friction, leakage, bulk modulus and
+moving masses off nominal). :func:`corners` makes the corner table's grid; what a run at a
+corner does is :mod:`nhm_sym.experiments.valve_range`'s.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from ..errors import ParameterError
+from ..params import Parameters
+from ..signals import ReferenceSignal, SineSignal, StepSignal
+
+__all__ = [
+    "CASES",
+    "CORNER_DELAYS",
+    "CORNER_RATES",
+    "CORNER_REFERENCES",
+    "CORNER_VALVES",
+    "Corner",
+    "PlantCase",
+    "REFERENCES",
+    "corners",
+]
+
+CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
+"""Hz: the range's two ends and a proportional valve between (the issue's measured 20 Hz
+and the grid's lowest 60 Hz lie between them)."""
+CORNER_RATES: tuple[float, ...] = (250.0, 1000.0, 5000.0)
+"""Hz: a PLC's task, the rig preset's, the grid's fastest."""
+CORNER_DELAYS: tuple[int, ...] = (1, 5)
+"""samples: the rig preset's and the range's most."""
+
+REFERENCES: dict[str, ReferenceSignal] = {
+    "step 10 mm": StepSignal(amplitude=0.01, rate=20.0),
+    "sine 5 mm 2 Hz": SineSignal(amplitude=0.005, frequency=2.0),
+    "step 1 mm": StepSignal(amplitude=0.001, rate=20.0),
+    "step 30 mm": StepSignal(amplitude=0.03, rate=20.0),
+}
+"""The references: the rig targets' step, the issue's fastest sine, and the ends of the
+issue's step range (1-30 mm), all through today's reference filter (20 rad/s)."""
+CORNER_REFERENCES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz")
+"""The references of the corner table (the step range's ends are spot checks)."""
+
+CASES: dict[str, tuple[float, float]] = {
+    "target": (0.2, 0.1),
+    "low friction": (-0.2, 0.5),
+    "nominal": (0.0, 0.0),
+    "high friction": (0.2, -0.5),
+}
+"""Plant cases (Coulomb friction, leakage off nominal): the rig targets' case; the robust
+grid's corner with the least friction and the most leakage, where the reduced design's
+chamber sagged lowest; the nominal plant (the law's own model); and the grid's opposite
+corner, the most friction and the least leakage (the leakage bias of the other sign)."""
+
+
+@dataclass(frozen=True)
+class PlantCase:
+    """The plant off nominal, relative deviations: Coulomb friction ``C_i``, leakage
+    ``c_i``, bulk modulus ``beta`` and the moving masses (``m``, ``m1``, ``m2`` together:
+    the reduced plant moves ``m1`` alone), 0.1 is +10 %; the controller keeps the nominal
+    values."""
+
+    friction: float = 0.0
+    leakage: float = 0.0
+    beta: float = 0.0
+    mass: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("friction", "leakage", "beta", "mass"):
+            v = getattr(self, name)
+            # a relative deviation of a positive physical quantity: above -100 %
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > -1.0):
+                raise ParameterError(f"plant case: {name} = {v!r} must be a finite number > -1")
+
+    def actual(self, params: Parameters | None = None) -> Parameters:
+        """The plant's parameters: ``params`` (default Table II) with these deviations."""
+        p = (params or Parameters()).perturbed(self.friction, self.leakage)
+        scale = 1 + self.mass
+        return p.replace(beta=p.beta * (1 + self.beta), m=p.m * scale, m1=p.m1 * scale,
+                         m2=p.m2 * scale)  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Corner:
+    """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
+    reference of :data:`REFERENCES` and a plant case of :data:`CASES`; or, with ``plant``
+    given, that plant and ``case`` its label (not a name of :data:`CASES`)."""
+
+    valve: float
+    rate: float
+    delay: int
+    reference: str
+    case: str = "target"
+    damping: float = 0.7
+    plant: PlantCase | None = None
+
+    def __post_init__(self) -> None:
+        for name in ("valve", "rate", "damping"):
+            v = getattr(self, name)
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise ParameterError(f"corner: {name} = {v!r} must be a finite number > 0")
+        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
+            raise ParameterError(f"corner: delay = {self.delay!r} must be an integer >= 0")
+        if self.reference not in REFERENCES:
+            raise ParameterError(
+                f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
+            )
+        if self.plant is None and self.case not in CASES:
+            raise ParameterError(f"corner: case = {self.case!r}; known: {list(CASES)}")
+        if self.plant is not None:
+            if not isinstance(self.plant, PlantCase):
+                raise ParameterError(f"corner: plant = {self.plant!r} must be a PlantCase")
+            if self.case in CASES or not self.case:
+                raise ParameterError(
+                    f"corner: case = {self.case!r} with a plant of its own must be a label "
+                    f"of it, not empty or one of {list(CASES)}"
+                )
+
+    @property
+    def plant_case(self) -> PlantCase:
+        """The plant's deviations: ``plant``, or the named case's friction and leakage."""
+        return self.plant if self.plant is not None else PlantCase(*CASES[self.case])
+
+    @property
+    def is_step(self) -> bool:
+        """Whether the reference is a step (else a sine)."""
+        return isinstance(REFERENCES[self.reference], StepSignal)
+
+
+def corners(
+    valves: Sequence[float] = CORNER_VALVES,
+    rates: Sequence[float] = CORNER_RATES,
+    delays: Sequence[int] = CORNER_DELAYS,
+    references: Sequence[str] = CORNER_REFERENCES,
+    cases: Sequence[str] = ("target",),
+    damping: float = 0.7,
+) -> list[Corner]:
+    """Every combination, valve slowest first."""
+    return [
+        Corner(v, r, d, ref, c, damping)
+        for v, r, d, ref, c in itertools.product(valves, rates, delays, references, cases)
+    ]
