@@ -27,17 +27,14 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import json
-import math
 import sys
-import time
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
 from . import scenario_args
 from .commands import PROG, TARGETS_MISSED, UsageError, manifest_section
-from .range_docs import blocks_of, range_markdown
+from .range_report import range_report
 
 __all__ = [
     "AXES",
@@ -264,98 +261,9 @@ def _margin_points(
     return out + interior_points(n, seed)
 
 
-def range_report(
-    out_dir: Path,
-    designs: Sequence[str],
-    corners: Sequence[Any],
-    seeds: Sequence[int],
-    margin_points: Sequence[Any],
-    workers: int | None,
-    command: Sequence[str],
-) -> tuple[str, list[str], list[Path]]:
-    """Run the corners (every seed) and the margins, write the files; the printed text,
-    the misses (one line each) and the paths written. ``command``: the arguments that
-    reproduce the run (recorded in ``range.md`` and ``range.json``)."""
-    from ..experiments import valve_range_runs as vr_runs
-    from ..experiments import valve_range_table as vt
-
-    started = time.perf_counter()
-    rows = vr_runs.run_corners(designs, corners, seeds, workers)
-    runs_s = time.perf_counter() - started
-    margins = vr_runs.run_margins(designs, margin_points, workers) if margin_points else []
-    margins_s = time.perf_counter() - started - runs_s
-    out_dir.mkdir(parents=True, exist_ok=True)
-    written = [vr_runs.write_runs_csv(rows, out_dir / "range.csv")]
-    if margins:
-        written.append(vr_runs.write_margins_csv(margins, out_dir / "range_margins.csv"))
-    line = " ".join([PROG, *command])
-    parts = blocks_of(rows, margins, designs, line)
-    md = range_markdown(parts, rows)
-    (out_dir / "range.md").write_text(md)
-    written.append(out_dir / "range.md")
-    meta = {
-        "command": line,
-        "designs": list(designs),
-        "seeds": list(seeds),
-        "runs": len(rows),
-        "points": len(vt.by_point(rows)),
-        "margin_points": len(margins),
-    }
-    (out_dir / "range.json").write_text(json.dumps(meta, indent=2) + "\n")
-    written.append(out_dir / "range.json")
-
-    points = vt.by_point(rows)
-    lines = [
-        f"range: {len(points)} points x {len(seeds)} seeds ({', '.join(map(str, seeds))}) "
-        f"= {len(rows)} runs in {runs_s:.0f} s, {len(margins)} linearised points in "
-        f"{margins_s:.0f} s (wall clock)"
-    ]
-    missed: list[str] = []
-    for d in designs:
-        mine = [p for p in points if p.design == d]
-        lines.append(
-            f"{d}: {sum(p.met for p in mine)} of {len(mine)} points meet every target "
-            "with every seed"
-        )
-        for w in vt.worst_cases(points, d):
-            lines.append(
-                f"  worst {w.target.name}: {_fmt(w.worst, w.target)} (median over "
-                f"{len(w.point.runs)} seeds {_fmt(w.median, w.target)}; "
-                f"{w.target.signal}) at {vt.describe(w.point.corner)}"
-            )
-        cycles = [p for p in mine if any(m.limit_cycle for m in p.runs)]
-        lines.append(f"  limit cycles: {len(cycles)} points")
-        least = vt.least_margins(margins, d)
-        if least:
-            g, ph = least["gain margin"], least["phase margin"]
-            mm = [m for m in margins if m.design == d]
-            lines.append(
-                f"  margins: {sum(m.met for m in mm)} of {len(mm)} points stable with both margins"
-            )
-            lines.append(f"  least gain margin: {g.gain_margin:.3g} at {vt.describe_box(g.point)}")
-            lines.append(
-                f"  least phase margin: {ph.phase_margin:.3g} deg at {vt.describe_box(ph.point)}"
-            )
-        missed += [
-            f"{d} at {vt.describe(p.corner)}: {', '.join(p.missed)}" for p in mine if not p.met
-        ]
-        missed += [
-            f"{d} at {vt.describe_box(m.point)}: margins (gain {m.gain_margin:.3g}, "
-            f"phase {m.phase_margin:.3g} deg, radius {m.radius:.9f})"
-            for m in margins
-            if m.design == d and not m.met
-        ]
-    lines += [f"wrote {p}" for p in written]
-    return "\n".join(lines), missed, written
-
-
 def _quoted(text: str) -> str:
     """A value as a shell word (the references' names have spaces)."""
     return f"'{text}'" if " " in text else text
-
-
-def _fmt(v: float, t: Any) -> str:
-    return f"{v * t.scale:.3g} {t.unit}" if math.isfinite(v) else "never (inf)"
 
 
 def command_line(args: argparse.Namespace) -> list[str]:
