@@ -12,7 +12,7 @@ from ..manifest import designs
 from ..signals import StepSignal
 from ..sil import SilRun, run_sil
 from ..sim import Scenario
-from .simulate import judged_targets, rig_line, targets_line, tracking_line
+from .run_description import judged_targets, rig_line, targets_line, tracking_line
 
 __all__ = ["sil_report"]
 
