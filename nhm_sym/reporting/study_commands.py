@@ -1,7 +1,8 @@
 """The command line's studies of a design: ``sweep``, ``campaign``, ``analyze``, ``targets``.
 
 What the handlers call, and the option adapters they share with ``simulate``, are
-:mod:`nhm_sym.reporting.commands`'.
+:mod:`nhm_sym.reporting.commands`'. Each subcommand's options are registered here too, by
+its ``add_*_command`` (:mod:`nhm_sym.cli` calls them in the order ``--help`` lists them).
 """
 
 from __future__ import annotations
@@ -11,10 +12,20 @@ import importlib
 import pathlib
 from typing import Any
 
-from . import commands
-from .commands import UsageError
+from . import commands, scenario_args
+from .commands import UsageError, manifest_section
 
-__all__ = ["cmd_analyze", "cmd_campaign", "cmd_sweep", "cmd_targets"]
+__all__ = [
+    "ANALYZE_SAMPLING",
+    "add_analyze_command",
+    "add_campaign_command",
+    "add_sweep_command",
+    "add_targets_command",
+    "cmd_analyze",
+    "cmd_campaign",
+    "cmd_sweep",
+    "cmd_targets",
+]
 
 
 def cmd_sweep(args: argparse.Namespace) -> int:
@@ -137,3 +148,147 @@ def cmd_targets(args: argparse.Namespace) -> int:
         label = f"rig file {rig.name}" + label.removeprefix(preset)
     print(commands.load("targets")(scenario=scenario, label=label, rig=rig, **chosen))
     return 0
+
+
+def add_sweep_command(sub: Any) -> None:
+    """Register ``sweep`` on ``sub`` (an argparse subparsers object)."""
+    p = sub.add_parser(
+        "sweep", help="robustness grid of our designs (friction x leakage), CSV and figures"
+    )
+    p.add_argument("--out", metavar="DIR", default="build/sweep",
+                   help="output directory (make sweep refreshes figures/)")  # fmt: skip
+    p.add_argument(
+        "--points",
+        type=int,
+        default=None,
+        help="grid points per interval (>= 2; default 5, with --scenario rig 3)",
+    )
+    p.add_argument(
+        "--scenario",
+        choices=("ideal", "rig"),
+        default="ideal",
+        action=scenario_args.ScenarioChoice,
+        help="ideal: friction x leakage in the continuous loop; rig: also valve "
+        "bandwidth 60-150 Hz and sample rate 1-5 kHz under the rig preset, "
+        "into rig_sweep.csv and rig_sweep.md; with --rig FILE the file's rate, delay and "
+        "valve, and its [uncertainty] swept: friction (C1, C2) x leakage (c1, c2) over "
+        "their intervals, every other uncertain parameter one at a time at each end, "
+        "targets at its supply, into rig_sweep_<name>.csv, .md (default: ideal; with "
+        "--rig, rig)",
+    )
+    p.add_argument(
+        "--t-end",
+        type=float,
+        default=None,
+        help="s, each rig run's length (--scenario rig or --rig only; default 3)",
+    )
+    p.add_argument("--workers", type=int, default=None, help="processes (default: the cores)")
+    p.add_argument(
+        "--no-figures", action="store_true", help="only the grid: no comparison figures, targets"
+    )
+    p.add_argument("--design", action="append", default=[],
+                   choices=list(manifest_section("designs")) or None,
+                   help="a design to sweep (repeatable; the names simulate takes; "
+                        "default: ours_reduced and ours, with comparison figures and "
+                        "targets)")  # fmt: skip
+    scenario_args.add_rig_arguments(p, params=False)
+    p.set_defaults(handler=cmd_sweep)
+
+
+def add_campaign_command(sub: Any) -> None:
+    """Register ``campaign`` on ``sub`` (an argparse subparsers object)."""
+    p = sub.add_parser(
+        "campaign", help="Monte Carlo runs over every uncertain input on Dask: table, figures"
+    )
+    p.add_argument("--out", metavar="DIR", default="build/campaign",
+                   help="output directory (make campaign refreshes figures/)")  # fmt: skip
+    p.add_argument("--design", default="ours", help="design (run on its first plant)")
+    p.add_argument("--runs", type=scenario_args.count, default=100, help="closed loops to run")
+    p.add_argument("--seed", type=scenario_args.count, default=0,
+                   help="campaign seed (same seed, same table)")  # fmt: skip
+    p.add_argument("--workers", type=int, default=None,
+                   help="local Dask workers (default: the cores)")  # fmt: skip
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=None,
+        help="a running Dask scheduler (tcp://host:8786) instead of a local cluster "
+        "(default: a local cluster)",
+    )
+    p.add_argument("--t-end", type=scenario_args.positive, default=3.0,
+                   help="s, length of each run")  # fmt: skip
+    p.add_argument("--scenario", choices=("ideal", "rig"), default="ideal",
+                   action=scenario_args.ScenarioChoice,
+                   help="ideal: the continuous loop; rig: the sampled rig preset (compiled), "
+                        "the valve bandwidth and the noise seed drawn too; with --rig FILE "
+                        "the rig file's sampled rig (ideal is refused with it)")  # fmt: skip
+    p.add_argument("--interval", choices=("ros2", "cvodes"), default="ros2",
+                   help="rig: the plant between samples by fixed-step ROS2 (default, fast) "
+                        "or CVODES")  # fmt: skip
+    p.add_argument("--integrator", choices=("bdf2", "cvodes"), default=None,
+                   help="ideal: the compiled loop's integrator, variable-step BDF2 in C "
+                        "(default, fast) or CVODES; refused with a rig campaign")  # fmt: skip
+    p.add_argument("--no-figures", action="store_true", help="only the table")
+    scenario_args.add_rig_arguments(p, params=False)
+    p.set_defaults(handler=cmd_campaign)
+
+
+ANALYZE_SAMPLING: tuple[str, ...] = ("--rate", "--delay", "--valve-bandwidth",
+                                     "--valve-damping", "--differenced-velocity")  # fmt: skip
+"""``analyze``'s sampling options: given without ``--scenario``, they set the sampling from
+``none`` (the plain default), as they did before the rig became the default."""
+
+
+def add_analyze_command(sub: Any) -> None:
+    """The ``analyze`` subcommand's options."""
+    p = sub.add_parser("analyze", help="linearise the sampled loop: poles, margins, limits")
+    p.add_argument(
+        "--design",
+        default="ours_rig_reduced",
+        help=f"{', '.join(manifest_section('designs'))} (default: ours_rig_reduced, the rig "
+        "design of one cylinder)",
+    )
+    p.add_argument("--scenario", choices=(*scenario_args.SCENARIO_NAMES, "none"), default=None,
+                   help="analyse a sampled preset's loop (rig: its rate, delay, valve and "
+                        "differenced velocities; none: 1000 Hz, no delay, no valve, measured "
+                        "velocities); the options below override it (default: rig if none of "
+                        f"{', '.join(ANALYZE_SAMPLING)} is given, else none)")  # fmt: skip
+    p.add_argument("--rate", type=scenario_args.positive, default=None,
+                   help="sample rate, Hz (default: the scenario's, else 1000)")  # fmt: skip
+    p.add_argument("--delay", type=scenario_args.count, default=None,
+                   help="delay in samples (default: the scenario's, else 0)")  # fmt: skip
+    p.add_argument(
+        "--valve-bandwidth",
+        type=scenario_args.positive,
+        default=None,
+        help="servo-valve bandwidth, Hz (default: the scenario's, else no valve)",
+    )
+    p.add_argument("--valve-damping", type=scenario_args.positive, default=None,
+                   help="valve damping (default: the scenario's, else 0.7)")  # fmt: skip
+    p.add_argument(
+        "--differenced-velocity",
+        action="store_true",
+        help="velocities from a backward difference of the positions",
+    )
+    p.add_argument("--position", type=float, default=0.0, help="hold position, m")
+    p.add_argument(
+        "--limits",
+        action="store_true",
+        help="also the stability limits in rate, delay and valve bandwidth",
+    )
+    p.add_argument("--bode", metavar="PNG", default=None,
+                   help="write each loop's Bode plot there (default: no plot)")  # fmt: skip
+    scenario_args.add_rig_arguments(p, params=False)
+    p.set_defaults(handler=cmd_analyze)
+
+
+def add_targets_command(sub: Any) -> None:
+    """The ``targets`` subcommand's options: the designs and the scenario."""
+    p = sub.add_parser("targets", help="the rig targets (and ideal's) of designs, measured")
+    p.add_argument("--design", action="append", default=[],
+                   choices=list(manifest_section("designs")) or None,
+                   help="a design (repeatable; default: the rig targets' designs, "
+                        "nhm_sym.experiments.rig_targets.TARGET_DESIGNS)")  # fmt: skip
+    scenario_args.add_scenario_arguments(p, default="rig")
+    scenario_args.add_rig_arguments(p, params=False)
+    p.set_defaults(handler=cmd_targets)
