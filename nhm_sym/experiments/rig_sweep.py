@@ -6,8 +6,8 @@ bandwidth (60-150 Hz) and the controller's sample rate (1-5 kHz), every other se
 base scenario's (default the ``rig`` preset: one sample of delay, valve damping 0.7,
 the rig's sensors, no velocity sensors), the 10 mm filtered step, the command limited
 to the stroke. Every point is measured by the rig targets' step metrics
-(:func:`~.rig_targets.point_metrics`) and checked against their targets
-(:func:`~.rig_targets.step_checks`); the estimates' 30 s hold is not run per point (it
+(:func:`~.rig_step_targets.point_metrics`) and checked against their targets
+(:func:`~.rig_step_targets.step_checks`); the estimates' 30 s hold is not run per point (it
 would make every point eleven times as long): ``nhm-sym targets`` measures it at the
 targets' case. The grid runs on the campaign engine (runner ``rig_grid``).
 

@@ -9,7 +9,7 @@ applied to the corner as every run applies it, and :func:`corner_metrics` reads 
 issue's targets off the run:
 
 - steps: peak ``|y - r|`` <= :data:`PEAK_ERROR`, 2 % settling within :data:`SETTLING`,
-  final error (mean over the last :data:`~.rig_targets.FINAL_WINDOW`) <= 10 um;
+  final error (mean over the last :data:`~.rig_step_targets.FINAL_WINDOW`) <= 10 um;
 - sines: RMS ``|y - r|`` over the last :data:`SINE_WINDOW` <= :data:`SINE_RMS_ERROR`;
 - both: spool jitter <= 10 um, every chamber inside (1 bar, ps - 1 bar), no limit cycle.
 

@@ -146,8 +146,9 @@ def rig_line(result: SimulationResult, reference: ReferenceSignal | None) -> str
 def judged_targets(
     result: SimulationResult, reference: ReferenceSignal | None
 ) -> tuple[Target, ...]:
-    """The targets a step run is judged by (:func:`~nhm_sym.experiments.rig_targets.run_targets`);
-    none for another reference or the open loop."""
+    """The targets a step run is judged by
+    (:func:`~nhm_sym.experiments.rig_step_targets.run_targets`); none for another reference or
+    the open loop."""
     design = result.meta.get("design")
     if design is None or not isinstance(reference, StepSignal) or reference.amplitude == 0:
         return ()
