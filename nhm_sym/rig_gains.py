@@ -54,11 +54,13 @@ ideal loop (the oil column's ``L`` = 107 1/s, the mass's 50 1/s).
 
 The reduced design's pressure guard (``nhm_sym.designs.ours.pressure_guard``) takes its creep
 threshold from the rule too (:func:`guard_speed`): the guard must open the rod side before
-both chambers have emptied, and its opening reaches the spool a dead time late, so the slower
-the rig the earlier in the reference's tail it must act: ``v_guard =``
-:data:`GUARD_SPEED` ``max(1, sqrt(T_d/T_d,preset))``, the rig preset's threshold and, on a
-slower rig, faster by the square root of the dead times' ratio (18.6 mm/s at a 10 Hz valve
-of damping 0.9 at 1 kHz, 24 mm/s at 250 Hz and 5 samples).
+both chambers have emptied. Its creep is read on the velocity the law asks, which the lead
+already shifts by the valve's and the hold's lag; what that shift leaves out (the delay, and
+the slower chambers' response through a slower valve) still grows with the dead time, so the
+slower the rig the earlier in the tail it must act: ``v_guard =`` :data:`GUARD_SPEED`
+``max(1, (T_d/T_d,preset)^(1/3))``, the rig preset's threshold and, on a slower rig, faster
+by the cube root of the dead times' ratio (13.4 mm/s at a 10 Hz valve of damping 0.9 at
+1 kHz, 15.9 mm/s at 250 Hz and 5 samples).
 
 Pure numbers of the parameters and the rig; the designs take their defaults from it at
 the ``rig`` preset, and the simulator applies it to the scenario a user runs.
@@ -201,12 +203,13 @@ valve (docs/valve_range.md, the pressure guard)."""
 
 def guard_speed(limits: RigLimits) -> float:
     """m/s: the pressure guard's creep threshold on ``limits`` (see the module):
-    :data:`GUARD_SPEED` times ``max(1, sqrt(T_d/T_d,preset))``, the dead times
+    :data:`GUARD_SPEED` times ``max(1, (T_d/T_d,preset)^(1/3))``, the dead times
     :meth:`RigLimits.dead_time` of ``limits`` and of the rig preset (``RigLimits()``). The
-    square root was chosen on the 10 Hz valve's corners, where a threshold of 12 mm/s left
-    the low-friction step's chambers at 0.95-1.03 bar and 20 mm/s at 1.14-1.26 bar."""
+    power was chosen on the valve range (docs/valve_range.md, the pressure guard): a
+    smaller one lets the chambers of the slow valves' steps sink below 1 bar, a larger one
+    stops the 10 Hz valves' steps early enough to cost their settling."""
     ratio = limits.dead_time() / RigLimits().dead_time()
-    return GUARD_SPEED * max(1.0, math.sqrt(ratio))
+    return GUARD_SPEED * max(1.0, ratio ** (1 / 3))
 
 
 def reference_lead(limits: RigLimits) -> dict[str, float]:

@@ -199,7 +199,7 @@ def test_with_the_leakage_gain_zero_the_estimate_does_not_move() -> None:
 @pytest.mark.parametrize(
     ("rate", "delay", "valve", "zeta"),
     [(1000.0, 1, 80.0, 0.7),  # the rig preset: GUARD_SPEED itself
-     (1000.0, 1, 10.0, 0.9),  # a proportional valve: the square root of 7.0 of dead time
+     (1000.0, 1, 10.0, 0.9),  # a proportional valve: the cube root of 7.0 of dead time
      (250.0, 5, 10.0, 0.9),  # the range's slowest corner
      (1000.0, 1, 30.0, 0.5),
      (5000.0, 1, 150.0, 0.5),  # faster than the preset: never below its threshold
@@ -207,11 +207,11 @@ def test_with_the_leakage_gain_zero_the_estimate_does_not_move() -> None:
 )  # fmt: skip
 def test_the_guard_speed_follows_its_rule(rate: float | None, delay: int, valve: float | None,
                                          zeta: float) -> None:  # fmt: skip
-    """``v_guard = GUARD_SPEED max(1, sqrt(T_d/T_d,preset))``, and the reduced design's run
+    """``v_guard = GUARD_SPEED max(1, (T_d/T_d,preset)^(1/3))``, and the reduced design's run
     takes it for its scenario (the complete design has no guard)."""
     limits = RigLimits(rate, delay, valve, zeta)
     ratio = _dead_time(rate, delay, valve, zeta) / _dead_time(1000.0, 1, 80.0, 0.7)
-    want = GUARD_SPEED * max(1.0, math.sqrt(ratio))
+    want = GUARD_SPEED * max(1.0, ratio ** (1 / 3))
     assert rig_gains(limits)["v_guard"] == pytest.approx(want, rel=REL)
     sc = (sim.SCENARIOS["ideal"] if rate is None
           else replace(sim.SCENARIOS["rig"], control_rate=rate, delay_samples=delay,

@@ -41,7 +41,7 @@ At seeded in-domain points, with the emitted ``u`` (unclipped points), ``e`` and
 - the reduced design's pressure guard as docs/valve_range.md writes it: the command
   ``u - s max(0, u - c)``, ``s = min(max(u/(u_guard/4), 0), 1)``,
   ``c = max(u_guard m/blend, -u_guard)``,
-  ``m = max((min(p1, p3) - p_guard)/p_guard, (|r'| - v_guard)/v_guard)``, against the law
+  ``m = max((min(p1, p3) - p_guard)/p_guard, (|r_led| - v_guard)/v_guard)``, against the law
   with the guard's thresholds out of reach; the two checks above where it leaves the law.
 """
 
@@ -234,7 +234,8 @@ class Rig:
             return np.full(z.shape[1], np.inf)
         s, p = dict(zip(self.states, z, strict=True)), self.p
         margin = np.maximum((np.minimum(s["p1"], s["p3"]) - p["p_guard"]) / p["p_guard"],
-                            (np.abs(r[1]) - p["v_guard"]) / p["v_guard"])  # fmt: skip
+                            (np.abs(led_velocity(r, p, False)) - p["v_guard"])
+                            / p["v_guard"])  # fmt: skip
         return np.maximum(p["u_guard"] / GUARD_BLEND * margin, -p["u_guard"])
 
     def without_guard(self) -> Params:
@@ -377,8 +378,23 @@ def test_pressure_guard_against_the_typed_rule() -> None:
     for name in ("p1", "p3"):
         i = rig.states.index(name)
         z[i, low] = rng.uniform(0.5e5, 2 * p["p_guard"], low.sum())
-    creep = rng.random(n) < 0.5
-    r[1, creep] = rng.uniform(-2 * p["v_guard"], 2 * p["v_guard"], creep.sum())
+    creep = rng.random(n) < 0.5  # half with the velocity the law asks about the creep's
+    asked = rng.uniform(-2 * p["v_guard"], 2 * p["v_guard"], creep.sum())
+    r[1, creep] += asked - led_velocity(r, p, False)[creep]
+    # a third on the reference, estimates at zero, asking a creep forward in the band where
+    # the law turns between the valve's modes, so its own command is small, of either sign:
+    # both chambers below p_guard, or (one in four) the piston side in the ceiling's blend,
+    # where the guard's share and a ceiling above -u_guard both matter
+    still = rng.random(n) < 1 / 3
+    edge = still & (rng.random(n) < 1 / 4)
+    for name in ("p1", "p3"):
+        z[rig.states.index(name), still] = rng.uniform(0.5e5, p["p_guard"], still.sum())
+    z[rig.states.index("p1"), edge] = p["p_guard"] * rng.uniform(1 - GUARD_BLEND, 1, edge.sum())
+    z[rig.states.index("p3"), edge] = rng.uniform(p["p_guard"], 2 * p["p_guard"], edge.sum())
+    r[0, still] = z[rig.states.index("y1"), still]
+    dhat[:, still] = 0.0
+    asked = rng.uniform(0.0, p["v_guard"] / 2, still.sum())
+    r[1, still] += asked - led_velocity(r, p, False)[still]
     u, _, _ = rig(z, r, dhat)
     u_law, _, _ = rig(z, r, dhat, rig.without_guard())
     c = rig.guard_ceiling(z, r)
@@ -391,11 +407,9 @@ def test_pressure_guard_against_the_typed_rule() -> None:
     full = (u_law[0] >= GUARD_RAMP * p["u_guard"]) & (c == -p["u_guard"])
     blend = (u_law[0] > 0) & (c > -p["u_guard"]) & (c < u_law[0])
     untouched = (u_law[0] > 0) & (c >= u_law[0])
-    assert full.sum() >= 5 and blend.sum() >= 2 and untouched.sum() >= 5, (
-        full.sum(),
-        blend.sum(),
-        untouched.sum(),
-    )
+    rod_side_below = (u_law[0] < 0) & (c < u_law[0])  # a capped command there would be c
+    counts = (full.sum(), blend.sum(), untouched.sum(), rod_side_below.sum())
+    assert counts[0] >= 5 and counts[1] >= 2 and counts[2] >= 5 and counts[3] >= 5, counts
     assert np.all(np.abs(u[0, full] + p["u_guard"]) <= ROUNDING_ULPS * eps * scale[full])
     assert np.all(u[0, u_law[0] <= 0] == u_law[0, u_law[0] <= 0]), (
         "the rod side's mode is the law's"

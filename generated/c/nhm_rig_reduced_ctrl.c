@@ -12,10 +12,10 @@
  */
 /* nhm_rig_reduced_ctrl: Control law of our reduced rig design: spool inputs (saturated), adaptation, errors.
  * Expression code: sympy cse (canonical order) and sympy's C99 printer;
- * 794 operations (sympy count_ops) before cse, 158 after, 104 of them
+ * 798 operations (sympy count_ops) before cse, 153 after, 104 of them
  * per call of nhm_rig_reduced_ctrl_eval (the rest, of parameters only, in nhm_rig_reduced_ctrl_hoist).
- * Parameter-only factors grouped before cse: no (104 operations per call
- * grouped, 104 not; the form with fewer is emitted, a tie ungrouped). */
+ * Parameter-only factors grouped before cse: yes (104 operations per call
+ * grouped, 108 not; the form with fewer is emitted, a tie ungrouped). */
 
 #include "nhm_rig_reduced_ctrl.h"
 
@@ -133,56 +133,57 @@ int nhm_rig_reduced_ctrl(
     /* of parameters only (nhm_rig_reduced_ctrl_hoist computes these once) */
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
+    const real t3 = (dp_reg*dp_reg);
     const real t5 = 1/A1;
-    const real t7 = 1/ps;
-    const real t12 = 1/Qlay1;
-    const real t14 = -Qmax1;
-    const real t16 = (dp_reg*dp_reg);
-    const real t17 = (ps*ps);
-    const real t18 = -ps;
-    const real t19 = -NHM_R(0.5)*(Tm*Tm);
-    const real t20 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t21 = -ps*(1 - phi1)/(phi1 + 1);
-    const real t22 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t23 = -L1;
-    const real t24 = c01*t5;
-    const real t25 = -c01*t5;
-    const real t26 = -3*t7;
-    const real t27 = Ad1*Cd1*t0*t1*t5;
-    const real t28 = -Ad1*Cd1*t0*t1*t5;
-    const real t29 = -sQ1;
-    const real t30 = 3*gC1*t7;
-    const real t31 = -xv_max;
-    const real t32 = -u_guard;
-    const real t33 = 20*u_guard;
+    const real t6 = c01*t5;
+    const real t8 = 3/ps;
+    const real t10 = Ad1*Cd1*t0*t1*t5;
+    const real t16 = 1/Qlay1;
+    const real t17 = -sQ1;
+    const real t19 = -Qmax1;
+    const real t21 = -2*ps;
+    const real t22 = (ps*ps) + t3;
+    const real t23 = -NHM_R(0.5)*(Tm*Tm);
+    const real t24 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t25 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t26 = -t6;
+    const real t27 = -L1;
+    const real t28 = -t8;
+    const real t29 = -t10;
+    const real t30 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t31 = gC1*t8;
+    const real t32 = -xv_max;
+    const real t33 = -u_guard;
     const real t34 = 1/v_guard;
     const real t35 = -v_guard;
     const real t36 = 1/p_guard;
     const real t37 = -p_guard;
-    const real t38 = 4/u_guard;
-    const real t39 = -t14;
+    const real t38 = 20*u_guard;
+    const real t39 = 4/u_guard;
+    const real t40 = -t19;
 
     /* common subexpressions */
-    const real t2 = 2*p1;
-    const real t3 = (p1*p1) + t16;
-    const real t4 = NHM_SQRT(NHM_SQRT(t17 + t18*t2 + t3));
-    const real t6 = Tm*r_d1 - r_d0 + r_d2*t19 + r_d3*t20 + y1;
-    const real t8 = -p1 + p3 + t21;
-    const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
-    const real t10 = t22*(Chat1*t26*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t24 + p1*t27*t9 + p3*t25 + p3*t28*t9 + r_d1 + t23*t6)/t4;
-    const real t11 = nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3));
-    const real t13 = Qhat1*t29 + gQ1*t6;
-    const real t15 = Chat1*t29 + t30*t6*t8;
+    const real t2 = (p1*p1);
+    const real t4 = NHM_SQRT(NHM_SQRT(p1*t21 + t2 + t22));
+    const real t7 = Tm*r_d1 - r_d0 + r_d2*t23 + r_d3*t24 + y1;
+    const real t9 = -p1 + p3 + t25;
+    const real t11 = t2 + t3;
+    const real t12 = 1/NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t11));
+    const real t13 = Tv*r_d2 + Tv2*r_d3 + r_d1;
+    const real t14 = t30*(Chat1*t28*t9 - Qhat1 + p1*t10*t12 + p1*t6 + p3*t12*t29 + p3*t26 + t13 + t27*t7)/t4;
+    const real t15 = nhm_fmax(0, t14) + t4*nhm_fmin(0, t14)/NHM_SQRT(NHM_SQRT(t11));
+    const real t18 = Qhat1*t17 + gQ1*t7;
+    const real t20 = Chat1*t17 + t31*t7*t9;
 
     /* u: spool positions */
-    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t11*t38))));
+    const real u1 = nhm_fmax(t32, nhm_fmin(xv_max, t15 - nhm_fmax(0, t15 - nhm_fmax(t33, t38*nhm_fmax(t34*(t35 + NHM_FABS(t13)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t15*t39))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t39))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t39))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
+    const real dQhat1 = nhm_fmax(0, t18)*nhm_fmin(1, nhm_fmax(0, t16*(-Qhat1 + t40))) + nhm_fmin(0, t18)*nhm_fmin(1, nhm_fmax(0, t16*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t20)*nhm_fmin(1, nhm_fmax(0, t16*(-Chat1 + t40))) + nhm_fmin(0, t20)*nhm_fmin(1, nhm_fmax(0, t16*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t6;
+    const real e1 = t7;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not
@@ -270,62 +271,62 @@ int nhm_rig_reduced_ctrl_hoist(nhm_rig_reduced_ctrl_hoisted *h, const real p[24]
     }
     const real t0 = NHM_R(1.4142135623730951);
     const real t1 = NHM_SQRT(1/rho);
+    const real t3 = (dp_reg*dp_reg);
     const real t5 = 1/A1;
-    const real t7 = 1/ps;
-    const real t12 = 1/Qlay1;
-    const real t14 = -Qmax1;
-    const real t16 = (dp_reg*dp_reg);
-    const real t17 = (ps*ps);
-    const real t18 = -ps;
-    const real t19 = -NHM_R(0.5)*(Tm*Tm);
-    const real t20 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
-    const real t21 = -ps*(1 - phi1)/(phi1 + 1);
-    const real t22 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
-    const real t23 = -L1;
-    const real t24 = c01*t5;
-    const real t25 = -c01*t5;
-    const real t26 = -3*t7;
-    const real t27 = Ad1*Cd1*t0*t1*t5;
-    const real t28 = -Ad1*Cd1*t0*t1*t5;
-    const real t29 = -sQ1;
-    const real t30 = 3*gC1*t7;
-    const real t31 = -xv_max;
-    const real t32 = -u_guard;
-    const real t33 = 20*u_guard;
+    const real t6 = c01*t5;
+    const real t8 = 3/ps;
+    const real t10 = Ad1*Cd1*t0*t1*t5;
+    const real t16 = 1/Qlay1;
+    const real t17 = -sQ1;
+    const real t19 = -Qmax1;
+    const real t21 = -2*ps;
+    const real t22 = (ps*ps) + t3;
+    const real t23 = -NHM_R(0.5)*(Tm*Tm);
+    const real t24 = (NHM_R(0.16666666666666666))*(Tm*Tm*Tm);
+    const real t25 = -ps*(1 - phi1)/(phi1 + 1);
+    const real t26 = -t6;
+    const real t27 = -L1;
+    const real t28 = -t8;
+    const real t29 = -t10;
+    const real t30 = (NHM_R(0.5))*A1*t0/(Cd*t1*w);
+    const real t31 = gC1*t8;
+    const real t32 = -xv_max;
+    const real t33 = -u_guard;
     const real t34 = 1/v_guard;
     const real t35 = -v_guard;
     const real t36 = 1/p_guard;
     const real t37 = -p_guard;
-    const real t38 = 4/u_guard;
-    const real t39 = -t14;
+    const real t38 = 20*u_guard;
+    const real t39 = 4/u_guard;
+    const real t40 = -t19;
     for (i = 0; i < 24; ++i) {
         h->p[i] = p[i];
     }
-    h->c[0] = t12;
-    h->c[1] = t16;
-    h->c[2] = t17;
-    h->c[3] = t18;
-    h->c[4] = t19;
-    h->c[5] = t20;
-    h->c[6] = t21;
-    h->c[7] = t22;
-    h->c[8] = t23;
-    h->c[9] = t24;
-    h->c[10] = t25;
-    h->c[11] = t26;
-    h->c[12] = t27;
-    h->c[13] = t28;
-    h->c[14] = t29;
-    h->c[15] = t30;
-    h->c[16] = t31;
-    h->c[17] = t32;
-    h->c[18] = t33;
-    h->c[19] = t34;
-    h->c[20] = t35;
-    h->c[21] = t36;
-    h->c[22] = t37;
-    h->c[23] = t38;
-    h->c[24] = t39;
+    h->c[0] = t3;
+    h->c[1] = t6;
+    h->c[2] = t10;
+    h->c[3] = t16;
+    h->c[4] = t17;
+    h->c[5] = t21;
+    h->c[6] = t22;
+    h->c[7] = t23;
+    h->c[8] = t24;
+    h->c[9] = t25;
+    h->c[10] = t26;
+    h->c[11] = t27;
+    h->c[12] = t28;
+    h->c[13] = t29;
+    h->c[14] = t30;
+    h->c[15] = t31;
+    h->c[16] = t32;
+    h->c[17] = t33;
+    h->c[18] = t34;
+    h->c[19] = t35;
+    h->c[20] = t36;
+    h->c[21] = t37;
+    h->c[22] = t38;
+    h->c[23] = t39;
+    h->c[24] = t40;
     return NHM_OK;
 }
 
@@ -367,57 +368,58 @@ int nhm_rig_reduced_ctrl_eval(
     }
 
     /* common subexpressions (each hoisted value read where first used) */
-    const real t2 = 2*p1;
-    const real t16 = h->c[1];
-    const real t3 = (p1*p1) + t16;
-    const real t17 = h->c[2];
-    const real t18 = h->c[3];
-    const real t4 = NHM_SQRT(NHM_SQRT(t17 + t18*t2 + t3));
+    const real t2 = (p1*p1);
+    const real t21 = h->c[5];
+    const real t22 = h->c[6];
+    const real t4 = NHM_SQRT(NHM_SQRT(p1*t21 + t2 + t22));
     const real Tm = h->p[18]; /* [s] */
-    const real t19 = h->c[4];
-    const real t20 = h->c[5];
-    const real t6 = Tm*r_d1 - r_d0 + r_d2*t19 + r_d3*t20 + y1;
-    const real t21 = h->c[6];
-    const real t8 = -p1 + p3 + t21;
-    const real t9 = 1/NHM_SQRT(NHM_SQRT((p3*p3) - p3*t2 + t3));
+    const real t23 = h->c[7];
+    const real t24 = h->c[8];
+    const real t7 = Tm*r_d1 - r_d0 + r_d2*t23 + r_d3*t24 + y1;
+    const real t25 = h->c[9];
+    const real t9 = -p1 + p3 + t25;
+    const real t3 = h->c[0];
+    const real t11 = t2 + t3;
+    const real t12 = 1/NHM_SQRT(NHM_SQRT(-2*p1*p3 + (p3*p3) + t11));
     const real Tv = h->p[19]; /* [s] */
     const real Tv2 = h->p[20]; /* [s^2] */
-    const real t22 = h->c[7];
-    const real t23 = h->c[8];
-    const real t24 = h->c[9];
-    const real t25 = h->c[10];
-    const real t26 = h->c[11];
-    const real t27 = h->c[12];
-    const real t28 = h->c[13];
-    const real t10 = t22*(Chat1*t26*t8 - Qhat1 + Tv*r_d2 + Tv2*r_d3 + p1*t24 + p1*t27*t9 + p3*t25 + p3*t28*t9 + r_d1 + t23*t6)/t4;
-    const real t11 = nhm_fmax(0, t10) + t4*nhm_fmin(0, t10)/NHM_SQRT(NHM_SQRT(t3));
+    const real t13 = Tv*r_d2 + Tv2*r_d3 + r_d1;
+    const real t10 = h->c[2];
+    const real t26 = h->c[10];
+    const real t27 = h->c[11];
+    const real t28 = h->c[12];
+    const real t29 = h->c[13];
+    const real t30 = h->c[14];
+    const real t6 = h->c[1];
+    const real t14 = t30*(Chat1*t28*t9 - Qhat1 + p1*t10*t12 + p1*t6 + p3*t12*t29 + p3*t26 + t13 + t27*t7)/t4;
+    const real t15 = nhm_fmax(0, t14) + t4*nhm_fmin(0, t14)/NHM_SQRT(NHM_SQRT(t11));
     const real gQ1 = h->p[12]; /* [1/s^2] */
-    const real t29 = h->c[14];
-    const real t13 = Qhat1*t29 + gQ1*t6;
-    const real t30 = h->c[15];
-    const real t15 = Chat1*t29 + t30*t6*t8;
+    const real t17 = h->c[4];
+    const real t18 = Qhat1*t17 + gQ1*t7;
+    const real t31 = h->c[15];
+    const real t20 = Chat1*t17 + t31*t7*t9;
 
     /* u: spool positions */
-    const real t31 = h->c[16];
-    const real t32 = h->c[17];
-    const real t33 = h->c[18];
-    const real t34 = h->c[19];
-    const real t35 = h->c[20];
-    const real t36 = h->c[21];
-    const real t37 = h->c[22];
-    const real t38 = h->c[23];
+    const real t32 = h->c[16];
+    const real t33 = h->c[17];
+    const real t34 = h->c[18];
+    const real t35 = h->c[19];
+    const real t36 = h->c[20];
+    const real t37 = h->c[21];
+    const real t38 = h->c[22];
+    const real t39 = h->c[23];
     const real xv_max = h->p[9]; /* [m] */
-    const real u1 = nhm_fmax(t31, nhm_fmin(xv_max, t11 - nhm_fmax(0, t11 - nhm_fmax(t32, t33*nhm_fmax(t34*(t35 + NHM_FABS(r_d1)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t11*t38))));
+    const real u1 = nhm_fmax(t32, nhm_fmin(xv_max, t15 - nhm_fmax(0, t15 - nhm_fmax(t33, t38*nhm_fmax(t34*(t35 + NHM_FABS(t13)), t36*(t37 + nhm_fmin(p1, p3)))))*nhm_fmin(1, nhm_fmax(0, t15*t39))));
 
     /* dhat_dot: adaptation laws dDhat/dt */
     const real Qmax1 = h->p[15]; /* [m/s] */
-    const real t12 = h->c[0];
-    const real t39 = h->c[24];
-    const real dQhat1 = nhm_fmax(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(-Qhat1 + t39))) + nhm_fmin(0, t13)*nhm_fmin(1, nhm_fmax(0, t12*(Qhat1 + Qmax1)));
-    const real dChat1 = nhm_fmax(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(-Chat1 + t39))) + nhm_fmin(0, t15)*nhm_fmin(1, nhm_fmax(0, t12*(Chat1 + Qmax1)));
+    const real t16 = h->c[3];
+    const real t40 = h->c[24];
+    const real dQhat1 = nhm_fmax(0, t18)*nhm_fmin(1, nhm_fmax(0, t16*(-Qhat1 + t40))) + nhm_fmin(0, t18)*nhm_fmin(1, nhm_fmax(0, t16*(Qhat1 + Qmax1)));
+    const real dChat1 = nhm_fmax(0, t20)*nhm_fmin(1, nhm_fmax(0, t16*(-Chat1 + t40))) + nhm_fmin(0, t20)*nhm_fmin(1, nhm_fmax(0, t16*(Chat1 + Qmax1)));
 
     /* e: tracking and virtual-control errors */
-    const real e1 = t6;
+    const real e1 = t7;
 
     /* defensive: outputs are written all together or not at all; the sum of those that
      * are not an input element (which passed the input check) is finite unless one is not

@@ -31,7 +31,7 @@ from ...backstep import Design
 from ...input_modes import InputModes
 from ...plant import P, Plant
 from ...robust import Projection, Robust
-from ...symbols import NOMINAL, U, sym
+from ...symbols import NOMINAL, U, Z, sym
 from ..gains import Gain
 
 VALVE_MODES: tuple[InputModes, ...] = tuple(
@@ -43,6 +43,14 @@ VALVE_MODES: tuple[InputModes, ...] = tuple(
     for u in U
 )
 """The two modes of each 4/3 valve: ``u >= 0`` feeds the piston side, ``u < 0`` the rod side."""
+
+
+def chambers(i: int) -> tuple[sp.Symbol, sp.Symbol]:
+    """Pa: cylinder ``i``'s (1 or 2) rod-side and piston-side pressures, ``(p3, p1)`` and
+    ``(p4, p2)`` in the state (:data:`nhm_sym.symbols.STATE_NAMES`)."""
+    if i not in (1, 2):
+        raise ValueError(f"chambers: cylinder i = {i!r} must be 1 or 2")
+    return (Z[6], Z[8]) if i == 1 else (Z[7], Z[9])
 
 
 def design_field(

@@ -9,7 +9,7 @@ the pressures, and both chambers collapse together until the law's own solution 
 rod side's mode, where they jump back to their rest levels and kick the piston forward.
 
 The guard turns to the rod side's mode early instead: while the law asks the piston side's
-mode (``u > 0``), the reference creeps (``|r'| < v_guard``) and a chamber has sunk below
+mode (``u > 0``), the velocity it asks creeps (``|r_led| < v_guard``) and a chamber has sunk below
 ``p_guard``, the command is the rod side's opening ``-u_guard`` (blended over the last 5 % of
 either threshold, :data:`GUARD_BLEND`, and over the first quarter of ``u_guard`` of the
 law's own command, :data:`GUARD_RAMP`, so that the command stays continuous). The rod side
@@ -17,6 +17,13 @@ then fills, its pressure raises the cross flow ``q_x`` that carries the piston f
 once ``q_x`` exceeds what the asked velocity needs the law's own solution is the rod side's
 mode and the guard lets go. It needs no state of its own: the reference's tail only slows, so its
 velocity condition holds from where it first does, and the law's own sign ends it.
+
+The creep is read on the velocity the law asks (``r_led``, the reference's velocity led
+through the hold and the valve, :func:`~nhm_sym.designs.ours.rig.led_velocity`), not on the
+reference's own: the guard's opening reaches the chambers a valve's lag after the command,
+so it must start when the velocity the valve will then be delivering creeps. At a sine's
+reversal at a low sample rate the reference's own velocity crosses the creep band within a
+few samples, too late for the opening to arrive before the chambers sink.
 
 The guard acts only in the piston side's mode, below ``p_guard`` and in the creep: at the hold
 (the rod side's mode, both chambers at their rest levels) and in every move it leaves the law
@@ -31,8 +38,8 @@ import sympy as sp
 
 from ...backstep import Design
 from ...rig_gains import RigLimits, guard_speed
-from ...symbols import Z
 from ..gains import Gain, gain_symbols
+from .common import chambers
 
 __all__ = ["GUARD_BLEND", "GUARD_GAINS", "GUARD_RAMP", "guard_ceiling", "with_pressure_guard"]
 
@@ -65,24 +72,25 @@ keeps the command continuous in the law's own."""
 _G = gain_symbols(GUARD_GAINS)
 
 
-def guard_ceiling(p_pis: sp.Expr, p_rod: sp.Expr, r_velocity: sp.Expr) -> sp.Expr:
+def guard_ceiling(p_pis: sp.Expr, p_rod: sp.Expr, asked_velocity: sp.Expr) -> sp.Expr:
     """m: the most the guard lets the command open to the piston side, ``-u_guard`` where a
     chamber is below ``p_guard`` in the creep, growing without bound with the nearer
     condition's margin (each in its own threshold's unit) past :data:`GUARD_BLEND`."""
     margin = sp.Max((sp.Min(p_pis, p_rod) - _G["p_guard"]) / _G["p_guard"],
-                    (sp.Abs(r_velocity) - _G["v_guard"]) / _G["v_guard"])  # fmt: skip
+                    (sp.Abs(asked_velocity) - _G["v_guard"]) / _G["v_guard"])  # fmt: skip
     return sp.Max(_G["u_guard"] / GUARD_BLEND * margin, -_G["u_guard"])
 
 
-def with_pressure_guard(d: Design, r_velocity: sp.Symbol) -> Design:
+def with_pressure_guard(d: Design, asked_velocity: sp.Expr) -> Design:
     """``d`` (one input, valve 1, the reduced plant) with the guard of the module on its
-    spool: a command to the piston side (``u > 0``) is held below :func:`guard_ceiling`
-    (so ``-u_guard`` where the guard is on), a command to the rod side is the law's own:
+    spool, its creep read on ``asked_velocity`` (m/s, the velocity the law asks): a command
+    to the piston side (``u > 0``) is held below :func:`guard_ceiling` (so ``-u_guard``
+    where the guard is on), a command to the rod side is the law's own:
     ``u - s max(0, u - ceiling)``, ``s = min(max(u/(GUARD_RAMP u_guard), 0), 1)`` the
     guard's share (:data:`GUARD_RAMP`)."""
     (u,) = d.law
-    p_rod, p_pis = Z[6], Z[8]
-    ceiling = guard_ceiling(p_pis, p_rod, r_velocity)
+    p_rod, p_pis = chambers(1)
+    ceiling = guard_ceiling(p_pis, p_rod, asked_velocity)
     share = sp.Min(sp.Max(u / (GUARD_RAMP * _G["u_guard"]), 0), 1)
     guarded = u - share * sp.Max(0, u - ceiling)
     return dataclasses.replace(d, law=(guarded,))

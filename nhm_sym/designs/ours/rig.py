@@ -71,7 +71,7 @@ from ...rig_gains import RigLimits, rig_gains
 from ...robust import Robust, adaptation_law
 from ...symbols import NOMINAL, SignedSqrt, U, Z, sym
 from ..gains import Gain, gain_symbols
-from .common import VALVE_MODES, bias, saturate
+from .common import VALVE_MODES, bias, chambers, saturate
 from .full import preload_force
 from .pressure_guard import GUARD_GAINS, with_pressure_guard
 
@@ -84,6 +84,7 @@ __all__ = [
     "full_rig_field",
     "hold_pressure_drop",
     "lead_reference",
+    "led_velocity",
     "leakage_estimates",
     "leakage_shape",
     "mass_lag",
@@ -201,6 +202,15 @@ def full_rig_field() -> dict[sp.Symbol, sp.Expr]:
     return {x: mass, sym("sigma"): piston[v1] - piston[v2]}
 
 
+def led_velocity(ref: tuple[sp.Symbol, ...], G: dict[str, sp.Symbol],
+                 lag: sp.Expr = sp.S.Zero) -> sp.Expr:  # fmt: skip
+    """m/s: the velocity the law asks, ``P(d/dt) r1`` with ``P(s) = (1 + Tv s + Tv2 s^2)
+    (1 + lag s)`` truncated at the last derivative in ``ref`` (:func:`lead_reference`)."""
+    s = sp.Symbol("s")
+    poly = sp.Poly(sp.expand((1 + G["Tv"] * s + G["Tv2"] * s**2) * (1 + lag * s)), s)
+    return sum((poly.coeff_monomial(s**k) * ref[1 + k] for k in range(len(ref) - 1)), sp.S.Zero)
+
+
 def lead_reference(d: Design, ref: tuple[sp.Symbol, ...], G: dict[str, sp.Symbol],
                    lag: sp.Expr = sp.S.Zero) -> Design:  # fmt: skip
     """``d`` with the reference shifted to where the rig's signals are (see the module).
@@ -214,10 +224,7 @@ def lead_reference(d: Design, ref: tuple[sp.Symbol, ...], G: dict[str, sp.Symbol
     n = len(ref) - 1
     age = G["Tm"]
     old = sum((-age) ** k / sp.factorial(k) * ref[k] for k in range(n + 1))
-    s = sp.Symbol("s")
-    poly = sp.Poly(sp.expand((1 + G["Tv"] * s + G["Tv2"] * s**2) * (1 + lag * s)), s)
-    led = sum(poly.coeff_monomial(s**k) * ref[1 + k] for k in range(n))
-    law = tuple(u.xreplace({ref[0]: old, ref[1]: led}) for u in d.law)
+    law = tuple(u.xreplace({ref[0]: old, ref[1]: led_velocity(ref, G, lag)}) for u in d.law)
     shifted = d.substitute({ref[0]: old})
     return dataclasses.replace(shifted, law=law)
 
@@ -251,7 +258,7 @@ def leakage_shape(i: int, force: sp.Expr = sp.S.Zero) -> sp.Expr:
     """1: how a leakage deviation moves piston ``i`` beyond what it does at rest:
     ``(p_rod - p_pis - dp_hold)/(ps/3)`` (:func:`hold_pressure_drop`, :data:`LEAKAGE_SCALE`),
     signed as the piston moves (cylinder 2 is mounted the other way)."""
-    p_rod, p_pis = (Z[6], Z[8]) if i == 1 else (Z[7], Z[9])
+    p_rod, p_pis = chambers(i)
     s = 1 if i == 1 else -1
     return s * (p_rod - p_pis - hold_pressure_drop(i, force)) / (LEAKAGE_SCALE * P["ps"])
 
@@ -320,7 +327,7 @@ def ours_rig_reduced_design(saturated: bool = True, guarded: bool = True) -> Des
     d = with_leakage_estimate(d, sym("Qhat1"), leak)
     d = lead_reference(d, chain.reference, GR)
     if guarded:
-        d = with_pressure_guard(d, chain.reference[1])
+        d = with_pressure_guard(d, led_velocity(chain.reference, GR))
     return saturate(d, P["xv_max"]) if saturated else d
 
 
