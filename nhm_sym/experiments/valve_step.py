@@ -3,9 +3,10 @@
 The shipped reduced rig design (``ours_rig_reduced``) leaves the valve out of its chain and
 keeps its loop below the valve's bandwidth by the gain rule. The alternative the issue
 names, the spool as a further step with a first-order valve model whose state the
-controller integrates itself (:func:`~nhm_sym.designs.ours.rig.ours_rig_valve_step_design`),
-is not emitted (the sampled loop has no slot for a controller's own model states), so it
-is run here in a loop of its own: the rig's sensors
+controller integrates itself
+(:func:`~nhm_sym.designs.ours.rig_valve_step.ours_rig_valve_step_design`), is not emitted
+(the sampled loop has no slot for a controller's own model states), so it is run here in a
+loop of its own: the rig's sensors
 (:class:`~nhm_sym.sim.sampled.sensors.NoiseSource`, the same seeded streams as the
 simulator's), one sample of delay, the command held over each sample, the valve plant
 integrated by CVODES (:class:`~nhm_sym.controller_ref.HeldPlant`),
@@ -26,7 +27,7 @@ import sympy as sp
 
 from .. import sim
 from ..controller_ref import HeldPlant
-from ..designs.ours import rig
+from ..designs.ours import rig, rig_valve_step
 from ..params import Parameters
 from ..plant import P
 from ..signals import StepSignal
@@ -72,7 +73,7 @@ def _values(extra: dict[str, float]) -> dict[sp.Symbol, float]:
     par = Parameters()
     out: dict[sp.Symbol, float] = {s: par.value(s.name) for s in P.values()}
     out |= {s: par.value(s.name) for s in NOMINAL.values()}
-    gains = rig.GAINS_REDUCED | rig.VALVE_STEP_GAINS
+    gains = rig.GAINS_REDUCED | rig_valve_step.VALVE_STEP_GAINS
     out |= {sym(k): g.value for k, g in gains.items()}
     return out | {sym(k): v for k, v in extra.items()}
 
@@ -90,7 +91,7 @@ def _laws(
         d, values = rig.ours_rig_reduced_design(saturated=False, guarded=False), _values({})
         args: tuple[sp.Basic | tuple[sp.Symbol, ...], ...] = (y1, p1, p3, r, *d.estimates)
     else:
-        d = rig.ours_rig_valve_step_design()
+        d = rig_valve_step.ours_rig_valve_step_design()
         args = (y1, p1, p3, r, *d.estimates, sym("xv1"))
         values = _values({} if spool_gain is None else {"L2": spool_gain})
     law = sp.lambdify(args, d.law[0].xreplace(values), "math")
@@ -127,7 +128,7 @@ def run_variant(variant: str, valve_bandwidth: float = 80.0, spool_gain: float |
     pick = [measured.index(n) for n in ("y1", "p1", "p3")]
     delay: DelayLine | None = None
     law, rates = _laws(variant, spool_gain)
-    wm = rig.VALVE_STEP_GAINS["wm"].value
+    wm = rig_valve_step.VALVE_STEP_GAINS["wm"].value
     q, xv = [0.0] * len(rates), float(plant.x[names.index("xv1")])
     n = int(round(t_end / dt))
     ts, xs, us = np.zeros(n), np.zeros((n, len(names))), np.zeros(n)
@@ -168,6 +169,6 @@ def compare(
     the README's gain at each valve."""
     rows = [metrics(run_variant("one", fv), "one", fv, None) for fv in valves]
     rows += [metrics(run_variant("two", 80.0, g), "two", 80.0, g) for g in spool_gains]
-    g0 = rig.VALVE_STEP_GAINS["L2"].value
+    g0 = rig_valve_step.VALVE_STEP_GAINS["L2"].value
     rows += [metrics(run_variant("two", fv, g0), "two", fv, g0) for fv in valves if fv != 80.0]
     return rows

@@ -81,6 +81,7 @@ __all__ = [
     "GF",
     "GR",
     "LEAKAGE_SCALE",
+    "flow_bias",
     "full_rig_field",
     "hold_pressure_drop",
     "lead_reference",
@@ -90,7 +91,6 @@ __all__ = [
     "mass_lag",
     "ours_rig_design",
     "ours_rig_reduced_design",
-    "ours_rig_valve_step_design",
     "quasi_static_velocity",
     "reduced_rig_field",
     "with_leakage_estimate",
@@ -229,7 +229,9 @@ def lead_reference(d: Design, ref: tuple[sp.Symbol, ...], G: dict[str, sp.Symbol
     return dataclasses.replace(shifted, law=law)
 
 
-def _bias(name: str, suffix: str, G: dict[str, sp.Symbol]) -> Robust:
+def flow_bias(name: str, suffix: str, G: dict[str, sp.Symbol]) -> Robust:
+    """Chain ``suffix``'s flow-bias estimate ``name`` (m/s): ``Qhat' = gQ e``, projected on
+    ``Qmax``, ``Qlay`` and sigma-modified by ``sQ`` (the gains of ``G`` with the suffix)."""
     # the gradient law is w e phi / q with w = 1, phi = 1: q = 1/gQ makes it Qhat' = gQ e
     return bias(name, 1 / G[f"gQ{suffix}"], sp.S.One, G[f"Qmax{suffix}"], G[f"Qlay{suffix}"],
                 G[f"sQ{suffix}"])  # fmt: skip
@@ -317,7 +319,7 @@ def ours_rig_reduced_design(saturated: bool = True, guarded: bool = True) -> Des
     _, _, y1, *_ = Z
     chain = ChainSpec(
         name="u1",
-        steps=(Step(y1, GR["L1"], "e1", "y1d", robust=_bias("Qhat1", "1", GR)),),
+        steps=(Step(y1, GR["L1"], "e1", "y1d", robust=flow_bias("Qhat1", "1", GR)),),
         field=reduced_rig_field(),
         # the reference filter of the other designs, (a/(s+a))^4: the step needs only r, r'
         reference=tuple(sym(f"r{i}") for i in range(4)),
@@ -353,12 +355,12 @@ def ours_rig_design(saturated: bool = True) -> Design:
     sq_ref = tuple(sym(f"sr{i}") for i in range(2))
     motion = ChainSpec(
         name="motion",
-        steps=(Step(x, GF["LM"], "e1", "xd", robust=_bias("QhatM", "M", GF)),),
+        steps=(Step(x, GF["LM"], "e1", "xd", robust=flow_bias("QhatM", "M", GF)),),
         field=field, reference=ref,
     )  # fmt: skip
     squeeze = ChainSpec(
         name="squeeze",
-        steps=(Step(sigma, GF["LS"], "e5", "sigmad", robust=_bias("QhatS", "S", GF)),),
+        steps=(Step(sigma, GF["LS"], "e5", "sigmad", robust=flow_bias("QhatS", "S", GF)),),
         field=field, reference=sq_ref,
     )  # fmt: skip
     d = derive("ours_rig", [motion, squeeze], U, modes=VALVE_MODES)
@@ -376,44 +378,3 @@ def ours_rig_design(saturated: bool = True) -> Design:
 def mass_lag() -> sp.Expr:
     """s, ``m/(d1 + d2)``: the mass behind its dampers, the lag the quasi-static mass drops."""
     return P["m"] / (P["d1"] + P["d2"])
-
-
-VALVE_STEP_GAINS: dict[str, Gain] = {
-    "L2": Gain(600.0, "1/s", "spool step: the fastest the 1 kHz loop held in the comparison"),
-    "wm": Gain(359.0, "rad/s", "first-order valve model: omega_v/(2 zeta_v) of the 80 Hz valve"),
-    "eps_q": Gain(2e-3, "m/s", "valve mode blended on the desired velocity's sign, 2 mm/s wide"),
-}
-"""Constants of the comparison design :func:`ours_rig_valve_step_design` (not emitted)."""
-
-
-def ours_rig_valve_step_design() -> Design:
-    """The reduced rig design with the spool as a second step: ``y1 -> xv1 -> uc1``.
-
-    The valve as a first-order lag ``xv1' = wm (uc1 - xv1)``; its state is the
-    controller's own (a model run on the commands). For the first step to be affine in the
-    spool, the valve's mode is blended on the sign of the desired velocity
-    ``psi = r' - L1 e1`` (``tanh(psi/eps_q)``), as :mod:`.common` does for friction; the
-    pressures are frozen in the design model (no rate), as in the one-step design. Derived
-    for the comparison in docs/rig-designs.md; the one-step design is what ships.
-    """
-    _, _, y1, *_ = Z
-    *_, p1, _ = Z
-    xv, uc = sym("xv1"), sym("uc1")
-    K = sym("wm")
-    G = GR | gain_symbols(VALVE_STEP_GAINS)
-    r = tuple(sym(f"r{i}") for i in range(4))
-    flow = reduced_rig_field()[y1]
-    rest = flow.xreplace({sp.Max(U[0], 0): sp.S.Zero, sp.Min(U[0], 0): sp.S.Zero})
-    s = sp.tanh((r[1] - G["L1"] * (y1 - r[0])) / G["eps_q"])
-    k = P["Cd"] * P["w"] * sp.sqrt(2 / P["rho"])
-    gain = k * ((1 + s) / 2 * sp.sqrt(P["ps"] - p1) + (1 - s) / 2 * sp.sqrt(p1)) / P["A1"]
-    chain = ChainSpec(
-        name="u1",
-        steps=(
-            Step(y1, G["L1"], "e1", "y1d", robust=_bias("Qhat1", "1", GR)),
-            Step(xv, G["L2"], "e2", "xv1d"),
-        ),  # fmt: skip
-        field={y1: rest + gain * xv, xv: K * (uc - xv)},
-        reference=r,
-    )
-    return derive("ours_rig_valve_step", [chain], (uc,))
