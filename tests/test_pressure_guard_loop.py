@@ -1,0 +1,41 @@
+"""The reduced rig design's pressure guard in closed loop (issue 26, item 2): both chambers
+stay above 1 bar at the points of the valve range where they sank below it, the law's own
+figures otherwise met (docs/valve_range.md, the reduced design's pressure guard).
+
+The points are the range's: the 5 mm, 2 Hz sine at 250 Hz with one sample on the grid's
+low-friction, high-leakage plant (the guard reading the reference's own velocity left the
+150 Hz valve of damping 0.9 at 0.93 bar: the reference crosses the creep band within two
+samples at a reversal) and the 10 mm step on the same plant at a 10 Hz valve (without the
+guard 0.75 bar, the move's end through the emptied chambers)."""
+
+from __future__ import annotations
+
+import pytest
+
+from nhm_sym.experiments import valve_range as vr
+
+FLOOR = 1e5
+"""Pa: the issue's pressure band's lower edge, 1 bar."""
+
+POINTS = [  # (point, the noise seed at which it sank lowest)
+    (vr.Corner(150.0, 250.0, 1, "sine 5 mm 2 Hz", "low friction", damping=0.9), 0),
+    (vr.Corner(150.0, 250.0, 1, "sine 5 mm 2 Hz", "low friction", damping=0.5), 2),
+    (vr.Corner(30.0, 250.0, 1, "sine 5 mm 2 Hz", "low friction", damping=0.5), 2),
+    (vr.Corner(10.0, 1000.0, 1, "step 10 mm", "low friction", damping=0.9), 0),
+]
+
+
+@pytest.mark.parametrize(
+    ("corner", "seed"),
+    POINTS,
+    ids=[f"{c.valve:g}Hz-{c.damping:g}-{c.reference}" for c, _ in POINTS],
+)
+def test_the_reduced_design_keeps_both_chambers_above_1_bar(corner: vr.Corner, seed: int) -> None:
+    """Every chamber above 1 bar over the whole run and the run completed; on the sine the
+    jitter target met too (the guard's opening is not switched on the noise)."""
+    design = "ours_rig_reduced"
+    m = vr.corner_metrics(design, corner, vr.run_corner(design, corner, seed=seed), seed=seed)
+    assert m.completed
+    assert m.min_pressure > FLOOR, f"{corner}: lowest pressure {m.min_pressure / 1e5:.3f} bar"
+    if not corner.is_step:
+        assert vr.checks(m)["jitter"], (m.jitter_step, m.jitter_std)
