@@ -48,7 +48,7 @@ from ..params import Parameters
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
-from .valve_range_corners import REFERENCES, Corner, PlantCase
+from .valve_range_corners import REFERENCES, Corner, PlantCase, check_axes
 from .valve_range_margins import margins_met
 
 __all__ = [
@@ -116,12 +116,7 @@ class BoxPoint:
     plant: PlantCase = PlantCase()
 
     def __post_init__(self) -> None:
-        for name in ("valve", "damping", "rate"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"box point: {name} = {v!r} must be a finite number > 0")
-        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
-            raise ParameterError(f"box point: delay = {self.delay!r} must be an integer >= 0")
+        check_axes("box point", self.valve, self.damping, self.rate, self.delay)
         if not isinstance(self.plant, PlantCase):
             raise ParameterError(f"box point: plant = {self.plant!r} must be a PlantCase")
 

@@ -27,6 +27,7 @@ __all__ = [
     "Corner",
     "PlantCase",
     "REFERENCES",
+    "check_axes",
     "corners",
 ]
 
@@ -88,6 +89,17 @@ class PlantCase:
                          m2=p.m2 * scale)  # fmt: skip
 
 
+def check_axes(what: str, valve: object, damping: object, rate: object, delay: object) -> None:
+    """A ParameterError naming ``what`` (``"corner"``, ``"box point"``), the element and its
+    value unless ``valve`` (Hz), ``damping`` and ``rate`` (Hz) are finite numbers > 0 and
+    ``delay`` (samples) an integer >= 0."""
+    for name, v in (("valve", valve), ("damping", damping), ("rate", rate)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+            raise ParameterError(f"{what}: {name} = {v!r} must be a finite number > 0")
+    if isinstance(delay, bool) or not isinstance(delay, int) or delay < 0:
+        raise ParameterError(f"{what}: delay = {delay!r} must be an integer >= 0")
+
+
 @dataclass(frozen=True)
 class Corner:
     """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
@@ -103,12 +115,7 @@ class Corner:
     plant: PlantCase | None = None
 
     def __post_init__(self) -> None:
-        for name in ("valve", "rate", "damping"):
-            v = getattr(self, name)
-            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
-                raise ParameterError(f"corner: {name} = {v!r} must be a finite number > 0")
-        if isinstance(self.delay, bool) or not isinstance(self.delay, int) or self.delay < 0:
-            raise ParameterError(f"corner: delay = {self.delay!r} must be an integer >= 0")
+        check_axes("corner", self.valve, self.damping, self.rate, self.delay)
         if self.reference not in REFERENCES:
             raise ParameterError(
                 f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
