@@ -206,7 +206,7 @@ def guard_speed(limits: RigLimits) -> float:
     :data:`GUARD_SPEED` times ``max(1, (T_d/T_d,preset)^(1/3))``, the dead times
     :meth:`RigLimits.dead_time` of ``limits`` and of the rig preset (``RigLimits()``). The
     power was chosen on the valve range (docs/valve_range.md, the pressure guard): a
-    smaller one lets the chambers of the slow valves' steps sink below 1 bar, a larger one
+    smaller one lets the chambers of some slow valves' runs sink below 1 bar, a larger one
     stops the 10 Hz valves' steps early enough to cost their settling."""
     ratio = limits.dead_time() / RigLimits().dead_time()
     return GUARD_SPEED * max(1.0, ratio ** (1 / 3))

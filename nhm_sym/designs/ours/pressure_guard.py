@@ -15,8 +15,9 @@ either threshold, :data:`GUARD_BLEND`, and over the first quarter of ``u_guard``
 law's own command, :data:`GUARD_RAMP`, so that the command stays continuous). The rod side
 then fills, its pressure raises the cross flow ``q_x`` that carries the piston forward, and
 once ``q_x`` exceeds what the asked velocity needs the law's own solution is the rod side's
-mode and the guard lets go. It needs no state of its own: the reference's tail only slows, so its
-velocity condition holds from where it first does, and the law's own sign ends it.
+mode and the guard lets go. It needs no state of its own: on a step's tail the asked velocity
+only slows, so its velocity condition holds from where it first does, and the law's own sign
+ends it.
 
 The creep is read on the velocity the law asks (``r_led``, the reference's velocity led
 through the hold and the valve, :func:`~nhm_sym.designs.ours.rig.led_velocity`), not on the
