@@ -28,6 +28,7 @@ from collections.abc import Mapping
 import sympy as sp
 
 from ...backstep import Design
+from ...errors import DesignError
 from ...input_modes import InputModes
 from ...plant import P, Plant
 from ...robust import Projection, Robust
@@ -49,7 +50,7 @@ def chambers(i: int) -> tuple[sp.Symbol, sp.Symbol]:
     """Pa: cylinder ``i``'s (1 or 2) rod-side and piston-side pressures, ``(p3, p1)`` and
     ``(p4, p2)`` in the state (:data:`nhm_sym.symbols.STATE_NAMES`)."""
     if i not in (1, 2):
-        raise ValueError(f"chambers: cylinder i = {i!r} must be 1 or 2")
+        raise DesignError(f"chambers: cylinder i = {i!r} must be 1 or 2")
     return (Z[6], Z[8]) if i == 1 else (Z[7], Z[9])
 
 
