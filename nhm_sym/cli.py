@@ -36,7 +36,6 @@ from .reporting.commands import (
 )
 from .reporting.rig import add_rig_commands
 from .reporting.simulate_command import cmd_simulate
-from .reporting.study_commands import ANALYZE_SAMPLING as ANALYZE_SAMPLING
 from .reporting.study_commands import (
     add_analyze_command,
     add_campaign_command,

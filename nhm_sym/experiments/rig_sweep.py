@@ -59,8 +59,6 @@ from .rig_sweep_table import (
     write_rig_csv,
     write_rig_file_csv,
 )
-from .rig_sweep_table import COLUMNS as COLUMNS
-from .rig_sweep_table import METRIC_NAMES as METRIC_NAMES
 from .rig_targets import GRID_DESIGNS, RigPointMetrics, step_checks
 from .runs import T_END
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN

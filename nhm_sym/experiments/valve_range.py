@@ -52,7 +52,13 @@ from ..signals import SineSignal, StepSignal
 from ..sim.scenario import SCENARIOS
 from . import oscillation
 from .metrics import LIMIT_CYCLE_THRESHOLD, SETTLING_BAND, rig_metrics
-from .rig_targets import FINAL_WINDOW, RIG_FINAL_ERROR, RIG_JITTER, RIG_PEAK_ERROR, final_error_mean
+from .rig_step_targets import (
+    FINAL_WINDOW,
+    RIG_FINAL_ERROR,
+    RIG_JITTER,
+    RIG_PEAK_ERROR,
+    final_error_mean,
+)
 from .runs import output_of
 from .targets import PRESSURE_CLEARANCE
 from .valve_range_corners import (

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from ..experiments.metrics import SETTLING_BAND, peak_tracking_error, rig_metrics, step_metrics
-from ..experiments.rig_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
+from ..experiments.rig_step_targets import FINAL_WINDOW, Target, final_error_mean, run_targets
 from ..experiments.runs import STEP, T_END
 from ..manifest import designs
 from ..params import Parameters
@@ -27,6 +27,7 @@ __all__ = [
     "judged_targets",
     "misses",
     "rig_line",
+    "run_params",
     "targets_line",
     "tracking_line",
 ]

@@ -1,4 +1,5 @@
-"""The CLI's ``simulate``: the reference it builds, the runs it makes, the text it prints."""
+"""The CLI's ``simulate``: the reference it builds and the runs it makes (the text it prints
+about a run is :mod:`.run_description`'s)."""
 
 from __future__ import annotations
 
@@ -27,7 +28,6 @@ from .run_description import (
     targets_line,
     tracking_line,
 )
-from .run_description import run_params as run_params
 
 __all__ = [
     "REFERENCE_OPTIONS",
