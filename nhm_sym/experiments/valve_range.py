@@ -146,26 +146,41 @@ class CornerMetrics:
 
 
 def run_corner(
-    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0
-) -> sim.SimulationResult:
+    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0,
+    *, hold: float = 0.0,
+) -> sim.SimulationResult:  # fmt: skip
     """``design`` on its first plant at ``corner``: the rig preset's sensors at the corner's
     rate, delay and valve (their noise drawn from ``seed``), the command limited to the
-    stroke, ``T_END`` s, compiled."""
+    stroke, ``T_END`` s, compiled. ``hold`` (s, steps only): the step delayed by that long
+    at the set point and the run as much longer, so that the loop and its estimates have
+    settled on the plant before the step (every run starts at rest with the estimates at
+    zero); the range's own runs have none."""
     params = params or Parameters()
     if design not in sim.designs():
         raise ParameterError(
             f"valve range: unknown design {design!r}; known: {list(sim.designs())}"
         )
+    if isinstance(hold, bool) or not (isinstance(hold, (int, float)) and math.isfinite(hold)
+                                      and hold >= 0):  # fmt: skip
+        raise ParameterError(f"valve range: hold = {hold!r} must be a finite number of s >= 0")
+    reference = REFERENCES[corner.reference]
+    if hold > 0:
+        if not isinstance(reference, StepSignal):
+            raise ParameterError(
+                f"valve range: hold = {hold!r} s on {corner.reference!r}: only a step can "
+                "be held before it starts"
+            )
+        reference = replace(reference, delay=reference.delay + hold)
     scenario = replace(
-        SCENARIOS["rig"], t_end=T_END, spool_limit=params.xv_max, progress=False,
+        SCENARIOS["rig"], t_end=T_END + hold, spool_limit=params.xv_max, progress=False,
         control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
         valve_damping=corner.damping, seed=seed,
     )  # fmt: skip
     # a given plant is given whole: the corner's valve is put into it (simulate puts the
     # scenario's valve into the law's parameters only)
     valve = replace(params, f_v=corner.valve, zeta_v=corner.damping)
-    return sim.simulate(sim.designs()[design].plants[0], design, REFERENCES[corner.reference],
-                        scenario, actual=corner.plant_case.actual(valve), params=params,
+    return sim.simulate(sim.designs()[design].plants[0], design, reference, scenario,
+                        actual=corner.plant_case.actual(valve), params=params,
                         backend="compiled")  # fmt: skip
 
 

@@ -1,0 +1,63 @@
+"""Where the reduced rig design's small steps at slow valves miss (issue 26; docs/valve_range.md,
+what the measurements point to): at the run's start, not in the move. Every run of the range
+starts at rest with the estimates at zero on a plant whose leakage is off the law's; taken
+after a hold at the set point (``run_corner(..., hold=...)``) the same step peaks inside the
+issue's target. And the hold's refusals."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from nhm_sym.errors import ParameterError
+from nhm_sym.experiments import valve_range as vr
+
+ISSUE_PEAK = 0.3e-3
+"""m, the issue's peak-error target on the steps."""
+
+HOLD = 3.0
+"""s at the set point before the step: many times the loop's integral time there
+(``1/sqrt(g)`` = 2/L with the gain rule's ``g = L^2/4``; ``L`` is about 11 1/s at
+:data:`SLOW`)."""
+
+SLOW = vr.Corner(10.0, 1000.0, 1, "step 1 mm", "low friction", damping=0.5)
+"""A 10 Hz valve at 1 kHz, one sample, the 1 mm step on the grid's +50 % leakage corner."""
+
+
+def _peak_after(result, start: float) -> float:
+    t = result.t
+    e = np.abs(result["y1"] - result["r_d0"])
+    return float(e[t >= start].max())
+
+
+def test_the_small_step_misses_from_the_start_and_meets_after_a_hold() -> None:
+    """From the start the 1 mm step's error passes the target (the leakage bias taken up by
+    the slow loop); after the hold the step's own peak is inside it, and on the law's own
+    plant (the nominal case) it is inside it from the start."""
+    start = vr.corner_metrics("ours_rig_reduced", SLOW, vr.run_corner("ours_rig_reduced", SLOW))
+    assert start.completed and start.peak_error > ISSUE_PEAK
+    held = vr.run_corner("ours_rig_reduced", SLOW, hold=HOLD)
+    assert held.completed
+    assert math.isclose(float(held.t[-1]), vr.T_END + HOLD, rel_tol=1e-9)
+    r = held["r_d0"]
+    before = held.t < HOLD
+    assert np.all(r[before] == r[0]), "the reference moved before the hold's end"
+    assert _peak_after(held, HOLD) <= ISSUE_PEAK
+    nominal = vr.Corner(SLOW.valve, SLOW.rate, SLOW.delay, SLOW.reference, "nominal",
+                        damping=SLOW.damping)  # fmt: skip
+    m = vr.corner_metrics("ours_rig_reduced", nominal, vr.run_corner("ours_rig_reduced", nominal))
+    assert m.completed and m.peak_error <= ISSUE_PEAK
+
+
+@pytest.mark.parametrize("hold", [-1.0, math.nan, math.inf, True, "3"])
+def test_a_bad_hold_is_refused_naming_it(hold: object) -> None:
+    with pytest.raises(ParameterError, match="hold = "):
+        vr.run_corner("ours_rig_reduced", SLOW, hold=hold)  # type: ignore[arg-type]
+
+
+def test_a_sine_cannot_be_held() -> None:
+    sine = vr.Corner(10.0, 1000.0, 1, "sine 5 mm 2 Hz", "target")
+    with pytest.raises(ParameterError, match="only a step can be held"):
+        vr.run_corner("ours_rig_reduced", sine, hold=HOLD)
