@@ -52,6 +52,14 @@ plant without a valve. There the guard's opening reaches the chambers unfiltered
 two loops, the same C controller on two plant integrators, part by 1.7e-2 of the velocity's
 range (measured) instead of the integrators' 1e-6: the comparison would test the loop's
 sensitivity, not the FMU. The loop with the valve keeps the guard."""
+
+
+def _gains(design: str, valve: bool) -> dict[str, float]:
+    """The gains both loops of a comparison set: the guard out of reach for a guarded design
+    on a plant without a valve (:data:`GUARD_OFF`), else the defaults."""
+    return GUARD_OFF if not valve and design in GUARDED else {}
+
+
 LOOP_T = 0.5
 """s, length of the closed loop: the step's rise (a = 20 rad/s) and the adaptation's start."""
 
@@ -242,8 +250,9 @@ def _fmu_loop(fmus: dict[str, Path], slave: Any, actual: Parameters, x0: np.ndar
     plant.fmu.exitInitializationMode()
     ctl = slave(fmus[controller_names(generated.manifest())[design]])
     ctl.set(["dt", "rate", *names], [dt, experiments.STEP.rate, *plant.get(names)])
-    if not valve and design in GUARDED:
-        ctl.set(list(GUARD_OFF), list(GUARD_OFF.values()))
+    gains = _gains(design, valve)
+    if gains:
+        ctl.set(list(gains), list(gains.values()))
     ctl.fmu.exitInitializationMode()
     ys, us = [], []
     for k in range(steps):
@@ -268,7 +277,7 @@ def test_closed_loop_of_two_fmus_reproduces_controller_and_casadi_plant(
     ys, us = _fmu_loop(fmus, slave, actual, x0, steps, setpoint, design, dt, valve)
     names, _, _ = _names(design)
     plant = HeldPlant(plant_name, actual, dt, x0, Parameters().xv_max)
-    guard = GUARD_OFF if not valve and design in GUARDED else None
+    guard = _gains(design, valve) or None
     ctl = Controller(design, dt, y0=plant.measure(names), rate=experiments.STEP.rate,
                      gains=guard, build_dir=build_dir)  # fmt: skip
     ys_ref, us_ref = [], []
