@@ -38,7 +38,7 @@ def test_the_reduced_design_keeps_both_chambers_above_1_bar(corner: vr.Corner, s
     """Every chamber above 1 bar over the whole run and the run completed; on the sine the
     jitter target met too (the guard's opening is not switched on the noise)."""
     design = "ours_rig_reduced"
-    m = vr.corner_metrics(design, corner, vr.run_corner(design, corner, seed=seed), seed=seed)
+    m = vr.measure_one(design, corner, seed)
     assert m.completed
     assert m.min_pressure > FLOOR, f"{corner}: lowest pressure {m.min_pressure / 1e5:.3f} bar"
     if not corner.is_step:

@@ -7,6 +7,7 @@ issue's target. And the hold's refusals."""
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -36,7 +37,7 @@ def test_the_small_step_misses_from_the_start_and_meets_after_a_hold() -> None:
     """From the start the 1 mm step's error passes the target (the leakage bias taken up by
     the slow loop); after the hold the step's own peak is inside it, and on the law's own
     plant (the nominal case) it is inside it from the start."""
-    start = vr.corner_metrics("ours_rig_reduced", SLOW, vr.run_corner("ours_rig_reduced", SLOW))
+    start = vr.measure_one("ours_rig_reduced", SLOW)
     assert start.completed and start.peak_error > ISSUE_PEAK
     held = vr.run_corner("ours_rig_reduced", SLOW, hold=HOLD)
     assert held.completed
@@ -45,9 +46,8 @@ def test_the_small_step_misses_from_the_start_and_meets_after_a_hold() -> None:
     before = held.t < HOLD
     assert np.all(r[before] == r[0]), "the reference moved before the hold's end"
     assert _peak_after(held, HOLD) <= ISSUE_PEAK
-    nominal = vr.Corner(SLOW.valve, SLOW.rate, SLOW.delay, SLOW.reference, "nominal",
-                        damping=SLOW.damping)  # fmt: skip
-    m = vr.corner_metrics("ours_rig_reduced", nominal, vr.run_corner("ours_rig_reduced", nominal))
+    nominal = replace(SLOW, case="nominal")
+    m = vr.measure_one("ours_rig_reduced", nominal)
     assert m.completed and m.peak_error <= ISSUE_PEAK
 
 

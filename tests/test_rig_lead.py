@@ -177,7 +177,7 @@ def test_a_proportional_valve_at_a_plc_rate_meets_the_peak_error(design: str, va
     targets' plant): 0.39 mm (20 Hz, reduced) and 0.88 mm (10 Hz, complete) of peak error
     without the lead (docs/valve_range.md); inside 0.3 mm with it."""
     c = vr.Corner(valve, 1000.0, 1, "step 10 mm", "target")
-    m = vr.corner_metrics(design, c, vr.run_corner(design, c))
+    m = vr.measure_one(design, c)
     assert m.completed and m.peak_error <= ISSUE_PEAK
     assert vr.checks(m)["jitter"] and vr.checks(m)["final error"]
 
@@ -274,6 +274,6 @@ def test_a_30_hz_valve_tracks_the_sine_at_the_high_leakage_corner(design: str) -
     corner: 214 um (reduced) and 222 um (complete) of RMS error with the flow bias alone
     (docs/valve_range.md); inside 50 um with the leakage estimate."""
     c = vr.Corner(30.0, 1000.0, 1, "sine 5 mm 2 Hz", "low friction")
-    m = vr.corner_metrics(design, c, vr.run_corner(design, c))
+    m = vr.measure_one(design, c)
     assert m.completed and m.rms_error <= SINE_RMS
     assert vr.checks(m)["jitter"] and vr.checks(m)["pressures"]
