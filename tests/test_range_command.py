@@ -187,7 +187,8 @@ def test_check_targets_exit_status(
     [(["--valve", "0"], "--valve"), (["--rate", "nan"], "--rate"),
      (["--delay", "-1"], "--delay"), (["--reference", "ramp"], "--reference"),
      (["--case", "hot"], "--case"), (["--design", "paper"], "--design"),
-     (["--seed", "x"], "--seed"), (["--interior", "-2"], "--interior")],
+     (["--seed", "x"], "--seed"), (["--interior", "-2"], "--interior"),
+     (["--hold", "0"], "--hold"), (["--hold", "nan"], "--hold")],
 )  # fmt: skip
 def test_bad_values_are_refused_by_flag(
     argv: list[str], said: str, capsys: pytest.CaptureFixture[str]
@@ -203,7 +204,8 @@ def test_bad_values_are_refused_by_flag(
     ("argv", "said"),
     [(["--rate", "333", "--reference", "sine 5 mm 2 Hz"], "--rate 333"),
      (["--rate", "1"], "--rate 1"), (["--margin-points", "3"], "--margin-points 3"),
-     (["--workers", "0"], "--workers 0")],
+     (["--workers", "0"], "--workers 0"),
+     (["--hold", "3", "--reference", "sine 5 mm 2 Hz"], "--hold 3")],
 )  # fmt: skip
 def test_what_a_run_would_refuse_is_refused_first(
     argv: list[str], said: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]
@@ -211,6 +213,33 @@ def test_what_a_run_would_refuse_is_refused_first(
     assert cli.main(["range", "--out", str(tmp_path), *argv]) == 2
     assert said in capsys.readouterr().err
     assert not list(tmp_path.iterdir())  # nothing run, nothing written
+
+
+HELD = ["--design", "ours_rig_reduced", "--valve", "10", "--damping", "0.5", "--rate", "1000",
+        "--delay", "1", "--reference", "step 1 mm", "--reference", "sine 5 mm 2 Hz",
+        "--case", "low friction", "--seed", "0", "--interior", "0", "--workers", "1",
+        "--hold", "3"]  # fmt: skip
+"""The held step's corner of tests/test_range_held_step.py and a sine beside it."""
+
+
+def test_hold_holds_the_steps_and_not_the_sines(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--hold 3``: the step's row is the run of its corner held 3 s (its figures read from
+    where it starts), the sine's is not held, and the command line and the printed worst
+    cases say so."""
+    assert cli.main(["range", "--out", str(tmp_path), *HELD]) == 0
+    text = capsys.readouterr().out
+    rows = {r["reference"]: r for r in _rows(tmp_path / "range.csv")}
+    assert set(rows) == {"step 1 mm", "sine 5 mm 2 Hz"}
+    assert float(rows["step 1 mm"]["hold"]) == 3.0 and float(rows["sine 5 mm 2 Hz"]["hold"]) == 0
+    corner = vr.Corner(10.0, 1000.0, 1, "step 1 mm", "low friction", 0.5, hold=3.0)
+    again = vr.measure_one("ours_rig_reduced", corner, 0)
+    for column in ("peak_error", "settling", "final_error", "jitter_std", "min_pressure"):
+        assert float(rows["step 1 mm"][column]) == getattr(again, column), column
+    assert again.peak_error <= ISSUE_TARGETS["peak_error"]  # the held figure of the docs
+    assert "--hold 3" in (tmp_path / "range.json").read_text()
+    assert "step 1 mm after a 3 s hold" in text
 
 
 def test_the_help_s_names_are_the_experiment_s() -> None:

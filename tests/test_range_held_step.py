@@ -1,8 +1,9 @@
 """Where the reduced rig design's small steps at slow valves miss (issue 26; docs/valve_range.md,
 what the measurements point to): at the run's start, not in the move. Every run of the range
 starts at rest with the estimates at zero on a plant whose leakage is off the law's; taken
-after a hold at the set point (``run_corner(..., hold=...)``) the same step peaks inside the
-issue's target. And the hold's refusals."""
+after a hold at the set point (``Corner(..., hold=...)``, ``nhm-sym range --hold S``) the same
+step peaks inside the issue's target, and its figures are read from where it starts. And the
+hold's refusals."""
 
 from __future__ import annotations
 
@@ -39,25 +40,51 @@ def test_the_small_step_misses_from_the_start_and_meets_after_a_hold() -> None:
     plant (the nominal case) it is inside it from the start."""
     start = vr.measure_one("ours_rig_reduced", SLOW)
     assert start.completed and start.peak_error > ISSUE_PEAK
-    held = vr.run_corner("ours_rig_reduced", SLOW, hold=HOLD)
+    corner = replace(SLOW, hold=HOLD)
+    held = vr.run_corner("ours_rig_reduced", corner)
     assert held.completed
     assert math.isclose(float(held.t[-1]), vr.T_END + HOLD, rel_tol=1e-9)
     r = held["r_d0"]
     before = held.t < HOLD
     assert np.all(r[before] == r[0]), "the reference moved before the hold's end"
+    assert r[-1] > r[0] + 0.9e-3, "the step did not happen after the hold"
     assert _peak_after(held, HOLD) <= ISSUE_PEAK
     nominal = replace(SLOW, case="nominal")
     m = vr.measure_one("ours_rig_reduced", nominal)
     assert m.completed and m.peak_error <= ISSUE_PEAK
 
 
+def test_a_held_steps_figures_are_read_from_where_it_starts() -> None:
+    """The metrics of a held run are the step's own: its peak over the run from the hold's
+    end (the start's transient left out), its settling counted from there, typed here apart
+    from :func:`~nhm_sym.experiments.valve_range.corner_metrics`."""
+    corner = replace(SLOW, hold=HOLD)
+    held = vr.run_corner("ours_rig_reduced", corner)
+    m = vr.corner_metrics("ours_rig_reduced", corner, held)
+    t, y = held.t, held["y1"]
+    moving = t >= HOLD
+    e = np.abs(y - held["r_d0"])
+    assert m.peak_error == pytest.approx(float(e[moving].max()), rel=1e-12)
+    assert float(e.max()) > m.peak_error, "the start's transient should be the run's largest error"
+    target = 1e-3  # the step's amplitude from zero
+    out = np.nonzero(moving & (np.abs(y - target) > 0.02 * target))[0]
+    assert m.settling == pytest.approx(float(t[out[-1] + 1]) - HOLD, rel=1e-12)
+    assert 0 < m.settling < vr.T_END
+
+
 @pytest.mark.parametrize("hold", [-1.0, math.nan, math.inf, True, "3"])
 def test_a_bad_hold_is_refused_naming_it(hold: object) -> None:
     with pytest.raises(ParameterError, match="hold = "):
-        vr.run_corner("ours_rig_reduced", SLOW, hold=hold)  # type: ignore[arg-type]
+        replace(SLOW, hold=hold)
 
 
 def test_a_sine_cannot_be_held() -> None:
-    sine = vr.Corner(10.0, 1000.0, 1, "sine 5 mm 2 Hz", "target")
     with pytest.raises(ParameterError, match="only a step can be held"):
-        vr.run_corner("ours_rig_reduced", sine, hold=HOLD)
+        vr.Corner(10.0, 1000.0, 1, "sine 5 mm 2 Hz", "target", hold=HOLD)
+
+
+def test_a_held_corner_says_so() -> None:
+    from nhm_sym.experiments.valve_range_table import describe
+
+    assert "step 1 mm after a 3 s hold" in describe(replace(SLOW, hold=HOLD))
+    assert "hold" not in describe(SLOW)

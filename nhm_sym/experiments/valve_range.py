@@ -146,31 +146,19 @@ class CornerMetrics:
 
 
 def run_corner(
-    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0,
-    *, hold: float = 0.0,
-) -> sim.SimulationResult:  # fmt: skip
+    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0
+) -> sim.SimulationResult:
     """``design`` on its first plant at ``corner``: the rig preset's sensors at the corner's
     rate, delay and valve (their noise drawn from ``seed``), the command limited to the
-    stroke, ``T_END`` s, compiled. ``hold`` (s, steps only): the step delayed by that long
-    at the set point and the run as much longer, so that the loop and its estimates have
-    settled on the plant before the step (every run starts at rest with the estimates at
-    zero); the range's own runs have none."""
+    stroke, ``T_END`` s and the corner's :attr:`~.valve_range_corners.Corner.hold` (the step
+    that much later), compiled."""
     params = params or Parameters()
     if design not in sim.designs():
         raise ParameterError(
             f"valve range: unknown design {design!r}; known: {list(sim.designs())}"
         )
-    if isinstance(hold, bool) or not (isinstance(hold, (int, float)) and math.isfinite(hold)
-                                      and hold >= 0):  # fmt: skip
-        raise ParameterError(f"valve range: hold = {hold!r} must be a finite number of s >= 0")
-    reference = REFERENCES[corner.reference]
-    if hold > 0:
-        if not isinstance(reference, StepSignal):
-            raise ParameterError(
-                f"valve range: hold = {hold!r} s on {corner.reference!r}: only a step can "
-                "be held before it starts"
-            )
-        reference = replace(reference, delay=reference.delay + hold)
+    reference = corner.signal
+    hold = corner.hold
     scenario = replace(
         SCENARIOS["rig"], t_end=T_END + hold, spool_limit=params.xv_max, progress=False,
         control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
@@ -238,7 +226,7 @@ def corner_metrics(
     the run's noise seed, recorded."""
     params = params or Parameters()
     out = output_of(design)
-    ref = REFERENCES[corner.reference]
+    ref = corner.signal
     pressures = [n for n, u in zip(result.names["states"], result.units["states"], strict=True)
                  if u == "Pa"]  # fmt: skip
     p = np.vstack([result[n] for n in pressures])
@@ -249,12 +237,16 @@ def corner_metrics(
                              float(np.min(p)), float(np.max(p)), False, False, seed)  # fmt: skip
     if isinstance(ref, StepSignal):
         rm = rig_metrics(result, out, ref, params)
+        # a held step's figures are its own: from where it starts, its settling counted
+        # from there (during the hold the output sits at the step's start, outside its band)
+        moving = result.t >= corner.hold
+        t, y = result.t[moving], result[out][moving]
         target = ref.initial + ref.amplitude
-        outside = np.nonzero(np.abs(result[out] - target) > SETTLING_BAND * abs(ref.amplitude))[0]
-        settling = (float(result.t[outside[-1] + 1]) if len(outside) else 0.0) if (
-            not len(outside) or outside[-1] < len(result.t) - 1) else math.inf  # fmt: skip
+        outside = np.nonzero(np.abs(y - target) > SETTLING_BAND * abs(ref.amplitude))[0]
+        settling = (float(t[outside[-1] + 1]) - corner.hold if len(outside) else 0.0) if (
+            not len(outside) or outside[-1] < len(t) - 1) else math.inf  # fmt: skip
         return CornerMetrics(
-            design, corner, float(np.max(np.abs(err))), settling,
+            design, corner, float(np.max(np.abs(err[moving]))), settling,
             final_error_mean(result, out, FINAL_WINDOW), nan, rm.jitter_step, rm.jitter_std,
             float(np.min(p)), float(np.max(p)), rm.limit_cycle, True, seed,
         )  # fmt: skip
@@ -330,5 +322,5 @@ def markdown(rows: Sequence[CornerMetrics]) -> str:
     for m in rows:
         c = m.corner
         lines.append(f"| {m.design} | {c.valve:g} ({c.damping:g}) | {c.rate:g} | {c.delay} | "
-                     f"{c.reference} | {c.case} | {_cell(m)} |")  # fmt: skip
+                     f"{c.reference_label} | {c.case} | {_cell(m)} |")  # fmt: skip
     return "\n".join(lines) + "\n"

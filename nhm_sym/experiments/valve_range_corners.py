@@ -12,7 +12,7 @@ from __future__ import annotations
 import itertools
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ..errors import ParameterError
 from ..params import Parameters
@@ -113,12 +113,25 @@ class Corner:
     case: str = "target"
     damping: float = 0.7
     plant: PlantCase | None = None
+    hold: float = 0.0
+    """s at the set point before a step starts (the run as much longer): the loop and its
+    estimates settled on the plant first, where every run otherwise starts at rest with
+    the estimates at zero. Steps only; 0 for a sine."""
 
     def __post_init__(self) -> None:
         check_axes("corner", self.valve, self.damping, self.rate, self.delay)
         if self.reference not in REFERENCES:
             raise ParameterError(
                 f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
+            )
+        h = self.hold
+        if isinstance(h, bool) or not (isinstance(h, (int, float)) and math.isfinite(h)
+                                       and h >= 0):  # fmt: skip
+            raise ParameterError(f"corner: hold = {h!r} must be a finite number of s >= 0")
+        if h > 0 and not self.is_step:
+            raise ParameterError(
+                f"corner: hold = {h!r} s on {self.reference!r}: only a step can be held "
+                "before it starts"
             )
         if self.plant is None and self.case not in CASES:
             raise ParameterError(f"corner: case = {self.case!r}; known: {list(CASES)}")
@@ -140,6 +153,21 @@ class Corner:
     def is_step(self) -> bool:
         """Whether the reference is a step (else a sine)."""
         return isinstance(REFERENCES[self.reference], StepSignal)
+
+    @property
+    def signal(self) -> ReferenceSignal:
+        """The reference as the run takes it: :data:`REFERENCES`' own, a step delayed by
+        :attr:`hold`."""
+        ref = REFERENCES[self.reference]
+        if self.hold > 0:
+            assert isinstance(ref, StepSignal)
+            return replace(ref, delay=ref.delay + self.hold)
+        return ref
+
+    @property
+    def reference_label(self) -> str:
+        """The reference in words: its name, and the hold before it if there is one."""
+        return self.reference + (f" after a {self.hold:g} s hold" if self.hold > 0 else "")
 
 
 def corners(

@@ -60,6 +60,7 @@ RUN_COLUMNS: tuple[str, ...] = (
     "rate",
     "delay",
     "reference",
+    "hold",
     "case",
     *_PLANT_FIELDS,
     "seed",
@@ -69,9 +70,9 @@ RUN_COLUMNS: tuple[str, ...] = (
     "met",
     "missed",
 )
-"""The runs' CSV: the point (valve Hz, damping, rate Hz, delay samples, reference, the plant
-case's label and its relative deviations), the noise seed, the figures in SI units (m, s,
-Pa), the verdict and the targets missed (``;``-separated)."""
+"""The runs' CSV: the point (valve Hz, damping, rate Hz, delay samples, reference, the s
+held before a step, the plant case's label and its relative deviations), the noise seed,
+the figures in SI units (m, s, Pa), the verdict and the targets missed (``;``-separated)."""
 MARGIN_COLUMNS: tuple[str, ...] = (
     "design",
     "valve",
@@ -146,6 +147,7 @@ def write_runs_csv(rows: Iterable[CornerMetrics], path: Path) -> Path:
             _number(c.rate),
             c.delay,
             c.reference,
+            _number(c.hold),
             c.case,
             *(_number(getattr(pc, f)) for f in _PLANT_FIELDS),
             m.seed,
@@ -180,6 +182,7 @@ def read_runs_csv(path: Path) -> list[CornerMetrics]:
             r["case"],
             float(r["damping"]),
             None if named else plant,
+            float(r["hold"]),
         )
         if named and corner.plant_case != plant:
             raise ParameterError(

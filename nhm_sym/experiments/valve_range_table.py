@@ -209,7 +209,7 @@ def describe(c: Corner) -> str:
         )
     return (
         f"{c.valve:.3g} Hz ({c.damping:.2g}), {c.rate:g} Hz, {c.delay} sample"
-        f"{'s' if c.delay != 1 else ''}, {c.reference}, {plant}"
+        f"{'s' if c.delay != 1 else ''}, {c.reference_label}, {plant}"
     )
 
 
@@ -372,10 +372,10 @@ def points_markdown(rows: Sequence[CornerMetrics]) -> str:
     ]
     for p in by_point(rows):
         c = p.corner
-        plant = describe(c).split(f"{c.reference}, ", 1)[1]
+        plant = describe(c).split(f"{c.reference_label}, ", 1)[1]
         verdict = "all met" if p.met else "MISSES " + ", ".join(p.missed)
         lines.append(
             f"| {p.design} | {c.valve:.3g} ({c.damping:.2g}) | {c.rate:g} | {c.delay} | "
-            f"{c.reference} | {plant} | {len(p.runs)} | {_cell(p)} | {verdict} |"
+            f"{c.reference_label} | {plant} | {len(p.runs)} | {_cell(p)} | {verdict} |"
         )
     return "\n".join(lines) + "\n"

@@ -9,6 +9,10 @@ line's subparsers; :func:`cmd_range` runs it:
 - the corners: every combination of the chosen designs, valves, dampings, rates, delays,
   references and plant cases, each with every chosen noise seed (``--seed``), on the rig
   preset's sensors (:mod:`nhm_sym.experiments.valve_range`);
+- ``--hold S``: every step taken after S s at its set point (the run S s longer), its
+  figures read from where it starts: the loop and its estimates settled on the plant
+  first, as on a machine that holds before it moves (without it every run starts at rest
+  with the estimates at zero); sines are not held;
 - ``--interior N``: N nonlinear runs at seeded points inside the box
   (:func:`~nhm_sym.experiments.valve_box.interior_corners`), with the same seeds;
 - ``--margins``: the linear check at the box's vertices (each chosen sampling axis' least
@@ -155,6 +159,15 @@ def add_range_command(sub: Any) -> None:
             help=f"{axis.help} (default: {axis.default_text()})",
             **typed,
         )
+    p.add_argument(
+        "--hold",
+        metavar="S",
+        type=scenario_args.positive,
+        default=None,
+        help="every step taken after S s at its set point, the run S s longer, its "
+        "figures read from where it starts (default: none; every run starts at rest with "
+        "the estimates at zero); sines are not held",
+    )
     box = p.add_argument_group("inside the box")
     box.add_argument(
         "--interior",
@@ -231,6 +244,9 @@ def _refuse(
                         f"--rate {rate:g}: the {name} needs a whole number of "
                         f"samples a period ({period:g} at {rate:g} Hz)"
                     )
+    if args.hold is not None and all(isinstance(REFERENCES[n], SineSignal) for n in references):
+        raise UsageError(f"--hold {args.hold:g}: no step among the references "
+                         f"({', '.join(references)}); sines are not held")  # fmt: skip
     if args.margin_points is not None and not args.margins:
         raise UsageError(f"--margin-points {args.margin_points}: goes with --margins")
 
@@ -274,6 +290,8 @@ def command_line(args: argparse.Namespace) -> list[str]:
     for dest, values in chosen_axes(args).items():
         for v in values:
             words += [f"--{dest}", f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
+    if args.hold is not None:
+        words += ["--hold", f"{args.hold:g}"]
     words += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
     if args.margins:
         n = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
@@ -293,6 +311,8 @@ def cmd_range(args: argparse.Namespace) -> int:
     _refuse(args, rates, references, args.workers)
     points = [c for z in dampings for c in corners(valves, rates, delays, references, cases, z)]
     points += interior_corners(args.interior, args.box_seed, references)
+    if args.hold is not None:
+        points = [dataclasses.replace(c, hold=args.hold) if c.is_step else c for c in points]
     n_margin = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
     margin_points = (
         _margin_points(valves, dampings, rates, delays, n_margin, args.box_seed)
