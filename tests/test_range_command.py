@@ -205,7 +205,8 @@ def test_bad_values_are_refused_by_flag(
     [(["--rate", "333", "--reference", "sine 5 mm 2 Hz"], "--rate 333"),
      (["--rate", "1"], "--rate 1"), (["--margin-points", "3"], "--margin-points 3"),
      (["--workers", "0"], "--workers 0"),
-     (["--hold", "3", "--reference", "sine 5 mm 2 Hz"], "--hold 3")],
+     (["--hold", "3", "--reference", "sine 5 mm 2 Hz"], "--hold 3"),
+     (["--hold", "61"], "--hold 61")],
 )  # fmt: skip
 def test_what_a_run_would_refuse_is_refused_first(
     argv: list[str], said: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]

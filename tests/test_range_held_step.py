@@ -72,7 +72,7 @@ def test_a_held_steps_figures_are_read_from_where_it_starts() -> None:
     assert 0 < m.settling < vr.T_END
 
 
-@pytest.mark.parametrize("hold", [-1.0, math.nan, math.inf, True, "3"])
+@pytest.mark.parametrize("hold", [-1.0, math.nan, math.inf, True, "3", 61.0])
 def test_a_bad_hold_is_refused_naming_it(hold: object) -> None:
     with pytest.raises(ParameterError, match="hold = "):
         replace(SLOW, hold=hold)

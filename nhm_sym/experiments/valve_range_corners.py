@@ -23,6 +23,7 @@ __all__ = [
     "CORNER_DELAYS",
     "CORNER_RATES",
     "CORNER_REFERENCES",
+    "MAX_HOLD",
     "CORNER_VALVES",
     "Corner",
     "PlantCase",
@@ -100,6 +101,12 @@ def check_axes(what: str, valve: object, damping: object, rate: object, delay: o
         raise ParameterError(f"{what}: delay = {delay!r} must be an integer >= 0")
 
 
+MAX_HOLD = 60.0
+"""s: the longest hold before a step. The range's slowest loop (the 10 Hz valve at 250 Hz
+with five samples) settles its estimates in a few times ``2/L``, seconds; a minute is
+many times that, and it bounds what one run can cost."""
+
+
 @dataclass(frozen=True)
 class Corner:
     """One point of the range: valve (Hz, damping), sample rate (Hz), delay (samples), a
@@ -125,9 +132,8 @@ class Corner:
                 f"corner: reference = {self.reference!r}; known: {list(REFERENCES)}"
             )
         h = self.hold
-        if isinstance(h, bool) or not (isinstance(h, (int, float)) and math.isfinite(h)
-                                       and h >= 0):  # fmt: skip
-            raise ParameterError(f"corner: hold = {h!r} must be a finite number of s >= 0")
+        if isinstance(h, bool) or not (isinstance(h, (int, float)) and 0 <= h <= MAX_HOLD):
+            raise ParameterError(f"corner: hold = {h!r} must be a number of s in [0, {MAX_HOLD:g}]")
         if h > 0 and not self.is_step:
             raise ParameterError(
                 f"corner: hold = {h!r} s on {self.reference!r}: only a step can be held "

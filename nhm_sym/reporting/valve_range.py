@@ -164,9 +164,9 @@ def add_range_command(sub: Any) -> None:
         metavar="S",
         type=scenario_args.positive,
         default=None,
-        help="every step taken after S s at its set point, the run S s longer, its "
-        "figures read from where it starts (default: none; every run starts at rest with "
-        "the estimates at zero); sines are not held",
+        help="every step taken after S s (at most 60) at its set point, the run S s "
+        "longer, its figures read from where it starts (default: none; every run starts "
+        "at rest with the estimates at zero); sines are not held",
     )
     box = p.add_argument_group("inside the box")
     box.add_argument(
@@ -228,6 +228,7 @@ def _refuse(
 ) -> None:
     """What a run would refuse midway, refused now naming the flag and the value."""
     from ..experiments.valve_range import REFERENCES, T_END
+    from ..experiments.valve_range_corners import MAX_HOLD
     from ..signals import SineSignal
 
     if workers is not None and workers < 1:
@@ -244,6 +245,8 @@ def _refuse(
                         f"--rate {rate:g}: the {name} needs a whole number of "
                         f"samples a period ({period:g} at {rate:g} Hz)"
                     )
+    if args.hold is not None and args.hold > MAX_HOLD:
+        raise UsageError(f"--hold {args.hold:g}: at most {MAX_HOLD:g} s")
     if args.hold is not None and all(isinstance(REFERENCES[n], SineSignal) for n in references):
         raise UsageError(f"--hold {args.hold:g}: no step among the references "
                          f"({', '.join(references)}); sines are not held")  # fmt: skip
