@@ -21,7 +21,7 @@ import pytest
 from nhm_sym import cli, sim
 from nhm_sym.analysis.linear import linearise, margins, residual, run_point
 from nhm_sym.analysis.loopmap import Sampling, build
-from nhm_sym.errors import ParameterError
+from nhm_sym.errors import ParameterError, SimulationError
 from nhm_sym.experiments import valve_box as vb
 from nhm_sym.experiments import valve_range as vr
 from nhm_sym.experiments import valve_range_runs as vr_runs
@@ -373,6 +373,30 @@ def test_a_rest_where_the_sensitivities_fail_takes_the_next_of_its_family() -> N
     assert all(first.s[i] == 0.0 for i in rates)
     assert float(np.max(np.abs(residual(loop, first)))) < vb.FIXED_POINT_TOL
     assert got.estimates[0] == pytest.approx(first.s[loop.names.index("Qhat1")], rel=REST_REL)
+
+
+def test_a_failed_linearisation_prints_nothing_and_says_cvodes_reason(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """At this vertex CVODES' sensitivities fail at the hold, where Newton's method starts.
+    CasADi prints pages of the failed call's inputs to stderr before it raises; the margins
+    print nothing, and the linearisation's error gives CVODES' own reason."""
+    from nhm_sym.analysis.linear import hold_point
+    from nhm_sym.rig_gains import RigLimits
+    from nhm_sym.sim.gain_rules import limited_gains
+
+    plant = vr.PlantCase(0.2, -0.5, 0.2, -0.1)
+    got = vb.box_margins("ours_rig_reduced", vb.BoxPoint(150.0, 0.9, 250.0, 5, plant))
+    assert got.met
+    assert capsys.readouterr().err == ""
+    gains = limited_gains(sim.designs()["ours_rig_reduced"], RigLimits(250.0, 5, 150.0, 0.9),
+                          Parameters(), None)  # fmt: skip
+    loop = build("ours_rig_reduced", Sampling(250.0, 5, 150.0, 0.9, velocity_sensors=False),
+                 actual=plant.actual(), nominal=Parameters(), gains=gains)  # fmt: skip
+    hold = hold_point(loop, actual=plant.actual(), nominal=Parameters(), gains=gains)
+    with pytest.raises(SimulationError, match=r"one sample of 0\.004 s failed \(At t = "):
+        linearise(loop, hold)
+    assert capsys.readouterr().err == ""
 
 
 def test_workers_give_the_rows_one_process_gives() -> None:

@@ -10,7 +10,10 @@ points come from (the hold, settled by Newton; a time of a run) is :mod:`.linear
 
 from __future__ import annotations
 
+import contextlib
+import io
 import math
+import sys
 from dataclasses import dataclass
 
 import casadi as ca
@@ -120,15 +123,25 @@ def check_point(loop: SampledLoop, point: Point) -> None:
 
 def _call(loop: SampledLoop, point: Point, f: ca.Function, *args: np.ndarray) -> list[np.ndarray]:
     """``f(*args)`` as arrays; CVODES failing over the sample (a point outside the plant's
-    domain, a run that left it) as a SimulationError naming the point."""
+    domain, a run that left it) as a SimulationError naming the point and CVODES' reason.
+    What the call prints to stderr is passed on if it succeeds and dropped if it fails."""
     check_point(loop, point)
+    # On a failed call CasADi prints the inputs of every function it was inside (pages of
+    # matrices) through Python's stderr before it raises, and CVODES its reason first; the
+    # reason goes into the error, which the callers catch and report (a Newton rest
+    # stops there), and the pages are dropped
+    printed = io.StringIO()
     try:
-        out = f(*args)
+        with contextlib.redirect_stderr(printed):
+            out = f(*args)
     except RuntimeError as err:
+        said = printed.getvalue().strip().splitlines()
+        reason = f"{said[0]}; " if said and not said[0].startswith("Function ") else ""
         raise SimulationError(
             f"{loop.design} at {point.label}: integrating the plant over one sample of "
-            f"{loop.sampling.period:g} s failed ({str(err).splitlines()[-1]})"
+            f"{loop.sampling.period:g} s failed ({reason}{str(err).splitlines()[-1]})"
         ) from None
+    sys.stderr.write(printed.getvalue())
     outs = out if isinstance(out, (list, tuple)) else [out]
     return [np.array(m) for m in outs]
 
