@@ -24,6 +24,7 @@ from nhm_sym.analysis.loopmap import Sampling, build
 from nhm_sym.errors import ParameterError, SimulationError
 from nhm_sym.experiments import valve_box as vb
 from nhm_sym.experiments import valve_range as vr
+from nhm_sym.experiments import valve_range_corners
 from nhm_sym.experiments import valve_range_runs as vr_runs
 from nhm_sym.params import Parameters
 from nhm_sym.reporting import commands, range_docs
@@ -246,6 +247,7 @@ def test_hold_holds_the_steps_and_not_the_sines(
 def test_the_help_s_names_are_the_experiment_s() -> None:
     assert rv.REFERENCE_NAMES == tuple(vr.REFERENCES)
     assert rv.CASE_NAMES == tuple(vr.CASES)
+    assert rv.HOLD_LIMIT == valve_range_corners.MAX_HOLD
 
 
 def test_interior_points_are_seeded_and_inside_the_box() -> None:

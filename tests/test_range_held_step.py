@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from typing import Any
 
 import numpy as np
 import pytest
@@ -26,6 +27,19 @@ HOLD = 3.0
 
 SLOW = vr.Corner(10.0, 1000.0, 1, "step 1 mm", "low friction", damping=0.5)
 """A 10 Hz valve at 1 kHz, one sample, the 1 mm step on the grid's +50 % leakage corner."""
+STEP = 1e-3
+"""m, :data:`SLOW`'s step from zero."""
+BAND = 0.02
+"""Issue 26: a step settles into 2 % of its amplitude."""
+SAME = 1e-12
+"""Relative: the figures typed here do the product's arithmetic on the same samples."""
+
+
+@pytest.fixture(scope="module")
+def held() -> tuple[vr.Corner, Any]:
+    """:data:`SLOW` held :data:`HOLD` s, and its run (shared: one run a few seconds long)."""
+    corner = replace(SLOW, hold=HOLD)
+    return corner, vr.run_corner("ours_rig_reduced", corner)
 
 
 def _peak_after(result, start: float) -> float:
@@ -34,41 +48,42 @@ def _peak_after(result, start: float) -> float:
     return float(e[t >= start].max())
 
 
-def test_the_small_step_misses_from_the_start_and_meets_after_a_hold() -> None:
+def test_the_small_step_misses_from_the_start_and_meets_after_a_hold(
+    held: tuple[vr.Corner, Any],
+) -> None:
     """From the start the 1 mm step's error passes the target (the leakage bias taken up by
     the slow loop); after the hold the step's own peak is inside it, and on the law's own
     plant (the nominal case) it is inside it from the start."""
     start = vr.measure_one("ours_rig_reduced", SLOW)
     assert start.completed and start.peak_error > ISSUE_PEAK
-    corner = replace(SLOW, hold=HOLD)
-    held = vr.run_corner("ours_rig_reduced", corner)
-    assert held.completed
-    assert math.isclose(float(held.t[-1]), vr.T_END + HOLD, rel_tol=1e-9)
-    r = held["r_d0"]
-    before = held.t < HOLD
+    _, run = held
+    assert run.completed
+    assert math.isclose(float(run.t[-1]), vr.T_END + HOLD, rel_tol=1e-9)
+    r = run["r_d0"]
+    before = run.t < HOLD
     assert np.all(r[before] == r[0]), "the reference moved before the hold's end"
-    assert r[-1] > r[0] + 0.9e-3, "the step did not happen after the hold"
-    assert _peak_after(held, HOLD) <= ISSUE_PEAK
+    assert r[-1] > r[0] + 0.9 * STEP, "the step did not happen after the hold"
+    assert _peak_after(run, HOLD) <= ISSUE_PEAK
     nominal = replace(SLOW, case="nominal")
     m = vr.measure_one("ours_rig_reduced", nominal)
     assert m.completed and m.peak_error <= ISSUE_PEAK
 
 
-def test_a_held_steps_figures_are_read_from_where_it_starts() -> None:
+def test_a_held_steps_figures_are_read_from_where_it_starts(
+    held: tuple[vr.Corner, Any],
+) -> None:
     """The metrics of a held run are the step's own: its peak over the run from the hold's
     end (the start's transient left out), its settling counted from there, typed here apart
     from :func:`~nhm_sym.experiments.valve_range.corner_metrics`."""
-    corner = replace(SLOW, hold=HOLD)
-    held = vr.run_corner("ours_rig_reduced", corner)
-    m = vr.corner_metrics("ours_rig_reduced", corner, held)
-    t, y = held.t, held["y1"]
+    corner, run = held
+    m = vr.corner_metrics("ours_rig_reduced", corner, run)
+    t, y = run.t, run["y1"]
     moving = t >= HOLD
-    e = np.abs(y - held["r_d0"])
-    assert m.peak_error == pytest.approx(float(e[moving].max()), rel=1e-12)
+    e = np.abs(y - run["r_d0"])
+    assert m.peak_error == pytest.approx(float(e[moving].max()), rel=SAME)
     assert float(e.max()) > m.peak_error, "the start's transient should be the run's largest error"
-    target = 1e-3  # the step's amplitude from zero
-    out = np.nonzero(moving & (np.abs(y - target) > 0.02 * target))[0]
-    assert m.settling == pytest.approx(float(t[out[-1] + 1]) - HOLD, rel=1e-12)
+    out = np.nonzero(moving & (np.abs(y - STEP) > BAND * STEP))[0]
+    assert m.settling == pytest.approx(float(t[out[-1] + 1]) - HOLD, rel=SAME)
     assert 0 < m.settling < vr.T_END
 
 

@@ -50,6 +50,7 @@ __all__ = [
     "DEFAULT_RATES",
     "DEFAULT_SEEDS",
     "DEFAULT_VALVES",
+    "HOLD_LIMIT",
     "REFERENCE_NAMES",
     "Axis",
     "add_range_command",
@@ -86,6 +87,9 @@ REFERENCE_NAMES: tuple[str, ...] = ("step 10 mm", "sine 5 mm 2 Hz", "step 1 mm",
 names, written out so that ``--help`` imports no simulator (a test keeps them equal)."""
 CASE_NAMES: tuple[str, ...] = ("target", "low friction", "nominal", "high friction")
 """The choices of ``--case``: :data:`nhm_sym.experiments.valve_range_corners.CASES`' names
+(ditto)."""
+HOLD_LIMIT = 60.0
+"""s, the longest ``--hold``: :data:`nhm_sym.experiments.valve_range_corners.MAX_HOLD`
 (ditto)."""
 
 
@@ -164,8 +168,8 @@ def add_range_command(sub: Any) -> None:
         metavar="S",
         type=scenario_args.positive,
         default=None,
-        help="every step taken after S s (at most 60) at its set point, the run S s "
-        "longer, its figures read from where it starts (default: none; every run starts "
+        help=f"every step taken after S s (at most {HOLD_LIMIT:g}) at its set point, the run "
+        "S s longer, its figures read from where it starts (default: none; every run starts "
         "at rest with the estimates at zero); sines are not held",
     )
     box = p.add_argument_group("inside the box")
@@ -228,7 +232,6 @@ def _refuse(
 ) -> None:
     """What a run would refuse midway, refused now naming the flag and the value."""
     from ..experiments.valve_range import REFERENCES, T_END
-    from ..experiments.valve_range_corners import MAX_HOLD
     from ..signals import SineSignal
 
     if workers is not None and workers < 1:
@@ -245,8 +248,8 @@ def _refuse(
                         f"--rate {rate:g}: the {name} needs a whole number of "
                         f"samples a period ({period:g} at {rate:g} Hz)"
                     )
-    if args.hold is not None and args.hold > MAX_HOLD:
-        raise UsageError(f"--hold {args.hold:g}: at most {MAX_HOLD:g} s")
+    if args.hold is not None and args.hold > HOLD_LIMIT:
+        raise UsageError(f"--hold {args.hold:g}: at most {HOLD_LIMIT:g} s")
     if args.hold is not None and all(isinstance(REFERENCES[n], SineSignal) for n in references):
         raise UsageError(f"--hold {args.hold:g}: no step among the references "
                          f"({', '.join(references)}); sines are not held")  # fmt: skip
