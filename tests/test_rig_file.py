@@ -58,6 +58,38 @@ def test_std_becomes_the_interval_at_two_sigma() -> None:
     assert rig.params.C1_range == (50.0 - INTERVAL_STDS * 4.0, 50.0 + INTERVAL_STDS * 4.0)
 
 
+def test_a_value_without_uncertainty_moves_the_law_s_interval_with_it() -> None:
+    """Friction and leakage set without an [uncertainty]: the law's interval is Table II's
+    moved with the value, the same relative width (+-20 % friction, +-50 % leakage), so the
+    law's nominal value (the midpoint) is the file's; one not set stays Table II's."""
+    rig = parse_rig(b"[parameters]\nC1_N = 30.0\nc2_m3_per_s_Pa = 1.5e-11\n")
+    p, table_ii = rig.params, Parameters()
+    assert p.C1_range == pytest.approx((24.0, 36.0)) and p.C01 == pytest.approx(30.0)
+    assert p.c2_range == pytest.approx((0.75e-11, 2.25e-11)) and p.c02 == pytest.approx(1.5e-11)
+    assert (p.C2_range, p.c1_range) == (table_ii.C2_range, table_ii.c1_range)
+    # set again in Python: the interval moves from where the rig had it
+    again = rig.with_params({"C1": 45.0}).params
+    assert again.C1_range == pytest.approx((36.0, 54.0)) and again.C01 == pytest.approx(45.0)
+    # an uncertainty given is the interval, whatever the value
+    ranged = parse_rig(
+        b"[parameters]\nC1_N = 30.0\n[uncertainty]\nC1_N = { range = [20.0, 50.0] }\n"
+    )
+    assert ranged.params.C1_range == (20.0, 50.0)
+
+
+def test_a_param_flag_moves_the_law_s_interval_with_it() -> None:
+    """``--param C1=30`` without a rig file: the law's nominal friction is 30 N, not Table
+    II's 50 N (the flag's value reaches the law and the plant together)."""
+    import argparse
+
+    from nhm_sym.reporting import scenario_args
+
+    rig, params = scenario_args.rig_options(argparse.Namespace(rig=None, param=["C1=30"]))
+    assert rig is None
+    assert params.C1 == 30.0 and params.C01 == pytest.approx(30.0)
+    assert params.replace(C1=50.0, C1_range=Parameters().C1_range) == Parameters()
+
+
 @pytest.mark.parametrize("name", ["compact_rig.toml", "paper_rig.toml"])
 def test_dump_reads_back_the_same_rig(name: str) -> None:
     rig = load_rig(EXAMPLES / name)

@@ -218,7 +218,6 @@ def rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
                              "--param ps=1.2e7")  # fmt: skip
         pairs[name.strip()] = number
     from ..errors import ParameterError
-    from ..params import Parameters
     from ..rig import Rig, load_rig
 
     rig = None if args.rig is None else load_rig(args.rig)
@@ -230,4 +229,5 @@ def rig_options(args: argparse.Namespace) -> tuple[Any, Any]:
         raise ValueError(f"--param {' '.join(args.param)}: {exc}") from None
     if rig is not None:
         return with_pairs, None
-    return None, Parameters().replace(**{k: with_pairs.params.value(k) for k in pairs})
+    # the pairs and the friction and leakage intervals they move (the law's nominal values)
+    return None, with_pairs.params

@@ -130,7 +130,7 @@ class Rig:
                 assert q.parameter is not None
                 changes[q.parameter] = float(v)
         unc = {**self.uncertainty, **(uncertainty or {})}
-        params = with_intervals(self.params.replace(**changes), unc)
+        params = with_intervals(self.params.replace(**changes), unc, self.params)
         given = tuple(dict.fromkeys([*self.given, *values]))
         return replace(self, params=params, offsets=offsets, uncertainty=unc, given=given)
 
@@ -203,15 +203,29 @@ def _quantity(key: str) -> Quantity:
     return known[key]
 
 
-def with_intervals(params: Parameters, unc: Mapping[str, Uncertainty]) -> Parameters:
+def with_intervals(params: Parameters, unc: Mapping[str, Uncertainty],
+                   before: Parameters | None = None) -> Parameters:  # fmt: skip
     """The friction and leakage intervals the law uses, from the quantities' uncertainty:
     ``params`` with ``C1_range``, ... set to the :meth:`Uncertainty.interval` (clipped at
-    zero) of each of ``C1, C2, c1, c2`` that ``unc`` (by quantity key) holds, ``params``
-    itself if it holds none. Shared by :meth:`Rig.with_values` and the loader."""
+    zero) of each of ``C1, C2, c1, c2`` that ``unc`` (by quantity key) holds. One that
+    ``unc`` does not hold and whose value ``params`` moved off ``before``'s (default
+    Table II) takes ``before``'s interval moved with it, scaled by the value's ratio: the
+    same relative width, and the law's nominal value (the interval's midpoint) the rig's,
+    not Table II's. ``params`` itself if nothing changes. Shared by
+    :meth:`Rig.with_values` and the loader."""
+    before = before or Parameters()
     changes: dict[str, Any] = {}
     for name in ("C1", "C2", "c1", "c2"):
         u = unc.get(param_key(name))
+        value = params.value(name)
         if u is not None:
-            lo, hi = u.interval(params.value(name))
-            changes[f"{name}_range"] = (max(lo, 0.0), max(hi, 0.0))
+            lo, hi = u.interval(value)
+        else:
+            old = before.value(name)
+            if value == old:
+                continue
+            lo, hi = getattr(before, f"{name}_range")
+            # a zero value has no ratio to scale by: the interval is the value itself
+            lo, hi = (lo * value / old, hi * value / old) if old > 0 else (value, value)
+        changes[f"{name}_range"] = (max(lo, 0.0), max(hi, 0.0))
     return params.replace(**changes) if changes else params
