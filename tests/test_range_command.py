@@ -82,7 +82,7 @@ def _key(r: dict[str, str]) -> tuple[str, ...]:
 
 def _met(r: dict[str, str]) -> bool:
     """The issue's verdict on one CSV row, from its columns alone."""
-    ps_bar = Parameters().ps * 1e-5
+    ps_bar = float(r["supply"]) * 1e-5  # the run's own supply (a rig file's, or Table II's)
     step = r["reference"].startswith("step")
     names = ("peak_error", "settling", "final_error") if step else ("rms_error",)
     ok = all(float(r[n]) <= ISSUE_TARGETS[n] for n in (*names, "jitter_step", "jitter_std"))

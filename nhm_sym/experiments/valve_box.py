@@ -45,10 +45,11 @@ from ..analysis.loopmap import SampledLoop, Sampling, build
 from ..errors import ParameterError, SimulationError
 from ..manifest import function_info
 from ..params import Parameters
+from ..rig import Rig
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
-from .valve_range_corners import REFERENCES, Corner, PlantCase, check_axes
+from .valve_range_corners import REFERENCES, Corner, PlantCase, check_axes, law_parameters
 from .valve_range_margins import margins_met
 
 __all__ = [
@@ -201,11 +202,14 @@ def _linearised_rest(loop: SampledLoop, start: Point) -> tuple[Point, Linear]:
         return other, linearise(loop, other)
 
 
-def box_margins(design: str, point: BoxPoint, params: Parameters | None = None) -> BoxMargins:
+def box_margins(design: str, point: BoxPoint, params: Parameters | None = None,
+                rig: Rig | None = None) -> BoxMargins:  # fmt: skip
     """:class:`BoxMargins` of ``design`` at ``point``: the rule's gains at its sampling
     (velocities by backward difference, as on the rig), the plant ``point.plant`` off the
-    law's nominal ``params``, linearised at the loop's fixed point near the hold."""
-    params = params or Parameters()
+    law's nominal ``params``, linearised at the loop's fixed point near the hold. ``rig``
+    (not with ``params``): its parameters are the law's nominal ones and its preload the
+    design's (the point's sampling and valve stand in for the file's)."""
+    params = law_parameters(rig, params)
     info = sim.designs()[design]
     if not info.gain_rule:
         raise ParameterError(
@@ -213,7 +217,8 @@ def box_margins(design: str, point: BoxPoint, params: Parameters | None = None) 
             "sets its gains from the rig's limits)"
         )
     limits = RigLimits(point.rate, point.delay, point.valve, point.damping)
-    gains = limited_gains(info, limits, params, None) or {}
+    preload = None if rig is None else rig.preload_gains(design) or None
+    gains = limited_gains(info, limits, params, preload) or {}
     sampling = Sampling(point.rate, point.delay, point.valve, point.damping, velocity_sensors=False)
     actual = point.plant.actual(params)
     loop = build(design, sampling, actual=actual, nominal=params, gains=gains)

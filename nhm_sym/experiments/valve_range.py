@@ -48,6 +48,7 @@ import numpy as np
 from .. import sim
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig import Rig
 from ..signals import SineSignal, StepSignal
 from ..sim.scenario import SCENARIOS
 from . import oscillation
@@ -71,6 +72,7 @@ from .valve_range_corners import (
     Corner,
     PlantCase,
     corners,
+    law_parameters,
 )
 from .valve_range_margins import (
     GAIN_MARGIN,
@@ -128,6 +130,8 @@ class CornerMetrics:
 
     ``peak_error``, ``settling``, ``final_error``: steps (NaN on a sine); ``rms_error``:
     sines (NaN on a step). ``settling`` is ``inf`` if the output never stayed in the band.
+    ``supply``: the plant's supply pressure, which the pressure target is judged against
+    (a rig file's own; Table II's by default).
     """
 
     design: str
@@ -143,32 +147,39 @@ class CornerMetrics:
     limit_cycle: bool
     completed: bool
     seed: int = 0
+    supply: float = Parameters().ps
 
 
-def run_corner(
-    design: str, corner: Corner, params: Parameters | None = None, seed: int = 0
-) -> sim.SimulationResult:
+def run_corner(design: str, corner: Corner, params: Parameters | None = None, seed: int = 0,
+               rig: Rig | None = None) -> sim.SimulationResult:  # fmt: skip
     """``design`` on its first plant at ``corner``: the rig preset's sensors at the corner's
     rate, delay and valve (their noise drawn from ``seed``), the command limited to the
     stroke, ``T_END`` s and the corner's :attr:`~.valve_range_corners.Corner.hold` (the step
-    that much later), compiled."""
-    params = params or Parameters()
+    that much later), compiled.
+
+    ``rig`` (a rig file's :class:`~nhm_sym.rig.Rig`, not with ``params``): its physical
+    parameters are the law's nominal ones and the plant's before the corner's case moves
+    them, its sensors are the run's and its preload the design's; the corner's valve,
+    rate and delay stand in for the file's."""
+    params = law_parameters(rig, params)
     if design not in sim.designs():
         raise ParameterError(
             f"valve range: unknown design {design!r}; known: {list(sim.designs())}"
         )
     reference = corner.signal
     hold = corner.hold
+    base = SCENARIOS["rig"] if rig is None else rig.over(SCENARIOS["rig"])
     scenario = replace(
-        SCENARIOS["rig"], t_end=T_END + hold, spool_limit=params.xv_max, progress=False,
+        base, t_end=T_END + hold, spool_limit=params.xv_max, progress=False,
         control_rate=corner.rate, delay_samples=corner.delay, valve_bandwidth=corner.valve,
         valve_damping=corner.damping, seed=seed,
     )  # fmt: skip
     # a given plant is given whole: the corner's valve is put into it (simulate puts the
     # scenario's valve into the law's parameters only)
     valve = replace(params, f_v=corner.valve, zeta_v=corner.damping)
+    gains = None if rig is None else rig.preload_gains(design) or None
     return sim.simulate(sim.designs()[design].plants[0], design, reference, scenario,
-                        actual=corner.plant_case.actual(valve), params=params,
+                        actual=corner.plant_case.actual(valve), params=params, gains=gains,
                         backend="compiled")  # fmt: skip
 
 
@@ -234,7 +245,8 @@ def corner_metrics(
     nan = math.nan
     if not result.completed:
         return CornerMetrics(design, corner, math.inf, math.inf, math.inf, math.inf, nan, nan,
-                             float(np.min(p)), float(np.max(p)), False, False, seed)  # fmt: skip
+                             float(np.min(p)), float(np.max(p)), False, False, seed,
+                             params.ps)  # fmt: skip
     if isinstance(ref, StepSignal):
         rm = rig_metrics(result, out, ref, params)
         # a held step's figures are its own: from where it starts, its settling counted
@@ -248,19 +260,20 @@ def corner_metrics(
         return CornerMetrics(
             design, corner, float(np.max(np.abs(err[moving]))), settling,
             final_error_mean(result, out, FINAL_WINDOW), nan, rm.jitter_step, rm.jitter_std,
-            float(np.min(p)), float(np.max(p)), rm.limit_cycle, True, seed,
+            float(np.min(p)), float(np.max(p)), rm.limit_cycle, True, seed, params.ps,
         )  # fmt: skip
     assert isinstance(ref, SineSignal)
     keep = result.t >= result.t[-1] - SINE_WINDOW * (1 + 1e-9)
     rms = float(np.sqrt(np.mean(err[keep] ** 2)))
     jstep, jstd, cycle = _sine_oscillation(result, out, ref.frequency)
     return CornerMetrics(design, corner, nan, nan, nan, rms, jstep, jstd, float(np.min(p)),
-                         float(np.max(p)), cycle, True, seed)  # fmt: skip
+                         float(np.max(p)), cycle, True, seed, params.ps)  # fmt: skip
 
 
-def checks(m: CornerMetrics, params: Parameters | None = None) -> dict[str, bool]:
-    """Each target of the issue for one corner's run (only those its reference has)."""
-    ps = (params or Parameters()).ps
+def checks(m: CornerMetrics) -> dict[str, bool]:
+    """Each target of the issue for one corner's run (only those its reference has); the
+    pressures inside ``(1 bar, supply - 1 bar)`` of the run's own supply."""
+    ps = m.supply
     out = {
         "jitter": m.completed and m.jitter_step <= RIG_JITTER and m.jitter_std <= RIG_JITTER,
         "pressures": m.completed and PRESSURE_CLEARANCE < m.min_pressure
@@ -278,11 +291,12 @@ def checks(m: CornerMetrics, params: Parameters | None = None) -> dict[str, bool
     return out
 
 
-def measure_one(
-    design: str, corner: Corner, seed: int = 0, params: Parameters | None = None
-) -> CornerMetrics:
-    """:func:`corner_metrics` of one run of ``design`` at ``corner``, noise from ``seed``."""
-    return corner_metrics(design, corner, run_corner(design, corner, params, seed), params, seed)
+def measure_one(design: str, corner: Corner, seed: int = 0, params: Parameters | None = None,
+                rig: Rig | None = None) -> CornerMetrics:  # fmt: skip
+    """:func:`corner_metrics` of one run of ``design`` at ``corner``, noise from ``seed``,
+    on ``rig`` if given (:func:`run_corner`)."""
+    run = run_corner(design, corner, params, seed, rig)
+    return corner_metrics(design, corner, run, law_parameters(rig, params), seed)
 
 
 def measure(

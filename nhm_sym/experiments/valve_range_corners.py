@@ -16,6 +16,7 @@ from dataclasses import dataclass, replace
 
 from ..errors import ParameterError
 from ..params import Parameters
+from ..rig import Rig
 from ..signals import ReferenceSignal, SineSignal, StepSignal
 
 __all__ = [
@@ -30,6 +31,7 @@ __all__ = [
     "REFERENCES",
     "check_axes",
     "corners",
+    "law_parameters",
 ]
 
 CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
@@ -189,3 +191,17 @@ def corners(
         Corner(v, r, d, ref, c, damping)
         for v, r, d, ref, c in itertools.product(valves, rates, delays, references, cases)
     ]
+
+
+def law_parameters(rig: Rig | None, params: Parameters | None) -> Parameters:
+    """The law's nominal parameters at a point of the range: ``rig``'s (a rig file's
+    :class:`~nhm_sym.rig.Rig`), else ``params``, else Table II; a ParameterError if both
+    are given (a rig's parameters are the law's and the plant's)."""
+    if rig is None:
+        return params or Parameters()
+    if not isinstance(rig, Rig):
+        raise ParameterError(f"valve range: rig = {rig!r} must be a Rig (nhm_sym.load_rig)")
+    if params is not None:
+        raise ParameterError("valve range: give rig or params, not both: the rig's parameters "
+                             "are the law's and the plant's")  # fmt: skip
+    return rig.params

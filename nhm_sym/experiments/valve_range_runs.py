@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from ..errors import ParameterError
+from ..rig import Rig
 from .csv_table import read_rows, write_rows
 from .valve_box import BoxMargins, BoxPoint, box_margins
 from .valve_range import CASES, Corner, CornerMetrics, PlantCase, checks, measure_one
@@ -63,6 +64,7 @@ RUN_COLUMNS: tuple[str, ...] = (
     "hold",
     "case",
     *_PLANT_FIELDS,
+    "supply",
     "seed",
     *_METRIC_FIELDS,
     "limit_cycle",
@@ -71,7 +73,8 @@ RUN_COLUMNS: tuple[str, ...] = (
     "missed",
 )
 """The runs' CSV: the point (valve Hz, damping, rate Hz, delay samples, reference, the s
-held before a step, the plant case's label and its relative deviations), the noise seed,
+held before a step, the plant case's label and its relative deviations, the supply in Pa
+the pressures are judged against), the noise seed,
 the figures in SI units (m, s, Pa), the verdict and the targets missed (``;``-separated)."""
 MARGIN_COLUMNS: tuple[str, ...] = (
     "design",
@@ -115,19 +118,26 @@ def run_corners(
     corners: Sequence[Corner],
     seeds: Sequence[int],
     workers: int | None = None,
+    rig: Rig | None = None,
 ) -> list[CornerMetrics]:
-    """Every design at every corner with every seed (designs outermost, seeds innermost)."""
+    """Every design at every corner with every seed (designs outermost, seeds innermost),
+    on ``rig`` if given (:func:`~.valve_range.run_corner`)."""
     if not seeds:
         raise ParameterError("range: no seeds")
-    todo = [(d, c, int(s)) for d in designs for c in corners for s in seeds]
+    todo = [(d, c, int(s), None, rig) for d in designs for c in corners for s in seeds]
     return _pool_map(measure_one, todo, workers)
 
 
 def run_margins(
-    designs: Sequence[str], points: Sequence[BoxPoint], workers: int | None = None
+    designs: Sequence[str],
+    points: Sequence[BoxPoint],
+    workers: int | None = None,
+    rig: Rig | None = None,
 ) -> list[BoxMargins]:
-    """:func:`~.valve_box.box_margins` of every design at every point (designs outermost)."""
-    return _pool_map(box_margins, [(d, p) for d in designs for p in points], workers)
+    """:func:`~.valve_box.box_margins` of every design at every point (designs outermost),
+    on ``rig``'s parameters and preload if given."""
+    todo = [(d, p, None, rig) for d in designs for p in points]
+    return _pool_map(box_margins, todo, workers)
 
 
 def _number(v: float) -> str:
@@ -150,6 +160,7 @@ def write_runs_csv(rows: Iterable[CornerMetrics], path: Path) -> Path:
             _number(c.hold),
             c.case,
             *(_number(getattr(pc, f)) for f in _PLANT_FIELDS),
+            _number(m.supply),
             m.seed,
             *(_number(getattr(m, f)) for f in _METRIC_FIELDS),
             m.limit_cycle,
@@ -197,6 +208,7 @@ def read_runs_csv(path: Path) -> list[CornerMetrics]:
                 limit_cycle=_bool(r["limit_cycle"], where),
                 completed=_bool(r["completed"], where),
                 seed=int(r["seed"]),
+                supply=float(r["supply"]),
             )
         )
     return out

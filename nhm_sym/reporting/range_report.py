@@ -14,10 +14,13 @@ import math
 import time
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .commands import PROG
 from .range_docs import blocks_of, range_markdown
+
+if TYPE_CHECKING:
+    from ..rig import Rig
 
 __all__ = ["range_report"]
 
@@ -30,17 +33,19 @@ def range_report(
     margin_points: Sequence[Any],
     workers: int | None,
     command: Sequence[str],
+    rig: Rig | None = None,
 ) -> tuple[str, list[str], list[Path]]:
     """Run the corners (every seed) and the margins, write the files; the printed text,
     the misses (one line each) and the paths written. ``command``: the arguments that
-    reproduce the run (recorded in ``range.md`` and ``range.json``)."""
+    reproduce the run (recorded in ``range.md`` and ``range.json``); ``rig``: a rig file's
+    :class:`~nhm_sym.rig.Rig` the runs are on (recorded in ``range.json``)."""
     from ..experiments import valve_range_runs as vr_runs
     from ..experiments import valve_range_table as vt
 
     started = time.perf_counter()
-    rows = vr_runs.run_corners(designs, corners, seeds, workers)
+    rows = vr_runs.run_corners(designs, corners, seeds, workers, rig)
     runs_s = time.perf_counter() - started
-    margins = vr_runs.run_margins(designs, margin_points, workers) if margin_points else []
+    margins = vr_runs.run_margins(designs, margin_points, workers, rig) if margin_points else []
     margins_s = time.perf_counter() - started - runs_s
     out_dir.mkdir(parents=True, exist_ok=True)
     written = [vr_runs.write_runs_csv(rows, out_dir / "range.csv")]
@@ -58,6 +63,7 @@ def range_report(
         "runs": len(rows),
         "points": len(vt.by_point(rows)),
         "margin_points": len(margins),
+        "rig": None if rig is None else rig.record(),
     }
     (out_dir / "range.json").write_text(json.dumps(meta, indent=2) + "\n")
     written.append(out_dir / "range.json")

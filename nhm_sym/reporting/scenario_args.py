@@ -13,6 +13,7 @@ from typing import Any
 
 __all__ = [
     "INTERVAL_NAMES",
+    "RIG_LOOP",
     "RIG_SETS",
     "SAMPLED_ONLY",
     "ScenarioChoice",
@@ -174,14 +175,21 @@ RIG_SETS: dict[str, tuple[str, str]] = {
 with ``--rig`` they are refused, not silently overridden by the file."""
 
 
-def add_rig_arguments(parser: argparse.ArgumentParser, params: bool = True) -> None:
+RIG_LOOP = "its rate, delay, sensors and valve make the loop"
+"""What ``--rig``'s help says the file's sampling, sensors and valve do, unless a command
+says otherwise (``range``: they are its axes' defaults)."""
+
+
+def add_rig_arguments(parser: argparse.ArgumentParser, params: bool = True,
+                      loop: str = RIG_LOOP) -> None:  # fmt: skip
     """``--rig FILE`` (and with ``params``, ``--param NAME=VALUE``) on ``parser``: the one
-    way every command is told which rig it runs on (:func:`rig_options` reads them)."""
+    way every command is told which rig it runs on (:func:`rig_options` reads them);
+    ``loop``: what the help says the file's sampling, sensors and valve do."""
     g = parser.add_argument_group("rig file")
     g.add_argument("--rig", metavar="FILE", default=None,
                    help="a rig file (docs/your_rig.md): its physical parameters reach the "
-                        "plant and the law together, its rate, delay, sensors and valve make "
-                        "the loop (default: the paper's rig, Table II)")  # fmt: skip
+                        f"plant and the law together, {loop} (default: the paper's rig, "
+                        "Table II)")  # fmt: skip
     if params:
         g.add_argument("--param", metavar="NAME=VALUE", action="append", default=[],
                        help="a physical parameter by its Parameters name, SI (ps=1.2e7), for "

@@ -9,6 +9,10 @@ line's subparsers; :func:`cmd_range` runs it:
 - the corners: every combination of the chosen designs, valves, dampings, rates, delays,
   references and plant cases, each with every chosen noise seed (``--seed``), on the rig
   preset's sensors (:mod:`nhm_sym.experiments.valve_range`);
+- ``--rig FILE``: on a rig file's rig: its physical parameters are the law's and the
+  plant's before each case moves them, its sensors the runs' and its preload the design's;
+  its valve, damping, rate and delay are the axes' defaults (one point: the rig's own),
+  ``--interior`` is 0 unless given, and ``range.json`` records the file;
 - ``--hold S``: every step taken after S s at its set point (the run S s longer), its
   figures read from where it starts: the loop and its estimates settled on the plant
   first, as on a machine that holds before it moves (without it every run starts at rest
@@ -34,11 +38,14 @@ import dataclasses
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from . import scenario_args
-from .commands import PROG, TARGETS_MISSED, UsageError, manifest_section
+from .commands import PROG, TARGETS_MISSED, UsageError, manifest_section, rig_from_args
 from .range_report import range_report
+
+if TYPE_CHECKING:  # the help imports no simulator; the rig is read only to run
+    from ..rig import Rig
 
 __all__ = [
     "AXES",
@@ -57,6 +64,7 @@ __all__ = [
     "chosen_axes",
     "cmd_range",
     "command_line",
+    "interior_count",
     "range_report",
 ]
 
@@ -107,6 +115,9 @@ class Axis:
     type: Callable[[str], Any] | None = None
     """The value's parser (None: a choice of ``default``, every one of them the default)."""
     metavar: str | None = None
+    rig: str | None = None
+    """What a rig file's :class:`~nhm_sym.rig.Rig` gives as this axis' default with
+    ``--rig`` (an attribute path, ``params.f_v``), or None: the axis keeps its default."""
 
     @property
     def flag(self) -> str:
@@ -114,14 +125,30 @@ class Axis:
 
     def default_text(self) -> str:
         shown = ", ".join(f"{v:g}" if isinstance(v, float) else str(v) for v in self.default)
-        return f"all: {shown}" if self.type is None else shown
+        shown = f"all: {shown}" if self.type is None else shown
+        return shown + ("; with --rig, the file's" if self.rig else "")
+
+    def rig_default(self, rig: Rig | None) -> tuple[Any, ...]:
+        """The default with ``rig`` given (None: without a rig file)."""
+        if rig is None or self.rig is None:
+            return self.default
+        value: Any = rig
+        for name in self.rig.split("."):
+            value = getattr(value, name)
+        return (type(self.default[0])(value),)
 
 
 AXES: tuple[Axis, ...] = (
-    Axis("valve", DEFAULT_VALVES, "valve bandwidth, Hz", scenario_args.positive, "HZ"),
-    Axis("damping", DEFAULT_DAMPINGS, "valve damping", scenario_args.positive),
-    Axis("rate", DEFAULT_RATES, "sample rate, Hz", scenario_args.positive, "HZ"),
-    Axis("delay", DEFAULT_DELAYS, "delay, samples", scenario_args.count, "SAMPLES"),
+    Axis(
+        "valve", DEFAULT_VALVES, "valve bandwidth, Hz", scenario_args.positive, "HZ", "params.f_v"
+    ),
+    Axis(
+        "damping", DEFAULT_DAMPINGS, "valve damping", scenario_args.positive, None, "params.zeta_v"
+    ),
+    Axis("rate", DEFAULT_RATES, "sample rate, Hz", scenario_args.positive, "HZ", "rate_Hz"),
+    Axis(
+        "delay", DEFAULT_DELAYS, "delay, samples", scenario_args.count, "SAMPLES", "delay_samples"
+    ),
     Axis("reference", REFERENCE_NAMES, "a reference"),
     Axis("case", CASE_NAMES, "a plant case, Coulomb friction and leakage off nominal"),
     Axis("seed", DEFAULT_SEEDS, "a noise seed, every run once with each", scenario_args.count),
@@ -129,12 +156,22 @@ AXES: tuple[Axis, ...] = (
 """The range's axes in the order ``range.json``'s command line spells them."""
 
 
-def chosen_axes(args: argparse.Namespace) -> dict[str, tuple[Any, ...]]:
+def chosen_axes(args: argparse.Namespace, rig: Rig | None = None) -> dict[str, tuple[Any, ...]]:
     """Each axis' values (:data:`AXES`), by ``dest``: the ones given, once each in the order
-    given, else its default; ``design`` first, the designs with a gain rule by default."""
+    given, else its default (with ``rig``, a rig file's :class:`~nhm_sym.rig.Rig`, the
+    rig's own valve, damping, rate and delay); ``design`` first, the designs with a gain
+    rule by default."""
     out = {"design": _chosen(args.design, _design_names())}
-    out.update((a.dest, _chosen(getattr(args, a.dest), a.default)) for a in AXES)
+    out.update((a.dest, _chosen(getattr(args, a.dest), a.rig_default(rig))) for a in AXES)
     return out
+
+
+def interior_count(args: argparse.Namespace) -> int:
+    """``--interior``'s N: as given, else :data:`DEFAULT_INTERIOR`, or 0 with ``--rig`` (the
+    box's points draw the issue's valves and rates, not the rig's)."""
+    if args.interior is not None:
+        return int(args.interior)
+    return 0 if args.rig is not None else DEFAULT_INTERIOR
 
 
 def add_range_command(sub: Any) -> None:
@@ -177,12 +214,12 @@ def add_range_command(sub: Any) -> None:
         "--interior",
         metavar="N",
         type=scenario_args.count,
-        default=DEFAULT_INTERIOR,
+        default=None,
         help="nonlinear runs per design at seeded points inside the box (valve "
         "10-150 Hz, damping 0.5-0.9, 250-5000 Hz, 1-5 samples, friction "
-        "+-20 %%, leakage +-50 %%, bulk modulus +-20 %%, masses +-10 %%), a "
-        "reference of --reference drawn for each, every --seed (default: "
-        f"{DEFAULT_INTERIOR})",
+        "+-20 %%, leakage +-50 %%, bulk modulus +-20 %%, masses +-10 %%; with --rig "
+        "the plant off the file's), a reference of --reference drawn for each, every "
+        f"--seed (default: {DEFAULT_INTERIOR}; with --rig, 0)",
     )
     box.add_argument(
         "--box-seed",
@@ -219,6 +256,11 @@ def add_range_command(sub: Any) -> None:
         "target or a point a margin, each miss printed to stderr; without it "
         "the tables are written and the status is 0 whatever they say",
     )
+    scenario_args.add_rig_arguments(
+        p, params=False, loop="its sensors and preload are the runs', every --case moves its "
+        "plant off the file's, and its valve, damping, rate and delay are the axes' defaults "
+        "(the rig's own point)",
+    )  # fmt: skip
     p.set_defaults(handler=cmd_range)
 
 
@@ -288,17 +330,20 @@ def _quoted(text: str) -> str:
     return f"'{text}'" if " " in text else text
 
 
-def command_line(args: argparse.Namespace) -> list[str]:
+def command_line(args: argparse.Namespace, rig: Rig | None = None) -> list[str]:
     """The arguments of ``range`` that reproduce ``args``' run, every choice spelled out
     (the defaults too: a later default does not change what the line ran); ``--workers``
-    and ``--check-targets`` left out (they change how it runs, not what it finds)."""
+    and ``--check-targets`` left out (they change how it runs, not what it finds).
+    ``rig``: ``--rig``'s file, read (its axes' defaults are spelled out too)."""
     words = ["range", "--out", str(args.out)]
-    for dest, values in chosen_axes(args).items():
+    if args.rig is not None:
+        words += ["--rig", _quoted(str(args.rig))]
+    for dest, values in chosen_axes(args, rig).items():
         for v in values:
             words += [f"--{dest}", f"{v:g}" if isinstance(v, float) else _quoted(str(v))]
     if args.hold is not None:
         words += ["--hold", f"{args.hold:g}"]
-    words += ["--interior", str(args.interior), "--box-seed", str(args.box_seed)]
+    words += ["--interior", str(interior_count(args)), "--box-seed", str(args.box_seed)]
     if args.margins:
         n = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
         words += ["--margins", "--margin-points", str(n)]
@@ -310,13 +355,14 @@ def cmd_range(args: argparse.Namespace) -> int:
     from ..experiments.valve_box import interior_corners
     from ..experiments.valve_range import corners
 
-    axes = chosen_axes(args)
+    rig, _ = rig_from_args(args)
+    axes = chosen_axes(args, rig)
     designs, valves, dampings = axes["design"], axes["valve"], axes["damping"]
     rates, delays, references = axes["rate"], axes["delay"], axes["reference"]
     cases, seeds = axes["case"], axes["seed"]
     _refuse(args, rates, references, args.workers)
     points = [c for z in dampings for c in corners(valves, rates, delays, references, cases, z)]
-    points += interior_corners(args.interior, args.box_seed, references)
+    points += interior_corners(interior_count(args), args.box_seed, references)
     if args.hold is not None:
         points = [dataclasses.replace(c, hold=args.hold) if c.is_step else c for c in points]
     n_margin = DEFAULT_MARGIN_POINTS if args.margin_points is None else args.margin_points
@@ -325,9 +371,9 @@ def cmd_range(args: argparse.Namespace) -> int:
         if args.margins
         else []
     )
-    command = command_line(args)
+    command = command_line(args, rig)
     text, missed, _ = range_report(
-        Path(args.out), designs, points, seeds, margin_points, args.workers, command
+        Path(args.out), designs, points, seeds, margin_points, args.workers, command, rig
     )
     print(text)
     if not args.check_targets:

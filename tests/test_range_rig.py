@@ -1,0 +1,207 @@
+"""``nhm-sym range --rig FILE``: the range on a rig file's rig.
+
+What has to hold: the file's physical parameters reach the law and the plant together (told
+by the flow-bias estimate at rest, against the leakage bias worked out here by hand), the
+pressure target is judged at the file's own supply, the axes default to the file's own
+point, the paper's rig file is the range's default run to the last bit, and a rig given
+twice or a file that is not there is refused, naming it.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import hashlib
+import io
+import json
+import shlex
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from nhm_sym import cli
+from nhm_sym.errors import ParameterError
+from nhm_sym.experiments import valve_box as vb
+from nhm_sym.experiments import valve_range as vr
+from nhm_sym.experiments import valve_range_runs as vr_runs
+from nhm_sym.params import Parameters
+from nhm_sym.reporting import valve_range as rv
+from nhm_sym.rig import load_rig
+
+ROOT = Path(__file__).resolve().parents[1]
+PAPER_RIG = ROOT / "examples" / "paper_rig.toml"
+COMPACT_RIG = ROOT / "examples" / "compact_rig.toml"
+"""A 30 Hz proportional valve (damping 0.8) at 1 kHz, one sample, a 120 bar supply."""
+LEAKAGE = 0.5
+"""The leakage deviation of the range's leakiest plant case (+50 %)."""
+BIAS_REL = 0.05
+"""How close the estimate at rest comes to the leakage bias worked out by hand: within 5 %
+(the bypass's regularised root and the LuGre bristle's rest move it by a per cent or so; the
+sensors' noise averages out over the run's end)."""
+KNOWN_REL = 0.05
+"""With the leakage in the rig file the law's model is the plant's: what the estimate holds
+at rest is then the model's small remainders (the regularised root), under 5 % of the
+unknown leakage's bias."""
+END_WINDOW = 0.5
+"""s: the run's end over which the estimate at rest is averaged (the sensors' noise in it)."""
+POINT = vr.Corner(30.0, 1000.0, 1, "step 1 mm", "nominal", 0.7)
+"""The reduced design's loop at a 30 Hz valve settles its estimate in a fraction of the 3 s."""
+
+
+def _leaky_rig_file(tmp: Path) -> Path:
+    """The paper's rig file with both leakage coefficients +50 % and no uncertainty on them
+    (as known: the law's interval moves with the value, docs/your_rig.md)."""
+    lines = []
+    for line in PAPER_RIG.read_text().splitlines():
+        if line.startswith(("c1_m3_per_s_Pa = {", "c2_m3_per_s_Pa = {")):
+            continue
+        lines.append(line.replace("_m3_per_s_Pa = 1.0e-11", "_m3_per_s_Pa = 1.5e-11"))
+    path = tmp / "leaky_rig.toml"
+    path.write_text("\n".join(lines) + "\n")
+    p = load_rig(path).params
+    assert p.c1 == p.c2 == pytest.approx(1.5e-11)  # the edit took
+    assert p.c01 == p.c02 == pytest.approx(1.5e-11)  # and the law's nominal is the file's
+    return path
+
+
+def _bias_at_rest(params: Parameters) -> float:
+    """m/s, by hand: a leakage deviation of ``LEAKAGE c1`` moves piston 1 at rest by
+    ``LEAKAGE c1 (p_rod - p_pis)/A1``, the rest's difference ``ps (1 - phi)/(1 + phi)``
+    (the valve's two metering edges pass the same flow: ``p_pis = ps - p_rod``)."""
+    dp = params.ps * (1 - params.phi1) / (1 + params.phi1)
+    return LEAKAGE * params.c1 * dp / params.A1
+
+
+def _qhat_at_rest(run: object) -> float:
+    t = run.t  # type: ignore[attr-defined]
+    end = t >= t[-1] - END_WINDOW
+    return float(np.mean(run["Qhat1"][end]))  # type: ignore[index]
+
+
+def test_a_rig_file_s_leakage_reaches_the_law_and_the_plant(tmp_path: Path) -> None:
+    """The same plant, +50 % leakage, twice: once as the range's case (the law nominal), and
+    once as the rig file's own value (the law told). Unknown, the estimate takes up the
+    leakage's bias; known, there is none left to take up."""
+    nominal = Parameters()
+    unknown = replace(POINT, case="leaky", plant=vr.PlantCase(leakage=LEAKAGE))
+    run_unknown = vr.run_corner("ours_rig_reduced", unknown)
+    rig = load_rig(_leaky_rig_file(tmp_path))
+    run_known = vr.run_corner("ours_rig_reduced", POINT, rig=rig)
+    bias = _bias_at_rest(nominal)
+    assert abs(_qhat_at_rest(run_unknown)) == pytest.approx(bias, rel=BIAS_REL)
+    assert abs(_qhat_at_rest(run_known)) < KNOWN_REL * bias
+    # the plant is the same in both: the leakage the rig file says, the case's for the other
+    assert rig.params.c1 == pytest.approx(unknown.plant_case.actual(nominal).c1)
+
+
+def test_the_paper_s_rig_file_is_the_range_s_default_run() -> None:
+    """examples/paper_rig.toml is Table II with the rig preset's sensors: on it, a corner's
+    run is the run without a rig file, every sample."""
+    corner = replace(POINT, case="target", reference="sine 5 mm 2 Hz")
+    plain = vr.run_corner("ours_rig_reduced", corner, seed=1)
+    on_file = vr.run_corner("ours_rig_reduced", corner, seed=1, rig=load_rig(PAPER_RIG))
+    for name in ("y1", "p1", "p3", "xv1", "Qhat1", "uc1"):
+        np.testing.assert_array_equal(on_file[name], plain[name], err_msg=name)
+
+
+def test_the_pressure_target_is_judged_at_the_run_s_own_supply() -> None:
+    """85 bar is above Table II's ceiling (79 bar) and below a 120 bar rig's (119 bar)."""
+    m = vr.CornerMetrics("ours_rig", POINT, 1e-5, 0.3, 1e-6, float("nan"), 1e-7, 1e-7,
+                         2e5, 85e5, False, True)  # fmt: skip
+    assert not vr.checks(m)["pressures"]
+    assert vr.checks(replace(m, supply=1.2e7))["pressures"]
+    assert not vr.checks(replace(m, supply=1.2e7, min_pressure=0.9e5))["pressures"]
+
+
+def _range(args: list[str]) -> tuple[int, str]:
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        status = cli.main(["range", *args])
+    return status, buf.getvalue()
+
+
+def test_the_range_on_a_rig_file_runs_the_rig_s_own_point(tmp_path: Path) -> None:
+    """No axis given: the file's valve, damping, rate and delay, no interior point; the row
+    is the rig's run at that corner, its supply the file's, and range.json records the file
+    by its SHA-256 and a command line that spells itself out again."""
+    out = tmp_path / "out"
+    status, text = _range(["--out", str(out), "--rig", str(COMPACT_RIG), "--design",
+                           "ours_rig_reduced", "--reference", "step 1 mm", "--case", "nominal",
+                           "--seed", "0", "--workers", "1"])  # fmt: skip
+    assert status == 0, text
+    with (out / "range.csv").open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 1
+    row = rows[0]
+    assert (row["valve"], row["damping"], row["rate"], row["delay"]) == (
+        "30.0",
+        "0.8",
+        "1000.0",
+        "1",
+    )
+    assert float(row["supply"]) == 1.2e7
+    rig = load_rig(COMPACT_RIG)
+    corner = vr.Corner(30.0, 1000.0, 1, "step 1 mm", "nominal", 0.8)
+    again = vr.measure_one("ours_rig_reduced", corner, 0, rig=rig)
+    assert float(row["peak_error"]) == again.peak_error
+    assert float(row["peak_pressure"]) == again.peak_pressure
+    meta = json.loads((out / "range.json").read_text())
+    assert meta["rig"]["sha256"] == hashlib.sha256(COMPACT_RIG.read_bytes()).hexdigest()
+    assert meta["rig"]["params"]["ps"] == 1.2e7
+    words = shlex.split(meta["command"])
+    assert words[words.index("--rig") + 1] == str(COMPACT_RIG)
+    assert words[words.index("--interior") + 1] == "0"
+    args = cli.build_parser().parse_args(words[1:])
+    assert " ".join(["nhm-sym", *rv.command_line(args, load_rig(COMPACT_RIG))]) == meta["command"]
+
+
+def test_an_axis_given_with_a_rig_file_stands_in_for_the_file_s() -> None:
+    parser = cli.build_parser()
+    args = parser.parse_args(["range", "--rig", str(COMPACT_RIG), "--valve", "10",
+                              "--interior", "2"])  # fmt: skip
+    axes = rv.chosen_axes(args, load_rig(COMPACT_RIG))
+    assert axes["valve"] == (10.0,)
+    assert (axes["damping"], axes["rate"], axes["delay"]) == ((0.8,), (1000.0,), (1,))
+    assert rv.interior_count(args) == 2
+    plain = parser.parse_args(["range"])
+    assert rv.chosen_axes(plain)["valve"] == rv.DEFAULT_VALVES
+    assert rv.interior_count(plain) == rv.DEFAULT_INTERIOR
+
+
+def test_the_margins_on_a_rig_file_are_the_rig_s(tmp_path: Path) -> None:
+    """Linearised at rest, the estimates hold the leakage's bias when the law does not know
+    it, and next to none when the rig file tells it; run_margins passes the rig through."""
+    rig = load_rig(_leaky_rig_file(tmp_path))
+    point = vb.BoxPoint(30.0, 0.7, 1000.0, 1, vr.PlantCase())
+    known = vb.box_margins("ours_rig_reduced", point, rig=rig)
+    unknown = vb.box_margins(
+        "ours_rig_reduced", replace(point, plant=vr.PlantCase(leakage=LEAKAGE))
+    )
+    bias = _bias_at_rest(Parameters())
+    assert abs(unknown.estimates[0]) == pytest.approx(bias, rel=BIAS_REL)
+    assert abs(known.estimates[0]) < KNOWN_REL * bias
+    assert vr_runs.run_margins(["ours_rig_reduced"], [point], 1, rig) == [known]
+
+
+def test_a_rig_and_parameters_together_are_refused() -> None:
+    rig = load_rig(PAPER_RIG)
+    with pytest.raises(ParameterError, match="rig or params, not both"):
+        vr.run_corner("ours_rig_reduced", POINT, Parameters(), rig=rig)
+    with pytest.raises(ParameterError, match="must be a Rig"):
+        vr.run_corner("ours_rig_reduced", POINT, rig="examples/paper_rig.toml")  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="rig or params, not both"):
+        vb.box_margins("ours_rig_reduced", vb.BoxPoint(30.0, 0.7, 1000.0, 1, vr.PlantCase()),
+                       Parameters(), rig=rig)  # fmt: skip
+
+
+def test_a_missing_rig_file_is_refused_naming_it(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    missing = tmp_path / "no_such_rig.toml"
+    status = cli.main(["range", "--out", str(tmp_path / "out"), "--rig", str(missing),
+                       "--workers", "1"])  # fmt: skip
+    assert status != 0
+    assert str(missing) in capsys.readouterr().err
+    assert not (tmp_path / "out").exists()
