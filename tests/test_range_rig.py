@@ -81,19 +81,24 @@ def _qhat_at_rest(run: object) -> float:
 
 
 def test_a_rig_file_s_leakage_reaches_the_law_and_the_plant(tmp_path: Path) -> None:
-    """The same plant, +50 % leakage, twice: once as the range's case (the law nominal), and
-    once as the rig file's own value (the law told). Unknown, the estimate takes up the
-    leakage's bias; known, there is none left to take up."""
+    """The leakage bias the estimate takes up at rest is the law's leakage less the plant's.
+    Table II's law on the rig file's plant (+50 %, as the range's case): the bias. The rig
+    file's law on its own plant: none. The rig file's law on Table II's plant (the case
+    moving the file's leakage back by a third): the bias with the other sign. A rig that
+    reached the plant alone, or neither, would give 0 or two thirds of it there."""
     nominal = Parameters()
-    unknown = replace(POINT, case="leaky", plant=vr.PlantCase(leakage=LEAKAGE))
-    run_unknown = vr.run_corner("ours_rig_reduced", unknown)
     rig = load_rig(_leaky_rig_file(tmp_path))
-    run_known = vr.run_corner("ours_rig_reduced", POINT, rig=rig)
-    bias = _bias_at_rest(nominal)
-    assert abs(_qhat_at_rest(run_unknown)) == pytest.approx(bias, rel=BIAS_REL)
-    assert abs(_qhat_at_rest(run_known)) < KNOWN_REL * bias
-    # the plant is the same in both: the leakage the rig file says, the case's for the other
+    unknown = replace(POINT, case="leaky", plant=vr.PlantCase(leakage=LEAKAGE))
+    back = replace(POINT, case="Table II's", plant=vr.PlantCase(leakage=-1.0 / 3.0))
+    assert back.plant_case.actual(rig.params).c1 == pytest.approx(nominal.c1)
     assert rig.params.c1 == pytest.approx(unknown.plant_case.actual(nominal).c1)
+    bias = _bias_at_rest(nominal)
+    q_unknown = _qhat_at_rest(vr.run_corner("ours_rig_reduced", unknown))
+    q_known = _qhat_at_rest(vr.run_corner("ours_rig_reduced", POINT, rig=rig))
+    q_back = _qhat_at_rest(vr.run_corner("ours_rig_reduced", back, rig=rig))
+    assert abs(q_unknown) == pytest.approx(bias, rel=BIAS_REL)
+    assert abs(q_known) < KNOWN_REL * bias
+    assert q_back == pytest.approx(-q_unknown, rel=BIAS_REL)
 
 
 def test_the_paper_s_rig_file_is_the_range_s_default_run() -> None:
@@ -171,17 +176,21 @@ def test_an_axis_given_with_a_rig_file_stands_in_for_the_file_s() -> None:
 
 
 def test_the_margins_on_a_rig_file_are_the_rig_s(tmp_path: Path) -> None:
-    """Linearised at rest, the estimates hold the leakage's bias when the law does not know
-    it, and next to none when the rig file tells it; run_margins passes the rig through."""
+    """Linearised at rest, the estimate holds the law's leakage less the plant's, as in the
+    run above: the bias unknown, none known, the bias's opposite with the rig file's law on
+    Table II's plant; run_margins passes the rig through."""
     rig = load_rig(_leaky_rig_file(tmp_path))
     point = vb.BoxPoint(30.0, 0.7, 1000.0, 1, vr.PlantCase())
     known = vb.box_margins("ours_rig_reduced", point, rig=rig)
     unknown = vb.box_margins(
         "ours_rig_reduced", replace(point, plant=vr.PlantCase(leakage=LEAKAGE))
     )
+    table_ii = replace(point, plant=vr.PlantCase(leakage=-1.0 / 3.0))
+    back = vb.box_margins("ours_rig_reduced", table_ii, rig=rig)
     bias = _bias_at_rest(Parameters())
     assert abs(unknown.estimates[0]) == pytest.approx(bias, rel=BIAS_REL)
     assert abs(known.estimates[0]) < KNOWN_REL * bias
+    assert back.estimates[0] == pytest.approx(-unknown.estimates[0], rel=BIAS_REL)
     assert vr_runs.run_margins(["ours_rig_reduced"], [point], 1, rig) == [known]
 
 
