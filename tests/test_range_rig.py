@@ -111,6 +111,32 @@ def test_the_paper_s_rig_file_is_the_range_s_default_run() -> None:
         np.testing.assert_array_equal(on_file[name], plain[name], err_msg=name)
 
 
+NOISE_REL = 0.05
+"""How close the measured pressure's error comes to the rig file's noise over a run's 3001
+samples: the standard deviation of a sample of n draws scatters by about 1/sqrt(2 n),
+1.3 %; 5 % is four times that."""
+
+
+def test_the_runs_read_the_rig_file_s_sensors(tmp_path: Path) -> None:
+    """The paper's rig with ten times its pressure sensors' noise: what the controller read
+    of ``p1`` is off the plant's by that noise, where the preset's is a tenth of it."""
+    text = PAPER_RIG.read_text().replace("pressure_noise_Pa = 2.0e4", "pressure_noise_Pa = 2.0e5")
+    path = tmp_path / "noisy_rig.toml"
+    path.write_text(text)
+    rig = load_rig(path)
+    assert rig.pressure_noise_Pa == 2.0e5 and rig.pressure_resolution_Pa == 0.0
+
+    def reading_error(run: object) -> float:
+        samples = run.samples  # type: ignore[attr-defined]
+        i = samples.inputs.index("p1")
+        n = min(len(run.t), samples.measured.shape[0])  # type: ignore[attr-defined]
+        return float(np.std(samples.measured[:n, i] - run["p1"][:n]))  # type: ignore[index]
+
+    noisy = reading_error(vr.run_corner("ours_rig_reduced", POINT, rig=rig))
+    assert noisy == pytest.approx(2.0e5, rel=NOISE_REL)
+    assert reading_error(vr.run_corner("ours_rig_reduced", POINT)) < 0.2 * noisy
+
+
 def test_the_pressure_target_is_judged_at_the_run_s_own_supply() -> None:
     """85 bar is above Table II's ceiling (79 bar) and below a 120 bar rig's (119 bar)."""
     m = vr.CornerMetrics("ours_rig", POINT, 1e-5, 0.3, 1e-6, float("nan"), 1e-7, 1e-7,
