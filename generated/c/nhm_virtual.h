@@ -7,7 +7,7 @@
  *   casadi     3.8.2
  *   jinja2     3.1.6
  *   templates  sha256:5ed4b3638b7f70ce
- *   emitter    nhm_sym/emit/c sha256:87a078f20358f519
+ *   emitter    nhm_sym/emit/c sha256:0db4c9231702ec99
  *   command    make generate (python -m nhm_sym.cli generate --out generated)
  */
 #ifndef NHM_VIRTUAL_H

@@ -10,14 +10,21 @@ the printer; checks of parameters and domain as data.
 from __future__ import annotations
 
 import re
-import textwrap
 from collections.abc import Iterable, Sequence
 
 import sympy as sp
 
-from ...errors import GenerationError, NhmError
-from ...rules import param_rules
+from ...errors import GenerationError
 from ..spec import FunctionSpec, Port
+from .checks import (
+    C_IDENTIFIER,
+    domain_margins,
+    fast,
+    finite_if_inputs_are,
+    has_rule,
+    param_checks,
+    rule_lines,
+)
 from .hoist import Grouping, Hoisted, choose_grouping
 from .lowered import (
     Assignment,
@@ -27,10 +34,8 @@ from .lowered import (
     Element,
     Load,
     LoweredFunction,
-    Margin,
-    ParamCheck,
 )
-from .printer import CPrinter, c_literal, check_nodes, comment, literal
+from .printer import CPrinter, c_literal, check_nodes, comment
 from .rewrites import (
     C_REWRITES,
     PAIR_CTYPE,
@@ -44,7 +49,6 @@ __all__ = ["TEMP_PREFIX", "LoweredFunction", "c_forms", "lower"]
 TEMP_PREFIX = "t"
 """Common-subexpression temporaries are ``t0, t1, ...``; no element may be named so."""
 
-_IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 _TEMP = re.compile(re.escape(TEMP_PREFIX) + r"[0-9]+\Z")
 
 # C99 and C++ keywords (the C must also compile as C++), and names the C itself uses.
@@ -73,7 +77,7 @@ class _Namer:
         self._taken = set(taken) | _RESERVED
 
     def take(self, wanted: str, what: str) -> str:
-        if not _IDENT.match(wanted):
+        if not C_IDENTIFIER.match(wanted):
             raise GenerationError(f"{what} {wanted!r} is not a valid C identifier")
         if _TEMP.match(wanted):
             raise GenerationError(f"{what} {wanted!r} clashes with the temporaries {TEMP_PREFIX}N")
@@ -87,7 +91,7 @@ class _Namer:
 
 
 def _macro_prefix(name: str) -> str:
-    if not _IDENT.match(name):
+    if not C_IDENTIFIER.match(name):
         raise GenerationError(f"function name {name!r} is not a valid C identifier")
     return name.upper()
 
@@ -100,7 +104,7 @@ def _ctype(value: sp.Basic) -> str:
 def _check_ports(spec: FunctionSpec) -> None:
     seen: set[str] = set()
     for port in spec.all_inputs + spec.outputs:
-        if not _IDENT.match(port.name) or port.name in _RESERVED:
+        if not C_IDENTIFIER.match(port.name) or port.name in _RESERVED:
             raise GenerationError(f"{spec.name}: port name {port.name!r} is not usable in C")
         if port.name in seen:
             raise GenerationError(f"{spec.name}: port name {port.name!r} used twice")
@@ -116,92 +120,6 @@ def _check_ports(spec: FunctionSpec) -> None:
             macros.add(el)
         if "SIZE" in macros:
             raise GenerationError(f"{spec.name}: element 'SIZE' of {port.name!r} clashes")
-
-
-def _bound_literal(value: float) -> str:
-    # integral bounds as int literals: they compare exactly with float and double alike
-    if value.is_integer() and abs(value) < 2**31:
-        return str(int(value))
-    return literal(value)
-
-
-def _param_checks(params: CPort, source: str) -> tuple[ParamCheck, ...]:
-    """The rule of each parameter, from :func:`nhm_sym.rules.param_rules` (what the Python
-    side enforces), printed against its local (or its array element, if no output reads it)."""
-    out = []
-    try:
-        rules = param_rules([el.name for el in params.elements], source)
-    except NhmError as err:
-        raise GenerationError(f"parameters: {err}") from None
-    for el, rule in zip(params.elements, rules, strict=True):
-        if rule is None:
-            continue
-        v = el.local if el.used else f"{params.name}[{el.index}]"
-        op = "<" if rule.strict else "<="
-        cond = f"{_bound_literal(rule.lower)} {op} {v}"
-        margins = [Margin(_difference(v, _bound_literal(rule.lower)), rule.strict)]
-        if rule.upper is not None:
-            cond += f" && {v} <= {_bound_literal(rule.upper)}"
-            margins.append(Margin(_difference(_bound_literal(rule.upper), v), False))
-        out.append(ParamCheck(cond, f"{el.name} {rule.what}", rule.why, tuple(margins)))
-    return tuple(out)
-
-
-def _difference(a: str, b: str) -> str:
-    """``a - b`` as C; ``a`` alone when ``b`` is the literal 0."""
-    if b == "0":
-        return a
-    return f"{a} - {b}" if _IDENT.match(b) or b.startswith("NHM_R(") else f"{a} - ({b})"
-
-
-def _domain_margins(bounded: Sequence[Bounded]) -> list[Margin]:
-    """The fast path's margins of the domain checks, as few as decide them exactly: ``hi -
-    |v|`` for ``-hi < v < hi`` (one where ``v - lo`` and ``hi - v`` took two and a
-    minimum); and for the others, grouped by bound, ``min(v...) - lo`` and ``hi -
-    max(v...)`` (four pressures in ``[0, ps]``: eight differences and seven minima became
-    one difference, three minima and three maxima). ``|v|``, minima and maxima of finite
-    numbers are exact, so each sign decides what its comparisons decide; a NaN they drop
-    is caught by the fast path's sum of the inputs."""
-    out = []
-    lows: dict[tuple[str, bool], list[str]] = {}
-    highs: dict[tuple[str, bool], list[str]] = {}
-    for b in bounded:
-        if b.symmetric:
-            out.append(Margin(f"{b.hi} - NHM_FABS({b.v})", b.strict))
-        else:
-            lows.setdefault((b.lo, b.strict), []).append(b.v)
-            highs.setdefault((b.hi, b.strict), []).append(b.v)
-    out += [Margin(_difference(_tree(vs, "nhm_min2"), lo), strict)
-            for (lo, strict), vs in lows.items()]  # fmt: skip
-    # a call binds tighter than the minus: no parentheses around the maximum
-    out += [Margin(f"{hi} - {_tree(vs, 'nhm_max2')}", strict)
-            for (hi, strict), vs in highs.items()]  # fmt: skip
-    return out
-
-
-def _finite_if_inputs_are(bound: sp.Expr) -> bool:
-    """Whether ``bound`` is a number, a symbol or a negated symbol: finite for finite inputs."""
-    if isinstance(bound, sp.Mul) and len(bound.args) == 2 and sp.S.NegativeOne in bound.args:
-        return all(isinstance(a, (sp.Symbol, sp.Number)) for a in bound.args)
-    return isinstance(bound, (sp.Symbol, sp.Number))
-
-
-def _tree(items: Sequence[str], combine: str) -> str:
-    """A balanced tree of ``combine`` (``+`` or a two-argument function) over ``items``:
-    depth log2(n), so the operations run in parallel rather than in one chain of n."""
-    if len(items) == 1:
-        return items[0]
-    half = (len(items) + 1) // 2
-    left, right = _tree(items[:half], combine), _tree(items[half:], combine)
-    return f"({left} + {right})" if combine == "+" else f"{combine}({left}, {right})"
-
-
-FAST_WRAP = 92
-"""Line width the fast-path expressions are wrapped to (8 columns of indent before them)."""
-
-
-def _wrapped(text: str) -> str:
-    return "\n        ".join(textwrap.wrap(text, FAST_WRAP, break_on_hyphens=False))
 
 
 def _cse(spec: FunctionSpec) -> tuple[list[sp.Expr], Hoisted, Grouping]:
@@ -233,10 +151,6 @@ def _nonnegative(spec: FunctionSpec) -> frozenset[sp.Expr]:
         s = port.entries[index]
         out |= {s, bound.upper - s}
     return frozenset(out)
-
-
-def _fast(items: Sequence[str], combine: str) -> str:
-    return _wrapped(_tree(list(items), combine)) if items else ""
 
 
 def lower(spec: FunctionSpec) -> LoweredFunction:
@@ -305,7 +219,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         v = printer.doprint(port.entries[index])
         lo, hi = printer.doprint(bound.lower), printer.doprint(bound.upper)
         op = "<" if bound.strict else "<="
-        if _finite_if_inputs_are(bound.lower) and _finite_if_inputs_are(bound.upper):
+        if finite_if_inputs_are(bound.lower) and finite_if_inputs_are(bound.upper):
             symmetric = bool(bound.lower == -bound.upper)
             bounded.append(Bounded(v, lo, hi, bound.strict, symmetric))
         else:
@@ -352,10 +266,10 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
         c_literal(v, f"{spec.name}: default of {el}")
         for v, el in zip(spec.param_defaults, spec.params.elements, strict=True)
     )
-    checks = _param_checks(params, spec.source)
+    checks = param_checks(params, spec.source)
     param_margins = [m for c in checks for m in c.margins]
-    domain_margins = _domain_margins(bounded)
-    every = param_margins + domain_margins
+    state_margins = domain_margins(bounded)
+    every = param_margins + state_margins
 
     def values(ports: Sequence[CPort]) -> list[str]:
         return [el.local if el.used else f"{port.name}[{el.index}]"
@@ -365,7 +279,7 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     constant_used: set[sp.Basic] = set()
     for e in constant_exprs:
         constant_used |= e.free_symbols
-    hoist_params = tuple(el for el, c in zip(params.elements, _ruled(params, spec.source),
+    hoist_params = tuple(el for el, c in zip(params.elements, has_rule(params, spec.source),
                                              strict=True)
                          if el.used and (c or entries[el.name] in constant_used))  # fmt: skip
     hoist_names = {el.name for el in hoist_params}
@@ -378,37 +292,21 @@ def lower(spec: FunctionSpec) -> LoweredFunction:
     return LoweredFunction(
         name=spec.name, macro=macro, source=comment(spec.source), doc=comment(spec.doc),
         inputs=inputs, params=params, outputs=outputs, param_defaults=defaults,
-        param_checks=checks, param_rules=_rule_lines(checks), domain=tuple(domain),
+        param_checks=checks, param_rules=rule_lines(checks), domain=tuple(domain),
         temporaries=temps, results=tuple(results),
-        fast_inputs=_fast(values(inputs + (params,)), "+"),
-        fast_strict=_fast([m.value for m in every if m.strict], "nhm_min2"),
-        fast_loose=_fast([m.value for m in every if not m.strict], "nhm_min2"),
-        fast_outputs=_fast(unchecked, "+"),
+        fast_inputs=fast(values(inputs + (params,)), "+"),
+        fast_strict=fast([m.value for m in every if m.strict], "nhm_min2"),
+        fast_loose=fast([m.value for m in every if not m.strict], "nhm_min2"),
+        fast_outputs=fast(unchecked, "+"),
         fast_domain=tuple(fast_domain),
         constants=constants, stored=stored, hoist_params=hoist_params, eval_params=eval_params,
-        fast_state=_fast(values(inputs), "+"),
-        fast_state_strict=_fast([m.value for m in domain_margins if m.strict], "nhm_min2"),
-        fast_state_loose=_fast([m.value for m in domain_margins if not m.strict], "nhm_min2"),
-        fast_params=_fast(hoist_values, "+"),
-        fast_param_strict=_fast([m.value for m in param_margins if m.strict], "nhm_min2"),
-        fast_param_loose=_fast([m.value for m in param_margins if not m.strict], "nhm_min2"),
+        fast_state=fast(values(inputs), "+"),
+        fast_state_strict=fast([m.value for m in state_margins if m.strict], "nhm_min2"),
+        fast_state_loose=fast([m.value for m in state_margins if not m.strict], "nhm_min2"),
+        fast_params=fast(hoist_values, "+"),
+        fast_param_strict=fast([m.value for m in param_margins if m.strict], "nhm_min2"),
+        fast_param_loose=fast([m.value for m in param_margins if not m.strict], "nhm_min2"),
         ops_before=int(sp.count_ops(exprs)),
         ops_after=int(sp.count_ops(constant_exprs) + sp.count_ops(state_exprs)),
         ops_eval=ops_eval, grouping=grouping,
     )  # fmt: skip
-
-
-def _ruled(params: CPort, source: str) -> list[bool]:
-    """Whether each parameter has a rule (its check reads its local in ``_hoist``)."""
-    return [r is not None for r in param_rules([el.name for el in params.elements], source)]
-
-
-def _rule_lines(checks: Sequence[ParamCheck]) -> tuple[str, ...]:
-    """The header's list of rules: wrapped between rules, never inside one ("Cd" / "> 0");
-    reasons after the list."""
-    words = ", ".join(c.what.replace(" ", "\0") for c in checks)
-    rules = [line.replace("\0", " ") for line in textwrap.wrap(words, 80)]
-    for why in dict.fromkeys(c.why for c in checks if c.why):
-        which = ", ".join(c.what for c in checks if c.why == why)
-        rules += textwrap.wrap(f"({which}: {why})", 80)
-    return tuple(rules)
