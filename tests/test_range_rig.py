@@ -240,3 +240,36 @@ def test_a_missing_rig_file_is_refused_naming_it(
     assert status != 0
     assert str(missing) in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+SHORT_RIG = b"""[rig]
+name = "short"
+plant = "full_lugre"
+
+[strokes]
+y01_m = 0.02
+y02_m = 0.02
+
+[sampling]
+rate_Hz = 333.0
+"""
+"""A rig of 20 mm strokes at 333 Hz: the 30 mm step leaves its stroke, and 333 Hz holds no
+whole number of samples in a period of the 2 Hz sine."""
+
+
+def test_what_the_rig_file_makes_impossible_is_refused_naming_its_key(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Before any run: the file's rate by its key (the user gave no --rate), a reference past
+    the file's stroke by the reference's name and the stroke's keys."""
+    path = tmp_path / "short_rig.toml"
+    path.write_bytes(SHORT_RIG)
+    out = tmp_path / "out"
+    assert cli.main(["range", "--out", str(out), "--rig", str(path)]) != 0
+    err = capsys.readouterr().err
+    assert f"the rig file {path}'s [sampling] rate_Hz = 333" in err and "166.5" in err
+    assert cli.main(["range", "--out", str(out), "--rig", str(path), "--rate", "1000"]) != 0
+    err = capsys.readouterr().err
+    assert "--reference 'step 30 mm'" in err and "[strokes] y01_m, y02_m" in err
+    assert "0.03 m" in err
+    assert not out.exists()

@@ -270,26 +270,44 @@ def _chosen(given: Sequence[Any] | None, default: Sequence[Any]) -> tuple[Any, .
 
 
 def _refuse(
-    args: argparse.Namespace, rates: Sequence[float], references: Sequence[str], workers: int | None
+    args: argparse.Namespace,
+    rates: Sequence[float],
+    references: Sequence[str],
+    workers: int | None,
+    rig: Rig | None = None,
 ) -> None:
-    """What a run would refuse midway, refused now naming the flag and the value."""
+    """What a run would refuse midway, refused now naming the flag and the value (or the
+    rig file's key, for a value the file gave)."""
     from ..experiments.valve_range import REFERENCES, T_END
+    from ..params import Parameters
     from ..signals import SineSignal
+    from .simulate import stroke_refusal
 
     if workers is not None and workers < 1:
         raise UsageError(f"--workers {workers}: must be a whole number >= 1")
     for rate in rates:
+        where = (f"the rig file {args.rig}'s [sampling] rate_Hz = {rate:g}"
+                 if args.rate is None and rig is not None else f"--rate {rate:g}")  # fmt: skip
         if rate * T_END < 4:
-            raise UsageError(f"--rate {rate:g}: fewer than 4 samples in a {T_END:g} s run")
+            raise UsageError(f"{where}: fewer than 4 samples in a {T_END:g} s run")
         for name in references:
             ref = REFERENCES[name]
             if isinstance(ref, SineSignal):
                 period = rate / ref.frequency
                 if abs(period - round(period)) > 1e-9 * period:
                     raise UsageError(
-                        f"--rate {rate:g}: the {name} needs a whole number of "
+                        f"{where}: the {name} needs a whole number of "
                         f"samples a period ({period:g} at {rate:g} Hz)"
                     )
+    params = Parameters() if rig is None else rig.params
+    hold = args.hold or 0.0
+    for name in references:
+        refusal = stroke_refusal(REFERENCES[name], T_END + hold, params)
+        if refusal is not None:
+            if rig is not None:
+                stroke = f"the rig file {args.rig}'s stroke ([strokes] y01_m, y02_m)"
+                refusal = refusal.replace("the stroke", stroke, 1)
+            raise UsageError(f"--reference {_quoted(name)}: {refusal}")
     if args.hold is not None and args.hold > HOLD_LIMIT:
         raise UsageError(f"--hold {args.hold:g}: at most {HOLD_LIMIT:g} s")
     if args.hold is not None and all(isinstance(REFERENCES[n], SineSignal) for n in references):
@@ -360,7 +378,7 @@ def cmd_range(args: argparse.Namespace) -> int:
     designs, valves, dampings = axes["design"], axes["valve"], axes["damping"]
     rates, delays, references = axes["rate"], axes["delay"], axes["reference"]
     cases, seeds = axes["case"], axes["seed"]
-    _refuse(args, rates, references, args.workers)
+    _refuse(args, rates, references, args.workers, rig)
     points = [c for z in dampings for c in corners(valves, rates, delays, references, cases, z)]
     points += interior_corners(interior_count(args), args.box_seed, references)
     if args.hold is not None:
