@@ -6,7 +6,8 @@ reference (a step through the reference filter, or a sine) and one plant case (C
 friction and leakage off nominal); :func:`run_corner` runs a design there on the rig's
 sensors (the ``rig`` preset's noise and resolution, no velocity sensor), the gain rule
 applied to the corner as every run applies it, and :func:`corner_metrics` reads the
-issue's targets off the run:
+issue's targets off the run. On a rig file's :class:`~nhm_sym.rig.Rig` the run takes its
+parameters (the cases move the plant off them), sensors, preload and supply instead:
 
 - steps: peak ``|y - r|`` <= :data:`PEAK_ERROR`, 2 % settling within :data:`SETTLING`,
   final error (mean over the last :data:`~.rig_step_targets.FINAL_WINDOW`) <= 10 um;
@@ -16,7 +17,8 @@ issue's targets off the run:
 A corner's plant is a named case of :data:`~.valve_range_corners.CASES` (Coulomb friction
 and leakage off nominal) or, for a point inside the box, a
 :class:`~.valve_range_corners.PlantCase` of its own (friction, leakage, bulk modulus and
-moving masses off nominal); the controller keeps the nominal values. Each run draws the
+moving masses off nominal); the controller keeps the nominal values (Table II's, or the rig
+file's). Each run draws the
 sensors' noise from the scenario's ``seed``.
 
 On a step the jitter and the limit cycle are the rig targets' own (:func:`~.metrics.rig_metrics`).
