@@ -43,6 +43,18 @@ RERUN_ABS = {"settling": 2.5e-3}
 the band's edge that moves by a rounding moves it by a sample."""
 
 
+def test_the_committed_csvs_are_what_the_command_writes(tmp_path: Path) -> None:
+    """figures/range.csv and range_margins.csv, read and written again, are the same bytes:
+    the files a run of the command writes, not an edit of them (a column added by hand, line
+    endings changed)."""
+    runs = tmp_path / "range.csv"
+    vr_runs.write_runs_csv(vr_runs.read_runs_csv(FIGURES / "range.csv"), runs)
+    assert runs.read_bytes() == (FIGURES / "range.csv").read_bytes()
+    margins = tmp_path / "range_margins.csv"
+    vr_runs.write_margins_csv(vr_runs.read_margins_csv(FIGURES / "range_margins.csv"), margins)
+    assert margins.read_bytes() == (FIGURES / "range_margins.csv").read_bytes()
+
+
 def test_the_pasted_blocks_are_the_committed_csvs() -> None:
     fresh = range_docs.blocks(FIGURES)
     rows = vr_runs.read_runs_csv(FIGURES / "range.csv")
