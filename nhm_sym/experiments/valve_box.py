@@ -49,7 +49,14 @@ from ..rig import Rig
 from ..rig_gains import RigLimits
 from ..sim.gain_rules import limited_gains
 from .sweep import FRICTION_SPAN, LEAKAGE_SPAN
-from .valve_range_corners import REFERENCES, Corner, PlantCase, check_axes, law_parameters
+from .valve_range_corners import (
+    REFERENCES,
+    Corner,
+    PlantCase,
+    check_axes,
+    law_parameters,
+    rig_preload,
+)
 from .valve_range_margins import margins_met
 
 __all__ = [
@@ -217,8 +224,7 @@ def box_margins(design: str, point: BoxPoint, params: Parameters | None = None,
             "sets its gains from the rig's limits)"
         )
     limits = RigLimits(point.rate, point.delay, point.valve, point.damping)
-    preload = None if rig is None else rig.preload_gains(design) or None
-    gains = limited_gains(info, limits, params, preload) or {}
+    gains = limited_gains(info, limits, params, rig_preload(rig, design)) or {}
     sampling = Sampling(point.rate, point.delay, point.valve, point.damping, velocity_sensors=False)
     actual = point.plant.actual(params)
     loop = build(design, sampling, actual=actual, nominal=params, gains=gains)

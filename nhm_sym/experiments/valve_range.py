@@ -18,8 +18,7 @@ A corner's plant is a named case of :data:`~.valve_range_corners.CASES` (Coulomb
 and leakage off nominal) or, for a point inside the box, a
 :class:`~.valve_range_corners.PlantCase` of its own (friction, leakage, bulk modulus and
 moving masses off nominal); the controller keeps the nominal values (Table II's, or the rig
-file's). Each run draws the
-sensors' noise from the scenario's ``seed``.
+file's). Each run draws the sensors' noise from the scenario's ``seed``.
 
 On a step the jitter and the limit cycle are the rig targets' own (:func:`~.metrics.rig_metrics`).
 On a sine the spool and the error move with the reference by design, periodically; what the
@@ -75,6 +74,7 @@ from .valve_range_corners import (
     PlantCase,
     corners,
     law_parameters,
+    rig_preload,
 )
 from .valve_range_margins import (
     GAIN_MARGIN,
@@ -179,7 +179,7 @@ def run_corner(design: str, corner: Corner, params: Parameters | None = None, se
     # a given plant is given whole: the corner's valve is put into it (simulate puts the
     # scenario's valve into the law's parameters only)
     valve = replace(params, f_v=corner.valve, zeta_v=corner.damping)
-    gains = None if rig is None else rig.preload_gains(design) or None
+    gains = rig_preload(rig, design)
     return sim.simulate(sim.designs()[design].plants[0], design, reference, scenario,
                         actual=corner.plant_case.actual(valve), params=params, gains=gains,
                         backend="compiled")  # fmt: skip

@@ -32,6 +32,7 @@ __all__ = [
     "check_axes",
     "corners",
     "law_parameters",
+    "rig_preload",
 ]
 
 CORNER_VALVES: tuple[float, ...] = (10.0, 30.0, 150.0)
@@ -205,3 +206,10 @@ def law_parameters(rig: Rig | None, params: Parameters | None) -> Parameters:
         raise ParameterError("valve range: give rig or params, not both: the rig's parameters "
                              "are the law's and the plant's")  # fmt: skip
     return rig.params
+
+
+def rig_preload(rig: Rig | None, design: str) -> dict[str, float] | None:
+    """The design constants a run on ``rig`` takes besides the gain rule's: the design's
+    internal preload at the rig's parameters (:meth:`~nhm_sym.rig.Rig.preload_gains`), or
+    None (no rig, or a design without a preload)."""
+    return None if rig is None else rig.preload_gains(design) or None

@@ -74,8 +74,8 @@ RUN_COLUMNS: tuple[str, ...] = (
 )
 """The runs' CSV: the point (valve Hz, damping, rate Hz, delay samples, reference, the s
 held before a step, the plant case's label and its relative deviations, the supply in Pa
-the pressures are judged against), the noise seed,
-the figures in SI units (m, s, Pa), the verdict and the targets missed (``;``-separated)."""
+the pressures are judged against), the noise seed, the figures in SI units (m, s, Pa), the
+verdict and the targets missed (``;``-separated)."""
 MARGIN_COLUMNS: tuple[str, ...] = (
     "design",
     "valve",

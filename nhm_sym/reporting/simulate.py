@@ -98,17 +98,20 @@ def reference_overflow(reference: ReferenceSignal, t_end: float, order: int) -> 
     return None
 
 
-def stroke_refusal(reference: ReferenceSignal, t_end: float, params: Parameters) -> str | None:
+def stroke_refusal(reference: ReferenceSignal, t_end: float, params: Parameters,
+                   rig_file: str | None = None) -> str | None:  # fmt: skip
     """Why ``reference`` cannot run on a rig of ``params`` (its strokes ``y01``, ``y02``):
     it reaches past the stroke less the end-stop clearance over ``[0, t_end]``; None if it
-    stays inside."""
+    stays inside. ``rig_file``: the rig file the strokes came from, named with its keys."""
     stroke = min(params.y01, params.y02)
     limit = stroke - END_STOP_CLEARANCE
     peak = reference_peak(reference, t_end)
     if peak <= limit:
         return None
+    whose = ("the stroke" if rig_file is None
+             else f"the rig file {rig_file}'s stroke ([strokes] y01_m, y02_m)")  # fmt: skip
     return (
-        f"the reference reaches {peak:g} m, outside the stroke +-{stroke:g} m (the run "
+        f"the reference reaches {peak:g} m, outside {whose} +-{stroke:g} m (the run "
         f"stops {END_STOP_CLEARANCE * 1e3:g} mm before an end stop, at +-{limit:g} m)"
     )
 

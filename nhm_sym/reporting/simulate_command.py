@@ -199,13 +199,11 @@ def _refuse_outside_stroke(reference: Any, t_end: float, args: argparse.Namespac
         params = rig.params
     elif params is None:
         params = importlib.import_module("nhm_sym.params").Parameters()
-    refusal = simulate.stroke_refusal(reference, t_end, params)
+    refusal = simulate.stroke_refusal(reference, t_end, params,
+                                      None if rig is None else args.rig)  # fmt: skip
     if refusal is not None:
         given = [f"--{k} {getattr(args, k):g}" for k in ("amplitude", "initial", "offset")
                  if getattr(args, k) is not None]  # fmt: skip
-        if rig is not None:
-            where = f"the rig file {args.rig}'s stroke ([strokes] y01_m, y02_m)"
-            refusal = refusal.replace("the stroke", where, 1)
         raise UsageError(f"{' '.join(given) or '--reference ' + args.reference}: {refusal}")
 
 

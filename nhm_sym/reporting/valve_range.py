@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import operator
 import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -132,10 +133,7 @@ class Axis:
         """The default with ``rig`` given (None: without a rig file)."""
         if rig is None or self.rig is None:
             return self.default
-        value: Any = rig
-        for name in self.rig.split("."):
-            value = getattr(value, name)
-        return (type(self.default[0])(value),)
+        return (type(self.default[0])(operator.attrgetter(self.rig)(rig)),)
 
 
 AXES: tuple[Axis, ...] = (
@@ -279,7 +277,7 @@ def _refuse(
     """What a run would refuse midway, refused now naming the flag and the value (or the
     rig file's key, for a value the file gave)."""
     from ..experiments.valve_range import REFERENCES, T_END
-    from ..params import Parameters
+    from ..experiments.valve_range_corners import law_parameters
     from ..signals import SineSignal
     from .simulate import stroke_refusal
 
@@ -299,14 +297,11 @@ def _refuse(
                         f"{where}: the {name} needs a whole number of "
                         f"samples a period ({period:g} at {rate:g} Hz)"
                     )
-    params = Parameters() if rig is None else rig.params
-    hold = args.hold or 0.0
+    params = law_parameters(rig, None)
+    rig_file = None if rig is None else args.rig
     for name in references:
-        refusal = stroke_refusal(REFERENCES[name], T_END + hold, params)
+        refusal = stroke_refusal(REFERENCES[name], T_END + (args.hold or 0.0), params, rig_file)
         if refusal is not None:
-            if rig is not None:
-                stroke = f"the rig file {args.rig}'s stroke ([strokes] y01_m, y02_m)"
-                refusal = refusal.replace("the stroke", stroke, 1)
             raise UsageError(f"--reference {_quoted(name)}: {refusal}")
     if args.hold is not None and args.hold > HOLD_LIMIT:
         raise UsageError(f"--hold {args.hold:g}: at most {HOLD_LIMIT:g} s")
