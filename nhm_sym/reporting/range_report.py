@@ -56,19 +56,19 @@ def range_report(
     md = range_markdown(parts, rows)
     (out_dir / "range.md").write_text(md)
     written.append(out_dir / "range.md")
+    points = vt.by_point(rows)
     meta = {
         "command": line,
         "designs": list(designs),
         "seeds": list(seeds),
         "runs": len(rows),
-        "points": len(vt.by_point(rows)),
+        "points": len(points),
         "margin_points": len(margins),
         "rig": None if rig is None else rig.record(),
     }
     (out_dir / "range.json").write_text(json.dumps(meta, indent=2) + "\n")
     written.append(out_dir / "range.json")
 
-    points = vt.by_point(rows)
     lines = [
         f"range: {len(points)} points x {len(seeds)} seeds ({', '.join(map(str, seeds))}) "
         f"= {len(rows)} runs in {runs_s:.0f} s, {len(margins)} linearised points in "
